@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(lucent VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+
+find_package(Vulkan REQUIRED)
+
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(TinyGLTF REQUIRED)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+include(cmake/Shaders.cmake)
+
+add_subdirectory(shaders)
+add_subdirectory(renderer)
+add_subdirectory(server)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

@@ -1,0 +1,23 @@
+# The schema is compiled in: schemas/scene.schema.json is the one source of truth.
+file(READ ${PROJECT_SOURCE_DIR}/schemas/scene.schema.json LUCENT_SCENE_SCHEMA)
+configure_file(scene_schema.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/scene_schema.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schemas/scene.schema.json)
+
+add_library(lucent_renderer STATIC
+  error.cpp
+  scene_description.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/scene_schema.cpp
+  gltf_loader.cpp
+  resolved_scene.cpp
+  texture_decode.cpp
+  vulkan_context.cpp
+  gpu_scene.cpp
+  renderer.cpp
+  image_output.cpp
+  procedural_mesh.cpp)
+target_include_directories(lucent_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(lucent_renderer PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL
+                           VULKAN_HPP_NO_CONSTRUCTORS_DISABLED)
+target_link_libraries(lucent_renderer
+  PUBLIC Vulkan::Vulkan
+  PRIVATE lucent_shaders tinygltf PkgConfig::OIIO PkgConfig::STB Threads::Threads)

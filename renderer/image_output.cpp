@@ -1,0 +1,132 @@
+#include "image_output.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include "model.h"
+
+namespace lucent {
+namespace {
+
+float srgbDecode(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+float srgbEncode(float c) { return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f; }
+
+struct Layout {
+  std::vector<std::string> channels;
+  std::vector<float> pixels;  // interleaved
+};
+
+// Beauty channels, then every AOV's; JPEG gets RGB over black.
+Layout layout(const RenderedImage& image, const OutputDescription& output) {
+  const ImageFormat format = output.resolvedFormat();
+  const size_t n = size_t(image.width) * image.height;
+  Layout l;
+  if (format == ImageFormat::Jpeg) {
+    l.channels = {"R", "G", "B"};
+    l.pixels.resize(n * 3);
+    for (size_t p = 0; p < n; ++p)
+      for (int c = 0; c < 3; ++c) l.pixels[p * 3 + c] = srgbEncode(srgbDecode(image.rgba[p * 4 + c]) * image.rgba[p * 4 + 3]);
+    return l;
+  }
+  l.channels = {"R", "G", "B", "A"};
+  for (const auto& [aov, data] : image.aovs) {
+    if (aov == Aov::Depth) l.channels.push_back("depth.Z");
+    else
+      for (const char* c : {".R", ".G", ".B"}) l.channels.push_back(std::string(aovName(aov)) + c);
+  }
+  const size_t stride = l.channels.size();
+  l.pixels.resize(n * stride);
+  for (size_t p = 0; p < n; ++p) {
+    float* dst = &l.pixels[p * stride];
+    for (int c = 0; c < 4; ++c) *dst++ = image.rgba[p * 4 + c];
+    for (const auto& [aov, data] : image.aovs)
+      for (int c = 0; c < (aov == Aov::Depth ? 1 : 3); ++c) *dst++ = data[p * 4 + c];
+  }
+  if (format == ImageFormat::Exr && output.resolvedBitDepth() == 16)
+    for (float& v : l.pixels) v = std::clamp(v, -65504.0f, 65504.0f);  // half has no larger finite value
+  return l;
+}
+
+OIIO::TypeDesc pixelType(const OutputDescription& output) {
+  switch (output.resolvedFormat()) {
+    case ImageFormat::Exr: return output.resolvedBitDepth() == 16 ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
+    case ImageFormat::Png: return output.resolvedBitDepth() == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+    default: return OIIO::TypeDesc::UINT8;
+  }
+}
+
+void encodeTo(const RenderedImage& image, const OutputDescription& output, const std::string& path) {
+  const ImageFormat format = output.resolvedFormat();
+  const char* plugin = format == ImageFormat::Exr ? "openexr" : formatName(format);
+  auto out = OIIO::ImageOutput::create(plugin);
+  if (!out) throw std::runtime_error(std::string("OpenImageIO has no ") + plugin + " writer: " + OIIO::geterror());
+  Layout l = layout(image, output);
+  OIIO::ImageSpec spec(image.width, image.height, static_cast<int>(l.channels.size()), pixelType(output));
+  spec.channelnames = l.channels;
+  spec.alpha_channel = format == ImageFormat::Jpeg ? -1 : 3;
+  spec.attribute("oiio:UnassociatedAlpha", 1);  // straight alpha, as computed
+  spec.attribute("Software", "lucent");
+  if (format == ImageFormat::Png) {
+    // zlib level 1 with the UP filter: about 6x faster than libpng's defaults, and smaller.
+    spec.attribute("png:compressionLevel", 1);
+    spec.attribute("png:filter", 0x20);
+  }
+  if (format == ImageFormat::Jpeg || format == ImageFormat::Webp) spec.attribute("CompressionQuality", output.quality);
+  if (format == ImageFormat::Exr) spec.attribute("compression", "zip");
+  if (!out->open(path, spec)) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
+  if (!out->write_image(OIIO::TypeDesc::FLOAT, l.pixels.data())) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
+  if (!out->close()) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
+}
+
+std::string temporaryBeside(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / ("." + p.filename().string() + ".partial-" + std::to_string(::getpid()))).string();
+}
+
+}  // namespace
+
+const char* mimeType(ImageFormat format) {
+  switch (format) {
+    case ImageFormat::Png: return "image/png";
+    case ImageFormat::Jpeg: return "image/jpeg";
+    case ImageFormat::Webp: return "image/webp";
+    case ImageFormat::Exr: return "image/x-exr";
+  }
+  return "application/octet-stream";
+}
+
+void writeImage(const RenderedImage& image, const OutputDescription& output, const std::string& path) {
+  const std::string partial = temporaryBeside(path);
+  try {
+    encodeTo(image, output, partial);
+    std::filesystem::rename(partial, path);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(partial, ec);
+    throw;
+  }
+}
+
+std::vector<uint8_t> encodeImage(const RenderedImage& image, const OutputDescription& output) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("lucent-" + std::to_string(::getpid()) + "-" +
+                                                                      std::to_string(reinterpret_cast<uintptr_t>(&image)))).string();
+  try {
+    encodeTo(image, output, path);
+    std::vector<uint8_t> bytes = readFile(path);
+    std::filesystem::remove(path);
+    return bytes;
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+    throw;
+  }
+}
+
+}  // namespace lucent

@@ -1,0 +1,27 @@
+#pragma once
+// Decoding of PNG and JPEG textures, with the image header checked before any pixel
+// memory is allocated (a 1 kB PNG may claim 100k x 100k pixels).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lucent {
+
+struct TextureLimits {
+  int maxDimension = 16384;                  // per side
+  uint64_t maxDecodedBytes = 1ull << 30;     // all textures of one render, RGBA8
+};
+
+struct DecodedImage {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgba;  // 8 bits a channel, 4 channels
+};
+
+// Width and height from the header alone; InputError naming `name` if it is not an image.
+std::pair<int, int> imageDimensions(const std::vector<uint8_t>& encoded, const std::string& name);
+
+// Decodes to RGBA8. `budget` is the decoded bytes still allowed; it is reduced by this image.
+DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits,
+                         uint64_t& budget);
+
+}  // namespace lucent

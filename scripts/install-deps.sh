@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package lucent needs to build, test and benchmark.
+# Both README commands and .ci/run call this; it is a no-op when all are present.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config ninja-build
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
+  libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libvalijson-dev
+  libopenimageio-dev openimageio-tools
+  libembree-dev libtbb-dev
+  libcpp-httplib-dev libssl-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  curl python3
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  sudo_cmd=""
+  [[ $(id -u) -ne 0 ]] && sudo_cmd="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo_cmd apt-get update -qq
+  $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,202 @@
+#include "render_command.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "cache_dir.h"
+#include "image_output.h"
+#include "procedural_mesh.h"
+#include "renderer.h"
+#include "resolved_scene.h"
+#include "scene_description.h"
+
+namespace lucent {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RenderArgs {
+  std::string input, output, cacheDir;
+  std::optional<int> width, height;
+  bool verbose = false, help = false;
+};
+
+int parsePositive(const std::string& flag, const std::string& value) {
+  try {
+    size_t used = 0;
+    const int v = std::stoi(value, &used);
+    if (used == value.size() && v >= 1 && v <= 8192) return v;
+  } catch (...) {
+  }
+  throw InputError(flag, "expects an integer from 1 to 8192, got '" + value + "'");
+}
+
+RenderArgs parseRenderArgs(const std::vector<std::string>& args) {
+  RenderArgs r;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw InputError(a, "needs a value");
+      return args[++i];
+    };
+    if (a == "-o" || a == "--output") r.output = value();
+    else if (a == "--width") r.width = parsePositive(a, value());
+    else if (a == "--height") r.height = parsePositive(a, value());
+    else if (a == "--cache-dir") r.cacheDir = value();
+    else if (a == "-v" || a == "--verbose") r.verbose = true;
+    else if (a == "-h" || a == "--help") r.help = true;
+    else if (!a.empty() && a[0] == '-') throw InputError(a, "unknown option");
+    else if (r.input.empty()) r.input = a;
+    else throw InputError(a, "unexpected argument (one input file is allowed)");
+  }
+  return r;
+}
+
+bool isModelFile(const std::string& path) {
+  const std::string ext = fs::path(path).extension().string();
+  return ext == ".glb" || ext == ".gltf" || ext == ".GLB" || ext == ".GLTF";
+}
+
+void printWarnings(const Warnings& w) {
+  for (const std::string& line : w.lines) std::cerr << "lucent: warning: " << line << "\n";
+}
+
+void printStats(const RenderStats& s, double loadMs, double encodeMs) {
+  std::fprintf(stderr,
+               "lucent: debug: load %.2f ms, upload %.2f ms, gbuffer %.2f ms, lighting %.2f ms, post %.2f ms, "
+               "readback %.2f ms, encode %.2f ms; lights %u, tiles shaded %u, tiles with translucency %u, "
+               "light-tile pairs after culling %u, translucency path %s, gpu scene %s\n",
+               loadMs, s.uploadMs, s.gbufferMs, s.lightingMs, s.postMs, s.readbackMs, encodeMs, s.lights, s.tilesShaded,
+               s.tilesTranslucent, s.lightTilePairs, s.translucencyPath ? "on" : "off", s.gpuSceneReused ? "reused" : "uploaded");
+}
+
+RendererOptions rendererOptions(const std::string& cacheDirFlag) {
+  RendererOptions o;
+  o.shaderCacheDir = cacheDirectory(cacheDirFlag) + "/mesa";
+  return o;
+}
+
+// Scene, model and their files, as the command line finds them.
+struct LoadedRequest {
+  SceneDescription scene;
+  std::shared_ptr<const Model> model;
+  std::unique_ptr<FileResolver> sceneFiles;
+};
+
+LoadedRequest loadRequest(const RenderArgs& args, Warnings& warnings) {
+  LoadedRequest req;
+  std::string modelPath;
+  if (isModelFile(args.input)) {
+    req.scene = thumbnailScene(fs::path(args.input).filename().string(), args.width.value_or(512), args.height.value_or(512));
+    modelPath = args.input;
+    req.sceneFiles = std::make_unique<DirectoryResolver>(fs::path(args.input).parent_path().string());
+  } else {
+    const std::vector<uint8_t> text = readFile(args.input);
+    try {
+      req.scene = parseScene(std::string(text.begin(), text.end()));
+    } catch (InputError& e) {
+      std::vector<Problem> problems = e.problems();
+      for (Problem& p : problems) p.pointer = args.input + ": " + (p.pointer.empty() ? "/" : p.pointer);
+      throw InputError(problems, e.kind());
+    }
+    if (args.width) req.scene.output.width = *args.width;
+    if (args.height) req.scene.output.height = *args.height;
+    // The scene is the user's own file: its model may sit anywhere relative to it.
+    const fs::path sceneDir = fs::path(args.input).parent_path();
+    modelPath = (sceneDir / req.scene.modelUri).string();
+    req.sceneFiles = std::make_unique<DirectoryResolver>(sceneDir.string());
+  }
+  // The glTF's own files must stay in its directory: a model is not trusted to name paths.
+  DirectoryResolver modelFiles(fs::path(modelPath).parent_path().string());
+  req.model = loadModel(readFile(modelPath), modelPath, modelFiles, warnings);
+  return req;
+}
+
+const char* kRenderHelp =
+    "usage: lucent render SCENE.json -o OUT [--width N --height N] [--cache-dir DIR] [-v]\n"
+    "       lucent render MODEL.glb|MODEL.gltf -o OUT [--width N --height N]\n"
+    "Renders a scene (scene.md) or a model as a thumbnail with every default.\n"
+    "The format is output.format, else OUT's extension (.png .jpg .jpeg .webp .exr), else png.\n"
+    "  -v, --verbose   print stage timings and what the frame skipped\n";
+
+}  // namespace
+
+int renderCommand(const std::vector<std::string>& argv) {
+  const RenderArgs args = parseRenderArgs(argv);
+  if (args.help) {
+    std::cout << kRenderHelp;
+    return 0;
+  }
+  if (args.input.empty()) throw InputError("render", std::string("needs an input file\n") + kRenderHelp);
+  if (args.output.empty()) throw InputError("render", "needs -o OUT");
+  const auto start = std::chrono::steady_clock::now();
+  Warnings warnings;
+  LoadedRequest req = loadRequest(args, warnings);
+  if (!req.scene.output.format) {
+    const auto fromExtension = formatFromExtension(args.output);
+    req.scene.output.format = fromExtension.value_or(ImageFormat::Png);
+  }
+  checkOutput(req.scene.output);
+  const ResolvedScene resolved = resolveScene(req.scene, *req.model);
+  const double loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  printWarnings(warnings);
+
+  Renderer renderer(rendererOptions(args.cacheDir));
+  const RenderedImage image = renderer.render(req.model, resolved, *req.sceneFiles);
+  const auto encodeStart = std::chrono::steady_clock::now();
+  writeImage(image, req.scene.output, args.output);
+  const double encodeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - encodeStart).count();
+  if (args.verbose || std::getenv("LUCENT_DEBUG")) printStats(image.stats, loadMs, encodeMs);
+  if (renderer.vulkan().validationMessageCount() > 0) {
+    for (const std::string& m : renderer.vulkan().validationMessages()) std::cerr << "lucent: vulkan validation: " << m << "\n";
+    return 1;
+  }
+  std::cout << args.output << "\n";
+  return 0;
+}
+
+int validateCommand(const std::vector<std::string>& argv) {
+  RenderArgs args = parseRenderArgs(argv);
+  if (args.help || args.input.empty()) {
+    std::cout << "usage: lucent validate SCENE.json\nChecks a scene against the schema and its model; prints every problem.\n";
+    return args.help ? 0 : 2;
+  }
+  Warnings warnings;
+  LoadedRequest req = loadRequest(args, warnings);
+  if (req.scene.output.format) checkOutput(req.scene.output);
+  resolveScene(req.scene, *req.model);
+  printWarnings(warnings);
+  std::cout << args.input << ": valid\n";
+  return 0;
+}
+
+int demoCommand(const std::vector<std::string>& argv) {
+  RenderArgs args = parseRenderArgs(argv);
+  if (args.help) {
+    std::cout << "usage: lucent demo [-o OUT.png]\nRenders the built-in demo: a translucent torus lit from behind.\n";
+    return 0;
+  }
+  const std::string out = args.output.empty() ? "lucent-demo.png" : args.output;
+  auto model = demoModel();
+  SceneDescription scene = parseScene(nlohmann::json::parse(R"({
+    "model": {"uri": "demo"},
+    "camera": {"frame": {"azimuth": 20, "elevation": 35}},
+    "materials": [{"match": "*", "translucency": {"power": 3, "distortion": 0.25, "ambient": 0.05, "scale": 2.0,
+                   "tint": [1.0, 0.45, 0.3]}}],
+    "output": {"width": 768, "height": 512}
+  })"));
+  scene.output.format = formatFromExtension(out).value_or(ImageFormat::Png);
+  ResolvedScene resolved = resolveScene(scene, *model);
+  resolved.materials[0].translucency->thickness = ThicknessKind::Vertex;
+  Renderer renderer(rendererOptions(args.cacheDir));
+  DirectoryResolver none("");
+  const RenderedImage image = renderer.render(model, resolved, none);
+  writeImage(image, scene.output, out);
+  if (args.verbose) printStats(image.stats, 0, 0);
+  std::cout << "lucent demo: wrote " << fs::absolute(out).string() << "\n";
+  return 0;
+}
+
+}  // namespace lucent

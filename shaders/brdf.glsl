@@ -1,0 +1,41 @@
+// The glTF 2.0 metallic-roughness BRDF (glTF specification, Appendix B), as shading.md
+// "direct_k" states it. Every division is guarded: a degenerate input gives 0, never NaN.
+
+const float PI = 3.14159265358979323846;
+
+vec3 fresnelSchlick(vec3 f0, float VdotH) {
+  float x = 1.0 - abs(VdotH);
+  float x2 = x * x;
+  return f0 + (1.0 - f0) * (x2 * x2 * x);
+}
+
+// GGX / Trowbridge-Reitz normal distribution.
+float distributionGgx(float NdotH, float alpha) {
+  float a2 = alpha * alpha;
+  float d = NdotH * NdotH * (a2 - 1.0) + 1.0;
+  float denominator = PI * d * d;
+  return denominator > 0.0 ? a2 / denominator : 0.0;
+}
+
+// Height-correlated Smith visibility, NdotL and NdotV clamped to [0, 1].
+float visibilitySmithGgx(float NdotL, float NdotV, float alpha) {
+  float a2 = alpha * alpha;
+  float ggxV = NdotL * sqrt(NdotV * NdotV * (1.0 - a2) + a2);
+  float ggxL = NdotV * sqrt(NdotL * NdotL * (1.0 - a2) + a2);
+  float denominator = ggxV + ggxL;
+  return denominator > 0.0 ? 0.5 / denominator : 0.0;
+}
+
+// direct_k = (f_diffuse + f_specular) x E x max(dot(N, L), 0)
+vec3 direct(vec3 N, vec3 V, vec3 L, vec3 E, vec3 cDiff, vec3 f0, float alpha) {
+  float NdotL = clamp(dot(N, L), 0.0, 1.0);
+  if (NdotL <= 0.0) return vec3(0.0);
+  float NdotV = clamp(dot(N, V), 0.0, 1.0);
+  vec3 h = L + V;
+  float hl = length(h);
+  vec3 H = hl > 0.0 ? h / hl : N;
+  vec3 F = fresnelSchlick(f0, dot(V, H));
+  vec3 fDiffuse = (1.0 - F) * cDiff / PI;
+  vec3 fSpecular = F * distributionGgx(clamp(dot(N, H), 0.0, 1.0), alpha) * visibilitySmithGgx(NdotL, NdotV, alpha);
+  return (fDiffuse + fSpecular) * E * NdotL;
+}

@@ -1,0 +1,109 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// G-buffer pass, fragment stage: evaluates the glTF material inputs of shading.md
+// ("Inputs at a pixel") and packs them:
+//   gb0 RGBA8      base colour (linear), occlusion
+//   gb1 RGBA16     octahedral normal, metallic, roughness
+//   gb2 RGBA16F    emission, material index
+//   gb3 RGBA16F    local thickness t x tint (0 where not translucent)
+#include "scene_data.glsl"
+#include "normal_encoding.glsl"
+
+// The drawn material's textures, one per SLOT_* (a placeholder where it has none). lavapipe
+// cannot index sampler arrays dynamically, so each draw binds its material's set.
+layout(set = 1, binding = 0) uniform sampler2D slotTextures[6];
+
+layout(push_constant) uniform Draw {
+  int material;
+  int hasTangents;
+} draw;
+
+layout(location = 0) in vec3 inPosition;
+layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec4 inTangent;
+layout(location = 3) in vec4 inUv;
+layout(location = 4) in vec4 inColor;
+layout(location = 5) in vec3 inThickness;
+
+layout(location = 0) out vec4 gb0;
+layout(location = 1) out vec4 gb1;
+layout(location = 2) out vec4 gb2;
+layout(location = 3) out vec4 gb3;
+
+bool hasTexture(TextureSlot s) { return s.indexTexCoord.x >= 0; }
+
+vec2 slotUv(TextureSlot s) {
+  vec3 uv = vec3(s.indexTexCoord.y == 0 ? inUv.xy : inUv.zw, 1.0);
+  return vec2(dot(s.uvRow0.xyz, uv), dot(s.uvRow1.xyz, uv));
+}
+
+// SLOT must be a constant: it indexes the sampler array.
+#define SAMPLE_SLOT(m, SLOT, fallback) \
+  (hasTexture(m.slots[SLOT]) ? texture(slotTextures[SLOT], slotUv(m.slots[SLOT])) : (fallback))
+
+vec3 safeNormalize(vec3 v) {
+  float len = length(v);
+  return len > 0.0 ? v / len : vec3(0.0);
+}
+
+// Shading normal N: the interpolated normal, normal-mapped through the mesh tangents or,
+// without them, a per-pixel cotangent frame from screen derivatives (Schüler 2013).
+vec3 shadingNormal(MaterialData m, vec3 n) {
+  TextureSlot s = m.slots[SLOT_NORMAL];
+  if (!hasTexture(s) || dot(n, n) == 0.0) return n;
+  vec3 tn = texture(slotTextures[SLOT_NORMAL], slotUv(s)).xyz * 2.0 - 1.0;
+  tn.xy *= m.pbr.z;
+  vec3 t, b;
+  if (draw.hasTangents != 0) {
+    t = safeNormalize(inTangent.xyz - n * dot(n, inTangent.xyz));
+    b = cross(n, t) * inTangent.w;
+  } else {
+    vec2 uv = slotUv(s);
+    vec3 dp1 = dFdx(inPosition), dp2 = dFdy(inPosition);
+    vec2 duv1 = dFdx(uv), duv2 = dFdy(uv);
+    vec3 dp2perp = cross(dp2, n), dp1perp = cross(n, dp1);
+    t = dp2perp * duv1.x + dp1perp * duv2.x;
+    b = dp2perp * duv1.y + dp1perp * duv2.y;
+    float invmax = inversesqrt(max(max(dot(t, t), dot(b, b)), 1e-30));
+    t *= invmax;
+    b *= invmax;
+  }
+  vec3 mapped = safeNormalize(t * tn.x + b * tn.y + n * tn.z);
+  return dot(mapped, mapped) > 0.0 ? mapped : n;
+}
+
+// Local thickness t (shading.md): map, vertex attribute, constant or Beer-Lambert.
+vec3 localThickness(MaterialData m) {
+  int mode = int(m.tint.w);
+  vec3 t = vec3(0.0);
+  if (mode == THICKNESS_CONSTANT) t = m.thickness.rgb;
+  else if (mode == THICKNESS_TEXTURE) t = SAMPLE_SLOT(m, SLOT_THICKNESS, vec4(1.0)).rgb;
+  else if (mode == THICKNESS_VERTEX) t = inThickness;
+  else if (mode == THICKNESS_VOLUME) {
+    float thickness = m.thickness.w * SAMPLE_SLOT(m, SLOT_THICKNESS, vec4(1.0)).g;
+    float distance = m.volume.x;
+    t = distance > 0.0 ? pow(max(m.thickness.rgb, vec3(1e-30)), vec3(thickness / distance)) : vec3(1.0);
+  }
+  return clamp(t, 0.0, 1.0) * m.tint.rgb;
+}
+
+void main() {
+  MaterialData m = materials[draw.material];
+  vec4 baseColor = m.baseColorFactor * SAMPLE_SLOT(m, SLOT_BASE_COLOR, vec4(1.0)) * inColor;
+  if (m.emissive.w >= 0.0 && baseColor.a < m.emissive.w) discard;
+
+  vec3 n = safeNormalize(inNormal);
+  if (!gl_FrontFacing && m.volume.y != 0.0) n = -n;  // double-sided: face the viewer
+  n = shadingNormal(m, n);
+
+  vec4 mr = SAMPLE_SLOT(m, SLOT_METALLIC_ROUGHNESS, vec4(1.0));
+  float metallic = clamp(m.pbr.x * mr.b, 0.0, 1.0);
+  float roughness = clamp(m.pbr.y * mr.g, 0.0, 1.0);
+  float occlusion = 1.0 + m.pbr.w * (SAMPLE_SLOT(m, SLOT_OCCLUSION, vec4(1.0)).r - 1.0);
+  vec3 emission = m.emissive.rgb * SAMPLE_SLOT(m, SLOT_EMISSIVE, vec4(1.0)).rgb;
+
+  gb0 = vec4(clamp(baseColor.rgb, 0.0, 1.0), clamp(occlusion, 0.0, 1.0));
+  gb1 = vec4(dot(n, n) > 0.0 ? encodeNormal(n) : vec2(0.5, 0.5), metallic, roughness);
+  gb2 = vec4(min(emission, vec3(65504.0)), float(draw.material));
+  gb3 = vec4(int(m.tint.w) == THICKNESS_NONE ? vec3(0.0) : min(localThickness(m), vec3(65504.0)), 0.0);
+}

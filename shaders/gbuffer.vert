@@ -1,0 +1,29 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// G-buffer pass, vertex stage: world-space vertices (the loader applied node transforms).
+#include "scene_data.glsl"
+
+layout(location = 0) in vec3 inPosition;
+layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec4 inTangent;
+layout(location = 3) in vec2 inUv0;
+layout(location = 4) in vec2 inUv1;
+layout(location = 5) in vec4 inColor;
+layout(location = 6) in vec3 inThickness;
+
+layout(location = 0) out vec3 outPosition;
+layout(location = 1) out vec3 outNormal;
+layout(location = 2) out vec4 outTangent;
+layout(location = 3) out vec4 outUv;
+layout(location = 4) out vec4 outColor;
+layout(location = 5) out vec3 outThickness;
+
+void main() {
+  outPosition = inPosition;
+  outNormal = inNormal;
+  outTangent = inTangent;
+  outUv = vec4(inUv0, inUv1);
+  outColor = inColor;
+  outThickness = inThickness;
+  gl_Position = frame.viewProjection * vec4(inPosition, 1.0);
+}

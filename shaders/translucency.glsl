@@ -1,0 +1,20 @@
+// Back translucency, Barré-Brisebois & Bouchard (GDC 2011), as shading.md
+// "translucency_k" states it, in the units of the diffuse term:
+//   vLT  = L + N x distortion              (not normalised, as in the talk)
+//   x    = clamp(dot(V, -vLT), 0, 1)
+//   back = x^power x scale x translucencyScale_k     (x^0 = 1, 0^0 included)
+//   translucency_k = (c_diff / pi) x E x (back + ambient) x t
+
+// x^power with 0^0 = 1 and no NaN for x = 0 (GLSL's pow is undefined there).
+float translucencyPower(float x, float power) {
+  if (power == 0.0) return 1.0;
+  return x > 0.0 ? exp2(power * log2(x)) : 0.0;
+}
+
+vec3 translucency(vec3 N, vec3 V, vec3 L, vec3 E, vec3 cDiff, vec3 t, float power, float distortion,
+                  float ambient, float scale) {
+  vec3 vLT = L + N * distortion;
+  float x = clamp(dot(V, -vLT), 0.0, 1.0);
+  float back = translucencyPower(x, power) * scale;
+  return (cDiff / PI) * E * (back + ambient) * t;
+}
