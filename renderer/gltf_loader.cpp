@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include "model.h"
@@ -105,6 +106,24 @@ glm::dmat4 nodeMatrix(const tinygltf::Node& node) {
   return m;
 }
 
+// Refuses a model that requires an extension we do not decode, before tinygltf reads it
+// (compressed buffers would otherwise fail with a misleading buffer-size error).
+void checkRequiredExtensions(const std::vector<uint8_t>& bytes, bool binary, const std::string& name) {
+  std::string_view json;
+  if (binary) {
+    uint32_t length;
+    std::memcpy(&length, bytes.data() + 12, 4);
+    json = std::string_view(reinterpret_cast<const char*>(bytes.data()) + 20, length);
+  } else {
+    json = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  }
+  const nlohmann::json doc = nlohmann::json::parse(json, nullptr, false);
+  if (!doc.is_object() || !doc.contains("extensionsRequired") || !doc["extensionsRequired"].is_array()) return;
+  for (const auto& ext : doc["extensionsRequired"])
+    if (ext.is_string() && !kSupportedRequiredExtensions.count(ext.get<std::string>()))
+      throw InputError(name + ": /extensionsRequired", "requires extension " + ext.get<std::string>() + ", which lucent does not decode");
+}
+
 class Loader {
  public:
   Loader(const tinygltf::Model& gltf, const std::string& name, Warnings& warnings, const ModelLimits& limits)
@@ -113,7 +132,6 @@ class Loader {
   std::shared_ptr<Model> load() {
     auto model = std::make_shared<Model>();
     m_ = model.get();
-    checkRequiredExtensions();
     readImagesAndTextures();
     readMaterials();
     defaultMaterial_ = static_cast<int>(m_->materials.size());
@@ -127,12 +145,6 @@ class Loader {
 
  private:
   std::string where(const std::string& pointer) const { return name_ + ": " + pointer; }
-
-  void checkRequiredExtensions() {
-    for (const std::string& ext : g_.extensionsRequired)
-      if (!kSupportedRequiredExtensions.count(ext))
-        throw InputError(where("/extensionsRequired"), "requires extension " + ext + ", which lucent does not decode");
-  }
 
   void readImagesAndTextures() {
     for (size_t i = 0; i < g_.images.size(); ++i)
@@ -623,6 +635,7 @@ std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const 
   if (bytes.size() > std::numeric_limits<unsigned int>::max()) throw InputError(name, "model file is larger than 4 GiB", InputErrorKind::TooLarge);
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   if (binary) checkGlbStructure(bytes, name);
+  checkRequiredExtensions(bytes, binary, name);
 
   ResolverContext ctx{&resolver, name, {}};
   tinygltf::TinyGLTF parser;

@@ -434,7 +434,7 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
                           vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 4),
                           vk::DescriptorPoolSize(vk::DescriptorType::eCombinedImageSampler, materialCount * gpu::kSlotCount + 8),
                           vk::DescriptorPoolSize(vk::DescriptorType::eStorageImage, kAovCount + 4)};
-  vk::raii::DescriptorPool pool(device, vk::DescriptorPoolCreateInfo({}, 4 + materialCount, poolSizes));
+  vk::raii::DescriptorPool pool(device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 4 + materialCount, poolSizes));
   std::vector<vk::DescriptorSetLayout> setLayouts = {*gbufferSetLayout, *lightingSetLayout, *postSetLayout, *postSetLayout};
   setLayouts.resize(4 + materialCount, *materialSetLayout);
   vk::raii::DescriptorSets sets(device, vk::DescriptorSetAllocateInfo(*pool, setLayouts));
@@ -565,10 +565,18 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
     cmd.writeTimestamp(S::eComputeShader, *timestamps, kStampPost);
 
     // Read-back
-    vk::MemoryBarrier toCopy(A::eShaderWrite, A::eTransferRead);
-    cmd.pipelineBarrier(S::eComputeShader, S::eTransfer, {}, toCopy, {}, {});
+    std::vector<vk::ImageMemoryBarrier> toCopy;
+    auto transferSource = [&](const Image& img) {
+      toCopy.emplace_back(A::eShaderWrite, A::eTransferRead, vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
+                          VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED, *img.image,
+                          vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1));
+    };
+    transferSource(t.final);
+    if (aovs)
+      for (const Image& a : t.aovImages) transferSource(a);
+    cmd.pipelineBarrier(S::eComputeShader, S::eTransfer, {}, {}, {}, toCopy);
     auto copy = [&](const Image& img, const Buffer& buffer) {
-      cmd.copyImageToBuffer(*img.image, vk::ImageLayout::eGeneral, *buffer.buffer,
+      cmd.copyImageToBuffer(*img.image, vk::ImageLayout::eTransferSrcOptimal, *buffer.buffer,
                             vk::BufferImageCopy(0, 0, 0, {vk::ImageAspectFlagBits::eColor, 0, 0, 1}, {0, 0, 0}, vk::Extent3D(img.extent, 1)));
     };
     copy(t.final, t.finalReadback);
