@@ -391,7 +391,7 @@ void checkOutput(const OutputDescription& o) {
   if (!problems.empty()) throw InputError(problems);
 }
 
-SceneDescription parseScene(const nlohmann::json& scene) {
+SceneDescription parseSceneJson(const nlohmann::json& scene) {
   std::vector<Problem> problems = validateAgainstSchema(scene);
   if (!problems.empty()) throw InputError(problems);
   SceneDescription description = readScene(scene);
@@ -411,12 +411,14 @@ SceneDescription parseScene(const std::string& jsonText) {
     });
   } catch (const json::parse_error& e) {
     throw InputError("", std::string("malformed JSON: ") + e.what());
+  } catch (const json::out_of_range& e) {  // a number beyond double's range, such as 1e999
+    throw InputError("", std::string("number out of range (not finite): ") + e.what());
   }
-  return parseScene(scene);
+  return parseSceneJson(scene);
 }
 
 SceneDescription thumbnailScene(std::string modelUri, int width, int height) {
-  return parseScene(json{{"model", {{"uri", std::move(modelUri)}}}, {"output", {{"width", width}, {"height", height}}}});
+  return parseSceneJson(json{{"model", {{"uri", std::move(modelUri)}}}, {"output", {{"width", width}, {"height", height}}}});
 }
 
 }  // namespace lucent

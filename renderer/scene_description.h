@@ -126,7 +126,7 @@ const std::string& sceneSchemaText();
 // malformed JSON (with its byte offset), non-finite numbers, and every schema violation,
 // each with its JSON pointer.
 SceneDescription parseScene(const std::string& jsonText);
-SceneDescription parseScene(const nlohmann::json& scene);
+SceneDescription parseSceneJson(const nlohmann::json& scene);
 
 // A scene for a bare model: every default.
 SceneDescription thumbnailScene(std::string modelUri, int width = 512, int height = 512);

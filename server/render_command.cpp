@@ -180,7 +180,7 @@ int demoCommand(const std::vector<std::string>& argv) {
   }
   const std::string out = args.output.empty() ? "lucent-demo.png" : args.output;
   auto model = demoModel();
-  SceneDescription scene = parseScene(nlohmann::json::parse(R"({
+  SceneDescription scene = parseScene(std::string(R"({
     "model": {"uri": "demo"},
     "camera": {"frame": {"azimuth": 20, "elevation": 35}},
     "materials": [{"match": "*", "translucency": {"power": 3, "distortion": 0.25, "ambient": 0.05, "scale": 2.0,

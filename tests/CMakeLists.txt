@@ -1,1 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+set(LUCENT_ASSETS_DIR ${PROJECT_SOURCE_DIR}/../shared/assets)
+
+# The renderer library on its own: no CLI, no HTTP.
+add_executable(renderer_tests
+  renderer/gpu_test.cpp
+  renderer/shading_reference.cpp
+  renderer/shading_accuracy_test.cpp
+  renderer/stress_test.cpp
+  renderer/scene_validation_test.cpp
+  renderer/model_test.cpp)
+target_compile_definitions(renderer_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_ASSETS_DIR}")
+target_link_libraries(renderer_tests PRIVATE lucent_renderer GTest::gtest_main)
+gtest_discover_tests(renderer_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")
+
+# The real binary, run as a user would.
+add_executable(e2e_tests e2e/cli_test.cpp)
+target_compile_definitions(e2e_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_ASSETS_DIR}" LUCENT_BINARY="$<TARGET_FILE:lucent>")
+target_link_libraries(e2e_tests PRIVATE PkgConfig::OIIO GTest::gtest_main)
+add_dependencies(e2e_tests lucent)
+gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")

@@ -1,0 +1,143 @@
+// End to end: the real `lucent` binary, as a user or a thumbnail pipeline runs it.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <OpenImageIO/imageio.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  Result r;
+  const std::string cmd = std::string(LUCENT_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, pipe)) r.output.append(buf, n);
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("lucent-e2e-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(path(name)) << text;
+    return path(name);
+  }
+  std::string asset(const std::string& rel) const { return std::string(LUCENT_ASSETS_DIR) + "/" + rel; }
+  // Files in the work directory other than the scene files the test wrote.
+  size_t images() const {
+    size_t n = 0;
+    for (const auto& e : fs::directory_iterator(dir_)) n += e.path().extension() != ".json";
+    return n;
+  }
+  fs::path dir_;
+};
+
+TEST_F(Cli, VersionAndHelp) {
+  EXPECT_EQ(run("--version").status, 0);
+  EXPECT_EQ(run("--help").status, 0);
+  EXPECT_EQ(run("render --help").status, 0);
+  EXPECT_EQ(run("frobnicate").status, 2);
+}
+
+TEST_F(Cli, ThumbnailOfAModel) {
+  const Result r = run("render " + asset("Box/Box.glb") + " -o " + path("box.png") + " --width 128 --height 96");
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto in = OIIO::ImageInput::open(path("box.png"));
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().width, 128);
+  EXPECT_EQ(in->spec().height, 96);
+  EXPECT_EQ(in->spec().nchannels, 4);
+}
+
+TEST_F(Cli, SceneWithExrAndAovs) {
+  const std::string scene = write("scene.json", R"({"model": {"uri": ")" + asset("StanfordBunny-5k/bunny.glb") + R"("},
+    "materials": [{"match": "*", "translucency": {"thickness": {"value": 0.8}}}],
+    "output": {"width": 64, "height": 64, "format": "exr", "bitDepth": 16, "aovs": ["albedo", "depth", "translucency"]}})");
+  const Result r = run("render " + scene + " -o " + path("out.exr"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto in = OIIO::ImageInput::open(path("out.exr"));
+  ASSERT_TRUE(in);
+  std::set<std::string> names(in->spec().channelnames.begin(), in->spec().channelnames.end());
+  for (const char* c : {"R", "G", "B", "A", "albedo.R", "albedo.G", "albedo.B", "depth.Z", "translucency.R"}) EXPECT_TRUE(names.count(c)) << c;
+  EXPECT_EQ(in->spec().format, OIIO::TypeDesc::HALF);
+}
+
+TEST_F(Cli, EveryFormatFromTheExtension) {
+  for (const char* ext : {"png", "jpg", "webp", "exr"}) {
+    const Result r = run("render " + asset("Box/Box.glb") + " -o " + path(std::string("box.") + ext) + " --width 32 --height 32");
+    EXPECT_EQ(r.status, 0) << ext << ": " << r.output;
+    EXPECT_TRUE(fs::exists(path(std::string("box.") + ext))) << ext;
+  }
+}
+
+TEST_F(Cli, BadSceneExitsTwoWithPointerAndNoFile) {
+  const std::string scene = write("bad.json", R"({"model": {"uri": "x.glb"}, "lights": [{"type": "point", "position": [0,0,0], "intensty": 1}]})");
+  const Result r = run("render " + scene + " -o " + path("out.png"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("/lights/0/intensty"), std::string::npos) << r.output;
+  EXPECT_EQ(images(), 0u);
+}
+
+TEST_F(Cli, ValidateReportsAndExits) {
+  const std::string good = write("good.json", R"({"model": {"uri": ")" + asset("Box/Box.glb") + R"("}})");
+  EXPECT_EQ(run("validate " + good).status, 0);
+  const std::string bad = write("bad.json", R"({"model": {"uri": ")" + asset("Box/Box.glb") + R"("}, "materials": [{"match": {"name": "Nope"}}]})");
+  const Result r = run("validate " + bad);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("/materials/0/match"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, CompressedModelsAreRefusedByExtension) {
+  const Result r = run("render " + asset("Box/glTF-Draco/Box.gltf") + " -o " + path("d.png"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("KHR_draco_mesh_compression"), std::string::npos) << r.output;
+  EXPECT_EQ(images(), 0u);
+}
+
+TEST_F(Cli, MissingAndTruncatedFiles) {
+  Result r = run("render " + path("nope.glb") + " -o " + path("o.png"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("nope.glb"), std::string::npos) << r.output;
+  std::ifstream src(asset("Box/Box.glb"), std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(src)), {});
+  std::ofstream(path("cut.glb"), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  r = run("render " + path("cut.glb") + " -o " + path("o.png"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_FALSE(fs::exists(path("o.png")));
+}
+
+TEST_F(Cli, BakeSourceFailsClearlyUntilTheBakerLands) {
+  const std::string scene = write("bake.json", R"({"model": {"uri": ")" + asset("Box/Box.glb") + R"("},
+    "materials": [{"match": "*", "translucency": {}}], "output": {"width": 32, "height": 32}})");
+  const Result r = run("render " + scene + " -o " + path("o.png"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("/materials/0/translucency/thickness"), std::string::npos) << r.output;
+  EXPECT_EQ(images(), 0u);
+}
+
+TEST_F(Cli, Demo) {
+  const Result r = run("demo -o " + path("demo.png"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(path("demo.png")));
+}
+
+}  // namespace

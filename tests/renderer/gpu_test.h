@@ -1,0 +1,34 @@
+#pragma once
+// One Renderer for the whole test binary, with the Vulkan validation layer on; every test
+// that renders fails if the layer said anything during it.
+#include <gtest/gtest.h>
+
+#include "renderer.h"
+#include "scene_description.h"
+
+namespace lucent::test {
+
+Renderer& sharedRenderer();
+
+class GpuTest : public ::testing::Test {
+ protected:
+  void SetUp() override { before_ = sharedRenderer().vulkan().validationMessageCount(); }
+  void TearDown() override {
+    const auto& vk = sharedRenderer().vulkan();
+    EXPECT_EQ(vk.validationMessageCount(), before_) << "Vulkan validation messages:\n" << [&] {
+      std::string all;
+      for (const auto& m : vk.validationMessages()) all += m + "\n";
+      return all;
+    }();
+  }
+
+  // Renders `model` under the scene JSON (its model.uri is ignored).
+  RenderedImage render(const std::shared_ptr<const Model>& model, const std::string& sceneJson, ResolvedScene* resolvedOut = nullptr);
+
+ private:
+  uint32_t before_ = 0;
+};
+
+std::string assetsDir();  // ../shared/assets beside the checkout
+
+}  // namespace lucent::test

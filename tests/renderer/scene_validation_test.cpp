@@ -1,0 +1,164 @@
+// Each rule of scene.md broken once: an InputError with the JSON pointer at fault.
+#include <gtest/gtest.h>
+
+#include "procedural_mesh.h"
+#include "resolved_scene.h"
+#include "scene_description.h"
+
+namespace lucent {
+namespace {
+
+std::vector<Problem> problemsOf(const std::string& json) {
+  try {
+    parseScene(json);
+  } catch (const InputError& e) {
+    return e.problems();
+  }
+  return {};
+}
+
+bool hasPointer(const std::vector<Problem>& ps, const std::string& pointer) {
+  for (const Problem& p : ps)
+    if (p.pointer == pointer) return true;
+  return false;
+}
+
+std::string describeAll(const std::vector<Problem>& ps) { return describe(ps); }
+
+struct BadScene {
+  std::string name, json, pointer;
+};
+
+class BadScenes : public ::testing::TestWithParam<BadScene> {};
+
+TEST_P(BadScenes, NamesThePointer) {
+  const auto problems = problemsOf(GetParam().json);
+  ASSERT_FALSE(problems.empty()) << GetParam().json;
+  EXPECT_TRUE(hasPointer(problems, GetParam().pointer)) << describeAll(problems);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SceneMd, BadScenes,
+    ::testing::Values(
+        BadScene{"MalformedJson", R"({"model": )", ""},
+        BadScene{"NaNLiteral", R"({"model": {"uri": "a.glb"}, "ambient": {"intensity": NaN}})", ""},
+        BadScene{"Infinity", R"({"model": {"uri": "a.glb"}, "ambient": {"intensity": 1e999}})", ""},
+        BadScene{"MissingModel", R"({})", ""},
+        BadScene{"WrongVersion", R"({"version": 2, "model": {"uri": "a.glb"}})", "/version"},
+        BadScene{"UnknownTopLevelKey", R"({"model": {"uri": "a.glb"}, "lighs": []})", "/lighs"},
+        BadScene{"TypoInLight", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "point", "position": [0,0,0], "intensty": 3}]})", "/lights/0/intensty"},
+        BadScene{"NegativeIntensity", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "point", "position": [0,0,0], "intensity": -1}]})", "/lights/0/intensity"},
+        BadScene{"TooManyLights", R"({"model": {"uri": "a.glb"}, "lights": [)" + [] {
+          std::string l;
+          for (int i = 0; i < 65; ++i) l += std::string(i ? "," : "") + R"({"type": "directional", "direction": [0,0,1]})";
+          return l;
+        }() + "]}", "/lights"},
+        BadScene{"UnknownLightType", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "area"}]})", "/lights/0/type"},
+        BadScene{"SpotInnerNotBelowOuter", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "spot", "position": [0,0,0], "direction": [0,0,1], "innerConeAngle": 40, "outerConeAngle": 30}]})", "/lights/0/innerConeAngle"},
+        BadScene{"SpotOuterAbove90", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "spot", "position": [0,0,0], "direction": [0,0,1], "outerConeAngle": 95}]})", "/lights/0/outerConeAngle"},
+        BadScene{"ZeroDirection", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "directional", "direction": [0,0,0]}]})", "/lights/0/direction"},
+        BadScene{"NegativeTranslucencyScale", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "directional", "direction": [0,0,1], "translucencyScale": -1}]})", "/lights/0/translucencyScale"},
+        BadScene{"CameraPositionEqualsTarget", R"({"model": {"uri": "a.glb"}, "camera": {"position": [1,2,3], "target": [1,2,3]}})", "/camera/target"},
+        BadScene{"CameraUpParallel", R"({"model": {"uri": "a.glb"}, "camera": {"position": [0,5,0], "target": [0,0,0]}})", "/camera/up"},
+        BadScene{"CameraTwoForms", R"({"model": {"uri": "a.glb"}, "camera": {"frame": {}, "gltfCamera": 0}})", "/camera"},
+        BadScene{"CameraMissingTarget", R"({"model": {"uri": "a.glb"}, "camera": {"position": [0,0,1]}})", "/camera"},
+        BadScene{"ElevationOutOfRange", R"({"model": {"uri": "a.glb"}, "camera": {"frame": {"elevation": 100}}})", "/camera/frame/elevation"},
+        BadScene{"BadProjection", R"({"model": {"uri": "a.glb"}, "camera": {"frame": {"projection": "fisheye"}}})", "/camera/frame/projection"},
+        BadScene{"BadMatch", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "Skin"}]})", "/materials/0/match"},
+        BadScene{"NegativePower", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"power": -1}}]})", "/materials/0/translucency/power"},
+        BadScene{"NegativeTint", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"tint": [1, -1, 1]}}]})", "/materials/0/translucency/tint/1"},
+        BadScene{"ThicknessValueAboveOne", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 2}}}]})", "/materials/0/translucency/thickness/value"},
+        BadScene{"ThicknessTwoSources", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 1, "bake": {}}}}]})", "/materials/0/translucency/thickness"},
+        BadScene{"BakeResolution", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"resolution": 8}}}}]})", "/materials/0/translucency/thickness/bake/resolution"},
+        BadScene{"BakeSamples", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"samples": 0}}}}]})", "/materials/0/translucency/thickness/bake/samples"},
+        BadScene{"MetallicAboveOne", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "metallicFactor": 1.5}]})", "/materials/0/metallicFactor"},
+        BadScene{"WidthZero", R"({"model": {"uri": "a.glb"}, "output": {"width": 0}})", "/output/width"},
+        BadScene{"TooManyPixels", R"({"model": {"uri": "a.glb"}, "output": {"width": 8192, "height": 4096}})", "/output"},
+        BadScene{"UnknownFormat", R"({"model": {"uri": "a.glb"}, "output": {"format": "gif"}})", "/output/format"},
+        BadScene{"PngBitDepth32", R"({"model": {"uri": "a.glb"}, "output": {"format": "png", "bitDepth": 32}})", "/output/bitDepth"},
+        BadScene{"ExrBitDepth8", R"({"model": {"uri": "a.glb"}, "output": {"format": "exr", "bitDepth": 8}})", "/output/bitDepth"},
+        BadScene{"QualityZero", R"({"model": {"uri": "a.glb"}, "output": {"format": "jpeg", "quality": 0}})", "/output/quality"},
+        BadScene{"AovsWithPng", R"({"model": {"uri": "a.glb"}, "output": {"format": "png", "aovs": ["albedo"]}})", "/output/aovs"},
+        BadScene{"UnknownAov", R"({"model": {"uri": "a.glb"}, "output": {"format": "exr", "aovs": ["beauty"]}})", "/output/aovs/0"},
+        BadScene{"UnknownTonemap", R"({"model": {"uri": "a.glb"}, "output": {"tonemap": "filmic"}})", "/output/tonemap"},
+        BadScene{"NegativeBackground", R"({"model": {"uri": "a.glb"}, "output": {"background": [0, 0, -1, 1]}})", "/output/background/2"}),
+    [](const auto& info) { return info.param.name; });
+
+TEST(SceneValidation, ReportsEveryProblemAtOnce) {
+  const auto problems = problemsOf(
+      R"({"model": {"uri": "a.glb"}, "ambient": {"intensity": -1}, "output": {"width": 0, "tonemap": "x"}})");
+  EXPECT_TRUE(hasPointer(problems, "/ambient/intensity"));
+  EXPECT_TRUE(hasPointer(problems, "/output/width"));
+  EXPECT_TRUE(hasPointer(problems, "/output/tonemap"));
+}
+
+TEST(SceneValidation, EnumErrorsListTheAllowedValues) {
+  const auto problems = problemsOf(R"({"model": {"uri": "a.glb"}, "output": {"antialias": "msaa"}})");
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].message.find("ssaa4"), std::string::npos) << problems[0].message;
+}
+
+TEST(SceneValidation, OverflowingNumberIsNamed) {
+  const auto problems = problemsOf(R"({"model": {"uri": "a.glb"}, "ambient": {"intensity": 1e999}})");
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].message.find("1e999"), std::string::npos) << problems[0].message;
+}
+
+TEST(SceneValidation, DeepNestingIsRefused) {
+  std::string deep = R"({"model": {"uri": "a.glb"}, "x": )" + std::string(100000, '[') + std::string(100000, ']') + "}";
+  EXPECT_FALSE(problemsOf(deep).empty());
+}
+
+TEST(SceneValidation, DefaultsAreTheSpecs) {
+  const SceneDescription s = parseScene(R"({"model": {"uri": "a.glb"}})");
+  const auto& f = std::get<FramingCamera>(s.camera);
+  EXPECT_EQ(f.azimuth, 30);
+  EXPECT_EQ(f.elevation, 15);
+  EXPECT_EQ(f.yfov, 35);
+  EXPECT_EQ(f.padding, 0.05);
+  EXPECT_FALSE(s.lights.has_value());
+  EXPECT_EQ(s.ambientIntensity, 0.03);
+  EXPECT_EQ(s.output.width, 512);
+  EXPECT_EQ(s.output.tonemap, Tonemap::KhrPbrNeutral);
+  EXPECT_EQ(s.output.antialias, Antialias::Fxaa);
+  EXPECT_EQ(s.output.quality, 90);
+}
+
+TEST(SceneValidation, TranslucencyDefaultsAndNull) {
+  const SceneDescription s = parseScene(
+      R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {}}, {"match": {"index": 0}, "translucency": null}]})");
+  const Translucency& t = **s.materials[0].translucency;
+  EXPECT_EQ(t.power, 4);
+  EXPECT_EQ(t.distortion, 0.2);
+  EXPECT_FALSE(t.thickness.has_value());
+  EXPECT_FALSE(s.materials[1].translucency->has_value());
+}
+
+TEST(SceneResolution, MatchThatSelectsNothingIsAnError) {
+  auto model = sphereModel({0, 0, 0}, 1);
+  const SceneDescription s = parseScene(R"({"model": {"uri": "a.glb"}, "materials": [{"match": {"name": "Skin"}}]})");
+  try {
+    resolveScene(s, *model);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.problems()[0].pointer, "/materials/0/match");
+  }
+}
+
+TEST(SceneResolution, GltfCameraOutOfRange) {
+  auto model = sphereModel({0, 0, 0}, 1);
+  const SceneDescription s = parseScene(R"({"model": {"uri": "a.glb"}, "camera": {"gltfCamera": 3}})");
+  EXPECT_THROW(resolveScene(s, *model), InputError);
+}
+
+TEST(SceneResolution, FramingFitsTheBoundingSphere) {
+  auto model = sphereModel({1, 2, 3}, 2);
+  const SceneDescription s = parseScene(R"({"model": {"uri": "a.glb"}, "camera": {"frame": {"azimuth": 0, "elevation": 0, "yfov": 60, "padding": 0}}})");
+  const ResolvedScene r = resolveScene(s, *model);
+  // Distance r / sin(fov/2) = 2 / 0.5 = 4 along +Z from the centre.
+  EXPECT_NEAR(r.camera.eye.z - model->bounds.center.z, 4.0, 1e-3);
+  EXPECT_NEAR(r.camera.eye.x, model->bounds.center.x, 1e-9);
+}
+
+}  // namespace
+}  // namespace lucent

@@ -1,0 +1,28 @@
+#pragma once
+// A double-precision CPU implementation of spec/shading.md, term by term, written from the
+// spec alone (not from the shaders). Fed the G-buffer AOVs of a GPU frame, it says what every
+// pixel must hold.
+#include <glm/glm.hpp>
+
+#include "resolved_scene.h"
+
+namespace lucent::reference {
+
+struct SurfaceInputs {
+  glm::dvec3 position, normal, baseColor, emission, thickness;  // thickness: t x tint (0 if opaque)
+  double metallic = 0, roughness = 1, occlusion = 1;
+};
+
+struct MaterialInputs {
+  bool translucent = false;
+  double power = 0, distortion = 0, ambient = 0, scale = 1;
+};
+
+struct Radiance {
+  glm::dvec3 emission{0}, ambient{0}, direct{0}, translucency{0};
+  glm::dvec3 total() const { return emission + ambient + direct + translucency; }
+};
+
+Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedScene& scene);
+
+}  // namespace lucent::reference
