@@ -133,7 +133,10 @@ void main() {
     return;
   }
 
-  MaterialData m = materials[materialIndex];
+  // Only the translucency parameters are read: copying the whole MaterialData per pixel
+  // costs llvmpipe more than the lighting itself.
+  const vec4 translucencyParams = materials[materialIndex].translucency;
+  const bool materialTranslucent = int(materials[materialIndex].tint.w) != THICKNESS_NONE;
   vec4 g0 = texelFetch(gb0, pixel, 0), g1 = texelFetch(gb1, pixel, 0), g3 = texelFetch(gb3, pixel, 0);
   vec3 baseColor = g0.rgb;
   float occlusion = g0.a;
@@ -149,15 +152,15 @@ void main() {
 
   vec3 ambientTerm = cDiff * frame.ambient.rgb * occlusion;
   vec3 directSum = vec3(0.0), translucencySum = vec3(0.0);
-  bool translucent = TRANSLUCENCY && tileTranslucent != 0u && int(m.tint.w) != THICKNESS_NONE;
+  bool translucent = TRANSLUCENCY && tileTranslucent != 0u && materialTranslucent;
   for (int k = 0; k < LIGHT_COUNT; ++k) {
     if (!lightInTile(k)) continue;
     vec3 L;
     vec3 E = incidentLight(lights[k], p, frame.ambient.w, L);
     directSum += direct(N, V, L, E, cDiff, f0, alpha);
     if (TRANSLUCENCY && translucent)
-      translucencySum += translucency(N, V, L, E, cDiff, t, m.translucency.x, m.translucency.y, m.translucency.z,
-                                      m.translucency.w * lights[k].radiance.w);
+      translucencySum += translucency(N, V, L, E, cDiff, t, translucencyParams.x, translucencyParams.y, translucencyParams.z,
+                                      translucencyParams.w * lights[k].radiance.w);
   }
   vec3 radiance = emission + ambientTerm + directSum + translucencySum;
   imageStore(radianceOut, pixel, vec4(min(radiance, vec3(3.0e38)), 1.0));

@@ -1,0 +1,115 @@
+// A plain harness that prints a table: a 512x512 thumbnail of StanfordBunny-144k with three
+// lights and translucency from a constant. Cold: a fresh `lucent render` process (Mesa's
+// shader cache warm after the first). Warm: one process, the model already resident.
+//   build/bench/render_bench [runs]
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "image_output.h"
+#include "renderer.h"
+#include "resolved_scene.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+const std::string kModel = std::string(LUCENT_ASSETS_DIR) + "/StanfordBunny-144k/bunny-144k.glb";
+
+std::string sceneJson() {
+  return R"({"model": {"uri": ")" + kModel + R"("},
+    "lights": [{"type": "directional", "direction": [-0.4, -0.6, -0.7], "intensity": 2.5},
+               {"type": "point", "position": [1, 0.5, 1], "intensity": 5},
+               {"type": "directional", "direction": [0.1, -0.2, 1], "intensity": 3}],
+    "materials": [{"match": "*", "translucency": {"power": 4, "distortion": 0.2, "thickness": {"value": 0.6}}}],
+    "output": {"width": 512, "height": 512, "format": "png"}})";
+}
+
+double coldProcessMs(const std::string& scenePath, const std::string& out) {
+  const auto t0 = Clock::now();
+  const std::string cmd = std::string(LUCENT_BINARY) + " render " + scenePath + " -o " + out + " > /dev/null";
+  if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "lucent render failed\n");
+  return ms(t0, Clock::now());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace lucent;
+  const int runs = argc > 1 ? std::max(3, std::atoi(argv[1])) : 20;
+  const auto dir = std::filesystem::temp_directory_path() / "lucent-bench";
+  std::filesystem::create_directories(dir);
+  const std::string scenePath = (dir / "scene.json").string();
+  std::ofstream(scenePath) << sceneJson();
+
+  // Cold process: the first run may fill Mesa's shader cache; report both.
+  std::vector<double> cold;
+  for (int i = 0; i < 4; ++i) cold.push_back(coldProcessMs(scenePath, (dir / "cold.png").string()));
+
+  // Warm, in one process.
+  RendererOptions options;
+  options.shaderCacheDir = (dir / "mesa").string();
+  const auto t0 = Clock::now();
+  Renderer renderer(options);
+  const auto t1 = Clock::now();
+  Warnings warnings;
+  DirectoryResolver files(std::filesystem::path(kModel).parent_path().string());
+  const auto t2 = Clock::now();
+  auto model = loadModel(readFile(kModel), kModel, files, warnings);
+  const SceneDescription scene = parseScene(sceneJson());
+  const ResolvedScene resolved = resolveScene(scene, *model);
+  const double loadMs = ms(t2, Clock::now());
+
+  std::vector<double> total, upload, gbuffer, lighting, post, readback, encode;
+  double firstUpload = 0;
+  for (int i = 0; i < runs + 1; ++i) {
+    const auto a = Clock::now();
+    const RenderedImage img = renderer.render(model, resolved, files);
+    const auto b = Clock::now();
+    const std::vector<uint8_t> png = encodeImage(img, scene.output);
+    const auto c = Clock::now();
+    if (i == 0) {
+      firstUpload = img.stats.uploadMs;
+      continue;  // first frame: pipeline compilation and geometry upload
+    }
+    total.push_back(ms(a, c));
+    upload.push_back(img.stats.uploadMs);
+    gbuffer.push_back(img.stats.gbufferMs);
+    lighting.push_back(img.stats.lightingMs);
+    post.push_back(img.stats.postMs);
+    readback.push_back(img.stats.readbackMs);
+    encode.push_back(ms(b, c));
+  }
+
+  std::printf("lucent render benchmark: %s, %zu triangles, 512x512, 3 lights, constant thickness, fxaa, png\n",
+              kModel.c_str(), model->triangleCount());
+  std::printf("device: %s\n\n", renderer.vulkan().deviceName().c_str());
+  std::printf("%-44s %10s\n", "stage", "ms");
+  std::printf("%-44s %10.1f\n", "cold process, first run (shader cache cold?)", cold[0]);
+  std::printf("%-44s %10.1f\n", "cold process, median of next 3 (cache warm)", median({cold.begin() + 1, cold.end()}));
+  std::printf("%-44s %10.1f\n", "Vulkan instance + device + pipelines", ms(t0, t1));
+  std::printf("%-44s %10.1f\n", "load (parse glTF, flatten, resolve)", loadMs);
+  std::printf("%-44s %10.1f\n", "upload, first frame (geometry)", firstUpload);
+  std::printf("%-44s %10.2f\n", "warm: upload (material + light tables)", median(upload));
+  std::printf("%-44s %10.2f\n", "warm: G-buffer", median(gbuffer));
+  std::printf("%-44s %10.2f\n", "warm: lighting (tiles, culling, 4 terms)", median(lighting));
+  std::printf("%-44s %10.2f\n", "warm: resolve + FXAA + tone map", median(post));
+  std::printf("%-44s %10.2f\n", "warm: read-back", median(readback));
+  std::printf("%-44s %10.2f\n", "warm: PNG encode", median(encode));
+  std::printf("%-44s %10.2f\n", "warm: total per image (median)", median(total));
+  std::printf("\n(%d warm runs; medians)\n", runs);
+  return 0;
+}
