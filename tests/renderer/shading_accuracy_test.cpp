@@ -1,6 +1,7 @@
 // The GPU image against the double-precision reference of shading.md, fed the G-buffer AOVs:
 // every surface pixel within 1e-3 relative (scene-linear float output).
 #include <cmath>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -85,6 +86,54 @@ TEST_P(AnalyticScenes, PlaneMatchesReference) {
   const Comparison c = compareWithReference(img, scene, *model);
   EXPECT_GT(c.surfacePixels, 500u);
   EXPECT_EQ(c.failures, 0u) << c.firstFailure << " (worst relative error " << c.worstRelative << ")";
+}
+
+TEST_F(GpuTest, SharedAssetMatchesReference) {
+  for (const char* asset : {"/LeePerrySmith/LeePerrySmith.glb", "/StanfordBunny-144k/bunny-144k.glb"}) {
+    Warnings w;
+    const std::string path = assetsDir() + asset;
+    DirectoryResolver files(std::filesystem::path(path).parent_path().string());
+    auto model = loadModel(readFile(path), path, files, w);
+    ResolvedScene scene;
+    const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "camera": {"frame": {"azimuth": 60}},
+      "lights": [{"type": "point", "position": [0.3, 0.4, -0.6], "intensity": 2}, {"type": "directional", "direction": [0.2, -1, 0.3]}],
+      "materials": [{"match": "*", "baseColorFactor": [0.8, 0.7, 0.6, 1], "metallicFactor": 0, "roughnessFactor": 0.5,
+                     "translucency": {"power": 2, "distortion": 0.1, "ambient": 0.05, "thickness": {"value": 0.7}}}],
+      "output": {"width": 128, "height": 128, "format": "exr", "antialias": "none",
+                 "aovs": ["albedo", "normal", "position", "thickness", "emission"]}})", &scene);
+    const Comparison c = compareWithReference(img, scene, *model);
+    EXPECT_GT(c.surfacePixels, 2000u) << asset;
+    EXPECT_EQ(c.failures, 0u) << asset << ": " << c.firstFailure << " (worst relative error " << c.worstRelative << ")";
+  }
+}
+
+// The output chain of scene.md: exposure, tone map "none" (clamp), sRGB, rounding, and a
+// background that is only encoded.
+TEST_F(GpuTest, DisplayEncodingOfAnEmissivePlane) {
+  auto model = planeModel({0, 0, 0}, {0, 0, 1}, 1.0);
+  const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 3], "target": [0, 0, 0], "yfov": 50},
+    "lights": [], "ambient": {"intensity": 0},
+    "materials": [{"match": "*", "baseColorFactor": [0, 0, 0, 1], "emissiveFactor": [0.1, 0.2, 0.4]}],
+    "output": {"width": 64, "height": 64, "format": "png", "tonemap": "none", "exposure": 1, "antialias": "none",
+               "background": [1, 1, 1, 1]}})");
+  auto srgb = [](double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055; };
+  const size_t centre = (32 * 64 + 32) * 4, corner = 0;
+  for (int ch = 0; ch < 3; ++ch) {
+    const double emitted[3] = {0.1, 0.2, 0.4};
+    EXPECT_NEAR(img.rgba[centre + ch], srgb(std::min(1.0, emitted[ch] * 2.0)), 2e-4) << ch;
+    EXPECT_NEAR(img.rgba[corner + ch], 1.0f, 1e-6) << "background [1,1,1,1] is pure white (255 once quantised)";
+  }
+  EXPECT_EQ(img.rgba[centre + 3], 1.0f);
+  EXPECT_EQ(img.rgba[corner + 3], 1.0f);
+}
+
+TEST_F(GpuTest, TransparentBackgroundHasZeroAlphaAndAovsAreZeroThere) {
+  auto model = sphereModel({0, 0, 0}, 0.5, 16);
+  const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "camera": {"frame": {"padding": 0.3}},
+    "output": {"width": 32, "height": 32, "format": "exr", "aovs": ["albedo", "depth"]}})");
+  EXPECT_EQ(img.rgba[3], 0.0f);
+  for (const auto& [aov, data] : img.aovs)
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(data[c], 0.0f);
 }
 
 const std::string kTranslucent =
