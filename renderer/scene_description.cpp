@@ -318,12 +318,6 @@ SceneDescription readScene(const json& s) {
 // Rules the schema cannot state.
 std::vector<Problem> semanticProblems(const SceneDescription& scene) {
   std::vector<Problem> problems;
-  const OutputDescription& o = scene.output;
-  if (static_cast<int64_t>(o.width) * o.height > 16777216)
-    problems.push_back({"/output", "width x height is " + std::to_string(int64_t(o.width) * o.height) +
-                                       " pixels; at most 16777216 are allowed"});
-  if (o.antialias == Antialias::Ssaa4 && static_cast<int64_t>(o.width) * o.height > 4194304)
-    problems.push_back({"/output/antialias", "ssaa4 renders 4 samples a pixel: at most 4194304 output pixels (2048x2048)"});
   if (const auto* e = std::get_if<ExplicitCamera>(&scene.camera)) {
     glm::dvec3 view = e->target - e->position;
     double len = glm::length(view);
@@ -377,8 +371,15 @@ std::optional<ImageFormat> formatFromExtension(const std::string& path) {
   return formatFromName(ext);
 }
 
-void checkOutput(const OutputDescription& o) {
+// The size rules, and, once the format is known, the rules that depend on it.
+static std::vector<Problem> outputProblems(const OutputDescription& o) {
   std::vector<Problem> problems;
+  const int64_t pixels = static_cast<int64_t>(o.width) * o.height;
+  if (pixels > 16777216)
+    problems.push_back({"/output", "width x height is " + std::to_string(pixels) + " pixels; at most 16777216 are allowed"});
+  if (o.antialias == Antialias::Ssaa4 && pixels > 4194304)
+    problems.push_back({"/output/antialias", "ssaa4 renders 4 samples a pixel: at most 4194304 output pixels (2048x2048)"});
+  if (!o.format) return problems;
   const ImageFormat f = o.resolvedFormat();
   const int depth = o.resolvedBitDepth();
   const bool depthOk = f == ImageFormat::Exr ? (depth == 16 || depth == 32)
@@ -388,6 +389,12 @@ void checkOutput(const OutputDescription& o) {
                                                 " (png: 8 or 16; exr: 16 or 32; jpeg, webp: 8)"});
   if (!o.aovs.empty() && f != ImageFormat::Exr)
     problems.push_back({"/output/aovs", std::string("AOVs need the exr format; the output is ") + formatName(f)});
+  return problems;
+}
+
+
+void checkOutput(const OutputDescription& o) {
+  const std::vector<Problem> problems = outputProblems(o);
   if (!problems.empty()) throw InputError(problems);
 }
 
@@ -396,8 +403,8 @@ SceneDescription parseSceneJson(const nlohmann::json& scene) {
   if (!problems.empty()) throw InputError(problems);
   SceneDescription description = readScene(scene);
   problems = semanticProblems(description);
+  for (Problem& p : outputProblems(description.output)) problems.push_back(std::move(p));
   if (!problems.empty()) throw InputError(problems);
-  if (description.output.format) checkOutput(description.output);
   return description;
 }
 

@@ -103,6 +103,7 @@ LoadedRequest loadRequest(const RenderArgs& args, Warnings& warnings) {
     }
     if (args.width) req.scene.output.width = *args.width;
     if (args.height) req.scene.output.height = *args.height;
+    checkOutput(req.scene.output);  // the size rules again, after the overrides
     // The scene is the user's own file: its model may sit anywhere relative to it.
     const fs::path sceneDir = fs::path(args.input).parent_path();
     modelPath = (sceneDir / req.scene.modelUri).string();

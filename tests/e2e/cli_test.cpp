@@ -97,6 +97,14 @@ TEST_F(Cli, BadSceneExitsTwoWithPointerAndNoFile) {
   EXPECT_EQ(images(), 0u);
 }
 
+TEST_F(Cli, SizeOverridesAreCheckedToo) {
+  const std::string scene = write("s.json", R"({"model": {"uri": ")" + asset("Box/Box.glb") + R"("}})");
+  const Result r = run("render " + scene + " -o " + path("o.png") + " --width 8192 --height 8192");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("16777216"), std::string::npos) << r.output;
+  EXPECT_EQ(images(), 0u);
+}
+
 TEST_F(Cli, ValidateReportsAndExits) {
   const std::string good = write("good.json", R"({"model": {"uri": ")" + asset("Box/Box.glb") + R"("}})");
   EXPECT_EQ(run("validate " + good).status, 0);
