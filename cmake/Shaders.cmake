@@ -14,7 +14,7 @@ function(lucent_embed_shaders)
     set(header ${out_dir}/${var}.h)
     add_custom_command(
       OUTPUT ${header}
-      COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.2 -DMAX_TEXTURES=256 --quiet
+      COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.2 --quiet
               --vn ${var} -o ${header} ${CMAKE_CURRENT_SOURCE_DIR}/${src}
       DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src} ${ARG_DEPENDS}
       COMMENT "glslang: ${src}"

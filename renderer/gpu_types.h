@@ -6,9 +6,7 @@
 
 namespace lucent::gpu {
 
-constexpr int kMaxTextures = 256;  // shaders' MAX_TEXTURES
-constexpr int kMaxLights = 64;
-constexpr int kTileSize = 16;
+constexpr int kMaxTextures = 256;  // textures of one model resident at once
 
 enum TextureSlotIndex { kSlotBaseColor, kSlotMetallicRoughness, kSlotNormal, kSlotOcclusion, kSlotEmissive, kSlotThickness, kSlotCount };
 enum ThicknessMode { kThicknessNone, kThicknessConstant, kThicknessTexture, kThicknessVertex, kThicknessVolume };

@@ -68,25 +68,20 @@ std::string sceneJson(const AnalyticCase& c) {
            "aovs": ["albedo", "normal", "position", "thickness", "emission"]}})";
 }
 
-class AnalyticScenes : public GpuTest, public ::testing::WithParamInterface<AnalyticCase> {};
+class AnalyticScenes : public GpuTest, public ::testing::WithParamInterface<AnalyticCase> {
+ protected:
+  void expectMatchesReference(const std::shared_ptr<const Model>& model, size_t minSurfacePixels) {
+    ResolvedScene scene;
+    const RenderedImage img = render(model, sceneJson(GetParam()), &scene);
+    const Comparison c = compareWithReference(img, scene, *model);
+    EXPECT_GT(c.surfacePixels, minSurfacePixels);
+    EXPECT_EQ(c.failures, 0u) << c.firstFailure << " (worst relative error " << c.worstRelative << ")";
+  }
+};
 
-TEST_P(AnalyticScenes, SphereMatchesReference) {
-  auto model = sphereModel({0.2, -0.1, 0.3}, 1.3);
-  ResolvedScene scene;
-  const RenderedImage img = render(model, sceneJson(GetParam()), &scene);
-  const Comparison c = compareWithReference(img, scene, *model);
-  EXPECT_GT(c.surfacePixels, 1500u);
-  EXPECT_EQ(c.failures, 0u) << c.firstFailure << " (worst relative error " << c.worstRelative << ")";
-}
+TEST_P(AnalyticScenes, SphereMatchesReference) { expectMatchesReference(sphereModel({0.2, -0.1, 0.3}, 1.3), 1500); }
 
-TEST_P(AnalyticScenes, PlaneMatchesReference) {
-  auto model = planeModel({0, 0, 0}, {0.3, 1, 0.2}, 3.0);
-  ResolvedScene scene;
-  const RenderedImage img = render(model, sceneJson(GetParam()), &scene);
-  const Comparison c = compareWithReference(img, scene, *model);
-  EXPECT_GT(c.surfacePixels, 500u);
-  EXPECT_EQ(c.failures, 0u) << c.firstFailure << " (worst relative error " << c.worstRelative << ")";
-}
+TEST_P(AnalyticScenes, PlaneMatchesReference) { expectMatchesReference(planeModel({0, 0, 0}, {0.3, 1, 0.2}, 3.0), 500); }
 
 TEST_F(GpuTest, SharedAssetMatchesReference) {
   for (const char* asset : {"/LeePerrySmith/LeePerrySmith.glb", "/StanfordBunny-144k/bunny-144k.glb"}) {
