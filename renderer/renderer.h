@@ -46,13 +46,13 @@ struct RenderedImage {
   RenderStats stats;
 };
 
-// Thickness given by a scene texture is read through this (the scene's directory for the
-// CLI, the uploaded parts for the service).
 class Renderer {
  public:
   explicit Renderer(const RendererOptions& options = {});
   ~Renderer();
 
+  // `sceneFiles` supplies the thickness textures a scene names (the scene's directory for the
+  // CLI, the uploaded parts for the service). Throws InputError for what cannot be rendered.
   RenderedImage render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& sceneFiles);
 
   const VulkanContext& vulkan() const;
