@@ -342,11 +342,10 @@ class Loader {
     if (a.count > 100'000'000) throw InputError(where(pointer), "accessor count " + std::to_string(a.count) + " is too large");
     std::vector<float> out(a.count * components, 0.0f);
     if (a.bufferView >= 0) {
-      const uint8_t* base = viewBytes(a.bufferView, a.byteOffset, a.count, have * componentSize, pointer);
-      const size_t stride = stride_;
+      const ViewBytes view = viewBytes(a.bufferView, a.byteOffset, a.count, have * componentSize, pointer);
       for (size_t i = 0; i < a.count; ++i)
         for (int c = 0; c < std::min(have, components); ++c)
-          out[i * components + c] = component(base + i * stride + c * componentSize, a.componentType, a.normalized);
+          out[i * components + c] = component(view.data + i * view.stride + c * componentSize, a.componentType, a.normalized);
     }
     if (a.sparse.isSparse) applySparse(a, components, out, pointer);
     return out;
@@ -357,20 +356,23 @@ class Loader {
     const int componentSize = tinygltf::GetComponentSizeInBytes(a.componentType);
     const int indexSize = tinygltf::GetComponentSizeInBytes(a.sparse.indices.componentType);
     const size_t n = a.sparse.count;
-    const uint8_t* idx = viewBytes(a.sparse.indices.bufferView, a.sparse.indices.byteOffset, n, indexSize, pointer + "/sparse");
-    const size_t idxStride = stride_;
-    const uint8_t* val = viewBytes(a.sparse.values.bufferView, a.sparse.values.byteOffset, n, have * componentSize, pointer + "/sparse");
-    const size_t valStride = stride_;
+    const ViewBytes idx = viewBytes(a.sparse.indices.bufferView, a.sparse.indices.byteOffset, n, indexSize, pointer + "/sparse");
+    const ViewBytes val = viewBytes(a.sparse.values.bufferView, a.sparse.values.byteOffset, n, have * componentSize, pointer + "/sparse");
     for (size_t i = 0; i < n; ++i) {
-      const uint32_t target = integer(idx + i * idxStride, a.sparse.indices.componentType);
+      const uint32_t target = integer(idx.data + i * idx.stride, a.sparse.indices.componentType);
       if (target >= a.count) throw InputError(where(pointer + "/sparse"), "sparse index out of range");
       for (int c = 0; c < std::min(have, components); ++c)
-        out[target * components + c] = component(val + i * valStride + c * componentSize, a.componentType, a.normalized);
+        out[target * components + c] = component(val.data + i * val.stride + c * componentSize, a.componentType, a.normalized);
     }
   }
 
-  // Bytes of `count` elements of `elementSize` in a buffer view; sets stride_.
-  const uint8_t* viewBytes(int viewIndex, size_t offset, size_t count, size_t elementSize, const std::string& pointer) const {
+  struct ViewBytes {
+    const uint8_t* data;
+    size_t stride;
+  };
+
+  // Bytes of `count` elements of `elementSize` in a buffer view, and the stride between them.
+  ViewBytes viewBytes(int viewIndex, size_t offset, size_t count, size_t elementSize, const std::string& pointer) const {
     if (viewIndex < 0 || viewIndex >= static_cast<int>(g_.bufferViews.size()))
       throw InputError(where(pointer), "bufferView " + std::to_string(viewIndex) + " out of range");
     const tinygltf::BufferView& v = g_.bufferViews[viewIndex];
@@ -380,10 +382,10 @@ class Loader {
     if (v.byteOffset + v.byteLength > data.size())
       throw InputError(where("/bufferViews/" + std::to_string(viewIndex)), "runs past the end of buffer " + std::to_string(v.buffer) +
                                                                                  " (" + std::to_string(data.size()) + " bytes)");
-    stride_ = v.byteStride ? v.byteStride : elementSize;
-    if (count > 0 && offset + stride_ * (count - 1) + elementSize > v.byteLength)
+    const size_t stride = v.byteStride ? v.byteStride : elementSize;
+    if (count > 0 && offset + stride * (count - 1) + elementSize > v.byteLength)
       throw InputError(where(pointer), "accessor reads past the end of bufferView " + std::to_string(viewIndex));
-    return data.data() + v.byteOffset + offset;
+    return {data.data() + v.byteOffset + offset, stride};
   }
 
   static float component(const uint8_t* p, int type, bool normalized) {
@@ -419,10 +421,10 @@ class Loader {
     if (a.type != TINYGLTF_TYPE_SCALAR || size <= 0 || a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
       throw InputError(where("/accessors/" + std::to_string(p.indices)), "indices must be unsigned integer scalars");
     if (a.bufferView < 0) throw InputError(where("/accessors/" + std::to_string(p.indices)), "index accessor has no bufferView");
-    const uint8_t* base = viewBytes(a.bufferView, a.byteOffset, a.count, size, "/accessors/" + std::to_string(p.indices));
+    const ViewBytes view = viewBytes(a.bufferView, a.byteOffset, a.count, size, "/accessors/" + std::to_string(p.indices));
     indices.resize(a.count);
     for (size_t i = 0; i < a.count; ++i) {
-      indices[i] = integer(base + i * stride_, a.componentType);
+      indices[i] = integer(view.data + i * view.stride, a.componentType);
       if (indices[i] >= vertexCount)
         throw InputError(where("/accessors/" + std::to_string(p.indices)),
                          "index " + std::to_string(indices[i]) + " at position " + std::to_string(i) +
@@ -586,7 +588,6 @@ class Loader {
   Model* m_ = nullptr;
   int defaultMaterial_ = 0;
   bool usesDefaultMaterial_ = false;
-  mutable size_t stride_ = 0;
 };
 
 bool hasScheme(const std::string& uri) {

@@ -60,12 +60,11 @@ void schemaNodesAt(const json& node, const std::vector<std::string>& tokens, siz
                    std::vector<const json*>& out) {
   const json& n = resolveRef(node);
   if (!n.is_object()) return;
-  for (const char* group : {"allOf"})
-    if (n.contains(group))
-      for (const json& sub : n[group]) {
-        schemaNodesAt(sub, tokens, depth, out);
-        if (sub.contains("then")) schemaNodesAt(sub["then"], tokens, depth, out);
-      }
+  if (n.contains("allOf"))
+    for (const json& sub : n["allOf"]) {
+      schemaNodesAt(sub, tokens, depth, out);
+      if (sub.contains("then")) schemaNodesAt(sub["then"], tokens, depth, out);
+    }
   if (depth == tokens.size()) {
     out.push_back(&n);
     return;

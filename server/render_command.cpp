@@ -189,8 +189,8 @@ int demoCommand(const std::vector<std::string>& argv) {
     "output": {"width": 768, "height": 512}
   })"));
   scene.output.format = formatFromExtension(out).value_or(ImageFormat::Png);
-  ResolvedScene resolved = resolveScene(scene, *model);
-  resolved.materials[0].translucency->thickness = ThicknessKind::Vertex;
+  // The torus carries _THICKNESS, so its translucency takes the thickness from the vertices.
+  const ResolvedScene resolved = resolveScene(scene, *model);
   Renderer renderer(rendererOptions(args.cacheDir));
   DirectoryResolver none("");
   const RenderedImage image = renderer.render(model, resolved, none);

@@ -23,8 +23,6 @@ bool hasPointer(const std::vector<Problem>& ps, const std::string& pointer) {
   return false;
 }
 
-std::string describeAll(const std::vector<Problem>& ps) { return describe(ps); }
-
 struct BadScene {
   std::string name, json, pointer;
 };
@@ -34,7 +32,7 @@ class BadScenes : public ::testing::TestWithParam<BadScene> {};
 TEST_P(BadScenes, NamesThePointer) {
   const auto problems = problemsOf(GetParam().json);
   ASSERT_FALSE(problems.empty()) << GetParam().json;
-  EXPECT_TRUE(hasPointer(problems, GetParam().pointer)) << describeAll(problems);
+  EXPECT_TRUE(hasPointer(problems, GetParam().pointer)) << describe(problems);
 }
 
 INSTANTIATE_TEST_SUITE_P(
