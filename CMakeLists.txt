@@ -15,12 +15,16 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(TinyGLTF REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(OpenSSL REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 include(cmake/Shaders.cmake)
 
 add_subdirectory(shaders)
 add_subdirectory(renderer)
+add_subdirectory(baker)
 add_subdirectory(server)
 
 include(CTest)

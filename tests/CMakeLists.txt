@@ -15,6 +15,15 @@ target_compile_definitions(renderer_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_AS
 target_link_libraries(renderer_tests PRIVATE lucent_renderer GTest::gtest_main)
 gtest_discover_tests(renderer_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")
 
+# The baker on its own: closed forms, rules, cache.
+add_executable(baker_tests
+  baker/shapes.cpp
+  baker/closed_form_test.cpp
+  baker/baker_rules_test.cpp
+  baker/bake_cache_test.cpp)
+target_link_libraries(baker_tests PRIVATE lucent_baker GTest::gtest_main)
+gtest_discover_tests(baker_tests DISCOVERY_TIMEOUT 60)
+
 # The real binary, run as a user would.
 add_executable(e2e_tests e2e/cli_test.cpp)
 target_compile_definitions(e2e_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_ASSETS_DIR}" LUCENT_BINARY="$<TARGET_FILE:lucent>")

@@ -1,0 +1,167 @@
+#include "bake_cache.h"
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include <unistd.h>
+
+#include "content_hash.h"
+
+namespace lucent::bake {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr char kMagic[8] = {'L', 'C', 'N', 'T', 'B', 'A', 'K', 'E'};
+constexpr uint32_t kFormatVersion = 1;
+constexpr size_t kDigestBytes = 32;
+
+// Entry layout: magic, version, mode, resolution, reason length, value count, overlap,
+// maxDistance, rays, seconds, reason bytes, values (float32), then SHA-256 of all before.
+struct Header {
+  char magic[8];
+  uint32_t version, mode, resolution, reasonBytes;
+  uint64_t valueCount;
+  double overlapFraction, maxDistance;
+  uint64_t rays;
+  double seconds;
+};
+
+template <typename T>
+void append(std::string& out, const T* data, size_t count) {
+  out.append(reinterpret_cast<const char*>(data), count * sizeof(T));
+}
+
+std::string serialize(const BakeResult& r) {
+  const std::vector<float>& values = r.mode == Mode::Texture ? r.map : r.vertexValues;
+  Header h{};
+  std::memcpy(h.magic, kMagic, sizeof kMagic);
+  h.version = kFormatVersion;
+  h.mode = static_cast<uint32_t>(r.mode);
+  h.resolution = static_cast<uint32_t>(r.resolution);
+  h.reasonBytes = static_cast<uint32_t>(r.reason.size());
+  h.valueCount = values.size();
+  h.overlapFraction = r.overlapFraction;
+  h.maxDistance = r.maxDistance;
+  h.rays = r.rays;
+  h.seconds = r.seconds;
+  std::string out;
+  append(out, &h, 1);
+  out += r.reason;
+  append(out, values.data(), values.size());
+  Sha256 sha;
+  sha.update(out);
+  out += sha.digest();
+  return out;
+}
+
+std::optional<BakeResult> deserialize(const std::string& bytes) {
+  if (bytes.size() < sizeof(Header) + kDigestBytes) return std::nullopt;
+  Sha256 sha;
+  sha.update(bytes.data(), bytes.size() - kDigestBytes);
+  if (sha.digest() != bytes.substr(bytes.size() - kDigestBytes)) return std::nullopt;
+  Header h;
+  std::memcpy(&h, bytes.data(), sizeof h);
+  if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0 || h.version != kFormatVersion) return std::nullopt;
+  if (sizeof(Header) + h.reasonBytes + h.valueCount * sizeof(float) + kDigestBytes != bytes.size()) return std::nullopt;
+  BakeResult r;
+  r.mode = static_cast<Mode>(h.mode);
+  r.resolution = static_cast<int>(h.resolution);
+  r.overlapFraction = h.overlapFraction;
+  r.maxDistance = h.maxDistance;
+  r.rays = h.rays;
+  r.seconds = h.seconds;
+  r.reason = bytes.substr(sizeof(Header), h.reasonBytes);
+  std::vector<float>& values = r.mode == Mode::Texture ? r.map : r.vertexValues;
+  values.resize(h.valueCount);
+  std::memcpy(values.data(), bytes.data() + sizeof(Header) + h.reasonBytes, h.valueCount * sizeof(float));
+  if (r.mode == Mode::Texture && uint64_t(r.resolution) * r.resolution != h.valueCount) return std::nullopt;
+  return r;
+}
+
+}  // namespace
+
+std::string cacheKey(const std::string& geometryHash, int material, const Settings& s) {
+  std::ostringstream key;
+  key.precision(17);
+  key << "lucent-bake-v" << kFormatVersion << ' ' << geometryHash << " material " << material << " mode " << modeName(s.mode)
+      << " resolution " << s.resolution << " samples " << s.samples << " maxDistance ";
+  if (s.maxDistance) key << *s.maxDistance;
+  else key << "auto";
+  key << " falloff " << int(s.falloff) << " seed " << s.seed
+      << " dilate " << s.dilate << " sampling " << int(s.sampling);
+  const std::string text = key.str();
+  return sha256Hex(text.data(), text.size());
+}
+
+BakeCache::BakeCache(std::string directory, uint64_t maxBytes) : directory_(std::move(directory)), maxBytes_(maxBytes) {}
+
+std::string BakeCache::path(const std::string& key) const { return directory_ + "/" + key + ".bake"; }
+
+std::optional<BakeResult> BakeCache::load(const std::string& key) const {
+  const std::string file = path(key);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::optional<BakeResult> r = deserialize(bytes);
+  std::error_code ec;
+  if (!r) {
+    fs::remove(file, ec);  // corrupt or from another version: rebake
+    return std::nullopt;
+  }
+  fs::last_write_time(file, fs::file_time_type::clock::now(), ec);  // most recently used
+  return r;
+}
+
+void BakeCache::store(const std::string& key, const BakeResult& result) {
+  std::lock_guard lock(mutex_);
+  std::error_code ec;
+  fs::create_directories(directory_, ec);
+  const std::string bytes = serialize(result);
+  const std::string temp = path(key) + ".tmp-" + std::to_string(::getpid()) + "-" +
+                           std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    if (!out) {
+      fs::remove(temp, ec);
+      return;
+    }
+  }
+  fs::rename(temp, path(key), ec);
+  if (ec) fs::remove(temp, ec);
+  evict();
+}
+
+void BakeCache::evict() {
+  struct Entry {
+    fs::path path;
+    fs::file_time_type used;
+    uint64_t bytes;
+  };
+  std::vector<Entry> entries;
+  uint64_t total = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(directory_, ec)) {
+    if (e.path().extension() != ".bake") continue;
+    std::error_code entryEc;
+    const uint64_t bytes = e.file_size(entryEc);
+    const auto used = e.last_write_time(entryEc);
+    if (entryEc) continue;
+    entries.push_back({e.path(), used, bytes});
+    total += bytes;
+  }
+  if (total <= maxBytes_) return;
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.used < b.used; });
+  for (const Entry& e : entries) {
+    if (total <= maxBytes_) break;
+    if (fs::remove(e.path, ec)) total -= e.bytes;
+  }
+}
+
+}  // namespace lucent::bake

@@ -1,0 +1,38 @@
+#pragma once
+// BakeCache: baked thickness on disk, content-addressed. The key hashes the geometry that
+// was baked, the material and every setting, so a hit is always the right answer. Entries
+// are written to a temporary file and renamed (a crash never leaves a torn entry), carry
+// the SHA-256 of their own bytes (a corrupt entry is detected, removed and rebaked), and
+// are evicted least-recently-used (by modification time, refreshed on every hit) beyond a
+// size bound. Safe to share between threads and processes.
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "bake_settings.h"
+#include "thickness_baker.h"
+
+namespace lucent::bake {
+
+std::string cacheKey(const std::string& geometryHash, int material, const Settings& settings);
+
+class BakeCache {
+ public:
+  BakeCache(std::string directory, uint64_t maxBytes = 1ull << 30);
+
+  std::optional<BakeResult> load(const std::string& key) const;
+  void store(const std::string& key, const BakeResult& result);  // failures to write are not errors: the bake stands
+
+  const std::string& directory() const { return directory_; }
+
+ private:
+  void evict();
+  std::string path(const std::string& key) const;
+
+  std::string directory_;
+  uint64_t maxBytes_;
+  std::mutex mutex_;
+};
+
+}  // namespace lucent::bake

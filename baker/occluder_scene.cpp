@@ -1,0 +1,167 @@
+#include "occluder_scene.h"
+
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "direction_sampler.h"
+
+namespace lucent::bake {
+namespace {
+
+constexpr size_t kStream = 256;  // rays handed to Embree per call
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+void throwIfFailed(RTCDevice device, const char* what) {
+  if (const RTCError e = rtcGetDeviceError(device); e != RTC_ERROR_NONE)
+    throw std::runtime_error(std::string("Embree failed to ") + what + " (error " + std::to_string(static_cast<int>(e)) + ")");
+}
+
+// One task's rays: a fixed-size stream, refilled point by point.
+class RayStream {
+ public:
+  RayStream(RTCScene scene, const Estimator& e) : scene_(scene), e_(e) {
+    rtcInitIntersectContext(&context_);
+    context_.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  }
+
+  // Adds the rays of `point`; their weights accumulate into `sum`.
+  void add(const SurfacePoint& point, double& sum) {
+    const glm::vec3 inward = -point.normal;
+    const Frame frame(inward);
+    const glm::vec3 origin = point.position + inward * (kRelativeRayOffset * std::max(point.magnitude, 1e-30f));
+    const DirectionSampler sampler(e_.sampling, point.key, e_.seed);
+    for (int i = 0; i < e_.samples; ++i) {
+      const glm::vec3 d = frame.toWorld(cosineHemisphere(sampler.sample(static_cast<uint32_t>(i))));
+      RTCRayHit& r = rays_[count_];
+      r.ray = {};
+      r.ray.org_x = origin.x, r.ray.org_y = origin.y, r.ray.org_z = origin.z;
+      r.ray.dir_x = d.x, r.ray.dir_y = d.y, r.ray.dir_z = d.z;
+      r.ray.tnear = 0;
+      r.ray.tfar = e_.falloff == Falloff::None ? static_cast<float>(e_.maxDistance) : kInfinity;
+      r.ray.mask = 0xffffffffu;
+      r.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      owners_[count_] = &sum;
+      if (++count_ == kStream) flush();
+    }
+  }
+
+  void flush() {
+    if (count_ == 0) return;
+    cast_ += count_;
+    if (e_.falloff == Falloff::None) flushHitWithin();
+    else flushLinear();
+    count_ = 0;
+  }
+
+  uint64_t cast() const { return cast_; }
+
+ private:
+  // falloff none: a hit within maxDistance weighs 1; a miss weighs 1 only if the ray then
+  // escapes the model altogether (a second, unbounded occlusion ray from maxDistance on).
+  void flushHitWithin() {
+    RTCRay rays[kStream];
+    for (size_t i = 0; i < count_; ++i) rays[i] = rays_[i].ray;
+    rtcOccluded1M(scene_, &context_, rays, static_cast<unsigned>(count_), sizeof(RTCRay));
+    size_t misses = 0;
+    double* missOwner[kStream];
+    for (size_t i = 0; i < count_; ++i) {
+      if (rays[i].tfar < 0) {
+        *owners_[i] += 1.0;
+      } else {
+        rays[misses] = rays_[i].ray;
+        rays[misses].tnear = static_cast<float>(e_.maxDistance);
+        rays[misses].tfar = kInfinity;
+        missOwner[misses++] = owners_[i];
+      }
+    }
+    if (misses == 0) return;
+    cast_ += misses;
+    rtcOccluded1M(scene_, &context_, rays, static_cast<unsigned>(misses), sizeof(RTCRay));
+    for (size_t i = 0; i < misses; ++i)
+      if (rays[i].tfar >= 0) *missOwner[i] += 1.0;  // escaped: no inside behind the point
+  }
+
+  // falloff linear: the nearest hit at d weighs 1 - d/maxDistance; an escape weighs 1.
+  void flushLinear() {
+    rtcIntersect1M(scene_, &context_, rays_, static_cast<unsigned>(count_), sizeof(RTCRayHit));
+    for (size_t i = 0; i < count_; ++i) {
+      const RTCRayHit& r = rays_[i];
+      if (r.hit.geomID == RTC_INVALID_GEOMETRY_ID) *owners_[i] += 1.0;
+      else if (r.ray.tfar < e_.maxDistance) *owners_[i] += 1.0 - r.ray.tfar / e_.maxDistance;
+    }
+  }
+
+  RTCScene scene_;
+  const Estimator& e_;
+  RTCIntersectContext context_;
+  RTCRayHit rays_[kStream];
+  double* owners_[kStream];
+  size_t count_ = 0;
+  uint64_t cast_ = 0;
+};
+
+}  // namespace
+
+RTCDevice embreeDevice() {
+  static RTCDevice device = [] {
+    RTCDevice d = rtcNewDevice(nullptr);
+    if (!d) throw std::runtime_error("Embree could not create a device");
+    return d;
+  }();
+  return device;
+}
+
+OccluderScene::OccluderScene(const Mesh& mesh) {
+  RTCDevice device = embreeDevice();
+  scene_ = rtcNewScene(device);
+  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_MEDIUM);
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  // Embree reads vertices with 16-byte loads: the buffer it allocates is padded for that.
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), mesh.positions.size()));
+  auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(uint32_t), mesh.triangleCount()));
+  throwIfFailed(device, "allocate the mesh");
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    vertices[3 * i] = mesh.positions[i].x;
+    vertices[3 * i + 1] = mesh.positions[i].y;
+    vertices[3 * i + 2] = mesh.positions[i].z;
+  }
+  std::copy(mesh.indices.begin(), mesh.indices.begin() + 3 * mesh.triangleCount(), indices);
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene_, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene_);
+  throwIfFailed(device, "build the BVH");
+}
+
+OccluderScene::~OccluderScene() { rtcReleaseScene(scene_); }
+
+std::vector<float> OccluderScene::thickness(const std::vector<SurfacePoint>& points, const Estimator& estimator,
+                                            std::atomic<uint64_t>& rays, const std::function<void(size_t)>& progress) const {
+  std::vector<float> t(points.size(), 0.0f);
+  std::atomic<size_t> done{0};
+  // About 4096 rays a task: enough to amortise the stream set-up, small enough to balance.
+  const size_t grain = std::max<size_t>(1, 4096 / static_cast<size_t>(estimator.samples));
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, points.size(), grain), [&](const tbb::blocked_range<size_t>& range) {
+    std::vector<double> sums(range.size(), 0.0);
+    auto stream = std::make_unique<RayStream>(scene_, estimator);
+    for (size_t i = range.begin(); i < range.end(); ++i) stream->add(points[i], sums[i - range.begin()]);
+    stream->flush();
+    for (size_t i = range.begin(); i < range.end(); ++i)
+      t[i] = static_cast<float>(std::min(1.0, sums[i - range.begin()] / estimator.samples));
+    rays += stream->cast();
+    const size_t finished = done += range.size();
+    if (progress) progress(finished);
+  });
+  return t;
+}
+
+}  // namespace lucent::bake

@@ -1,0 +1,120 @@
+#include "thickness_baker.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "dilation.h"
+#include "uv_layout.h"
+#include "vertex_points.h"
+
+namespace lucent::bake {
+namespace {
+
+bool allPrimitivesHaveUvs(const Mesh& mesh, int material) {
+  for (const MeshPrimitive& p : mesh.primitives)
+    if (p.material == material && p.indexCount && !p.hasUv) return false;
+  return true;
+}
+
+// Points without a usable normal (every triangle at the point degenerate) are not traced: t = 0.
+std::vector<float> estimate(const OccluderScene& occluders, const std::vector<SurfacePoint>& points, const Estimator& e,
+                            BakeResult& result, const std::function<void(double)>& progress) {
+  std::vector<SurfacePoint> traced;
+  std::vector<size_t> tracedIndex;
+  traced.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (glm::dot(points[i].normal, points[i].normal) > 0.5f) {
+      traced.push_back(points[i]);
+      tracedIndex.push_back(i);
+    }
+  }
+  std::atomic<uint64_t> rays{0};
+  const double total = static_cast<double>(std::max<size_t>(traced.size(), 1));
+  std::vector<float> t = occluders.thickness(traced, e, rays, [&](size_t done) {
+    if (progress) progress(done / total);
+  });
+  result.rays = rays;
+  std::vector<float> out(points.size(), 0.0f);
+  for (size_t i = 0; i < traced.size(); ++i) out[tracedIndex[i]] = t[i];
+  return out;
+}
+
+void bakeTexture(const OccluderScene& occluders, const UvLayout& layout, const Settings& s, const Estimator& e,
+                 BakeResult& result, const std::function<void(double)>& progress) {
+  const std::vector<float> t = estimate(occluders, layout.points, e, result, progress);
+  const size_t texels = layout.texelPoint.size();
+  result.map.assign(texels, 0.0f);
+  std::vector<uint8_t> filled(texels, 0);
+  for (size_t i = 0; i < texels; ++i) {
+    if (layout.texelPoint[i] >= 0) {
+      result.map[i] = t[layout.texelPoint[i]];
+      filled[i] = 1;
+    }
+  }
+  dilate(result.map, filled, layout.resolution, s.dilate);
+  result.resolution = layout.resolution;
+}
+
+void bakeVertices(const Mesh& mesh, const OccluderScene& occluders, int material, const Estimator& e, BakeResult& result,
+                  const std::function<void(double)>& progress) {
+  const VertexPoints welded = weldVertexPoints(mesh, material);
+  const std::vector<float> t = estimate(occluders, welded.points, e, result, progress);
+  result.vertexValues.assign(mesh.positions.size(), 0.0f);
+  for (size_t v = 0; v < welded.vertexPoint.size(); ++v)
+    if (welded.vertexPoint[v] >= 0) result.vertexValues[v] = t[welded.vertexPoint[v]];
+}
+
+}  // namespace
+
+void checkSettings(const Settings& s) {
+  if (s.resolution < 16 || s.resolution > 8192) throw BakeError("resolution", "resolution must be 16..8192, got " + std::to_string(s.resolution));
+  if (s.samples < 1 || s.samples > 65536) throw BakeError("samples", "samples must be 1..65536, got " + std::to_string(s.samples));
+  if (s.maxDistance && !(std::isfinite(*s.maxDistance) && *s.maxDistance > 0))
+    throw BakeError("maxDistance", "maxDistance must be a positive finite number");
+  if (s.dilate < 0 || s.dilate > 1024) throw BakeError("dilate", "dilate must be 0..1024, got " + std::to_string(s.dilate));
+}
+
+bool materialHasTriangles(const Mesh& mesh, int material) {
+  for (const MeshPrimitive& p : mesh.primitives)
+    if (p.material == material && p.indexCount >= 3) return true;
+  return false;
+}
+
+BakeResult bakeMaterial(const Mesh& mesh, const OccluderScene& occluders, int material, const Settings& s,
+                        const std::function<void(double)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  checkSettings(s);
+  if (!materialHasTriangles(mesh, material)) throw BakeError("material", "the material draws no triangles: nothing to bake");
+  BakeResult result;
+  result.maxDistance = s.maxDistance ? *s.maxDistance : 0.5 * boundingRadius(mesh);
+  if (!(result.maxDistance > 0)) throw BakeError("maxDistance", "the model has no extent: every position is the same point");
+  const Estimator e{s.samples, result.maxDistance, s.falloff, s.sampling, s.seed};
+
+  const bool hasUvs = allPrimitivesHaveUvs(mesh, material);
+  if (s.mode == Mode::Texture && !hasUvs)
+    throw BakeError("mode", "texture mode needs TEXCOORD_0 on every primitive of the material; use \"vertex\" or \"auto\"");
+  if (s.mode != Mode::Vertex && hasUvs) {
+    UvLayout layout = rasterizeUvLayout(mesh, material, s.resolution);
+    result.overlapFraction = layout.overlapFraction();
+    const bool overlaps = result.overlapFraction > kMaxOverlapFraction;
+    if (s.mode == Mode::Texture || !overlaps) {
+      result.mode = Mode::Texture;
+      if (overlaps)
+        result.reason = std::to_string(int(std::round(100 * result.overlapFraction))) +
+                        "% of the covered texels are covered twice (mirrored or stacked UVs): the first triangle keeps them";
+      bakeTexture(occluders, layout, s, e, result, progress);
+    } else {
+      result.mode = Mode::Vertex;
+      result.reason = "UVs overlap on " + std::to_string(int(std::round(100 * result.overlapFraction))) + "% of the covered texels";
+      bakeVertices(mesh, occluders, material, e, result, progress);
+    }
+  } else {
+    result.mode = Mode::Vertex;
+    if (s.mode == Mode::Auto) result.reason = "no TEXCOORD_0";
+    bakeVertices(mesh, occluders, material, e, result, progress);
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace lucent::bake

@@ -1,0 +1,97 @@
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "bake_cache.h"
+
+namespace lucent::bake {
+namespace {
+namespace fs = std::filesystem;
+
+class BakeCacheTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("lucent-bake-cache-" + std::to_string(::getpid()) + "-" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  static BakeResult sampleResult(int resolution) {
+    BakeResult r;
+    r.mode = Mode::Texture;
+    r.resolution = resolution;
+    r.reason = "because";
+    for (int i = 0; i < resolution * resolution; ++i) r.map.push_back(float(i) / (resolution * resolution));
+    return r;
+  }
+  fs::path dir;
+};
+
+TEST_F(BakeCacheTest, StoresAndLoadsExactly) {
+  BakeCache cache(dir.string());
+  const BakeResult r = sampleResult(16);
+  EXPECT_FALSE(cache.load("k"));
+  cache.store("k", r);
+  const auto back = cache.load("k");
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->map, r.map);
+  EXPECT_EQ(back->reason, r.reason);
+  EXPECT_EQ(back->resolution, 16);
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().extension(), ".bake") << "no temporary left";
+}
+
+TEST_F(BakeCacheTest, ACorruptEntryIsDetectedAndRemoved) {
+  BakeCache cache(dir.string());
+  cache.store("k", sampleResult(16));
+  const fs::path file = dir / "k.bake";
+  {
+    std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(200);
+    f.put('\x7f');
+  }
+  EXPECT_FALSE(cache.load("k"));
+  EXPECT_FALSE(fs::exists(file));
+  cache.store("t", sampleResult(16));
+  fs::resize_file(dir / "t.bake", 100);  // torn
+  EXPECT_FALSE(cache.load("t"));
+}
+
+TEST_F(BakeCacheTest, EvictsTheLeastRecentlyUsedBeyondItsBound) {
+  const uint64_t entry = 64 * 64 * 4 + 200;
+  BakeCache cache(dir.string(), 3 * entry);
+  cache.store("a", sampleResult(64));
+  cache.store("b", sampleResult(64));
+  cache.store("c", sampleResult(64));
+  // Make "a" the oldest on disk, then use it: "b" becomes the least recently used.
+  fs::last_write_time(dir / "a.bake", fs::file_time_type::clock::now() - std::chrono::hours(2));
+  fs::last_write_time(dir / "b.bake", fs::file_time_type::clock::now() - std::chrono::hours(1));
+  ASSERT_TRUE(cache.load("a"));
+  cache.store("d", sampleResult(64));
+  EXPECT_TRUE(fs::exists(dir / "a.bake"));
+  EXPECT_FALSE(fs::exists(dir / "b.bake"));
+  EXPECT_TRUE(fs::exists(dir / "d.bake"));
+}
+
+TEST(CacheKey, EverySettingAndTheGeometryChangeTheKey) {
+  Settings s;
+  const std::string base = cacheKey("geo", 0, s);
+  EXPECT_EQ(base, cacheKey("geo", 0, s));
+  EXPECT_NE(base, cacheKey("geo2", 0, s));
+  EXPECT_NE(base, cacheKey("geo", 1, s));
+  Settings t = s;
+  t.samples = 65;
+  EXPECT_NE(base, cacheKey("geo", 0, t));
+  t = s;
+  t.maxDistance = 1e-4;
+  Settings u = s;
+  u.maxDistance = 1.00000001e-4;
+  EXPECT_NE(cacheKey("geo", 0, t), cacheKey("geo", 0, u));
+  t = s;
+  t.seed = 3;
+  EXPECT_NE(base, cacheKey("geo", 0, t));
+}
+
+}  // namespace
+}  // namespace lucent::bake
