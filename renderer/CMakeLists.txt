@@ -8,6 +8,7 @@ add_library(lucent_renderer STATIC
   scene_description.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/scene_schema.cpp
   gltf_loader.cpp
+  gltf_writer.cpp
   resolved_scene.cpp
   texture_decode.cpp
   vulkan_context.cpp

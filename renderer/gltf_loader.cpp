@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
+#include "gltf_parse.h"
 #include "model.h"
 
 namespace lucent {
@@ -470,12 +471,12 @@ class Loader {
         warnings_.add(where(at) + ": no POSITION attribute; primitive skipped");
         continue;
       }
-      addPrimitive(p, at, positionAccessor, world, normalMatrix, flipWinding);
+      addPrimitive(p, at, positionAccessor, world, normalMatrix, flipWinding, meshIndex, static_cast<int>(pi));
     }
   }
 
   void addPrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const glm::dmat4& world,
-                    const glm::dmat3& normalMatrix, bool flipWinding) {
+                    const glm::dmat3& normalMatrix, bool flipWinding, int meshIndex, int primitiveIndex) {
     const std::vector<float> pos = readFloats(positionAccessor, 3, at + "/attributes/POSITION");
     const size_t n = pos.size() / 3;
     auto optional = [&](const char* name, int comps, float fill) {
@@ -514,6 +515,8 @@ class Loader {
     prim.hasUv0 = !uv0.empty();
     prim.hasUv1 = !uv1.empty();
     prim.hasThickness = !thick.empty();
+    prim.gltfMesh = meshIndex;
+    prim.gltfPrimitive = primitiveIndex;
 
     auto makeVertex = [&](uint32_t i) {
       Vertex v{};
@@ -535,16 +538,24 @@ class Loader {
       // No normals: flat face normals, so every triangle gets its own three vertices.
       for (size_t t = 0; t < kept.size(); t += 3) {
         Vertex a = makeVertex(kept[t]), b = makeVertex(kept[t + 1]), c = makeVertex(kept[t + 2]);
-        if (flipWinding) std::swap(b, c);
+        uint32_t source[3] = {kept[t], kept[t + 1], kept[t + 2]};
+        if (flipWinding) {
+          std::swap(b, c);
+          std::swap(source[1], source[2]);
+        }
         glm::dvec3 fn = glm::cross(glm::dvec3(b.position - a.position), glm::dvec3(c.position - a.position));
         const double len = glm::length(fn);
         a.normal = b.normal = c.normal = len > 0 && std::isfinite(len) ? glm::vec3(fn / len) : glm::vec3(0);
         const uint32_t first = static_cast<uint32_t>(m_->vertices.size());
         m_->vertices.insert(m_->vertices.end(), {a, b, c});
+        m_->vertexSource.insert(m_->vertexSource.end(), source, source + 3);
         m_->indices.insert(m_->indices.end(), {first, first + 1, first + 2});
       }
     } else {
-      for (size_t i = 0; i < n; ++i) m_->vertices.push_back(makeVertex(static_cast<uint32_t>(i)));
+      for (size_t i = 0; i < n; ++i) {
+        m_->vertices.push_back(makeVertex(static_cast<uint32_t>(i)));
+        m_->vertexSource.push_back(static_cast<uint32_t>(i));
+      }
       for (size_t t = 0; t < kept.size(); t += 3) {
         m_->indices.insert(m_->indices.end(), {base + kept[t], base + kept[flipWinding ? t + 2 : t + 1], base + kept[flipWinding ? t + 1 : t + 2]});
       }
@@ -631,8 +642,7 @@ std::vector<uint8_t> DirectoryResolver::read(const std::string& uri) const {
   return readFile(directory_.empty() ? uri : directory_ + "/" + uri);
 }
 
-std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver,
-                                       Warnings& warnings, const ModelLimits& limits) {
+tinygltf::Model parseGltf(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver) {
   if (bytes.size() > std::numeric_limits<unsigned int>::max()) throw InputError(name, "model file is larger than 4 GiB", InputErrorKind::TooLarge);
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   if (binary) checkGlbStructure(bytes, name);
@@ -652,6 +662,12 @@ std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const 
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     throw InputError(name, "not a valid glTF 2.0 file: " + (err.empty() ? std::string("unknown parse error") : err));
   }
+  return gltf;
+}
+
+std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver,
+                                       Warnings& warnings, const ModelLimits& limits) {
+  const tinygltf::Model gltf = parseGltf(bytes, name, resolver);
   return Loader(gltf, name, warnings, limits).load();
 }
 

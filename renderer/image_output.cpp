@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <stdexcept>
 
 #include <unistd.h>
@@ -54,36 +55,50 @@ Layout layout(const RenderedImage& image, const OutputDescription& output) {
   return l;
 }
 
-OIIO::TypeDesc pixelType(const OutputDescription& output) {
-  switch (output.resolvedFormat()) {
-    case ImageFormat::Exr: return output.resolvedBitDepth() == 16 ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
-    case ImageFormat::Png: return output.resolvedBitDepth() == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+OIIO::TypeDesc pixelType(ImageFormat format, int bitDepth) {
+  switch (format) {
+    case ImageFormat::Exr: return bitDepth == 16 ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
+    case ImageFormat::Png: return bitDepth == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
     default: return OIIO::TypeDesc::UINT8;
   }
 }
 
-void encodeTo(const RenderedImage& image, const OutputDescription& output, const std::string& path) {
-  const ImageFormat format = output.resolvedFormat();
-  const char* plugin = format == ImageFormat::Exr ? "openexr" : formatName(format);
+struct Encoding {
+  ImageFormat format = ImageFormat::Png;
+  int bitDepth = 8, quality = 90;
+  bool straightAlpha = false;
+  bool linear = false;  // a data map, not a picture: tagged linear, not sRGB
+};
+
+void encodeTo(const Layout& l, int width, int height, const Encoding& e, const std::string& path) {
+  const char* plugin = e.format == ImageFormat::Exr ? "openexr" : formatName(e.format);
   auto out = OIIO::ImageOutput::create(plugin);
   if (!out) throw std::runtime_error(std::string("OpenImageIO has no ") + plugin + " writer: " + OIIO::geterror());
-  Layout l = layout(image, output);
-  OIIO::ImageSpec spec(image.width, image.height, static_cast<int>(l.channels.size()), pixelType(output));
+  OIIO::ImageSpec spec(width, height, static_cast<int>(l.channels.size()), pixelType(e.format, e.bitDepth));
   spec.channelnames = l.channels;
-  spec.alpha_channel = format == ImageFormat::Jpeg ? -1 : 3;
-  spec.attribute("oiio:UnassociatedAlpha", 1);  // straight alpha, as computed
+  spec.alpha_channel = e.straightAlpha ? 3 : -1;
+  if (e.straightAlpha) spec.attribute("oiio:UnassociatedAlpha", 1);  // straight alpha, as computed
   spec.attribute("Software", "lucent");
-  if (format == ImageFormat::Png) {
+  if (e.linear) spec.attribute("oiio:ColorSpace", "Linear");
+  if (e.format == ImageFormat::Png) {
     // zlib level 1 with the UP filter: about 6x faster than libpng's defaults, and smaller.
     spec.attribute("png:compressionLevel", 1);
     spec.attribute("png:filter", 0x20);
   }
-  if (format == ImageFormat::Jpeg || format == ImageFormat::Webp) spec.attribute("CompressionQuality", output.quality);
-  if (format == ImageFormat::Exr) spec.attribute("compression", "zip");
+  if (e.format == ImageFormat::Jpeg || e.format == ImageFormat::Webp) spec.attribute("CompressionQuality", e.quality);
+  if (e.format == ImageFormat::Exr) spec.attribute("compression", "zip");
   if (!out->open(path, spec)) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
   if (!out->write_image(OIIO::TypeDesc::FLOAT, l.pixels.data())) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
   if (!out->close()) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
 }
+
+void encodeTo(const RenderedImage& image, const OutputDescription& output, const std::string& path) {
+  const ImageFormat format = output.resolvedFormat();
+  encodeTo(layout(image, output), image.width, image.height, {format, output.resolvedBitDepth(), output.quality, format != ImageFormat::Jpeg},
+           path);
+}
+
+Layout mapLayout(const std::vector<float>& values) { return {{"Y"}, values}; }
 
 std::string temporaryBeside(const std::string& path) {
   const std::filesystem::path p(path);
@@ -102,10 +117,11 @@ const char* mimeType(ImageFormat format) {
   return "application/octet-stream";
 }
 
-void writeImage(const RenderedImage& image, const OutputDescription& output, const std::string& path) {
+// Encodes to a temporary name beside `path` and renames it once complete.
+void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& encode) {
   const std::string partial = temporaryBeside(path);
   try {
-    encodeTo(image, output, partial);
+    encode(partial);
     std::filesystem::rename(partial, path);
   } catch (...) {
     std::error_code ec;
@@ -114,11 +130,12 @@ void writeImage(const RenderedImage& image, const OutputDescription& output, con
   }
 }
 
-std::vector<uint8_t> encodeImage(const RenderedImage& image, const OutputDescription& output) {
+// The bytes an encoder writes, through a private temporary file.
+std::vector<uint8_t> encodeToBytes(const void* owner, const std::function<void(const std::string&)>& encode) {
   const std::string path = (std::filesystem::temp_directory_path() / ("lucent-" + std::to_string(::getpid()) + "-" +
-                                                                      std::to_string(reinterpret_cast<uintptr_t>(&image)))).string();
+                                                                      std::to_string(reinterpret_cast<uintptr_t>(owner)))).string();
   try {
-    encodeTo(image, output, path);
+    encode(path);
     std::vector<uint8_t> bytes = readFile(path);
     std::filesystem::remove(path);
     return bytes;
@@ -127,6 +144,31 @@ std::vector<uint8_t> encodeImage(const RenderedImage& image, const OutputDescrip
     std::filesystem::remove(path, ec);
     throw;
   }
+}
+
+void writeImage(const RenderedImage& image, const OutputDescription& output, const std::string& path) {
+  writeAtomically(path, [&](const std::string& to) { encodeTo(image, output, to); });
+}
+
+std::vector<uint8_t> encodeImage(const RenderedImage& image, const OutputDescription& output) {
+  return encodeToBytes(&image, [&](const std::string& to) { encodeTo(image, output, to); });
+}
+
+void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes) {
+  writeAtomically(path, [&](const std::string& to) {
+    std::ofstream out(to, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + path);
+  });
+}
+
+void writeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, const std::string& path) {
+  writeAtomically(path, [&](const std::string& to) { encodeTo(mapLayout(values), resolution, resolution, {format, bitDepth, 90, false, true}, to); });
+}
+
+std::vector<uint8_t> encodeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth) {
+  return encodeToBytes(&values, [&](const std::string& to) { encodeTo(mapLayout(values), resolution, resolution, {format, bitDepth, 90, false, true}, to); });
 }
 
 }  // namespace lucent

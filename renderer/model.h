@@ -105,6 +105,7 @@ struct Primitive {
   uint32_t firstIndex = 0, indexCount = 0;
   int material = 0;  // index into Model::materials (a default material is appended when needed)
   bool hasTangents = false, hasUv0 = false, hasUv1 = false, hasThickness = false;
+  int gltfMesh = -1, gltfPrimitive = -1;  // where it came from; a mesh that several nodes use appears once per node
 };
 
 struct PunctualLight {
@@ -130,6 +131,7 @@ struct Bounds {
 
 struct Model {
   std::vector<Vertex> vertices;
+  std::vector<uint32_t> vertexSource;  // per vertex: its index in the glTF primitive's accessors
   std::vector<uint32_t> indices;
   std::vector<Primitive> primitives;
   std::vector<Material> materials;

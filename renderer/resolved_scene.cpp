@@ -119,22 +119,6 @@ bool matches(const MaterialMatch& match, const Material& m, int index) {
   return false;
 }
 
-ResolvedTranslucency fromGltfTranslucency(const MaterialTranslucency& t) {
-  ResolvedTranslucency r;
-  r.power = t.power;
-  r.distortion = t.distortion;
-  r.ambient = t.ambient;
-  r.scale = t.scale;
-  r.tint = glm::dvec3(t.tint);
-  if (t.thicknessTexture) {
-    r.thickness = ThicknessKind::Texture;
-    r.texture = t.thicknessTexture;
-  } else {
-    r.thickness = ThicknessKind::Bake;
-  }
-  return r;
-}
-
 // The thickness a material has of its own, when the scene names none.
 void ownThickness(ResolvedTranslucency& r, const Material& m, const Primitive* anyPrimitive) {
   if (m.translucency && m.translucency->thicknessTexture) {
@@ -148,6 +132,18 @@ void ownThickness(ResolvedTranslucency& r, const Material& m, const Primitive* a
   } else {
     r.thickness = ThicknessKind::Bake;
   }
+}
+
+// LUCENT_materials_translucency: its parameters, and the material's own thickness.
+ResolvedTranslucency fromGltfTranslucency(const MaterialTranslucency& t, const Material& m, const Primitive* anyPrimitive) {
+  ResolvedTranslucency r;
+  r.power = t.power;
+  r.distortion = t.distortion;
+  r.ambient = t.ambient;
+  r.scale = t.scale;
+  r.tint = glm::dvec3(t.tint);
+  ownThickness(r, m, anyPrimitive);
+  return r;
 }
 
 ResolvedTranslucency fromSceneTranslucency(const Translucency& t, const Material& m, const Primitive* prim, const std::string& pointer) {
@@ -251,7 +247,7 @@ ResolvedScene resolveScene(const SceneDescription& scene, const Model& model) {
   for (size_t i = 0; i < model.materials.size(); ++i) {
     const Material& m = model.materials[i];
     ResolvedMaterial rm{m, std::nullopt};
-    if (m.translucency) rm.translucency = fromGltfTranslucency(*m.translucency);
+    if (m.translucency) rm.translucency = fromGltfTranslucency(*m.translucency, m, primitiveOf[i]);
     else if (m.volume) {
       rm.translucency = ResolvedTranslucency{};
       ownThickness(*rm.translucency, m, primitiveOf[i]);

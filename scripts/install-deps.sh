@@ -11,8 +11,12 @@ packages=(
   libembree-dev libtbb-dev
   libcpp-httplib-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  curl python3
+  curl python3 nodejs
 )
+
+# npm (for the glTF validator the tests run) comes with some builds of nodejs; Debian's own
+# nodejs needs the separate npm package.
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do

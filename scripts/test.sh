@@ -3,6 +3,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
+# The Khronos glTF validator, which the bake tests run on every GLB lucent writes.
+if [[ ! -d build/tools/node_modules/gltf-validator ]]; then
+  npm install --prefix build/tools --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10
+fi
 export LUCENT_VALIDATION=1
 export LUCENT_CACHE_DIR="$PWD/build/test-cache"
 ctest --test-dir build --output-on-failure --timeout 600 -j 2

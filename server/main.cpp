@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "error.h"
+#include "bake_command.h"
 #include "render_command.h"
 
 namespace {
@@ -15,7 +16,8 @@ const char* kUsage =
     "  render SCENE.json|MODEL.glb -o OUT   render an image\n"
     "  validate SCENE.json                  check a scene and its model\n"
     "  demo [-o OUT.png]                    render the built-in demo\n"
-    "  bake, serve                          not in this build yet\n"
+    "  bake MODEL -o OUT.glb|.png|.exr      bake the local thickness of its materials\n"
+    "  serve                                not in this build yet\n"
     "  --help, --version\n"
     "Run 'lucent <command> --help' for a command's options.\n";
 
@@ -32,7 +34,8 @@ int run(const std::vector<std::string>& args) {
   if (args[0] == "render") return lucent::renderCommand(rest);
   if (args[0] == "validate") return lucent::validateCommand(rest);
   if (args[0] == "demo") return lucent::demoCommand(rest);
-  if (args[0] == "bake" || args[0] == "serve") {
+  if (args[0] == "bake") return lucent::bakeCommand(rest);
+  if (args[0] == "serve") {
     std::cerr << "lucent: '" << args[0] << "' is not available in this build yet\n";
     return 1;
   }

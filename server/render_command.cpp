@@ -11,6 +11,7 @@
 #include "renderer.h"
 #include "resolved_scene.h"
 #include "scene_description.h"
+#include "thickness_bakes.h"
 
 namespace lucent {
 namespace {
@@ -70,6 +71,13 @@ void printStats(const RenderStats& s, double loadMs, double encodeMs) {
                "light-tile pairs after culling %u, translucency path %s, gpu scene %s\n",
                loadMs, s.uploadMs, s.gbufferMs, s.lightingMs, s.postMs, s.readbackMs, encodeMs, s.lights, s.tilesShaded,
                s.tilesTranslucent, s.lightTilePairs, s.translucencyPath ? "on" : "off", s.gpuSceneReused ? "reused" : "uploaded");
+}
+
+void printBakes(const BakedScene& b) {
+  std::fprintf(stderr, "lucent: debug: bake %.2f ms, %zu materials needed a bake", b.ms, b.needed);
+  for (const MaterialBake& m : b.bakes)
+    std::fprintf(stderr, "; '%s' %s %s", m.name.c_str(), bake::modeName(m.result.mode), m.cacheHit ? "from the cache" : "baked");
+  std::fprintf(stderr, "\n");
 }
 
 RendererOptions rendererOptions(const std::string& cacheDirFlag) {
@@ -144,12 +152,17 @@ int renderCommand(const std::vector<std::string>& argv) {
   const double loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   printWarnings(warnings);
 
+  ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
+  const BakedScene baked = bakes.apply(req.model, resolved);
   Renderer renderer(rendererOptions(args.cacheDir));
-  const RenderedImage image = renderer.render(req.model, resolved, *req.sceneFiles);
+  const RenderedImage image = renderer.render(baked.model, baked.scene, *req.sceneFiles);
   const auto encodeStart = std::chrono::steady_clock::now();
   writeImage(image, req.scene.output, args.output);
   const double encodeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - encodeStart).count();
-  if (args.verbose || std::getenv("LUCENT_DEBUG")) printStats(image.stats, loadMs, encodeMs);
+  if (args.verbose || std::getenv("LUCENT_DEBUG")) {
+    printStats(image.stats, loadMs, encodeMs);
+    printBakes(baked);
+  }
   if (renderer.vulkan().validationMessageCount() > 0) {
     for (const std::string& m : renderer.vulkan().validationMessages()) std::cerr << "lucent: vulkan validation: " << m << "\n";
     return 1;

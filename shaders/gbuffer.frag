@@ -32,14 +32,31 @@ layout(location = 3) out vec4 gb3;
 
 bool hasTexture(TextureSlot s) { return s.indexTexCoord.x >= 0; }
 
+// Screen derivatives of both UV sets, taken once at the top of main() in uniform control
+// flow. Derivatives of anything computed from the material table would be wrong: on
+// lavapipe a helper invocation reads zeros from storage buffers, so next to every triangle
+// edge the transformed UV of the neighbouring lane is 0 and the mip level explodes.
+vec4 uvDx, uvDy;
+vec3 positionDx, positionDy;
+
 vec2 slotUv(TextureSlot s) {
   vec3 uv = vec3(s.indexTexCoord.y == 0 ? inUv.xy : inUv.zw, 1.0);
   return vec2(dot(s.uvRow0.xyz, uv), dot(s.uvRow1.xyz, uv));
 }
 
+// KHR_texture_transform's linear part, applied to the derivatives of the raw UV.
+vec2 slotDerivative(TextureSlot s, vec4 d) {
+  vec2 raw = s.indexTexCoord.y == 0 ? d.xy : d.zw;
+  return vec2(dot(s.uvRow0.xy, raw), dot(s.uvRow1.xy, raw));
+}
+
+vec4 sampleSlot(sampler2D tex, TextureSlot s) {
+  return textureGrad(tex, slotUv(s), slotDerivative(s, uvDx), slotDerivative(s, uvDy));
+}
+
 // SLOT must be a constant: it indexes the sampler array.
 #define SAMPLE_SLOT(m, SLOT, fallback) \
-  (hasTexture(m.slots[SLOT]) ? texture(slotTextures[SLOT], slotUv(m.slots[SLOT])) : (fallback))
+  (hasTexture(m.slots[SLOT]) ? sampleSlot(slotTextures[SLOT], m.slots[SLOT]) : (fallback))
 
 vec3 safeNormalize(vec3 v) {
   float len = length(v);
@@ -51,16 +68,15 @@ vec3 safeNormalize(vec3 v) {
 vec3 shadingNormal(MaterialData m, vec3 n) {
   TextureSlot s = m.slots[SLOT_NORMAL];
   if (!hasTexture(s) || dot(n, n) == 0.0) return n;
-  vec3 tn = texture(slotTextures[SLOT_NORMAL], slotUv(s)).xyz * 2.0 - 1.0;
+  vec3 tn = sampleSlot(slotTextures[SLOT_NORMAL], s).xyz * 2.0 - 1.0;
   tn.xy *= m.pbr.z;
   vec3 t, b;
   if (draw.hasTangents != 0) {
     t = safeNormalize(inTangent.xyz - n * dot(n, inTangent.xyz));
     b = cross(n, t) * inTangent.w;
   } else {
-    vec2 uv = slotUv(s);
-    vec3 dp1 = dFdx(inPosition), dp2 = dFdy(inPosition);
-    vec2 duv1 = dFdx(uv), duv2 = dFdy(uv);
+    vec3 dp1 = positionDx, dp2 = positionDy;
+    vec2 duv1 = slotDerivative(s, uvDx), duv2 = slotDerivative(s, uvDy);
     vec3 dp2perp = cross(dp2, n), dp1perp = cross(n, dp1);
     t = dp2perp * duv1.x + dp1perp * duv2.x;
     b = dp2perp * duv1.y + dp1perp * duv2.y;
@@ -88,6 +104,10 @@ vec3 localThickness(MaterialData m) {
 }
 
 void main() {
+  uvDx = dFdx(inUv);
+  uvDy = dFdy(inUv);
+  positionDx = dFdx(inPosition);
+  positionDy = dFdy(inPosition);
   MaterialData m = materials[draw.material];
   vec4 baseColor = m.baseColorFactor * SAMPLE_SLOT(m, SLOT_BASE_COLOR, vec4(1.0)) * inColor;
   if (m.emissive.w >= 0.0 && baseColor.a < m.emissive.w) discard;

@@ -1,55 +1,11 @@
 // End to end: the real `lucent` binary, as a user or a thumbnail pipeline runs it.
-#include <sys/wait.h>
-
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-
-#include <gtest/gtest.h>
 #include <OpenImageIO/imageio.h>
+
+#include "cli_fixture.h"
 
 namespace {
 
-namespace fs = std::filesystem;
-
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result run(const std::string& args) {
-  Result r;
-  const std::string cmd = std::string(LUCENT_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, pipe)) r.output.append(buf, n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("lucent-e2e-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(path(name)) << text;
-    return path(name);
-  }
-  std::string asset(const std::string& rel) const { return std::string(LUCENT_ASSETS_DIR) + "/" + rel; }
-  // Files in the work directory other than the scene files the test wrote.
-  size_t images() const {
-    size_t n = 0;
-    for (const auto& e : fs::directory_iterator(dir_)) n += e.path().extension() != ".json";
-    return n;
-  }
-  fs::path dir_;
-};
+using namespace lucent::e2e;
 
 TEST_F(Cli, VersionAndHelp) {
   EXPECT_EQ(run("--version").status, 0);
@@ -131,15 +87,6 @@ TEST_F(Cli, MissingAndTruncatedFiles) {
   r = run("render " + path("cut.glb") + " -o " + path("o.png"));
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_FALSE(fs::exists(path("o.png")));
-}
-
-TEST_F(Cli, BakeSourceFailsClearlyUntilTheBakerLands) {
-  const std::string scene = write("bake.json", R"({"model": {"uri": ")" + asset("Box/Box.glb") + R"("},
-    "materials": [{"match": "*", "translucency": {}}], "output": {"width": 32, "height": 32}})");
-  const Result r = run("render " + scene + " -o " + path("o.png"));
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("/materials/0/translucency/thickness"), std::string::npos) << r.output;
-  EXPECT_EQ(images(), 0u);
 }
 
 TEST_F(Cli, Demo) {

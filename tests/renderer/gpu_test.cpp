@@ -14,12 +14,13 @@ Renderer& sharedRenderer() {
   return renderer;
 }
 
-RenderedImage GpuTest::render(const std::shared_ptr<const Model>& model, const std::string& sceneJson, ResolvedScene* resolvedOut) {
+RenderedImage GpuTest::render(const std::shared_ptr<const Model>& model, const std::string& sceneJson, ResolvedScene* resolvedOut,
+                              const FileResolver* files) {
   const SceneDescription scene = parseScene(sceneJson);
   const ResolvedScene resolved = resolveScene(scene, *model);
   if (resolvedOut) *resolvedOut = resolved;
-  DirectoryResolver files(assetsDir());
-  return sharedRenderer().render(model, resolved, files);
+  const DirectoryResolver assets(assetsDir());
+  return sharedRenderer().render(model, resolved, files ? *files : assets);
 }
 
 std::string assetsDir() { return LUCENT_ASSETS_DIR; }

@@ -22,8 +22,10 @@ class GpuTest : public ::testing::Test {
     }();
   }
 
-  // Renders `model` under the scene JSON (its model.uri is ignored).
-  RenderedImage render(const std::shared_ptr<const Model>& model, const std::string& sceneJson, ResolvedScene* resolvedOut = nullptr);
+  // Renders `model` under the scene JSON (its model.uri is ignored); the textures it names
+  // come from `files`, by default ../shared/assets.
+  RenderedImage render(const std::shared_ptr<const Model>& model, const std::string& sceneJson, ResolvedScene* resolvedOut = nullptr,
+                       const FileResolver* files = nullptr);
 
  private:
   uint32_t before_ = 0;

@@ -1,0 +1,13 @@
+#pragma once
+// The glTF parse shared by the loader and the writer (internal to the renderer library):
+// the GLB chunk table and the required extensions checked first, files read only through
+// `resolver`, images kept encoded.
+#include <tiny_gltf.h>
+
+#include "model.h"
+
+namespace lucent {
+
+tinygltf::Model parseGltf(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver);
+
+}  // namespace lucent

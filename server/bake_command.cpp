@@ -1,0 +1,238 @@
+#include "bake_command.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+
+#include <unistd.h>
+
+#include "cache_dir.h"
+#include "gltf_writer.h"
+#include "image_output.h"
+#include "thickness_bakes.h"
+
+namespace lucent {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kBakeHelp =
+    "usage: lucent bake MODEL.glb|MODEL.gltf -o OUT.glb|OUT.png|OUT.exr [options]\n"
+    "Bakes the local thickness (inverted-normal ambient occlusion, baking.md) of every material,\n"
+    "or of those named by --material. PNG/EXR: one map, or OUT-<material>.png per material.\n"
+    "GLB: the model with LUCENT_materials_translucency and the map or a _THICKNESS attribute.\n"
+    "  --material NAME      bake this material only (repeatable)\n"
+    "  --mode M             auto (default), texture or vertex\n"
+    "  --resolution N       map side, 16..8192 (default 512)\n"
+    "  --samples K          rays a point, 1..65536 (default 64)\n"
+    "  --max-distance D     model units (default: half the bounding-sphere radius)\n"
+    "  --falloff F          none (default) or linear\n"
+    "  --seed S             (default 0)   --dilate N   texels (default 4)\n"
+    "  --bit-depth 8|16     PNG depth (default 16); EXR is 32-bit float\n"
+    "  --cache-dir DIR      the bake cache's parent folder\n";
+
+struct BakeArgs {
+  std::string input, output, cacheDir;
+  std::vector<std::string> materials;
+  BakeSettings settings;
+  int bitDepth = 16;
+  bool help = false;
+};
+
+template <typename T>
+T parseNumber(const std::string& flag, const std::string& value, T lo, T hi) {
+  try {
+    size_t used = 0;
+    const double v = std::stod(value, &used);
+    if (used == value.size() && std::isfinite(v) && v >= lo && v <= hi && (std::is_floating_point_v<T> || v == std::floor(v)))
+      return static_cast<T>(v);
+  } catch (...) {
+  }
+  throw InputError(flag, "expects a number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" + value + "'");
+}
+
+BakeArgs parseBakeArgs(const std::vector<std::string>& args) {
+  BakeArgs r;
+  BakeSettings& s = r.settings;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw InputError(a, "needs a value");
+      return args[++i];
+    };
+    if (a == "-o" || a == "--output") r.output = value();
+    else if (a == "--material") r.materials.push_back(value());
+    else if (a == "--samples") s.samples = parseNumber<int>(a, value(), 1, 65536);
+    else if (a == "--resolution") s.resolution = parseNumber<int>(a, value(), 16, 8192);
+    else if (a == "--max-distance") s.maxDistance = parseNumber<double>(a, value(), 1e-30, 1e30);
+    else if (a == "--seed") s.seed = parseNumber<uint32_t>(a, value(), 0, 4294967295u);
+    else if (a == "--dilate") s.dilate = parseNumber<int>(a, value(), 0, 1024);
+    else if (a == "--bit-depth") {
+      r.bitDepth = parseNumber<int>(a, value(), 8, 16);
+      if (r.bitDepth != 8 && r.bitDepth != 16) throw InputError(a, "expects 8 or 16");
+    } else if (a == "--mode") {
+      const std::string& m = value();
+      if (m == "auto") s.mode = BakeSettings::Mode::Auto;
+      else if (m == "texture") s.mode = BakeSettings::Mode::Texture;
+      else if (m == "vertex") s.mode = BakeSettings::Mode::Vertex;
+      else throw InputError(a, "expects auto, texture or vertex, got '" + m + "'");
+    } else if (a == "--falloff") {
+      const std::string& f = value();
+      if (f != "none" && f != "linear") throw InputError(a, "expects none or linear, got '" + f + "'");
+      s.falloff = f == "linear" ? BakeSettings::Falloff::Linear : BakeSettings::Falloff::None;
+    } else if (a == "--cache-dir") r.cacheDir = value();
+    else if (a == "-h" || a == "--help") r.help = true;
+    else if (!a.empty() && a[0] == '-') throw InputError(a, "unknown option");
+    else if (r.input.empty()) r.input = a;
+    else throw InputError(a, "unexpected argument (one model is allowed)");
+  }
+  return r;
+}
+
+enum class OutputKind { Glb, Png, Exr };
+
+OutputKind outputKind(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".glb") return OutputKind::Glb;
+  if (ext == ".png") return OutputKind::Png;
+  if (ext == ".exr") return OutputKind::Exr;
+  throw InputError("-o", "the output must end in .glb, .png or .exr, got '" + path + "'");
+}
+
+// The materials to bake: those named, or every drawn one.
+std::vector<int> selectMaterials(const Model& model, const std::vector<std::string>& names, const std::string& modelName) {
+  std::vector<bool> drawn(model.materials.size(), false);
+  for (const Primitive& p : model.primitives) drawn[p.material] = drawn[p.material] || p.indexCount >= 3;
+  std::vector<int> out;
+  if (names.empty()) {
+    for (size_t i = 0; i < drawn.size(); ++i)
+      if (drawn[i]) out.push_back(static_cast<int>(i));
+    if (out.empty()) throw InputError(modelName, "the model has no triangles: nothing to bake");
+    return out;
+  }
+  for (const std::string& name : names) {
+    size_t i = 0;
+    while (i < model.materials.size() && model.materials[i].name != name) ++i;
+    if (i == model.materials.size()) throw InputError("--material", "the model has no material named '" + name + "'");
+    if (!drawn[i]) throw InputError("--material", "material '" + name + "' draws no triangles: nothing to bake");
+    out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+// A terminal gets a bar on stderr; a pipe or file gets nothing but the summary.
+class ProgressBar {
+ public:
+  explicit ProgressBar(std::string label) : label_(std::move(label)), enabled_(::isatty(STDERR_FILENO)) {}
+  ~ProgressBar() {
+    if (enabled_ && shown_ >= 0) std::fprintf(stderr, "\r\033[K");
+  }
+  void operator()(double fraction) {
+    if (!enabled_) return;
+    std::lock_guard lock(mutex_);
+    const int percent = static_cast<int>(fraction * 100);
+    if (percent == shown_) return;
+    shown_ = percent;
+    const int width = 30, filled = percent * width / 100;
+    std::fprintf(stderr, "\rbaking %s [%.*s%*s] %3d%%", label_.c_str(), filled, "##############################", width - filled, "", percent);
+    std::fflush(stderr);
+  }
+
+ private:
+  std::string label_;
+  bool enabled_;
+  int shown_ = -1;
+  std::mutex mutex_;
+};
+
+std::string fileSafe(const std::string& name, int index) {
+  std::string out;
+  for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+  return out.empty() ? "material" + std::to_string(index) : out;
+}
+
+std::string mapPath(const std::string& output, const std::string& material, int index, bool several) {
+  if (!several) return output;
+  const fs::path p(output);
+  return (p.parent_path() / (p.stem().string() + "-" + fileSafe(material, index) + p.extension().string())).string();
+}
+
+}  // namespace
+
+int bakeCommand(const std::vector<std::string>& argv) {
+  const BakeArgs args = parseBakeArgs(argv);
+  if (args.help) {
+    std::cout << kBakeHelp;
+    return 0;
+  }
+  if (args.input.empty()) throw InputError("bake", std::string("needs a model file\n") + kBakeHelp);
+  if (args.output.empty()) throw InputError("bake", "needs -o OUT.glb|OUT.png|OUT.exr");
+  const OutputKind kind = outputKind(args.output);
+  try {
+    bake::checkSettings(bakeSettingsOf(args.settings));
+  } catch (const bake::BakeError& e) {
+    throw InputError("--" + e.field, e.what());
+  }
+  if (kind != OutputKind::Glb && args.settings.mode == BakeSettings::Mode::Vertex)
+    throw InputError("--mode", "vertex values cannot be written as an image; write a .glb");
+
+  Warnings warnings;
+  const std::vector<uint8_t> bytes = readFile(args.input);
+  const DirectoryResolver files(fs::path(args.input).parent_path().string());
+  const std::shared_ptr<const Model> model = loadModel(bytes, args.input, files, warnings);
+  const std::vector<int> materials = selectMaterials(*model, args.materials, args.input);
+
+  ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
+  std::vector<MaterialBake> results;
+  uint64_t rays = 0;
+  double seconds = 0;
+  for (int m : materials) {
+    ProgressBar bar("'" + model->materials[m].name + "'");
+    try {
+      results.push_back(bakes.bakeMaterial(model, m, args.settings, std::ref(bar)));
+    } catch (const bake::BakeError& e) {
+      throw InputError(args.input, "cannot bake material '" + model->materials[m].name + "': " + e.what());
+    }
+    if (!results.back().cacheHit) {
+      rays += results.back().result.rays;
+      seconds += results.back().result.seconds;
+    }
+  }
+
+  std::string written;
+  if (kind == OutputKind::Glb) {
+    std::vector<ThicknessAttachment> attachments;
+    for (const MaterialBake& b : results) attachments.push_back({b.material, b.result.resolution, b.result.map, b.result.vertexValues});
+    const std::vector<uint8_t> glb = glbWithThickness(bytes, args.input, files, *model, attachments, warnings);
+    writeFileAtomically(args.output, glb);
+    written = args.output;
+  } else {
+    for (const MaterialBake& b : results) {
+      if (b.result.mode != bake::Mode::Texture)
+        throw InputError(args.input, "material '" + b.name + "' was baked per vertex (" + b.result.reason +
+                                         "): write a .glb to keep its values");
+    }
+    for (const MaterialBake& b : results) {
+      const std::string path = mapPath(args.output, b.name, b.material, results.size() > 1);
+      writeMap(b.result.map, b.result.resolution, kind == OutputKind::Exr ? ImageFormat::Exr : ImageFormat::Png,
+               kind == OutputKind::Exr ? 32 : args.bitDepth, path);
+      written += (written.empty() ? "" : ", ") + path;
+    }
+  }
+  for (const std::string& line : warnings.lines) std::cerr << "lucent: warning: " << line << "\n";
+
+  std::string modes;
+  for (const MaterialBake& b : results) {
+    modes += (modes.empty() ? "" : "; ") + ("'" + b.name + "' " + bake::modeName(b.result.mode));
+    if (b.result.mode == bake::Mode::Texture) modes += " " + std::to_string(b.result.resolution) + "x" + std::to_string(b.result.resolution);
+    if (!b.result.reason.empty()) modes += " (" + b.result.reason + ")";
+    if (b.cacheHit) modes += " [cached]";
+  }
+  std::printf("lucent bake: %llu rays in %.2f s (%.1f Mrays/s); %s; wrote %s\n", static_cast<unsigned long long>(rays), seconds,
+              seconds > 0 ? rays / seconds * 1e-6 : 0.0, modes.c_str(), written.c_str());
+  return 0;
+}
+
+}  // namespace lucent

@@ -1,0 +1,181 @@
+#include "thickness_bakes.h"
+
+#include "image_output.h"
+
+namespace lucent {
+namespace {
+
+constexpr size_t kKeptModels = 4;
+
+template <typename List, typename Match>
+auto* findAndRaise(List& list, Match&& match) {
+  for (auto it = list.begin(); it != list.end(); ++it) {
+    if (match(*it)) {
+      list.splice(list.begin(), list, it);
+      return &list.front();
+    }
+  }
+  return static_cast<typename List::value_type*>(nullptr);
+}
+
+template <typename List>
+void trim(List& list) {
+  while (list.size() > kKeptModels) list.pop_back();
+}
+
+std::vector<bool> drawnMaterials(const Model& model) {
+  std::vector<bool> drawn(model.materials.size(), false);
+  for (const Primitive& p : model.primitives) drawn[p.material] = true;
+  return drawn;
+}
+
+// The baked map as a texture of the model copy: 8-bit linear PNG, repeat, trilinear.
+TextureRef attachTexture(Model& model, const MaterialBake& b) {
+  ModelImage image;
+  image.name = "baked thickness of material '" + b.name + "'";
+  image.encoded = encodeMap(b.result.map, b.result.resolution, ImageFormat::Png, 8);
+  model.images.push_back(std::move(image));
+  model.textures.push_back({static_cast<int>(model.images.size()) - 1, SamplerState{}});
+  return TextureRef{static_cast<int>(model.textures.size()) - 1, 0};
+}
+
+void attachVertexValues(Model& model, const MaterialBake& b) {
+  for (Primitive& p : model.primitives) {
+    if (p.material != b.material) continue;
+    p.hasThickness = true;
+    for (uint32_t i = p.firstIndex; i < p.firstIndex + p.indexCount; ++i) {
+      const uint32_t v = model.indices[i];
+      model.vertices[v].thickness = glm::vec3(b.result.vertexValues[v]);
+    }
+  }
+}
+
+}  // namespace
+
+bake::Mesh bakeMeshOf(const Model& model) {
+  bake::Mesh mesh;
+  mesh.positions.reserve(model.vertices.size());
+  mesh.normals.reserve(model.vertices.size());
+  mesh.uvs.reserve(model.vertices.size());
+  for (const Vertex& v : model.vertices) {
+    mesh.positions.push_back(v.position);
+    mesh.normals.push_back(v.normal);
+    mesh.uvs.push_back(v.uv0);
+  }
+  mesh.indices = model.indices;
+  for (const Primitive& p : model.primitives) mesh.primitives.push_back({p.firstIndex, p.indexCount, p.material, p.hasUv0});
+  return mesh;
+}
+
+bake::Settings bakeSettingsOf(const BakeSettings& s) {
+  bake::Settings b;
+  b.mode = s.mode == BakeSettings::Mode::Texture ? bake::Mode::Texture : s.mode == BakeSettings::Mode::Vertex ? bake::Mode::Vertex : bake::Mode::Auto;
+  b.resolution = s.resolution;
+  b.samples = s.samples;
+  b.maxDistance = s.maxDistance;
+  b.falloff = s.falloff == BakeSettings::Falloff::Linear ? bake::Falloff::Linear : bake::Falloff::None;
+  b.seed = s.seed;
+  b.dilate = s.dilate;
+  return b;
+}
+
+ThicknessBakes::Geometry& ThicknessBakes::geometry(const std::shared_ptr<const Model>& model) {
+  if (auto* g = findAndRaise(geometries_, [&](const Geometry& g) { return g.model == model; })) return *g;
+  Geometry g;
+  g.model = model;
+  g.mesh = bakeMeshOf(*model);
+  g.hash = bake::geometryHash(g.mesh);
+  geometries_.push_front(std::move(g));
+  trim(geometries_);
+  return geometries_.front();
+}
+
+MaterialBake ThicknessBakes::bakeMaterial(const std::shared_ptr<const Model>& model, int material, const BakeSettings& settings,
+                                          const std::function<void(double)>& progress) {
+  std::lock_guard lock(mutex_);
+  return bakeLocked(model, material, settings, progress);
+}
+
+MaterialBake ThicknessBakes::bakeLocked(const std::shared_ptr<const Model>& model, int material, const BakeSettings& settings,
+                                        const std::function<void(double)>& progress) {
+  Geometry& g = geometry(model);
+  const bake::Settings s = bakeSettingsOf(settings);
+  MaterialBake b;
+  b.material = material;
+  b.name = model->materials[material].name;
+  const std::string key = bake::cacheKey(g.hash, material, s);
+  if (cache_) {
+    if (auto hit = cache_->load(key)) {
+      b.result = std::move(*hit);
+      b.cacheHit = true;
+      return b;
+    }
+  }
+  if (!g.occluders) g.occluders = std::make_unique<bake::OccluderScene>(g.mesh);
+  b.result = bake::bakeMaterial(g.mesh, *g.occluders, material, s, progress);
+  if (cache_) cache_->store(key, b.result);
+  return b;
+}
+
+ThicknessBakes::Derived ThicknessBakes::makeDerived(const std::shared_ptr<const Model>& model, const std::string& keys,
+                                                    const std::vector<MaterialBake>& bakes) {
+  auto copy = std::make_shared<Model>(*model);
+  Derived d{model, nullptr, keys, {}};
+  for (const MaterialBake& b : bakes) {
+    if (b.result.mode == bake::Mode::Texture) d.textureOf[b.material] = attachTexture(*copy, b);
+    else attachVertexValues(*copy, b);
+  }
+  d.model = std::move(copy);
+  return d;
+}
+
+BakedScene ThicknessBakes::apply(const std::shared_ptr<const Model>& model, ResolvedScene scene) {
+  const auto start = std::chrono::steady_clock::now();
+  BakedScene out;
+  out.model = model;
+  const std::vector<bool> drawn = drawnMaterials(*model);
+  std::vector<int> needed;
+  for (size_t i = 0; i < scene.materials.size(); ++i) {
+    const auto& t = scene.materials[i].translucency;
+    if (t && t->thickness == ThicknessKind::Bake && drawn[i]) needed.push_back(static_cast<int>(i));
+  }
+  out.needed = needed.size();
+  if (needed.empty()) {
+    out.scene = std::move(scene);
+    return out;
+  }
+
+  std::lock_guard lock(mutex_);
+  std::string keys;
+  for (int i : needed)
+    keys += bake::cacheKey(geometry(model).hash, i, bakeSettingsOf(scene.materials[i].translucency->bake)) + ";";
+  Derived* d = findAndRaise(derived_, [&](const Derived& d) { return d.source == model && d.keys == keys; });
+  out.reused = d != nullptr;
+  if (!d) {
+    for (int i : needed) {
+      const ResolvedTranslucency& t = *scene.materials[i].translucency;
+      try {
+        out.bakes.push_back(bakeLocked(model, i, t.bake, {}));
+      } catch (const bake::BakeError& e) {
+        throw InputError(t.pointer.empty() ? "/materials" : t.pointer + "/bake/" + e.field,
+                         "cannot bake material '" + model->materials[i].name + "': " + e.what(), InputErrorKind::Unrenderable);
+      }
+    }
+    derived_.push_front(makeDerived(model, keys, out.bakes));
+    trim(derived_);
+    d = &derived_.front();
+  }
+  for (int i : needed) {
+    ResolvedTranslucency& t = *scene.materials[i].translucency;
+    const auto texture = d->textureOf.find(i);
+    t.thickness = texture != d->textureOf.end() ? ThicknessKind::Texture : ThicknessKind::Vertex;
+    if (texture != d->textureOf.end()) t.texture = texture->second;
+    t.sceneTextureUri.clear();
+  }
+  out.model = d->model;
+  out.scene = std::move(scene);
+  out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace lucent

@@ -1,0 +1,79 @@
+#pragma once
+// ThicknessBakes: the step between a ResolvedScene and the renderer (architecture.md's
+// "thickness" arrow). Every drawn translucent material whose thickness is a bake gets its
+// map or vertex values from the bake cache, or from the baker on a miss, and nothing else
+// is baked: a scene with no such material returns its model untouched. The results are
+// attached to a copy of the model (an extra texture, or _THICKNESS values), which is kept
+// in memory so that the renderer's GPU scene for it is reused by the next render.
+#include <chrono>
+#include <functional>
+#include <list>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bake_cache.h"
+#include "bake_mesh.h"
+#include "model.h"
+#include "resolved_scene.h"
+
+namespace lucent {
+
+// The bake mesh of a model: its world-space triangles, normals and TEXCOORD_0.
+bake::Mesh bakeMeshOf(const Model& model);
+bake::Settings bakeSettingsOf(const BakeSettings& s);
+
+struct MaterialBake {
+  int material = 0;
+  std::string name;
+  bake::BakeResult result;
+  bool cacheHit = false;
+};
+
+struct BakedScene {
+  std::shared_ptr<const Model> model;  // the input, or a copy carrying the baked thickness
+  ResolvedScene scene;                 // every Bake thickness replaced by Texture or Vertex
+  std::vector<MaterialBake> bakes;     // the bakes run or read from the disk cache
+  size_t needed = 0;                   // materials that needed a bake (0: nothing was done)
+  bool reused = false;                 // the model copy of an earlier render carried them all
+  double ms = 0;
+};
+
+class ThicknessBakes {
+ public:
+  // `cache` may be null (nothing persists between processes).
+  explicit ThicknessBakes(std::shared_ptr<bake::BakeCache> cache) : cache_(std::move(cache)) {}
+
+  BakedScene apply(const std::shared_ptr<const Model>& model, ResolvedScene scene);
+
+  // One material's bake through the cache (the `lucent bake` command uses it directly).
+  MaterialBake bakeMaterial(const std::shared_ptr<const Model>& model, int material, const BakeSettings& settings,
+                            const std::function<void(double)>& progress = {});
+
+ private:
+  struct Geometry {  // what a model's bakes share: its mesh, hash and Embree scene
+    std::shared_ptr<const Model> model;
+    bake::Mesh mesh;
+    std::string hash;
+    std::unique_ptr<bake::OccluderScene> occluders;  // built on the first cache miss
+  };
+  struct Derived {  // a model copy carrying bakes
+    std::shared_ptr<const Model> source, model;
+    std::string keys;
+    std::map<int, TextureRef> textureOf;  // texture-mode materials; the others use _THICKNESS
+  };
+  Geometry& geometry(const std::shared_ptr<const Model>& model);
+  MaterialBake bakeLocked(const std::shared_ptr<const Model>& model, int material, const BakeSettings& settings,
+                          const std::function<void(double)>& progress);
+  Derived makeDerived(const std::shared_ptr<const Model>& model, const std::string& keys, const std::vector<MaterialBake>& bakes);
+
+  std::shared_ptr<bake::BakeCache> cache_;
+  std::mutex mutex_;
+  std::list<Geometry> geometries_;  // most recent first, a few models
+  std::list<Derived> derived_;  // most recent first
+};
+
+}  // namespace lucent

@@ -1,0 +1,163 @@
+// `lucent bake` and the bake step of `lucent render`, through the real binary.
+#include <OpenImageIO/imageio.h>
+
+#include "cli_fixture.h"
+
+namespace {
+
+using namespace lucent::e2e;
+
+std::string bytesOf(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+class Bake : public Cli {
+ protected:
+  std::string cache() const { return " --cache-dir " + path("cache"); }
+  std::string bunnyScene(const std::string& thickness) const {
+    return write("scene.json", R"({"model": {"uri": ")" + asset("StanfordBunny-5k/bunny.glb") + R"("},
+      "materials": [{"match": "*", "translucency": {"scale": 2)" + thickness + R"(}}], "output": {"width": 64, "height": 64}})");
+  }
+  // The Khronos glTF validator (npm gltf-validator, installed by scripts/install-deps.sh).
+  static Result validate(const std::string& file) {
+    return shell("LUCENT_GLTF_VALIDATOR=" LUCENT_GLTF_VALIDATOR " node " LUCENT_SOURCE_DIR "/tests/e2e/validate_gltf.js " + file);
+  }
+};
+
+TEST_F(Bake, RenderBakesOnlyWhatNeedsItAndOnlyOnce) {
+  const std::string scene = bunnyScene(R"(, "thickness": {"bake": {"samples": 16, "resolution": 128}})");
+  Result r = run("render " + scene + " -o " + path("a.png") + " -v" + cache());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "'base' texture baked")) << r.output;
+  r = run("render " + scene + " -o " + path("b.png") + " -v" + cache());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "'base' texture from the cache")) << r.output;
+  EXPECT_EQ(bytesOf(path("a.png")), bytesOf(path("b.png")));
+
+  r = run("render " + bunnyScene(R"(, "thickness": {"value": 0.5})") + " -o " + path("c.png") + " -v" + cache());
+  EXPECT_TRUE(contains(r.output, "0 materials needed a bake")) << r.output;
+  r = run("render " + asset("Box/Box.glb") + " -o " + path("d.png") + " -v" + cache());  // nothing translucent
+  EXPECT_TRUE(contains(r.output, "0 materials needed a bake")) << r.output;
+}
+
+TEST_F(Bake, ACorruptCacheEntryIsRebaked) {
+  const std::string scene = bunnyScene(R"(, "thickness": {"bake": {"samples": 8, "resolution": 64}})");
+  ASSERT_EQ(run("render " + scene + " -o " + path("a.png") + cache()).status, 0);
+  size_t corrupted = 0;
+  for (const auto& e : fs::recursive_directory_iterator(path("cache") + "/bake")) {
+    std::fstream f(e.path(), std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(100);
+    f.put('\x55');
+    ++corrupted;
+  }
+  ASSERT_EQ(corrupted, 1u);
+  const Result r = run("render " + scene + " -o " + path("b.png") + " -v" + cache());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "'base' texture baked")) << r.output;
+  EXPECT_EQ(bytesOf(path("a.png")), bytesOf(path("b.png")));
+}
+
+TEST_F(Bake, MapsAsPngAndExrWithASummary) {
+  Result r = run("bake " + asset("StanfordBunny-5k/bunny.glb") + " -o " + path("t.png") + " --samples 8 --resolution 64" + cache());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "rays in")) << r.output;
+  EXPECT_TRUE(contains(r.output, "Mrays/s")) << r.output;
+  EXPECT_TRUE(contains(r.output, "'base' texture 64x64")) << r.output;
+  auto in = OIIO::ImageInput::open(path("t.png"));
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().nchannels, 1);
+  EXPECT_EQ(in->spec().width, 64);
+  EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT16);
+  r = run("bake " + asset("StanfordBunny-5k/bunny.glb") + " -o " + path("t.exr") + " --samples 8 --resolution 64" + cache());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "[cached]")) << "the same bake: " << r.output;
+  EXPECT_TRUE(fs::exists(path("t.exr")));
+}
+
+TEST_F(Bake, SeveralMaterialsGiveOneMapEachOrAGlb) {
+  // The milk truck: two materials with mirrored UVs (vertex mode in auto), two with clean ones.
+  const std::string truck = asset("CesiumMilkTruck/CesiumMilkTruck.glb");
+  Result r = run("bake " + truck + " -o " + path("truck.png") + " --samples 4 --resolution 32" + cache());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "baked per vertex")) << r.output;
+  EXPECT_EQ(images(), 0u);
+  r = run("bake " + truck + " -o " + path("truck.png") + " --samples 4 --resolution 32 --material glass --material window_trim" + cache());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(path("truck-glass.png")));
+  EXPECT_TRUE(fs::exists(path("truck-window_trim.png")));
+  r = run("bake " + truck + " -o " + path("truck.glb") + " --samples 4 --resolution 32" + cache());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "'wheels' vertex (UVs overlap")) << r.output;
+  const Result v = validate(path("truck.glb"));
+  EXPECT_EQ(v.status, 0) << v.output;
+}
+
+TEST_F(Bake, TheBakedGlbRendersWithoutBaking) {
+  const std::string bunny = asset("StanfordBunny-5k/bunny.glb");
+  for (const char* mode : {"texture", "vertex"}) {
+    const std::string out = path(std::string("baked-") + mode + ".glb");
+    Result r = run("bake " + bunny + " -o " + out + " --samples 8 --resolution 64 --mode " + mode + cache());
+    ASSERT_EQ(r.status, 0) << r.output;
+    const Result v = validate(out);
+    EXPECT_EQ(v.status, 0) << v.output;
+    r = run("render " + out + " -o " + path(std::string("r-") + mode + ".png") + " -v" + cache());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "translucency path on")) << r.output;
+    EXPECT_TRUE(contains(r.output, "0 materials needed a bake")) << r.output;
+  }
+}
+
+TEST_F(Bake, BadInputExitsTwoNamingItAndWritesNothing) {
+  const std::string bunny = asset("StanfordBunny-5k/bunny.glb");
+  const struct {
+    std::string args, named;
+  } cases[] = {
+      {bunny + " -o " + path("x.png") + " --material nosuch", "nosuch"},
+      {bunny + " -o " + path("x.png") + " --samples 0", "--samples"},
+      {bunny + " -o " + path("x.png") + " --resolution 9000", "--resolution"},
+      {bunny + " -o " + path("x.png") + " --mode sideways", "--mode"},
+      {bunny + " -o " + path("x.png") + " --mode vertex", "--mode"},
+      {bunny + " -o " + path("x.tiff"), "-o"},
+      {path("missing.glb") + " -o " + path("x.png"), "missing.glb"},
+      {asset("Box/glTF-Draco/Box.gltf") + " -o " + path("x.glb"), "KHR_draco_mesh_compression"},
+      {write("points.gltf", R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 36,
+         "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
+         "bufferViews": [{"buffer": 0, "byteLength": 36}],
+         "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}],
+         "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": 0}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})") +
+           " -o " + path("x.png"),
+       "no triangles"},
+  };
+  for (const auto& c : cases) {
+    const Result r = run("bake " + c.args + cache());
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, c.named)) << c.args << "\n" << r.output;
+    EXPECT_FALSE(contains(r.output, "failure")) << r.output;
+  }
+  EXPECT_EQ(images(), 1u) << "only points.gltf";
+}
+
+TEST_F(Bake, EveryModelInTheSharedAssetsBakesOrIsRefusedClearly) {
+  size_t baked = 0;
+  for (const auto& e : fs::recursive_directory_iterator(LUCENT_ASSETS_DIR)) {
+    const std::string ext = e.path().extension().string();
+    if (ext != ".glb" && ext != ".gltf") continue;
+    const std::string out = path("out.glb");
+    const Result r = run("bake " + e.path().string() + " -o " + out + " --samples 2 --resolution 32" + cache());
+    if (r.status == 2) {
+      EXPECT_TRUE(contains(r.output, "requires") || contains(r.output, "no triangles")) << e.path() << "\n" << r.output;
+      continue;
+    }
+    ASSERT_EQ(r.status, 0) << e.path() << "\n" << r.output;
+    ++baked;
+    const Result v = validate(out);
+    EXPECT_EQ(v.status, 0) << e.path() << "\n" << v.output;
+    fs::remove(out);
+  }
+  EXPECT_GE(baked, 15u);
+}
+
+}  // namespace

@@ -1,0 +1,57 @@
+#pragma once
+// The real `lucent` binary, run as a user or a thumbnail pipeline runs it, in a fresh
+// work directory per test.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+namespace lucent::e2e {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+inline Result shell(const std::string& command) {
+  Result r;
+  const std::string cmd = command + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, pipe)) r.output.append(buf, n);
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+inline Result run(const std::string& args) { return shell(std::string(LUCENT_BINARY) + " " + args); }
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("lucent-e2e-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(path(name)) << text;
+    return path(name);
+  }
+  static std::string asset(const std::string& rel) { return std::string(LUCENT_ASSETS_DIR) + "/" + rel; }
+  // Files in the work directory other than the scene files the test wrote.
+  size_t images() const {
+    size_t n = 0;
+    for (const auto& e : fs::directory_iterator(dir_)) n += e.path().extension() != ".json" && e.path().filename() != "cache";
+    return n;
+  }
+  fs::path dir_;
+};
+
+}  // namespace lucent::e2e

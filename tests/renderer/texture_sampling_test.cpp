@@ -1,0 +1,57 @@
+// Texture filtering at minification: the mip level must follow the UV footprint of the
+// pixel everywhere, also next to triangle edges. (On lavapipe a helper invocation reads
+// zeros from storage buffers, so a UV computed from the material table had garbage
+// derivatives there and picked mip levels that average the whole map.)
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "gpu_test.h"
+#include "image_output.h"
+#include "procedural_mesh.h"
+
+namespace lucent::test {
+namespace {
+
+constexpr int kMap = 256, kStripe = 16;  // 16-texel stripes in u: every mip from level 5 on is grey
+
+float stripe(double u) { return (static_cast<int>(std::floor(u * kMap)) / kStripe) % 2 == 0 ? 1.0f : 0.0f; }
+
+TEST_F(GpuTest, ThicknessMapKeepsItsStripesNextToTriangleEdges) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("lucent-texture-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::vector<float> map(kMap * kMap);
+  for (int y = 0; y < kMap; ++y)
+    for (int x = 0; x < kMap; ++x) map[y * kMap + x] = stripe((x + 0.5) / kMap);
+  writeMap(map, kMap, ImageFormat::Png, 8, (dir / "stripes.png").string());
+
+  // Sphere UVs: u = phi / 2pi with n = (sin t sin phi, cos t, sin t cos phi). Seen from +z at
+  // 128 px, the centre has about one texel a pixel: the stripes are resolved there.
+  auto model = sphereModel({0, 0, 0}, 1.0, 64);
+  const DirectoryResolver files(dir.string());
+  const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 4], "target": [0, 0, 0], "yfov": 30},
+    "materials": [{"match": "*", "translucency": {"thickness": {"texture": "stripes.png"}}}],
+    "output": {"width": 128, "height": 128, "format": "exr", "antialias": "none", "aovs": ["position", "thickness"]}})",
+                                   nullptr, &files);
+  fs::remove_all(dir);
+  const std::vector<float>* position = nullptr;
+  const std::vector<float>* thickness = nullptr;
+  for (const auto& [aov, data] : img.aovs) (aov == Aov::Position ? position : thickness) = &data;
+  size_t checked = 0, wrong = 0;
+  for (size_t p = 0; p < size_t(img.width) * img.height; ++p) {
+    const glm::dvec3 pos((*position)[p * 4], (*position)[p * 4 + 1], (*position)[p * 4 + 2]);
+    if (img.rgba[p * 4 + 3] != 1.0f || std::abs(pos.x) > 0.5 || std::abs(pos.y) > 0.5) continue;
+    const double phi = std::atan2(pos.x, pos.z), u = (phi < 0 ? phi + 2 * M_PI : phi) / (2 * M_PI);
+    const double texel = u * kMap, intoStripe = std::fmod(texel, kStripe);
+    if (intoStripe < 4 || intoStripe > kStripe - 4) continue;  // near a stripe's edge, filtering blends
+    ++checked;
+    if (std::abs((*thickness)[p * 4] - stripe(u)) > 0.1) ++wrong;
+  }
+  EXPECT_GT(checked, 1000u);
+  EXPECT_EQ(wrong, 0u) << "of " << checked << " pixels inside a stripe";
+}
+
+}  // namespace
+}  // namespace lucent::test
