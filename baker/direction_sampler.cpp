@@ -27,14 +27,31 @@ uint32_t laineKarras(uint32_t x, uint32_t seed) {
 
 uint32_t owenScramble(uint32_t x, uint32_t seed) { return reverseBits(laineKarras(reverseBits(x), seed)); }
 
-// The first two Sobol dimensions: van der Corput, and the sequence of direction numbers
-// v_k = v_{k-1} ^ (v_{k-1} >> 1).
+// The first two Sobol dimensions: van der Corput, and the XOR of the direction numbers
+// v_k = v_{k-1} ^ (v_{k-1} >> 1), v_0 = 2^31, over the set bits k of the index. The second
+// is read a byte of the index at a time from tables: the shuffled index has all 32 bits
+// in play, and a loop over them costs more than the ray.
+struct Sobol1Tables {
+  uint32_t byte[4][256];
+  Sobol1Tables() {
+    uint32_t v[32];
+    v[0] = 1u << 31;
+    for (int k = 1; k < 32; ++k) v[k] = v[k - 1] ^ (v[k - 1] >> 1);
+    for (int b = 0; b < 4; ++b) {
+      for (int x = 0; x < 256; ++x) {
+        uint32_t r = 0;
+        for (int bit = 0; bit < 8; ++bit)
+          if (x & (1 << bit)) r ^= v[8 * b + bit];
+        byte[b][x] = r;
+      }
+    }
+  }
+};
+const Sobol1Tables kSobol1;
+
 uint32_t sobol0(uint32_t i) { return reverseBits(i); }
 uint32_t sobol1(uint32_t i) {
-  uint32_t v = 1u << 31, r = 0;
-  for (; i; i >>= 1, v ^= v >> 1)
-    if (i & 1) r ^= v;
-  return r;
+  return kSobol1.byte[0][i & 255] ^ kSobol1.byte[1][(i >> 8) & 255] ^ kSobol1.byte[2][(i >> 16) & 255] ^ kSobol1.byte[3][i >> 24];
 }
 
 float unitFloat(uint32_t x) { return static_cast<float>(x >> 8) * 0x1p-24f; }  // [0,1), exactly representable
@@ -51,16 +68,16 @@ uint32_t hash32(uint32_t x) {
 }
 
 DirectionSampler::DirectionSampler(Sampling sampling, uint32_t pointKey, uint32_t seed)
-    : sampling_(sampling), seed_(hashCombine(pointKey, seed)) {}
+    : sampling_(sampling), seed_(hashCombine(pointKey, seed)), dimensionSeed_{hash32(seed_ ^ 0xa511e9b3u), hash32(seed_ ^ 0x63d83595u)} {}
 
 glm::vec2 DirectionSampler::sample(uint32_t i) const {
   if (sampling_ == Sampling::Independent) {
     return {unitFloat(hashCombine(seed_, 2 * i)), unitFloat(hashCombine(seed_, 2 * i + 1))};
   }
-  // Burley 2020: shuffle the index by an Owen scramble, then scramble each dimension.
-  const uint32_t index = owenScramble(i, seed_);
-  return {unitFloat(owenScramble(sobol0(index), hash32(seed_ ^ 0xa511e9b3u))),
-          unitFloat(owenScramble(sobol1(index), hash32(seed_ ^ 0x63d83595u)))};
+  // Each dimension Owen-scrambled on its own (Burley 2020). The first 2^m points stay a
+  // (0,m,2)-net; with only two dimensions, there is nothing to decorrelate by shuffling
+  // the index as well.
+  return {unitFloat(owenScramble(sobol0(i), dimensionSeed_[0])), unitFloat(owenScramble(sobol1(i), dimensionSeed_[1]))};
 }
 
 glm::vec3 cosineHemisphere(glm::vec2 u) {

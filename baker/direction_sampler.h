@@ -1,9 +1,9 @@
 #pragma once
 // Ray directions for the thickness estimator (baking.md): cosine-weighted about the
 // inverted normal. The K directions of one surface point are the first K points of a 2D
-// Sobol sequence, Owen-scrambled with a seed hashed from (point key, bake seed): a
-// stratified (0,2)-net for each point, decorrelated between neighbours, and a function of
-// the key alone, so the result is the same whatever thread bakes the point.
+// Sobol sequence, Owen-scrambled with seeds hashed from (point key, bake seed): stratified
+// for each point (a (0,m,2)-net when K = 2^m), independent between neighbours, and a
+// function of the key alone, so the result is the same whatever thread bakes the point.
 #include <cstdint>
 
 #include <glm/glm.hpp>
@@ -25,6 +25,7 @@ class DirectionSampler {
  private:
   Sampling sampling_;
   uint32_t seed_;
+  uint32_t dimensionSeed_[2];
 };
 
 // Malley's method: the concentric disk mapping lifted to the hemisphere about +z, so

@@ -5,6 +5,8 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
+#include <cstring>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -80,7 +82,7 @@ class RayStream {
         missOwner[misses++] = owners_[i];
       }
     }
-    if (misses == 0) return;
+    if (misses == 0 || !e_.escapesPossible) return;
     cast_ += misses;
     rtcOccluded1M(scene_, &context_, rays, static_cast<unsigned>(misses), sizeof(RTCRay));
     for (size_t i = 0; i < misses; ++i)
@@ -105,6 +107,44 @@ class RayStream {
   size_t count_ = 0;
   uint64_t cast_ = 0;
 };
+
+uint64_t edgeKey(uint32_t a, uint32_t b) { return a < b ? (uint64_t(a) << 32) | b : (uint64_t(b) << 32) | a; }
+
+bool isClosedFacingOut(const Mesh& mesh) {
+  if (mesh.triangleCount() == 0) return false;
+  // Weld by exact position, then count each undirected edge.
+  std::unordered_map<uint64_t, uint32_t> weldIndex;
+  std::vector<uint32_t> weld(mesh.positions.size());
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    const glm::vec3 p = mesh.positions[i] + glm::vec3(0.0f);
+    uint32_t bits[3];
+    std::memcpy(bits, &p, sizeof bits);
+    const uint64_t key = (uint64_t(bits[0]) * 0x9e3779b97f4a7c15ull) ^ (uint64_t(bits[1]) * 0xc2b2ae3d27d4eb4full) ^ bits[2];
+    // A hash collision of two positions would only make the mesh look open: conservative.
+    weld[i] = weldIndex.try_emplace(key, static_cast<uint32_t>(weldIndex.size())).first->second;
+  }
+  std::unordered_map<uint64_t, int> edges;
+  double volume = 0;
+  size_t agree = 0, faces = 0;
+  for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+    const uint32_t* v = &mesh.indices[3 * t];
+    const uint32_t w[3] = {weld[v[0]], weld[v[1]], weld[v[2]]};
+    if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0]) continue;  // collapsed (a pole's fan): no surface
+    for (int e = 0; e < 3; ++e) ++edges[edgeKey(w[e], w[(e + 1) % 3])];
+    const glm::dvec3 a(mesh.positions[v[0]]), b(mesh.positions[v[1]]), c(mesh.positions[v[2]]);
+    const glm::dvec3 face = glm::cross(b - a, c - a);
+    volume += glm::dot(a, glm::cross(b, c));
+    const glm::dvec3 n = glm::dvec3(mesh.normals[v[0]]) + glm::dvec3(mesh.normals[v[1]]) + glm::dvec3(mesh.normals[v[2]]);
+    if (glm::dot(face, face) == 0) continue;
+    ++faces;
+    agree += glm::dot(face, n) > 0;
+  }
+  for (const auto& [edge, count] : edges)
+    if (count != 2) return false;
+  if (faces == 0) return false;
+  const double agreement = double(agree) / faces;
+  return volume > 0 ? agreement > 0.999 : agreement < 0.001;
+}
 
 }  // namespace
 
@@ -140,6 +180,7 @@ OccluderScene::OccluderScene(const Mesh& mesh) {
   rtcReleaseGeometry(geometry);
   rtcCommitScene(scene_);
   throwIfFailed(device, "build the BVH");
+  closedFacingOut_ = isClosedFacingOut(mesh);
 }
 
 OccluderScene::~OccluderScene() { rtcReleaseScene(scene_); }

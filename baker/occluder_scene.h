@@ -22,6 +22,9 @@ struct Estimator {
   Falloff falloff = Falloff::None;
   Sampling sampling = Sampling::LowDiscrepancy;
   uint32_t seed = 0;
+  // false when no ray can leave the model (a closed mesh whose normals face out): the
+  // escape test of falloff none, a second unbounded ray for every miss, is then skipped.
+  bool escapesPossible = true;
 };
 
 // Ray origins are moved into the surface by this fraction of the point's magnitude: about
@@ -43,8 +46,14 @@ class OccluderScene {
 
   RTCScene handle() const { return scene_; }
 
+  // Every edge, once vertices are welded by position, is shared by exactly two triangles,
+  // and the normals face out (they agree with the winding, and the winding encloses a
+  // positive volume, or both are reversed): a ray into the surface cannot escape.
+  bool closedFacingOut() const { return closedFacingOut_; }
+
  private:
   RTCScene scene_ = nullptr;
+  bool closedFacingOut_ = false;
 };
 
 // The process's Embree device (created on first use).

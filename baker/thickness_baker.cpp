@@ -88,7 +88,7 @@ BakeResult bakeMaterial(const Mesh& mesh, const OccluderScene& occluders, int ma
   BakeResult result;
   result.maxDistance = s.maxDistance ? *s.maxDistance : 0.5 * boundingRadius(mesh);
   if (!(result.maxDistance > 0)) throw BakeError("maxDistance", "the model has no extent: every position is the same point");
-  const Estimator e{s.samples, result.maxDistance, s.falloff, s.sampling, s.seed};
+  const Estimator e{s.samples, result.maxDistance, s.falloff, s.sampling, s.seed, !occluders.closedFacingOut()};
 
   const bool hasUvs = allPrimitivesHaveUvs(mesh, material);
   if (s.mode == Mode::Texture && !hasUvs)

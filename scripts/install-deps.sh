@@ -11,7 +11,7 @@ packages=(
   libembree-dev libtbb-dev
   libcpp-httplib-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  curl python3 nodejs
+  curl python3 nodejs gnuplot-nox
 )
 
 # npm (for the glTF validator the tests run) comes with some builds of nodejs; Debian's own

@@ -1,6 +1,7 @@
 // The baker's rules besides the closed forms: determinism, escapes, overlap, dilation,
 // degenerate input.
 #include <cmath>
+#include <atomic>
 #include <cstring>
 
 #include <gtest/gtest.h>
@@ -65,16 +66,28 @@ TEST(Escape, RaysLeavingAnOpenSheetCountAsThin) {
 TEST(Escape, NoRayEscapesAClosedMeshThroughItsEdges) {
   // A closed box of 2 x 2 quads a face: every ray crosses the far side near its shared
   // edges and vertices. With maxDistance far below the distance from any texel centre to
-  // another face, nothing is within reach: t is exactly 0 unless a ray slipped through.
+  // another face, nothing is within reach, and the escape test runs for every ray (forced
+  // here: the bake skips it on closed meshes): t is exactly 0 unless a ray slipped through.
   const Mesh mesh = test::box(glm::dvec3(1, 1, 1), 2);
   const OccluderScene occluders(mesh);
-  Settings s = small(Mode::Texture);
-  s.samples = 4096;
-  s.maxDistance = 1e-4;
-  s.dilate = 0;
-  const BakeResult r = bakeMaterial(mesh, occluders, 0, s);
-  EXPECT_GT(r.rays, 2'000'000u);
-  for (float t : r.map) ASSERT_EQ(t, 0.0f);
+  const UvLayout layout = rasterizeUvLayout(mesh, 0, 64);
+  std::atomic<uint64_t> rays{0};
+  const Estimator e{4096, 1e-4, Falloff::None, Sampling::LowDiscrepancy, 0, true};
+  const std::vector<float> t = occluders.thickness(layout.points, e, rays);
+  EXPECT_GT(rays.load(), 2 * 4096 * layout.points.size() - 1) << "every ray went on to the escape test";
+  for (float v : t) ASSERT_EQ(v, 0.0f);
+}
+
+TEST(Escape, OnlyClosedMeshesWithOutwardNormalsSkipTheEscapeTest) {
+  EXPECT_TRUE(OccluderScene(test::box(glm::dvec3(1, 2, 3), 3)).closedFacingOut());
+  EXPECT_TRUE(OccluderScene(test::uvSphere(1.0, 32, 16)).closedFacingOut());
+  EXPECT_FALSE(OccluderScene(test::sheet(1.0, 4)).closedFacingOut());
+  Mesh inward = test::uvSphere(1.0, 32, 16);
+  for (glm::vec3& n : inward.normals) n = -n;
+  const OccluderScene occluders(inward);
+  EXPECT_FALSE(occluders.closedFacingOut());
+  // Its rays leave the sphere: with nothing outside, every one escapes and counts as thin.
+  for (float t : bakeMaterial(inward, occluders, 0, small(Mode::Vertex)).vertexValues) EXPECT_EQ(t, 1.0f);
 }
 
 TEST(Overlap, MirroredUvsFallBackToVertexModeInAuto) {
