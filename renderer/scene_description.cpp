@@ -14,7 +14,6 @@ namespace {
 using nlohmann::json;
 
 // Scenes are small; anything nested deeper than this is hostile.
-constexpr int kMaxJsonDepth = 32;
 
 std::string escapePointerToken(const std::string& token) {
   std::string out;
@@ -407,12 +406,12 @@ SceneDescription parseSceneJson(const nlohmann::json& scene) {
   return description;
 }
 
-SceneDescription parseScene(const std::string& jsonText) {
+SceneDescription parseScene(const std::string& jsonText, int maxDepth) {
   json scene;
   try {
-    scene = json::parse(jsonText, [](int depth, json::parse_event_t, json&) {
-      if (depth > kMaxJsonDepth)
-        throw InputError("", "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    scene = json::parse(jsonText, [maxDepth](int depth, json::parse_event_t, json&) {
+      if (depth > maxDepth)
+        throw InputError("", "JSON nested deeper than " + std::to_string(maxDepth) + " levels", InputErrorKind::TooLarge);
       return true;
     });
   } catch (const json::parse_error& e) {

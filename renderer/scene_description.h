@@ -125,7 +125,8 @@ const std::string& sceneSchemaText();
 // Parses and validates a scene. Throws InputError listing every problem at once:
 // malformed JSON (with its byte offset), non-finite numbers, and every schema violation,
 // each with its JSON pointer.
-SceneDescription parseScene(const std::string& jsonText);
+// `maxDepth` bounds the nesting of the JSON (objects and arrays).
+SceneDescription parseScene(const std::string& jsonText, int maxDepth = 32);
 SceneDescription parseSceneJson(const nlohmann::json& scene);
 
 // A scene for a bare model: every default.

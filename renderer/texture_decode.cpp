@@ -1,18 +1,37 @@
 #include "texture_decode.h"
 
+#include <cstring>
 #include <memory>
+#include <optional>
 
 #include <stb/stb_image.h>
 
 #include "error.h"
 
 namespace lucent {
+namespace {
+
+// A PNG's size from its IHDR chunk: stb refuses to read the header of an image it thinks
+// too large to decode, and such a header must be reported as too large, not as corrupt.
+std::optional<std::pair<int64_t, int64_t>> pngHeaderSize(const std::vector<uint8_t>& b) {
+  static const uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (b.size() < 24 || std::memcmp(b.data(), signature, 8) != 0 || std::memcmp(b.data() + 12, "IHDR", 4) != 0) return std::nullopt;
+  auto be32 = [&](size_t at) { return int64_t(b[at]) << 24 | int64_t(b[at + 1]) << 16 | int64_t(b[at + 2]) << 8 | int64_t(b[at + 3]); };
+  return std::pair{be32(16), be32(20)};
+}
+
+}  // namespace
 
 std::pair<int, int> imageDimensions(const std::vector<uint8_t>& encoded, const std::string& name) {
   int w = 0, h = 0, comp = 0;
   if (encoded.empty() || encoded.size() > static_cast<size_t>(INT32_MAX) ||
-      !stbi_info_from_memory(encoded.data(), static_cast<int>(encoded.size()), &w, &h, &comp))
+      !stbi_info_from_memory(encoded.data(), static_cast<int>(encoded.size()), &w, &h, &comp)) {
+    if (const auto size = pngHeaderSize(encoded); size && size->first > 0 && size->second > 0)
+      throw InputError(name, "texture header claims " + std::to_string(size->first) + "x" + std::to_string(size->second) +
+                                 " pixels, more than can be decoded",
+                       InputErrorKind::TooLarge);
     throw InputError(name, "texture is not a PNG or JPEG image that can be decoded");
+  }
   return {w, h};
 }
 

@@ -40,18 +40,6 @@ struct BakeArgs {
   bool help = false;
 };
 
-template <typename T>
-T parseNumber(const std::string& flag, const std::string& value, T lo, T hi) {
-  try {
-    size_t used = 0;
-    const double v = std::stod(value, &used);
-    if (used == value.size() && std::isfinite(v) && v >= lo && v <= hi && (std::is_floating_point_v<T> || v == std::floor(v)))
-      return static_cast<T>(v);
-  } catch (...) {
-  }
-  throw InputError(flag, "expects a number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" + value + "'");
-}
-
 BakeArgs parseBakeArgs(const std::vector<std::string>& args) {
   BakeArgs r;
   BakeSettings& s = r.settings;
@@ -63,24 +51,13 @@ BakeArgs parseBakeArgs(const std::vector<std::string>& args) {
     };
     if (a == "-o" || a == "--output") r.output = value();
     else if (a == "--material") r.materials.push_back(value());
-    else if (a == "--samples") s.samples = parseNumber<int>(a, value(), 1, 65536);
-    else if (a == "--resolution") s.resolution = parseNumber<int>(a, value(), 16, 8192);
-    else if (a == "--max-distance") s.maxDistance = parseNumber<double>(a, value(), 1e-30, 1e30);
-    else if (a == "--seed") s.seed = parseNumber<uint32_t>(a, value(), 0, 4294967295u);
-    else if (a == "--dilate") s.dilate = parseNumber<int>(a, value(), 0, 1024);
+    else if (a == "--samples" || a == "--resolution" || a == "--max-distance" || a == "--seed" || a == "--dilate" || a == "--mode" ||
+             a == "--falloff")
+      setBakeOption(s, a.substr(2), value(), a);
     else if (a == "--bit-depth") {
-      r.bitDepth = parseNumber<int>(a, value(), 8, 16);
-      if (r.bitDepth != 8 && r.bitDepth != 16) throw InputError(a, "expects 8 or 16");
-    } else if (a == "--mode") {
-      const std::string& m = value();
-      if (m == "auto") s.mode = BakeSettings::Mode::Auto;
-      else if (m == "texture") s.mode = BakeSettings::Mode::Texture;
-      else if (m == "vertex") s.mode = BakeSettings::Mode::Vertex;
-      else throw InputError(a, "expects auto, texture or vertex, got '" + m + "'");
-    } else if (a == "--falloff") {
-      const std::string& f = value();
-      if (f != "none" && f != "linear") throw InputError(a, "expects none or linear, got '" + f + "'");
-      s.falloff = f == "linear" ? BakeSettings::Falloff::Linear : BakeSettings::Falloff::None;
+      const std::string& v = value();
+      if (v != "8" && v != "16") throw InputError(a, "expects 8 or 16, got '" + v + "'");
+      r.bitDepth = std::stoi(v);
     } else if (a == "--cache-dir") r.cacheDir = value();
     else if (a == "-h" || a == "--help") r.help = true;
     else if (!a.empty() && a[0] == '-') throw InputError(a, "unknown option");
@@ -99,27 +76,6 @@ OutputKind outputKind(const std::string& path) {
   if (ext == ".png") return OutputKind::Png;
   if (ext == ".exr") return OutputKind::Exr;
   throw InputError("-o", "the output must end in .glb, .png or .exr, got '" + path + "'");
-}
-
-// The materials to bake: those named, or every drawn one.
-std::vector<int> selectMaterials(const Model& model, const std::vector<std::string>& names, const std::string& modelName) {
-  std::vector<bool> drawn(model.materials.size(), false);
-  for (const Primitive& p : model.primitives) drawn[p.material] = drawn[p.material] || p.indexCount >= 3;
-  std::vector<int> out;
-  if (names.empty()) {
-    for (size_t i = 0; i < drawn.size(); ++i)
-      if (drawn[i]) out.push_back(static_cast<int>(i));
-    if (out.empty()) throw InputError(modelName, "the model has no triangles: nothing to bake");
-    return out;
-  }
-  for (const std::string& name : names) {
-    size_t i = 0;
-    while (i < model.materials.size() && model.materials[i].name != name) ++i;
-    if (i == model.materials.size()) throw InputError("--material", "the model has no material named '" + name + "'");
-    if (!drawn[i]) throw InputError("--material", "material '" + name + "' draws no triangles: nothing to bake");
-    out.push_back(static_cast<int>(i));
-  }
-  return out;
 }
 
 // A terminal gets a bar on stderr; a pipe or file gets nothing but the summary.
@@ -182,7 +138,7 @@ int bakeCommand(const std::vector<std::string>& argv) {
   const std::vector<uint8_t> bytes = readFile(args.input);
   const DirectoryResolver files(fs::path(args.input).parent_path().string());
   const std::shared_ptr<const Model> model = loadModel(bytes, args.input, files, warnings);
-  const std::vector<int> materials = selectMaterials(*model, args.materials, args.input);
+  const std::vector<int> materials = materialsToBake(*model, args.materials, args.input);
 
   ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
   std::vector<MaterialBake> results;
@@ -203,9 +159,7 @@ int bakeCommand(const std::vector<std::string>& argv) {
 
   std::string written;
   if (kind == OutputKind::Glb) {
-    std::vector<ThicknessAttachment> attachments;
-    for (const MaterialBake& b : results) attachments.push_back({b.material, b.result.resolution, b.result.map, b.result.vertexValues});
-    const std::vector<uint8_t> glb = glbWithThickness(bytes, args.input, files, *model, attachments, warnings);
+    const std::vector<uint8_t> glb = glbWithThickness(bytes, args.input, files, *model, attachmentsOf(results), warnings);
     writeFileAtomically(args.output, glb);
     written = args.output;
   } else {

@@ -7,6 +7,7 @@
 #include "error.h"
 #include "bake_command.h"
 #include "render_command.h"
+#include "serve_command.h"
 
 namespace {
 
@@ -17,7 +18,7 @@ const char* kUsage =
     "  validate SCENE.json                  check a scene and its model\n"
     "  demo [-o OUT.png]                    render the built-in demo\n"
     "  bake MODEL -o OUT.glb|.png|.exr      bake the local thickness of its materials\n"
-    "  serve                                not in this build yet\n"
+    "  serve [--port N ...]                 the HTTP render service\n"
     "  --help, --version\n"
     "Run 'lucent <command> --help' for a command's options.\n";
 
@@ -35,10 +36,7 @@ int run(const std::vector<std::string>& args) {
   if (args[0] == "validate") return lucent::validateCommand(rest);
   if (args[0] == "demo") return lucent::demoCommand(rest);
   if (args[0] == "bake") return lucent::bakeCommand(rest);
-  if (args[0] == "serve") {
-    std::cerr << "lucent: '" << args[0] << "' is not available in this build yet\n";
-    return 1;
-  }
+  if (args[0] == "serve") return lucent::serveCommand(rest);
   std::cerr << "lucent: unknown command '" << args[0] << "'\n" << kUsage;
   return 2;
 }

@@ -1,5 +1,8 @@
 #include "thickness_bakes.h"
 
+#include <cmath>
+#include <sstream>
+
 #include "image_output.h"
 
 namespace lucent {
@@ -77,6 +80,69 @@ bake::Settings bakeSettingsOf(const BakeSettings& s) {
   b.seed = s.seed;
   b.dilate = s.dilate;
   return b;
+}
+
+namespace {
+
+template <typename T>
+T parseNumber(const std::string& where, const std::string& value, double lo, double hi) {
+  try {
+    size_t used = 0;
+    const double v = std::stod(value, &used);
+    if (used == value.size() && std::isfinite(v) && v >= lo && v <= hi && (std::is_floating_point_v<T> || v == std::floor(v)))
+      return static_cast<T>(v);
+  } catch (...) {
+  }
+  std::ostringstream range;
+  range << lo << " to " << hi;
+  throw InputError(where, "expects a number from " + range.str() + ", got '" + value + "'");
+}
+
+}  // namespace
+
+void setBakeOption(BakeSettings& s, const std::string& name, const std::string& value, const std::string& where) {
+  if (name == "samples") s.samples = parseNumber<int>(where, value, 1, 65536);
+  else if (name == "resolution") s.resolution = parseNumber<int>(where, value, 16, 8192);
+  else if (name == "max-distance") s.maxDistance = parseNumber<double>(where, value, 1e-30, 1e30);
+  else if (name == "seed") s.seed = parseNumber<uint32_t>(where, value, 0, 4294967295.0);
+  else if (name == "dilate") s.dilate = parseNumber<int>(where, value, 0, 1024);
+  else if (name == "mode") {
+    if (value == "auto") s.mode = BakeSettings::Mode::Auto;
+    else if (value == "texture") s.mode = BakeSettings::Mode::Texture;
+    else if (value == "vertex") s.mode = BakeSettings::Mode::Vertex;
+    else throw InputError(where, "expects auto, texture or vertex, got '" + value + "'");
+  } else if (name == "falloff") {
+    if (value != "none" && value != "linear") throw InputError(where, "expects none or linear, got '" + value + "'");
+    s.falloff = value == "linear" ? BakeSettings::Falloff::Linear : BakeSettings::Falloff::None;
+  } else {
+    throw InputError(where, "unknown bake setting");
+  }
+}
+
+std::vector<int> materialsToBake(const Model& model, const std::vector<std::string>& names, const std::string& modelName) {
+  std::vector<bool> drawn(model.materials.size(), false);
+  for (const Primitive& p : model.primitives) drawn[p.material] = drawn[p.material] || p.indexCount >= 3;
+  std::vector<int> out;
+  if (names.empty()) {
+    for (size_t i = 0; i < drawn.size(); ++i)
+      if (drawn[i]) out.push_back(static_cast<int>(i));
+    if (out.empty()) throw InputError(modelName, "the model has no triangles: nothing to bake");
+    return out;
+  }
+  for (const std::string& name : names) {
+    size_t i = 0;
+    while (i < model.materials.size() && model.materials[i].name != name) ++i;
+    if (i == model.materials.size()) throw InputError("--material", "the model has no material named '" + name + "'");
+    if (!drawn[i]) throw InputError("--material", "material '" + name + "' draws no triangles: nothing to bake");
+    out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+std::vector<ThicknessAttachment> attachmentsOf(const std::vector<MaterialBake>& bakes) {
+  std::vector<ThicknessAttachment> out;
+  for (const MaterialBake& b : bakes) out.push_back({b.material, b.result.resolution, b.result.map, b.result.vertexValues});
+  return out;
 }
 
 ThicknessBakes::Geometry& ThicknessBakes::geometry(const std::shared_ptr<const Model>& model) {

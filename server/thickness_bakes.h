@@ -17,6 +17,7 @@
 
 #include "bake_cache.h"
 #include "bake_mesh.h"
+#include "gltf_writer.h"
 #include "model.h"
 #include "resolved_scene.h"
 
@@ -32,6 +33,16 @@ struct MaterialBake {
   bake::BakeResult result;
   bool cacheHit = false;
 };
+
+// One bake setting by its command-line / query name (samples, resolution, max-distance,
+// seed, dilate, mode, falloff); InputError at `where` for a value out of range.
+void setBakeOption(BakeSettings& s, const std::string& name, const std::string& value, const std::string& where);
+
+// The materials to bake: those named, or every one that draws a triangle.
+std::vector<int> materialsToBake(const Model& model, const std::vector<std::string>& names, const std::string& modelName);
+
+// The bakes as the glTF writer takes them.
+std::vector<ThicknessAttachment> attachmentsOf(const std::vector<MaterialBake>& bakes);
 
 struct BakedScene {
   std::shared_ptr<const Model> model;  // the input, or a copy carrying the baked thickness

@@ -1,0 +1,237 @@
+#include "http_server.h"
+
+#include <chrono>
+#include <cstdio>
+#include <future>
+#include <iostream>
+#include <sstream>
+
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include "problem.h"
+#include "scene_description.h"
+
+namespace lucent {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void sendProblem(httplib::Response& res, const HttpProblem& p) {
+  res.status = p.status;
+  for (const auto& [name, value] : p.headers) res.set_header(name, value);
+  res.set_content(problemJson(p), "application/problem+json");
+}
+
+std::string serverTiming(const std::vector<std::pair<std::string, double>>& timings) {
+  std::ostringstream o;
+  o.precision(3);
+  o << std::fixed;
+  for (size_t i = 0; i < timings.size(); ++i) o << (i ? ", " : "") << timings[i].first << ";dur=" << timings[i].second;
+  return o.str();
+}
+
+std::string cacheHeader(const std::map<std::string, std::string>& cache) {
+  std::string out;
+  for (const auto& [name, state] : cache) out += (out.empty() ? "" : ", ") + name + "=" + state;
+  return out;
+}
+
+// "a;dur=1.5, b;dur=2" -> {"a": 1.5, "b": 2}; "x=hit, y=miss" -> {"x": "hit", "y": "miss"}
+nlohmann::json headerObject(const std::string& header, char assign) {
+  nlohmann::json out = nlohmann::json::object();
+  std::stringstream items(header);
+  std::string item;
+  while (std::getline(items, item, ',')) {
+    const size_t start = item.find_first_not_of(' ');
+    if (start == std::string::npos) continue;
+    item = item.substr(start);
+    const size_t at = item.find(assign);
+    if (at == std::string::npos) continue;
+    const std::string name = item.substr(0, at), value = item.substr(at + (assign == ';' ? 5 : 1));
+    if (assign == ';') out[name] = std::atof(value.c_str());
+    else out[name] = value;
+  }
+  return out;
+}
+
+std::string mediaType(const httplib::Request& req) {
+  std::string type = req.get_header_value("Content-Type");
+  type = type.substr(0, type.find(';'));
+  for (char& c : type) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  while (!type.empty() && type.back() == ' ') type.pop_back();
+  return type;
+}
+
+}  // namespace
+
+struct HttpServer::Impl {
+  explicit Impl(const ServerOptions& o)
+      : options(o), service(o.service), pool(std::max<size_t>(o.workers, 1), o.queue) {
+    // A connection holds an HTTP thread while it waits for a worker: enough threads for
+    // every worker, every queued request and a margin to answer 503, health and metrics.
+    const size_t threads = options.workers + options.queue + 16;
+    http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+    http.set_payload_max_length(options.service.limits.maxBodyBytes);
+    routes();
+  }
+
+  void routes();
+  ServiceRequest parse(const httplib::Request& req) const;
+  void job(const httplib::Request& req, httplib::Response& res, bool bake);
+  void log(const httplib::Request& req, const httplib::Response& res);
+
+  ServerOptions options;
+  RenderService service;
+  WorkerPool pool;
+  httplib::Server http;
+  std::atomic<uint64_t> nextId{1};
+};
+
+ServiceRequest HttpServer::Impl::parse(const httplib::Request& req) const {
+  ServiceRequest r;
+  for (const auto& [name, value] : req.params) r.query.emplace(name, value);
+  const std::string type = mediaType(req);
+  if (type == "multipart/form-data") {
+    if (req.files.size() > options.service.limits.maxParts)
+      throw InputError("", "the request has " + std::to_string(req.files.size()) + " parts; at most " +
+                               std::to_string(options.service.limits.maxParts) + " are allowed",
+                       InputErrorKind::TooLarge);
+    for (const auto& [name, part] : req.files) {
+      if (name == "scene") r.sceneJson = part.content;
+      else r.files.add(part.filename.empty() ? name : part.filename, std::vector<uint8_t>(part.content.begin(), part.content.end()));
+    }
+    if (!r.sceneJson) throw InputError("", "a multipart request needs a part named 'scene' holding the scene JSON");
+  } else if (type == "application/json") {
+    r.sceneJson = req.body;
+  } else if (type == "model/gltf-binary") {
+    r.bareModel = std::vector<uint8_t>(req.body.begin(), req.body.end());
+  } else {
+    throw HttpProblem(problem(415, "Content-Type '" + req.get_header_value("Content-Type") +
+                                       "' is not accepted: send multipart/form-data, application/json or model/gltf-binary"));
+  }
+  return r;
+}
+
+void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, bool bake) {
+  const auto deadline = Clock::now() + std::chrono::milliseconds(options.service.limits.deadlineMs);
+  ServiceRequest request;
+  try {
+    request = parse(req);
+  } catch (const InputError& e) {
+    return sendProblem(res, problemFrom(e));
+  } catch (const HttpProblem& p) {
+    return sendProblem(res, p);
+  }
+  auto result = std::make_shared<std::promise<ServiceResponse>>();
+  std::future<ServiceResponse> done = result->get_future();
+  auto work = std::make_shared<WorkerPool::Job>();
+  auto shared = std::make_shared<ServiceRequest>(std::move(request));
+  work->run = [this, shared, result, bake] {
+    ++service.metrics().inFlight;
+    try {
+      result->set_value(bake ? service.bake(*shared) : service.render(*shared));
+    } catch (...) {
+      result->set_exception(std::current_exception());
+    }
+    --service.metrics().inFlight;
+  };
+  if (!pool.trySubmit(work)) {
+    HttpProblem p = problem(503, "every render worker is busy and the queue is full; retry shortly");
+    p.headers["Retry-After"] = "1";
+    return sendProblem(res, p);
+  }
+  if (done.wait_until(deadline) == std::future_status::timeout) {
+    work->abandoned = true;
+    return sendProblem(res, problem(504, "the request took longer than the deadline of " +
+                                             std::to_string(options.service.limits.deadlineMs) + " ms"));
+  }
+  try {
+    ServiceResponse r = done.get();
+    res.set_header("Server-Timing", serverTiming(r.timings));
+    res.set_header("X-Lucent-Cache", cacheHeader(r.cache));
+    res.set_content(std::string(r.body.begin(), r.body.end()), r.contentType);
+  } catch (const InputError& e) {
+    sendProblem(res, problemFrom(e));
+  } catch (const std::exception& e) {
+    sendProblem(res, problem(500, std::string("internal error: ") + e.what()));
+  }
+}
+
+void HttpServer::Impl::log(const httplib::Request& req, const httplib::Response& res) {
+  nlohmann::json line = {{"id", res.get_header_value("X-Request-Id")},
+                         {"method", req.method},
+                         {"route", req.path},
+                         {"status", res.status},
+                         {"bytesIn", req.has_header("Content-Length") ? std::strtoull(req.get_header_value("Content-Length").c_str(), nullptr, 10) : req.body.size()},
+                         {"bytesOut", res.body.size()}};
+  if (res.has_header("Server-Timing")) line["ms"] = headerObject(res.get_header_value("Server-Timing"), ';');
+  if (res.has_header("X-Lucent-Cache")) line["cache"] = headerObject(res.get_header_value("X-Lucent-Cache"), '=');
+  service.metrics().countRequest(req.path, res.status);
+  std::fprintf(stderr, "%s\n", line.dump().c_str());
+}
+
+void HttpServer::Impl::routes() {
+  http.set_pre_routing_handler([this](const httplib::Request&, httplib::Response& res) {
+    res.set_header("X-Request-Id", std::to_string(nextId++));
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+  http.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
+    if (!res.body.empty()) return;
+    const std::string detail = res.status == 413   ? "the request body is larger than this service accepts"
+                               : res.status == 404 ? "no route " + req.method + " " + req.path
+                               : res.status == 400 ? "the request could not be parsed (malformed HTTP or multipart body, or "
+                                                     "more than 1024 parts)"
+                                                   : std::string(statusTitle(res.status));
+    sendProblem(res, problem(res.status, detail));
+  });
+  http.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr e) {
+    std::string what = "unknown";
+    try {
+      std::rethrow_exception(e);
+    } catch (const std::exception& x) {
+      what = x.what();
+    } catch (...) {
+    }
+    sendProblem(res, problem(500, "internal error: " + what));
+  });
+  http.set_logger([this](const httplib::Request& req, const httplib::Response& res) { log(req, res); });
+
+  http.Post("/v1/render", [this](const httplib::Request& req, httplib::Response& res) { job(req, res, false); });
+  http.Post("/v1/bake", [this](const httplib::Request& req, httplib::Response& res) { job(req, res, true); });
+  http.Get("/v1/schema", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(sceneSchemaText(), "application/schema+json");
+  });
+  http.Get("/healthz", [](const httplib::Request&, httplib::Response& res) { res.set_content("{\"status\":\"ok\"}", "application/json"); });
+  http.Get("/readyz", [this](const httplib::Request&, httplib::Response& res) {
+    if (pool.full()) {
+      HttpProblem p = problem(503, "the render queue is full");
+      p.headers["Retry-After"] = "1";
+      return sendProblem(res, p);
+    }
+    res.set_content("{\"status\":\"ready\"}", "application/json");
+  });
+  http.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
+    service.metrics().queueDepth = static_cast<int>(pool.queued());
+    res.set_content(service.metrics().prometheus(), "text/plain; version=0.0.4");
+  });
+}
+
+HttpServer::HttpServer(const ServerOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+HttpServer::~HttpServer() = default;
+
+int HttpServer::bind() {
+  Impl& i = *impl_;
+  const int port = i.options.port == 0 ? i.http.bind_to_any_port(i.options.bind) : (i.http.bind_to_port(i.options.bind, i.options.port) ? i.options.port : -1);
+  if (port < 0) throw std::runtime_error("cannot listen on " + i.options.bind + ":" + std::to_string(i.options.port));
+  return port;
+}
+
+void HttpServer::serve() { impl_->http.listen_after_bind(); }
+
+void HttpServer::stop() {
+  impl_->http.stop();
+  impl_->pool.shutdown();
+}
+
+}  // namespace lucent

@@ -1,0 +1,41 @@
+#pragma once
+// HttpServer: the routes of interfaces.md on cpp-httplib, in front of a RenderService.
+// Every error is application/problem+json; renders go through a fixed worker pool with a
+// bounded queue (503 with Retry-After when it is full, 504 past the deadline); one JSON log
+// line per request on stderr; SIGTERM or SIGINT stops accepting, finishes what is in
+// flight, and returns.
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "render_service.h"
+#include "worker_pool.h"
+
+namespace httplib {
+class Server;
+}
+
+namespace lucent {
+
+struct ServerOptions {
+  std::string bind = "127.0.0.1";
+  int port = 8080;  // 0: any free port
+  size_t workers = 2, queue = 8;
+  ServiceOptions service;
+};
+
+class HttpServer {
+ public:
+  explicit HttpServer(const ServerOptions& options);
+  ~HttpServer();
+
+  int bind();   // the port bound; throws if it cannot
+  void serve();  // until stop()
+  void stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lucent

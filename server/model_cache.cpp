@@ -1,0 +1,40 @@
+#include "model_cache.h"
+
+namespace lucent {
+
+uint64_t ModelCache::footprint(const Model& m) {
+  uint64_t bytes = m.vertices.size() * sizeof(Vertex) + m.vertexSource.size() * 4 + m.indices.size() * 4 +
+                   m.primitives.size() * sizeof(Primitive) + m.materials.size() * sizeof(Material);
+  for (const ModelImage& image : m.images) bytes += image.encoded.size();
+  return bytes;
+}
+
+std::shared_ptr<const Model> ModelCache::find(const std::string& key) {
+  std::lock_guard lock(mutex_);
+  for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+    if (it->key == key) {
+      entries_.splice(entries_.begin(), entries_, it);
+      return entries_.front().model;
+    }
+  }
+  return nullptr;
+}
+
+void ModelCache::insert(const std::string& key, std::shared_ptr<const Model> model) {
+  const uint64_t bytes = footprint(*model);
+  std::lock_guard lock(mutex_);
+  if (bytes > maxBytes_) return;  // would evict everything and still not fit
+  entries_.push_front({key, std::move(model), bytes});
+  bytes_ += bytes;
+  while (bytes_ > maxBytes_) {
+    bytes_ -= entries_.back().bytes;
+    entries_.pop_back();
+  }
+}
+
+uint64_t ModelCache::bytes() const {
+  std::lock_guard lock(mutex_);
+  return bytes_;
+}
+
+}  // namespace lucent

@@ -1,0 +1,49 @@
+#include "problem.h"
+
+#include <nlohmann/json.hpp>
+
+namespace lucent {
+
+const char* statusTitle(int status) {
+  switch (status) {
+    case 400: return "Invalid scene or model";
+    case 404: return "Not found";
+    case 405: return "Method not allowed";
+    case 413: return "Too large";
+    case 415: return "Unsupported media type";
+    case 422: return "Cannot be rendered";
+    case 503: return "Busy";
+    case 504: return "Past the request deadline";
+    default: return "Internal error";
+  }
+}
+
+HttpProblem problemFrom(const InputError& e) {
+  HttpProblem p;
+  p.status = e.kind() == InputErrorKind::TooLarge ? 413 : e.kind() == InputErrorKind::Unrenderable ? 422 : 400;
+  p.errors = e.problems();
+  p.detail = describe(e.problems());
+  while (!p.detail.empty() && p.detail.back() == '\n') p.detail.pop_back();
+  return p;
+}
+
+HttpProblem problem(int status, std::string detail) {
+  HttpProblem p;
+  p.status = status;
+  p.detail = std::move(detail);
+  return p;
+}
+
+std::string problemJson(const HttpProblem& p) {
+  nlohmann::json j = {{"type", "https://lucent.dev/problems/" + std::to_string(p.status)},
+                      {"title", statusTitle(p.status)},
+                      {"status", p.status},
+                      {"detail", p.detail}};
+  if (!p.errors.empty()) {
+    j["errors"] = nlohmann::json::array();
+    for (const Problem& e : p.errors) j["errors"].push_back({{"pointer", e.pointer}, {"message", e.message}});
+  }
+  return j.dump();
+}
+
+}  // namespace lucent

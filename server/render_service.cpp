@@ -1,0 +1,189 @@
+#include "render_service.h"
+
+#include <chrono>
+
+#include "content_hash.h"
+#include "gltf_writer.h"
+#include "image_output.h"
+#include "resolved_scene.h"
+
+namespace lucent {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+
+RendererOptions rendererOptions(const ServiceOptions& o) {
+  RendererOptions r;
+  r.vulkan.validation = o.validation;
+  r.shaderCacheDir = o.cacheDir + "/mesa";
+  r.textureLimits.maxDecodedBytes = o.limits.maxTextureBytes;
+  return r;
+}
+
+int queryInt(const std::multimap<std::string, std::string>& query, const std::string& name, int fallback) {
+  const auto it = query.find(name);
+  if (it == query.end()) return fallback;
+  try {
+    size_t used = 0;
+    const int v = std::stoi(it->second, &used);
+    if (used == it->second.size() && v >= 1 && v <= 16384) return v;
+  } catch (...) {
+  }
+  throw InputError("?" + name, "expects an integer from 1 to 16384, got '" + it->second + "'");
+}
+
+// The output overrides of a bare-model request: ?width, ?height, ?format.
+void applyQuery(SceneDescription& scene, const std::multimap<std::string, std::string>& query) {
+  scene.output.width = queryInt(query, "width", scene.output.width);
+  scene.output.height = queryInt(query, "height", scene.output.height);
+  if (const auto it = query.find("format"); it != query.end()) {
+    scene.output.format = formatFromExtension("." + it->second);
+    if (!scene.output.format) throw InputError("?format", "expects png, jpeg, webp or exr, got '" + it->second + "'");
+  }
+}
+
+void checkPixels(const OutputDescription& o, int64_t maxPixels) {
+  const int64_t pixels = int64_t(o.width) * o.height;
+  if (pixels > maxPixels)
+    throw InputError("/output", std::to_string(o.width) + "x" + std::to_string(o.height) + " is more than the " +
+                                    std::to_string(maxPixels) + " pixels this service renders",
+                     InputErrorKind::TooLarge);
+}
+
+}  // namespace
+
+RenderService::RenderService(const ServiceOptions& options)
+    : options_(options),
+      renderer_(rendererOptions(options)),
+      bakes_(std::make_shared<bake::BakeCache>(options.cacheDir + "/bake", options.bakeCacheBytes)),
+      models_(options.modelCacheBytes) {}
+
+std::shared_ptr<const Model> RenderService::model(const std::vector<uint8_t>& bytes, const std::string& name,
+                                                  const UploadedFiles& files, bool& hit) {
+  const std::string key = sha256Hex(bytes.data(), bytes.size()) + ":" + files.contentHash(name);
+  std::shared_ptr<const Model> model = models_.find(key);
+  hit = model != nullptr;
+  metrics_.countCache("model", hit);
+  if (!model) {
+    Warnings warnings;
+    ModelLimits limits;
+    limits.maxTriangles = options_.limits.maxTriangles;
+    model = loadModel(bytes, name, files, warnings, limits);
+    models_.insert(key, model);
+    metrics_.setCacheBytes("model", models_.bytes());
+  }
+  return model;
+}
+
+// `outputQuery`: ?width, ?height and ?format describe the image (a render, not a bake).
+RenderService::Loaded RenderService::load(const ServiceRequest& request, bool outputQuery) {
+  Loaded l;
+  if (request.sceneJson) {
+    l.scene = parseScene(*request.sceneJson, options_.limits.maxJsonDepth);
+    l.modelName = l.scene.modelUri;
+    l.modelBytes = request.files.readAt(l.scene.modelUri, "/model/uri");
+    if (isDataUri(l.modelName)) l.modelName = "model (data: URI)";
+  } else {
+    if (!request.bareModel) throw InputError("", "the request has no scene and no model");
+    l.scene = thumbnailScene("model.glb");
+    l.modelName = "model.glb";
+    l.modelBytes = *request.bareModel;
+  }
+  if (outputQuery) {
+    applyQuery(l.scene, request.query);
+    if (!l.scene.output.format) l.scene.output.format = ImageFormat::Png;
+    checkOutput(l.scene.output);
+    checkPixels(l.scene.output, options_.limits.maxPixels);
+  }
+  l.model = model(l.modelBytes, l.modelName, request.files, l.cacheHit);
+  return l;
+}
+
+ServiceResponse RenderService::render(const ServiceRequest& request) {
+  const auto start = Clock::now();
+  ServiceResponse out;
+  Loaded l = load(request, true);
+  const ResolvedScene resolved = resolveScene(l.scene, *l.model);
+  out.timings.push_back({"parse", msSince(start)});
+  out.cache["model"] = l.cacheHit ? "hit" : "miss";
+
+  const BakedScene baked = bakes_.apply(l.model, resolved);
+  out.timings.push_back({"bake", baked.ms});
+  std::string bakeCache = baked.needed == 0 ? "none" : baked.reused ? "reused" : "hit";
+  for (const MaterialBake& b : baked.bakes) {
+    metrics_.countCache("bake", b.cacheHit);
+    if (!b.cacheHit) bakeCache = "miss";
+  }
+  out.cache["bake"] = bakeCache;
+
+  const RenderedImage image = renderer_.render(baked.model, baked.scene, request.files);
+  const RenderStats& s = image.stats;
+  out.timings.push_back({"upload", s.uploadMs});
+  out.timings.push_back({"render", s.gbufferMs + s.lightingMs + s.postMs + s.readbackMs});
+  out.cache["gpu"] = s.gpuSceneReused ? "hit" : "miss";
+
+  const auto encodeStart = Clock::now();
+  out.body = encodeImage(image, l.scene.output);
+  out.contentType = mimeType(l.scene.output.resolvedFormat());
+  out.timings.push_back({"encode", msSince(encodeStart)});
+  out.timings.push_back({"total", msSince(start)});
+  for (const auto& [stage, ms] : out.timings) metrics_.observeStage(stage, ms / 1000);
+  return out;
+}
+
+ServiceResponse RenderService::bake(const ServiceRequest& request) {
+  const auto start = Clock::now();
+  ServiceResponse out;
+  Loaded l = load(request, false);
+  out.cache["model"] = l.cacheHit ? "hit" : "miss";
+  BakeSettings settings;
+  std::vector<std::string> names;
+  std::string format = "png";
+  for (const auto& [name, value] : request.query) {
+    if (name == "material") names.push_back(value);
+    else if (name == "format") format = value;
+    else if (name != "width" && name != "height") setBakeOption(settings, name, value, "?" + name);
+  }
+  if (format != "png" && format != "exr" && format != "glb") throw InputError("?format", "expects png, exr or glb, got '" + format + "'");
+  const std::vector<int> materials = materialsToBake(*l.model, names, l.modelName);
+  out.timings.push_back({"parse", msSince(start)});
+
+  const auto bakeStart = Clock::now();
+  std::vector<MaterialBake> results;
+  for (int m : materials) {
+    try {
+      results.push_back(bakes_.bakeMaterial(l.model, m, settings));
+    } catch (const bake::BakeError& e) {
+      throw InputError("?" + e.field, "cannot bake material '" + l.model->materials[m].name + "': " + e.what(), InputErrorKind::Unrenderable);
+    }
+    metrics_.countCache("bake", results.back().cacheHit);
+  }
+  out.timings.push_back({"bake", msSince(bakeStart)});
+  out.cache["bake"] = std::all_of(results.begin(), results.end(), [](const MaterialBake& b) { return b.cacheHit; }) ? "hit" : "miss";
+
+  const auto encodeStart = Clock::now();
+  if (format == "glb") {
+    Warnings warnings;
+    out.body = glbWithThickness(l.modelBytes, l.modelName, request.files, *l.model, attachmentsOf(results), warnings);
+    out.contentType = "model/gltf-binary";
+  } else {
+    if (results.size() != 1)
+      throw InputError("?material", "the model has " + std::to_string(results.size()) +
+                                        " materials to bake: name one with ?material=NAME, or ask for ?format=glb",
+                       InputErrorKind::Unrenderable);
+    const bake::BakeResult& r = results[0].result;
+    if (r.mode != bake::Mode::Texture)
+      throw InputError("?format", "material '" + results[0].name + "' was baked per vertex (" + r.reason + "): ask for ?format=glb",
+                       InputErrorKind::Unrenderable);
+    const ImageFormat f = format == "exr" ? ImageFormat::Exr : ImageFormat::Png;
+    out.body = encodeMap(r.map, r.resolution, f, f == ImageFormat::Exr ? 32 : 16);
+    out.contentType = mimeType(f);
+  }
+  out.timings.push_back({"encode", msSince(encodeStart)});
+  out.timings.push_back({"total", msSince(start)});
+  for (const auto& [stage, ms] : out.timings) metrics_.observeStage(stage, ms / 1000);
+  return out;
+}
+
+}  // namespace lucent

@@ -1,0 +1,82 @@
+#pragma once
+// RenderService: what `lucent serve` does for a request, apart from HTTP. One Renderer
+// (one Vulkan device for every worker), one bake step with its disk cache, one model
+// cache. A request arrives as a scene (or none: a bare model) and its uploaded files, and
+// leaves as encoded bytes with the time of each stage.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "metrics.h"
+#include "model_cache.h"
+#include "renderer.h"
+#include "thickness_bakes.h"
+#include "uploaded_files.h"
+
+namespace lucent {
+
+struct ServiceLimits {
+  uint64_t maxBodyBytes = 64ull << 20;
+  int64_t maxPixels = 4096 * 4096;
+  uint64_t maxTriangles = 5'000'000;
+  uint64_t maxTextureBytes = 512ull << 20;  // decoded, all textures of one model
+  size_t maxParts = 64;
+  int maxJsonDepth = 32;
+  int deadlineMs = 30'000;
+};
+
+struct ServiceOptions {
+  ServiceLimits limits;
+  std::string cacheDir;                   // bake cache and Mesa's shader cache live below it
+  uint64_t modelCacheBytes = 1ull << 30;  // 0 turns the model cache off
+  uint64_t bakeCacheBytes = 1ull << 30;
+  bool validation = false;                // the Vulkan validation layer
+};
+
+struct ServiceRequest {
+  std::optional<std::string> sceneJson;           // a scene; absent: `bareModel` as a thumbnail
+  std::optional<std::vector<uint8_t>> bareModel;  // model/gltf-binary body
+  UploadedFiles files;
+  std::multimap<std::string, std::string> query;  // width, height, format; bake settings (material repeats)
+};
+
+struct ServiceResponse {
+  std::vector<uint8_t> body;
+  std::string contentType;
+  std::vector<std::pair<std::string, double>> timings;  // stage -> ms, for Server-Timing
+  std::map<std::string, std::string> cache;             // cache -> "hit" | "miss" | "reused" | "none"
+};
+
+class RenderService {
+ public:
+  explicit RenderService(const ServiceOptions& options);
+
+  ServiceResponse render(const ServiceRequest& request);
+  ServiceResponse bake(const ServiceRequest& request);
+
+  Metrics& metrics() { return metrics_; }
+  const ServiceOptions& options() const { return options_; }
+  size_t validationMessages() const { return renderer_.vulkan().validationMessageCount(); }
+
+ private:
+  struct Loaded {
+    SceneDescription scene;
+    std::shared_ptr<const Model> model;
+    std::string modelName;
+    std::vector<uint8_t> modelBytes;
+    bool cacheHit = false;
+  };
+  Loaded load(const ServiceRequest& request, bool outputQuery);
+  std::shared_ptr<const Model> model(const std::vector<uint8_t>& bytes, const std::string& name, const UploadedFiles& files,
+                                     bool& hit);
+
+  ServiceOptions options_;
+  Metrics metrics_;
+  Renderer renderer_;
+  ThicknessBakes bakes_;
+  ModelCache models_;
+};
+
+}  // namespace lucent

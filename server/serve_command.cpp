@@ -1,0 +1,114 @@
+#include "serve_command.h"
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include <pthread.h>
+
+#include "cache_dir.h"
+#include "error.h"
+#include "http_server.h"
+
+namespace lucent {
+namespace {
+
+uint64_t parseCount(const std::string& flag, const std::string& value, uint64_t lo, uint64_t hi) {
+  try {
+    size_t used = 0;
+    const unsigned long long v = std::stoull(value, &used);
+    if (used == value.size() && v >= lo && v <= hi) return v;
+  } catch (...) {
+  }
+  throw InputError(flag, "expects an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" + value + "'");
+}
+
+std::string help(const ServerOptions& d) {
+  const ServiceLimits& l = d.service.limits;
+  std::string h = "usage: lucent serve [options]\nThe HTTP render service (interfaces.md). Defaults in brackets.\n";
+  auto line = [&](const std::string& flag, const std::string& what, const std::string& value) {
+    h += "  " + flag + std::string(flag.size() < 26 ? 26 - flag.size() : 1, ' ') + what + " [" + value + "]\n";
+  };
+  line("--bind ADDR", "address to listen on", d.bind);
+  line("--port N", "port; 0 picks a free one", std::to_string(d.port));
+  line("--workers N", "concurrent renders", std::to_string(d.workers));
+  line("--queue N", "requests waiting for a worker; more get 503", std::to_string(d.queue));
+  line("--cache-dir DIR", "bake and shader caches", "$LUCENT_CACHE_DIR, $XDG_CACHE_HOME/lucent");
+  line("--max-body-bytes N", "request body (413 above)", std::to_string(l.maxBodyBytes));
+  line("--max-pixels N", "output width x height", std::to_string(l.maxPixels));
+  line("--max-triangles N", "triangles of a model", std::to_string(l.maxTriangles));
+  line("--max-texture-bytes N", "decoded texture bytes of a model", std::to_string(l.maxTextureBytes));
+  line("--max-parts N", "multipart parts", std::to_string(l.maxParts));
+  line("--max-json-depth N", "nesting of the scene JSON", std::to_string(l.maxJsonDepth));
+  line("--deadline-ms N", "per request (504 after)", std::to_string(l.deadlineMs));
+  line("--model-cache-bytes N", "parsed models kept; 0: off", std::to_string(d.service.modelCacheBytes));
+  line("--bake-cache-bytes N", "baked thickness kept on disk", std::to_string(d.service.bakeCacheBytes));
+  return h;
+}
+
+ServerOptions parseServeArgs(const std::vector<std::string>& args, bool& showHelp) {
+  ServerOptions o;
+  ServiceLimits& l = o.service.limits;
+  std::string cacheFlag;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw InputError(a, "needs a value");
+      return args[++i];
+    };
+    constexpr uint64_t kMax = 1ull << 50;
+    if (a == "--bind") o.bind = value();
+    else if (a == "--port") o.port = static_cast<int>(parseCount(a, value(), 0, 65535));
+    else if (a == "--workers") o.workers = parseCount(a, value(), 1, 256);
+    else if (a == "--queue") o.queue = parseCount(a, value(), 0, 100000);
+    else if (a == "--cache-dir") cacheFlag = value();
+    else if (a == "--max-body-bytes") l.maxBodyBytes = parseCount(a, value(), 1, kMax);
+    else if (a == "--max-pixels") l.maxPixels = static_cast<int64_t>(parseCount(a, value(), 1, kMax));
+    else if (a == "--max-triangles") l.maxTriangles = parseCount(a, value(), 1, kMax);
+    else if (a == "--max-texture-bytes") l.maxTextureBytes = parseCount(a, value(), 1, kMax);
+    else if (a == "--max-parts") l.maxParts = parseCount(a, value(), 1, 1000000);
+    else if (a == "--max-json-depth") l.maxJsonDepth = static_cast<int>(parseCount(a, value(), 1, 10000));
+    else if (a == "--deadline-ms") l.deadlineMs = static_cast<int>(parseCount(a, value(), 1, 86'400'000));
+    else if (a == "--model-cache-bytes") o.service.modelCacheBytes = parseCount(a, value(), 0, kMax);
+    else if (a == "--bake-cache-bytes") o.service.bakeCacheBytes = parseCount(a, value(), 0, kMax);
+    else if (a == "-h" || a == "--help") showHelp = true;
+    else throw InputError(a, "unknown option");
+  }
+  o.service.cacheDir = cacheDirectory(cacheFlag);
+  o.service.validation = std::getenv("LUCENT_VALIDATION") != nullptr;
+  return o;
+}
+
+}  // namespace
+
+int serveCommand(const std::vector<std::string>& args) {
+  bool showHelp = false;
+  const ServerOptions options = parseServeArgs(args, showHelp);
+  if (showHelp) {
+    std::cout << help(ServerOptions{});
+    return 0;
+  }
+  // SIGTERM and SIGINT are taken by sigwait below, never by a handler: block them before
+  // any thread starts, so every thread inherits the mask.
+  sigset_t stopSignals;
+  sigemptyset(&stopSignals);
+  sigaddset(&stopSignals, SIGTERM);
+  sigaddset(&stopSignals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &stopSignals, nullptr);
+
+  HttpServer server(options);
+  const int port = server.bind();
+  std::printf("lucent serve: listening on http://%s:%d\n", options.bind.c_str(), port);
+  std::fflush(stdout);
+  std::thread serving([&] { server.serve(); });
+  int signal = 0;
+  sigwait(&stopSignals, &signal);
+  std::fprintf(stderr, "lucent serve: %s: finishing the requests in flight\n", signal == SIGTERM ? "SIGTERM" : "SIGINT");
+  server.stop();
+  serving.join();
+  std::fprintf(stderr, "lucent serve: stopped\n");
+  return 0;
+}
+
+}  // namespace lucent

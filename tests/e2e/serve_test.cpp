@@ -1,0 +1,361 @@
+// `lucent serve` through a real HTTP client on loopback: every route and request form of
+// interfaces.md, every status code, hostile input, load, shutdown and the caches.
+#include <atomic>
+#include <regex>
+#include <set>
+
+#include <nlohmann/json.hpp>
+#include <openssl/evp.h>
+
+#include "cli_fixture.h"
+#include "server_process.h"
+
+namespace {
+
+using namespace lucent::e2e;
+using json = nlohmann::json;
+
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string asset(const std::string& rel) { return std::string(LUCENT_ASSETS_DIR) + "/" + rel; }
+const std::string kBunny = asset("StanfordBunny-5k/bunny.glb");
+
+bool isPng(const std::string& body) { return body.size() > 8 && body.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0; }
+
+// The value of one metric line (not its HELP or TYPE comment), or -1.
+double metric(const std::string& text, const std::string& series) {
+  const size_t at = text.find("\n" + series + " ");
+  return at == std::string::npos ? -1 : std::atof(text.c_str() + at + series.size() + 2);
+}
+
+json problemOf(const httplib::Result& r) {
+  EXPECT_EQ(r->get_header_value("Content-Type"), "application/problem+json");
+  return json::parse(r->body);
+}
+
+std::string sceneFor(const std::string& modelUri, const std::string& rest = "") {
+  return R"({"model": {"uri": ")" + modelUri + R"("}, "output": {"width": 96, "height": 96})" + rest + "}";
+}
+
+httplib::MultipartFormDataItems multipart(const std::string& scene, const std::vector<std::pair<std::string, std::string>>& files) {
+  httplib::MultipartFormDataItems items = {{"scene", scene, "", "application/json"}};
+  for (const auto& [name, path] : files) items.push_back({name, fileBytes(path), name, "application/octet-stream"});
+  return items;
+}
+
+class Serve : public Cli {
+ protected:
+  void SetUp() override {
+    Cli::SetUp();
+    server = std::make_unique<ServerProcess>(flags(), path("cache"));
+    ASSERT_GT(server->port(), 0) << "the server did not start";
+  }
+  void TearDown() override {
+    if (server && server->pid() > 0) {
+      EXPECT_EQ(server->terminate(), 0) << server->log();
+    }
+    server.reset();
+    Cli::TearDown();
+  }
+  virtual std::vector<std::string> flags() const { return {"--workers", "2", "--queue", "4"}; }
+  httplib::Result postGlb(const std::string& glbPath, const std::string& query = "?width=64&height=64", const std::string& route = "/v1/render") {
+    return server->client().Post((route + query).c_str(), fileBytes(glbPath), "model/gltf-binary");
+  }
+  std::string metrics() { return server->client().Get("/metrics")->body; }
+  std::unique_ptr<ServerProcess> server;
+};
+
+TEST_F(Serve, HealthReadinessSchemaAndMetrics) {
+  auto c = server->client();
+  EXPECT_EQ(c.Get("/healthz")->status, 200);
+  EXPECT_EQ(c.Get("/readyz")->status, 200);
+  auto schema = c.Get("/v1/schema");
+  ASSERT_EQ(schema->status, 200);
+  EXPECT_EQ(json::parse(schema->body), json::parse(fileBytes(LUCENT_SOURCE_DIR "/schemas/scene.schema.json")));
+  auto missing = c.Get("/v2/nothing");
+  EXPECT_EQ(missing->status, 404);
+  EXPECT_EQ(problemOf(missing)["status"], 404);
+  const std::string m = metrics();
+  EXPECT_NE(m.find("# TYPE lucent_requests_total counter"), std::string::npos);
+  EXPECT_NE(m.find("lucent_requests_total{route=\"/healthz\",status=\"200\"} 1"), std::string::npos) << m;
+  EXPECT_NE(m.find("lucent_queue_depth 0"), std::string::npos);
+}
+
+TEST_F(Serve, EachRequestFormRendersWithServerTiming) {
+  auto glb = postGlb(kBunny, "?width=80&height=60&format=png");
+  ASSERT_EQ(glb->status, 200) << glb->body;
+  EXPECT_EQ(glb->get_header_value("Content-Type"), "image/png");
+  EXPECT_TRUE(isPng(glb->body));
+  const std::string timing = glb->get_header_value("Server-Timing");
+  for (const char* stage : {"parse;dur=", "bake;dur=", "upload;dur=", "render;dur=", "encode;dur="})
+    EXPECT_NE(timing.find(stage), std::string::npos) << timing;
+
+  auto exr = postGlb(kBunny, "?width=32&height=32&format=exr");
+  ASSERT_EQ(exr->status, 200);
+  EXPECT_EQ(exr->get_header_value("Content-Type"), "image/x-exr");
+
+  auto c = server->client();
+  auto parts = c.Post("/v1/render", multipart(sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"thickness": {"value": 0.4}}}])"),
+                                              {{"bunny.glb", kBunny}}));
+  ASSERT_EQ(parts->status, 200) << parts->body;
+  EXPECT_TRUE(isPng(parts->body));
+
+  // A .gltf with its .bin and texture as separate parts.
+  const std::string dir = asset("BoxTextured/glTF/");
+  auto gltf = c.Post("/v1/render", multipart(sceneFor("BoxTextured.gltf"), {{"BoxTextured.gltf", dir + "BoxTextured.gltf"},
+                                                                             {"BoxTextured0.bin", dir + "BoxTextured0.bin"},
+                                                                             {"CesiumLogoFlat.png", dir + "CesiumLogoFlat.png"}}));
+  ASSERT_EQ(gltf->status, 200) << gltf->body;
+
+  // JSON with the model as a data: URI.
+  const std::string glbBytes = fileBytes(kBunny);
+  std::string base64(4 * ((glbBytes.size() + 2) / 3), '\0');
+  EVP_EncodeBlock(reinterpret_cast<unsigned char*>(base64.data()), reinterpret_cast<const unsigned char*>(glbBytes.data()),
+                  static_cast<int>(glbBytes.size()));
+  const std::string dataUri = "data:model/gltf-binary;base64," + base64;
+  auto inline_ = c.Post("/v1/render", sceneFor(dataUri), "application/json");
+  ASSERT_EQ(inline_->status, 200) << inline_->body;
+  EXPECT_TRUE(isPng(inline_->body));
+}
+
+TEST_F(Serve, BakeReturnsTheMapOrTheModel) {
+  auto map = postGlb(kBunny, "?samples=8&resolution=64", "/v1/bake");
+  ASSERT_EQ(map->status, 200) << map->body;
+  EXPECT_EQ(map->get_header_value("Content-Type"), "image/png");
+  EXPECT_TRUE(isPng(map->body));
+  auto glb = postGlb(kBunny, "?samples=8&resolution=64&format=glb", "/v1/bake");
+  ASSERT_EQ(glb->status, 200) << glb->body;
+  EXPECT_EQ(glb->get_header_value("Content-Type"), "model/gltf-binary");
+  EXPECT_EQ(glb->body.compare(0, 4, "glTF"), 0);
+  EXPECT_NE(glb->get_header_value("X-Lucent-Cache").find("bake=hit"), std::string::npos) << "the second bake is the cache's";
+}
+
+TEST_F(Serve, EveryStatusCodeWithItsProblem) {
+  auto c = server->client();
+  // 400 with the pointers of the scene validation, all of them.
+  auto bad = c.Post("/v1/render", R"({"model": {"uri": "m.glb"}, "lights": [{"type": "point", "intensity": -1}], "output": {"width": 0}})",
+                    "application/json");
+  ASSERT_EQ(bad->status, 400);
+  const json p = problemOf(bad);
+  EXPECT_EQ(p["status"], 400);
+  EXPECT_TRUE(p.contains("type") && p.contains("title") && p.contains("detail"));
+  std::set<std::string> pointers;
+  for (const json& e : p["errors"]) pointers.insert(e["pointer"]);
+  EXPECT_TRUE(pointers.count("/lights/0/intensity")) << p.dump();
+  EXPECT_TRUE(pointers.count("/output/width")) << p.dump();
+  // 415
+  EXPECT_EQ(c.Post("/v1/render", "hello", "text/plain")->status, 415);
+  // 422: well-formed, but several materials cannot be one map.
+  auto several = postGlb(asset("CesiumMilkTruck/CesiumMilkTruck.glb"), "?samples=2&resolution=16", "/v1/bake");
+  EXPECT_EQ(several->status, 422) << several->body;
+  EXPECT_EQ(problemOf(several)["errors"][0]["pointer"], "?material");
+}
+
+TEST_F(Serve, TheSameSceneGivesTheSameErrorsAsValidate) {
+  const std::string scene = R"({"model": {"uri": "bunny.glb"}, "camera": {"position": [1, 1, 1], "target": [1, 1, 1]},
+    "lights": [{"type": "spot", "innerConeAngle": 50, "outerConeAngle": 40}], "materials": [{"match": {"name": "nosuch"}}]})";
+  const std::string file = write("bad.json", scene);
+  fs::copy_file(kBunny, path("bunny.glb"));
+  const Result cli = run("validate " + file);
+  EXPECT_EQ(cli.status, 2);
+  auto http = server->client().Post("/v1/render", multipart(scene, {{"bunny.glb", kBunny}}));
+  ASSERT_EQ(http->status, 400) << http->body;
+  size_t matched = 0;
+  const json problem = problemOf(http);
+  for (const json& e : problem["errors"]) {
+    EXPECT_NE(cli.output.find(e["pointer"].get<std::string>() + ": " + e["message"].get<std::string>()), std::string::npos)
+        << e.dump() << "\n" << cli.output;
+    ++matched;
+  }
+  EXPECT_GE(matched, 1u);
+}
+
+TEST_F(Serve, HostileInputIsRefusedAndTheServerStaysHealthy) {
+  auto c = server->client();
+  for (const std::string uri : {"/etc/passwd", "../secret.glb", "file:///etc/passwd", "http://example.com/m.glb", "sub/../../x.glb",
+                                "C:\\\\windows\\\\m.glb"}) {
+    auto r = c.Post("/v1/render", sceneFor(uri), "application/json");
+    EXPECT_EQ(r->status, 400) << uri << " " << r->body;
+    EXPECT_EQ(problemOf(r)["errors"][0]["pointer"], "/model/uri") << uri;
+  }
+  // A glTF whose buffer reaches outside the request.
+  const std::string escaping = R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 36, "uri": "../../etc/passwd"}]})";
+  httplib::MultipartFormDataItems items = {{"scene", sceneFor("m.gltf"), "", "application/json"}, {"m.gltf", escaping, "m.gltf", ""}};
+  auto r = c.Post("/v1/render", items);
+  EXPECT_EQ(r->status, 400) << r->body;
+  // Truncated and random GLBs.
+  const std::string glb = fileBytes(kBunny);
+  EXPECT_EQ(c.Post("/v1/render", glb.substr(0, glb.size() / 2), "model/gltf-binary")->status, 400);
+  std::string noise(4096, '\0');
+  for (size_t i = 0; i < noise.size(); ++i) noise[i] = static_cast<char>((i * 2654435761u) >> 13);
+  EXPECT_EQ(c.Post("/v1/render", "glTF" + noise, "model/gltf-binary")->status, 400);
+  EXPECT_EQ(c.Post("/v1/render", noise, "model/gltf-binary")->status, 400);
+  // A PNG bomb: 67 bytes that claim 100000 x 100000 pixels, as a thickness texture.
+  std::string bomb = fileBytes(asset("BoxTextured/glTF/CesiumLogoFlat.png")).substr(0, 33);
+  auto be32 = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
+  bomb.replace(16, 8, be32(100000) + be32(100000));
+  items = {{"scene", sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"thickness": {"texture": "bomb.png"}}}])"), "", ""},
+           {"bunny.glb", glb, "bunny.glb", ""}, {"bomb.png", bomb, "bomb.png", "image/png"}};
+  r = c.Post("/v1/render", items);
+  EXPECT_EQ(r->status, 413) << r->body;
+  // Deep JSON, too many parts.
+  EXPECT_EQ(c.Post("/v1/render", std::string(200, '[') + std::string(200, ']'), "application/json")->status, 413);
+  for (int parts : {100, 3000}) {  // over --max-parts (64); over what cpp-httplib parses at all (1024)
+    httplib::MultipartFormDataItems many = {{"scene", sceneFor("bunny.glb"), "", ""}};
+    for (int i = 0; i < parts; ++i) many.push_back({"f" + std::to_string(i), "x", "f" + std::to_string(i), ""});
+    auto refused = c.Post("/v1/render", many);
+    EXPECT_EQ(refused->status, parts == 100 ? 413 : 400) << parts;
+    EXPECT_EQ(problemOf(refused)["status"], refused->status);
+  }
+  // Not uploaded: the server never looks on its own disk.
+  r = c.Post("/v1/render", multipart(sceneFor("bunny.glb"), {}));
+  EXPECT_EQ(r->status, 400);
+  EXPECT_NE(r->body.find("not uploaded"), std::string::npos) << r->body;
+
+  EXPECT_EQ(c.Get("/healthz")->status, 200);
+  EXPECT_EQ(postGlb(kBunny)->status, 200);
+}
+
+TEST_F(Serve, TheModelCacheSkipsParseUploadAndBakeForANewMaterial) {
+  auto c = server->client();
+  auto scene = [](double power) {
+    return sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"power": )" + std::to_string(power) +
+                                     R"(, "thickness": {"bake": {"samples": 8, "resolution": 64}}}}])");
+  };
+  auto first = c.Post("/v1/render", multipart(scene(2), {{"bunny.glb", kBunny}}));
+  ASSERT_EQ(first->status, 200) << first->body;
+  EXPECT_EQ(first->get_header_value("X-Lucent-Cache"), "bake=miss, gpu=miss, model=miss");
+  auto second = c.Post("/v1/render", multipart(scene(6), {{"bunny.glb", kBunny}}));
+  ASSERT_EQ(second->status, 200);
+  EXPECT_EQ(second->get_header_value("X-Lucent-Cache"), "bake=reused, gpu=hit, model=hit");
+  EXPECT_NE(first->body, second->body) << "a new power, a new image";
+  const std::string m = metrics();
+  EXPECT_EQ(metric(m, R"(lucent_cache_requests_total{cache="model",result="hit"})"), 1);
+  EXPECT_EQ(metric(m, R"(lucent_cache_requests_total{cache="model",result="miss"})"), 1);
+  EXPECT_EQ(metric(m, R"(lucent_cache_requests_total{cache="bake",result="miss"})"), 1);
+  // The same request twice: the same bytes.
+  auto again = c.Post("/v1/render", multipart(scene(6), {{"bunny.glb", kBunny}}));
+  EXPECT_EQ(again->body, second->body);
+}
+
+TEST_F(Serve, ConcurrentRequestsForOneBakeRunItOnce) {
+  const std::string scene = sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"samples": 32, "resolution": 128}}}}])");
+  std::vector<std::thread> clients;
+  std::atomic<int> ok{0};
+  for (int i = 0; i < 2; ++i)
+    clients.emplace_back([&] { ok += server->client().Post("/v1/render", multipart(scene, {{"bunny.glb", kBunny}}))->status == 200; });
+  for (auto& t : clients) t.join();
+  EXPECT_EQ(ok, 2);
+  EXPECT_EQ(metric(metrics(), R"(lucent_cache_requests_total{cache="bake",result="miss"})"), 1);
+}
+
+TEST_F(Serve, UnderLoadEveryResponseIsAnImageOrA503AndMemoryStaysFlat) {
+  const std::string reference = postGlb(kBunny)->body;
+  ASSERT_TRUE(isPng(reference));
+  auto round = [&](int clients, int each, std::atomic<int>& images, std::atomic<int>& busy, std::atomic<int>& other) {
+    std::vector<std::thread> threads;
+    for (int i = 0; i < clients; ++i) {
+      threads.emplace_back([&] {
+        auto c = server->client();
+        for (int k = 0; k < each; ++k) {
+          auto r = c.Post("/v1/render?width=64&height=64", fileBytes(kBunny), "model/gltf-binary");
+          if (r && r->status == 200 && r->body == reference) ++images;
+          else if (r && r->status == 503 && r->has_header("Retry-After")) ++busy;
+          else ++other;
+        }
+      });
+    }
+    for (auto& t : threads) t.join();
+  };
+  std::atomic<int> images{0}, busy{0}, other{0};
+  round(12, 3, images, busy, other);  // warm-up
+  const long warm = server->residentKb();
+  round(12, 6, images, busy, other);
+  const long after = server->residentKb();
+  EXPECT_EQ(other, 0) << "a connection error or a wrong answer";
+  EXPECT_EQ(images + busy, 12 * 9);
+  EXPECT_GT(images, 0);
+  EXPECT_LT(after, warm * 1.25 + 20000) << "resident memory grew from " << warm << " kB to " << after << " kB";
+  EXPECT_EQ(server->client().Get("/readyz")->status, 200);
+}
+
+TEST_F(Serve, SigtermLetsTheRenderInFlightFinish) {
+  int status = 0;
+  std::string body;
+  std::thread client([&] {
+    auto r = postGlb(asset("StanfordBunny-144k/bunny-144k.glb"), "?width=1024&height=1024");
+    if (r) status = r->status, body = r->body;
+  });
+  // Wait until the render is running.
+  for (int i = 0; i < 1000 && metric(metrics(), "lucent_renders_in_flight") < 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_EQ(server->terminate(), 0) << server->log();
+  client.join();
+  EXPECT_EQ(status, 200) << "0: the connection was dropped";
+  EXPECT_TRUE(isPng(body));
+}
+
+TEST_F(Serve, OneJsonLogLinePerRequestWithoutTheBody) {
+  auto c = server->client();
+  postGlb(kBunny);
+  c.Get("/healthz");
+  ASSERT_EQ(server->terminate(), 0);
+  const std::string log = server->log();
+  std::stringstream lines(log);
+  std::string line;
+  int requests = 0;
+  while (std::getline(lines, line)) {
+    if (line.empty() || line[0] != '{') continue;
+    const json j = json::parse(line);
+    ++requests;
+    for (const char* key : {"id", "route", "status", "bytesIn", "bytesOut"}) EXPECT_TRUE(j.contains(key)) << line;
+    if (j["route"] == "/v1/render") {
+      EXPECT_TRUE(j["ms"].contains("render")) << line;
+      EXPECT_EQ(j["cache"]["model"], "miss") << line;
+    }
+  }
+  EXPECT_EQ(requests, 2) << log;
+  EXPECT_EQ(log.find("glTF"), std::string::npos) << "the body is never logged";
+}
+
+// Limits set by flags, each provoking its status once.
+class ServeWithLimits : public Serve {
+ protected:
+  std::vector<std::string> flags() const override {
+    return {"--workers", "1", "--queue", "0", "--max-body-bytes", "200000", "--max-pixels", "5000", "--deadline-ms", "15000"};
+  }
+};
+
+TEST_F(ServeWithLimits, BodyPixelsAndAFullQueue) {
+  auto big = postGlb(asset("StanfordBunny-144k/bunny-144k.glb"));
+  EXPECT_EQ(big->status, 413);
+  EXPECT_EQ(problemOf(big)["status"], 413);
+  auto pixels = postGlb(kBunny, "?width=100&height=100");
+  EXPECT_EQ(pixels->status, 413);
+  EXPECT_EQ(problemOf(pixels)["errors"][0]["pointer"], "/output");
+  // One worker, no queue: while it bakes (a few seconds of rays), the next request gets 503 at once.
+  int slowStatus = 0;
+  std::thread slow([&] { slowStatus = postGlb(kBunny, "?samples=2048&resolution=256", "/v1/bake")->status; });
+  for (int i = 0; i < 1000 && metric(metrics(), "lucent_renders_in_flight") < 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  auto refused = postGlb(kBunny);
+  slow.join();
+  EXPECT_EQ(slowStatus, 200);
+  EXPECT_EQ(refused->status, 503);
+  EXPECT_EQ(refused->get_header_value("Retry-After"), "1");
+}
+
+class ServeWithDeadline : public Serve {
+ protected:
+  std::vector<std::string> flags() const override { return {"--deadline-ms", "1"}; }
+};
+
+TEST_F(ServeWithDeadline, PastTheDeadlineIs504) {
+  auto r = postGlb(asset("StanfordBunny-144k/bunny-144k.glb"), "?width=512&height=512");
+  EXPECT_EQ(r->status, 504) << r->body;
+  EXPECT_EQ(problemOf(r)["status"], 504);
+  EXPECT_EQ(server->client().Get("/healthz")->status, 200);
+}
+
+}  // namespace
