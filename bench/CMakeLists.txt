@@ -6,3 +6,8 @@ add_dependencies(render_bench lucent)
 add_executable(bake_bench bake_bench.cpp)
 target_compile_definitions(bake_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/assets")
 target_link_libraries(bake_bench PRIVATE lucent_service)
+
+add_executable(serve_bench serve_bench.cpp)
+target_compile_definitions(serve_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/assets" LUCENT_BINARY="$<TARGET_FILE:lucent>")
+target_link_libraries(serve_bench PRIVATE PkgConfig::HTTPLIB Threads::Threads)
+add_dependencies(serve_bench lucent)
