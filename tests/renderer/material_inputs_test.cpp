@@ -1,0 +1,151 @@
+// Material inputs that come from the glTF file, checked through the G-buffer AOVs against
+// their definitions: KHR_texture_transform (glTF spec: uv' = T * R * S * uv), a glTF
+// camera (the same image as the explicit camera it describes), and KHR_materials_volume
+// (scene.md: t = attenuationColor ^ (thickness / attenuationDistance)).
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "gpu_test.h"
+#include "image_output.h"
+
+namespace lucent::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct QuadGltf {
+  std::string material;          // the one material
+  std::string topLevel;          // more top-level members (images, textures), each with a leading comma
+  std::string cameraNode;        // a second node, with camera 0, when not empty
+};
+
+// A 2 x 2 quad in the z = 0 plane facing +z, with UVs (x + 1) / 2, (1 - y) / 2, written as
+// a .gltf + .bin in `dir`.
+std::string writeQuad(const fs::path& dir, const QuadGltf& q) {
+  const float positions[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+  const float normals[] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+  const float uvs[] = {0, 1, 1, 1, 1, 0, 0, 0};
+  const uint16_t indices[] = {0, 1, 2, 0, 2, 3};
+  std::ofstream bin(dir / "quad.bin", std::ios::binary);
+  bin.write(reinterpret_cast<const char*>(positions), sizeof positions);
+  bin.write(reinterpret_cast<const char*>(normals), sizeof normals);
+  bin.write(reinterpret_cast<const char*>(uvs), sizeof uvs);
+  bin.write(reinterpret_cast<const char*>(indices), sizeof indices);
+  bin.close();
+  const bool camera = !q.cameraNode.empty();
+  std::ofstream(dir / "quad.gltf") << R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_texture_transform", "KHR_materials_volume"],
+    "buffers": [{"uri": "quad.bin", "byteLength": 140}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 48},
+                    {"buffer": 0, "byteOffset": 96, "byteLength": 32}, {"buffer": 0, "byteOffset": 128, "byteLength": 12}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [-1, -1, 0], "max": [1, 1, 0]},
+                  {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
+                  {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
+                  {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2}, "indices": 3, "material": 0}]}],
+    "materials": [)" << q.material << "], \"nodes\": [{\"mesh\": 0}" << (camera ? ", " + q.cameraNode : "")
+                                   << "], \"scenes\": [{\"nodes\": [0" << (camera ? ", 1" : "") << "]}]"
+                                   << (camera ? R"(, "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1}}])" : "")
+                                   << q.topLevel << "}";
+  return (dir / "quad.gltf").string();
+}
+
+class MaterialInputs : public GpuTest {
+ protected:
+  void SetUp() override {
+    GpuTest::SetUp();
+    dir = fs::temp_directory_path() / ("lucent-material-inputs-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+  }
+  void TearDown() override {
+    fs::remove_all(dir);
+    GpuTest::TearDown();
+  }
+  std::shared_ptr<const Model> load(const std::string& path) {
+    Warnings w;
+    DirectoryResolver files(dir.string());
+    return loadModel(readFile(path), path, files, w);
+  }
+  static const std::vector<float>& aov(const RenderedImage& img, Aov which) {
+    for (const auto& [a, data] : img.aovs)
+      if (a == which) return data;
+    throw std::logic_error("AOV missing");
+  }
+  fs::path dir;
+};
+
+constexpr int kMap = 64;
+const float kQuadrant[4] = {0.2f, 0.4f, 0.6f, 0.8f};  // (u < .5, v < .5), (u >= .5, v < .5), ...
+
+TEST_F(MaterialInputs, TextureTransformFollowsTheGltfMatrix) {
+  std::vector<float> map(kMap * kMap);
+  for (int y = 0; y < kMap; ++y)
+    for (int x = 0; x < kMap; ++x) map[y * kMap + x] = kQuadrant[(x >= kMap / 2) + 2 * (y >= kMap / 2)];
+  writeMap(map, kMap, ImageFormat::Png, 8, (dir / "quadrants.png").string());
+  const double ox = 0.1, oy = 0.2, rotation = 0.4, sx = 1.5, sy = 0.75;
+  auto model = load(writeQuad(dir, {R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "extensions": {"KHR_texture_transform":
+      {"offset": [0.1, 0.2], "rotation": 0.4, "scale": [1.5, 0.75]}}}}})",
+                                    R"(, "images": [{"uri": "quadrants.png"}], "textures": [{"source": 0}])", ""}));
+  const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0], "projection": "orthographic", "ymag": 0.9},
+    "output": {"width": 128, "height": 128, "format": "exr", "antialias": "none", "aovs": ["albedo", "position"]}})");
+  const auto &albedo = aov(img, Aov::Albedo), &position = aov(img, Aov::Position);
+  auto srgbDecode = [](double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
+  size_t checked = 0, wrong = 0;
+  for (size_t p = 0; p < size_t(img.width) * img.height; ++p) {
+    if (img.rgba[p * 4 + 3] != 1.0f) continue;
+    const double u = (position[p * 4] + 1) / 2, v = (1 - position[p * 4 + 1]) / 2;
+    // glTF: uv' = T * R * S * uv, R = [cos sin; -sin cos].
+    const double su = sx * u, sv = sy * v;
+    const double ru = std::cos(rotation) * su + std::sin(rotation) * sv, rv = -std::sin(rotation) * su + std::cos(rotation) * sv;
+    const double tu = ru + ox, tv = rv + oy;
+    const double fu = tu - std::floor(tu), fv = tv - std::floor(tv);
+    auto edge = [](double f) { return std::min({std::abs(f - 0.5), f, 1 - f}) * kMap; };
+    if (edge(fu) < 2 || edge(fv) < 2) continue;  // bilinear filtering blends next to a quadrant's edge
+    ++checked;
+    const double expected = srgbDecode(std::round(kQuadrant[(fu >= 0.5) + 2 * (fv >= 0.5)] * 255) / 255);
+    if (std::abs(albedo[p * 4] - expected) > 2e-3) ++wrong;
+  }
+  EXPECT_GT(checked, 5000u);
+  EXPECT_EQ(wrong, 0u) << "of " << checked;
+}
+
+TEST_F(MaterialInputs, AGltfCameraRendersAsTheExplicitCameraItDescribes) {
+  // Node 1: the camera at (0.3, 0.2, 3), turned 0.1 rad about y (quaternion [0, sin .05, 0, cos .05]).
+  auto model = load(writeQuad(dir, {R"({"pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.5, 0.3, 1]}})", "",
+                                    R"({"camera": 0, "translation": [0.3, 0.2, 3], "rotation": [0, 0.04997916927, 0, 0.99875026039]})"}));
+  const std::string output = R"("output": {"width": 96, "height": 64, "format": "exr", "antialias": "none"})";
+  const RenderedImage fromGltf = render(model, R"({"model": {"uri": "m"}, "camera": {"gltfCamera": 0}, )" + output + "}");
+  // Looking down -z rotated by 0.1 rad about y: forward (-sin .1, 0, -cos .1).
+  std::ostringstream camera;
+  camera.precision(17);
+  camera << R"({"position": [0.3, 0.2, 3], "target": [)" << 0.3 - std::sin(0.1) << ", 0.2, " << 3 - std::cos(0.1)
+         << R"(], "yfov": )" << 0.7 * 180 / M_PI << R"(, "near": 0.1})";
+  const RenderedImage explicitCamera = render(model, R"({"model": {"uri": "m"}, "camera": )" + camera.str() + ", " + output + "}");
+  ASSERT_EQ(fromGltf.rgba.size(), explicitCamera.rgba.size());
+  size_t covered = 0;
+  double worst = 0;
+  for (size_t i = 0; i < fromGltf.rgba.size(); ++i) {
+    worst = std::max(worst, double(std::abs(fromGltf.rgba[i] - explicitCamera.rgba[i])));
+    covered += i % 4 == 3 && fromGltf.rgba[i] == 1.0f;
+  }
+  EXPECT_GT(covered, 1000u);
+  EXPECT_LT(worst, 1e-4);
+}
+
+TEST_F(MaterialInputs, VolumeThicknessIsBeerLambert) {
+  auto model = load(writeQuad(dir, {R"({"extensions": {"KHR_materials_volume": {"thicknessFactor": 0.5, "attenuationDistance": 2,
+      "attenuationColor": [0.5, 0.25, 1.0]}}})", "", ""}));
+  const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0]},
+    "output": {"width": 32, "height": 32, "format": "exr", "antialias": "none", "aovs": ["thickness"]}})");
+  const auto& t = aov(img, Aov::Thickness);
+  const size_t centre = (16 * 32 + 16) * 4;
+  ASSERT_EQ(img.rgba[centre + 3], 1.0f);
+  const double expected[3] = {std::pow(0.5, 0.25), std::pow(0.25, 0.25), 1.0};
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(t[centre + c], expected[c], 1e-3) << c;
+}
+
+}  // namespace
+}  // namespace lucent::test
