@@ -156,12 +156,14 @@ void BakeCache::evict() {
     entries.push_back({e.path(), used, bytes});
     total += bytes;
   }
+  bytes_ = total;
   if (total <= maxBytes_) return;
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.used < b.used; });
   for (const Entry& e : entries) {
     if (total <= maxBytes_) break;
     if (fs::remove(e.path, ec)) total -= e.bytes;
   }
+  bytes_ = total;
 }
 
 }  // namespace lucent::bake

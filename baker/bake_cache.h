@@ -5,6 +5,7 @@
 // the SHA-256 of their own bytes (a corrupt entry is detected, removed and rebaked), and
 // are evicted least-recently-used (by modification time, refreshed on every hit) beyond a
 // size bound. Safe to share between threads and processes.
+#include <atomic>
 #include <cstdint>
 #include <mutex>
 #include <optional>
@@ -25,6 +26,7 @@ class BakeCache {
   void store(const std::string& key, const BakeResult& result);  // failures to write are not errors: the bake stands
 
   const std::string& directory() const { return directory_; }
+  uint64_t bytes() const { return bytes_; }  // on disk, as of the last store
 
  private:
   void evict();
@@ -32,6 +34,7 @@ class BakeCache {
 
   std::string directory_;
   uint64_t maxBytes_;
+  std::atomic<uint64_t> bytes_{0};
   std::mutex mutex_;
 };
 

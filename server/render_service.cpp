@@ -129,6 +129,7 @@ ServiceResponse RenderService::render(const ServiceRequest& request) {
   out.timings.push_back({"encode", msSince(encodeStart)});
   out.timings.push_back({"total", msSince(start)});
   for (const auto& [stage, ms] : out.timings) metrics_.observeStage(stage, ms / 1000);
+  metrics_.setCacheBytes("bake", bakes_.diskCacheBytes());
   return out;
 }
 
@@ -183,6 +184,7 @@ ServiceResponse RenderService::bake(const ServiceRequest& request) {
   out.timings.push_back({"encode", msSince(encodeStart)});
   out.timings.push_back({"total", msSince(start)});
   for (const auto& [stage, ms] : out.timings) metrics_.observeStage(stage, ms / 1000);
+  metrics_.setCacheBytes("bake", bakes_.diskCacheBytes());
   return out;
 }
 

@@ -58,7 +58,6 @@ class RenderService {
 
   Metrics& metrics() { return metrics_; }
   const ServiceOptions& options() const { return options_; }
-  size_t validationMessages() const { return renderer_.vulkan().validationMessageCount(); }
 
  private:
   struct Loaded {

@@ -60,6 +60,8 @@ class ThicknessBakes {
 
   BakedScene apply(const std::shared_ptr<const Model>& model, ResolvedScene scene);
 
+  uint64_t diskCacheBytes() const { return cache_ ? cache_->bytes() : 0; }
+
   // One material's bake through the cache (the `lucent bake` command uses it directly).
   MaterialBake bakeMaterial(const std::shared_ptr<const Model>& model, int material, const BakeSettings& settings,
                             const std::function<void(double)>& progress = {});

@@ -105,6 +105,23 @@ TEST(Overlap, MirroredUvsFallBackToVertexModeInAuto) {
   EXPECT_LT(p.overlapFraction, 1e-3) << "seams inside an island must not count as overlap";
 }
 
+TEST(UvLayout, CoordinatesOutsideTheUnitSquareWrapAsTheRepeatSamplerReadsThem) {
+  const Mesh mesh = test::box(glm::dvec3(1, 0.5, 1), 4);
+  const UvLayout plain = rasterizeUvLayout(mesh, 0, 64);
+  for (glm::vec2 shift : {glm::vec2(1, 0), glm::vec2(-2, 3)}) {
+    Mesh shifted = mesh;
+    for (glm::vec2& uv : shifted.uvs) uv += shift;
+    const UvLayout wrapped = rasterizeUvLayout(shifted, 0, 64);
+    ASSERT_EQ(wrapped.points.size(), plain.points.size());
+    for (size_t t = 0; t < plain.texelPoint.size(); ++t) EXPECT_EQ(wrapped.texelPoint[t] >= 0, plain.texelPoint[t] >= 0) << t;
+    EXPECT_EQ(wrapped.overlappingTexels, 0u);
+  }
+  // A triangle wider than the whole map covers it more than once: it overlaps itself.
+  Mesh wide = mesh;
+  for (glm::vec2& uv : wide.uvs) uv *= 3.0f;
+  EXPECT_GT(rasterizeUvLayout(wide, 0, 64).overlapFraction(), 0.5);
+}
+
 TEST(Dilation, NoEmptyTexelWithinDilateOfACoveredOne) {
   const int n = 64, passes = 3;
   std::vector<float> map(n * n, 0.0f);

@@ -324,7 +324,8 @@ TEST_F(Serve, OneJsonLogLinePerRequestWithoutTheBody) {
 class ServeWithLimits : public Serve {
  protected:
   std::vector<std::string> flags() const override {
-    return {"--workers", "1", "--queue", "0", "--max-body-bytes", "200000", "--max-pixels", "5000", "--deadline-ms", "15000"};
+    return {"--workers", "1", "--queue", "0", "--max-body-bytes", "200000", "--max-pixels", "5000", "--max-triangles", "5000",
+            "--deadline-ms", "15000"};
   }
 };
 
@@ -332,16 +333,22 @@ TEST_F(ServeWithLimits, BodyPixelsAndAFullQueue) {
   auto big = postGlb(asset("StanfordBunny-144k/bunny-144k.glb"));
   EXPECT_EQ(big->status, 413);
   EXPECT_EQ(problemOf(big)["status"], 413);
-  auto pixels = postGlb(kBunny, "?width=100&height=100");
+  auto pixels = postGlb(asset("Box/Box.glb"), "?width=100&height=100");
   EXPECT_EQ(pixels->status, 413);
   EXPECT_EQ(problemOf(pixels)["errors"][0]["pointer"], "/output");
+  auto triangles = postGlb(kBunny);  // 5,696 triangles
+  EXPECT_EQ(triangles->status, 413) << triangles->body;
+  EXPECT_NE(triangles->body.find("5000 triangles"), std::string::npos) << triangles->body;
   // One worker, no queue: while it bakes (a few seconds of rays), the next request gets 503 at once.
   int slowStatus = 0;
-  std::thread slow([&] { slowStatus = postGlb(kBunny, "?samples=2048&resolution=256", "/v1/bake")->status; });
+  std::thread slow([&] { slowStatus = postGlb(asset("BoxTextured/BoxTextured.glb"), "?resolution=512&samples=256&mode=texture", "/v1/bake")->status; });
   for (int i = 0; i < 1000 && metric(metrics(), "lucent_renders_in_flight") < 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  auto refused = postGlb(kBunny);
+  auto refused = postGlb(asset("Box/Box.glb"), "?width=8&height=8");
+  auto ready = server->client().Get("/readyz");
   slow.join();
   EXPECT_EQ(slowStatus, 200);
+  EXPECT_EQ(ready->status, 503) << "not ready while the queue is full";
+  EXPECT_EQ(server->client().Get("/readyz")->status, 200);
   EXPECT_EQ(refused->status, 503);
   EXPECT_EQ(refused->get_header_value("Retry-After"), "1");
 }
