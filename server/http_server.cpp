@@ -127,14 +127,17 @@ void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, 
   std::future<ServiceResponse> done = result->get_future();
   auto work = std::make_shared<WorkerPool::Job>();
   auto shared = std::make_shared<ServiceRequest>(std::move(request));
-  work->run = [this, shared, result, bake] {
+  work->run = [this, shared, result, bake]() -> std::function<void()> {
     ++service.metrics().inFlight;
+    std::function<void()> handOver;
     try {
-      result->set_value(bake ? service.bake(*shared) : service.render(*shared));
+      auto response = std::make_shared<ServiceResponse>(bake ? service.bake(*shared) : service.render(*shared));
+      handOver = [result, response] { result->set_value(std::move(*response)); };
     } catch (...) {
-      result->set_exception(std::current_exception());
+      handOver = [result, error = std::current_exception()] { result->set_exception(error); };
     }
     --service.metrics().inFlight;
+    return handOver;
   };
   if (!pool.trySubmit(work)) {
     HttpProblem p = problem(503, "every render worker is busy and the queue is full; retry shortly");

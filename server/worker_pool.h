@@ -15,7 +15,10 @@ namespace lucent {
 class WorkerPool {
  public:
   struct Job {
-    std::function<void()> run;
+    // Does the work and returns how to hand its result over. The pool marks the worker free
+    // before it hands over, so a client that sends its next request the moment it has an
+    // answer finds the worker free, never a 503.
+    std::function<std::function<void()>()> run;
     std::atomic<bool> abandoned{false};
   };
 
@@ -27,7 +30,7 @@ class WorkerPool {
   // False when every worker is busy and the queue is full.
   bool trySubmit(const std::shared_ptr<Job>& job) {
     std::lock_guard lock(mutex_);
-    if (stopping_ || queue_.size() >= capacity_ + idle_) return false;
+    if (stopping_ || queue_.size() >= capacity_ + free()) return false;
     queue_.push_back(job);
     ready_.notify_one();
     return true;
@@ -40,7 +43,7 @@ class WorkerPool {
   }
   bool full() const {
     std::lock_guard lock(mutex_);
-    return queue_.size() >= capacity_ + idle_;
+    return queue_.size() >= capacity_ + free();
   }
 
   // Runs what is queued, then joins the workers.
@@ -55,19 +58,25 @@ class WorkerPool {
   }
 
  private:
+  size_t free() const { return threads_.size() - busy_; }  // with the mutex held
+
   void work() {
     for (;;) {
       std::shared_ptr<Job> job;
       {
         std::unique_lock lock(mutex_);
-        ++idle_;
         ready_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
-        --idle_;
         if (queue_.empty()) return;
         job = std::move(queue_.front());
         queue_.pop_front();
+        ++busy_;
       }
-      if (!job->abandoned) job->run();
+      std::function<void()> handOver = job->abandoned ? std::function<void()>() : job->run();
+      {
+        std::lock_guard lock(mutex_);
+        --busy_;
+      }
+      if (handOver) handOver();
     }
   }
 
@@ -76,7 +85,7 @@ class WorkerPool {
   std::condition_variable ready_;
   std::deque<std::shared_ptr<Job>> queue_;
   std::vector<std::thread> threads_;
-  size_t idle_ = 0;  // workers waiting for a job: a job for one of them does not queue
+  size_t busy_ = 0;  // workers running a job; a job for a free one does not count as queued
   bool stopping_ = false;
 };
 
