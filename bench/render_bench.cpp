@@ -55,9 +55,15 @@ int main(int argc, char** argv) {
   const std::string scenePath = (dir / "scene.json").string();
   std::ofstream(scenePath) << sceneJson();
 
-  // Cold process: the first run may fill Mesa's shader cache; report both.
-  std::vector<double> cold;
+  // Cold process: the first run may fill Mesa's shader cache; report both. Beside it, a
+  // process that only starts (`lucent --version`): the dynamic loading of the libraries.
+  std::vector<double> cold, start;
   for (int i = 0; i < 4; ++i) cold.push_back(coldProcessMs(scenePath, (dir / "cold.png").string()));
+  for (int i = 0; i < 3; ++i) {
+    const auto s0 = Clock::now();
+    if (std::system((std::string(LUCENT_BINARY) + " --version > /dev/null").c_str()) != 0) std::fprintf(stderr, "lucent --version failed\n");
+    start.push_back(ms(s0, Clock::now()));
+  }
 
   // Warm, in one process.
   RendererOptions options;
@@ -100,6 +106,7 @@ int main(int argc, char** argv) {
   std::printf("%-44s %10s\n", "stage", "ms");
   std::printf("%-44s %10.1f\n", "cold process, first run (shader cache cold?)", cold[0]);
   std::printf("%-44s %10.1f\n", "cold process, median of next 3 (cache warm)", median({cold.begin() + 1, cold.end()}));
+  std::printf("%-44s %10.1f\n", "  of which process start (lucent --version)", median(start));
   std::printf("%-44s %10.1f\n", "Vulkan instance + device + pipelines", ms(t0, t1));
   std::printf("%-44s %10.1f\n", "load (parse glTF, flatten, resolve)", loadMs);
   std::printf("%-44s %10.1f\n", "upload, first frame (geometry)", firstUpload);
