@@ -171,7 +171,7 @@ void HttpServer::Impl::log(const httplib::Request& req, const httplib::Response&
   if (res.has_header("Server-Timing")) line["ms"] = headerObject(res.get_header_value("Server-Timing"), ';');
   if (res.has_header("X-Lucent-Cache")) line["cache"] = headerObject(res.get_header_value("X-Lucent-Cache"), '=');
   service.metrics().countRequest(req.path, res.status);
-  std::fprintf(stderr, "%s\n", line.dump().c_str());
+  std::fprintf(stderr, "%s\n", line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
 }
 
 void HttpServer::Impl::routes() {

@@ -43,7 +43,8 @@ std::string problemJson(const HttpProblem& p) {
     j["errors"] = nlohmann::json::array();
     for (const Problem& e : p.errors) j["errors"].push_back({{"pointer", e.pointer}, {"message", e.message}});
   }
-  return j.dump();
+  // Messages may quote bytes of a broken upload: invalid UTF-8 is replaced, never an error.
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 }  // namespace lucent

@@ -193,6 +193,15 @@ TEST_F(Serve, HostileInputIsRefusedAndTheServerStaysHealthy) {
   for (size_t i = 0; i < noise.size(); ++i) noise[i] = static_cast<char>((i * 2654435761u) >> 13);
   EXPECT_EQ(c.Post("/v1/render", "glTF" + noise, "model/gltf-binary")->status, 400);
   EXPECT_EQ(c.Post("/v1/render", noise, "model/gltf-binary")->status, 400);
+  // Invalid UTF-8 in the glTF JSON, quoted back in the error: still a problem+json 400.
+  std::string badUtf8 = glb;
+  const size_t name = badUtf8.find("\"name\"");
+  ASSERT_NE(name, std::string::npos);
+  badUtf8[name + 1] = '\xff';
+  auto quoted = c.Post("/v1/render", badUtf8, "model/gltf-binary");
+  EXPECT_EQ(quoted->status, 400) << quoted->body;
+  EXPECT_NO_THROW(json::parse(quoted->body));
+  EXPECT_EQ(c.Get("/%FF%FE")->status, 404);  // and in the logged route
   // A PNG bomb: 67 bytes that claim 100000 x 100000 pixels, as a thickness texture.
   std::string bomb = fileBytes(asset("BoxTextured/glTF/CesiumLogoFlat.png")).substr(0, 33);
   auto be32 = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
