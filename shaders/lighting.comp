@@ -100,10 +100,12 @@ void main() {
   float depth = inside ? texelFetch(gbDepth, pixel, 0).r : 0.0;
   bool surface = depth > 0.0;  // reversed Z: the clear value 0 is the background
   vec3 p = vec3(0.0);
+  vec4 g2 = vec4(0.0);  // emission, material index: fetched once (a fetch costs llvmpipe ~1 ms a 512^2 pass)
   int materialIndex = 0;
   if (surface) {
     p = worldPosition(pixel, depth);
-    materialIndex = int(texelFetch(gb2, pixel, 0).a + 0.5);
+    g2 = texelFetch(gb2, pixel, 0);
+    materialIndex = int(g2.a + 0.5);
     atomicOr(tileSurface, 1u);
     if (TRANSLUCENCY && int(materials[materialIndex].tint.w) != THICKNESS_NONE) atomicOr(tileTranslucent, 1u);
     for (int i = 0; i < 3; ++i) {
@@ -137,13 +139,12 @@ void main() {
   // costs llvmpipe more than the lighting itself.
   const vec4 translucencyParams = materials[materialIndex].translucency;
   const bool materialTranslucent = int(materials[materialIndex].tint.w) != THICKNESS_NONE;
-  vec4 g0 = texelFetch(gb0, pixel, 0), g1 = texelFetch(gb1, pixel, 0), g3 = texelFetch(gb3, pixel, 0);
+  vec4 g0 = texelFetch(gb0, pixel, 0), g1 = texelFetch(gb1, pixel, 0);
   vec3 baseColor = g0.rgb;
   float occlusion = g0.a;
   vec3 N = decodeNormal(g1.xy);
   float metallic = g1.z, roughness = g1.w;
-  vec3 emission = texelFetch(gb2, pixel, 0).rgb;
-  vec3 t = g3.rgb;
+  vec3 emission = g2.rgb;
   vec3 V = viewVector(p);
 
   vec3 cDiff = baseColor * (1.0 - metallic);
@@ -153,6 +154,7 @@ void main() {
   vec3 ambientTerm = cDiff * frame.ambient.rgb * occlusion;
   vec3 directSum = vec3(0.0), translucencySum = vec3(0.0);
   bool translucent = TRANSLUCENCY && tileTranslucent != 0u && materialTranslucent;
+  vec3 t = translucent ? texelFetch(gb3, pixel, 0).rgb : vec3(0.0);  // local thickness, only where it is used
   for (int k = 0; k < LIGHT_COUNT; ++k) {
     if (!lightInTile(k)) continue;
     vec3 L;
