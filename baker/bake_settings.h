@@ -21,6 +21,10 @@ struct Settings {
   uint32_t seed = 0;
   int dilate = 4;                     // texels
   Sampling sampling = Sampling::LowDiscrepancy;
+  // Refuse a bake that would cast more primary rays than this (0: no limit), so that a
+  // request for 8192^2 texels x 65536 rays is an error, not hours of work. Not part of what
+  // is baked: it does not change the result or the cache key.
+  uint64_t maxRays = 0;
 };
 
 inline const char* modeName(Mode m) { return m == Mode::Texture ? "texture" : m == Mode::Vertex ? "vertex" : "auto"; }

@@ -17,8 +17,18 @@ bool allPrimitivesHaveUvs(const Mesh& mesh, int material) {
 }
 
 // Points without a usable normal (every triangle at the point degenerate) are not traced: t = 0.
+void checkBudget(size_t points, const Estimator& e, uint64_t maxRays) {
+  const uint64_t rays = uint64_t(points) * uint64_t(e.samples);
+  if (maxRays && rays > maxRays)
+    throw BakeError("samples", std::to_string(points) + " points x " + std::to_string(e.samples) + " samples would cast " +
+                                   std::to_string(rays) + " rays, more than the limit of " + std::to_string(maxRays) +
+                                   "; lower the samples or the resolution",
+                    true);
+}
+
 std::vector<float> estimate(const OccluderScene& occluders, const std::vector<SurfacePoint>& points, const Estimator& e,
-                            BakeResult& result, const std::function<void(double)>& progress) {
+                            uint64_t maxRays, BakeResult& result, const std::function<void(double)>& progress) {
+  checkBudget(points.size(), e, maxRays);
   std::vector<SurfacePoint> traced;
   std::vector<size_t> tracedIndex;
   traced.reserve(points.size());
@@ -41,7 +51,7 @@ std::vector<float> estimate(const OccluderScene& occluders, const std::vector<Su
 
 void bakeTexture(const OccluderScene& occluders, const UvLayout& layout, const Settings& s, const Estimator& e,
                  BakeResult& result, const std::function<void(double)>& progress) {
-  const std::vector<float> t = estimate(occluders, layout.points, e, result, progress);
+  const std::vector<float> t = estimate(occluders, layout.points, e, s.maxRays, result, progress);
   const size_t texels = layout.texelPoint.size();
   result.map.assign(texels, 0.0f);
   std::vector<uint8_t> filled(texels, 0);
@@ -55,10 +65,10 @@ void bakeTexture(const OccluderScene& occluders, const UvLayout& layout, const S
   result.resolution = layout.resolution;
 }
 
-void bakeVertices(const Mesh& mesh, const OccluderScene& occluders, int material, const Estimator& e, BakeResult& result,
-                  const std::function<void(double)>& progress) {
+void bakeVertices(const Mesh& mesh, const OccluderScene& occluders, int material, const Estimator& e, uint64_t maxRays,
+                  BakeResult& result, const std::function<void(double)>& progress) {
   const VertexPoints welded = weldVertexPoints(mesh, material);
-  const std::vector<float> t = estimate(occluders, welded.points, e, result, progress);
+  const std::vector<float> t = estimate(occluders, welded.points, e, maxRays, result, progress);
   result.vertexValues.assign(mesh.positions.size(), 0.0f);
   for (size_t v = 0; v < welded.vertexPoint.size(); ++v)
     if (welded.vertexPoint[v] >= 0) result.vertexValues[v] = t[welded.vertexPoint[v]];
@@ -94,6 +104,7 @@ BakeResult bakeMaterial(const Mesh& mesh, const OccluderScene& occluders, int ma
   if (s.mode == Mode::Texture && !hasUvs)
     throw BakeError("mode", "texture mode needs TEXCOORD_0 on every primitive of the material; use \"vertex\" or \"auto\"");
   if (s.mode != Mode::Vertex && hasUvs) {
+    checkBudget(static_cast<size_t>(uvCoverage(mesh, material) * s.resolution * s.resolution), e, s.maxRays);
     UvLayout layout = rasterizeUvLayout(mesh, material, s.resolution);
     result.overlapFraction = layout.overlapFraction();
     const bool overlaps = result.overlapFraction > kMaxOverlapFraction;
@@ -106,12 +117,12 @@ BakeResult bakeMaterial(const Mesh& mesh, const OccluderScene& occluders, int ma
     } else {
       result.mode = Mode::Vertex;
       result.reason = "UVs overlap on " + std::to_string(int(std::round(100 * result.overlapFraction))) + "% of the covered texels";
-      bakeVertices(mesh, occluders, material, e, result, progress);
+      bakeVertices(mesh, occluders, material, e, s.maxRays, result, progress);
     }
   } else {
     result.mode = Mode::Vertex;
     if (s.mode == Mode::Auto) result.reason = "no TEXCOORD_0";
-    bakeVertices(mesh, occluders, material, e, result, progress);
+    bakeVertices(mesh, occluders, material, e, s.maxRays, result, progress);
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

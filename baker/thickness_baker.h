@@ -18,8 +18,10 @@ namespace lucent::bake {
 // UVs); `field` names the setting or part at fault.
 class BakeError : public std::runtime_error {
  public:
-  BakeError(std::string field, const std::string& message) : std::runtime_error(message), field(std::move(field)) {}
+  BakeError(std::string field, const std::string& message, bool overBudget = false)
+      : std::runtime_error(message), field(std::move(field)), overBudget(overBudget) {}
   std::string field;
+  bool overBudget;  // the input is fine, but the bake would cast more rays than allowed
 };
 
 struct BakeResult {

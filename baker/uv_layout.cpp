@@ -83,6 +83,18 @@ class Rasterizer {
 
 }  // namespace
 
+double uvCoverage(const Mesh& mesh, int material) {
+  double area = 0;
+  for (const MeshPrimitive& prim : mesh.primitives) {
+    if (prim.material != material || !prim.hasUv) continue;
+    for (uint32_t i = prim.firstIndex; i + 2 < prim.firstIndex + prim.indexCount; i += 3) {
+      const glm::dvec2 a(mesh.uvs[mesh.indices[i]]), b(mesh.uvs[mesh.indices[i + 1]]), c(mesh.uvs[mesh.indices[i + 2]]);
+      area += 0.5 * std::abs(edge(a, b, c));
+    }
+  }
+  return std::min(area, 1.0);
+}
+
 UvLayout rasterizeUvLayout(const Mesh& mesh, int material, int resolution) {
   UvLayout layout;
   layout.resolution = resolution;

@@ -27,4 +27,8 @@ struct UvLayout {
 
 UvLayout rasterizeUvLayout(const Mesh& mesh, int material, int resolution);
 
+// The fraction of the map a material's UV triangles cover, at most 1 (overlaps counted
+// once each): what the rasteriser will produce, known before it allocates anything.
+double uvCoverage(const Mesh& mesh, int material);
+
 }  // namespace lucent::bake

@@ -140,7 +140,8 @@ int bakeCommand(const std::vector<std::string>& argv) {
   const std::shared_ptr<const Model> model = loadModel(bytes, args.input, files, warnings);
   const std::vector<int> materials = materialsToBake(*model, args.materials, args.input);
 
-  ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
+  // Asked for by name, with a progress bar: no ray budget.
+  ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"), 0);
   std::vector<MaterialBake> results;
   uint64_t rays = 0;
   double seconds = 0;

@@ -56,7 +56,7 @@ void checkPixels(const OutputDescription& o, int64_t maxPixels) {
 RenderService::RenderService(const ServiceOptions& options)
     : options_(options),
       renderer_(rendererOptions(options)),
-      bakes_(std::make_shared<bake::BakeCache>(options.cacheDir + "/bake", options.bakeCacheBytes)),
+      bakes_(std::make_shared<bake::BakeCache>(options.cacheDir + "/bake", options.bakeCacheBytes), options.limits.maxBakeRays),
       models_(options.modelCacheBytes) {}
 
 std::shared_ptr<const Model> RenderService::model(const std::vector<uint8_t>& bytes, const std::string& name,
@@ -156,7 +156,8 @@ ServiceResponse RenderService::bake(const ServiceRequest& request) {
     try {
       results.push_back(bakes_.bakeMaterial(l.model, m, settings));
     } catch (const bake::BakeError& e) {
-      throw InputError("?" + e.field, "cannot bake material '" + l.model->materials[m].name + "': " + e.what(), InputErrorKind::Unrenderable);
+      throw InputError("?" + e.field, "cannot bake material '" + l.model->materials[m].name + "': " + e.what(),
+                       e.overBudget ? InputErrorKind::TooLarge : InputErrorKind::Unrenderable);
     }
     metrics_.countCache("bake", results.back().cacheHit);
   }

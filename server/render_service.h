@@ -25,6 +25,7 @@ struct ServiceLimits {
   size_t maxParts = 64;
   int maxJsonDepth = 32;
   int deadlineMs = 30'000;
+  uint64_t maxBakeRays = ThicknessBakes::kDefaultMaxBakeRays;
 };
 
 struct ServiceOptions {

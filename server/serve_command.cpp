@@ -42,6 +42,7 @@ std::string help(const ServerOptions& d) {
   line("--max-parts N", "multipart parts", std::to_string(l.maxParts));
   line("--max-json-depth N", "nesting of the scene JSON", std::to_string(l.maxJsonDepth));
   line("--deadline-ms N", "per request (504 after)", std::to_string(l.deadlineMs));
+  line("--max-bake-rays N", "rays of one bake (413 above)", std::to_string(l.maxBakeRays));
   line("--model-cache-bytes N", "parsed models kept; 0: off", std::to_string(d.service.modelCacheBytes));
   line("--bake-cache-bytes N", "baked thickness kept on disk", std::to_string(d.service.bakeCacheBytes));
   return h;
@@ -70,6 +71,7 @@ ServerOptions parseServeArgs(const std::vector<std::string>& args, bool& showHel
     else if (a == "--max-parts") l.maxParts = parseCount(a, value(), 1, 1000000);
     else if (a == "--max-json-depth") l.maxJsonDepth = static_cast<int>(parseCount(a, value(), 1, 10000));
     else if (a == "--deadline-ms") l.deadlineMs = static_cast<int>(parseCount(a, value(), 1, 86'400'000));
+    else if (a == "--max-bake-rays") l.maxBakeRays = parseCount(a, value(), 1, kMax);
     else if (a == "--model-cache-bytes") o.service.modelCacheBytes = parseCount(a, value(), 0, kMax);
     else if (a == "--bake-cache-bytes") o.service.bakeCacheBytes = parseCount(a, value(), 0, kMax);
     else if (a == "-h" || a == "--help") showHelp = true;

@@ -165,7 +165,8 @@ MaterialBake ThicknessBakes::bakeMaterial(const std::shared_ptr<const Model>& mo
 MaterialBake ThicknessBakes::bakeLocked(const std::shared_ptr<const Model>& model, int material, const BakeSettings& settings,
                                         const std::function<void(double)>& progress) {
   Geometry& g = geometry(model);
-  const bake::Settings s = bakeSettingsOf(settings);
+  bake::Settings s = bakeSettingsOf(settings);
+  s.maxRays = maxRays_;
   MaterialBake b;
   b.material = material;
   b.name = model->materials[material].name;
@@ -224,7 +225,8 @@ BakedScene ThicknessBakes::apply(const std::shared_ptr<const Model>& model, Reso
         out.bakes.push_back(bakeLocked(model, i, t.bake, {}));
       } catch (const bake::BakeError& e) {
         throw InputError(t.pointer.empty() ? "/materials" : t.pointer + "/bake/" + e.field,
-                         "cannot bake material '" + model->materials[i].name + "': " + e.what(), InputErrorKind::Unrenderable);
+                         "cannot bake material '" + model->materials[i].name + "': " + e.what(),
+                         e.overBudget ? InputErrorKind::TooLarge : InputErrorKind::Unrenderable);
       }
     }
     derived_.push_front(makeDerived(model, keys, out.bakes));

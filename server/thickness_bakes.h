@@ -55,8 +55,13 @@ struct BakedScene {
 
 class ThicknessBakes {
  public:
-  // `cache` may be null (nothing persists between processes).
-  explicit ThicknessBakes(std::shared_ptr<bake::BakeCache> cache) : cache_(std::move(cache)) {}
+  // `cache` may be null (nothing persists between processes). `maxRays` bounds every bake
+  // (0: no limit).
+  explicit ThicknessBakes(std::shared_ptr<bake::BakeCache> cache, uint64_t maxRays = kDefaultMaxBakeRays)
+      : cache_(std::move(cache)), maxRays_(maxRays) {}
+
+  // About two minutes of rays on a 2-core machine: a render never waits longer for a bake.
+  static constexpr uint64_t kDefaultMaxBakeRays = 2'000'000'000;
 
   BakedScene apply(const std::shared_ptr<const Model>& model, ResolvedScene scene);
 
@@ -84,6 +89,7 @@ class ThicknessBakes {
   Derived makeDerived(const std::shared_ptr<const Model>& model, const std::string& keys, const std::vector<MaterialBake>& bakes);
 
   std::shared_ptr<bake::BakeCache> cache_;
+  uint64_t maxRays_;
   std::mutex mutex_;
   std::list<Geometry> geometries_;  // most recent first, a few models
   std::list<Derived> derived_;  // most recent first

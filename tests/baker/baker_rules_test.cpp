@@ -180,6 +180,25 @@ TEST(Degenerate, ZeroAreaTrianglesAndZeroNormalsGiveNoNaN) {
   }
 }
 
+TEST(BadInput, ABakeOverItsRayBudgetIsRefusedBeforeTracing) {
+  const Mesh mesh = test::uvSphere(1.0, 32, 16);
+  const OccluderScene occluders(mesh);
+  for (Mode mode : {Mode::Texture, Mode::Vertex}) {
+    Settings s = small(mode);
+    s.samples = 65536;
+    s.maxRays = 1'000'000;
+    try {
+      bakeMaterial(mesh, occluders, 0, s);
+      FAIL() << modeName(mode);
+    } catch (const BakeError& e) {
+      EXPECT_TRUE(e.overBudget);
+      EXPECT_EQ(e.field, "samples");
+    }
+    s.samples = 8;
+    EXPECT_NO_THROW(bakeMaterial(mesh, occluders, 0, s));
+  }
+}
+
 TEST(BadInput, NoTrianglesAndSettingsOutOfRangeAreErrors) {
   Mesh empty;
   empty.primitives = {{0, 0, 0, true}};

@@ -149,6 +149,11 @@ TEST_F(Serve, EveryStatusCodeWithItsProblem) {
   // 415
   EXPECT_EQ(c.Post("/v1/render", "hello", "text/plain")->status, 415);
   // 422: well-formed, but several materials cannot be one map.
+  // 413: a bake past the ray budget (8192^2 texels x 65536 rays) is refused, not run for hours.
+  auto huge = c.Post("/v1/render", multipart(sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency":
+                     {"thickness": {"bake": {"samples": 65536, "resolution": 8192}}}}])"), {{"bunny.glb", kBunny}}));
+  EXPECT_EQ(huge->status, 413) << huge->body;
+  EXPECT_EQ(problemOf(huge)["errors"][0]["pointer"], "/materials/0/translucency/thickness/bake/samples");
   auto several = postGlb(asset("CesiumMilkTruck/CesiumMilkTruck.glb"), "?samples=2&resolution=16", "/v1/bake");
   EXPECT_EQ(several->status, 422) << several->body;
   EXPECT_EQ(problemOf(several)["errors"][0]["pointer"], "?material");
