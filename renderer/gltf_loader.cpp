@@ -515,6 +515,7 @@ class Loader {
     prim.hasUv0 = !uv0.empty();
     prim.hasUv1 = !uv1.empty();
     prim.hasThickness = !thick.empty();
+    prim.hasColor = !col.empty();
     prim.gltfMesh = meshIndex;
     prim.gltfPrimitive = primitiveIndex;
 

@@ -49,7 +49,6 @@ static_assert(sizeof(FrameData) == 192);
 
 struct DrawConstants {
   int32_t material;
-  int32_t hasTangents;
 };
 
 struct OutputConstants {

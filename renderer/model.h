@@ -104,7 +104,7 @@ struct Material {
 struct Primitive {
   uint32_t firstIndex = 0, indexCount = 0;
   int material = 0;  // index into Model::materials (a default material is appended when needed)
-  bool hasTangents = false, hasUv0 = false, hasUv1 = false, hasThickness = false;
+  bool hasTangents = false, hasUv0 = false, hasUv1 = false, hasThickness = false, hasColor = false;
   int gltfMesh = -1, gltfPrimitive = -1;  // where it came from; a mesh that several nodes use appears once per node
 };
 

@@ -7,7 +7,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::shared_ptr<Model> singleMaterial(std::vector<Vertex> vertices, std::vector<uint32_t> indices, bool thickness) {
+std::shared_ptr<Model> singleMaterial(std::vector<Vertex> vertices, std::vector<uint32_t> indices, bool thicknessAndColor) {
   auto m = std::make_shared<Model>();
   m->vertices = std::move(vertices);
   m->indices = std::move(indices);
@@ -15,7 +15,7 @@ std::shared_ptr<Model> singleMaterial(std::vector<Vertex> vertices, std::vector<
   Primitive p;
   p.indexCount = static_cast<uint32_t>(m->indices.size());
   p.hasUv0 = true;
-  p.hasThickness = thickness;
+  p.hasThickness = p.hasColor = thicknessAndColor;
   m->primitives.push_back(p);
   updateBounds(*m);
   return m;

@@ -64,6 +64,19 @@ struct FrameTargets {
   std::vector<Buffer> aovReadback;
 };
 
+// What a draw's G-buffer fragment stage reads (gbuffer.frag's specialisation constants).
+struct GbufferKey {
+  bool textured, vertexColor, vertexThickness, meshTangents, derivativeFrame;
+  auto operator<=>(const GbufferKey&) const = default;
+};
+
+GbufferKey gbufferKey(const Primitive& p, const gpu::MaterialData& m) {
+  bool textured = false;
+  for (const gpu::TextureSlot& slot : m.slots) textured = textured || slot.indexTexCoord.x >= 0;
+  const bool normalMap = m.slots[gpu::kSlotNormal].indexTexCoord.x >= 0;
+  return {textured, p.hasColor, int(m.tint.w) == gpu::kThicknessVertex, normalMap && p.hasTangents, normalMap && !p.hasTangents};
+}
+
 struct LightingKey {
   int lights;
   bool translucency, aovs;
@@ -91,13 +104,14 @@ struct Renderer::Impl {
 
   GpuScene& gpuScene(const std::shared_ptr<const Model>& model, bool& reused);
   FrameTargets& targets(vk::Extent2D internal, vk::Extent2D output, bool aovs);
+  const vk::raii::Pipeline& gbufferPipeline(const GbufferKey& key);
   const vk::raii::Pipeline& lightingPipeline(const LightingKey& key);
   const vk::raii::Pipeline& postPipeline(const PostKey& key);
   const vk::raii::Sampler& sampler(const SamplerState& state);
   std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene& scene, const FileResolver& files);
   gpu::TextureSlot textureSlot(GpuScene& gpu, const TextureRef& ref, bool srgb);
   void ensureBuffer(Buffer& b, size_t bytes, vk::BufferUsageFlags usage);
-  void createGbufferPipeline();
+  void createGbufferPass();
 
   RendererOptions options;
   VulkanContext vulkan;
@@ -106,7 +120,8 @@ struct Renderer::Impl {
   vk::raii::DescriptorSetLayout gbufferSetLayout{nullptr}, materialSetLayout{nullptr}, lightingSetLayout{nullptr}, postSetLayout{nullptr};
   vk::raii::PipelineLayout gbufferLayout{nullptr}, lightingLayout{nullptr}, postLayout{nullptr};
   vk::raii::RenderPass renderPass{nullptr};
-  vk::raii::Pipeline gbufferPipeline{nullptr};
+  vk::raii::ShaderModule gbufferVertShader{nullptr}, gbufferFragShader{nullptr};
+  std::map<GbufferKey, vk::raii::Pipeline> gbufferPipelines;
   vk::raii::ShaderModule lightingShader{nullptr}, resolveShader{nullptr}, fxaaShader{nullptr};
   std::map<LightingKey, vk::raii::Pipeline> lightingPipelines;
   std::map<PostKey, vk::raii::Pipeline> postPipelines;
@@ -162,7 +177,7 @@ Renderer::Impl::Impl(const RendererOptions& opts) : options(opts), vulkan([&] {
   lightingShader = shaderModule(device, lighting_comp, sizeof(lighting_comp));
   resolveShader = shaderModule(device, resolve_comp, sizeof(resolve_comp));
   fxaaShader = shaderModule(device, fxaa_comp, sizeof(fxaa_comp));
-  createGbufferPipeline();
+  createGbufferPass();
 
   placeholderTexture = vulkan.createImage({1, 1}, vk::Format::eR8G8B8A8Unorm,
                                           vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst |
@@ -186,7 +201,7 @@ Renderer::Impl::Impl(const RendererOptions& opts) : options(opts), vulkan([&] {
   frameBuffer = vulkan.createBuffer(sizeof(gpu::FrameData), vk::BufferUsageFlagBits::eUniformBuffer);
 }
 
-void Renderer::Impl::createGbufferPipeline() {
+void Renderer::Impl::createGbufferPass() {
   const auto& device = vulkan.device();
   std::vector<vk::AttachmentDescription> attachments;
   std::vector<vk::AttachmentReference> colorRefs;
@@ -207,11 +222,18 @@ void Renderer::Impl::createGbufferPipeline() {
                                    vk::AccessFlagBits::eColorAttachmentWrite | vk::AccessFlagBits::eDepthStencilAttachmentWrite,
                                    vk::AccessFlagBits::eShaderRead);
   renderPass = vk::raii::RenderPass(device, vk::RenderPassCreateInfo({}, attachments, subpass, toLighting));
+  gbufferVertShader = shaderModule(device, gbuffer_vert, sizeof(gbuffer_vert));
+  gbufferFragShader = shaderModule(device, gbuffer_frag, sizeof(gbuffer_frag));
+}
 
-  auto vert = shaderModule(device, gbuffer_vert, sizeof(gbuffer_vert));
-  auto frag = shaderModule(device, gbuffer_frag, sizeof(gbuffer_frag));
-  std::array stages = {vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vert, "main"),
-                       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *frag, "main")};
+const vk::raii::Pipeline& Renderer::Impl::gbufferPipeline(const GbufferKey& key) {
+  if (auto it = gbufferPipelines.find(key); it != gbufferPipelines.end()) return it->second;
+  const std::array<VkBool32, 5> data = {key.textured, key.vertexColor, key.vertexThickness, key.meshTangents, key.derivativeFrame};
+  std::array<vk::SpecializationMapEntry, 5> entries;
+  for (uint32_t i = 0; i < entries.size(); ++i) entries[i] = vk::SpecializationMapEntry(i, i * 4, 4);
+  vk::SpecializationInfo spec(entries, vk::ArrayProxyNoTemporaries<const decltype(data)>(data));
+  std::array stages = {vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *gbufferVertShader, "main"),
+                       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *gbufferFragShader, "main", &spec)};
   vk::VertexInputBindingDescription vertexBinding(0, sizeof(Vertex), vk::VertexInputRate::eVertex);
   std::array attributes = {
       vk::VertexInputAttributeDescription(0, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, position)),
@@ -236,7 +258,7 @@ void Renderer::Impl::createGbufferPipeline() {
   vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
   vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &assembly, nullptr, &viewport, &raster, &multisample, &depth, &blend,
                                       &dynamicState, *gbufferLayout, *renderPass, 0);
-  gbufferPipeline = vk::raii::Pipeline(device, nullptr, info);
+  return gbufferPipelines.emplace(key, vk::raii::Pipeline(vulkan.device(), nullptr, info)).first->second;
 }
 
 const vk::raii::Pipeline& Renderer::Impl::lightingPipeline(const LightingKey& key) {
@@ -521,18 +543,23 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
     for (int i = 0; i < 4; ++i) clears[i].color = vk::ClearColorValue(std::array<float, 4>{0, 0, 0, 0});
     clears[4].depthStencil = vk::ClearDepthStencilValue(0.0f, 0);  // reversed Z: 0 is infinitely far
     cmd.beginRenderPass(vk::RenderPassBeginInfo(*renderPass, *t.framebuffer, vk::Rect2D({0, 0}, internal), clears), vk::SubpassContents::eInline);
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *gbufferPipeline);
     // Negative height: y up in NDC, as in glTF and the projection matrices.
     cmd.setViewport(0, vk::Viewport(0, float(internal.height), float(internal.width), -float(internal.height), 0, 1));
     cmd.setScissor(0, vk::Rect2D({0, 0}, internal));
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *gbufferLayout, 0, gbufferSet, {});
     cmd.bindVertexBuffers(0, *gpu.vertices().buffer, vk::DeviceSize(0));
     cmd.bindIndexBuffer(*gpu.indices().buffer, 0, vk::IndexType::eUint32);
+    std::optional<GbufferKey> bound;
     for (const Primitive& p : model->primitives) {
       const Material& m = scene.materials[p.material].base;
+      const GbufferKey key = gbufferKey(p, materials[p.material]);
+      if (key != bound) {
+        cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *gbufferPipeline(key));
+        bound = key;
+      }
       cmd.setCullMode(m.doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
       cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *gbufferLayout, 1, materialSet(p.material), {});
-      gpu::DrawConstants draw{p.material, p.hasTangents ? 1 : 0};
+      gpu::DrawConstants draw{p.material};
       cmd.pushConstants<gpu::DrawConstants>(*gbufferLayout, vk::ShaderStageFlagBits::eFragment, 0, draw);
       cmd.drawIndexed(p.indexCount, 1, p.firstIndex, 0, 0);
     }

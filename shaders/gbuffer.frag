@@ -15,8 +15,15 @@ layout(set = 1, binding = 0) uniform sampler2D slotTextures[6];
 
 layout(push_constant) uniform Draw {
   int material;
-  int hasTangents;
 } draw;
+
+// What this draw reads. A varying that is not read is linked away, and each one fewer makes
+// llvmpipe's triangle setup cheaper (four fewer: ~18 % of the pass on a model with only normals).
+layout(constant_id = 0) const bool TEXTURED = true;          // the material has a texture
+layout(constant_id = 1) const bool VERTEX_COLOR = true;      // the primitive has COLOR_0
+layout(constant_id = 2) const bool VERTEX_THICKNESS = true;  // the thickness comes from _THICKNESS
+layout(constant_id = 3) const bool MESH_TANGENTS = true;     // a normal map with the mesh's tangents
+layout(constant_id = 4) const bool DERIVATIVE_FRAME = true;  // a normal map without them
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
@@ -56,7 +63,7 @@ vec4 sampleSlot(sampler2D tex, TextureSlot s) {
 
 // SLOT must be a constant: it indexes the sampler array.
 #define SAMPLE_SLOT(m, SLOT, fallback) \
-  (hasTexture(m.slots[SLOT]) ? sampleSlot(slotTextures[SLOT], m.slots[SLOT]) : (fallback))
+  ((TEXTURED && hasTexture(m.slots[SLOT])) ? sampleSlot(slotTextures[SLOT], m.slots[SLOT]) : (fallback))
 
 vec3 safeNormalize(vec3 v) {
   float len = length(v);
@@ -67,11 +74,11 @@ vec3 safeNormalize(vec3 v) {
 // without them, a per-pixel cotangent frame from screen derivatives (Schüler 2013).
 vec3 shadingNormal(MaterialData m, vec3 n) {
   TextureSlot s = m.slots[SLOT_NORMAL];
-  if (!hasTexture(s) || dot(n, n) == 0.0) return n;
+  if (!(MESH_TANGENTS || DERIVATIVE_FRAME) || !hasTexture(s) || dot(n, n) == 0.0) return n;
   vec3 tn = sampleSlot(slotTextures[SLOT_NORMAL], s).xyz * 2.0 - 1.0;
   tn.xy *= m.pbr.z;
   vec3 t, b;
-  if (draw.hasTangents != 0) {
+  if (MESH_TANGENTS) {
     t = safeNormalize(inTangent.xyz - n * dot(n, inTangent.xyz));
     b = cross(n, t) * inTangent.w;
   } else {
@@ -94,7 +101,7 @@ vec3 localThickness(MaterialData m) {
   vec3 t = vec3(0.0);
   if (mode == THICKNESS_CONSTANT) t = m.thickness.rgb;
   else if (mode == THICKNESS_TEXTURE) t = SAMPLE_SLOT(m, SLOT_THICKNESS, vec4(1.0)).rgb;
-  else if (mode == THICKNESS_VERTEX) t = inThickness;
+  else if (VERTEX_THICKNESS && mode == THICKNESS_VERTEX) t = inThickness;
   else if (mode == THICKNESS_VOLUME) {
     float thickness = m.thickness.w * SAMPLE_SLOT(m, SLOT_THICKNESS, vec4(1.0)).g;
     float distance = m.volume.x;
@@ -104,12 +111,16 @@ vec3 localThickness(MaterialData m) {
 }
 
 void main() {
-  uvDx = dFdx(inUv);
-  uvDy = dFdy(inUv);
-  positionDx = dFdx(inPosition);
-  positionDy = dFdy(inPosition);
+  if (TEXTURED) {
+    uvDx = dFdx(inUv);
+    uvDy = dFdy(inUv);
+  }
+  if (DERIVATIVE_FRAME) {
+    positionDx = dFdx(inPosition);
+    positionDy = dFdy(inPosition);
+  }
   MaterialData m = materials[draw.material];
-  vec4 baseColor = m.baseColorFactor * SAMPLE_SLOT(m, SLOT_BASE_COLOR, vec4(1.0)) * inColor;
+  vec4 baseColor = m.baseColorFactor * SAMPLE_SLOT(m, SLOT_BASE_COLOR, vec4(1.0)) * (VERTEX_COLOR ? inColor : vec4(1.0));
   if (m.emissive.w >= 0.0 && baseColor.a < m.emissive.w) discard;
 
   vec3 n = safeNormalize(inNormal);

@@ -11,6 +11,7 @@
 
 #include "gpu_test.h"
 #include "image_output.h"
+#include "procedural_mesh.h"
 
 namespace lucent::test {
 namespace {
@@ -145,6 +146,21 @@ TEST_F(MaterialInputs, VolumeThicknessIsBeerLambert) {
   ASSERT_EQ(img.rgba[centre + 3], 1.0f);
   const double expected[3] = {std::pow(0.5, 0.25), std::pow(0.25, 0.25), 1.0};
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(t[centre + c], expected[c], 1e-3) << c;
+}
+
+TEST_F(MaterialInputs, VertexColoursReachTheAlbedoOnlyWhereThePrimitiveHasThem) {
+  // The G-buffer pipeline leaves out the colour varying for primitives without COLOR_0.
+  for (bool hasColor : {true, false}) {
+    auto model = std::make_shared<Model>(*sphereModel({0, 0, 0}, 1.0, 24));
+    for (Vertex& v : model->vertices) v.color = glm::vec4(0.2f, 0.5f, 0.8f, 1.0f);
+    model->primitives[0].hasColor = hasColor;
+    const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "materials": [{"match": "*", "baseColorFactor": [0.5, 1, 1, 1]}],
+      "output": {"width": 32, "height": 32, "format": "exr", "antialias": "none", "aovs": ["albedo"]}})");
+    const size_t centre = (16 * 32 + 16) * 4;
+    ASSERT_EQ(img.rgba[centre + 3], 1.0f);
+    const glm::vec3 expected = hasColor ? glm::vec3(0.1f, 0.5f, 0.8f) : glm::vec3(0.5f, 1.0f, 1.0f);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(aov(img, Aov::Albedo)[centre + c], expected[c], 2e-3) << hasColor << " " << c;
+  }
 }
 
 }  // namespace
