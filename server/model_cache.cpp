@@ -24,6 +24,8 @@ void ModelCache::insert(const std::string& key, std::shared_ptr<const Model> mod
   const uint64_t bytes = footprint(*model);
   std::lock_guard lock(mutex_);
   if (bytes > maxBytes_) return;  // would evict everything and still not fit
+  for (const Entry& e : entries_)
+    if (e.key == key) return;  // two workers loaded the same upload at once: keep the first
   entries_.push_front({key, std::move(model), bytes});
   bytes_ += bytes;
   while (bytes_ > maxBytes_) {
