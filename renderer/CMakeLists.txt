@@ -15,10 +15,18 @@ add_library(lucent_renderer STATIC
   gpu_scene.cpp
   renderer.cpp
   image_output.cpp
+  image_codec.cpp
   procedural_mesh.cpp)
 target_include_directories(lucent_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lucent_renderer PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL
                            VULKAN_HPP_NO_CONSTRUCTORS_DISABLED)
 target_link_libraries(lucent_renderer
   PUBLIC Vulkan::Vulkan
-  PRIVATE lucent_shaders tinygltf PkgConfig::OIIO PkgConfig::STB Threads::Threads)
+  PRIVATE lucent_shaders tinygltf PkgConfig::STB Threads::Threads ${CMAKE_DL_LIBS})
+
+# OpenImageIO, in a module loaded on the first image written (image_codec.h says why).
+add_library(lucent_image_codec MODULE image_codec_module.cpp)
+target_link_libraries(lucent_image_codec PRIVATE PkgConfig::OIIO)
+set_target_properties(lucent_image_codec PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
+target_compile_definitions(lucent_renderer PRIVATE LUCENT_IMAGE_CODEC_BUILD_PATH="$<TARGET_FILE:lucent_image_codec>")
+add_dependencies(lucent_renderer lucent_image_codec)

@@ -5,13 +5,12 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <limits>
 #include <stdexcept>
 
 #include <unistd.h>
 
-#include <OpenImageIO/imageio.h>
 
+#include "image_codec.h"
 #include "model.h"
 
 namespace lucent {
@@ -56,14 +55,6 @@ Layout layout(const RenderedImage& image, const OutputDescription& output) {
   return l;
 }
 
-OIIO::TypeDesc pixelType(ImageFormat format, int bitDepth) {
-  switch (format) {
-    case ImageFormat::Exr: return bitDepth == 16 ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
-    case ImageFormat::Png: return bitDepth == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
-    default: return OIIO::TypeDesc::UINT8;
-  }
-}
-
 struct Encoding {
   ImageFormat format = ImageFormat::Png;
   int bitDepth = 8, quality = 90;
@@ -71,46 +62,14 @@ struct Encoding {
   bool linear = false;  // a data map, not a picture: tagged linear, not sRGB
 };
 
-// Display formats are quantised here to the file's depth, rounding to nearest (NaN to 0):
-// OpenImageIO's own float conversion costs three times the PNG encode itself (6.6 against
-// 2.1 ms at 512^2). Float files are written as they are.
-template <typename T>
-std::vector<T> quantised(const std::vector<float>& values) {
-  constexpr float top = static_cast<float>(std::numeric_limits<T>::max());
-  std::vector<T> out(values.size());
-  for (size_t i = 0; i < values.size(); ++i) {
-    const float v = values[i] > 0.0f ? (values[i] < 1.0f ? values[i] : 1.0f) : 0.0f;
-    out[i] = static_cast<T>(v * top + 0.5f);
-  }
-  return out;
-}
-
-bool writePixels(OIIO::ImageOutput& out, const std::vector<float>& pixels, OIIO::TypeDesc fileType) {
-  if (fileType == OIIO::TypeDesc::UINT8) return out.write_image(OIIO::TypeDesc::UINT8, quantised<uint8_t>(pixels).data());
-  if (fileType == OIIO::TypeDesc::UINT16) return out.write_image(OIIO::TypeDesc::UINT16, quantised<uint16_t>(pixels).data());
-  return out.write_image(OIIO::TypeDesc::FLOAT, pixels.data());
-}
-
 void encodeTo(const Layout& l, int width, int height, const Encoding& e, const std::string& path) {
-  const char* plugin = e.format == ImageFormat::Exr ? "openexr" : formatName(e.format);
-  auto out = OIIO::ImageOutput::create(plugin);
-  if (!out) throw std::runtime_error(std::string("OpenImageIO has no ") + plugin + " writer: " + OIIO::geterror());
-  OIIO::ImageSpec spec(width, height, static_cast<int>(l.channels.size()), pixelType(e.format, e.bitDepth));
-  spec.channelnames = l.channels;
-  spec.alpha_channel = e.straightAlpha ? 3 : -1;
-  if (e.straightAlpha) spec.attribute("oiio:UnassociatedAlpha", 1);  // straight alpha, as computed
-  spec.attribute("Software", "lucent");
-  if (e.linear) spec.attribute("oiio:ColorSpace", "Linear");
-  if (e.format == ImageFormat::Png) {
-    // zlib level 1 with the UP filter: about 6x faster than libpng's defaults, and smaller.
-    spec.attribute("png:compressionLevel", 1);
-    spec.attribute("png:filter", 0x20);
-  }
-  if (e.format == ImageFormat::Jpeg || e.format == ImageFormat::Webp) spec.attribute("CompressionQuality", e.quality);
-  if (e.format == ImageFormat::Exr) spec.attribute("compression", "zip");
-  if (!out->open(path, spec)) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
-  if (!writePixels(*out, l.pixels, spec.format)) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
-  if (!out->close()) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
+  std::vector<const char*> names;
+  for (const std::string& c : l.channels) names.push_back(c.c_str());
+  const ImageWriteRequest request{path.c_str(), e.format == ImageFormat::Exr ? "openexr" : formatName(e.format), width, height,
+                                  static_cast<int>(names.size()), names.data(), l.pixels.data(), e.bitDepth, e.quality,
+                                  e.straightAlpha, e.linear};
+  char error[1024];
+  if (!imageWriter()(&request, error, sizeof error)) throw std::runtime_error(error);
 }
 
 void encodeTo(const RenderedImage& image, const OutputDescription& output, const std::string& path) {

@@ -1,0 +1,32 @@
+#pragma once
+// The boundary to the OpenImageIO writer, which lives in its own module
+// (liblucent_image_codec.so) and is loaded on the first write. Debian's OpenImageIO brings
+// 265 libraries; in the process's global scope they cost every start 0.2 s and every later
+// dlopen (lavapipe, LLVM) their symbol lookups, so a process that writes no image (validate,
+// serve before its first request) never loads them. A plain C struct crosses the boundary.
+#include <cstddef>
+
+namespace lucent {
+
+struct ImageWriteRequest {
+  const char* path;
+  const char* plugin;      // OpenImageIO format name: "png", "jpeg", "webp", "openexr"
+  int width, height;
+  int channelCount;
+  const char* const* channelNames;
+  const float* pixels;     // interleaved, channelCount a pixel
+  int bitDepth;            // of the file: 8, 16 (PNG/EXR half) or 32 (EXR float)
+  int quality;             // JPEG, WebP
+  bool straightAlpha;      // channel 3 is unassociated alpha
+  bool linear;             // a data map: tagged linear, not sRGB
+};
+
+// Returns false and fills `error` when the file cannot be written.
+using WriteImageFunction = bool (*)(const ImageWriteRequest* request, char* error, size_t errorSize);
+inline constexpr const char* kWriteImageSymbol = "lucent_write_image";
+
+// The module's writer, loaded once (thread-safe). Throws std::runtime_error if the module
+// cannot be loaded: $LUCENT_IMAGE_CODEC, else beside the executable, else where the build put it.
+WriteImageFunction imageWriter();
+
+}  // namespace lucent
