@@ -2,16 +2,15 @@
 
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
-#include <cstring>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "direction_sampler.h"
+#include "position_key.h"
 
 namespace lucent::bake {
 namespace {
@@ -113,16 +112,10 @@ uint64_t edgeKey(uint32_t a, uint32_t b) { return a < b ? (uint64_t(a) << 32) | 
 bool isClosedFacingOut(const Mesh& mesh) {
   if (mesh.triangleCount() == 0) return false;
   // Weld by exact position, then count each undirected edge.
-  std::unordered_map<uint64_t, uint32_t> weldIndex;
+  PositionIndex<uint32_t> weldIndex;
   std::vector<uint32_t> weld(mesh.positions.size());
-  for (size_t i = 0; i < mesh.positions.size(); ++i) {
-    const glm::vec3 p = mesh.positions[i] + glm::vec3(0.0f);
-    uint32_t bits[3];
-    std::memcpy(bits, &p, sizeof bits);
-    const uint64_t key = (uint64_t(bits[0]) * 0x9e3779b97f4a7c15ull) ^ (uint64_t(bits[1]) * 0xc2b2ae3d27d4eb4full) ^ bits[2];
-    // A hash collision of two positions would only make the mesh look open: conservative.
-    weld[i] = weldIndex.try_emplace(key, static_cast<uint32_t>(weldIndex.size())).first->second;
-  }
+  for (size_t i = 0; i < mesh.positions.size(); ++i)
+    weld[i] = weldIndex.try_emplace(positionKey(mesh.positions[i]), static_cast<uint32_t>(weldIndex.size())).first->second;
   std::unordered_map<uint64_t, int> edges;
   double volume = 0;
   size_t agree = 0, faces = 0;
@@ -194,7 +187,8 @@ std::vector<float> OccluderScene::thickness(const std::vector<SurfacePoint>& poi
   tbb::parallel_for(tbb::blocked_range<size_t>(0, points.size(), grain), [&](const tbb::blocked_range<size_t>& range) {
     std::vector<double> sums(range.size(), 0.0);
     auto stream = std::make_unique<RayStream>(scene_, estimator);
-    for (size_t i = range.begin(); i < range.end(); ++i) stream->add(points[i], sums[i - range.begin()]);
+    for (size_t i = range.begin(); i < range.end(); ++i)
+      if (glm::dot(points[i].normal, points[i].normal) > 0.5f) stream->add(points[i], sums[i - range.begin()]);
     stream->flush();
     for (size_t i = range.begin(); i < range.end(); ++i)
       t[i] = static_cast<float>(std::min(1.0, sums[i - range.begin()] / estimator.samples));

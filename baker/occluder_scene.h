@@ -39,7 +39,8 @@ class OccluderScene {
   OccluderScene(const OccluderScene&) = delete;
   OccluderScene& operator=(const OccluderScene&) = delete;
 
-  // t(p) for every point (baking.md). `rays` counts the rays cast; `progress` is called,
+  // t(p) for every point (baking.md). A point without a unit normal (every triangle at it
+  // degenerate) casts no ray: t = 0. `rays` counts the rays cast; `progress` is called,
   // from any worker thread, with the number of points finished so far.
   std::vector<float> thickness(const std::vector<SurfacePoint>& points, const Estimator& estimator, std::atomic<uint64_t>& rays,
                                const std::function<void(size_t)>& progress = {}) const;

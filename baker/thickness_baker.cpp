@@ -16,7 +16,6 @@ bool allPrimitivesHaveUvs(const Mesh& mesh, int material) {
   return true;
 }
 
-// Points without a usable normal (every triangle at the point degenerate) are not traced: t = 0.
 void checkBudget(size_t points, const Estimator& e, uint64_t maxRays) {
   const uint64_t rays = uint64_t(points) * uint64_t(e.samples);
   if (maxRays && rays > maxRays)
@@ -29,24 +28,13 @@ void checkBudget(size_t points, const Estimator& e, uint64_t maxRays) {
 std::vector<float> estimate(const OccluderScene& occluders, const std::vector<SurfacePoint>& points, const Estimator& e,
                             uint64_t maxRays, BakeResult& result, const std::function<void(double)>& progress) {
   checkBudget(points.size(), e, maxRays);
-  std::vector<SurfacePoint> traced;
-  std::vector<size_t> tracedIndex;
-  traced.reserve(points.size());
-  for (size_t i = 0; i < points.size(); ++i) {
-    if (glm::dot(points[i].normal, points[i].normal) > 0.5f) {
-      traced.push_back(points[i]);
-      tracedIndex.push_back(i);
-    }
-  }
   std::atomic<uint64_t> rays{0};
-  const double total = static_cast<double>(std::max<size_t>(traced.size(), 1));
-  std::vector<float> t = occluders.thickness(traced, e, rays, [&](size_t done) {
+  const double total = static_cast<double>(std::max<size_t>(points.size(), 1));
+  std::vector<float> t = occluders.thickness(points, e, rays, [&](size_t done) {
     if (progress) progress(done / total);
   });
   result.rays = rays;
-  std::vector<float> out(points.size(), 0.0f);
-  for (size_t i = 0; i < traced.size(); ++i) out[tracedIndex[i]] = t[i];
-  return out;
+  return t;
 }
 
 void bakeTexture(const OccluderScene& occluders, const UvLayout& layout, const Settings& s, const Estimator& e,

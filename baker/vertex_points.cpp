@@ -2,35 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <unordered_map>
+
+#include "position_key.h"
 
 namespace lucent::bake {
-namespace {
-
-struct PositionKey {
-  uint32_t bits[3];
-  bool operator==(const PositionKey& o) const { return std::memcmp(bits, o.bits, sizeof bits) == 0; }
-};
-struct PositionHash {
-  size_t operator()(const PositionKey& k) const {
-    return (size_t(k.bits[0]) * 73856093u) ^ (size_t(k.bits[1]) * 19349663u) ^ (size_t(k.bits[2]) * 83492791u);
-  }
-};
-
-PositionKey keyOf(glm::vec3 p) {
-  p += glm::vec3(0.0f);  // -0 and +0 weld
-  PositionKey k;
-  std::memcpy(k.bits, &p, sizeof k.bits);
-  return k;
-}
-
-}  // namespace
 
 VertexPoints weldVertexPoints(const Mesh& mesh, int material) {
   VertexPoints out;
   out.vertexPoint.assign(mesh.positions.size(), -1);
-  std::unordered_map<PositionKey, int32_t, PositionHash> byPosition;
+  PositionIndex<int32_t> byPosition;
   std::vector<glm::dvec3> normalSum, faceSum;  // per point: vertex normals; area-weighted face normals (fallback)
   for (const MeshPrimitive& prim : mesh.primitives) {
     if (prim.material != material) continue;
@@ -41,7 +21,7 @@ VertexPoints weldVertexPoints(const Mesh& mesh, int material) {
       for (uint32_t vi : v) {
         int32_t& point = out.vertexPoint[vi];
         if (point < 0) {
-          auto [it, added] = byPosition.try_emplace(keyOf(mesh.positions[vi]), static_cast<int32_t>(out.points.size()));
+          auto [it, added] = byPosition.try_emplace(positionKey(mesh.positions[vi]), static_cast<int32_t>(out.points.size()));
           point = it->second;
           if (added) {
             const glm::vec3 p = mesh.positions[vi];

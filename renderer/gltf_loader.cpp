@@ -24,19 +24,6 @@ const std::set<std::string> kSupportedRequiredExtensions = {
     "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_lights_punctual",
     "KHR_materials_volume", "KHR_mesh_quantization", "LUCENT_materials_translucency"};
 
-std::string percentDecode(const std::string& uri) {
-  std::string out;
-  for (size_t i = 0; i < uri.size(); ++i) {
-    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(uri[i + 1]) && std::isxdigit(uri[i + 2])) {
-      out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
-      i += 2;
-    } else {
-      out += uri[i];
-    }
-  }
-  return out;
-}
-
 // tinygltf's file callbacks, routed to a FileResolver so that no path is opened unchecked.
 struct ResolverContext {
   const FileResolver* resolver;
@@ -636,6 +623,20 @@ std::vector<uint8_t> readFile(const std::string& path) {
   std::vector<uint8_t> bytes(static_cast<size_t>(size));
   if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size)) throw InputError(path, "cannot read file");
   return bytes;
+}
+
+std::string percentDecode(const std::string& uri) {
+  std::string out;
+  for (size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
 }
 
 std::vector<uint8_t> DirectoryResolver::read(const std::string& uri) const {

@@ -8,8 +8,9 @@
 
 namespace lucent {
 
+// The encoded file goes to `deliver` (in memory: the service sends it, the command line
+// writes it atomically), never to a path of the module's choosing.
 struct ImageWriteRequest {
-  const char* path;
   const char* plugin;      // OpenImageIO format name: "png", "jpeg", "webp", "openexr"
   int width, height;
   int channelCount;
@@ -19,6 +20,8 @@ struct ImageWriteRequest {
   int quality;             // JPEG, WebP
   bool straightAlpha;      // channel 3 is unassociated alpha
   bool linear;             // a data map: tagged linear, not sRGB
+  void (*deliver)(void* context, const unsigned char* bytes, size_t size);
+  void* context;
 };
 
 // Returns false and fills `error` when the file cannot be written.

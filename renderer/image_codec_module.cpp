@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include "image_codec.h"
@@ -66,7 +67,11 @@ extern "C" __attribute__((visibility("default"))) bool lucent_write_image(const 
   }
   if (plugin == "jpeg" || plugin == "webp") spec.attribute("CompressionQuality", r->quality);
   if (plugin == "openexr") spec.attribute("compression", "zip");
-  if (!out->open(r->path, spec) || !writePixels(*out, *r, type) || !out->close())
-    return fail(error, errorSize, std::string("cannot write ") + r->path + ": " + out->geterror());
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput memory(encoded);
+  out->set_ioproxy(&memory);
+  if (!out->open(std::string("memory.") + r->plugin, spec) || !writePixels(*out, *r, type) || !out->close())
+    return fail(error, errorSize, std::string("cannot encode the ") + r->plugin + " image: " + out->geterror());
+  r->deliver(r->context, encoded.data(), encoded.size());
   return true;
 }

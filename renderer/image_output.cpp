@@ -4,14 +4,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <stdexcept>
 
 #include <unistd.h>
 
 
 #include "image_codec.h"
-#include "model.h"
 
 namespace lucent {
 namespace {
@@ -62,20 +60,20 @@ struct Encoding {
   bool linear = false;  // a data map, not a picture: tagged linear, not sRGB
 };
 
-void encodeTo(const Layout& l, int width, int height, const Encoding& e, const std::string& path) {
+std::vector<uint8_t> encode(const Layout& l, int width, int height, const Encoding& e) {
   std::vector<const char*> names;
   for (const std::string& c : l.channels) names.push_back(c.c_str());
-  const ImageWriteRequest request{path.c_str(), e.format == ImageFormat::Exr ? "openexr" : formatName(e.format), width, height,
+  std::vector<uint8_t> bytes;
+  const ImageWriteRequest request{e.format == ImageFormat::Exr ? "openexr" : formatName(e.format), width, height,
                                   static_cast<int>(names.size()), names.data(), l.pixels.data(), e.bitDepth, e.quality,
-                                  e.straightAlpha, e.linear};
+                                  e.straightAlpha, e.linear,
+                                  [](void* context, const unsigned char* data, size_t size) {
+                                    static_cast<std::vector<uint8_t>*>(context)->assign(data, data + size);
+                                  },
+                                  &bytes};
   char error[1024];
   if (!imageWriter()(&request, error, sizeof error)) throw std::runtime_error(error);
-}
-
-void encodeTo(const RenderedImage& image, const OutputDescription& output, const std::string& path) {
-  const ImageFormat format = output.resolvedFormat();
-  encodeTo(layout(image, output), image.width, image.height, {format, output.resolvedBitDepth(), output.quality, format != ImageFormat::Jpeg},
-           path);
+  return bytes;
 }
 
 Layout mapLayout(const std::vector<float>& values) { return {{"Y"}, values}; }
@@ -97,11 +95,23 @@ const char* mimeType(ImageFormat format) {
   return "application/octet-stream";
 }
 
-// Encodes to a temporary name beside `path` and renames it once complete.
-void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& encode) {
+std::vector<uint8_t> encodeImage(const RenderedImage& image, const OutputDescription& output) {
+  const ImageFormat format = output.resolvedFormat();
+  return encode(layout(image, output), image.width, image.height,
+                {format, output.resolvedBitDepth(), output.quality, format != ImageFormat::Jpeg});
+}
+
+std::vector<uint8_t> encodeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth) {
+  return encode(mapLayout(values), resolution, resolution, {format, bitDepth, 90, false, true});
+}
+
+void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes) {
   const std::string partial = temporaryBeside(path);
   try {
-    encode(partial);
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + path);
     std::filesystem::rename(partial, path);
   } catch (...) {
     std::error_code ec;
@@ -110,45 +120,12 @@ void writeAtomically(const std::string& path, const std::function<void(const std
   }
 }
 
-// The bytes an encoder writes, through a private temporary file.
-std::vector<uint8_t> encodeToBytes(const void* owner, const std::function<void(const std::string&)>& encode) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("lucent-" + std::to_string(::getpid()) + "-" +
-                                                                      std::to_string(reinterpret_cast<uintptr_t>(owner)))).string();
-  try {
-    encode(path);
-    std::vector<uint8_t> bytes = readFile(path);
-    std::filesystem::remove(path);
-    return bytes;
-  } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove(path, ec);
-    throw;
-  }
-}
-
 void writeImage(const RenderedImage& image, const OutputDescription& output, const std::string& path) {
-  writeAtomically(path, [&](const std::string& to) { encodeTo(image, output, to); });
-}
-
-std::vector<uint8_t> encodeImage(const RenderedImage& image, const OutputDescription& output) {
-  return encodeToBytes(&image, [&](const std::string& to) { encodeTo(image, output, to); });
-}
-
-void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes) {
-  writeAtomically(path, [&](const std::string& to) {
-    std::ofstream out(to, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + path);
-  });
+  writeFileAtomically(path, encodeImage(image, output));
 }
 
 void writeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, const std::string& path) {
-  writeAtomically(path, [&](const std::string& to) { encodeTo(mapLayout(values), resolution, resolution, {format, bitDepth, 90, false, true}, to); });
-}
-
-std::vector<uint8_t> encodeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth) {
-  return encodeToBytes(&values, [&](const std::string& to) { encodeTo(mapLayout(values), resolution, resolution, {format, bitDepth, 90, false, true}, to); });
+  writeFileAtomically(path, encodeMap(values, resolution, format, bitDepth));
 }
 
 }  // namespace lucent

@@ -39,6 +39,9 @@ class DirectoryResolver : public FileResolver {
 // Refuses a URI that could reach outside the request: absolute, "..", a scheme. Throws InputError.
 void checkRelativeUri(const std::string& uri, const std::string& where);
 
+// %XX escapes decoded (URIs in glTF files, data: URIs that are not base64).
+std::string percentDecode(const std::string& uri);
+
 struct Vertex {
   glm::vec3 position;
   glm::vec3 normal;
@@ -141,6 +144,12 @@ struct Model {
   std::vector<ModelCamera> cameras;  // by glTF camera index, as placed by the first node using it
   Bounds bounds;
   size_t triangleCount() const { return indices.size() / 3; }
+  // Per material, whether a primitive draws it (every primitive kept has triangles).
+  std::vector<bool> drawnMaterials() const {
+    std::vector<bool> drawn(materials.size(), false);
+    for (const Primitive& p : primitives) drawn[p.material] = true;
+    return drawn;
+  }
 };
 
 struct ModelLimits {

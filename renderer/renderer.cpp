@@ -353,8 +353,7 @@ gpu::TextureSlot Renderer::Impl::textureSlot(GpuScene& gpu, const TextureRef& re
 
 std::vector<gpu::MaterialData> Renderer::Impl::materialTable(GpuScene& gpu, const ResolvedScene& scene, const FileResolver& files) {
   const Model& model = gpu.model();
-  std::vector<bool> drawn(model.materials.size(), false);
-  for (const Primitive& p : model.primitives) drawn[p.material] = true;
+  const std::vector<bool> drawn = model.drawnMaterials();
   std::vector<gpu::MaterialData> table(model.materials.size());
   for (size_t i = 0; i < model.materials.size(); ++i) {
     if (!drawn[i]) continue;  // textures of materials nobody draws are never decoded

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "cache_dir.h"
+#include "command_line.h"
 #include "gltf_writer.h"
 #include "image_output.h"
 #include "thickness_bakes.h"
@@ -43,22 +44,18 @@ struct BakeArgs {
 BakeArgs parseBakeArgs(const std::vector<std::string>& args) {
   BakeArgs r;
   BakeSettings& s = r.settings;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw InputError(a, "needs a value");
-      return args[++i];
-    };
-    if (a == "-o" || a == "--output") r.output = value();
-    else if (a == "--material") r.materials.push_back(value());
+  for (ArgumentCursor c(args); c.next();) {
+    const std::string& a = c.argument();
+    if (a == "-o" || a == "--output") r.output = c.value();
+    else if (a == "--material") r.materials.push_back(c.value());
     else if (a == "--samples" || a == "--resolution" || a == "--max-distance" || a == "--seed" || a == "--dilate" || a == "--mode" ||
              a == "--falloff")
-      setBakeOption(s, a.substr(2), value(), a);
+      setBakeOption(s, a.substr(2), c.value(), a);
     else if (a == "--bit-depth") {
-      const std::string& v = value();
+      const std::string& v = c.value();
       if (v != "8" && v != "16") throw InputError(a, "expects 8 or 16, got '" + v + "'");
       r.bitDepth = std::stoi(v);
-    } else if (a == "--cache-dir") r.cacheDir = value();
+    } else if (a == "--cache-dir") r.cacheDir = c.value();
     else if (a == "-h" || a == "--help") r.help = true;
     else if (!a.empty() && a[0] == '-') throw InputError(a, "unknown option");
     else if (r.input.empty()) r.input = a;
@@ -119,12 +116,7 @@ std::string mapPath(const std::string& output, const std::string& material, int 
 
 int bakeCommand(const std::vector<std::string>& argv) {
   const BakeArgs args = parseBakeArgs(argv);
-  if (args.help) {
-    std::cout << kBakeHelp;
-    return 0;
-  }
-  if (args.input.empty()) throw InputError("bake", std::string("needs a model file\n") + kBakeHelp);
-  if (args.output.empty()) throw InputError("bake", "needs -o OUT.glb|OUT.png|OUT.exr");
+  if (answerHelpOrRequire({"bake", "a model file", "OUT.glb|OUT.png|OUT.exr"}, args.help, args.input, args.output, kBakeHelp)) return 0;
   const OutputKind kind = outputKind(args.output);
   try {
     bake::checkSettings(bakeSettingsOf(args.settings));
@@ -176,7 +168,7 @@ int bakeCommand(const std::vector<std::string>& argv) {
       written += (written.empty() ? "" : ", ") + path;
     }
   }
-  for (const std::string& line : warnings.lines) std::cerr << "lucent: warning: " << line << "\n";
+  printWarnings(warnings);
 
   std::string modes;
   for (const MaterialBake& b : results) {

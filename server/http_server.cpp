@@ -215,8 +215,7 @@ void HttpServer::Impl::routes() {
     res.set_content("{\"status\":\"ready\"}", "application/json");
   });
   http.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
-    service.metrics().queueDepth = static_cast<int>(pool.queued());
-    res.set_content(service.metrics().prometheus(), "text/plain; version=0.0.4");
+    res.set_content(service.metrics().prometheus(pool.queued()), "text/plain; version=0.0.4");
   });
 }
 

@@ -31,7 +31,7 @@ void Metrics::setCacheBytes(const std::string& cache, uint64_t bytes) {
   cacheBytes_[cache] = bytes;
 }
 
-std::string Metrics::prometheus() const {
+std::string Metrics::prometheus(size_t queueDepth) const {
   std::lock_guard lock(mutex_);
   std::ostringstream o;
   o << "# HELP lucent_requests_total HTTP requests by route and status.\n# TYPE lucent_requests_total counter\n";
@@ -49,7 +49,7 @@ std::string Metrics::prometheus() const {
     o << "lucent_stage_seconds_count{stage=\"" << stage << "\"} " << h.count << "\n";
   }
   o << "# HELP lucent_queue_depth Requests waiting for a render worker.\n# TYPE lucent_queue_depth gauge\n"
-    << "lucent_queue_depth " << queueDepth.load() << "\n";
+    << "lucent_queue_depth " << queueDepth << "\n";
   o << "# HELP lucent_renders_in_flight Requests a worker is rendering or baking.\n# TYPE lucent_renders_in_flight gauge\n"
     << "lucent_renders_in_flight " << inFlight.load() << "\n";
   o << "# HELP lucent_cache_requests_total Cache lookups by cache and result.\n# TYPE lucent_cache_requests_total counter\n";

@@ -16,9 +16,10 @@ class Metrics {
   void observeStage(const std::string& stage, double seconds);
   void countCache(const std::string& cache, bool hit);
   void setCacheBytes(const std::string& cache, uint64_t bytes);
-  std::atomic<int> queueDepth{0}, inFlight{0};
+  std::atomic<int> inFlight{0};
 
-  std::string prometheus() const;
+  // `queueDepth`: requests waiting for a worker now (the pool knows; nothing here copies it).
+  std::string prometheus(size_t queueDepth) const;
 
  private:
   static constexpr std::array<double, 12> kBuckets = {0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1, 2.5, 10};

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "cache_dir.h"
+#include "command_line.h"
 #include "image_output.h"
 #include "procedural_mesh.h"
 #include "renderer.h"
@@ -36,16 +37,12 @@ int parsePositive(const std::string& flag, const std::string& value) {
 
 RenderArgs parseRenderArgs(const std::vector<std::string>& args) {
   RenderArgs r;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw InputError(a, "needs a value");
-      return args[++i];
-    };
-    if (a == "-o" || a == "--output") r.output = value();
-    else if (a == "--width") r.width = parsePositive(a, value());
-    else if (a == "--height") r.height = parsePositive(a, value());
-    else if (a == "--cache-dir") r.cacheDir = value();
+  for (ArgumentCursor c(args); c.next();) {
+    const std::string& a = c.argument();
+    if (a == "-o" || a == "--output") r.output = c.value();
+    else if (a == "--width") r.width = parsePositive(a, c.value());
+    else if (a == "--height") r.height = parsePositive(a, c.value());
+    else if (a == "--cache-dir") r.cacheDir = c.value();
     else if (a == "-v" || a == "--verbose") r.verbose = true;
     else if (a == "-h" || a == "--help") r.help = true;
     else if (!a.empty() && a[0] == '-') throw InputError(a, "unknown option");
@@ -58,10 +55,6 @@ RenderArgs parseRenderArgs(const std::vector<std::string>& args) {
 bool isModelFile(const std::string& path) {
   const std::string ext = fs::path(path).extension().string();
   return ext == ".glb" || ext == ".gltf" || ext == ".GLB" || ext == ".GLTF";
-}
-
-void printWarnings(const Warnings& w) {
-  for (const std::string& line : w.lines) std::cerr << "lucent: warning: " << line << "\n";
 }
 
 void printStats(const RenderStats& s, double loadMs, double encodeMs) {
@@ -134,12 +127,7 @@ const char* kRenderHelp =
 
 int renderCommand(const std::vector<std::string>& argv) {
   const RenderArgs args = parseRenderArgs(argv);
-  if (args.help) {
-    std::cout << kRenderHelp;
-    return 0;
-  }
-  if (args.input.empty()) throw InputError("render", std::string("needs an input file\n") + kRenderHelp);
-  if (args.output.empty()) throw InputError("render", "needs -o OUT");
+  if (answerHelpOrRequire({"render", "an input file", "OUT"}, args.help, args.input, args.output, kRenderHelp)) return 0;
   const auto start = std::chrono::steady_clock::now();
   Warnings warnings;
   LoadedRequest req = loadRequest(args, warnings);

@@ -8,6 +8,7 @@
 #include <pthread.h>
 
 #include "cache_dir.h"
+#include "command_line.h"
 #include "error.h"
 #include "http_server.h"
 
@@ -52,28 +53,24 @@ ServerOptions parseServeArgs(const std::vector<std::string>& args, bool& showHel
   ServerOptions o;
   ServiceLimits& l = o.service.limits;
   std::string cacheFlag;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw InputError(a, "needs a value");
-      return args[++i];
-    };
+  for (ArgumentCursor c(args); c.next();) {
+    const std::string& a = c.argument();
     constexpr uint64_t kMax = 1ull << 50;
-    if (a == "--bind") o.bind = value();
-    else if (a == "--port") o.port = static_cast<int>(parseCount(a, value(), 0, 65535));
-    else if (a == "--workers") o.workers = parseCount(a, value(), 1, 256);
-    else if (a == "--queue") o.queue = parseCount(a, value(), 0, 100000);
-    else if (a == "--cache-dir") cacheFlag = value();
-    else if (a == "--max-body-bytes") l.maxBodyBytes = parseCount(a, value(), 1, kMax);
-    else if (a == "--max-pixels") l.maxPixels = static_cast<int64_t>(parseCount(a, value(), 1, kMax));
-    else if (a == "--max-triangles") l.maxTriangles = parseCount(a, value(), 1, kMax);
-    else if (a == "--max-texture-bytes") l.maxTextureBytes = parseCount(a, value(), 1, kMax);
-    else if (a == "--max-parts") l.maxParts = parseCount(a, value(), 1, 1000000);
-    else if (a == "--max-json-depth") l.maxJsonDepth = static_cast<int>(parseCount(a, value(), 1, 10000));
-    else if (a == "--deadline-ms") l.deadlineMs = static_cast<int>(parseCount(a, value(), 1, 86'400'000));
-    else if (a == "--max-bake-rays") l.maxBakeRays = parseCount(a, value(), 1, kMax);
-    else if (a == "--model-cache-bytes") o.service.modelCacheBytes = parseCount(a, value(), 0, kMax);
-    else if (a == "--bake-cache-bytes") o.service.bakeCacheBytes = parseCount(a, value(), 0, kMax);
+    if (a == "--bind") o.bind = c.value();
+    else if (a == "--port") o.port = static_cast<int>(parseCount(a, c.value(), 0, 65535));
+    else if (a == "--workers") o.workers = parseCount(a, c.value(), 1, 256);
+    else if (a == "--queue") o.queue = parseCount(a, c.value(), 0, 100000);
+    else if (a == "--cache-dir") cacheFlag = c.value();
+    else if (a == "--max-body-bytes") l.maxBodyBytes = parseCount(a, c.value(), 1, kMax);
+    else if (a == "--max-pixels") l.maxPixels = static_cast<int64_t>(parseCount(a, c.value(), 1, kMax));
+    else if (a == "--max-triangles") l.maxTriangles = parseCount(a, c.value(), 1, kMax);
+    else if (a == "--max-texture-bytes") l.maxTextureBytes = parseCount(a, c.value(), 1, kMax);
+    else if (a == "--max-parts") l.maxParts = parseCount(a, c.value(), 1, 1000000);
+    else if (a == "--max-json-depth") l.maxJsonDepth = static_cast<int>(parseCount(a, c.value(), 1, 10000));
+    else if (a == "--deadline-ms") l.deadlineMs = static_cast<int>(parseCount(a, c.value(), 1, 86'400'000));
+    else if (a == "--max-bake-rays") l.maxBakeRays = parseCount(a, c.value(), 1, kMax);
+    else if (a == "--model-cache-bytes") o.service.modelCacheBytes = parseCount(a, c.value(), 0, kMax);
+    else if (a == "--bake-cache-bytes") o.service.bakeCacheBytes = parseCount(a, c.value(), 0, kMax);
     else if (a == "-h" || a == "--help") showHelp = true;
     else throw InputError(a, "unknown option");
   }

@@ -26,12 +26,6 @@ void trim(List& list) {
   while (list.size() > kKeptModels) list.pop_back();
 }
 
-std::vector<bool> drawnMaterials(const Model& model) {
-  std::vector<bool> drawn(model.materials.size(), false);
-  for (const Primitive& p : model.primitives) drawn[p.material] = true;
-  return drawn;
-}
-
 // The baked map as a texture of the model copy: 8-bit linear PNG, repeat, trilinear.
 TextureRef attachTexture(Model& model, const MaterialBake& b) {
   ModelImage image;
@@ -120,8 +114,7 @@ void setBakeOption(BakeSettings& s, const std::string& name, const std::string& 
 }
 
 std::vector<int> materialsToBake(const Model& model, const std::vector<std::string>& names, const std::string& modelName) {
-  std::vector<bool> drawn(model.materials.size(), false);
-  for (const Primitive& p : model.primitives) drawn[p.material] = drawn[p.material] || p.indexCount >= 3;
+  const std::vector<bool> drawn = model.drawnMaterials();
   std::vector<int> out;
   if (names.empty()) {
     for (size_t i = 0; i < drawn.size(); ++i)
@@ -200,7 +193,7 @@ BakedScene ThicknessBakes::apply(const std::shared_ptr<const Model>& model, Reso
   const auto start = std::chrono::steady_clock::now();
   BakedScene out;
   out.model = model;
-  const std::vector<bool> drawn = drawnMaterials(*model);
+  const std::vector<bool> drawn = model->drawnMaterials();
   std::vector<int> needed;
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     const auto& t = scene.materials[i].translucency;
@@ -213,9 +206,9 @@ BakedScene ThicknessBakes::apply(const std::shared_ptr<const Model>& model, Reso
   }
 
   std::lock_guard lock(mutex_);
+  const std::string& hash = geometry(model).hash;
   std::string keys;
-  for (int i : needed)
-    keys += bake::cacheKey(geometry(model).hash, i, bakeSettingsOf(scene.materials[i].translucency->bake)) + ";";
+  for (int i : needed) keys += bake::cacheKey(hash, i, bakeSettingsOf(scene.materials[i].translucency->bake)) + ";";
   Derived* d = findAndRaise(derived_, [&](const Derived& d) { return d.source == model && d.keys == keys; });
   out.reused = d != nullptr;
   if (!d) {

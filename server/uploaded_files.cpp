@@ -22,20 +22,6 @@ std::vector<uint8_t> decodeBase64(const std::string& text, const std::string& po
   return out;
 }
 
-std::vector<uint8_t> percentDecoded(const std::string& text) {
-  std::vector<uint8_t> out;
-  for (size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '%' && i + 2 < text.size() && std::isxdigit(static_cast<unsigned char>(text[i + 1])) &&
-        std::isxdigit(static_cast<unsigned char>(text[i + 2]))) {
-      out.push_back(static_cast<uint8_t>(std::stoi(text.substr(i + 1, 2), nullptr, 16)));
-      i += 2;
-    } else {
-      out.push_back(static_cast<uint8_t>(text[i]));
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 bool isDataUri(const std::string& uri) { return uri.rfind("data:", 0) == 0; }
@@ -45,7 +31,9 @@ std::vector<uint8_t> decodeDataUri(const std::string& uri, const std::string& po
   if (comma == std::string::npos) throw InputError(pointer, "data: URI without a ',' before its data");
   const std::string header = uri.substr(5, comma - 5), data = uri.substr(comma + 1);
   const bool base64 = header.size() >= 7 && header.compare(header.size() - 7, 7, ";base64") == 0;
-  return base64 ? decodeBase64(data, pointer) : percentDecoded(data);
+  if (base64) return decodeBase64(data, pointer);
+  const std::string text = percentDecode(data);
+  return std::vector<uint8_t>(text.begin(), text.end());
 }
 
 std::vector<uint8_t> UploadedFiles::read(const std::string& uri) const { return readAt(uri, uri); }
