@@ -80,11 +80,12 @@ GbufferKey gbufferKey(const Primitive& p, const gpu::MaterialData& m) {
 struct LightingKey {
   int lights;
   bool translucency, aovs;
+  int tonemap, output;  // lighting.comp's TONEMAP and OUTPUT
   auto operator<=>(const LightingKey&) const = default;
 };
 struct PostKey {
   int tonemap;
-  bool ssaa, final, fxaa;
+  bool final, fxaa;
   auto operator<=>(const PostKey&) const = default;
 };
 struct SamplerKey {
@@ -117,8 +118,9 @@ struct Renderer::Impl {
   VulkanContext vulkan;
   vk::raii::Sampler pointSampler{nullptr}, linearClampSampler{nullptr};
   std::map<SamplerKey, vk::raii::Sampler> samplers;
-  vk::raii::DescriptorSetLayout gbufferSetLayout{nullptr}, materialSetLayout{nullptr}, lightingSetLayout{nullptr}, postSetLayout{nullptr};
-  vk::raii::PipelineLayout gbufferLayout{nullptr}, lightingLayout{nullptr}, postLayout{nullptr};
+  vk::raii::DescriptorSetLayout gbufferSetLayout{nullptr}, materialSetLayout{nullptr}, lightingSetLayout{nullptr}, resolveSetLayout{nullptr},
+      fxaaSetLayout{nullptr};
+  vk::raii::PipelineLayout gbufferLayout{nullptr}, lightingLayout{nullptr}, resolveLayout{nullptr}, fxaaLayout{nullptr};
   vk::raii::RenderPass renderPass{nullptr};
   vk::raii::ShaderModule gbufferVertShader{nullptr}, gbufferFragShader{nullptr};
   std::map<GbufferKey, vk::raii::Pipeline> gbufferPipelines;
@@ -159,20 +161,24 @@ Renderer::Impl::Impl(const RendererOptions& opts) : options(opts), vulkan([&] {
   materialSetLayout = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, materialBinding));
   std::vector<vk::DescriptorSetLayoutBinding> li = {binding(0, T::eUniformBuffer, S::eCompute), binding(1, T::eStorageBuffer, S::eCompute),
                                                     binding(3, T::eStorageBuffer, S::eCompute)};
-  for (uint32_t b = 4; b <= 8; ++b) li.push_back(binding(b, T::eCombinedImageSampler, S::eCompute));
-  li.push_back(binding(9, T::eStorageImage, S::eCompute));
+  li.push_back(binding(4, T::eCombinedImageSampler, S::eCompute));
+  for (uint32_t b = 5; b <= 9; ++b) li.push_back(binding(b, T::eStorageImage, S::eCompute));
   li.push_back(binding(10, T::eStorageImage, S::eCompute, kAovCount));
   li.push_back(binding(11, T::eStorageBuffer, S::eCompute));
   lightingSetLayout = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, li));
-  std::vector<vk::DescriptorSetLayoutBinding> po = {binding(0, T::eCombinedImageSampler, S::eCompute), binding(1, T::eStorageImage, S::eCompute)};
-  postSetLayout = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, po));
+  // resolve.comp and fxaa.comp: 0 the input filtered (FXAA only), 1 the output, 2 the input loaded.
+  std::vector<vk::DescriptorSetLayoutBinding> post = {binding(1, T::eStorageImage, S::eCompute), binding(2, T::eStorageImage, S::eCompute)};
+  resolveSetLayout = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, post));
+  post.push_back(binding(0, T::eCombinedImageSampler, S::eCompute));
+  fxaaSetLayout = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, post));
 
   vk::PushConstantRange drawRange(S::eFragment, 0, sizeof(gpu::DrawConstants));
   std::array gbufferSets = {*gbufferSetLayout, *materialSetLayout};
   gbufferLayout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, gbufferSets, drawRange));
-  lightingLayout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, *lightingSetLayout));
   vk::PushConstantRange outputRange(S::eCompute, 0, sizeof(gpu::OutputConstants));
-  postLayout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, *postSetLayout, outputRange));
+  lightingLayout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, *lightingSetLayout, outputRange));
+  resolveLayout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, *resolveSetLayout, outputRange));
+  fxaaLayout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, *fxaaSetLayout, outputRange));
 
   lightingShader = shaderModule(device, lighting_comp, sizeof(lighting_comp));
   resolveShader = shaderModule(device, resolve_comp, sizeof(resolve_comp));
@@ -208,7 +214,7 @@ void Renderer::Impl::createGbufferPass() {
   for (uint32_t i = 0; i < kGbufferFormats.size(); ++i) {
     attachments.emplace_back(vk::AttachmentDescriptionFlags{}, kGbufferFormats[i], vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eClear,
                              vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare,
-                             vk::ImageLayout::eUndefined, vk::ImageLayout::eShaderReadOnlyOptimal);
+                             vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral);  // the lighting pass loads them as storage images
     colorRefs.emplace_back(i, vk::ImageLayout::eColorAttachmentOptimal);
   }
   attachments.emplace_back(vk::AttachmentDescriptionFlags{}, kDepthFormat, vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eClear,
@@ -263,8 +269,9 @@ const vk::raii::Pipeline& Renderer::Impl::gbufferPipeline(const GbufferKey& key)
 
 const vk::raii::Pipeline& Renderer::Impl::lightingPipeline(const LightingKey& key) {
   if (auto it = lightingPipelines.find(key); it != lightingPipelines.end()) return it->second;
-  struct { int32_t lights; VkBool32 translucency, aovs; } data{key.lights, key.translucency, key.aovs};
-  std::array entries = {vk::SpecializationMapEntry(0, 0, 4), vk::SpecializationMapEntry(1, 4, 4), vk::SpecializationMapEntry(2, 8, 4)};
+  struct { int32_t lights; VkBool32 translucency, aovs; int32_t tonemap, output; } data{key.lights, key.translucency, key.aovs, key.tonemap, key.output};
+  std::array<vk::SpecializationMapEntry, 5> entries;
+  for (uint32_t i = 0; i < entries.size(); ++i) entries[i] = vk::SpecializationMapEntry(i, i * 4, 4);
   vk::SpecializationInfo spec(entries, vk::ArrayProxyNoTemporaries<const decltype(data)>(data));
   vk::ComputePipelineCreateInfo info({}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *lightingShader, "main", &spec),
                                      *lightingLayout);
@@ -273,12 +280,12 @@ const vk::raii::Pipeline& Renderer::Impl::lightingPipeline(const LightingKey& ke
 
 const vk::raii::Pipeline& Renderer::Impl::postPipeline(const PostKey& key) {
   if (auto it = postPipelines.find(key); it != postPipelines.end()) return it->second;
-  struct { int32_t tonemap; VkBool32 ssaa, final; } data{key.tonemap, key.ssaa, key.final};
-  std::array entries = {vk::SpecializationMapEntry(0, 0, 4), vk::SpecializationMapEntry(1, 4, 4), vk::SpecializationMapEntry(2, 8, 4)};
-  vk::SpecializationInfo spec(key.fxaa ? 1u : 3u, entries.data(), sizeof(data), &data);
+  struct { int32_t tonemap; VkBool32 final; } data{key.tonemap, key.final};
+  std::array entries = {vk::SpecializationMapEntry(0, 0, 4), vk::SpecializationMapEntry(1, 4, 4)};
+  vk::SpecializationInfo spec(key.fxaa ? 1u : 2u, entries.data(), sizeof(data), &data);
   vk::ComputePipelineCreateInfo info(
       {}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, key.fxaa ? *fxaaShader : *resolveShader, "main", &spec),
-      *postLayout);
+      key.fxaa ? *fxaaLayout : *resolveLayout);
   return postPipelines.emplace(key, vk::raii::Pipeline(vulkan.device(), nullptr, info)).first->second;
 }
 
@@ -314,8 +321,8 @@ FrameTargets& Renderer::Impl::targets(vk::Extent2D internal, vk::Extent2D output
   using U = vk::ImageUsageFlagBits;
   t->depth = vulkan.createImage(internal, kDepthFormat, U::eDepthStencilAttachment | U::eSampled, 1, vk::ImageAspectFlagBits::eDepth);
   for (size_t i = 0; i < kGbufferFormats.size(); ++i)
-    t->gbuffer[i] = vulkan.createImage(internal, kGbufferFormats[i], U::eColorAttachment | U::eSampled);
-  t->radiance = vulkan.createImage(internal, kHdrFormat, U::eStorage | U::eSampled);
+    t->gbuffer[i] = vulkan.createImage(internal, kGbufferFormats[i], U::eColorAttachment | U::eStorage);
+  if (internal != output) t->radiance = vulkan.createImage(internal, kHdrFormat, U::eStorage);  // SSAA's samples
   t->resolved = vulkan.createImage(output, kHdrFormat, U::eStorage | U::eSampled);
   t->final = vulkan.createImage(output, kHdrFormat, U::eStorage | U::eTransferSrc);
   const vk::Extent2D aovExtent = aovs ? internal : vk::Extent2D(1, 1);
@@ -454,9 +461,9 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   std::array poolSizes = {vk::DescriptorPoolSize(vk::DescriptorType::eUniformBuffer, 2),
                           vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 4),
                           vk::DescriptorPoolSize(vk::DescriptorType::eCombinedImageSampler, materialCount * gpu::kSlotCount + 8),
-                          vk::DescriptorPoolSize(vk::DescriptorType::eStorageImage, kAovCount + 4)};
+                          vk::DescriptorPoolSize(vk::DescriptorType::eStorageImage, kAovCount + 9)};
   vk::raii::DescriptorPool pool(device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 4 + materialCount, poolSizes));
-  std::vector<vk::DescriptorSetLayout> setLayouts = {*gbufferSetLayout, *lightingSetLayout, *postSetLayout, *postSetLayout};
+  std::vector<vk::DescriptorSetLayout> setLayouts = {*gbufferSetLayout, *lightingSetLayout, *resolveSetLayout, *fxaaSetLayout};
   setLayouts.resize(4 + materialCount, *materialSetLayout);
   vk::raii::DescriptorSets sets(device, vk::DescriptorSetAllocateInfo(*pool, setLayouts));
   const vk::DescriptorSet gbufferSet = *sets[0], lightingSet = *sets[1], resolveSet = *sets[2], fxaaSet = *sets[3];
@@ -476,19 +483,15 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
                     : vk::DescriptorImageInfo(*sampler(gpu.textures()[index].sampler), *gpu.textures()[index].image.view,
                                               vk::ImageLayout::eShaderReadOnlyOptimal);
     }
-  auto sampled = [&](const Image& img, const vk::raii::Sampler& s, vk::ImageLayout layout) { return vk::DescriptorImageInfo(*s, *img.view, layout); };
-  std::array gbufferInputs = {sampled(t.depth, pointSampler, vk::ImageLayout::eShaderReadOnlyOptimal),
-                              sampled(t.gbuffer[0], pointSampler, vk::ImageLayout::eShaderReadOnlyOptimal),
-                              sampled(t.gbuffer[1], pointSampler, vk::ImageLayout::eShaderReadOnlyOptimal),
-                              sampled(t.gbuffer[2], pointSampler, vk::ImageLayout::eShaderReadOnlyOptimal),
-                              sampled(t.gbuffer[3], pointSampler, vk::ImageLayout::eShaderReadOnlyOptimal)};
-  vk::DescriptorImageInfo radianceStorage({}, *t.radiance.view, vk::ImageLayout::eGeneral);
+  // Which pass ends at the output pixel: the lighting pass itself, unless SSAA's resolve or
+  // FXAA follows it (output.glsl's OUTPUT_*).
+  const Image& lit = ssaa ? t.radiance : fxaa ? t.resolved : t.final;
+  const int litOutput = ssaa ? 0 : fxaa ? 1 : 2;
+  auto storage = [](const Image& img) { return vk::DescriptorImageInfo(nullptr, *img.view, vk::ImageLayout::eGeneral); };
+  const vk::DescriptorImageInfo depthInfo(*pointSampler, *t.depth.view, vk::ImageLayout::eShaderReadOnlyOptimal);
   std::vector<vk::DescriptorImageInfo> aovStorage;
-  for (int i = 0; i < kAovCount; ++i) aovStorage.emplace_back(nullptr, *t.aovImages[aovs ? i : 0].view, vk::ImageLayout::eGeneral);
-  vk::DescriptorImageInfo radianceSampled = sampled(t.radiance, pointSampler, vk::ImageLayout::eGeneral);
-  vk::DescriptorImageInfo resolvedStorage({}, *(fxaa ? t.resolved : t.final).view, vk::ImageLayout::eGeneral);
-  vk::DescriptorImageInfo resolvedSampled = sampled(t.resolved, linearClampSampler, vk::ImageLayout::eGeneral);
-  vk::DescriptorImageInfo finalStorage({}, *t.final.view, vk::ImageLayout::eGeneral);
+  for (int i = 0; i < kAovCount; ++i) aovStorage.push_back(storage(t.aovImages[aovs ? i : 0]));
+  const std::array litInfos = {storage(t.gbuffer[0]), storage(t.gbuffer[1]), storage(t.gbuffer[2]), storage(t.gbuffer[3]), storage(lit)};
   using T = vk::DescriptorType;
   std::vector<vk::WriteDescriptorSet> writes = {
       {gbufferSet, 0, 0, T::eUniformBuffer, {}, frameInfo},
@@ -496,26 +499,32 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
       {lightingSet, 0, 0, T::eUniformBuffer, {}, frameInfo},
       {lightingSet, 1, 0, T::eStorageBuffer, {}, materialInfo},
       {lightingSet, 3, 0, T::eStorageBuffer, {}, lightInfo},
-      {lightingSet, 9, 0, T::eStorageImage, radianceStorage},
+      {lightingSet, 4, 0, T::eCombinedImageSampler, depthInfo},
+      {lightingSet, 5, 0, T::eStorageImage, litInfos},
       {lightingSet, 10, 0, T::eStorageImage, aovStorage},
       {lightingSet, 11, 0, T::eStorageBuffer, {}, counterInfo},
-      {resolveSet, 0, 0, T::eCombinedImageSampler, radianceSampled},
-      {resolveSet, 1, 0, T::eStorageImage, resolvedStorage},
   };
   for (uint32_t m = 0; m < materialCount; ++m)
     writes.push_back({materialSet(m), 0, 0, T::eCombinedImageSampler,
                       vk::ArrayProxyNoTemporaries<const vk::DescriptorImageInfo>(gpu::kSlotCount, &textureInfos[m * gpu::kSlotCount])});
-  for (uint32_t i = 0; i < gbufferInputs.size(); ++i) writes.push_back({lightingSet, 4 + i, 0, T::eCombinedImageSampler, gbufferInputs[i]});
+  const vk::DescriptorImageInfo radianceInfo = storage(t.radiance), resolvedOut = storage(fxaa ? t.resolved : t.final);
+  const vk::DescriptorImageInfo resolvedInfo = storage(t.resolved), finalInfo = storage(t.final);
+  const vk::DescriptorImageInfo resolvedFiltered(*linearClampSampler, *t.resolved.view, vk::ImageLayout::eGeneral);
+  if (ssaa) {
+    writes.push_back({resolveSet, 1, 0, T::eStorageImage, resolvedOut});
+    writes.push_back({resolveSet, 2, 0, T::eStorageImage, radianceInfo});
+  }
   if (fxaa) {
-    writes.push_back({fxaaSet, 0, 0, T::eCombinedImageSampler, resolvedSampled});
-    writes.push_back({fxaaSet, 1, 0, T::eStorageImage, finalStorage});
+    writes.push_back({fxaaSet, 0, 0, T::eCombinedImageSampler, resolvedFiltered});
+    writes.push_back({fxaaSet, 1, 0, T::eStorageImage, finalInfo});
+    writes.push_back({fxaaSet, 2, 0, T::eStorageImage, resolvedInfo});
   }
   device.updateDescriptorSets(writes, {});
 
   const int tonemap = o.resolvedFormat() == ImageFormat::Exr ? 3 : static_cast<int>(o.tonemap);
-  const vk::raii::Pipeline& lighting = lightingPipeline({static_cast<int>(scene.lights.size()), translucency, aovs});
-  const vk::raii::Pipeline& resolve = postPipeline({tonemap, ssaa, !fxaa, false});
-  const vk::raii::Pipeline* fxaaPipeline = fxaa ? &postPipeline({tonemap, false, true, true}) : nullptr;
+  const vk::raii::Pipeline& lighting = lightingPipeline({static_cast<int>(scene.lights.size()), translucency, aovs, tonemap, litOutput});
+  const vk::raii::Pipeline* resolvePipeline = ssaa ? &postPipeline({tonemap, !fxaa, false}) : nullptr;
+  const vk::raii::Pipeline* fxaaPipeline = fxaa ? &postPipeline({tonemap, true, true}) : nullptr;
   gpu::OutputConstants outputConstants{glm::vec4(o.background), static_cast<float>(std::exp2(o.exposure))};
 
   // ---- record one command buffer for the whole frame
@@ -531,7 +540,7 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
       toGeneral.emplace_back(vk::AccessFlags{}, A::eShaderWrite, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, VK_QUEUE_FAMILY_IGNORED,
                              VK_QUEUE_FAMILY_IGNORED, *img.image, vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1));
     };
-    general(t.radiance);
+    if (ssaa) general(t.radiance);
     general(t.resolved);
     general(t.final);
     for (const Image& a : t.aovImages) general(a);
@@ -569,25 +578,23 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
     const auto tiles = [](vk::Extent2D e) { return std::pair((e.width + 15) / 16, (e.height + 15) / 16); };
     cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *lighting);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *lightingLayout, 0, lightingSet, {});
+    cmd.pushConstants<gpu::OutputConstants>(*lightingLayout, vk::ShaderStageFlagBits::eCompute, 0, outputConstants);
     auto [lx, ly] = tiles(internal);
     cmd.dispatch(lx, ly, 1);
     cmd.writeTimestamp(S::eComputeShader, *timestamps, kStampLighting);
-    vk::MemoryBarrier written(A::eShaderWrite, A::eShaderRead);
-    cmd.pipelineBarrier(S::eComputeShader, S::eComputeShader, {}, written, {}, {});
 
-    // Resolve (+ FXAA)
-    cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *resolve);
-    cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *postLayout, 0, resolveSet, {});
-    cmd.pushConstants<gpu::OutputConstants>(*postLayout, vk::ShaderStageFlagBits::eCompute, 0, outputConstants);
-    auto [ox, oy] = tiles(output);
-    cmd.dispatch(ox, oy, 1);
-    if (fxaaPipeline) {
+    // SSAA resolve, FXAA: each reads what the pass before wrote.
+    auto postPass = [&](const vk::raii::Pipeline& pipeline, const vk::raii::PipelineLayout& layout, vk::DescriptorSet set) {
+      vk::MemoryBarrier written(A::eShaderWrite, A::eShaderRead);
       cmd.pipelineBarrier(S::eComputeShader, S::eComputeShader, {}, written, {}, {});
-      cmd.bindPipeline(vk::PipelineBindPoint::eCompute, **fxaaPipeline);
-      cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *postLayout, 0, fxaaSet, {});
-      cmd.pushConstants<gpu::OutputConstants>(*postLayout, vk::ShaderStageFlagBits::eCompute, 0, outputConstants);
+      cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
+      cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout, 0, set, {});
+      cmd.pushConstants<gpu::OutputConstants>(*layout, vk::ShaderStageFlagBits::eCompute, 0, outputConstants);
+      auto [ox, oy] = tiles(output);
       cmd.dispatch(ox, oy, 1);
-    }
+    };
+    if (resolvePipeline) postPass(*resolvePipeline, resolveLayout, resolveSet);
+    if (fxaaPipeline) postPass(*fxaaPipeline, fxaaLayout, fxaaSet);
     cmd.writeTimestamp(S::eComputeShader, *timestamps, kStampPost);
 
     // Read-back

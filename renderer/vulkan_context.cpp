@@ -1,5 +1,7 @@
 #include "vulkan_context.h"
 
+#include <malloc.h>
+
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -18,6 +20,31 @@ bool layerAvailable(const vk::raii::Context& context, const char* name) {
   for (const auto& layer : context.enumerateInstanceLayerProperties())
     if (std::strcmp(layer.layerName, name) == 0) return true;
   return false;
+}
+
+// lavapipe runs a frame on the CPU with heap memory: llvmpipe's bins and the draw module's
+// vertex buffers, tens of MB that are freed at the end of every frame. glibc hands a freed
+// heap top above 128 KiB back to the kernel (madvise), and the next frame faults every page
+// in again: on the 144k-triangle bunny that is ~7 ms of the G-buffer pass. Keeping up to
+// 256 MiB of freed heap per arena costs at most that much resident memory. Setting the trim
+// threshold freezes glibc's sliding mmap threshold, so that is set too, to its largest value
+// (32 MiB on 64-bit): without it every block over 128 KiB (an image being encoded) is mapped
+// and faulted in afresh.
+void keepFreedFrameMemory() {
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+}
+
+// What the passes need beyond Vulkan 1.3's core: RGBA16 storage images, and subgroup
+// reductions in compute, with which the lighting pass classifies its tiles.
+void requireDeviceAbilities(const vk::raii::PhysicalDevice& device) {
+  if (!device.getFeatures().shaderStorageImageExtendedFormats)
+    throw std::runtime_error("the Vulkan CPU device cannot load RGBA16 storage images (shaderStorageImageExtendedFormats)");
+  const auto chain = device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceSubgroupProperties>();
+  const auto& subgroup = chain.get<vk::PhysicalDeviceSubgroupProperties>();
+  const auto needed = vk::SubgroupFeatureFlagBits::eBasic | vk::SubgroupFeatureFlagBits::eVote | vk::SubgroupFeatureFlagBits::eArithmetic;
+  if ((subgroup.supportedOperations & needed) != needed || !(subgroup.supportedStages & vk::ShaderStageFlagBits::eCompute))
+    throw std::runtime_error("the Vulkan CPU device lacks compute subgroup arithmetic and vote operations (Mesa lavapipe has them)");
 }
 
 }  // namespace
@@ -40,6 +67,7 @@ std::vector<std::string> VulkanContext::validationMessages() const {
 
 VulkanContext::VulkanContext(const VulkanOptions& options)
     : validation_(options.validation || environmentFlag("LUCENT_VALIDATION")) {
+  keepFreedFrameMemory();
   if (validation_ && !layerAvailable(context_, kValidationLayer))
     throw std::runtime_error("the Vulkan validation layer was asked for but is not installed (Debian: vulkan-validationlayers)");
 
@@ -73,6 +101,8 @@ VulkanContext::VulkanContext(const VulkanOptions& options)
   if (!*physicalDevice_)
     throw std::runtime_error("no Vulkan 1.3 CPU device found: install Mesa's lavapipe (Debian: mesa-vulkan-drivers)");
 
+  requireDeviceAbilities(physicalDevice_);
+
   const auto families = physicalDevice_.getQueueFamilyProperties();
   for (uint32_t i = 0; i < families.size(); ++i)
     if (families[i].queueFlags & vk::QueueFlagBits::eGraphics && families[i].queueFlags & vk::QueueFlagBits::eCompute) {
@@ -82,6 +112,7 @@ VulkanContext::VulkanContext(const VulkanOptions& options)
   const float priority = 1.0f;
   vk::DeviceQueueCreateInfo queueInfo({}, queueFamily_, 1, &priority);
   vk::PhysicalDeviceFeatures features;
+  features.shaderStorageImageExtendedFormats = true;  // the lighting pass loads the RGBA16 G-buffer target
   vk::DeviceCreateInfo deviceInfo({}, queueInfo, {}, {}, &features);
   device_ = vk::raii::Device(physicalDevice_, deviceInfo);
   queue_ = device_.getQueue(queueFamily_, 0);

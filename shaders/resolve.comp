@@ -1,32 +1,24 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Resolve: SSAA box filter (4 samples a pixel) or a plain copy, exposure, tone map. Writes
-// the final image, or, when FXAA follows, the premultiplied display-referred image it filters.
+// SSAA resolve: the box filter of 4 samples a pixel, each exposed and tone-mapped first (so
+// that an edge against a bright light stays smooth). Writes the output pixel, or, when FXAA
+// follows, the premultiplied display-referred colour it filters. Without SSAA the lighting
+// pass does this itself.
 #include "tonemap.glsl"
 #include "output.glsl"
 
 layout(constant_id = 0) const int TONEMAP = 0;   // TONEMAP_*
-layout(constant_id = 1) const bool SSAA4 = false;
-layout(constant_id = 2) const bool FINAL = true;  // false: FXAA runs next
+layout(constant_id = 1) const bool FINAL = true;  // false: FXAA runs next
 
 layout(local_size_x = 16, local_size_y = 16) in;
-layout(set = 0, binding = 0) uniform sampler2D radiance;  // alpha: coverage (1 on the model)
 layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D resolved;
-
-vec4 shadedSample(ivec2 p) {
-  vec4 r = texelFetch(radiance, p, 0);
-  return r.a > 0.0 ? vec4(toneMap(r.rgb * outputParams.exposureScale, TONEMAP) * r.a, r.a) : vec4(0.0);
-}
+layout(set = 0, binding = 2, rgba32f) uniform readonly image2D radiance;  // 2x the size; alpha: coverage
 
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(pixel, imageSize(resolved)))) return;
-  vec4 c;
-  if (SSAA4) {
-    ivec2 s = pixel * 2;
-    c = 0.25 * (shadedSample(s) + shadedSample(s + ivec2(1, 0)) + shadedSample(s + ivec2(0, 1)) + shadedSample(s + ivec2(1, 1)));
-  } else {
-    c = shadedSample(pixel);
-  }
-  imageStore(resolved, pixel, FINAL ? overBackground(c, TONEMAP != TONEMAP_LINEAR) : c);
+  ivec2 s = pixel * 2;
+  vec4 c = 0.25 * (displayReferred(imageLoad(radiance, s), TONEMAP) + displayReferred(imageLoad(radiance, s + ivec2(1, 0)), TONEMAP) +
+                   displayReferred(imageLoad(radiance, s + ivec2(0, 1)), TONEMAP) + displayReferred(imageLoad(radiance, s + ivec2(1, 1)), TONEMAP));
+  imageStore(resolved, pixel, FINAL ? outputPixel(c, TONEMAP) : c);
 }
