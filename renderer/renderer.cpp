@@ -57,7 +57,9 @@ struct FrameTargets {
   bool aovs = false;
   Image depth;
   std::array<Image, 4> gbuffer;
-  Image radiance, resolved, final;
+  Image radiance;  // SSAA's samples
+  Image resolved;  // FXAA's input
+  Image final;
   std::vector<Image> aovImages;  // 9 when AOVs are on, else 1 placeholder
   vk::raii::Framebuffer framebuffer{nullptr};
   Buffer finalReadback;
@@ -85,7 +87,7 @@ struct LightingKey {
 };
 struct PostKey {
   int tonemap;
-  bool final, fxaa;
+  bool fxaa;
   auto operator<=>(const PostKey&) const = default;
 };
 struct SamplerKey {
@@ -280,9 +282,9 @@ const vk::raii::Pipeline& Renderer::Impl::lightingPipeline(const LightingKey& ke
 
 const vk::raii::Pipeline& Renderer::Impl::postPipeline(const PostKey& key) {
   if (auto it = postPipelines.find(key); it != postPipelines.end()) return it->second;
-  struct { int32_t tonemap; VkBool32 final; } data{key.tonemap, key.final};
-  std::array entries = {vk::SpecializationMapEntry(0, 0, 4), vk::SpecializationMapEntry(1, 4, 4)};
-  vk::SpecializationInfo spec(key.fxaa ? 1u : 2u, entries.data(), sizeof(data), &data);
+  const int32_t tonemap = key.tonemap;
+  vk::SpecializationMapEntry entry(0, 0, 4);
+  vk::SpecializationInfo spec(1, &entry, sizeof(tonemap), &tonemap);
   vk::ComputePipelineCreateInfo info(
       {}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, key.fxaa ? *fxaaShader : *resolveShader, "main", &spec),
       key.fxaa ? *fxaaLayout : *resolveLayout);
@@ -507,11 +509,10 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   for (uint32_t m = 0; m < materialCount; ++m)
     writes.push_back({materialSet(m), 0, 0, T::eCombinedImageSampler,
                       vk::ArrayProxyNoTemporaries<const vk::DescriptorImageInfo>(gpu::kSlotCount, &textureInfos[m * gpu::kSlotCount])});
-  const vk::DescriptorImageInfo radianceInfo = storage(t.radiance), resolvedOut = storage(fxaa ? t.resolved : t.final);
-  const vk::DescriptorImageInfo resolvedInfo = storage(t.resolved), finalInfo = storage(t.final);
+  const vk::DescriptorImageInfo radianceInfo = storage(t.radiance), resolvedInfo = storage(t.resolved), finalInfo = storage(t.final);
   const vk::DescriptorImageInfo resolvedFiltered(*linearClampSampler, *t.resolved.view, vk::ImageLayout::eGeneral);
   if (ssaa) {
-    writes.push_back({resolveSet, 1, 0, T::eStorageImage, resolvedOut});
+    writes.push_back({resolveSet, 1, 0, T::eStorageImage, finalInfo});
     writes.push_back({resolveSet, 2, 0, T::eStorageImage, radianceInfo});
   }
   if (fxaa) {
@@ -523,8 +524,8 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
 
   const int tonemap = o.resolvedFormat() == ImageFormat::Exr ? 3 : static_cast<int>(o.tonemap);
   const vk::raii::Pipeline& lighting = lightingPipeline({static_cast<int>(scene.lights.size()), translucency, aovs, tonemap, litOutput});
-  const vk::raii::Pipeline* resolvePipeline = ssaa ? &postPipeline({tonemap, !fxaa, false}) : nullptr;
-  const vk::raii::Pipeline* fxaaPipeline = fxaa ? &postPipeline({tonemap, true, true}) : nullptr;
+  const vk::raii::Pipeline* resolvePipeline = ssaa ? &postPipeline({tonemap, false}) : nullptr;
+  const vk::raii::Pipeline* fxaaPipeline = fxaa ? &postPipeline({tonemap, true}) : nullptr;
   gpu::OutputConstants outputConstants{glm::vec4(o.background), static_cast<float>(std::exp2(o.exposure))};
 
   // ---- record one command buffer for the whole frame
