@@ -19,7 +19,8 @@ float srgbEncode(float c) { return c <= 0.0031308f ? 12.92f * c : 1.055f * std::
 
 struct Layout {
   std::vector<std::string> channels;
-  std::vector<float> pixels;  // interleaved
+  const float* pixels = nullptr;  // interleaved: the image's own, or `arranged`
+  std::vector<float> arranged;    // where channels had to be added, composited or clamped
 };
 
 // Beauty channels, then every AOV's; JPEG gets RGB over black.
@@ -29,27 +30,34 @@ Layout layout(const RenderedImage& image, const OutputDescription& output) {
   Layout l;
   if (format == ImageFormat::Jpeg) {
     l.channels = {"R", "G", "B"};
-    l.pixels.resize(n * 3);
+    l.arranged.resize(n * 3);
     for (size_t p = 0; p < n; ++p)
-      for (int c = 0; c < 3; ++c) l.pixels[p * 3 + c] = srgbEncode(srgbDecode(image.rgba[p * 4 + c]) * image.rgba[p * 4 + 3]);
+      for (int c = 0; c < 3; ++c) l.arranged[p * 3 + c] = srgbEncode(srgbDecode(image.rgba[p * 4 + c]) * image.rgba[p * 4 + 3]);
+    l.pixels = l.arranged.data();
     return l;
   }
   l.channels = {"R", "G", "B", "A"};
+  const bool halfExr = format == ImageFormat::Exr && output.resolvedBitDepth() == 16;
+  if (image.aovs.empty() && !halfExr) {
+    l.pixels = image.rgba.data();  // RGBA as rendered: no copy
+    return l;
+  }
   for (const auto& [aov, data] : image.aovs) {
     if (aov == Aov::Depth) l.channels.push_back("depth.Z");
     else
       for (const char* c : {".R", ".G", ".B"}) l.channels.push_back(std::string(aovName(aov)) + c);
   }
   const size_t stride = l.channels.size();
-  l.pixels.resize(n * stride);
+  l.arranged.resize(n * stride);
   for (size_t p = 0; p < n; ++p) {
-    float* dst = &l.pixels[p * stride];
+    float* dst = &l.arranged[p * stride];
     for (int c = 0; c < 4; ++c) *dst++ = image.rgba[p * 4 + c];
     for (const auto& [aov, data] : image.aovs)
       for (int c = 0; c < (aov == Aov::Depth ? 1 : 3); ++c) *dst++ = data[p * 4 + c];
   }
-  if (format == ImageFormat::Exr && output.resolvedBitDepth() == 16)
-    for (float& v : l.pixels) v = std::clamp(v, -65504.0f, 65504.0f);  // half has no larger finite value
+  if (halfExr)
+    for (float& v : l.arranged) v = std::clamp(v, -65504.0f, 65504.0f);  // half has no larger finite value
+  l.pixels = l.arranged.data();
   return l;
 }
 
@@ -65,7 +73,7 @@ std::vector<uint8_t> encode(const Layout& l, int width, int height, const Encodi
   for (const std::string& c : l.channels) names.push_back(c.c_str());
   std::vector<uint8_t> bytes;
   const ImageWriteRequest request{e.format == ImageFormat::Exr ? "openexr" : formatName(e.format), width, height,
-                                  static_cast<int>(names.size()), names.data(), l.pixels.data(), e.bitDepth, e.quality,
+                                  static_cast<int>(names.size()), names.data(), l.pixels, e.bitDepth, e.quality,
                                   e.straightAlpha, e.linear,
                                   [](void* context, const unsigned char* data, size_t size) {
                                     static_cast<std::vector<uint8_t>*>(context)->assign(data, data + size);
@@ -76,7 +84,7 @@ std::vector<uint8_t> encode(const Layout& l, int width, int height, const Encodi
   return bytes;
 }
 
-Layout mapLayout(const std::vector<float>& values) { return {{"Y"}, values}; }
+Layout mapLayout(const std::vector<float>& values) { return {{"Y"}, values.data(), {}}; }
 
 std::string temporaryBeside(const std::string& path) {
   const std::filesystem::path p(path);

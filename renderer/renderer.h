@@ -4,8 +4,8 @@
 // anti-aliasing, each compiled on first use) and the samplers; it keeps each Model's
 // GpuScene so that re-rendering a model uploads nothing.
 //
-// A frame: G-buffer pass -> lighting pass (tile classification + light culling, compute)
-// -> resolve (SSAA, exposure, tone map) -> FXAA -> read-back.
+// A frame: G-buffer pass -> lighting pass (tile classification + light culling, compute;
+// without SSAA it also exposes, tone-maps and encodes) -> SSAA resolve -> FXAA -> read-back.
 #include <chrono>
 #include <list>
 #include <map>
