@@ -14,6 +14,7 @@
 #include <tiny_gltf.h>
 
 #include "gltf_parse.h"
+#include "meshopt_decode.h"
 #include "model.h"
 
 namespace lucent {
@@ -22,7 +23,7 @@ namespace {
 // Extensions whose presence in extensionsRequired we can honour.
 const std::set<std::string> kSupportedRequiredExtensions = {
     "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_lights_punctual",
-    "KHR_materials_volume", "KHR_mesh_quantization", "LUCENT_materials_translucency"};
+    "KHR_materials_volume", "KHR_mesh_quantization", "LUCENT_materials_translucency", "EXT_meshopt_compression"};
 
 // tinygltf's file callbacks, routed to a FileResolver so that no path is opened unchecked.
 struct ResolverContext {
@@ -97,14 +98,7 @@ glm::dmat4 nodeMatrix(const tinygltf::Node& node) {
 // Refuses a model that requires an extension we do not decode, before tinygltf reads it
 // (compressed buffers would otherwise fail with a misleading buffer-size error).
 void checkRequiredExtensions(const std::vector<uint8_t>& bytes, bool binary, const std::string& name) {
-  std::string_view json;
-  if (binary) {
-    uint32_t length;
-    std::memcpy(&length, bytes.data() + 12, 4);
-    json = std::string_view(reinterpret_cast<const char*>(bytes.data()) + 20, length);
-  } else {
-    json = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  }
+  const std::string_view json = binary ? glbChunks(bytes).json : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   const nlohmann::json doc = nlohmann::json::parse(json, nullptr, false);
   if (!doc.is_object() || !doc.contains("extensionsRequired") || !doc["extensionsRequired"].is_array()) return;
   for (const auto& ext : doc["extensionsRequired"])
@@ -644,11 +638,31 @@ std::vector<uint8_t> DirectoryResolver::read(const std::string& uri) const {
   return readFile(directory_.empty() ? uri : directory_ + "/" + uri);
 }
 
-tinygltf::Model parseGltf(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver) {
-  if (bytes.size() > std::numeric_limits<unsigned int>::max()) throw InputError(name, "model file is larger than 4 GiB", InputErrorKind::TooLarge);
-  const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
-  if (binary) checkGlbStructure(bytes, name);
-  checkRequiredExtensions(bytes, binary, name);
+GlbChunks glbChunks(const std::vector<uint8_t>& bytes) {
+  auto u32 = [&](size_t at) {
+    uint32_t v;
+    std::memcpy(&v, bytes.data() + at, 4);
+    return v;
+  };
+  GlbChunks chunks{std::string_view(reinterpret_cast<const char*>(bytes.data()) + 20, u32(12))};
+  const size_t binAt = 20 + ((u32(12) + 3) & ~size_t(3));
+  if (binAt + 8 <= u32(8) && u32(binAt + 4) == 0x004E4942) {
+    chunks.bin = bytes.data() + binAt + 8;
+    chunks.binSize = u32(binAt);
+  }
+  return chunks;
+}
+
+tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& name, const FileResolver& resolver) {
+  if (input.size() > std::numeric_limits<unsigned int>::max()) throw InputError(name, "model file is larger than 4 GiB", InputErrorKind::TooLarge);
+  bool binary = input.size() >= 4 && std::memcmp(input.data(), "glTF", 4) == 0;
+  if (binary) checkGlbStructure(input, name);
+  checkRequiredExtensions(input, binary, name);
+  const std::optional<std::vector<uint8_t>> decoded = decodeMeshoptCompression(input, binary, name, resolver);
+  const std::vector<uint8_t>& bytes = decoded ? *decoded : input;
+  if (bytes.size() > std::numeric_limits<unsigned int>::max())
+    throw InputError(name, "model is larger than 4 GiB once its meshopt data is decoded", InputErrorKind::TooLarge);
+  binary = binary || decoded;
 
   ResolverContext ctx{&resolver, name, {}};
   tinygltf::TinyGLTF parser;

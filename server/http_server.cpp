@@ -170,7 +170,6 @@ void HttpServer::Impl::log(const httplib::Request& req, const httplib::Response&
                          {"bytesOut", res.body.size()}};
   if (res.has_header("Server-Timing")) line["ms"] = headerObject(res.get_header_value("Server-Timing"), ';');
   if (res.has_header("X-Lucent-Cache")) line["cache"] = headerObject(res.get_header_value("X-Lucent-Cache"), '=');
-  service.metrics().countRequest(req.path, res.status);
   std::fprintf(stderr, "%s\n", line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
 }
 
@@ -197,6 +196,11 @@ void HttpServer::Impl::routes() {
     } catch (...) {
     }
     sendProblem(res, problem(500, "internal error: " + what));
+  });
+  // Counted before the response is written (the logger runs after): a client that has its
+  // answer finds it in /metrics.
+  http.set_post_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+    service.metrics().countRequest(req.path, res.status);
   });
   http.set_logger([this](const httplib::Request& req, const httplib::Response& res) { log(req, res); });
 

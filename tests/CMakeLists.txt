@@ -12,9 +12,10 @@ add_executable(renderer_tests
   renderer/scene_validation_test.cpp
   renderer/model_test.cpp
   renderer/texture_sampling_test.cpp
-  renderer/material_inputs_test.cpp)
+  renderer/material_inputs_test.cpp
+  renderer/meshopt_test.cpp)
 target_compile_definitions(renderer_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_ASSETS_DIR}")
-target_link_libraries(renderer_tests PRIVATE lucent_renderer GTest::gtest_main)
+target_link_libraries(renderer_tests PRIVATE lucent_renderer meshoptimizer::meshoptimizer GTest::gtest_main)
 gtest_discover_tests(renderer_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")
 
 # The baker on its own: closed forms, rules, cache.

@@ -38,11 +38,12 @@ class ServerProcess {
     posix_spawn_file_actions_addopen(&actions, 2, stderr_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (posix_spawn(&pid_, LUCENT_BINARY, &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
     posix_spawn_file_actions_destroy(&actions);
-    // The first line of stdout names the port.
-    for (int i = 0; i < 600 && port_ == 0 && pid_ > 0; ++i) {
+    // The first line of stdout names the port (allow a minute: CI runs two suites at once).
+    for (int i = 0; i < 6000 && port_ == 0 && pid_ > 0; ++i) {
       std::ifstream in(stdout_);
       std::string line;
       if (std::getline(in, line) && line.find("listening on") != std::string::npos) port_ = std::stoi(line.substr(line.rfind(':') + 1));
+      else if (reaped()) break;  // it died before listening: its log says why
       else std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
@@ -69,12 +70,7 @@ class ServerProcess {
     if (stopped_) return exitStatus_;
     ::kill(pid_, SIGTERM);
     for (int i = 0; i < timeoutSeconds * 100; ++i) {
-      int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        stopped_ = true;
-        exitStatus_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        return exitStatus_;
-      }
+      if (reaped()) return exitStatus_;
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     return -1;
@@ -99,6 +95,14 @@ class ServerProcess {
   }
 
  private:
+  // Whether the process has exited (its status then kept in exitStatus_).
+  bool reaped() {
+    int status = 0;
+    if (stopped_ || waitpid(pid_, &status, WNOHANG) != pid_) return stopped_;
+    stopped_ = true;
+    exitStatus_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return true;
+  }
   static int& counter() {
     static int n = 0;
     return n;
