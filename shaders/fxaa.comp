@@ -8,7 +8,7 @@
 #include "output.glsl"
 
 layout(constant_id = 0) const int TONEMAP = 0;
-layout(local_size_x = 16, local_size_y = 16) in;
+layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0) uniform sampler2D resolved;  // premultiplied, bilinear
 layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D finalImage;
 layout(set = 0, binding = 2, rgba32f) uniform readonly image2D resolvedTexels;  // the same image

@@ -24,7 +24,7 @@ layout(constant_id = 2) const bool WRITE_AOVS = false;
 layout(constant_id = 3) const int TONEMAP = 0;             // TONEMAP_*
 layout(constant_id = 4) const int OUTPUT = OUTPUT_FINAL;   // OUTPUT_*
 
-layout(local_size_x = 16, local_size_y = 16) in;
+layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(std430, set = 0, binding = 3) readonly buffer Lights { LightData lights[]; };
 layout(set = 0, binding = 4) uniform sampler2D gbDepth;

@@ -8,7 +8,7 @@
 
 layout(constant_id = 0) const int TONEMAP = 0;   // TONEMAP_*
 
-layout(local_size_x = 16, local_size_y = 16) in;
+layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D finalImage;
 layout(set = 0, binding = 2, rgba32f) uniform readonly image2D radiance;  // 2x the size; alpha: coverage
 
