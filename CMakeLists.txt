@@ -17,6 +17,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(TinyGLTF REQUIRED)
 find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression
+find_package(draco REQUIRED)          # KHR_draco_mesh_compression
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(OpenSSL REQUIRED)

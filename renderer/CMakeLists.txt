@@ -8,7 +8,10 @@ add_library(lucent_renderer STATIC
   scene_description.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/scene_schema.cpp
   gltf_loader.cpp
+  gltf_rewrite.cpp
+  compressed_geometry.cpp
   meshopt_decode.cpp
+  draco_decode.cpp
   gltf_writer.cpp
   resolved_scene.cpp
   texture_decode.cpp
@@ -23,7 +26,7 @@ target_compile_definitions(lucent_renderer PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GL
                            VULKAN_HPP_NO_CONSTRUCTORS_DISABLED)
 target_link_libraries(lucent_renderer
   PUBLIC Vulkan::Vulkan
-  PRIVATE lucent_shaders tinygltf meshoptimizer::meshoptimizer PkgConfig::STB Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE lucent_shaders tinygltf meshoptimizer::meshoptimizer draco::draco PkgConfig::STB Threads::Threads ${CMAKE_DL_LIBS})
 
 # OpenImageIO, in a module loaded on the first image written (image_codec.h says why).
 add_library(lucent_image_codec MODULE image_codec_module.cpp)

@@ -14,7 +14,7 @@
 #include <tiny_gltf.h>
 
 #include "gltf_parse.h"
-#include "meshopt_decode.h"
+#include "compressed_geometry.h"
 #include "model.h"
 
 namespace lucent {
@@ -23,7 +23,8 @@ namespace {
 // Extensions whose presence in extensionsRequired we can honour.
 const std::set<std::string> kSupportedRequiredExtensions = {
     "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_lights_punctual",
-    "KHR_materials_volume", "KHR_mesh_quantization", "LUCENT_materials_translucency", "EXT_meshopt_compression"};
+    "KHR_materials_volume", "KHR_mesh_quantization", "LUCENT_materials_translucency", "EXT_meshopt_compression",
+    "KHR_draco_mesh_compression"};
 
 // tinygltf's file callbacks, routed to a FileResolver so that no path is opened unchecked.
 struct ResolverContext {
@@ -658,10 +659,10 @@ tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& 
   bool binary = input.size() >= 4 && std::memcmp(input.data(), "glTF", 4) == 0;
   if (binary) checkGlbStructure(input, name);
   checkRequiredExtensions(input, binary, name);
-  const std::optional<std::vector<uint8_t>> decoded = decodeMeshoptCompression(input, binary, name, resolver);
+  const std::optional<std::vector<uint8_t>> decoded = decodeCompressedGeometry(input, binary, name, resolver);
   const std::vector<uint8_t>& bytes = decoded ? *decoded : input;
   if (bytes.size() > std::numeric_limits<unsigned int>::max())
-    throw InputError(name, "model is larger than 4 GiB once its meshopt data is decoded", InputErrorKind::TooLarge);
+    throw InputError(name, "model is larger than 4 GiB once its compressed geometry is decoded", InputErrorKind::TooLarge);
   binary = binary || decoded;
 
   ResolverContext ctx{&resolver, name, {}};

@@ -1,7 +1,7 @@
 #pragma once
 // The glTF parse shared by the loader and the writer (internal to the renderer library):
-// the GLB chunk table and the required extensions checked first, EXT_meshopt_compression
-// decoded, files read only through `resolver`, images kept encoded.
+// the GLB chunk table and the required extensions checked first, compressed geometry
+// decoded (compressed_geometry.h), files read only through `resolver`, images kept encoded.
 #include <tiny_gltf.h>
 
 #include "model.h"

@@ -13,7 +13,7 @@ add_executable(renderer_tests
   renderer/model_test.cpp
   renderer/texture_sampling_test.cpp
   renderer/material_inputs_test.cpp
-  renderer/meshopt_test.cpp)
+  renderer/compressed_geometry_test.cpp)
 target_compile_definitions(renderer_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_ASSETS_DIR}")
 target_link_libraries(renderer_tests PRIVATE lucent_renderer meshoptimizer::meshoptimizer GTest::gtest_main)
 gtest_discover_tests(renderer_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")

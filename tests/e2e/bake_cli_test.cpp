@@ -122,7 +122,9 @@ TEST_F(Bake, BadInputExitsTwoNamingItAndWritesNothing) {
       {bunny + " -o " + path("x.png") + " --mode vertex", "--mode"},
       {bunny + " -o " + path("x.tiff"), "-o"},
       {path("missing.glb") + " -o " + path("x.png"), "missing.glb"},
-      {asset("Box/glTF-Draco/Box.gltf") + " -o " + path("x.glb"), "KHR_draco_mesh_compression"},
+      {write("future.gltf", R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_future_compression"],
+         "extensionsRequired": ["KHR_future_compression"], "scenes": [{"nodes": []}]})") + " -o " + path("x.glb"),
+       "KHR_future_compression"},
       {write("points.gltf", R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 36,
          "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
          "bufferViews": [{"buffer": 0, "byteLength": 36}],
@@ -137,7 +139,7 @@ TEST_F(Bake, BadInputExitsTwoNamingItAndWritesNothing) {
     EXPECT_TRUE(contains(r.output, c.named)) << c.args << "\n" << r.output;
     EXPECT_FALSE(contains(r.output, "failure")) << r.output;
   }
-  EXPECT_EQ(images(), 1u) << "only points.gltf";
+  EXPECT_EQ(images(), 2u) << "only points.gltf and future.gltf";
 }
 
 TEST_F(Bake, EveryModelInTheSharedAssetsBakesOrIsRefusedClearly) {

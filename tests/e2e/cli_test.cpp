@@ -70,11 +70,17 @@ TEST_F(Cli, ValidateReportsAndExits) {
   EXPECT_NE(r.output.find("/materials/0/match"), std::string::npos) << r.output;
 }
 
-TEST_F(Cli, CompressedModelsAreRefusedByExtension) {
-  const Result r = run("render " + asset("Box/glTF-Draco/Box.gltf") + " -o " + path("d.png"));
+TEST_F(Cli, CompressedModelsRenderAndUnknownRequiredExtensionsAreRefused) {
+  for (const char* model : {"Box/glTF-Draco/Box.gltf", "StanfordBunny-144k/bunny-144k-meshopt.glb"}) {
+    const Result r = run("render " + asset(model) + " -o " + path("compressed.png"));
+    EXPECT_EQ(r.status, 0) << model << "\n" << r.output;
+  }
+  const Result r = run("render " + write("future.gltf", R"({"asset": {"version": "2.0"},
+      "extensionsUsed": ["KHR_future_compression"], "extensionsRequired": ["KHR_future_compression"],
+      "meshes": [], "nodes": [], "scenes": [{"nodes": []}]})") + " -o " + path("future.png"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("KHR_draco_mesh_compression"), std::string::npos) << r.output;
-  EXPECT_EQ(images(), 0u);
+  EXPECT_NE(r.output.find("KHR_future_compression"), std::string::npos) << r.output;
+  EXPECT_EQ(images(), 2u) << "compressed.png and future.gltf, no future.png";
 }
 
 TEST_F(Cli, MissingAndTruncatedFiles) {

@@ -1,16 +1,23 @@
-// EXT_meshopt_compression: the shared asset decodes to exactly the uncompressed bunny, a
-// model encoded here with meshoptimizer (exponential filter, triangle codec) round-trips,
-// and broken compressed views are refused naming the view.
+// Compressed geometry. EXT_meshopt_compression: the shared asset decodes to exactly the
+// uncompressed bunny, a model encoded here with meshoptimizer (exponential filter, triangle
+// codec) round-trips, and broken compressed views are refused naming the view.
+// KHR_draco_mesh_compression: the shared Draco box is the plain box to Draco's quantisation,
+// and broken Draco data is refused naming the primitive.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
 #include <map>
+#include <random>
 
 #include <meshoptimizer.h>
 #include <nlohmann/json.hpp>
 
 #include "error.h"
 #include "gpu_test.h"
-#include "meshopt_decode.h"
+#include "gltf_rewrite.h"
 #include "model.h"
 
 namespace lucent::test {
@@ -20,7 +27,7 @@ using nlohmann::json;
 
 std::shared_ptr<const Model> loadAsset(const std::string& relative) {
   const std::string path = assetsDir() + "/" + relative;
-  DirectoryResolver files(assetsDir());
+  DirectoryResolver files(std::filesystem::path(path).parent_path().string());
   Warnings w;
   return loadModel(readFile(path), path, files, w);
 }
@@ -156,8 +163,93 @@ TEST(Meshopt, UncompressedViewOfTheFallbackIsRefused) {
 
 TEST(Meshopt, DecodedSizeIsBounded) {
   PackedQuad quad;
-  quad.gltf["bufferViews"][0]["byteLength"] = kMaxMeshoptDecodedBytes + 12;
+  quad.gltf["bufferViews"][0]["byteLength"] = kMaxDecodedGeometryBytes + 12;
   quad.expectRefused("MiB", InputErrorKind::TooLarge);
+}
+
+// ---- Draco
+
+// Every triangle's corners, as a sorted list of rounded positions: compares meshes whose
+// vertex order differs (Draco reorders points) up to `step`.
+std::vector<std::array<long, 9>> triangleCorners(const Model& model, double step) {
+  std::vector<std::array<long, 9>> corners;
+  for (size_t t = 0; t + 2 < model.indices.size(); t += 3) {
+    std::array<std::array<long, 3>, 3> tri;
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) tri[k][c] = std::lround(model.vertices[model.indices[t + k]].position[c] / step);
+    std::sort(tri.begin(), tri.end());
+    corners.push_back({tri[0][0], tri[0][1], tri[0][2], tri[1][0], tri[1][1], tri[1][2], tri[2][0], tri[2][1], tri[2][2]});
+  }
+  std::sort(corners.begin(), corners.end());
+  return corners;
+}
+
+TEST(Draco, SharedBoxIsThePlainBox) {
+  const auto plain = loadAsset("Box/glTF/Box.gltf");
+  const auto draco = loadAsset("Box/glTF-Draco/Box.gltf");
+  EXPECT_EQ(triangleCorners(*draco, 0.01), triangleCorners(*plain, 0.01));
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(draco->bounds.min[c], plain->bounds.min[c], 1e-3);
+    EXPECT_NEAR(draco->bounds.max[c], plain->bounds.max[c], 1e-3);
+  }
+}
+
+// The Draco box with its Box.bin served from memory, to break.
+struct DracoBox {
+  json gltf = json::parse(readFile(assetsDir() + "/Box/glTF-Draco/Box.gltf"));
+  MemoryFiles files;
+  DracoBox() { files.files["Box.bin"] = readFile(assetsDir() + "/Box/glTF-Draco/Box.bin"); }
+  json& extension() { return gltf["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]; }
+  void expectRefused(const std::string& needle) const {
+    const std::string text = gltf.dump();
+    Warnings w;
+    try {
+      loadModel(std::vector<uint8_t>(text.begin(), text.end()), "box.gltf", files, w);
+      FAIL() << "accepted; expected an error mentioning " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  }
+};
+
+TEST(Draco, CorruptDataIsRefusedNamingThePrimitive) {
+  for (size_t from : {size_t(0), size_t(8), size_t(30), size_t(60)}) {
+    DracoBox box;
+    auto& bin = box.files.files["Box.bin"];
+    for (size_t i = from; i < bin.size(); i += 3) bin[i] ^= 0xa5;
+    box.expectRefused("/meshes/0/primitives/0");
+  }
+}
+
+// Draco is a third-party decoder fed hostile bytes: mutated streams load or are refused.
+TEST(Draco, MutatedStreamsLoadOrAreRefused) {
+  std::mt19937 rng(11);
+  for (int i = 0; i < 400; ++i) {
+    DracoBox box;
+    auto& bin = box.files.files["Box.bin"];
+    for (int flips = 1 + rng() % 4; flips > 0; --flips) bin[rng() % bin.size()] = static_cast<uint8_t>(rng());
+    const std::string text = box.gltf.dump();
+    Warnings w;
+    try {
+      loadModel(std::vector<uint8_t>(text.begin(), text.end()), "box.gltf", box.files, w);
+    } catch (const InputError&) {
+    }
+  }
+}
+
+TEST(Draco, TruncatedBufferAndMissingAttributes) {
+  DracoBox truncated;
+  truncated.files.files["Box.bin"].resize(40);
+  truncated.expectRefused("runs past its buffer");
+  DracoBox unknownId;
+  unknownId.extension()["attributes"]["POSITION"] = 7;
+  unknownId.expectRefused("/attributes/POSITION");
+  DracoBox noAccessor;
+  noAccessor.extension()["attributes"]["TEXCOORD_0"] = 0;
+  noAccessor.expectRefused("no TEXCOORD_0 accessor");
+  DracoBox strips;
+  strips.gltf["meshes"][0]["primitives"][0]["mode"] = 5;
+  strips.expectRefused("triangle list");
 }
 
 }  // namespace
