@@ -112,8 +112,8 @@ int main(int argc, char** argv) {
   std::printf("%-44s %10.1f\n", "upload, first frame (geometry)", firstUpload);
   std::printf("%-44s %10.2f\n", "warm: upload (material + light tables)", median(upload));
   std::printf("%-44s %10.2f\n", "warm: G-buffer", median(gbuffer));
-  std::printf("%-44s %10.2f\n", "warm: lighting (tiles, culling, 4 terms)", median(lighting));
-  std::printf("%-44s %10.2f\n", "warm: resolve + FXAA + tone map", median(post));
+  std::printf("%-44s %10.2f\n", "warm: lighting (tiles, 4 terms, tone map)", median(lighting));
+  std::printf("%-44s %10.2f\n", "warm: post (SSAA resolve / FXAA)", median(post));
   std::printf("%-44s %10.2f\n", "warm: read-back", median(readback));
   std::printf("%-44s %10.2f\n", "warm: PNG encode", median(encode));
   std::printf("%-44s %10.2f\n", "warm: total per image (median)", median(total));

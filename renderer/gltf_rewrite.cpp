@@ -1,6 +1,6 @@
 #include "gltf_rewrite.h"
 
-#include <cstring>
+#include <algorithm>
 
 #include <tiny_gltf.h>
 
@@ -124,7 +124,8 @@ std::vector<uint8_t> GltfRewrite::viewBytes(uint64_t index, const std::string& a
   const std::string viewAt = name_ + ": /bufferViews/" + std::to_string(index);
   const int64_t buffer = view["buffer"].get<int64_t>();
   if (buffer == kNoBuffer) throw InputError(viewAt + "/buffer", "names a fallback buffer, which holds no data");
-  const std::vector<uint8_t>& data = buffer == 0 && keepsBin_ ? inputBuffer(0, viewAt) : inputBuffer(inputIndex_[buffer], viewAt);
+  // Buffer 0 is the binary chunk being built: the input's own first, then decoded views.
+  const std::vector<uint8_t>& data = buffer == 0 ? bin_ : inputBuffer(inputIndex_[buffer], viewAt);
   const uint64_t offset = unsignedField(view, "byteOffset", viewAt, 0), length = unsignedField(view, "byteLength", viewAt);
   if (offset > data.size() || length > data.size() - offset)
     throw InputError(viewAt, "byteOffset + byteLength runs past its buffer (" + std::to_string(data.size()) + " bytes)");

@@ -6,6 +6,7 @@
 // no data) are dropped.
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,7 @@ class GltfRewrite {
   // Whether input buffer `index` is a fallback (no data of its own).
   bool isFallback(uint64_t index) const { return index < newIndex_.size() && newIndex_[index] < 0; }
 
-  // The GLB, with `extension` taken out of extensionsUsed and extensionsRequired.
+  // The GLB, with `decodedExtensions` taken out of extensionsUsed and extensionsRequired.
   std::vector<uint8_t> finish(const std::vector<std::string>& decodedExtensions);
 
  private:
@@ -52,7 +53,7 @@ class GltfRewrite {
   std::string name_;
   const FileResolver& resolver_;
   std::vector<int64_t> newIndex_;  // input buffer -> output buffer; -1: dropped
-  std::vector<uint64_t> inputIndex_;  // output buffer -> input buffer (0: the binary chunk, see keepsBin_)
+  std::vector<uint64_t> inputIndex_;  // output buffer -> input buffer ([0] unused: the binary chunk)
   bool keepsBin_ = false;
   std::vector<uint8_t> bin_;
   uint64_t decoded_ = 0;
