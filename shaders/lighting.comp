@@ -26,7 +26,7 @@ layout(constant_id = 4) const int OUTPUT = OUTPUT_FINAL;   // OUTPUT_*
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(std430, set = 0, binding = 3) readonly buffer Lights { LightData lights[]; };
+layout(std430, set = 0, binding = 3) restrict readonly buffer Lights { LightData lights[]; };
 layout(set = 0, binding = 4) uniform sampler2D gbDepth;
 // The G-buffer as storage images: llvmpipe loads them faster than it fetches texels.
 layout(set = 0, binding = 5, rgba8) uniform readonly image2D gb0;

@@ -46,4 +46,4 @@ layout(std140, set = 0, binding = 0) uniform Frame {
   uvec4 size;            // width, height of the G-buffer; light count
 } frame;
 
-layout(std430, set = 0, binding = 1) readonly buffer Materials { MaterialData materials[]; };
+layout(std430, set = 0, binding = 1) restrict readonly buffer Materials { MaterialData materials[]; };

@@ -110,6 +110,13 @@ TEST_F(Serve, EachRequestFormRendersWithServerTiming) {
                                                                              {"CesiumLogoFlat.png", dir + "CesiumLogoFlat.png"}}));
   ASSERT_EQ(gltf->status, 200) << gltf->body;
 
+  // Compressed geometry: a Draco .gltf with its .bin, and a meshopt GLB.
+  const std::string draco = asset("Box/glTF-Draco/");
+  auto dracoBox = c.Post("/v1/render", multipart(sceneFor("Box.gltf"), {{"Box.gltf", draco + "Box.gltf"}, {"Box.bin", draco + "Box.bin"}}));
+  ASSERT_EQ(dracoBox->status, 200) << dracoBox->body;
+  auto meshopt = postGlb(asset("StanfordBunny-144k/bunny-144k-meshopt.glb"), "?width=64&height=64");
+  ASSERT_EQ(meshopt->status, 200) << meshopt->body;
+
   // JSON with the model as a data: URI.
   const std::string glbBytes = fileBytes(kBunny);
   std::string base64(4 * ((glbBytes.size() + 2) / 3), '\0');
