@@ -10,6 +10,8 @@ constexpr int kMaxTextures = 256;  // textures of one model resident at once
 
 enum TextureSlotIndex { kSlotBaseColor, kSlotMetallicRoughness, kSlotNormal, kSlotOcclusion, kSlotEmissive, kSlotThickness, kSlotCount };
 enum ThicknessMode { kThicknessNone, kThicknessConstant, kThicknessTexture, kThicknessVertex, kThicknessVolume };
+// output.glsl's OUTPUT_*: how far towards the output pixel the lighting pass goes.
+enum LitOutput { kOutputRadiance, kOutputDisplay, kOutputFinal };
 
 struct TextureSlot {
   glm::ivec4 indexTexCoord{-1, 0, 0, 0};

@@ -488,7 +488,7 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   // Which pass ends at the output pixel: the lighting pass itself, unless SSAA's resolve or
   // FXAA follows it (output.glsl's OUTPUT_*).
   const Image& lit = ssaa ? t.radiance : fxaa ? t.resolved : t.final;
-  const int litOutput = ssaa ? 0 : fxaa ? 1 : 2;
+  const gpu::LitOutput litOutput = ssaa ? gpu::kOutputRadiance : fxaa ? gpu::kOutputDisplay : gpu::kOutputFinal;
   auto storage = [](const Image& img) { return vk::DescriptorImageInfo(nullptr, *img.view, vk::ImageLayout::eGeneral); };
   const vk::DescriptorImageInfo depthInfo(*pointSampler, *t.depth.view, vk::ImageLayout::eShaderReadOnlyOptimal);
   std::vector<vk::DescriptorImageInfo> aovStorage;
