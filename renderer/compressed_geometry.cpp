@@ -1,20 +1,17 @@
 #include "compressed_geometry.h"
 
 #include "draco_decode.h"
-#include "gltf_parse.h"
 #include "gltf_rewrite.h"
 #include "meshopt_decode.h"
 
 namespace lucent {
 
-std::optional<std::vector<uint8_t>> decodeCompressedGeometry(const std::vector<uint8_t>& bytes, bool binary, const std::string& name,
+std::optional<std::vector<uint8_t>> decodeCompressedGeometry(const nlohmann::json& doc, const GlbChunks& chunks, const std::string& name,
                                                              const FileResolver& resolver) {
-  const GlbChunks glb = binary ? glbChunks(bytes) : GlbChunks{{reinterpret_cast<const char*>(bytes.data()), bytes.size()}};
-  nlohmann::json doc = nlohmann::json::parse(glb.json, nullptr, false);
   if (!doc.is_object()) return std::nullopt;  // tinygltf names the parse error
   const bool meshopt = usesExtension(doc, "EXT_meshopt_compression"), draco = usesExtension(doc, "KHR_draco_mesh_compression");
   if (!meshopt && !draco) return std::nullopt;
-  GltfRewrite gltf(std::move(doc), glb, name, resolver);
+  GltfRewrite gltf(doc, chunks, name, resolver);
   if (meshopt) decodeMeshoptViews(gltf);
   if (draco) decodeDracoPrimitives(gltf);
   return gltf.finish({"EXT_meshopt_compression", "KHR_draco_mesh_compression"});

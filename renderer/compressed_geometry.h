@@ -8,13 +8,15 @@
 #include <string>
 #include <vector>
 
-#include "model.h"
+#include <nlohmann/json.hpp>
+
+#include "gltf_parse.h"
 
 namespace lucent {
 
-// The plain GLB, or nothing when the file uses neither extension. `binary`: `bytes` is a GLB
-// whose chunk table parseGltf has checked.
-std::optional<std::vector<uint8_t>> decodeCompressedGeometry(const std::vector<uint8_t>& bytes, bool binary, const std::string& name,
+// The plain GLB, or nothing when the file uses neither extension. `doc` is the file's JSON,
+// `chunks` where parseGltf found it.
+std::optional<std::vector<uint8_t>> decodeCompressedGeometry(const nlohmann::json& doc, const GlbChunks& chunks, const std::string& name,
                                                              const FileResolver& resolver);
 
 }  // namespace lucent

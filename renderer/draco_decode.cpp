@@ -4,6 +4,7 @@
 #include <limits>
 
 #include <draco/compression/decode.h>
+#include <tiny_gltf.h>
 
 namespace lucent {
 namespace {
@@ -16,14 +17,8 @@ int componentCount(const json& accessor) {
   return type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 0;
 }
 
-int componentSize(int componentType) {
-  switch (componentType) {
-    case 5120: case 5121: return 1;
-    case 5122: case 5123: return 2;
-    case 5125: case 5126: return 4;
-    default: return 0;
-  }
-}
+// Bytes of a glTF component type; 0 for none.
+int componentSize(int componentType) { return std::max(0, tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(componentType))); }
 
 json& accessorAt(GltfRewrite& gltf, const json& index, const std::string& at) {
   json& accessors = gltf.doc()["accessors"];

@@ -59,8 +59,9 @@ bool keepImageEncoded(tinygltf::Image* image, const int, std::string*, std::stri
   return true;
 }
 
-// A GLB's header and chunk table, checked before tinygltf reads a byte of it.
-void checkGlbStructure(const std::vector<uint8_t>& bytes, const std::string& name) {
+// A GLB's header and chunk table, checked before tinygltf reads a byte of it, and its JSON
+// and binary chunks.
+GlbChunks checkedGlbChunks(const std::vector<uint8_t>& bytes, const std::string& name) {
   auto u32 = [&](size_t at) {
     uint32_t v;
     std::memcpy(&v, bytes.data() + at, 4);
@@ -71,17 +72,26 @@ void checkGlbStructure(const std::vector<uint8_t>& bytes, const std::string& nam
   if (u32(8) > bytes.size())
     throw InputError(name, "truncated GLB: header says " + std::to_string(u32(8)) + " bytes, file has " + std::to_string(bytes.size()));
   const uint64_t length = u32(8);
+  GlbChunks chunks;
   uint64_t at = 12;
   int chunk = 0;
   while (at + 8 <= length) {
     const uint64_t chunkLength = u32(at);
     if (at + 8 + chunkLength > length)
       throw InputError(name, "GLB chunk " + std::to_string(chunk) + " runs past the end of the file");
-    if (chunk == 0 && u32(at + 4) != 0x4E4F534A) throw InputError(name, "GLB's first chunk is not JSON");
+    const uint8_t* data = bytes.data() + at + 8;
+    if (chunk == 0) {
+      if (u32(at + 4) != 0x4E4F534A) throw InputError(name, "GLB's first chunk is not JSON");
+      chunks.json = std::string_view(reinterpret_cast<const char*>(data), chunkLength);
+    } else if (chunk == 1 && u32(at + 4) == 0x004E4942) {
+      chunks.bin = data;
+      chunks.binSize = chunkLength;
+    }
     at += 8 + ((chunkLength + 3) & ~uint64_t(3));
     ++chunk;
   }
   if (chunk == 0) throw InputError(name, "GLB has no JSON chunk");
+  return chunks;
 }
 
 glm::dmat4 nodeMatrix(const tinygltf::Node& node) {
@@ -98,9 +108,7 @@ glm::dmat4 nodeMatrix(const tinygltf::Node& node) {
 
 // Refuses a model that requires an extension we do not decode, before tinygltf reads it
 // (compressed buffers would otherwise fail with a misleading buffer-size error).
-void checkRequiredExtensions(const std::vector<uint8_t>& bytes, bool binary, const std::string& name) {
-  const std::string_view json = binary ? glbChunks(bytes).json : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  const nlohmann::json doc = nlohmann::json::parse(json, nullptr, false);
+void checkRequiredExtensions(const nlohmann::json& doc, const std::string& name) {
   if (!doc.is_object() || !doc.contains("extensionsRequired") || !doc["extensionsRequired"].is_array()) return;
   for (const auto& ext : doc["extensionsRequired"])
     if (ext.is_string() && !kSupportedRequiredExtensions.count(ext.get<std::string>()))
@@ -639,27 +647,13 @@ std::vector<uint8_t> DirectoryResolver::read(const std::string& uri) const {
   return readFile(directory_.empty() ? uri : directory_ + "/" + uri);
 }
 
-GlbChunks glbChunks(const std::vector<uint8_t>& bytes) {
-  auto u32 = [&](size_t at) {
-    uint32_t v;
-    std::memcpy(&v, bytes.data() + at, 4);
-    return v;
-  };
-  GlbChunks chunks{std::string_view(reinterpret_cast<const char*>(bytes.data()) + 20, u32(12))};
-  const size_t binAt = 20 + ((u32(12) + 3) & ~size_t(3));
-  if (binAt + 8 <= u32(8) && u32(binAt + 4) == 0x004E4942) {
-    chunks.bin = bytes.data() + binAt + 8;
-    chunks.binSize = u32(binAt);
-  }
-  return chunks;
-}
-
 tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& name, const FileResolver& resolver) {
   if (input.size() > std::numeric_limits<unsigned int>::max()) throw InputError(name, "model file is larger than 4 GiB", InputErrorKind::TooLarge);
   bool binary = input.size() >= 4 && std::memcmp(input.data(), "glTF", 4) == 0;
-  if (binary) checkGlbStructure(input, name);
-  checkRequiredExtensions(input, binary, name);
-  const std::optional<std::vector<uint8_t>> decoded = decodeCompressedGeometry(input, binary, name, resolver);
+  const GlbChunks chunks = binary ? checkedGlbChunks(input, name) : GlbChunks{{reinterpret_cast<const char*>(input.data()), input.size()}};
+  const nlohmann::json doc = nlohmann::json::parse(chunks.json, nullptr, false);  // not JSON: tinygltf says where
+  checkRequiredExtensions(doc, name);
+  const std::optional<std::vector<uint8_t>> decoded = decodeCompressedGeometry(doc, chunks, name, resolver);
   const std::vector<uint8_t>& bytes = decoded ? *decoded : input;
   if (bytes.size() > std::numeric_limits<unsigned int>::max())
     throw InputError(name, "model is larger than 4 GiB once its compressed geometry is decoded", InputErrorKind::TooLarge);

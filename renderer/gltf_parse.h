@@ -8,14 +8,13 @@
 
 namespace lucent {
 
-// A GLB's JSON chunk and its binary chunk (none: nullptr). `bytes` must have passed the
-// chunk-table check parseGltf makes first.
+// A glTF's JSON (a GLB's first chunk, or a .gltf's whole text) and a GLB's binary chunk
+// (none: nullptr), as parseGltf found them.
 struct GlbChunks {
   std::string_view json;
   const uint8_t* bin = nullptr;
   size_t binSize = 0;
 };
-GlbChunks glbChunks(const std::vector<uint8_t>& bytes);
 
 tinygltf::Model parseGltf(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver);
 

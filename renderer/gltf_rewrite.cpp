@@ -59,6 +59,13 @@ bool usesExtension(const json& doc, const std::string& extension) {
   return false;
 }
 
+const uint8_t* byteRange(const std::vector<uint8_t>& data, uint64_t offset, uint64_t length, const std::string& at) {
+  if (offset > data.size() || length > data.size() - offset)
+    throw InputError(at, "byteOffset " + std::to_string(offset) + " + byteLength " + std::to_string(length) + " runs past its buffer (" +
+                             std::to_string(data.size()) + " bytes)");
+  return data.data() + offset;
+}
+
 uint64_t unsignedField(const json& o, const char* key, const std::string& at, std::optional<uint64_t> fallback) {
   if (!o.is_object() || !o.contains(key)) {
     if (fallback) return *fallback;
@@ -127,9 +134,8 @@ std::vector<uint8_t> GltfRewrite::viewBytes(uint64_t index, const std::string& a
   // Buffer 0 is the binary chunk being built: the input's own first, then decoded views.
   const std::vector<uint8_t>& data = buffer == 0 ? bin_ : inputBuffer(inputIndex_[buffer], viewAt);
   const uint64_t offset = unsignedField(view, "byteOffset", viewAt, 0), length = unsignedField(view, "byteLength", viewAt);
-  if (offset > data.size() || length > data.size() - offset)
-    throw InputError(viewAt, "byteOffset + byteLength runs past its buffer (" + std::to_string(data.size()) + " bytes)");
-  return {data.begin() + offset, data.begin() + offset + length};
+  const uint8_t* start = byteRange(data, offset, length, viewAt);
+  return {start, start + length};
 }
 
 size_t GltfRewrite::appendToBinary(uint64_t bytes, const std::string& at) {

@@ -63,6 +63,9 @@ class GltfRewrite {
 // Whether the document lists `extension` in extensionsUsed.
 bool usesExtension(const nlohmann::json& doc, const std::string& extension);
 
+// The `length` bytes at `offset` of `data`, or an InputError at `at` when they run past its end.
+const uint8_t* byteRange(const std::vector<uint8_t>& data, uint64_t offset, uint64_t length, const std::string& at);
+
 // o[key] as an unsigned integer; `fallback` when absent (else InputError at `at`).
 uint64_t unsignedField(const nlohmann::json& o, const char* key, const std::string& at, std::optional<uint64_t> fallback = std::nullopt);
 

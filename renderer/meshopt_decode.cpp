@@ -13,10 +13,7 @@ constexpr const char* kExtension = "EXT_meshopt_compression";
 size_t decodeView(const json& ext, const std::string& at, GltfRewrite& gltf, uint64_t byteLength) {
   const uint64_t offset = unsignedField(ext, "byteOffset", at, 0), length = unsignedField(ext, "byteLength", at);
   const uint64_t stride = unsignedField(ext, "byteStride", at), count = unsignedField(ext, "count", at);
-  const std::vector<uint8_t>& source = gltf.inputBuffer(unsignedField(ext, "buffer", at), at);
-  if (offset > source.size() || length > source.size() - offset)
-    throw InputError(at, "byteOffset " + std::to_string(offset) + " + byteLength " + std::to_string(length) + " runs past its buffer (" +
-                             std::to_string(source.size()) + " bytes)");
+  const uint8_t* src = byteRange(gltf.inputBuffer(unsignedField(ext, "buffer", at), at), offset, length, at);
   const std::string mode = ext.value("mode", std::string());
   const std::string filter = ext.value("filter", std::string("NONE"));
   const bool attributes = mode == "ATTRIBUTES";
@@ -29,7 +26,6 @@ size_t decodeView(const json& ext, const std::string& at, GltfRewrite& gltf, uin
 
   const size_t start = gltf.appendToBinary(byteLength, at);
   uint8_t* dst = gltf.binaryAt(start);
-  const uint8_t* src = source.data() + offset;
   const int result = attributes          ? meshopt_decodeVertexBuffer(dst, count, stride, src, length)
                      : mode == "TRIANGLES" ? meshopt_decodeIndexBuffer(dst, count, stride, src, length)
                                            : meshopt_decodeIndexSequence(dst, count, stride, src, length);

@@ -51,10 +51,10 @@ vk::DescriptorSetLayoutBinding binding(uint32_t index, vk::DescriptorType type, 
 
 glm::vec4 row(const glm::mat3& m, int r) { return {m[0][r], m[1][r], m[2][r], 0}; }
 
-// Images a frame of one size renders into, kept between frames of that size.
+// Images a frame renders into, kept between frames that need the same ones.
 struct FrameTargets {
-  vk::Extent2D internal, output;
-  bool aovs = false;
+  vk::Extent2D internal, output;  // internal: the output's, or twice it for SSAA
+  bool aovs = false, fxaa = false;
   Image depth;
   std::array<Image, 4> gbuffer;
   Image radiance;  // SSAA's samples
@@ -106,7 +106,7 @@ struct Renderer::Impl {
   RenderedImage render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& files);
 
   GpuScene& gpuScene(const std::shared_ptr<const Model>& model, bool& reused);
-  FrameTargets& targets(vk::Extent2D internal, vk::Extent2D output, bool aovs);
+  FrameTargets& targets(vk::Extent2D internal, vk::Extent2D output, bool aovs, bool fxaa);
   const vk::raii::Pipeline& gbufferPipeline(const GbufferKey& key);
   const vk::raii::Pipeline& lightingPipeline(const LightingKey& key);
   const vk::raii::Pipeline& postPipeline(const PostKey& key);
@@ -313,19 +313,22 @@ GpuScene& Renderer::Impl::gpuScene(const std::shared_ptr<const Model>& model, bo
   return *scenes.front().second;
 }
 
-FrameTargets& Renderer::Impl::targets(vk::Extent2D internal, vk::Extent2D output, bool aovs) {
-  if (frameTargets && frameTargets->internal == internal && frameTargets->output == output && frameTargets->aovs == aovs) return *frameTargets;
+FrameTargets& Renderer::Impl::targets(vk::Extent2D internal, vk::Extent2D output, bool aovs, bool fxaa) {
+  if (frameTargets && frameTargets->internal == internal && frameTargets->output == output && frameTargets->aovs == aovs &&
+      frameTargets->fxaa == fxaa)
+    return *frameTargets;
   frameTargets.reset();
   auto t = std::make_unique<FrameTargets>();
   t->internal = internal;
   t->output = output;
   t->aovs = aovs;
+  t->fxaa = fxaa;
   using U = vk::ImageUsageFlagBits;
   t->depth = vulkan.createImage(internal, kDepthFormat, U::eDepthStencilAttachment | U::eSampled, 1, vk::ImageAspectFlagBits::eDepth);
   for (size_t i = 0; i < kGbufferFormats.size(); ++i)
     t->gbuffer[i] = vulkan.createImage(internal, kGbufferFormats[i], U::eColorAttachment | U::eStorage);
   if (internal != output) t->radiance = vulkan.createImage(internal, kHdrFormat, U::eStorage);  // SSAA's samples
-  t->resolved = vulkan.createImage(output, kHdrFormat, U::eStorage | U::eSampled);
+  if (fxaa) t->resolved = vulkan.createImage(output, kHdrFormat, U::eStorage | U::eSampled);
   t->final = vulkan.createImage(output, kHdrFormat, U::eStorage | U::eTransferSrc);
   const vk::Extent2D aovExtent = aovs ? internal : vk::Extent2D(1, 1);
   for (int i = 0; i < (aovs ? kAovCount : 1); ++i) t->aovImages.push_back(vulkan.createImage(aovExtent, kHdrFormat, U::eStorage | U::eTransferSrc));
@@ -454,7 +457,7 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
                        glm::uvec4(internal.width, internal.height, scene.lights.size(), 0)};
   std::memcpy(frameBuffer.mapped, &frame, sizeof(frame));
   std::memset(counterBuffer.mapped, 0, sizeof(gpu::Counters));
-  FrameTargets& t = targets(internal, output, aovs);
+  FrameTargets& t = targets(internal, output, aovs, fxaa);
   stats.uploadMs = msSince(start);
 
   // ---- descriptors
@@ -542,7 +545,7 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
                              VK_QUEUE_FAMILY_IGNORED, *img.image, vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1));
     };
     if (ssaa) general(t.radiance);
-    general(t.resolved);
+    if (fxaa) general(t.resolved);
     general(t.final);
     for (const Image& a : t.aovImages) general(a);
     cmd.pipelineBarrier(S::eTopOfPipe | S::eTransfer, S::eComputeShader, {}, {}, {}, toGeneral);

@@ -15,6 +15,7 @@ add_executable(renderer_tests
   renderer/material_inputs_test.cpp
   renderer/compressed_geometry_test.cpp)
 target_compile_definitions(renderer_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_ASSETS_DIR}")
+target_include_directories(renderer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(renderer_tests PRIVATE lucent_renderer meshoptimizer::meshoptimizer GTest::gtest_main)
 gtest_discover_tests(renderer_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")
 
@@ -24,6 +25,7 @@ add_executable(baker_tests
   baker/closed_form_test.cpp
   baker/baker_rules_test.cpp
   baker/bake_cache_test.cpp)
+target_include_directories(baker_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(baker_tests PRIVATE lucent_baker GTest::gtest_main)
 gtest_discover_tests(baker_tests DISCOVERY_TIMEOUT 60)
 
@@ -33,6 +35,7 @@ set(LUCENT_GLTF_VALIDATOR ${PROJECT_BINARY_DIR}/tools/node_modules/gltf-validato
 add_executable(e2e_tests e2e/cli_test.cpp e2e/bake_cli_test.cpp e2e/serve_test.cpp)
 target_compile_definitions(e2e_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_ASSETS_DIR}" LUCENT_BINARY="$<TARGET_FILE:lucent>"
                            LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LUCENT_GLTF_VALIDATOR="${LUCENT_GLTF_VALIDATOR}")
+target_include_directories(e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(e2e_tests PRIVATE PkgConfig::OIIO PkgConfig::HTTPLIB OpenSSL::Crypto GTest::gtest_main)
 add_dependencies(e2e_tests lucent)
 gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "bake_cache.h"
+#include "scratch_directory.h"
 
 namespace lucent::bake {
 namespace {
@@ -11,12 +12,6 @@ namespace fs = std::filesystem;
 
 class BakeCacheTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("lucent-bake-cache-" + std::to_string(::getpid()) + "-" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
 
   static BakeResult sampleResult(int resolution) {
     BakeResult r;
@@ -26,7 +21,8 @@ class BakeCacheTest : public ::testing::Test {
     for (int i = 0; i < resolution * resolution; ++i) r.map.push_back(float(i) / (resolution * resolution));
     return r;
   }
-  fs::path dir;
+  const test::ScratchDirectory scratch{"lucent-bake-cache"};
+  const fs::path& dir = scratch.path();
 };
 
 TEST_F(BakeCacheTest, StoresAndLoadsExactly) {

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "scratch_directory.h"
+
 namespace lucent::e2e {
 
 namespace fs = std::filesystem;
@@ -33,12 +35,6 @@ inline Result run(const std::string& args) { return shell(std::string(LUCENT_BIN
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("lucent-e2e-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   std::string write(const std::string& name, const std::string& text) const {
     std::ofstream(path(name)) << text;
@@ -51,7 +47,8 @@ class Cli : public ::testing::Test {
     for (const auto& e : fs::directory_iterator(dir_)) n += e.path().extension() != ".json" && e.path().filename() != "cache";
     return n;
   }
-  fs::path dir_;
+  const test::ScratchDirectory scratch_{"lucent-e2e"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 }  // namespace lucent::e2e

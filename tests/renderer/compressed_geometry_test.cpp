@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <filesystem>
 #include <map>
 #include <random>
 
@@ -26,10 +25,8 @@ namespace {
 using nlohmann::json;
 
 std::shared_ptr<const Model> loadAsset(const std::string& relative) {
-  const std::string path = assetsDir() + "/" + relative;
-  DirectoryResolver files(std::filesystem::path(path).parent_path().string());
   Warnings w;
-  return loadModel(readFile(path), path, files, w);
+  return loadModelFile(assetsDir() + "/" + relative, w);
 }
 
 TEST(Meshopt, SharedBunnyDecodesToTheUncompressedMesh) {

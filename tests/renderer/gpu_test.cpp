@@ -1,5 +1,7 @@
 #include "gpu_test.h"
 
+#include <filesystem>
+
 #include "resolved_scene.h"
 
 namespace lucent::test {
@@ -24,5 +26,10 @@ RenderedImage GpuTest::render(const std::shared_ptr<const Model>& model, const s
 }
 
 std::string assetsDir() { return LUCENT_ASSETS_DIR; }
+
+std::shared_ptr<const Model> loadModelFile(const std::string& path, Warnings& warnings) {
+  const DirectoryResolver files(std::filesystem::path(path).parent_path().string());
+  return loadModel(readFile(path), path, files, warnings);
+}
 
 }  // namespace lucent::test

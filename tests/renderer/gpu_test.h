@@ -3,8 +3,10 @@
 // that renders fails if the layer said anything during it.
 #include <gtest/gtest.h>
 
+#include "model.h"
 #include "renderer.h"
 #include "scene_description.h"
+#include "scratch_directory.h"
 
 namespace lucent::test {
 
@@ -32,5 +34,8 @@ class GpuTest : public ::testing::Test {
 };
 
 std::string assetsDir();  // ../shared/assets beside the checkout
+
+// The model at `path`, its files read from its directory.
+std::shared_ptr<const Model> loadModelFile(const std::string& path, Warnings& warnings);
 
 }  // namespace lucent::test

@@ -56,26 +56,17 @@ std::string writeQuad(const fs::path& dir, const QuadGltf& q) {
 
 class MaterialInputs : public GpuTest {
  protected:
-  void SetUp() override {
-    GpuTest::SetUp();
-    dir = fs::temp_directory_path() / ("lucent-material-inputs-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-  }
-  void TearDown() override {
-    fs::remove_all(dir);
-    GpuTest::TearDown();
-  }
   std::shared_ptr<const Model> load(const std::string& path) {
     Warnings w;
-    DirectoryResolver files(dir.string());
-    return loadModel(readFile(path), path, files, w);
+    return loadModelFile(path, w);
   }
   static const std::vector<float>& aov(const RenderedImage& img, Aov which) {
     for (const auto& [a, data] : img.aovs)
       if (a == which) return data;
     throw std::logic_error("AOV missing");
   }
-  fs::path dir;
+  const ScratchDirectory scratch{"lucent-material-inputs"};
+  const fs::path& dir = scratch.path();
 };
 
 constexpr int kMap = 64;

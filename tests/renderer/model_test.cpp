@@ -17,11 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::shared_ptr<const Model> load(const std::string& path, Warnings& w) {
-  DirectoryResolver files(fs::path(path).parent_path().string());
-  return loadModel(readFile(path), path, files, w);
-}
-
 std::vector<std::string> assetFiles() {
   std::vector<std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(assetsDir()))
@@ -37,7 +32,7 @@ TEST_P(AssetThumbnails, RendersWithPlausibleCoverage) {
   Warnings w;
   std::shared_ptr<const Model> model;
   try {
-    model = load(path, w);
+    model = loadModelFile(path, w);
   } catch (const InputError& e) {
     // Only compressed geometry may be refused, and the message must name the extension.
     const std::string msg = e.what();

@@ -87,8 +87,7 @@ TEST_F(GpuTest, SharedAssetMatchesReference) {
   for (const char* asset : {"/LeePerrySmith/LeePerrySmith.glb", "/StanfordBunny-144k/bunny-144k.glb"}) {
     Warnings w;
     const std::string path = assetsDir() + asset;
-    DirectoryResolver files(std::filesystem::path(path).parent_path().string());
-    auto model = loadModel(readFile(path), path, files, w);
+    auto model = loadModelFile(path, w);
     ResolvedScene scene;
     const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "camera": {"frame": {"azimuth": 60}},
       "lights": [{"type": "point", "position": [0.3, 0.4, -0.6], "intensity": 2}, {"type": "directional", "direction": [0.2, -1, 0.3]}],

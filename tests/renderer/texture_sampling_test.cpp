@@ -20,8 +20,8 @@ float stripe(double u) { return (static_cast<int>(std::floor(u * kMap)) / kStrip
 
 TEST_F(GpuTest, ThicknessMapKeepsItsStripesNextToTriangleEdges) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("lucent-texture-test-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const ScratchDirectory scratch("lucent-texture-test");
+  const fs::path& dir = scratch.path();
   std::vector<float> map(kMap * kMap);
   for (int y = 0; y < kMap; ++y)
     for (int x = 0; x < kMap; ++x) map[y * kMap + x] = stripe((x + 0.5) / kMap);
@@ -35,7 +35,6 @@ TEST_F(GpuTest, ThicknessMapKeepsItsStripesNextToTriangleEdges) {
     "materials": [{"match": "*", "translucency": {"thickness": {"texture": "stripes.png"}}}],
     "output": {"width": 128, "height": 128, "format": "exr", "antialias": "none", "aovs": ["position", "thickness"]}})",
                                    nullptr, &files);
-  fs::remove_all(dir);
   const std::vector<float>* position = nullptr;
   const std::vector<float>* thickness = nullptr;
   for (const auto& [aov, data] : img.aovs) (aov == Aov::Position ? position : thickness) = &data;
