@@ -2,6 +2,7 @@
 # libraries, and where caches live.
 add_library(lucent_service STATIC
   thickness_bakes.cpp
+  number_text.cpp
   cache_dir.cpp
   uploaded_files.cpp
   problem.cpp

@@ -8,6 +8,7 @@
 #include "cache_dir.h"
 #include "command_line.h"
 #include "image_output.h"
+#include "number_text.h"
 #include "procedural_mesh.h"
 #include "renderer.h"
 #include "resolved_scene.h"
@@ -25,23 +26,13 @@ struct RenderArgs {
   bool verbose = false, help = false;
 };
 
-int parsePositive(const std::string& flag, const std::string& value) {
-  try {
-    size_t used = 0;
-    const int v = std::stoi(value, &used);
-    if (used == value.size() && v >= 1 && v <= 8192) return v;
-  } catch (...) {
-  }
-  throw InputError(flag, "expects an integer from 1 to 8192, got '" + value + "'");
-}
-
 RenderArgs parseRenderArgs(const std::vector<std::string>& args) {
   RenderArgs r;
   for (ArgumentCursor c(args); c.next();) {
     const std::string& a = c.argument();
     if (a == "-o" || a == "--output") r.output = c.value();
-    else if (a == "--width") r.width = parsePositive(a, c.value());
-    else if (a == "--height") r.height = parsePositive(a, c.value());
+    else if (a == "--width") r.width = static_cast<int>(parseInteger(a, c.value(), 1, 8192));
+    else if (a == "--height") r.height = static_cast<int>(parseInteger(a, c.value(), 1, 8192));
     else if (a == "--cache-dir") r.cacheDir = c.value();
     else if (a == "-v" || a == "--verbose") r.verbose = true;
     else if (a == "-h" || a == "--help") r.help = true;

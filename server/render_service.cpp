@@ -5,6 +5,7 @@
 #include "content_hash.h"
 #include "gltf_writer.h"
 #include "image_output.h"
+#include "number_text.h"
 #include "resolved_scene.h"
 
 namespace lucent {
@@ -23,14 +24,7 @@ RendererOptions rendererOptions(const ServiceOptions& o) {
 
 int queryInt(const std::multimap<std::string, std::string>& query, const std::string& name, int fallback) {
   const auto it = query.find(name);
-  if (it == query.end()) return fallback;
-  try {
-    size_t used = 0;
-    const int v = std::stoi(it->second, &used);
-    if (used == it->second.size() && v >= 1 && v <= 16384) return v;
-  } catch (...) {
-  }
-  throw InputError("?" + name, "expects an integer from 1 to 16384, got '" + it->second + "'");
+  return it == query.end() ? fallback : static_cast<int>(parseInteger("?" + name, it->second, 1, 16384));
 }
 
 // The output overrides of a bare-model request: ?width, ?height, ?format.

@@ -11,19 +11,10 @@
 #include "command_line.h"
 #include "error.h"
 #include "http_server.h"
+#include "number_text.h"
 
 namespace lucent {
 namespace {
-
-uint64_t parseCount(const std::string& flag, const std::string& value, uint64_t lo, uint64_t hi) {
-  try {
-    size_t used = 0;
-    const unsigned long long v = std::stoull(value, &used);
-    if (used == value.size() && v >= lo && v <= hi) return v;
-  } catch (...) {
-  }
-  throw InputError(flag, "expects an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" + value + "'");
-}
 
 std::string help(const ServerOptions& d) {
   const ServiceLimits& l = d.service.limits;
@@ -57,20 +48,20 @@ ServerOptions parseServeArgs(const std::vector<std::string>& args, bool& showHel
     const std::string& a = c.argument();
     constexpr uint64_t kMax = 1ull << 50;
     if (a == "--bind") o.bind = c.value();
-    else if (a == "--port") o.port = static_cast<int>(parseCount(a, c.value(), 0, 65535));
-    else if (a == "--workers") o.workers = parseCount(a, c.value(), 1, 256);
-    else if (a == "--queue") o.queue = parseCount(a, c.value(), 0, 100000);
+    else if (a == "--port") o.port = static_cast<int>(parseInteger(a, c.value(), 0, 65535));
+    else if (a == "--workers") o.workers = parseInteger(a, c.value(), 1, 256);
+    else if (a == "--queue") o.queue = parseInteger(a, c.value(), 0, 100000);
     else if (a == "--cache-dir") cacheFlag = c.value();
-    else if (a == "--max-body-bytes") l.maxBodyBytes = parseCount(a, c.value(), 1, kMax);
-    else if (a == "--max-pixels") l.maxPixels = static_cast<int64_t>(parseCount(a, c.value(), 1, kMax));
-    else if (a == "--max-triangles") l.maxTriangles = parseCount(a, c.value(), 1, kMax);
-    else if (a == "--max-texture-bytes") l.maxTextureBytes = parseCount(a, c.value(), 1, kMax);
-    else if (a == "--max-parts") l.maxParts = parseCount(a, c.value(), 1, 1000000);
-    else if (a == "--max-json-depth") l.maxJsonDepth = static_cast<int>(parseCount(a, c.value(), 1, 10000));
-    else if (a == "--deadline-ms") l.deadlineMs = static_cast<int>(parseCount(a, c.value(), 1, 86'400'000));
-    else if (a == "--max-bake-rays") l.maxBakeRays = parseCount(a, c.value(), 1, kMax);
-    else if (a == "--model-cache-bytes") o.service.modelCacheBytes = parseCount(a, c.value(), 0, kMax);
-    else if (a == "--bake-cache-bytes") o.service.bakeCacheBytes = parseCount(a, c.value(), 0, kMax);
+    else if (a == "--max-body-bytes") l.maxBodyBytes = parseInteger(a, c.value(), 1, kMax);
+    else if (a == "--max-pixels") l.maxPixels = static_cast<int64_t>(parseInteger(a, c.value(), 1, kMax));
+    else if (a == "--max-triangles") l.maxTriangles = parseInteger(a, c.value(), 1, kMax);
+    else if (a == "--max-texture-bytes") l.maxTextureBytes = parseInteger(a, c.value(), 1, kMax);
+    else if (a == "--max-parts") l.maxParts = parseInteger(a, c.value(), 1, 1000000);
+    else if (a == "--max-json-depth") l.maxJsonDepth = static_cast<int>(parseInteger(a, c.value(), 1, 10000));
+    else if (a == "--deadline-ms") l.deadlineMs = static_cast<int>(parseInteger(a, c.value(), 1, 86'400'000));
+    else if (a == "--max-bake-rays") l.maxBakeRays = parseInteger(a, c.value(), 1, kMax);
+    else if (a == "--model-cache-bytes") o.service.modelCacheBytes = parseInteger(a, c.value(), 0, kMax);
+    else if (a == "--bake-cache-bytes") o.service.bakeCacheBytes = parseInteger(a, c.value(), 0, kMax);
     else if (a == "-h" || a == "--help") showHelp = true;
     else throw InputError(a, "unknown option");
   }

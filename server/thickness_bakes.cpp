@@ -1,9 +1,8 @@
 #include "thickness_bakes.h"
 
-#include <cmath>
-#include <sstream>
 
 #include "image_output.h"
+#include "number_text.h"
 
 namespace lucent {
 namespace {
@@ -75,24 +74,6 @@ bake::Settings bakeSettingsOf(const BakeSettings& s) {
   b.dilate = s.dilate;
   return b;
 }
-
-namespace {
-
-template <typename T>
-T parseNumber(const std::string& where, const std::string& value, double lo, double hi) {
-  try {
-    size_t used = 0;
-    const double v = std::stod(value, &used);
-    if (used == value.size() && std::isfinite(v) && v >= lo && v <= hi && (std::is_floating_point_v<T> || v == std::floor(v)))
-      return static_cast<T>(v);
-  } catch (...) {
-  }
-  std::ostringstream range;
-  range << lo << " to " << hi;
-  throw InputError(where, "expects a number from " + range.str() + ", got '" + value + "'");
-}
-
-}  // namespace
 
 void setBakeOption(BakeSettings& s, const std::string& name, const std::string& value, const std::string& where) {
   if (name == "samples") s.samples = parseNumber<int>(where, value, 1, 65536);
