@@ -5,8 +5,10 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 
 add_library(lucent_renderer STATIC
   error.cpp
+  bounded_json.cpp
   scene_description.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/scene_schema.cpp
+  glb_container.cpp
   gltf_loader.cpp
   gltf_rewrite.cpp
   compressed_geometry.cpp

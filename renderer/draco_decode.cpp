@@ -12,13 +12,15 @@ namespace {
 using nlohmann::json;
 constexpr const char* kExtension = "KHR_draco_mesh_compression";
 
-int componentCount(const json& accessor) {
-  const std::string type = accessor.value("type", std::string());
+int componentCount(const json& accessor, const std::string& at) {
+  const std::string type = stringField(accessor, "type", at, "");
   return type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 0;
 }
 
 // Bytes of a glTF component type; 0 for none.
-int componentSize(int componentType) { return std::max(0, tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(componentType))); }
+int componentSize(uint64_t componentType) {
+  return componentType > std::numeric_limits<uint32_t>::max() ? 0 : std::max(0, tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(componentType)));
+}
 
 json& accessorAt(GltfRewrite& gltf, const json& index, const std::string& at) {
   json& accessors = gltf.doc()["accessors"];
@@ -46,7 +48,7 @@ void writeIndices(const draco::Mesh& mesh, uint8_t* out) {
 
 void decodeIndices(GltfRewrite& gltf, const draco::Mesh& mesh, json& accessor, const std::string& at) {
   // A mesh of more points than the accessor's type can index is given 32-bit indices.
-  int type = accessor.value("componentType", 5125);
+  uint64_t type = unsignedField(accessor, "componentType", at, 5125);
   if (type != 5121 && type != 5123 && type != 5125) throw InputError(at, "the indices accessor's componentType is not an unsigned integer");
   if (mesh.num_points() > (type == 5121 ? 0xffu : type == 5123 ? 0xffffu : 0xffffffffu)) type = 5125;
   accessor["componentType"] = type;
@@ -82,7 +84,8 @@ bool writePoints(const draco::PointAttribute& attribute, uint32_t points, int co
 
 // The Draco attribute's value at every point, as the accessor's type and component type.
 void decodeAttribute(GltfRewrite& gltf, const draco::PointAttribute& attribute, uint32_t points, json& accessor, const std::string& at) {
-  const int components = componentCount(accessor), type = accessor.value("componentType", 0);
+  const int components = componentCount(accessor, at);
+  const uint64_t type = unsignedField(accessor, "componentType", at, 0);
   if (components == 0 || componentSize(type) == 0) throw InputError(at, "its accessor's type or componentType is not one Draco can fill");
   uint8_t* out = retarget(gltf, accessor, points, uint64_t(points) * components * componentSize(type), at);
   bool ok = false;
@@ -100,7 +103,7 @@ void decodeAttribute(GltfRewrite& gltf, const draco::PointAttribute& attribute, 
 void decodePrimitive(GltfRewrite& gltf, json& primitive, const std::string& at) {
   const json& ext = primitive["extensions"][kExtension];
   const std::string extAt = at + "/extensions/" + kExtension;
-  if (primitive.value("mode", 4) != 4) throw InputError(at + "/mode", "a Draco primitive must be a triangle list (mode 4)");
+  if (unsignedField(primitive, "mode", at, 4) != 4) throw InputError(at + "/mode", "a Draco primitive must be a triangle list (mode 4)");
   if (!primitive.contains("indices")) throw InputError(at, "a Draco primitive needs its 'indices' accessor");
   const std::vector<uint8_t> bytes = gltf.viewBytes(unsignedField(ext, "bufferView", extAt), extAt);
   draco::DecoderBuffer buffer;

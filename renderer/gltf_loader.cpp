@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
+#include <filesystem>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <set>
 #include <unordered_map>
 
@@ -13,8 +17,11 @@
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
-#include "gltf_parse.h"
+#include "bounded_json.h"
+#include "checked_math.h"
 #include "compressed_geometry.h"
+#include "glb_container.h"
+#include "gltf_parse.h"
 #include "model.h"
 
 namespace lucent {
@@ -38,7 +45,7 @@ std::string resolverExpandPath(const std::string& path, void*) { return path; }
 bool resolverReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
   auto* ctx = static_cast<ResolverContext*>(user);
   try {
-    *out = ctx->resolver->read(percentDecode(path));
+    *out = ctx->resolver->read(path);  // tinygltf has percent-decoded it
     return true;
   } catch (const InputError& e) {
     for (const Problem& p : e.problems()) ctx->problems.push_back(p);
@@ -57,41 +64,6 @@ bool keepImageEncoded(tinygltf::Image* image, const int, std::string*, std::stri
   image->image.assign(bytes, bytes + size);
   image->as_is = true;
   return true;
-}
-
-// A GLB's header and chunk table, checked before tinygltf reads a byte of it, and its JSON
-// and binary chunks.
-GlbChunks checkedGlbChunks(const std::vector<uint8_t>& bytes, const std::string& name) {
-  auto u32 = [&](size_t at) {
-    uint32_t v;
-    std::memcpy(&v, bytes.data() + at, 4);
-    return v;
-  };
-  if (bytes.size() < 20) throw InputError(name, "truncated GLB: " + std::to_string(bytes.size()) + " bytes, the header alone is 20");
-  if (u32(4) != 2) throw InputError(name, "GLB version " + std::to_string(u32(4)) + " is not glTF 2.0");
-  if (u32(8) > bytes.size())
-    throw InputError(name, "truncated GLB: header says " + std::to_string(u32(8)) + " bytes, file has " + std::to_string(bytes.size()));
-  const uint64_t length = u32(8);
-  GlbChunks chunks;
-  uint64_t at = 12;
-  int chunk = 0;
-  while (at + 8 <= length) {
-    const uint64_t chunkLength = u32(at);
-    if (at + 8 + chunkLength > length)
-      throw InputError(name, "GLB chunk " + std::to_string(chunk) + " runs past the end of the file");
-    const uint8_t* data = bytes.data() + at + 8;
-    if (chunk == 0) {
-      if (u32(at + 4) != 0x4E4F534A) throw InputError(name, "GLB's first chunk is not JSON");
-      chunks.json = std::string_view(reinterpret_cast<const char*>(data), chunkLength);
-    } else if (chunk == 1 && u32(at + 4) == 0x004E4942) {
-      chunks.bin = data;
-      chunks.binSize = chunkLength;
-    }
-    at += 8 + ((chunkLength + 3) & ~uint64_t(3));
-    ++chunk;
-  }
-  if (chunk == 0) throw InputError(name, "GLB has no JSON chunk");
-  return chunks;
 }
 
 glm::dmat4 nodeMatrix(const tinygltf::Node& node) {
@@ -117,8 +89,8 @@ void checkRequiredExtensions(const nlohmann::json& doc, const std::string& name)
 
 class Loader {
  public:
-  Loader(const tinygltf::Model& gltf, const std::string& name, Warnings& warnings, const ModelLimits& limits)
-      : g_(gltf), name_(name), warnings_(warnings), limits_(limits) {}
+  Loader(const tinygltf::Model& gltf, const std::string& name, Warnings& warnings, const ModelLimits& limits, const Cancellation& cancel)
+      : g_(gltf), name_(name), warnings_(warnings), limits_(limits), cancel_(cancel) {}
 
   std::shared_ptr<Model> load() {
     auto model = std::make_shared<Model>();
@@ -270,6 +242,13 @@ class Loader {
     if (nodeIndex < 0 || nodeIndex >= static_cast<int>(g_.nodes.size()))
       throw InputError(where("/nodes"), "node index " + std::to_string(nodeIndex) + " out of range");
     if (depth > 256) throw InputError(where("/nodes/" + std::to_string(nodeIndex)), "node hierarchy deeper than 256 levels (a cycle?)");
+    // Depth alone does not bound the work: 41 nodes that each name the next twice are 2^40 paths.
+    if (++nodeInstances_ > limits_.maxNodeInstances)
+      throw InputError(where("/nodes/" + std::to_string(nodeIndex) + "/children"),
+                       "the default scene places more than " + std::to_string(limits_.maxNodeInstances) +
+                           " node instances (nodes reached through many parents)",
+                       InputErrorKind::TooLarge);
+    cancel_.check();
     const tinygltf::Node& node = g_.nodes[nodeIndex];
     const glm::dmat4 world = parent * nodeMatrix(node);
     if (node.mesh >= 0) addMesh(node.mesh, world, "/nodes/" + std::to_string(nodeIndex));
@@ -320,18 +299,25 @@ class Loader {
     m_->lights.push_back(light);
   }
 
+  const tinygltf::Accessor& accessor(int index, const std::string& at) const {
+    if (index < 0 || index >= static_cast<int>(g_.accessors.size()))
+      throw InputError(where(at), "accessor " + std::to_string(index) + " out of range");
+    return g_.accessors[index];
+  }
+
   // Reads `accessor` as `components` floats per element, normalising integer types.
   // Every byte it touches is checked to lie inside its buffer view and buffer.
   std::vector<float> readFloats(int accessorIndex, int components, const std::string& at) const {
     const std::string pointer = "/accessors/" + std::to_string(accessorIndex);
-    if (accessorIndex < 0 || accessorIndex >= static_cast<int>(g_.accessors.size()))
-      throw InputError(where(at), "accessor " + std::to_string(accessorIndex) + " out of range");
-    const tinygltf::Accessor& a = g_.accessors[accessorIndex];
+    const tinygltf::Accessor& a = accessor(accessorIndex, at);
     const int have = tinygltf::GetNumComponentsInType(a.type);
     const int componentSize = tinygltf::GetComponentSizeInBytes(a.componentType);
     if (have <= 0 || componentSize <= 0) throw InputError(where(pointer), "unsupported accessor type");
-    if (a.count > 100'000'000) throw InputError(where(pointer), "accessor count " + std::to_string(a.count) + " is too large");
-    std::vector<float> out(a.count * components, 0.0f);
+    const std::optional<uint64_t> values = checkedMul(a.count, components);
+    if (!values || *values > limits_.maxDecodedBytes / sizeof(float))
+      throw InputError(where(pointer + "/count"), "count " + std::to_string(a.count) + " is more than the model's decoded-bytes budget allows",
+                       InputErrorKind::TooLarge);
+    std::vector<float> out(*values, 0.0f);
     if (a.bufferView >= 0) {
       const ViewBytes view = viewBytes(a.bufferView, a.byteOffset, a.count, have * componentSize, pointer);
       for (size_t i = 0; i < a.count; ++i)
@@ -346,9 +332,15 @@ class Loader {
     const int have = tinygltf::GetNumComponentsInType(a.type);
     const int componentSize = tinygltf::GetComponentSizeInBytes(a.componentType);
     const int indexSize = tinygltf::GetComponentSizeInBytes(a.sparse.indices.componentType);
+    if (indexSize <= 0) throw InputError(where(pointer + "/sparse/indices/componentType"), "not an unsigned integer type");
+    // tinygltf keeps these three as int: a negative one must not become 2^64 - k.
+    if (a.sparse.count < 0 || uint64_t(a.sparse.count) > a.count)
+      throw InputError(where(pointer + "/sparse/count"), "must be 0.." + std::to_string(a.count) + " (the accessor's count)");
+    if (a.sparse.indices.byteOffset < 0) throw InputError(where(pointer + "/sparse/indices/byteOffset"), "must not be negative");
+    if (a.sparse.values.byteOffset < 0) throw InputError(where(pointer + "/sparse/values/byteOffset"), "must not be negative");
     const size_t n = a.sparse.count;
-    const ViewBytes idx = viewBytes(a.sparse.indices.bufferView, a.sparse.indices.byteOffset, n, indexSize, pointer + "/sparse");
-    const ViewBytes val = viewBytes(a.sparse.values.bufferView, a.sparse.values.byteOffset, n, have * componentSize, pointer + "/sparse");
+    const ViewBytes idx = viewBytes(a.sparse.indices.bufferView, a.sparse.indices.byteOffset, n, indexSize, pointer + "/sparse/indices");
+    const ViewBytes val = viewBytes(a.sparse.values.bufferView, a.sparse.values.byteOffset, n, have * componentSize, pointer + "/sparse/values");
     for (size_t i = 0; i < n; ++i) {
       const uint32_t target = integer(idx.data + i * idx.stride, a.sparse.indices.componentType);
       if (target >= a.count) throw InputError(where(pointer + "/sparse"), "sparse index out of range");
@@ -362,20 +354,23 @@ class Loader {
     size_t stride;
   };
 
-  // Bytes of `count` elements of `elementSize` in a buffer view, and the stride between them.
-  ViewBytes viewBytes(int viewIndex, size_t offset, size_t count, size_t elementSize, const std::string& pointer) const {
+  // Bytes of `count` elements of `elementSize` at `offset` in a buffer view, and the stride
+  // between them; every bound computed without wrapping (checked_math.h).
+  ViewBytes viewBytes(int viewIndex, uint64_t offset, uint64_t count, uint64_t elementSize, const std::string& pointer) const {
     if (viewIndex < 0 || viewIndex >= static_cast<int>(g_.bufferViews.size()))
-      throw InputError(where(pointer), "bufferView " + std::to_string(viewIndex) + " out of range");
+      throw InputError(where(pointer + "/bufferView"), "bufferView " + std::to_string(viewIndex) + " out of range");
     const tinygltf::BufferView& v = g_.bufferViews[viewIndex];
-    if (v.buffer < 0 || v.buffer >= static_cast<int>(g_.buffers.size()))
-      throw InputError(where("/bufferViews/" + std::to_string(viewIndex)), "buffer index out of range");
+    const std::string viewAt = "/bufferViews/" + std::to_string(viewIndex);
+    if (v.buffer < 0 || v.buffer >= static_cast<int>(g_.buffers.size())) throw InputError(where(viewAt + "/buffer"), "buffer index out of range");
     const auto& data = g_.buffers[v.buffer].data;
-    if (v.byteOffset + v.byteLength > data.size())
-      throw InputError(where("/bufferViews/" + std::to_string(viewIndex)), "runs past the end of buffer " + std::to_string(v.buffer) +
-                                                                                 " (" + std::to_string(data.size()) + " bytes)");
-    const size_t stride = v.byteStride ? v.byteStride : elementSize;
-    if (count > 0 && offset + stride * (count - 1) + elementSize > v.byteLength)
-      throw InputError(where(pointer), "accessor reads past the end of bufferView " + std::to_string(viewIndex));
+    if (!insideRange(v.byteOffset, v.byteLength, data.size()))
+      throw InputError(where(viewAt), "byteOffset " + std::to_string(v.byteOffset) + " + byteLength " + std::to_string(v.byteLength) +
+                                          " runs past the end of buffer " + std::to_string(v.buffer) + " (" + std::to_string(data.size()) + " bytes)");
+    const uint64_t stride = v.byteStride ? v.byteStride : elementSize;
+    const std::optional<uint64_t> extent = stridedExtent(count, stride, elementSize);
+    if (!extent || !insideRange(offset, *extent, v.byteLength))
+      throw InputError(where(pointer), "byteOffset " + std::to_string(offset) + " + " + std::to_string(count) + " elements read past the end of bufferView " +
+                                           std::to_string(viewIndex) + " (" + std::to_string(v.byteLength) + " bytes)");
     return {data.data() + v.byteOffset + offset, stride};
   }
 
@@ -406,20 +401,19 @@ class Loader {
       for (size_t i = 0; i < vertexCount; ++i) indices[i] = static_cast<uint32_t>(i);
       return indices;
     }
-    if (p.indices >= static_cast<int>(g_.accessors.size())) throw InputError(where(at + "/indices"), "accessor out of range");
-    const tinygltf::Accessor& a = g_.accessors[p.indices];
+    const std::string pointer = "/accessors/" + std::to_string(p.indices);
+    const tinygltf::Accessor& a = accessor(p.indices, at + "/indices");
     const int size = tinygltf::GetComponentSizeInBytes(a.componentType);
     if (a.type != TINYGLTF_TYPE_SCALAR || size <= 0 || a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
-      throw InputError(where("/accessors/" + std::to_string(p.indices)), "indices must be unsigned integer scalars");
-    if (a.bufferView < 0) throw InputError(where("/accessors/" + std::to_string(p.indices)), "index accessor has no bufferView");
-    const ViewBytes view = viewBytes(a.bufferView, a.byteOffset, a.count, size, "/accessors/" + std::to_string(p.indices));
+      throw InputError(where(pointer), "indices must be unsigned integer scalars");
+    if (a.bufferView < 0) throw InputError(where(pointer), "index accessor has no bufferView");
+    const ViewBytes view = viewBytes(a.bufferView, a.byteOffset, a.count, size, pointer);
     indices.resize(a.count);
     for (size_t i = 0; i < a.count; ++i) {
       indices[i] = integer(view.data + i * view.stride, a.componentType);
       if (indices[i] >= vertexCount)
-        throw InputError(where("/accessors/" + std::to_string(p.indices)),
-                         "index " + std::to_string(indices[i]) + " at position " + std::to_string(i) +
-                             " is out of range (the primitive has " + std::to_string(vertexCount) + " vertices)");
+        throw InputError(where(pointer), "index " + std::to_string(indices[i]) + " at position " + std::to_string(i) +
+                                             " is out of range (the primitive has " + std::to_string(vertexCount) + " vertices)");
     }
     return indices;
   }
@@ -465,15 +459,45 @@ class Loader {
     }
   }
 
+  // What a primitive will cost, from its accessors' counts alone, charged before a byte of it
+  // is read: its triangles against the triangle limit, and the bytes it decodes (each
+  // attribute as up to four floats, its indices read and triangulated, the vertices built)
+  // against the model's budget. A 460-byte file can declare 10^8-element accessors.
+  void chargePrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor) {
+    uint64_t bytes = 0;
+    auto add = [&](std::optional<uint64_t> b, const std::string& what) {
+      const std::optional<uint64_t> total = b ? checkedAdd(bytes, *b) : std::nullopt;
+      if (!total) throw InputError(where(what), "the element count overflows 64 bits", InputErrorKind::TooLarge);
+      bytes = *total;
+    };
+    for (const char* name : kDecodedAttributes)
+      if (const int index = attribute(p, name); index >= 0)
+        add(checkedMul(accessor(index, at + "/attributes/" + name).count, 4 * sizeof(float)), "/accessors/" + std::to_string(index) + "/count");
+    const uint64_t vertexCount = accessor(positionAccessor, at + "/attributes/POSITION").count;
+    const uint64_t indexCount = p.indices >= 0 ? accessor(p.indices, at + "/indices").count : vertexCount;
+    if (p.indices >= 0) add(checkedMul(indexCount, 2 * sizeof(uint32_t)), "/accessors/" + std::to_string(p.indices) + "/count");
+    const uint64_t triangles = p.mode == TINYGLTF_MODE_TRIANGLES ? indexCount / 3 : indexCount >= 2 ? indexCount - 2 : 0;
+    if (triangles > limits_.maxTriangles || m_->triangleCount() + triangles > limits_.maxTriangles)
+      throw InputError(where(at), "the model has more than " + std::to_string(limits_.maxTriangles) + " triangles", InputErrorKind::TooLarge);
+    add(checkedMul(triangles, 6 * sizeof(uint32_t)), at);
+    add(checkedMul(attribute(p, "NORMAL") >= 0 ? vertexCount : 3 * triangles, sizeof(Vertex) + sizeof(uint32_t)), at);
+    decodedBytes_ += bytes;  // no wrap: each charge is below 2^64 and the sum stops at the budget
+    if (bytes > limits_.maxDecodedBytes || decodedBytes_ > limits_.maxDecodedBytes)
+      throw InputError(where(at), "decoding the model's geometry would take more than " + std::to_string(limits_.maxDecodedBytes >> 20) + " MiB",
+                       InputErrorKind::TooLarge);
+  }
+
   void addPrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const glm::dmat4& world,
                     const glm::dmat3& normalMatrix, bool flipWinding, int meshIndex, int primitiveIndex) {
+    cancel_.check();
+    chargePrimitive(p, at, positionAccessor);
     const std::vector<float> pos = readFloats(positionAccessor, 3, at + "/attributes/POSITION");
     const size_t n = pos.size() / 3;
     auto optional = [&](const char* name, int comps, float fill) {
       int acc = attribute(p, name);
       if (acc < 0) return std::vector<float>();
+      if (accessor(acc, at + "/attributes/" + name).count != n) throw InputError(where(at + "/attributes/" + name), "count differs from POSITION's");
       std::vector<float> v = readFloats(acc, comps, at + "/attributes/" + name);
-      if (v.size() != n * comps) throw InputError(where(at + "/attributes/" + name), "count differs from POSITION's");
       if (comps == 4 && tinygltf::GetNumComponentsInType(g_.accessors[acc].type) == 3)
         for (size_t i = 0; i < n; ++i) v[i * 4 + 3] = fill;
       return v;
@@ -495,8 +519,6 @@ class Loader {
       else ++dropped;
     }
     if (dropped) warnings_.add(where(at) + ": " + std::to_string(dropped) + " triangles with NaN or infinite positions dropped");
-    if (m_->indices.size() / 3 + kept.size() / 3 > limits_.maxTriangles)
-      throw InputError(where(at), "the model has more than " + std::to_string(limits_.maxTriangles) + " triangles", InputErrorKind::TooLarge);
 
     Primitive prim;
     prim.firstIndex = static_cast<uint32_t>(m_->indices.size());
@@ -583,10 +605,15 @@ class Loader {
     if (!(b.radius > 0)) b.radius = std::max(1e-6, glm::length(b.center) * 1e-6);
   }
 
+  // The attributes addPrimitive reads; chargePrimitive counts exactly these.
+  static constexpr const char* kDecodedAttributes[] = {"POSITION", "NORMAL", "TANGENT", "TEXCOORD_0", "TEXCOORD_1", "COLOR_0", "_THICKNESS"};
+
   const tinygltf::Model& g_;
   std::string name_;
   Warnings& warnings_;
   ModelLimits limits_;
+  const Cancellation& cancel_;
+  uint64_t nodeInstances_ = 0, decodedBytes_ = 0;
   Model* m_ = nullptr;
   int defaultMaterial_ = 0;
   bool usesDefaultMaterial_ = false;
@@ -603,6 +630,8 @@ bool hasScheme(const std::string& uri) {
 
 void checkRelativeUri(const std::string& uri, const std::string& where) {
   if (uri.empty()) throw InputError(where, "empty URI");
+  // A NUL (from %00) would end the path the operating system sees: "ok.bin%00.png" opens ok.bin.
+  if (uri.find('\0') != std::string::npos) throw InputError(where, "URI contains a NUL byte");
   if (hasScheme(uri)) throw InputError(where, "URI '" + uri + "' names a scheme; only relative paths and data: URIs are allowed");
   if (uri[0] == '/' || uri[0] == '\\') throw InputError(where, "absolute path '" + uri + "' is not allowed");
   std::string part;
@@ -617,14 +646,24 @@ void checkRelativeUri(const std::string& uri, const std::string& where) {
 }
 
 std::vector<uint8_t> readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open file: " + std::string(std::strerror(errno)));
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw InputError(path, "cannot read file (is it a directory?)");
-  in.seekg(0);
-  std::vector<uint8_t> bytes(static_cast<size_t>(size));
-  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size)) throw InputError(path, "cannot read file");
+  // open + fstat, so that a directory or a device is refused by what it is, not by what
+  // reading it happens to return.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(path, "cannot open file: " + std::string(std::strerror(errno)));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw InputError(path, "cannot read file: " + std::string(std::strerror(errno)));
+  if (!S_ISREG(st.st_mode)) throw InputError(path, S_ISDIR(st.st_mode) ? "is a directory, not a file" : "is not a regular file");
+  std::vector<uint8_t> bytes(static_cast<size_t>(st.st_size));
+  for (size_t done = 0; done < bytes.size();) {
+    const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw InputError(path, "cannot read file: " + std::string(n < 0 ? std::strerror(errno) : "it shrank while being read"));
+    done += static_cast<size_t>(n);
+  }
   return bytes;
 }
 
@@ -644,14 +683,27 @@ std::string percentDecode(const std::string& uri) {
 
 std::vector<uint8_t> DirectoryResolver::read(const std::string& uri) const {
   checkRelativeUri(uri, uri);
-  return readFile(directory_.empty() ? uri : directory_ + "/" + uri);
+  const std::string path = directory_.empty() ? uri : directory_ + "/" + uri;
+  // '..' is refused above; a symbolic link inside the directory could still lead out of it.
+  std::error_code error;
+  const std::filesystem::path root = std::filesystem::canonical(directory_.empty() ? "." : directory_, error);
+  const std::filesystem::path target = std::filesystem::weakly_canonical(path, error);
+  if (!root.empty() && !target.empty()) {
+    const auto [rootEnd, targetIt] = std::mismatch(root.begin(), root.end(), target.begin(), target.end());
+    if (rootEnd != root.end()) throw InputError(uri, "leads outside the model's directory (through a symbolic link)");
+  }
+  return readFile(path);
 }
 
-tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& name, const FileResolver& resolver) {
+tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& name, const FileResolver& resolver, const ModelLimits& limits) {
   if (input.size() > std::numeric_limits<unsigned int>::max()) throw InputError(name, "model file is larger than 4 GiB", InputErrorKind::TooLarge);
-  bool binary = input.size() >= 4 && std::memcmp(input.data(), "glTF", 4) == 0;
+  bool binary = isGlb(input);
   const GlbChunks chunks = binary ? checkedGlbChunks(input, name) : GlbChunks{{reinterpret_cast<const char*>(input.data()), input.size()}};
-  const nlohmann::json doc = nlohmann::json::parse(chunks.json, nullptr, false);  // not JSON: tinygltf says where
+  if (chunks.json.size() > limits.maxJsonBytes)
+    throw InputError(name, "the glTF JSON is " + std::to_string(chunks.json.size()) + " bytes; at most " + std::to_string(limits.maxJsonBytes) +
+                               " are allowed",
+                     InputErrorKind::TooLarge);
+  const nlohmann::json doc = parseBoundedJson(chunks.json, limits.maxJsonDepth, name);
   checkRequiredExtensions(doc, name);
   const std::optional<std::vector<uint8_t>> decoded = decodeCompressedGeometry(doc, chunks, name, resolver);
   const std::vector<uint8_t>& bytes = decoded ? *decoded : input;
@@ -677,9 +729,14 @@ tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& 
 }
 
 std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver,
-                                       Warnings& warnings, const ModelLimits& limits) {
-  const tinygltf::Model gltf = parseGltf(bytes, name, resolver);
-  return Loader(gltf, name, warnings, limits).load();
+                                       Warnings& warnings, const ModelLimits& limits, const Cancellation& cancel) {
+  try {
+    const tinygltf::Model gltf = parseGltf(bytes, name, resolver, limits);
+    return Loader(gltf, name, warnings, limits, cancel).load();
+  } catch (const nlohmann::json::exception& e) {
+    // A value of the wrong JSON type where a decoder expected another: the file's fault.
+    throw InputError(name, std::string("malformed glTF: ") + e.what());
+  }
 }
 
 }  // namespace lucent

@@ -4,6 +4,9 @@
 
 #include <tiny_gltf.h>
 
+#include "checked_math.h"
+#include "glb_container.h"
+
 namespace lucent {
 namespace {
 
@@ -14,8 +17,9 @@ constexpr int64_t kNoBuffer = -1;  // a view's buffer while it points at a dropp
 bool isFallbackBuffer(const json& buffer) {
   if (!buffer.is_object() || !buffer.contains("extensions") || !buffer["extensions"].is_object()) return false;
   const json& ext = buffer["extensions"];
-  return ext.contains("EXT_meshopt_compression") && ext["EXT_meshopt_compression"].is_object() &&
-         ext["EXT_meshopt_compression"].value("fallback", false);
+  if (!ext.contains("EXT_meshopt_compression") || !ext["EXT_meshopt_compression"].is_object()) return false;
+  const json& fallback = ext["EXT_meshopt_compression"].value("fallback", json(false));
+  return fallback.is_boolean() && fallback.get<bool>();
 }
 
 void dropExtensionName(json& doc, const char* list, const std::vector<std::string>& names) {
@@ -29,27 +33,6 @@ void dropExtensionName(json& doc, const char* list, const std::vector<std::strin
 
 size_t aligned(size_t n, size_t to) { return (n + to - 1) / to * to; }
 
-std::vector<uint8_t> assembleGlb(const std::string& jsonText, const std::vector<uint8_t>& bin) {
-  const size_t jsonLength = aligned(jsonText.size(), 4), binLength = aligned(bin.size(), 4);
-  std::vector<uint8_t> glb;
-  auto u32 = [&](uint64_t v) {
-    const uint32_t x = static_cast<uint32_t>(v);
-    glb.insert(glb.end(), reinterpret_cast<const uint8_t*>(&x), reinterpret_cast<const uint8_t*>(&x) + 4);
-  };
-  glb.insert(glb.end(), {'g', 'l', 'T', 'F'});
-  u32(2);
-  u32(12 + 8 + jsonLength + 8 + binLength);
-  u32(jsonLength);
-  u32(0x4E4F534A);  // JSON
-  glb.insert(glb.end(), jsonText.begin(), jsonText.end());
-  glb.resize(glb.size() + jsonLength - jsonText.size(), ' ');
-  u32(binLength);
-  u32(0x004E4942);  // BIN
-  glb.insert(glb.end(), bin.begin(), bin.end());
-  glb.resize(glb.size() + binLength - bin.size(), 0);
-  return glb;
-}
-
 }  // namespace
 
 bool usesExtension(const json& doc, const std::string& extension) {
@@ -60,7 +43,7 @@ bool usesExtension(const json& doc, const std::string& extension) {
 }
 
 const uint8_t* byteRange(const std::vector<uint8_t>& data, uint64_t offset, uint64_t length, const std::string& at) {
-  if (offset > data.size() || length > data.size() - offset)
+  if (!insideRange(offset, length, data.size()))
     throw InputError(at, "byteOffset " + std::to_string(offset) + " + byteLength " + std::to_string(length) + " runs past its buffer (" +
                              std::to_string(data.size()) + " bytes)");
   return data.data() + offset;
@@ -73,6 +56,15 @@ uint64_t unsignedField(const json& o, const char* key, const std::string& at, st
   }
   if (!o[key].is_number_unsigned()) throw InputError(at + "/" + key, "must be a non-negative integer");
   return o[key].get<uint64_t>();
+}
+
+std::string stringField(const json& o, const char* key, const std::string& at, std::optional<std::string> fallback) {
+  if (!o.is_object() || !o.contains(key)) {
+    if (fallback) return *fallback;
+    throw InputError(at, std::string("'") + key + "' is missing");
+  }
+  if (!o[key].is_string()) throw InputError(at + "/" + key, "must be a string");
+  return o[key].get<std::string>();
 }
 
 GltfRewrite::GltfRewrite(json doc, const GlbChunks& glb, const std::string& name, const FileResolver& resolver)
@@ -110,7 +102,7 @@ const std::vector<uint8_t>& GltfRewrite::inputBuffer(uint64_t index, const std::
   const json& b = inputBuffers_[index];
   const std::string where = name_ + ": /buffers/" + std::to_string(index);
   std::vector<uint8_t> data;
-  const std::string uri = b.is_object() ? b.value("uri", std::string()) : std::string();
+  const std::string uri = stringField(b, "uri", where, "");
   if (uri.empty()) {
     if (index != 0 || !glb_.bin) throw InputError(where, "has no 'uri' and is not a GLB's binary chunk");
     data.assign(glb_.bin, glb_.bin + glb_.binSize);
@@ -139,9 +131,10 @@ std::vector<uint8_t> GltfRewrite::viewBytes(uint64_t index, const std::string& a
 }
 
 size_t GltfRewrite::appendToBinary(uint64_t bytes, const std::string& at) {
-  decoded_ += bytes;
-  if (decoded_ > kMaxDecodedGeometryBytes)
+  const std::optional<uint64_t> total = checkedAdd(decoded_, bytes);
+  if (!total || *total > kMaxDecodedGeometryBytes)
     throw InputError(at, "decoded geometry exceeds " + std::to_string(kMaxDecodedGeometryBytes >> 20) + " MiB", InputErrorKind::TooLarge);
+  decoded_ = *total;
   const size_t offset = bin_.size();
   bin_.resize(offset + aligned(bytes, 16));
   return offset;

@@ -66,7 +66,9 @@ bool usesExtension(const nlohmann::json& doc, const std::string& extension);
 // The `length` bytes at `offset` of `data`, or an InputError at `at` when they run past its end.
 const uint8_t* byteRange(const std::vector<uint8_t>& data, uint64_t offset, uint64_t length, const std::string& at);
 
-// o[key] as an unsigned integer; `fallback` when absent (else InputError at `at`).
+// o[key] as an unsigned integer, or a string; `fallback` when absent (else InputError at
+// `at`), and InputError for a value of another JSON type.
 uint64_t unsignedField(const nlohmann::json& o, const char* key, const std::string& at, std::optional<uint64_t> fallback = std::nullopt);
+std::string stringField(const nlohmann::json& o, const char* key, const std::string& at, std::optional<std::string> fallback = std::nullopt);
 
 }  // namespace lucent

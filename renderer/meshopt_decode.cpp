@@ -14,8 +14,8 @@ size_t decodeView(const json& ext, const std::string& at, GltfRewrite& gltf, uin
   const uint64_t offset = unsignedField(ext, "byteOffset", at, 0), length = unsignedField(ext, "byteLength", at);
   const uint64_t stride = unsignedField(ext, "byteStride", at), count = unsignedField(ext, "count", at);
   const uint8_t* src = byteRange(gltf.inputBuffer(unsignedField(ext, "buffer", at), at), offset, length, at);
-  const std::string mode = ext.value("mode", std::string());
-  const std::string filter = ext.value("filter", std::string("NONE"));
+  const std::string mode = stringField(ext, "mode", at);
+  const std::string filter = stringField(ext, "filter", at, "NONE");
   const bool attributes = mode == "ATTRIBUTES";
   if (!attributes && mode != "TRIANGLES" && mode != "INDICES") throw InputError(at + "/mode", "must be ATTRIBUTES, TRIANGLES or INDICES");
   if (attributes ? (stride == 0 || stride > 256 || stride % 4 != 0) : (stride != 2 && stride != 4))

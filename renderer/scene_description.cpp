@@ -1,5 +1,7 @@
 #include "scene_description.h"
 
+#include "bounded_json.h"
+
 #include <cmath>
 #include <regex>
 
@@ -406,21 +408,7 @@ SceneDescription parseSceneJson(const nlohmann::json& scene) {
   return description;
 }
 
-SceneDescription parseScene(const std::string& jsonText, int maxDepth) {
-  json scene;
-  try {
-    scene = json::parse(jsonText, [maxDepth](int depth, json::parse_event_t, json&) {
-      if (depth > maxDepth)
-        throw InputError("", "JSON nested deeper than " + std::to_string(maxDepth) + " levels", InputErrorKind::TooLarge);
-      return true;
-    });
-  } catch (const json::parse_error& e) {
-    throw InputError("", std::string("malformed JSON: ") + e.what());
-  } catch (const json::out_of_range& e) {  // a number beyond double's range, such as 1e999
-    throw InputError("", std::string("number out of range (not finite): ") + e.what());
-  }
-  return parseSceneJson(scene);
-}
+SceneDescription parseScene(const std::string& jsonText, int maxDepth) { return parseSceneJson(parseBoundedJson(jsonText, maxDepth, "")); }
 
 SceneDescription thumbnailScene(std::string modelUri, int width, int height) {
   return parseSceneJson(json{{"model", {{"uri", std::move(modelUri)}}}, {"output", {{"width", width}, {"height", height}}}});

@@ -11,6 +11,7 @@ add_executable(renderer_tests
   renderer/stress_test.cpp
   renderer/scene_validation_test.cpp
   renderer/model_test.cpp
+  renderer/hostile_gltf_test.cpp
   renderer/texture_sampling_test.cpp
   renderer/material_inputs_test.cpp
   renderer/compressed_geometry_test.cpp)

@@ -113,7 +113,7 @@ TEST(HostileGltf, IndexOutOfRange) {
 
 TEST(HostileGltf, AccessorPastItsBuffer) {
   nlohmann::json g = nlohmann::json::parse(boxGltf());
-  g["accessors"][1]["count"] = 100000;
+  g["accessors"][1]["byteOffset"] = 100000;
   DirectoryResolver files(assetsDir() + "/Box/glTF");
   expectInputError(bytesOf(g.dump()), "past the end", files);
 }
