@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <regex>
+#include <unordered_set>
 
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
 #include <valijson/schema.hpp>
@@ -119,8 +120,9 @@ std::optional<Problem> problemFromValidationError(const valijson::ValidationResu
     if (!expected.empty()) message += " Expected " + expected + ".";
   }
   // std::to_string prints 0.000000: trim the zeros.
-  message = std::regex_replace(message, std::regex("(\\d)\\.0+\\b"), "$1");
-  message = std::regex_replace(message, std::regex("(\\.\\d*?)0+\\b"), "$1");
+  static const std::regex zeroFraction("(\\d)\\.0+\\b"), trailingZeros("(\\.\\d*?)0+\\b");
+  message = std::regex_replace(message, zeroFraction, "$1");
+  message = std::regex_replace(message, trailingZeros, "$1");
   return Problem{pointerFromTokens(tokens), message};
 }
 
@@ -132,6 +134,43 @@ void collectNonFinite(const json& value, const std::string& pointer, std::vector
   else if (value.is_array())
     for (size_t i = 0; i < value.size(); ++i) collectNonFinite(value[i], pointer + "/" + std::to_string(i), problems);
 }
+
+// Arrays longer than their schema's maxItems, found in one walk before the validator runs:
+// valijson checks every item of an array (and uniqueItems compares every pair) even when the
+// array is too long to accept, so a 10 KB scene of 1,000 AOVs took a minute to refuse.
+void collectOversizedArrays(const json& value, const std::vector<const json*>& schemaNodes, const std::string& pointer,
+                            std::vector<Problem>& problems) {
+  if (!value.is_object() && !value.is_array()) return;
+  std::vector<const json*> nodes;
+  for (const json* node : schemaNodes) {
+    const json& n = resolveRef(*node);
+    if (!n.is_object()) continue;
+    nodes.push_back(&n);
+    if (n.contains("allOf"))
+      for (const json& sub : n["allOf"]) nodes.push_back(&resolveRef(sub));
+  }
+  if (value.is_array()) {
+    for (const json* n : nodes)
+      if (n->contains("maxItems") && value.size() > (*n)["maxItems"].get<size_t>()) {
+        problems.push_back({pointer, "has " + std::to_string(value.size()) + " items; at most " + (*n)["maxItems"].dump() + " are allowed"});
+        return;
+      }
+    std::vector<const json*> items;
+    for (const json* n : nodes)
+      if (n->contains("items")) items.push_back(&(*n)["items"]);
+    for (size_t i = 0; i < value.size() && !items.empty(); ++i) collectOversizedArrays(value[i], items, pointer + "/" + std::to_string(i), problems);
+    return;
+  }
+  for (const auto& [key, child] : value.items()) {
+    std::vector<const json*> properties;
+    for (const json* n : nodes)
+      if (n->contains("properties") && (*n)["properties"].contains(key)) properties.push_back(&(*n)["properties"][key]);
+    if (!properties.empty()) collectOversizedArrays(child, properties, pointer + "/" + escapePointerToken(key), problems);
+  }
+}
+
+// At most this many problems are listed; a scene with more has one cause to fix first.
+constexpr size_t kMaxProblems = 100;
 
 std::vector<Problem> validateAgainstSchema(const json& scene) {
   static const std::unique_ptr<valijson::Schema> schema = [] {
@@ -145,15 +184,16 @@ std::vector<Problem> validateAgainstSchema(const json& scene) {
   valijson::ValidationResults results;
   valijson::adapters::NlohmannJsonAdapter target(scene);
   std::vector<Problem> problems;
+  collectOversizedArrays(scene, {&sceneSchema()}, "", problems);
+  if (!problems.empty()) return problems;
   collectNonFinite(scene, "", problems);
   if (validator.validate(*schema, target, &results)) return problems;
+  std::unordered_set<std::string> reported;
+  for (const Problem& p : problems) reported.insert(p.pointer);
   valijson::ValidationResults::Error error;
-  while (results.popError(error)) {
+  while (problems.size() < kMaxProblems && results.popError(error)) {
     std::optional<Problem> p = problemFromValidationError(error);
-    if (!p) continue;
-    bool duplicate = false;
-    for (const Problem& q : problems) duplicate |= q.pointer == p->pointer;
-    if (!duplicate) problems.push_back(*p);
+    if (p && reported.insert(p->pointer).second) problems.push_back(std::move(*p));
   }
   return problems;
 }

@@ -1,4 +1,6 @@
 // Each rule of scene.md broken once: an InputError with the JSON pointer at fault.
+#include <chrono>
+
 #include <gtest/gtest.h>
 
 #include "procedural_mesh.h"
@@ -156,6 +158,48 @@ TEST(SceneResolution, FramingFitsTheBoundingSphere) {
   // Distance r / sin(fov/2) = 2 / 0.5 = 4 along +Z from the centre.
   EXPECT_NEAR(r.camera.eye.z - model->bounds.center.z, 4.0, 1e-3);
   EXPECT_NEAR(r.camera.eye.x, model->bounds.center.x, 1e-9);
+}
+
+
+// ---- validation is linear in the input (issue 9): long arrays are refused by their length
+// before the validator looks at each item, and the list of problems is bounded.
+
+double secondsToRefuse(const std::string& json, const std::string& pointer) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto problems = problemsOf(json);
+  EXPECT_TRUE(hasPointer(problems, pointer)) << describe(problems).substr(0, 500);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string repeated(const std::string& item, size_t n) {
+  std::string list = "[";
+  for (size_t i = 0; i < n; ++i) list += (i ? "," : "") + item;
+  return list + "]";
+}
+
+TEST(SceneLimits, ThousandDuplicateAovsAreRefusedAtOnce) {
+  EXPECT_LT(secondsToRefuse(R"({"model": {"uri": "m.glb"}, "output": {"format": "exr", "aovs": )" + repeated("\"albedo\"", 1000) + "}}",
+                            "/output/aovs"),
+            1.0);
+  EXPECT_TRUE(hasPointer(problemsOf(R"({"model": {"uri": "m.glb"}, "output": {"format": "exr", "aovs": ["depth", "depth"]}})"),
+                         "/output/aovs"));
+}
+
+TEST(SceneLimits, HundredThousandLightsOrMaterialsAreRefusedAtOnce) {
+  EXPECT_LT(secondsToRefuse(R"({"model": {"uri": "m.glb"}, "lights": )" + repeated(R"({"type": "bogus"})", 100000) + "}", "/lights"), 1.0);
+  EXPECT_LT(secondsToRefuse(R"({"model": {"uri": "m.glb"}, "materials": )" + repeated(R"({"match": 7})", 100000) + "}", "/materials"), 1.0);
+}
+
+TEST(SceneLimits, SixtyFourLightsAreAllowed) {
+  EXPECT_TRUE(problemsOf(R"({"model": {"uri": "m.glb"}, "lights": )" + repeated(R"({"type": "point", "position": [0, 1, 0]})", 64) + "}").empty());
+}
+
+TEST(SceneLimits, TheListOfProblemsIsBounded) {
+  EXPECT_LE(problemsOf(R"({"model": {"uri": "m.glb"}, "lights": )" + repeated(R"({"type": "bogus"})", 64) + "}").size(), 100u);
+}
+
+TEST(SceneLimits, DeepNestingIsRefusedBeforeAnyTreeIsBuilt) {
+  EXPECT_LT(secondsToRefuse(R"({"model": {"uri": "m.glb"}, "extras": )" + std::string(100000, '[') + std::string(100000, ']') + "}", ""), 1.0);
 }
 
 }  // namespace
