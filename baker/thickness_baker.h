@@ -42,7 +42,8 @@ void checkSettings(const Settings& settings);
 // Above this fraction of overlapping texels, auto falls back to vertex mode.
 inline constexpr double kMaxOverlapFraction = 0.01;
 
-// `progress` is called from worker threads with a fraction in [0, 1].
+// `progress` is called from worker threads with a fraction in [0, 1], after every batch of
+// about 4096 rays; an exception it throws stops the bake and reaches the caller.
 BakeResult bakeMaterial(const Mesh& mesh, const OccluderScene& occluders, int material, const Settings& settings,
                         const std::function<void(double)>& progress = {});
 

@@ -103,7 +103,8 @@ struct SamplerKey {
 struct Renderer::Impl {
   explicit Impl(const RendererOptions& options);
 
-  RenderedImage render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& files);
+  RenderedImage render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& files,
+                       const Cancellation& cancel);
 
   GpuScene& gpuScene(const std::shared_ptr<const Model>& model, bool& reused);
   FrameTargets& targets(vk::Extent2D internal, vk::Extent2D output, bool aovs, bool fxaa);
@@ -418,8 +419,10 @@ std::vector<gpu::MaterialData> Renderer::Impl::materialTable(GpuScene& gpu, cons
   return table;
 }
 
-RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& files) {
+RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& files,
+                                     const Cancellation& cancel) {
   std::lock_guard lock(mutex);
+  cancel.check();  // it may have waited for the device
   const auto start = Clock::now();
   RenderedImage out;
   RenderStats& stats = out.stats;
@@ -459,6 +462,7 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   std::memset(counterBuffer.mapped, 0, sizeof(gpu::Counters));
   FrameTargets& t = targets(internal, output, aovs, fxaa);
   stats.uploadMs = msSince(start);
+  cancel.check();  // the last point before the frame is submitted
 
   // ---- descriptors
   const auto& device = vulkan.device();
@@ -679,8 +683,9 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
 Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Renderer::~Renderer() = default;
 
-RenderedImage Renderer::render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& files) {
-  return impl_->render(model, scene, files);
+RenderedImage Renderer::render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& files,
+                               const Cancellation& cancel) {
+  return impl_->render(model, scene, files, cancel);
 }
 
 const VulkanContext& Renderer::vulkan() const { return impl_->vulkan; }

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cancellation.h"
 #include "gpu_scene.h"
 #include "resolved_scene.h"
 #include "texture_decode.h"
@@ -52,8 +53,10 @@ class Renderer {
   ~Renderer();
 
   // `sceneFiles` supplies the thickness textures a scene names (the scene's directory for the
-  // CLI, the uploaded parts for the service). Throws InputError for what cannot be rendered.
-  RenderedImage render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& sceneFiles);
+  // CLI, the uploaded parts for the service). Throws InputError for what cannot be rendered,
+  // Cancelled when `cancel` fires before the frame is submitted (a submitted frame finishes).
+  RenderedImage render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& sceneFiles,
+                       const Cancellation& cancel = Cancellation::none());
 
   const VulkanContext& vulkan() const;
 

@@ -67,10 +67,11 @@ std::string mediaType(const httplib::Request& req) {
 
 struct HttpServer::Impl {
   explicit Impl(const ServerOptions& o)
-      : options(o), service(o.service), pool(std::max<size_t>(o.workers, 1), o.queue) {
-    // A connection holds an HTTP thread while it waits for a worker: enough threads for
-    // every worker, every queued request and a margin to answer 503, health and metrics.
-    const size_t threads = options.workers + options.queue + 16;
+      : options(o), service(o.service), pool(std::max<size_t>(o.workers, 1), o.queue), http(o.connection) {
+    // A connection holds an HTTP thread while it sends its request (at most the header and
+    // body timeouts) and while it waits for a worker: at least enough threads for every
+    // worker, every queued request and a margin to answer 503, health and metrics.
+    const size_t threads = std::max(options.connections, options.workers + options.queue + 16);
     http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
     http.set_payload_max_length(options.service.limits.maxBodyBytes);
     routes();
@@ -84,7 +85,7 @@ struct HttpServer::Impl {
   ServerOptions options;
   RenderService service;
   WorkerPool pool;
-  httplib::Server http;
+  DeadlineServer http;
   std::atomic<uint64_t> nextId{1};
 };
 
@@ -125,13 +126,13 @@ void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, 
   }
   auto result = std::make_shared<std::promise<ServiceResponse>>();
   std::future<ServiceResponse> done = result->get_future();
-  auto work = std::make_shared<WorkerPool::Job>();
+  auto work = std::make_shared<WorkerPool::Job>(deadline);
   auto shared = std::make_shared<ServiceRequest>(std::move(request));
-  work->run = [this, shared, result, bake]() -> std::function<void()> {
+  work->run = [this, shared, result, bake, job = work.get()]() -> std::function<void()> {
     ++service.metrics().inFlight;
     std::function<void()> handOver;
     try {
-      auto response = std::make_shared<ServiceResponse>(bake ? service.bake(*shared) : service.render(*shared));
+      auto response = std::make_shared<ServiceResponse>(bake ? service.bake(*shared, job->cancel) : service.render(*shared, job->cancel));
       handOver = [result, response] { result->set_value(std::move(*response)); };
     } catch (...) {
       handOver = [result, error = std::current_exception()] { result->set_exception(error); };
@@ -145,7 +146,7 @@ void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, 
     return sendProblem(res, p);
   }
   if (done.wait_until(deadline) == std::future_status::timeout) {
-    work->abandoned = true;
+    work->cancel.cancel();  // dropped if still queued; stopped at its next check if running
     return sendProblem(res, problem(504, "the request took longer than the deadline of " +
                                              std::to_string(options.service.limits.deadlineMs) + " ms"));
   }
@@ -211,8 +212,9 @@ void HttpServer::Impl::routes() {
   });
   http.Get("/healthz", [](const httplib::Request&, httplib::Response& res) { res.set_content("{\"status\":\"ok\"}", "application/json"); });
   http.Get("/readyz", [this](const httplib::Request&, httplib::Response& res) {
-    if (pool.full()) {
-      HttpProblem p = problem(503, "the render queue is full");
+    const bool stuck = pool.allStuck(std::chrono::milliseconds(options.service.limits.deadlineMs) + kStuckGrace);
+    if (stuck || pool.full()) {
+      HttpProblem p = problem(503, stuck ? "every render worker has been on one job for longer than the deadline" : "the render queue is full");
       p.headers["Retry-After"] = "1";
       return sendProblem(res, p);
     }

@@ -8,12 +8,9 @@
 #include <memory>
 #include <string>
 
+#include "deadline_server.h"
 #include "render_service.h"
 #include "worker_pool.h"
-
-namespace httplib {
-class Server;
-}
 
 namespace lucent {
 
@@ -21,8 +18,13 @@ struct ServerOptions {
   std::string bind = "127.0.0.1";
   int port = 8080;  // 0: any free port
   size_t workers = 2, queue = 8;
+  size_t connections = 128;  // HTTP threads: connections served at once (slow ones included)
+  ConnectionLimits connection;
   ServiceOptions service;
 };
+
+// How long past its deadline a worker may stay on one job before /readyz calls it stuck.
+inline constexpr std::chrono::seconds kStuckGrace{2};
 
 class HttpServer {
  public:

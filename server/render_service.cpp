@@ -54,7 +54,7 @@ RenderService::RenderService(const ServiceOptions& options)
       models_(options.modelCacheBytes) {}
 
 std::shared_ptr<const Model> RenderService::model(const std::vector<uint8_t>& bytes, const std::string& name,
-                                                  const UploadedFiles& files, bool& hit) {
+                                                  const UploadedFiles& files, bool& hit, const Cancellation& cancel) {
   const std::string key = sha256Hex(bytes.data(), bytes.size()) + ":" + files.contentHash(name);
   std::shared_ptr<const Model> model = models_.find(key);
   hit = model != nullptr;
@@ -63,7 +63,8 @@ std::shared_ptr<const Model> RenderService::model(const std::vector<uint8_t>& by
     Warnings warnings;
     ModelLimits limits;
     limits.maxTriangles = options_.limits.maxTriangles;
-    model = loadModel(bytes, name, files, warnings, limits);
+    limits.maxDecodedBytes = options_.limits.maxGeometryBytes;
+    model = loadModel(bytes, name, files, warnings, limits, cancel);
     models_.insert(key, model);
     metrics_.setCacheBytes("model", models_.bytes());
   }
@@ -71,7 +72,7 @@ std::shared_ptr<const Model> RenderService::model(const std::vector<uint8_t>& by
 }
 
 // `outputQuery`: ?width, ?height and ?format describe the image (a render, not a bake).
-RenderService::Loaded RenderService::load(const ServiceRequest& request, bool outputQuery) {
+RenderService::Loaded RenderService::load(const ServiceRequest& request, bool outputQuery, const Cancellation& cancel) {
   Loaded l;
   if (request.sceneJson) {
     l.scene = parseScene(*request.sceneJson, options_.limits.maxJsonDepth);
@@ -90,19 +91,19 @@ RenderService::Loaded RenderService::load(const ServiceRequest& request, bool ou
     checkOutput(l.scene.output);
     checkPixels(l.scene.output, options_.limits.maxPixels);
   }
-  l.model = model(l.modelBytes, l.modelName, request.files, l.cacheHit);
+  l.model = model(l.modelBytes, l.modelName, request.files, l.cacheHit, cancel);
   return l;
 }
 
-ServiceResponse RenderService::render(const ServiceRequest& request) {
+ServiceResponse RenderService::render(const ServiceRequest& request, const Cancellation& cancel) {
   const auto start = Clock::now();
   ServiceResponse out;
-  Loaded l = load(request, true);
+  Loaded l = load(request, true, cancel);
   const ResolvedScene resolved = resolveScene(l.scene, *l.model);
   out.timings.push_back({"parse", msSince(start)});
   out.cache["model"] = l.cacheHit ? "hit" : "miss";
 
-  const BakedScene baked = bakes_.apply(l.model, resolved);
+  const BakedScene baked = bakes_.apply(l.model, resolved, cancel);
   out.timings.push_back({"bake", baked.ms});
   std::string bakeCache = baked.needed == 0 ? "none" : baked.reused ? "reused" : "hit";
   for (const MaterialBake& b : baked.bakes) {
@@ -111,7 +112,7 @@ ServiceResponse RenderService::render(const ServiceRequest& request) {
   }
   out.cache["bake"] = bakeCache;
 
-  const RenderedImage image = renderer_.render(baked.model, baked.scene, request.files);
+  const RenderedImage image = renderer_.render(baked.model, baked.scene, request.files, cancel);
   const RenderStats& s = image.stats;
   out.timings.push_back({"upload", s.uploadMs});
   out.timings.push_back({"render", s.gbufferMs + s.lightingMs + s.postMs + s.readbackMs});
@@ -127,10 +128,10 @@ ServiceResponse RenderService::render(const ServiceRequest& request) {
   return out;
 }
 
-ServiceResponse RenderService::bake(const ServiceRequest& request) {
+ServiceResponse RenderService::bake(const ServiceRequest& request, const Cancellation& cancel) {
   const auto start = Clock::now();
   ServiceResponse out;
-  Loaded l = load(request, false);
+  Loaded l = load(request, false, cancel);
   out.cache["model"] = l.cacheHit ? "hit" : "miss";
   BakeSettings settings;
   std::vector<std::string> names;
@@ -148,7 +149,7 @@ ServiceResponse RenderService::bake(const ServiceRequest& request) {
   std::vector<MaterialBake> results;
   for (int m : materials) {
     try {
-      results.push_back(bakes_.bakeMaterial(l.model, m, settings));
+      results.push_back(bakes_.bakeMaterial(l.model, m, settings, [&](double) { cancel.check(); }));
     } catch (const bake::BakeError& e) {
       throw InputError("?" + e.field, "cannot bake material '" + l.model->materials[m].name + "': " + e.what(),
                        e.overBudget ? InputErrorKind::TooLarge : InputErrorKind::Unrenderable);

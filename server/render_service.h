@@ -21,6 +21,7 @@ struct ServiceLimits {
   uint64_t maxBodyBytes = 64ull << 20;
   int64_t maxPixels = 4096 * 4096;
   uint64_t maxTriangles = 5'000'000;
+  uint64_t maxGeometryBytes = 1ull << 30;   // decoded geometry of a model (ModelLimits::maxDecodedBytes)
   uint64_t maxTextureBytes = 512ull << 20;  // decoded, all textures of one model
   size_t maxParts = 64;
   int maxJsonDepth = 32;
@@ -54,8 +55,10 @@ class RenderService {
  public:
   explicit RenderService(const ServiceOptions& options);
 
-  ServiceResponse render(const ServiceRequest& request);
-  ServiceResponse bake(const ServiceRequest& request);
+  // `cancel` carries the request's deadline to the loader, the bake and the renderer: a job
+  // past it throws Cancelled within a fraction of a second.
+  ServiceResponse render(const ServiceRequest& request, const Cancellation& cancel = Cancellation::none());
+  ServiceResponse bake(const ServiceRequest& request, const Cancellation& cancel = Cancellation::none());
 
   Metrics& metrics() { return metrics_; }
   const ServiceOptions& options() const { return options_; }
@@ -68,9 +71,9 @@ class RenderService {
     std::vector<uint8_t> modelBytes;
     bool cacheHit = false;
   };
-  Loaded load(const ServiceRequest& request, bool outputQuery);
+  Loaded load(const ServiceRequest& request, bool outputQuery, const Cancellation& cancel);
   std::shared_ptr<const Model> model(const std::vector<uint8_t>& bytes, const std::string& name, const UploadedFiles& files,
-                                     bool& hit);
+                                     bool& hit, const Cancellation& cancel);
 
   ServiceOptions options_;
   Metrics metrics_;

@@ -26,10 +26,14 @@ std::string help(const ServerOptions& d) {
   line("--port N", "port; 0 picks a free one", std::to_string(d.port));
   line("--workers N", "concurrent renders", std::to_string(d.workers));
   line("--queue N", "requests waiting for a worker; more get 503", std::to_string(d.queue));
+  line("--connections N", "HTTP connections served at once", std::to_string(d.connections));
+  line("--header-timeout-ms N", "request line and headers (closed after)", std::to_string(d.connection.headerTimeout.count()));
+  line("--body-timeout-ms N", "request body (closed after)", std::to_string(d.connection.bodyTimeout.count()));
   line("--cache-dir DIR", "bake and shader caches", "$LUCENT_CACHE_DIR, $XDG_CACHE_HOME/lucent");
   line("--max-body-bytes N", "request body (413 above)", std::to_string(l.maxBodyBytes));
   line("--max-pixels N", "output width x height", std::to_string(l.maxPixels));
   line("--max-triangles N", "triangles of a model", std::to_string(l.maxTriangles));
+  line("--max-geometry-bytes N", "decoded geometry of a model", std::to_string(l.maxGeometryBytes));
   line("--max-texture-bytes N", "decoded texture bytes of a model", std::to_string(l.maxTextureBytes));
   line("--max-parts N", "multipart parts", std::to_string(l.maxParts));
   line("--max-json-depth N", "nesting of the scene JSON", std::to_string(l.maxJsonDepth));
@@ -51,10 +55,14 @@ ServerOptions parseServeArgs(const std::vector<std::string>& args, bool& showHel
     else if (a == "--port") o.port = static_cast<int>(parseInteger(a, c.value(), 0, 65535));
     else if (a == "--workers") o.workers = parseInteger(a, c.value(), 1, 256);
     else if (a == "--queue") o.queue = parseInteger(a, c.value(), 0, 100000);
+    else if (a == "--connections") o.connections = parseInteger(a, c.value(), 1, 4096);
+    else if (a == "--header-timeout-ms") o.connection.headerTimeout = std::chrono::milliseconds(parseInteger(a, c.value(), 1, 3'600'000));
+    else if (a == "--body-timeout-ms") o.connection.bodyTimeout = std::chrono::milliseconds(parseInteger(a, c.value(), 1, 3'600'000));
     else if (a == "--cache-dir") cacheFlag = c.value();
     else if (a == "--max-body-bytes") l.maxBodyBytes = parseInteger(a, c.value(), 1, kMax);
     else if (a == "--max-pixels") l.maxPixels = static_cast<int64_t>(parseInteger(a, c.value(), 1, kMax));
     else if (a == "--max-triangles") l.maxTriangles = parseInteger(a, c.value(), 1, kMax);
+    else if (a == "--max-geometry-bytes") l.maxGeometryBytes = parseInteger(a, c.value(), 1, kMax);
     else if (a == "--max-texture-bytes") l.maxTextureBytes = parseInteger(a, c.value(), 1, kMax);
     else if (a == "--max-parts") l.maxParts = parseInteger(a, c.value(), 1, 1000000);
     else if (a == "--max-json-depth") l.maxJsonDepth = static_cast<int>(parseInteger(a, c.value(), 1, 10000));
@@ -95,6 +103,14 @@ int serveCommand(const std::vector<std::string>& args) {
   int signal = 0;
   sigwait(&stopSignals, &signal);
   std::fprintf(stderr, "lucent serve: %s: finishing the requests in flight\n", signal == SIGTERM ? "SIGTERM" : "SIGINT");
+  // Every job in flight or queued ends by its deadline (Cancellation); one that ignores it
+  // must not keep the process alive: past the deadline and a grace, exit without it.
+  std::thread watchdog([grace = std::chrono::milliseconds(options.service.limits.deadlineMs) + kStuckGrace] {
+    std::this_thread::sleep_for(grace);
+    std::fprintf(stderr, "lucent serve: a job outlived the deadline; exiting without it\n");
+    std::_Exit(1);
+  });
+  watchdog.detach();
   server.stop();
   serving.join();
   std::fprintf(stderr, "lucent serve: stopped\n");

@@ -170,7 +170,7 @@ ThicknessBakes::Derived ThicknessBakes::makeDerived(const std::shared_ptr<const 
   return d;
 }
 
-BakedScene ThicknessBakes::apply(const std::shared_ptr<const Model>& model, ResolvedScene scene) {
+BakedScene ThicknessBakes::apply(const std::shared_ptr<const Model>& model, ResolvedScene scene, const Cancellation& cancel) {
   const auto start = std::chrono::steady_clock::now();
   BakedScene out;
   out.model = model;
@@ -196,7 +196,7 @@ BakedScene ThicknessBakes::apply(const std::shared_ptr<const Model>& model, Reso
     for (int i : needed) {
       const ResolvedTranslucency& t = *scene.materials[i].translucency;
       try {
-        out.bakes.push_back(bakeLocked(model, i, t.bake, {}));
+        out.bakes.push_back(bakeLocked(model, i, t.bake, [&](double) { cancel.check(); }));
       } catch (const bake::BakeError& e) {
         throw InputError(t.pointer.empty() ? "/materials" : t.pointer + "/bake/" + e.field,
                          "cannot bake material '" + model->materials[i].name + "': " + e.what(),

@@ -17,6 +17,7 @@
 
 #include "bake_cache.h"
 #include "bake_mesh.h"
+#include "cancellation.h"
 #include "gltf_writer.h"
 #include "model.h"
 #include "resolved_scene.h"
@@ -63,11 +64,13 @@ class ThicknessBakes {
   // About two minutes of rays on a 2-core machine: a render never waits longer for a bake.
   static constexpr uint64_t kDefaultMaxBakeRays = 2'000'000'000;
 
-  BakedScene apply(const std::shared_ptr<const Model>& model, ResolvedScene scene);
+  // Throws Cancelled from inside a bake when `cancel` fires (checked after every batch of rays).
+  BakedScene apply(const std::shared_ptr<const Model>& model, ResolvedScene scene, const Cancellation& cancel = Cancellation::none());
 
   uint64_t diskCacheBytes() const { return cache_ ? cache_->bytes() : 0; }
 
-  // One material's bake through the cache (the `lucent bake` command uses it directly).
+  // One material's bake through the cache (the `lucent bake` command uses it directly);
+  // `progress` may throw to stop the bake (the service's throws Cancelled).
   MaterialBake bakeMaterial(const std::shared_ptr<const Model>& model, int material, const BakeSettings& settings,
                             const std::function<void(double)>& progress = {});
 

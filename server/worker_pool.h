@@ -1,29 +1,37 @@
 #pragma once
 // WorkerPool: a fixed set of threads and a bounded queue in front of them. A job that
-// finds the queue full is refused at once (the caller answers 503); a job whose caller
-// gave up (past its deadline) before a worker took it is dropped unrun.
+// finds the queue full is refused at once (the caller answers 503); a job cancelled (past
+// its deadline, or its caller gave up) before a worker took it is dropped unrun, and one
+// cancelled while it runs stops at its next Cancellation::check().
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
+
+#include "cancellation.h"
 
 namespace lucent {
 
 class WorkerPool {
  public:
+  using Clock = std::chrono::steady_clock;
+
   struct Job {
+    explicit Job(Clock::time_point deadline) : cancel(deadline) {}
     // Does the work and returns how to hand its result over. The pool marks the worker free
     // before it hands over, so a client that sends its next request the moment it has an
     // answer finds the worker free, never a 503.
     std::function<std::function<void()>()> run;
-    std::atomic<bool> abandoned{false};
+    Cancellation cancel;  // the work checks it; fires at the deadline by itself
   };
 
-  WorkerPool(size_t workers, size_t queueCapacity) : capacity_(queueCapacity) {
-    for (size_t i = 0; i < workers; ++i) threads_.emplace_back([this] { work(); });
+  WorkerPool(size_t workers, size_t queueCapacity) : capacity_(queueCapacity), busySince_(workers) {
+    for (size_t i = 0; i < workers; ++i) threads_.emplace_back([this, i] { work(i); });
   }
   ~WorkerPool() { shutdown(); }
 
@@ -45,6 +53,15 @@ class WorkerPool {
     std::lock_guard lock(mutex_);
     return queue_.size() >= capacity_ + free();
   }
+  // Whether every worker has been on one job for longer than `limit`: a job that ignores its
+  // cancellation, so the service can take no work however short the queue.
+  bool allStuck(Clock::duration limit) const {
+    std::lock_guard lock(mutex_);
+    const auto now = Clock::now();
+    for (const std::optional<Clock::time_point>& since : busySince_)
+      if (!since || now - *since <= limit) return false;
+    return true;
+  }
 
   // Runs what is queued, then joins the workers.
   void shutdown() {
@@ -60,7 +77,7 @@ class WorkerPool {
  private:
   size_t free() const { return threads_.size() - busy_; }  // with the mutex held
 
-  void work() {
+  void work(size_t worker) {
     for (;;) {
       std::shared_ptr<Job> job;
       {
@@ -70,11 +87,13 @@ class WorkerPool {
         job = std::move(queue_.front());
         queue_.pop_front();
         ++busy_;
+        busySince_[worker] = Clock::now();
       }
-      std::function<void()> handOver = job->abandoned ? std::function<void()>() : job->run();
+      std::function<void()> handOver = job->cancel.cancelled() ? std::function<void()>() : job->run();
       {
         std::lock_guard lock(mutex_);
         --busy_;
+        busySince_[worker].reset();
       }
       if (handOver) handOver();
     }
@@ -85,6 +104,7 @@ class WorkerPool {
   std::condition_variable ready_;
   std::deque<std::shared_ptr<Job>> queue_;
   std::vector<std::thread> threads_;
+  std::vector<std::optional<Clock::time_point>> busySince_;  // per worker: when its job started
   size_t busy_ = 0;  // workers running a job; a job for a free one does not count as queued
   bool stopping_ = false;
 };

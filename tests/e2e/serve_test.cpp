@@ -1,6 +1,12 @@
 // `lucent serve` through a real HTTP client on loopback: every route and request form of
 // interfaces.md, every status code, hostile input, load, shutdown and the caches.
 #include <atomic>
+#include <functional>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
 #include <regex>
 #include <set>
 
@@ -384,6 +390,147 @@ TEST_F(ServeWithDeadline, PastTheDeadlineIs504) {
   EXPECT_EQ(r->status, 504) << r->body;
   EXPECT_EQ(problemOf(r)["status"], 504);
   EXPECT_EQ(server->client().Get("/healthz")->status, 200);
+}
+
+// ---- issue 9: the deadline stops the work, slow clients cannot starve the service, hostile
+// models over HTTP leave it alive and free.
+
+// A .gltf of one triangle (positions in a data: URI), with `edit` applied to its JSON.
+std::string triangleGltf(const std::function<void(json&)>& edit = {}) {
+  json g = {{"asset", {{"version", "2.0"}}},
+            {"buffers", {{{"byteLength", 36}, {"uri", "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}}}},
+            {"bufferViews", {{{"buffer", 0}, {"byteLength", 36}}}},
+            {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}}}},
+            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}}}}}}},
+            {"nodes", {{{"mesh", 0}}}},
+            {"scenes", {{{"nodes", {0}}}}}};
+  if (edit) edit(g);
+  return g.dump();
+}
+
+httplib::Result postGltf(const ServerProcess& server, const std::string& gltf) {
+  const httplib::MultipartFormDataItems items = {{"scene", sceneFor("m.gltf"), "", "application/json"},
+                                                 {"m.gltf", gltf, "m.gltf", "model/gltf+json"}};
+  return server.client().Post("/v1/render", items);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+TEST_F(Serve, HostileModelsAreRefusedQuicklyAndTheServerStaysFree) {
+  ASSERT_EQ(postGltf(*server, triangleGltf())->status, 200);
+  const std::vector<std::pair<std::string, std::function<void(json&)>>> hostile = {
+      {"/bufferViews/0", [](json& g) { g["bufferViews"][0]["byteOffset"] = ~uint64_t(0) - 15; }},
+      {"/accessors/0", [](json& g) { g["accessors"][0]["byteOffset"] = ~uint64_t(0) - 27; }},
+      {"node instances",
+       [](json& g) {
+         g["nodes"] = json::array();
+         for (int i = 0; i < 41; ++i) g["nodes"].push_back(i < 40 ? json{{"children", {i + 1, i + 1}}} : json{{"mesh", 0}});
+       }},
+      {"MiB",
+       [](json& g) {
+         g["accessors"] = json::array();
+         const char* names[] = {"POSITION", "NORMAL", "TANGENT", "TEXCOORD_0", "TEXCOORD_1", "COLOR_0", "_THICKNESS"};
+         for (int i = 0; i < 7; ++i) {
+           g["accessors"].push_back({{"componentType", 5126}, {"count", 100'000'000}, {"type", i ? "VEC4" : "VEC3"}});
+           g["meshes"][0]["primitives"][0]["attributes"][names[i]] = i;
+         }
+       }},
+      {"nested deeper", [](json& g) { g["extras"] = json::parse(std::string(200, '[') + std::string(200, ']')); }},
+  };
+  for (const auto& [needle, edit] : hostile) {
+    const auto start = std::chrono::steady_clock::now();
+    auto r = postGltf(*server, triangleGltf(edit));
+    ASSERT_TRUE(r) << needle;
+    EXPECT_GE(r->status, 400) << needle;
+    EXPECT_LT(r->status, 500) << needle << ": " << r->body;
+    EXPECT_NE(r->body.find(needle), std::string::npos) << r->body;
+    EXPECT_LT(secondsSince(start), 1.0) << needle;
+  }
+  EXPECT_EQ(server->client().Get("/healthz")->status, 200);
+  EXPECT_EQ(postGltf(*server, triangleGltf())->status, 200) << "a worker is still free";
+}
+
+// One worker, a deadline of 1.5 s, short header and body timeouts.
+class ServeWithShortDeadline : public Serve {
+ protected:
+  std::vector<std::string> flags() const override {
+    return {"--workers", "1", "--queue", "0", "--deadline-ms", "1500", "--header-timeout-ms", "1500", "--body-timeout-ms", "1500"};
+  }
+  // A bake of about half a billion rays: far longer than the deadline.
+  httplib::Result longBake() { return postGlb(asset("BoxTextured/BoxTextured.glb"), "?resolution=1024&samples=1024&mode=texture", "/v1/bake"); }
+};
+
+TEST_F(ServeWithShortDeadline, TheDeadlineStopsTheBakeAndFreesTheWorker) {
+  const auto start = std::chrono::steady_clock::now();
+  auto r = longBake();
+  EXPECT_EQ(r->status, 504) << r->body;
+  EXPECT_LT(secondsSince(start), 3.0);
+  const auto answered = std::chrono::steady_clock::now();
+  while (metric(metrics(), "lucent_renders_in_flight") > 0 && secondsSince(answered) < 5) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_LT(secondsSince(answered), 1.0) << "the worker was freed within a second of the 504";
+  EXPECT_EQ(server->client().Get("/readyz")->status, 200);
+  EXPECT_EQ(postGlb(asset("Box/Box.glb"), "?width=16&height=16")->status, 200);
+}
+
+TEST_F(ServeWithShortDeadline, SigtermDuringALongBakeEndsWithinTheDeadline) {
+  std::thread bake([&] { longBake(); });
+  for (int i = 0; i < 1000 && metric(metrics(), "lucent_renders_in_flight") < 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(server->terminate(10), 0) << server->log();
+  EXPECT_LT(secondsSince(start), 1.5 + 2.0);
+  bake.join();
+}
+
+// A raw loopback connection that sends its request one header line at a time.
+class SlowClient {
+ public:
+  explicit SlowClient(int port) {
+    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(static_cast<uint16_t>(port));
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0;
+    send("POST /v1/render HTTP/1.1\r\nHost: x\r\n");
+  }
+  ~SlowClient() { ::close(fd_); }
+  bool connected() const { return connected_; }
+  // False once the server has closed the connection.
+  bool send(const std::string& text) { return ::send(fd_, text.data(), text.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(text.size()); }
+  bool closedByServer() {
+    pollfd p{fd_, POLLIN, 0};
+    char byte;
+    return ::poll(&p, 1, 0) > 0 && ::recv(fd_, &byte, 1, MSG_DONTWAIT) <= 0;
+  }
+
+ private:
+  int fd_ = -1;
+  bool connected_ = false;
+};
+
+TEST_F(ServeWithShortDeadline, SixtyFourSlowHeaderClientsLeaveHealthAnsweringAndAreClosed) {
+  std::vector<std::unique_ptr<SlowClient>> slow;
+  for (int i = 0; i < 64; ++i) slow.push_back(std::make_unique<SlowClient>(server->port()));
+  for (const auto& c : slow) ASSERT_TRUE(c->connected());
+  const auto start = std::chrono::steady_clock::now();
+  for (int round = 0; round < 4; ++round) {  // one header line each every 300 ms, as a slowloris would
+    for (const auto& c : slow) c->send("X-Slow: " + std::to_string(round) + "\r\n");
+    const auto asked = std::chrono::steady_clock::now();
+    auto health = server->client().Get("/healthz");
+    ASSERT_TRUE(health);
+    EXPECT_EQ(health->status, 200);
+    EXPECT_LT(secondsSince(asked), 1.0) << "round " << round;
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  }
+  // The header timeout (1.5 s) closes every one of them.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500) - std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start) +
+                              std::chrono::milliseconds(500));
+  size_t closed = 0;
+  for (const auto& c : slow) closed += c->closedByServer();
+  EXPECT_EQ(closed, slow.size());
+  EXPECT_EQ(postGlb(asset("Box/Box.glb"), "?width=16&height=16")->status, 200);
 }
 
 }  // namespace
