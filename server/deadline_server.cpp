@@ -26,8 +26,15 @@ class DeadlineStream final : public httplib::Stream {
   bool is_readable() const override { return wait(POLLIN, deadline_); }
   bool is_writable() const override { return wait(POLLOUT, Clock::now() + limits_.writeTimeout); }
 
+  // Once a phase has run past its deadline the connection is done: httplib would otherwise
+  // answer 400 and read the rest of the slow headers as the next request.
+  bool expired() const { return expired_; }
+
   ssize_t read(char* ptr, size_t size) override {
-    if (!wait(POLLIN, deadline_)) return -1;
+    if (expired_ || !wait(POLLIN, deadline_)) {
+      expired_ = expired_ || Clock::now() >= deadline_;
+      return -1;
+    }
     const ssize_t n = ::recv(fd_, ptr, size, 0);
     if (n > 0 && !inBody_) findHeaderEnd(ptr, static_cast<size_t>(n));
     return n;
@@ -92,6 +99,7 @@ class DeadlineStream final : public httplib::Stream {
   Clock::time_point deadline_;
   int matched_ = 0;  // bytes of CRLF CRLF seen in a row
   bool inBody_ = false;
+  bool expired_ = false;
 };
 
 }  // namespace
@@ -117,7 +125,7 @@ bool DeadlineServer::process_and_close_socket(socket_t sock) {
     stream.startRequest();
     bool closed = false;
     ok = process_request(stream, left == 1, closed, nullptr);
-    if (!ok || closed) break;
+    if (!ok || closed || stream.expired()) break;
   }
   ::shutdown(sock, SHUT_RDWR);
   ::close(sock);

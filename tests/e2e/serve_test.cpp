@@ -428,7 +428,7 @@ TEST_F(Serve, HostileModelsAreRefusedQuicklyAndTheServerStaysFree) {
          g["nodes"] = json::array();
          for (int i = 0; i < 41; ++i) g["nodes"].push_back(i < 40 ? json{{"children", {i + 1, i + 1}}} : json{{"mesh", 0}});
        }},
-      {"MiB",
+      {"more than",  // the triangle limit or the decoded-bytes budget, whichever is checked first
        [](json& g) {
          g["accessors"] = json::array();
          const char* names[] = {"POSITION", "NORMAL", "TANGENT", "TEXCOORD_0", "TEXCOORD_1", "COLOR_0", "_THICKNESS"};
@@ -499,10 +499,14 @@ class SlowClient {
   bool connected() const { return connected_; }
   // False once the server has closed the connection.
   bool send(const std::string& text) { return ::send(fd_, text.data(), text.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(text.size()); }
+  // Whether the server has closed the connection (whatever it answered before).
   bool closedByServer() {
-    pollfd p{fd_, POLLIN, 0};
-    char byte;
-    return ::poll(&p, 1, 0) > 0 && ::recv(fd_, &byte, 1, MSG_DONTWAIT) <= 0;
+    char buffer[4096];
+    for (;;) {
+      const ssize_t n = ::recv(fd_, buffer, sizeof(buffer), MSG_DONTWAIT);
+      if (n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK)) return true;
+      if (n < 0) return false;
+    }
   }
 
  private:
@@ -524,11 +528,17 @@ TEST_F(ServeWithShortDeadline, SixtyFourSlowHeaderClientsLeaveHealthAnsweringAnd
     EXPECT_LT(secondsSince(asked), 1.0) << "round " << round;
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
   }
-  // The header timeout (1.5 s) closes every one of them.
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500) - std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start) +
-                              std::chrono::milliseconds(500));
+  // The header timeout (1.5 s after each one's first byte) closes every one of them: the
+  // first at once; the others as the server accepts them (the kernel's accept backlog of 5
+  // holds some of 64 simultaneous connections back for a few seconds).
+  while (!slow[0]->closedByServer() && secondsSince(start) < 10) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_LT(secondsSince(start), 1.5 + 1.0);
   size_t closed = 0;
-  for (const auto& c : slow) closed += c->closedByServer();
+  while (closed < slow.size() && secondsSince(start) < 15) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    closed = 0;
+    for (const auto& c : slow) closed += c->closedByServer();
+  }
   EXPECT_EQ(closed, slow.size());
   EXPECT_EQ(postGlb(asset("Box/Box.glb"), "?width=16&height=16")->status, 200);
 }
