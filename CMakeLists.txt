@@ -8,6 +8,17 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 
+# Sanitizer builds (scripts/sanitize.sh, scripts/fuzz.sh): every target instrumented.
+option(LUCENT_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LUCENT_FUZZ "also build the libFuzzer targets (clang; implies LUCENT_SANITIZE)" OFF)
+if(LUCENT_SANITIZE OR LUCENT_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(LUCENT_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(Vulkan REQUIRED)
 
 find_package(Threads REQUIRED)

@@ -1,13 +1,13 @@
 add_executable(render_bench render_bench.cpp)
-target_compile_definitions(render_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/assets" LUCENT_BINARY="$<TARGET_FILE:lucent>")
+target_compile_definitions(render_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/tests/assets" LUCENT_BINARY="$<TARGET_FILE:lucent>")
 target_link_libraries(render_bench PRIVATE lucent_renderer)
 add_dependencies(render_bench lucent)
 
 add_executable(bake_bench bake_bench.cpp)
-target_compile_definitions(bake_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/assets")
+target_compile_definitions(bake_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/tests/assets")
 target_link_libraries(bake_bench PRIVATE lucent_service)
 
 add_executable(serve_bench serve_bench.cpp)
-target_compile_definitions(serve_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/assets" LUCENT_BINARY="$<TARGET_FILE:lucent>")
+target_compile_definitions(serve_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/tests/assets" LUCENT_BINARY="$<TARGET_FILE:lucent>")
 target_link_libraries(serve_bench PRIVATE PkgConfig::HTTPLIB Threads::Threads)
 add_dependencies(serve_bench lucent)

@@ -1,5 +1,5 @@
 #pragma once
-// SceneDescription: a scene (spec/scene.md) validated against schemas/scene.schema.json,
+// SceneDescription: a scene (docs/scene.md) validated against schemas/scene.schema.json,
 // with every default of the spec filled in. Parsing is the only way to make one, so a
 // SceneDescription is always valid on its own; rules that need the model (a material match
 // that selects nothing, gltfCamera out of range) are checked when it is resolved.

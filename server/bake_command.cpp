@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 const char* kBakeHelp =
     "usage: lucent bake MODEL.glb|MODEL.gltf -o OUT.glb|OUT.png|OUT.exr [options]\n"
-    "Bakes the local thickness (inverted-normal ambient occlusion, baking.md) of every material,\n"
+    "Bakes the local thickness (inverted-normal ambient occlusion, docs/baking.md) of every material,\n"
     "or of those named by --material. PNG/EXR: one map, or OUT-<material>.png per material.\n"
     "GLB: the model with LUCENT_materials_translucency and the map or a _THICKNESS attribute.\n"
     "  --material NAME      bake this material only (repeatable)\n"

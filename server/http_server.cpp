@@ -11,6 +11,7 @@
 
 #include "problem.h"
 #include "scene_description.h"
+#include "service_request.h"
 
 namespace lucent {
 namespace {
@@ -55,14 +56,6 @@ nlohmann::json headerObject(const std::string& header, char assign) {
   return out;
 }
 
-std::string mediaType(const httplib::Request& req) {
-  std::string type = req.get_header_value("Content-Type");
-  type = type.substr(0, type.find(';'));
-  for (char& c : type) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  while (!type.empty() && type.back() == ' ') type.pop_back();
-  return type;
-}
-
 }  // namespace
 
 struct HttpServer::Impl {
@@ -78,7 +71,6 @@ struct HttpServer::Impl {
   }
 
   void routes();
-  ServiceRequest parse(const httplib::Request& req) const;
   void job(const httplib::Request& req, httplib::Response& res, bool bake);
   void log(const httplib::Request& req, const httplib::Response& res);
 
@@ -89,36 +81,11 @@ struct HttpServer::Impl {
   std::atomic<uint64_t> nextId{1};
 };
 
-ServiceRequest HttpServer::Impl::parse(const httplib::Request& req) const {
-  ServiceRequest r;
-  for (const auto& [name, value] : req.params) r.query.emplace(name, value);
-  const std::string type = mediaType(req);
-  if (type == "multipart/form-data") {
-    if (req.files.size() > options.service.limits.maxParts)
-      throw InputError("", "the request has " + std::to_string(req.files.size()) + " parts; at most " +
-                               std::to_string(options.service.limits.maxParts) + " are allowed",
-                       InputErrorKind::TooLarge);
-    for (const auto& [name, part] : req.files) {
-      if (name == "scene") r.sceneJson = part.content;
-      else r.files.add(part.filename.empty() ? name : part.filename, std::vector<uint8_t>(part.content.begin(), part.content.end()));
-    }
-    if (!r.sceneJson) throw InputError("", "a multipart request needs a part named 'scene' holding the scene JSON");
-  } else if (type == "application/json") {
-    r.sceneJson = req.body;
-  } else if (type == "model/gltf-binary") {
-    r.bareModel = std::vector<uint8_t>(req.body.begin(), req.body.end());
-  } else {
-    throw HttpProblem(problem(415, "Content-Type '" + req.get_header_value("Content-Type") +
-                                       "' is not accepted: send multipart/form-data, application/json or model/gltf-binary"));
-  }
-  return r;
-}
-
 void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, bool bake) {
   const auto deadline = Clock::now() + std::chrono::milliseconds(options.service.limits.deadlineMs);
   ServiceRequest request;
   try {
-    request = parse(req);
+    request = serviceRequestFrom(req, options.service.limits);
   } catch (const InputError& e) {
     return sendProblem(res, problemFrom(e));
   } catch (const HttpProblem& p) {

@@ -110,7 +110,7 @@ LoadedRequest loadRequest(const RenderArgs& args, Warnings& warnings) {
 const char* kRenderHelp =
     "usage: lucent render SCENE.json -o OUT [--width N --height N] [--cache-dir DIR] [-v]\n"
     "       lucent render MODEL.glb|MODEL.gltf -o OUT [--width N --height N]\n"
-    "Renders a scene (scene.md) or a model as a thumbnail with every default.\n"
+    "Renders a scene (docs/scene.md) or a model as a thumbnail with every default.\n"
     "The format is output.format, else OUT's extension (.png .jpg .jpeg .webp .exr), else png.\n"
     "  -v, --verbose   print stage timings and what the frame skipped\n";
 

@@ -18,7 +18,7 @@ namespace {
 
 std::string help(const ServerOptions& d) {
   const ServiceLimits& l = d.service.limits;
-  std::string h = "usage: lucent serve [options]\nThe HTTP render service (interfaces.md). Defaults in brackets.\n";
+  std::string h = "usage: lucent serve [options]\nThe HTTP render service (docs/interfaces.md). Defaults in brackets.\n";
   auto line = [&](const std::string& flag, const std::string& what, const std::string& value) {
     h += "  " + flag + std::string(flag.size() < 26 ? 26 - flag.size() : 1, ' ') + what + " [" + value + "]\n";
   };

@@ -1,5 +1,5 @@
-// The glTF 2.0 metallic-roughness BRDF (glTF specification, Appendix B), as shading.md
-// "direct_k" states it. Every division is guarded: a degenerate input gives 0, never NaN.
+// The glTF 2.0 metallic-roughness BRDF (glTF specification, Appendix B), as docs/shading.md
+// (D1)-(D6) state it: fresnelSchlick (D2), distributionGgx (D4), visibilitySmithGgx (D5). Every division is guarded: a degenerate input gives 0, never NaN.
 
 const float PI = 3.14159265358979323846;
 

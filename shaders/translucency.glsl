@@ -1,9 +1,9 @@
 // Back translucency, Barré-Brisebois & Bouchard (GDC 2011), as shading.md
 // "translucency_k" states it, in the units of the diffuse term:
-//   vLT  = L + N x distortion              (not normalised, as in the talk)
-//   x    = clamp(dot(V, -vLT), 0, 1)
-//   back = x^power x scale x translucencyScale_k     (x^0 = 1, 0^0 included)
-//   translucency_k = (c_diff / pi) x E x (back + ambient) x t
+//   (T1) vLT  = L + N x distortion              (not normalised, as in the talk)
+//   (T2) x    = clamp(dot(V, -vLT), 0, 1)
+//   (T3) back = x^power x scale x translucencyScale_k     (x^0 = 1, 0^0 included)
+//   (T4) translucency_k = (c_diff / pi) x E x (back + ambient) x t
 
 // x^power with 0^0 = 1 and no NaN for x = 0 (GLSL's pow is undefined there).
 float translucencyPower(float x, float power) {

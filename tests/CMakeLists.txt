@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(LUCENT_ASSETS_DIR ${PROJECT_SOURCE_DIR}/../shared/assets)
+set(LUCENT_ASSETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets)
 
 # The renderer library on its own: no CLI, no HTTP.
 add_executable(renderer_tests
@@ -40,3 +40,4 @@ target_include_directories(e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(e2e_tests PRIVATE PkgConfig::OIIO PkgConfig::HTTPLIB OpenSSL::Crypto GTest::gtest_main)
 add_dependencies(e2e_tests lucent)
 gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")
+add_subdirectory(fuzz)

@@ -142,7 +142,7 @@ TEST_F(Bake, BadInputExitsTwoNamingItAndWritesNothing) {
   EXPECT_EQ(images(), 2u) << "only points.gltf and future.gltf";
 }
 
-TEST_F(Bake, EveryModelInTheSharedAssetsBakesOrIsRefusedClearly) {
+TEST_F(Bake, EveryTestAssetBakesOrIsRefusedClearly) {
   size_t baked = 0;
   for (const auto& e : fs::recursive_directory_iterator(LUCENT_ASSETS_DIR)) {
     const std::string ext = e.path().extension().string();

@@ -25,7 +25,7 @@ class GpuTest : public ::testing::Test {
   }
 
   // Renders `model` under the scene JSON (its model.uri is ignored); the textures it names
-  // come from `files`, by default ../shared/assets.
+  // come from `files`, by default tests/assets.
   RenderedImage render(const std::shared_ptr<const Model>& model, const std::string& sceneJson, ResolvedScene* resolvedOut = nullptr,
                        const FileResolver* files = nullptr);
 
@@ -33,7 +33,7 @@ class GpuTest : public ::testing::Test {
   uint32_t before_ = 0;
 };
 
-std::string assetsDir();  // ../shared/assets beside the checkout
+std::string assetsDir();  // tests/assets in the source tree
 
 // The model at `path`, its files read from its directory.
 std::shared_ptr<const Model> loadModelFile(const std::string& path, Warnings& warnings);

@@ -1,4 +1,4 @@
-// Every shared asset renders as a 512x512 thumbnail with defaults (or is refused naming its
+// Every test asset renders as a 512x512 thumbnail with defaults (or is refused naming its
 // extension); hostile glTF gets a clear error, never a crash.
 #include <filesystem>
 #include <cstring>
@@ -17,18 +17,38 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> assetFiles() {
-  std::vector<std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(assetsDir()))
-    if (e.path().extension() == ".glb" || e.path().extension() == ".gltf") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
+// Every model of tests/assets (tests/assets/README.md), named here rather than listed from
+// the disk, so that test discovery reads no asset and a missing file is a failed test naming it.
+const char* const kAssetModels[] = {
+    "AnimatedMorphCube/AnimatedMorphCube.glb",
+    "AttenuationTest/AttenuationTest.glb",
+    "Box/Box.glb",
+    "Box/glTF-Draco/Box.gltf",
+    "Box/glTF/Box.gltf",
+    "BoxTextured/BoxTextured.glb",
+    "BoxTextured/glTF/BoxTextured.gltf",
+    "CesiumMan/CesiumMan.glb",
+    "CesiumMilkTruck/CesiumMilkTruck.glb",
+    "Flower/Flower.glb",
+    "GlassHurricaneCandleHolder/GlassHurricaneCandleHolder.glb",
+    "LeePerrySmith/LeePerrySmith.glb",
+    "MeshPrimitiveModes/MeshPrimitiveModes.gltf",
+    "MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.glb",
+    "NormalTangentMirrorTest/NormalTangentMirrorTest.glb",
+    "SheenCloth/SheenCloth.gltf",
+    "StanfordBunny-144k/bunny-144k-meshopt.glb",
+    "StanfordBunny-144k/bunny-144k.glb",
+    "StanfordBunny-5k/bunny.glb",
+    "Suzanne/Suzanne.gltf",
+    "TextureTransformTest/TextureTransformTest.gltf",
+    "TriangleWithoutIndices/TriangleWithoutIndices.gltf",
+};
 
-class AssetThumbnails : public GpuTest, public ::testing::WithParamInterface<std::string> {};
+class AssetThumbnails : public GpuTest, public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(AssetThumbnails, RendersWithPlausibleCoverage) {
-  const std::string path = GetParam();
+  const std::string path = assetsDir() + "/" + GetParam();
+  ASSERT_TRUE(fs::is_regular_file(path)) << path << " is missing";
   Warnings w;
   std::shared_ptr<const Model> model;
   try {
@@ -53,8 +73,8 @@ TEST_P(AssetThumbnails, RendersWithPlausibleCoverage) {
   EXPECT_GT(double(lit) / std::max<size_t>(covered, 1), 0.15) << path << ": mostly black";
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedAssets, AssetThumbnails, ::testing::ValuesIn(assetFiles()), [](const auto& info) {
-  std::string n = fs::relative(info.param, assetsDir()).string();
+INSTANTIATE_TEST_SUITE_P(TestAssets, AssetThumbnails, ::testing::ValuesIn(kAssetModels), [](const auto& info) {
+  std::string n = info.param;
   for (char& c : n)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   return n;

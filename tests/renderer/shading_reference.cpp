@@ -12,7 +12,7 @@ glm::dvec3 unit(glm::dvec3 v) {
   return l > 0 ? v / l : glm::dvec3(0);
 }
 
-// E and L for light k (shading.md "Lights").
+// E and L for light k: docs/shading.md (L1) directional, (L2) point and spot, (L3) the cone.
 glm::dvec3 irradiance(const Light& light, glm::dvec3 p, double minDistance, glm::dvec3& L) {
   if (light.type == LightType::Directional) {
     L = -unit(light.direction);
@@ -31,6 +31,7 @@ glm::dvec3 irradiance(const Light& light, glm::dvec3 p, double minDistance, glm:
   return E;
 }
 
+// docs/shading.md (D1)-(D6): the glTF BRDF times E and NdotL.
 glm::dvec3 brdfDirect(glm::dvec3 N, glm::dvec3 V, glm::dvec3 L, glm::dvec3 E, glm::dvec3 cDiff, glm::dvec3 f0, double alpha) {
   const double NdotL = std::clamp(glm::dot(N, L), 0.0, 1.0);
   if (NdotL <= 0) return glm::dvec3(0);
