@@ -313,11 +313,8 @@ class Loader {
     const int have = tinygltf::GetNumComponentsInType(a.type);
     const int componentSize = tinygltf::GetComponentSizeInBytes(a.componentType);
     if (have <= 0 || componentSize <= 0) throw InputError(where(pointer), "unsupported accessor type");
-    const std::optional<uint64_t> values = checkedMul(a.count, components);
-    if (!values || *values > limits_.maxDecodedBytes / sizeof(float))
-      throw InputError(where(pointer + "/count"), "count " + std::to_string(a.count) + " is more than the model's decoded-bytes budget allows",
-                       InputErrorKind::TooLarge);
-    std::vector<float> out(*values, 0.0f);
+    // chargePrimitive has held count x 4 floats to the budget: this size cannot wrap.
+    std::vector<float> out(a.count * components, 0.0f);
     if (a.bufferView >= 0) {
       const ViewBytes view = viewBytes(a.bufferView, a.byteOffset, a.count, have * componentSize, pointer);
       for (size_t i = 0; i < a.count; ++i)
@@ -681,16 +678,20 @@ std::string percentDecode(const std::string& uri) {
   return out;
 }
 
+DirectoryResolver::DirectoryResolver(std::string directory) : directory_(std::move(directory)) {
+  std::error_code error;
+  root_ = std::filesystem::canonical(directory_.empty() ? "." : directory_, error);
+}
+
 std::vector<uint8_t> DirectoryResolver::read(const std::string& uri) const {
   checkRelativeUri(uri, uri);
   const std::string path = directory_.empty() ? uri : directory_ + "/" + uri;
   // '..' is refused above; a symbolic link inside the directory could still lead out of it.
   std::error_code error;
-  const std::filesystem::path root = std::filesystem::canonical(directory_.empty() ? "." : directory_, error);
   const std::filesystem::path target = std::filesystem::weakly_canonical(path, error);
-  if (!root.empty() && !target.empty()) {
-    const auto [rootEnd, targetIt] = std::mismatch(root.begin(), root.end(), target.begin(), target.end());
-    if (rootEnd != root.end()) throw InputError(uri, "leads outside the model's directory (through a symbolic link)");
+  if (!root_.empty() && !target.empty()) {
+    const auto [rootEnd, targetIt] = std::mismatch(root_.begin(), root_.end(), target.begin(), target.end());
+    if (rootEnd != root_.end()) throw InputError(uri, "leads outside the model's directory (through a symbolic link)");
   }
   return readFile(path);
 }

@@ -5,6 +5,7 @@
 // uses them), punctual lights, cameras and bounds. Plain data, no Vulkan: the baker reads
 // the same arrays.
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -27,14 +28,16 @@ class FileResolver {
   virtual std::vector<uint8_t> read(const std::string& uri) const = 0;
 };
 
-// Files below one directory; refuses absolute paths, "..", and any URI scheme.
+// Files below one directory; refuses absolute paths, "..", any URI scheme, and symbolic links
+// that lead outside the directory.
 class DirectoryResolver : public FileResolver {
  public:
-  explicit DirectoryResolver(std::string directory) : directory_(std::move(directory)) {}
+  explicit DirectoryResolver(std::string directory);
   std::vector<uint8_t> read(const std::string& uri) const override;
 
  private:
   std::string directory_;
+  std::filesystem::path root_;  // the directory with every link resolved; empty if it does not exist
 };
 
 // Refuses a URI that could reach outside the request: absolute, "..", a scheme. Throws InputError.

@@ -1,7 +1,5 @@
 #include "scene_description.h"
 
-#include "bounded_json.h"
-
 #include <cmath>
 #include <regex>
 #include <unordered_set>
@@ -10,6 +8,8 @@
 #include <valijson/schema.hpp>
 #include <valijson/schema_parser.hpp>
 #include <valijson/validator.hpp>
+
+#include "bounded_json.h"
 
 namespace lucent {
 namespace {
@@ -56,16 +56,20 @@ const json& resolveRef(const json& node) {
   return *n;
 }
 
+// Which subschemas schemaNodesAt follows: every `then` too (to quote what a field allows), or
+// only what applies whatever the instance holds.
+enum class SchemaBranches { All, Unconditional };
+
 // Every schema node that applies to the instance value at `tokens`: following $ref,
-// allOf/then, properties and items. Used to quote the allowed values in an error.
-void schemaNodesAt(const json& node, const std::vector<std::string>& tokens, size_t depth,
-                   std::vector<const json*>& out) {
+// allOf (and its `then`s unless Unconditional), properties and items.
+void schemaNodesAt(const json& node, const std::vector<std::string>& tokens, size_t depth, std::vector<const json*>& out,
+                   SchemaBranches branches = SchemaBranches::All) {
   const json& n = resolveRef(node);
   if (!n.is_object()) return;
   if (n.contains("allOf"))
     for (const json& sub : n["allOf"]) {
-      schemaNodesAt(sub, tokens, depth, out);
-      if (sub.contains("then")) schemaNodesAt(sub["then"], tokens, depth, out);
+      schemaNodesAt(sub, tokens, depth, out, branches);
+      if (branches == SchemaBranches::All && sub.contains("then")) schemaNodesAt(sub["then"], tokens, depth, out, branches);
     }
   if (depth == tokens.size()) {
     out.push_back(&n);
@@ -73,9 +77,9 @@ void schemaNodesAt(const json& node, const std::vector<std::string>& tokens, siz
   }
   const std::string& token = tokens[depth];
   if (n.contains("properties") && n["properties"].contains(token))
-    schemaNodesAt(n["properties"][token], tokens, depth + 1, out);
+    schemaNodesAt(n["properties"][token], tokens, depth + 1, out, branches);
   if (n.contains("items") && !token.empty() && std::isdigit(static_cast<unsigned char>(token[0])))
-    schemaNodesAt(n["items"], tokens, depth + 1, out);
+    schemaNodesAt(n["items"], tokens, depth + 1, out, branches);
 }
 
 std::string allowedValues(const std::vector<std::string>& tokens) {
@@ -137,35 +141,25 @@ void collectNonFinite(const json& value, const std::string& pointer, std::vector
 
 // Arrays longer than their schema's maxItems, found in one walk before the validator runs:
 // valijson checks every item of an array (and uniqueItems compares every pair) even when the
-// array is too long to accept, so a 10 KB scene of 1,000 AOVs took a minute to refuse.
-void collectOversizedArrays(const json& value, const std::vector<const json*>& schemaNodes, const std::string& pointer,
-                            std::vector<Problem>& problems) {
-  if (!value.is_object() && !value.is_array()) return;
-  std::vector<const json*> nodes;
-  for (const json* node : schemaNodes) {
-    const json& n = resolveRef(*node);
-    if (!n.is_object()) continue;
-    nodes.push_back(&n);
-    if (n.contains("allOf"))
-      for (const json& sub : n["allOf"]) nodes.push_back(&resolveRef(sub));
-  }
+// array is too long to accept, so a 10 KB scene of 1,000 AOVs took a minute to refuse. Only
+// unconditional schemas count (a `then` may forbid AOVs for a format the scene does not use).
+void collectOversizedArrays(const json& value, std::vector<std::string>& tokens, std::vector<Problem>& problems) {
   if (value.is_array()) {
+    std::vector<const json*> nodes;
+    schemaNodesAt(sceneSchema(), tokens, 0, nodes, SchemaBranches::Unconditional);
     for (const json* n : nodes)
       if (n->contains("maxItems") && value.size() > (*n)["maxItems"].get<size_t>()) {
-        problems.push_back({pointer, "has " + std::to_string(value.size()) + " items; at most " + (*n)["maxItems"].dump() + " are allowed"});
+        problems.push_back({pointerFromTokens(tokens), "has " + std::to_string(value.size()) + " items; at most " + (*n)["maxItems"].dump() +
+                                                           " are allowed"});
         return;
       }
-    std::vector<const json*> items;
-    for (const json* n : nodes)
-      if (n->contains("items")) items.push_back(&(*n)["items"]);
-    for (size_t i = 0; i < value.size() && !items.empty(); ++i) collectOversizedArrays(value[i], items, pointer + "/" + std::to_string(i), problems);
-    return;
   }
+  if (!value.is_array() && !value.is_object()) return;
+  size_t index = 0;
   for (const auto& [key, child] : value.items()) {
-    std::vector<const json*> properties;
-    for (const json* n : nodes)
-      if (n->contains("properties") && (*n)["properties"].contains(key)) properties.push_back(&(*n)["properties"][key]);
-    if (!properties.empty()) collectOversizedArrays(child, properties, pointer + "/" + escapePointerToken(key), problems);
+    tokens.push_back(value.is_array() ? std::to_string(index++) : key);
+    collectOversizedArrays(child, tokens, problems);
+    tokens.pop_back();
   }
 }
 
@@ -184,7 +178,8 @@ std::vector<Problem> validateAgainstSchema(const json& scene) {
   valijson::ValidationResults results;
   valijson::adapters::NlohmannJsonAdapter target(scene);
   std::vector<Problem> problems;
-  collectOversizedArrays(scene, {&sceneSchema()}, "", problems);
+  std::vector<std::string> tokens;
+  collectOversizedArrays(scene, tokens, problems);
   if (!problems.empty()) return problems;
   collectNonFinite(scene, "", problems);
   if (validator.validate(*schema, target, &results)) return problems;

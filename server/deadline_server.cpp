@@ -6,10 +6,25 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <functional>
+
 namespace lucent {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Whether `events` happen on `fd` before `deadline`. Polls in slices of 100 ms so that a
+// wait can also end when `keepWaiting` turns false (the server being stopped).
+bool waitFor(int fd, short events, Clock::time_point deadline, const std::function<bool()>& keepWaiting = {}) {
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+    if (left <= 0 || (keepWaiting && !keepWaiting())) return false;
+    pollfd p{fd, events, 0};
+    const int r = ::poll(&p, 1, static_cast<int>(std::min<int64_t>(left, 100)));
+    if (r > 0) return true;
+    if (r < 0 && errno != EINTR) return false;
+  }
+}
 
 // A connection's socket, read and written under the deadline of the phase it is in.
 class DeadlineStream final : public httplib::Stream {
@@ -23,15 +38,15 @@ class DeadlineStream final : public httplib::Stream {
     inBody_ = false;
   }
 
-  bool is_readable() const override { return wait(POLLIN, deadline_); }
-  bool is_writable() const override { return wait(POLLOUT, Clock::now() + limits_.writeTimeout); }
+  bool is_readable() const override { return waitFor(fd_, POLLIN, deadline_); }
+  bool is_writable() const override { return waitFor(fd_, POLLOUT, Clock::now() + limits_.writeTimeout); }
 
   // Once a phase has run past its deadline the connection is done: httplib would otherwise
   // answer 400 and read the rest of the slow headers as the next request.
   bool expired() const { return expired_; }
 
   ssize_t read(char* ptr, size_t size) override {
-    if (expired_ || !wait(POLLIN, deadline_)) {
+    if (expired_ || !is_readable()) {
       expired_ = expired_ || Clock::now() >= deadline_;
       return -1;
     }
@@ -50,18 +65,6 @@ class DeadlineStream final : public httplib::Stream {
   socket_t socket() const override { return fd_; }
 
  private:
-  // Whether `events` happen before `deadline`.
-  bool wait(short events, Clock::time_point deadline) const {
-    for (;;) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-      if (left <= 0) return false;
-      pollfd p{fd_, events, 0};
-      const int r = ::poll(&p, 1, static_cast<int>(std::min<int64_t>(left, 1'000'000)));
-      if (r > 0) return true;
-      if (r == 0 || errno != EINTR) return false;
-    }
-  }
-
   // The headers end at the first CRLF CRLF; from there the body has its own deadline.
   void findHeaderEnd(const char* bytes, size_t n) {
     static constexpr char kEnd[] = "\r\n\r\n";
@@ -105,15 +108,8 @@ class DeadlineStream final : public httplib::Stream {
 }  // namespace
 
 bool DeadlineServer::awaitRequest(socket_t sock) const {
-  // In short slices, so that a server being stopped lets its idle connections go at once.
-  const auto deadline = Clock::now() + limits_.keepAliveTimeout;
-  while (svr_sock_ != INVALID_SOCKET && Clock::now() < deadline) {
-    pollfd p{sock, POLLIN, 0};
-    const int r = ::poll(&p, 1, 100);
-    if (r > 0) return true;
-    if (r < 0 && errno != EINTR) return false;
-  }
-  return false;
+  // A server being stopped lets its idle connections go at once.
+  return waitFor(sock, POLLIN, Clock::now() + limits_.keepAliveTimeout, [this] { return svr_sock_ != INVALID_SOCKET; });
 }
 
 bool DeadlineServer::process_and_close_socket(socket_t sock) {

@@ -179,7 +179,7 @@ void HttpServer::Impl::routes() {
   });
   http.Get("/healthz", [](const httplib::Request&, httplib::Response& res) { res.set_content("{\"status\":\"ok\"}", "application/json"); });
   http.Get("/readyz", [this](const httplib::Request&, httplib::Response& res) {
-    const bool stuck = pool.allStuck(std::chrono::milliseconds(options.service.limits.deadlineMs) + kStuckGrace);
+    const bool stuck = pool.allStuck(stuckAfter(options));
     if (stuck || pool.full()) {
       HttpProblem p = problem(503, stuck ? "every render worker has been on one job for longer than the deadline" : "the render queue is full");
       p.headers["Retry-After"] = "1";

@@ -23,8 +23,9 @@ struct ServerOptions {
   ServiceOptions service;
 };
 
-// How long past its deadline a worker may stay on one job before /readyz calls it stuck.
-inline constexpr std::chrono::seconds kStuckGrace{2};
+// How long a worker may stay on one job before it counts as stuck (/readyz) and before SIGTERM
+// stops waiting for it: the request deadline and a grace of 2 s.
+inline std::chrono::milliseconds stuckAfter(const ServerOptions& o) { return std::chrono::milliseconds(o.service.limits.deadlineMs) + std::chrono::seconds(2); }
 
 class HttpServer {
  public:

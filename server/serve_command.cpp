@@ -105,7 +105,7 @@ int serveCommand(const std::vector<std::string>& args) {
   std::fprintf(stderr, "lucent serve: %s: finishing the requests in flight\n", signal == SIGTERM ? "SIGTERM" : "SIGINT");
   // Every job in flight or queued ends by its deadline (Cancellation); one that ignores it
   // must not keep the process alive: past the deadline and a grace, exit without it.
-  std::thread watchdog([grace = std::chrono::milliseconds(options.service.limits.deadlineMs) + kStuckGrace] {
+  std::thread watchdog([grace = stuckAfter(options)] {
     std::this_thread::sleep_for(grace);
     std::fprintf(stderr, "lucent serve: a job outlived the deadline; exiting without it\n");
     std::_Exit(1);

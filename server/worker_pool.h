@@ -3,6 +3,7 @@
 // finds the queue full is refused at once (the caller answers 503); a job cancelled (past
 // its deadline, or its caller gave up) before a worker took it is dropped unrun, and one
 // cancelled while it runs stops at its next Cancellation::check().
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -75,7 +76,8 @@ class WorkerPool {
   }
 
  private:
-  size_t free() const { return threads_.size() - busy_; }  // with the mutex held
+  // Workers without a job, with the mutex held. A job for one does not count as queued.
+  size_t free() const { return std::count(busySince_.begin(), busySince_.end(), std::nullopt); }
 
   void work(size_t worker) {
     for (;;) {
@@ -86,13 +88,11 @@ class WorkerPool {
         if (queue_.empty()) return;
         job = std::move(queue_.front());
         queue_.pop_front();
-        ++busy_;
         busySince_[worker] = Clock::now();
       }
       std::function<void()> handOver = job->cancel.cancelled() ? std::function<void()>() : job->run();
       {
         std::lock_guard lock(mutex_);
-        --busy_;
         busySince_[worker].reset();
       }
       if (handOver) handOver();
@@ -104,8 +104,7 @@ class WorkerPool {
   std::condition_variable ready_;
   std::deque<std::shared_ptr<Job>> queue_;
   std::vector<std::thread> threads_;
-  std::vector<std::optional<Clock::time_point>> busySince_;  // per worker: when its job started
-  size_t busy_ = 0;  // workers running a job; a job for a free one does not count as queued
+  std::vector<std::optional<Clock::time_point>> busySince_;  // per worker: when its job started; empty while free
   bool stopping_ = false;
 };
 
