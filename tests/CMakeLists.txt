@@ -1,4 +1,9 @@
 find_package(GTest REQUIRED)
+
+# Sanitized builds widen the tests' time and memory budgets (budget_scale.h).
+if(LUCENT_SANITIZE OR LUCENT_FUZZ)
+  add_compile_definitions(LUCENT_SANITIZED)
+endif()
 include(GoogleTest)
 
 set(LUCENT_ASSETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets)

@@ -15,10 +15,13 @@
 
 #include "cli_fixture.h"
 #include "server_process.h"
+#include "budget_scale.h"
 
 namespace {
 
 using namespace lucent::e2e;
+using lucent::test::budget;
+using lucent::test::kBudgetScale;
 using json = nlohmann::json;
 
 std::string fileBytes(const std::string& path) {
@@ -446,17 +449,21 @@ TEST_F(Serve, HostileModelsAreRefusedQuicklyAndTheServerStaysFree) {
     EXPECT_GE(r->status, 400) << needle;
     EXPECT_LT(r->status, 500) << needle << ": " << r->body;
     EXPECT_NE(r->body.find(needle), std::string::npos) << r->body;
-    EXPECT_LT(secondsSince(start), 1.0) << needle;
+    EXPECT_LT(secondsSince(start), budget(1.0)) << needle;
   }
   EXPECT_EQ(server->client().Get("/healthz")->status, 200);
   EXPECT_EQ(postGltf(*server, triangleGltf())->status, 200) << "a worker is still free";
 }
 
-// One worker, a deadline of 1.5 s, short header and body timeouts.
+// One worker, a deadline of 1.5 s, short header and body timeouts (each widened by the
+// build's budget scale).
+const double kShortSeconds = budget(1.5);
+
 class ServeWithShortDeadline : public Serve {
  protected:
   std::vector<std::string> flags() const override {
-    return {"--workers", "1", "--queue", "0", "--deadline-ms", "1500", "--header-timeout-ms", "1500", "--body-timeout-ms", "1500"};
+    const std::string ms = std::to_string(static_cast<int>(kShortSeconds * 1000));
+    return {"--workers", "1", "--queue", "0", "--deadline-ms", ms, "--header-timeout-ms", ms, "--body-timeout-ms", ms};
   }
   // A bake of about half a billion rays: far longer than the deadline.
   httplib::Result longBake() { return postGlb(asset("BoxTextured/BoxTextured.glb"), "?resolution=1024&samples=1024&mode=texture", "/v1/bake"); }
@@ -466,10 +473,10 @@ TEST_F(ServeWithShortDeadline, TheDeadlineStopsTheBakeAndFreesTheWorker) {
   const auto start = std::chrono::steady_clock::now();
   auto r = longBake();
   EXPECT_EQ(r->status, 504) << r->body;
-  EXPECT_LT(secondsSince(start), 3.0);
+  EXPECT_LT(secondsSince(start), 2 * kShortSeconds);
   const auto answered = std::chrono::steady_clock::now();
   while (metric(metrics(), "lucent_renders_in_flight") > 0 && secondsSince(answered) < 5) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  EXPECT_LT(secondsSince(answered), 1.0) << "the worker was freed within a second of the 504";
+  EXPECT_LT(secondsSince(answered), budget(1.0)) << "the worker was freed within a second of the 504";
   EXPECT_EQ(server->client().Get("/readyz")->status, 200);
   EXPECT_EQ(postGlb(asset("Box/Box.glb"), "?width=16&height=16")->status, 200);
 }
@@ -478,8 +485,8 @@ TEST_F(ServeWithShortDeadline, SigtermDuringALongBakeEndsWithinTheDeadline) {
   std::thread bake([&] { longBake(); });
   for (int i = 0; i < 1000 && metric(metrics(), "lucent_renders_in_flight") < 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_EQ(server->terminate(10), 0) << server->log();
-  EXPECT_LT(secondsSince(start), 1.5 + 2.0);
+  EXPECT_EQ(server->terminate(10 * kBudgetScale), 0) << server->log();
+  EXPECT_LT(secondsSince(start), kShortSeconds + budget(2.0));
   bake.join();
 }
 
@@ -525,16 +532,16 @@ TEST_F(ServeWithShortDeadline, SixtyFourSlowHeaderClientsLeaveHealthAnsweringAnd
     auto health = server->client().Get("/healthz");
     ASSERT_TRUE(health);
     EXPECT_EQ(health->status, 200);
-    EXPECT_LT(secondsSince(asked), 1.0) << "round " << round;
+    EXPECT_LT(secondsSince(asked), budget(1.0)) << "round " << round;
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
   }
   // The header timeout (1.5 s after each one's first byte) closes every one of them: the
   // first at once; the others as the server accepts them (the kernel's accept backlog of 5
   // holds some of 64 simultaneous connections back for a few seconds).
-  while (!slow[0]->closedByServer() && secondsSince(start) < 10) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  EXPECT_LT(secondsSince(start), 1.5 + 1.0);
+  while (!slow[0]->closedByServer() && secondsSince(start) < budget(10)) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_LT(secondsSince(start), kShortSeconds + budget(1.0));
   size_t closed = 0;
-  while (closed < slow.size() && secondsSince(start) < 15) {
+  while (closed < slow.size() && secondsSince(start) < budget(15)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     closed = 0;
     for (const auto& c : slow) closed += c->closedByServer();

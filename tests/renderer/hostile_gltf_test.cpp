@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "budget_scale.h"
 #include "glb_container.h"
 #include "gpu_test.h"
 #include "model.h"
@@ -67,8 +68,8 @@ void expectRefused(const std::vector<uint8_t>& bytes, const std::string& needle,
   const double rssBefore = peakRssMiB();
   const auto start = std::chrono::steady_clock::now();
   expectInputError(bytes, needle, files);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
-  EXPECT_LT(peakRssMiB() - rssBefore, 64.0);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), budget(1.0));
+  EXPECT_LT(peakRssMiB() - rssBefore, budget(64.0));
 }
 
 TEST(HostileGltf, TheTriangleItselfLoads) {
