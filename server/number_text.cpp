@@ -1,5 +1,6 @@
 #include "number_text.h"
 
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <type_traits>
@@ -7,12 +8,18 @@
 #include "error.h"
 
 namespace lucent {
+namespace {
+
+// std::stoull and std::stod skip leading white space; the whole text must be the number.
+bool startsWithSpace(const std::string& value) { return !value.empty() && std::isspace(static_cast<unsigned char>(value[0])); }
+
+}  // namespace
 
 uint64_t parseInteger(const std::string& where, const std::string& value, uint64_t lo, uint64_t hi) {
   try {
     size_t used = 0;
     const unsigned long long v = std::stoull(value, &used);
-    if (used == value.size() && v >= lo && v <= hi) return v;
+    if (!startsWithSpace(value) && used == value.size() && v >= lo && v <= hi) return v;
   } catch (...) {
   }
   throw InputError(where, "expects an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" + value + "'");
@@ -23,7 +30,7 @@ T parseNumber(const std::string& where, const std::string& value, double lo, dou
   try {
     size_t used = 0;
     const double v = std::stod(value, &used);
-    if (used == value.size() && std::isfinite(v) && v >= lo && v <= hi && (std::is_floating_point_v<T> || v == std::floor(v)))
+    if (!startsWithSpace(value) && used == value.size() && std::isfinite(v) && v >= lo && v <= hi && (std::is_floating_point_v<T> || v == std::floor(v)))
       return static_cast<T>(v);
   } catch (...) {
   }

@@ -46,3 +46,8 @@ target_link_libraries(e2e_tests PRIVATE PkgConfig::OIIO PkgConfig::HTTPLIB OpenS
 add_dependencies(e2e_tests lucent)
 gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")
 add_subdirectory(fuzz)
+
+# The service's pieces on their own: no process, no HTTP.
+add_executable(server_tests server/worker_pool_test.cpp server/model_cache_test.cpp server/problem_and_numbers_test.cpp)
+target_link_libraries(server_tests PRIVATE lucent_service GTest::gtest_main)
+gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60)
