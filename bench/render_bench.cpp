@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "image_output.h"
+#include "process_settings.h"
 #include "renderer.h"
 #include "resolved_scene.h"
 
@@ -52,6 +53,9 @@ int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::max(3, std::atoi(argv[1])) : 20;
   const auto dir = std::filesystem::temp_directory_path() / "lucent-bench";
   std::filesystem::create_directories(dir);
+  // The process settings `lucent` sets in its main(), so that warm frames are measured alike.
+  keepFreedFrameMemory();
+  useMesaShaderCache((dir / "mesa").string());
   const std::string scenePath = (dir / "scene.json").string();
   std::ofstream(scenePath) << sceneJson();
 
@@ -67,7 +71,6 @@ int main(int argc, char** argv) {
 
   // Warm, in one process.
   RendererOptions options;
-  options.shaderCacheDir = (dir / "mesa").string();
   const auto t0 = Clock::now();
   Renderer renderer(options);
   const auto t1 = Clock::now();

@@ -22,7 +22,8 @@ add_library(lucent_renderer STATIC
   renderer.cpp
   image_output.cpp
   image_codec.cpp
-  procedural_mesh.cpp)
+  procedural_mesh.cpp
+  process_settings.cpp)
 target_include_directories(lucent_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lucent_renderer PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL
                            VULKAN_HPP_NO_CONSTRUCTORS_DISABLED)

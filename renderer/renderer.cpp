@@ -138,16 +138,7 @@ struct Renderer::Impl {
   std::mutex mutex;  // one frame at a time: the per-frame buffers are shared
 };
 
-Renderer::Impl::Impl(const RendererOptions& opts) : options(opts), vulkan([&] {
-  // Mesa compiles shaders at first use and caches them on disk; a persistent folder makes
-  // the first frame of a new process cheap. Must be set before the device is created.
-  if (!options.shaderCacheDir.empty() && !std::getenv("MESA_SHADER_CACHE_DIR")) {
-    std::error_code ec;
-    std::filesystem::create_directories(options.shaderCacheDir, ec);
-    if (!ec) setenv("MESA_SHADER_CACHE_DIR", options.shaderCacheDir.c_str(), 1);
-  }
-  return options.vulkan;
-}()) {
+Renderer::Impl::Impl(const RendererOptions& opts) : options(opts), vulkan(options.vulkan) {
   const auto& device = vulkan.device();
   pointSampler = vk::raii::Sampler(device, vk::SamplerCreateInfo({}, vk::Filter::eNearest, vk::Filter::eNearest,
                                                                  vk::SamplerMipmapMode::eNearest, vk::SamplerAddressMode::eClampToEdge,

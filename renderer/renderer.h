@@ -24,7 +24,6 @@ namespace lucent {
 
 struct RendererOptions {
   VulkanOptions vulkan;
-  std::string shaderCacheDir;  // Mesa's on-disk shader cache; empty: Mesa's default
   size_t gpuSceneCacheEntries = 8;
   TextureLimits textureLimits;
 };

@@ -1,7 +1,5 @@
 #include "vulkan_context.h"
 
-#include <malloc.h>
-
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -11,28 +9,10 @@ namespace {
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
-bool environmentFlag(const char* name) {
-  const char* v = std::getenv(name);
-  return v && *v && std::strcmp(v, "0") != 0;
-}
-
 bool layerAvailable(const vk::raii::Context& context, const char* name) {
   for (const auto& layer : context.enumerateInstanceLayerProperties())
     if (std::strcmp(layer.layerName, name) == 0) return true;
   return false;
-}
-
-// lavapipe runs a frame on the CPU with heap memory: llvmpipe's bins and the draw module's
-// vertex buffers, tens of MB that are freed at the end of every frame. glibc hands a freed
-// heap top above 128 KiB back to the kernel (madvise), and the next frame faults every page
-// in again: on the 144k-triangle bunny that is ~7 ms of the G-buffer pass. Keeping up to
-// 256 MiB of freed heap per arena costs at most that much resident memory. Setting the trim
-// threshold freezes glibc's sliding mmap threshold, so that is set too, to its largest value
-// (32 MiB on 64-bit): without it every block over 128 KiB (an image being encoded) is mapped
-// and faulted in afresh.
-void keepFreedFrameMemory() {
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
 }
 
 // What the passes need beyond Vulkan 1.3's core: RGBA16 storage images, and subgroup
@@ -66,8 +46,7 @@ std::vector<std::string> VulkanContext::validationMessages() const {
 }
 
 VulkanContext::VulkanContext(const VulkanOptions& options)
-    : validation_(options.validation || environmentFlag("LUCENT_VALIDATION")) {
-  keepFreedFrameMemory();
+    : validation_(options.validation) {
   if (validation_ && !layerAvailable(context_, kValidationLayer))
     throw std::runtime_error("the Vulkan validation layer was asked for but is not installed (Debian: vulkan-validationlayers)");
 

@@ -28,8 +28,8 @@ struct Image {
 };
 
 struct VulkanOptions {
-  // The Khronos validation layer, with every message counted (tests fail on any).
-  // Also enabled by LUCENT_VALIDATION=1 in the environment.
+  // The Khronos validation layer, with every message counted (tests fail on any). The
+  // command line and the service ask for it when LUCENT_VALIDATION is set (process_settings.h).
   bool validation = false;
 };
 

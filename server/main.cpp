@@ -4,8 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "error.h"
 #include "bake_command.h"
+#include "error.h"
+#include "process_settings.h"
 #include "render_command.h"
 #include "serve_command.h"
 
@@ -44,6 +45,7 @@ int run(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  lucent::keepFreedFrameMemory();
   try {
     return run(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const lucent::InputError& e) {

@@ -10,6 +10,7 @@
 #include "image_output.h"
 #include "number_text.h"
 #include "procedural_mesh.h"
+#include "process_settings.h"
 #include "renderer.h"
 #include "resolved_scene.h"
 #include "scene_description.h"
@@ -64,9 +65,12 @@ void printBakes(const BakedScene& b) {
   std::fprintf(stderr, "\n");
 }
 
-RendererOptions rendererOptions(const std::string& cacheDirFlag) {
+// Sets the command's process settings (before any thread starts) and returns the options of
+// its renderer.
+RendererOptions setUpForRendering(const std::string& cacheDirFlag) {
+  useMesaShaderCache(cacheDirectory(cacheDirFlag) + "/mesa");
   RendererOptions o;
-  o.shaderCacheDir = cacheDirectory(cacheDirFlag) + "/mesa";
+  o.vulkan.validation = validationFromEnvironment();
   return o;
 }
 
@@ -133,7 +137,7 @@ int renderCommand(const std::vector<std::string>& argv) {
 
   ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
   const BakedScene baked = bakes.apply(req.model, resolved);
-  Renderer renderer(rendererOptions(args.cacheDir));
+  Renderer renderer(setUpForRendering(args.cacheDir));
   const RenderedImage image = renderer.render(baked.model, baked.scene, *req.sceneFiles);
   const auto encodeStart = std::chrono::steady_clock::now();
   writeImage(image, req.scene.output, args.output);
@@ -183,7 +187,7 @@ int demoCommand(const std::vector<std::string>& argv) {
   scene.output.format = formatFromExtension(out).value_or(ImageFormat::Png);
   // The torus carries _THICKNESS, so its translucency takes the thickness from the vertices.
   const ResolvedScene resolved = resolveScene(scene, *model);
-  Renderer renderer(rendererOptions(args.cacheDir));
+  Renderer renderer(setUpForRendering(args.cacheDir));
   DirectoryResolver none("");
   const RenderedImage image = renderer.render(model, resolved, none);
   writeImage(image, scene.output, out);

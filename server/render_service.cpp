@@ -17,7 +17,6 @@ double msSince(Clock::time_point start) { return std::chrono::duration<double, s
 RendererOptions rendererOptions(const ServiceOptions& o) {
   RendererOptions r;
   r.vulkan.validation = o.validation;
-  r.shaderCacheDir = o.cacheDir + "/mesa";
   r.textureLimits.maxDecodedBytes = o.limits.maxTextureBytes;
   return r;
 }

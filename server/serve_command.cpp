@@ -12,6 +12,7 @@
 #include "error.h"
 #include "http_server.h"
 #include "number_text.h"
+#include "process_settings.h"
 
 namespace lucent {
 namespace {
@@ -74,7 +75,7 @@ ServerOptions parseServeArgs(const std::vector<std::string>& args, bool& showHel
     else throw InputError(a, "unknown option");
   }
   o.service.cacheDir = cacheDirectory(cacheFlag);
-  o.service.validation = std::getenv("LUCENT_VALIDATION") != nullptr;
+  o.service.validation = validationFromEnvironment();
   return o;
 }
 
@@ -95,6 +96,7 @@ int serveCommand(const std::vector<std::string>& args) {
   sigaddset(&stopSignals, SIGINT);
   pthread_sigmask(SIG_BLOCK, &stopSignals, nullptr);
 
+  useMesaShaderCache(options.service.cacheDir + "/mesa");  // before the first thread and device
   HttpServer server(options);
   const int port = server.bind();
   std::printf("lucent serve: listening on http://%s:%d\n", options.bind.c_str(), port);

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "process_settings.h"
 #include "resolved_scene.h"
 
 namespace lucent::test {
@@ -10,7 +11,7 @@ Renderer& sharedRenderer() {
   static Renderer renderer([] {
     RendererOptions o;
     o.vulkan.validation = true;
-    if (const char* dir = std::getenv("LUCENT_CACHE_DIR")) o.shaderCacheDir = std::string(dir) + "/mesa";
+    if (const char* dir = std::getenv("LUCENT_CACHE_DIR")) useMesaShaderCache(std::string(dir) + "/mesa");
     return o;
   }());
   return renderer;
