@@ -90,10 +90,11 @@ std::string cacheKey(const std::string& geometryHash, int material, const Settin
   key.precision(17);
   key << "lucent-bake-v" << kFormatVersion << ' ' << geometryHash << " material " << material << " mode " << modeName(s.mode)
       << " resolution " << s.resolution << " samples " << s.samples << " maxDistance ";
-  if (s.maxDistance) key << *s.maxDistance;
-  else key << "auto";
-  key << " falloff " << int(s.falloff) << " seed " << s.seed
-      << " dilate " << s.dilate << " sampling " << int(s.sampling);
+  if (s.maxDistance)
+    key << *s.maxDistance;
+  else
+    key << "auto";
+  key << " falloff " << int(s.falloff) << " seed " << s.seed << " dilate " << s.dilate << " sampling " << int(s.sampling);
   const std::string text = key.str();
   return sha256Hex(text.data(), text.size());
 }
@@ -122,8 +123,8 @@ void BakeCache::store(const std::string& key, const BakeResult& result) {
   std::error_code ec;
   fs::create_directories(directory_, ec);
   const std::string bytes = serialize(result);
-  const std::string temp = path(key) + ".tmp-" + std::to_string(::getpid()) + "-" +
-                           std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
+  const std::string temp =
+      path(key) + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));

@@ -19,7 +19,7 @@ struct Settings {
   std::optional<double> maxDistance;  // model units; unset: half the bounding-sphere radius
   Falloff falloff = Falloff::None;
   uint32_t seed = 0;
-  int dilate = 4;                     // texels
+  int dilate = 4;  // texels
   Sampling sampling = Sampling::LowDiscrepancy;
   // Refuse a bake that would cast more primary rays than this (0: no limit), so that a
   // request for 8192^2 texels x 65536 rays is an error, not hours of work. Not part of what

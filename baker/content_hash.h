@@ -14,7 +14,7 @@ class Sha256 {
   Sha256& operator=(const Sha256&) = delete;
   void update(const void* data, size_t bytes);
   void update(const std::string& s) { update(s.data(), s.size()); }
-  std::string hex();  // finishes the digest
+  std::string hex();     // finishes the digest
   std::string digest();  // 32 raw bytes; finishes the digest
 
  private:

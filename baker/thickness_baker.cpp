@@ -19,14 +19,14 @@ bool allPrimitivesHaveUvs(const Mesh& mesh, int material) {
 void checkBudget(size_t points, const Estimator& e, uint64_t maxRays) {
   const uint64_t rays = uint64_t(points) * uint64_t(e.samples);
   if (maxRays && rays > maxRays)
-    throw BakeError("samples", std::to_string(points) + " points x " + std::to_string(e.samples) + " samples would cast " +
-                                   std::to_string(rays) + " rays, more than the limit of " + std::to_string(maxRays) +
-                                   "; lower the samples or the resolution",
+    throw BakeError("samples",
+                    std::to_string(points) + " points x " + std::to_string(e.samples) + " samples would cast " + std::to_string(rays) +
+                        " rays, more than the limit of " + std::to_string(maxRays) + "; lower the samples or the resolution",
                     true);
 }
 
-std::vector<float> estimate(const OccluderScene& occluders, const std::vector<SurfacePoint>& points, const Estimator& e,
-                            uint64_t maxRays, BakeResult& result, const std::function<void(double)>& progress) {
+std::vector<float> estimate(const OccluderScene& occluders, const std::vector<SurfacePoint>& points, const Estimator& e, uint64_t maxRays,
+                            BakeResult& result, const std::function<void(double)>& progress) {
   checkBudget(points.size(), e, maxRays);
   std::atomic<uint64_t> rays{0};
   const double total = static_cast<double>(std::max<size_t>(points.size(), 1));
@@ -37,8 +37,8 @@ std::vector<float> estimate(const OccluderScene& occluders, const std::vector<Su
   return t;
 }
 
-void bakeTexture(const OccluderScene& occluders, const UvLayout& layout, const Settings& s, const Estimator& e,
-                 BakeResult& result, const std::function<void(double)>& progress) {
+void bakeTexture(const OccluderScene& occluders, const UvLayout& layout, const Settings& s, const Estimator& e, BakeResult& result,
+                 const std::function<void(double)>& progress) {
   const std::vector<float> t = estimate(occluders, layout.points, e, s.maxRays, result, progress);
   const size_t texels = layout.texelPoint.size();
   result.map.assign(texels, 0.0f);
@@ -53,8 +53,8 @@ void bakeTexture(const OccluderScene& occluders, const UvLayout& layout, const S
   result.resolution = layout.resolution;
 }
 
-void bakeVertices(const Mesh& mesh, const OccluderScene& occluders, int material, const Estimator& e, uint64_t maxRays,
-                  BakeResult& result, const std::function<void(double)>& progress) {
+void bakeVertices(const Mesh& mesh, const OccluderScene& occluders, int material, const Estimator& e, uint64_t maxRays, BakeResult& result,
+                  const std::function<void(double)>& progress) {
   const VertexPoints welded = weldVertexPoints(mesh, material);
   const std::vector<float> t = estimate(occluders, welded.points, e, maxRays, result, progress);
   result.vertexValues.assign(mesh.positions.size(), 0.0f);
@@ -65,7 +65,8 @@ void bakeVertices(const Mesh& mesh, const OccluderScene& occluders, int material
 }  // namespace
 
 void checkSettings(const Settings& s) {
-  if (s.resolution < 16 || s.resolution > 8192) throw BakeError("resolution", "resolution must be 16..8192, got " + std::to_string(s.resolution));
+  if (s.resolution < 16 || s.resolution > 8192)
+    throw BakeError("resolution", "resolution must be 16..8192, got " + std::to_string(s.resolution));
   if (s.samples < 1 || s.samples > 65536) throw BakeError("samples", "samples must be 1..65536, got " + std::to_string(s.samples));
   if (s.maxDistance && !(std::isfinite(*s.maxDistance) && *s.maxDistance > 0))
     throw BakeError("maxDistance", "maxDistance must be a positive finite number");

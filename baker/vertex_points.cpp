@@ -25,8 +25,7 @@ VertexPoints weldVertexPoints(const Mesh& mesh, int material) {
           point = it->second;
           if (added) {
             const glm::vec3 p = mesh.positions[vi];
-            out.points.push_back({p, glm::vec3(0), std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}),
-                                  static_cast<uint32_t>(point)});
+            out.points.push_back({p, glm::vec3(0), std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}), static_cast<uint32_t>(point)});
             normalSum.emplace_back(0.0);
             faceSum.emplace_back(0.0);
           }

@@ -10,8 +10,8 @@
 namespace lucent::bake {
 
 struct VertexPoints {
-  std::vector<SurfacePoint> points;    // key = index of the welded point
-  std::vector<int32_t> vertexPoint;    // per mesh vertex: its point, -1 if the material does not use it
+  std::vector<SurfacePoint> points;  // key = index of the welded point
+  std::vector<int32_t> vertexPoint;  // per mesh vertex: its point, -1 if the material does not use it
 };
 
 VertexPoints weldVertexPoints(const Mesh& mesh, int material);

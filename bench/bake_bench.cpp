@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
       for (size_t i = 0; i < r.map.size(); ++i) {
         if (s.mask[i] < 0) continue;
         const double t = r.map[i];
-        sum += t, sum2 += t * t, lo += t < 0.05, hi += t > 0.95, ++n;
+        sum += t, sum2 += t * t, lo += t<0.05, hi += t> 0.95, ++n;
       }
       const double mean = sum / n;
       std::printf("%8.2f %8.3f %8.3f %10.1f %10.1f\n", f, mean, std::sqrt(sum2 / n - mean * mean), 100 * lo / n, 100 * hi / n);

@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
   for (int i = 0; i < 4; ++i) cold.push_back(coldProcessMs(scenePath, (dir / "cold.png").string()));
   for (int i = 0; i < 3; ++i) {
     const auto s0 = Clock::now();
-    if (std::system((std::string(LUCENT_BINARY) + " --version > /dev/null").c_str()) != 0) std::fprintf(stderr, "lucent --version failed\n");
+    if (std::system((std::string(LUCENT_BINARY) + " --version > /dev/null").c_str()) != 0)
+      std::fprintf(stderr, "lucent --version failed\n");
     start.push_back(ms(s0, Clock::now()));
   }
 
@@ -103,8 +104,8 @@ int main(int argc, char** argv) {
     encode.push_back(ms(b, c));
   }
 
-  std::printf("lucent render benchmark: %s, %zu triangles, 512x512, 3 lights, constant thickness, fxaa, png\n",
-              kModel.c_str(), model->triangleCount());
+  std::printf("lucent render benchmark: %s, %zu triangles, 512x512, 3 lights, constant thickness, fxaa, png\n", kModel.c_str(),
+              model->triangleCount());
   std::printf("device: %s\n\n", renderer.vulkan().deviceName().c_str());
   std::printf("%-44s %10s\n", "stage", "ms");
   std::printf("%-44s %10.1f\n", "cold process, first run (shader cache cold?)", cold[0]);

@@ -3,8 +3,8 @@
 // preview (one model, a new translucency power each request) with the model cache on and
 // off, side by side; and a burst that overflows the queue.
 //   build/bench/serve_bench [rounds]
-#include <signal.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -57,8 +57,10 @@ struct Server {
     for (int i = 0; i < 1000 && port == 0; ++i) {
       std::ifstream in(out);
       std::string line;
-      if (std::getline(in, line) && line.find("listening") != std::string::npos) port = std::stoi(line.substr(line.rfind(':') + 1));
-      else std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (std::getline(in, line) && line.find("listening") != std::string::npos)
+        port = std::stoi(line.substr(line.rfind(':') + 1));
+      else
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
   ~Server() {
@@ -86,9 +88,12 @@ void print(const Row& r) {
   int busy = 0, failed = 0;
   for (const Sample& s : r.samples) {
     all.push_back(s.ms);
-    if (s.status == 200) ok.push_back(s.ms);
-    else if (s.status == 503) ++busy;
-    else ++failed;
+    if (s.status == 200)
+      ok.push_back(s.ms);
+    else if (s.status == 503)
+      ++busy;
+    else
+      ++failed;
   }
   auto pct = [](std::vector<double> v, double p) {
     if (v.empty()) return 0.0;
@@ -100,8 +105,7 @@ void print(const Row& r) {
 }
 
 // `clients` threads, each sending `each` requests made by `request(client, k)`.
-Row drive(const std::string& name, int port, int clients, int each,
-          const std::function<httplib::Result(httplib::Client&, int)>& request) {
+Row drive(const std::string& name, int port, int clients, int each, const std::function<httplib::Result(httplib::Client&, int)>& request) {
   Row row{name, {}, 0};
   std::mutex m;
   const auto start = Clock::now();
@@ -126,8 +130,10 @@ Row drive(const std::string& name, int port, int clients, int each,
 
 httplib::Result preview(httplib::Client& c, const std::string& model, int k) {
   const std::string scene = R"({"model": {"uri": "bunny.glb"}, "output": {"width": 256, "height": 256},
-    "materials": [{"match": "*", "translucency": {"power": )" + std::to_string(1 + k % 8) + R"(, "thickness": {"bake": {}}}}]})";
-  return c.Post("/v1/render", httplib::MultipartFormDataItems{{"scene", scene, "", "application/json"}, {"bunny.glb", model, "bunny.glb", ""}});
+    "materials": [{"match": "*", "translucency": {"power": )" +
+                            std::to_string(1 + k % 8) + R"(, "thickness": {"bake": {}}}}]})";
+  return c.Post("/v1/render",
+                httplib::MultipartFormDataItems{{"scene", scene, "", "application/json"}, {"bunny.glb", model, "bunny.glb", ""}});
 }
 
 }  // namespace
@@ -146,9 +152,8 @@ int main(int argc, char** argv) {
     // Warm Mesa's shader cache and the device, then every model once a round, 2 clients.
     preview(*std::make_unique<httplib::Client>("127.0.0.1", s.port), bunny, 0);
     const int n = static_cast<int>(models.size());
-    print(drive("thumbnails, " + std::to_string(n) + " distinct models, 256^2", s.port, 2, n * rounds / 2, [&](httplib::Client& c, int k) {
-      return c.Post("/v1/render?width=256&height=256", models[k % n], "model/gltf-binary");
-    }));
+    print(drive("thumbnails, " + std::to_string(n) + " distinct models, 256^2", s.port, 2, n * rounds / 2,
+                [&](httplib::Client& c, int k) { return c.Post("/v1/render?width=256&height=256", models[k % n], "model/gltf-binary"); }));
   }
   // The material preview, with the model cache on and off, in the same run.
   double rps[2] = {0, 0};
@@ -166,9 +171,8 @@ int main(int argc, char** argv) {
     Server s({"--workers", "2", "--queue", "2"});
     httplib::Client warm("127.0.0.1", s.port);
     warm.Post("/v1/render?width=256&height=256", bunny, "model/gltf-binary");
-    print(drive("burst: 32 clients at once, 2 workers, queue 2", s.port, 32, 1, [&](httplib::Client& c, int) {
-      return c.Post("/v1/render?width=512&height=512", bunny, "model/gltf-binary");
-    }));
+    print(drive("burst: 32 clients at once, 2 workers, queue 2", s.port, 32, 1,
+                [&](httplib::Client& c, int) { return c.Post("/v1/render?width=512&height=512", bunny, "model/gltf-binary"); }));
   }
   return 0;
 }

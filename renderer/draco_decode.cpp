@@ -19,7 +19,9 @@ int componentCount(const json& accessor, const std::string& at) {
 
 // Bytes of a glTF component type; 0 for none.
 int componentSize(uint64_t componentType) {
-  return componentType > std::numeric_limits<uint32_t>::max() ? 0 : std::max(0, tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(componentType)));
+  return componentType > std::numeric_limits<uint32_t>::max()
+             ? 0
+             : std::max(0, tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(componentType)));
 }
 
 json& accessorAt(GltfRewrite& gltf, const json& index, const std::string& at) {
@@ -54,9 +56,12 @@ void decodeIndices(GltfRewrite& gltf, const draco::Mesh& mesh, json& accessor, c
   accessor["componentType"] = type;
   const uint64_t count = uint64_t(mesh.num_faces()) * 3;
   uint8_t* out = retarget(gltf, accessor, count, count * componentSize(type), at);
-  if (type == 5121) writeIndices<uint8_t>(mesh, out);
-  else if (type == 5123) writeIndices<uint16_t>(mesh, out);
-  else writeIndices<uint32_t>(mesh, out);
+  if (type == 5121)
+    writeIndices<uint8_t>(mesh, out);
+  else if (type == 5123)
+    writeIndices<uint16_t>(mesh, out);
+  else
+    writeIndices<uint32_t>(mesh, out);
 }
 
 // Writes the values and sets the accessor's min and max to theirs: the encoder's bounds are
@@ -65,7 +70,8 @@ template <typename T>
 bool writePoints(const draco::PointAttribute& attribute, uint32_t points, int components, uint8_t* out, json& accessor) {
   T* dst = reinterpret_cast<T*>(out);
   for (draco::PointIndex p(0); p < points; ++p)
-    if (!attribute.ConvertValue<T>(attribute.mapped_index(p), static_cast<int8_t>(components), dst + size_t(p.value()) * components)) return false;
+    if (!attribute.ConvertValue<T>(attribute.mapped_index(p), static_cast<int8_t>(components), dst + size_t(p.value()) * components))
+      return false;
   if (points == 0) return true;
   json min = json::array(), max = json::array();
   for (int c = 0; c < components; ++c) {

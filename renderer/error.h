@@ -15,9 +15,9 @@ struct Problem {
 };
 
 enum class InputErrorKind {
-  Invalid,        // the request is malformed or breaks a rule (HTTP 400)
-  Unrenderable,   // well-formed, but cannot be rendered as asked (HTTP 422)
-  TooLarge,       // over a size limit (HTTP 413)
+  Invalid,       // the request is malformed or breaks a rule (HTTP 400)
+  Unrenderable,  // well-formed, but cannot be rendered as asked (HTTP 422)
+  TooLarge,      // over a size limit (HTTP 413)
 };
 
 class InputError : public std::runtime_error {

@@ -11,11 +11,11 @@
 #include <set>
 #include <unordered_map>
 
+#include <tiny_gltf.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
-#include <tiny_gltf.h>
 
 #include "bounded_json.h"
 #include "checked_math.h"
@@ -29,9 +29,8 @@ namespace {
 
 // Extensions whose presence in extensionsRequired we can honour.
 const std::set<std::string> kSupportedRequiredExtensions = {
-    "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_lights_punctual",
-    "KHR_materials_volume", "KHR_mesh_quantization", "LUCENT_materials_translucency", "EXT_meshopt_compression",
-    "KHR_draco_mesh_compression"};
+    "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_lights_punctual",     "KHR_materials_volume",
+    "KHR_mesh_quantization", "LUCENT_materials_translucency",   "EXT_meshopt_compression", "KHR_draco_mesh_compression"};
 
 // tinygltf's file callbacks, routed to a FileResolver so that no path is opened unchecked.
 struct ResolverContext {
@@ -59,8 +58,8 @@ bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigne
 }
 
 // Keeps image bytes encoded: a texture is decoded only if a drawn material uses it.
-bool keepImageEncoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
-                      const unsigned char* bytes, int size, void*) {
+bool keepImageEncoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes, int size,
+                      void*) {
   image->image.assign(bytes, bytes + size);
   image->as_is = true;
   return true;
@@ -177,7 +176,8 @@ class Loader {
       const auto& pbr = gm.pbrMetallicRoughness;
       Material m;
       m.name = gm.name;
-      if (pbr.baseColorFactor.size() == 4) m.baseColorFactor = glm::make_vec4(std::vector<float>(pbr.baseColorFactor.begin(), pbr.baseColorFactor.end()).data());
+      if (pbr.baseColorFactor.size() == 4)
+        m.baseColorFactor = glm::make_vec4(std::vector<float>(pbr.baseColorFactor.begin(), pbr.baseColorFactor.end()).data());
       m.metallicFactor = static_cast<float>(pbr.metallicFactor);
       m.roughnessFactor = static_cast<float>(pbr.roughnessFactor);
       if (gm.emissiveFactor.size() == 3) m.emissiveFactor = {gm.emissiveFactor[0], gm.emissiveFactor[1], gm.emissiveFactor[2]};
@@ -285,7 +285,9 @@ class Loader {
     const tinygltf::Value& l = lights.Get(index);
     PunctualLight light;
     const std::string type = l.Has("type") ? l.Get("type").Get<std::string>() : "point";
-    light.type = type == "directional" ? PunctualLight::Type::Directional : type == "spot" ? PunctualLight::Type::Spot : PunctualLight::Type::Point;
+    light.type = type == "directional" ? PunctualLight::Type::Directional
+                 : type == "spot"      ? PunctualLight::Type::Spot
+                                       : PunctualLight::Type::Point;
     if (l.Has("color"))
       for (int c = 0; c < 3; ++c) light.color[c] = l.Get("color").Get(c).GetNumberAsDouble();
     light.intensity = number(l, "intensity", 1);
@@ -337,7 +339,8 @@ class Loader {
     if (a.sparse.values.byteOffset < 0) throw InputError(where(pointer + "/sparse/values/byteOffset"), "must not be negative");
     const size_t n = a.sparse.count;
     const ViewBytes idx = viewBytes(a.sparse.indices.bufferView, a.sparse.indices.byteOffset, n, indexSize, pointer + "/sparse/indices");
-    const ViewBytes val = viewBytes(a.sparse.values.bufferView, a.sparse.values.byteOffset, n, have * componentSize, pointer + "/sparse/values");
+    const ViewBytes val =
+        viewBytes(a.sparse.values.bufferView, a.sparse.values.byteOffset, n, have * componentSize, pointer + "/sparse/values");
     for (size_t i = 0; i < n; ++i) {
       const uint32_t target = integer(idx.data + i * idx.stride, a.sparse.indices.componentType);
       if (target >= a.count) throw InputError(where(pointer + "/sparse"), "sparse index out of range");
@@ -358,35 +361,66 @@ class Loader {
       throw InputError(where(pointer + "/bufferView"), "bufferView " + std::to_string(viewIndex) + " out of range");
     const tinygltf::BufferView& v = g_.bufferViews[viewIndex];
     const std::string viewAt = "/bufferViews/" + std::to_string(viewIndex);
-    if (v.buffer < 0 || v.buffer >= static_cast<int>(g_.buffers.size())) throw InputError(where(viewAt + "/buffer"), "buffer index out of range");
+    if (v.buffer < 0 || v.buffer >= static_cast<int>(g_.buffers.size()))
+      throw InputError(where(viewAt + "/buffer"), "buffer index out of range");
     const auto& data = g_.buffers[v.buffer].data;
     if (!insideRange(v.byteOffset, v.byteLength, data.size()))
       throw InputError(where(viewAt), "byteOffset " + std::to_string(v.byteOffset) + " + byteLength " + std::to_string(v.byteLength) +
-                                          " runs past the end of buffer " + std::to_string(v.buffer) + " (" + std::to_string(data.size()) + " bytes)");
+                                          " runs past the end of buffer " + std::to_string(v.buffer) + " (" + std::to_string(data.size()) +
+                                          " bytes)");
     const uint64_t stride = v.byteStride ? v.byteStride : elementSize;
     const std::optional<uint64_t> extent = stridedExtent(count, stride, elementSize);
     if (!extent || !insideRange(offset, *extent, v.byteLength))
-      throw InputError(where(pointer), "byteOffset " + std::to_string(offset) + " + " + std::to_string(count) + " elements read past the end of bufferView " +
-                                           std::to_string(viewIndex) + " (" + std::to_string(v.byteLength) + " bytes)");
+      throw InputError(where(pointer), "byteOffset " + std::to_string(offset) + " + " + std::to_string(count) +
+                                           " elements read past the end of bufferView " + std::to_string(viewIndex) + " (" +
+                                           std::to_string(v.byteLength) + " bytes)");
     return {data.data() + v.byteOffset + offset, stride};
   }
 
   static float component(const uint8_t* p, int type, bool normalized) {
     switch (type) {
-      case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p, 4); return f; }
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float f;
+        std::memcpy(&f, p, 4);
+        return f;
+      }
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0f : *p;
-      case TINYGLTF_COMPONENT_TYPE_BYTE: { int8_t v; std::memcpy(&v, p, 1); return normalized ? std::max(v / 127.0f, -1.0f) : v; }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0f : v; }
-      case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t v; std::memcpy(&v, p, 2); return normalized ? std::max(v / 32767.0f, -1.0f) : v; }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t v; std::memcpy(&v, p, 4); return static_cast<float>(v); }
+      case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        int8_t v;
+        std::memcpy(&v, p, 1);
+        return normalized ? std::max(v / 127.0f, -1.0f) : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        return normalized ? v / 65535.0f : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        int16_t v;
+        std::memcpy(&v, p, 2);
+        return normalized ? std::max(v / 32767.0f, -1.0f) : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        return static_cast<float>(v);
+      }
       default: return 0.0f;
     }
   }
   static uint32_t integer(const uint8_t* p, int type) {
     switch (type) {
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return v; }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t v; std::memcpy(&v, p, 4); return v; }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        return v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
       default: return UINT32_MAX;
     }
   }
@@ -421,8 +455,10 @@ class Loader {
     std::vector<uint32_t> out;
     for (size_t i = 2; i < in.size(); ++i) {
       if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
-        if (i % 2 == 0) out.insert(out.end(), {in[i - 2], in[i - 1], in[i]});
-        else out.insert(out.end(), {in[i - 1], in[i - 2], in[i]});
+        if (i % 2 == 0)
+          out.insert(out.end(), {in[i - 2], in[i - 1], in[i]});
+        else
+          out.insert(out.end(), {in[i - 1], in[i - 2], in[i]});
       } else {
         out.insert(out.end(), {in[0], in[i - 1], in[i]});
       }
@@ -469,18 +505,21 @@ class Loader {
     };
     for (const char* name : kDecodedAttributes)
       if (const int index = attribute(p, name); index >= 0)
-        add(checkedMul(accessor(index, at + "/attributes/" + name).count, 4 * sizeof(float)), "/accessors/" + std::to_string(index) + "/count");
+        add(checkedMul(accessor(index, at + "/attributes/" + name).count, 4 * sizeof(float)),
+            "/accessors/" + std::to_string(index) + "/count");
     const uint64_t vertexCount = accessor(positionAccessor, at + "/attributes/POSITION").count;
     const uint64_t indexCount = p.indices >= 0 ? accessor(p.indices, at + "/indices").count : vertexCount;
     if (p.indices >= 0) add(checkedMul(indexCount, 2 * sizeof(uint32_t)), "/accessors/" + std::to_string(p.indices) + "/count");
     const uint64_t triangles = p.mode == TINYGLTF_MODE_TRIANGLES ? indexCount / 3 : indexCount >= 2 ? indexCount - 2 : 0;
     if (triangles > limits_.maxTriangles || m_->triangleCount() + triangles > limits_.maxTriangles)
-      throw InputError(where(at), "the model has more than " + std::to_string(limits_.maxTriangles) + " triangles", InputErrorKind::TooLarge);
+      throw InputError(where(at), "the model has more than " + std::to_string(limits_.maxTriangles) + " triangles",
+                       InputErrorKind::TooLarge);
     add(checkedMul(triangles, 6 * sizeof(uint32_t)), at);
     add(checkedMul(attribute(p, "NORMAL") >= 0 ? vertexCount : 3 * triangles, sizeof(Vertex) + sizeof(uint32_t)), at);
     decodedBytes_ += bytes;  // no wrap: each charge is below 2^64 and the sum stops at the budget
     if (bytes > limits_.maxDecodedBytes || decodedBytes_ > limits_.maxDecodedBytes)
-      throw InputError(where(at), "decoding the model's geometry would take more than " + std::to_string(limits_.maxDecodedBytes >> 20) + " MiB",
+      throw InputError(where(at),
+                       "decoding the model's geometry would take more than " + std::to_string(limits_.maxDecodedBytes >> 20) + " MiB",
                        InputErrorKind::TooLarge);
   }
 
@@ -493,7 +532,8 @@ class Loader {
     auto optional = [&](const char* name, int comps, float fill) {
       int acc = attribute(p, name);
       if (acc < 0) return std::vector<float>();
-      if (accessor(acc, at + "/attributes/" + name).count != n) throw InputError(where(at + "/attributes/" + name), "count differs from POSITION's");
+      if (accessor(acc, at + "/attributes/" + name).count != n)
+        throw InputError(where(at + "/attributes/" + name), "count differs from POSITION's");
       std::vector<float> v = readFloats(acc, comps, at + "/attributes/" + name);
       if (comps == 4 && tinygltf::GetNumComponentsInType(g_.accessors[acc].type) == 3)
         for (size_t i = 0; i < n; ++i) v[i * 4 + 3] = fill;
@@ -512,8 +552,10 @@ class Loader {
     size_t dropped = 0;
     auto finite = [&](uint32_t v) { return std::isfinite(pos[v * 3]) && std::isfinite(pos[v * 3 + 1]) && std::isfinite(pos[v * 3 + 2]); };
     for (size_t t = 0; t + 2 < local.size(); t += 3) {
-      if (finite(local[t]) && finite(local[t + 1]) && finite(local[t + 2])) kept.insert(kept.end(), {local[t], local[t + 1], local[t + 2]});
-      else ++dropped;
+      if (finite(local[t]) && finite(local[t + 1]) && finite(local[t + 2]))
+        kept.insert(kept.end(), {local[t], local[t + 1], local[t + 2]});
+      else
+        ++dropped;
     }
     if (dropped) warnings_.add(where(at) + ": " + std::to_string(dropped) + " triangles with NaN or infinite positions dropped");
 
@@ -538,8 +580,10 @@ class Loader {
       }
       if (!uv0.empty()) v.uv0 = finiteOr(glm::vec2(uv0[i * 2], uv0[i * 2 + 1]));
       if (!uv1.empty()) v.uv1 = finiteOr(glm::vec2(uv1[i * 2], uv1[i * 2 + 1]));
-      v.color = col.empty() ? glm::vec4(1) : glm::clamp(finiteOr(glm::vec4(col[i * 4], col[i * 4 + 1], col[i * 4 + 2], col[i * 4 + 3])), 0.0f, 1.0f);
-      v.thickness = thick.empty() ? glm::vec3(1) : glm::clamp(finiteOr(glm::vec3(thick[i * 3], thick[i * 3 + 1], thick[i * 3 + 2])), 0.0f, 1.0f);
+      v.color = col.empty() ? glm::vec4(1)
+                            : glm::clamp(finiteOr(glm::vec4(col[i * 4], col[i * 4 + 1], col[i * 4 + 2], col[i * 4 + 3])), 0.0f, 1.0f);
+      v.thickness =
+          thick.empty() ? glm::vec3(1) : glm::clamp(finiteOr(glm::vec3(thick[i * 3], thick[i * 3 + 1], thick[i * 3 + 2])), 0.0f, 1.0f);
       return v;
     };
 
@@ -567,7 +611,8 @@ class Loader {
         m_->vertexSource.push_back(static_cast<uint32_t>(i));
       }
       for (size_t t = 0; t < kept.size(); t += 3) {
-        m_->indices.insert(m_->indices.end(), {base + kept[t], base + kept[flipWinding ? t + 2 : t + 1], base + kept[flipWinding ? t + 1 : t + 2]});
+        m_->indices.insert(m_->indices.end(),
+                           {base + kept[t], base + kept[flipWinding ? t + 2 : t + 1], base + kept[flipWinding ? t + 1 : t + 2]});
       }
     }
     prim.indexCount = static_cast<uint32_t>(m_->indices.size()) - prim.firstIndex;
@@ -597,13 +642,15 @@ class Loader {
     }
     b.center = 0.5 * (b.min + b.max);
     double r2 = 0;
-    for (uint32_t i : m_->indices) r2 = std::max(r2, glm::dot(glm::dvec3(m_->vertices[i].position) - b.center, glm::dvec3(m_->vertices[i].position) - b.center));
+    for (uint32_t i : m_->indices)
+      r2 = std::max(r2, glm::dot(glm::dvec3(m_->vertices[i].position) - b.center, glm::dvec3(m_->vertices[i].position) - b.center));
     b.radius = std::sqrt(r2);
     if (!(b.radius > 0)) b.radius = std::max(1e-6, glm::length(b.center) * 1e-6);
   }
 
   // The attributes addPrimitive reads; chargePrimitive counts exactly these.
-  static constexpr const char* kDecodedAttributes[] = {"POSITION", "NORMAL", "TANGENT", "TEXCOORD_0", "TEXCOORD_1", "COLOR_0", "_THICKNESS"};
+  static constexpr const char* kDecodedAttributes[] = {"POSITION",   "NORMAL",  "TANGENT",   "TEXCOORD_0",
+                                                       "TEXCOORD_1", "COLOR_0", "_THICKNESS"};
 
   const tinygltf::Model& g_;
   std::string name_;
@@ -696,13 +743,16 @@ std::vector<uint8_t> DirectoryResolver::read(const std::string& uri) const {
   return readFile(path);
 }
 
-tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& name, const FileResolver& resolver, const ModelLimits& limits) {
-  if (input.size() > std::numeric_limits<unsigned int>::max()) throw InputError(name, "model file is larger than 4 GiB", InputErrorKind::TooLarge);
+tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& name, const FileResolver& resolver,
+                          const ModelLimits& limits) {
+  if (input.size() > std::numeric_limits<unsigned int>::max())
+    throw InputError(name, "model file is larger than 4 GiB", InputErrorKind::TooLarge);
   bool binary = isGlb(input);
   const GlbChunks chunks = binary ? checkedGlbChunks(input, name) : GlbChunks{{reinterpret_cast<const char*>(input.data()), input.size()}};
   if (chunks.json.size() > limits.maxJsonBytes)
-    throw InputError(name, "the glTF JSON is " + std::to_string(chunks.json.size()) + " bytes; at most " + std::to_string(limits.maxJsonBytes) +
-                               " are allowed",
+    throw InputError(name,
+                     "the glTF JSON is " + std::to_string(chunks.json.size()) + " bytes; at most " + std::to_string(limits.maxJsonBytes) +
+                         " are allowed",
                      InputErrorKind::TooLarge);
   const nlohmann::json doc = parseBoundedJson(chunks.json, limits.maxJsonDepth, name);
   checkRequiredExtensions(doc, name);

@@ -27,8 +27,10 @@ void dropExtensionName(json& doc, const char* list, const std::vector<std::strin
   json kept = json::array();
   for (const json& e : doc[list])
     if (!e.is_string() || std::find(names.begin(), names.end(), e.get<std::string>()) == names.end()) kept.push_back(e);
-  if (kept.empty()) doc.erase(list);
-  else doc[list] = kept;
+  if (kept.empty())
+    doc.erase(list);
+  else
+    doc[list] = kept;
 }
 
 size_t aligned(size_t n, size_t to) { return (n + to - 1) / to * to; }
@@ -151,7 +153,8 @@ std::vector<uint8_t> GltfRewrite::finish(const std::vector<std::string>& decoded
   const json& views = doc_["bufferViews"];
   for (size_t v = 0; v < views.size(); ++v)
     if (views[v]["buffer"] == kNoBuffer)
-      throw InputError(name_ + ": /bufferViews/" + std::to_string(v) + "/buffer", "names a fallback buffer, which holds no data, and is not compressed");
+      throw InputError(name_ + ": /bufferViews/" + std::to_string(v) + "/buffer",
+                       "names a fallback buffer, which holds no data, and is not compressed");
   if (bin_.empty()) bin_.resize(4);
   json buffers = json::array({{{"byteLength", bin_.size()}}});
   for (size_t n = 1; n < inputIndex_.size(); ++n) buffers.push_back(inputBuffers_[inputIndex_[n]]);

@@ -52,7 +52,7 @@ class GltfRewrite {
   const GlbChunks& glb_;
   std::string name_;
   const FileResolver& resolver_;
-  std::vector<int64_t> newIndex_;  // input buffer -> output buffer; -1: dropped
+  std::vector<int64_t> newIndex_;     // input buffer -> output buffer; -1: dropped
   std::vector<uint64_t> inputIndex_;  // output buffer -> input buffer ([0] unused: the binary chunk)
   bool keepsBin_ = false;
   std::vector<uint8_t> bin_;
@@ -69,6 +69,7 @@ const uint8_t* byteRange(const std::vector<uint8_t>& data, uint64_t offset, uint
 // o[key] as an unsigned integer, or a string; `fallback` when absent (else InputError at
 // `at`), and InputError for a value of another JSON type.
 uint64_t unsignedField(const nlohmann::json& o, const char* key, const std::string& at, std::optional<uint64_t> fallback = std::nullopt);
-std::string stringField(const nlohmann::json& o, const char* key, const std::string& at, std::optional<std::string> fallback = std::nullopt);
+std::string stringField(const nlohmann::json& o, const char* key, const std::string& at,
+                        std::optional<std::string> fallback = std::nullopt);
 
 }  // namespace lucent

@@ -12,8 +12,8 @@
 namespace lucent {
 
 struct ThicknessAttachment {
-  int material = 0;                 // index into Model::materials (== the glTF material)
-  int resolution = 0;               // texture mode: a square map, row 0 at v = 0
+  int material = 0;    // index into Model::materials (== the glTF material)
+  int resolution = 0;  // texture mode: a square map, row 0 at v = 0
   std::vector<float> map;
   std::vector<float> vertexValues;  // vertex mode: per Model vertex
 };

@@ -29,9 +29,8 @@ class GpuScene {
 
   // The index in textures() of a texture, uploading it on first use. `key` names its
   // source ("gltf:3:srgb", "scene:thick.png"); `encoded` gives its bytes when first needed.
-  int texture(const std::string& key, bool srgb, const SamplerState& sampler,
-              const std::function<const std::vector<uint8_t>&()>& encoded, const std::string& name,
-              const TextureLimits& limits);
+  int texture(const std::string& key, bool srgb, const SamplerState& sampler, const std::function<const std::vector<uint8_t>&()>& encoded,
+              const std::string& name, const TextureLimits& limits);
 
   uint64_t decodedTextureBytes() const { return decodedBytes_; }
 

@@ -11,15 +11,15 @@ namespace lucent {
 // The encoded file goes to `deliver` (in memory: the service sends it, the command line
 // writes it atomically), never to a path of the module's choosing.
 struct ImageWriteRequest {
-  const char* plugin;      // OpenImageIO format name: "png", "jpeg", "webp", "openexr"
+  const char* plugin;  // OpenImageIO format name: "png", "jpeg", "webp", "openexr"
   int width, height;
   int channelCount;
   const char* const* channelNames;
-  const float* pixels;     // interleaved, channelCount a pixel
-  int bitDepth;            // of the file: 8, 16 (PNG/EXR half) or 32 (EXR float)
-  int quality;             // JPEG, WebP
-  bool straightAlpha;      // channel 3 is unassociated alpha
-  bool linear;             // a data map: tagged linear, not sRGB
+  const float* pixels;  // interleaved, channelCount a pixel
+  int bitDepth;         // of the file: 8, 16 (PNG/EXR half) or 32 (EXR float)
+  int quality;          // JPEG, WebP
+  bool straightAlpha;   // channel 3 is unassociated alpha
+  bool linear;          // a data map: tagged linear, not sRGB
   void (*deliver)(void* context, const unsigned char* bytes, size_t size);
   void* context;
 };

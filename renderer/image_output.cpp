@@ -8,7 +8,6 @@
 
 #include <unistd.h>
 
-
 #include "image_codec.h"
 
 namespace lucent {
@@ -43,7 +42,8 @@ Layout layout(const RenderedImage& image, const OutputDescription& output) {
     return l;
   }
   for (const auto& [aov, data] : image.aovs) {
-    if (aov == Aov::Depth) l.channels.push_back("depth.Z");
+    if (aov == Aov::Depth)
+      l.channels.push_back("depth.Z");
     else
       for (const char* c : {".R", ".G", ".B"}) l.channels.push_back(std::string(aovName(aov)) + c);
   }
@@ -72,13 +72,19 @@ std::vector<uint8_t> encode(const Layout& l, int width, int height, const Encodi
   std::vector<const char*> names;
   for (const std::string& c : l.channels) names.push_back(c.c_str());
   std::vector<uint8_t> bytes;
-  const ImageWriteRequest request{e.format == ImageFormat::Exr ? "openexr" : formatName(e.format), width, height,
-                                  static_cast<int>(names.size()), names.data(), l.pixels, e.bitDepth, e.quality,
-                                  e.straightAlpha, e.linear,
-                                  [](void* context, const unsigned char* data, size_t size) {
-                                    static_cast<std::vector<uint8_t>*>(context)->assign(data, data + size);
-                                  },
-                                  &bytes};
+  const ImageWriteRequest request{
+      e.format == ImageFormat::Exr ? "openexr" : formatName(e.format),
+      width,
+      height,
+      static_cast<int>(names.size()),
+      names.data(),
+      l.pixels,
+      e.bitDepth,
+      e.quality,
+      e.straightAlpha,
+      e.linear,
+      [](void* context, const unsigned char* data, size_t size) { static_cast<std::vector<uint8_t>*>(context)->assign(data, data + size); },
+      &bytes};
   char error[1024];
   if (!imageWriter()(&request, error, sizeof error)) throw std::runtime_error(error);
   return bytes;

@@ -26,14 +26,18 @@ size_t decodeView(const json& ext, const std::string& at, GltfRewrite& gltf, uin
 
   const size_t start = gltf.appendToBinary(byteLength, at);
   uint8_t* dst = gltf.binaryAt(start);
-  const int result = attributes          ? meshopt_decodeVertexBuffer(dst, count, stride, src, length)
+  const int result = attributes            ? meshopt_decodeVertexBuffer(dst, count, stride, src, length)
                      : mode == "TRIANGLES" ? meshopt_decodeIndexBuffer(dst, count, stride, src, length)
                                            : meshopt_decodeIndexSequence(dst, count, stride, src, length);
   if (result != 0) throw InputError(at, "the compressed " + mode + " data is corrupt (meshoptimizer's decoder refused it)");
-  if (filter == "OCTAHEDRAL" && (stride == 4 || stride == 8)) meshopt_decodeFilterOct(dst, count, stride);
-  else if (filter == "QUATERNION" && stride == 8) meshopt_decodeFilterQuat(dst, count, stride);
-  else if (filter == "EXPONENTIAL") meshopt_decodeFilterExp(dst, count, stride);
-  else if (filter != "NONE") throw InputError(at + "/filter", "filter '" + filter + "' does not apply to byteStride " + std::to_string(stride));
+  if (filter == "OCTAHEDRAL" && (stride == 4 || stride == 8))
+    meshopt_decodeFilterOct(dst, count, stride);
+  else if (filter == "QUATERNION" && stride == 8)
+    meshopt_decodeFilterQuat(dst, count, stride);
+  else if (filter == "EXPONENTIAL")
+    meshopt_decodeFilterExp(dst, count, stride);
+  else if (filter != "NONE")
+    throw InputError(at + "/filter", "filter '" + filter + "' does not apply to byteStride " + std::to_string(stride));
   return start;
 }
 

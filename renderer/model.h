@@ -51,8 +51,8 @@ struct Vertex {
   glm::vec3 normal;
   glm::vec4 tangent;  // w = handedness; all zero when the mesh has none
   glm::vec2 uv0, uv1;
-  glm::vec4 color;     // COLOR_0, white without
-  glm::vec3 thickness; // _THICKNESS, 1 without
+  glm::vec4 color;      // COLOR_0, white without
+  glm::vec3 thickness;  // _THICKNESS, 1 without
 };
 
 struct SamplerState {
@@ -159,18 +159,18 @@ struct Model {
 // Budgets a model is checked against before the memory they bound is allocated.
 struct ModelLimits {
   uint64_t maxTriangles = 50'000'000;
-  uint64_t maxDecodedBytes = 4ull << 30;     // accessor data read and vertices built, every primitive together
-  uint64_t maxNodeInstances = 100'000;       // nodes placed by the default scene, counted once per path to them
-  uint64_t maxJsonBytes = 256ull << 20;      // the glTF's JSON (a GLB's JSON chunk, a .gltf's text)
-  int maxJsonDepth = 64;                     // nesting of that JSON (extras included)
+  uint64_t maxDecodedBytes = 4ull << 30;  // accessor data read and vertices built, every primitive together
+  uint64_t maxNodeInstances = 100'000;    // nodes placed by the default scene, counted once per path to them
+  uint64_t maxJsonBytes = 256ull << 20;   // the glTF's JSON (a GLB's JSON chunk, a .gltf's text)
+  int maxJsonDepth = 64;                  // nesting of that JSON (extras included)
 };
 
 // Loads a .glb or .gltf from its bytes; `resolver` supplies its external buffers and images.
 // Throws InputError naming the file and glTF object at fault.
 // `cancel` is checked at every node and primitive.
-std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const std::string& name,
-                                       const FileResolver& resolver, Warnings& warnings,
-                                       const ModelLimits& limits = {}, const Cancellation& cancel = Cancellation::none());
+std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver,
+                                       Warnings& warnings, const ModelLimits& limits = {},
+                                       const Cancellation& cancel = Cancellation::none());
 
 std::vector<uint8_t> readFile(const std::string& path);  // InputError when unreadable
 

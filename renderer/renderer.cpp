@@ -121,8 +121,8 @@ struct Renderer::Impl {
   VulkanContext vulkan;
   vk::raii::Sampler pointSampler{nullptr}, linearClampSampler{nullptr};
   std::map<SamplerKey, vk::raii::Sampler> samplers;
-  vk::raii::DescriptorSetLayout gbufferSetLayout{nullptr}, materialSetLayout{nullptr}, lightingSetLayout{nullptr}, resolveSetLayout{nullptr},
-      fxaaSetLayout{nullptr};
+  vk::raii::DescriptorSetLayout gbufferSetLayout{nullptr}, materialSetLayout{nullptr}, lightingSetLayout{nullptr},
+      resolveSetLayout{nullptr}, fxaaSetLayout{nullptr};
   vk::raii::PipelineLayout gbufferLayout{nullptr}, lightingLayout{nullptr}, resolveLayout{nullptr}, fxaaLayout{nullptr};
   vk::raii::RenderPass renderPass{nullptr};
   vk::raii::ShaderModule gbufferVertShader{nullptr}, gbufferFragShader{nullptr};
@@ -140,12 +140,14 @@ struct Renderer::Impl {
 
 Renderer::Impl::Impl(const RendererOptions& opts) : options(opts), vulkan(options.vulkan) {
   const auto& device = vulkan.device();
-  pointSampler = vk::raii::Sampler(device, vk::SamplerCreateInfo({}, vk::Filter::eNearest, vk::Filter::eNearest,
-                                                                 vk::SamplerMipmapMode::eNearest, vk::SamplerAddressMode::eClampToEdge,
-                                                                 vk::SamplerAddressMode::eClampToEdge, vk::SamplerAddressMode::eClampToEdge));
-  linearClampSampler = vk::raii::Sampler(device, vk::SamplerCreateInfo({}, vk::Filter::eLinear, vk::Filter::eLinear,
-                                                                       vk::SamplerMipmapMode::eNearest, vk::SamplerAddressMode::eClampToEdge,
-                                                                       vk::SamplerAddressMode::eClampToEdge, vk::SamplerAddressMode::eClampToEdge));
+  pointSampler =
+      vk::raii::Sampler(device, vk::SamplerCreateInfo({}, vk::Filter::eNearest, vk::Filter::eNearest, vk::SamplerMipmapMode::eNearest,
+                                                      vk::SamplerAddressMode::eClampToEdge, vk::SamplerAddressMode::eClampToEdge,
+                                                      vk::SamplerAddressMode::eClampToEdge));
+  linearClampSampler =
+      vk::raii::Sampler(device, vk::SamplerCreateInfo({}, vk::Filter::eLinear, vk::Filter::eLinear, vk::SamplerMipmapMode::eNearest,
+                                                      vk::SamplerAddressMode::eClampToEdge, vk::SamplerAddressMode::eClampToEdge,
+                                                      vk::SamplerAddressMode::eClampToEdge));
   using T = vk::DescriptorType;
   using S = vk::ShaderStageFlagBits;
   const auto gfx = S::eVertex | S::eFragment;
@@ -179,9 +181,9 @@ Renderer::Impl::Impl(const RendererOptions& opts) : options(opts), vulkan(option
   fxaaShader = shaderModule(device, fxaa_comp, sizeof(fxaa_comp));
   createGbufferPass();
 
-  placeholderTexture = vulkan.createImage({1, 1}, vk::Format::eR8G8B8A8Unorm,
-                                          vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst |
-                                              vk::ImageUsageFlagBits::eTransferSrc);
+  placeholderTexture =
+      vulkan.createImage({1, 1}, vk::Format::eR8G8B8A8Unorm,
+                         vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst | vk::ImageUsageFlagBits::eTransferSrc);
   Buffer white = vulkan.createBuffer(4, vk::BufferUsageFlagBits::eTransferSrc);
   std::memset(white.mapped, 0xff, 4);
   vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
@@ -206,9 +208,10 @@ void Renderer::Impl::createGbufferPass() {
   std::vector<vk::AttachmentDescription> attachments;
   std::vector<vk::AttachmentReference> colorRefs;
   for (uint32_t i = 0; i < kGbufferFormats.size(); ++i) {
-    attachments.emplace_back(vk::AttachmentDescriptionFlags{}, kGbufferFormats[i], vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eClear,
-                             vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare,
-                             vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral);  // the lighting pass loads them as storage images
+    attachments.emplace_back(vk::AttachmentDescriptionFlags{}, kGbufferFormats[i], vk::SampleCountFlagBits::e1,
+                             vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare,
+                             vk::AttachmentStoreOp::eDontCare, vk::ImageLayout::eUndefined,
+                             vk::ImageLayout::eGeneral);  // the lighting pass loads them as storage images
     colorRefs.emplace_back(i, vk::ImageLayout::eColorAttachmentOptimal);
   }
   attachments.emplace_back(vk::AttachmentDescriptionFlags{}, kDepthFormat, vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eClear,
@@ -216,11 +219,10 @@ void Renderer::Impl::createGbufferPass() {
                            vk::ImageLayout::eUndefined, vk::ImageLayout::eShaderReadOnlyOptimal);
   vk::AttachmentReference depthRef(static_cast<uint32_t>(kGbufferFormats.size()), vk::ImageLayout::eDepthStencilAttachmentOptimal);
   vk::SubpassDescription subpass({}, vk::PipelineBindPoint::eGraphics, {}, colorRefs, {}, &depthRef);
-  vk::SubpassDependency toLighting(0, VK_SUBPASS_EXTERNAL,
-                                   vk::PipelineStageFlagBits::eColorAttachmentOutput | vk::PipelineStageFlagBits::eLateFragmentTests,
-                                   vk::PipelineStageFlagBits::eComputeShader,
-                                   vk::AccessFlagBits::eColorAttachmentWrite | vk::AccessFlagBits::eDepthStencilAttachmentWrite,
-                                   vk::AccessFlagBits::eShaderRead);
+  vk::SubpassDependency toLighting(
+      0, VK_SUBPASS_EXTERNAL, vk::PipelineStageFlagBits::eColorAttachmentOutput | vk::PipelineStageFlagBits::eLateFragmentTests,
+      vk::PipelineStageFlagBits::eComputeShader,
+      vk::AccessFlagBits::eColorAttachmentWrite | vk::AccessFlagBits::eDepthStencilAttachmentWrite, vk::AccessFlagBits::eShaderRead);
   renderPass = vk::raii::RenderPass(device, vk::RenderPassCreateInfo({}, attachments, subpass, toLighting));
   gbufferVertShader = shaderModule(device, gbuffer_vert, sizeof(gbuffer_vert));
   gbufferFragShader = shaderModule(device, gbuffer_frag, sizeof(gbuffer_frag));
@@ -235,14 +237,13 @@ const vk::raii::Pipeline& Renderer::Impl::gbufferPipeline(const GbufferKey& key)
   std::array stages = {vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *gbufferVertShader, "main"),
                        vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *gbufferFragShader, "main", &spec)};
   vk::VertexInputBindingDescription vertexBinding(0, sizeof(Vertex), vk::VertexInputRate::eVertex);
-  std::array attributes = {
-      vk::VertexInputAttributeDescription(0, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, position)),
-      vk::VertexInputAttributeDescription(1, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, normal)),
-      vk::VertexInputAttributeDescription(2, 0, vk::Format::eR32G32B32A32Sfloat, offsetof(Vertex, tangent)),
-      vk::VertexInputAttributeDescription(3, 0, vk::Format::eR32G32Sfloat, offsetof(Vertex, uv0)),
-      vk::VertexInputAttributeDescription(4, 0, vk::Format::eR32G32Sfloat, offsetof(Vertex, uv1)),
-      vk::VertexInputAttributeDescription(5, 0, vk::Format::eR32G32B32A32Sfloat, offsetof(Vertex, color)),
-      vk::VertexInputAttributeDescription(6, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, thickness))};
+  std::array attributes = {vk::VertexInputAttributeDescription(0, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, position)),
+                           vk::VertexInputAttributeDescription(1, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, normal)),
+                           vk::VertexInputAttributeDescription(2, 0, vk::Format::eR32G32B32A32Sfloat, offsetof(Vertex, tangent)),
+                           vk::VertexInputAttributeDescription(3, 0, vk::Format::eR32G32Sfloat, offsetof(Vertex, uv0)),
+                           vk::VertexInputAttributeDescription(4, 0, vk::Format::eR32G32Sfloat, offsetof(Vertex, uv1)),
+                           vk::VertexInputAttributeDescription(5, 0, vk::Format::eR32G32B32A32Sfloat, offsetof(Vertex, color)),
+                           vk::VertexInputAttributeDescription(6, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, thickness))};
   vk::PipelineVertexInputStateCreateInfo vertexInput({}, vertexBinding, attributes);
   vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
   vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
@@ -252,7 +253,9 @@ const vk::raii::Pipeline& Renderer::Impl::gbufferPipeline(const GbufferKey& key)
   // Reversed Z: nearer is greater.
   vk::PipelineDepthStencilStateCreateInfo depth({}, true, true, vk::CompareOp::eGreater);
   std::vector<vk::PipelineColorBlendAttachmentState> blends(kGbufferFormats.size());
-  for (auto& b : blends) b.colorWriteMask = vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG | vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA;
+  for (auto& b : blends)
+    b.colorWriteMask =
+        vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG | vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA;
   vk::PipelineColorBlendStateCreateInfo blend({}, false, vk::LogicOp::eCopy, blends);
   std::array dynamic = {vk::DynamicState::eViewport, vk::DynamicState::eScissor, vk::DynamicState::eCullMode};
   vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
@@ -263,12 +266,16 @@ const vk::raii::Pipeline& Renderer::Impl::gbufferPipeline(const GbufferKey& key)
 
 const vk::raii::Pipeline& Renderer::Impl::lightingPipeline(const LightingKey& key) {
   if (auto it = lightingPipelines.find(key); it != lightingPipelines.end()) return it->second;
-  struct { int32_t lights; VkBool32 translucency, aovs; int32_t tonemap, output; } data{key.lights, key.translucency, key.aovs, key.tonemap, key.output};
+  struct {
+    int32_t lights;
+    VkBool32 translucency, aovs;
+    int32_t tonemap, output;
+  } data{key.lights, key.translucency, key.aovs, key.tonemap, key.output};
   std::array<vk::SpecializationMapEntry, 5> entries;
   for (uint32_t i = 0; i < entries.size(); ++i) entries[i] = vk::SpecializationMapEntry(i, i * 4, 4);
   vk::SpecializationInfo spec(entries, vk::ArrayProxyNoTemporaries<const decltype(data)>(data));
-  vk::ComputePipelineCreateInfo info({}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *lightingShader, "main", &spec),
-                                     *lightingLayout);
+  vk::ComputePipelineCreateInfo info(
+      {}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *lightingShader, "main", &spec), *lightingLayout);
   return lightingPipelines.emplace(key, vk::raii::Pipeline(vulkan.device(), nullptr, info)).first->second;
 }
 
@@ -286,9 +293,9 @@ const vk::raii::Pipeline& Renderer::Impl::postPipeline(const PostKey& key) {
 const vk::raii::Sampler& Renderer::Impl::sampler(const SamplerState& s) {
   if (auto it = samplers.find({s}); it != samplers.end()) return it->second;
   const bool mips = mipmapped(s.minFilter);
-  vk::SamplerCreateInfo info({}, filterOf(s.magFilter, vk::Filter::eLinear), filterOf(s.minFilter, vk::Filter::eLinear), mipmapOf(s.minFilter),
-                             wrapOf(s.wrapS), wrapOf(s.wrapT), vk::SamplerAddressMode::eRepeat, 0.0f, false, 1.0f, false,
-                             vk::CompareOp::eNever, 0.0f, mips ? VK_LOD_CLAMP_NONE : 0.25f);
+  vk::SamplerCreateInfo info({}, filterOf(s.magFilter, vk::Filter::eLinear), filterOf(s.minFilter, vk::Filter::eLinear),
+                             mipmapOf(s.minFilter), wrapOf(s.wrapS), wrapOf(s.wrapT), vk::SamplerAddressMode::eRepeat, 0.0f, false, 1.0f,
+                             false, vk::CompareOp::eNever, 0.0f, mips ? VK_LOD_CLAMP_NONE : 0.25f);
   return samplers.emplace(SamplerKey{s}, vk::raii::Sampler(vulkan.device(), info)).first->second;
 }
 
@@ -323,11 +330,13 @@ FrameTargets& Renderer::Impl::targets(vk::Extent2D internal, vk::Extent2D output
   if (fxaa) t->resolved = vulkan.createImage(output, kHdrFormat, U::eStorage | U::eSampled);
   t->final = vulkan.createImage(output, kHdrFormat, U::eStorage | U::eTransferSrc);
   const vk::Extent2D aovExtent = aovs ? internal : vk::Extent2D(1, 1);
-  for (int i = 0; i < (aovs ? kAovCount : 1); ++i) t->aovImages.push_back(vulkan.createImage(aovExtent, kHdrFormat, U::eStorage | U::eTransferSrc));
+  for (int i = 0; i < (aovs ? kAovCount : 1); ++i)
+    t->aovImages.push_back(vulkan.createImage(aovExtent, kHdrFormat, U::eStorage | U::eTransferSrc));
   std::vector<vk::ImageView> views;
   for (const Image& g : t->gbuffer) views.push_back(*g.view);
   views.push_back(*t->depth.view);
-  t->framebuffer = vk::raii::Framebuffer(vulkan.device(), vk::FramebufferCreateInfo({}, *renderPass, views, internal.width, internal.height, 1));
+  t->framebuffer =
+      vk::raii::Framebuffer(vulkan.device(), vk::FramebufferCreateInfo({}, *renderPass, views, internal.width, internal.height, 1));
   t->finalReadback = vulkan.createBuffer(size_t(output.width) * output.height * 16, vk::BufferUsageFlagBits::eTransferDst);
   if (aovs)
     for (int i = 0; i < kAovCount; ++i)
@@ -347,9 +356,10 @@ gpu::TextureSlot Renderer::Impl::textureSlot(GpuScene& gpu, const TextureRef& re
   const ModelTexture& tex = model.textures[ref.texture];
   const ModelImage& image = model.images[tex.image];
   const std::string key = "gltf:" + std::to_string(tex.image) + (srgb ? ":srgb" : ":linear");
-  slot.indexTexCoord = {gpu.texture(key, srgb, tex.sampler, [&]() -> const std::vector<uint8_t>& { return image.encoded; },
-                                    image.name, options.textureLimits),
-                        ref.texCoord, 0, 0};
+  slot.indexTexCoord = {
+      gpu.texture(
+          key, srgb, tex.sampler, [&]() -> const std::vector<uint8_t>& { return image.encoded; }, image.name, options.textureLimits),
+      ref.texCoord, 0, 0};
   slot.uvRow0 = row(ref.uvTransform, 0);
   slot.uvRow1 = row(ref.uvTransform, 1);
   return slot;
@@ -394,16 +404,18 @@ std::vector<gpu::MaterialData> Renderer::Impl::materialTable(GpuScene& gpu, cons
           d.slots[gpu::kSlotThickness] = textureSlot(gpu, t->texture, false);
         } else {
           std::vector<uint8_t> bytes;
-          const int index = gpu.texture("scene:" + t->sceneTextureUri, false, SamplerState{},
-                                        [&]() -> const std::vector<uint8_t>& { return bytes = files.read(t->sceneTextureUri); },
-                                        t->sceneTextureUri, options.textureLimits);
+          const int index = gpu.texture(
+              "scene:" + t->sceneTextureUri, false, SamplerState{},
+              [&]() -> const std::vector<uint8_t>& { return bytes = files.read(t->sceneTextureUri); }, t->sceneTextureUri,
+              options.textureLimits);
           d.slots[gpu::kSlotThickness].indexTexCoord = {index, t->sceneTexCoord, 0, 0};
         }
         break;
       case ThicknessKind::Bake:
         throw InputError(t->pointer.empty() ? "/materials" : t->pointer,
-                         "material '" + m.name + "' needs a baked thickness, and this build of lucent cannot bake yet; "
-                         "give the translucency a thickness {\"value\": ...} or {\"texture\": ...}",
+                         "material '" + m.name +
+                             "' needs a baked thickness, and this build of lucent cannot bake yet; "
+                             "give the translucency a thickness {\"value\": ...} or {\"texture\": ...}",
                          InputErrorKind::Unrenderable);
     }
   }
@@ -444,7 +456,8 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   camera.width = internal.width;
   camera.height = internal.height;
   const glm::dmat4 viewProjection = camera.viewProjection();
-  gpu::FrameData frame{glm::mat4(viewProjection), glm::mat4(glm::inverse(viewProjection)),
+  gpu::FrameData frame{glm::mat4(viewProjection),
+                       glm::mat4(glm::inverse(viewProjection)),
                        glm::vec4(glm::vec3(camera.eye), camera.projection == Projection::Orthographic ? 1.0f : 0.0f),
                        glm::vec4(glm::vec3(camera.forward), 0),
                        glm::vec4(glm::vec3(scene.ambient), static_cast<float>(scene.minLightDistance * scene.minLightDistance)),
@@ -462,7 +475,8 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
                           vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 4),
                           vk::DescriptorPoolSize(vk::DescriptorType::eCombinedImageSampler, materialCount * gpu::kSlotCount + 8),
                           vk::DescriptorPoolSize(vk::DescriptorType::eStorageImage, kAovCount + 9)};
-  vk::raii::DescriptorPool pool(device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 4 + materialCount, poolSizes));
+  vk::raii::DescriptorPool pool(
+      device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 4 + materialCount, poolSizes));
   std::vector<vk::DescriptorSetLayout> setLayouts = {*gbufferSetLayout, *lightingSetLayout, *resolveSetLayout, *fxaaSetLayout};
   setLayouts.resize(4 + materialCount, *materialSetLayout);
   vk::raii::DescriptorSets sets(device, vk::DescriptorSetAllocateInfo(*pool, setLayouts));
@@ -494,14 +508,10 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   const std::array litInfos = {storage(t.gbuffer[0]), storage(t.gbuffer[1]), storage(t.gbuffer[2]), storage(t.gbuffer[3]), storage(lit)};
   using T = vk::DescriptorType;
   std::vector<vk::WriteDescriptorSet> writes = {
-      {gbufferSet, 0, 0, T::eUniformBuffer, {}, frameInfo},
-      {gbufferSet, 1, 0, T::eStorageBuffer, {}, materialInfo},
-      {lightingSet, 0, 0, T::eUniformBuffer, {}, frameInfo},
-      {lightingSet, 1, 0, T::eStorageBuffer, {}, materialInfo},
-      {lightingSet, 3, 0, T::eStorageBuffer, {}, lightInfo},
-      {lightingSet, 4, 0, T::eCombinedImageSampler, depthInfo},
-      {lightingSet, 5, 0, T::eStorageImage, litInfos},
-      {lightingSet, 10, 0, T::eStorageImage, aovStorage},
+      {gbufferSet, 0, 0, T::eUniformBuffer, {}, frameInfo},     {gbufferSet, 1, 0, T::eStorageBuffer, {}, materialInfo},
+      {lightingSet, 0, 0, T::eUniformBuffer, {}, frameInfo},    {lightingSet, 1, 0, T::eStorageBuffer, {}, materialInfo},
+      {lightingSet, 3, 0, T::eStorageBuffer, {}, lightInfo},    {lightingSet, 4, 0, T::eCombinedImageSampler, depthInfo},
+      {lightingSet, 5, 0, T::eStorageImage, litInfos},          {lightingSet, 10, 0, T::eStorageImage, aovStorage},
       {lightingSet, 11, 0, T::eStorageBuffer, {}, counterInfo},
   };
   for (uint32_t m = 0; m < materialCount; ++m)
@@ -536,8 +546,9 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
     // Storage images start each frame in GENERAL; their old contents are not needed.
     std::vector<vk::ImageMemoryBarrier> toGeneral;
     auto general = [&](const Image& img) {
-      toGeneral.emplace_back(vk::AccessFlags{}, A::eShaderWrite, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, VK_QUEUE_FAMILY_IGNORED,
-                             VK_QUEUE_FAMILY_IGNORED, *img.image, vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1));
+      toGeneral.emplace_back(vk::AccessFlags{}, A::eShaderWrite, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral,
+                             VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED, *img.image,
+                             vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1));
     };
     if (ssaa) general(t.radiance);
     if (fxaa) general(t.resolved);
@@ -549,7 +560,8 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
     std::array<vk::ClearValue, 5> clears;
     for (int i = 0; i < 4; ++i) clears[i].color = vk::ClearColorValue(std::array<float, 4>{0, 0, 0, 0});
     clears[4].depthStencil = vk::ClearDepthStencilValue(0.0f, 0);  // reversed Z: 0 is infinitely far
-    cmd.beginRenderPass(vk::RenderPassBeginInfo(*renderPass, *t.framebuffer, vk::Rect2D({0, 0}, internal), clears), vk::SubpassContents::eInline);
+    cmd.beginRenderPass(vk::RenderPassBeginInfo(*renderPass, *t.framebuffer, vk::Rect2D({0, 0}, internal), clears),
+                        vk::SubpassContents::eInline);
     // Negative height: y up in NDC, as in glTF and the projection matrices.
     cmd.setViewport(0, vk::Viewport(0, float(internal.height), float(internal.width), -float(internal.height), 0, 1));
     cmd.setScissor(0, vk::Rect2D({0, 0}, internal));
@@ -609,8 +621,9 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
       for (const Image& a : t.aovImages) transferSource(a);
     cmd.pipelineBarrier(S::eComputeShader, S::eTransfer, {}, {}, {}, toCopy);
     auto copy = [&](const Image& img, const Buffer& buffer) {
-      cmd.copyImageToBuffer(*img.image, vk::ImageLayout::eTransferSrcOptimal, *buffer.buffer,
-                            vk::BufferImageCopy(0, 0, 0, {vk::ImageAspectFlagBits::eColor, 0, 0, 1}, {0, 0, 0}, vk::Extent3D(img.extent, 1)));
+      cmd.copyImageToBuffer(
+          *img.image, vk::ImageLayout::eTransferSrcOptimal, *buffer.buffer,
+          vk::BufferImageCopy(0, 0, 0, {vk::ImageAspectFlagBits::eColor, 0, 0, 1}, {0, 0, 0}, vk::Extent3D(img.extent, 1)));
     };
     copy(t.final, t.finalReadback);
     if (aovs)
@@ -662,7 +675,8 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
         for (size_t p = 0; p < layer.size(); p += 4) {
           glm::vec3 n(layer[p], layer[p + 1], layer[p + 2]);
           const float len = glm::length(n);
-          if (len > 0) for (int c = 0; c < 3; ++c) layer[p + c] /= len;
+          if (len > 0)
+            for (int c = 0; c < 3; ++c) layer[p + c] /= len;
         }
     }
     out.aovs.emplace_back(o.aovs[i], std::move(layer));

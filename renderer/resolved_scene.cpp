@@ -30,8 +30,8 @@ Camera framingCamera(const FramingCamera& f, const Model& model, int width, int 
   const double az = f.azimuth * kDegrees, el = f.elevation * kDegrees;
   const glm::dvec3 toEye(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el));
   c.forward = -toEye;
-  c.up = std::abs(f.elevation) > 89.999 ? glm::dvec3(-std::sin(az), 0, -std::cos(az)) * (f.elevation > 0 ? 1.0 : -1.0)
-                                         : glm::dvec3(0, 1, 0);
+  c.up =
+      std::abs(f.elevation) > 89.999 ? glm::dvec3(-std::sin(az), 0, -std::cos(az)) * (f.elevation > 0 ? 1.0 : -1.0) : glm::dvec3(0, 1, 0);
   const double aspect = double(width) / height;
   const double fill = 1.0 - 2.0 * f.padding;  // the sphere spans this fraction of the narrower side
   c.yfov = f.yfov * kDegrees;
@@ -99,7 +99,7 @@ Light fromDescription(const LightDescription& d) {
 Light fromPunctual(const PunctualLight& p) {
   Light l;
   l.type = p.type == PunctualLight::Type::Directional ? LightType::Directional
-         : p.type == PunctualLight::Type::Spot       ? LightType::Spot
+           : p.type == PunctualLight::Type::Spot      ? LightType::Spot
                                                       : LightType::Point;
   l.position = p.position;
   l.direction = safeNormalize(p.direction, {0, 0, -1});
@@ -217,8 +217,10 @@ ResolvedScene resolveScene(const SceneDescription& scene, const Model& model) {
   std::visit(
       [&](const auto& cam) {
         using T = std::decay_t<decltype(cam)>;
-        if constexpr (std::is_same_v<T, FramingCamera>) r.camera = framingCamera(cam, model, w, h);
-        else if constexpr (std::is_same_v<T, ExplicitCamera>) r.camera = explicitCamera(cam, model, w, h);
+        if constexpr (std::is_same_v<T, FramingCamera>)
+          r.camera = framingCamera(cam, model, w, h);
+        else if constexpr (std::is_same_v<T, ExplicitCamera>)
+          r.camera = explicitCamera(cam, model, w, h);
         else {
           if (cam.index >= static_cast<int>(model.cameras.size()))
             throw InputError("/camera/gltfCamera", "camera " + std::to_string(cam.index) + " does not exist; the model has " +
@@ -247,7 +249,8 @@ ResolvedScene resolveScene(const SceneDescription& scene, const Model& model) {
   for (size_t i = 0; i < model.materials.size(); ++i) {
     const Material& m = model.materials[i];
     ResolvedMaterial rm{m, std::nullopt};
-    if (m.translucency) rm.translucency = fromGltfTranslucency(*m.translucency, m, primitiveOf[i]);
+    if (m.translucency)
+      rm.translucency = fromGltfTranslucency(*m.translucency, m, primitiveOf[i]);
     else if (m.volume) {
       rm.translucency = ResolvedTranslucency{};
       ownThickness(*rm.translucency, m, primitiveOf[i]);
@@ -266,13 +269,15 @@ ResolvedScene resolveScene(const SceneDescription& scene, const Model& model) {
       if (o.roughnessFactor) rm.base.roughnessFactor = static_cast<float>(*o.roughnessFactor);
       if (o.emissiveFactor) rm.base.emissiveFactor = glm::vec3(*o.emissiveFactor);
       if (o.translucency) {
-        if (*o.translucency) rm.translucency = fromSceneTranslucency(**o.translucency, model.materials[i], primitiveOf[i], o.pointer);
-        else rm.translucency.reset();
+        if (*o.translucency)
+          rm.translucency = fromSceneTranslucency(**o.translucency, model.materials[i], primitiveOf[i], o.pointer);
+        else
+          rm.translucency.reset();
       }
     }
     if (!any) {
       const std::string what = o.match.kind == MaterialMatch::Kind::Name ? "no material is named '" + o.match.name + "'"
-                                                                          : "no material has index " + std::to_string(o.match.index);
+                                                                         : "no material has index " + std::to_string(o.match.index);
       problems.push_back({o.pointer + "/match", what + " (the model has " + std::to_string(model.materials.size()) + " materials)"});
     }
   }

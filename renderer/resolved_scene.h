@@ -43,11 +43,11 @@ struct ResolvedTranslucency {
   glm::dvec3 tint{1};
   ThicknessKind thickness = ThicknessKind::Constant;
   glm::dvec3 constant{1};
-  TextureRef texture;             // model texture (Texture from the glTF, Volume)
-  std::string sceneTextureUri;    // Texture named by the scene
+  TextureRef texture;           // model texture (Texture from the glTF, Volume)
+  std::string sceneTextureUri;  // Texture named by the scene
   int sceneTexCoord = 0;
   BakeSettings bake;
-  std::string pointer;            // where the thickness was chosen, for errors
+  std::string pointer;  // where the thickness was chosen, for errors
 };
 
 struct ResolvedMaterial {

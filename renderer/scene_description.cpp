@@ -21,9 +21,12 @@ using nlohmann::json;
 std::string escapePointerToken(const std::string& token) {
   std::string out;
   for (char c : token) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
   }
   return out;
 }
@@ -76,8 +79,7 @@ void schemaNodesAt(const json& node, const std::vector<std::string>& tokens, siz
     return;
   }
   const std::string& token = tokens[depth];
-  if (n.contains("properties") && n["properties"].contains(token))
-    schemaNodesAt(n["properties"][token], tokens, depth + 1, out, branches);
+  if (n.contains("properties") && n["properties"].contains(token)) schemaNodesAt(n["properties"][token], tokens, depth + 1, out, branches);
   if (n.contains("items") && !token.empty() && std::isdigit(static_cast<unsigned char>(token[0])))
     schemaNodesAt(n["items"], tokens, depth + 1, out, branches);
 }
@@ -118,8 +120,7 @@ std::optional<Problem> problemFromValidationError(const valijson::ValidationResu
     if (!context.empty()) message += " (expected " + context + ")";
   } else if (message.find("enum") != std::string::npos) {
     message = "not an allowed value; allowed: " + allowedValues(tokens);
-  } else if (message.find("'type' constraint") != std::string::npos ||
-             message.find("Object should have") != std::string::npos) {
+  } else if (message.find("'type' constraint") != std::string::npos || message.find("Object should have") != std::string::npos) {
     std::string expected = describedAs(tokens);
     if (!expected.empty()) message += " Expected " + expected + ".";
   }
@@ -149,8 +150,8 @@ void collectOversizedArrays(const json& value, std::vector<std::string>& tokens,
     schemaNodesAt(sceneSchema(), tokens, 0, nodes, SchemaBranches::Unconditional);
     for (const json* n : nodes)
       if (n->contains("maxItems") && value.size() > (*n)["maxItems"].get<size_t>()) {
-        problems.push_back({pointerFromTokens(tokens), "has " + std::to_string(value.size()) + " items; at most " + (*n)["maxItems"].dump() +
-                                                           " are allowed"});
+        problems.push_back({pointerFromTokens(tokens),
+                            "has " + std::to_string(value.size()) + " items; at most " + (*n)["maxItems"].dump() + " are allowed"});
         return;
       }
   }
@@ -196,9 +197,7 @@ std::vector<Problem> validateAgainstSchema(const json& scene) {
 // ---- reading the validated JSON into SceneDescription ----
 
 glm::dvec3 vec3(const json& v) { return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}; }
-glm::dvec4 vec4(const json& v) {
-  return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>(), v[3].get<double>()};
-}
+glm::dvec4 vec4(const json& v) { return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>(), v[3].get<double>()}; }
 
 template <typename T>
 void read(const json& object, const char* key, T& into) {
@@ -289,8 +288,10 @@ MaterialOverride readMaterialOverride(const json& m, size_t index) {
   MaterialOverride o;
   o.pointer = "/materials/" + std::to_string(index);
   const json& match = m["match"];
-  if (match.is_object() && match.contains("name")) o.match = {MaterialMatch::Kind::Name, match["name"], 0};
-  else if (match.is_object()) o.match = {MaterialMatch::Kind::Index, {}, match["index"].get<int>()};
+  if (match.is_object() && match.contains("name"))
+    o.match = {MaterialMatch::Kind::Name, match["name"], 0};
+  else if (match.is_object())
+    o.match = {MaterialMatch::Kind::Index, {}, match["index"].get<int>()};
   if (m.contains("baseColorFactor")) o.baseColorFactor = vec4(m["baseColorFactor"]);
   if (m.contains("metallicFactor")) o.metallicFactor = m["metallicFactor"].get<double>();
   if (m.contains("roughnessFactor")) o.roughnessFactor = m["roughnessFactor"].get<double>();
@@ -360,8 +361,7 @@ std::vector<Problem> semanticProblems(const SceneDescription& scene) {
       problems.push_back({"/camera/target", "camera position equals its target: the view direction is undefined"});
     else if (glm::length(glm::cross(view / len, e->up)) <= 1e-9 * glm::length(e->up))
       problems.push_back({"/camera/up", "up is parallel to the view direction (or zero): the camera roll is undefined"});
-    if (e->near && e->far && *e->near >= *e->far)
-      problems.push_back({"/camera/far", "far must be greater than near"});
+    if (e->near && e->far && *e->near >= *e->far) problems.push_back({"/camera/far", "far must be greater than near"});
   }
   if (scene.lights)
     for (size_t i = 0; i < scene.lights->size(); ++i) {
@@ -378,8 +378,8 @@ std::vector<Problem> semanticProblems(const SceneDescription& scene) {
 }  // namespace
 
 const char* aovName(Aov aov) {
-  static const char* names[kAovCount] = {"albedo", "normal", "position", "depth", "thickness",
-                                         "translucency", "direct", "ambient", "emission"};
+  static const char* names[kAovCount] = {"albedo",       "normal", "position", "depth",   "thickness",
+                                         "translucency", "direct", "ambient",  "emission"};
   return names[static_cast<int>(aov)];
 }
 
@@ -417,8 +417,9 @@ static std::vector<Problem> outputProblems(const OutputDescription& o) {
   if (!o.format) return problems;
   const ImageFormat f = o.resolvedFormat();
   const int depth = o.resolvedBitDepth();
-  const bool depthOk = f == ImageFormat::Exr ? (depth == 16 || depth == 32)
-                     : f == ImageFormat::Png ? (depth == 8 || depth == 16) : depth == 8;
+  const bool depthOk = f == ImageFormat::Exr   ? (depth == 16 || depth == 32)
+                       : f == ImageFormat::Png ? (depth == 8 || depth == 16)
+                                               : depth == 8;
   if (!depthOk)
     problems.push_back({"/output/bitDepth", "bitDepth " + std::to_string(depth) + " is not available for " + formatName(f) +
                                                 " (png: 8 or 16; exr: 16 or 32; jpeg, webp: 8)"});
@@ -426,7 +427,6 @@ static std::vector<Problem> outputProblems(const OutputDescription& o) {
     problems.push_back({"/output/aovs", std::string("AOVs need the exr format; the output is ") + formatName(f)});
   return problems;
 }
-
 
 void checkOutput(const OutputDescription& o) {
   const std::vector<Problem> problems = outputProblems(o);

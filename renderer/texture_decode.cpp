@@ -27,31 +27,34 @@ std::pair<int, int> imageDimensions(const std::vector<uint8_t>& encoded, const s
   if (encoded.empty() || encoded.size() > static_cast<size_t>(INT32_MAX) ||
       !stbi_info_from_memory(encoded.data(), static_cast<int>(encoded.size()), &w, &h, &comp)) {
     if (const auto size = pngHeaderSize(encoded); size && size->first > 0 && size->second > 0)
-      throw InputError(name, "texture header claims " + std::to_string(size->first) + "x" + std::to_string(size->second) +
-                                 " pixels, more than can be decoded",
-                       InputErrorKind::TooLarge);
+      throw InputError(
+          name,
+          "texture header claims " + std::to_string(size->first) + "x" + std::to_string(size->second) + " pixels, more than can be decoded",
+          InputErrorKind::TooLarge);
     throw InputError(name, "texture is not a PNG or JPEG image that can be decoded");
   }
   return {w, h};
 }
 
-DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits,
-                         uint64_t& budget) {
+DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t& budget) {
   const auto [w, h] = imageDimensions(encoded, name);
   if (w <= 0 || h <= 0 || w > limits.maxDimension || h > limits.maxDimension)
-    throw InputError(name, "texture is " + std::to_string(w) + "x" + std::to_string(h) + "; at most " +
-                               std::to_string(limits.maxDimension) + " pixels a side are allowed",
+    throw InputError(name,
+                     "texture is " + std::to_string(w) + "x" + std::to_string(h) + "; at most " + std::to_string(limits.maxDimension) +
+                         " pixels a side are allowed",
                      InputErrorKind::TooLarge);
   const uint64_t bytes = uint64_t(w) * uint64_t(h) * 4;
   if (bytes > budget)
-    throw InputError(name, "decoding this " + std::to_string(w) + "x" + std::to_string(h) +
-                               " texture would exceed the decoded texture limit of " + std::to_string(limits.maxDecodedBytes) + " bytes",
+    throw InputError(name,
+                     "decoding this " + std::to_string(w) + "x" + std::to_string(h) +
+                         " texture would exceed the decoded texture limit of " + std::to_string(limits.maxDecodedBytes) + " bytes",
                      InputErrorKind::TooLarge);
   int dw = 0, dh = 0, comp = 0;
   std::unique_ptr<stbi_uc, decltype(&stbi_image_free)> pixels(
       stbi_load_from_memory(encoded.data(), static_cast<int>(encoded.size()), &dw, &dh, &comp, 4), &stbi_image_free);
   if (!pixels || dw != w || dh != h)
-    throw InputError(name, std::string("texture could not be decoded: ") + (stbi_failure_reason() ? stbi_failure_reason() : "corrupt data"));
+    throw InputError(name,
+                     std::string("texture could not be decoded: ") + (stbi_failure_reason() ? stbi_failure_reason() : "corrupt data"));
   budget -= bytes;
   DecodedImage image{w, h, {}};
   image.rgba.assign(pixels.get(), pixels.get() + bytes);

@@ -8,8 +8,8 @@
 namespace lucent {
 
 struct TextureLimits {
-  int maxDimension = 16384;                  // per side
-  uint64_t maxDecodedBytes = 1ull << 30;     // all textures of one render, RGBA8
+  int maxDimension = 16384;               // per side
+  uint64_t maxDecodedBytes = 1ull << 30;  // all textures of one render, RGBA8
 };
 
 struct DecodedImage {
@@ -21,7 +21,6 @@ struct DecodedImage {
 std::pair<int, int> imageDimensions(const std::vector<uint8_t>& encoded, const std::string& name);
 
 // Decodes to RGBA8. `budget` is the decoded bytes still allowed; it is reduced by this image.
-DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits,
-                         uint64_t& budget);
+DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t& budget);
 
 }  // namespace lucent

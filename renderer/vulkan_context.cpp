@@ -29,8 +29,7 @@ void requireDeviceAbilities(const vk::raii::PhysicalDevice& device) {
 
 }  // namespace
 
-VKAPI_ATTR VkBool32 VKAPI_CALL VulkanContext::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
-                                                        VkDebugUtilsMessageTypeFlagsEXT,
+VKAPI_ATTR VkBool32 VKAPI_CALL VulkanContext::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
                                                         const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
   auto* self = static_cast<VulkanContext*>(user);
   if (severity < VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) return VK_FALSE;
@@ -45,8 +44,7 @@ std::vector<std::string> VulkanContext::validationMessages() const {
   return messages_;
 }
 
-VulkanContext::VulkanContext(const VulkanOptions& options)
-    : validation_(options.validation) {
+VulkanContext::VulkanContext(const VulkanOptions& options) : validation_(options.validation) {
   if (validation_ && !layerAvailable(context_, kValidationLayer))
     throw std::runtime_error("the Vulkan validation layer was asked for but is not installed (Debian: vulkan-validationlayers)");
 
@@ -57,8 +55,7 @@ VulkanContext::VulkanContext(const VulkanOptions& options)
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
   vk::DebugUtilsMessengerCreateInfoEXT messengerInfo(
-      {},
-      vk::DebugUtilsMessageSeverityFlagBitsEXT::eWarning | vk::DebugUtilsMessageSeverityFlagBitsEXT::eError,
+      {}, vk::DebugUtilsMessageSeverityFlagBitsEXT::eWarning | vk::DebugUtilsMessageSeverityFlagBitsEXT::eError,
       vk::DebugUtilsMessageTypeFlagBitsEXT::eGeneral | vk::DebugUtilsMessageTypeFlagBitsEXT::eValidation |
           vk::DebugUtilsMessageTypeFlagBitsEXT::ePerformance,
       &VulkanContext::onMessage, this);
@@ -77,8 +74,7 @@ VulkanContext::VulkanContext(const VulkanOptions& options)
       break;
     }
   }
-  if (!*physicalDevice_)
-    throw std::runtime_error("no Vulkan 1.3 CPU device found: install Mesa's lavapipe (Debian: mesa-vulkan-drivers)");
+  if (!*physicalDevice_) throw std::runtime_error("no Vulkan 1.3 CPU device found: install Mesa's lavapipe (Debian: mesa-vulkan-drivers)");
 
   requireDeviceAbilities(physicalDevice_);
 
@@ -113,7 +109,7 @@ Buffer VulkanContext::createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usa
   const auto req = b.buffer.getMemoryRequirements();
   b.memory = vk::raii::DeviceMemory(
       device_, vk::MemoryAllocateInfo(req.size, memoryType(req.memoryTypeBits, vk::MemoryPropertyFlagBits::eHostVisible |
-                                                                                  vk::MemoryPropertyFlagBits::eHostCoherent)));
+                                                                                   vk::MemoryPropertyFlagBits::eHostCoherent)));
   b.buffer.bindMemory(*b.memory, 0);
   b.mapped = b.memory.mapMemory(0, VK_WHOLE_SIZE);
   return b;
@@ -146,8 +142,7 @@ void VulkanContext::submitAndWait(const std::function<void(const vk::raii::Comma
   device_.resetFences(*fence_);
   vk::CommandBuffer raw = *cmd;
   queue_.submit(vk::SubmitInfo({}, {}, raw), *fence_);
-  if (device_.waitForFences(*fence_, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
-    throw std::runtime_error("Vulkan queue wait failed");
+  if (device_.waitForFences(*fence_, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess) throw std::runtime_error("Vulkan queue wait failed");
 }
 
 }  // namespace lucent

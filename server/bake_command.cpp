@@ -46,8 +46,10 @@ BakeArgs parseBakeArgs(const std::vector<std::string>& args) {
   BakeSettings& s = r.settings;
   for (ArgumentCursor c(args); c.next();) {
     const std::string& a = c.argument();
-    if (a == "-o" || a == "--output") r.output = c.value();
-    else if (a == "--material") r.materials.push_back(c.value());
+    if (a == "-o" || a == "--output")
+      r.output = c.value();
+    else if (a == "--material")
+      r.materials.push_back(c.value());
     else if (a == "--samples" || a == "--resolution" || a == "--max-distance" || a == "--seed" || a == "--dilate" || a == "--mode" ||
              a == "--falloff")
       setBakeOption(s, a.substr(2), c.value(), a);
@@ -55,11 +57,16 @@ BakeArgs parseBakeArgs(const std::vector<std::string>& args) {
       const std::string& v = c.value();
       if (v != "8" && v != "16") throw InputError(a, "expects 8 or 16, got '" + v + "'");
       r.bitDepth = std::stoi(v);
-    } else if (a == "--cache-dir") r.cacheDir = c.value();
-    else if (a == "-h" || a == "--help") r.help = true;
-    else if (!a.empty() && a[0] == '-') throw InputError(a, "unknown option");
-    else if (r.input.empty()) r.input = a;
-    else throw InputError(a, "unexpected argument (one model is allowed)");
+    } else if (a == "--cache-dir")
+      r.cacheDir = c.value();
+    else if (a == "-h" || a == "--help")
+      r.help = true;
+    else if (!a.empty() && a[0] == '-')
+      throw InputError(a, "unknown option");
+    else if (r.input.empty())
+      r.input = a;
+    else
+      throw InputError(a, "unexpected argument (one model is allowed)");
   }
   return r;
 }
@@ -89,7 +96,8 @@ class ProgressBar {
     if (percent == shown_) return;
     shown_ = percent;
     const int width = 30, filled = percent * width / 100;
-    std::fprintf(stderr, "\rbaking %s [%.*s%*s] %3d%%", label_.c_str(), filled, "##############################", width - filled, "", percent);
+    std::fprintf(stderr, "\rbaking %s [%.*s%*s] %3d%%", label_.c_str(), filled, "##############################", width - filled, "",
+                 percent);
     std::fflush(stderr);
   }
 
@@ -158,8 +166,8 @@ int bakeCommand(const std::vector<std::string>& argv) {
   } else {
     for (const MaterialBake& b : results) {
       if (b.result.mode != bake::Mode::Texture)
-        throw InputError(args.input, "material '" + b.name + "' was baked per vertex (" + b.result.reason +
-                                         "): write a .glb to keep its values");
+        throw InputError(args.input,
+                         "material '" + b.name + "' was baked per vertex (" + b.result.reason + "): write a .glb to keep its values");
     }
     for (const MaterialBake& b : results) {
       const std::string path = mapPath(args.output, b.name, b.material, results.size() > 1);
@@ -173,7 +181,8 @@ int bakeCommand(const std::vector<std::string>& argv) {
   std::string modes;
   for (const MaterialBake& b : results) {
     modes += (modes.empty() ? "" : "; ") + ("'" + b.name + "' " + bake::modeName(b.result.mode));
-    if (b.result.mode == bake::Mode::Texture) modes += " " + std::to_string(b.result.resolution) + "x" + std::to_string(b.result.resolution);
+    if (b.result.mode == bake::Mode::Texture)
+      modes += " " + std::to_string(b.result.resolution) + "x" + std::to_string(b.result.resolution);
     if (!b.result.reason.empty()) modes += " (" + b.result.reason + ")";
     if (b.cacheHit) modes += " [cached]";
   }

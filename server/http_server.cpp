@@ -50,8 +50,10 @@ nlohmann::json headerObject(const std::string& header, char assign) {
     const size_t at = item.find(assign);
     if (at == std::string::npos) continue;
     const std::string name = item.substr(0, at), value = item.substr(at + (assign == ';' ? 5 : 1));
-    if (assign == ';') out[name] = std::atof(value.c_str());
-    else out[name] = value;
+    if (assign == ';')
+      out[name] = std::atof(value.c_str());
+    else
+      out[name] = value;
   }
   return out;
 }
@@ -114,8 +116,8 @@ void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, 
   }
   if (done.wait_until(deadline) == std::future_status::timeout) {
     work->cancel.cancel();  // dropped if still queued; stopped at its next check if running
-    return sendProblem(res, problem(504, "the request took longer than the deadline of " +
-                                             std::to_string(options.service.limits.deadlineMs) + " ms"));
+    return sendProblem(
+        res, problem(504, "the request took longer than the deadline of " + std::to_string(options.service.limits.deadlineMs) + " ms"));
   }
   try {
     ServiceResponse r = done.get();
@@ -130,12 +132,14 @@ void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, 
 }
 
 void HttpServer::Impl::log(const httplib::Request& req, const httplib::Response& res) {
-  nlohmann::json line = {{"id", res.get_header_value("X-Request-Id")},
-                         {"method", req.method},
-                         {"route", req.path},
-                         {"status", res.status},
-                         {"bytesIn", req.has_header("Content-Length") ? std::strtoull(req.get_header_value("Content-Length").c_str(), nullptr, 10) : req.body.size()},
-                         {"bytesOut", res.body.size()}};
+  nlohmann::json line = {
+      {"id", res.get_header_value("X-Request-Id")},
+      {"method", req.method},
+      {"route", req.path},
+      {"status", res.status},
+      {"bytesIn",
+       req.has_header("Content-Length") ? std::strtoull(req.get_header_value("Content-Length").c_str(), nullptr, 10) : req.body.size()},
+      {"bytesOut", res.body.size()}};
   if (res.has_header("Server-Timing")) line["ms"] = headerObject(res.get_header_value("Server-Timing"), ';');
   if (res.has_header("X-Lucent-Cache")) line["cache"] = headerObject(res.get_header_value("X-Lucent-Cache"), '=');
   std::fprintf(stderr, "%s\n", line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
@@ -167,21 +171,20 @@ void HttpServer::Impl::routes() {
   });
   // Counted before the response is written (the logger runs after): a client that has its
   // answer finds it in /metrics.
-  http.set_post_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    service.metrics().countRequest(req.path, res.status);
-  });
+  http.set_post_routing_handler(
+      [this](const httplib::Request& req, httplib::Response& res) { service.metrics().countRequest(req.path, res.status); });
   http.set_logger([this](const httplib::Request& req, const httplib::Response& res) { log(req, res); });
 
   http.Post("/v1/render", [this](const httplib::Request& req, httplib::Response& res) { job(req, res, false); });
   http.Post("/v1/bake", [this](const httplib::Request& req, httplib::Response& res) { job(req, res, true); });
-  http.Get("/v1/schema", [](const httplib::Request&, httplib::Response& res) {
-    res.set_content(sceneSchemaText(), "application/schema+json");
-  });
+  http.Get("/v1/schema",
+           [](const httplib::Request&, httplib::Response& res) { res.set_content(sceneSchemaText(), "application/schema+json"); });
   http.Get("/healthz", [](const httplib::Request&, httplib::Response& res) { res.set_content("{\"status\":\"ok\"}", "application/json"); });
   http.Get("/readyz", [this](const httplib::Request&, httplib::Response& res) {
     const bool stuck = pool.allStuck(stuckAfter(options));
     if (stuck || pool.full()) {
-      HttpProblem p = problem(503, stuck ? "every render worker has been on one job for longer than the deadline" : "the render queue is full");
+      HttpProblem p =
+          problem(503, stuck ? "every render worker has been on one job for longer than the deadline" : "the render queue is full");
       p.headers["Retry-After"] = "1";
       return sendProblem(res, p);
     }
@@ -197,7 +200,8 @@ HttpServer::~HttpServer() = default;
 
 int HttpServer::bind() {
   Impl& i = *impl_;
-  const int port = i.options.port == 0 ? i.http.bind_to_any_port(i.options.bind) : (i.http.bind_to_port(i.options.bind, i.options.port) ? i.options.port : -1);
+  const int port = i.options.port == 0 ? i.http.bind_to_any_port(i.options.bind)
+                                       : (i.http.bind_to_port(i.options.bind, i.options.port) ? i.options.port : -1);
   if (port < 0) throw std::runtime_error("cannot listen on " + i.options.bind + ":" + std::to_string(i.options.port));
   return port;
 }

@@ -25,14 +25,16 @@ struct ServerOptions {
 
 // How long a worker may stay on one job before it counts as stuck (/readyz) and before SIGTERM
 // stops waiting for it: the request deadline and a grace of 2 s.
-inline std::chrono::milliseconds stuckAfter(const ServerOptions& o) { return std::chrono::milliseconds(o.service.limits.deadlineMs) + std::chrono::seconds(2); }
+inline std::chrono::milliseconds stuckAfter(const ServerOptions& o) {
+  return std::chrono::milliseconds(o.service.limits.deadlineMs) + std::chrono::seconds(2);
+}
 
 class HttpServer {
  public:
   explicit HttpServer(const ServerOptions& options);
   ~HttpServer();
 
-  int bind();   // the port bound; throws if it cannot
+  int bind();    // the port bound; throws if it cannot
   void serve();  // until stop()
   void stop();
 

@@ -30,7 +30,8 @@ T parseNumber(const std::string& where, const std::string& value, double lo, dou
   try {
     size_t used = 0;
     const double v = std::stod(value, &used);
-    if (!startsWithSpace(value) && used == value.size() && std::isfinite(v) && v >= lo && v <= hi && (std::is_floating_point_v<T> || v == std::floor(v)))
+    if (!startsWithSpace(value) && used == value.size() && std::isfinite(v) && v >= lo && v <= hi &&
+        (std::is_floating_point_v<T> || v == std::floor(v)))
       return static_cast<T>(v);
   } catch (...) {
   }

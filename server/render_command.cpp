@@ -31,15 +31,24 @@ RenderArgs parseRenderArgs(const std::vector<std::string>& args) {
   RenderArgs r;
   for (ArgumentCursor c(args); c.next();) {
     const std::string& a = c.argument();
-    if (a == "-o" || a == "--output") r.output = c.value();
-    else if (a == "--width") r.width = static_cast<int>(parseInteger(a, c.value(), 1, 8192));
-    else if (a == "--height") r.height = static_cast<int>(parseInteger(a, c.value(), 1, 8192));
-    else if (a == "--cache-dir") r.cacheDir = c.value();
-    else if (a == "-v" || a == "--verbose") r.verbose = true;
-    else if (a == "-h" || a == "--help") r.help = true;
-    else if (!a.empty() && a[0] == '-') throw InputError(a, "unknown option");
-    else if (r.input.empty()) r.input = a;
-    else throw InputError(a, "unexpected argument (one input file is allowed)");
+    if (a == "-o" || a == "--output")
+      r.output = c.value();
+    else if (a == "--width")
+      r.width = static_cast<int>(parseInteger(a, c.value(), 1, 8192));
+    else if (a == "--height")
+      r.height = static_cast<int>(parseInteger(a, c.value(), 1, 8192));
+    else if (a == "--cache-dir")
+      r.cacheDir = c.value();
+    else if (a == "-v" || a == "--verbose")
+      r.verbose = true;
+    else if (a == "-h" || a == "--help")
+      r.help = true;
+    else if (!a.empty() && a[0] == '-')
+      throw InputError(a, "unknown option");
+    else if (r.input.empty())
+      r.input = a;
+    else
+      throw InputError(a, "unexpected argument (one input file is allowed)");
   }
   return r;
 }
@@ -54,8 +63,8 @@ void printStats(const RenderStats& s, double loadMs, double encodeMs) {
                "lucent: debug: load %.2f ms, upload %.2f ms, gbuffer %.2f ms, lighting %.2f ms, post %.2f ms, "
                "readback %.2f ms, encode %.2f ms; lights %u, tiles shaded %u, tiles with translucency %u, "
                "light-tile pairs after culling %u, translucency path %s, gpu scene %s\n",
-               loadMs, s.uploadMs, s.gbufferMs, s.lightingMs, s.postMs, s.readbackMs, encodeMs, s.lights, s.tilesShaded,
-               s.tilesTranslucent, s.lightTilePairs, s.translucencyPath ? "on" : "off", s.gpuSceneReused ? "reused" : "uploaded");
+               loadMs, s.uploadMs, s.gbufferMs, s.lightingMs, s.postMs, s.readbackMs, encodeMs, s.lights, s.tilesShaded, s.tilesTranslucent,
+               s.lightTilePairs, s.translucencyPath ? "on" : "off", s.gpuSceneReused ? "reused" : "uploaded");
 }
 
 void printBakes(const BakedScene& b) {

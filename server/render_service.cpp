@@ -39,8 +39,9 @@ void applyQuery(SceneDescription& scene, const std::multimap<std::string, std::s
 void checkPixels(const OutputDescription& o, int64_t maxPixels) {
   const int64_t pixels = int64_t(o.width) * o.height;
   if (pixels > maxPixels)
-    throw InputError("/output", std::to_string(o.width) + "x" + std::to_string(o.height) + " is more than the " +
-                                    std::to_string(maxPixels) + " pixels this service renders",
+    throw InputError("/output",
+                     std::to_string(o.width) + "x" + std::to_string(o.height) + " is more than the " + std::to_string(maxPixels) +
+                         " pixels this service renders",
                      InputErrorKind::TooLarge);
 }
 
@@ -52,8 +53,8 @@ RenderService::RenderService(const ServiceOptions& options)
       bakes_(std::make_shared<bake::BakeCache>(options.cacheDir + "/bake", options.bakeCacheBytes), options.limits.maxBakeRays),
       models_(options.modelCacheBytes) {}
 
-std::shared_ptr<const Model> RenderService::model(const std::vector<uint8_t>& bytes, const std::string& name,
-                                                  const UploadedFiles& files, bool& hit, const Cancellation& cancel) {
+std::shared_ptr<const Model> RenderService::model(const std::vector<uint8_t>& bytes, const std::string& name, const UploadedFiles& files,
+                                                  bool& hit, const Cancellation& cancel) {
   const std::string key = sha256Hex(bytes.data(), bytes.size()) + ":" + files.contentHash(name);
   std::shared_ptr<const Model> model = models_.find(key);
   hit = model != nullptr;
@@ -136,9 +137,12 @@ ServiceResponse RenderService::bake(const ServiceRequest& request, const Cancell
   std::vector<std::string> names;
   std::string format = "png";
   for (const auto& [name, value] : request.query) {
-    if (name == "material") names.push_back(value);
-    else if (name == "format") format = value;
-    else if (name != "width" && name != "height") setBakeOption(settings, name, value, "?" + name);
+    if (name == "material")
+      names.push_back(value);
+    else if (name == "format")
+      format = value;
+    else if (name != "width" && name != "height")
+      setBakeOption(settings, name, value, "?" + name);
   }
   if (format != "png" && format != "exr" && format != "glb") throw InputError("?format", "expects png, exr or glb, got '" + format + "'");
   const std::vector<int> materials = materialsToBake(*l.model, names, l.modelName);
@@ -165,9 +169,10 @@ ServiceResponse RenderService::bake(const ServiceRequest& request, const Cancell
     out.contentType = "model/gltf-binary";
   } else {
     if (results.size() != 1)
-      throw InputError("?material", "the model has " + std::to_string(results.size()) +
-                                        " materials to bake: name one with ?material=NAME, or ask for ?format=glb",
-                       InputErrorKind::Unrenderable);
+      throw InputError(
+          "?material",
+          "the model has " + std::to_string(results.size()) + " materials to bake: name one with ?material=NAME, or ask for ?format=glb",
+          InputErrorKind::Unrenderable);
     const bake::BakeResult& r = results[0].result;
     if (r.mode != bake::Mode::Texture)
       throw InputError("?format", "material '" + results[0].name + "' was baked per vertex (" + r.reason + "): ask for ?format=glb",

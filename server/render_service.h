@@ -34,7 +34,7 @@ struct ServiceOptions {
   std::string cacheDir;                   // bake cache and Mesa's shader cache live below it
   uint64_t modelCacheBytes = 1ull << 30;  // 0 turns the model cache off
   uint64_t bakeCacheBytes = 1ull << 30;
-  bool validation = false;                // the Vulkan validation layer
+  bool validation = false;  // the Vulkan validation layer
 };
 
 struct ServiceRequest {
@@ -72,8 +72,8 @@ class RenderService {
     bool cacheHit = false;
   };
   Loaded load(const ServiceRequest& request, bool outputQuery, const Cancellation& cancel);
-  std::shared_ptr<const Model> model(const std::vector<uint8_t>& bytes, const std::string& name, const UploadedFiles& files,
-                                     bool& hit, const Cancellation& cancel);
+  std::shared_ptr<const Model> model(const std::vector<uint8_t>& bytes, const std::string& name, const UploadedFiles& files, bool& hit,
+                                     const Cancellation& cancel);
 
   ServiceOptions options_;
   Metrics metrics_;

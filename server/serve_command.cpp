@@ -52,27 +52,48 @@ ServerOptions parseServeArgs(const std::vector<std::string>& args, bool& showHel
   for (ArgumentCursor c(args); c.next();) {
     const std::string& a = c.argument();
     constexpr uint64_t kMax = 1ull << 50;
-    if (a == "--bind") o.bind = c.value();
-    else if (a == "--port") o.port = static_cast<int>(parseInteger(a, c.value(), 0, 65535));
-    else if (a == "--workers") o.workers = parseInteger(a, c.value(), 1, 256);
-    else if (a == "--queue") o.queue = parseInteger(a, c.value(), 0, 100000);
-    else if (a == "--connections") o.connections = parseInteger(a, c.value(), 1, 4096);
-    else if (a == "--header-timeout-ms") o.connection.headerTimeout = std::chrono::milliseconds(parseInteger(a, c.value(), 1, 3'600'000));
-    else if (a == "--body-timeout-ms") o.connection.bodyTimeout = std::chrono::milliseconds(parseInteger(a, c.value(), 1, 3'600'000));
-    else if (a == "--cache-dir") cacheFlag = c.value();
-    else if (a == "--max-body-bytes") l.maxBodyBytes = parseInteger(a, c.value(), 1, kMax);
-    else if (a == "--max-pixels") l.maxPixels = static_cast<int64_t>(parseInteger(a, c.value(), 1, kMax));
-    else if (a == "--max-triangles") l.maxTriangles = parseInteger(a, c.value(), 1, kMax);
-    else if (a == "--max-geometry-bytes") l.maxGeometryBytes = parseInteger(a, c.value(), 1, kMax);
-    else if (a == "--max-texture-bytes") l.maxTextureBytes = parseInteger(a, c.value(), 1, kMax);
-    else if (a == "--max-parts") l.maxParts = parseInteger(a, c.value(), 1, 1000000);
-    else if (a == "--max-json-depth") l.maxJsonDepth = static_cast<int>(parseInteger(a, c.value(), 1, 10000));
-    else if (a == "--deadline-ms") l.deadlineMs = static_cast<int>(parseInteger(a, c.value(), 1, 86'400'000));
-    else if (a == "--max-bake-rays") l.maxBakeRays = parseInteger(a, c.value(), 1, kMax);
-    else if (a == "--model-cache-bytes") o.service.modelCacheBytes = parseInteger(a, c.value(), 0, kMax);
-    else if (a == "--bake-cache-bytes") o.service.bakeCacheBytes = parseInteger(a, c.value(), 0, kMax);
-    else if (a == "-h" || a == "--help") showHelp = true;
-    else throw InputError(a, "unknown option");
+    if (a == "--bind")
+      o.bind = c.value();
+    else if (a == "--port")
+      o.port = static_cast<int>(parseInteger(a, c.value(), 0, 65535));
+    else if (a == "--workers")
+      o.workers = parseInteger(a, c.value(), 1, 256);
+    else if (a == "--queue")
+      o.queue = parseInteger(a, c.value(), 0, 100000);
+    else if (a == "--connections")
+      o.connections = parseInteger(a, c.value(), 1, 4096);
+    else if (a == "--header-timeout-ms")
+      o.connection.headerTimeout = std::chrono::milliseconds(parseInteger(a, c.value(), 1, 3'600'000));
+    else if (a == "--body-timeout-ms")
+      o.connection.bodyTimeout = std::chrono::milliseconds(parseInteger(a, c.value(), 1, 3'600'000));
+    else if (a == "--cache-dir")
+      cacheFlag = c.value();
+    else if (a == "--max-body-bytes")
+      l.maxBodyBytes = parseInteger(a, c.value(), 1, kMax);
+    else if (a == "--max-pixels")
+      l.maxPixels = static_cast<int64_t>(parseInteger(a, c.value(), 1, kMax));
+    else if (a == "--max-triangles")
+      l.maxTriangles = parseInteger(a, c.value(), 1, kMax);
+    else if (a == "--max-geometry-bytes")
+      l.maxGeometryBytes = parseInteger(a, c.value(), 1, kMax);
+    else if (a == "--max-texture-bytes")
+      l.maxTextureBytes = parseInteger(a, c.value(), 1, kMax);
+    else if (a == "--max-parts")
+      l.maxParts = parseInteger(a, c.value(), 1, 1000000);
+    else if (a == "--max-json-depth")
+      l.maxJsonDepth = static_cast<int>(parseInteger(a, c.value(), 1, 10000));
+    else if (a == "--deadline-ms")
+      l.deadlineMs = static_cast<int>(parseInteger(a, c.value(), 1, 86'400'000));
+    else if (a == "--max-bake-rays")
+      l.maxBakeRays = parseInteger(a, c.value(), 1, kMax);
+    else if (a == "--model-cache-bytes")
+      o.service.modelCacheBytes = parseInteger(a, c.value(), 0, kMax);
+    else if (a == "--bake-cache-bytes")
+      o.service.bakeCacheBytes = parseInteger(a, c.value(), 0, kMax);
+    else if (a == "-h" || a == "--help")
+      showHelp = true;
+    else
+      throw InputError(a, "unknown option");
   }
   o.service.cacheDir = cacheDirectory(cacheFlag);
   o.service.validation = validationFromEnvironment();

@@ -21,12 +21,14 @@ ServiceRequest serviceRequestFrom(const httplib::Request& req, const ServiceLimi
   const std::string type = mediaType(req);
   if (type == "multipart/form-data") {
     if (req.files.size() > limits.maxParts)
-      throw InputError("", "the request has " + std::to_string(req.files.size()) + " parts; at most " +
-                               std::to_string(limits.maxParts) + " are allowed",
-                       InputErrorKind::TooLarge);
+      throw InputError(
+          "", "the request has " + std::to_string(req.files.size()) + " parts; at most " + std::to_string(limits.maxParts) + " are allowed",
+          InputErrorKind::TooLarge);
     for (const auto& [name, part] : req.files) {
-      if (name == "scene") r.sceneJson = part.content;
-      else r.files.add(part.filename.empty() ? name : part.filename, std::vector<uint8_t>(part.content.begin(), part.content.end()));
+      if (name == "scene")
+        r.sceneJson = part.content;
+      else
+        r.files.add(part.filename.empty() ? name : part.filename, std::vector<uint8_t>(part.content.begin(), part.content.end()));
     }
     if (!r.sceneJson) throw InputError("", "a multipart request needs a part named 'scene' holding the scene JSON");
   } else if (type == "application/json") {

@@ -1,6 +1,5 @@
 #include "thickness_bakes.h"
 
-
 #include "image_output.h"
 #include "number_text.h"
 
@@ -65,7 +64,9 @@ bake::Mesh bakeMeshOf(const Model& model) {
 
 bake::Settings bakeSettingsOf(const BakeSettings& s) {
   bake::Settings b;
-  b.mode = s.mode == BakeSettings::Mode::Texture ? bake::Mode::Texture : s.mode == BakeSettings::Mode::Vertex ? bake::Mode::Vertex : bake::Mode::Auto;
+  b.mode = s.mode == BakeSettings::Mode::Texture  ? bake::Mode::Texture
+           : s.mode == BakeSettings::Mode::Vertex ? bake::Mode::Vertex
+                                                  : bake::Mode::Auto;
   b.resolution = s.resolution;
   b.samples = s.samples;
   b.maxDistance = s.maxDistance;
@@ -76,16 +77,25 @@ bake::Settings bakeSettingsOf(const BakeSettings& s) {
 }
 
 void setBakeOption(BakeSettings& s, const std::string& name, const std::string& value, const std::string& where) {
-  if (name == "samples") s.samples = parseNumber<int>(where, value, 1, 65536);
-  else if (name == "resolution") s.resolution = parseNumber<int>(where, value, 16, 8192);
-  else if (name == "max-distance") s.maxDistance = parseNumber<double>(where, value, 1e-30, 1e30);
-  else if (name == "seed") s.seed = parseNumber<uint32_t>(where, value, 0, 4294967295.0);
-  else if (name == "dilate") s.dilate = parseNumber<int>(where, value, 0, 1024);
+  if (name == "samples")
+    s.samples = parseNumber<int>(where, value, 1, 65536);
+  else if (name == "resolution")
+    s.resolution = parseNumber<int>(where, value, 16, 8192);
+  else if (name == "max-distance")
+    s.maxDistance = parseNumber<double>(where, value, 1e-30, 1e30);
+  else if (name == "seed")
+    s.seed = parseNumber<uint32_t>(where, value, 0, 4294967295.0);
+  else if (name == "dilate")
+    s.dilate = parseNumber<int>(where, value, 0, 1024);
   else if (name == "mode") {
-    if (value == "auto") s.mode = BakeSettings::Mode::Auto;
-    else if (value == "texture") s.mode = BakeSettings::Mode::Texture;
-    else if (value == "vertex") s.mode = BakeSettings::Mode::Vertex;
-    else throw InputError(where, "expects auto, texture or vertex, got '" + value + "'");
+    if (value == "auto")
+      s.mode = BakeSettings::Mode::Auto;
+    else if (value == "texture")
+      s.mode = BakeSettings::Mode::Texture;
+    else if (value == "vertex")
+      s.mode = BakeSettings::Mode::Vertex;
+    else
+      throw InputError(where, "expects auto, texture or vertex, got '" + value + "'");
   } else if (name == "falloff") {
     if (value != "none" && value != "linear") throw InputError(where, "expects none or linear, got '" + value + "'");
     s.falloff = value == "linear" ? BakeSettings::Falloff::Linear : BakeSettings::Falloff::None;
@@ -163,8 +173,10 @@ ThicknessBakes::Derived ThicknessBakes::makeDerived(const std::shared_ptr<const 
   auto copy = std::make_shared<Model>(*model);
   Derived d{model, nullptr, keys, {}};
   for (const MaterialBake& b : bakes) {
-    if (b.result.mode == bake::Mode::Texture) d.textureOf[b.material] = attachTexture(*copy, b);
-    else attachVertexValues(*copy, b);
+    if (b.result.mode == bake::Mode::Texture)
+      d.textureOf[b.material] = attachTexture(*copy, b);
+    else
+      attachVertexValues(*copy, b);
   }
   d.model = std::move(copy);
   return d;

@@ -95,7 +95,7 @@ class ThicknessBakes {
   uint64_t maxRays_;
   std::mutex mutex_;
   std::list<Geometry> geometries_;  // most recent first, a few models
-  std::list<Derived> derived_;  // most recent first
+  std::list<Derived> derived_;      // most recent first
 };
 
 }  // namespace lucent

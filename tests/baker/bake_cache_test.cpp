@@ -12,7 +12,6 @@ namespace fs = std::filesystem;
 
 class BakeCacheTest : public ::testing::Test {
  protected:
-
   static BakeResult sampleResult(int resolution) {
     BakeResult r;
     r.mode = Mode::Texture;

@@ -1,7 +1,7 @@
 // The baker's rules besides the closed forms: determinism, escapes, overlap, dilation,
 // degenerate input.
-#include <cmath>
 #include <atomic>
+#include <cmath>
 #include <cstring>
 
 #include <gtest/gtest.h>
@@ -152,8 +152,7 @@ TEST(Dilation, BakedMapsFillTheRingAroundEveryIsland) {
     for (int x = 0; x < n; ++x) {
       bool near = false;
       for (int dy = -2; dy <= 2; ++dy)
-        for (int dx = -2; dx <= 2; ++dx)
-          near |= layout.texelPoint[((y + dy + n) % n) * n + (x + dx + n) % n] >= 0;
+        for (int dx = -2; dx <= 2; ++dx) near |= layout.texelPoint[((y + dy + n) % n) * n + (x + dx + n) % n] >= 0;
       if (near) {
         EXPECT_GT(r.map[y * n + x], 0.0f) << x << "," << y;
       }

@@ -19,7 +19,8 @@ class Bake : public Cli {
   std::string cache() const { return " --cache-dir " + path("cache"); }
   std::string bunnyScene(const std::string& thickness) const {
     return write("scene.json", R"({"model": {"uri": ")" + asset("StanfordBunny-5k/bunny.glb") + R"("},
-      "materials": [{"match": "*", "translucency": {"scale": 2)" + thickness + R"(}}], "output": {"width": 64, "height": 64}})");
+      "materials": [{"match": "*", "translucency": {"scale": 2)" +
+                                   thickness + R"(}}], "output": {"width": 64, "height": 64}})");
   }
   // The Khronos glTF validator (npm gltf-validator, installed by scripts/install-deps.sh).
   static Result validate(const std::string& file) {
@@ -123,7 +124,8 @@ TEST_F(Bake, BadInputExitsTwoNamingItAndWritesNothing) {
       {bunny + " -o " + path("x.tiff"), "-o"},
       {path("missing.glb") + " -o " + path("x.png"), "missing.glb"},
       {write("future.gltf", R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_future_compression"],
-         "extensionsRequired": ["KHR_future_compression"], "scenes": [{"nodes": []}]})") + " -o " + path("x.glb"),
+         "extensionsRequired": ["KHR_future_compression"], "scenes": [{"nodes": []}]})") +
+           " -o " + path("x.glb"),
        "KHR_future_compression"},
       {write("points.gltf", R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 36,
          "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],

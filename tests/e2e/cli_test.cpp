@@ -33,7 +33,8 @@ TEST_F(Cli, SceneWithExrAndAovs) {
   auto in = OIIO::ImageInput::open(path("out.exr"));
   ASSERT_TRUE(in);
   std::set<std::string> names(in->spec().channelnames.begin(), in->spec().channelnames.end());
-  for (const char* c : {"R", "G", "B", "A", "albedo.R", "albedo.G", "albedo.B", "depth.Z", "translucency.R"}) EXPECT_TRUE(names.count(c)) << c;
+  for (const char* c : {"R", "G", "B", "A", "albedo.R", "albedo.G", "albedo.B", "depth.Z", "translucency.R"})
+    EXPECT_TRUE(names.count(c)) << c;
   EXPECT_EQ(in->spec().format, OIIO::TypeDesc::HALF);
 }
 
@@ -46,7 +47,8 @@ TEST_F(Cli, EveryFormatFromTheExtension) {
 }
 
 TEST_F(Cli, BadSceneExitsTwoWithPointerAndNoFile) {
-  const std::string scene = write("bad.json", R"({"model": {"uri": "x.glb"}, "lights": [{"type": "point", "position": [0,0,0], "intensty": 1}]})");
+  const std::string scene =
+      write("bad.json", R"({"model": {"uri": "x.glb"}, "lights": [{"type": "point", "position": [0,0,0], "intensty": 1}]})");
   const Result r = run("render " + scene + " -o " + path("out.png"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("/lights/0/intensty"), std::string::npos) << r.output;
@@ -64,7 +66,8 @@ TEST_F(Cli, SizeOverridesAreCheckedToo) {
 TEST_F(Cli, ValidateReportsAndExits) {
   const std::string good = write("good.json", R"({"model": {"uri": ")" + asset("Box/Box.glb") + R"("}})");
   EXPECT_EQ(run("validate " + good).status, 0);
-  const std::string bad = write("bad.json", R"({"model": {"uri": ")" + asset("Box/Box.glb") + R"("}, "materials": [{"match": {"name": "Nope"}}]})");
+  const std::string bad =
+      write("bad.json", R"({"model": {"uri": ")" + asset("Box/Box.glb") + R"("}, "materials": [{"match": {"name": "Nope"}}]})");
   const Result r = run("validate " + bad);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("/materials/0/match"), std::string::npos) << r.output;
@@ -77,7 +80,8 @@ TEST_F(Cli, CompressedModelsRenderAndUnknownRequiredExtensionsAreRefused) {
   }
   const Result r = run("render " + write("future.gltf", R"({"asset": {"version": "2.0"},
       "extensionsUsed": ["KHR_future_compression"], "extensionsRequired": ["KHR_future_compression"],
-      "meshes": [], "nodes": [], "scenes": [{"nodes": []}]})") + " -o " + path("future.png"));
+      "meshes": [], "nodes": [], "scenes": [{"nodes": []}]})") +
+                       " -o " + path("future.png"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("KHR_future_compression"), std::string::npos) << r.output;
   EXPECT_EQ(images(), 2u) << "compressed.png and future.gltf, no future.png";

@@ -10,12 +10,12 @@
 #include <regex>
 #include <set>
 
-#include <nlohmann/json.hpp>
 #include <openssl/evp.h>
+#include <nlohmann/json.hpp>
 
+#include "budget_scale.h"
 #include "cli_fixture.h"
 #include "server_process.h"
-#include "budget_scale.h"
 
 namespace {
 
@@ -70,7 +70,8 @@ class Serve : public Cli {
     Cli::TearDown();
   }
   virtual std::vector<std::string> flags() const { return {"--workers", "2", "--queue", "4"}; }
-  httplib::Result postGlb(const std::string& glbPath, const std::string& query = "?width=64&height=64", const std::string& route = "/v1/render") {
+  httplib::Result postGlb(const std::string& glbPath, const std::string& query = "?width=64&height=64",
+                          const std::string& route = "/v1/render") {
     return server->client().Post((route + query).c_str(), fileBytes(glbPath), "model/gltf-binary");
   }
   std::string metrics() { return server->client().Get("/metrics")->body; }
@@ -107,16 +108,17 @@ TEST_F(Serve, EachRequestFormRendersWithServerTiming) {
   EXPECT_EQ(exr->get_header_value("Content-Type"), "image/x-exr");
 
   auto c = server->client();
-  auto parts = c.Post("/v1/render", multipart(sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"thickness": {"value": 0.4}}}])"),
-                                              {{"bunny.glb", kBunny}}));
+  auto parts = c.Post("/v1/render",
+                      multipart(sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"thickness": {"value": 0.4}}}])"),
+                                {{"bunny.glb", kBunny}}));
   ASSERT_EQ(parts->status, 200) << parts->body;
   EXPECT_TRUE(isPng(parts->body));
 
   // A .gltf with its .bin and texture as separate parts.
   const std::string dir = asset("BoxTextured/glTF/");
   auto gltf = c.Post("/v1/render", multipart(sceneFor("BoxTextured.gltf"), {{"BoxTextured.gltf", dir + "BoxTextured.gltf"},
-                                                                             {"BoxTextured0.bin", dir + "BoxTextured0.bin"},
-                                                                             {"CesiumLogoFlat.png", dir + "CesiumLogoFlat.png"}}));
+                                                                            {"BoxTextured0.bin", dir + "BoxTextured0.bin"},
+                                                                            {"CesiumLogoFlat.png", dir + "CesiumLogoFlat.png"}}));
   ASSERT_EQ(gltf->status, 200) << gltf->body;
 
   // Compressed geometry: a Draco .gltf with its .bin, and a meshopt GLB.
@@ -167,7 +169,8 @@ TEST_F(Serve, EveryStatusCodeWithItsProblem) {
   // 422: well-formed, but several materials cannot be one map.
   // 413: a bake past the ray budget (8192^2 texels x 65536 rays) is refused, not run for hours.
   auto huge = c.Post("/v1/render", multipart(sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency":
-                     {"thickness": {"bake": {"samples": 65536, "resolution": 8192}}}}])"), {{"bunny.glb", kBunny}}));
+                     {"thickness": {"bake": {"samples": 65536, "resolution": 8192}}}}])"),
+                                             {{"bunny.glb", kBunny}}));
   EXPECT_EQ(huge->status, 413) << huge->body;
   EXPECT_EQ(problemOf(huge)["errors"][0]["pointer"], "/materials/0/translucency/thickness/bake/samples");
   auto several = postGlb(asset("CesiumMilkTruck/CesiumMilkTruck.glb"), "?samples=2&resolution=16", "/v1/bake");
@@ -188,7 +191,8 @@ TEST_F(Serve, TheSameSceneGivesTheSameErrorsAsValidate) {
   const json problem = problemOf(http);
   for (const json& e : problem["errors"]) {
     EXPECT_NE(cli.output.find(e["pointer"].get<std::string>() + ": " + e["message"].get<std::string>()), std::string::npos)
-        << e.dump() << "\n" << cli.output;
+        << e.dump() << "\n"
+        << cli.output;
     ++matched;
   }
   EXPECT_GE(matched, 1u);
@@ -196,8 +200,8 @@ TEST_F(Serve, TheSameSceneGivesTheSameErrorsAsValidate) {
 
 TEST_F(Serve, HostileInputIsRefusedAndTheServerStaysHealthy) {
   auto c = server->client();
-  for (const std::string uri : {"/etc/passwd", "../secret.glb", "file:///etc/passwd", "http://example.com/m.glb", "sub/../../x.glb",
-                                "C:\\\\windows\\\\m.glb"}) {
+  for (const std::string uri :
+       {"/etc/passwd", "../secret.glb", "file:///etc/passwd", "http://example.com/m.glb", "sub/../../x.glb", "C:\\\\windows\\\\m.glb"}) {
     auto r = c.Post("/v1/render", sceneFor(uri), "application/json");
     EXPECT_EQ(r->status, 400) << uri << " " << r->body;
     EXPECT_EQ(problemOf(r)["errors"][0]["pointer"], "/model/uri") << uri;
@@ -227,8 +231,10 @@ TEST_F(Serve, HostileInputIsRefusedAndTheServerStaysHealthy) {
   std::string bomb = fileBytes(asset("BoxTextured/glTF/CesiumLogoFlat.png")).substr(0, 33);
   auto be32 = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
   bomb.replace(16, 8, be32(100000) + be32(100000));
-  items = {{"scene", sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"thickness": {"texture": "bomb.png"}}}])"), "", ""},
-           {"bunny.glb", glb, "bunny.glb", ""}, {"bomb.png", bomb, "bomb.png", "image/png"}};
+  items = {{"scene", sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"thickness": {"texture": "bomb.png"}}}])"),
+            "", ""},
+           {"bunny.glb", glb, "bunny.glb", ""},
+           {"bomb.png", bomb, "bomb.png", "image/png"}};
   r = c.Post("/v1/render", items);
   EXPECT_EQ(r->status, 413) << r->body;
   // Deep JSON, too many parts.
@@ -272,7 +278,8 @@ TEST_F(Serve, TheModelCacheSkipsParseUploadAndBakeForANewMaterial) {
 }
 
 TEST_F(Serve, ConcurrentRequestsForOneBakeRunItOnce) {
-  const std::string scene = sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"samples": 32, "resolution": 128}}}}])");
+  const std::string scene = sceneFor(
+      "bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"samples": 32, "resolution": 128}}}}])");
   std::vector<std::thread> clients;
   std::atomic<int> ok{0};
   for (int i = 0; i < 2; ++i)
@@ -292,9 +299,12 @@ TEST_F(Serve, UnderLoadEveryResponseIsAnImageOrA503AndMemoryStaysFlat) {
         auto c = server->client();
         for (int k = 0; k < each; ++k) {
           auto r = c.Post("/v1/render?width=64&height=64", fileBytes(kBunny), "model/gltf-binary");
-          if (r && r->status == 200 && r->body == reference) ++images;
-          else if (r && r->status == 503 && r->has_header("Retry-After")) ++busy;
-          else ++other;
+          if (r && r->status == 200 && r->body == reference)
+            ++images;
+          else if (r && r->status == 503 && r->has_header("Retry-After"))
+            ++busy;
+          else
+            ++other;
         }
       });
     }
@@ -320,7 +330,8 @@ TEST_F(Serve, SigtermLetsTheRenderInFlightFinish) {
     if (r) status = r->status, body = r->body;
   });
   // Wait until the render is running.
-  for (int i = 0; i < 1000 && metric(metrics(), "lucent_renders_in_flight") < 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  for (int i = 0; i < 1000 && metric(metrics(), "lucent_renders_in_flight") < 1; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   EXPECT_EQ(server->terminate(), 0) << server->log();
   client.join();
   EXPECT_EQ(status, 200) << "0: the connection was dropped";
@@ -354,8 +365,8 @@ TEST_F(Serve, OneJsonLogLinePerRequestWithoutTheBody) {
 class ServeWithLimits : public Serve {
  protected:
   std::vector<std::string> flags() const override {
-    return {"--workers", "1", "--queue", "0", "--max-body-bytes", "200000", "--max-pixels", "5000", "--max-triangles", "5000",
-            "--deadline-ms", "15000"};
+    return {"--workers",    "1",    "--queue",         "0",    "--max-body-bytes", "200000",
+            "--max-pixels", "5000", "--max-triangles", "5000", "--deadline-ms",    "15000"};
   }
 };
 
@@ -371,8 +382,10 @@ TEST_F(ServeWithLimits, BodyPixelsAndAFullQueue) {
   EXPECT_NE(triangles->body.find("5000 triangles"), std::string::npos) << triangles->body;
   // One worker, no queue: while it bakes (a few seconds of rays), the next request gets 503 at once.
   int slowStatus = 0;
-  std::thread slow([&] { slowStatus = postGlb(asset("BoxTextured/BoxTextured.glb"), "?resolution=512&samples=256&mode=texture", "/v1/bake")->status; });
-  for (int i = 0; i < 1000 && metric(metrics(), "lucent_renders_in_flight") < 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  std::thread slow(
+      [&] { slowStatus = postGlb(asset("BoxTextured/BoxTextured.glb"), "?resolution=512&samples=256&mode=texture", "/v1/bake")->status; });
+  for (int i = 0; i < 1000 && metric(metrics(), "lucent_renders_in_flight") < 1; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   auto refused = postGlb(asset("Box/Box.glb"), "?width=8&height=8");
   auto ready = server->client().Get("/readyz");
   slow.join();
@@ -400,13 +413,14 @@ TEST_F(ServeWithDeadline, PastTheDeadlineIs504) {
 
 // A .gltf of one triangle (positions in a data: URI), with `edit` applied to its JSON.
 std::string triangleGltf(const std::function<void(json&)>& edit = {}) {
-  json g = {{"asset", {{"version", "2.0"}}},
-            {"buffers", {{{"byteLength", 36}, {"uri", "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}}}},
-            {"bufferViews", {{{"buffer", 0}, {"byteLength", 36}}}},
-            {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}}}},
-            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}}}}}}},
-            {"nodes", {{{"mesh", 0}}}},
-            {"scenes", {{{"nodes", {0}}}}}};
+  json g = {
+      {"asset", {{"version", "2.0"}}},
+      {"buffers", {{{"byteLength", 36}, {"uri", "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}}}},
+      {"bufferViews", {{{"buffer", 0}, {"byteLength", 36}}}},
+      {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}}}},
+      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}}}}}}},
+      {"nodes", {{{"mesh", 0}}}},
+      {"scenes", {{{"nodes", {0}}}}}};
   if (edit) edit(g);
   return g.dump();
 }
@@ -466,7 +480,9 @@ class ServeWithShortDeadline : public Serve {
     return {"--workers", "1", "--queue", "0", "--deadline-ms", ms, "--header-timeout-ms", ms, "--body-timeout-ms", ms};
   }
   // A bake of about half a billion rays: far longer than the deadline.
-  httplib::Result longBake() { return postGlb(asset("BoxTextured/BoxTextured.glb"), "?resolution=1024&samples=1024&mode=texture", "/v1/bake"); }
+  httplib::Result longBake() {
+    return postGlb(asset("BoxTextured/BoxTextured.glb"), "?resolution=1024&samples=1024&mode=texture", "/v1/bake");
+  }
 };
 
 TEST_F(ServeWithShortDeadline, TheDeadlineStopsTheBakeAndFreesTheWorker) {
@@ -475,7 +491,8 @@ TEST_F(ServeWithShortDeadline, TheDeadlineStopsTheBakeAndFreesTheWorker) {
   EXPECT_EQ(r->status, 504) << r->body;
   EXPECT_LT(secondsSince(start), 2 * kShortSeconds);
   const auto answered = std::chrono::steady_clock::now();
-  while (metric(metrics(), "lucent_renders_in_flight") > 0 && secondsSince(answered) < 5) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  while (metric(metrics(), "lucent_renders_in_flight") > 0 && secondsSince(answered) < 5)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_LT(secondsSince(answered), budget(1.0)) << "the worker was freed within a second of the 504";
   EXPECT_EQ(server->client().Get("/readyz")->status, 200);
   EXPECT_EQ(postGlb(asset("Box/Box.glb"), "?width=16&height=16")->status, 200);
@@ -483,7 +500,8 @@ TEST_F(ServeWithShortDeadline, TheDeadlineStopsTheBakeAndFreesTheWorker) {
 
 TEST_F(ServeWithShortDeadline, SigtermDuringALongBakeEndsWithinTheDeadline) {
   std::thread bake([&] { longBake(); });
-  for (int i = 0; i < 1000 && metric(metrics(), "lucent_renders_in_flight") < 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  for (int i = 0; i < 1000 && metric(metrics(), "lucent_renders_in_flight") < 1; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   const auto start = std::chrono::steady_clock::now();
   EXPECT_EQ(server->terminate(10 * kBudgetScale), 0) << server->log();
   EXPECT_LT(secondsSince(start), kShortSeconds + budget(2.0));

@@ -1,8 +1,8 @@
 #pragma once
 // A real `lucent serve` on an ephemeral loopback port, started for a test and stopped
 // with SIGTERM; its stderr (the request log) is kept for the test to read.
-#include <signal.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -42,9 +42,12 @@ class ServerProcess {
     for (int i = 0; i < 6000 && port_ == 0 && pid_ > 0; ++i) {
       std::ifstream in(stdout_);
       std::string line;
-      if (std::getline(in, line) && line.find("listening on") != std::string::npos) port_ = std::stoi(line.substr(line.rfind(':') + 1));
-      else if (reaped()) break;  // it died before listening: its log says why
-      else std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (std::getline(in, line) && line.find("listening on") != std::string::npos)
+        port_ = std::stoi(line.substr(line.rfind(':') + 1));
+      else if (reaped())
+        break;  // it died before listening: its log says why
+      else
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
   ~ServerProcess() {

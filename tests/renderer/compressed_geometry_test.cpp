@@ -15,8 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "error.h"
-#include "gpu_test.h"
 #include "gltf_rewrite.h"
+#include "gpu_test.h"
 #include "model.h"
 
 namespace lucent::test {
@@ -71,31 +71,42 @@ struct PackedQuad {
     const size_t indexOffset = bin.size();
     bin.insert(bin.end(), indexData.begin(), indexData.end());
     const json ext = {{"EXT_meshopt_compression", {{"fallback", true}}}};
-    gltf = {
-        {"asset", {{"version", "2.0"}}},
-        {"extensionsUsed", {"EXT_meshopt_compression"}},
-        {"extensionsRequired", {"EXT_meshopt_compression"}},
-        {"buffers", {{{"uri", "packed.bin"}, {"byteLength", bin.size()}}, {{"byteLength", 72}, {"extensions", ext}}}},
-        {"bufferViews",
-         {{{"buffer", 1}, {"byteOffset", 0}, {"byteLength", 48}, {"byteStride", 12},
-           {"extensions",
-            {{"EXT_meshopt_compression",
-              {{"buffer", 0}, {"byteOffset", 0}, {"byteLength", vertexData.size()}, {"byteStride", 12}, {"count", 4},
-               {"mode", "ATTRIBUTES"}, {"filter", "EXPONENTIAL"}}}}}},
-          {{"buffer", 1},
-           {"byteOffset", 48},
-           {"byteLength", 24},
-           {"extensions",
-            {{"EXT_meshopt_compression",
-              {{"buffer", 0}, {"byteOffset", indexOffset}, {"byteLength", indexData.size()}, {"byteStride", 4}, {"count", 6},
-               {"mode", "TRIANGLES"}}}}}}}},
-        {"accessors",
-         {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}, {"min", {-1, -1, 0}}, {"max", {1, 1, 0.5}}},
-          {{"bufferView", 1}, {"componentType", 5125}, {"count", 6}, {"type", "SCALAR"}}}},
-        {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}}},
-        {"nodes", {{{"mesh", 0}}}},
-        {"scenes", {{{"nodes", {0}}}}},
-        {"scene", 0}};
+    gltf = {{"asset", {{"version", "2.0"}}},
+            {"extensionsUsed", {"EXT_meshopt_compression"}},
+            {"extensionsRequired", {"EXT_meshopt_compression"}},
+            {"buffers", {{{"uri", "packed.bin"}, {"byteLength", bin.size()}}, {{"byteLength", 72}, {"extensions", ext}}}},
+            {"bufferViews",
+             {{{"buffer", 1},
+               {"byteOffset", 0},
+               {"byteLength", 48},
+               {"byteStride", 12},
+               {"extensions",
+                {{"EXT_meshopt_compression",
+                  {{"buffer", 0},
+                   {"byteOffset", 0},
+                   {"byteLength", vertexData.size()},
+                   {"byteStride", 12},
+                   {"count", 4},
+                   {"mode", "ATTRIBUTES"},
+                   {"filter", "EXPONENTIAL"}}}}}},
+              {{"buffer", 1},
+               {"byteOffset", 48},
+               {"byteLength", 24},
+               {"extensions",
+                {{"EXT_meshopt_compression",
+                  {{"buffer", 0},
+                   {"byteOffset", indexOffset},
+                   {"byteLength", indexData.size()},
+                   {"byteStride", 4},
+                   {"count", 6},
+                   {"mode", "TRIANGLES"}}}}}}}},
+            {"accessors",
+             {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}, {"min", {-1, -1, 0}}, {"max", {1, 1, 0.5}}},
+              {{"bufferView", 1}, {"componentType", 5125}, {"count", 6}, {"type", "SCALAR"}}}},
+            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}}},
+            {"nodes", {{{"mesh", 0}}}},
+            {"scenes", {{{"nodes", {0}}}}},
+            {"scene", 0}};
   }
 
   std::shared_ptr<const Model> load() const {

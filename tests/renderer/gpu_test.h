@@ -17,11 +17,12 @@ class GpuTest : public ::testing::Test {
   void SetUp() override { before_ = sharedRenderer().vulkan().validationMessageCount(); }
   void TearDown() override {
     const auto& vk = sharedRenderer().vulkan();
-    EXPECT_EQ(vk.validationMessageCount(), before_) << "Vulkan validation messages:\n" << [&] {
-      std::string all;
-      for (const auto& m : vk.validationMessages()) all += m + "\n";
-      return all;
-    }();
+    EXPECT_EQ(vk.validationMessageCount(), before_) << "Vulkan validation messages:\n"
+                                                    << [&] {
+                                                         std::string all;
+                                                         for (const auto& m : vk.validationMessages()) all += m + "\n";
+                                                         return all;
+                                                       }();
   }
 
   // Renders `model` under the scene JSON (its model.uri is ignored); the textures it names

@@ -100,9 +100,8 @@ TEST(HostileGltf, WrappingSparseAccessorIsRefused) {
   json g = triangle();
   g["bufferViews"].push_back({{"buffer", 0}, {"byteLength", 36}});
   // tinygltf reads these as int: -4 is the 2^64 - 4 the old bounds check wrapped on.
-  g["accessors"][0]["sparse"] = {{"count", 1},
-                                 {"indices", {{"bufferView", 1}, {"byteOffset", -4}, {"componentType", 5125}}},
-                                 {"values", {{"bufferView", 1}}}};
+  g["accessors"][0]["sparse"] = {
+      {"count", 1}, {"indices", {{"bufferView", 1}, {"byteOffset", -4}, {"componentType", 5125}}}, {"values", {{"bufferView", 1}}}};
   expectRefused(glbOf(g), "/accessors/0/sparse/indices/byteOffset");
   g["accessors"][0]["sparse"]["indices"]["byteOffset"] = 0;
   for (int64_t count : {int64_t(-1), int64_t(1) << 30}) {
@@ -241,7 +240,8 @@ TEST(HostileGltf, NonFinitePositionsAreDroppedWithAWarning) {
   static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string enc;
   for (size_t i = 0; i < raw.size(); i += 3) {
-    uint32_t n = uint8_t(raw[i]) << 16 | (i + 1 < raw.size() ? uint8_t(raw[i + 1]) << 8 : 0) | (i + 2 < raw.size() ? uint8_t(raw[i + 2]) : 0);
+    uint32_t n =
+        uint8_t(raw[i]) << 16 | (i + 1 < raw.size() ? uint8_t(raw[i + 1]) << 8 : 0) | (i + 2 < raw.size() ? uint8_t(raw[i + 2]) : 0);
     enc += b64[n >> 18 & 63];
     enc += b64[n >> 12 & 63];
     enc += i + 1 < raw.size() ? b64[n >> 6 & 63] : '=';
@@ -279,8 +279,8 @@ TEST(HostileGltf, NoTrianglesIsAnError) {
 
 TEST(HostileGltf, ImageClaimingHugeSizeIsRefusedBeforeDecoding) {
   // A PNG header claiming 100000 x 100000 pixels and nothing else.
-  std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
-                              0, 1, 0x86, 0xa0, 0, 1, 0x86, 0xa0, 8, 6, 0, 0, 0, 0, 0, 0, 0};
+  std::vector<uint8_t> png = {0x89, 'P',  'N',  'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R', 0,
+                              1,    0x86, 0xa0, 0,   1,    0x86, 0xa0, 8,    6, 0, 0, 0,  0,   0,   0,   0};
   uint64_t budget = 1ull << 30;
   EXPECT_THROW(decodeImage(png, "bomb.png", TextureLimits{}, budget), InputError);
   EXPECT_EQ(budget, 1ull << 30);

@@ -19,9 +19,9 @@ namespace {
 namespace fs = std::filesystem;
 
 struct QuadGltf {
-  std::string material;          // the one material
-  std::string topLevel;          // more top-level members (images, textures), each with a leading comma
-  std::string cameraNode;        // a second node, with camera 0, when not empty
+  std::string material;    // the one material
+  std::string topLevel;    // more top-level members (images, textures), each with a leading comma
+  std::string cameraNode;  // a second node, with camera 0, when not empty
 };
 
 // A 2 x 2 quad in the z = 0 plane facing +z, with UVs (x + 1) / 2, (1 - y) / 2, written as
@@ -47,9 +47,11 @@ std::string writeQuad(const fs::path& dir, const QuadGltf& q) {
                   {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
                   {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"}],
     "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2}, "indices": 3, "material": 0}]}],
-    "materials": [)" << q.material << "], \"nodes\": [{\"mesh\": 0}" << (camera ? ", " + q.cameraNode : "")
-                                   << "], \"scenes\": [{\"nodes\": [0" << (camera ? ", 1" : "") << "]}]"
-                                   << (camera ? R"(, "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1}}])" : "")
+    "materials": [)" << q.material << "], \"nodes\": [{\"mesh\": 0}"
+                                   << (camera ? ", " + q.cameraNode : "") << "], \"scenes\": [{\"nodes\": [0" << (camera ? ", 1" : "")
+                                   << "]}]"
+                                   << (camera ? R"(, "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1}}])"
+                                              : "")
                                    << q.topLevel << "}";
   return (dir / "quad.gltf").string();
 }
@@ -81,7 +83,8 @@ TEST_F(MaterialInputs, TextureTransformFollowsTheGltfMatrix) {
   auto model = load(writeQuad(dir, {R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "extensions": {"KHR_texture_transform":
       {"offset": [0.1, 0.2], "rotation": 0.4, "scale": [1.5, 0.75]}}}}})",
                                     R"(, "images": [{"uri": "quadrants.png"}], "textures": [{"source": 0}])", ""}));
-  const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0], "projection": "orthographic", "ymag": 0.9},
+  const RenderedImage img = render(
+      model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0], "projection": "orthographic", "ymag": 0.9},
     "output": {"width": 128, "height": 128, "format": "exr", "antialias": "none", "aovs": ["albedo", "position"]}})");
   const auto &albedo = aov(img, Aov::Albedo), &position = aov(img, Aov::Position);
   auto srgbDecode = [](double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
@@ -113,8 +116,8 @@ TEST_F(MaterialInputs, AGltfCameraRendersAsTheExplicitCameraItDescribes) {
   // Looking down -z rotated by 0.1 rad about y: forward (-sin .1, 0, -cos .1).
   std::ostringstream camera;
   camera.precision(17);
-  camera << R"({"position": [0.3, 0.2, 3], "target": [)" << 0.3 - std::sin(0.1) << ", 0.2, " << 3 - std::cos(0.1)
-         << R"(], "yfov": )" << 0.7 * 180 / M_PI << R"(, "near": 0.1})";
+  camera << R"({"position": [0.3, 0.2, 3], "target": [)" << 0.3 - std::sin(0.1) << ", 0.2, " << 3 - std::cos(0.1) << R"(], "yfov": )"
+         << 0.7 * 180 / M_PI << R"(, "near": 0.1})";
   const RenderedImage explicitCamera = render(model, R"({"model": {"uri": "m"}, "camera": )" + camera.str() + ", " + output + "}");
   ASSERT_EQ(fromGltf.rgba.size(), explicitCamera.rgba.size());
   size_t covered = 0;
@@ -129,7 +132,8 @@ TEST_F(MaterialInputs, AGltfCameraRendersAsTheExplicitCameraItDescribes) {
 
 TEST_F(MaterialInputs, VolumeThicknessIsBeerLambert) {
   auto model = load(writeQuad(dir, {R"({"extensions": {"KHR_materials_volume": {"thicknessFactor": 0.5, "attenuationDistance": 2,
-      "attenuationColor": [0.5, 0.25, 1.0]}}})", "", ""}));
+      "attenuationColor": [0.5, 0.25, 1.0]}}})",
+                                    "", ""}));
   const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0]},
     "output": {"width": 32, "height": 32, "format": "exr", "antialias": "none", "aovs": ["thickness"]}})");
   const auto& t = aov(img, Aov::Thickness);

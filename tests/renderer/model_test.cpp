@@ -50,7 +50,8 @@ TEST_P(AssetThumbnails, RendersWithPlausibleCoverage) {
   } catch (const InputError& e) {
     // Only compressed geometry may be refused, and the message must name the extension.
     const std::string msg = e.what();
-    EXPECT_TRUE(msg.find("KHR_draco_mesh_compression") != std::string::npos || msg.find("EXT_meshopt_compression") != std::string::npos) << msg;
+    EXPECT_TRUE(msg.find("KHR_draco_mesh_compression") != std::string::npos || msg.find("EXT_meshopt_compression") != std::string::npos)
+        << msg;
     return;
   }
   const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "output": {"width": 512, "height": 512}})");

@@ -42,36 +42,65 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadScene{"MalformedJson", R"({"model": )", ""},
         BadScene{"NaNLiteral", R"({"model": {"uri": "a.glb"}, "ambient": {"intensity": NaN}})", ""},
-        BadScene{"Infinity", R"({"model": {"uri": "a.glb"}, "ambient": {"intensity": 1e999}})", ""},
-        BadScene{"MissingModel", R"({})", ""},
+        BadScene{"Infinity", R"({"model": {"uri": "a.glb"}, "ambient": {"intensity": 1e999}})", ""}, BadScene{"MissingModel", R"({})", ""},
         BadScene{"WrongVersion", R"({"version": 2, "model": {"uri": "a.glb"}})", "/version"},
         BadScene{"UnknownTopLevelKey", R"({"model": {"uri": "a.glb"}, "lighs": []})", "/lighs"},
-        BadScene{"TypoInLight", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "point", "position": [0,0,0], "intensty": 3}]})", "/lights/0/intensty"},
-        BadScene{"NegativeIntensity", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "point", "position": [0,0,0], "intensity": -1}]})", "/lights/0/intensity"},
-        BadScene{"TooManyLights", R"({"model": {"uri": "a.glb"}, "lights": [)" + [] {
-          std::string l;
-          for (int i = 0; i < 65; ++i) l += std::string(i ? "," : "") + R"({"type": "directional", "direction": [0,0,1]})";
-          return l;
-        }() + "]}", "/lights"},
+        BadScene{"TypoInLight", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "point", "position": [0,0,0], "intensty": 3}]})",
+                 "/lights/0/intensty"},
+        BadScene{"NegativeIntensity", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "point", "position": [0,0,0], "intensity": -1}]})",
+                 "/lights/0/intensity"},
+        BadScene{"TooManyLights",
+                 R"({"model": {"uri": "a.glb"}, "lights": [)" +
+                     [] {
+                       std::string l;
+                       for (int i = 0; i < 65; ++i) l += std::string(i ? "," : "") + R"({"type": "directional", "direction": [0,0,1]})";
+                       return l;
+                     }() +
+                     "]}",
+                 "/lights"},
         BadScene{"UnknownLightType", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "area"}]})", "/lights/0/type"},
-        BadScene{"SpotInnerNotBelowOuter", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "spot", "position": [0,0,0], "direction": [0,0,1], "innerConeAngle": 40, "outerConeAngle": 30}]})", "/lights/0/innerConeAngle"},
-        BadScene{"SpotOuterAbove90", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "spot", "position": [0,0,0], "direction": [0,0,1], "outerConeAngle": 95}]})", "/lights/0/outerConeAngle"},
-        BadScene{"ZeroDirection", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "directional", "direction": [0,0,0]}]})", "/lights/0/direction"},
-        BadScene{"NegativeTranslucencyScale", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "directional", "direction": [0,0,1], "translucencyScale": -1}]})", "/lights/0/translucencyScale"},
-        BadScene{"CameraPositionEqualsTarget", R"({"model": {"uri": "a.glb"}, "camera": {"position": [1,2,3], "target": [1,2,3]}})", "/camera/target"},
+        BadScene{
+            "SpotInnerNotBelowOuter",
+            R"({"model": {"uri": "a.glb"}, "lights": [{"type": "spot", "position": [0,0,0], "direction": [0,0,1], "innerConeAngle": 40, "outerConeAngle": 30}]})",
+            "/lights/0/innerConeAngle"},
+        BadScene{
+            "SpotOuterAbove90",
+            R"({"model": {"uri": "a.glb"}, "lights": [{"type": "spot", "position": [0,0,0], "direction": [0,0,1], "outerConeAngle": 95}]})",
+            "/lights/0/outerConeAngle"},
+        BadScene{"ZeroDirection", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "directional", "direction": [0,0,0]}]})",
+                 "/lights/0/direction"},
+        BadScene{"NegativeTranslucencyScale",
+                 R"({"model": {"uri": "a.glb"}, "lights": [{"type": "directional", "direction": [0,0,1], "translucencyScale": -1}]})",
+                 "/lights/0/translucencyScale"},
+        BadScene{"CameraPositionEqualsTarget", R"({"model": {"uri": "a.glb"}, "camera": {"position": [1,2,3], "target": [1,2,3]}})",
+                 "/camera/target"},
         BadScene{"CameraUpParallel", R"({"model": {"uri": "a.glb"}, "camera": {"position": [0,5,0], "target": [0,0,0]}})", "/camera/up"},
         BadScene{"CameraTwoForms", R"({"model": {"uri": "a.glb"}, "camera": {"frame": {}, "gltfCamera": 0}})", "/camera"},
         BadScene{"CameraMissingTarget", R"({"model": {"uri": "a.glb"}, "camera": {"position": [0,0,1]}})", "/camera"},
-        BadScene{"ElevationOutOfRange", R"({"model": {"uri": "a.glb"}, "camera": {"frame": {"elevation": 100}}})", "/camera/frame/elevation"},
-        BadScene{"BadProjection", R"({"model": {"uri": "a.glb"}, "camera": {"frame": {"projection": "fisheye"}}})", "/camera/frame/projection"},
+        BadScene{"ElevationOutOfRange", R"({"model": {"uri": "a.glb"}, "camera": {"frame": {"elevation": 100}}})",
+                 "/camera/frame/elevation"},
+        BadScene{"BadProjection", R"({"model": {"uri": "a.glb"}, "camera": {"frame": {"projection": "fisheye"}}})",
+                 "/camera/frame/projection"},
         BadScene{"BadMatch", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "Skin"}]})", "/materials/0/match"},
-        BadScene{"NegativePower", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"power": -1}}]})", "/materials/0/translucency/power"},
-        BadScene{"NegativeTint", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"tint": [1, -1, 1]}}]})", "/materials/0/translucency/tint/1"},
-        BadScene{"ThicknessValueAboveOne", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 2}}}]})", "/materials/0/translucency/thickness/value"},
-        BadScene{"ThicknessTwoSources", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 1, "bake": {}}}}]})", "/materials/0/translucency/thickness"},
-        BadScene{"BakeResolution", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"resolution": 8}}}}]})", "/materials/0/translucency/thickness/bake/resolution"},
-        BadScene{"BakeSamples", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"samples": 0}}}}]})", "/materials/0/translucency/thickness/bake/samples"},
-        BadScene{"MetallicAboveOne", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "metallicFactor": 1.5}]})", "/materials/0/metallicFactor"},
+        BadScene{"NegativePower", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"power": -1}}]})",
+                 "/materials/0/translucency/power"},
+        BadScene{"NegativeTint", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"tint": [1, -1, 1]}}]})",
+                 "/materials/0/translucency/tint/1"},
+        BadScene{"ThicknessValueAboveOne",
+                 R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 2}}}]})",
+                 "/materials/0/translucency/thickness/value"},
+        BadScene{"ThicknessTwoSources",
+                 R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 1, "bake": {}}}}]})",
+                 "/materials/0/translucency/thickness"},
+        BadScene{
+            "BakeResolution",
+            R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"resolution": 8}}}}]})",
+            "/materials/0/translucency/thickness/bake/resolution"},
+        BadScene{"BakeSamples",
+                 R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"samples": 0}}}}]})",
+                 "/materials/0/translucency/thickness/bake/samples"},
+        BadScene{"MetallicAboveOne", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "metallicFactor": 1.5}]})",
+                 "/materials/0/metallicFactor"},
         BadScene{"WidthZero", R"({"model": {"uri": "a.glb"}, "output": {"width": 0}})", "/output/width"},
         BadScene{"TooManyPixels", R"({"model": {"uri": "a.glb"}, "output": {"width": 8192, "height": 4096}})", "/output"},
         BadScene{"UnknownFormat", R"({"model": {"uri": "a.glb"}, "output": {"format": "gif"}})", "/output/format"},
@@ -85,8 +114,7 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return info.param.name; });
 
 TEST(SceneValidation, ReportsEveryProblemAtOnce) {
-  const auto problems = problemsOf(
-      R"({"model": {"uri": "a.glb"}, "ambient": {"intensity": -1}, "output": {"width": 0, "tonemap": "x"}})");
+  const auto problems = problemsOf(R"({"model": {"uri": "a.glb"}, "ambient": {"intensity": -1}, "output": {"width": 0, "tonemap": "x"}})");
   EXPECT_TRUE(hasPointer(problems, "/ambient/intensity"));
   EXPECT_TRUE(hasPointer(problems, "/output/width"));
   EXPECT_TRUE(hasPointer(problems, "/output/tonemap"));
@@ -153,13 +181,13 @@ TEST(SceneResolution, GltfCameraOutOfRange) {
 
 TEST(SceneResolution, FramingFitsTheBoundingSphere) {
   auto model = sphereModel({1, 2, 3}, 2);
-  const SceneDescription s = parseScene(R"({"model": {"uri": "a.glb"}, "camera": {"frame": {"azimuth": 0, "elevation": 0, "yfov": 60, "padding": 0}}})");
+  const SceneDescription s =
+      parseScene(R"({"model": {"uri": "a.glb"}, "camera": {"frame": {"azimuth": 0, "elevation": 0, "yfov": 60, "padding": 0}}})");
   const ResolvedScene r = resolveScene(s, *model);
   // Distance r / sin(fov/2) = 2 / 0.5 = 4 along +Z from the centre.
   EXPECT_NEAR(r.camera.eye.z - model->bounds.center.z, 4.0, 1e-3);
   EXPECT_NEAR(r.camera.eye.x, model->bounds.center.x, 1e-9);
 }
-
 
 // ---- validation is linear in the input (issue 9): long arrays are refused by their length
 // before the validator looks at each item, and the list of problems is bounded.
@@ -181,8 +209,8 @@ TEST(SceneLimits, ThousandDuplicateAovsAreRefusedAtOnce) {
   EXPECT_LT(secondsToRefuse(R"({"model": {"uri": "m.glb"}, "output": {"format": "exr", "aovs": )" + repeated("\"albedo\"", 1000) + "}}",
                             "/output/aovs"),
             1.0);
-  EXPECT_TRUE(hasPointer(problemsOf(R"({"model": {"uri": "m.glb"}, "output": {"format": "exr", "aovs": ["depth", "depth"]}})"),
-                         "/output/aovs"));
+  EXPECT_TRUE(
+      hasPointer(problemsOf(R"({"model": {"uri": "m.glb"}, "output": {"format": "exr", "aovs": ["depth", "depth"]}})"), "/output/aovs"));
 }
 
 TEST(SceneLimits, HundredThousandLightsOrMaterialsAreRefusedAtOnce) {
@@ -191,7 +219,8 @@ TEST(SceneLimits, HundredThousandLightsOrMaterialsAreRefusedAtOnce) {
 }
 
 TEST(SceneLimits, SixtyFourLightsAreAllowed) {
-  EXPECT_TRUE(problemsOf(R"({"model": {"uri": "m.glb"}, "lights": )" + repeated(R"({"type": "point", "position": [0, 1, 0]})", 64) + "}").empty());
+  EXPECT_TRUE(
+      problemsOf(R"({"model": {"uri": "m.glb"}, "lights": )" + repeated(R"({"type": "point", "position": [0, 1, 0]})", 64) + "}").empty());
 }
 
 TEST(SceneLimits, TheListOfProblemsIsBounded) {
@@ -199,7 +228,8 @@ TEST(SceneLimits, TheListOfProblemsIsBounded) {
 }
 
 TEST(SceneLimits, DeepNestingIsRefusedBeforeAnyTreeIsBuilt) {
-  EXPECT_LT(secondsToRefuse(R"({"model": {"uri": "m.glb"}, "extras": )" + std::string(100000, '[') + std::string(100000, ']') + "}", ""), 1.0);
+  EXPECT_LT(secondsToRefuse(R"({"model": {"uri": "m.glb"}, "extras": )" + std::string(100000, '[') + std::string(100000, ']') + "}", ""),
+            1.0);
 }
 
 }  // namespace

@@ -40,8 +40,8 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
   for (size_t p = 0; p < size_t(img.width) * img.height; ++p) {
     if (img.rgba[p * 4 + 3] != 1.0f) continue;
     ++c.surfacePixels;
-    reference::SurfaceInputs s{at(position, p), at(normal, p), at(albedo, p), at(emission, p), at(thickness, p),
-                               rm.base.metallicFactor, rm.base.roughnessFactor, 1.0};
+    reference::SurfaceInputs s{at(position, p),  at(normal, p),          at(albedo, p),           at(emission, p),
+                               at(thickness, p), rm.base.metallicFactor, rm.base.roughnessFactor, 1.0};
     const glm::dvec3 expected = reference::shade(s, m, scene).total();
     for (int ch = 0; ch < 3; ++ch) {
       const double got = img.rgba[p * 4 + ch];
@@ -49,8 +49,8 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
       const double rel = std::abs(got - expected[ch]) / std::max(std::abs(expected[ch]), 1e-5 * std::max(peak, 1e-6));
       c.worstRelative = std::max(c.worstRelative, rel);
       if (rel > 1e-3 && c.failures++ == 0)
-        c.firstFailure = "pixel " + std::to_string(p % img.width) + "," + std::to_string(p / img.width) + " channel " +
-                         std::to_string(ch) + ": gpu " + std::to_string(got) + " reference " + std::to_string(expected[ch]);
+        c.firstFailure = "pixel " + std::to_string(p % img.width) + "," + std::to_string(p / img.width) + " channel " + std::to_string(ch) +
+                         ": gpu " + std::to_string(got) + " reference " + std::to_string(expected[ch]);
     }
   }
   return c;
@@ -94,7 +94,8 @@ TEST_F(GpuTest, SharedAssetMatchesReference) {
       "materials": [{"match": "*", "baseColorFactor": [0.8, 0.7, 0.6, 1], "metallicFactor": 0, "roughnessFactor": 0.5,
                      "translucency": {"power": 2, "distortion": 0.1, "ambient": 0.05, "thickness": {"value": 0.7}}}],
       "output": {"width": 128, "height": 128, "format": "exr", "antialias": "none",
-                 "aovs": ["albedo", "normal", "position", "thickness", "emission"]}})", &scene);
+                 "aovs": ["albedo", "normal", "position", "thickness", "emission"]}})",
+                                     &scene);
     const Comparison c = compareWithReference(img, scene, *model);
     EXPECT_GT(c.surfacePixels, 2000u) << asset;
     EXPECT_EQ(c.failures, 0u) << asset << ": " << c.firstFailure << " (worst relative error " << c.worstRelative << ")";
@@ -133,25 +134,31 @@ TEST_F(GpuTest, TransparentBackgroundHasZeroAlphaAndAovsAreZeroThere) {
 const std::string kTranslucent =
     R"("baseColorFactor": [0.9, 0.6, 0.5, 1], "metallicFactor": 0.1, "roughnessFactor": 0.6,
        "translucency": {"power": 3, "distortion": 0.3, "ambient": 0.1, "scale": 1.5, "tint": [1, 0.5, 0.25], "thickness": {"value": [0.9, 0.7, 0.5]}})";
-const std::string kOpaque = R"("baseColorFactor": [0.3, 0.8, 0.4, 1], "metallicFactor": 0.7, "roughnessFactor": 0.4, "emissiveFactor": [0.02, 0.01, 0.0])";
+const std::string kOpaque =
+    R"("baseColorFactor": [0.3, 0.8, 0.4, 1], "metallicFactor": 0.7, "roughnessFactor": 0.4, "emissiveFactor": [0.02, 0.01, 0.0])";
 
 INSTANTIATE_TEST_SUITE_P(
     ShadingMd, AnalyticScenes,
     ::testing::Values(
         AnalyticCase{"BackLitDirectionalPerspective", R"({"position": [0.5, 0.8, 5], "target": [0, 0, 0]})",
                      R"([{"type": "directional", "direction": [0.1, -0.2, 1], "intensity": 4}])", kTranslucent},
-        AnalyticCase{"FrontLitDirectionalOrthographic", R"({"position": [0, 2, 5], "target": [0, 0, 0], "projection": "orthographic", "ymag": 2})",
+        AnalyticCase{"FrontLitDirectionalOrthographic",
+                     R"({"position": [0, 2, 5], "target": [0, 0, 0], "projection": "orthographic", "ymag": 2})",
                      R"([{"type": "directional", "direction": [-0.3, -0.5, -1], "intensity": 3}])", kTranslucent},
         AnalyticCase{"PointLightsWithRange", R"({"frame": {"azimuth": 40, "elevation": 25}})",
                      R"([{"type": "point", "position": [0, 0.5, -2.5], "intensity": 30, "range": 6, "color": [1, 0.8, 0.6]},
-                         {"type": "point", "position": [2, 2, 2], "intensity": 15}])", kTranslucent},
-        AnalyticCase{"SpotLights", R"({"frame": {"azimuth": -30, "elevation": 10}})",
-                     R"([{"type": "spot", "position": [0, 1, -4], "direction": [0, -0.2, 1], "innerConeAngle": 10, "outerConeAngle": 30, "intensity": 60, "translucencyScale": 2},
-                         {"type": "spot", "position": [3, 3, 3], "direction": [-1, -1, -1], "outerConeAngle": 20, "intensity": 40}])", kTranslucent},
+                         {"type": "point", "position": [2, 2, 2], "intensity": 15}])",
+                     kTranslucent},
+        AnalyticCase{
+            "SpotLights", R"({"frame": {"azimuth": -30, "elevation": 10}})",
+            R"([{"type": "spot", "position": [0, 1, -4], "direction": [0, -0.2, 1], "innerConeAngle": 10, "outerConeAngle": 30, "intensity": 60, "translucencyScale": 2},
+                         {"type": "spot", "position": [3, 3, 3], "direction": [-1, -1, -1], "outerConeAngle": 20, "intensity": 40}])",
+            kTranslucent},
         AnalyticCase{"OpaqueMetalEveryLightType", R"({"frame": {"azimuth": 10, "elevation": 30, "projection": "orthographic"}})",
                      R"([{"type": "directional", "direction": [0, -1, -1], "intensity": 2},
                          {"type": "point", "position": [1, 2, 3], "intensity": 20},
-                         {"type": "spot", "position": [-2, 2, 2], "direction": [1, -1, -1], "outerConeAngle": 40, "intensity": 30}])", kOpaque}),
+                         {"type": "spot", "position": [-2, 2, 2], "direction": [1, -1, -1], "outerConeAngle": 40, "intensity": 30}])",
+                     kOpaque}),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace

@@ -29,16 +29,18 @@ class StressGrid : public GpuTest {};
 
 TEST_F(StressGrid, ParametersAndScalesStayFinite) {
   const std::vector<std::string> translucencies = {
-      R"({"power": 0, "thickness": {"value": 1}})",     R"({"power": 10000, "thickness": {"value": 1}})",
-      R"({"distortion": 1e6, "thickness": {"value": 1}})", R"({"distortion": -1e6, "thickness": {"value": 1}})",
+      R"({"power": 0, "thickness": {"value": 1}})",
+      R"({"power": 10000, "thickness": {"value": 1}})",
+      R"({"distortion": 1e6, "thickness": {"value": 1}})",
+      R"({"distortion": -1e6, "thickness": {"value": 1}})",
       R"({"distortion": -1, "power": 0.5, "thickness": {"value": 1}})",  // cancels L where N = L
   };
   for (double scale : {1e-4, 1.0, 1e6}) {
     auto model = sphereModel({0, 0, 0}, scale);
     const std::string r = std::to_string(scale), tiny = std::to_string(scale * 1e-6);
     const std::vector<std::string> lightSets = {
-        R"([{"type": "point", "position": [0, 0, )" + r + R"(], "intensity": 10}])",            // on the surface
-        R"([{"type": "point", "position": [0, 0, 0], "intensity": 10}])",                       // inside
+        R"([{"type": "point", "position": [0, 0, )" + r + R"(], "intensity": 10}])",  // on the surface
+        R"([{"type": "point", "position": [0, 0, 0], "intensity": 10}])",             // inside
         R"([{"type": "point", "position": [0, 0, -)" + r + R"(], "intensity": 10, "range": )" + tiny + "}]",
         R"([{"type": "spot", "position": [0, )" + r + R"(, 0], "direction": [0, -1, 0], "outerConeAngle": 0.001, "intensity": 1e9}])",
         R"([{"type": "directional", "direction": [0, 0, 1], "intensity": 1e6}])",
@@ -56,8 +58,8 @@ TEST_F(StressGrid, DegenerateGeometryStaysFinite) {
   // Zero-length normals on every other vertex, and a few collapsed triangles.
   for (size_t i = 0; i < model->vertices.size(); i += 2) model->vertices[i].normal = glm::vec3(0);
   for (size_t t = 0; t + 2 < model->indices.size(); t += 30) model->indices[t + 1] = model->indices[t + 2] = model->indices[t];
-  const RenderedImage img = render(model, scene(R"({"thickness": {"value": 0.5}})",
-                                                R"([{"type": "point", "position": [0, 0, -3], "intensity": 10}])", 1.0));
+  const RenderedImage img =
+      render(model, scene(R"({"thickness": {"value": 0.5}})", R"([{"type": "point", "position": [0, 0, -3], "intensity": 10}])", 1.0));
   EXPECT_TRUE(allFinite(img));
 }
 
@@ -75,7 +77,8 @@ TEST_F(StressGrid, SkipsTranslucencyWhereNoTileNeedsIt) {
   EXPECT_FALSE(opaque.stats.translucencyPath);
   EXPECT_EQ(opaque.stats.tilesTranslucent, 0u);
   const RenderedImage translucent = render(
-      model, R"({"model": {"uri": "x"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 1}}}], "output": {"width": 64, "height": 64}})");
+      model,
+      R"({"model": {"uri": "x"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 1}}}], "output": {"width": 64, "height": 64}})");
   EXPECT_TRUE(translucent.stats.translucencyPath);
   EXPECT_GT(translucent.stats.tilesTranslucent, 0u);
   EXPECT_EQ(translucent.stats.tilesTranslucent, translucent.stats.tilesShaded);
@@ -96,13 +99,16 @@ TEST_F(StressGrid, CullsLightsOutOfRangePerTile) {
 TEST_F(StressGrid, RerenderReusesGpuScene) {
   auto model = sphereModel({0, 0, 0}, 1.0, 16);
   render(model, R"({"model": {"uri": "x"}, "output": {"width": 32, "height": 32}})");
-  const RenderedImage second = render(model, R"({"model": {"uri": "x"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 1}}}], "output": {"width": 32, "height": 32}})");
+  const RenderedImage second = render(
+      model,
+      R"({"model": {"uri": "x"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 1}}}], "output": {"width": 32, "height": 32}})");
   EXPECT_TRUE(second.stats.gpuSceneReused);
 }
 
 TEST_F(StressGrid, SameSceneGivesSameBits) {
   auto model = sphereModel({0, 0, 0}, 1.0, 24);
-  const std::string s = R"({"model": {"uri": "x"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 0.6}}}], "output": {"width": 40, "height": 40, "antialias": "ssaa4"}})";
+  const std::string s =
+      R"({"model": {"uri": "x"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 0.6}}}], "output": {"width": 40, "height": 40, "antialias": "ssaa4"}})";
   EXPECT_EQ(render(model, s).rgba, render(model, s).rgba);
 }
 

@@ -16,7 +16,8 @@ TEST(Problem, EachInputErrorKindHasItsStatus) {
 }
 
 TEST(Problem, TheBodyCarriesEveryPointer) {
-  const nlohmann::json body = nlohmann::json::parse(problemJson(problemFrom(InputError(std::vector<Problem>{{"/lights/0", "bad"}, {"/output", "worse"}}))));
+  const nlohmann::json body =
+      nlohmann::json::parse(problemJson(problemFrom(InputError(std::vector<Problem>{{"/lights/0", "bad"}, {"/output", "worse"}}))));
   EXPECT_EQ(body["status"], 400);
   EXPECT_EQ(body["type"], "https://lucent.dev/problems/400");
   ASSERT_EQ(body["errors"].size(), 2u);
@@ -34,7 +35,8 @@ TEST(NumberText, TheWholeTextMustBeTheNumberInItsRange) {
   for (const char* bad : {"", "4x", "x4", "-1", "0", "101", "1e2", " 5", "99999999999999999999999"})
     EXPECT_THROW(parseInteger("--n", bad, 1, 100), InputError) << bad;
   EXPECT_DOUBLE_EQ(parseNumber<double>("?d", "0.25", 0, 1), 0.25);
-  for (const char* bad : {"nan", "inf", "1.5", "-0.1", "0.5x", " 0.5"}) EXPECT_THROW(parseNumber<double>("?d", bad, 0, 1), InputError) << bad;
+  for (const char* bad : {"nan", "inf", "1.5", "-0.1", "0.5x", " 0.5"})
+    EXPECT_THROW(parseNumber<double>("?d", bad, 0, 1), InputError) << bad;
   EXPECT_THROW(parseNumber<int>("?i", "2.5", 0, 10), InputError) << "an int must be whole";
 }
 
