@@ -55,8 +55,10 @@ class RayStream {
   void flush() {
     if (count_ == 0) return;
     cast_ += count_;
-    if (e_.falloff == Falloff::None) flushHitWithin();
-    else flushLinear();
+    if (e_.falloff == Falloff::None)
+      flushHitWithin();
+    else
+      flushLinear();
     count_ = 0;
   }
 
@@ -93,8 +95,10 @@ class RayStream {
     rtcIntersect1M(scene_, &context_, rays_, static_cast<unsigned>(count_), sizeof(RTCRayHit));
     for (size_t i = 0; i < count_; ++i) {
       const RTCRayHit& r = rays_[i];
-      if (r.hit.geomID == RTC_INVALID_GEOMETRY_ID) *owners_[i] += 1.0;
-      else if (r.ray.tfar < e_.maxDistance) *owners_[i] += 1.0 - r.ray.tfar / e_.maxDistance;
+      if (r.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+        *owners_[i] += 1.0;
+      else if (r.ray.tfar < e_.maxDistance)
+        *owners_[i] += 1.0 - r.ray.tfar / e_.maxDistance;
     }
   }
 
@@ -157,10 +161,10 @@ OccluderScene::OccluderScene(const Mesh& mesh) {
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_MEDIUM);
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   // Embree reads vertices with 16-byte loads: the buffer it allocates is padded for that.
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                               3 * sizeof(float), mesh.positions.size()));
-  auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                 3 * sizeof(uint32_t), mesh.triangleCount()));
+  auto* vertices = static_cast<float*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
+  auto* indices = static_cast<uint32_t*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), mesh.triangleCount()));
   throwIfFailed(device, "allocate the mesh");
   for (size_t i = 0; i < mesh.positions.size(); ++i) {
     vertices[3 * i] = mesh.positions[i].x;
@@ -182,20 +186,26 @@ std::vector<float> OccluderScene::thickness(const std::vector<SurfacePoint>& poi
                                             std::atomic<uint64_t>& rays, const std::function<void(size_t)>& progress) const {
   std::vector<float> t(points.size(), 0.0f);
   std::atomic<size_t> done{0};
-  // About 4096 rays a task: enough to amortise the stream set-up, small enough to balance.
+  // About 4096 rays a task: enough to amortise the stream set-up, small enough to balance,
+  // and to report progress (where a cancelled bake stops) every few milliseconds. The simple
+  // partitioner keeps every task at the grain: the default one may hand a thread a range of
+  // millions of rays, which a cancellation would wait for.
   const size_t grain = std::max<size_t>(1, 4096 / static_cast<size_t>(estimator.samples));
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, points.size(), grain), [&](const tbb::blocked_range<size_t>& range) {
-    std::vector<double> sums(range.size(), 0.0);
-    auto stream = std::make_unique<RayStream>(scene_, estimator);
-    for (size_t i = range.begin(); i < range.end(); ++i)
-      if (glm::dot(points[i].normal, points[i].normal) > 0.5f) stream->add(points[i], sums[i - range.begin()]);
-    stream->flush();
-    for (size_t i = range.begin(); i < range.end(); ++i)
-      t[i] = static_cast<float>(std::min(1.0, sums[i - range.begin()] / estimator.samples));
-    rays += stream->cast();
-    const size_t finished = done += range.size();
-    if (progress) progress(finished);
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, points.size(), grain),
+      [&](const tbb::blocked_range<size_t>& range) {
+        std::vector<double> sums(range.size(), 0.0);
+        auto stream = std::make_unique<RayStream>(scene_, estimator);
+        for (size_t i = range.begin(); i < range.end(); ++i)
+          if (glm::dot(points[i].normal, points[i].normal) > 0.5f) stream->add(points[i], sums[i - range.begin()]);
+        stream->flush();
+        for (size_t i = range.begin(); i < range.end(); ++i)
+          t[i] = static_cast<float>(std::min(1.0, sums[i - range.begin()] / estimator.samples));
+        rays += stream->cast();
+        const size_t finished = done += range.size();
+        if (progress) progress(finished);
+      },
+      tbb::simple_partitioner());
   return t;
 }
 
