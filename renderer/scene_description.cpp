@@ -93,11 +93,13 @@ std::string allowedValues(const std::vector<std::string>& tokens) {
   return allowed;
 }
 
+// The forms a value may take, for an error message: the schema's "x-expected" annotation (its
+// "description" is prose for editors and /v1/schema, too long to quote in every error).
 std::string describedAs(const std::vector<std::string>& tokens) {
   std::vector<const json*> nodes;
   schemaNodesAt(sceneSchema(), tokens, 0, nodes);
   for (const json* n : nodes)
-    if (n->contains("description") && !n->contains("title")) return (*n)["description"];
+    if (n->contains("x-expected")) return (*n)["x-expected"];
   return {};
 }
 

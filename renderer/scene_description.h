@@ -21,15 +21,18 @@ enum class Projection { Perspective, Orthographic };
 struct FramingCamera {
   double azimuth = 30, elevation = 15, yfov = 35, padding = 0.05;
   Projection projection = Projection::Perspective;
+  bool operator==(const FramingCamera&) const = default;
 };
 struct ExplicitCamera {
   glm::dvec3 position{0}, target{0}, up{0, 1, 0};
   Projection projection = Projection::Perspective;
   double yfov = 40, ymag = 1;
   std::optional<double> near, far;
+  bool operator==(const ExplicitCamera&) const = default;
 };
 struct GltfCameraRef {
   int index = 0;
+  bool operator==(const GltfCameraRef&) const = default;
 };
 using CameraDescription = std::variant<FramingCamera, ExplicitCamera, GltfCameraRef>;
 
@@ -41,6 +44,7 @@ struct LightDescription {
   double intensity = 10, range = 0;
   double innerConeAngle = 0, outerConeAngle = 45;  // degrees
   double translucencyScale = 1;
+  bool operator==(const LightDescription&) const = default;
 };
 
 struct BakeSettings {
@@ -50,17 +54,21 @@ struct BakeSettings {
   enum class Falloff { None, Linear } falloff = Falloff::None;
   uint32_t seed = 0;
   int dilate = 4;
+  bool operator==(const BakeSettings&) const = default;
 };
 
 struct ThicknessTexture {
   std::string uri;
   int texCoord = 0;
+  bool operator==(const ThicknessTexture&) const = default;
 };
 struct ThicknessValue {
   glm::dvec3 value{1};
+  bool operator==(const ThicknessValue&) const = default;
 };
 struct ThicknessBake {
   BakeSettings settings;
+  bool operator==(const ThicknessBake&) const = default;
 };
 using ThicknessSource = std::variant<ThicknessBake, ThicknessTexture, ThicknessValue>;
 
@@ -69,12 +77,14 @@ struct Translucency {
   glm::dvec3 tint{1};
   // Absent: the material's own thickness texture if it has one, else a bake.
   std::optional<ThicknessSource> thickness;
+  bool operator==(const Translucency&) const = default;
 };
 
 struct MaterialMatch {
   enum class Kind { All, Name, Index } kind = Kind::All;
   std::string name;
   int index = 0;
+  bool operator==(const MaterialMatch&) const = default;
 };
 
 struct MaterialOverride {
@@ -85,6 +95,7 @@ struct MaterialOverride {
   std::optional<glm::dvec3> emissiveFactor;
   // Absent: unchanged; holds nullopt: translucency turned off; holds a value: turned on.
   std::optional<std::optional<Translucency>> translucency;
+  bool operator==(const MaterialOverride&) const = default;
 };
 
 enum class ImageFormat { Png, Jpeg, Webp, Exr };
@@ -107,6 +118,7 @@ struct OutputDescription {
 
   ImageFormat resolvedFormat() const { return format.value_or(ImageFormat::Png); }
   int resolvedBitDepth() const;
+  bool operator==(const OutputDescription&) const = default;
 };
 
 struct SceneDescription {
@@ -117,6 +129,7 @@ struct SceneDescription {
   double ambientIntensity = 0.03;
   std::vector<MaterialOverride> materials;
   OutputDescription output;
+  bool operator==(const SceneDescription&) const = default;
 };
 
 // The scene schema, as shipped in schemas/scene.schema.json (embedded at build time).

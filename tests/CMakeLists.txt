@@ -15,6 +15,7 @@ add_executable(renderer_tests
   renderer/shading_accuracy_test.cpp
   renderer/stress_test.cpp
   renderer/scene_validation_test.cpp
+  renderer/scene_schema_test.cpp
   renderer/model_test.cpp
   renderer/hostile_gltf_test.cpp
   renderer/texture_sampling_test.cpp
