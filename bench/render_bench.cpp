@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "image_output.h"
-#include "process_settings.h"
-#include "renderer.h"
-#include "resolved_scene.h"
+#include "image/image_output.h"
+#include "gpu/process_settings.h"
+#include "gpu/renderer.h"
+#include "scene/resolved_scene.h"
 
 namespace {
 

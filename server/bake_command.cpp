@@ -9,8 +9,8 @@
 
 #include "cache_dir.h"
 #include "command_line.h"
-#include "gltf_writer.h"
-#include "image_output.h"
+#include "gltf/gltf_writer.h"
+#include "image/image_output.h"
 #include "thickness_bakes.h"
 
 namespace lucent {

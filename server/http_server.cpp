@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "problem.h"
-#include "scene_description.h"
+#include "scene/scene_description.h"
 #include "service_request.h"
 
 namespace lucent {

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "bake_command.h"
-#include "error.h"
-#include "process_settings.h"
+#include "core/error.h"
+#include "gpu/process_settings.h"
 #include "render_command.h"
 #include "serve_command.h"
 

@@ -9,7 +9,7 @@
 #include <mutex>
 #include <string>
 
-#include "model.h"
+#include "model/model.h"
 
 namespace lucent {
 

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <type_traits>
 
-#include "error.h"
+#include "core/error.h"
 
 namespace lucent {
 namespace {

@@ -7,13 +7,13 @@
 
 #include "cache_dir.h"
 #include "command_line.h"
-#include "image_output.h"
+#include "image/image_output.h"
 #include "number_text.h"
-#include "procedural_mesh.h"
-#include "process_settings.h"
-#include "renderer.h"
-#include "resolved_scene.h"
-#include "scene_description.h"
+#include "model/procedural_mesh.h"
+#include "gpu/process_settings.h"
+#include "gpu/renderer.h"
+#include "scene/resolved_scene.h"
+#include "scene/scene_description.h"
 #include "thickness_bakes.h"
 
 namespace lucent {

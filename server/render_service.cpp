@@ -3,10 +3,10 @@
 #include <chrono>
 
 #include "content_hash.h"
-#include "gltf_writer.h"
-#include "image_output.h"
+#include "gltf/gltf_writer.h"
+#include "image/image_output.h"
 #include "number_text.h"
-#include "resolved_scene.h"
+#include "scene/resolved_scene.h"
 
 namespace lucent {
 namespace {

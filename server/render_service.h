@@ -11,7 +11,7 @@
 
 #include "metrics.h"
 #include "model_cache.h"
-#include "renderer.h"
+#include "gpu/renderer.h"
 #include "thickness_bakes.h"
 #include "uploaded_files.h"
 

@@ -9,10 +9,10 @@
 
 #include "cache_dir.h"
 #include "command_line.h"
-#include "error.h"
+#include "core/error.h"
 #include "http_server.h"
 #include "number_text.h"
-#include "process_settings.h"
+#include "gpu/process_settings.h"
 
 namespace lucent {
 namespace {

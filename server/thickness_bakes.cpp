@@ -1,6 +1,6 @@
 #include "thickness_bakes.h"
 
-#include "image_output.h"
+#include "image/image_output.h"
 #include "number_text.h"
 
 namespace lucent {

@@ -17,10 +17,10 @@
 
 #include "bake_cache.h"
 #include "bake_mesh.h"
-#include "cancellation.h"
-#include "gltf_writer.h"
-#include "model.h"
-#include "resolved_scene.h"
+#include "core/cancellation.h"
+#include "gltf/gltf_writer.h"
+#include "model/model.h"
+#include "scene/resolved_scene.h"
 
 namespace lucent {
 

@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-#include "cancellation.h"
+#include "core/cancellation.h"
 
 namespace lucent {
 

@@ -52,3 +52,6 @@ add_subdirectory(fuzz)
 add_executable(server_tests server/worker_pool_test.cpp server/model_cache_test.cpp server/problem_and_numbers_test.cpp)
 target_link_libraries(server_tests PRIVATE lucent_service GTest::gtest_main)
 gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60)
+
+# The renderer's layers include only the layers beneath them (renderer/CMakeLists.txt).
+add_test(NAME renderer_layers_include_only_beneath COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh)

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "scene_description.h"
+#include "scene/scene_description.h"
 
 namespace lucent::fuzz {
 

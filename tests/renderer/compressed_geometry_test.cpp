@@ -14,10 +14,10 @@
 #include <meshoptimizer.h>
 #include <nlohmann/json.hpp>
 
-#include "error.h"
-#include "gltf_rewrite.h"
+#include "core/error.h"
+#include "gltf/gltf_rewrite.h"
 #include "gpu_test.h"
-#include "model.h"
+#include "model/model.h"
 
 namespace lucent::test {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "process_settings.h"
-#include "resolved_scene.h"
+#include "gpu/process_settings.h"
+#include "scene/resolved_scene.h"
 
 namespace lucent::test {
 

@@ -3,9 +3,9 @@
 // that renders fails if the layer said anything during it.
 #include <gtest/gtest.h>
 
-#include "model.h"
-#include "renderer.h"
-#include "scene_description.h"
+#include "model/model.h"
+#include "gpu/renderer.h"
+#include "scene/scene_description.h"
 #include "scratch_directory.h"
 
 namespace lucent::test {

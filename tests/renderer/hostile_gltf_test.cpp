@@ -12,11 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "budget_scale.h"
-#include "glb_container.h"
+#include "gltf/glb_container.h"
 #include "gpu_test.h"
-#include "model.h"
+#include "model/model.h"
 #include "scratch_directory.h"
-#include "texture_decode.h"
+#include "image/texture_decode.h"
 
 namespace lucent::test {
 namespace {

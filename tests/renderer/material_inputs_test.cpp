@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test.h"
-#include "image_output.h"
-#include "procedural_mesh.h"
+#include "image/image_output.h"
+#include "model/procedural_mesh.h"
 
 namespace lucent::test {
 namespace {

@@ -2,7 +2,7 @@
 // value, a default), its examples are valid scenes, and its defaults are the parser's.
 #include <gtest/gtest.h>
 
-#include "scene_description.h"
+#include "scene/scene_description.h"
 
 namespace lucent {
 namespace {

@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "procedural_mesh.h"
-#include "resolved_scene.h"
-#include "scene_description.h"
+#include "model/procedural_mesh.h"
+#include "scene/resolved_scene.h"
+#include "scene/scene_description.h"
 
 namespace lucent {
 namespace {

@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test.h"
-#include "procedural_mesh.h"
-#include "resolved_scene.h"
+#include "model/procedural_mesh.h"
+#include "scene/resolved_scene.h"
 #include "shading_reference.h"
 
 namespace lucent::test {

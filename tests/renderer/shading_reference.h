@@ -4,7 +4,7 @@
 // pixel must hold.
 #include <glm/glm.hpp>
 
-#include "resolved_scene.h"
+#include "scene/resolved_scene.h"
 
 namespace lucent::reference {
 

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test.h"
-#include "procedural_mesh.h"
+#include "model/procedural_mesh.h"
 
 namespace lucent::test {
 namespace {

@@ -1,0 +1,10 @@
+add_library(lucent_gltf STATIC
+  glb_container.cpp
+  gltf_loader.cpp
+  gltf_rewrite.cpp
+  compressed_geometry.cpp
+  meshopt_decode.cpp
+  draco_decode.cpp
+  gltf_writer.cpp)
+target_link_libraries(lucent_gltf PUBLIC lucent_model lucent_core
+                      PRIVATE lucent_image tinygltf meshoptimizer::meshoptimizer draco::draco)

@@ -1,0 +1,793 @@
+// glTF 2.0 -> Model: parses with tinygltf, checks every accessor against its buffer before
+// reading it, and flattens the default scene into world space.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <set>
+#include <unordered_map>
+
+#include <tiny_gltf.h>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/bounded_json.h"
+#include "core/checked_math.h"
+#include "gltf/compressed_geometry.h"
+#include "gltf/glb_container.h"
+#include "gltf/gltf_parse.h"
+#include "model/model.h"
+
+namespace lucent {
+namespace {
+
+// Extensions whose presence in extensionsRequired we can honour.
+const std::set<std::string> kSupportedRequiredExtensions = {
+    "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_lights_punctual",     "KHR_materials_volume",
+    "KHR_mesh_quantization", "LUCENT_materials_translucency",   "EXT_meshopt_compression", "KHR_draco_mesh_compression"};
+
+// tinygltf's file callbacks, routed to a FileResolver so that no path is opened unchecked.
+struct ResolverContext {
+  const FileResolver* resolver;
+  std::string modelName;
+  std::vector<Problem> problems;
+};
+
+bool resolverFileExists(const std::string&, void*) { return true; }
+std::string resolverExpandPath(const std::string& path, void*) { return path; }
+bool resolverReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  auto* ctx = static_cast<ResolverContext*>(user);
+  try {
+    *out = ctx->resolver->read(path);  // tinygltf has percent-decoded it
+    return true;
+  } catch (const InputError& e) {
+    for (const Problem& p : e.problems()) ctx->problems.push_back(p);
+    if (err) *err += e.what();
+    return false;
+  }
+}
+bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err = "writing is not allowed";
+  return false;
+}
+
+// Keeps image bytes encoded: a texture is decoded only if a drawn material uses it.
+bool keepImageEncoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes, int size,
+                      void*) {
+  image->image.assign(bytes, bytes + size);
+  image->as_is = true;
+  return true;
+}
+
+glm::dmat4 nodeMatrix(const tinygltf::Node& node) {
+  if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());
+  glm::dmat4 m(1.0);
+  if (node.translation.size() == 3) m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+  if (node.rotation.size() == 4) {
+    glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+    m = m * glm::mat4_cast(glm::normalize(q));
+  }
+  if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
+  return m;
+}
+
+// Refuses a model that requires an extension we do not decode, before tinygltf reads it
+// (compressed buffers would otherwise fail with a misleading buffer-size error).
+void checkRequiredExtensions(const nlohmann::json& doc, const std::string& name) {
+  if (!doc.is_object() || !doc.contains("extensionsRequired") || !doc["extensionsRequired"].is_array()) return;
+  for (const auto& ext : doc["extensionsRequired"])
+    if (ext.is_string() && !kSupportedRequiredExtensions.count(ext.get<std::string>()))
+      throw InputError(name + ": /extensionsRequired", "requires extension " + ext.get<std::string>() + ", which lucent does not decode");
+}
+
+class Loader {
+ public:
+  Loader(const tinygltf::Model& gltf, const std::string& name, Warnings& warnings, const ModelLimits& limits, const Cancellation& cancel)
+      : g_(gltf), name_(name), warnings_(warnings), limits_(limits), cancel_(cancel) {}
+
+  std::shared_ptr<Model> load() {
+    auto model = std::make_shared<Model>();
+    m_ = model.get();
+    readImagesAndTextures();
+    readMaterials();
+    defaultMaterial_ = static_cast<int>(m_->materials.size());
+    m_->cameras.resize(g_.cameras.size());
+    for (int root : sceneRoots()) visit(root, glm::dmat4(1.0), 0);
+    if (usesDefaultMaterial_) m_->materials.push_back(Material{"default"});
+    if (m_->indices.empty()) throw InputError(where("/meshes"), "the default scene has no triangles to draw");
+    computeBounds();
+    return model;
+  }
+
+ private:
+  std::string where(const std::string& pointer) const { return name_ + ": " + pointer; }
+
+  void readImagesAndTextures() {
+    for (size_t i = 0; i < g_.images.size(); ++i)
+      m_->images.push_back({g_.images[i].uri.empty() ? "/images/" + std::to_string(i) : g_.images[i].uri, g_.images[i].image});
+    for (size_t i = 0; i < g_.textures.size(); ++i) {
+      const tinygltf::Texture& t = g_.textures[i];
+      ModelTexture tex;
+      if (t.source < -1 || t.source >= static_cast<int>(g_.images.size()))
+        throw InputError(where("/textures/" + std::to_string(i) + "/source"), "image index out of range");
+      tex.image = t.source;
+      if (t.sampler >= static_cast<int>(g_.samplers.size()))
+        throw InputError(where("/textures/" + std::to_string(i) + "/sampler"), "sampler index out of range");
+      if (t.sampler >= 0) {
+        const tinygltf::Sampler& s = g_.samplers[t.sampler];
+        tex.sampler = {std::max(0, s.magFilter), std::max(0, s.minFilter), s.wrapS, s.wrapT};
+      }
+      m_->textures.push_back(tex);
+    }
+  }
+
+  TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions, const std::string& at) const {
+    TextureRef ref;
+    if (index < 0) return ref;
+    if (index >= static_cast<int>(m_->textures.size()) || m_->textures[index].image < 0) {
+      warnings_.add(where(at) + ": texture " + std::to_string(index) + " is missing or has no image; ignored");
+      return ref;
+    }
+    ref.texture = index;
+    ref.texCoord = std::clamp(texCoord, 0, 1);
+    auto it = extensions.find("KHR_texture_transform");
+    if (it != extensions.end()) {
+      const tinygltf::Value& x = it->second;
+      glm::vec2 offset(0), scale(1);
+      float rotation = 0;
+      if (x.Has("offset")) offset = {x.Get("offset").Get(0).GetNumberAsDouble(), x.Get("offset").Get(1).GetNumberAsDouble()};
+      if (x.Has("scale")) scale = {x.Get("scale").Get(0).GetNumberAsDouble(), x.Get("scale").Get(1).GetNumberAsDouble()};
+      if (x.Has("rotation")) rotation = static_cast<float>(x.Get("rotation").GetNumberAsDouble());
+      if (x.Has("texCoord")) ref.texCoord = std::clamp(x.Get("texCoord").GetNumberAsInt(), 0, 1);
+      // KHR_texture_transform: T * R * S, R rotating UVs counter-clockwise (v points down).
+      const float c = std::cos(rotation), s = std::sin(rotation);
+      glm::mat3 t(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
+      glm::mat3 r(c, -s, 0, s, c, 0, 0, 0, 1);
+      glm::mat3 sc(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
+      ref.uvTransform = t * r * sc;
+    }
+    return ref;
+  }
+  TextureRef textureRef(const tinygltf::TextureInfo& info, const std::string& at) const {
+    return textureRef(info.index, info.texCoord, info.extensions, at);
+  }
+  TextureRef textureRef(const tinygltf::Value& info, const std::string& at) const {
+    if (!info.IsObject() || !info.Has("index")) return {};
+    tinygltf::ExtensionMap ext;
+    if (info.Has("extensions") && info.Get("extensions").Has("KHR_texture_transform"))
+      ext["KHR_texture_transform"] = info.Get("extensions").Get("KHR_texture_transform");
+    return textureRef(info.Get("index").GetNumberAsInt(), info.Has("texCoord") ? info.Get("texCoord").GetNumberAsInt() : 0, ext, at);
+  }
+
+  static double number(const tinygltf::Value& v, const char* key, double fallback) {
+    return v.Has(key) && v.Get(key).IsNumber() ? v.Get(key).GetNumberAsDouble() : fallback;
+  }
+
+  void readMaterials() {
+    for (size_t i = 0; i < g_.materials.size(); ++i) {
+      const tinygltf::Material& gm = g_.materials[i];
+      const std::string at = "/materials/" + std::to_string(i);
+      const auto& pbr = gm.pbrMetallicRoughness;
+      Material m;
+      m.name = gm.name;
+      if (pbr.baseColorFactor.size() == 4)
+        m.baseColorFactor = glm::make_vec4(std::vector<float>(pbr.baseColorFactor.begin(), pbr.baseColorFactor.end()).data());
+      m.metallicFactor = static_cast<float>(pbr.metallicFactor);
+      m.roughnessFactor = static_cast<float>(pbr.roughnessFactor);
+      if (gm.emissiveFactor.size() == 3) m.emissiveFactor = {gm.emissiveFactor[0], gm.emissiveFactor[1], gm.emissiveFactor[2]};
+      m.baseColor = textureRef(pbr.baseColorTexture, at);
+      m.metallicRoughness = textureRef(pbr.metallicRoughnessTexture, at);
+      m.normal = textureRef(gm.normalTexture.index, gm.normalTexture.texCoord, gm.normalTexture.extensions, at);
+      m.normalScale = static_cast<float>(gm.normalTexture.scale);
+      m.occlusion = textureRef(gm.occlusionTexture.index, gm.occlusionTexture.texCoord, gm.occlusionTexture.extensions, at);
+      m.occlusionStrength = static_cast<float>(gm.occlusionTexture.strength);
+      m.emissive = textureRef(gm.emissiveTexture, at);
+      m.alphaMode = gm.alphaMode == "MASK" ? AlphaMode::Mask : gm.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
+      m.alphaCutoff = static_cast<float>(gm.alphaCutoff);
+      if (m.alphaMode == AlphaMode::Blend) {
+        warnings_.add(where(at) + ": alphaMode BLEND is drawn as MASK with cutoff 0.5");
+        m.alphaCutoff = 0.5f;
+      }
+      m.doubleSided = gm.doubleSided;
+      if (auto it = gm.extensions.find("KHR_materials_emissive_strength"); it != gm.extensions.end())
+        m.emissiveStrength = static_cast<float>(number(it->second, "emissiveStrength", 1));
+      if (auto it = gm.extensions.find("KHR_materials_volume"); it != gm.extensions.end()) {
+        const tinygltf::Value& v = it->second;
+        VolumeThickness vol;
+        vol.thicknessFactor = static_cast<float>(number(v, "thicknessFactor", 0));
+        if (v.Has("thicknessTexture")) vol.thicknessTexture = textureRef(v.Get("thicknessTexture"), at);
+        vol.attenuationDistance = static_cast<float>(number(v, "attenuationDistance", 0));
+        if (v.Has("attenuationColor"))
+          for (int c = 0; c < 3; ++c) vol.attenuationColor[c] = static_cast<float>(v.Get("attenuationColor").Get(c).GetNumberAsDouble());
+        m.volume = vol;
+      }
+      if (auto it = gm.extensions.find("LUCENT_materials_translucency"); it != gm.extensions.end()) {
+        const tinygltf::Value& v = it->second;
+        MaterialTranslucency t;
+        t.power = static_cast<float>(number(v, "power", t.power));
+        t.distortion = static_cast<float>(number(v, "distortion", t.distortion));
+        t.ambient = static_cast<float>(number(v, "ambient", t.ambient));
+        t.scale = static_cast<float>(number(v, "scale", t.scale));
+        if (v.Has("tint"))
+          for (int c = 0; c < 3; ++c) t.tint[c] = static_cast<float>(v.Get("tint").Get(c).GetNumberAsDouble());
+        if (v.Has("thicknessTexture")) t.thicknessTexture = textureRef(v.Get("thicknessTexture"), at);
+        m.translucency = t;
+      }
+      m_->materials.push_back(m);
+    }
+  }
+
+  std::vector<int> sceneRoots() const {
+    if (!g_.scenes.empty()) {
+      int s = g_.defaultScene >= 0 && g_.defaultScene < static_cast<int>(g_.scenes.size()) ? g_.defaultScene : 0;
+      return g_.scenes[s].nodes;
+    }
+    std::vector<bool> isChild(g_.nodes.size());
+    for (const auto& n : g_.nodes)
+      for (int c : n.children)
+        if (c >= 0 && c < static_cast<int>(isChild.size())) isChild[c] = true;
+    std::vector<int> roots;
+    for (size_t i = 0; i < g_.nodes.size(); ++i)
+      if (!isChild[i]) roots.push_back(static_cast<int>(i));
+    return roots;
+  }
+
+  void visit(int nodeIndex, const glm::dmat4& parent, int depth) {
+    if (nodeIndex < 0 || nodeIndex >= static_cast<int>(g_.nodes.size()))
+      throw InputError(where("/nodes"), "node index " + std::to_string(nodeIndex) + " out of range");
+    if (depth > 256) throw InputError(where("/nodes/" + std::to_string(nodeIndex)), "node hierarchy deeper than 256 levels (a cycle?)");
+    // Depth alone does not bound the work: 41 nodes that each name the next twice are 2^40 paths.
+    if (++nodeInstances_ > limits_.maxNodeInstances)
+      throw InputError(where("/nodes/" + std::to_string(nodeIndex) + "/children"),
+                       "the default scene places more than " + std::to_string(limits_.maxNodeInstances) +
+                           " node instances (nodes reached through many parents)",
+                       InputErrorKind::TooLarge);
+    cancel_.check();
+    const tinygltf::Node& node = g_.nodes[nodeIndex];
+    const glm::dmat4 world = parent * nodeMatrix(node);
+    if (node.mesh >= 0) addMesh(node.mesh, world, "/nodes/" + std::to_string(nodeIndex));
+    if (node.camera >= 0 && node.camera < static_cast<int>(g_.cameras.size())) addCamera(node.camera, world);
+    if (auto it = node.extensions.find("KHR_lights_punctual"); it != node.extensions.end() && it->second.Has("light"))
+      addLight(it->second.Get("light").GetNumberAsInt(), world);
+    for (int child : node.children) visit(child, world, depth + 1);
+  }
+
+  void addCamera(int index, const glm::dmat4& world) {
+    const tinygltf::Camera& c = g_.cameras[index];
+    ModelCamera& cam = m_->cameras[index];
+    cam.world = world;
+    cam.perspective = c.type != "orthographic";
+    if (cam.perspective) {
+      cam.yfov = c.perspective.yfov;
+      cam.znear = c.perspective.znear;
+      if (c.perspective.zfar > 0) cam.zfar = c.perspective.zfar;
+    } else {
+      cam.ymag = c.orthographic.ymag;
+      cam.znear = c.orthographic.znear;
+      cam.zfar = c.orthographic.zfar;
+    }
+  }
+
+  void addLight(int index, const glm::dmat4& world) {
+    auto ext = g_.extensions.find("KHR_lights_punctual");
+    if (ext == g_.extensions.end() || !ext->second.Has("lights")) return;
+    const tinygltf::Value& lights = ext->second.Get("lights");
+    if (index < 0 || index >= static_cast<int>(lights.ArrayLen())) {
+      warnings_.add(where("/extensions/KHR_lights_punctual") + ": light " + std::to_string(index) + " out of range; ignored");
+      return;
+    }
+    const tinygltf::Value& l = lights.Get(index);
+    PunctualLight light;
+    const std::string type = l.Has("type") ? l.Get("type").Get<std::string>() : "point";
+    light.type = type == "directional" ? PunctualLight::Type::Directional
+                 : type == "spot"      ? PunctualLight::Type::Spot
+                                       : PunctualLight::Type::Point;
+    if (l.Has("color"))
+      for (int c = 0; c < 3; ++c) light.color[c] = l.Get("color").Get(c).GetNumberAsDouble();
+    light.intensity = number(l, "intensity", 1);
+    light.range = number(l, "range", 0);
+    if (l.Has("spot")) {
+      light.innerConeAngle = number(l.Get("spot"), "innerConeAngle", 0);
+      light.outerConeAngle = number(l.Get("spot"), "outerConeAngle", light.outerConeAngle);
+    }
+    light.position = glm::dvec3(world[3]);
+    light.direction = glm::dvec3(world * glm::dvec4(0, 0, -1, 0));
+    m_->lights.push_back(light);
+  }
+
+  const tinygltf::Accessor& accessor(int index, const std::string& at) const {
+    if (index < 0 || index >= static_cast<int>(g_.accessors.size()))
+      throw InputError(where(at), "accessor " + std::to_string(index) + " out of range");
+    return g_.accessors[index];
+  }
+
+  // Reads `accessor` as `components` floats per element, normalising integer types.
+  // Every byte it touches is checked to lie inside its buffer view and buffer.
+  std::vector<float> readFloats(int accessorIndex, int components, const std::string& at) const {
+    const std::string pointer = "/accessors/" + std::to_string(accessorIndex);
+    const tinygltf::Accessor& a = accessor(accessorIndex, at);
+    const int have = tinygltf::GetNumComponentsInType(a.type);
+    const int componentSize = tinygltf::GetComponentSizeInBytes(a.componentType);
+    if (have <= 0 || componentSize <= 0) throw InputError(where(pointer), "unsupported accessor type");
+    // chargePrimitive has held count x 4 floats to the budget: this size cannot wrap.
+    std::vector<float> out(a.count * components, 0.0f);
+    if (a.bufferView >= 0) {
+      const ViewBytes view = viewBytes(a.bufferView, a.byteOffset, a.count, have * componentSize, pointer);
+      for (size_t i = 0; i < a.count; ++i)
+        for (int c = 0; c < std::min(have, components); ++c)
+          out[i * components + c] = component(view.data + i * view.stride + c * componentSize, a.componentType, a.normalized);
+    }
+    if (a.sparse.isSparse) applySparse(a, components, out, pointer);
+    return out;
+  }
+
+  void applySparse(const tinygltf::Accessor& a, int components, std::vector<float>& out, const std::string& pointer) const {
+    const int have = tinygltf::GetNumComponentsInType(a.type);
+    const int componentSize = tinygltf::GetComponentSizeInBytes(a.componentType);
+    const int indexSize = tinygltf::GetComponentSizeInBytes(a.sparse.indices.componentType);
+    if (indexSize <= 0) throw InputError(where(pointer + "/sparse/indices/componentType"), "not an unsigned integer type");
+    // tinygltf keeps these three as int: a negative one must not become 2^64 - k.
+    if (a.sparse.count < 0 || uint64_t(a.sparse.count) > a.count)
+      throw InputError(where(pointer + "/sparse/count"), "must be 0.." + std::to_string(a.count) + " (the accessor's count)");
+    if (a.sparse.indices.byteOffset < 0) throw InputError(where(pointer + "/sparse/indices/byteOffset"), "must not be negative");
+    if (a.sparse.values.byteOffset < 0) throw InputError(where(pointer + "/sparse/values/byteOffset"), "must not be negative");
+    const size_t n = a.sparse.count;
+    const ViewBytes idx = viewBytes(a.sparse.indices.bufferView, a.sparse.indices.byteOffset, n, indexSize, pointer + "/sparse/indices");
+    const ViewBytes val =
+        viewBytes(a.sparse.values.bufferView, a.sparse.values.byteOffset, n, have * componentSize, pointer + "/sparse/values");
+    for (size_t i = 0; i < n; ++i) {
+      const uint32_t target = integer(idx.data + i * idx.stride, a.sparse.indices.componentType);
+      if (target >= a.count) throw InputError(where(pointer + "/sparse"), "sparse index out of range");
+      for (int c = 0; c < std::min(have, components); ++c)
+        out[target * components + c] = component(val.data + i * val.stride + c * componentSize, a.componentType, a.normalized);
+    }
+  }
+
+  struct ViewBytes {
+    const uint8_t* data;
+    size_t stride;
+  };
+
+  // Bytes of `count` elements of `elementSize` at `offset` in a buffer view, and the stride
+  // between them; every bound computed without wrapping (checked_math.h).
+  ViewBytes viewBytes(int viewIndex, uint64_t offset, uint64_t count, uint64_t elementSize, const std::string& pointer) const {
+    if (viewIndex < 0 || viewIndex >= static_cast<int>(g_.bufferViews.size()))
+      throw InputError(where(pointer + "/bufferView"), "bufferView " + std::to_string(viewIndex) + " out of range");
+    const tinygltf::BufferView& v = g_.bufferViews[viewIndex];
+    const std::string viewAt = "/bufferViews/" + std::to_string(viewIndex);
+    if (v.buffer < 0 || v.buffer >= static_cast<int>(g_.buffers.size()))
+      throw InputError(where(viewAt + "/buffer"), "buffer index out of range");
+    const auto& data = g_.buffers[v.buffer].data;
+    if (!insideRange(v.byteOffset, v.byteLength, data.size()))
+      throw InputError(where(viewAt), "byteOffset " + std::to_string(v.byteOffset) + " + byteLength " + std::to_string(v.byteLength) +
+                                          " runs past the end of buffer " + std::to_string(v.buffer) + " (" + std::to_string(data.size()) +
+                                          " bytes)");
+    const uint64_t stride = v.byteStride ? v.byteStride : elementSize;
+    const std::optional<uint64_t> extent = stridedExtent(count, stride, elementSize);
+    if (!extent || !insideRange(offset, *extent, v.byteLength))
+      throw InputError(where(pointer), "byteOffset " + std::to_string(offset) + " + " + std::to_string(count) +
+                                           " elements read past the end of bufferView " + std::to_string(viewIndex) + " (" +
+                                           std::to_string(v.byteLength) + " bytes)");
+    return {data.data() + v.byteOffset + offset, stride};
+  }
+
+  static float component(const uint8_t* p, int type, bool normalized) {
+    switch (type) {
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float f;
+        std::memcpy(&f, p, 4);
+        return f;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0f : *p;
+      case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        int8_t v;
+        std::memcpy(&v, p, 1);
+        return normalized ? std::max(v / 127.0f, -1.0f) : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        return normalized ? v / 65535.0f : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        int16_t v;
+        std::memcpy(&v, p, 2);
+        return normalized ? std::max(v / 32767.0f, -1.0f) : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        return static_cast<float>(v);
+      }
+      default: return 0.0f;
+    }
+  }
+  static uint32_t integer(const uint8_t* p, int type) {
+    switch (type) {
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        return v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
+      default: return UINT32_MAX;
+    }
+  }
+
+  std::vector<uint32_t> readIndices(const tinygltf::Primitive& p, size_t vertexCount, const std::string& at) const {
+    std::vector<uint32_t> indices;
+    if (p.indices < 0) {
+      indices.resize(vertexCount);
+      for (size_t i = 0; i < vertexCount; ++i) indices[i] = static_cast<uint32_t>(i);
+      return indices;
+    }
+    const std::string pointer = "/accessors/" + std::to_string(p.indices);
+    const tinygltf::Accessor& a = accessor(p.indices, at + "/indices");
+    const int size = tinygltf::GetComponentSizeInBytes(a.componentType);
+    if (a.type != TINYGLTF_TYPE_SCALAR || size <= 0 || a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
+      throw InputError(where(pointer), "indices must be unsigned integer scalars");
+    if (a.bufferView < 0) throw InputError(where(pointer), "index accessor has no bufferView");
+    const ViewBytes view = viewBytes(a.bufferView, a.byteOffset, a.count, size, pointer);
+    indices.resize(a.count);
+    for (size_t i = 0; i < a.count; ++i) {
+      indices[i] = integer(view.data + i * view.stride, a.componentType);
+      if (indices[i] >= vertexCount)
+        throw InputError(where(pointer), "index " + std::to_string(indices[i]) + " at position " + std::to_string(i) +
+                                             " is out of range (the primitive has " + std::to_string(vertexCount) + " vertices)");
+    }
+    return indices;
+  }
+
+  // Triangle lists from lists, strips and fans (glTF 2.0 section 3.7.2.1).
+  static std::vector<uint32_t> triangulate(const std::vector<uint32_t>& in, int mode) {
+    if (mode == TINYGLTF_MODE_TRIANGLES) return {in.begin(), in.begin() + in.size() / 3 * 3};
+    std::vector<uint32_t> out;
+    for (size_t i = 2; i < in.size(); ++i) {
+      if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+        if (i % 2 == 0)
+          out.insert(out.end(), {in[i - 2], in[i - 1], in[i]});
+        else
+          out.insert(out.end(), {in[i - 1], in[i - 2], in[i]});
+      } else {
+        out.insert(out.end(), {in[0], in[i - 1], in[i]});
+      }
+    }
+    return out;
+  }
+
+  int attribute(const tinygltf::Primitive& p, const char* name) const {
+    auto it = p.attributes.find(name);
+    return it == p.attributes.end() ? -1 : it->second;
+  }
+
+  void addMesh(int meshIndex, const glm::dmat4& world, const std::string& nodeAt) {
+    if (meshIndex >= static_cast<int>(g_.meshes.size())) throw InputError(where(nodeAt + "/mesh"), "mesh index out of range");
+    const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(world)));
+    const bool flipWinding = glm::determinant(glm::dmat3(world)) < 0;
+    const tinygltf::Mesh& mesh = g_.meshes[meshIndex];
+    for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
+      const tinygltf::Primitive& p = mesh.primitives[pi];
+      const std::string at = "/meshes/" + std::to_string(meshIndex) + "/primitives/" + std::to_string(pi);
+      if (p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != TINYGLTF_MODE_TRIANGLE_STRIP && p.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+        warnings_.add(where(at) + ": points and lines are not drawn; primitive skipped");
+        continue;
+      }
+      const int positionAccessor = attribute(p, "POSITION");
+      if (positionAccessor < 0) {
+        warnings_.add(where(at) + ": no POSITION attribute; primitive skipped");
+        continue;
+      }
+      addPrimitive(p, at, positionAccessor, world, normalMatrix, flipWinding, meshIndex, static_cast<int>(pi));
+    }
+  }
+
+  // What a primitive will cost, from its accessors' counts alone, charged before a byte of it
+  // is read: its triangles against the triangle limit, and the bytes it decodes (each
+  // attribute as up to four floats, its indices read and triangulated, the vertices built)
+  // against the model's budget. A 460-byte file can declare 10^8-element accessors.
+  void chargePrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor) {
+    uint64_t bytes = 0;
+    auto add = [&](std::optional<uint64_t> b, const std::string& what) {
+      const std::optional<uint64_t> total = b ? checkedAdd(bytes, *b) : std::nullopt;
+      if (!total) throw InputError(where(what), "the element count overflows 64 bits", InputErrorKind::TooLarge);
+      bytes = *total;
+    };
+    for (const char* name : kDecodedAttributes)
+      if (const int index = attribute(p, name); index >= 0)
+        add(checkedMul(accessor(index, at + "/attributes/" + name).count, 4 * sizeof(float)),
+            "/accessors/" + std::to_string(index) + "/count");
+    const uint64_t vertexCount = accessor(positionAccessor, at + "/attributes/POSITION").count;
+    const uint64_t indexCount = p.indices >= 0 ? accessor(p.indices, at + "/indices").count : vertexCount;
+    if (p.indices >= 0) add(checkedMul(indexCount, 2 * sizeof(uint32_t)), "/accessors/" + std::to_string(p.indices) + "/count");
+    const uint64_t triangles = p.mode == TINYGLTF_MODE_TRIANGLES ? indexCount / 3 : indexCount >= 2 ? indexCount - 2 : 0;
+    if (triangles > limits_.maxTriangles || m_->triangleCount() + triangles > limits_.maxTriangles)
+      throw InputError(where(at), "the model has more than " + std::to_string(limits_.maxTriangles) + " triangles",
+                       InputErrorKind::TooLarge);
+    add(checkedMul(triangles, 6 * sizeof(uint32_t)), at);
+    add(checkedMul(attribute(p, "NORMAL") >= 0 ? vertexCount : 3 * triangles, sizeof(Vertex) + sizeof(uint32_t)), at);
+    decodedBytes_ += bytes;  // no wrap: each charge is below 2^64 and the sum stops at the budget
+    if (bytes > limits_.maxDecodedBytes || decodedBytes_ > limits_.maxDecodedBytes)
+      throw InputError(where(at),
+                       "decoding the model's geometry would take more than " + std::to_string(limits_.maxDecodedBytes >> 20) + " MiB",
+                       InputErrorKind::TooLarge);
+  }
+
+  void addPrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const glm::dmat4& world,
+                    const glm::dmat3& normalMatrix, bool flipWinding, int meshIndex, int primitiveIndex) {
+    cancel_.check();
+    chargePrimitive(p, at, positionAccessor);
+    const std::vector<float> pos = readFloats(positionAccessor, 3, at + "/attributes/POSITION");
+    const size_t n = pos.size() / 3;
+    auto optional = [&](const char* name, int comps, float fill) {
+      int acc = attribute(p, name);
+      if (acc < 0) return std::vector<float>();
+      if (accessor(acc, at + "/attributes/" + name).count != n)
+        throw InputError(where(at + "/attributes/" + name), "count differs from POSITION's");
+      std::vector<float> v = readFloats(acc, comps, at + "/attributes/" + name);
+      if (comps == 4 && tinygltf::GetNumComponentsInType(g_.accessors[acc].type) == 3)
+        for (size_t i = 0; i < n; ++i) v[i * 4 + 3] = fill;
+      return v;
+    };
+    const std::vector<float> nrm = optional("NORMAL", 3, 0), tan = optional("TANGENT", 4, 1), uv0 = optional("TEXCOORD_0", 2, 0),
+                             uv1 = optional("TEXCOORD_1", 2, 0), col = optional("COLOR_0", 4, 1);
+    std::vector<float> thick = optional("_THICKNESS", 3, 0);
+    if (!thick.empty() && tinygltf::GetNumComponentsInType(g_.accessors[attribute(p, "_THICKNESS")].type) == 1)
+      for (size_t i = 0; i < n; ++i) thick[i * 3 + 1] = thick[i * 3 + 2] = thick[i * 3];
+
+    std::vector<uint32_t> local = triangulate(readIndices(p, n, at), p.mode);
+    // Triangles with a non-finite corner are dropped, never drawn.
+    std::vector<uint32_t> kept;
+    kept.reserve(local.size());
+    size_t dropped = 0;
+    auto finite = [&](uint32_t v) { return std::isfinite(pos[v * 3]) && std::isfinite(pos[v * 3 + 1]) && std::isfinite(pos[v * 3 + 2]); };
+    for (size_t t = 0; t + 2 < local.size(); t += 3) {
+      if (finite(local[t]) && finite(local[t + 1]) && finite(local[t + 2]))
+        kept.insert(kept.end(), {local[t], local[t + 1], local[t + 2]});
+      else
+        ++dropped;
+    }
+    if (dropped) warnings_.add(where(at) + ": " + std::to_string(dropped) + " triangles with NaN or infinite positions dropped");
+
+    Primitive prim;
+    prim.firstIndex = static_cast<uint32_t>(m_->indices.size());
+    prim.material = p.material >= 0 && p.material < defaultMaterial_ ? p.material : useDefaultMaterial();
+    prim.hasTangents = !tan.empty() && !nrm.empty();
+    prim.hasUv0 = !uv0.empty();
+    prim.hasUv1 = !uv1.empty();
+    prim.hasThickness = !thick.empty();
+    prim.hasColor = !col.empty();
+    prim.gltfMesh = meshIndex;
+    prim.gltfPrimitive = primitiveIndex;
+
+    auto makeVertex = [&](uint32_t i) {
+      Vertex v{};
+      v.position = glm::vec3(world * glm::dvec4(pos[i * 3], pos[i * 3 + 1], pos[i * 3 + 2], 1.0));
+      if (!nrm.empty()) v.normal = glm::vec3(finiteOr(normalMatrix * glm::dvec3(nrm[i * 3], nrm[i * 3 + 1], nrm[i * 3 + 2])));
+      if (prim.hasTangents) {
+        glm::dvec3 t = glm::dmat3(world) * glm::dvec3(tan[i * 4], tan[i * 4 + 1], tan[i * 4 + 2]);
+        v.tangent = glm::vec4(glm::vec3(finiteOr(t)), (tan[i * 4 + 3] < 0) != flipWinding ? -1.0f : 1.0f);
+      }
+      if (!uv0.empty()) v.uv0 = finiteOr(glm::vec2(uv0[i * 2], uv0[i * 2 + 1]));
+      if (!uv1.empty()) v.uv1 = finiteOr(glm::vec2(uv1[i * 2], uv1[i * 2 + 1]));
+      v.color = col.empty() ? glm::vec4(1)
+                            : glm::clamp(finiteOr(glm::vec4(col[i * 4], col[i * 4 + 1], col[i * 4 + 2], col[i * 4 + 3])), 0.0f, 1.0f);
+      v.thickness =
+          thick.empty() ? glm::vec3(1) : glm::clamp(finiteOr(glm::vec3(thick[i * 3], thick[i * 3 + 1], thick[i * 3 + 2])), 0.0f, 1.0f);
+      return v;
+    };
+
+    const uint32_t base = static_cast<uint32_t>(m_->vertices.size());
+    if (nrm.empty()) {
+      // No normals: flat face normals, so every triangle gets its own three vertices.
+      for (size_t t = 0; t < kept.size(); t += 3) {
+        Vertex a = makeVertex(kept[t]), b = makeVertex(kept[t + 1]), c = makeVertex(kept[t + 2]);
+        uint32_t source[3] = {kept[t], kept[t + 1], kept[t + 2]};
+        if (flipWinding) {
+          std::swap(b, c);
+          std::swap(source[1], source[2]);
+        }
+        glm::dvec3 fn = glm::cross(glm::dvec3(b.position - a.position), glm::dvec3(c.position - a.position));
+        const double len = glm::length(fn);
+        a.normal = b.normal = c.normal = len > 0 && std::isfinite(len) ? glm::vec3(fn / len) : glm::vec3(0);
+        const uint32_t first = static_cast<uint32_t>(m_->vertices.size());
+        m_->vertices.insert(m_->vertices.end(), {a, b, c});
+        m_->vertexSource.insert(m_->vertexSource.end(), source, source + 3);
+        m_->indices.insert(m_->indices.end(), {first, first + 1, first + 2});
+      }
+    } else {
+      for (size_t i = 0; i < n; ++i) {
+        m_->vertices.push_back(makeVertex(static_cast<uint32_t>(i)));
+        m_->vertexSource.push_back(static_cast<uint32_t>(i));
+      }
+      for (size_t t = 0; t < kept.size(); t += 3) {
+        m_->indices.insert(m_->indices.end(),
+                           {base + kept[t], base + kept[flipWinding ? t + 2 : t + 1], base + kept[flipWinding ? t + 1 : t + 2]});
+      }
+    }
+    prim.indexCount = static_cast<uint32_t>(m_->indices.size()) - prim.firstIndex;
+    if (prim.indexCount) m_->primitives.push_back(prim);
+  }
+
+  template <typename V>
+  static V finiteOr(V v) {
+    for (int i = 0; i < V::length(); ++i)
+      if (!std::isfinite(v[i])) return V(0);
+    return v;
+  }
+
+  int useDefaultMaterial() {
+    usesDefaultMaterial_ = true;
+    return defaultMaterial_;
+  }
+
+  // Bounding sphere: centre of the bounding box, radius to the farthest vertex in use.
+  void computeBounds() {
+    Bounds& b = m_->bounds;
+    b.min = glm::dvec3(std::numeric_limits<double>::max());
+    b.max = -b.min;
+    for (uint32_t i : m_->indices) {
+      b.min = glm::min(b.min, glm::dvec3(m_->vertices[i].position));
+      b.max = glm::max(b.max, glm::dvec3(m_->vertices[i].position));
+    }
+    b.center = 0.5 * (b.min + b.max);
+    double r2 = 0;
+    for (uint32_t i : m_->indices)
+      r2 = std::max(r2, glm::dot(glm::dvec3(m_->vertices[i].position) - b.center, glm::dvec3(m_->vertices[i].position) - b.center));
+    b.radius = std::sqrt(r2);
+    if (!(b.radius > 0)) b.radius = std::max(1e-6, glm::length(b.center) * 1e-6);
+  }
+
+  // The attributes addPrimitive reads; chargePrimitive counts exactly these.
+  static constexpr const char* kDecodedAttributes[] = {"POSITION",   "NORMAL",  "TANGENT",   "TEXCOORD_0",
+                                                       "TEXCOORD_1", "COLOR_0", "_THICKNESS"};
+
+  const tinygltf::Model& g_;
+  std::string name_;
+  Warnings& warnings_;
+  ModelLimits limits_;
+  const Cancellation& cancel_;
+  uint64_t nodeInstances_ = 0, decodedBytes_ = 0;
+  Model* m_ = nullptr;
+  int defaultMaterial_ = 0;
+  bool usesDefaultMaterial_ = false;
+};
+
+bool hasScheme(const std::string& uri) {
+  size_t colon = uri.find(':');
+  if (colon == std::string::npos) return false;
+  size_t slash = uri.find('/');
+  return slash == std::string::npos || colon < slash;
+}
+
+}  // namespace
+
+void checkRelativeUri(const std::string& uri, const std::string& where) {
+  if (uri.empty()) throw InputError(where, "empty URI");
+  // A NUL (from %00) would end the path the operating system sees: "ok.bin%00.png" opens ok.bin.
+  if (uri.find('\0') != std::string::npos) throw InputError(where, "URI contains a NUL byte");
+  if (hasScheme(uri)) throw InputError(where, "URI '" + uri + "' names a scheme; only relative paths and data: URIs are allowed");
+  if (uri[0] == '/' || uri[0] == '\\') throw InputError(where, "absolute path '" + uri + "' is not allowed");
+  std::string part;
+  for (size_t i = 0; i <= uri.size(); ++i) {
+    if (i == uri.size() || uri[i] == '/' || uri[i] == '\\') {
+      if (part == "..") throw InputError(where, "path '" + uri + "' escapes its directory with '..'");
+      part.clear();
+    } else {
+      part += uri[i];
+    }
+  }
+}
+
+std::vector<uint8_t> readFile(const std::string& path) {
+  // open + fstat, so that a directory or a device is refused by what it is, not by what
+  // reading it happens to return.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(path, "cannot open file: " + std::string(std::strerror(errno)));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw InputError(path, "cannot read file: " + std::string(std::strerror(errno)));
+  if (!S_ISREG(st.st_mode)) throw InputError(path, S_ISDIR(st.st_mode) ? "is a directory, not a file" : "is not a regular file");
+  std::vector<uint8_t> bytes(static_cast<size_t>(st.st_size));
+  for (size_t done = 0; done < bytes.size();) {
+    const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw InputError(path, "cannot read file: " + std::string(n < 0 ? std::strerror(errno) : "it shrank while being read"));
+    done += static_cast<size_t>(n);
+  }
+  return bytes;
+}
+
+std::string percentDecode(const std::string& uri) {
+  std::string out;
+  for (size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
+}
+
+DirectoryResolver::DirectoryResolver(std::string directory) : directory_(std::move(directory)) {
+  std::error_code error;
+  root_ = std::filesystem::canonical(directory_.empty() ? "." : directory_, error);
+}
+
+std::vector<uint8_t> DirectoryResolver::read(const std::string& uri) const {
+  checkRelativeUri(uri, uri);
+  const std::string path = directory_.empty() ? uri : directory_ + "/" + uri;
+  // '..' is refused above; a symbolic link inside the directory could still lead out of it.
+  std::error_code error;
+  const std::filesystem::path target = std::filesystem::weakly_canonical(path, error);
+  if (!root_.empty() && !target.empty()) {
+    const auto [rootEnd, targetIt] = std::mismatch(root_.begin(), root_.end(), target.begin(), target.end());
+    if (rootEnd != root_.end()) throw InputError(uri, "leads outside the model's directory (through a symbolic link)");
+  }
+  return readFile(path);
+}
+
+tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& name, const FileResolver& resolver,
+                          const ModelLimits& limits) {
+  if (input.size() > std::numeric_limits<unsigned int>::max())
+    throw InputError(name, "model file is larger than 4 GiB", InputErrorKind::TooLarge);
+  bool binary = isGlb(input);
+  const GlbChunks chunks = binary ? checkedGlbChunks(input, name) : GlbChunks{{reinterpret_cast<const char*>(input.data()), input.size()}};
+  if (chunks.json.size() > limits.maxJsonBytes)
+    throw InputError(name,
+                     "the glTF JSON is " + std::to_string(chunks.json.size()) + " bytes; at most " + std::to_string(limits.maxJsonBytes) +
+                         " are allowed",
+                     InputErrorKind::TooLarge);
+  const nlohmann::json doc = parseBoundedJson(chunks.json, limits.maxJsonDepth, name);
+  checkRequiredExtensions(doc, name);
+  const std::optional<std::vector<uint8_t>> decoded = decodeCompressedGeometry(doc, chunks, name, resolver);
+  const std::vector<uint8_t>& bytes = decoded ? *decoded : input;
+  if (bytes.size() > std::numeric_limits<unsigned int>::max())
+    throw InputError(name, "model is larger than 4 GiB once its compressed geometry is decoded", InputErrorKind::TooLarge);
+  binary = binary || decoded;
+
+  ResolverContext ctx{&resolver, name, {}};
+  tinygltf::TinyGLTF parser;
+  parser.SetFsCallbacks({&resolverFileExists, &resolverExpandPath, &resolverReadWholeFile, &refuseWrite, &ctx});
+  parser.SetImageLoader(&keepImageEncoded, nullptr);
+  tinygltf::Model gltf;
+  std::string err, warn;
+  const bool ok = binary ? parser.LoadBinaryFromMemory(&gltf, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), "")
+                         : parser.LoadASCIIFromString(&gltf, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                                      static_cast<unsigned>(bytes.size()), "");
+  if (!ctx.problems.empty()) throw InputError(ctx.problems);
+  if (!ok) {
+    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+    throw InputError(name, "not a valid glTF 2.0 file: " + (err.empty() ? std::string("unknown parse error") : err));
+  }
+  return gltf;
+}
+
+std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver,
+                                       Warnings& warnings, const ModelLimits& limits, const Cancellation& cancel) {
+  try {
+    const tinygltf::Model gltf = parseGltf(bytes, name, resolver, limits);
+    return Loader(gltf, name, warnings, limits, cancel).load();
+  } catch (const nlohmann::json::exception& e) {
+    // A value of the wrong JSON type where a decoder expected another: the file's fault.
+    throw InputError(name, std::string("malformed glTF: ") + e.what());
+  }
+}
+
+}  // namespace lucent

@@ -1,0 +1,15 @@
+#pragma once
+// The glTF parse shared by the loader and the writer (internal to the renderer library):
+// the GLB chunk table and the required extensions checked first, compressed geometry
+// decoded (compressed_geometry.h), files read only through `resolver`, images kept encoded.
+#include <tiny_gltf.h>
+
+#include "gltf/glb_container.h"
+#include "model/model.h"
+
+namespace lucent {
+
+tinygltf::Model parseGltf(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver,
+                          const ModelLimits& limits = {});
+
+}  // namespace lucent

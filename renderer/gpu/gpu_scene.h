@@ -1,0 +1,46 @@
+#pragma once
+// GpuScene: a Model's vertex and index buffers and its textures on the device. Made once
+// per Model and kept with it, so a new camera, light rig or material only rewrites the
+// small per-frame tables. Textures are uploaded the first time a drawn material uses them.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/model.h"
+#include "image/texture_decode.h"
+#include "gpu/vulkan_context.h"
+
+namespace lucent {
+
+struct GpuTexture {
+  Image image;
+  SamplerState sampler;
+};
+
+class GpuScene {
+ public:
+  GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> model);
+
+  const Model& model() const { return *model_; }
+  const Buffer& vertices() const { return vertices_; }
+  const Buffer& indices() const { return indices_; }
+  const std::vector<GpuTexture>& textures() const { return textures_; }
+
+  // The index in textures() of a texture, uploading it on first use. `key` names its
+  // source ("gltf:3:srgb", "scene:thick.png"); `encoded` gives its bytes when first needed.
+  int texture(const std::string& key, bool srgb, const SamplerState& sampler, const std::function<const std::vector<uint8_t>&()>& encoded,
+              const std::string& name, const TextureLimits& limits);
+
+  uint64_t decodedTextureBytes() const { return decodedBytes_; }
+
+ private:
+  const VulkanContext& vulkan_;
+  std::shared_ptr<const Model> model_;
+  Buffer vertices_, indices_;
+  std::vector<GpuTexture> textures_;
+  std::map<std::string, int> textureByKey_;
+  uint64_t decodedBytes_ = 0;
+};
+
+}  // namespace lucent

@@ -1,0 +1,67 @@
+#pragma once
+// Renderer: the long-lived object that renders many scenes. It owns the Vulkan device, the
+// pipelines (one variant per light count, translucency on/off, AOVs on/off, tone map and
+// anti-aliasing, each compiled on first use) and the samplers; it keeps each Model's
+// GpuScene so that re-rendering a model uploads nothing.
+//
+// A frame: G-buffer pass -> lighting pass (tile classification + light culling, compute;
+// without SSAA it also exposes, tone-maps and encodes) -> SSAA resolve -> FXAA -> read-back.
+#include <chrono>
+#include <list>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "core/cancellation.h"
+#include "gpu/gpu_scene.h"
+#include "scene/resolved_scene.h"
+#include "image/texture_decode.h"
+#include "gpu/vulkan_context.h"
+
+namespace lucent {
+
+struct RendererOptions {
+  VulkanOptions vulkan;
+  size_t gpuSceneCacheEntries = 8;
+  TextureLimits textureLimits;
+};
+
+struct RenderStats {
+  double uploadMs = 0, gbufferMs = 0, lightingMs = 0, postMs = 0, readbackMs = 0, totalMs = 0;
+  uint32_t tilesShaded = 0, tilesTranslucent = 0, lightTilePairs = 0, lights = 0;
+  bool translucencyPath = false;  // the translucency variant of the lighting pass ran
+  bool gpuSceneReused = false;
+  uint64_t decodedTextureBytes = 0;
+};
+
+// A rendered frame read back: the beauty (RGBA: display-encoded for png/jpeg/webp, scene-
+// linear for exr; straight alpha) at the output size, and each AOV asked for (RGBA floats,
+// at the output size too).
+struct RenderedImage {
+  int width = 0, height = 0;
+  std::vector<float> rgba;
+  std::vector<std::pair<Aov, std::vector<float>>> aovs;
+  RenderStats stats;
+};
+
+class Renderer {
+ public:
+  explicit Renderer(const RendererOptions& options = {});
+  ~Renderer();
+
+  // `sceneFiles` supplies the thickness textures a scene names (the scene's directory for the
+  // CLI, the uploaded parts for the service). Throws InputError for what cannot be rendered,
+  // Cancelled when `cancel` fires before the frame is submitted (a submitted frame finishes).
+  RenderedImage render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& sceneFiles,
+                       const Cancellation& cancel = Cancellation::none());
+
+  const VulkanContext& vulkan() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lucent

@@ -1,0 +1,9 @@
+add_library(lucent_image STATIC image_output.cpp image_codec.cpp texture_decode.cpp)
+target_link_libraries(lucent_image PUBLIC lucent_scene lucent_core PRIVATE PkgConfig::STB ${CMAKE_DL_LIBS})
+
+# OpenImageIO, in a module loaded on the first image written (image_codec.h says why).
+add_library(lucent_image_codec MODULE image_codec_module.cpp)
+target_link_libraries(lucent_image_codec PRIVATE PkgConfig::OIIO)
+set_target_properties(lucent_image_codec PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
+target_compile_definitions(lucent_image PRIVATE LUCENT_IMAGE_CODEC_BUILD_PATH="$<TARGET_FILE:lucent_image_codec>")
+add_dependencies(lucent_image lucent_image_codec)

@@ -1,0 +1,145 @@
+#include "image/image_output.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include <unistd.h>
+
+#include "image/image_codec.h"
+
+namespace lucent {
+namespace {
+
+float srgbDecode(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+float srgbEncode(float c) { return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f; }
+
+struct Layout {
+  std::vector<std::string> channels;
+  const float* pixels = nullptr;  // interleaved: the image's own, or `arranged`
+  std::vector<float> arranged;    // where channels had to be added, composited or clamped
+};
+
+// Beauty channels, then every AOV's; JPEG gets RGB over black.
+Layout layout(const RenderedImage& image, const OutputDescription& output) {
+  const ImageFormat format = output.resolvedFormat();
+  const size_t n = size_t(image.width) * image.height;
+  Layout l;
+  if (format == ImageFormat::Jpeg) {
+    l.channels = {"R", "G", "B"};
+    l.arranged.resize(n * 3);
+    for (size_t p = 0; p < n; ++p)
+      for (int c = 0; c < 3; ++c) l.arranged[p * 3 + c] = srgbEncode(srgbDecode(image.rgba[p * 4 + c]) * image.rgba[p * 4 + 3]);
+    l.pixels = l.arranged.data();
+    return l;
+  }
+  l.channels = {"R", "G", "B", "A"};
+  const bool halfExr = format == ImageFormat::Exr && output.resolvedBitDepth() == 16;
+  if (image.aovs.empty() && !halfExr) {
+    l.pixels = image.rgba.data();  // RGBA as rendered: no copy
+    return l;
+  }
+  for (const auto& [aov, data] : image.aovs) {
+    if (aov == Aov::Depth)
+      l.channels.push_back("depth.Z");
+    else
+      for (const char* c : {".R", ".G", ".B"}) l.channels.push_back(std::string(aovName(aov)) + c);
+  }
+  const size_t stride = l.channels.size();
+  l.arranged.resize(n * stride);
+  for (size_t p = 0; p < n; ++p) {
+    float* dst = &l.arranged[p * stride];
+    for (int c = 0; c < 4; ++c) *dst++ = image.rgba[p * 4 + c];
+    for (const auto& [aov, data] : image.aovs)
+      for (int c = 0; c < (aov == Aov::Depth ? 1 : 3); ++c) *dst++ = data[p * 4 + c];
+  }
+  if (halfExr)
+    for (float& v : l.arranged) v = std::clamp(v, -65504.0f, 65504.0f);  // half has no larger finite value
+  l.pixels = l.arranged.data();
+  return l;
+}
+
+struct Encoding {
+  ImageFormat format = ImageFormat::Png;
+  int bitDepth = 8, quality = 90;
+  bool straightAlpha = false;
+  bool linear = false;  // a data map, not a picture: tagged linear, not sRGB
+};
+
+std::vector<uint8_t> encode(const Layout& l, int width, int height, const Encoding& e) {
+  std::vector<const char*> names;
+  for (const std::string& c : l.channels) names.push_back(c.c_str());
+  std::vector<uint8_t> bytes;
+  const ImageWriteRequest request{
+      e.format == ImageFormat::Exr ? "openexr" : formatName(e.format),
+      width,
+      height,
+      static_cast<int>(names.size()),
+      names.data(),
+      l.pixels,
+      e.bitDepth,
+      e.quality,
+      e.straightAlpha,
+      e.linear,
+      [](void* context, const unsigned char* data, size_t size) { static_cast<std::vector<uint8_t>*>(context)->assign(data, data + size); },
+      &bytes};
+  char error[1024];
+  if (!imageWriter()(&request, error, sizeof error)) throw std::runtime_error(error);
+  return bytes;
+}
+
+Layout mapLayout(const std::vector<float>& values) { return {{"Y"}, values.data(), {}}; }
+
+std::string temporaryBeside(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / ("." + p.filename().string() + ".partial-" + std::to_string(::getpid()))).string();
+}
+
+}  // namespace
+
+const char* mimeType(ImageFormat format) {
+  switch (format) {
+    case ImageFormat::Png: return "image/png";
+    case ImageFormat::Jpeg: return "image/jpeg";
+    case ImageFormat::Webp: return "image/webp";
+    case ImageFormat::Exr: return "image/x-exr";
+  }
+  return "application/octet-stream";
+}
+
+std::vector<uint8_t> encodeImage(const RenderedImage& image, const OutputDescription& output) {
+  const ImageFormat format = output.resolvedFormat();
+  return encode(layout(image, output), image.width, image.height,
+                {format, output.resolvedBitDepth(), output.quality, format != ImageFormat::Jpeg});
+}
+
+std::vector<uint8_t> encodeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth) {
+  return encode(mapLayout(values), resolution, resolution, {format, bitDepth, 90, false, true});
+}
+
+void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes) {
+  const std::string partial = temporaryBeside(path);
+  try {
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + path);
+    std::filesystem::rename(partial, path);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(partial, ec);
+    throw;
+  }
+}
+
+void writeImage(const RenderedImage& image, const OutputDescription& output, const std::string& path) {
+  writeFileAtomically(path, encodeImage(image, output));
+}
+
+void writeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, const std::string& path) {
+  writeFileAtomically(path, encodeMap(values, resolution, format, bitDepth));
+}
+
+}  // namespace lucent

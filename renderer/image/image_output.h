@@ -1,0 +1,28 @@
+#pragma once
+// Encoding a RenderedImage with OpenImageIO: PNG 8/16, JPEG, WebP, EXR half/float with the
+// AOV layers as extra channels (<aov>.R, .G, .B; depth.Z).
+#include <string>
+#include <vector>
+
+#include "gpu/renderer.h"
+#include "scene/scene_description.h"
+
+namespace lucent {
+
+// Writes `image` to `path` atomically: to a temporary name beside it, renamed once complete,
+// so that a failure never leaves a partial file.
+void writeImage(const RenderedImage& image, const OutputDescription& output, const std::string& path);
+
+// The encoded bytes, for the service.
+std::vector<uint8_t> encodeImage(const RenderedImage& image, const OutputDescription& output);
+
+// A square single-channel map (a baked thickness, linear): PNG 8/16 or EXR half/float.
+void writeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, const std::string& path);
+std::vector<uint8_t> encodeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth);
+
+// Any file, written to a temporary name beside `path` and renamed once complete.
+void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes);
+
+const char* mimeType(ImageFormat format);
+
+}  // namespace lucent

@@ -1,0 +1,177 @@
+#pragma once
+// Model: a glTF 2.0 asset loaded once and flattened into world space: one vertex and
+// index array for the whole default scene (node transforms applied, strips and fans turned
+// into lists), its materials, textures (still encoded: decoded only when a drawn material
+// uses them), punctual lights, cameras and bounds. Plain data, no Vulkan: the baker reads
+// the same arrays.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/cancellation.h"
+#include "core/error.h"
+
+namespace lucent {
+
+// Reads the files a glTF names. Implementations decide what may be read: the CLI a
+// directory without escapes, the service only the parts uploaded with the request.
+class FileResolver {
+ public:
+  virtual ~FileResolver() = default;
+  // The bytes of `uri` (already percent-decoded, never a data: URI), or an InputError.
+  virtual std::vector<uint8_t> read(const std::string& uri) const = 0;
+};
+
+// Files below one directory; refuses absolute paths, "..", any URI scheme, and symbolic links
+// that lead outside the directory.
+class DirectoryResolver : public FileResolver {
+ public:
+  explicit DirectoryResolver(std::string directory);
+  std::vector<uint8_t> read(const std::string& uri) const override;
+
+ private:
+  std::string directory_;
+  std::filesystem::path root_;  // the directory with every link resolved; empty if it does not exist
+};
+
+// Refuses a URI that could reach outside the request: absolute, "..", a scheme. Throws InputError.
+void checkRelativeUri(const std::string& uri, const std::string& where);
+
+// %XX escapes decoded (URIs in glTF files, data: URIs that are not base64).
+std::string percentDecode(const std::string& uri);
+
+struct Vertex {
+  glm::vec3 position;
+  glm::vec3 normal;
+  glm::vec4 tangent;  // w = handedness; all zero when the mesh has none
+  glm::vec2 uv0, uv1;
+  glm::vec4 color;      // COLOR_0, white without
+  glm::vec3 thickness;  // _THICKNESS, 1 without
+};
+
+struct SamplerState {
+  int magFilter = 0, minFilter = 0;  // glTF enums; 0 = unset (linear, trilinear)
+  int wrapS = 10497, wrapT = 10497;
+  bool operator==(const SamplerState&) const = default;
+};
+
+struct TextureRef {
+  int texture = -1;  // index into Model::textures; -1 = none
+  int texCoord = 0;
+  glm::mat3 uvTransform{1.0f};  // KHR_texture_transform
+  explicit operator bool() const { return texture >= 0; }
+};
+
+struct ModelTexture {
+  int image = -1;
+  SamplerState sampler;
+};
+
+struct ModelImage {
+  std::string name;              // for errors
+  std::vector<uint8_t> encoded;  // PNG or JPEG bytes
+};
+
+enum class AlphaMode { Opaque, Mask, Blend };
+
+struct VolumeThickness {  // KHR_materials_volume
+  float thicknessFactor = 0;
+  TextureRef thicknessTexture;
+  float attenuationDistance = 0;  // 0 = unlimited
+  glm::vec3 attenuationColor{1};
+};
+
+struct MaterialTranslucency {  // LUCENT_materials_translucency
+  float power = 4, distortion = 0.2f, ambient = 0, scale = 1;
+  glm::vec3 tint{1};
+  TextureRef thicknessTexture;
+};
+
+struct Material {
+  std::string name;
+  glm::vec4 baseColorFactor{1};
+  float metallicFactor = 1, roughnessFactor = 1;
+  glm::vec3 emissiveFactor{0};
+  float emissiveStrength = 1;
+  float normalScale = 1, occlusionStrength = 1;
+  TextureRef baseColor, metallicRoughness, normal, occlusion, emissive;
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  float alphaCutoff = 0.5f;
+  bool doubleSided = false;
+  std::optional<VolumeThickness> volume;
+  std::optional<MaterialTranslucency> translucency;
+};
+
+struct Primitive {
+  uint32_t firstIndex = 0, indexCount = 0;
+  int material = 0;  // index into Model::materials (a default material is appended when needed)
+  bool hasTangents = false, hasUv0 = false, hasUv1 = false, hasThickness = false, hasColor = false;
+  int gltfMesh = -1, gltfPrimitive = -1;  // where it came from; a mesh that several nodes use appears once per node
+};
+
+struct PunctualLight {
+  enum class Type { Directional, Point, Spot } type = Type::Point;
+  glm::dvec3 position{0}, direction{0, 0, -1};
+  glm::dvec3 color{1};
+  double intensity = 1, range = 0;
+  double innerConeAngle = 0, outerConeAngle = 0.7853981633974483;  // radians, as in glTF
+};
+
+struct ModelCamera {
+  bool perspective = true;
+  double yfov = 0.8, ymag = 1, znear = 0.01;
+  std::optional<double> zfar;
+  glm::dmat4 world{1.0};  // camera-to-world
+};
+
+struct Bounds {
+  glm::dvec3 min{0}, max{0};
+  glm::dvec3 center{0};
+  double radius = 1;  // bounding sphere about center
+};
+
+struct Model {
+  std::vector<Vertex> vertices;
+  std::vector<uint32_t> vertexSource;  // per vertex: its index in the glTF primitive's accessors
+  std::vector<uint32_t> indices;
+  std::vector<Primitive> primitives;
+  std::vector<Material> materials;
+  std::vector<ModelTexture> textures;
+  std::vector<ModelImage> images;
+  std::vector<PunctualLight> lights;
+  std::vector<ModelCamera> cameras;  // by glTF camera index, as placed by the first node using it
+  Bounds bounds;
+  size_t triangleCount() const { return indices.size() / 3; }
+  // Per material, whether a primitive draws it (every primitive kept has triangles).
+  std::vector<bool> drawnMaterials() const {
+    std::vector<bool> drawn(materials.size(), false);
+    for (const Primitive& p : primitives) drawn[p.material] = true;
+    return drawn;
+  }
+};
+
+// Budgets a model is checked against before the memory they bound is allocated.
+struct ModelLimits {
+  uint64_t maxTriangles = 50'000'000;
+  uint64_t maxDecodedBytes = 4ull << 30;  // accessor data read and vertices built, every primitive together
+  uint64_t maxNodeInstances = 100'000;    // nodes placed by the default scene, counted once per path to them
+  uint64_t maxJsonBytes = 256ull << 20;   // the glTF's JSON (a GLB's JSON chunk, a .gltf's text)
+  int maxJsonDepth = 64;                  // nesting of that JSON (extras included)
+};
+
+// Loads a .glb or .gltf from its bytes; `resolver` supplies its external buffers and images.
+// Throws InputError naming the file and glTF object at fault.
+// `cancel` is checked at every node and primitive.
+std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver,
+                                       Warnings& warnings, const ModelLimits& limits = {},
+                                       const Cancellation& cancel = Cancellation::none());
+
+std::vector<uint8_t> readFile(const std::string& path);  // InputError when unreadable
+
+}  // namespace lucent

@@ -1,0 +1,288 @@
+#include "scene/resolved_scene.h"
+
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace lucent {
+namespace {
+
+constexpr double kDegrees = 3.14159265358979323846 / 180.0;
+
+glm::dvec3 safeNormalize(glm::dvec3 v, glm::dvec3 fallback) {
+  const double len = glm::length(v);
+  return len > 0 && std::isfinite(len) ? v / len : fallback;
+}
+
+// near/far that enclose the bounding sphere as seen from `eye` along `forward`.
+void fitDepthRange(Camera& c, const Bounds& b) {
+  const double along = glm::dot(b.center - c.eye, c.forward);
+  c.far = std::max(along + b.radius * 1.01, b.radius * 1e-3);
+  c.near = std::max(along - b.radius * 1.01, c.far * 1e-5);
+}
+
+Camera framingCamera(const FramingCamera& f, const Model& model, int width, int height) {
+  const Bounds& b = model.bounds;
+  Camera c;
+  c.width = width;
+  c.height = height;
+  c.projection = f.projection;
+  const double az = f.azimuth * kDegrees, el = f.elevation * kDegrees;
+  const glm::dvec3 toEye(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el));
+  c.forward = -toEye;
+  c.up =
+      std::abs(f.elevation) > 89.999 ? glm::dvec3(-std::sin(az), 0, -std::cos(az)) * (f.elevation > 0 ? 1.0 : -1.0) : glm::dvec3(0, 1, 0);
+  const double aspect = double(width) / height;
+  const double fill = 1.0 - 2.0 * f.padding;  // the sphere spans this fraction of the narrower side
+  c.yfov = f.yfov * kDegrees;
+  if (f.projection == Projection::Perspective) {
+    const double tanY = std::tan(c.yfov / 2), tanX = tanY * aspect;
+    const double halfAngle = std::atan(fill * std::min(tanX, tanY));
+    const double distance = b.radius / std::sin(halfAngle);
+    c.eye = b.center + toEye * distance;
+  } else {
+    const double halfNarrow = b.radius / fill;
+    c.ymag = aspect >= 1 ? halfNarrow : halfNarrow / aspect;
+    c.eye = b.center + toEye * (b.radius * 2.0);
+  }
+  fitDepthRange(c, b);
+  return c;
+}
+
+Camera explicitCamera(const ExplicitCamera& e, const Model& model, int width, int height) {
+  Camera c;
+  c.width = width;
+  c.height = height;
+  c.eye = e.position;
+  c.forward = glm::normalize(e.target - e.position);
+  c.up = e.up;
+  c.projection = e.projection;
+  c.yfov = e.yfov * kDegrees;
+  c.ymag = e.ymag;
+  fitDepthRange(c, model.bounds);
+  if (e.near) c.near = *e.near;
+  if (e.far) c.far = *e.far;
+  if (c.near >= c.far) c.far = c.near * 2;
+  return c;
+}
+
+Camera modelCamera(const ModelCamera& m, const Model& model, int width, int height) {
+  Camera c;
+  c.width = width;
+  c.height = height;
+  c.eye = glm::dvec3(m.world[3]);
+  c.forward = safeNormalize(glm::dvec3(m.world * glm::dvec4(0, 0, -1, 0)), {0, 0, -1});
+  c.up = safeNormalize(glm::dvec3(m.world * glm::dvec4(0, 1, 0, 0)), {0, 1, 0});
+  c.projection = m.perspective ? Projection::Perspective : Projection::Orthographic;
+  c.yfov = m.yfov;
+  c.ymag = m.ymag;
+  fitDepthRange(c, model.bounds);
+  if (m.znear > 0) c.near = m.znear;
+  if (m.zfar && *m.zfar > c.near) c.far = *m.zfar;
+  if (c.near >= c.far) c.far = c.near * 2;
+  return c;
+}
+
+Light fromDescription(const LightDescription& d) {
+  Light l;
+  l.type = d.type;
+  l.position = d.position;
+  l.direction = safeNormalize(d.direction, {0, 0, -1});
+  l.radiantColor = d.color * d.intensity;
+  l.range = d.range;
+  l.cosOuter = std::cos(d.outerConeAngle * kDegrees);
+  l.cosInner = std::cos(d.innerConeAngle * kDegrees);
+  l.translucencyScale = d.translucencyScale;
+  return l;
+}
+
+Light fromPunctual(const PunctualLight& p) {
+  Light l;
+  l.type = p.type == PunctualLight::Type::Directional ? LightType::Directional
+           : p.type == PunctualLight::Type::Spot      ? LightType::Spot
+                                                      : LightType::Point;
+  l.position = p.position;
+  l.direction = safeNormalize(p.direction, {0, 0, -1});
+  l.radiantColor = glm::max(p.color, 0.0) * std::max(p.intensity, 0.0);
+  l.range = std::max(p.range, 0.0);
+  l.cosOuter = std::cos(p.outerConeAngle);
+  l.cosInner = std::cos(std::min(p.innerConeAngle, p.outerConeAngle - 1e-4));
+  return l;
+}
+
+bool matches(const MaterialMatch& match, const Material& m, int index) {
+  switch (match.kind) {
+    case MaterialMatch::Kind::All: return true;
+    case MaterialMatch::Kind::Name: return m.name == match.name;
+    case MaterialMatch::Kind::Index: return match.index == index;
+  }
+  return false;
+}
+
+// The thickness a material has of its own, when the scene names none.
+void ownThickness(ResolvedTranslucency& r, const Material& m, const Primitive* anyPrimitive) {
+  if (m.translucency && m.translucency->thicknessTexture) {
+    r.thickness = ThicknessKind::Texture;
+    r.texture = m.translucency->thicknessTexture;
+  } else if (m.volume) {
+    r.thickness = ThicknessKind::Volume;
+    r.texture = m.volume->thicknessTexture;
+  } else if (anyPrimitive && anyPrimitive->hasThickness) {
+    r.thickness = ThicknessKind::Vertex;
+  } else {
+    r.thickness = ThicknessKind::Bake;
+  }
+}
+
+// LUCENT_materials_translucency: its parameters, and the material's own thickness.
+ResolvedTranslucency fromGltfTranslucency(const MaterialTranslucency& t, const Material& m, const Primitive* anyPrimitive) {
+  ResolvedTranslucency r;
+  r.power = t.power;
+  r.distortion = t.distortion;
+  r.ambient = t.ambient;
+  r.scale = t.scale;
+  r.tint = glm::dvec3(t.tint);
+  ownThickness(r, m, anyPrimitive);
+  return r;
+}
+
+ResolvedTranslucency fromSceneTranslucency(const Translucency& t, const Material& m, const Primitive* prim, const std::string& pointer) {
+  ResolvedTranslucency r;
+  r.power = t.power;
+  r.distortion = t.distortion;
+  r.ambient = t.ambient;
+  r.scale = t.scale;
+  r.tint = t.tint;
+  r.pointer = pointer + "/translucency/thickness";
+  if (!t.thickness) {
+    ownThickness(r, m, prim);
+  } else if (const auto* v = std::get_if<ThicknessValue>(&*t.thickness)) {
+    r.thickness = ThicknessKind::Constant;
+    r.constant = v->value;
+  } else if (const auto* tex = std::get_if<ThicknessTexture>(&*t.thickness)) {
+    r.thickness = ThicknessKind::Texture;
+    r.sceneTextureUri = tex->uri;
+    r.sceneTexCoord = tex->texCoord;
+  } else {
+    r.thickness = ThicknessKind::Bake;
+    r.bake = std::get<ThicknessBake>(*t.thickness).settings;
+  }
+  return r;
+}
+
+}  // namespace
+
+glm::dmat4 Camera::view() const { return glm::lookAtRH(eye, eye + forward, up); }
+
+glm::dmat4 Camera::projectionMatrix() const {
+  const double aspect = double(width) / height;
+  // Reversed Z: passing (far, near) maps near to depth 1 and far to 0, which spreads float
+  // depth precision evenly. The viewport's negative height keeps glTF's y-up convention.
+  if (projection == Projection::Perspective) return glm::perspectiveRH_ZO(yfov, aspect, far, near);
+  return glm::orthoRH_ZO(-ymag * aspect, ymag * aspect, -ymag, ymag, far, near);
+}
+
+bool ResolvedScene::anyTranslucent() const {
+  for (const ResolvedMaterial& m : materials)
+    if (m.translucency) return true;
+  return false;
+}
+
+std::vector<Light> defaultRig(const Camera& camera, const Bounds&) {
+  const glm::dvec3 f = camera.forward;
+  const glm::dvec3 right = safeNormalize(glm::cross(f, camera.up), {1, 0, 0});
+  const glm::dvec3 up = glm::cross(right, f);
+  auto directional = [](glm::dvec3 travel, double intensity, double translucencyScale) {
+    Light l;
+    l.type = LightType::Directional;
+    l.direction = glm::normalize(travel);
+    l.radiantColor = glm::dvec3(intensity);
+    l.translucencyScale = translucencyScale;
+    return l;
+  };
+  return {
+      // Key: from the camera's upper left, slightly in front.
+      directional(f * 0.6 + right * 0.6 - up * 0.55, 2.5, 1.0),
+      // Fill: from the right at eye height, dim.
+      directional(f * 0.5 - right * 0.85, 0.8, 1.0),
+      // Back: from behind the model towards the camera and a little down, so light shines through.
+      directional(-f - up * 0.25, 3.0, 1.0),
+  };
+}
+
+ResolvedScene resolveScene(const SceneDescription& scene, const Model& model) {
+  ResolvedScene r;
+  r.output = scene.output;
+  const int w = scene.output.width, h = scene.output.height;
+  std::visit(
+      [&](const auto& cam) {
+        using T = std::decay_t<decltype(cam)>;
+        if constexpr (std::is_same_v<T, FramingCamera>)
+          r.camera = framingCamera(cam, model, w, h);
+        else if constexpr (std::is_same_v<T, ExplicitCamera>)
+          r.camera = explicitCamera(cam, model, w, h);
+        else {
+          if (cam.index >= static_cast<int>(model.cameras.size()))
+            throw InputError("/camera/gltfCamera", "camera " + std::to_string(cam.index) + " does not exist; the model has " +
+                                                       std::to_string(model.cameras.size()) + " cameras");
+          r.camera = modelCamera(model.cameras[cam.index], model, w, h);
+        }
+      },
+      scene.camera);
+
+  if (scene.lights) {
+    for (const LightDescription& d : *scene.lights) r.lights.push_back(fromDescription(d));
+  } else if (!model.lights.empty()) {
+    for (const PunctualLight& p : model.lights) r.lights.push_back(fromPunctual(p));
+    if (r.lights.size() > 64) r.lights.resize(64);
+  } else {
+    r.lights = defaultRig(r.camera, model.bounds);
+  }
+  r.ambient = scene.ambientColor * scene.ambientIntensity;
+  r.minLightDistance = 1e-4 * model.bounds.radius;
+
+  // A primitive of each material, to know whether it carries _THICKNESS.
+  std::vector<const Primitive*> primitiveOf(model.materials.size(), nullptr);
+  for (const Primitive& p : model.primitives)
+    if (!primitiveOf[p.material]) primitiveOf[p.material] = &p;
+
+  for (size_t i = 0; i < model.materials.size(); ++i) {
+    const Material& m = model.materials[i];
+    ResolvedMaterial rm{m, std::nullopt};
+    if (m.translucency)
+      rm.translucency = fromGltfTranslucency(*m.translucency, m, primitiveOf[i]);
+    else if (m.volume) {
+      rm.translucency = ResolvedTranslucency{};
+      ownThickness(*rm.translucency, m, primitiveOf[i]);
+    }
+    r.materials.push_back(rm);
+  }
+  std::vector<Problem> problems;
+  for (const MaterialOverride& o : scene.materials) {
+    bool any = false;
+    for (size_t i = 0; i < r.materials.size(); ++i) {
+      ResolvedMaterial& rm = r.materials[i];
+      if (!matches(o.match, model.materials[i], static_cast<int>(i))) continue;
+      any = true;
+      if (o.baseColorFactor) rm.base.baseColorFactor = glm::vec4(*o.baseColorFactor);
+      if (o.metallicFactor) rm.base.metallicFactor = static_cast<float>(*o.metallicFactor);
+      if (o.roughnessFactor) rm.base.roughnessFactor = static_cast<float>(*o.roughnessFactor);
+      if (o.emissiveFactor) rm.base.emissiveFactor = glm::vec3(*o.emissiveFactor);
+      if (o.translucency) {
+        if (*o.translucency)
+          rm.translucency = fromSceneTranslucency(**o.translucency, model.materials[i], primitiveOf[i], o.pointer);
+        else
+          rm.translucency.reset();
+      }
+    }
+    if (!any) {
+      const std::string what = o.match.kind == MaterialMatch::Kind::Name ? "no material is named '" + o.match.name + "'"
+                                                                         : "no material has index " + std::to_string(o.match.index);
+      problems.push_back({o.pointer + "/match", what + " (the model has " + std::to_string(model.materials.size()) + " materials)"});
+    }
+  }
+  if (!problems.empty()) throw InputError(problems);
+  return r;
+}
+
+}  // namespace lucent

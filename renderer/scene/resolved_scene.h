@@ -1,0 +1,76 @@
+#pragma once
+// ResolvedScene: a SceneDescription applied to a Model. The camera is placed, the lights
+// are in world space with their irradiance terms, every material has its final factors
+// and, when translucent, where its local thickness comes from. Pure CPU data: the GPU
+// pipeline and the double-precision reference in tests/ both start from it.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "model/model.h"
+#include "scene/scene_description.h"
+
+namespace lucent {
+
+struct Camera {
+  glm::dvec3 eye{0}, forward{0, 0, -1}, up{0, 1, 0};
+  Projection projection = Projection::Perspective;
+  double yfov = 0.6;  // radians, perspective
+  double ymag = 1;    // half height, orthographic
+  double near = 0.1, far = 100;
+  int width = 512, height = 512;
+  glm::dmat4 view() const;
+  glm::dmat4 projectionMatrix() const;  // Vulkan clip space, reversed Z (near -> 1, far -> 0)
+  glm::dmat4 viewProjection() const { return projectionMatrix() * view(); }
+};
+
+struct Light {
+  LightType type = LightType::Point;
+  glm::dvec3 position{0};
+  glm::dvec3 direction{0, 0, -1};  // unit; where the light travels
+  glm::dvec3 radiantColor{1};      // color x intensity
+  double range = 0;
+  double cosOuter = 0, cosInner = 1;  // spot
+  double translucencyScale = 1;
+};
+
+enum class ThicknessKind { Constant, Texture, Vertex, Volume, Bake };
+
+struct ResolvedTranslucency {
+  double power = 4, distortion = 0.2, ambient = 0, scale = 1;
+  glm::dvec3 tint{1};
+  ThicknessKind thickness = ThicknessKind::Constant;
+  glm::dvec3 constant{1};
+  TextureRef texture;           // model texture (Texture from the glTF, Volume)
+  std::string sceneTextureUri;  // Texture named by the scene
+  int sceneTexCoord = 0;
+  BakeSettings bake;
+  std::string pointer;  // where the thickness was chosen, for errors
+};
+
+struct ResolvedMaterial {
+  Material base;  // the glTF material with the scene's factor overrides applied
+  std::optional<ResolvedTranslucency> translucency;
+};
+
+struct ResolvedScene {
+  Camera camera;
+  std::vector<Light> lights;
+  glm::dvec3 ambient{0.03};
+  std::vector<ResolvedMaterial> materials;  // parallel to Model::materials
+  double minLightDistance = 1e-4;           // 1e-4 x bounding radius (shading.md)
+  OutputDescription output;
+  bool anyTranslucent() const;
+};
+
+// Throws InputError for rules that need the model: a match that selects nothing,
+// gltfCamera out of range.
+ResolvedScene resolveScene(const SceneDescription& scene, const Model& model);
+
+// The default light rig of the README: key, fill and a back light behind the model as
+// seen from the camera.
+std::vector<Light> defaultRig(const Camera& camera, const Bounds& bounds);
+
+}  // namespace lucent

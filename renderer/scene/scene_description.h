@@ -1,0 +1,155 @@
+#pragma once
+// SceneDescription: a scene (docs/scene.md) validated against schemas/scene.schema.json,
+// with every default of the spec filled in. Parsing is the only way to make one, so a
+// SceneDescription is always valid on its own; rules that need the model (a material match
+// that selects nothing, gltfCamera out of range) are checked when it is resolved.
+#include <array>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+
+namespace lucent {
+
+enum class Projection { Perspective, Orthographic };
+
+struct FramingCamera {
+  double azimuth = 30, elevation = 15, yfov = 35, padding = 0.05;
+  Projection projection = Projection::Perspective;
+  bool operator==(const FramingCamera&) const = default;
+};
+struct ExplicitCamera {
+  glm::dvec3 position{0}, target{0}, up{0, 1, 0};
+  Projection projection = Projection::Perspective;
+  double yfov = 40, ymag = 1;
+  std::optional<double> near, far;
+  bool operator==(const ExplicitCamera&) const = default;
+};
+struct GltfCameraRef {
+  int index = 0;
+  bool operator==(const GltfCameraRef&) const = default;
+};
+using CameraDescription = std::variant<FramingCamera, ExplicitCamera, GltfCameraRef>;
+
+enum class LightType { Directional, Point, Spot };
+struct LightDescription {
+  LightType type = LightType::Point;
+  glm::dvec3 position{0}, direction{0, 0, -1};
+  glm::dvec3 color{1};
+  double intensity = 10, range = 0;
+  double innerConeAngle = 0, outerConeAngle = 45;  // degrees
+  double translucencyScale = 1;
+  bool operator==(const LightDescription&) const = default;
+};
+
+struct BakeSettings {
+  enum class Mode { Auto, Texture, Vertex } mode = Mode::Auto;
+  int resolution = 512, samples = 64;
+  std::optional<double> maxDistance;  // null: half the bounding-sphere radius
+  enum class Falloff { None, Linear } falloff = Falloff::None;
+  uint32_t seed = 0;
+  int dilate = 4;
+  bool operator==(const BakeSettings&) const = default;
+};
+
+struct ThicknessTexture {
+  std::string uri;
+  int texCoord = 0;
+  bool operator==(const ThicknessTexture&) const = default;
+};
+struct ThicknessValue {
+  glm::dvec3 value{1};
+  bool operator==(const ThicknessValue&) const = default;
+};
+struct ThicknessBake {
+  BakeSettings settings;
+  bool operator==(const ThicknessBake&) const = default;
+};
+using ThicknessSource = std::variant<ThicknessBake, ThicknessTexture, ThicknessValue>;
+
+struct Translucency {
+  double power = 4, distortion = 0.2, ambient = 0, scale = 1;
+  glm::dvec3 tint{1};
+  // Absent: the material's own thickness texture if it has one, else a bake.
+  std::optional<ThicknessSource> thickness;
+  bool operator==(const Translucency&) const = default;
+};
+
+struct MaterialMatch {
+  enum class Kind { All, Name, Index } kind = Kind::All;
+  std::string name;
+  int index = 0;
+  bool operator==(const MaterialMatch&) const = default;
+};
+
+struct MaterialOverride {
+  MaterialMatch match;
+  std::string pointer;  // "/materials/N", for errors found when the model is known
+  std::optional<glm::dvec4> baseColorFactor;
+  std::optional<double> metallicFactor, roughnessFactor;
+  std::optional<glm::dvec3> emissiveFactor;
+  // Absent: unchanged; holds nullopt: translucency turned off; holds a value: turned on.
+  std::optional<std::optional<Translucency>> translucency;
+  bool operator==(const MaterialOverride&) const = default;
+};
+
+enum class ImageFormat { Png, Jpeg, Webp, Exr };
+enum class Tonemap { KhrPbrNeutral, Aces, None };
+enum class Antialias { None, Fxaa, Ssaa4 };
+enum class Aov { Albedo, Normal, Position, Depth, Thickness, Translucency, Direct, Ambient, Emission };
+inline constexpr int kAovCount = 9;
+const char* aovName(Aov aov);
+
+struct OutputDescription {
+  int width = 512, height = 512;
+  std::optional<ImageFormat> format;  // absent: from the output file's extension, else png
+  std::optional<int> bitDepth;        // absent: 8 for png/jpeg/webp, 32 for exr
+  int quality = 90;
+  glm::dvec4 background{0};
+  double exposure = 0;
+  Tonemap tonemap = Tonemap::KhrPbrNeutral;
+  Antialias antialias = Antialias::Fxaa;
+  std::vector<Aov> aovs;
+
+  ImageFormat resolvedFormat() const { return format.value_or(ImageFormat::Png); }
+  int resolvedBitDepth() const;
+  bool operator==(const OutputDescription&) const = default;
+};
+
+struct SceneDescription {
+  std::string modelUri;
+  CameraDescription camera = FramingCamera{};
+  std::optional<std::vector<LightDescription>> lights;  // absent: the model's, else the rig
+  glm::dvec3 ambientColor{1};
+  double ambientIntensity = 0.03;
+  std::vector<MaterialOverride> materials;
+  OutputDescription output;
+  bool operator==(const SceneDescription&) const = default;
+};
+
+// The scene schema, as shipped in schemas/scene.schema.json (embedded at build time).
+const std::string& sceneSchemaText();
+
+// Parses and validates a scene. Throws InputError listing every problem at once:
+// malformed JSON (with its byte offset), non-finite numbers, and every schema violation,
+// each with its JSON pointer.
+// `maxDepth` bounds the nesting of the JSON (objects and arrays).
+SceneDescription parseScene(const std::string& jsonText, int maxDepth = 32);
+SceneDescription parseSceneJson(const nlohmann::json& scene);
+
+// A scene for a bare model: every default.
+SceneDescription thumbnailScene(std::string modelUri, int width = 512, int height = 512);
+
+// Format named by a file extension (".png", ".exr", ...), if any.
+std::optional<ImageFormat> formatFromExtension(const std::string& path);
+const char* formatName(ImageFormat format);
+
+// Checks that need the output format resolved (AOVs only with EXR, bit depth per format).
+void checkOutput(const OutputDescription& output);
+
+}  // namespace lucent
