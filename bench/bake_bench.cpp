@@ -17,7 +17,9 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "core/file_resolver.h"
 #include "direction_sampler.h"
+#include "gltf/gltf_loader.h"
 #include "occluder_scene.h"
 #include "thickness_baker.h"
 #include "thickness_bakes.h"

@@ -13,9 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "image/image_output.h"
+#include "core/file_resolver.h"
+#include "gltf/gltf_loader.h"
 #include "gpu/process_settings.h"
 #include "gpu/renderer.h"
+#include "image/image_output.h"
 #include "scene/resolved_scene.h"
 
 namespace {
@@ -87,7 +89,7 @@ int main(int argc, char** argv) {
   double firstUpload = 0;
   for (int i = 0; i < runs + 1; ++i) {
     const auto a = Clock::now();
-    const RenderedImage img = renderer.render(model, resolved, files);
+    const RenderedFrame img = renderer.render(model, resolved, files);
     const auto b = Clock::now();
     const std::vector<uint8_t> png = encodeImage(img, scene.output);
     const auto c = Clock::now();

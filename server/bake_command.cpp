@@ -1,4 +1,6 @@
 #include "bake_command.h"
+#include "core/file_resolver.h"
+#include "gltf/gltf_loader.h"
 
 #include <cstdio>
 #include <filesystem>

@@ -1,4 +1,6 @@
 #include "render_command.h"
+#include "core/file_resolver.h"
+#include "gltf/gltf_loader.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -7,11 +9,11 @@
 
 #include "cache_dir.h"
 #include "command_line.h"
-#include "image/image_output.h"
-#include "number_text.h"
-#include "model/procedural_mesh.h"
 #include "gpu/process_settings.h"
 #include "gpu/renderer.h"
+#include "image/image_output.h"
+#include "model/procedural_mesh.h"
+#include "number_text.h"
 #include "scene/resolved_scene.h"
 #include "scene/scene_description.h"
 #include "thickness_bakes.h"
@@ -147,7 +149,7 @@ int renderCommand(const std::vector<std::string>& argv) {
   ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
   const BakedScene baked = bakes.apply(req.model, resolved);
   Renderer renderer(setUpForRendering(args.cacheDir));
-  const RenderedImage image = renderer.render(baked.model, baked.scene, *req.sceneFiles);
+  const RenderedFrame image = renderer.render(baked.model, baked.scene, *req.sceneFiles);
   const auto encodeStart = std::chrono::steady_clock::now();
   writeImage(image, req.scene.output, args.output);
   const double encodeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - encodeStart).count();
@@ -198,7 +200,7 @@ int demoCommand(const std::vector<std::string>& argv) {
   const ResolvedScene resolved = resolveScene(scene, *model);
   Renderer renderer(setUpForRendering(args.cacheDir));
   DirectoryResolver none("");
-  const RenderedImage image = renderer.render(model, resolved, none);
+  const RenderedFrame image = renderer.render(model, resolved, none);
   writeImage(image, scene.output, out);
   if (args.verbose) printStats(image.stats, 0, 0);
   std::cout << "lucent demo: wrote " << fs::absolute(out).string() << "\n";

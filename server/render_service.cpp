@@ -1,4 +1,5 @@
 #include "render_service.h"
+#include "gltf/gltf_loader.h"
 
 #include <chrono>
 
@@ -112,7 +113,7 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   }
   out.cache["bake"] = bakeCache;
 
-  const RenderedImage image = renderer_.render(baked.model, baked.scene, request.files, cancel);
+  const RenderedFrame image = renderer_.render(baked.model, baked.scene, request.files, cancel);
   const RenderStats& s = image.stats;
   out.timings.push_back({"upload", s.uploadMs});
   out.timings.push_back({"render", s.gbufferMs + s.lightingMs + s.postMs + s.readbackMs});

@@ -9,9 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "gltf/gltf_loader.h"
+#include "gpu/renderer.h"
 #include "metrics.h"
 #include "model_cache.h"
-#include "gpu/renderer.h"
 #include "thickness_bakes.h"
 #include "uploaded_files.h"
 

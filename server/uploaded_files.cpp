@@ -1,4 +1,6 @@
 #include "uploaded_files.h"
+#include "core/error.h"
+#include "core/file_resolver.h"
 
 #include <openssl/evp.h>
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/file_resolver.h"
 #include "model/model.h"
 
 namespace lucent {

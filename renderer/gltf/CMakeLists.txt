@@ -1,5 +1,7 @@
 add_library(lucent_gltf STATIC
   glb_container.cpp
+  gltf_parse.cpp
+  accessor_reader.cpp
   gltf_loader.cpp
   gltf_rewrite.cpp
   compressed_geometry.cpp

@@ -1,4 +1,5 @@
 #include "gltf/compressed_geometry.h"
+#include "core/file_resolver.h"
 
 #include "gltf/draco_decode.h"
 #include "gltf/gltf_rewrite.h"

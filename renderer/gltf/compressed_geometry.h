@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_resolver.h"
 #include "gltf/gltf_parse.h"
 
 namespace lucent {

@@ -1,13 +1,9 @@
-// glTF 2.0 -> Model: parses with tinygltf, checks every accessor against its buffer before
-// reading it, and flattens the default scene into world space.
+// glTF 2.0 -> Model: the parsed glTF (gltf_parse.h) flattened into world space, each
+// primitive charged to the model's budgets before its accessors are read (accessor_reader.h).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <set>
 #include <unordered_map>
 
@@ -17,53 +13,14 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
 
-#include "core/bounded_json.h"
 #include "core/checked_math.h"
-#include "gltf/compressed_geometry.h"
-#include "gltf/glb_container.h"
+#include "gltf/accessor_reader.h"
+#include "gltf/gltf_loader.h"
 #include "gltf/gltf_parse.h"
 #include "model/model.h"
 
 namespace lucent {
 namespace {
-
-// Extensions whose presence in extensionsRequired we can honour.
-const std::set<std::string> kSupportedRequiredExtensions = {
-    "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_lights_punctual",     "KHR_materials_volume",
-    "KHR_mesh_quantization", "LUCENT_materials_translucency",   "EXT_meshopt_compression", "KHR_draco_mesh_compression"};
-
-// tinygltf's file callbacks, routed to a FileResolver so that no path is opened unchecked.
-struct ResolverContext {
-  const FileResolver* resolver;
-  std::string modelName;
-  std::vector<Problem> problems;
-};
-
-bool resolverFileExists(const std::string&, void*) { return true; }
-std::string resolverExpandPath(const std::string& path, void*) { return path; }
-bool resolverReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
-  auto* ctx = static_cast<ResolverContext*>(user);
-  try {
-    *out = ctx->resolver->read(path);  // tinygltf has percent-decoded it
-    return true;
-  } catch (const InputError& e) {
-    for (const Problem& p : e.problems()) ctx->problems.push_back(p);
-    if (err) *err += e.what();
-    return false;
-  }
-}
-bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
-  if (err) *err = "writing is not allowed";
-  return false;
-}
-
-// Keeps image bytes encoded: a texture is decoded only if a drawn material uses it.
-bool keepImageEncoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes, int size,
-                      void*) {
-  image->image.assign(bytes, bytes + size);
-  image->as_is = true;
-  return true;
-}
 
 glm::dmat4 nodeMatrix(const tinygltf::Node& node) {
   if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());
@@ -75,15 +32,6 @@ glm::dmat4 nodeMatrix(const tinygltf::Node& node) {
   }
   if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
   return m;
-}
-
-// Refuses a model that requires an extension we do not decode, before tinygltf reads it
-// (compressed buffers would otherwise fail with a misleading buffer-size error).
-void checkRequiredExtensions(const nlohmann::json& doc, const std::string& name) {
-  if (!doc.is_object() || !doc.contains("extensionsRequired") || !doc["extensionsRequired"].is_array()) return;
-  for (const auto& ext : doc["extensionsRequired"])
-    if (ext.is_string() && !kSupportedRequiredExtensions.count(ext.get<std::string>()))
-      throw InputError(name + ": /extensionsRequired", "requires extension " + ext.get<std::string>() + ", which lucent does not decode");
 }
 
 class Loader {
@@ -301,171 +249,6 @@ class Loader {
     m_->lights.push_back(light);
   }
 
-  const tinygltf::Accessor& accessor(int index, const std::string& at) const {
-    if (index < 0 || index >= static_cast<int>(g_.accessors.size()))
-      throw InputError(where(at), "accessor " + std::to_string(index) + " out of range");
-    return g_.accessors[index];
-  }
-
-  // Reads `accessor` as `components` floats per element, normalising integer types.
-  // Every byte it touches is checked to lie inside its buffer view and buffer.
-  std::vector<float> readFloats(int accessorIndex, int components, const std::string& at) const {
-    const std::string pointer = "/accessors/" + std::to_string(accessorIndex);
-    const tinygltf::Accessor& a = accessor(accessorIndex, at);
-    const int have = tinygltf::GetNumComponentsInType(a.type);
-    const int componentSize = tinygltf::GetComponentSizeInBytes(a.componentType);
-    if (have <= 0 || componentSize <= 0) throw InputError(where(pointer), "unsupported accessor type");
-    // chargePrimitive has held count x 4 floats to the budget: this size cannot wrap.
-    std::vector<float> out(a.count * components, 0.0f);
-    if (a.bufferView >= 0) {
-      const ViewBytes view = viewBytes(a.bufferView, a.byteOffset, a.count, have * componentSize, pointer);
-      for (size_t i = 0; i < a.count; ++i)
-        for (int c = 0; c < std::min(have, components); ++c)
-          out[i * components + c] = component(view.data + i * view.stride + c * componentSize, a.componentType, a.normalized);
-    }
-    if (a.sparse.isSparse) applySparse(a, components, out, pointer);
-    return out;
-  }
-
-  void applySparse(const tinygltf::Accessor& a, int components, std::vector<float>& out, const std::string& pointer) const {
-    const int have = tinygltf::GetNumComponentsInType(a.type);
-    const int componentSize = tinygltf::GetComponentSizeInBytes(a.componentType);
-    const int indexSize = tinygltf::GetComponentSizeInBytes(a.sparse.indices.componentType);
-    if (indexSize <= 0) throw InputError(where(pointer + "/sparse/indices/componentType"), "not an unsigned integer type");
-    // tinygltf keeps these three as int: a negative one must not become 2^64 - k.
-    if (a.sparse.count < 0 || uint64_t(a.sparse.count) > a.count)
-      throw InputError(where(pointer + "/sparse/count"), "must be 0.." + std::to_string(a.count) + " (the accessor's count)");
-    if (a.sparse.indices.byteOffset < 0) throw InputError(where(pointer + "/sparse/indices/byteOffset"), "must not be negative");
-    if (a.sparse.values.byteOffset < 0) throw InputError(where(pointer + "/sparse/values/byteOffset"), "must not be negative");
-    const size_t n = a.sparse.count;
-    const ViewBytes idx = viewBytes(a.sparse.indices.bufferView, a.sparse.indices.byteOffset, n, indexSize, pointer + "/sparse/indices");
-    const ViewBytes val =
-        viewBytes(a.sparse.values.bufferView, a.sparse.values.byteOffset, n, have * componentSize, pointer + "/sparse/values");
-    for (size_t i = 0; i < n; ++i) {
-      const uint32_t target = integer(idx.data + i * idx.stride, a.sparse.indices.componentType);
-      if (target >= a.count) throw InputError(where(pointer + "/sparse"), "sparse index out of range");
-      for (int c = 0; c < std::min(have, components); ++c)
-        out[target * components + c] = component(val.data + i * val.stride + c * componentSize, a.componentType, a.normalized);
-    }
-  }
-
-  struct ViewBytes {
-    const uint8_t* data;
-    size_t stride;
-  };
-
-  // Bytes of `count` elements of `elementSize` at `offset` in a buffer view, and the stride
-  // between them; every bound computed without wrapping (checked_math.h).
-  ViewBytes viewBytes(int viewIndex, uint64_t offset, uint64_t count, uint64_t elementSize, const std::string& pointer) const {
-    if (viewIndex < 0 || viewIndex >= static_cast<int>(g_.bufferViews.size()))
-      throw InputError(where(pointer + "/bufferView"), "bufferView " + std::to_string(viewIndex) + " out of range");
-    const tinygltf::BufferView& v = g_.bufferViews[viewIndex];
-    const std::string viewAt = "/bufferViews/" + std::to_string(viewIndex);
-    if (v.buffer < 0 || v.buffer >= static_cast<int>(g_.buffers.size()))
-      throw InputError(where(viewAt + "/buffer"), "buffer index out of range");
-    const auto& data = g_.buffers[v.buffer].data;
-    if (!insideRange(v.byteOffset, v.byteLength, data.size()))
-      throw InputError(where(viewAt), "byteOffset " + std::to_string(v.byteOffset) + " + byteLength " + std::to_string(v.byteLength) +
-                                          " runs past the end of buffer " + std::to_string(v.buffer) + " (" + std::to_string(data.size()) +
-                                          " bytes)");
-    const uint64_t stride = v.byteStride ? v.byteStride : elementSize;
-    const std::optional<uint64_t> extent = stridedExtent(count, stride, elementSize);
-    if (!extent || !insideRange(offset, *extent, v.byteLength))
-      throw InputError(where(pointer), "byteOffset " + std::to_string(offset) + " + " + std::to_string(count) +
-                                           " elements read past the end of bufferView " + std::to_string(viewIndex) + " (" +
-                                           std::to_string(v.byteLength) + " bytes)");
-    return {data.data() + v.byteOffset + offset, stride};
-  }
-
-  static float component(const uint8_t* p, int type, bool normalized) {
-    switch (type) {
-      case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-        float f;
-        std::memcpy(&f, p, 4);
-        return f;
-      }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0f : *p;
-      case TINYGLTF_COMPONENT_TYPE_BYTE: {
-        int8_t v;
-        std::memcpy(&v, p, 1);
-        return normalized ? std::max(v / 127.0f, -1.0f) : v;
-      }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-        uint16_t v;
-        std::memcpy(&v, p, 2);
-        return normalized ? v / 65535.0f : v;
-      }
-      case TINYGLTF_COMPONENT_TYPE_SHORT: {
-        int16_t v;
-        std::memcpy(&v, p, 2);
-        return normalized ? std::max(v / 32767.0f, -1.0f) : v;
-      }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-        uint32_t v;
-        std::memcpy(&v, p, 4);
-        return static_cast<float>(v);
-      }
-      default: return 0.0f;
-    }
-  }
-  static uint32_t integer(const uint8_t* p, int type) {
-    switch (type) {
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-        uint16_t v;
-        std::memcpy(&v, p, 2);
-        return v;
-      }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-        uint32_t v;
-        std::memcpy(&v, p, 4);
-        return v;
-      }
-      default: return UINT32_MAX;
-    }
-  }
-
-  std::vector<uint32_t> readIndices(const tinygltf::Primitive& p, size_t vertexCount, const std::string& at) const {
-    std::vector<uint32_t> indices;
-    if (p.indices < 0) {
-      indices.resize(vertexCount);
-      for (size_t i = 0; i < vertexCount; ++i) indices[i] = static_cast<uint32_t>(i);
-      return indices;
-    }
-    const std::string pointer = "/accessors/" + std::to_string(p.indices);
-    const tinygltf::Accessor& a = accessor(p.indices, at + "/indices");
-    const int size = tinygltf::GetComponentSizeInBytes(a.componentType);
-    if (a.type != TINYGLTF_TYPE_SCALAR || size <= 0 || a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
-      throw InputError(where(pointer), "indices must be unsigned integer scalars");
-    if (a.bufferView < 0) throw InputError(where(pointer), "index accessor has no bufferView");
-    const ViewBytes view = viewBytes(a.bufferView, a.byteOffset, a.count, size, pointer);
-    indices.resize(a.count);
-    for (size_t i = 0; i < a.count; ++i) {
-      indices[i] = integer(view.data + i * view.stride, a.componentType);
-      if (indices[i] >= vertexCount)
-        throw InputError(where(pointer), "index " + std::to_string(indices[i]) + " at position " + std::to_string(i) +
-                                             " is out of range (the primitive has " + std::to_string(vertexCount) + " vertices)");
-    }
-    return indices;
-  }
-
-  // Triangle lists from lists, strips and fans (glTF 2.0 section 3.7.2.1).
-  static std::vector<uint32_t> triangulate(const std::vector<uint32_t>& in, int mode) {
-    if (mode == TINYGLTF_MODE_TRIANGLES) return {in.begin(), in.begin() + in.size() / 3 * 3};
-    std::vector<uint32_t> out;
-    for (size_t i = 2; i < in.size(); ++i) {
-      if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
-        if (i % 2 == 0)
-          out.insert(out.end(), {in[i - 2], in[i - 1], in[i]});
-        else
-          out.insert(out.end(), {in[i - 1], in[i - 2], in[i]});
-      } else {
-        out.insert(out.end(), {in[0], in[i - 1], in[i]});
-      }
-    }
-    return out;
-  }
-
   int attribute(const tinygltf::Primitive& p, const char* name) const {
     auto it = p.attributes.find(name);
     return it == p.attributes.end() ? -1 : it->second;
@@ -505,10 +288,10 @@ class Loader {
     };
     for (const char* name : kDecodedAttributes)
       if (const int index = attribute(p, name); index >= 0)
-        add(checkedMul(accessor(index, at + "/attributes/" + name).count, 4 * sizeof(float)),
+        add(checkedMul(accessors_.accessor(index, at + "/attributes/" + name).count, 4 * sizeof(float)),
             "/accessors/" + std::to_string(index) + "/count");
-    const uint64_t vertexCount = accessor(positionAccessor, at + "/attributes/POSITION").count;
-    const uint64_t indexCount = p.indices >= 0 ? accessor(p.indices, at + "/indices").count : vertexCount;
+    const uint64_t vertexCount = accessors_.accessor(positionAccessor, at + "/attributes/POSITION").count;
+    const uint64_t indexCount = p.indices >= 0 ? accessors_.accessor(p.indices, at + "/indices").count : vertexCount;
     if (p.indices >= 0) add(checkedMul(indexCount, 2 * sizeof(uint32_t)), "/accessors/" + std::to_string(p.indices) + "/count");
     const uint64_t triangles = p.mode == TINYGLTF_MODE_TRIANGLES ? indexCount / 3 : indexCount >= 2 ? indexCount - 2 : 0;
     if (triangles > limits_.maxTriangles || m_->triangleCount() + triangles > limits_.maxTriangles)
@@ -527,14 +310,14 @@ class Loader {
                     const glm::dmat3& normalMatrix, bool flipWinding, int meshIndex, int primitiveIndex) {
     cancel_.check();
     chargePrimitive(p, at, positionAccessor);
-    const std::vector<float> pos = readFloats(positionAccessor, 3, at + "/attributes/POSITION");
+    const std::vector<float> pos = accessors_.readFloats(positionAccessor, 3, at + "/attributes/POSITION");
     const size_t n = pos.size() / 3;
     auto optional = [&](const char* name, int comps, float fill) {
       int acc = attribute(p, name);
       if (acc < 0) return std::vector<float>();
-      if (accessor(acc, at + "/attributes/" + name).count != n)
+      if (accessors_.accessor(acc, at + "/attributes/" + name).count != n)
         throw InputError(where(at + "/attributes/" + name), "count differs from POSITION's");
-      std::vector<float> v = readFloats(acc, comps, at + "/attributes/" + name);
+      std::vector<float> v = accessors_.readFloats(acc, comps, at + "/attributes/" + name);
       if (comps == 4 && tinygltf::GetNumComponentsInType(g_.accessors[acc].type) == 3)
         for (size_t i = 0; i < n; ++i) v[i * 4 + 3] = fill;
       return v;
@@ -545,7 +328,7 @@ class Loader {
     if (!thick.empty() && tinygltf::GetNumComponentsInType(g_.accessors[attribute(p, "_THICKNESS")].type) == 1)
       for (size_t i = 0; i < n; ++i) thick[i * 3 + 1] = thick[i * 3 + 2] = thick[i * 3];
 
-    std::vector<uint32_t> local = triangulate(readIndices(p, n, at), p.mode);
+    std::vector<uint32_t> local = triangulate(accessors_.readIndices(p, n, at), p.mode);
     // Triangles with a non-finite corner are dropped, never drawn.
     std::vector<uint32_t> kept;
     kept.reserve(local.size());
@@ -654,6 +437,7 @@ class Loader {
 
   const tinygltf::Model& g_;
   std::string name_;
+  AccessorReader accessors_{g_, name_};
   Warnings& warnings_;
   ModelLimits limits_;
   const Cancellation& cancel_;
@@ -663,121 +447,7 @@ class Loader {
   bool usesDefaultMaterial_ = false;
 };
 
-bool hasScheme(const std::string& uri) {
-  size_t colon = uri.find(':');
-  if (colon == std::string::npos) return false;
-  size_t slash = uri.find('/');
-  return slash == std::string::npos || colon < slash;
-}
-
 }  // namespace
-
-void checkRelativeUri(const std::string& uri, const std::string& where) {
-  if (uri.empty()) throw InputError(where, "empty URI");
-  // A NUL (from %00) would end the path the operating system sees: "ok.bin%00.png" opens ok.bin.
-  if (uri.find('\0') != std::string::npos) throw InputError(where, "URI contains a NUL byte");
-  if (hasScheme(uri)) throw InputError(where, "URI '" + uri + "' names a scheme; only relative paths and data: URIs are allowed");
-  if (uri[0] == '/' || uri[0] == '\\') throw InputError(where, "absolute path '" + uri + "' is not allowed");
-  std::string part;
-  for (size_t i = 0; i <= uri.size(); ++i) {
-    if (i == uri.size() || uri[i] == '/' || uri[i] == '\\') {
-      if (part == "..") throw InputError(where, "path '" + uri + "' escapes its directory with '..'");
-      part.clear();
-    } else {
-      part += uri[i];
-    }
-  }
-}
-
-std::vector<uint8_t> readFile(const std::string& path) {
-  // open + fstat, so that a directory or a device is refused by what it is, not by what
-  // reading it happens to return.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw InputError(path, "cannot open file: " + std::string(std::strerror(errno)));
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-  struct stat st {};
-  if (::fstat(fd, &st) != 0) throw InputError(path, "cannot read file: " + std::string(std::strerror(errno)));
-  if (!S_ISREG(st.st_mode)) throw InputError(path, S_ISDIR(st.st_mode) ? "is a directory, not a file" : "is not a regular file");
-  std::vector<uint8_t> bytes(static_cast<size_t>(st.st_size));
-  for (size_t done = 0; done < bytes.size();) {
-    const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw InputError(path, "cannot read file: " + std::string(n < 0 ? std::strerror(errno) : "it shrank while being read"));
-    done += static_cast<size_t>(n);
-  }
-  return bytes;
-}
-
-std::string percentDecode(const std::string& uri) {
-  std::string out;
-  for (size_t i = 0; i < uri.size(); ++i) {
-    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
-        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
-      out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
-      i += 2;
-    } else {
-      out += uri[i];
-    }
-  }
-  return out;
-}
-
-DirectoryResolver::DirectoryResolver(std::string directory) : directory_(std::move(directory)) {
-  std::error_code error;
-  root_ = std::filesystem::canonical(directory_.empty() ? "." : directory_, error);
-}
-
-std::vector<uint8_t> DirectoryResolver::read(const std::string& uri) const {
-  checkRelativeUri(uri, uri);
-  const std::string path = directory_.empty() ? uri : directory_ + "/" + uri;
-  // '..' is refused above; a symbolic link inside the directory could still lead out of it.
-  std::error_code error;
-  const std::filesystem::path target = std::filesystem::weakly_canonical(path, error);
-  if (!root_.empty() && !target.empty()) {
-    const auto [rootEnd, targetIt] = std::mismatch(root_.begin(), root_.end(), target.begin(), target.end());
-    if (rootEnd != root_.end()) throw InputError(uri, "leads outside the model's directory (through a symbolic link)");
-  }
-  return readFile(path);
-}
-
-tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& name, const FileResolver& resolver,
-                          const ModelLimits& limits) {
-  if (input.size() > std::numeric_limits<unsigned int>::max())
-    throw InputError(name, "model file is larger than 4 GiB", InputErrorKind::TooLarge);
-  bool binary = isGlb(input);
-  const GlbChunks chunks = binary ? checkedGlbChunks(input, name) : GlbChunks{{reinterpret_cast<const char*>(input.data()), input.size()}};
-  if (chunks.json.size() > limits.maxJsonBytes)
-    throw InputError(name,
-                     "the glTF JSON is " + std::to_string(chunks.json.size()) + " bytes; at most " + std::to_string(limits.maxJsonBytes) +
-                         " are allowed",
-                     InputErrorKind::TooLarge);
-  const nlohmann::json doc = parseBoundedJson(chunks.json, limits.maxJsonDepth, name);
-  checkRequiredExtensions(doc, name);
-  const std::optional<std::vector<uint8_t>> decoded = decodeCompressedGeometry(doc, chunks, name, resolver);
-  const std::vector<uint8_t>& bytes = decoded ? *decoded : input;
-  if (bytes.size() > std::numeric_limits<unsigned int>::max())
-    throw InputError(name, "model is larger than 4 GiB once its compressed geometry is decoded", InputErrorKind::TooLarge);
-  binary = binary || decoded;
-
-  ResolverContext ctx{&resolver, name, {}};
-  tinygltf::TinyGLTF parser;
-  parser.SetFsCallbacks({&resolverFileExists, &resolverExpandPath, &resolverReadWholeFile, &refuseWrite, &ctx});
-  parser.SetImageLoader(&keepImageEncoded, nullptr);
-  tinygltf::Model gltf;
-  std::string err, warn;
-  const bool ok = binary ? parser.LoadBinaryFromMemory(&gltf, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), "")
-                         : parser.LoadASCIIFromString(&gltf, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
-                                                      static_cast<unsigned>(bytes.size()), "");
-  if (!ctx.problems.empty()) throw InputError(ctx.problems);
-  if (!ok) {
-    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
-    throw InputError(name, "not a valid glTF 2.0 file: " + (err.empty() ? std::string("unknown parse error") : err));
-  }
-  return gltf;
-}
 
 std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver,
                                        Warnings& warnings, const ModelLimits& limits, const Cancellation& cancel) {

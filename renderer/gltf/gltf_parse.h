@@ -4,7 +4,9 @@
 // decoded (compressed_geometry.h), files read only through `resolver`, images kept encoded.
 #include <tiny_gltf.h>
 
+#include "core/file_resolver.h"
 #include "gltf/glb_container.h"
+#include "gltf/gltf_loader.h"
 #include "model/model.h"
 
 namespace lucent {

@@ -1,4 +1,5 @@
 #include "gltf/gltf_rewrite.h"
+#include "core/file_resolver.h"
 
 #include <algorithm>
 

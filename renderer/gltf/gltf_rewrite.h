@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_resolver.h"
 #include "gltf/gltf_parse.h"
 #include "model/model.h"
 

@@ -1,4 +1,5 @@
 #include "gltf/gltf_writer.h"
+#include "core/file_resolver.h"
 
 #include <cstring>
 #include <map>

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/file_resolver.h"
+#include "gltf/gltf_loader.h"
 #include "model/model.h"
 
 namespace lucent {

@@ -1,4 +1,5 @@
 #include "gpu/gpu_scene.h"
+#include "core/error.h"
 
 #include <cmath>
 #include <cstring>

@@ -1,4 +1,5 @@
 #include "gpu/renderer.h"
+#include "core/file_resolver.h"
 
 #include <array>
 #include <cmath>
@@ -103,7 +104,7 @@ struct SamplerKey {
 struct Renderer::Impl {
   explicit Impl(const RendererOptions& options);
 
-  RenderedImage render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& files,
+  RenderedFrame render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& files,
                        const Cancellation& cancel);
 
   GpuScene& gpuScene(const std::shared_ptr<const Model>& model, bool& reused);
@@ -422,12 +423,12 @@ std::vector<gpu::MaterialData> Renderer::Impl::materialTable(GpuScene& gpu, cons
   return table;
 }
 
-RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& files,
+RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& files,
                                      const Cancellation& cancel) {
   std::lock_guard lock(mutex);
   cancel.check();  // it may have waited for the device
   const auto start = Clock::now();
-  RenderedImage out;
+  RenderedFrame out;
   RenderStats& stats = out.stats;
   const OutputDescription& o = scene.output;
   const bool ssaa = o.antialias == Antialias::Ssaa4;
@@ -688,7 +689,7 @@ RenderedImage Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
 Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Renderer::~Renderer() = default;
 
-RenderedImage Renderer::render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& files,
+RenderedFrame Renderer::render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& files,
                                const Cancellation& cancel) {
   return impl_->render(model, scene, files, cancel);
 }

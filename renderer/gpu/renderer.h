@@ -15,10 +15,12 @@
 #include <vector>
 
 #include "core/cancellation.h"
+#include "core/file_resolver.h"
 #include "gpu/gpu_scene.h"
-#include "scene/resolved_scene.h"
-#include "image/texture_decode.h"
 #include "gpu/vulkan_context.h"
+#include "image/rendered_image.h"
+#include "image/texture_decode.h"
+#include "scene/resolved_scene.h"
 
 namespace lucent {
 
@@ -36,13 +38,8 @@ struct RenderStats {
   uint64_t decodedTextureBytes = 0;
 };
 
-// A rendered frame read back: the beauty (RGBA: display-encoded for png/jpeg/webp, scene-
-// linear for exr; straight alpha) at the output size, and each AOV asked for (RGBA floats,
-// at the output size too).
-struct RenderedImage {
-  int width = 0, height = 0;
-  std::vector<float> rgba;
-  std::vector<std::pair<Aov, std::vector<float>>> aovs;
+// A rendered frame: its pixels, and what making them cost.
+struct RenderedFrame : RenderedImage {
   RenderStats stats;
 };
 
@@ -54,7 +51,7 @@ class Renderer {
   // `sceneFiles` supplies the thickness textures a scene names (the scene's directory for the
   // CLI, the uploaded parts for the service). Throws InputError for what cannot be rendered,
   // Cancelled when `cancel` fires before the frame is submitted (a submitted frame finishes).
-  RenderedImage render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& sceneFiles,
+  RenderedFrame render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& sceneFiles,
                        const Cancellation& cancel = Cancellation::none());
 
   const VulkanContext& vulkan() const;

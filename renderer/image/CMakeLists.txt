@@ -3,6 +3,7 @@ target_link_libraries(lucent_image PUBLIC lucent_scene lucent_core PRIVATE PkgCo
 
 # OpenImageIO, in a module loaded on the first image written (image_codec.h says why).
 add_library(lucent_image_codec MODULE image_codec_module.cpp)
+target_include_directories(lucent_image_codec PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
 target_link_libraries(lucent_image_codec PRIVATE PkgConfig::OIIO)
 set_target_properties(lucent_image_codec PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
 target_compile_definitions(lucent_image PRIVATE LUCENT_IMAGE_CODEC_BUILD_PATH="$<TARGET_FILE:lucent_image_codec>")

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "gpu/renderer.h"
+#include "image/rendered_image.h"
 #include "scene/scene_description.h"
 
 namespace lucent {

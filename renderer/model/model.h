@@ -5,8 +5,6 @@
 // uses them), punctual lights, cameras and bounds. Plain data, no Vulkan: the baker reads
 // the same arrays.
 #include <cstdint>
-#include <filesystem>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,37 +12,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/cancellation.h"
-#include "core/error.h"
-
 namespace lucent {
-
-// Reads the files a glTF names. Implementations decide what may be read: the CLI a
-// directory without escapes, the service only the parts uploaded with the request.
-class FileResolver {
- public:
-  virtual ~FileResolver() = default;
-  // The bytes of `uri` (already percent-decoded, never a data: URI), or an InputError.
-  virtual std::vector<uint8_t> read(const std::string& uri) const = 0;
-};
-
-// Files below one directory; refuses absolute paths, "..", any URI scheme, and symbolic links
-// that lead outside the directory.
-class DirectoryResolver : public FileResolver {
- public:
-  explicit DirectoryResolver(std::string directory);
-  std::vector<uint8_t> read(const std::string& uri) const override;
-
- private:
-  std::string directory_;
-  std::filesystem::path root_;  // the directory with every link resolved; empty if it does not exist
-};
-
-// Refuses a URI that could reach outside the request: absolute, "..", a scheme. Throws InputError.
-void checkRelativeUri(const std::string& uri, const std::string& where);
-
-// %XX escapes decoded (URIs in glTF files, data: URIs that are not base64).
-std::string percentDecode(const std::string& uri);
 
 struct Vertex {
   glm::vec3 position;
@@ -155,23 +123,5 @@ struct Model {
     return drawn;
   }
 };
-
-// Budgets a model is checked against before the memory they bound is allocated.
-struct ModelLimits {
-  uint64_t maxTriangles = 50'000'000;
-  uint64_t maxDecodedBytes = 4ull << 30;  // accessor data read and vertices built, every primitive together
-  uint64_t maxNodeInstances = 100'000;    // nodes placed by the default scene, counted once per path to them
-  uint64_t maxJsonBytes = 256ull << 20;   // the glTF's JSON (a GLB's JSON chunk, a .gltf's text)
-  int maxJsonDepth = 64;                  // nesting of that JSON (extras included)
-};
-
-// Loads a .glb or .gltf from its bytes; `resolver` supplies its external buffers and images.
-// Throws InputError naming the file and glTF object at fault.
-// `cancel` is checked at every node and primitive.
-std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver,
-                                       Warnings& warnings, const ModelLimits& limits = {},
-                                       const Cancellation& cancel = Cancellation::none());
-
-std::vector<uint8_t> readFile(const std::string& path);  // InputError when unreadable
 
 }  // namespace lucent

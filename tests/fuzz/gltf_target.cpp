@@ -1,4 +1,6 @@
+#include "core/file_resolver.h"
 #include "fuzz_targets.h"
+#include "gltf/gltf_loader.h"
 
 #include <vector>
 

@@ -15,6 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/file_resolver.h"
+#include "gltf/gltf_loader.h"
 #include "gltf/gltf_rewrite.h"
 #include "gpu_test.h"
 #include "model/model.h"

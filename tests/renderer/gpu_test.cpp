@@ -1,4 +1,6 @@
 #include "gpu_test.h"
+#include "core/file_resolver.h"
+#include "gltf/gltf_loader.h"
 
 #include <filesystem>
 
@@ -17,7 +19,7 @@ Renderer& sharedRenderer() {
   return renderer;
 }
 
-RenderedImage GpuTest::render(const std::shared_ptr<const Model>& model, const std::string& sceneJson, ResolvedScene* resolvedOut,
+RenderedFrame GpuTest::render(const std::shared_ptr<const Model>& model, const std::string& sceneJson, ResolvedScene* resolvedOut,
                               const FileResolver* files) {
   const SceneDescription scene = parseScene(sceneJson);
   const ResolvedScene resolved = resolveScene(scene, *model);

@@ -3,8 +3,9 @@
 // that renders fails if the layer said anything during it.
 #include <gtest/gtest.h>
 
-#include "model/model.h"
+#include "core/file_resolver.h"
 #include "gpu/renderer.h"
+#include "model/model.h"
 #include "scene/scene_description.h"
 #include "scratch_directory.h"
 
@@ -27,7 +28,7 @@ class GpuTest : public ::testing::Test {
 
   // Renders `model` under the scene JSON (its model.uri is ignored); the textures it names
   // come from `files`, by default tests/assets.
-  RenderedImage render(const std::shared_ptr<const Model>& model, const std::string& sceneJson, ResolvedScene* resolvedOut = nullptr,
+  RenderedFrame render(const std::shared_ptr<const Model>& model, const std::string& sceneJson, ResolvedScene* resolvedOut = nullptr,
                        const FileResolver* files = nullptr);
 
  private:

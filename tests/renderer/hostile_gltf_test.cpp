@@ -12,11 +12,13 @@
 #include <nlohmann/json.hpp>
 
 #include "budget_scale.h"
+#include "core/file_resolver.h"
 #include "gltf/glb_container.h"
+#include "gltf/gltf_loader.h"
 #include "gpu_test.h"
+#include "image/texture_decode.h"
 #include "model/model.h"
 #include "scratch_directory.h"
-#include "image/texture_decode.h"
 
 namespace lucent::test {
 namespace {
@@ -301,7 +303,7 @@ TEST_F(HostileRender, TextureOfUndrawnMaterialIsNeverDecoded) {
   Warnings w;
   auto model = loadModel(bytesOf(g.dump()), "garbage-image.gltf", files, w);
   EXPECT_EQ(model->materials.size(), 2u);
-  const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "output": {"width": 64, "height": 64}})");
+  const RenderedFrame img = render(model, R"({"model": {"uri": "m"}, "output": {"width": 64, "height": 64}})");
   EXPECT_EQ(img.stats.decodedTextureBytes, 0u);
   // Drawing the material that samples it gives a clear error instead.
   nlohmann::json drawn = g;

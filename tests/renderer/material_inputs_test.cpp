@@ -83,7 +83,7 @@ TEST_F(MaterialInputs, TextureTransformFollowsTheGltfMatrix) {
   auto model = load(writeQuad(dir, {R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "extensions": {"KHR_texture_transform":
       {"offset": [0.1, 0.2], "rotation": 0.4, "scale": [1.5, 0.75]}}}}})",
                                     R"(, "images": [{"uri": "quadrants.png"}], "textures": [{"source": 0}])", ""}));
-  const RenderedImage img = render(
+  const RenderedFrame img = render(
       model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0], "projection": "orthographic", "ymag": 0.9},
     "output": {"width": 128, "height": 128, "format": "exr", "antialias": "none", "aovs": ["albedo", "position"]}})");
   const auto &albedo = aov(img, Aov::Albedo), &position = aov(img, Aov::Position);
@@ -112,13 +112,13 @@ TEST_F(MaterialInputs, AGltfCameraRendersAsTheExplicitCameraItDescribes) {
   auto model = load(writeQuad(dir, {R"({"pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.5, 0.3, 1]}})", "",
                                     R"({"camera": 0, "translation": [0.3, 0.2, 3], "rotation": [0, 0.04997916927, 0, 0.99875026039]})"}));
   const std::string output = R"("output": {"width": 96, "height": 64, "format": "exr", "antialias": "none"})";
-  const RenderedImage fromGltf = render(model, R"({"model": {"uri": "m"}, "camera": {"gltfCamera": 0}, )" + output + "}");
+  const RenderedFrame fromGltf = render(model, R"({"model": {"uri": "m"}, "camera": {"gltfCamera": 0}, )" + output + "}");
   // Looking down -z rotated by 0.1 rad about y: forward (-sin .1, 0, -cos .1).
   std::ostringstream camera;
   camera.precision(17);
   camera << R"({"position": [0.3, 0.2, 3], "target": [)" << 0.3 - std::sin(0.1) << ", 0.2, " << 3 - std::cos(0.1) << R"(], "yfov": )"
          << 0.7 * 180 / M_PI << R"(, "near": 0.1})";
-  const RenderedImage explicitCamera = render(model, R"({"model": {"uri": "m"}, "camera": )" + camera.str() + ", " + output + "}");
+  const RenderedFrame explicitCamera = render(model, R"({"model": {"uri": "m"}, "camera": )" + camera.str() + ", " + output + "}");
   ASSERT_EQ(fromGltf.rgba.size(), explicitCamera.rgba.size());
   size_t covered = 0;
   double worst = 0;
@@ -134,7 +134,7 @@ TEST_F(MaterialInputs, VolumeThicknessIsBeerLambert) {
   auto model = load(writeQuad(dir, {R"({"extensions": {"KHR_materials_volume": {"thicknessFactor": 0.5, "attenuationDistance": 2,
       "attenuationColor": [0.5, 0.25, 1.0]}}})",
                                     "", ""}));
-  const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0]},
+  const RenderedFrame img = render(model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0]},
     "output": {"width": 32, "height": 32, "format": "exr", "antialias": "none", "aovs": ["thickness"]}})");
   const auto& t = aov(img, Aov::Thickness);
   const size_t centre = (16 * 32 + 16) * 4;
@@ -149,7 +149,7 @@ TEST_F(MaterialInputs, VertexColoursReachTheAlbedoOnlyWhereThePrimitiveHasThem) 
     auto model = std::make_shared<Model>(*sphereModel({0, 0, 0}, 1.0, 24));
     for (Vertex& v : model->vertices) v.color = glm::vec4(0.2f, 0.5f, 0.8f, 1.0f);
     model->primitives[0].hasColor = hasColor;
-    const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "materials": [{"match": "*", "baseColorFactor": [0.5, 1, 1, 1]}],
+    const RenderedFrame img = render(model, R"({"model": {"uri": "m"}, "materials": [{"match": "*", "baseColorFactor": [0.5, 1, 1, 1]}],
       "output": {"width": 32, "height": 32, "format": "exr", "antialias": "none", "aovs": ["albedo"]}})");
     const size_t centre = (16 * 32 + 16) * 4;
     ASSERT_EQ(img.rgba[centre + 3], 1.0f);

@@ -54,7 +54,7 @@ TEST_P(AssetThumbnails, RendersWithPlausibleCoverage) {
         << msg;
     return;
   }
-  const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "output": {"width": 512, "height": 512}})");
+  const RenderedFrame img = render(model, R"({"model": {"uri": "m"}, "output": {"width": 512, "height": 512}})");
   size_t covered = 0, lit = 0;
   for (size_t p = 0; p < size_t(img.width) * img.height; ++p) {
     if (img.rgba[p * 4 + 3] > 0.5f) {

@@ -29,31 +29,42 @@ bool mayLackDefault(const json& object, const std::string& key, const std::strin
   return required || description.find("Absent:") != std::string::npos || object.contains("x-expected");
 }
 
+const json& propertiesOf(const json& node) {
+  static const json none = json::object();
+  return node.is_object() && node.contains("properties") ? node["properties"] : none;
+}
+
 // Walks every schema node but the conditions of if/then (which restate keys, not define them)
-// and the annotation values themselves.
-void collectUndocumented(const json& node, const std::string& pointer, std::vector<std::string>& missing, int& keys) {
+// and the annotation values themselves. A `then` that narrows a key its object already
+// defines (output's bitDepth per format) is a constraint, not a definition: `defined` holds
+// the keys of the object whose allOf is being walked.
+void collectUndocumented(const json& node, const std::string& pointer, const json& defined, std::vector<std::string>& missing,
+                         int& keys) {
   if (node.is_array())
-    for (size_t i = 0; i < node.size(); ++i) collectUndocumented(node[i], pointer + "/" + std::to_string(i), missing, keys);
+    for (size_t i = 0; i < node.size(); ++i)
+      collectUndocumented(node[i], pointer + "/" + std::to_string(i), defined, missing, keys);
   if (!node.is_object()) return;
-  if (node.contains("properties"))
-    for (const auto& [key, property] : node["properties"].items()) {
-      if (property.is_boolean()) continue;  // `"type": true` in a then: defined elsewhere
-      ++keys;
-      const std::string where = pointer + "/properties/" + key;
-      const std::string description = property.value("description", "");
-      if (description.empty()) missing.push_back(where + ": description");
-      if (!property.contains("examples") || property["examples"].empty()) missing.push_back(where + ": examples");
-      if (!property.contains("default") && !mayLackDefault(node, key, description)) missing.push_back(where + ": default");
-    }
-  for (const auto& [key, child] : node.items())
-    if (key != "if" && key != "examples" && key != "default") collectUndocumented(child, pointer + "/" + key, missing, keys);
+  for (const auto& [key, property] : propertiesOf(node).items()) {
+    if (property.is_boolean() || defined.contains(key)) continue;  // defined elsewhere
+    ++keys;
+    const std::string where = pointer + "/properties/" + key;
+    const std::string description = property.value("description", "");
+    if (description.empty()) missing.push_back(where + ": description");
+    if (!property.contains("examples") || property["examples"].empty()) missing.push_back(where + ": examples");
+    if (!property.contains("default") && !mayLackDefault(node, key, description)) missing.push_back(where + ": default");
+  }
+  for (const auto& [key, child] : node.items()) {
+    if (key == "if" || key == "examples" || key == "default") continue;
+    const json& inner = key == "allOf" ? propertiesOf(node) : key == "properties" || key == "definitions" ? json::object() : defined;
+    collectUndocumented(child, pointer + "/" + key, inner, missing, keys);
+  }
 }
 
 TEST(SceneSchema, DocumentsEveryKey) {
   std::vector<std::string> missing;
   int keys = 0;
-  collectUndocumented(schema(), "", missing, keys);
-  EXPECT_GT(keys, 80);  // the walk reached the definitions and the lights' branches
+  collectUndocumented(schema(), "", json::object(), missing, keys);
+  EXPECT_GE(keys, 78);  // the walk reached the definitions and the lights' branches
   std::string list;
   for (const std::string& m : missing) list += "\n  " + m;
   EXPECT_TRUE(missing.empty()) << missing.size() << " annotations missing:" << list;
@@ -74,28 +85,32 @@ TEST(SceneSchema, ExamplesAreValidScenes) {
 // whose `if` names a constant the value holds (the light types).
 std::vector<std::pair<std::string, const json*>> propertiesFor(const json& node, const json& value) {
   std::vector<std::pair<std::string, const json*>> out;
-  for (const auto& [key, property] : node.value("properties", json::object()).items()) out.emplace_back(key, &node["properties"][key]);
-  for (const json& branch : node.value("allOf", json::array())) {
+  for (const auto& [key, property] : propertiesOf(node).items()) out.emplace_back(key, &property);
+  if (!node.contains("allOf")) return out;
+  for (const json& branch : node["allOf"]) {
     if (!branch.contains("then") || !branch["then"].contains("properties")) continue;
     bool applies = branch["if"].contains("properties");
-    for (const auto& [key, condition] : branch["if"].value("properties", json::object()).items())
+    for (const auto& [key, condition] : propertiesOf(branch["if"]).items())
       applies = applies && condition.contains("const") && value.contains(key) && value[key] == condition["const"];
     if (applies)
-      for (const auto& [key, property] : branch["then"]["properties"].items()) out.emplace_back(key, &branch["then"]["properties"][key]);
+      for (const auto& [key, property] : propertiesOf(branch["then"]).items()) out.emplace_back(key, &property);
   }
   return out;
 }
 
-// `value` with every absent key that has a schema default written out, recursively.
-json withDefaults(const json& schemaNode, json value) {
+// `value` with every absent key that has a schema default written out, recursively. An object
+// of several forms (camera, thickness) gets its defaults only `intoForms`: the explicit camera's
+// `up` does not belong in a framing camera, nor `texCoord` beside a bake.
+json withDefaults(const json& schemaNode, json value, bool intoForms) {
   const json& node = resolved(schemaNode);
   if (value.is_array() && node.contains("items"))
-    for (json& item : value) item = withDefaults(node["items"], item);
+    for (json& item : value) item = withDefaults(node["items"], item, intoForms);
   if (!value.is_object()) return value;
+  const bool fill = intoForms || !node.contains("x-expected");
   for (const auto& [key, property] : propertiesFor(node, value)) {
     if (property->is_boolean()) continue;
-    if (!value.contains(key) && property->contains("default")) value[key] = (*property)["default"];
-    if (value.contains(key)) value[key] = withDefaults(*property, value[key]);
+    if (fill && !value.contains(key) && property->contains("default")) value[key] = (*property)["default"];
+    if (value.contains(key)) value[key] = withDefaults(*property, value[key], intoForms);
   }
   return value;
 }
@@ -105,15 +120,26 @@ TEST(SceneSchema, DefaultsAreTheParsersDefaults) {
     "model": {"uri": "m.glb"},
     "lights": [{"type": "directional", "direction": [0, 0, -1]}, {"type": "point", "position": [0, 1, 0]},
                {"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0]}],
-    "materials": [{"match": "*", "translucency": {"thickness": {"bake": {}}}},
-                  {"match": {"index": 0}, "translucency": {"thickness": {"texture": "t.png"}}}]})");
-  const json explicitScene = withDefaults(schema(), scene);
+    "materials": [{"match": "*", "translucency": {"thickness": {"bake": {}}}}]})");
+  const json explicitScene = withDefaults(schema(), scene, false);
   // The defaults were written out: the frame, the output, each light type's and the bake's.
   EXPECT_EQ(explicitScene["camera"]["frame"]["yfov"], 35);
   EXPECT_EQ(explicitScene["output"]["tonemap"], "khr-pbr-neutral");
   EXPECT_EQ(explicitScene["lights"][0]["intensity"], 3);
   EXPECT_EQ(explicitScene["lights"][2]["outerConeAngle"], 45);
+  EXPECT_EQ(explicitScene["materials"][0]["translucency"]["power"], 4);
   EXPECT_EQ(explicitScene["materials"][0]["translucency"]["thickness"]["bake"]["samples"], 64);
+  EXPECT_TRUE(parseSceneJson(explicitScene) == parseSceneJson(scene)) << explicitScene.dump(1);
+}
+
+TEST(SceneSchema, DefaultsOfTheExplicitCameraAndTheThicknessTextureAreTheParsers) {
+  const json scene = json::parse(R"({
+    "model": {"uri": "m.glb"}, "camera": {"position": [0, 0, 3], "target": [0, 0, 0]},
+    "materials": [{"match": "*", "translucency": {"thickness": {"texture": "t.png"}}}]})");
+  const json explicitScene = withDefaults(schema(), scene, true);
+  EXPECT_EQ(explicitScene["camera"]["up"], json::parse("[0, 1, 0]"));
+  EXPECT_EQ(explicitScene["camera"]["yfov"], 40);
+  EXPECT_EQ(explicitScene["materials"][0]["translucency"]["thickness"]["texCoord"], 0);
   EXPECT_TRUE(parseSceneJson(explicitScene) == parseSceneJson(scene)) << explicitScene.dump(1);
 }
 

@@ -72,7 +72,7 @@ class AnalyticScenes : public GpuTest, public ::testing::WithParamInterface<Anal
  protected:
   void expectMatchesReference(const std::shared_ptr<const Model>& model, size_t minSurfacePixels) {
     ResolvedScene scene;
-    const RenderedImage img = render(model, sceneJson(GetParam()), &scene);
+    const RenderedFrame img = render(model, sceneJson(GetParam()), &scene);
     const Comparison c = compareWithReference(img, scene, *model);
     EXPECT_GT(c.surfacePixels, minSurfacePixels);
     EXPECT_EQ(c.failures, 0u) << c.firstFailure << " (worst relative error " << c.worstRelative << ")";
@@ -89,7 +89,7 @@ TEST_F(GpuTest, SharedAssetMatchesReference) {
     const std::string path = assetsDir() + asset;
     auto model = loadModelFile(path, w);
     ResolvedScene scene;
-    const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "camera": {"frame": {"azimuth": 60}},
+    const RenderedFrame img = render(model, R"({"model": {"uri": "m"}, "camera": {"frame": {"azimuth": 60}},
       "lights": [{"type": "point", "position": [0.3, 0.4, -0.6], "intensity": 2}, {"type": "directional", "direction": [0.2, -1, 0.3]}],
       "materials": [{"match": "*", "baseColorFactor": [0.8, 0.7, 0.6, 1], "metallicFactor": 0, "roughnessFactor": 0.5,
                      "translucency": {"power": 2, "distortion": 0.1, "ambient": 0.05, "thickness": {"value": 0.7}}}],
@@ -106,7 +106,7 @@ TEST_F(GpuTest, SharedAssetMatchesReference) {
 // background that is only encoded.
 TEST_F(GpuTest, DisplayEncodingOfAnEmissivePlane) {
   auto model = planeModel({0, 0, 0}, {0, 0, 1}, 1.0);
-  const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 3], "target": [0, 0, 0], "yfov": 50},
+  const RenderedFrame img = render(model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 3], "target": [0, 0, 0], "yfov": 50},
     "lights": [], "ambient": {"intensity": 0},
     "materials": [{"match": "*", "baseColorFactor": [0, 0, 0, 1], "emissiveFactor": [0.1, 0.2, 0.4]}],
     "output": {"width": 64, "height": 64, "format": "png", "tonemap": "none", "exposure": 1, "antialias": "none",
@@ -124,7 +124,7 @@ TEST_F(GpuTest, DisplayEncodingOfAnEmissivePlane) {
 
 TEST_F(GpuTest, TransparentBackgroundHasZeroAlphaAndAovsAreZeroThere) {
   auto model = sphereModel({0, 0, 0}, 0.5, 16);
-  const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "camera": {"frame": {"padding": 0.3}},
+  const RenderedFrame img = render(model, R"({"model": {"uri": "m"}, "camera": {"frame": {"padding": 0.3}},
     "output": {"width": 32, "height": 32, "format": "exr", "aovs": ["albedo", "depth"]}})");
   EXPECT_EQ(img.rgba[3], 0.0f);
   for (const auto& [aov, data] : img.aovs)

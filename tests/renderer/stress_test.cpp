@@ -47,7 +47,7 @@ TEST_F(StressGrid, ParametersAndScalesStayFinite) {
     };
     for (const auto& t : translucencies)
       for (const auto& l : lightSets) {
-        const RenderedImage img = render(model, scene(t, l, scale));
+        const RenderedFrame img = render(model, scene(t, l, scale));
         EXPECT_TRUE(allFinite(img)) << "scale " << scale << " translucency " << t << " lights " << l;
       }
   }
@@ -58,14 +58,14 @@ TEST_F(StressGrid, DegenerateGeometryStaysFinite) {
   // Zero-length normals on every other vertex, and a few collapsed triangles.
   for (size_t i = 0; i < model->vertices.size(); i += 2) model->vertices[i].normal = glm::vec3(0);
   for (size_t t = 0; t + 2 < model->indices.size(); t += 30) model->indices[t + 1] = model->indices[t + 2] = model->indices[t];
-  const RenderedImage img =
+  const RenderedFrame img =
       render(model, scene(R"({"thickness": {"value": 0.5}})", R"([{"type": "point", "position": [0, 0, -3], "intensity": 10}])", 1.0));
   EXPECT_TRUE(allFinite(img));
 }
 
 TEST_F(StressGrid, NoLightsAndNoTranslucencyRender) {
   auto model = sphereModel({0, 0, 0}, 1.0, 16);
-  const RenderedImage img = render(model, R"({"model": {"uri": "x"}, "lights": [], "output": {"width": 32, "height": 32}})");
+  const RenderedFrame img = render(model, R"({"model": {"uri": "x"}, "lights": [], "output": {"width": 32, "height": 32}})");
   EXPECT_TRUE(allFinite(img));
   EXPECT_FALSE(img.stats.translucencyPath);
   EXPECT_EQ(img.stats.lightTilePairs, 0u);
@@ -73,10 +73,10 @@ TEST_F(StressGrid, NoLightsAndNoTranslucencyRender) {
 
 TEST_F(StressGrid, SkipsTranslucencyWhereNoTileNeedsIt) {
   auto model = sphereModel({0, 0, 0}, 1.0, 32);
-  const RenderedImage opaque = render(model, R"({"model": {"uri": "x"}, "output": {"width": 64, "height": 64}})");
+  const RenderedFrame opaque = render(model, R"({"model": {"uri": "x"}, "output": {"width": 64, "height": 64}})");
   EXPECT_FALSE(opaque.stats.translucencyPath);
   EXPECT_EQ(opaque.stats.tilesTranslucent, 0u);
-  const RenderedImage translucent = render(
+  const RenderedFrame translucent = render(
       model,
       R"({"model": {"uri": "x"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 1}}}], "output": {"width": 64, "height": 64}})");
   EXPECT_TRUE(translucent.stats.translucencyPath);
@@ -86,7 +86,7 @@ TEST_F(StressGrid, SkipsTranslucencyWhereNoTileNeedsIt) {
 
 TEST_F(StressGrid, CullsLightsOutOfRangePerTile) {
   auto model = sphereModel({0, 0, 0}, 1.0, 32);
-  const RenderedImage img = render(model, R"({"model": {"uri": "x"}, "camera": {"position": [0, 0, 5], "target": [0, 0, 0]},
+  const RenderedFrame img = render(model, R"({"model": {"uri": "x"}, "camera": {"position": [0, 0, 5], "target": [0, 0, 0]},
     "lights": [{"type": "point", "position": [1.2, 0, 0.5], "intensity": 5, "range": 0.6},
                {"type": "directional", "direction": [0, 0, -1]}],
     "output": {"width": 128, "height": 128}})");
@@ -99,7 +99,7 @@ TEST_F(StressGrid, CullsLightsOutOfRangePerTile) {
 TEST_F(StressGrid, RerenderReusesGpuScene) {
   auto model = sphereModel({0, 0, 0}, 1.0, 16);
   render(model, R"({"model": {"uri": "x"}, "output": {"width": 32, "height": 32}})");
-  const RenderedImage second = render(
+  const RenderedFrame second = render(
       model,
       R"({"model": {"uri": "x"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 1}}}], "output": {"width": 32, "height": 32}})");
   EXPECT_TRUE(second.stats.gpuSceneReused);

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/file_resolver.h"
 #include "gpu_test.h"
 #include "image/image_output.h"
 #include "model/procedural_mesh.h"
@@ -31,7 +32,7 @@ TEST_F(GpuTest, ThicknessMapKeepsItsStripesNextToTriangleEdges) {
   // 128 px, the centre has about one texel a pixel: the stripes are resolved there.
   auto model = sphereModel({0, 0, 0}, 1.0, 64);
   const DirectoryResolver files(dir.string());
-  const RenderedImage img = render(model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 4], "target": [0, 0, 0], "yfov": 30},
+  const RenderedFrame img = render(model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 4], "target": [0, 0, 0], "yfov": 30},
     "materials": [{"match": "*", "translucency": {"thickness": {"texture": "stripes.png"}}}],
     "output": {"width": 128, "height": 128, "format": "exr", "antialias": "none", "aovs": ["position", "thickness"]}})",
                                    nullptr, &files);

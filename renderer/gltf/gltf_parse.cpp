@@ -1,0 +1,100 @@
+#include "gltf/gltf_parse.h"
+
+#include <limits>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "core/bounded_json.h"
+#include "core/error.h"
+#include "gltf/compressed_geometry.h"
+
+namespace lucent {
+namespace {
+
+// Extensions whose presence in extensionsRequired we can honour.
+const std::set<std::string> kSupportedRequiredExtensions = {
+    "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_lights_punctual",     "KHR_materials_volume",
+    "KHR_mesh_quantization", "LUCENT_materials_translucency",   "EXT_meshopt_compression", "KHR_draco_mesh_compression"};
+
+// tinygltf's file callbacks, routed to a FileResolver so that no path is opened unchecked.
+struct ResolverContext {
+  const FileResolver* resolver;
+  std::string modelName;
+  std::vector<Problem> problems;
+};
+
+bool resolverFileExists(const std::string&, void*) { return true; }
+std::string resolverExpandPath(const std::string& path, void*) { return path; }
+bool resolverReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  auto* ctx = static_cast<ResolverContext*>(user);
+  try {
+    *out = ctx->resolver->read(path);  // tinygltf has percent-decoded it
+    return true;
+  } catch (const InputError& e) {
+    for (const Problem& p : e.problems()) ctx->problems.push_back(p);
+    if (err) *err += e.what();
+    return false;
+  }
+}
+bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err = "writing is not allowed";
+  return false;
+}
+
+// Keeps image bytes encoded: a texture is decoded only if a drawn material uses it.
+bool keepImageEncoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes, int size,
+                      void*) {
+  image->image.assign(bytes, bytes + size);
+  image->as_is = true;
+  return true;
+}
+
+// Refuses a model that requires an extension we do not decode, before tinygltf reads it
+// (compressed buffers would otherwise fail with a misleading buffer-size error).
+void checkRequiredExtensions(const nlohmann::json& doc, const std::string& name) {
+  if (!doc.is_object() || !doc.contains("extensionsRequired") || !doc["extensionsRequired"].is_array()) return;
+  for (const auto& ext : doc["extensionsRequired"])
+    if (ext.is_string() && !kSupportedRequiredExtensions.count(ext.get<std::string>()))
+      throw InputError(name + ": /extensionsRequired", "requires extension " + ext.get<std::string>() + ", which lucent does not decode");
+}
+
+}  // namespace
+
+tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& name, const FileResolver& resolver,
+                          const ModelLimits& limits) {
+  if (input.size() > std::numeric_limits<unsigned int>::max())
+    throw InputError(name, "model file is larger than 4 GiB", InputErrorKind::TooLarge);
+  bool binary = isGlb(input);
+  const GlbChunks chunks = binary ? checkedGlbChunks(input, name) : GlbChunks{{reinterpret_cast<const char*>(input.data()), input.size()}};
+  if (chunks.json.size() > limits.maxJsonBytes)
+    throw InputError(name,
+                     "the glTF JSON is " + std::to_string(chunks.json.size()) + " bytes; at most " + std::to_string(limits.maxJsonBytes) +
+                         " are allowed",
+                     InputErrorKind::TooLarge);
+  const nlohmann::json doc = parseBoundedJson(chunks.json, limits.maxJsonDepth, name);
+  checkRequiredExtensions(doc, name);
+  const std::optional<std::vector<uint8_t>> decoded = decodeCompressedGeometry(doc, chunks, name, resolver);
+  const std::vector<uint8_t>& bytes = decoded ? *decoded : input;
+  if (bytes.size() > std::numeric_limits<unsigned int>::max())
+    throw InputError(name, "model is larger than 4 GiB once its compressed geometry is decoded", InputErrorKind::TooLarge);
+  binary = binary || decoded;
+
+  ResolverContext ctx{&resolver, name, {}};
+  tinygltf::TinyGLTF parser;
+  parser.SetFsCallbacks({&resolverFileExists, &resolverExpandPath, &resolverReadWholeFile, &refuseWrite, &ctx});
+  parser.SetImageLoader(&keepImageEncoded, nullptr);
+  tinygltf::Model gltf;
+  std::string err, warn;
+  const bool ok = binary ? parser.LoadBinaryFromMemory(&gltf, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), "")
+                         : parser.LoadASCIIFromString(&gltf, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                                      static_cast<unsigned>(bytes.size()), "");
+  if (!ctx.problems.empty()) throw InputError(ctx.problems);
+  if (!ok) {
+    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+    throw InputError(name, "not a valid glTF 2.0 file: " + (err.empty() ? std::string("unknown parse error") : err));
+  }
+  return gltf;
+}
+
+}  // namespace lucent
