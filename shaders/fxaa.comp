@@ -4,14 +4,15 @@
 // luma of the four diagonal neighbours and blends along it with bilinear taps. A diagonal
 // neighbour is the bilinear tap half a pixel away, the mean of a 2x2 block: it is summed
 // from the 3x3 neighbourhood, loaded once (llvmpipe's float bilinear filter costs ~5x a load).
+#include "gpu_interface.h"
 #include "tonemap.glsl"
 #include "output.glsl"
 
 layout(constant_id = 0) const int TONEMAP = 0;
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0) uniform sampler2D resolved;  // premultiplied, bilinear
-layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D finalImage;
-layout(set = 0, binding = 2, rgba32f) uniform readonly image2D resolvedTexels;  // the same image
+layout(local_size_x = WORKGROUP_SIZE, local_size_y = WORKGROUP_SIZE) in;
+layout(set = 0, binding = BINDING_POST_FILTERED) uniform sampler2D resolved;  // premultiplied, bilinear
+layout(set = 0, binding = BINDING_POST_OUTPUT, rgba32f) uniform writeonly image2D finalImage;
+layout(set = 0, binding = BINDING_POST_INPUT, rgba32f) uniform readonly image2D resolvedTexels;  // the same image
 
 const float EDGE_THRESHOLD = 1.0 / 8.0;
 const float EDGE_THRESHOLD_MIN = 1.0 / 24.0;

@@ -11,7 +11,7 @@
 
 // The drawn material's textures, one per SLOT_* (a placeholder where it has none). lavapipe
 // cannot index sampler arrays dynamically, so each draw binds its material's set.
-layout(set = 1, binding = 0) uniform sampler2D slotTextures[6];
+layout(set = MATERIAL_SET, binding = BINDING_SLOT_TEXTURES) uniform sampler2D slotTextures[SLOT_COUNT];
 
 layout(push_constant) uniform Draw {
   int material;
@@ -76,7 +76,7 @@ vec3 shadingNormal(MaterialData m, vec3 n) {
   TextureSlot s = m.slots[SLOT_NORMAL];
   if (!(MESH_TANGENTS || DERIVATIVE_FRAME) || !hasTexture(s) || dot(n, n) == 0.0) return n;
   vec3 tn = sampleSlot(slotTextures[SLOT_NORMAL], s).xyz * 2.0 - 1.0;
-  tn.xy *= m.pbr.z;
+  tn.xy *= m.normalScale;
   vec3 t, b;
   if (MESH_TANGENTS) {
     t = safeNormalize(inTangent.xyz - n * dot(n, inTangent.xyz));
@@ -97,17 +97,17 @@ vec3 shadingNormal(MaterialData m, vec3 n) {
 
 // Local thickness t (shading.md): map, vertex attribute, constant or Beer-Lambert.
 vec3 localThickness(MaterialData m) {
-  int mode = int(m.tint.w);
+  int mode = m.thicknessMode;
   vec3 t = vec3(0.0);
-  if (mode == THICKNESS_CONSTANT) t = m.thickness.rgb;
+  if (mode == THICKNESS_CONSTANT) t = m.thickness;
   else if (mode == THICKNESS_TEXTURE) t = SAMPLE_SLOT(m, SLOT_THICKNESS, vec4(1.0)).rgb;
   else if (VERTEX_THICKNESS && mode == THICKNESS_VERTEX) t = inThickness;
   else if (mode == THICKNESS_VOLUME) {
-    float thickness = m.thickness.w * SAMPLE_SLOT(m, SLOT_THICKNESS, vec4(1.0)).g;
-    float distance = m.volume.x;
-    t = distance > 0.0 ? pow(max(m.thickness.rgb, vec3(1e-30)), vec3(thickness / distance)) : vec3(1.0);
+    float thickness = m.volumeThickness * SAMPLE_SLOT(m, SLOT_THICKNESS, vec4(1.0)).g;
+    float distance = m.attenuationDistance;
+    t = distance > 0.0 ? pow(max(m.thickness, vec3(1e-30)), vec3(thickness / distance)) : vec3(1.0);
   }
-  return clamp(t, 0.0, 1.0) * m.tint.rgb;
+  return clamp(t, 0.0, 1.0) * m.tint;
 }
 
 void main() {
@@ -121,20 +121,20 @@ void main() {
   }
   MaterialData m = materials[draw.material];
   vec4 baseColor = m.baseColorFactor * SAMPLE_SLOT(m, SLOT_BASE_COLOR, vec4(1.0)) * (VERTEX_COLOR ? inColor : vec4(1.0));
-  if (m.emissive.w >= 0.0 && baseColor.a < m.emissive.w) discard;
+  if (m.alphaCutoff >= 0.0 && baseColor.a < m.alphaCutoff) discard;
 
   vec3 n = safeNormalize(inNormal);
-  if (!gl_FrontFacing && m.volume.y != 0.0) n = -n;  // double-sided: face the viewer
+  if (!gl_FrontFacing && m.doubleSided != 0) n = -n;  // double-sided: face the viewer
   n = shadingNormal(m, n);
 
   vec4 mr = SAMPLE_SLOT(m, SLOT_METALLIC_ROUGHNESS, vec4(1.0));
-  float metallic = clamp(m.pbr.x * mr.b, 0.0, 1.0);
-  float roughness = clamp(m.pbr.y * mr.g, 0.0, 1.0);
-  float occlusion = 1.0 + m.pbr.w * (SAMPLE_SLOT(m, SLOT_OCCLUSION, vec4(1.0)).r - 1.0);
-  vec3 emission = m.emissive.rgb * SAMPLE_SLOT(m, SLOT_EMISSIVE, vec4(1.0)).rgb;
+  float metallic = clamp(m.metallic * mr.b, 0.0, 1.0);
+  float roughness = clamp(m.roughness * mr.g, 0.0, 1.0);
+  float occlusion = 1.0 + m.occlusionStrength * (SAMPLE_SLOT(m, SLOT_OCCLUSION, vec4(1.0)).r - 1.0);
+  vec3 emission = m.emissive * SAMPLE_SLOT(m, SLOT_EMISSIVE, vec4(1.0)).rgb;
 
   gb0 = vec4(clamp(baseColor.rgb, 0.0, 1.0), clamp(occlusion, 0.0, 1.0));
   gb1 = vec4(dot(n, n) > 0.0 ? encodeNormal(n) : vec2(0.5, 0.5), metallic, roughness);
   gb2 = vec4(min(emission, vec3(65504.0)), float(draw.material));
-  gb3 = vec4(int(m.tint.w) == THICKNESS_NONE ? vec3(0.0) : min(localThickness(m), vec3(65504.0)), 0.0);
+  gb3 = vec4(m.thicknessMode == THICKNESS_NONE ? vec3(0.0) : min(localThickness(m), vec3(65504.0)), 0.0);
 }

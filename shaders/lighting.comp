@@ -24,25 +24,22 @@ layout(constant_id = 2) const bool WRITE_AOVS = false;
 layout(constant_id = 3) const int TONEMAP = 0;             // TONEMAP_*
 layout(constant_id = 4) const int OUTPUT = OUTPUT_FINAL;   // OUTPUT_*
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = WORKGROUP_SIZE, local_size_y = WORKGROUP_SIZE) in;
 
-layout(std430, set = 0, binding = 3) restrict readonly buffer Lights { LightData lights[]; };
-layout(set = 0, binding = 4) uniform sampler2D gbDepth;
+layout(std430, set = 0, binding = BINDING_LIGHTS) restrict readonly buffer Lights { LightData lights[]; };
+layout(set = 0, binding = BINDING_DEPTH) uniform sampler2D gbDepth;
 // The G-buffer as storage images: llvmpipe loads them faster than it fetches texels.
-layout(set = 0, binding = 5, rgba8) uniform readonly image2D gb0;
-layout(set = 0, binding = 6, rgba16) uniform readonly image2D gb1;
-layout(set = 0, binding = 7, rgba16f) uniform readonly image2D gb2;
-layout(set = 0, binding = 8, rgba16f) uniform readonly image2D gb3;
-layout(set = 0, binding = 9, rgba32f) uniform writeonly image2D litOut;  // what OUTPUT says
-layout(set = 0, binding = 10, rgba32f) uniform writeonly image2D aovOut[9];
-layout(std430, set = 0, binding = 11) buffer Counters {
+layout(set = 0, binding = BINDING_GBUFFER + 0, rgba8) uniform readonly image2D gb0;
+layout(set = 0, binding = BINDING_GBUFFER + 1, rgba16) uniform readonly image2D gb1;
+layout(set = 0, binding = BINDING_GBUFFER + 2, rgba16f) uniform readonly image2D gb2;
+layout(set = 0, binding = BINDING_GBUFFER + 3, rgba16f) uniform readonly image2D gb3;
+layout(set = 0, binding = BINDING_LIT, rgba32f) uniform writeonly image2D litOut;  // what OUTPUT says
+layout(set = 0, binding = BINDING_AOVS, rgba32f) uniform writeonly image2D aovOut[AOV_COUNT];
+layout(std430, set = 0, binding = BINDING_COUNTERS) buffer Counters {
   uint tilesShaded;        // tiles with at least one surface pixel
   uint tilesTranslucent;   // of those, tiles that evaluated translucency
   uint lightTilePairs;     // lights that reached a tile after range culling
 } counters;
-
-const int AOV_ALBEDO = 0, AOV_NORMAL = 1, AOV_POSITION = 2, AOV_DEPTH = 3, AOV_THICKNESS = 4,
-          AOV_TRANSLUCENCY = 5, AOV_DIRECT = 6, AOV_AMBIENT = 7, AOV_EMISSION = 8;
 
 vec3 worldPosition(ivec2 pixel, float depth) {
   vec2 ndc = (vec2(pixel) + 0.5) / vec2(frame.size.xy) * 2.0 - 1.0;
@@ -52,18 +49,18 @@ vec3 worldPosition(ivec2 pixel, float depth) {
 }
 
 vec3 viewVector(vec3 p) {
-  if (frame.eye.w != 0.0) return -frame.forward.xyz;
-  vec3 v = frame.eye.xyz - p;
+  if (frame.orthographic != 0.0) return -frame.forward;
+  vec3 v = frame.eye - p;
   float len = length(v);
-  return len > 0.0 ? v / len : -frame.forward.xyz;
+  return len > 0.0 ? v / len : -frame.forward;
 }
 
 // Whether a light's range sphere touches the tile's bounding box.
 bool lightReachesTile(LightData light, vec3 boxMin, vec3 boxMax) {
-  float range = light.directionRange.w;
-  if (int(light.positionType.w) == LIGHT_DIRECTIONAL || range <= 0.0) return true;
-  vec3 c = clamp(light.positionType.xyz, boxMin, boxMax);
-  vec3 d = c - light.positionType.xyz;
+  float range = light.range;
+  if (light.type == LIGHT_DIRECTIONAL || range <= 0.0) return true;
+  vec3 c = clamp(light.position, boxMin, boxMax);
+  vec3 d = c - light.position;
   return dot(d, d) <= range * range;
 }
 
@@ -131,7 +128,7 @@ void main() {
     p = worldPosition(pixel, depth);
     g2 = imageLoad(gb2, pixel);
     materialIndex = int(g2.a + 0.5);
-    materialTranslucent = TRANSLUCENCY && int(materials[materialIndex].tint.w) != THICKNESS_NONE;
+    materialTranslucent = TRANSLUCENCY && materials[materialIndex].thicknessMode != THICKNESS_NONE;
   }
   Tile tile = classifyTile(surface, materialTranslucent, p);
   countTile(tile);
@@ -139,13 +136,13 @@ void main() {
   if (!surface) {
     storeLit(pixel, vec4(0.0));
     if (WRITE_AOVS)
-      for (int i = 0; i < 9; ++i) imageStore(aovOut[i], pixel, vec4(0.0));
+      for (int i = 0; i < AOV_COUNT; ++i) imageStore(aovOut[i], pixel, vec4(0.0));
     return;
   }
 
   // Only the translucency parameters are read: copying the whole MaterialData per pixel
   // costs llvmpipe more than the lighting itself.
-  const vec4 translucencyParams = materials[materialIndex].translucency;
+  const TranslucencyParams params = materials[materialIndex].translucency;
   vec4 g0 = imageLoad(gb0, pixel), g1 = imageLoad(gb1, pixel);
   vec3 baseColor = g0.rgb;
   float occlusion = g0.a;
@@ -158,22 +155,22 @@ void main() {
   vec3 f0 = mix(vec3(0.04), baseColor, metallic);
   float alpha = roughness * roughness;
 
-  vec3 ambientTerm = cDiff * frame.ambient.rgb * occlusion;
+  vec3 ambientTerm = cDiff * frame.ambient * occlusion;
   vec3 directSum = vec3(0.0), translucencySum = vec3(0.0);
   bool translucent = TRANSLUCENCY && tile.translucent && materialTranslucent;
   vec3 t = translucent ? imageLoad(gb3, pixel).rgb : vec3(0.0);  // local thickness, only where it is used
   for (int k = 0; k < LIGHT_COUNT; ++k) {
     if (!lightInTile(tile, k)) continue;
     vec3 L;
-    vec3 E = incidentLight(lights[k], p, frame.ambient.w, L);
+    vec3 E = incidentLight(lights[k], p, frame.minLightDistanceSq, L);
     directSum += direct(N, V, L, E, cDiff, f0, alpha);
     if (TRANSLUCENCY && translucent)
-      translucencySum += translucency(N, V, L, E, cDiff, t, translucencyParams.x, translucencyParams.y, translucencyParams.z,
-                                      translucencyParams.w * lights[k].radiance.w);
+      translucencySum += translucency(N, V, L, E, cDiff, t, params.power, params.distortion, params.ambient,
+                                      params.scale * lights[k].translucencyScale);
   }
   vec3 radiance = emission + ambientTerm + directSum + translucencySum;
   storeLit(pixel, vec4(min(radiance, vec3(3.0e38)), 1.0));
   if (WRITE_AOVS)
-    writeAovs(pixel, baseColor, N, p, dot(p - frame.eye.xyz, frame.forward.xyz), translucent ? t : vec3(0.0),
+    writeAovs(pixel, baseColor, N, p, dot(p - frame.eye, frame.forward), translucent ? t : vec3(0.0),
               translucencySum, directSum, ambientTerm, emission);
 }

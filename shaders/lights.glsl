@@ -1,10 +1,6 @@
 // Punctual lights (shading.md "Lights"): the unit vector L towards the light and the
 // irradiance E on a surface facing it, with KHR_lights_punctual's range window and cone.
 
-const int LIGHT_DIRECTIONAL = 0;
-const int LIGHT_POINT = 1;
-const int LIGHT_SPOT = 2;
-
 // win(d) = clamp(1 - (d/range)^4, 0, 1), 1 when range is 0.
 float rangeWindow(float d, float range) {
   if (range <= 0.0) return 1.0;
@@ -22,15 +18,15 @@ float spotFalloff(vec3 direction, vec3 L, float cosOuter, float cosInner) {
 
 // Returns E; writes L. minDistanceSq = (1e-4 R)^2 keeps E finite for a light on the surface.
 vec3 incidentLight(LightData light, vec3 p, float minDistanceSq, out vec3 L) {
-  int type = int(light.positionType.w);
+  int type = light.type;
   if (type == LIGHT_DIRECTIONAL) {
-    L = -light.directionRange.xyz;
-    return light.radiance.rgb;
+    L = -light.direction;
+    return light.radiance;
   }
-  vec3 toLight = light.positionType.xyz - p;
+  vec3 toLight = light.position - p;
   float d = length(toLight);
   L = d > 0.0 ? toLight / d : vec3(0.0);
-  vec3 E = light.radiance.rgb * (rangeWindow(d, light.directionRange.w) / max(d * d, minDistanceSq));
-  if (type == LIGHT_SPOT) E *= spotFalloff(light.directionRange.xyz, L, light.spot.x, light.spot.y);
+  vec3 E = light.radiance * (rangeWindow(d, light.range) / max(d * d, minDistanceSq));
+  if (type == LIGHT_SPOT) E *= spotFalloff(light.direction, L, light.cosOuter, light.cosInner);
   return E;
 }

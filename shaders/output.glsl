@@ -6,11 +6,6 @@ layout(push_constant) uniform Output {
   float exposureScale; // 2^exposure
 } outputParams;
 
-// What the lighting pass writes (its OUTPUT constant; renderer/gpu_types.h's LitOutput).
-const int OUTPUT_RADIANCE = 0;   // scene-linear radiance and coverage: the SSAA resolve follows
-const int OUTPUT_DISPLAY = 1;    // premultiplied display-referred colour: FXAA follows
-const int OUTPUT_FINAL = 2;      // the output pixel
-
 // Radiance with its coverage (alpha: 1 on the model, 0 on the background) -> the model,
 // exposed, tone-mapped and premultiplied by its coverage.
 vec4 displayReferred(vec4 radianceCoverage, int tonemap) {

@@ -3,14 +3,15 @@
 // SSAA resolve: the box filter of 4 samples a pixel, each exposed and tone-mapped first (so
 // that an edge against a bright light stays smooth), to the output pixel (SSAA and FXAA
 // exclude each other). Without SSAA the lighting pass writes the output pixel itself.
+#include "gpu_interface.h"
 #include "tonemap.glsl"
 #include "output.glsl"
 
 layout(constant_id = 0) const int TONEMAP = 0;   // TONEMAP_*
 
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D finalImage;
-layout(set = 0, binding = 2, rgba32f) uniform readonly image2D radiance;  // 2x the size; alpha: coverage
+layout(local_size_x = WORKGROUP_SIZE, local_size_y = WORKGROUP_SIZE) in;
+layout(set = 0, binding = BINDING_POST_OUTPUT, rgba32f) uniform writeonly image2D finalImage;
+layout(set = 0, binding = BINDING_POST_INPUT, rgba32f) uniform readonly image2D radiance;  // 2x the size; alpha: coverage
 
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);

@@ -1,4 +1,5 @@
-// The data every pass shares, laid out std140/std430 exactly as renderer/gpu_types.h.
+// The data every pass shares, laid out std140/std430 exactly as renderer/gpu/gpu_types.h.
+#include "gpu_interface.h"
 
 struct TextureSlot {
   ivec4 indexTexCoord;  // x: >= 0 when the material has this texture, y: texCoord set
@@ -6,44 +7,60 @@ struct TextureSlot {
   vec4 uvRow1;
 };
 
-const int SLOT_BASE_COLOR = 0;
-const int SLOT_METALLIC_ROUGHNESS = 1;
-const int SLOT_NORMAL = 2;
-const int SLOT_OCCLUSION = 3;
-const int SLOT_EMISSIVE = 4;
-const int SLOT_THICKNESS = 5;
-
-const int THICKNESS_NONE = 0;      // not translucent
-const int THICKNESS_CONSTANT = 1;
-const int THICKNESS_TEXTURE = 2;
-const int THICKNESS_VERTEX = 3;
-const int THICKNESS_VOLUME = 4;    // KHR_materials_volume, Beer-Lambert
+// The translucency term's parameters (shading.md T1; the talk's iLTPower, fLTDistortion,
+// fLTAmbient, fLTScale).
+struct TranslucencyParams {
+  float power;
+  float distortion;
+  float ambient;
+  float scale;
+};
 
 struct MaterialData {
   vec4 baseColorFactor;
-  vec4 emissive;        // rgb: factor x strength; w: alpha cutoff (< 0: opaque)
-  vec4 pbr;             // metallic, roughness, normal scale, occlusion strength
-  vec4 translucency;    // power, distortion, ambient, scale
-  vec4 tint;            // rgb: tint; w: thickness mode (THICKNESS_*)
-  vec4 thickness;       // rgb: constant, or attenuation colour (volume); w: thickness factor (volume)
-  vec4 volume;          // x: attenuation distance (0: unlimited), y: double-sided
-  TextureSlot slots[6];
+  vec3 emissive;            // factor x strength
+  float alphaCutoff;        // < 0: opaque
+  float metallic;
+  float roughness;
+  float normalScale;
+  float occlusionStrength;
+  TranslucencyParams translucency;
+  vec3 tint;
+  int thicknessMode;        // THICKNESS_*
+  vec3 thickness;           // the constant t, or the attenuation colour (volume)
+  float volumeThickness;    // volume: thicknessFactor
+  float attenuationDistance;  // volume: 0 is unlimited
+  int doubleSided;          // 1: a back face turns its normal to the viewer
+  int unused0;
+  int unused1;
+  TextureSlot slots[SLOT_COUNT];
 };
 
 struct LightData {
-  vec4 positionType;     // xyz: position; w: 0 directional, 1 point, 2 spot
-  vec4 directionRange;   // xyz: unit direction the light travels; w: range (0: unlimited)
-  vec4 radiance;         // rgb: color x intensity; w: translucencyScale
-  vec4 spot;             // x: cos(outer), y: cos(inner)
+  vec3 position;
+  int type;                  // LIGHT_*
+  vec3 direction;            // unit, where the light travels
+  float range;               // 0: unlimited
+  vec3 radiance;             // color x intensity
+  float translucencyScale;
+  float cosOuter;
+  float cosInner;
+  float unused0;
+  float unused1;
 };
 
-layout(std140, set = 0, binding = 0) uniform Frame {
+layout(std140, set = 0, binding = BINDING_FRAME) uniform Frame {
   mat4 viewProjection;
   mat4 inverseViewProjection;
-  vec4 eye;              // xyz: camera position; w: 1 when orthographic
-  vec4 forward;          // xyz: unit view direction
-  vec4 ambient;          // rgb: ambient color x intensity; w: (1e-4 R)^2, the closest a light may be
-  uvec4 size;            // width, height of the G-buffer; light count
+  vec3 eye;                  // camera position
+  float orthographic;        // 1 when orthographic, else 0
+  vec3 forward;              // unit view direction
+  float unused0;
+  vec3 ambient;              // ambient color x intensity
+  float minLightDistanceSq;  // (1e-4 R)^2: the closest a light may be, so E stays finite
+  uvec2 size;                // width, height of the G-buffer
+  uint lightCount;
+  uint unused1;
 } frame;
 
-layout(std430, set = 0, binding = 1) restrict readonly buffer Materials { MaterialData materials[]; };
+layout(std430, set = 0, binding = BINDING_MATERIALS) restrict readonly buffer Materials { MaterialData materials[]; };

@@ -25,10 +25,6 @@ vec3 toneMapAces(vec3 color) {
   return clamp(outputMatrix * v, 0.0, 1.0);
 }
 
-const int TONEMAP_PBR_NEUTRAL = 0;
-const int TONEMAP_ACES = 1;
-const int TONEMAP_CLAMP = 2;    // "none": clamp to [0, 1]
-const int TONEMAP_LINEAR = 3;   // exr: scene-linear, no tone map
 
 vec3 toneMap(vec3 color, int mode) {
   color = max(color, vec3(0.0));

@@ -1,4 +1,20 @@
-add_library(lucent_gpu STATIC vulkan_context.cpp gpu_scene.cpp renderer.cpp process_settings.cpp)
+# The device, the scene on it, and the frame: passes that each own their set layouts,
+# pipeline variants and descriptor writes (gbuffer_pass, lighting_pass, post_pass), the
+# images they render into (frame_targets) and the read-back; renderer.cpp chains them.
+add_library(lucent_gpu STATIC
+  vulkan_context.cpp
+  process_settings.cpp
+  gpu_scene.cpp
+  sampler_cache.cpp
+  material_table.cpp
+  frame_targets.cpp
+  frame_descriptors.cpp
+  gbuffer_pass.cpp
+  lighting_pass.cpp
+  post_pass.cpp
+  readback.cpp
+  stage_timestamps.cpp
+  renderer.cpp)
 target_compile_definitions(lucent_gpu PUBLIC VULKAN_HPP_NO_CONSTRUCTORS_DISABLED)
 target_link_libraries(lucent_gpu PUBLIC Vulkan::Vulkan lucent_scene lucent_model lucent_image lucent_core
                       PRIVATE lucent_shaders Threads::Threads)

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "gpu/gpu_types.h"
+#include "gpu/image_transition.h"
 
 namespace lucent {
 namespace {
@@ -22,9 +23,7 @@ uint32_t mipCount(uint32_t w, uint32_t h) { return static_cast<uint32_t>(std::fl
 void recordUpload(const vk::raii::CommandBuffer& cmd, const Buffer& staging, const Image& img) {
   auto barrier = [&](uint32_t level, uint32_t count, vk::ImageLayout from, vk::ImageLayout to, vk::AccessFlags src, vk::AccessFlags dst,
                      vk::PipelineStageFlags srcStage, vk::PipelineStageFlags dstStage) {
-    vk::ImageMemoryBarrier b(src, dst, from, to, VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED, *img.image,
-                             vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, level, count, 0, 1));
-    cmd.pipelineBarrier(srcStage, dstStage, {}, {}, {}, b);
+    cmd.pipelineBarrier(srcStage, dstStage, {}, {}, {}, imageTransition(img, from, to, src, dst, level, count));
   };
   using L = vk::ImageLayout;
   using A = vk::AccessFlagBits;
@@ -50,6 +49,15 @@ void recordUpload(const vk::raii::CommandBuffer& cmd, const Buffer& staging, con
 
 }  // namespace
 
+Image uploadTexture(const VulkanContext& vulkan, const DecodedImage& pixels, vk::Format format, uint32_t mipLevels) {
+  Image image = vulkan.createImage(
+      vk::Extent2D(pixels.width, pixels.height), format,
+      vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst | vk::ImageUsageFlagBits::eTransferSrc, mipLevels);
+  Buffer staging = uploadBuffer(vulkan, pixels.rgba.data(), pixels.rgba.size(), vk::BufferUsageFlagBits::eTransferSrc);
+  vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordUpload(cmd, staging, image); });
+  return image;
+}
+
 GpuScene::GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> model) : vulkan_(vulkan), model_(std::move(model)) {
   vertices_ =
       uploadBuffer(vulkan, model_->vertices.data(), model_->vertices.size() * sizeof(Vertex), vk::BufferUsageFlagBits::eVertexBuffer);
@@ -68,12 +76,8 @@ int GpuScene::texture(const std::string& key, bool srgb, const SamplerState& sam
 
   const vk::Extent2D extent(decoded.width, decoded.height);
   GpuTexture tex{
-      vulkan_.createImage(extent, srgb ? vk::Format::eR8G8B8A8Srgb : vk::Format::eR8G8B8A8Unorm,
-                          vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst | vk::ImageUsageFlagBits::eTransferSrc,
-                          mipCount(extent.width, extent.height)),
+      uploadTexture(vulkan_, decoded, srgb ? vk::Format::eR8G8B8A8Srgb : vk::Format::eR8G8B8A8Unorm, mipCount(extent.width, extent.height)),
       sampler};
-  Buffer staging = uploadBuffer(vulkan_, decoded.rgba.data(), decoded.rgba.size(), vk::BufferUsageFlagBits::eTransferSrc);
-  vulkan_.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordUpload(cmd, staging, tex.image); });
   textures_.push_back(std::move(tex));
   const int index = static_cast<int>(textures_.size()) - 1;
   textureByKey_[key] = index;

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "model/model.h"
-#include "image/texture_decode.h"
 #include "gpu/vulkan_context.h"
+#include "image/texture_decode.h"
+#include "model/model.h"
 
 namespace lucent {
 
@@ -17,6 +17,9 @@ struct GpuTexture {
   Image image;
   SamplerState sampler;
 };
+
+// An RGBA8 image on the device, ready to sample: its mip chain built by linear blits.
+Image uploadTexture(const VulkanContext& vulkan, const DecodedImage& pixels, vk::Format format, uint32_t mipLevels);
 
 class GpuScene {
  public:

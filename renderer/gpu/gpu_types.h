@@ -1,53 +1,72 @@
 #pragma once
-// The C++ side of shaders/scene_data.glsl: the same structs, byte for byte (std140/std430).
+// The C++ side of shaders/scene_data.glsl: the same structs, byte for byte (std140/std430),
+// each vec3 on a 16-byte boundary with the scalar that follows it filling its last four bytes.
+// The limits, enums and bindings both sides share are in shaders/gpu_interface.h.
+#include <cstddef>
 #include <cstdint>
 
 #include <glm/glm.hpp>
+
+#include "gpu_interface.h"
 
 namespace lucent::gpu {
 
 constexpr int kMaxTextures = 256;  // textures of one model resident at once
 
-enum TextureSlotIndex { kSlotBaseColor, kSlotMetallicRoughness, kSlotNormal, kSlotOcclusion, kSlotEmissive, kSlotThickness, kSlotCount };
-enum ThicknessMode { kThicknessNone, kThicknessConstant, kThicknessTexture, kThicknessVertex, kThicknessVolume };
-// output.glsl's OUTPUT_*: how far towards the output pixel the lighting pass goes.
-enum LitOutput { kOutputRadiance, kOutputDisplay, kOutputFinal };
-
 struct TextureSlot {
-  glm::ivec4 indexTexCoord{-1, 0, 0, 0};
-  glm::vec4 uvRow0{1, 0, 0, 0};
+  glm::ivec4 indexTexCoord{-1, 0, 0, 0};  // x: the texture (-1: none), y: its texCoord set
+  glm::vec4 uvRow0{1, 0, 0, 0};           // KHR_texture_transform's first two rows
   glm::vec4 uvRow1{0, 1, 0, 0};
+};
+
+struct TranslucencyParams {
+  float power = 0, distortion = 0, ambient = 0, scale = 0;
 };
 
 struct MaterialData {
   glm::vec4 baseColorFactor{1};
-  glm::vec4 emissive{0, 0, 0, -1};
-  glm::vec4 pbr{1, 1, 1, 1};
-  glm::vec4 translucency{0};
-  glm::vec4 tint{0};
-  glm::vec4 thickness{0};
-  glm::vec4 volume{0};
-  TextureSlot slots[kSlotCount];
+  glm::vec3 emissive{0};
+  float alphaCutoff = -1;  // < 0: opaque
+  float metallic = 1, roughness = 1, normalScale = 1, occlusionStrength = 1;
+  TranslucencyParams translucency;
+  glm::vec3 tint{0};
+  int32_t thicknessMode = THICKNESS_NONE;
+  glm::vec3 thickness{0};  // the constant t, or the attenuation colour (volume)
+  float volumeThickness = 0;
+  float attenuationDistance = 0;  // 0: unlimited
+  int32_t doubleSided = 0;
+  int32_t unused0 = 0, unused1 = 0;
+  TextureSlot slots[SLOT_COUNT];
 };
-static_assert(sizeof(MaterialData) == 7 * 16 + 6 * 48);
+static_assert(sizeof(MaterialData) == 7 * 16 + SLOT_COUNT * 48);
+static_assert(offsetof(MaterialData, tint) % 16 == 0 && offsetof(MaterialData, thickness) % 16 == 0 &&
+              offsetof(MaterialData, slots) == 7 * 16);
 
 struct LightData {
-  glm::vec4 positionType;
-  glm::vec4 directionRange;
-  glm::vec4 radiance;
-  glm::vec4 spot;
+  glm::vec3 position{0};
+  int32_t type = LIGHT_POINT;
+  glm::vec3 direction{0};
+  float range = 0;
+  glm::vec3 radiance{0};
+  float translucencyScale = 0;
+  float cosOuter = 0, cosInner = 0, unused0 = 0, unused1 = 0;
 };
-static_assert(sizeof(LightData) == 64);
+static_assert(sizeof(LightData) == 64 && offsetof(LightData, direction) == 16 && offsetof(LightData, radiance) == 32);
 
 struct FrameData {
   glm::mat4 viewProjection;
   glm::mat4 inverseViewProjection;
-  glm::vec4 eye;
-  glm::vec4 forward;
-  glm::vec4 ambient;
-  glm::uvec4 size;
+  glm::vec3 eye;
+  float orthographic;
+  glm::vec3 forward;
+  float unused0;
+  glm::vec3 ambient;
+  float minLightDistanceSq;
+  glm::uvec2 size;
+  uint32_t lightCount;
+  uint32_t unused1;
 };
-static_assert(sizeof(FrameData) == 192);
+static_assert(sizeof(FrameData) == 192 && offsetof(FrameData, eye) == 128 && offsetof(FrameData, size) == 176);
 
 struct DrawConstants {
   int32_t material;

@@ -5,18 +5,14 @@
 // GpuScene so that re-rendering a model uploads nothing.
 //
 // A frame: G-buffer pass -> lighting pass (tile classification + light culling, compute;
-// without SSAA it also exposes, tone-maps and encodes) -> SSAA resolve -> FXAA -> read-back.
-#include <chrono>
-#include <list>
-#include <map>
+// without SSAA it also exposes, tone-maps and encodes) -> SSAA resolve or FXAA -> read-back,
+// each pass a type of its own (gbuffer_pass.h, lighting_pass.h, post_pass.h, readback.h).
 #include <memory>
-#include <mutex>
-#include <string>
-#include <vector>
 
 #include "core/cancellation.h"
 #include "core/file_resolver.h"
 #include "gpu/gpu_scene.h"
+#include "gpu/render_stats.h"
 #include "gpu/vulkan_context.h"
 #include "image/rendered_image.h"
 #include "image/texture_decode.h"
@@ -28,14 +24,6 @@ struct RendererOptions {
   VulkanOptions vulkan;
   size_t gpuSceneCacheEntries = 8;
   TextureLimits textureLimits;
-};
-
-struct RenderStats {
-  double uploadMs = 0, gbufferMs = 0, lightingMs = 0, postMs = 0, readbackMs = 0, totalMs = 0;
-  uint32_t tilesShaded = 0, tilesTranslucent = 0, lightTilePairs = 0, lights = 0;
-  bool translucencyPath = false;  // the translucency variant of the lighting pass ran
-  bool gpuSceneReused = false;
-  uint64_t decodedTextureBytes = 0;
 };
 
 // A rendered frame: its pixels, and what making them cost.

@@ -27,6 +27,14 @@ void requireDeviceAbilities(const vk::raii::PhysicalDevice& device) {
     throw std::runtime_error("the Vulkan CPU device lacks compute subgroup arithmetic and vote operations (Mesa lavapipe has them)");
 }
 
+// The one queue family lucent submits to: it draws the G-buffer and runs the compute passes.
+uint32_t graphicsAndComputeFamily(const vk::raii::PhysicalDevice& device) {
+  const auto families = device.getQueueFamilyProperties();
+  for (uint32_t i = 0; i < families.size(); ++i)
+    if (families[i].queueFlags & vk::QueueFlagBits::eGraphics && families[i].queueFlags & vk::QueueFlagBits::eCompute) return i;
+  throw std::runtime_error("the Vulkan CPU device has no queue family for both graphics and compute");
+}
+
 }  // namespace
 
 VKAPI_ATTR VkBool32 VKAPI_CALL VulkanContext::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
@@ -78,12 +86,7 @@ VulkanContext::VulkanContext(const VulkanOptions& options) : validation_(options
 
   requireDeviceAbilities(physicalDevice_);
 
-  const auto families = physicalDevice_.getQueueFamilyProperties();
-  for (uint32_t i = 0; i < families.size(); ++i)
-    if (families[i].queueFlags & vk::QueueFlagBits::eGraphics && families[i].queueFlags & vk::QueueFlagBits::eCompute) {
-      queueFamily_ = i;
-      break;
-    }
+  queueFamily_ = graphicsAndComputeFamily(physicalDevice_);
   const float priority = 1.0f;
   vk::DeviceQueueCreateInfo queueInfo({}, queueFamily_, 1, &priority);
   vk::PhysicalDeviceFeatures features;

@@ -23,10 +23,22 @@ struct Vertex {
   glm::vec3 thickness;  // _THICKNESS, 1 without
 };
 
+// glTF's sampler values (glTF 2.0 section 5.26), as the file stores them.
+enum GltfFilter : int {
+  kGltfNearest = 9728,
+  kGltfLinear = 9729,
+  kGltfNearestMipmapNearest = 9984,
+  kGltfLinearMipmapNearest = 9985,
+  kGltfNearestMipmapLinear = 9986,
+  kGltfLinearMipmapLinear = 9987,
+};
+enum GltfWrap : int { kGltfClampToEdge = 33071, kGltfMirroredRepeat = 33648, kGltfRepeat = 10497 };
+
 struct SamplerState {
-  int magFilter = 0, minFilter = 0;  // glTF enums; 0 = unset (linear, trilinear)
-  int wrapS = 10497, wrapT = 10497;
+  int magFilter = 0, minFilter = 0;  // GltfFilter; 0 = unset (linear, trilinear)
+  int wrapS = kGltfRepeat, wrapT = kGltfRepeat;
   bool operator==(const SamplerState&) const = default;
+  auto operator<=>(const SamplerState&) const = default;
 };
 
 struct TextureRef {

@@ -1,0 +1,48 @@
+#include "gpu/frame_targets.h"
+
+#include "gpu/gpu_types.h"
+#include "gpu/image_transition.h"
+
+namespace lucent {
+
+FrameTargets::FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPass& gbufferPass, const FrameShape& s) : shape(s) {
+  using U = vk::ImageUsageFlagBits;
+  depth = vulkan.createImage(s.internal, kDepthFormat, U::eDepthStencilAttachment | U::eSampled, 1, vk::ImageAspectFlagBits::eDepth);
+  for (size_t i = 0; i < kGbufferFormats.size(); ++i)
+    gbuffer[i] = vulkan.createImage(s.internal, kGbufferFormats[i], U::eColorAttachment | U::eStorage);
+  if (s.ssaa()) radiance = vulkan.createImage(s.internal, kHdrFormat, U::eStorage);
+  if (s.fxaa) resolved = vulkan.createImage(s.output, kHdrFormat, U::eStorage | U::eSampled);
+  final = vulkan.createImage(s.output, kHdrFormat, U::eStorage | U::eTransferSrc);
+  const vk::Extent2D aovExtent = s.aovs ? s.internal : vk::Extent2D(1, 1);
+  for (int i = 0; i < (s.aovs ? gpu::AOV_COUNT : 1); ++i)
+    aovImages.push_back(vulkan.createImage(aovExtent, kHdrFormat, U::eStorage | U::eTransferSrc));
+
+  std::vector<vk::ImageView> views;
+  for (const Image& g : gbuffer) views.push_back(*g.view);
+  views.push_back(*depth.view);
+  framebuffer =
+      vk::raii::Framebuffer(vulkan.device(), vk::FramebufferCreateInfo({}, *gbufferPass, views, s.internal.width, s.internal.height, 1));
+
+  const size_t texel = 16;  // kHdrFormat
+  finalReadback = vulkan.createBuffer(size_t(s.output.width) * s.output.height * texel, vk::BufferUsageFlagBits::eTransferDst);
+  if (s.aovs)
+    for (int i = 0; i < gpu::AOV_COUNT; ++i)
+      aovReadback.push_back(
+          vulkan.createBuffer(size_t(s.internal.width) * s.internal.height * texel, vk::BufferUsageFlagBits::eTransferDst));
+}
+
+void FrameTargets::recordToGeneral(const vk::raii::CommandBuffer& cmd) const {
+  std::vector<vk::ImageMemoryBarrier> barriers;
+  auto toGeneral = [&](const Image& image) {
+    barriers.push_back(
+        imageTransition(image, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, {}, vk::AccessFlagBits::eShaderWrite));
+  };
+  if (shape.ssaa()) toGeneral(radiance);
+  if (shape.fxaa) toGeneral(resolved);
+  toGeneral(final);
+  for (const Image& a : aovImages) toGeneral(a);
+  cmd.pipelineBarrier(vk::PipelineStageFlagBits::eTopOfPipe | vk::PipelineStageFlagBits::eTransfer,
+                      vk::PipelineStageFlagBits::eComputeShader, {}, {}, {}, barriers);
+}
+
+}  // namespace lucent

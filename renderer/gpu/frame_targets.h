@@ -1,0 +1,49 @@
+#pragma once
+// FrameTargets: the images one frame renders into and the host-visible buffers it is read
+// back through, kept between frames of the same shape.
+#include <array>
+#include <vector>
+
+#include <vulkan/vulkan_raii.hpp>
+
+#include "gpu/vulkan_context.h"
+
+namespace lucent {
+
+// The G-buffer (gbuffer.frag says what each target holds) and its depth, reversed Z.
+inline constexpr std::array<vk::Format, 4> kGbufferFormats = {vk::Format::eR8G8B8A8Unorm, vk::Format::eR16G16B16A16Unorm,
+                                                              vk::Format::eR16G16B16A16Sfloat, vk::Format::eR16G16B16A16Sfloat};
+inline constexpr vk::Format kDepthFormat = vk::Format::eD32Sfloat;
+// Radiance, display colour and AOVs: 32-bit float RGBA.
+inline constexpr vk::Format kHdrFormat = vk::Format::eR32G32B32A32Sfloat;
+
+struct FrameShape {
+  vk::Extent2D internal, output;  // internal: the output's, or twice it for SSAA
+  bool aovs = false, fxaa = false;
+
+  bool ssaa() const { return internal != output; }
+  bool operator==(const FrameShape&) const = default;
+};
+
+struct FrameTargets {
+  // `gbufferPass` is the render pass the framebuffer is made for (GbufferPass).
+  FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPass& gbufferPass, const FrameShape& shape);
+
+  // The image the lighting pass writes: SSAA's samples, FXAA's input, or the output itself.
+  const Image& lit() const { return shape.ssaa() ? radiance : shape.fxaa ? resolved : final; }
+  // The storage images a frame writes, moved to GENERAL; what they held is not needed.
+  void recordToGeneral(const vk::raii::CommandBuffer& cmd) const;
+
+  FrameShape shape;
+  Image depth;
+  std::array<Image, 4> gbuffer;
+  Image radiance;  // SSAA's samples
+  Image resolved;  // FXAA's input
+  Image final;
+  std::vector<Image> aovImages;  // AOV_COUNT when AOVs are on, else 1 placeholder
+  vk::raii::Framebuffer framebuffer{nullptr};
+  Buffer finalReadback;
+  std::vector<Buffer> aovReadback;
+};
+
+}  // namespace lucent

@@ -1,0 +1,148 @@
+#include "gpu/gbuffer_pass.h"
+
+#include <optional>
+
+#include "gpu/shader_stage.h"
+#include "shaders/gbuffer_frag.h"
+#include "shaders/gbuffer_vert.h"
+
+namespace lucent {
+namespace {
+
+vk::raii::RenderPass gbufferRenderPass(const vk::raii::Device& device) {
+  std::vector<vk::AttachmentDescription> attachments;
+  std::vector<vk::AttachmentReference> colorRefs;
+  for (uint32_t i = 0; i < kGbufferFormats.size(); ++i) {
+    attachments.emplace_back(vk::AttachmentDescriptionFlags{}, kGbufferFormats[i], vk::SampleCountFlagBits::e1,
+                             vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare,
+                             vk::AttachmentStoreOp::eDontCare, vk::ImageLayout::eUndefined,
+                             vk::ImageLayout::eGeneral);  // the lighting pass loads them as storage images
+    colorRefs.emplace_back(i, vk::ImageLayout::eColorAttachmentOptimal);
+  }
+  attachments.emplace_back(vk::AttachmentDescriptionFlags{}, kDepthFormat, vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eClear,
+                           vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare,
+                           vk::ImageLayout::eUndefined, vk::ImageLayout::eShaderReadOnlyOptimal);
+  vk::AttachmentReference depthRef(static_cast<uint32_t>(kGbufferFormats.size()), vk::ImageLayout::eDepthStencilAttachmentOptimal);
+  vk::SubpassDescription subpass({}, vk::PipelineBindPoint::eGraphics, {}, colorRefs, {}, &depthRef);
+  // The lighting pass reads every target.
+  vk::SubpassDependency toLighting(
+      0, VK_SUBPASS_EXTERNAL, vk::PipelineStageFlagBits::eColorAttachmentOutput | vk::PipelineStageFlagBits::eLateFragmentTests,
+      vk::PipelineStageFlagBits::eComputeShader,
+      vk::AccessFlagBits::eColorAttachmentWrite | vk::AccessFlagBits::eDepthStencilAttachmentWrite, vk::AccessFlagBits::eShaderRead);
+  return vk::raii::RenderPass(device, vk::RenderPassCreateInfo({}, attachments, subpass, toLighting));
+}
+
+// Model::vertices as gbuffer.vert's inputs, location by location.
+struct VertexLayout {
+  vk::VertexInputBindingDescription binding{0, sizeof(Vertex), vk::VertexInputRate::eVertex};
+  std::array<vk::VertexInputAttributeDescription, 7> attributes = {
+      vk::VertexInputAttributeDescription(0, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, position)),
+      vk::VertexInputAttributeDescription(1, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, normal)),
+      vk::VertexInputAttributeDescription(2, 0, vk::Format::eR32G32B32A32Sfloat, offsetof(Vertex, tangent)),
+      vk::VertexInputAttributeDescription(3, 0, vk::Format::eR32G32Sfloat, offsetof(Vertex, uv0)),
+      vk::VertexInputAttributeDescription(4, 0, vk::Format::eR32G32Sfloat, offsetof(Vertex, uv1)),
+      vk::VertexInputAttributeDescription(5, 0, vk::Format::eR32G32B32A32Sfloat, offsetof(Vertex, color)),
+      vk::VertexInputAttributeDescription(6, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, thickness))};
+};
+
+}  // namespace
+
+GbufferPass::GbufferPass(const vk::raii::Device& device) : device_(device) {
+  using T = vk::DescriptorType;
+  const auto stages = vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment;
+  const std::array frameBindings = {layoutBinding(gpu::BINDING_FRAME, T::eUniformBuffer, stages),
+                                    layoutBinding(gpu::BINDING_MATERIALS, T::eStorageBuffer, stages)};
+  frameSetLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, frameBindings));
+  const auto textures =
+      layoutBinding(gpu::BINDING_SLOT_TEXTURES, T::eCombinedImageSampler, vk::ShaderStageFlagBits::eFragment, gpu::SLOT_COUNT);
+  materialSetLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, textures));
+  static_assert(gpu::MATERIAL_SET == 1);
+  const std::array setLayouts = {*frameSetLayout_, *materialSetLayout_};
+  const vk::PushConstantRange draw(vk::ShaderStageFlagBits::eFragment, 0, sizeof(gpu::DrawConstants));
+  layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayouts, draw));
+  renderPass_ = gbufferRenderPass(device);
+  vertexShader_ = shaderModule(device, gbuffer_vert);
+  fragmentShader_ = shaderModule(device, gbuffer_frag);
+}
+
+GbufferPass::Sets GbufferPass::bind(FrameDescriptors& descriptors, const FrameBuffers& buffers,
+                                    const std::vector<vk::DescriptorImageInfo>& textures) const {
+  const uint32_t materialCount = static_cast<uint32_t>(textures.size() / gpu::SLOT_COUNT);
+  Sets sets{descriptors.allocate(frameSetLayout_), descriptors.allocate(materialSetLayout_, materialCount)};
+  const vk::DescriptorBufferInfo frame(*buffers.frame.buffer, 0, sizeof(gpu::FrameData));
+  const vk::DescriptorBufferInfo materials(*buffers.materials.buffer, 0, VK_WHOLE_SIZE);
+  using T = vk::DescriptorType;
+  std::vector<vk::WriteDescriptorSet> writes = {{sets.frame, gpu::BINDING_FRAME, 0, T::eUniformBuffer, {}, frame},
+                                                {sets.frame, gpu::BINDING_MATERIALS, 0, T::eStorageBuffer, {}, materials}};
+  for (uint32_t m = 0; m < materialCount; ++m)
+    writes.push_back({sets.materials[m], gpu::BINDING_SLOT_TEXTURES, 0, T::eCombinedImageSampler,
+                      vk::ArrayProxyNoTemporaries<const vk::DescriptorImageInfo>(gpu::SLOT_COUNT, &textures[m * gpu::SLOT_COUNT])});
+  device_.updateDescriptorSets(writes, {});
+  return sets;
+}
+
+GbufferPass::Variant GbufferPass::variantOf(const Primitive& p, const gpu::MaterialData& m) {
+  bool textured = false;
+  for (const gpu::TextureSlot& slot : m.slots) textured = textured || slot.indexTexCoord.x >= 0;
+  const bool normalMap = m.slots[gpu::SLOT_NORMAL].indexTexCoord.x >= 0;
+  return {textured, p.hasColor, m.thicknessMode == gpu::THICKNESS_VERTEX, normalMap && p.hasTangents, normalMap && !p.hasTangents};
+}
+
+const vk::raii::Pipeline& GbufferPass::pipeline(const Variant& v) {
+  if (auto it = pipelines_.find(v); it != pipelines_.end()) return it->second;
+  const Specialization specialization = {v.textured, v.vertexColor, v.vertexThickness, v.meshTangents, v.derivativeFrame};
+  const vk::SpecializationInfo spec = specialization.info();
+  std::array stages = {vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vertexShader_, "main"),
+                       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *fragmentShader_, "main", &spec)};
+  const VertexLayout vertexLayout;
+  vk::PipelineVertexInputStateCreateInfo vertexInput({}, vertexLayout.binding, vertexLayout.attributes);
+  vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
+  vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
+  vk::PipelineRasterizationStateCreateInfo raster({}, false, false, vk::PolygonMode::eFill, vk::CullModeFlagBits::eBack,
+                                                  vk::FrontFace::eCounterClockwise, false, 0, 0, 0, 1.0f);
+  vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
+  // Reversed Z: nearer is greater.
+  vk::PipelineDepthStencilStateCreateInfo depth({}, true, true, vk::CompareOp::eGreater);
+  std::vector<vk::PipelineColorBlendAttachmentState> blends(kGbufferFormats.size());
+  for (auto& b : blends)
+    b.colorWriteMask =
+        vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG | vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA;
+  vk::PipelineColorBlendStateCreateInfo blend({}, false, vk::LogicOp::eCopy, blends);
+  std::array dynamic = {vk::DynamicState::eViewport, vk::DynamicState::eScissor, vk::DynamicState::eCullMode};
+  vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
+  vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &assembly, nullptr, &viewport, &raster, &multisample, &depth, &blend,
+                                      &dynamicState, *layout_, *renderPass_, 0);
+  return pipelines_.emplace(v, vk::raii::Pipeline(device_, nullptr, info)).first->second;
+}
+
+void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu, const ResolvedScene& scene,
+                         const std::vector<gpu::MaterialData>& materials, const Sets& sets) {
+  const vk::Extent2D extent = targets.shape.internal;
+  std::array<vk::ClearValue, 5> clears;
+  for (int i = 0; i < 4; ++i) clears[i].color = vk::ClearColorValue(std::array<float, 4>{0, 0, 0, 0});
+  clears[4].depthStencil = vk::ClearDepthStencilValue(0.0f, 0);  // reversed Z: 0 is infinitely far
+  cmd.beginRenderPass(vk::RenderPassBeginInfo(*renderPass_, *targets.framebuffer, vk::Rect2D({0, 0}, extent), clears),
+                      vk::SubpassContents::eInline);
+  // Negative height: y up in NDC, as in glTF and the projection matrices.
+  cmd.setViewport(0, vk::Viewport(0, float(extent.height), float(extent.width), -float(extent.height), 0, 1));
+  cmd.setScissor(0, vk::Rect2D({0, 0}, extent));
+  cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 0, sets.frame, {});
+  cmd.bindVertexBuffers(0, *gpu.vertices().buffer, vk::DeviceSize(0));
+  cmd.bindIndexBuffer(*gpu.indices().buffer, 0, vk::IndexType::eUint32);
+  std::optional<Variant> bound;
+  for (const Primitive& p : gpu.model().primitives) {
+    const Variant variant = variantOf(p, materials[p.material]);
+    if (variant != bound) {
+      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline(variant));
+      bound = variant;
+    }
+    const bool doubleSided = scene.materials[p.material].base.doubleSided;
+    cmd.setCullMode(doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, gpu::MATERIAL_SET, sets.materials[p.material], {});
+    cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gpu::DrawConstants{p.material});
+    cmd.drawIndexed(p.indexCount, 1, p.firstIndex, 0, 0);
+  }
+  cmd.endRenderPass();
+}
+
+}  // namespace lucent

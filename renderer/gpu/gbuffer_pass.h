@@ -1,0 +1,50 @@
+#pragma once
+// GbufferPass: rasterises the model into the G-buffer (gbuffer.vert, gbuffer.frag): one draw
+// a primitive, each with the pipeline variant its material and attributes need.
+#include <map>
+#include <vector>
+
+#include <vulkan/vulkan_raii.hpp>
+
+#include "gpu/frame_descriptors.h"
+#include "gpu/frame_targets.h"
+#include "gpu/gpu_scene.h"
+#include "gpu/gpu_types.h"
+#include "scene/resolved_scene.h"
+
+namespace lucent {
+
+class GbufferPass {
+ public:
+  explicit GbufferPass(const vk::raii::Device& device);
+
+  const vk::raii::RenderPass& renderPass() const { return renderPass_; }
+
+  struct Sets {
+    vk::DescriptorSet frame;                   // set 0: the frame and the material table
+    std::vector<vk::DescriptorSet> materials;  // set 1, one a material: its textures
+  };
+  // `textures`: SLOT_COUNT a material, in the material table's order.
+  Sets bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const std::vector<vk::DescriptorImageInfo>& textures) const;
+
+  void record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu, const ResolvedScene& scene,
+              const std::vector<gpu::MaterialData>& materials, const Sets& sets);
+
+ private:
+  // What a draw's fragment stage reads (gbuffer.frag's specialisation constants).
+  struct Variant {
+    bool textured, vertexColor, vertexThickness, meshTangents, derivativeFrame;
+    auto operator<=>(const Variant&) const = default;
+  };
+  static Variant variantOf(const Primitive& p, const gpu::MaterialData& m);
+  const vk::raii::Pipeline& pipeline(const Variant& variant);
+
+  const vk::raii::Device& device_;
+  vk::raii::DescriptorSetLayout frameSetLayout_{nullptr}, materialSetLayout_{nullptr};
+  vk::raii::PipelineLayout layout_{nullptr};
+  vk::raii::RenderPass renderPass_{nullptr};
+  vk::raii::ShaderModule vertexShader_{nullptr}, fragmentShader_{nullptr};
+  std::map<Variant, vk::raii::Pipeline> pipelines_;
+};
+
+}  // namespace lucent

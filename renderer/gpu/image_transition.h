@@ -1,0 +1,17 @@
+#pragma once
+// The one image layout transition every pass and upload uses.
+#include <vulkan/vulkan_raii.hpp>
+
+#include "gpu/vulkan_context.h"
+
+namespace lucent {
+
+// A barrier moving mip levels [firstMip, firstMip + mipCount) of a colour image from one
+// layout to another; `from` eUndefined discards what it held.
+inline vk::ImageMemoryBarrier imageTransition(const Image& image, vk::ImageLayout from, vk::ImageLayout to, vk::AccessFlags srcAccess,
+                                              vk::AccessFlags dstAccess, uint32_t firstMip = 0, uint32_t mipCount = 1) {
+  return vk::ImageMemoryBarrier(srcAccess, dstAccess, from, to, VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED, *image.image,
+                                vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, firstMip, mipCount, 0, 1));
+}
+
+}  // namespace lucent

@@ -1,0 +1,71 @@
+#include "gpu/lighting_pass.h"
+
+#include <vector>
+
+#include "gpu/compute_dispatch.h"
+#include "gpu/shader_stage.h"
+#include "shaders/lighting_comp.h"
+
+namespace lucent {
+
+LightingPass::LightingPass(const vk::raii::Device& device) : device_(device) {
+  using T = vk::DescriptorType;
+  const auto compute = vk::ShaderStageFlagBits::eCompute;
+  std::vector<vk::DescriptorSetLayoutBinding> bindings = {
+      layoutBinding(gpu::BINDING_FRAME, T::eUniformBuffer, compute), layoutBinding(gpu::BINDING_MATERIALS, T::eStorageBuffer, compute),
+      layoutBinding(gpu::BINDING_LIGHTS, T::eStorageBuffer, compute), layoutBinding(gpu::BINDING_DEPTH, T::eCombinedImageSampler, compute)};
+  for (int g = 0; g < 4; ++g) bindings.push_back(layoutBinding(gpu::BINDING_GBUFFER + g, T::eStorageImage, compute));
+  bindings.push_back(layoutBinding(gpu::BINDING_LIT, T::eStorageImage, compute));
+  bindings.push_back(layoutBinding(gpu::BINDING_AOVS, T::eStorageImage, compute, gpu::AOV_COUNT));
+  bindings.push_back(layoutBinding(gpu::BINDING_COUNTERS, T::eStorageBuffer, compute));
+  setLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
+  const vk::PushConstantRange output(compute, 0, sizeof(gpu::OutputConstants));
+  layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, *setLayout_, output));
+  shader_ = shaderModule(device, lighting_comp);
+}
+
+vk::DescriptorSet LightingPass::bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const FrameTargets& t,
+                                     const vk::raii::Sampler& depthSampler) const {
+  const vk::DescriptorSet set = descriptors.allocate(setLayout_);
+  const vk::DescriptorBufferInfo frame(*buffers.frame.buffer, 0, sizeof(gpu::FrameData));
+  const vk::DescriptorBufferInfo materials(*buffers.materials.buffer, 0, VK_WHOLE_SIZE);
+  const vk::DescriptorBufferInfo lights(*buffers.lights.buffer, 0, VK_WHOLE_SIZE);
+  const vk::DescriptorBufferInfo counters(*buffers.counters.buffer, 0, VK_WHOLE_SIZE);
+  const vk::DescriptorImageInfo depth(*depthSampler, *t.depth.view, vk::ImageLayout::eShaderReadOnlyOptimal);
+  auto storage = [](const Image& image) { return vk::DescriptorImageInfo(nullptr, *image.view, vk::ImageLayout::eGeneral); };
+  // The G-buffer and the lit image are consecutive bindings, written as one array.
+  static_assert(gpu::BINDING_LIT == gpu::BINDING_GBUFFER + 4);
+  const std::array gbufferAndLit = {storage(t.gbuffer[0]), storage(t.gbuffer[1]), storage(t.gbuffer[2]), storage(t.gbuffer[3]),
+                                    storage(t.lit())};
+  // Without AOVs every element is the one placeholder image.
+  std::vector<vk::DescriptorImageInfo> aovs;
+  for (int i = 0; i < gpu::AOV_COUNT; ++i) aovs.push_back(storage(t.aovImages[t.shape.aovs ? i : 0]));
+  using T = vk::DescriptorType;
+  const std::vector<vk::WriteDescriptorSet> writes = {
+      {set, gpu::BINDING_FRAME, 0, T::eUniformBuffer, {}, frame},       {set, gpu::BINDING_MATERIALS, 0, T::eStorageBuffer, {}, materials},
+      {set, gpu::BINDING_LIGHTS, 0, T::eStorageBuffer, {}, lights},     {set, gpu::BINDING_DEPTH, 0, T::eCombinedImageSampler, depth},
+      {set, gpu::BINDING_GBUFFER, 0, T::eStorageImage, gbufferAndLit},  {set, gpu::BINDING_AOVS, 0, T::eStorageImage, aovs},
+      {set, gpu::BINDING_COUNTERS, 0, T::eStorageBuffer, {}, counters},
+  };
+  device_.updateDescriptorSets(writes, {});
+  return set;
+}
+
+const vk::raii::Pipeline& LightingPass::pipeline(const Variant& v) {
+  if (auto it = pipelines_.find(v); it != pipelines_.end()) return it->second;
+  const Specialization specialization = {v.lights, v.translucency, v.aovs, v.tonemap, v.output};
+  const vk::SpecializationInfo spec = specialization.info();
+  vk::ComputePipelineCreateInfo info({}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *shader_, "main", &spec),
+                                     *layout_);
+  return pipelines_.emplace(v, vk::raii::Pipeline(device_, nullptr, info)).first->second;
+}
+
+void LightingPass::record(const vk::raii::CommandBuffer& cmd, vk::DescriptorSet set, const Variant& variant,
+                          const gpu::OutputConstants& output, vk::Extent2D extent) {
+  cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline(variant));
+  cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout_, 0, set, {});
+  cmd.pushConstants<gpu::OutputConstants>(*layout_, vk::ShaderStageFlagBits::eCompute, 0, output);
+  dispatchOver(cmd, extent);
+}
+
+}  // namespace lucent

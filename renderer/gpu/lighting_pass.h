@@ -1,0 +1,44 @@
+#pragma once
+// LightingPass: shades the G-buffer (lighting.comp): tiles classified and lights culled per
+// subgroup, shading.md's four terms summed, and, unless SSAA follows, the pixel taken on to
+// the display in the same pass.
+#include <map>
+
+#include <vulkan/vulkan_raii.hpp>
+
+#include "gpu/frame_descriptors.h"
+#include "gpu/frame_targets.h"
+#include "gpu/gpu_types.h"
+
+namespace lucent {
+
+class LightingPass {
+ public:
+  // lighting.comp's specialisation constants.
+  struct Variant {
+    int lights;         // LIGHT_COUNT, 0..MAX_LIGHTS
+    bool translucency;  // any translucent material in the scene
+    bool aovs;
+    int tonemap;  // TONEMAP_*
+    int output;   // OUTPUT_*: how far towards the output pixel it goes
+    auto operator<=>(const Variant&) const = default;
+  };
+
+  explicit LightingPass(const vk::raii::Device& device);
+
+  vk::DescriptorSet bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const FrameTargets& targets,
+                         const vk::raii::Sampler& depthSampler) const;
+  void record(const vk::raii::CommandBuffer& cmd, vk::DescriptorSet set, const Variant& variant, const gpu::OutputConstants& output,
+              vk::Extent2D extent);
+
+ private:
+  const vk::raii::Pipeline& pipeline(const Variant& variant);
+
+  const vk::raii::Device& device_;
+  vk::raii::DescriptorSetLayout setLayout_{nullptr};
+  vk::raii::PipelineLayout layout_{nullptr};
+  vk::raii::ShaderModule shader_{nullptr};
+  std::map<Variant, vk::raii::Pipeline> pipelines_;
+};
+
+}  // namespace lucent

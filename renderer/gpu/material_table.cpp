@@ -1,0 +1,107 @@
+#include "gpu/material_table.h"
+
+#include "core/invariant.h"
+
+namespace lucent {
+namespace {
+
+glm::vec4 row(const glm::mat3& m, int r) { return {m[0][r], m[1][r], m[2][r], 0}; }
+
+gpu::TextureSlot textureSlot(GpuScene& gpu, const TextureRef& ref, bool srgb, const TextureLimits& limits) {
+  gpu::TextureSlot slot;
+  if (!ref) return slot;
+  const Model& model = gpu.model();
+  const ModelTexture& tex = model.textures[ref.texture];
+  const ModelImage& image = model.images[tex.image];
+  const std::string key = "gltf:" + std::to_string(tex.image) + (srgb ? ":srgb" : ":linear");
+  const int index = gpu.texture(
+      key, srgb, tex.sampler, [&]() -> const std::vector<uint8_t>& { return image.encoded; }, image.name, limits);
+  slot.indexTexCoord = {index, ref.texCoord, 0, 0};
+  slot.uvRow0 = row(ref.uvTransform, 0);
+  slot.uvRow1 = row(ref.uvTransform, 1);
+  return slot;
+}
+
+// A thickness map the scene names (not the glTF): read through `files` on first use.
+gpu::TextureSlot sceneTextureSlot(GpuScene& gpu, const ResolvedTranslucency& t, const FileResolver& files, const TextureLimits& limits) {
+  std::vector<uint8_t> bytes;
+  const int index = gpu.texture(
+      "scene:" + t.sceneTextureUri, false, SamplerState{},
+      [&]() -> const std::vector<uint8_t>& { return bytes = files.read(t.sceneTextureUri); }, t.sceneTextureUri, limits);
+  gpu::TextureSlot slot;
+  slot.indexTexCoord = {index, t.sceneTexCoord, 0, 0};
+  return slot;
+}
+
+// The translucency of shading.md T1-T3: its parameters and where t comes from.
+void setTranslucency(gpu::MaterialData& d, GpuScene& gpu, const Material& m, const ResolvedTranslucency& t, const FileResolver& files,
+                     const TextureLimits& limits) {
+  d.translucency = {float(t.power), float(t.distortion), float(t.ambient), float(t.scale)};
+  d.tint = glm::vec3(t.tint);
+  switch (t.thickness) {
+    case ThicknessKind::Constant:
+      d.thicknessMode = gpu::THICKNESS_CONSTANT;
+      d.thickness = glm::vec3(t.constant);
+      break;
+    case ThicknessKind::Vertex: d.thicknessMode = gpu::THICKNESS_VERTEX; break;
+    case ThicknessKind::Volume:
+      d.thicknessMode = gpu::THICKNESS_VOLUME;
+      d.thickness = m.volume->attenuationColor;
+      d.volumeThickness = m.volume->thicknessFactor;
+      d.attenuationDistance = m.volume->attenuationDistance;
+      d.slots[gpu::SLOT_THICKNESS] = textureSlot(gpu, t.texture, false, limits);
+      break;
+    case ThicknessKind::Texture:
+      d.thicknessMode = gpu::THICKNESS_TEXTURE;
+      d.slots[gpu::SLOT_THICKNESS] =
+          t.sceneTextureUri.empty() ? textureSlot(gpu, t.texture, false, limits) : sceneTextureSlot(gpu, t, files, limits);
+      break;
+    case ThicknessKind::Bake:
+      LUCENT_CHECK(t.thickness != ThicknessKind::Bake,
+                   "material '" + m.name + "': a bake is resolved to a map or vertex values before the frame is rendered");
+  }
+}
+
+}  // namespace
+
+std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene& scene, const FileResolver& files,
+                                             const TextureLimits& limits) {
+  const Model& model = gpu.model();
+  const std::vector<bool> drawn = model.drawnMaterials();
+  std::vector<gpu::MaterialData> table(model.materials.size());
+  for (size_t i = 0; i < model.materials.size(); ++i) {
+    if (!drawn[i]) continue;
+    const Material& m = scene.materials[i].base;
+    gpu::MaterialData& d = table[i];
+    d.baseColorFactor = m.baseColorFactor;
+    d.emissive = m.emissiveFactor * m.emissiveStrength;
+    d.alphaCutoff = m.alphaMode == AlphaMode::Opaque ? -1.0f : m.alphaCutoff;
+    d.metallic = m.metallicFactor;
+    d.roughness = m.roughnessFactor;
+    d.normalScale = m.normalScale;
+    d.occlusionStrength = m.occlusionStrength;
+    d.doubleSided = m.doubleSided ? 1 : 0;
+    d.slots[gpu::SLOT_BASE_COLOR] = textureSlot(gpu, m.baseColor, true, limits);
+    d.slots[gpu::SLOT_METALLIC_ROUGHNESS] = textureSlot(gpu, m.metallicRoughness, false, limits);
+    d.slots[gpu::SLOT_NORMAL] = textureSlot(gpu, m.normal, false, limits);
+    d.slots[gpu::SLOT_OCCLUSION] = textureSlot(gpu, m.occlusion, false, limits);
+    d.slots[gpu::SLOT_EMISSIVE] = textureSlot(gpu, m.emissive, true, limits);
+    if (const auto& t = scene.materials[i].translucency) setTranslucency(d, gpu, m, *t, files, limits);
+  }
+  return table;
+}
+
+std::vector<vk::DescriptorImageInfo> slotTextures(const std::vector<gpu::MaterialData>& materials, const GpuScene& gpu,
+                                                  SamplerCache& samplers, const Image& placeholder) {
+  std::vector<vk::DescriptorImageInfo> infos;
+  for (const gpu::MaterialData& m : materials)
+    for (const gpu::TextureSlot& slot : m.slots) {
+      const int index = slot.indexTexCoord.x;
+      infos.push_back(index < 0 ? vk::DescriptorImageInfo(*samplers.sampler({}), *placeholder.view, vk::ImageLayout::eShaderReadOnlyOptimal)
+                                : vk::DescriptorImageInfo(*samplers.sampler(gpu.textures()[index].sampler),
+                                                          *gpu.textures()[index].image.view, vk::ImageLayout::eShaderReadOnlyOptimal));
+    }
+  return infos;
+}
+
+}  // namespace lucent

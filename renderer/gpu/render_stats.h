@@ -1,0 +1,16 @@
+#pragma once
+// RenderStats: what one frame cost, stage by stage (`lucent render -v`, the service's
+// Server-Timing), and what the frame did and skipped.
+#include <cstdint>
+
+namespace lucent {
+
+struct RenderStats {
+  double uploadMs = 0, gbufferMs = 0, lightingMs = 0, postMs = 0, readbackMs = 0, totalMs = 0;
+  uint32_t tilesShaded = 0, tilesTranslucent = 0, lightTilePairs = 0, lights = 0;
+  bool translucencyPath = false;  // the translucency variant of the lighting pass ran
+  bool gpuSceneReused = false;
+  uint64_t decodedTextureBytes = 0;
+};
+
+}  // namespace lucent
