@@ -12,14 +12,25 @@ enum class Mode { Auto, Texture, Vertex };
 enum class Falloff { None, Linear };
 enum class Sampling { LowDiscrepancy, Independent };
 
+// What each integer setting may be. The `bake` object of schemas/scene.schema.json states the
+// same ranges (tests/server/bake_ranges_test.cpp holds the two equal); the command line's
+// `lucent bake` options and the service's query parameters are checked against these.
+struct SettingRange {
+  int min, max;
+  bool contains(int v) const { return v >= min && v <= max; }
+};
+inline constexpr SettingRange kResolutionRange{16, 8192};  // texels a side
+inline constexpr SettingRange kSamplesRange{1, 65536};     // rays a point
+inline constexpr SettingRange kDilateRange{0, 64};         // texels
+
 struct Settings {
   Mode mode = Mode::Auto;
-  int resolution = 512;               // texture side, 16..8192
-  int samples = 64;                   // rays a point, 1..65536
+  int resolution = 512;               // texture side, kResolutionRange
+  int samples = 64;                   // rays a point, kSamplesRange
   std::optional<double> maxDistance;  // model units; unset: half the bounding-sphere radius
   Falloff falloff = Falloff::None;
   uint32_t seed = 0;
-  int dilate = 4;  // texels
+  int dilate = 4;  // texels, kDilateRange
   Sampling sampling = Sampling::LowDiscrepancy;
   // Refuse a bake that would cast more primary rays than this (0: no limit), so that a
   // request for 8192^2 texels x 65536 rays is an error, not hours of work. Not part of what

@@ -65,12 +65,16 @@ void bakeVertices(const Mesh& mesh, const OccluderScene& occluders, int material
 }  // namespace
 
 void checkSettings(const Settings& s) {
-  if (s.resolution < 16 || s.resolution > 8192)
-    throw BakeError("resolution", "resolution must be 16..8192, got " + std::to_string(s.resolution));
-  if (s.samples < 1 || s.samples > 65536) throw BakeError("samples", "samples must be 1..65536, got " + std::to_string(s.samples));
+  auto check = [](const char* name, int value, SettingRange range) {
+    if (!range.contains(value))
+      throw BakeError(name, std::string(name) + " must be " + std::to_string(range.min) + ".." + std::to_string(range.max) + ", got " +
+                                std::to_string(value));
+  };
+  check("resolution", s.resolution, kResolutionRange);
+  check("samples", s.samples, kSamplesRange);
+  check("dilate", s.dilate, kDilateRange);
   if (s.maxDistance && !(std::isfinite(*s.maxDistance) && *s.maxDistance > 0))
     throw BakeError("maxDistance", "maxDistance must be a positive finite number");
-  if (s.dilate < 0 || s.dilate > 1024) throw BakeError("dilate", "dilate must be 0..1024, got " + std::to_string(s.dilate));
 }
 
 bool materialHasTriangles(const Mesh& mesh, int material) {

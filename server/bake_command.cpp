@@ -31,7 +31,7 @@ const char* kBakeHelp =
     "  --samples K          rays a point, 1..65536 (default 64)\n"
     "  --max-distance D     model units (default: half the bounding-sphere radius)\n"
     "  --falloff F          none (default) or linear\n"
-    "  --seed S             (default 0)   --dilate N   texels (default 4)\n"
+    "  --seed S             (default 0)   --dilate N   texels, 0..64 (default 4)\n"
     "  --bit-depth 8|16     PNG depth (default 16); EXR is 32-bit float\n"
     "  --cache-dir DIR      the bake cache's parent folder\n";
 
@@ -140,7 +140,7 @@ int bakeCommand(const std::vector<std::string>& argv) {
   const std::vector<uint8_t> bytes = readFile(args.input);
   const DirectoryResolver files(fs::path(args.input).parent_path().string());
   const std::shared_ptr<const Model> model = loadModel(bytes, args.input, files, warnings);
-  const std::vector<int> materials = materialsToBake(*model, args.materials, args.input);
+  const std::vector<int> materials = materialsToBake(*model, args.materials, args.input, "--material");
 
   // Asked for by name, with a progress bar: no ray budget.
   ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"), 0);

@@ -1,5 +1,7 @@
 #include "model_cache.h"
 
+#include "core/recently_used.h"
+
 namespace lucent {
 
 uint64_t ModelCache::footprint(const Model& m) {
@@ -11,13 +13,8 @@ uint64_t ModelCache::footprint(const Model& m) {
 
 std::shared_ptr<const Model> ModelCache::find(const std::string& key) {
   std::lock_guard lock(mutex_);
-  for (auto it = entries_.begin(); it != entries_.end(); ++it) {
-    if (it->key == key) {
-      entries_.splice(entries_.begin(), entries_, it);
-      return entries_.front().model;
-    }
-  }
-  return nullptr;
+  const Entry* hit = findAndRaise(entries_, [&](const Entry& e) { return e.key == key; });
+  return hit ? hit->model : nullptr;
 }
 
 void ModelCache::insert(const std::string& key, std::shared_ptr<const Model> model) {

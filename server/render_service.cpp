@@ -146,7 +146,7 @@ ServiceResponse RenderService::bake(const ServiceRequest& request, const Cancell
       setBakeOption(settings, name, value, "?" + name);
   }
   if (format != "png" && format != "exr" && format != "glb") throw InputError("?format", "expects png, exr or glb, got '" + format + "'");
-  const std::vector<int> materials = materialsToBake(*l.model, names, l.modelName);
+  const std::vector<int> materials = materialsToBake(*l.model, names, l.modelName, "?material");
   out.timings.push_back({"parse", msSince(start)});
 
   const auto bakeStart = Clock::now();

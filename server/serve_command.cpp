@@ -10,9 +10,9 @@
 #include "cache_dir.h"
 #include "command_line.h"
 #include "core/error.h"
+#include "gpu/process_settings.h"
 #include "http_server.h"
 #include "number_text.h"
-#include "gpu/process_settings.h"
 
 namespace lucent {
 namespace {

@@ -1,5 +1,6 @@
 #include "thickness_bakes.h"
 
+#include "core/recently_used.h"
 #include "image/image_output.h"
 #include "number_text.h"
 
@@ -7,17 +8,6 @@ namespace lucent {
 namespace {
 
 constexpr size_t kKeptModels = 4;
-
-template <typename List, typename Match>
-auto* findAndRaise(List& list, Match&& match) {
-  for (auto it = list.begin(); it != list.end(); ++it) {
-    if (match(*it)) {
-      list.splice(list.begin(), list, it);
-      return &list.front();
-    }
-  }
-  return static_cast<typename List::value_type*>(nullptr);
-}
 
 template <typename List>
 void trim(List& list) {
@@ -78,15 +68,15 @@ bake::Settings bakeSettingsOf(const BakeSettings& s) {
 
 void setBakeOption(BakeSettings& s, const std::string& name, const std::string& value, const std::string& where) {
   if (name == "samples")
-    s.samples = parseNumber<int>(where, value, 1, 65536);
+    s.samples = parseNumber<int>(where, value, bake::kSamplesRange.min, bake::kSamplesRange.max);
   else if (name == "resolution")
-    s.resolution = parseNumber<int>(where, value, 16, 8192);
+    s.resolution = parseNumber<int>(where, value, bake::kResolutionRange.min, bake::kResolutionRange.max);
   else if (name == "max-distance")
     s.maxDistance = parseNumber<double>(where, value, 1e-30, 1e30);
   else if (name == "seed")
     s.seed = parseNumber<uint32_t>(where, value, 0, 4294967295.0);
   else if (name == "dilate")
-    s.dilate = parseNumber<int>(where, value, 0, 1024);
+    s.dilate = parseNumber<int>(where, value, bake::kDilateRange.min, bake::kDilateRange.max);
   else if (name == "mode") {
     if (value == "auto")
       s.mode = BakeSettings::Mode::Auto;
@@ -104,7 +94,8 @@ void setBakeOption(BakeSettings& s, const std::string& name, const std::string& 
   }
 }
 
-std::vector<int> materialsToBake(const Model& model, const std::vector<std::string>& names, const std::string& modelName) {
+std::vector<int> materialsToBake(const Model& model, const std::vector<std::string>& names, const std::string& modelName,
+                                 const std::string& namesWhere) {
   const std::vector<bool> drawn = model.drawnMaterials();
   std::vector<int> out;
   if (names.empty()) {
@@ -116,8 +107,8 @@ std::vector<int> materialsToBake(const Model& model, const std::vector<std::stri
   for (const std::string& name : names) {
     size_t i = 0;
     while (i < model.materials.size() && model.materials[i].name != name) ++i;
-    if (i == model.materials.size()) throw InputError("--material", "the model has no material named '" + name + "'");
-    if (!drawn[i]) throw InputError("--material", "material '" + name + "' draws no triangles: nothing to bake");
+    if (i == model.materials.size()) throw InputError(namesWhere, "the model has no material named '" + name + "'");
+    if (!drawn[i]) throw InputError(namesWhere, "material '" + name + "' draws no triangles: nothing to bake");
     out.push_back(static_cast<int>(i));
   }
   return out;

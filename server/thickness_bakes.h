@@ -39,8 +39,10 @@ struct MaterialBake {
 // seed, dilate, mode, falloff); InputError at `where` for a value out of range.
 void setBakeOption(BakeSettings& s, const std::string& name, const std::string& value, const std::string& where);
 
-// The materials to bake: those named, or every one that draws a triangle.
-std::vector<int> materialsToBake(const Model& model, const std::vector<std::string>& names, const std::string& modelName);
+// The materials to bake: those named, or every one that draws a triangle. `namesWhere` is where
+// the names were given, for errors ("--material" on the command line, "?material" over HTTP).
+std::vector<int> materialsToBake(const Model& model, const std::vector<std::string>& names, const std::string& modelName,
+                                 const std::string& namesWhere);
 
 // The bakes as the glTF writer takes them.
 std::vector<ThicknessAttachment> attachmentsOf(const std::vector<MaterialBake>& bakes);

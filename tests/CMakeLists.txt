@@ -49,7 +49,8 @@ gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCE
 add_subdirectory(fuzz)
 
 # The service's pieces on their own: no process, no HTTP.
-add_executable(server_tests server/worker_pool_test.cpp server/model_cache_test.cpp server/problem_and_numbers_test.cpp)
+add_executable(server_tests server/worker_pool_test.cpp server/model_cache_test.cpp server/problem_and_numbers_test.cpp
+                            server/bake_ranges_test.cpp)
 target_link_libraries(server_tests PRIVATE lucent_service GTest::gtest_main)
 gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60)
 

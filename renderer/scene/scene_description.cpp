@@ -10,6 +10,7 @@
 #include <valijson/validator.hpp>
 
 #include "core/bounded_json.h"
+#include "core/invariant.h"
 
 namespace lucent {
 namespace {
@@ -314,7 +315,7 @@ std::optional<ImageFormat> formatFromName(const std::string& name) {
 Aov aovFromName(const std::string& name) {
   for (int i = 0; i < kAovCount; ++i)
     if (name == aovName(static_cast<Aov>(i))) return static_cast<Aov>(i);
-  throw std::logic_error("schema admitted unknown AOV " + name);
+  invariantViolated("aovFromName", "the schema admitted an unknown AOV '" + name + "'", __FILE__, __LINE__);
 }
 
 OutputDescription readOutput(const json& o) {
