@@ -11,6 +11,7 @@ add_library(lucent_service STATIC
   render_service.cpp
   deadline_server.cpp
   service_request.cpp
+  scene_render.cpp
   http_server.cpp)
 target_include_directories(lucent_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lucent_service PUBLIC lucent_renderer lucent_baker PRIVATE PkgConfig::HTTPLIB OpenSSL::Crypto Threads::Threads)

@@ -61,14 +61,8 @@ BakeArgs parseBakeArgs(const std::vector<std::string>& args) {
       r.bitDepth = std::stoi(v);
     } else if (a == "--cache-dir")
       r.cacheDir = c.value();
-    else if (a == "-h" || a == "--help")
-      r.help = true;
-    else if (!a.empty() && a[0] == '-')
-      throw InputError(a, "unknown option");
-    else if (r.input.empty())
-      r.input = a;
     else
-      throw InputError(a, "unexpected argument (one model is allowed)");
+      takeCommonArgument(a, r.input, r.help, "one model is allowed");
   }
   return r;
 }
@@ -122,12 +116,7 @@ std::string mapPath(const std::string& output, const std::string& material, int 
   return (p.parent_path() / (p.stem().string() + "-" + fileSafe(material, index) + p.extension().string())).string();
 }
 
-}  // namespace
-
-int bakeCommand(const std::vector<std::string>& argv) {
-  const BakeArgs args = parseBakeArgs(argv);
-  if (answerHelpOrRequire({"bake", "a model file", "OUT.glb|OUT.png|OUT.exr"}, args.help, args.input, args.output, kBakeHelp)) return 0;
-  const OutputKind kind = outputKind(args.output);
+void checkBakeArgs(const BakeArgs& args, OutputKind kind) {
   try {
     bake::checkSettings(bakeSettingsOf(args.settings));
   } catch (const bake::BakeError& e) {
@@ -135,18 +124,12 @@ int bakeCommand(const std::vector<std::string>& argv) {
   }
   if (kind != OutputKind::Glb && args.settings.mode == BakeSettings::Mode::Vertex)
     throw InputError("--mode", "vertex values cannot be written as an image; write a .glb");
+}
 
-  Warnings warnings;
-  const std::vector<uint8_t> bytes = readFile(args.input);
-  const DirectoryResolver files(fs::path(args.input).parent_path().string());
-  const std::shared_ptr<const Model> model = loadModel(bytes, args.input, files, warnings);
-  const std::vector<int> materials = materialsToBake(*model, args.materials, args.input, "--material");
-
-  // Asked for by name, with a progress bar: no ray budget.
+// Each material in turn, with a progress bar. Asked for by name: no ray budget.
+std::vector<MaterialBake> bakeEach(const std::shared_ptr<const Model>& model, const std::vector<int>& materials, const BakeArgs& args) {
   ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"), 0);
   std::vector<MaterialBake> results;
-  uint64_t rays = 0;
-  double seconds = 0;
   for (int m : materials) {
     ProgressBar bar("'" + model->materials[m].name + "'");
     try {
@@ -154,34 +137,36 @@ int bakeCommand(const std::vector<std::string>& argv) {
     } catch (const bake::BakeError& e) {
       throw InputError(args.input, "cannot bake material '" + model->materials[m].name + "': " + e.what());
     }
-    if (!results.back().cacheHit) {
-      rays += results.back().result.rays;
-      seconds += results.back().result.seconds;
-    }
   }
+  return results;
+}
 
+// One map a material (PNG or EXR; texture bakes only), named after it when there are several.
+std::string writeMaps(const std::vector<MaterialBake>& results, const BakeArgs& args, OutputKind kind) {
+  for (const MaterialBake& b : results)
+    if (b.result.mode != bake::Mode::Texture)
+      throw InputError(args.input,
+                       "material '" + b.name + "' was baked per vertex (" + b.result.reason + "): write a .glb to keep its values");
   std::string written;
-  if (kind == OutputKind::Glb) {
-    const std::vector<uint8_t> glb = glbWithThickness(bytes, args.input, files, *model, attachmentsOf(results), warnings);
-    writeFileAtomically(args.output, glb);
-    written = args.output;
-  } else {
-    for (const MaterialBake& b : results) {
-      if (b.result.mode != bake::Mode::Texture)
-        throw InputError(args.input,
-                         "material '" + b.name + "' was baked per vertex (" + b.result.reason + "): write a .glb to keep its values");
-    }
-    for (const MaterialBake& b : results) {
-      const std::string path = mapPath(args.output, b.name, b.material, results.size() > 1);
-      writeMap(b.result.map, b.result.resolution, kind == OutputKind::Exr ? ImageFormat::Exr : ImageFormat::Png,
-               kind == OutputKind::Exr ? 32 : args.bitDepth, path);
-      written += (written.empty() ? "" : ", ") + path;
-    }
+  for (const MaterialBake& b : results) {
+    const std::string path = mapPath(args.output, b.name, b.material, results.size() > 1);
+    writeMap(b.result.map, b.result.resolution, kind == OutputKind::Exr ? ImageFormat::Exr : ImageFormat::Png,
+             kind == OutputKind::Exr ? 32 : args.bitDepth, path);
+    written += (written.empty() ? "" : ", ") + path;
   }
-  printWarnings(warnings);
+  return written;
+}
 
+// "lucent bake: N rays in S s (R Mrays/s); 'Skin' texture 512x512 [cached]; wrote OUT"
+void printSummary(const std::vector<MaterialBake>& results, const std::string& written) {
+  uint64_t rays = 0;
+  double seconds = 0;
   std::string modes;
   for (const MaterialBake& b : results) {
+    if (!b.cacheHit) {
+      rays += b.result.rays;
+      seconds += b.result.seconds;
+    }
     modes += (modes.empty() ? "" : "; ") + ("'" + b.name + "' " + bake::modeName(b.result.mode));
     if (b.result.mode == bake::Mode::Texture)
       modes += " " + std::to_string(b.result.resolution) + "x" + std::to_string(b.result.resolution);
@@ -190,6 +175,29 @@ int bakeCommand(const std::vector<std::string>& argv) {
   }
   std::printf("lucent bake: %llu rays in %.2f s (%.1f Mrays/s); %s; wrote %s\n", static_cast<unsigned long long>(rays), seconds,
               seconds > 0 ? rays / seconds * 1e-6 : 0.0, modes.c_str(), written.c_str());
+}
+
+}  // namespace
+
+int bakeCommand(const std::vector<std::string>& argv) {
+  const BakeArgs args = parseBakeArgs(argv);
+  if (answerHelpOrRequire({"bake", "a model file", "OUT.glb|OUT.png|OUT.exr"}, args.help, args.input, args.output, kBakeHelp)) return 0;
+  const OutputKind kind = outputKind(args.output);
+  checkBakeArgs(args, kind);
+
+  Warnings warnings;
+  const std::vector<uint8_t> bytes = readFile(args.input);
+  const DirectoryResolver files(fs::path(args.input).parent_path().string());
+  const std::shared_ptr<const Model> model = loadModel(bytes, args.input, files, warnings);
+  const std::vector<MaterialBake> results = bakeEach(model, materialsToBake(*model, args.materials, args.input, "--material"), args);
+
+  std::string written = args.output;
+  if (kind == OutputKind::Glb)
+    writeFileAtomically(args.output, glbWithThickness(bytes, args.input, files, *model, attachmentsOf(results), warnings));
+  else
+    written = writeMaps(results, args, kind);
+  printWarnings(warnings);
+  printSummary(results, written);
   return 0;
 }
 

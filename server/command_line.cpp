@@ -14,6 +14,17 @@ bool answerHelpOrRequire(const CommandFiles& files, bool help, const std::string
   return false;
 }
 
+void takeCommonArgument(const std::string& a, std::string& input, bool& help, const char* oneInput) {
+  if (a == "-h" || a == "--help")
+    help = true;
+  else if (!a.empty() && a[0] == '-')
+    throw InputError(a, "unknown option");
+  else if (input.empty())
+    input = a;
+  else
+    throw InputError(a, std::string("unexpected argument (") + oneInput + ")");
+}
+
 void printWarnings(const Warnings& warnings) {
   for (const std::string& line : warnings.lines) std::cerr << "lucent: warning: " << line << "\n";
 }

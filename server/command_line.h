@@ -36,6 +36,11 @@ class ArgumentCursor {
   size_t at_ = static_cast<size_t>(-1);
 };
 
+// What every command does with an argument that is none of its own flags: -h/--help sets
+// `help`, an unknown flag is an InputError, the first other argument is the `input` file and
+// a second one an error that says `oneInput` ("one model is allowed").
+void takeCommonArgument(const std::string& argument, std::string& input, bool& help, const char* oneInput);
+
 // "lucent: warning: ..." on stderr, a line each.
 void printWarnings(const Warnings& warnings);
 

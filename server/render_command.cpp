@@ -1,6 +1,7 @@
 #include "render_command.h"
 #include "core/file_resolver.h"
 #include "gltf/gltf_loader.h"
+#include "scene_render.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -43,14 +44,8 @@ RenderArgs parseRenderArgs(const std::vector<std::string>& args) {
       r.cacheDir = c.value();
     else if (a == "-v" || a == "--verbose")
       r.verbose = true;
-    else if (a == "-h" || a == "--help")
-      r.help = true;
-    else if (!a.empty() && a[0] == '-')
-      throw InputError(a, "unknown option");
-    else if (r.input.empty())
-      r.input = a;
     else
-      throw InputError(a, "unexpected argument (one input file is allowed)");
+      takeCommonArgument(a, r.input, r.help, "one input file is allowed");
   }
   return r;
 }
@@ -142,20 +137,18 @@ int renderCommand(const std::vector<std::string>& argv) {
     req.scene.output.format = fromExtension.value_or(ImageFormat::Png);
   }
   checkOutput(req.scene.output);
-  const ResolvedScene resolved = resolveScene(req.scene, *req.model);
-  const double loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   printWarnings(warnings);
 
+  const double loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  Renderer renderer(setUpForRendering(args.cacheDir));  // before the bake starts threads: it sets the environment
   ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
-  const BakedScene baked = bakes.apply(req.model, resolved);
-  Renderer renderer(setUpForRendering(args.cacheDir));
-  const RenderedFrame image = renderer.render(baked.model, baked.scene, *req.sceneFiles);
+  const SceneRender rendered = renderScene(req.scene, req.model, bakes, renderer, *req.sceneFiles);
   const auto encodeStart = std::chrono::steady_clock::now();
-  writeImage(image, req.scene.output, args.output);
+  writeImage(rendered.frame, req.scene.output, args.output);
   const double encodeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - encodeStart).count();
   if (args.verbose || std::getenv("LUCENT_DEBUG")) {
-    printStats(image.stats, loadMs, encodeMs);
-    printBakes(baked);
+    printStats(rendered.frame.stats, loadMs + rendered.resolveMs, encodeMs);
+    printBakes(rendered.baked);
   }
   if (renderer.vulkan().validationMessageCount() > 0) {
     for (const std::string& m : renderer.vulkan().validationMessages()) std::cerr << "lucent: vulkan validation: " << m << "\n";

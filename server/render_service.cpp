@@ -1,5 +1,7 @@
 #include "render_service.h"
+
 #include "gltf/gltf_loader.h"
+#include "scene_render.h"
 
 #include <chrono>
 
@@ -100,11 +102,12 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   const auto start = Clock::now();
   ServiceResponse out;
   Loaded l = load(request, true, cancel);
-  const ResolvedScene resolved = resolveScene(l.scene, *l.model);
-  out.timings.push_back({"parse", msSince(start)});
+  const double loadMs = msSince(start);
   out.cache["model"] = l.cacheHit ? "hit" : "miss";
+  const SceneRender rendered = renderScene(l.scene, l.model, bakes_, renderer_, request.files, cancel);
+  out.timings.push_back({"parse", loadMs + rendered.resolveMs});
 
-  const BakedScene baked = bakes_.apply(l.model, resolved, cancel);
+  const BakedScene& baked = rendered.baked;
   out.timings.push_back({"bake", baked.ms});
   std::string bakeCache = baked.needed == 0 ? "none" : baked.reused ? "reused" : "hit";
   for (const MaterialBake& b : baked.bakes) {
@@ -113,14 +116,13 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   }
   out.cache["bake"] = bakeCache;
 
-  const RenderedFrame image = renderer_.render(baked.model, baked.scene, request.files, cancel);
-  const RenderStats& s = image.stats;
+  const RenderStats& s = rendered.frame.stats;
   out.timings.push_back({"upload", s.uploadMs});
   out.timings.push_back({"render", s.gbufferMs + s.lightingMs + s.postMs + s.readbackMs});
   out.cache["gpu"] = s.gpuSceneReused ? "hit" : "miss";
 
   const auto encodeStart = Clock::now();
-  out.body = encodeImage(image, l.scene.output);
+  out.body = encodeImage(rendered.frame, l.scene.output);
   out.contentType = mimeType(l.scene.output.resolvedFormat());
   out.timings.push_back({"encode", msSince(encodeStart)});
   out.timings.push_back({"total", msSince(start)});

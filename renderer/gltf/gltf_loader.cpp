@@ -256,8 +256,7 @@ class Loader {
 
   void addMesh(int meshIndex, const glm::dmat4& world, const std::string& nodeAt) {
     if (meshIndex >= static_cast<int>(g_.meshes.size())) throw InputError(where(nodeAt + "/mesh"), "mesh index out of range");
-    const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(world)));
-    const bool flipWinding = glm::determinant(glm::dmat3(world)) < 0;
+    const Placement placement{world, glm::transpose(glm::inverse(glm::dmat3(world))), glm::determinant(glm::dmat3(world)) < 0};
     const tinygltf::Mesh& mesh = g_.meshes[meshIndex];
     for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
       const tinygltf::Primitive& p = mesh.primitives[pi];
@@ -271,7 +270,7 @@ class Loader {
         warnings_.add(where(at) + ": no POSITION attribute; primitive skipped");
         continue;
       }
-      addPrimitive(p, at, positionAccessor, world, normalMatrix, flipWinding, meshIndex, static_cast<int>(pi));
+      addPrimitive(p, at, positionAccessor, placement, meshIndex, static_cast<int>(pi));
     }
   }
 
@@ -306,100 +305,139 @@ class Loader {
                        InputErrorKind::TooLarge);
   }
 
-  void addPrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const glm::dmat4& world,
-                    const glm::dmat3& normalMatrix, bool flipWinding, int meshIndex, int primitiveIndex) {
+  // A node's transform as the vertices need it: positions by `world`, normals by its inverse
+  // transpose, and the winding reversed where it mirrors.
+  struct Placement {
+    glm::dmat4 world;
+    glm::dmat3 normalMatrix;
+    bool flipWinding;
+  };
+
+  // A primitive's vertex attributes as floats (empty where it has none), `count` vertices.
+  struct Attributes {
+    size_t count = 0;
+    std::vector<float> position, normal, tangent, uv0, uv1, color, thickness;
+  };
+
+  void addPrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const Placement& placement, int meshIndex,
+                    int primitiveIndex) {
     cancel_.check();
     chargePrimitive(p, at, positionAccessor);
-    const std::vector<float> pos = accessors_.readFloats(positionAccessor, 3, at + "/attributes/POSITION");
-    const size_t n = pos.size() / 3;
-    auto optional = [&](const char* name, int comps, float fill) {
-      int acc = attribute(p, name);
-      if (acc < 0) return std::vector<float>();
-      if (accessors_.accessor(acc, at + "/attributes/" + name).count != n)
-        throw InputError(where(at + "/attributes/" + name), "count differs from POSITION's");
-      std::vector<float> v = accessors_.readFloats(acc, comps, at + "/attributes/" + name);
-      if (comps == 4 && tinygltf::GetNumComponentsInType(g_.accessors[acc].type) == 3)
-        for (size_t i = 0; i < n; ++i) v[i * 4 + 3] = fill;
-      return v;
-    };
-    const std::vector<float> nrm = optional("NORMAL", 3, 0), tan = optional("TANGENT", 4, 1), uv0 = optional("TEXCOORD_0", 2, 0),
-                             uv1 = optional("TEXCOORD_1", 2, 0), col = optional("COLOR_0", 4, 1);
-    std::vector<float> thick = optional("_THICKNESS", 3, 0);
-    if (!thick.empty() && tinygltf::GetNumComponentsInType(g_.accessors[attribute(p, "_THICKNESS")].type) == 1)
-      for (size_t i = 0; i < n; ++i) thick[i * 3 + 1] = thick[i * 3 + 2] = thick[i * 3];
-
-    std::vector<uint32_t> local = triangulate(accessors_.readIndices(p, n, at), p.mode);
-    // Triangles with a non-finite corner are dropped, never drawn.
-    std::vector<uint32_t> kept;
-    kept.reserve(local.size());
-    size_t dropped = 0;
-    auto finite = [&](uint32_t v) { return std::isfinite(pos[v * 3]) && std::isfinite(pos[v * 3 + 1]) && std::isfinite(pos[v * 3 + 2]); };
-    for (size_t t = 0; t + 2 < local.size(); t += 3) {
-      if (finite(local[t]) && finite(local[t + 1]) && finite(local[t + 2]))
-        kept.insert(kept.end(), {local[t], local[t + 1], local[t + 2]});
-      else
-        ++dropped;
-    }
-    if (dropped) warnings_.add(where(at) + ": " + std::to_string(dropped) + " triangles with NaN or infinite positions dropped");
+    const Attributes a = readAttributes(p, at, positionAccessor);
+    const std::vector<uint32_t> kept = finiteTriangles(triangulate(accessors_.readIndices(p, a.count, at), p.mode), a.position, at);
 
     Primitive prim;
     prim.firstIndex = static_cast<uint32_t>(m_->indices.size());
     prim.material = p.material >= 0 && p.material < defaultMaterial_ ? p.material : useDefaultMaterial();
-    prim.hasTangents = !tan.empty() && !nrm.empty();
-    prim.hasUv0 = !uv0.empty();
-    prim.hasUv1 = !uv1.empty();
-    prim.hasThickness = !thick.empty();
-    prim.hasColor = !col.empty();
+    prim.hasTangents = !a.tangent.empty() && !a.normal.empty();
+    prim.hasUv0 = !a.uv0.empty();
+    prim.hasUv1 = !a.uv1.empty();
+    prim.hasThickness = !a.thickness.empty();
+    prim.hasColor = !a.color.empty();
     prim.gltfMesh = meshIndex;
     prim.gltfPrimitive = primitiveIndex;
-
-    auto makeVertex = [&](uint32_t i) {
-      Vertex v{};
-      v.position = glm::vec3(world * glm::dvec4(pos[i * 3], pos[i * 3 + 1], pos[i * 3 + 2], 1.0));
-      if (!nrm.empty()) v.normal = glm::vec3(finiteOr(normalMatrix * glm::dvec3(nrm[i * 3], nrm[i * 3 + 1], nrm[i * 3 + 2])));
-      if (prim.hasTangents) {
-        glm::dvec3 t = glm::dmat3(world) * glm::dvec3(tan[i * 4], tan[i * 4 + 1], tan[i * 4 + 2]);
-        v.tangent = glm::vec4(glm::vec3(finiteOr(t)), (tan[i * 4 + 3] < 0) != flipWinding ? -1.0f : 1.0f);
-      }
-      if (!uv0.empty()) v.uv0 = finiteOr(glm::vec2(uv0[i * 2], uv0[i * 2 + 1]));
-      if (!uv1.empty()) v.uv1 = finiteOr(glm::vec2(uv1[i * 2], uv1[i * 2 + 1]));
-      v.color = col.empty() ? glm::vec4(1)
-                            : glm::clamp(finiteOr(glm::vec4(col[i * 4], col[i * 4 + 1], col[i * 4 + 2], col[i * 4 + 3])), 0.0f, 1.0f);
-      v.thickness =
-          thick.empty() ? glm::vec3(1) : glm::clamp(finiteOr(glm::vec3(thick[i * 3], thick[i * 3 + 1], thick[i * 3 + 2])), 0.0f, 1.0f);
-      return v;
-    };
-
-    const uint32_t base = static_cast<uint32_t>(m_->vertices.size());
-    if (nrm.empty()) {
-      // No normals: flat face normals, so every triangle gets its own three vertices.
-      for (size_t t = 0; t < kept.size(); t += 3) {
-        Vertex a = makeVertex(kept[t]), b = makeVertex(kept[t + 1]), c = makeVertex(kept[t + 2]);
-        uint32_t source[3] = {kept[t], kept[t + 1], kept[t + 2]};
-        if (flipWinding) {
-          std::swap(b, c);
-          std::swap(source[1], source[2]);
-        }
-        glm::dvec3 fn = glm::cross(glm::dvec3(b.position - a.position), glm::dvec3(c.position - a.position));
-        const double len = glm::length(fn);
-        a.normal = b.normal = c.normal = len > 0 && std::isfinite(len) ? glm::vec3(fn / len) : glm::vec3(0);
-        const uint32_t first = static_cast<uint32_t>(m_->vertices.size());
-        m_->vertices.insert(m_->vertices.end(), {a, b, c});
-        m_->vertexSource.insert(m_->vertexSource.end(), source, source + 3);
-        m_->indices.insert(m_->indices.end(), {first, first + 1, first + 2});
-      }
-    } else {
-      for (size_t i = 0; i < n; ++i) {
-        m_->vertices.push_back(makeVertex(static_cast<uint32_t>(i)));
-        m_->vertexSource.push_back(static_cast<uint32_t>(i));
-      }
-      for (size_t t = 0; t < kept.size(); t += 3) {
-        m_->indices.insert(m_->indices.end(),
-                           {base + kept[t], base + kept[flipWinding ? t + 2 : t + 1], base + kept[flipWinding ? t + 1 : t + 2]});
-      }
-    }
+    if (a.normal.empty())
+      appendFlatShaded(a, kept, placement);
+    else
+      appendIndexed(a, kept, placement);
     prim.indexCount = static_cast<uint32_t>(m_->indices.size()) - prim.firstIndex;
     if (prim.indexCount) m_->primitives.push_back(prim);
+  }
+
+  Attributes readAttributes(const tinygltf::Primitive& p, const std::string& at, int positionAccessor) const {
+    Attributes a;
+    a.position = accessors_.readFloats(positionAccessor, 3, at + "/attributes/POSITION");
+    a.count = a.position.size() / 3;
+    // A vec3 read as 4 components gets `fill` as its fourth (COLOR_0's alpha, TANGENT's w).
+    auto optional = [&](const char* name, int comps, float fill) {
+      const int acc = attribute(p, name);
+      if (acc < 0) return std::vector<float>();
+      if (accessors_.accessor(acc, at + "/attributes/" + name).count != a.count)
+        throw InputError(where(at + "/attributes/" + name), "count differs from POSITION's");
+      std::vector<float> v = accessors_.readFloats(acc, comps, at + "/attributes/" + name);
+      if (comps == 4 && tinygltf::GetNumComponentsInType(g_.accessors[acc].type) == 3)
+        for (size_t i = 0; i < a.count; ++i) v[i * 4 + 3] = fill;
+      return v;
+    };
+    a.normal = optional("NORMAL", 3, 0);
+    a.tangent = optional("TANGENT", 4, 1);
+    a.uv0 = optional("TEXCOORD_0", 2, 0);
+    a.uv1 = optional("TEXCOORD_1", 2, 0);
+    a.color = optional("COLOR_0", 4, 1);
+    a.thickness = optional("_THICKNESS", 3, 0);
+    // A scalar _THICKNESS is grey.
+    if (!a.thickness.empty() && tinygltf::GetNumComponentsInType(g_.accessors[attribute(p, "_THICKNESS")].type) == 1)
+      for (size_t i = 0; i < a.count; ++i) a.thickness[i * 3 + 1] = a.thickness[i * 3 + 2] = a.thickness[i * 3];
+    return a;
+  }
+
+  // The triangles whose three corners are finite; the others are dropped, never drawn.
+  std::vector<uint32_t> finiteTriangles(const std::vector<uint32_t>& triangles, const std::vector<float>& position, const std::string& at) {
+    std::vector<uint32_t> kept;
+    kept.reserve(triangles.size());
+    size_t dropped = 0;
+    auto finite = [&](uint32_t v) {
+      return std::isfinite(position[v * 3]) && std::isfinite(position[v * 3 + 1]) && std::isfinite(position[v * 3 + 2]);
+    };
+    for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
+      if (finite(triangles[t]) && finite(triangles[t + 1]) && finite(triangles[t + 2]))
+        kept.insert(kept.end(), {triangles[t], triangles[t + 1], triangles[t + 2]});
+      else
+        ++dropped;
+    }
+    if (dropped) warnings_.add(where(at) + ": " + std::to_string(dropped) + " triangles with NaN or infinite positions dropped");
+    return kept;
+  }
+
+  // Vertex `i` in world space; non-finite values become 0, colour and thickness are clamped.
+  static Vertex makeVertex(const Attributes& a, uint32_t i, const Placement& placement) {
+    Vertex v{};
+    v.position = glm::vec3(placement.world * glm::dvec4(a.position[i * 3], a.position[i * 3 + 1], a.position[i * 3 + 2], 1.0));
+    if (!a.normal.empty())
+      v.normal = glm::vec3(finiteOr(placement.normalMatrix * glm::dvec3(a.normal[i * 3], a.normal[i * 3 + 1], a.normal[i * 3 + 2])));
+    if (!a.tangent.empty() && !a.normal.empty()) {
+      const glm::dvec3 t = glm::dmat3(placement.world) * glm::dvec3(a.tangent[i * 4], a.tangent[i * 4 + 1], a.tangent[i * 4 + 2]);
+      v.tangent = glm::vec4(glm::vec3(finiteOr(t)), (a.tangent[i * 4 + 3] < 0) != placement.flipWinding ? -1.0f : 1.0f);
+    }
+    if (!a.uv0.empty()) v.uv0 = finiteOr(glm::vec2(a.uv0[i * 2], a.uv0[i * 2 + 1]));
+    if (!a.uv1.empty()) v.uv1 = finiteOr(glm::vec2(a.uv1[i * 2], a.uv1[i * 2 + 1]));
+    const auto& c = a.color;
+    v.color = c.empty() ? glm::vec4(1) : glm::clamp(finiteOr(glm::vec4(c[i * 4], c[i * 4 + 1], c[i * 4 + 2], c[i * 4 + 3])), 0.0f, 1.0f);
+    const auto& k = a.thickness;
+    v.thickness = k.empty() ? glm::vec3(1) : glm::clamp(finiteOr(glm::vec3(k[i * 3], k[i * 3 + 1], k[i * 3 + 2])), 0.0f, 1.0f);
+    return v;
+  }
+
+  // Without normals: flat face normals, so every triangle gets three vertices of its own.
+  void appendFlatShaded(const Attributes& attributes, const std::vector<uint32_t>& kept, const Placement& placement) {
+    for (size_t t = 0; t < kept.size(); t += 3) {
+      Vertex a = makeVertex(attributes, kept[t], placement), b = makeVertex(attributes, kept[t + 1], placement),
+             c = makeVertex(attributes, kept[t + 2], placement);
+      uint32_t source[3] = {kept[t], kept[t + 1], kept[t + 2]};
+      if (placement.flipWinding) {
+        std::swap(b, c);
+        std::swap(source[1], source[2]);
+      }
+      const glm::dvec3 fn = glm::cross(glm::dvec3(b.position - a.position), glm::dvec3(c.position - a.position));
+      const double len = glm::length(fn);
+      a.normal = b.normal = c.normal = len > 0 && std::isfinite(len) ? glm::vec3(fn / len) : glm::vec3(0);
+      const uint32_t first = static_cast<uint32_t>(m_->vertices.size());
+      m_->vertices.insert(m_->vertices.end(), {a, b, c});
+      m_->vertexSource.insert(m_->vertexSource.end(), source, source + 3);
+      m_->indices.insert(m_->indices.end(), {first, first + 1, first + 2});
+    }
+  }
+
+  // With normals: the primitive's vertices once each, and its triangles indexing them.
+  void appendIndexed(const Attributes& attributes, const std::vector<uint32_t>& kept, const Placement& placement) {
+    const uint32_t base = static_cast<uint32_t>(m_->vertices.size());
+    for (uint32_t i = 0; i < attributes.count; ++i) {
+      m_->vertices.push_back(makeVertex(attributes, i, placement));
+      m_->vertexSource.push_back(i);
+    }
+    const bool flip = placement.flipWinding;
+    for (size_t t = 0; t < kept.size(); t += 3)
+      m_->indices.insert(m_->indices.end(), {base + kept[t], base + kept[flip ? t + 2 : t + 1], base + kept[flip ? t + 1 : t + 2]});
   }
 
   template <typename V>
@@ -431,7 +469,7 @@ class Loader {
     if (!(b.radius > 0)) b.radius = std::max(1e-6, glm::length(b.center) * 1e-6);
   }
 
-  // The attributes addPrimitive reads; chargePrimitive counts exactly these.
+  // The attributes readAttributes reads; chargePrimitive counts exactly these.
   static constexpr const char* kDecodedAttributes[] = {"POSITION",   "NORMAL",  "TANGENT",   "TEXCOORD_0",
                                                        "TEXCOORD_1", "COLOR_0", "_THICKNESS"};
 

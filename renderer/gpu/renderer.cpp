@@ -21,7 +21,7 @@
 namespace lucent {
 namespace {
 
-static_assert(gpu::AOV_COUNT == kAovCount && gpu::AOV_EMISSION == static_cast<int>(Aov::Emission));
+static_assert(gpu::MAX_LIGHTS == kMaxLights && gpu::AOV_COUNT == kAovCount && gpu::AOV_EMISSION == static_cast<int>(Aov::Emission));
 static_assert(gpu::TONEMAP_ACES == static_cast<int>(Tonemap::Aces) && gpu::TONEMAP_CLAMP == static_cast<int>(Tonemap::None));
 
 using Clock = std::chrono::steady_clock;

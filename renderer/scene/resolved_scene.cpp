@@ -210,70 +210,72 @@ std::vector<Light> defaultRig(const Camera& camera, const Bounds&) {
   };
 }
 
-ResolvedScene resolveScene(const SceneDescription& scene, const Model& model) {
-  ResolvedScene r;
-  r.output = scene.output;
-  const int w = scene.output.width, h = scene.output.height;
-  std::visit(
-      [&](const auto& cam) {
-        using T = std::decay_t<decltype(cam)>;
-        if constexpr (std::is_same_v<T, FramingCamera>)
-          r.camera = framingCamera(cam, model, w, h);
-        else if constexpr (std::is_same_v<T, ExplicitCamera>)
-          r.camera = explicitCamera(cam, model, w, h);
-        else {
-          if (cam.index >= static_cast<int>(model.cameras.size()))
-            throw InputError("/camera/gltfCamera", "camera " + std::to_string(cam.index) + " does not exist; the model has " +
-                                                       std::to_string(model.cameras.size()) + " cameras");
-          r.camera = modelCamera(model.cameras[cam.index], model, w, h);
-        }
-      },
-      scene.camera);
+namespace {
 
+Camera resolveCamera(const CameraDescription& camera, const Model& model, int w, int h) {
+  if (const auto* frame = std::get_if<FramingCamera>(&camera)) return framingCamera(*frame, model, w, h);
+  if (const auto* explicitCam = std::get_if<ExplicitCamera>(&camera)) return explicitCamera(*explicitCam, model, w, h);
+  const int index = std::get<GltfCameraRef>(camera).index;
+  if (index >= static_cast<int>(model.cameras.size()))
+    throw InputError("/camera/gltfCamera", "camera " + std::to_string(index) + " does not exist; the model has " +
+                                               std::to_string(model.cameras.size()) + " cameras");
+  return modelCamera(model.cameras[index], model, w, h);
+}
+
+// The scene's lights, else the model's (the first kMaxLights), else the default rig.
+std::vector<Light> resolveLights(const SceneDescription& scene, const Model& model, const Camera& camera) {
+  std::vector<Light> lights;
   if (scene.lights) {
-    for (const LightDescription& d : *scene.lights) r.lights.push_back(fromDescription(d));
+    for (const LightDescription& d : *scene.lights) lights.push_back(fromDescription(d));
   } else if (!model.lights.empty()) {
-    for (const PunctualLight& p : model.lights) r.lights.push_back(fromPunctual(p));
-    if (r.lights.size() > 64) r.lights.resize(64);
+    for (const PunctualLight& p : model.lights) lights.push_back(fromPunctual(p));
+    if (lights.size() > kMaxLights) lights.resize(kMaxLights);
   } else {
-    r.lights = defaultRig(r.camera, model.bounds);
+    lights = defaultRig(camera, model.bounds);
   }
-  r.ambient = scene.ambientColor * scene.ambientIntensity;
-  r.minLightDistance = 1e-4 * model.bounds.radius;
+  return lights;
+}
 
-  // A primitive of each material, to know whether it carries _THICKNESS.
-  std::vector<const Primitive*> primitiveOf(model.materials.size(), nullptr);
-  for (const Primitive& p : model.primitives)
-    if (!primitiveOf[p.material]) primitiveOf[p.material] = &p;
-
+// The glTF's materials, translucent where they carry LUCENT_materials_translucency or
+// KHR_materials_volume. `primitiveOf`: a primitive of each material, to know its attributes.
+std::vector<ResolvedMaterial> gltfMaterials(const Model& model, const std::vector<const Primitive*>& primitiveOf) {
+  std::vector<ResolvedMaterial> materials;
   for (size_t i = 0; i < model.materials.size(); ++i) {
     const Material& m = model.materials[i];
     ResolvedMaterial rm{m, std::nullopt};
-    if (m.translucency)
+    if (m.translucency) {
       rm.translucency = fromGltfTranslucency(*m.translucency, m, primitiveOf[i]);
-    else if (m.volume) {
+    } else if (m.volume) {
       rm.translucency = ResolvedTranslucency{};
       ownThickness(*rm.translucency, m, primitiveOf[i]);
     }
-    r.materials.push_back(rm);
+    materials.push_back(rm);
   }
+  return materials;
+}
+
+void applyOverride(const MaterialOverride& o, ResolvedMaterial& rm, const Material& gltf, const Primitive* primitive) {
+  if (o.baseColorFactor) rm.base.baseColorFactor = glm::vec4(*o.baseColorFactor);
+  if (o.metallicFactor) rm.base.metallicFactor = static_cast<float>(*o.metallicFactor);
+  if (o.roughnessFactor) rm.base.roughnessFactor = static_cast<float>(*o.roughnessFactor);
+  if (o.emissiveFactor) rm.base.emissiveFactor = glm::vec3(*o.emissiveFactor);
+  if (!o.translucency) return;
+  if (*o.translucency)
+    rm.translucency = fromSceneTranslucency(**o.translucency, gltf, primitive, o.pointer);
+  else
+    rm.translucency.reset();
+}
+
+// The scene's overrides in order, later ones winning; a match that selects nothing is an error.
+void applyOverrides(const std::vector<MaterialOverride>& overrides, const Model& model, const std::vector<const Primitive*>& primitiveOf,
+                    std::vector<ResolvedMaterial>& materials) {
   std::vector<Problem> problems;
-  for (const MaterialOverride& o : scene.materials) {
+  for (const MaterialOverride& o : overrides) {
     bool any = false;
-    for (size_t i = 0; i < r.materials.size(); ++i) {
-      ResolvedMaterial& rm = r.materials[i];
+    for (size_t i = 0; i < materials.size(); ++i) {
       if (!matches(o.match, model.materials[i], static_cast<int>(i))) continue;
       any = true;
-      if (o.baseColorFactor) rm.base.baseColorFactor = glm::vec4(*o.baseColorFactor);
-      if (o.metallicFactor) rm.base.metallicFactor = static_cast<float>(*o.metallicFactor);
-      if (o.roughnessFactor) rm.base.roughnessFactor = static_cast<float>(*o.roughnessFactor);
-      if (o.emissiveFactor) rm.base.emissiveFactor = glm::vec3(*o.emissiveFactor);
-      if (o.translucency) {
-        if (*o.translucency)
-          rm.translucency = fromSceneTranslucency(**o.translucency, model.materials[i], primitiveOf[i], o.pointer);
-        else
-          rm.translucency.reset();
-      }
+      applyOverride(o, materials[i], model.materials[i], primitiveOf[i]);
     }
     if (!any) {
       const std::string what = o.match.kind == MaterialMatch::Kind::Name ? "no material is named '" + o.match.name + "'"
@@ -282,6 +284,22 @@ ResolvedScene resolveScene(const SceneDescription& scene, const Model& model) {
     }
   }
   if (!problems.empty()) throw InputError(problems);
+}
+
+}  // namespace
+
+ResolvedScene resolveScene(const SceneDescription& scene, const Model& model) {
+  ResolvedScene r;
+  r.output = scene.output;
+  r.camera = resolveCamera(scene.camera, model, scene.output.width, scene.output.height);
+  r.lights = resolveLights(scene, model, r.camera);
+  r.ambient = scene.ambientColor * scene.ambientIntensity;
+  r.minLightDistance = 1e-4 * model.bounds.radius;
+  std::vector<const Primitive*> primitiveOf(model.materials.size(), nullptr);
+  for (const Primitive& p : model.primitives)
+    if (!primitiveOf[p.material]) primitiveOf[p.material] = &p;
+  r.materials = gltfMaterials(model, primitiveOf);
+  applyOverrides(scene.materials, model, primitiveOf, r.materials);
   return r;
 }
 

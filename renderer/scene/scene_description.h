@@ -103,6 +103,7 @@ enum class Tonemap { KhrPbrNeutral, Aces, None };
 enum class Antialias { None, Fxaa, Ssaa4 };
 enum class Aov { Albedo, Normal, Position, Depth, Thickness, Translucency, Direct, Ambient, Emission };
 inline constexpr int kAovCount = 9;
+inline constexpr size_t kMaxLights = 64;  // the schema's lights maxItems; the model's beyond it are dropped
 const char* aovName(Aov aov);
 
 struct OutputDescription {

@@ -24,8 +24,8 @@ const json& resolved(const json& node) {
 // its description says what absence means ("Absent: ..."), or it picks one of the forms of an
 // object that has several (the object's "x-expected" lists them).
 bool mayLackDefault(const json& object, const std::string& key, const std::string& description) {
-  const bool required = object.contains("required") && std::find(object["required"].begin(), object["required"].end(), key) !=
-                                                           object["required"].end();
+  const bool required =
+      object.contains("required") && std::find(object["required"].begin(), object["required"].end(), key) != object["required"].end();
   return required || description.find("Absent:") != std::string::npos || object.contains("x-expected");
 }
 
@@ -38,11 +38,9 @@ const json& propertiesOf(const json& node) {
 // and the annotation values themselves. A `then` that narrows a key its object already
 // defines (output's bitDepth per format) is a constraint, not a definition: `defined` holds
 // the keys of the object whose allOf is being walked.
-void collectUndocumented(const json& node, const std::string& pointer, const json& defined, std::vector<std::string>& missing,
-                         int& keys) {
+void collectUndocumented(const json& node, const std::string& pointer, const json& defined, std::vector<std::string>& missing, int& keys) {
   if (node.is_array())
-    for (size_t i = 0; i < node.size(); ++i)
-      collectUndocumented(node[i], pointer + "/" + std::to_string(i), defined, missing, keys);
+    for (size_t i = 0; i < node.size(); ++i) collectUndocumented(node[i], pointer + "/" + std::to_string(i), defined, missing, keys);
   if (!node.is_object()) return;
   for (const auto& [key, property] : propertiesOf(node).items()) {
     if (property.is_boolean() || defined.contains(key)) continue;  // defined elsewhere
@@ -68,6 +66,11 @@ TEST(SceneSchema, DocumentsEveryKey) {
   std::string list;
   for (const std::string& m : missing) list += "\n  " + m;
   EXPECT_TRUE(missing.empty()) << missing.size() << " annotations missing:" << list;
+}
+
+TEST(SceneSchema, LimitsAreTheRenderers) {
+  EXPECT_EQ(schema()["properties"]["lights"]["maxItems"], kMaxLights);
+  EXPECT_EQ(schema()["definitions"]["output"]["properties"]["aovs"]["maxItems"], kAovCount);
 }
 
 TEST(SceneSchema, ExamplesAreValidScenes) {

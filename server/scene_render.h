@@ -1,0 +1,25 @@
+#pragma once
+// The steps every render takes once its scene is parsed and its model loaded, the same for
+// `lucent render` and the service: the scene resolved against the model, the thickness baked
+// for the materials that need it, the frame rendered. Encoding is the caller's (a file, or
+// the bytes of a response).
+#include <memory>
+
+#include "core/cancellation.h"
+#include "core/file_resolver.h"
+#include "gpu/renderer.h"
+#include "scene/scene_description.h"
+#include "thickness_bakes.h"
+
+namespace lucent {
+
+struct SceneRender {
+  double resolveMs = 0;
+  BakedScene baked;  // what was baked, and the model and scene the frame was made from
+  RenderedFrame frame;
+};
+
+SceneRender renderScene(const SceneDescription& scene, const std::shared_ptr<const Model>& model, ThicknessBakes& bakes, Renderer& renderer,
+                        const FileResolver& sceneFiles, const Cancellation& cancel = Cancellation::none());
+
+}  // namespace lucent
