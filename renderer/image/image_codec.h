@@ -1,9 +1,10 @@
 #pragma once
-// The boundary to the OpenImageIO writer, which lives in its own module
-// (liblucent_image_codec.so) and is loaded on the first write. Debian's OpenImageIO brings
-// 265 libraries; in the process's global scope they cost every start 0.2 s and every later
-// dlopen (lavapipe, LLVM) their symbol lookups, so a process that writes no image (validate,
-// serve before its first request) never loads them. A plain C struct crosses the boundary.
+// The boundary to the OpenImageIO writer (JPEG, WebP, EXR; PNG is png_encoder.h's), which
+// lives in its own module (liblucent_image_codec.so) and is loaded on the first write. Debian's
+// OpenImageIO brings 265 libraries; in the process's global scope they cost every start 0.2 s
+// and every later dlopen (lavapipe, LLVM) their symbol lookups, and loading them costs a cold
+// process about 0.5 s, so a process that writes none of those formats never loads them. A
+// plain C struct crosses the boundary.
 #include <cstddef>
 
 namespace lucent {
@@ -11,12 +12,12 @@ namespace lucent {
 // The encoded file goes to `deliver` (in memory: the service sends it, the command line
 // writes it atomically), never to a path of the module's choosing.
 struct ImageWriteRequest {
-  const char* plugin;  // OpenImageIO format name: "png", "jpeg", "webp", "openexr"
+  const char* plugin;  // OpenImageIO format name: "jpeg", "webp", "openexr"
   int width, height;
   int channelCount;
   const char* const* channelNames;
   const float* pixels;  // interleaved, channelCount a pixel
-  int bitDepth;         // of the file: 8, 16 (PNG/EXR half) or 32 (EXR float)
+  int bitDepth;         // of the file: 8, 16 (EXR half) or 32 (EXR float)
   int quality;          // JPEG, WebP
   bool straightAlpha;   // channel 3 is unassociated alpha
   bool linear;          // a data map: tagged linear, not sRGB

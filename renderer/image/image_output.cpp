@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "image/image_codec.h"
+#include "image/png_encoder.h"
 
 namespace lucent {
 namespace {
@@ -68,7 +69,9 @@ struct Encoding {
   bool linear = false;  // a data map, not a picture: tagged linear, not sRGB
 };
 
+// PNG in process (png_encoder.h); every other format through the OpenImageIO module.
 std::vector<uint8_t> encode(const Layout& l, int width, int height, const Encoding& e) {
+  if (e.format == ImageFormat::Png) return encodePng({l.pixels, width, height, static_cast<int>(l.channels.size()), e.bitDepth, e.linear});
   std::vector<const char*> names;
   for (const std::string& c : l.channels) names.push_back(c.c_str());
   std::vector<uint8_t> bytes;
