@@ -32,33 +32,38 @@ std::vector<float> gradient(int width, int height, int channels) {
 
 float expected(float v, float top) { return std::round((std::isnan(v) ? 0.0f : std::fmin(std::fmax(v, 0.0f), 1.0f)) * top); }
 
-TEST(PngEncoder, EightBitRgbaDecodesToTheRoundedValues) {
-  const int w = 37, h = 23;
-  const std::vector<float> v = gradient(w, h, 4);
-  const std::vector<uint8_t> png = encodePng({v.data(), w, h, 4, 8, false});
-  int dw = 0, dh = 0, dc = 0;
-  stbi_uc* pixels = stbi_load_from_memory(png.data(), int(png.size()), &dw, &dh, &dc, 4);
-  ASSERT_NE(pixels, nullptr);
-  EXPECT_EQ(dw, w);
-  EXPECT_EQ(dh, h);
-  EXPECT_EQ(dc, 4);
-  for (size_t i = 0; i < v.size(); ++i) ASSERT_EQ(pixels[i], expected(v[i], 255)) << i;
+// Encodes `v`, decodes it again with stb_image and checks every sample is `v` rounded.
+std::vector<uint8_t> expectRoundTrip(const std::vector<float>& v, int width, int height, int channels, int bitDepth, bool linear) {
+  const std::vector<uint8_t> png = encodePng({v.data(), width, height, channels, bitDepth, linear});
+  int w = 0, h = 0, c = 0;
+  const bool sixteen = bitDepth == 16;
+  void* pixels = sixteen ? static_cast<void*>(stbi_load_16_from_memory(png.data(), int(png.size()), &w, &h, &c, channels))
+                         : static_cast<void*>(stbi_load_from_memory(png.data(), int(png.size()), &w, &h, &c, channels));
+  EXPECT_NE(pixels, nullptr);
+  if (!pixels) return png;
+  EXPECT_EQ(w, width);
+  EXPECT_EQ(h, height);
+  EXPECT_EQ(c, channels);
+  for (size_t i = 0; i < v.size(); ++i) {
+    const float decoded = sixteen ? static_cast<const stbi_us*>(pixels)[i] : static_cast<const stbi_uc*>(pixels)[i];
+    if (decoded != expected(v[i], sixteen ? 65535 : 255)) {
+      ADD_FAILURE() << "sample " << i << ": " << v[i] << " decoded as " << decoded;
+      break;
+    }
+  }
   stbi_image_free(pixels);
+  return png;
+}
+
+TEST(PngEncoder, EightBitRgbaDecodesToTheRoundedValues) {
+  const std::vector<uint8_t> png = expectRoundTrip(gradient(37, 23, 4), 37, 23, 4, 8, false);
   EXPECT_TRUE(hasChunk(png, "sRGB"));
   EXPECT_FALSE(hasChunk(png, "gAMA"));
   EXPECT_TRUE(hasChunk(png, "tEXt"));
 }
 
 TEST(PngEncoder, SixteenBitGreyMapDecodesToTheRoundedValuesAndIsTaggedLinear) {
-  const int w = 64, h = 5;
-  const std::vector<float> v = gradient(w, h, 1);
-  const std::vector<uint8_t> png = encodePng({v.data(), w, h, 1, 16, true});
-  int dw = 0, dh = 0, dc = 0;
-  stbi_us* pixels = stbi_load_16_from_memory(png.data(), int(png.size()), &dw, &dh, &dc, 1);
-  ASSERT_NE(pixels, nullptr);
-  EXPECT_EQ(dc, 1);
-  for (size_t i = 0; i < v.size(); ++i) ASSERT_EQ(pixels[i], expected(v[i], 65535)) << i;
-  stbi_image_free(pixels);
+  const std::vector<uint8_t> png = expectRoundTrip(gradient(64, 5, 1), 64, 5, 1, 16, true);
   EXPECT_TRUE(hasChunk(png, "gAMA"));
   EXPECT_FALSE(hasChunk(png, "sRGB"));
 }
