@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <optional>
 
@@ -130,6 +131,10 @@ int renderCommand(const std::vector<std::string>& argv) {
   const RenderArgs args = parseRenderArgs(argv);
   if (answerHelpOrRequire({"render", "an input file", "OUT"}, args.help, args.input, args.output, kRenderHelp)) return 0;
   const auto start = std::chrono::steady_clock::now();
+  // The Vulkan device (the loader, lavapipe and LLVM: ~100 ms) starts while the model loads.
+  // setUpForRendering sets the process's environment, so it runs before that thread exists.
+  std::future<std::unique_ptr<Renderer>> startingRenderer =
+      std::async(std::launch::async, [options = setUpForRendering(args.cacheDir)] { return std::make_unique<Renderer>(options); });
   Warnings warnings;
   LoadedRequest req = loadRequest(args, warnings);
   if (!req.scene.output.format) {
@@ -140,9 +145,9 @@ int renderCommand(const std::vector<std::string>& argv) {
   printWarnings(warnings);
 
   const double loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  Renderer renderer(setUpForRendering(args.cacheDir));  // before the bake starts threads: it sets the environment
+  const std::unique_ptr<Renderer> renderer = startingRenderer.get();
   ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
-  const SceneRender rendered = renderScene(req.scene, req.model, bakes, renderer, *req.sceneFiles);
+  const SceneRender rendered = renderScene(req.scene, req.model, bakes, *renderer, *req.sceneFiles);
   const auto encodeStart = std::chrono::steady_clock::now();
   writeImage(rendered.frame, req.scene.output, args.output);
   const double encodeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - encodeStart).count();
@@ -150,8 +155,8 @@ int renderCommand(const std::vector<std::string>& argv) {
     printStats(rendered.frame.stats, loadMs + rendered.resolveMs, encodeMs);
     printBakes(rendered.baked);
   }
-  if (renderer.vulkan().validationMessageCount() > 0) {
-    for (const std::string& m : renderer.vulkan().validationMessages()) std::cerr << "lucent: vulkan validation: " << m << "\n";
+  if (renderer->vulkan().validationMessageCount() > 0) {
+    for (const std::string& m : renderer->vulkan().validationMessages()) std::cerr << "lucent: vulkan validation: " << m << "\n";
     return 1;
   }
   std::cout << args.output << "\n";
