@@ -34,7 +34,7 @@ GPU_CONSTANT(THICKNESS_TEXTURE, 2);
 GPU_CONSTANT(THICKNESS_VERTEX, 3);
 GPU_CONSTANT(THICKNESS_VOLUME, 4);  // KHR_materials_volume, Beer-Lambert
 
-// ---- Punctual light types (LightData.type)
+// ---- Punctual light types (LightData.positionAndType.w)
 GPU_CONSTANT(LIGHT_DIRECTIONAL, 0);
 GPU_CONSTANT(LIGHT_POINT, 1);
 GPU_CONSTANT(LIGHT_SPOT, 2);

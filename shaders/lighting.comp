@@ -57,10 +57,10 @@ vec3 viewVector(vec3 p) {
 
 // Whether a light's range sphere touches the tile's bounding box.
 bool lightReachesTile(LightData light, vec3 boxMin, vec3 boxMax) {
-  float range = light.range;
-  if (light.type == LIGHT_DIRECTIONAL || range <= 0.0) return true;
-  vec3 c = clamp(light.position, boxMin, boxMax);
-  vec3 d = c - light.position;
+  float range = light.directionAndRange.w;
+  if (int(light.positionAndType.w) == LIGHT_DIRECTIONAL || range <= 0.0) return true;
+  vec3 c = clamp(light.positionAndType.xyz, boxMin, boxMax);
+  vec3 d = c - light.positionAndType.xyz;
   return dot(d, d) <= range * range;
 }
 
@@ -166,7 +166,7 @@ void main() {
     directSum += direct(N, V, L, E, cDiff, f0, alpha);
     if (TRANSLUCENCY && translucent)
       translucencySum += translucency(N, V, L, E, cDiff, t, params.power, params.distortion, params.ambient,
-                                      params.scale * lights[k].translucencyScale);
+                                      params.scale * lights[k].radianceAndTranslucencyScale.w);
   }
   vec3 radiance = emission + ambientTerm + directSum + translucencySum;
   storeLit(pixel, vec4(min(radiance, vec3(3.0e38)), 1.0));

@@ -18,15 +18,15 @@ float spotFalloff(vec3 direction, vec3 L, float cosOuter, float cosInner) {
 
 // Returns E; writes L. minDistanceSq = (1e-4 R)^2 keeps E finite for a light on the surface.
 vec3 incidentLight(LightData light, vec3 p, float minDistanceSq, out vec3 L) {
-  int type = light.type;
+  int type = int(light.positionAndType.w);
   if (type == LIGHT_DIRECTIONAL) {
-    L = -light.direction;
-    return light.radiance;
+    L = -light.directionAndRange.xyz;
+    return light.radianceAndTranslucencyScale.rgb;
   }
-  vec3 toLight = light.position - p;
+  vec3 toLight = light.positionAndType.xyz - p;
   float d = length(toLight);
   L = d > 0.0 ? toLight / d : vec3(0.0);
-  vec3 E = light.radiance * (rangeWindow(d, light.range) / max(d * d, minDistanceSq));
-  if (type == LIGHT_SPOT) E *= spotFalloff(light.direction, L, light.cosOuter, light.cosInner);
+  vec3 E = light.radianceAndTranslucencyScale.rgb * (rangeWindow(d, light.directionAndRange.w) / max(d * d, minDistanceSq));
+  if (type == LIGHT_SPOT) E *= spotFalloff(light.directionAndRange.xyz, L, light.cone.x, light.cone.y);
   return E;
 }

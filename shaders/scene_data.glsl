@@ -36,17 +36,14 @@ struct MaterialData {
   TextureSlot slots[SLOT_COUNT];
 };
 
+// Four vec4s rather than named scalars: llvmpipe loads every member of a light for every
+// pixel, and ten members cost the lighting pass 1.2-1.7 ms more than four at 512^2 with three
+// lights (build/bench/render_bench).
 struct LightData {
-  vec3 position;
-  int type;                  // LIGHT_*
-  vec3 direction;            // unit, where the light travels
-  float range;               // 0: unlimited
-  vec3 radiance;             // color x intensity
-  float translucencyScale;
-  float cosOuter;
-  float cosInner;
-  float unused0;
-  float unused1;
+  vec4 positionAndType;               // xyz: position; w: LIGHT_*, as a float
+  vec4 directionAndRange;             // xyz: unit direction the light travels; w: range (0: unlimited)
+  vec4 radianceAndTranslucencyScale;  // rgb: color x intensity; w: translucencyScale
+  vec4 cone;                          // x: cos(outer), y: cos(inner)
 };
 
 layout(std140, set = 0, binding = BINDING_FRAME) uniform Frame {

@@ -42,16 +42,14 @@ static_assert(sizeof(MaterialData) == 7 * 16 + SLOT_COUNT * 48);
 static_assert(offsetof(MaterialData, tint) % 16 == 0 && offsetof(MaterialData, thickness) % 16 == 0 &&
               offsetof(MaterialData, slots) == 7 * 16);
 
+// Four vec4s, as scene_data.glsl says why.
 struct LightData {
-  glm::vec3 position{0};
-  int32_t type = LIGHT_POINT;
-  glm::vec3 direction{0};
-  float range = 0;
-  glm::vec3 radiance{0};
-  float translucencyScale = 0;
-  float cosOuter = 0, cosInner = 0, unused0 = 0, unused1 = 0;
+  glm::vec4 positionAndType{0};               // w: LIGHT_*, as a float
+  glm::vec4 directionAndRange{0};             // w: range, 0 unlimited
+  glm::vec4 radianceAndTranslucencyScale{0};  // rgb: color x intensity
+  glm::vec4 cone{0};                          // x: cos(outer), y: cos(inner)
 };
-static_assert(sizeof(LightData) == 64 && offsetof(LightData, direction) == 16 && offsetof(LightData, radiance) == 32);
+static_assert(sizeof(LightData) == 64);
 
 struct FrameData {
   glm::mat4 viewProjection;

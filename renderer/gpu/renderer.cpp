@@ -45,8 +45,8 @@ std::vector<gpu::LightData> lightTable(const ResolvedScene& scene) {
     const int type = l.type == LightType::Directional ? gpu::LIGHT_DIRECTIONAL
                      : l.type == LightType::Point     ? gpu::LIGHT_POINT
                                                       : gpu::LIGHT_SPOT;
-    lights.push_back({glm::vec3(l.position), type, glm::vec3(l.direction), float(l.range), glm::vec3(l.radiantColor),
-                      float(l.translucencyScale), float(l.cosOuter), float(l.cosInner)});
+    lights.push_back({glm::vec4(glm::vec3(l.position), float(type)), glm::vec4(glm::vec3(l.direction), l.range),
+                      glm::vec4(glm::vec3(l.radiantColor), l.translucencyScale), glm::vec4(l.cosOuter, l.cosInner, 0, 0)});
   }
   if (lights.empty()) lights.push_back({});  // keeps the buffer non-empty; LIGHT_COUNT stays 0
   return lights;
