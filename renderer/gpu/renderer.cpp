@@ -112,8 +112,8 @@ Renderer::Impl::Impl(const RendererOptions& opts)
       counterBuffer(vulkan.createBuffer(sizeof(gpu::Counters), vk::BufferUsageFlagBits::eStorageBuffer)) {}
 
 GpuScene& Renderer::Impl::gpuScene(const std::shared_ptr<const Model>& model, bool& reused) {
-  // The address alone could be a new model at a freed one's address: the entry's own model must match.
-  auto* hit = findAndRaise(scenes, [&](const auto& e) { return e.first == model.get() && &e.second->model() == model.get(); });
+  // The address is a safe key: each GpuScene holds its model, so no other model can take its address.
+  auto* hit = findAndRaise(scenes, [&](const auto& e) { return e.first == model.get(); });
   reused = hit != nullptr;
   if (reused) return *hit->second;
   scenes.emplace_front(model.get(), std::make_unique<GpuScene>(vulkan, model));
