@@ -7,13 +7,14 @@
 #   image  image encoding (PNG, JPEG, WebP, EXR) and texture decoding
 #   gltf   glTF 2.0 in (loading, meshopt and Draco) and out (GLB with baked thickness)
 #   gpu    Vulkan: the device, GPU-resident scenes, the deferred passes, read-back
-add_subdirectory(core)
-add_subdirectory(model)
-add_subdirectory(scene)
-add_subdirectory(image)
-add_subdirectory(gltf)
-add_subdirectory(gpu)
+# The target link lines of the layers are the one statement of the arrows: the layering test
+# (scripts/check_layers.sh) reads them from the targets.
+set(LUCENT_RENDERER_LAYERS core model scene image gltf gpu CACHE INTERNAL "the renderer's layers, lowest first")
+foreach(layer IN LISTS LUCENT_RENDERER_LAYERS)
+  add_subdirectory(${layer})
+endforeach()
 
 # Everything, for the command line, the service, the tests and the benchmarks.
 add_library(lucent_renderer INTERFACE)
-target_link_libraries(lucent_renderer INTERFACE lucent_core lucent_model lucent_scene lucent_image lucent_gltf lucent_gpu)
+list(TRANSFORM LUCENT_RENDERER_LAYERS PREPEND lucent_ OUTPUT_VARIABLE layer_targets)
+target_link_libraries(lucent_renderer INTERFACE ${layer_targets})

@@ -1,6 +1,4 @@
 #include "bake_command.h"
-#include "core/file_resolver.h"
-#include "gltf/gltf_loader.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +9,8 @@
 
 #include "cache_dir.h"
 #include "command_line.h"
+#include "core/file_resolver.h"
+#include "gltf/gltf_loader.h"
 #include "gltf/gltf_writer.h"
 #include "image/image_output.h"
 #include "thickness_bakes.h"

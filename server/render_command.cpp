@@ -1,7 +1,4 @@
 #include "render_command.h"
-#include "core/file_resolver.h"
-#include "gltf/gltf_loader.h"
-#include "scene_render.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +8,8 @@
 
 #include "cache_dir.h"
 #include "command_line.h"
+#include "core/file_resolver.h"
+#include "gltf/gltf_loader.h"
 #include "gpu/process_settings.h"
 #include "gpu/renderer.h"
 #include "image/image_output.h"
@@ -18,6 +17,7 @@
 #include "number_text.h"
 #include "scene/resolved_scene.h"
 #include "scene/scene_description.h"
+#include "scene_render.h"
 #include "thickness_bakes.h"
 
 namespace lucent {

@@ -1,15 +1,14 @@
 #include "render_service.h"
 
-#include "gltf/gltf_loader.h"
-#include "scene_render.h"
-
 #include <chrono>
 
 #include "content_hash.h"
+#include "gltf/gltf_loader.h"
 #include "gltf/gltf_writer.h"
 #include "image/image_output.h"
 #include "number_text.h"
 #include "scene/resolved_scene.h"
+#include "scene_render.h"
 
 namespace lucent {
 namespace {

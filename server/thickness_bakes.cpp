@@ -67,16 +67,17 @@ bake::Settings bakeSettingsOf(const BakeSettings& s) {
 }
 
 void setBakeOption(BakeSettings& s, const std::string& name, const std::string& value, const std::string& where) {
+  auto within = [&](bake::SettingRange range) { return parseNumber<int>(where, value, range.min, range.max); };
   if (name == "samples")
-    s.samples = parseNumber<int>(where, value, bake::kSamplesRange.min, bake::kSamplesRange.max);
+    s.samples = within(bake::kSamplesRange);
   else if (name == "resolution")
-    s.resolution = parseNumber<int>(where, value, bake::kResolutionRange.min, bake::kResolutionRange.max);
+    s.resolution = within(bake::kResolutionRange);
   else if (name == "max-distance")
     s.maxDistance = parseNumber<double>(where, value, 1e-30, 1e30);
   else if (name == "seed")
     s.seed = parseNumber<uint32_t>(where, value, 0, 4294967295.0);
   else if (name == "dilate")
-    s.dilate = parseNumber<int>(where, value, bake::kDilateRange.min, bake::kDilateRange.max);
+    s.dilate = within(bake::kDilateRange);
   else if (name == "mode") {
     if (value == "auto")
       s.mode = BakeSettings::Mode::Auto;

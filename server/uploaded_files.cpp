@@ -1,10 +1,10 @@
 #include "uploaded_files.h"
-#include "core/error.h"
-#include "core/file_resolver.h"
 
 #include <openssl/evp.h>
 
 #include "content_hash.h"
+#include "core/error.h"
+#include "core/file_resolver.h"
 
 namespace lucent {
 namespace {

@@ -55,5 +55,18 @@ add_executable(server_tests server/worker_pool_test.cpp server/model_cache_test.
 target_link_libraries(server_tests PRIVATE lucent_service GTest::gtest_main)
 gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60)
 
-# The renderer's layers include only the layers beneath them (renderer/CMakeLists.txt).
-add_test(NAME renderer_layers_include_only_beneath COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh)
+# The renderer's layers include only the layers beneath them: each layer's "name:uses,..." as
+# its target links them (renderer/CMakeLists.txt), so the arrows are stated once.
+set(layer_graph)
+foreach(layer IN LISTS LUCENT_RENDERER_LAYERS)
+  get_target_property(links lucent_${layer} LINK_LIBRARIES)
+  set(uses)
+  foreach(link IN LISTS links)
+    if(link MATCHES "^lucent_(.+)$" AND CMAKE_MATCH_1 IN_LIST LUCENT_RENDERER_LAYERS)
+      list(APPEND uses ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+  string(JOIN "," uses ${uses})
+  list(APPEND layer_graph "${layer}:${uses}")
+endforeach()
+add_test(NAME renderer_layers_include_only_beneath COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${layer_graph})

@@ -1,6 +1,6 @@
 #include "gltf/compressed_geometry.h"
-#include "core/file_resolver.h"
 
+#include "core/file_resolver.h"
 #include "gltf/draco_decode.h"
 #include "gltf/gltf_rewrite.h"
 #include "gltf/meshopt_decode.h"

@@ -1,11 +1,11 @@
 #include "gltf/gltf_rewrite.h"
-#include "core/file_resolver.h"
 
 #include <algorithm>
 
 #include <tiny_gltf.h>
 
 #include "core/checked_math.h"
+#include "core/file_resolver.h"
 #include "gltf/glb_container.h"
 
 namespace lucent {

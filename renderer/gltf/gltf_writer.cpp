@@ -1,11 +1,11 @@
 #include "gltf/gltf_writer.h"
-#include "core/file_resolver.h"
 
 #include <cstring>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "core/file_resolver.h"
 #include "gltf/gltf_parse.h"
 #include "image/image_output.h"
 

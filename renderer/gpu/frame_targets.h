@@ -6,6 +6,7 @@
 
 #include <vulkan/vulkan_raii.hpp>
 
+#include "gpu/gpu_types.h"
 #include "gpu/vulkan_context.h"
 
 namespace lucent {
@@ -22,6 +23,9 @@ struct FrameShape {
   bool aovs = false, fxaa = false;
 
   bool ssaa() const { return internal != output; }
+  // How far the lighting pass goes towards the output pixel (OUTPUT_*): radiance when the
+  // SSAA resolve follows, display colour when FXAA does, else the output pixel itself.
+  int litOutput() const { return ssaa() ? gpu::OUTPUT_RADIANCE : fxaa ? gpu::OUTPUT_DISPLAY : gpu::OUTPUT_FINAL; }
   bool operator==(const FrameShape&) const = default;
 };
 
@@ -29,8 +33,12 @@ struct FrameTargets {
   // `gbufferPass` is the render pass the framebuffer is made for (GbufferPass).
   FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPass& gbufferPass, const FrameShape& shape);
 
-  // The image the lighting pass writes: SSAA's samples, FXAA's input, or the output itself.
-  const Image& lit() const { return shape.ssaa() ? radiance : shape.fxaa ? resolved : final; }
+  // The image the lighting pass writes, as litOutput() says: SSAA's samples, FXAA's input, or
+  // the output itself; a post pass reads it.
+  const Image& lit() const {
+    const int output = shape.litOutput();
+    return output == gpu::OUTPUT_RADIANCE ? radiance : output == gpu::OUTPUT_DISPLAY ? resolved : final;
+  }
   // The storage images a frame writes, moved to GENERAL; what they held is not needed.
   void recordToGeneral(const vk::raii::CommandBuffer& cmd) const;
 

@@ -115,7 +115,7 @@ const vk::raii::Pipeline& GbufferPass::pipeline(const Variant& v) {
   return pipelines_.emplace(v, vk::raii::Pipeline(device_, nullptr, info)).first->second;
 }
 
-void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu, const ResolvedScene& scene,
+void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu,
                          const std::vector<gpu::MaterialData>& materials, const Sets& sets) {
   const vk::Extent2D extent = targets.shape.internal;
   std::array<vk::ClearValue, 5> clears;
@@ -131,13 +131,13 @@ void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
   cmd.bindIndexBuffer(*gpu.indices().buffer, 0, vk::IndexType::eUint32);
   std::optional<Variant> bound;
   for (const Primitive& p : gpu.model().primitives) {
-    const Variant variant = variantOf(p, materials[p.material]);
+    const gpu::MaterialData& m = materials[p.material];
+    const Variant variant = variantOf(p, m);
     if (variant != bound) {
       cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline(variant));
       bound = variant;
     }
-    const bool doubleSided = scene.materials[p.material].base.doubleSided;
-    cmd.setCullMode(doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
+    cmd.setCullMode(m.doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, gpu::MATERIAL_SET, sets.materials[p.material], {});
     cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gpu::DrawConstants{p.material});
     cmd.drawIndexed(p.indexCount, 1, p.firstIndex, 0, 0);

@@ -10,7 +10,6 @@
 #include "gpu/frame_targets.h"
 #include "gpu/gpu_scene.h"
 #include "gpu/gpu_types.h"
-#include "scene/resolved_scene.h"
 
 namespace lucent {
 
@@ -27,7 +26,7 @@ class GbufferPass {
   // `textures`: SLOT_COUNT a material, in the material table's order.
   Sets bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const std::vector<vk::DescriptorImageInfo>& textures) const;
 
-  void record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu, const ResolvedScene& scene,
+  void record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu,
               const std::vector<gpu::MaterialData>& materials, const Sets& sets);
 
  private:

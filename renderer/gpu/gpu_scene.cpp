@@ -1,9 +1,9 @@
 #include "gpu/gpu_scene.h"
-#include "core/error.h"
 
 #include <cmath>
 #include <cstring>
 
+#include "core/error.h"
 #include "gpu/gpu_types.h"
 #include "gpu/image_transition.h"
 

@@ -38,6 +38,8 @@ void setTranslucency(gpu::MaterialData& d, GpuScene& gpu, const Material& m, con
                      const TextureLimits& limits) {
   d.translucency = {float(t.power), float(t.distortion), float(t.ambient), float(t.scale)};
   d.tint = glm::vec3(t.tint);
+  LUCENT_CHECK(t.thickness != ThicknessKind::Bake,
+               "material '" + m.name + "': a bake is resolved to a map or vertex values before the frame is rendered");
   switch (t.thickness) {
     case ThicknessKind::Constant:
       d.thicknessMode = gpu::THICKNESS_CONSTANT;
@@ -56,9 +58,7 @@ void setTranslucency(gpu::MaterialData& d, GpuScene& gpu, const Material& m, con
       d.slots[gpu::SLOT_THICKNESS] =
           t.sceneTextureUri.empty() ? textureSlot(gpu, t.texture, false, limits) : sceneTextureSlot(gpu, t, files, limits);
       break;
-    case ThicknessKind::Bake:
-      LUCENT_CHECK(t.thickness != ThicknessKind::Bake,
-                   "material '" + m.name + "': a bake is resolved to a map or vertex values before the frame is rendered");
+    case ThicknessKind::Bake: break;  // refused above
   }
 }
 

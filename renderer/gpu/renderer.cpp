@@ -81,8 +81,20 @@ struct Renderer::Impl {
   FrameTargets& targets(const FrameShape& shape);
   template <typename T>
   void upload(Buffer& buffer, const std::vector<T>& values, vk::BufferUsageFlags usage);
-  void recordFrame(const vk::raii::CommandBuffer& cmd, const GpuScene& gpu, const ResolvedScene& scene,
-                   const std::vector<gpu::MaterialData>& materials, FrameDescriptors& descriptors, FrameTargets& t);
+  // What a frame binds and which variants it runs, settled before it is recorded.
+  struct FrameBindings {
+    GbufferPass::Sets gbufferSets;
+    vk::DescriptorSet lightingSet;
+    LightingPass::Variant lighting;
+    PostPass* post = nullptr;  // the SSAA resolve or FXAA, when one follows the lighting pass
+    vk::DescriptorSet postSet;
+    int tonemap = 0;
+    gpu::OutputConstants output;
+  };
+  FrameBindings bindFrame(const GpuScene& gpu, const ResolvedScene& scene, const std::vector<gpu::MaterialData>& materials,
+                          FrameDescriptors& descriptors, const FrameTargets& t);
+  void recordFrame(const vk::raii::CommandBuffer& cmd, const GpuScene& gpu, const std::vector<gpu::MaterialData>& materials,
+                   const FrameBindings& b, const FrameTargets& t);
 
   RendererOptions options;
   VulkanContext vulkan;
@@ -137,31 +149,34 @@ void Renderer::Impl::upload(Buffer& buffer, const std::vector<T>& values, vk::Bu
   std::memcpy(buffer.mapped, values.data(), bytes);
 }
 
-// One command buffer for the whole frame: G-buffer -> lighting -> SSAA resolve or FXAA -> read-back.
-void Renderer::Impl::recordFrame(const vk::raii::CommandBuffer& cmd, const GpuScene& gpu, const ResolvedScene& scene,
-                                 const std::vector<gpu::MaterialData>& materials, FrameDescriptors& descriptors, FrameTargets& t) {
+Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, const ResolvedScene& scene,
+                                                        const std::vector<gpu::MaterialData>& materials, FrameDescriptors& descriptors,
+                                                        const FrameTargets& t) {
   const OutputDescription& o = scene.output;
   const FrameBuffers buffers{frameBuffer, materialBuffer, lightBuffer, counterBuffer};
-  const GbufferPass::Sets gbufferSets = gbufferPass.bind(descriptors, buffers, slotTextures(materials, gpu, samplers, placeholderTexture));
-  const vk::DescriptorSet lightingSet = lightingPass.bind(descriptors, buffers, t, samplers.pointClamp());
-  const int tonemap = o.resolvedFormat() == ImageFormat::Exr ? gpu::TONEMAP_LINEAR : static_cast<int>(o.tonemap);
-  const int litOutput = t.shape.ssaa() ? gpu::OUTPUT_RADIANCE : t.shape.fxaa ? gpu::OUTPUT_DISPLAY : gpu::OUTPUT_FINAL;
-  const LightingPass::Variant lighting{static_cast<int>(scene.lights.size()), scene.anyTranslucent(), t.shape.aovs, tonemap, litOutput};
-  const gpu::OutputConstants outputConstants{glm::vec4(o.background), static_cast<float>(std::exp2(o.exposure))};
+  FrameBindings b;
+  b.gbufferSets = gbufferPass.bind(descriptors, buffers, slotTextures(materials, gpu, samplers, placeholderTexture));
+  b.lightingSet = lightingPass.bind(descriptors, buffers, t, samplers.pointClamp());
+  b.tonemap = o.resolvedFormat() == ImageFormat::Exr ? gpu::TONEMAP_LINEAR : static_cast<int>(o.tonemap);
+  b.lighting = {static_cast<int>(scene.lights.size()), scene.anyTranslucent(), t.shape.aovs, b.tonemap, t.shape.litOutput()};
+  b.post = t.shape.ssaa() ? &resolvePass : t.shape.fxaa ? &fxaaPass : nullptr;
+  if (b.post) b.postSet = b.post->bind(descriptors, t.lit(), t.final, samplers.linearClamp());
+  b.output = {glm::vec4(o.background), static_cast<float>(std::exp2(o.exposure))};
+  return b;
+}
 
+// One command buffer for the whole frame: G-buffer -> lighting -> SSAA resolve or FXAA -> read-back.
+void Renderer::Impl::recordFrame(const vk::raii::CommandBuffer& cmd, const GpuScene& gpu, const std::vector<gpu::MaterialData>& materials,
+                                 const FrameBindings& b, const FrameTargets& t) {
   using S = vk::PipelineStageFlagBits;
   timestamps.reset(cmd);
   timestamps.write(cmd, S::eTopOfPipe, StageTimestamps::kStart);
   t.recordToGeneral(cmd);
-  gbufferPass.record(cmd, t, gpu, scene, materials, gbufferSets);
+  gbufferPass.record(cmd, t, gpu, materials, b.gbufferSets);
   timestamps.write(cmd, S::eBottomOfPipe, StageTimestamps::kGbuffer);
-  lightingPass.record(cmd, lightingSet, lighting, outputConstants, t.shape.internal);
+  lightingPass.record(cmd, b.lightingSet, b.lighting, b.output, t.shape.internal);
   timestamps.write(cmd, S::eComputeShader, StageTimestamps::kLighting);
-  if (t.shape.ssaa())
-    resolvePass.record(cmd, resolvePass.bind(descriptors, t.radiance, t.final, samplers.linearClamp()), tonemap, outputConstants,
-                       t.shape.output);
-  if (t.shape.fxaa)
-    fxaaPass.record(cmd, fxaaPass.bind(descriptors, t.resolved, t.final, samplers.linearClamp()), tonemap, outputConstants, t.shape.output);
+  if (b.post) b.post->record(cmd, b.postSet, b.tonemap, b.output, t.shape.output);
   timestamps.write(cmd, S::eComputeShader, StageTimestamps::kPost);
   recordReadback(cmd, t);
   timestamps.write(cmd, S::eTransfer, StageTimestamps::kReadback);
@@ -187,10 +202,11 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   stats.uploadMs = msSince(start);
   cancel.check();  // the last point before the frame is submitted
 
-  // The passes.
+  // The passes: bound first, so that the queue is held only while the frame is recorded and run.
   FrameDescriptors descriptors(vulkan.device(), static_cast<uint32_t>(materials.size()));
+  const FrameBindings bindings = bindFrame(gpu, scene, materials, descriptors, t);
   const auto frameStart = Clock::now();
-  vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordFrame(cmd, gpu, scene, materials, descriptors, t); });
+  vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordFrame(cmd, gpu, materials, bindings, t); });
 
   // Statistics, and the image.
   timestamps.read(stats, msSince(frameStart));
@@ -199,7 +215,7 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   stats.tilesTranslucent = counters->tilesTranslucent;
   stats.lightTilePairs = counters->lightTilePairs;
   stats.lights = static_cast<uint32_t>(scene.lights.size());
-  stats.translucencyPath = scene.anyTranslucent();
+  stats.translucencyPath = bindings.lighting.translucency;
   RenderedFrame out{readBack(t, scene.output), stats};
   out.stats.totalMs = msSince(start);
   return out;

@@ -1,7 +1,6 @@
 // liblucent_image_codec.so: every image lucent writes but PNG (png_encoder.h) goes through
 // OpenImageIO here. Display formats are quantised before OpenImageIO sees them (quantise.h).
 #include <cstring>
-#include <limits>
 #include <string>
 #include <vector>
 

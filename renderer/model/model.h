@@ -37,8 +37,7 @@ enum GltfWrap : int { kGltfClampToEdge = 33071, kGltfMirroredRepeat = 33648, kGl
 struct SamplerState {
   int magFilter = 0, minFilter = 0;  // GltfFilter; 0 = unset (linear, trilinear)
   int wrapS = kGltfRepeat, wrapT = kGltfRepeat;
-  bool operator==(const SamplerState&) const = default;
-  auto operator<=>(const SamplerState&) const = default;
+  auto operator<=>(const SamplerState&) const = default;  // also ==
 };
 
 struct TextureRef {

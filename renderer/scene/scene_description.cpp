@@ -313,9 +313,10 @@ std::optional<ImageFormat> formatFromName(const std::string& name) {
 }
 
 Aov aovFromName(const std::string& name) {
-  for (int i = 0; i < kAovCount; ++i)
-    if (name == aovName(static_cast<Aov>(i))) return static_cast<Aov>(i);
-  invariantViolated("aovFromName", "the schema admitted an unknown AOV '" + name + "'", __FILE__, __LINE__);
+  int i = 0;
+  while (i < kAovCount && name != aovName(static_cast<Aov>(i))) ++i;
+  LUCENT_CHECK(i < kAovCount, "the schema admitted an unknown AOV '" + name + "'");
+  return static_cast<Aov>(i);
 }
 
 OutputDescription readOutput(const json& o) {

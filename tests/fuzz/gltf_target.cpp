@@ -1,9 +1,9 @@
-#include "core/file_resolver.h"
 #include "fuzz_targets.h"
-#include "gltf/gltf_loader.h"
 
 #include <vector>
 
+#include "core/file_resolver.h"
+#include "gltf/gltf_loader.h"
 #include "model/model.h"
 
 namespace lucent::fuzz {

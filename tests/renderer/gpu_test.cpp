@@ -1,9 +1,9 @@
 #include "gpu_test.h"
-#include "core/file_resolver.h"
-#include "gltf/gltf_loader.h"
 
 #include <filesystem>
 
+#include "core/file_resolver.h"
+#include "gltf/gltf_loader.h"
 #include "gpu/process_settings.h"
 #include "scene/resolved_scene.h"
 
