@@ -1,23 +1,29 @@
 #include "render_command.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <future>
 #include <iostream>
+#include <map>
 #include <optional>
+#include <set>
+#include <sstream>
 
+#include "batch_render.h"
 #include "cache_dir.h"
 #include "command_line.h"
+#include "core/bounded_json.h"
 #include "core/file_resolver.h"
-#include "gltf/gltf_loader.h"
 #include "gpu/process_settings.h"
 #include "gpu/renderer.h"
 #include "image/image_output.h"
 #include "model/procedural_mesh.h"
 #include "number_text.h"
+#include "render_request.h"
 #include "scene/resolved_scene.h"
 #include "scene/scene_description.h"
-#include "scene_render.h"
 #include "thickness_bakes.h"
 
 namespace lucent {
@@ -25,11 +31,33 @@ namespace {
 
 namespace fs = std::filesystem;
 
+const char* kRenderHelp =
+    "usage: lucent render SCENE.json|MODEL.glb -o OUT [options]\n"
+    "       lucent render INPUT... --out-dir DIR [options]\n"
+    "       lucent render --manifest SWEEP.jsonl --out-dir DIR [options]\n"
+    "Renders a scene (docs/scene.md), or a model as a thumbnail with every default. Many inputs\n"
+    "render in one process, each to DIR/<input's name>.<format>; a manifest has one render a line,\n"
+    "{\"output\": \"NAME.png\", \"scene\": {...}}, its models relative to the manifest. A render that\n"
+    "fails is reported and the rest go on; the exit status is 0 only when every image was written.\n"
+    "The format is --format, else output.format, else OUT's extension (.png .jpg .jpeg .webp .exr), else png.\n"
+    "  --format png|jpeg|webp|exr\n"
+    "  --width N, --height N   the output size, over the scene's\n"
+    "  --cache-dir DIR         the bake and shader caches (default: $LUCENT_CACHE_DIR, else ~/.cache/lucent)\n"
+    "  -v, --verbose           print stage timings and what the frame skipped\n";
+
 struct RenderArgs {
-  std::string input, output, cacheDir;
-  std::optional<int> width, height;
+  std::vector<std::string> inputs;
+  std::string output, outDir, manifest, cacheDir;
+  SizeOverride size;
+  std::optional<ImageFormat> format;
   bool verbose = false, help = false;
 };
+
+ImageFormat parseFormat(const std::string& flag, const std::string& name) {
+  const std::optional<ImageFormat> f = name.empty() ? std::nullopt : formatFromExtension("." + name);
+  if (!f) throw InputError(flag, "'" + name + "' is not one of png, jpeg, webp, exr");
+  return *f;
+}
 
 RenderArgs parseRenderArgs(const std::vector<std::string>& args) {
   RenderArgs r;
@@ -37,39 +65,26 @@ RenderArgs parseRenderArgs(const std::vector<std::string>& args) {
     const std::string& a = c.argument();
     if (a == "-o" || a == "--output")
       r.output = c.value();
+    else if (a == "--out-dir")
+      r.outDir = c.value();
+    else if (a == "--manifest")
+      r.manifest = c.value();
+    else if (a == "--format")
+      r.format = parseFormat(a, c.value());
     else if (a == "--width")
-      r.width = static_cast<int>(parseInteger(a, c.value(), 1, 8192));
+      r.size.width = static_cast<int>(parseInteger(a, c.value(), 1, 8192));
     else if (a == "--height")
-      r.height = static_cast<int>(parseInteger(a, c.value(), 1, 8192));
+      r.size.height = static_cast<int>(parseInteger(a, c.value(), 1, 8192));
     else if (a == "--cache-dir")
       r.cacheDir = c.value();
     else if (a == "-v" || a == "--verbose")
       r.verbose = true;
+    else if (a == "-h" || a == "--help" || (!a.empty() && a[0] == '-'))
+      takeCommonArgument(a, r.output, r.help, "");  // --help, or an unknown option
     else
-      takeCommonArgument(a, r.input, r.help, "one input file is allowed");
+      r.inputs.push_back(a);
   }
   return r;
-}
-
-bool isModelFile(const std::string& path) {
-  const std::string ext = fs::path(path).extension().string();
-  return ext == ".glb" || ext == ".gltf" || ext == ".GLB" || ext == ".GLTF";
-}
-
-void printStats(const RenderStats& s, double loadMs, double encodeMs) {
-  std::fprintf(stderr,
-               "lucent: debug: load %.2f ms, upload %.2f ms, gbuffer %.2f ms, lighting %.2f ms, post %.2f ms, "
-               "readback %.2f ms, encode %.2f ms; lights %u, tiles shaded %u, tiles with translucency %u, "
-               "light-tile pairs after culling %u, translucency path %s, gpu scene %s\n",
-               loadMs, s.uploadMs, s.gbufferMs, s.lightingMs, s.postMs, s.readbackMs, encodeMs, s.lights, s.tilesShaded, s.tilesTranslucent,
-               s.lightTilePairs, s.translucencyPath ? "on" : "off", s.gpuSceneReused ? "reused" : "uploaded");
-}
-
-void printBakes(const BakedScene& b) {
-  std::fprintf(stderr, "lucent: debug: bake %.2f ms, %zu materials needed a bake", b.ms, b.needed);
-  for (const MaterialBake& m : b.bakes)
-    std::fprintf(stderr, "; '%s' %s %s", m.name.c_str(), bake::modeName(m.result.mode), m.cacheHit ? "from the cache" : "baked");
-  std::fprintf(stderr, "\n");
 }
 
 // Sets the command's process settings (before any thread starts) and returns the options of
@@ -81,128 +96,154 @@ RendererOptions setUpForRendering(const std::string& cacheDirFlag) {
   return o;
 }
 
-// Scene, model and their files, as the command line finds them.
-struct LoadedRequest {
-  SceneDescription scene;
-  std::shared_ptr<const Model> model;
-  std::unique_ptr<FileResolver> sceneFiles;
-};
-
-LoadedRequest loadRequest(const RenderArgs& args, Warnings& warnings) {
-  LoadedRequest req;
-  std::string modelPath;
-  if (isModelFile(args.input)) {
-    req.scene = thumbnailScene(fs::path(args.input).filename().string(), args.width.value_or(512), args.height.value_or(512));
-    modelPath = args.input;
-    req.sceneFiles = std::make_unique<DirectoryResolver>(fs::path(args.input).parent_path().string());
-  } else {
-    const std::vector<uint8_t> text = readFile(args.input);
-    try {
-      req.scene = parseScene(std::string(text.begin(), text.end()));
-    } catch (InputError& e) {
-      std::vector<Problem> problems = e.problems();
-      for (Problem& p : problems) p.pointer = args.input + ": " + (p.pointer.empty() ? "/" : p.pointer);
-      throw InputError(problems, e.kind());
-    }
-    if (args.width) req.scene.output.width = *args.width;
-    if (args.height) req.scene.output.height = *args.height;
-    checkOutput(req.scene.output);  // the size rules again, after the overrides
-    // The scene is the user's own file: its model may sit anywhere relative to it.
-    const fs::path sceneDir = fs::path(args.input).parent_path();
-    modelPath = (sceneDir / req.scene.modelUri).string();
-    req.sceneFiles = std::make_unique<DirectoryResolver>(sceneDir.string());
-  }
-  // The glTF's own files must stay in its directory: a model is not trusted to name paths.
-  DirectoryResolver modelFiles(fs::path(modelPath).parent_path().string());
-  req.model = loadModel(readFile(modelPath), modelPath, modelFiles, warnings);
-  return req;
+BatchJob jobOfInput(const std::string& input, std::string output, const RenderArgs& args) {
+  return {input, std::move(output), args.format, [input, size = args.size](Warnings& w) { return loadRequest(input, size, w); }};
 }
 
-const char* kRenderHelp =
-    "usage: lucent render SCENE.json -o OUT [--width N --height N] [--cache-dir DIR] [-v]\n"
-    "       lucent render MODEL.glb|MODEL.gltf -o OUT [--width N --height N]\n"
-    "Renders a scene (docs/scene.md) or a model as a thumbnail with every default.\n"
-    "The format is output.format, else OUT's extension (.png .jpg .jpeg .webp .exr), else png.\n"
-    "  -v, --verbose   print stage timings and what the frame skipped\n";
+// One job per input, each written to DIR/<input's stem>.<format>; two inputs with one stem are
+// refused before anything is rendered rather than one image overwriting the other.
+std::vector<BatchJob> jobsOfInputs(const RenderArgs& args) {
+  const std::string extension = "." + std::string(formatName(args.format.value_or(ImageFormat::Png)));
+  std::vector<BatchJob> jobs;
+  std::map<std::string, std::string> inputOf;
+  for (const std::string& input : args.inputs) {
+    const std::string output = (fs::path(args.outDir) / fs::path(input).stem()).string() + extension;
+    if (auto [at, fresh] = inputOf.emplace(output, input); !fresh)
+      throw InputError(input, "would write " + output + ", as " + at->second + " does: rename one, or render them apart");
+    jobs.push_back(jobOfInput(input, output, args));
+  }
+  return jobs;
+}
+
+// A manifest's line: {"output": "NAME.png", "scene": {...}}, the output relative to --out-dir
+// (no escapes: a manifest is data, often generated), the scene's model relative to the manifest.
+BatchJob jobOfManifestLine(const std::string& line, const std::string& label, const RenderArgs& args) {
+  const nlohmann::json entry = parseBoundedJson(line, 64, label);
+  if (!entry.is_object() || !entry.contains("output") || !entry["output"].is_string() || !entry.contains("scene") ||
+      !entry["scene"].is_object())
+    throw InputError(label, "a line is {\"output\": \"NAME.png\", \"scene\": {...}}");
+  const std::string output = entry["output"].get<std::string>();
+  checkRelativeUri(output, label + ": /output");
+  const fs::path base = fs::path(args.manifest).parent_path();
+  return {label, (fs::path(args.outDir) / output).string(), args.format,
+          [scene = entry["scene"].dump(), label, base, size = args.size](Warnings& w) { return loadSceneText(scene, label, base, size, w); }};
+}
+
+// Every non-blank line of the manifest is a job. Lines that are not jobs are refused together,
+// before anything is rendered: a sweep with a typo is fixed, not half run.
+std::vector<BatchJob> jobsOfManifest(const RenderArgs& args) {
+  const std::vector<uint8_t> bytes = readFile(args.manifest);
+  std::istringstream text(std::string(bytes.begin(), bytes.end()));
+  std::vector<BatchJob> jobs;
+  std::vector<Problem> problems;
+  std::set<std::string> outputs;
+  std::string line;
+  for (int number = 1; std::getline(text, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string label = args.manifest + ":" + std::to_string(number);
+    try {
+      BatchJob job = jobOfManifestLine(line, label, args);
+      if (!outputs.insert(job.output).second) throw InputError(label + ": /output", "writes " + job.output + ", as an earlier line does");
+      jobs.push_back(std::move(job));
+    } catch (const InputError& e) {
+      problems.insert(problems.end(), e.problems().begin(), e.problems().end());
+    }
+  }
+  if (!problems.empty()) throw InputError(problems);
+  if (jobs.empty()) throw InputError(args.manifest, "has no lines to render");
+  return jobs;
+}
+
+std::vector<BatchJob> jobsOf(const RenderArgs& args) {
+  if (!args.manifest.empty()) {
+    if (!args.inputs.empty()) throw InputError(args.inputs.front(), "unexpected argument (--manifest names the renders)");
+    if (args.outDir.empty()) throw InputError("--manifest", "needs --out-dir DIR");
+    return jobsOfManifest(args);
+  }
+  if (args.inputs.empty()) throw InputError("render", std::string("needs an input file\n") + kRenderHelp);
+  if (!args.outDir.empty()) {
+    if (!args.output.empty()) throw InputError("-o", "names one image; --out-dir takes the images of many");
+    return jobsOfInputs(args);
+  }
+  if (args.inputs.size() > 1) throw InputError(args.inputs[1], "unexpected argument (several inputs need --out-dir DIR)");
+  if (args.output.empty()) throw InputError("render", "needs -o OUT (or --out-dir DIR)");
+  return {jobOfInput(args.inputs.front(), args.output, args)};
+}
+
+// The directories the jobs write into (a manifest's outputs may name subdirectories).
+void createOutputDirectories(const std::vector<BatchJob>& jobs) {
+  for (const BatchJob& job : jobs) {
+    const fs::path dir = fs::path(job.output).parent_path();
+    if (!dir.empty()) fs::create_directories(dir);
+  }
+}
+
+std::string oneInput(const RenderArgs& args) {
+  if (args.inputs.size() > 1) throw InputError(args.inputs[1], "unexpected argument (one input file is allowed)");
+  return args.inputs.empty() ? "" : args.inputs.front();
+}
+
+// The jobs of a command rendered as one batch.
+int renderCommandJobs(const RenderArgs& args, const std::vector<BatchJob>& jobs) {
+  createOutputDirectories(jobs);
+  // The Vulkan device (the loader, lavapipe and LLVM: ~100 ms) starts while the first models
+  // load. setUpForRendering sets the process's environment, so it runs before that thread exists.
+  std::future<std::unique_ptr<Renderer>> startingRenderer =
+      std::async(std::launch::async, [options = setUpForRendering(args.cacheDir)] { return std::make_unique<Renderer>(options); });
+  ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
+  const BatchOptions options{args.verbose || std::getenv("LUCENT_DEBUG") != nullptr, jobs.size() > 1 && isatty(STDERR_FILENO)};
+  return renderBatch(jobs, std::move(startingRenderer), bakes, options);
+}
 
 }  // namespace
 
 int renderCommand(const std::vector<std::string>& argv) {
   const RenderArgs args = parseRenderArgs(argv);
-  if (answerHelpOrRequire({"render", "an input file", "OUT"}, args.help, args.input, args.output, kRenderHelp)) return 0;
-  const auto start = std::chrono::steady_clock::now();
-  // The Vulkan device (the loader, lavapipe and LLVM: ~100 ms) starts while the model loads.
-  // setUpForRendering sets the process's environment, so it runs before that thread exists.
-  std::future<std::unique_ptr<Renderer>> startingRenderer =
-      std::async(std::launch::async, [options = setUpForRendering(args.cacheDir)] { return std::make_unique<Renderer>(options); });
-  Warnings warnings;
-  LoadedRequest req = loadRequest(args, warnings);
-  if (!req.scene.output.format) {
-    const auto fromExtension = formatFromExtension(args.output);
-    req.scene.output.format = fromExtension.value_or(ImageFormat::Png);
+  if (args.help) {
+    std::cout << kRenderHelp;
+    return 0;
   }
-  checkOutput(req.scene.output);
-  printWarnings(warnings);
-
-  const double loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  const std::unique_ptr<Renderer> renderer = startingRenderer.get();
-  ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
-  const SceneRender rendered = renderScene(req.scene, req.model, bakes, *renderer, *req.sceneFiles);
-  const auto encodeStart = std::chrono::steady_clock::now();
-  writeImage(rendered.frame, req.scene.output, args.output);
-  const double encodeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - encodeStart).count();
-  if (args.verbose || std::getenv("LUCENT_DEBUG")) {
-    printStats(rendered.frame.stats, loadMs + rendered.resolveMs, encodeMs);
-    printBakes(rendered.baked);
-  }
-  if (renderer->vulkan().validationMessageCount() > 0) {
-    for (const std::string& m : renderer->vulkan().validationMessages()) std::cerr << "lucent: vulkan validation: " << m << "\n";
-    return 1;
-  }
-  std::cout << args.output << "\n";
-  return 0;
+  return renderCommandJobs(args, jobsOf(args));
 }
 
 int validateCommand(const std::vector<std::string>& argv) {
   RenderArgs args = parseRenderArgs(argv);
-  if (args.help || args.input.empty()) {
+  const std::string input = oneInput(args);
+  if (args.help || input.empty()) {
     std::cout << "usage: lucent validate SCENE.json\nChecks a scene against the schema and its model; prints every problem.\n";
     return args.help ? 0 : 2;
   }
   Warnings warnings;
-  LoadedRequest req = loadRequest(args, warnings);
+  LoadedRequest req = loadRequest(input, args.size, warnings);
   if (req.scene.output.format) checkOutput(req.scene.output);
   resolveScene(req.scene, *req.model);
   printWarnings(warnings);
-  std::cout << args.input << ": valid\n";
+  std::cout << input << ": valid\n";
   return 0;
 }
 
 int demoCommand(const std::vector<std::string>& argv) {
   RenderArgs args = parseRenderArgs(argv);
   if (args.help) {
-    std::cout << "usage: lucent demo [-o OUT.png]\nRenders the built-in demo: a translucent torus lit from behind.\n";
+    std::cout << "usage: lucent demo [-o OUT.png] [-v]\nRenders the built-in demo: a translucent torus lit from behind.\n";
     return 0;
   }
+  if (!args.inputs.empty()) throw InputError(args.inputs.front(), "unexpected argument (the demo renders a built-in model)");
   const std::string out = args.output.empty() ? "lucent-demo.png" : args.output;
-  auto model = demoModel();
-  SceneDescription scene = parseScene(std::string(R"({
-    "model": {"uri": "demo"},
-    "camera": {"frame": {"azimuth": 20, "elevation": 35}},
-    "materials": [{"match": "*", "translucency": {"power": 3, "distortion": 0.25, "ambient": 0.05, "scale": 2.0,
-                   "tint": [1.0, 0.45, 0.3]}}],
-    "output": {"width": 768, "height": 512}
-  })"));
-  scene.output.format = formatFromExtension(out).value_or(ImageFormat::Png);
-  // The torus carries _THICKNESS, so its translucency takes the thickness from the vertices.
-  const ResolvedScene resolved = resolveScene(scene, *model);
-  Renderer renderer(setUpForRendering(args.cacheDir));
-  DirectoryResolver none("");
-  const RenderedFrame image = renderer.render(model, resolved, none);
-  writeImage(image, scene.output, out);
-  if (args.verbose) printStats(image.stats, 0, 0);
-  std::cout << "lucent demo: wrote " << fs::absolute(out).string() << "\n";
-  return 0;
+  const auto loadDemo = [](Warnings&) {
+    LoadedRequest req;
+    req.scene = parseScene(std::string(R"({
+      "model": {"uri": "demo"},
+      "camera": {"frame": {"azimuth": 20, "elevation": 35}},
+      "materials": [{"match": "*", "translucency": {"power": 3, "distortion": 0.25, "ambient": 0.05, "scale": 2.0,
+                     "tint": [1.0, 0.45, 0.3]}}],
+      "output": {"width": 768, "height": 512}
+    })"));
+    req.model = demoModel();  // a torus carrying _THICKNESS: its translucency takes the thickness from the vertices
+    req.sceneFiles = std::make_unique<DirectoryResolver>("");
+    return req;
+  };
+  return renderCommandJobs(args, {{"demo", fs::absolute(out).string(), args.format, loadDemo}});
 }
 
 }  // namespace lucent

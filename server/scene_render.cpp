@@ -4,13 +4,19 @@
 
 namespace lucent {
 
+PreparedScene prepareScene(const SceneDescription& scene, const std::shared_ptr<const Model>& model, ThicknessBakes& bakes,
+                           const Cancellation& cancel) {
+  const auto start = std::chrono::steady_clock::now();
+  ResolvedScene resolved = resolveScene(scene, *model);
+  PreparedScene out;
+  out.resolveMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.baked = bakes.apply(model, std::move(resolved), cancel);
+  return out;
+}
+
 SceneRender renderScene(const SceneDescription& scene, const std::shared_ptr<const Model>& model, ThicknessBakes& bakes, Renderer& renderer,
                         const FileResolver& sceneFiles, const Cancellation& cancel) {
-  const auto start = std::chrono::steady_clock::now();
-  const ResolvedScene resolved = resolveScene(scene, *model);
-  SceneRender out;
-  out.resolveMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  out.baked = bakes.apply(model, resolved, cancel);
+  SceneRender out{prepareScene(scene, model, bakes, cancel), {}};
   out.frame = renderer.render(out.baked.model, out.baked.scene, sceneFiles, cancel);
   return out;
 }

@@ -40,7 +40,7 @@ gtest_discover_tests(baker_tests DISCOVERY_TIMEOUT 60)
 # The real binary, run as a user would.
 # The glTF validator comes from npm (scripts/install-deps.sh puts it in build/tools).
 set(LUCENT_GLTF_VALIDATOR ${PROJECT_BINARY_DIR}/tools/node_modules/gltf-validator)
-add_executable(e2e_tests e2e/cli_test.cpp e2e/bake_cli_test.cpp e2e/serve_test.cpp)
+add_executable(e2e_tests e2e/cli_test.cpp e2e/batch_cli_test.cpp e2e/bake_cli_test.cpp e2e/serve_test.cpp)
 target_compile_definitions(e2e_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_ASSETS_DIR}" LUCENT_BINARY="$<TARGET_FILE:lucent>"
                            LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LUCENT_GLTF_VALIDATOR="${LUCENT_GLTF_VALIDATOR}")
 target_include_directories(e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,196 @@
+#include "batch_render.h"
+
+#include <chrono>
+#include <cstdio>
+#include <deque>
+#include <iostream>
+
+#include "command_line.h"
+#include "image/image_output.h"
+#include "scene_render.h"
+
+namespace lucent {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+
+// Scenes read and baked ahead of the one being drawn: enough to hide a load behind a frame,
+// few enough that only three models are in memory at once.
+constexpr size_t kPrepareAhead = 2;
+
+// A job up to the frame: its request loaded and its output settled, its scene resolved and baked.
+struct PreparedJob {
+  LoadedRequest request;
+  PreparedScene prepared;
+  Warnings warnings;
+  double loadMs = 0;
+};
+
+PreparedJob prepareJob(const BatchJob& job, ThicknessBakes& bakes) {
+  const auto start = Clock::now();
+  PreparedJob p;
+  p.request = job.load(p.warnings);
+  OutputDescription& output = p.request.scene.output;
+  if (job.format)
+    output.format = job.format;
+  else if (!output.format)
+    output.format = formatFromExtension(job.output).value_or(ImageFormat::Png);
+  checkOutput(output);
+  p.loadMs = msSince(start);
+  p.prepared = prepareScene(p.request.scene, p.request.model, bakes);
+  return p;
+}
+
+// A job past its frame: what -v prints once its image is written.
+struct FinishedJob {
+  RenderStats stats;
+  BakedScene baked;
+  double loadMs = 0, encodeMs = 0;
+};
+
+void printStats(const std::string& label, const FinishedJob& f) {
+  const RenderStats& s = f.stats;
+  std::fprintf(stderr,
+               "lucent: debug: %sload %.2f ms, upload %.2f ms, gbuffer %.2f ms, lighting %.2f ms, post %.2f ms, "
+               "readback %.2f ms, encode %.2f ms; lights %u, tiles shaded %u, tiles with translucency %u, "
+               "light-tile pairs after culling %u, translucency path %s, gpu scene %s\n",
+               label.c_str(), f.loadMs, s.uploadMs, s.gbufferMs, s.lightingMs, s.postMs, s.readbackMs, f.encodeMs, s.lights, s.tilesShaded,
+               s.tilesTranslucent, s.lightTilePairs, s.translucencyPath ? "on" : "off", s.gpuSceneReused ? "reused" : "uploaded");
+  std::fprintf(stderr, "lucent: debug: %sbake %.2f ms, %zu materials needed a bake", label.c_str(), f.baked.ms, f.baked.needed);
+  for (const MaterialBake& m : f.baked.bakes)
+    std::fprintf(stderr, "; '%s' %s %s", m.name.c_str(), bake::modeName(m.result.mode), m.cacheHit ? "from the cache" : "baked");
+  std::fprintf(stderr, "\n");
+}
+
+// What the user sees of a batch: a path on stdout per image written, the problems of each job
+// that failed on stderr, a progress line on a terminal, and the exit status.
+class BatchReport {
+ public:
+  BatchReport(size_t jobs, const BatchOptions& options) : jobs_(jobs), options_(options) {}
+
+  void written(const BatchJob& job, const FinishedJob& finished) {
+    clearProgress();
+    if (options_.verbose) printStats(prefix(job), finished);
+    std::cout << job.output << "\n" << std::flush;
+    ++written_;
+    showProgress(job);
+  }
+
+  void failed(const BatchJob& job, const std::exception_ptr& error) {
+    clearProgress();
+    try {
+      std::rethrow_exception(error);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) std::cerr << "lucent: error: " << named(job, p.pointer.empty() ? "" : p.pointer + ": ") << p.message << "\n";
+      ++invalid_;
+    } catch (const std::exception& e) {
+      std::cerr << "lucent: failure: " << prefix(job) << e.what() << "\n";
+      ++failed_;
+    }
+    showProgress(job);
+  }
+
+  void warn(const BatchJob& job, const Warnings& warnings) {
+    if (warnings.lines.empty()) return;
+    clearProgress();
+    for (const std::string& line : warnings.lines) std::cerr << "lucent: warning: " << named(job, line) << "\n";
+  }
+
+  // The summary line of a batch, and the exit status.
+  int finish(double ms) {
+    clearProgress();
+    if (jobs_ > 1)
+      std::fprintf(stderr, "lucent: %zu of %zu images written in %.2f s, %zu failed\n", written_, jobs_, ms / 1000, invalid_ + failed_);
+    return failed_ ? 1 : invalid_ ? 2 : 0;
+  }
+
+ private:
+  // In a batch every message names its job; most that come from reading the input already do,
+  // and a single render's messages are those of a render alone.
+  std::string prefix(const BatchJob& job) const { return jobs_ > 1 ? job.label + ": " : ""; }
+  std::string named(const BatchJob& job, const std::string& message) const {
+    return message.rfind(job.label, 0) == 0 ? message : prefix(job) + message;
+  }
+  void showProgress(const BatchJob& job) {
+    if (!options_.progress) return;
+    std::fprintf(stderr, "\rlucent: %zu/%zu, %zu failed: %s\x1b[K", written_ + invalid_ + failed_, jobs_, invalid_ + failed_, job.label.c_str());
+  }
+  void clearProgress() const {
+    if (options_.progress) std::fprintf(stderr, "\r\x1b[K");
+  }
+
+  size_t jobs_;
+  BatchOptions options_;
+  size_t written_ = 0, invalid_ = 0, failed_ = 0;
+};
+
+// The encode of the last frame drawn, on its own thread while the next is drawn.
+class EncodeInFlight {
+ public:
+  void start(const BatchJob& job, RenderedFrame frame, const OutputDescription& output, FinishedJob finished) {
+    job_ = &job;
+    future_ = std::async(std::launch::async, [frame = std::move(frame), output, path = job.output, f = std::move(finished)]() mutable {
+      const auto start = Clock::now();
+      writeImage(frame, output, path);
+      f.stats = frame.stats;
+      f.encodeMs = msSince(start);
+      return std::move(f);
+    });
+  }
+  // Waits for it and reports it; nothing when none is in flight.
+  void finish(BatchReport& report) {
+    if (!future_.valid()) return;
+    try {
+      report.written(*job_, future_.get());
+    } catch (...) {
+      report.failed(*job_, std::current_exception());
+    }
+  }
+
+ private:
+  const BatchJob* job_ = nullptr;
+  std::future<FinishedJob> future_;
+};
+
+}  // namespace
+
+int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<Renderer>> startingRenderer, ThicknessBakes& bakes,
+                const BatchOptions& options) {
+  const auto start = Clock::now();
+  BatchReport report(jobs.size(), options);
+  std::deque<std::future<PreparedJob>> preparing;
+  size_t nextToPrepare = 0;
+  const auto prepareAhead = [&] {
+    for (; nextToPrepare < jobs.size() && preparing.size() < kPrepareAhead; ++nextToPrepare)
+      preparing.push_back(std::async(std::launch::async, prepareJob, std::cref(jobs[nextToPrepare]), std::ref(bakes)));
+  };
+  prepareAhead();
+  const std::unique_ptr<Renderer> renderer = startingRenderer.get();  // no device: the whole command fails
+  EncodeInFlight encoding;
+  for (const BatchJob& job : jobs) {
+    std::future<PreparedJob> next = std::move(preparing.front());
+    preparing.pop_front();
+    prepareAhead();
+    try {
+      PreparedJob p = next.get();
+      report.warn(job, p.warnings);
+      RenderedFrame frame = renderer->render(p.prepared.baked.model, p.prepared.baked.scene, *p.request.sceneFiles);
+      encoding.finish(report);
+      encoding.start(job, std::move(frame), p.request.scene.output, {{}, std::move(p.prepared.baked), p.loadMs + p.prepared.resolveMs, 0});
+    } catch (...) {
+      encoding.finish(report);  // reported in order
+      report.failed(job, std::current_exception());
+    }
+  }
+  encoding.finish(report);
+  int status = report.finish(msSince(start));
+  if (renderer->vulkan().validationMessageCount() > 0) {
+    for (const std::string& m : renderer->vulkan().validationMessages()) std::cerr << "lucent: vulkan validation: " << m << "\n";
+    status = 1;
+  }
+  return status;
+}
+
+}  // namespace lucent
