@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # Cold thumbnails as a thumbnail pipeline calls them, lucent against f3d: one process a model,
-# 512x512 PNG, the median of N alternating runs each (issue 11, goal 1). f3d renders with
-# OpenGL under Xvfb, started once for the whole run and not counted against it; lucent's
-# Mesa shader cache and f3d's are warm after the first run of each.
+# 512x512 PNG, the median of N alternating runs each (issue 11, goal 1). lucent's Mesa shader
+# cache and f3d's are warm after the first run of each.
 #   bench/thumbnail_vs_f3d.sh [N] [MODEL...]
 # Installs f3d and Xvfb from Debian when they are missing (the benchmark's own set-up, never
 # the tests').
@@ -15,21 +14,12 @@ models=("$@")
 lucent=build/server/lucent
 [[ -x $lucent ]] || { echo "build lucent first: ./scripts/build.sh" >&2; exit 1; }
 
-missing=()
-for p in f3d xvfb xauth; do dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p"); done
-if ((${#missing[@]})); then
-  sudo_cmd=""
-  [[ $(id -u) -ne 0 ]] && sudo_cmd="sudo"
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+source bench/f3d_setup.sh
 
 out=$(mktemp -d)
-trap 'kill "$xvfb" 2>/dev/null || true; rm -rf "$out"' EXIT
+trap 'stopXvfb; rm -rf "$out"' EXIT
 export LUCENT_CACHE_DIR=$out/cache
-Xvfb :87 -screen 0 1280x1024x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb=$!
-export DISPLAY=:87
-sleep 1
+startXvfb
 
 wallMs() {
   local start end

@@ -28,10 +28,10 @@ struct PreparedJob {
   double loadMs = 0;
 };
 
-PreparedJob prepareJob(const BatchJob& job, ThicknessBakes& bakes) {
+PreparedJob prepareJob(const BatchJob& job, ModelFiles& models, ThicknessBakes& bakes) {
   const auto start = Clock::now();
   PreparedJob p;
-  p.request = job.load(p.warnings);
+  p.request = job.load(models, p.warnings);
   OutputDescription& output = p.request.scene.output;
   if (job.format)
     output.format = job.format;
@@ -160,11 +160,12 @@ int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<R
                 const BatchOptions& options) {
   const auto start = Clock::now();
   BatchReport report(jobs.size(), options);
+  ModelFiles models;
   std::deque<std::future<PreparedJob>> preparing;
   size_t nextToPrepare = 0;
   const auto prepareAhead = [&] {
     for (; nextToPrepare < jobs.size() && preparing.size() < kPrepareAhead; ++nextToPrepare)
-      preparing.push_back(std::async(std::launch::async, prepareJob, std::cref(jobs[nextToPrepare]), std::ref(bakes)));
+      preparing.push_back(std::async(std::launch::async, prepareJob, std::cref(jobs[nextToPrepare]), std::ref(models), std::ref(bakes)));
   };
   prepareAhead();
   const std::unique_ptr<Renderer> renderer = startingRenderer.get();  // no device: the whole command fails

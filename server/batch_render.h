@@ -21,7 +21,7 @@ struct BatchJob {
   std::string label;                  // names the job in errors and progress: its input, or "MANIFEST:LINE"
   std::string output;                 // the image's path
   std::optional<ImageFormat> format;  // --format; absent: the scene's, else the output's extension, else png
-  std::function<LoadedRequest(Warnings&)> load;
+  std::function<LoadedRequest(ModelFiles&, Warnings&)> load;
 };
 
 struct BatchOptions {

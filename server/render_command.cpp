@@ -97,7 +97,7 @@ RendererOptions setUpForRendering(const std::string& cacheDirFlag) {
 }
 
 BatchJob jobOfInput(const std::string& input, std::string output, const RenderArgs& args) {
-  return {input, std::move(output), args.format, [input, size = args.size](Warnings& w) { return loadRequest(input, size, w); }};
+  return {input, std::move(output), args.format, [input, size = args.size](ModelFiles& m, Warnings& w) { return loadRequest(input, size, m, w); }};
 }
 
 // One job per input, each written to DIR/<input's stem>.<format>; two inputs with one stem are
@@ -126,7 +126,9 @@ BatchJob jobOfManifestLine(const std::string& line, const std::string& label, co
   checkRelativeUri(output, label + ": /output");
   const fs::path base = fs::path(args.manifest).parent_path();
   return {label, (fs::path(args.outDir) / output).string(), args.format,
-          [scene = entry["scene"].dump(), label, base, size = args.size](Warnings& w) { return loadSceneText(scene, label, base, size, w); }};
+          [scene = entry["scene"].dump(), label, base, size = args.size](ModelFiles& m, Warnings& w) {
+            return loadSceneText(scene, label, base, size, m, w);
+          }};
 }
 
 // Every non-blank line of the manifest is a job. Lines that are not jobs are refused together,
@@ -214,7 +216,8 @@ int validateCommand(const std::vector<std::string>& argv) {
     return args.help ? 0 : 2;
   }
   Warnings warnings;
-  LoadedRequest req = loadRequest(input, args.size, warnings);
+  ModelFiles models;
+  LoadedRequest req = loadRequest(input, args.size, models, warnings);
   if (req.scene.output.format) checkOutput(req.scene.output);
   resolveScene(req.scene, *req.model);
   printWarnings(warnings);
@@ -230,7 +233,7 @@ int demoCommand(const std::vector<std::string>& argv) {
   }
   if (!args.inputs.empty()) throw InputError(args.inputs.front(), "unexpected argument (the demo renders a built-in model)");
   const std::string out = args.output.empty() ? "lucent-demo.png" : args.output;
-  const auto loadDemo = [](Warnings&) {
+  const auto loadDemo = [](ModelFiles&, Warnings&) {
     LoadedRequest req;
     req.scene = parseScene(std::string(R"({
       "model": {"uri": "demo"},
