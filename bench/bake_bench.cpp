@@ -3,7 +3,7 @@
 // 1024 rays a point: the bake's time and its RMS error against a reference (the bunny: the
 // same bake with 16384 rays; the sphere: t = (D / 2r)^2), with independent random rays and
 // with the Owen-scrambled Sobol sequence. Then the bake's Mrays/s beside a bare
-// rtcOccluded1M stream over the same points (64 cosine rays a point, mesh order), and the
+// Embree call over the same points (64 cosine rays a point, mesh order; streams and packets), and the
 // look of the map against maxDistance.
 //   build/bench/bake_bench [resolution] [csv-path]     (default 512; writes bake_bench.csv)
 #include <atomic>
@@ -30,39 +30,80 @@ namespace {
 using namespace lucent;
 using Clock = std::chrono::steady_clock;
 
-// A bare stream: the same points, 64 directions a point from a plain hash, one occlusion
+// How the bare reference hands its rays to Embree: one stream of 256 single rays (flagged
+// incoherent or coherent), or packets of 8 (a point's rays, one origin, eight directions).
+enum class EmbreeCall { IncoherentStream, CoherentStream, Packet8 };
+const char* nameOf(EmbreeCall c) {
+  return c == EmbreeCall::IncoherentStream ? "rtcOccluded1M incoherent" : c == EmbreeCall::CoherentStream ? "rtcOccluded1M coherent" : "rtcOccluded8";
+}
+
+// The rays of a bare reference, filled point by point and traced kStream at a time.
+class RawRays {
+ public:
+  RawRays(RTCScene scene, EmbreeCall call) : scene_(scene), call_(call) {
+    rtcInitIntersectContext(&context_);
+    context_.flags = call == EmbreeCall::IncoherentStream ? RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT : RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  }
+  void add(const glm::vec3& o, const glm::vec3& d, float tfar) {
+    RTCRay& r = rays_[n_];
+    r = {};
+    r.org_x = o.x, r.org_y = o.y, r.org_z = o.z, r.dir_x = d.x, r.dir_y = d.y, r.dir_z = d.z;
+    r.tfar = tfar;
+    r.mask = 0xffffffffu;
+    if (++n_ == kStream) flush();
+  }
+  void flush() {
+    if (call_ != EmbreeCall::Packet8) {
+      rtcOccluded1M(scene_, &context_, rays_, static_cast<unsigned>(n_), sizeof(RTCRay));
+    } else {
+      for (size_t first = 0; first < n_; first += 8) traceEight(first, std::min<size_t>(8, n_ - first));
+    }
+    cast_ += n_;
+    n_ = 0;
+  }
+  uint64_t cast() const { return cast_; }
+
+ private:
+  static constexpr size_t kStream = 256;
+  void traceEight(size_t first, size_t count) {
+    alignas(32) RTCRay8 packet{};
+    alignas(32) int valid[8];
+    for (size_t k = 0; k < 8; ++k) {
+      const RTCRay& r = rays_[first + std::min(k, count - 1)];
+      valid[k] = k < count ? -1 : 0;
+      packet.org_x[k] = r.org_x, packet.org_y[k] = r.org_y, packet.org_z[k] = r.org_z;
+      packet.dir_x[k] = r.dir_x, packet.dir_y[k] = r.dir_y, packet.dir_z[k] = r.dir_z;
+      packet.tnear[k] = 0, packet.tfar[k] = r.tfar, packet.mask[k] = r.mask;
+    }
+    rtcOccluded8(valid, scene_, &context_, &packet);
+  }
+  RTCScene scene_;
+  EmbreeCall call_;
+  RTCIntersectContext context_;
+  RTCRay rays_[kStream];
+  size_t n_ = 0;
+  uint64_t cast_ = 0;
+};
+
+// A bare reference: the same points, 64 directions a point from a plain hash, one occlusion
 // ray each with tfar = maxDistance. What Embree alone reaches on these rays.
-double rawStreamMrays(const bake::OccluderScene& occluders, const std::vector<bake::SurfacePoint>& points, double maxDistance) {
-  constexpr int kRays = 64, kStream = 256;
+double rawMrays(const bake::OccluderScene& occluders, const std::vector<bake::SurfacePoint>& points, double maxDistance, EmbreeCall call) {
+  constexpr int kRays = 64;
   std::atomic<uint64_t> cast{0};
   const auto start = Clock::now();
   tbb::parallel_for(tbb::blocked_range<size_t>(0, points.size(), 64), [&](const tbb::blocked_range<size_t>& range) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
-    std::vector<RTCRay> rays(kStream);
-    size_t n = 0;
+    RawRays rays(occluders.handle(), call);
     for (size_t i = range.begin(); i < range.end(); ++i) {
       const bake::SurfacePoint& p = points[i];
       const bake::Frame frame(-p.normal);
       const glm::vec3 o = p.position - p.normal * (bake::kRelativeRayOffset * p.magnitude);
       for (int k = 0; k < kRays; ++k) {
         const uint32_t h = bake::hashCombine(static_cast<uint32_t>(i), static_cast<uint32_t>(k));
-        const glm::vec3 d = frame.toWorld(bake::cosineHemisphere({(h & 0xffff) / 65536.0f, (h >> 16) / 65536.0f}));
-        RTCRay& r = rays[n++];
-        r = {};
-        r.org_x = o.x, r.org_y = o.y, r.org_z = o.z, r.dir_x = d.x, r.dir_y = d.y, r.dir_z = d.z;
-        r.tfar = static_cast<float>(maxDistance);
-        r.mask = 0xffffffffu;
-        if (n == kStream) {
-          rtcOccluded1M(occluders.handle(), &context, rays.data(), kStream, sizeof(RTCRay));
-          cast += n;
-          n = 0;
-        }
+        rays.add(o, frame.toWorld(bake::cosineHemisphere({(h & 0xffff) / 65536.0f, (h >> 16) / 65536.0f})), static_cast<float>(maxDistance));
       }
     }
-    rtcOccluded1M(occluders.handle(), &context, rays.data(), static_cast<unsigned>(n), sizeof(RTCRay));
-    cast += n;
+    rays.flush();
+    cast += rays.cast();
   });
   return cast / std::chrono::duration<double>(Clock::now() - start).count() * 1e-6;
 }
@@ -166,7 +207,8 @@ int main(int argc, char** argv) {
   }
 
   // The ray rate side by side: the bake (64 rays, falloff none) and a bare stream.
-  std::printf("\nray rate, 64 rays a point, in one run\n%-22s %12s %12s %8s\n", "subject", "bake Mrays/s", "raw Mrays/s", "ratio");
+  std::printf("\nray rate, 64 rays a point, in one run; raw: the fastest bare Embree call\n%-22s %12s %12s %8s  %s\n", "subject",
+              "bake Mrays/s", "raw Mrays/s", "ratio", "each bare call, Mrays/s");
   for (Subject& s : subjects) {
     const bake::OccluderScene occluders(s.mesh);
     bake::Settings st = s.settings;
@@ -178,9 +220,15 @@ int main(int argc, char** argv) {
           for (size_t i = 0; i < s.mesh.positions.size(); ++i) p.push_back({s.mesh.positions[i], s.mesh.normals[i], 1.0f, uint32_t(i)});
           return p;
         }();
-    const double raw = rawStreamMrays(occluders, points, r.maxDistance);
+    double raw = 0;
+    std::string each;
+    for (EmbreeCall call : {EmbreeCall::IncoherentStream, EmbreeCall::CoherentStream, EmbreeCall::Packet8}) {
+      const double rate = rawMrays(occluders, points, r.maxDistance, call);
+      raw = std::max(raw, rate);
+      each += std::string(each.empty() ? "" : ", ") + nameOf(call) + " " + std::to_string(rate).substr(0, 4);
+    }
     const double bakeRate = r.rays / r.seconds * 1e-6;
-    std::printf("%-22s %12.1f %12.1f %8.2f\n", s.name.c_str(), bakeRate, raw, bakeRate / raw);
+    std::printf("%-22s %12.1f %12.1f %8.2f  %s\n", s.name.c_str(), bakeRate, raw, bakeRate / raw, each.c_str());
   }
 
   // What maxDistance does to the look of the bunny's map (64 rays).
