@@ -21,7 +21,8 @@ add_executable(renderer_tests
   renderer/texture_sampling_test.cpp
   renderer/material_inputs_test.cpp
   renderer/compressed_geometry_test.cpp
-  renderer/png_encoder_test.cpp)
+  renderer/png_encoder_test.cpp
+  renderer/mip_chain_test.cpp)
 target_compile_definitions(renderer_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_ASSETS_DIR}")
 target_include_directories(renderer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(renderer_tests PRIVATE lucent_renderer meshoptimizer::meshoptimizer GTest::gtest_main)

@@ -18,8 +18,9 @@ struct GpuTexture {
   SamplerState sampler;
 };
 
-// An RGBA8 image on the device, ready to sample: its mip chain built by linear blits.
-Image uploadTexture(const VulkanContext& vulkan, const DecodedImage& pixels, vk::Format format, uint32_t mipLevels);
+// An RGBA8 image on the device (R8G8B8A8_SRGB or _UNORM), ready to sample, with its mip chain
+// (built on the CPU: mip_chain.h).
+Image uploadTexture(const VulkanContext& vulkan, const DecodedImage& pixels, bool srgb);
 
 class GpuScene {
  public:

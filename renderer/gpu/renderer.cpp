@@ -29,7 +29,7 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 
 // A 1x1 white texture, bound where a material has no texture in a slot.
 Image whiteTexture(const VulkanContext& vulkan) {
-  return uploadTexture(vulkan, DecodedImage{1, 1, {0xff, 0xff, 0xff, 0xff}}, vk::Format::eR8G8B8A8Unorm, 1);
+  return uploadTexture(vulkan, DecodedImage{1, 1, {0xff, 0xff, 0xff, 0xff}}, false);
 }
 
 FrameShape frameShape(const OutputDescription& o) {

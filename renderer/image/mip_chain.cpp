@@ -1,0 +1,74 @@
+#include "image/mip_chain.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+namespace lucent {
+namespace {
+
+float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }  // IEC 61966-2-1
+float linearToSrgb(float l) { return l <= 0.0031308f ? l * 12.92f : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f; }
+
+// An sRGB channel's 8-bit codes in linear light as 16-bit integers, and back: tables, so that a
+// 2048² map's chain costs a few ms. 16 bits resolve a tenth of a code even where sRGB is steepest
+// (its slope near black is 12.92: one 16-bit step is 0.05 of a code).
+class SrgbCodes {
+ public:
+  SrgbCodes() : toCode_(65536) {
+    for (int i = 0; i < 256; ++i) toLinear_[i] = static_cast<uint16_t>(std::lround(srgbToLinear(i / 255.0f) * 65535.0f));
+    for (int i = 0; i < 65536; ++i) toCode_[i] = static_cast<uint8_t>(std::lround(linearToSrgb(i / 65535.0f) * 255.0f));
+  }
+  uint32_t linear(uint8_t code) const { return toLinear_[code]; }
+  uint8_t code(uint32_t linear) const { return toCode_[linear]; }
+
+ private:
+  std::array<uint16_t, 256> toLinear_;
+  std::vector<uint8_t> toCode_;
+};
+
+// One level from the level above it: 2x2 box averages (rounded half up), in linear light for
+// the colour channels of an sRGB texture, of the codes themselves otherwise.
+void halve(const uint8_t* above, uint32_t aw, uint32_t ah, uint8_t* out, uint32_t w, uint32_t h, const SrgbCodes* srgb) {
+  for (uint32_t y = 0; y < h; ++y) {
+    const uint8_t* row0 = above + 4 * size_t(std::min(2 * y, ah - 1)) * aw;
+    const uint8_t* row1 = above + 4 * size_t(std::min(2 * y + 1, ah - 1)) * aw;
+    uint8_t* texel = out + 4 * size_t(y) * w;
+    for (uint32_t x = 0; x < w; ++x, texel += 4) {
+      const size_t x0 = 4 * size_t(std::min(2 * x, aw - 1)), x1 = 4 * size_t(std::min(2 * x + 1, aw - 1));
+      for (int c = 0; c < 4; ++c) {
+        const uint8_t a = row0[x0 + c], b = row0[x1 + c], d = row1[x0 + c], e = row1[x1 + c];
+        texel[c] = srgb && c < 3 ? srgb->code((srgb->linear(a) + srgb->linear(b) + srgb->linear(d) + srgb->linear(e) + 2) / 4)
+                                 : static_cast<uint8_t>((a + b + d + e + 2) / 4);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+MipChain buildMipChain(const DecodedImage& image, bool srgb) {
+  MipChain chain;
+  uint32_t w = static_cast<uint32_t>(image.width), h = static_cast<uint32_t>(image.height);
+  size_t bytes = 0;
+  for (;;) {
+    chain.levels.push_back({w, h, bytes});
+    bytes += size_t(w) * h * 4;
+    if (w == 1 && h == 1) break;
+    w = std::max(w / 2, 1u);
+    h = std::max(h / 2, 1u);
+  }
+  chain.rgba.resize(bytes);
+  std::memcpy(chain.rgba.data(), image.rgba.data(), image.rgba.size());
+  static const SrgbCodes srgbCodes;
+  for (size_t i = 1; i < chain.levels.size(); ++i) {
+    const MipLevel& above = chain.levels[i - 1];
+    const MipLevel& level = chain.levels[i];
+    halve(chain.rgba.data() + above.offset, above.width, above.height, chain.rgba.data() + level.offset, level.width, level.height,
+          srgb ? &srgbCodes : nullptr);
+  }
+  return chain;
+}
+
+}  // namespace lucent
