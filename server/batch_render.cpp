@@ -23,28 +23,42 @@ constexpr size_t kPrepareAhead = 2;
 // A job up to the frame: its request loaded and its output settled, its scene resolved and baked.
 struct PreparedJob {
   LoadedRequest request;
+  std::string path;  // the image's file
   PreparedScene prepared;
   Warnings warnings;
   double loadMs = 0;
 };
+
+// The job's format (into the scene's output) and file, by JobOutput's rules.
+std::string settleOutput(const BatchJob& job, OutputDescription& output) {
+  const std::optional<ImageFormat> asked = job.format ? job.format : output.format;
+  if (job.output.stemOnly) {
+    output.format = asked.value_or(ImageFormat::Png);
+    return job.output.path + "." + formatName(*output.format);
+  }
+  const ImageFormat named = formatOfOutputName(job.output.path);
+  if (asked && *asked != named)
+    throw InputError(job.output.path, std::string("is named as ") + formatName(named) + " but " + (job.format ? "--format" : "output.format") +
+                                          " asks for " + formatName(*asked) + ": name it ." + formatName(*asked) + ", or drop one");
+  output.format = named;
+  return job.output.path;
+}
 
 PreparedJob prepareJob(const BatchJob& job, ModelFiles& models, ThicknessBakes& bakes) {
   const auto start = Clock::now();
   PreparedJob p;
   p.request = job.load(models, p.warnings);
   OutputDescription& output = p.request.scene.output;
-  if (job.format)
-    output.format = job.format;
-  else if (!output.format)
-    output.format = formatFromExtension(job.output).value_or(ImageFormat::Png);
+  p.path = settleOutput(job, output);
   checkOutput(output);
   p.loadMs = msSince(start);
   p.prepared = prepareScene(p.request.scene, p.request.model, bakes);
   return p;
 }
 
-// A job past its frame: what -v prints once its image is written.
+// A job past its frame: where its image went, and what -v prints once it is written.
 struct FinishedJob {
+  std::string path;
   RenderStats stats;
   BakedScene baked;
   double loadMs = 0, encodeMs = 0;
@@ -73,7 +87,7 @@ class BatchReport {
   void written(const BatchJob& job, const FinishedJob& finished) {
     clearProgress();
     if (options_.verbose) printStats(prefix(job), finished);
-    std::cout << job.output << "\n" << std::flush;
+    std::cout << finished.path << "\n" << std::flush;
     ++written_;
     showProgress(job);
   }
@@ -131,9 +145,9 @@ class EncodeInFlight {
  public:
   void start(const BatchJob& job, RenderedFrame frame, const OutputDescription& output, FinishedJob finished) {
     job_ = &job;
-    future_ = std::async(std::launch::async, [frame = std::move(frame), output, path = job.output, f = std::move(finished)]() mutable {
+    future_ = std::async(std::launch::async, [frame = std::move(frame), output, f = std::move(finished)]() mutable {
       const auto start = Clock::now();
-      writeImage(frame, output, path);
+      writeImage(frame, output, f.path);
       f.stats = frame.stats;
       f.encodeMs = msSince(start);
       return std::move(f);
@@ -155,6 +169,11 @@ class EncodeInFlight {
 };
 
 }  // namespace
+
+ImageFormat formatOfOutputName(const std::string& path, const std::string& where) {
+  if (const std::optional<ImageFormat> f = formatFromExtension(path)) return *f;
+  throw InputError(where.empty() ? path : where, "'" + path + "' is not named as an image: end it in .png, .jpg, .jpeg, .webp or .exr");
+}
 
 int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<Renderer>> startingRenderer, ThicknessBakes& bakes,
                 const BatchOptions& options) {
@@ -179,7 +198,8 @@ int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<R
       report.warn(job, p.warnings);
       RenderedFrame frame = renderer->render(p.prepared.baked.model, p.prepared.baked.scene, *p.request.sceneFiles);
       encoding.finish(report);
-      encoding.start(job, std::move(frame), p.request.scene.output, {{}, std::move(p.prepared.baked), p.loadMs + p.prepared.resolveMs, 0});
+      encoding.start(job, std::move(frame), p.request.scene.output,
+                     {p.path, {}, std::move(p.prepared.baked), p.loadMs + p.prepared.resolveMs, 0});
     } catch (...) {
       encoding.finish(report);  // reported in order
       report.failed(job, std::current_exception());

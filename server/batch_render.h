@@ -17,12 +17,25 @@
 
 namespace lucent {
 
+// Where a job's image goes. Its format is --format, else the scene's output.format, else the
+// named file's extension. A named file's extension must be an image format's and agree with
+// the other two when they are given: x.tiff, or exr data in x.png, is refused before anything
+// is drawn. A stem is named by the format (DIR/<input's name>.<format>).
+struct JobOutput {
+  std::string path;           // the file, or the stem its format's extension completes
+  bool stemOnly = false;
+};
+
 struct BatchJob {
-  std::string label;                  // names the job in errors and progress: its input, or "MANIFEST:LINE"
-  std::string output;                 // the image's path
-  std::optional<ImageFormat> format;  // --format; absent: the scene's, else the output's extension, else png
+  std::string label;  // names the job in errors and progress: its input, or "MANIFEST:LINE"
+  JobOutput output;
+  std::optional<ImageFormat> format;  // --format
   std::function<LoadedRequest(ModelFiles&, Warnings&)> load;
 };
+
+// The format a named output's extension gives; InputError at `where` (else the path) when it
+// gives none.
+ImageFormat formatOfOutputName(const std::string& path, const std::string& where = "");
 
 struct BatchOptions {
   bool verbose = false;   // stage timings and bakes of each job on stderr

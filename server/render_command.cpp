@@ -96,21 +96,20 @@ RendererOptions setUpForRendering(const std::string& cacheDirFlag) {
   return o;
 }
 
-BatchJob jobOfInput(const std::string& input, std::string output, const RenderArgs& args) {
+BatchJob jobOfInput(const std::string& input, JobOutput output, const RenderArgs& args) {
   return {input, std::move(output), args.format, [input, size = args.size](ModelFiles& m, Warnings& w) { return loadRequest(input, size, m, w); }};
 }
 
 // One job per input, each written to DIR/<input's stem>.<format>; two inputs with one stem are
 // refused before anything is rendered rather than one image overwriting the other.
 std::vector<BatchJob> jobsOfInputs(const RenderArgs& args) {
-  const std::string extension = "." + std::string(formatName(args.format.value_or(ImageFormat::Png)));
   std::vector<BatchJob> jobs;
   std::map<std::string, std::string> inputOf;
   for (const std::string& input : args.inputs) {
-    const std::string output = (fs::path(args.outDir) / fs::path(input).stem()).string() + extension;
-    if (auto [at, fresh] = inputOf.emplace(output, input); !fresh)
-      throw InputError(input, "would write " + output + ", as " + at->second + " does: rename one, or render them apart");
-    jobs.push_back(jobOfInput(input, output, args));
+    const std::string stem = (fs::path(args.outDir) / fs::path(input).stem()).string();
+    if (auto [at, fresh] = inputOf.emplace(stem, input); !fresh)
+      throw InputError(input, "would write " + stem + ".*, as " + at->second + " does: rename one, or render them apart");
+    jobs.push_back(jobOfInput(input, {stem, true}, args));
   }
   return jobs;
 }
@@ -124,8 +123,9 @@ BatchJob jobOfManifestLine(const std::string& line, const std::string& label, co
     throw InputError(label, "a line is {\"output\": \"NAME.png\", \"scene\": {...}}");
   const std::string output = entry["output"].get<std::string>();
   checkRelativeUri(output, label + ": /output");
+  formatOfOutputName(output, label + ": /output");
   const fs::path base = fs::path(args.manifest).parent_path();
-  return {label, (fs::path(args.outDir) / output).string(), args.format,
+  return {label, {(fs::path(args.outDir) / output).string()}, args.format,
           [scene = entry["scene"].dump(), label, base, size = args.size](ModelFiles& m, Warnings& w) {
             return loadSceneText(scene, label, base, size, m, w);
           }};
@@ -145,7 +145,8 @@ std::vector<BatchJob> jobsOfManifest(const RenderArgs& args) {
     const std::string label = args.manifest + ":" + std::to_string(number);
     try {
       BatchJob job = jobOfManifestLine(line, label, args);
-      if (!outputs.insert(job.output).second) throw InputError(label + ": /output", "writes " + job.output + ", as an earlier line does");
+      if (!outputs.insert(job.output.path).second)
+        throw InputError(label + ": /output", "writes " + job.output.path + ", as an earlier line does");
       jobs.push_back(std::move(job));
     } catch (const InputError& e) {
       problems.insert(problems.end(), e.problems().begin(), e.problems().end());
@@ -169,13 +170,14 @@ std::vector<BatchJob> jobsOf(const RenderArgs& args) {
   }
   if (args.inputs.size() > 1) throw InputError(args.inputs[1], "unexpected argument (several inputs need --out-dir DIR)");
   if (args.output.empty()) throw InputError("render", "needs -o OUT (or --out-dir DIR)");
-  return {jobOfInput(args.inputs.front(), args.output, args)};
+  formatOfOutputName(args.output, "-o");  // refused before anything is read
+  return {jobOfInput(args.inputs.front(), {args.output}, args)};
 }
 
 // The directories the jobs write into (a manifest's outputs may name subdirectories).
 void createOutputDirectories(const std::vector<BatchJob>& jobs) {
   for (const BatchJob& job : jobs) {
-    const fs::path dir = fs::path(job.output).parent_path();
+    const fs::path dir = fs::path(job.output.path).parent_path();
     if (!dir.empty()) fs::create_directories(dir);
   }
 }
@@ -246,7 +248,8 @@ int demoCommand(const std::vector<std::string>& argv) {
     req.sceneFiles = std::make_unique<DirectoryResolver>("");
     return req;
   };
-  return renderCommandJobs(args, {{"demo", fs::absolute(out).string(), args.format, loadDemo}});
+  formatOfOutputName(out, "-o");
+  return renderCommandJobs(args, {{"demo", {fs::absolute(out).string()}, args.format, loadDemo}});
 }
 
 }  // namespace lucent

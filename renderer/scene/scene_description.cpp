@@ -104,6 +104,16 @@ std::string describedAs(const std::vector<std::string>& tokens) {
   return {};
 }
 
+// What the schema says of a broken constraint in its own words: the "x-message" annotation
+// beside it (valijson's "Array should contain no more than 0 elements" says what, not why).
+std::string schemaMessage(const std::vector<std::string>& tokens) {
+  std::vector<const json*> nodes;
+  schemaNodesAt(sceneSchema(), tokens, 0, nodes);
+  for (const json* n : nodes)
+    if (n->contains("x-message")) return (*n)["x-message"];
+  return {};
+}
+
 // Turns a valijson error into a user-facing problem, or nothing when the error only
 // summarises errors reported deeper down ("Failed to validate item #0 in array").
 std::optional<Problem> problemFromValidationError(const valijson::ValidationResults::Error& error) {
@@ -121,6 +131,8 @@ std::optional<Problem> problemFromValidationError(const valijson::ValidationResu
     message = "unknown key '" + m[1].str() + "'";
     std::string context = describedAs({tokens.begin(), tokens.end() - 1});
     if (!context.empty()) message += " (expected " + context + ")";
+  } else if (const std::string own = schemaMessage(tokens); !own.empty()) {
+    message = own;
   } else if (message.find("enum") != std::string::npos) {
     message = "not an allowed value; allowed: " + allowedValues(tokens);
   } else if (message.find("'type' constraint") != std::string::npos || message.find("Object should have") != std::string::npos) {

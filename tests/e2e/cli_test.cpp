@@ -106,3 +106,40 @@ TEST_F(Cli, Demo) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace lucent::e2e;
+
+TEST_F(Cli, OutputNamesAndFormatsAgreeOrNothingIsRendered) {
+  const std::string box = asset("Box/Box.glb");
+  const std::string exrScene = write("exr.json", R"({"model": {"uri": ")" + box + R"("}, "output": {"width": 32, "height": 32, "format": "exr"}})");
+  struct Case {
+    std::string args, says;
+  } refused[] = {
+      {box + " -o " + path("x.tiff"), "'" + path("x.tiff") + "' is not named as an image"},
+      {exrScene + " -o " + path("x.png"), "is named as png but output.format asks for exr"},
+      {box + " -o " + path("x.png") + " --format jpeg", "is named as png but --format asks for jpeg"},
+  };
+  for (const Case& c : refused) {
+    const Result r = run("render " + c.args);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_NE(r.output.find(c.says), std::string::npos) << c.args << "\n" << r.output;
+  }
+  EXPECT_EQ(images(), 0u);
+  // With --out-dir the name follows the format: the scene's own, or png.
+  const Result r = run("render " + exrScene + " " + box + " --out-dir " + path("out") + " --width 32 --height 32");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(path("out/exr.exr")));
+  EXPECT_TRUE(fs::exists(path("out/Box.png")));
+}
+
+TEST_F(Cli, AovsWithAnEightBitFormatSayWhatToDo) {
+  const std::string scene = write("aov.json", R"({"model": {"uri": "x.glb"}, "output": {"format": "png", "aovs": ["albedo"]}})");
+  const Result r = run("validate " + scene);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("/output/aovs: AOVs are extra layers of an EXR image: set output.format to \"exr\""), std::string::npos)
+      << r.output;
+}
+
+}  // namespace
