@@ -11,3 +11,7 @@ add_executable(serve_bench serve_bench.cpp)
 target_compile_definitions(serve_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/tests/assets" LUCENT_BINARY="$<TARGET_FILE:lucent>")
 target_link_libraries(serve_bench PRIVATE PkgConfig::HTTPLIB Threads::Threads)
 add_dependencies(serve_bench lucent)
+
+add_executable(encode_bench encode_bench.cpp)
+target_compile_definitions(encode_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/tests/assets")
+target_link_libraries(encode_bench PRIVATE lucent_renderer)

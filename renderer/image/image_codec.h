@@ -1,6 +1,7 @@
 #pragma once
-// The boundary to the OpenImageIO writer (JPEG, WebP, EXR; PNG is png_encoder.h's), which
-// lives in its own module (liblucent_image_codec.so) and is loaded on the first write. Debian's
+// The boundary to the OpenImageIO writer (JPEG, EXR; PNG and WebP are png_encoder.h's and
+// webp_encoder.h's), which lives in its own module (liblucent_image_codec.so) and is loaded on
+// the first write. Debian's
 // OpenImageIO brings 265 libraries; in the process's global scope they cost every start 0.2 s
 // and every later dlopen (lavapipe, LLVM) their symbol lookups, and loading them costs a cold
 // process about 0.5 s, so a process that writes none of those formats never loads them. A
@@ -12,13 +13,13 @@ namespace lucent {
 // The encoded file goes to `deliver` (in memory: the service sends it, the command line
 // writes it atomically), never to a path of the module's choosing.
 struct ImageWriteRequest {
-  const char* plugin;  // OpenImageIO format name: "jpeg", "webp", "openexr"
+  const char* plugin;  // OpenImageIO format name: "jpeg", "openexr" (bench/encode_bench: "webp")
   int width, height;
   int channelCount;
   const char* const* channelNames;
   const float* pixels;  // interleaved, channelCount a pixel
   int bitDepth;         // of the file: 8, 16 (EXR half) or 32 (EXR float)
-  int quality;          // JPEG, WebP
+  int quality;          // JPEG (and WebP)
   bool straightAlpha;   // channel 3 is unassociated alpha
   bool linear;          // a data map: tagged linear, not sRGB
   void (*deliver)(void* context, const unsigned char* bytes, size_t size);

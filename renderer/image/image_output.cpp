@@ -10,6 +10,7 @@
 
 #include "image/image_codec.h"
 #include "image/png_encoder.h"
+#include "image/webp_encoder.h"
 
 namespace lucent {
 namespace {
@@ -69,9 +70,12 @@ struct Encoding {
   bool linear = false;  // a data map, not a picture: tagged linear, not sRGB
 };
 
-// PNG in process (png_encoder.h); every other format through the OpenImageIO module.
+// PNG and WebP in process (png_encoder.h, webp_encoder.h); JPEG and EXR through the
+// OpenImageIO module.
 std::vector<uint8_t> encode(const Layout& l, int width, int height, const Encoding& e) {
-  if (e.format == ImageFormat::Png) return encodePng({l.pixels, width, height, static_cast<int>(l.channels.size()), e.bitDepth, e.linear});
+  const int channels = static_cast<int>(l.channels.size());
+  if (e.format == ImageFormat::Png) return encodePng({l.pixels, width, height, channels, e.bitDepth, e.linear});
+  if (e.format == ImageFormat::Webp) return encodeWebp({l.pixels, width, height, channels, e.quality});
   std::vector<const char*> names;
   for (const std::string& c : l.channels) names.push_back(c.c_str());
   std::vector<uint8_t> bytes;

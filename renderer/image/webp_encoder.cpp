@@ -1,0 +1,51 @@
+#include "image/webp_encoder.h"
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <webp/encode.h>
+
+#include "image/quantise.h"
+
+namespace lucent {
+namespace {
+
+// libwebp's C objects, freed whichever way the encode ends.
+struct Picture : WebPPicture {
+  Picture() {
+    if (!WebPPictureInit(this)) throw std::runtime_error("libwebp: version mismatch");
+  }
+  ~Picture() { WebPPictureFree(this); }
+};
+struct MemoryWriter : WebPMemoryWriter {
+  MemoryWriter() { WebPMemoryWriterInit(this); }
+  ~MemoryWriter() { WebPMemoryWriterClear(this); }
+};
+
+}  // namespace
+
+std::vector<uint8_t> encodeWebp(const WebpPixels& p, int method) {
+  WebPConfig config;
+  if (!WebPConfigPreset(&config, WEBP_PRESET_DEFAULT, static_cast<float>(p.quality))) throw std::runtime_error("libwebp: version mismatch");
+  config.method = method;
+  config.alpha_quality = 100;
+  if (!WebPValidateConfig(&config)) throw std::runtime_error("libwebp: invalid configuration");
+
+  const std::vector<uint8_t> samples = quantised<uint8_t>(p.values, size_t(p.width) * p.height * p.channels);
+  Picture picture;
+  picture.width = p.width;
+  picture.height = p.height;
+  const int stride = p.width * p.channels;
+  const int imported = p.channels == 4 ? WebPPictureImportRGBA(&picture, samples.data(), stride)
+                                       : WebPPictureImportRGB(&picture, samples.data(), stride);
+  if (!imported) throw std::runtime_error("libwebp: out of memory importing the picture");
+  MemoryWriter writer;
+  picture.writer = WebPMemoryWrite;
+  picture.custom_ptr = &writer;
+  if (!WebPEncode(&config, &picture))
+    throw std::runtime_error("cannot encode the WebP image: libwebp error " + std::to_string(static_cast<int>(picture.error_code)));
+  return {writer.mem, writer.mem + writer.size};
+}
+
+}  // namespace lucent
