@@ -3,10 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <mutex>
 
-#include <unistd.h>
-
+#include "bake_progress.h"
 #include "cache_dir.h"
 #include "command_line.h"
 #include "core/file_resolver.h"
@@ -78,32 +76,6 @@ OutputKind outputKind(const std::string& path) {
   throw InputError("-o", "the output must end in .glb, .png or .exr, got '" + path + "'");
 }
 
-// A terminal gets a bar on stderr; a pipe or file gets nothing but the summary.
-class ProgressBar {
- public:
-  explicit ProgressBar(std::string label) : label_(std::move(label)), enabled_(::isatty(STDERR_FILENO)) {}
-  ~ProgressBar() {
-    if (enabled_ && shown_ >= 0) std::fprintf(stderr, "\r\033[K");
-  }
-  void operator()(double fraction) {
-    if (!enabled_) return;
-    std::lock_guard lock(mutex_);
-    const int percent = static_cast<int>(fraction * 100);
-    if (percent == shown_) return;
-    shown_ = percent;
-    const int width = 30, filled = percent * width / 100;
-    std::fprintf(stderr, "\rbaking %s [%.*s%*s] %3d%%", label_.c_str(), filled, "##############################", width - filled, "",
-                 percent);
-    std::fflush(stderr);
-  }
-
- private:
-  std::string label_;
-  bool enabled_;
-  int shown_ = -1;
-  std::mutex mutex_;
-};
-
 std::string fileSafe(const std::string& name, int index) {
   std::string out;
   for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
@@ -126,14 +98,15 @@ void checkBakeArgs(const BakeArgs& args, OutputKind kind) {
     throw InputError("--mode", "vertex values cannot be written as an image; write a .glb");
 }
 
-// Each material in turn, with a progress bar. Asked for by name: no ray budget.
+// Each material in turn, with its progress (bake_progress.h). Asked for by name: no ray budget.
 std::vector<MaterialBake> bakeEach(const std::shared_ptr<const Model>& model, const std::vector<int>& materials, const BakeArgs& args) {
   ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"), 0);
   std::vector<MaterialBake> results;
+  BakeProgress progress(false);
   for (int m : materials) {
-    ProgressBar bar("'" + model->materials[m].name + "'");
+    const std::string label = "'" + model->materials[m].name + "'";
     try {
-      results.push_back(bakes.bakeMaterial(model, m, args.settings, std::ref(bar)));
+      results.push_back(bakes.bakeMaterial(model, m, args.settings, [&](double f) { progress(label, f); }));
     } catch (const bake::BakeError& e) {
       throw InputError(args.input, "cannot bake material '" + model->materials[m].name + "': " + e.what());
     }

@@ -5,6 +5,7 @@
 #include <deque>
 #include <iostream>
 
+#include "bake_progress.h"
 #include "command_line.h"
 #include "image/image_output.h"
 #include "scene_render.h"
@@ -44,7 +45,7 @@ std::string settleOutput(const BatchJob& job, OutputDescription& output) {
   return job.output.path;
 }
 
-PreparedJob prepareJob(const BatchJob& job, ModelFiles& models, ThicknessBakes& bakes) {
+PreparedJob prepareJob(const BatchJob& job, ModelFiles& models, ThicknessBakes& bakes, const ThicknessBakes::Progress& bakeProgress) {
   const auto start = Clock::now();
   PreparedJob p;
   p.request = job.load(models, p.warnings);
@@ -52,7 +53,7 @@ PreparedJob prepareJob(const BatchJob& job, ModelFiles& models, ThicknessBakes& 
   p.path = settleOutput(job, output);
   checkOutput(output);
   p.loadMs = msSince(start);
-  p.prepared = prepareScene(p.request.scene, p.request.model, bakes);
+  p.prepared = prepareScene(p.request.scene, p.request.model, bakes, Cancellation::none(), bakeProgress);
   return p;
 }
 
@@ -180,11 +181,18 @@ int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<R
   const auto start = Clock::now();
   BatchReport report(jobs.size(), options);
   ModelFiles models;
+  BakeProgress bakeProgress(options.quiet);
+  const auto bakeProgressOf = [&](const BatchJob& job) -> ThicknessBakes::Progress {  // a batch's bakes name their job
+    return [&bakeProgress, job = jobs.size() > 1 ? job.label + ": " : ""](const std::string& material, double f) {
+      bakeProgress(job + material, f);
+    };
+  };
   std::deque<std::future<PreparedJob>> preparing;
   size_t nextToPrepare = 0;
   const auto prepareAhead = [&] {
     for (; nextToPrepare < jobs.size() && preparing.size() < kPrepareAhead; ++nextToPrepare)
-      preparing.push_back(std::async(std::launch::async, prepareJob, std::cref(jobs[nextToPrepare]), std::ref(models), std::ref(bakes)));
+      preparing.push_back(std::async(std::launch::async, prepareJob, std::cref(jobs[nextToPrepare]), std::ref(models), std::ref(bakes),
+                                       bakeProgressOf(jobs[nextToPrepare])));
   };
   prepareAhead();
   const std::unique_ptr<Renderer> renderer = startingRenderer.get();  // no device: the whole command fails

@@ -43,14 +43,15 @@ const char* kRenderHelp =
     "  --format png|jpeg|webp|exr\n"
     "  --width N, --height N   the output size, over the scene's\n"
     "  --cache-dir DIR         the bake and shader caches (default: $LUCENT_CACHE_DIR, else ~/.cache/lucent)\n"
-    "  -v, --verbose           print stage timings and what the frame skipped\n";
+    "  -v, --verbose           print stage timings and what the frame skipped\n"
+    "  -q, --quiet             no progress (a bake's bar or line, a batch's progress line)\n";
 
 struct RenderArgs {
   std::vector<std::string> inputs;
   std::string output, outDir, manifest, cacheDir;
   SizeOverride size;
   std::optional<ImageFormat> format;
-  bool verbose = false, help = false;
+  bool verbose = false, quiet = false, help = false;
 };
 
 ImageFormat parseFormat(const std::string& flag, const std::string& name) {
@@ -79,6 +80,8 @@ RenderArgs parseRenderArgs(const std::vector<std::string>& args) {
       r.cacheDir = c.value();
     else if (a == "-v" || a == "--verbose")
       r.verbose = true;
+    else if (a == "-q" || a == "--quiet")
+      r.quiet = true;
     else if (a == "-h" || a == "--help" || (!a.empty() && a[0] == '-'))
       takeCommonArgument(a, r.output, r.help, "");  // --help, or an unknown option
     else
@@ -195,7 +198,8 @@ int renderCommandJobs(const RenderArgs& args, const std::vector<BatchJob>& jobs)
   std::future<std::unique_ptr<Renderer>> startingRenderer =
       std::async(std::launch::async, [options = setUpForRendering(args.cacheDir)] { return std::make_unique<Renderer>(options); });
   ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
-  const BatchOptions options{args.verbose || std::getenv("LUCENT_DEBUG") != nullptr, jobs.size() > 1 && isatty(STDERR_FILENO)};
+  const BatchOptions options{args.verbose || std::getenv("LUCENT_DEBUG") != nullptr, !args.quiet && jobs.size() > 1 && isatty(STDERR_FILENO),
+                             args.quiet};
   return renderBatch(jobs, std::move(startingRenderer), bakes, options);
 }
 

@@ -5,12 +5,12 @@
 namespace lucent {
 
 PreparedScene prepareScene(const SceneDescription& scene, const std::shared_ptr<const Model>& model, ThicknessBakes& bakes,
-                           const Cancellation& cancel) {
+                           const Cancellation& cancel, const ThicknessBakes::Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   ResolvedScene resolved = resolveScene(scene, *model);
   PreparedScene out;
   out.resolveMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  out.baked = bakes.apply(model, std::move(resolved), cancel);
+  out.baked = bakes.apply(model, std::move(resolved), cancel, progress);
   return out;
 }
 

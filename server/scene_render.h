@@ -24,7 +24,7 @@ struct SceneRender : PreparedScene {
 };
 
 PreparedScene prepareScene(const SceneDescription& scene, const std::shared_ptr<const Model>& model, ThicknessBakes& bakes,
-                           const Cancellation& cancel = Cancellation::none());
+                           const Cancellation& cancel = Cancellation::none(), const ThicknessBakes::Progress& progress = {});
 
 SceneRender renderScene(const SceneDescription& scene, const std::shared_ptr<const Model>& model, ThicknessBakes& bakes, Renderer& renderer,
                         const FileResolver& sceneFiles, const Cancellation& cancel = Cancellation::none());

@@ -174,7 +174,8 @@ ThicknessBakes::Derived ThicknessBakes::makeDerived(const std::shared_ptr<const 
   return d;
 }
 
-BakedScene ThicknessBakes::apply(const std::shared_ptr<const Model>& model, ResolvedScene scene, const Cancellation& cancel) {
+BakedScene ThicknessBakes::apply(const std::shared_ptr<const Model>& model, ResolvedScene scene, const Cancellation& cancel,
+                                 const Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   BakedScene out;
   out.model = model;
@@ -199,8 +200,12 @@ BakedScene ThicknessBakes::apply(const std::shared_ptr<const Model>& model, Reso
   if (!d) {
     for (int i : needed) {
       const ResolvedTranslucency& t = *scene.materials[i].translucency;
+      const std::string label = "'" + model->materials[i].name + "'";
       try {
-        out.bakes.push_back(bakeLocked(model, i, t.bake, [&](double) { cancel.check(); }));
+        out.bakes.push_back(bakeLocked(model, i, t.bake, [&](double fraction) {
+          cancel.check();
+          if (progress) progress(label, fraction);
+        }));
       } catch (const bake::BakeError& e) {
         throw InputError(t.pointer.empty() ? "/materials" : t.pointer + "/bake/" + e.field,
                          "cannot bake material '" + model->materials[i].name + "': " + e.what(),

@@ -67,7 +67,11 @@ class ThicknessBakes {
   static constexpr uint64_t kDefaultMaxBakeRays = 2'000'000'000;
 
   // Throws Cancelled from inside a bake when `cancel` fires (checked after every batch of rays).
-  BakedScene apply(const std::shared_ptr<const Model>& model, ResolvedScene scene, const Cancellation& cancel = Cancellation::none());
+  // `progress` (may be empty) hears each bake that casts rays: its material ("'skin'") and the
+  // fraction done, from the baker's worker threads.
+  using Progress = std::function<void(const std::string& material, double fraction)>;
+  BakedScene apply(const std::shared_ptr<const Model>& model, ResolvedScene scene, const Cancellation& cancel = Cancellation::none(),
+                   const Progress& progress = {});
 
   uint64_t diskCacheBytes() const { return cache_ ? cache_->bytes() : 0; }
 

@@ -143,3 +143,25 @@ TEST_F(Cli, AovsWithAnEightBitFormatSayWhatToDo) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace lucent::e2e;
+
+TEST_F(Cli, ABakeInsideARenderSaysSoUnlessQuietOrCached) {
+  const std::string scene = write("bake.json", R"({"model": {"uri": ")" + asset("StanfordBunny-5k/bunny.glb") + R"("},
+    "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"samples": 8, "resolution": 64}}}}],
+    "output": {"width": 32, "height": 32}})");
+  const std::string render = "render " + scene + " -o " + path("out.png") + " --cache-dir ";
+  const Result quiet = run(render + path("cache-q") + " -q");
+  ASSERT_EQ(quiet.status, 0) << quiet.output;
+  EXPECT_EQ(quiet.output.find("baking"), std::string::npos) << quiet.output;
+  const Result told = run(render + path("cache"));  // not a terminal: one line a material
+  ASSERT_EQ(told.status, 0) << told.output;
+  EXPECT_NE(told.output.find("lucent: baking 'base'\n"), std::string::npos) << told.output;
+  const Result cached = run(render + path("cache"));
+  ASSERT_EQ(cached.status, 0) << cached.output;
+  EXPECT_EQ(cached.output.find("baking"), std::string::npos) << cached.output;
+}
+
+}  // namespace
