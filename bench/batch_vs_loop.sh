@@ -33,8 +33,13 @@ f3dLoop() {
   f3dFailed=0
   for m in "${models[@]}"; do f3d --output="$out/f3d.png" --resolution=512,512 "$m" >/dev/null 2>&1 || f3dFailed=$((f3dFailed + 1)); done
 }
-lucentLoop() { for m in "${models[@]}"; do "$lucent" render "$m" -o "$out/loop.png" >/dev/null; done; }
-lucentBatch() { "$lucent" render --manifest "$manifest" --out-dir "$out/batch" >/dev/null 2>&1; }
+# A model lucent cannot render fails in the loop and in the batch alike; the last line says so.
+lucentFailed=0
+lucentLoop() {
+  lucentFailed=0
+  for m in "${models[@]}"; do "$lucent" render "$m" -o "$out/loop.png" >/dev/null 2>&1 || lucentFailed=$((lucentFailed + 1)); done
+}
+lucentBatch() { "$lucent" render --manifest "$manifest" --out-dir "$out/batch" >/dev/null 2>&1 || true; }
 
 wallMs() {
   local start
@@ -52,7 +57,7 @@ for ((i = 0; i < rounds; ++i)); do
   b+=("$(wallMs lucentBatch)")
 done
 fm=$(median "${f[@]}") lm=$(median "${l[@]}") bm=$(median "${b[@]}")
-echo "${#models[@]} models at 512x512 PNG, median of $rounds rounds (f3d could not read $f3dFailed of them)"
+echo "${#models[@]} models at 512x512 PNG, median of $rounds rounds (f3d could not read $f3dFailed of them, lucent $lucentFailed)"
 printf '%-14s %10s %14s\n' way "wall ms" "batch speed-up"
 printf '%-14s %10s %14s\n' "f3d loop" "$fm" "$(awk -v a="$fm" -v b="$bm" 'BEGIN {printf "%.1fx", a / b}')"
 printf '%-14s %10s %14s\n' "lucent loop" "$lm" "$(awk -v a="$lm" -v b="$bm" 'BEGIN {printf "%.1fx", a / b}')"

@@ -16,7 +16,7 @@ add_library(lucent_service STATIC
 target_include_directories(lucent_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lucent_service PUBLIC lucent_renderer lucent_baker PRIVATE PkgConfig::HTTPLIB OpenSSL::Crypto Threads::Threads)
 
-add_executable(lucent main.cpp command_line.cpp bake_progress.cpp render_request.cpp batch_render.cpp render_command.cpp bake_command.cpp
+add_executable(lucent main.cpp command_line.cpp status_line.cpp bake_progress.cpp render_request.cpp batch_render.cpp render_command.cpp bake_command.cpp
                       serve_command.cpp)
 target_compile_definitions(lucent PRIVATE LUCENT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lucent PRIVATE lucent_service)

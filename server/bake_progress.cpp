@@ -1,43 +1,36 @@
 #include "bake_progress.h"
 
-#include <unistd.h>
-
 #include <cstdio>
+
+#include "status_line.h"
 
 namespace lucent {
 
-BakeProgress::BakeProgress(bool quiet) : quiet_(quiet), terminal_(::isatty(STDERR_FILENO)) {}
-
 BakeProgress::~BakeProgress() {
-  const std::lock_guard lock(mutex_);
-  erase();
+  if (!label_.empty()) StatusLine::ofStderr().clear();  // a bake that ended by an error
 }
 
 void BakeProgress::operator()(const std::string& label, double fraction) {
   if (quiet_) return;
+  StatusLine& line = StatusLine::ofStderr();
   const std::lock_guard lock(mutex_);
-  if (fraction >= 1) {  // done: the bar goes, and the next bake of this material starts anew
-    erase();
+  if (ended_.count(label)) return;
+  if (fraction >= 1) {
+    ended_.insert(label);
     label_.clear();
-    return;
-  }
-  const bool started = label != label_;
-  label_ = label;
-  if (!terminal_) {
-    if (started) std::fprintf(stderr, "lucent: baking %s\n", label.c_str());
+    line.clear();
     return;
   }
   const int percent = static_cast<int>(fraction * 100);
-  if (!started && percent == shown_) return;
-  shown_ = percent;
+  if (label == label_ && percent <= percent_) return;
+  if (label != label_ && !line.onTerminal()) line.printAbove([&] { std::fprintf(stderr, "lucent: baking %s\n", label.c_str()); });
+  label_ = label;
+  percent_ = percent;
   const int width = 30, filled = percent * width / 100;
-  std::fprintf(stderr, "\rbaking %s [%.*s%*s] %3d%%", label.c_str(), filled, "##############################", width - filled, "", percent);
-  std::fflush(stderr);
-}
-
-void BakeProgress::erase() {
-  if (terminal_ && shown_ >= 0) std::fprintf(stderr, "\r\033[K");
-  shown_ = -1;
+  char bar[256];
+  std::snprintf(bar, sizeof bar, "baking %s [%.*s%*s] %3d%%", label.c_str(), filled, "##############################", width - filled, "",
+                percent);
+  line.show(bar);
 }
 
 }  // namespace lucent

@@ -9,6 +9,7 @@
 #include "command_line.h"
 #include "image/image_output.h"
 #include "scene_render.h"
+#include "status_line.h"
 
 namespace lucent {
 namespace {
@@ -18,7 +19,8 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
 
 // Scenes read and baked ahead of the one being drawn: enough to hide a load behind a frame,
-// few enough that only three models are in memory at once.
+// few enough that little is loaded for a render that may never come (a failing device). The
+// models themselves stay in ModelFiles, a few more.
 constexpr size_t kPrepareAhead = 2;
 
 // A job up to the frame: its request loaded and its output settled, its scene resolved and baked.
@@ -30,28 +32,11 @@ struct PreparedJob {
   double loadMs = 0;
 };
 
-// The job's format (into the scene's output) and file, by JobOutput's rules.
-std::string settleOutput(const BatchJob& job, OutputDescription& output) {
-  const std::optional<ImageFormat> asked = job.format ? job.format : output.format;
-  if (job.output.stemOnly) {
-    output.format = asked.value_or(ImageFormat::Png);
-    return job.output.path + "." + formatName(*output.format);
-  }
-  const ImageFormat named = formatOfOutputName(job.output.path);
-  if (asked && *asked != named)
-    throw InputError(job.output.path, std::string("is named as ") + formatName(named) + " but " + (job.format ? "--format" : "output.format") +
-                                          " asks for " + formatName(*asked) + ": name it ." + formatName(*asked) + ", or drop one");
-  output.format = named;
-  return job.output.path;
-}
-
 PreparedJob prepareJob(const BatchJob& job, ModelFiles& models, ThicknessBakes& bakes, const ThicknessBakes::Progress& bakeProgress) {
   const auto start = Clock::now();
   PreparedJob p;
-  p.request = job.load(models, p.warnings);
-  OutputDescription& output = p.request.scene.output;
-  p.path = settleOutput(job, output);
-  checkOutput(output);
+  p.request = job.load(models, p.warnings, [&](OutputDescription& output) { p.path = settleJobOutput(job, output); });
+  checkOutput(p.request.scene.output);
   p.loadMs = msSince(start);
   p.prepared = prepareScene(p.request.scene, p.request.model, bakes, Cancellation::none(), bakeProgress);
   return p;
@@ -86,36 +71,40 @@ class BatchReport {
   BatchReport(size_t jobs, const BatchOptions& options) : jobs_(jobs), options_(options) {}
 
   void written(const BatchJob& job, const FinishedJob& finished) {
-    clearProgress();
-    if (options_.verbose) printStats(prefix(job), finished);
-    std::cout << finished.path << "\n" << std::flush;
+    line_.printAbove([&] {
+      if (options_.verbose) printStats(prefix(job), finished);
+      std::cout << finished.path << "\n";
+    });
     ++written_;
     showProgress(job);
   }
 
   void failed(const BatchJob& job, const std::exception_ptr& error) {
-    clearProgress();
-    try {
-      std::rethrow_exception(error);
-    } catch (const InputError& e) {
-      for (const Problem& p : e.problems()) std::cerr << "lucent: error: " << named(job, p.pointer.empty() ? "" : p.pointer + ": ") << p.message << "\n";
-      ++invalid_;
-    } catch (const std::exception& e) {
-      std::cerr << "lucent: failure: " << prefix(job) << e.what() << "\n";
-      ++failed_;
-    }
+    line_.printAbove([&] {
+      try {
+        std::rethrow_exception(error);
+      } catch (const InputError& e) {
+        for (const Problem& p : e.problems())
+          std::cerr << "lucent: error: " << named(job, p.pointer.empty() ? "" : p.pointer + ": ") << p.message << "\n";
+        ++invalid_;
+      } catch (const std::exception& e) {
+        std::cerr << "lucent: failure: " << prefix(job) << e.what() << "\n";
+        ++failed_;
+      }
+    });
     showProgress(job);
   }
 
   void warn(const BatchJob& job, const Warnings& warnings) {
     if (warnings.lines.empty()) return;
-    clearProgress();
-    for (const std::string& line : warnings.lines) std::cerr << "lucent: warning: " << named(job, line) << "\n";
+    line_.printAbove([&] {
+      for (const std::string& line : warnings.lines) std::cerr << "lucent: warning: " << named(job, line) << "\n";
+    });
   }
 
   // The summary line of a batch, and the exit status.
   int finish(double ms) {
-    clearProgress();
+    line_.clear();
     if (jobs_ > 1)
       std::fprintf(stderr, "lucent: %zu of %zu images written in %.2f s, %zu failed\n", written_, jobs_, ms / 1000, invalid_ + failed_);
     return failed_ ? 1 : invalid_ ? 2 : 0;
@@ -126,18 +115,17 @@ class BatchReport {
   // and a single render's messages are those of a render alone.
   std::string prefix(const BatchJob& job) const { return jobs_ > 1 ? job.label + ": " : ""; }
   std::string named(const BatchJob& job, const std::string& message) const {
-    return message.rfind(job.label, 0) == 0 ? message : prefix(job) + message;
+    return message.rfind(job.label + ":", 0) == 0 ? message : prefix(job) + message;
   }
   void showProgress(const BatchJob& job) {
     if (!options_.progress) return;
-    std::fprintf(stderr, "\rlucent: %zu/%zu, %zu failed: %s\x1b[K", written_ + invalid_ + failed_, jobs_, invalid_ + failed_, job.label.c_str());
-  }
-  void clearProgress() const {
-    if (options_.progress) std::fprintf(stderr, "\r\x1b[K");
+    line_.show("lucent: " + std::to_string(written_ + invalid_ + failed_) + "/" + std::to_string(jobs_) + ", " +
+               std::to_string(invalid_ + failed_) + " failed: " + job.label);
   }
 
   size_t jobs_;
   BatchOptions options_;
+  StatusLine& line_ = StatusLine::ofStderr();
   size_t written_ = 0, invalid_ = 0, failed_ = 0;
 };
 
@@ -171,6 +159,22 @@ class EncodeInFlight {
 
 }  // namespace
 
+std::string settleJobOutput(const BatchJob& job, OutputDescription& output, const std::string& where) {
+  const std::optional<ImageFormat> asked = job.format ? job.format : output.format;
+  if (job.output.stemOnly) {
+    output.format = asked.value_or(ImageFormat::Png);
+    return job.output.path + "." + formatName(*output.format);
+  }
+  const ImageFormat named = formatOfOutputName(job.output.path, where);
+  if (asked && *asked != named)
+    throw InputError(where.empty() ? job.output.path : where,
+                     (where.empty() ? "" : "'" + job.output.path + "' ") + "is named as " + formatName(named) + " but " +
+                         (job.format ? "--format" : "output.format") + " asks for " + formatName(*asked) + ": name it ." +
+                         formatName(*asked) + ", or drop one");
+  output.format = named;
+  return job.output.path;
+}
+
 ImageFormat formatOfOutputName(const std::string& path, const std::string& where) {
   if (const std::optional<ImageFormat> f = formatFromExtension(path)) return *f;
   throw InputError(where.empty() ? path : where, "'" + path + "' is not named as an image: end it in .png, .jpg, .jpeg, .webp or .exr");
@@ -183,8 +187,8 @@ int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<R
   ModelFiles models;
   BakeProgress bakeProgress(options.quiet);
   const auto bakeProgressOf = [&](const BatchJob& job) -> ThicknessBakes::Progress {  // a batch's bakes name their job
-    return [&bakeProgress, job = jobs.size() > 1 ? job.label + ": " : ""](const std::string& material, double f) {
-      bakeProgress(job + material, f);
+    return [&bakeProgress, prefix = jobs.size() > 1 ? job.label + ": " : ""](const std::string& material, double f) {
+      bakeProgress(prefix + material, f);
     };
   };
   std::deque<std::future<PreparedJob>> preparing;

@@ -17,12 +17,12 @@
 
 namespace lucent {
 
-// Where a job's image goes. Its format is --format, else the scene's output.format, else the
-// named file's extension. A named file's extension must be an image format's and agree with
-// the other two when they are given: x.tiff, or exr data in x.png, is refused before anything
-// is drawn. A stem is named by the format (DIR/<input's name>.<format>).
+// Where a job's image goes. A named file (-o, a manifest's output) must end in an image
+// format's extension, which is the format: a --format or output.format that names another is
+// refused before the model is read (x.tiff, or exr data in x.png). A stem (--out-dir) is
+// completed by the format: --format, else output.format, else png.
 struct JobOutput {
-  std::string path;           // the file, or the stem its format's extension completes
+  std::string path;  // the file, or the stem its format's extension completes
   bool stemOnly = false;
 };
 
@@ -30,12 +30,16 @@ struct BatchJob {
   std::string label;  // names the job in errors and progress: its input, or "MANIFEST:LINE"
   JobOutput output;
   std::optional<ImageFormat> format;  // --format
-  std::function<LoadedRequest(ModelFiles&, Warnings&)> load;
+  std::function<LoadedRequest(ModelFiles&, Warnings&, const OutputSettler&)> load;
 };
 
 // The format a named output's extension gives; InputError at `where` (else the path) when it
 // gives none.
 ImageFormat formatOfOutputName(const std::string& path, const std::string& where = "");
+
+// The file a job's image goes to, with its format set in `output` (JobOutput's rules);
+// InputError at `where` (else the file) when the name and a format asked for disagree.
+std::string settleJobOutput(const BatchJob& job, OutputDescription& output, const std::string& where = "");
 
 struct BatchOptions {
   bool verbose = false;   // stage timings and bakes of each job on stderr

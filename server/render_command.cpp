@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <future>
 #include <iostream>
 #include <map>
@@ -39,7 +40,8 @@ const char* kRenderHelp =
     "render in one process, each to DIR/<input's name>.<format>; a manifest has one render a line,\n"
     "{\"output\": \"NAME.png\", \"scene\": {...}}, its models relative to the manifest. A render that\n"
     "fails is reported and the rest go on; the exit status is 0 only when every image was written.\n"
-    "The format is --format, else output.format, else OUT's extension (.png .jpg .jpeg .webp .exr), else png.\n"
+    "OUT's extension (.png .jpg .jpeg .webp .exr) is the format; a --format or output.format naming another\n"
+    "is an error. In DIR the name follows --format, else output.format, else png.\n"
     "  --format png|jpeg|webp|exr\n"
     "  --width N, --height N   the output size, over the scene's\n"
     "  --cache-dir DIR         the bake and shader caches (default: $LUCENT_CACHE_DIR, else ~/.cache/lucent)\n"
@@ -100,7 +102,9 @@ RendererOptions setUpForRendering(const std::string& cacheDirFlag) {
 }
 
 BatchJob jobOfInput(const std::string& input, JobOutput output, const RenderArgs& args) {
-  return {input, std::move(output), args.format, [input, size = args.size](ModelFiles& m, Warnings& w) { return loadRequest(input, size, m, w); }};
+  return {input, std::move(output), args.format, [input, size = args.size](ModelFiles& m, Warnings& w, const OutputSettler& settle) {
+            return loadRequest(input, size, m, w, settle);
+          }};
 }
 
 // One job per input, each written to DIR/<input's stem>.<format>; two inputs with one stem are
@@ -117,28 +121,44 @@ std::vector<BatchJob> jobsOfInputs(const RenderArgs& args) {
   return jobs;
 }
 
-// A manifest's line: {"output": "NAME.png", "scene": {...}}, the output relative to --out-dir
-// (no escapes: a manifest is data, often generated), the scene's model relative to the manifest.
+// A manifest's output: a relative path below --out-dir, without "..", and an image's name.
+// Links already inside --out-dir are followed: the directory is the user's own.
+std::string manifestOutput(const nlohmann::json& entry, const std::string& where) {
+  const std::string output = entry["output"].get<std::string>();
+  try {
+    checkRelativeUri(output, where);
+  } catch (const InputError&) {
+    throw InputError(where, "'" + output + "' must be a relative path inside --out-dir, without '..'");
+  }
+  formatOfOutputName(output, where);
+  return fs::path(output).lexically_normal().string();
+}
+
+// A manifest's line: {"output": "NAME.png", "scene": {...}}. The scene is parsed and its output
+// settled here, so that a line that cannot render stops the sweep before it starts; its model,
+// relative to the manifest (or absolute), is read when the job runs.
 BatchJob jobOfManifestLine(const std::string& line, const std::string& label, const RenderArgs& args) {
-  const nlohmann::json entry = parseBoundedJson(line, 64, label);
+  const nlohmann::json entry = parseBoundedJson(line, kMaxSceneDepth + 1, label);
   if (!entry.is_object() || !entry.contains("output") || !entry["output"].is_string() || !entry.contains("scene") ||
       !entry["scene"].is_object())
     throw InputError(label, "a line is {\"output\": \"NAME.png\", \"scene\": {...}}");
-  const std::string output = entry["output"].get<std::string>();
-  checkRelativeUri(output, label + ": /output");
-  formatOfOutputName(output, label + ": /output");
-  const fs::path base = fs::path(args.manifest).parent_path();
-  return {label, {(fs::path(args.outDir) / output).string()}, args.format,
-          [scene = entry["scene"].dump(), label, base, size = args.size](ModelFiles& m, Warnings& w) {
-            return loadSceneText(scene, label, base, size, m, w);
-          }};
+  const std::string output = manifestOutput(entry, label + ": /output");
+  SceneDescription scene = parseSceneAt(entry["scene"].dump(), label);
+  BatchJob job{label, {(fs::path(args.outDir) / output).string()}, args.format, {}};
+  OutputDescription settled = scene.output;
+  settleJobOutput(job, settled, label + ": /output");
+  job.load = [scene = std::move(scene), base = fs::path(args.manifest).parent_path(), size = args.size](
+                 ModelFiles& m, Warnings& w, const OutputSettler& settle) { return loadScene(scene, base, size, m, w, settle); };
+  return job;
 }
 
 // Every non-blank line of the manifest is a job. Lines that are not jobs are refused together,
-// before anything is rendered: a sweep with a typo is fixed, not half run.
+// before anything is rendered: a sweep with a typo is fixed, not half run. A line is at most
+// kMaxManifestLine bytes (a scene with its data: URIs belongs in a file of its own).
 std::vector<BatchJob> jobsOfManifest(const RenderArgs& args) {
-  const std::vector<uint8_t> bytes = readFile(args.manifest);
-  std::istringstream text(std::string(bytes.begin(), bytes.end()));
+  constexpr size_t kMaxManifestLine = 16 << 20;
+  std::ifstream text(args.manifest);
+  if (!text) readFile(args.manifest);  // its error: missing, unreadable or not a file
   std::vector<BatchJob> jobs;
   std::vector<Problem> problems;
   std::set<std::string> outputs;
@@ -147,6 +167,9 @@ std::vector<BatchJob> jobsOfManifest(const RenderArgs& args) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::string label = args.manifest + ":" + std::to_string(number);
     try {
+      if (line.size() > kMaxManifestLine)
+        throw InputError(label, "the line is " + std::to_string(line.size()) + " bytes; at most " + std::to_string(kMaxManifestLine) +
+                                    " are allowed", InputErrorKind::TooLarge);
       BatchJob job = jobOfManifestLine(line, label, args);
       if (!outputs.insert(job.output.path).second)
         throw InputError(label + ": /output", "writes " + job.output.path + ", as an earlier line does");
@@ -173,8 +196,10 @@ std::vector<BatchJob> jobsOf(const RenderArgs& args) {
   }
   if (args.inputs.size() > 1) throw InputError(args.inputs[1], "unexpected argument (several inputs need --out-dir DIR)");
   if (args.output.empty()) throw InputError("render", "needs -o OUT (or --out-dir DIR)");
-  formatOfOutputName(args.output, "-o");  // refused before anything is read
-  return {jobOfInput(args.inputs.front(), {args.output}, args)};
+  BatchJob job = jobOfInput(args.inputs.front(), {args.output}, args);
+  OutputDescription asked;  // the name against --format, before anything is read
+  settleJobOutput(job, asked, "-o");
+  return {std::move(job)};
 }
 
 // The directories the jobs write into (a manifest's outputs may name subdirectories).
@@ -239,7 +264,7 @@ int demoCommand(const std::vector<std::string>& argv) {
   }
   if (!args.inputs.empty()) throw InputError(args.inputs.front(), "unexpected argument (the demo renders a built-in model)");
   const std::string out = args.output.empty() ? "lucent-demo.png" : args.output;
-  const auto loadDemo = [](ModelFiles&, Warnings&) {
+  const auto loadDemo = [](ModelFiles&, Warnings&, const OutputSettler& settle) {
     LoadedRequest req;
     req.scene = parseScene(std::string(R"({
       "model": {"uri": "demo"},
@@ -250,10 +275,13 @@ int demoCommand(const std::vector<std::string>& argv) {
     })"));
     req.model = demoModel();  // a torus carrying _THICKNESS: its translucency takes the thickness from the vertices
     req.sceneFiles = std::make_unique<DirectoryResolver>("");
+    settle(req.scene.output);
     return req;
   };
-  formatOfOutputName(out, "-o");
-  return renderCommandJobs(args, {{"demo", {fs::absolute(out).string()}, args.format, loadDemo}});
+  BatchJob demo{"demo", {fs::absolute(out).string()}, args.format, loadDemo};
+  OutputDescription asked;
+  settleJobOutput(demo, asked, "-o");
+  return renderCommandJobs(args, {std::move(demo)});
 }
 
 }  // namespace lucent

@@ -8,16 +8,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-SceneDescription parseSceneAt(std::string_view text, const std::string& where) {
-  try {
-    return parseScene(std::string(text));
-  } catch (InputError& e) {
-    std::vector<Problem> problems = e.problems();
-    for (Problem& p : problems) p.pointer = where + ": " + (p.pointer.empty() ? "/" : p.pointer);
-    throw InputError(problems, e.kind());
-  }
-}
-
 std::shared_ptr<const Model> loadModelFile(const std::string& path, Warnings& warnings) {
   // The glTF's own files must stay in its directory: a model is not trusted to name paths.
   DirectoryResolver modelFiles(fs::path(path).parent_path().string());
@@ -35,10 +25,23 @@ std::string fileIdentity(const std::string& path) {
   return canonical.string() + "\n" + std::to_string(size) + "\n" + std::to_string(modified.time_since_epoch().count());
 }
 
-// A scene the user wrote: its model may sit anywhere relative to `sceneDir`.
-LoadedRequest loadScene(SceneDescription scene, const fs::path& sceneDir, const SizeOverride& size, ModelFiles& models, Warnings& warnings) {
+}  // namespace
+
+SceneDescription parseSceneAt(std::string_view text, const std::string& where) {
+  try {
+    return parseScene(std::string(text));
+  } catch (InputError& e) {
+    std::vector<Problem> problems = e.problems();
+    for (Problem& p : problems) p.pointer = where + ": " + (p.pointer.empty() ? "/" : p.pointer);
+    throw InputError(problems, e.kind());
+  }
+}
+
+LoadedRequest loadScene(SceneDescription scene, const fs::path& sceneDir, const SizeOverride& size, ModelFiles& models, Warnings& warnings,
+                        const OutputSettler& settle) {
   if (size.width) scene.output.width = *size.width;
   if (size.height) scene.output.height = *size.height;
+  if (settle) settle(scene.output);
   checkOutput(scene.output);  // the size rules again, after the overrides
   LoadedRequest req;
   req.model = models.load((sceneDir / scene.modelUri).string(), warnings);
@@ -46,8 +49,6 @@ LoadedRequest loadScene(SceneDescription scene, const fs::path& sceneDir, const 
   req.sceneFiles = std::make_unique<DirectoryResolver>(sceneDir.string());
   return req;
 }
-
-}  // namespace
 
 std::shared_ptr<const Model> ModelFiles::load(const std::string& path, Warnings& warnings) {
   const std::string key = fileIdentity(path);
@@ -85,22 +86,20 @@ bool isModelFile(const std::string& path) {
   return ext == ".glb" || ext == ".gltf" || ext == ".GLB" || ext == ".GLTF";
 }
 
-LoadedRequest loadRequest(const std::string& input, const SizeOverride& size, ModelFiles& models, Warnings& warnings) {
+LoadedRequest loadRequest(const std::string& input, const SizeOverride& size, ModelFiles& models, Warnings& warnings,
+                          const OutputSettler& settle) {
   if (!isModelFile(input)) {
     const std::vector<uint8_t> text = readFile(input);
     return loadScene(parseSceneAt(std::string_view(reinterpret_cast<const char*>(text.data()), text.size()), input),
-                     fs::path(input).parent_path(), size, models, warnings);
+                     fs::path(input).parent_path(), size, models, warnings, settle);
   }
   LoadedRequest req;
   req.scene = thumbnailScene(fs::path(input).filename().string(), size.width.value_or(512), size.height.value_or(512));
+  if (settle) settle(req.scene.output);
   req.model = models.load(input, warnings);
   req.sceneFiles = std::make_unique<DirectoryResolver>(fs::path(input).parent_path().string());
   return req;
 }
 
-LoadedRequest loadSceneText(std::string_view text, const std::string& where, const fs::path& baseDir, const SizeOverride& size,
-                            ModelFiles& models, Warnings& warnings) {
-  return loadScene(parseSceneAt(text, where), baseDir, size, models, warnings);
-}
 
 }  // namespace lucent

@@ -2,6 +2,7 @@
 // What `lucent render` and `lucent validate` are asked to render, read from disk: a model file
 // (a thumbnail with every default), a scene file, or one scene of a batch manifest.
 #include <filesystem>
+#include <functional>
 #include <future>
 #include <list>
 #include <memory>
@@ -32,8 +33,9 @@ struct LoadedRequest {
 // The model files a command has read, each read once while it is among the most recent few: a
 // sweep renders one model many times, and the renderer keeps the GPU copy of a model it has
 // drawn as long as the same Model is handed to it again. Safe to use from several threads (a
-// batch loads ahead on two); a file asked for while it is loading waits for that load. A file
-// changed on disk (size or modification time) is read again.
+// batch loads ahead on two); a file asked for while it is loading waits for that load. The key
+// is the file's canonical path, size and modification time: a .gltf whose .bin or textures
+// change while its own file does not is not read again.
 class ModelFiles {
  public:
   // The model and its loader's warnings; its failure, every time it is asked for.
@@ -55,12 +57,20 @@ class ModelFiles {
 
 bool isModelFile(const std::string& path);
 
-// A model file as a thumbnail, or a scene file. Problems of a scene file name the file.
-LoadedRequest loadRequest(const std::string& input, const SizeOverride& size, ModelFiles& models, Warnings& warnings);
+// Settles a request's output (its format, against the file it goes to) once the scene is known
+// and before its model is read: a name that cannot work fails without reading a model.
+using OutputSettler = std::function<void(OutputDescription&)>;
 
-// A scene given as JSON text, its model and files relative to `baseDir` (a manifest's line);
-// its problems are prefixed with `where` ("sweep.jsonl:12").
-LoadedRequest loadSceneText(std::string_view text, const std::string& where, const std::filesystem::path& baseDir, const SizeOverride& size,
-                            ModelFiles& models, Warnings& warnings);
+// A model file as a thumbnail, or a scene file. Problems of a scene file name the file.
+LoadedRequest loadRequest(const std::string& input, const SizeOverride& size, ModelFiles& models, Warnings& warnings,
+                          const OutputSettler& settle = {});
+
+// A scene parsed from JSON text, its problems prefixed with `where` ("sweep.jsonl:12").
+SceneDescription parseSceneAt(std::string_view text, const std::string& where);
+
+// A scene the user wrote (a manifest's line), with its model, which may sit anywhere relative
+// to `sceneDir` (the user's own files, as a scene file's model is).
+LoadedRequest loadScene(SceneDescription scene, const std::filesystem::path& sceneDir, const SizeOverride& size, ModelFiles& models,
+                        Warnings& warnings, const OutputSettler& settle = {});
 
 }  // namespace lucent

@@ -2,6 +2,8 @@
 # inverted normals ("inside"), K rays a texel out to a distance, into a square map over the
 # model's first UV set. The peer of bench/bake_vs_cycles.sh; run as
 #   blender -b --factory-startup --python inside_ao_bake.py -- MODEL.glb OUT.exr RESOLUTION RAYS
+# The model must carry TEXCOORD_0 (Cycles bakes into a UV layout; lucent makes its own or
+# bakes per vertex when there is none).
 # The distance is lucent's default: half the radius of the bounding sphere about the centre of
 # the bounding box. Prints "cycles bake S s" for the bake call alone (import and set-up excluded).
 import sys
@@ -36,7 +38,12 @@ scene.cycles.use_denoising = False  # Debian's build has no OpenImageDenoise
 
 image = bpy.data.images.new("thickness", resolution, resolution, float_buffer=True)
 for o in meshes:
+    if not o.material_slots:
+        o.data.materials.append(None)
     for slot in o.material_slots:
+        if slot.material is None:  # a primitive without a material: give it one to bake through
+            slot.material = bpy.data.materials.new("inside_ao")
+        slot.material.use_nodes = True
         tree = slot.material.node_tree
         nodes, links = tree.nodes, tree.links
         ao = nodes.new("ShaderNodeAmbientOcclusion")

@@ -60,7 +60,7 @@ MipChain buildMipChain(const DecodedImage& image, bool srgb) {
     h = std::max(h / 2, 1u);
   }
   chain.rgba.resize(bytes);
-  std::memcpy(chain.rgba.data(), image.rgba.data(), image.rgba.size());
+  std::memcpy(chain.rgba.data(), image.rgba.data(), size_t(image.width) * image.height * 4);
   static const SrgbCodes srgbCodes;
   for (size_t i = 1; i < chain.levels.size(); ++i) {
     const MipLevel& above = chain.levels[i - 1];

@@ -23,6 +23,24 @@ struct MemoryWriter : WebPMemoryWriter {
   ~MemoryWriter() { WebPMemoryWriterClear(this); }
 };
 
+const char* errorName(WebPEncodingError e) {
+  switch (e) {
+    case VP8_ENC_OK: return "no error";
+    case VP8_ENC_ERROR_OUT_OF_MEMORY: return "out of memory";
+    case VP8_ENC_ERROR_BITSTREAM_OUT_OF_MEMORY: return "out of memory for the bitstream";
+    case VP8_ENC_ERROR_NULL_PARAMETER: return "a null parameter";
+    case VP8_ENC_ERROR_INVALID_CONFIGURATION: return "an invalid configuration";
+    case VP8_ENC_ERROR_BAD_DIMENSION: return "a picture too large for WebP (16383 pixels a side at most)";
+    case VP8_ENC_ERROR_PARTITION0_OVERFLOW: return "partition 0 overflowed";
+    case VP8_ENC_ERROR_PARTITION_OVERFLOW: return "a partition overflowed";
+    case VP8_ENC_ERROR_BAD_WRITE: return "a failed write";
+    case VP8_ENC_ERROR_FILE_TOO_BIG: return "a file larger than 4 GiB";
+    case VP8_ENC_ERROR_USER_ABORT: return "an abort";
+    case VP8_ENC_ERROR_LAST: break;
+  }
+  return "an unknown error";
+}
+
 }  // namespace
 
 std::vector<uint8_t> encodeWebp(const WebpPixels& p, int method) {
@@ -44,7 +62,7 @@ std::vector<uint8_t> encodeWebp(const WebpPixels& p, int method) {
   picture.writer = WebPMemoryWrite;
   picture.custom_ptr = &writer;
   if (!WebPEncode(&config, &picture))
-    throw std::runtime_error("cannot encode the WebP image: libwebp error " + std::to_string(static_cast<int>(picture.error_code)));
+    throw std::runtime_error(std::string("cannot encode the WebP image: libwebp reports ") + errorName(picture.error_code));
   return {writer.mem, writer.mem + writer.size};
 }
 

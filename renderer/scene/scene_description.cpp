@@ -105,12 +105,14 @@ std::string describedAs(const std::vector<std::string>& tokens) {
 }
 
 // What the schema says of a broken constraint in its own words: the "x-message" annotation
-// beside it (valijson's "Array should contain no more than 0 elements" says what, not why).
-std::string schemaMessage(const std::vector<std::string>& tokens) {
+// beside the `keyword` it explains (valijson's "Array should contain no more than 0 elements"
+// says what, not why). Only a node holding that keyword counts: the message of a format's
+// branch that forbids AOVs must not answer a repeated AOV.
+std::string schemaMessage(const std::vector<std::string>& tokens, const char* keyword) {
   std::vector<const json*> nodes;
   schemaNodesAt(sceneSchema(), tokens, 0, nodes);
   for (const json* n : nodes)
-    if (n->contains("x-message")) return (*n)["x-message"];
+    if (n->contains("x-message") && n->contains(keyword)) return (*n)["x-message"];
   return {};
 }
 
@@ -131,7 +133,8 @@ std::optional<Problem> problemFromValidationError(const valijson::ValidationResu
     message = "unknown key '" + m[1].str() + "'";
     std::string context = describedAs({tokens.begin(), tokens.end() - 1});
     if (!context.empty()) message += " (expected " + context + ")";
-  } else if (const std::string own = schemaMessage(tokens); !own.empty()) {
+  } else if (const std::string own = message.rfind("Array should contain no more than", 0) == 0 ? schemaMessage(tokens, "maxItems") : "";
+             !own.empty()) {
     message = own;
   } else if (message.find("enum") != std::string::npos) {
     message = "not an allowed value; allowed: " + allowedValues(tokens);

@@ -140,7 +140,8 @@ const std::string& sceneSchemaText();
 // malformed JSON (with its byte offset), non-finite numbers, and every schema violation,
 // each with its JSON pointer.
 // `maxDepth` bounds the nesting of the JSON (objects and arrays).
-SceneDescription parseScene(const std::string& jsonText, int maxDepth = 32);
+inline constexpr int kMaxSceneDepth = 32;  // the nesting a scene may have, by default
+SceneDescription parseScene(const std::string& jsonText, int maxDepth = kMaxSceneDepth);
 SceneDescription parseSceneJson(const nlohmann::json& scene);
 
 // A scene for a bare model: every default.

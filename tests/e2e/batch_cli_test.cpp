@@ -62,11 +62,16 @@ TEST_F(Cli, ManifestLinesRenderToTheirOutputsAndAFailedLineIsNamed) {
 
 TEST_F(Cli, AManifestWithLinesThatAreNotJobsRendersNothing) {
   const std::string good = R"({"output": "a.png", "scene": )" + sceneOf(asset("Box/Box.glb")) + "}";
-  const std::string manifest =
-      write("sweep.jsonl", good + "\n{\"output\": \"../escape.png\", \"scene\": {}}\n" + good + "\nnot json\n{\"scene\": {}}\n");
+  const std::string typo = R"({"output": "t.png", "scene": {"model": {"uri": "x.glb"}, "camra": {}}})";
+  const std::string sameAsGood = R"({"output": "./a.png", "scene": )" + sceneOf(asset("Box/Box.glb")) + "}";
+  const std::string manifest = write("sweep.jsonl", good + "\n{\"output\": \"../escape.png\", \"scene\": {}}\n" + good +
+                                                        "\nnot json\n{\"scene\": {}}\n" + typo + "\n" + sameAsGood + "\n" +
+                                                        R"({"output": "/abs.png", "scene": {}})" + "\n");
   const Result r = run("render --manifest " + manifest + " --out-dir " + path("out"));
   EXPECT_EQ(r.status, 2) << r.output;
-  for (const char* where : {"sweep.jsonl:2: /output", "sweep.jsonl:3: /output", "sweep.jsonl:4", "sweep.jsonl:5"})
+  for (const char* where : {"sweep.jsonl:2: /output: '../escape.png' must be a relative path inside --out-dir", "sweep.jsonl:3: /output",
+                            "sweep.jsonl:4", "sweep.jsonl:5", "sweep.jsonl:6: /camra", "sweep.jsonl:7: /output: writes",
+                            "sweep.jsonl:8: /output: '/abs.png' must be a relative path"})
     EXPECT_NE(r.output.find(where), std::string::npos) << where << "\n" << r.output;
   EXPECT_EQ(filesIn(path("out")), 0u);
 }

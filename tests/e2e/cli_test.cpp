@@ -105,12 +105,6 @@ TEST_F(Cli, Demo) {
   EXPECT_TRUE(fs::exists(path("demo.png")));
 }
 
-}  // namespace
-
-namespace {
-
-using namespace lucent::e2e;
-
 TEST_F(Cli, OutputNamesAndFormatsAgreeOrNothingIsRendered) {
   const std::string box = asset("Box/Box.glb");
   const std::string exrScene = write("exr.json", R"({"model": {"uri": ")" + box + R"("}, "output": {"width": 32, "height": 32, "format": "exr"}})");
@@ -119,7 +113,8 @@ TEST_F(Cli, OutputNamesAndFormatsAgreeOrNothingIsRendered) {
   } refused[] = {
       {box + " -o " + path("x.tiff"), "'" + path("x.tiff") + "' is not named as an image"},
       {exrScene + " -o " + path("x.png"), "is named as png but output.format asks for exr"},
-      {box + " -o " + path("x.png") + " --format jpeg", "is named as png but --format asks for jpeg"},
+      {box + " -o " + path("x.png") + " --format jpeg", "'" + path("x.png") + "' is named as png but --format asks for jpeg"},
+      {path("absent.glb") + " -o " + path("x.png") + " --format exr", "--format asks for exr"},  // before the model is read
   };
   for (const Case& c : refused) {
     const Result r = run("render " + c.args);
@@ -142,12 +137,6 @@ TEST_F(Cli, AovsWithAnEightBitFormatSayWhatToDo) {
       << r.output;
 }
 
-}  // namespace
-
-namespace {
-
-using namespace lucent::e2e;
-
 TEST_F(Cli, ABakeInsideARenderSaysSoUnlessQuietOrCached) {
   const std::string scene = write("bake.json", R"({"model": {"uri": ")" + asset("StanfordBunny-5k/bunny.glb") + R"("},
     "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"samples": 8, "resolution": 64}}}}],
@@ -158,7 +147,10 @@ TEST_F(Cli, ABakeInsideARenderSaysSoUnlessQuietOrCached) {
   EXPECT_EQ(quiet.output.find("baking"), std::string::npos) << quiet.output;
   const Result told = run(render + path("cache"));  // not a terminal: one line a material
   ASSERT_EQ(told.status, 0) << told.output;
-  EXPECT_NE(told.output.find("lucent: baking 'base'\n"), std::string::npos) << told.output;
+  const std::string line = "lucent: baking 'base'\n";
+  const size_t at = told.output.find(line);
+  ASSERT_NE(at, std::string::npos) << told.output;
+  EXPECT_EQ(told.output.find("baking", at + line.size()), std::string::npos) << "once: " << told.output;
   const Result cached = run(render + path("cache"));
   ASSERT_EQ(cached.status, 0) << cached.output;
   EXPECT_EQ(cached.output.find("baking"), std::string::npos) << cached.output;

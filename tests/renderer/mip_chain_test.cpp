@@ -26,13 +26,26 @@ TEST(MipChain, LevelsHalveDownToOneTexelAndPackOneAfterAnother) {
 }
 
 TEST(MipChain, LinearTexturesAverageTheirCodesRoundedHalfUp) {
-  const MipChain chain = buildMipChain(image(2, 2, {0, 255, 255, 255}, 100), false);
+  const MipChain chain = buildMipChain(image(2, 2, {0, 1, 1, 1}, 100), false);
   const uint8_t* top = chain.rgba.data() + chain.levels[1].offset;
-  EXPECT_EQ(top[0], 191);  // (0 + 3 * 255 + 2) / 4 = 191.75 -> 191
+  EXPECT_EQ(top[0], 1);  // 3/4 rounds up to 1 (truncation would give 0)
   EXPECT_EQ(top[3], 100);
   const MipChain odd = buildMipChain(image(3, 1, {0, 10, 200}), false);
   // 3x1 -> 1x1: the odd last column is left out, the single row averaged with itself: (0 + 10 + 0 + 10 + 2) / 4
   EXPECT_EQ(odd.rgba[odd.levels[1].offset], 5);
+}
+
+TEST(MipChain, EachTexelAveragesItsOwnFourTexels) {
+  // A 4x4 of distinct codes: each level-1 texel is the mean of its own 2x2 block, which a
+  // wrong row stride or offset would mix up.
+  std::vector<uint8_t> greys(16);
+  for (int i = 0; i < 16; ++i) greys[i] = static_cast<uint8_t>(16 * i);
+  const MipChain chain = buildMipChain(image(4, 4, greys), false);
+  const uint8_t* level1 = chain.rgba.data() + chain.levels[1].offset;
+  const int expected[4] = {(0 + 16 + 64 + 80 + 2) / 4, (32 + 48 + 96 + 112 + 2) / 4, (128 + 144 + 192 + 208 + 2) / 4,
+                           (160 + 176 + 224 + 240 + 2) / 4};
+  for (int t = 0; t < 4; ++t) EXPECT_EQ(level1[4 * t], expected[t]) << "texel " << t;
+  EXPECT_EQ(chain.rgba[chain.levels[2].offset], (expected[0] + expected[1] + expected[2] + expected[3] + 2) / 4);
 }
 
 TEST(MipChain, SrgbTexturesAverageInLinearLight) {
