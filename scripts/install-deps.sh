@@ -9,7 +9,7 @@ packages=(
   libglm-dev libtinygltf-dev libmeshoptimizer-dev libdraco-dev libstb-dev nlohmann-json3-dev libvalijson-dev libspng-dev libwebp-dev
   libopenimageio-dev openimageio-tools
   libembree-dev libtbb-dev
-  libcpp-httplib-dev libssl-dev
+  libcpp-httplib-dev libssl-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   curl python3 nodejs gnuplot-nox
 )

@@ -19,4 +19,4 @@ target_link_libraries(lucent_service PUBLIC lucent_renderer lucent_baker PRIVATE
 add_executable(lucent main.cpp command_line.cpp status_line.cpp bake_progress.cpp render_request.cpp batch_render.cpp render_command.cpp bake_command.cpp
                       serve_command.cpp)
 target_compile_definitions(lucent PRIVATE LUCENT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(lucent PRIVATE lucent_service)
+target_link_libraries(lucent PRIVATE lucent_service CLI11::CLI11)

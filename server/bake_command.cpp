@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <optional>
 
 #include "bake_progress.h"
 #include "cache_dir.h"
@@ -18,50 +20,42 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kBakeHelp =
-    "usage: lucent bake MODEL.glb|MODEL.gltf -o OUT.glb|OUT.png|OUT.exr [options]\n"
-    "Bakes the local thickness (inverted-normal ambient occlusion, docs/baking.md) of every material,\n"
-    "or of those named by --material. PNG/EXR: one map, or OUT-<material>.png per material.\n"
-    "GLB: the model with LUCENT_materials_translucency and the map or a _THICKNESS attribute.\n"
-    "  --material NAME      bake this material only (repeatable)\n"
-    "  --mode M             auto (default), texture or vertex\n"
-    "  --resolution N       map side, 16..8192 (default 512)\n"
-    "  --samples K          rays a point, 1..65536 (default 64)\n"
-    "  --max-distance D     model units (default: half the bounding-sphere radius)\n"
-    "  --falloff F          none (default) or linear\n"
-    "  --seed S             (default 0)   --dilate N   texels, 0..64 (default 4)\n"
-    "  --bit-depth 8|16     PNG depth (default 16); EXR is 32-bit float\n"
-    "  --cache-dir DIR      the bake cache's parent folder\n";
-
 struct BakeArgs {
   std::string input, output, cacheDir;
   std::vector<std::string> materials;
   BakeSettings settings;
   int bitDepth = 16;
-  bool help = false;
 };
 
-BakeArgs parseBakeArgs(const std::vector<std::string>& args) {
+// `lucent bake`'s arguments, or nullopt when --help was answered. The bake settings are read by
+// setBakeOption, which the service's query parameters share: one range for each.
+std::optional<BakeArgs> parseBakeArgs(const std::vector<std::string>& args) {
+  CLI::App app(
+      "Bakes the local thickness (inverted-normal ambient occlusion, docs/baking.md) of every material, or of those named by "
+      "--material. PNG/EXR: one map, or OUT-<material>.png per material. GLB: the model with LUCENT_materials_translucency and the "
+      "map or a _THICKNESS attribute.",
+      "bake");
   BakeArgs r;
-  BakeSettings& s = r.settings;
-  for (ArgumentCursor c(args); c.next();) {
-    const std::string& a = c.argument();
-    if (a == "-o" || a == "--output")
-      r.output = c.value();
-    else if (a == "--material")
-      r.materials.push_back(c.value());
-    else if (a == "--samples" || a == "--resolution" || a == "--max-distance" || a == "--seed" || a == "--dilate" || a == "--mode" ||
-             a == "--falloff")
-      setBakeOption(s, a.substr(2), c.value(), a);
-    else if (a == "--bit-depth") {
-      const std::string& v = c.value();
-      if (v != "8" && v != "16") throw InputError(a, "expects 8 or 16, got '" + v + "'");
-      r.bitDepth = std::stoi(v);
-    } else if (a == "--cache-dir")
-      r.cacheDir = c.value();
-    else
-      takeCommonArgument(a, r.input, r.help, "one model is allowed");
-  }
+  app.add_option("model", r.input, "the model (.glb, .gltf)")->required();
+  app.add_option("-o,--output", r.output, "OUT.glb, OUT.png or OUT.exr")->required();
+  app.add_option("--material", r.materials, "bake this material only (repeatable)");
+  const auto range = [](bake::SettingRange s) { return std::to_string(s.min) + ".." + std::to_string(s.max); };
+  std::map<std::string, std::string> values;
+  const std::pair<const char*, std::string> settings[] = {
+      {"samples", "rays a point, " + range(bake::kSamplesRange) + " (default 64)"},
+      {"resolution", "map side, " + range(bake::kResolutionRange) + " (default 512)"},
+      {"max-distance", "model units (default: half the bounding-sphere radius)"},
+      {"falloff", "none (default) or linear"},
+      {"mode", "auto (default), texture or vertex"},
+      {"seed", "(default 0)"},
+      {"dilate", "texels, " + range(bake::kDilateRange) + " (default 4)"}};
+  std::vector<std::pair<std::string, CLI::Option*>> given;
+  for (const auto& [name, help] : settings) given.emplace_back(name, app.add_option(std::string("--") + name, values[name], help));
+  app.add_option("--bit-depth", r.bitDepth, "PNG depth; EXR is 32-bit float")->check(CLI::IsMember({8, 16}))->capture_default_str();
+  app.add_option("--cache-dir", r.cacheDir, "the bake cache's parent folder");
+  if (parseArguments(app, args)) return std::nullopt;
+  for (const auto& [name, option] : given)
+    if (option->count()) setBakeOption(r.settings, name, values[name], "--" + name);
   return r;
 }
 
@@ -153,8 +147,9 @@ void printSummary(const std::vector<MaterialBake>& results, const std::string& w
 }  // namespace
 
 int bakeCommand(const std::vector<std::string>& argv) {
-  const BakeArgs args = parseBakeArgs(argv);
-  if (answerHelpOrRequire({"bake", "a model file", "OUT.glb|OUT.png|OUT.exr"}, args.help, args.input, args.output, kBakeHelp)) return 0;
+  const std::optional<BakeArgs> parsed = parseBakeArgs(argv);
+  if (!parsed) return 0;
+  const BakeArgs& args = *parsed;
   const OutputKind kind = outputKind(args.output);
   checkBakeArgs(args, kind);
 

@@ -36,7 +36,6 @@ PreparedJob prepareJob(const BatchJob& job, ModelFiles& models, ThicknessBakes& 
   const auto start = Clock::now();
   PreparedJob p;
   p.request = job.load(models, p.warnings, [&](OutputDescription& output) { p.path = settleJobOutput(job, output); });
-  checkOutput(p.request.scene.output);
   p.loadMs = msSince(start);
   p.prepared = prepareScene(p.request.scene, p.request.model, bakes, Cancellation::none(), bakeProgress);
   return p;

@@ -4,25 +4,17 @@
 
 namespace lucent {
 
-bool answerHelpOrRequire(const CommandFiles& files, bool help, const std::string& input, const std::string& output, const char* usage) {
-  if (help) {
-    std::cout << usage;
+bool parseArguments(CLI::App& app, const std::vector<std::string>& args) {
+  std::vector<std::string> lastFirst(args.rbegin(), args.rend());  // the order CLI11's parse takes
+  try {
+    app.parse(lastFirst);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
     return true;
+  } catch (const CLI::ParseError& e) {
+    throw InputError("", std::string(e.what()) + " (lucent " + app.get_name() + " --help lists the options)");
   }
-  if (input.empty()) throw InputError(files.command, "needs " + files.inputWhat + "\n" + usage);
-  if (output.empty()) throw InputError(files.command, "needs -o " + files.outputForms);
   return false;
-}
-
-void takeCommonArgument(const std::string& a, std::string& input, bool& help, const char* oneInput) {
-  if (a == "-h" || a == "--help")
-    help = true;
-  else if (!a.empty() && a[0] == '-')
-    throw InputError(a, "unknown option");
-  else if (input.empty())
-    input = a;
-  else
-    throw InputError(a, std::string("unexpected argument (") + oneInput + ")");
 }
 
 void printWarnings(const Warnings& warnings) {

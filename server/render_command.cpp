@@ -2,15 +2,16 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <future>
 #include <iostream>
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include "batch_render.h"
 #include "cache_dir.h"
@@ -21,7 +22,6 @@
 #include "gpu/renderer.h"
 #include "image/image_output.h"
 #include "model/procedural_mesh.h"
-#include "number_text.h"
 #include "render_request.h"
 #include "scene/resolved_scene.h"
 #include "scene/scene_description.h"
@@ -32,63 +32,106 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kRenderHelp =
-    "usage: lucent render SCENE.json|MODEL.glb -o OUT [options]\n"
-    "       lucent render INPUT... --out-dir DIR [options]\n"
-    "       lucent render --manifest SWEEP.jsonl --out-dir DIR [options]\n"
-    "Renders a scene (docs/scene.md), or a model as a thumbnail with every default. Many inputs\n"
-    "render in one process, each to DIR/<input's name>.<format>; a manifest has one render a line,\n"
-    "{\"output\": \"NAME.png\", \"scene\": {...}}, its models relative to the manifest. A render that\n"
-    "fails is reported and the rest go on; the exit status is 0 only when every image was written.\n"
-    "OUT's extension (.png .jpg .jpeg .webp .exr) is the format; a --format or output.format naming another\n"
-    "is an error. In DIR the name follows --format, else output.format, else png.\n"
-    "  --format png|jpeg|webp|exr\n"
-    "  --width N, --height N   the output size, over the scene's\n"
-    "  --cache-dir DIR         the bake and shader caches (default: $LUCENT_CACHE_DIR, else ~/.cache/lucent)\n"
-    "  -v, --verbose           print stage timings and what the frame skipped\n"
-    "  -q, --quiet             no progress (a bake's bar or line, a batch's progress line)\n";
-
 struct RenderArgs {
   std::vector<std::string> inputs;
   std::string output, outDir, manifest, cacheDir;
-  SizeOverride size;
+  SceneOverrides overrides;
   std::optional<ImageFormat> format;
-  bool verbose = false, quiet = false, help = false;
+  bool verbose = false, quiet = false;
 };
 
-ImageFormat parseFormat(const std::string& flag, const std::string& name) {
-  const std::optional<ImageFormat> f = name.empty() ? std::nullopt : formatFromExtension("." + name);
-  if (!f) throw InputError(flag, "'" + name + "' is not one of png, jpeg, webp, exr");
-  return *f;
+// The flags that set a scene key (docs/scene.md), each the key it names: the schema checks the
+// value as it checks the key's.
+struct SceneFlag {
+  const char* flag;
+  const char* key;  // JSON pointer into the scene
+  const char* help;
+};
+constexpr SceneFlag kNumberFlags[] = {
+    {"--width", "/output/width", "output width in pixels"},
+    {"--height", "/output/height", "output height in pixels"},
+    {"--azimuth", "/camera/frame/azimuth", "framing camera: degrees around the model"},
+    {"--elevation", "/camera/frame/elevation", "framing camera: degrees above the horizon"},
+    {"--fov", "/camera/frame/yfov", "framing camera: vertical field of view, degrees"},
+    {"--exposure", "/output/exposure", "EV: radiance times 2^EV"},
+    {"--quality", "/output/quality", "JPEG and WebP quality, 1..100"},
+};
+constexpr SceneFlag kWordFlags[] = {
+    {"--antialias", "/output/antialias", "none, fxaa or ssaa4"},
+    {"--tonemap", "/output/tonemap", "khr-pbr-neutral, aces or none"},
+};
+constexpr SceneFlag kBackgroundFlag = {"--background", "/output/background", "R,G,B[,A], linear (alpha 1 if absent)"};
+
+// A whole number as a JSON integer (the schema's integer keys), any other as a number.
+nlohmann::json jsonNumber(double v) {
+  return v == std::floor(v) && std::fabs(v) < 9e15 ? nlohmann::json(static_cast<int64_t>(v)) : nlohmann::json(v);
 }
 
-RenderArgs parseRenderArgs(const std::vector<std::string>& args) {
-  RenderArgs r;
-  for (ArgumentCursor c(args); c.next();) {
-    const std::string& a = c.argument();
-    if (a == "-o" || a == "--output")
-      r.output = c.value();
-    else if (a == "--out-dir")
-      r.outDir = c.value();
-    else if (a == "--manifest")
-      r.manifest = c.value();
-    else if (a == "--format")
-      r.format = parseFormat(a, c.value());
-    else if (a == "--width")
-      r.size.width = static_cast<int>(parseInteger(a, c.value(), 1, 8192));
-    else if (a == "--height")
-      r.size.height = static_cast<int>(parseInteger(a, c.value(), 1, 8192));
-    else if (a == "--cache-dir")
-      r.cacheDir = c.value();
-    else if (a == "-v" || a == "--verbose")
-      r.verbose = true;
-    else if (a == "-q" || a == "--quiet")
-      r.quiet = true;
-    else if (a == "-h" || a == "--help" || (!a.empty() && a[0] == '-'))
-      takeCommonArgument(a, r.output, r.help, "");  // --help, or an unknown option
-    else
-      r.inputs.push_back(a);
+// Declares the scene flags on `app`; the returned function, called after parsing, sets those
+// given into `overrides`.
+std::function<void()> addSceneFlags(CLI::App& app, SceneOverrides& overrides) {
+  auto numbers = std::make_shared<std::map<std::string, double>>();
+  auto words = std::make_shared<std::map<std::string, std::string>>();
+  auto background = std::make_shared<std::vector<double>>();
+  std::vector<std::pair<CLI::Option*, std::function<void()>>> given;
+  for (const SceneFlag& f : kNumberFlags) {
+    CLI::Option* o = app.add_option(f.flag, (*numbers)[f.flag], std::string(f.help) + " (" + f.key + ")")->group("Scene");
+    given.emplace_back(o, [&overrides, numbers, f] { overrides.set(f.flag, f.key, jsonNumber(numbers->at(f.flag))); });
   }
+  for (const SceneFlag& f : kWordFlags) {
+    CLI::Option* o = app.add_option(f.flag, (*words)[f.flag], std::string(f.help) + " (" + f.key + ")")->group("Scene");
+    given.emplace_back(o, [&overrides, words, f] { overrides.set(f.flag, f.key, words->at(f.flag)); });
+  }
+  CLI::Option* bg = app.add_option(kBackgroundFlag.flag, *background, std::string(kBackgroundFlag.help) + " (" + kBackgroundFlag.key + ")")
+                        ->delimiter(',')
+                        ->expected(3, 4)
+                        ->group("Scene");
+  given.emplace_back(bg, [&overrides, background] {
+    std::vector<double> rgba = *background;
+    if (rgba.size() == 3) rgba.push_back(1);
+    overrides.set(kBackgroundFlag.flag, kBackgroundFlag.key, rgba);
+  });
+  return [given] {
+    for (const auto& [option, set] : given)
+      if (option->count()) set();
+  };
+}
+
+void addCacheAndVerbosity(CLI::App& app, RenderArgs& r) {
+  app.add_option("--cache-dir", r.cacheDir, "the bake and shader caches (default: $LUCENT_CACHE_DIR, else ~/.cache/lucent)");
+  app.add_flag("-v,--verbose", r.verbose, "print stage timings and what the frame skipped");
+  app.add_flag("-q,--quiet", r.quiet, "no progress (a bake's bar or line, a batch's progress line)");
+}
+
+void addFormat(CLI::App& app, std::string& format) {
+  app.add_option("--format", format, "png, jpeg, webp or exr: names the files of --out-dir; with -o, must agree with OUT")
+      ->check(CLI::IsMember({"png", "jpeg", "webp", "exr"}));
+}
+
+// `lucent render`'s arguments, or nullopt when --help was answered.
+std::optional<RenderArgs> parseRenderArgs(const std::vector<std::string>& args) {
+  CLI::App app(
+      "Renders a scene (docs/scene.md), or a model as a thumbnail with every default. Many inputs render in one process, each to "
+      "DIR/<input's name>.<format>; a manifest has one render a line, {\"output\": \"NAME.png\", \"scene\": {...}}, its models relative "
+      "to the manifest. A render that fails is reported and the rest go on; the exit status is 0 only when every image was written. "
+      "OUT's extension (.png .jpg .jpeg .webp .exr) is the format; in DIR the name follows --format, else output.format, else png. "
+      "The Scene flags set their keys in every scene rendered.",
+      "render");
+  app.footer(
+      "Forms:\n  lucent render SCENE.json|MODEL.glb -o OUT [options]\n  lucent render INPUT... --out-dir DIR [options]\n"
+      "  lucent render --manifest SWEEP.jsonl --out-dir DIR [options]");
+  RenderArgs r;
+  std::string format;
+  app.add_option("inputs", r.inputs, "scene files (.json) or models (.glb, .gltf)");
+  app.add_option("-o,--output", r.output, "the image of a single input");
+  app.add_option("--out-dir", r.outDir, "where the images of many inputs, or of a manifest, go");
+  app.add_option("--manifest", r.manifest, "a JSONL sweep, one render a line");
+  addFormat(app, format);
+  const std::function<void()> setSceneFlags = addSceneFlags(app, r.overrides);
+  addCacheAndVerbosity(app, r);
+  if (parseArguments(app, args)) return std::nullopt;
+  if (!format.empty()) r.format = formatFromExtension("." + format);
+  setSceneFlags();
   return r;
 }
 
@@ -102,8 +145,9 @@ RendererOptions setUpForRendering(const std::string& cacheDirFlag) {
 }
 
 BatchJob jobOfInput(const std::string& input, JobOutput output, const RenderArgs& args) {
-  return {input, std::move(output), args.format, [input, size = args.size](ModelFiles& m, Warnings& w, const OutputSettler& settle) {
-            return loadRequest(input, size, m, w, settle);
+  return {input, std::move(output), args.format,
+          [input, overrides = args.overrides](ModelFiles& m, Warnings& w, const OutputSettler& settle) {
+            return loadRequest(input, overrides, m, w, settle);
           }};
 }
 
@@ -143,12 +187,13 @@ BatchJob jobOfManifestLine(const std::string& line, const std::string& label, co
       !entry["scene"].is_object())
     throw InputError(label, "a line is {\"output\": \"NAME.png\", \"scene\": {...}}");
   const std::string output = manifestOutput(entry, label + ": /output");
-  SceneDescription scene = parseSceneAt(entry["scene"].dump(), label);
+  SceneDescription scene = args.overrides.parse(entry["scene"], label);
   BatchJob job{label, {(fs::path(args.outDir) / output).string()}, args.format, {}};
   OutputDescription settled = scene.output;
   settleJobOutput(job, settled, label + ": /output");
-  job.load = [scene = std::move(scene), base = fs::path(args.manifest).parent_path(), size = args.size](
-                 ModelFiles& m, Warnings& w, const OutputSettler& settle) { return loadScene(scene, base, size, m, w, settle); };
+  job.load = [scene = std::move(scene), base = fs::path(args.manifest).parent_path()](ModelFiles& m, Warnings& w, const OutputSettler& settle) {
+    return loadScene(scene, base, m, w, settle);
+  };
   return job;
 }
 
@@ -189,7 +234,7 @@ std::vector<BatchJob> jobsOf(const RenderArgs& args) {
     if (args.outDir.empty()) throw InputError("--manifest", "needs --out-dir DIR");
     return jobsOfManifest(args);
   }
-  if (args.inputs.empty()) throw InputError("render", std::string("needs an input file\n") + kRenderHelp);
+  if (args.inputs.empty()) throw InputError("render", "needs an input file (lucent render --help)");
   if (!args.outDir.empty()) {
     if (!args.output.empty()) throw InputError("-o", "names one image; --out-dir takes the images of many");
     return jobsOfInputs(args);
@@ -210,11 +255,6 @@ void createOutputDirectories(const std::vector<BatchJob>& jobs) {
   }
 }
 
-std::string oneInput(const RenderArgs& args) {
-  if (args.inputs.size() > 1) throw InputError(args.inputs[1], "unexpected argument (one input file is allowed)");
-  return args.inputs.empty() ? "" : args.inputs.front();
-}
-
 // The jobs of a command rendered as one batch.
 int renderCommandJobs(const RenderArgs& args, const std::vector<BatchJob>& jobs) {
   createOutputDirectories(jobs);
@@ -231,24 +271,18 @@ int renderCommandJobs(const RenderArgs& args, const std::vector<BatchJob>& jobs)
 }  // namespace
 
 int renderCommand(const std::vector<std::string>& argv) {
-  const RenderArgs args = parseRenderArgs(argv);
-  if (args.help) {
-    std::cout << kRenderHelp;
-    return 0;
-  }
-  return renderCommandJobs(args, jobsOf(args));
+  const std::optional<RenderArgs> args = parseRenderArgs(argv);
+  return args ? renderCommandJobs(*args, jobsOf(*args)) : 0;
 }
 
 int validateCommand(const std::vector<std::string>& argv) {
-  RenderArgs args = parseRenderArgs(argv);
-  const std::string input = oneInput(args);
-  if (args.help || input.empty()) {
-    std::cout << "usage: lucent validate SCENE.json\nChecks a scene against the schema and its model; prints every problem.\n";
-    return args.help ? 0 : 2;
-  }
+  CLI::App app("Checks a scene against the schema and its model; prints every problem.", "validate");
+  std::string input;
+  app.add_option("scene", input, "the scene file (docs/scene.md)")->required();
+  if (parseArguments(app, argv)) return 0;
   Warnings warnings;
   ModelFiles models;
-  LoadedRequest req = loadRequest(input, args.size, models, warnings);
+  LoadedRequest req = loadRequest(input, SceneOverrides{}, models, warnings);
   if (req.scene.output.format) checkOutput(req.scene.output);
   resolveScene(req.scene, *req.model);
   printWarnings(warnings);
@@ -257,13 +291,12 @@ int validateCommand(const std::vector<std::string>& argv) {
 }
 
 int demoCommand(const std::vector<std::string>& argv) {
-  RenderArgs args = parseRenderArgs(argv);
-  if (args.help) {
-    std::cout << "usage: lucent demo [-o OUT.png] [-v]\nRenders the built-in demo: a translucent torus lit from behind.\n";
-    return 0;
-  }
-  if (!args.inputs.empty()) throw InputError(args.inputs.front(), "unexpected argument (the demo renders a built-in model)");
-  const std::string out = args.output.empty() ? "lucent-demo.png" : args.output;
+  CLI::App app("Renders the built-in demo: a translucent torus lit from behind.", "demo");
+  RenderArgs args;
+  args.output = "lucent-demo.png";
+  app.add_option("-o,--output", args.output, "the image")->capture_default_str();
+  addCacheAndVerbosity(app, args);
+  if (parseArguments(app, argv)) return 0;
   const auto loadDemo = [](ModelFiles&, Warnings&, const OutputSettler& settle) {
     LoadedRequest req;
     req.scene = parseScene(std::string(R"({
@@ -278,7 +311,7 @@ int demoCommand(const std::vector<std::string>& argv) {
     settle(req.scene.output);
     return req;
   };
-  BatchJob demo{"demo", {fs::absolute(out).string()}, args.format, loadDemo};
+  BatchJob demo{"demo", {fs::absolute(args.output).string()}, std::nullopt, loadDemo};
   OutputDescription asked;
   settleJobOutput(demo, asked, "-o");
   return renderCommandJobs(args, {std::move(demo)});

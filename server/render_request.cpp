@@ -1,5 +1,8 @@
 #include "render_request.h"
 
+#include <algorithm>
+
+#include "core/bounded_json.h"
 #include "core/recently_used.h"
 #include "gltf/gltf_loader.h"
 
@@ -27,22 +30,32 @@ std::string fileIdentity(const std::string& path) {
 
 }  // namespace
 
-SceneDescription parseSceneAt(std::string_view text, const std::string& where) {
+void SceneOverrides::set(const std::string& flag, const std::string& keyPointer, nlohmann::json value) {
+  patch_[nlohmann::json::json_pointer(keyPointer)] = std::move(value);
+  flagOfKey_.emplace_back(keyPointer, flag);
+}
+
+SceneDescription SceneOverrides::parse(nlohmann::json scene, const std::string& where) const {
+  for (const auto& [key, flag] : flagOfKey_)
+    if (key.rfind("/camera/frame/", 0) == 0 && scene.contains("camera") && !(scene["camera"].is_object() && scene["camera"].contains("frame")))
+      throw InputError(flag, "turns the framing camera, and " + where + "'s camera is not one (it names a position or a glTF camera)");
+  scene.merge_patch(patch_);
   try {
-    return parseScene(std::string(text));
+    return parseSceneJson(scene);
   } catch (InputError& e) {
     std::vector<Problem> problems = e.problems();
-    for (Problem& p : problems) p.pointer = where + ": " + (p.pointer.empty() ? "/" : p.pointer);
+    for (Problem& p : problems) {
+      const auto flag = std::find_if(flagOfKey_.begin(), flagOfKey_.end(), [&](const auto& f) { return f.first == p.pointer; });
+      p.pointer = flag != flagOfKey_.end() ? flag->second : where + ": " + (p.pointer.empty() ? "/" : p.pointer);
+    }
     throw InputError(problems, e.kind());
   }
 }
 
-LoadedRequest loadScene(SceneDescription scene, const fs::path& sceneDir, const SizeOverride& size, ModelFiles& models, Warnings& warnings,
+LoadedRequest loadScene(SceneDescription scene, const fs::path& sceneDir, ModelFiles& models, Warnings& warnings,
                         const OutputSettler& settle) {
-  if (size.width) scene.output.width = *size.width;
-  if (size.height) scene.output.height = *size.height;
   if (settle) settle(scene.output);
-  checkOutput(scene.output);  // the size rules again, after the overrides
+  checkOutput(scene.output);  // with the format settled
   LoadedRequest req;
   req.model = models.load((sceneDir / scene.modelUri).string(), warnings);
   req.scene = std::move(scene);
@@ -86,20 +99,23 @@ bool isModelFile(const std::string& path) {
   return ext == ".glb" || ext == ".gltf" || ext == ".GLB" || ext == ".GLTF";
 }
 
-LoadedRequest loadRequest(const std::string& input, const SizeOverride& size, ModelFiles& models, Warnings& warnings,
+LoadedRequest loadRequest(const std::string& input, const SceneOverrides& overrides, ModelFiles& models, Warnings& warnings,
                           const OutputSettler& settle) {
   if (!isModelFile(input)) {
     const std::vector<uint8_t> text = readFile(input);
-    return loadScene(parseSceneAt(std::string_view(reinterpret_cast<const char*>(text.data()), text.size()), input),
-                     fs::path(input).parent_path(), size, models, warnings, settle);
+    const std::string_view json(reinterpret_cast<const char*>(text.data()), text.size());
+    return loadScene(overrides.parse(parseBoundedJson(json, kMaxSceneDepth, input), input), fs::path(input).parent_path(), models, warnings,
+                     settle);
   }
+  // A thumbnail: every default, and what the command line sets.
+  SceneDescription scene = overrides.parse({{"model", {{"uri", fs::path(input).filename().string()}}}}, input);
+  if (settle) settle(scene.output);
+  checkOutput(scene.output);  // with the format settled
   LoadedRequest req;
-  req.scene = thumbnailScene(fs::path(input).filename().string(), size.width.value_or(512), size.height.value_or(512));
-  if (settle) settle(req.scene.output);
   req.model = models.load(input, warnings);
+  req.scene = std::move(scene);
   req.sceneFiles = std::make_unique<DirectoryResolver>(fs::path(input).parent_path().string());
   return req;
 }
-
 
 }  // namespace lucent

@@ -13,14 +13,29 @@
 
 #include "core/error.h"
 #include "core/file_resolver.h"
+#include <nlohmann/json.hpp>
 #include "model/model.h"
 #include "scene/scene_description.h"
 
 namespace lucent {
 
-// The output size given on the command line, which wins over the scene's.
-struct SizeOverride {
-  std::optional<int> width, height;
+// What the command line sets over every scene it renders (--width, --background, --azimuth,
+// ...): each flag is its scene key (scene.md), merged into the scene's JSON (RFC 7386) before
+// the scene is validated, so that the schema checks a flag's value exactly as it checks the
+// key's, and a problem with it names the flag.
+class SceneOverrides {
+ public:
+  void set(const std::string& flag, const std::string& keyPointer, nlohmann::json value);
+  bool empty() const { return patch_.empty(); }
+
+  // The scene with the flags merged in, parsed; its problems at `where` ("scene.json"), those
+  // of a flag's key named by the flag. The camera flags turn a framing camera only: a scene
+  // whose camera is explicit or the glTF's is refused, naming the flag.
+  SceneDescription parse(nlohmann::json scene, const std::string& where) const;
+
+ private:
+  nlohmann::json patch_ = nlohmann::json::object();
+  std::vector<std::pair<std::string, std::string>> flagOfKey_;  // JSON pointer, flag
 };
 
 // A scene, its model and where the scene's own files are.
@@ -62,15 +77,12 @@ bool isModelFile(const std::string& path);
 using OutputSettler = std::function<void(OutputDescription&)>;
 
 // A model file as a thumbnail, or a scene file. Problems of a scene file name the file.
-LoadedRequest loadRequest(const std::string& input, const SizeOverride& size, ModelFiles& models, Warnings& warnings,
+LoadedRequest loadRequest(const std::string& input, const SceneOverrides& overrides, ModelFiles& models, Warnings& warnings,
                           const OutputSettler& settle = {});
 
-// A scene parsed from JSON text, its problems prefixed with `where` ("sweep.jsonl:12").
-SceneDescription parseSceneAt(std::string_view text, const std::string& where);
-
-// A scene the user wrote (a manifest's line), with its model, which may sit anywhere relative
-// to `sceneDir` (the user's own files, as a scene file's model is).
-LoadedRequest loadScene(SceneDescription scene, const std::filesystem::path& sceneDir, const SizeOverride& size, ModelFiles& models,
-                        Warnings& warnings, const OutputSettler& settle = {});
+// A scene the user wrote (a manifest's line, already parsed with the overrides), with its model,
+// which may sit anywhere relative to `sceneDir` (the user's own files, as a scene file's is).
+LoadedRequest loadScene(SceneDescription scene, const std::filesystem::path& sceneDir, ModelFiles& models, Warnings& warnings,
+                        const OutputSettler& settle = {});
 
 }  // namespace lucent

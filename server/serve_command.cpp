@@ -3,6 +3,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include <pthread.h>
@@ -12,89 +13,45 @@
 #include "core/error.h"
 #include "gpu/process_settings.h"
 #include "http_server.h"
-#include "number_text.h"
 
 namespace lucent {
 namespace {
 
-std::string help(const ServerOptions& d) {
-  const ServiceLimits& l = d.service.limits;
-  std::string h = "usage: lucent serve [options]\nThe HTTP render service (docs/interfaces.md). Defaults in brackets.\n";
-  auto line = [&](const std::string& flag, const std::string& what, const std::string& value) {
-    h += "  " + flag + std::string(flag.size() < 26 ? 26 - flag.size() : 1, ' ') + what + " [" + value + "]\n";
-  };
-  line("--bind ADDR", "address to listen on", d.bind);
-  line("--port N", "port; 0 picks a free one", std::to_string(d.port));
-  line("--workers N", "concurrent renders", std::to_string(d.workers));
-  line("--queue N", "requests waiting for a worker; more get 503", std::to_string(d.queue));
-  line("--connections N", "HTTP connections served at once", std::to_string(d.connections));
-  line("--header-timeout-ms N", "request line and headers (closed after)", std::to_string(d.connection.headerTimeout.count()));
-  line("--body-timeout-ms N", "request body (closed after)", std::to_string(d.connection.bodyTimeout.count()));
-  line("--cache-dir DIR", "bake and shader caches", "$LUCENT_CACHE_DIR, $XDG_CACHE_HOME/lucent");
-  line("--max-body-bytes N", "request body (413 above)", std::to_string(l.maxBodyBytes));
-  line("--max-pixels N", "output width x height", std::to_string(l.maxPixels));
-  line("--max-triangles N", "triangles of a model", std::to_string(l.maxTriangles));
-  line("--max-geometry-bytes N", "decoded geometry of a model", std::to_string(l.maxGeometryBytes));
-  line("--max-texture-bytes N", "decoded texture bytes of a model", std::to_string(l.maxTextureBytes));
-  line("--max-parts N", "multipart parts", std::to_string(l.maxParts));
-  line("--max-json-depth N", "nesting of the scene JSON", std::to_string(l.maxJsonDepth));
-  line("--deadline-ms N", "per request (504 after)", std::to_string(l.deadlineMs));
-  line("--max-bake-rays N", "rays of one bake (413 above)", std::to_string(l.maxBakeRays));
-  line("--model-cache-bytes N", "parsed models kept; 0: off", std::to_string(d.service.modelCacheBytes));
-  line("--bake-cache-bytes N", "baked thickness kept on disk", std::to_string(d.service.bakeCacheBytes));
-  return h;
-}
-
-ServerOptions parseServeArgs(const std::vector<std::string>& args, bool& showHelp) {
+// `lucent serve`'s options, each with its range and its default (shown by --help), or nullopt
+// when --help was answered. limits.md lists the same limits.
+std::optional<ServerOptions> parseServeArgs(const std::vector<std::string>& args) {
+  CLI::App app("The HTTP render service (docs/interfaces.md). Defaults in brackets.", "serve");
   ServerOptions o;
   ServiceLimits& l = o.service.limits;
+  constexpr uint64_t kMax = 1ull << 50;
+  const auto number = [&](const char* flag, auto& value, const char* what, uint64_t lo, uint64_t hi) {
+    using T = std::decay_t<decltype(value)>;
+    app.add_option(flag, value, what)->check(CLI::Range(static_cast<T>(lo), static_cast<T>(hi)))->capture_default_str();
+  };
+  app.add_option("--bind", o.bind, "address to listen on")->capture_default_str();
+  number("--port", o.port, "port; 0 picks a free one", 0, 65535);
+  number("--workers", o.workers, "concurrent renders", 1, 256);
+  number("--queue", o.queue, "requests waiting for a worker; more get 503", 0, 100000);
+  number("--connections", o.connections, "HTTP connections served at once", 1, 4096);
+  int64_t headerMs = o.connection.headerTimeout.count(), bodyMs = o.connection.bodyTimeout.count();
+  number("--header-timeout-ms", headerMs, "request line and headers (closed after)", 1, 3'600'000);
+  number("--body-timeout-ms", bodyMs, "request body (closed after)", 1, 3'600'000);
   std::string cacheFlag;
-  for (ArgumentCursor c(args); c.next();) {
-    const std::string& a = c.argument();
-    constexpr uint64_t kMax = 1ull << 50;
-    if (a == "--bind")
-      o.bind = c.value();
-    else if (a == "--port")
-      o.port = static_cast<int>(parseInteger(a, c.value(), 0, 65535));
-    else if (a == "--workers")
-      o.workers = parseInteger(a, c.value(), 1, 256);
-    else if (a == "--queue")
-      o.queue = parseInteger(a, c.value(), 0, 100000);
-    else if (a == "--connections")
-      o.connections = parseInteger(a, c.value(), 1, 4096);
-    else if (a == "--header-timeout-ms")
-      o.connection.headerTimeout = std::chrono::milliseconds(parseInteger(a, c.value(), 1, 3'600'000));
-    else if (a == "--body-timeout-ms")
-      o.connection.bodyTimeout = std::chrono::milliseconds(parseInteger(a, c.value(), 1, 3'600'000));
-    else if (a == "--cache-dir")
-      cacheFlag = c.value();
-    else if (a == "--max-body-bytes")
-      l.maxBodyBytes = parseInteger(a, c.value(), 1, kMax);
-    else if (a == "--max-pixels")
-      l.maxPixels = static_cast<int64_t>(parseInteger(a, c.value(), 1, kMax));
-    else if (a == "--max-triangles")
-      l.maxTriangles = parseInteger(a, c.value(), 1, kMax);
-    else if (a == "--max-geometry-bytes")
-      l.maxGeometryBytes = parseInteger(a, c.value(), 1, kMax);
-    else if (a == "--max-texture-bytes")
-      l.maxTextureBytes = parseInteger(a, c.value(), 1, kMax);
-    else if (a == "--max-parts")
-      l.maxParts = parseInteger(a, c.value(), 1, 1000000);
-    else if (a == "--max-json-depth")
-      l.maxJsonDepth = static_cast<int>(parseInteger(a, c.value(), 1, 10000));
-    else if (a == "--deadline-ms")
-      l.deadlineMs = static_cast<int>(parseInteger(a, c.value(), 1, 86'400'000));
-    else if (a == "--max-bake-rays")
-      l.maxBakeRays = parseInteger(a, c.value(), 1, kMax);
-    else if (a == "--model-cache-bytes")
-      o.service.modelCacheBytes = parseInteger(a, c.value(), 0, kMax);
-    else if (a == "--bake-cache-bytes")
-      o.service.bakeCacheBytes = parseInteger(a, c.value(), 0, kMax);
-    else if (a == "-h" || a == "--help")
-      showHelp = true;
-    else
-      throw InputError(a, "unknown option");
-  }
+  app.add_option("--cache-dir", cacheFlag, "bake and shader caches [$LUCENT_CACHE_DIR, $XDG_CACHE_HOME/lucent]");
+  number("--max-body-bytes", l.maxBodyBytes, "request body (413 above)", 1, kMax);
+  number("--max-pixels", l.maxPixels, "output width x height", 1, kMax);
+  number("--max-triangles", l.maxTriangles, "triangles of a model", 1, kMax);
+  number("--max-geometry-bytes", l.maxGeometryBytes, "decoded geometry of a model", 1, kMax);
+  number("--max-texture-bytes", l.maxTextureBytes, "decoded texture bytes of a model", 1, kMax);
+  number("--max-parts", l.maxParts, "multipart parts", 1, 1000000);
+  number("--max-json-depth", l.maxJsonDepth, "nesting of the scene JSON", 1, 10000);
+  number("--deadline-ms", l.deadlineMs, "per request (504 after)", 1, 86'400'000);
+  number("--max-bake-rays", l.maxBakeRays, "rays of one bake (413 above)", 1, kMax);
+  number("--model-cache-bytes", o.service.modelCacheBytes, "parsed models kept; 0: off", 0, kMax);
+  number("--bake-cache-bytes", o.service.bakeCacheBytes, "baked thickness kept on disk", 0, kMax);
+  if (parseArguments(app, args)) return std::nullopt;
+  o.connection.headerTimeout = std::chrono::milliseconds(headerMs);
+  o.connection.bodyTimeout = std::chrono::milliseconds(bodyMs);
   o.service.cacheDir = cacheDirectory(cacheFlag);
   o.service.validation = validationFromEnvironment();
   return o;
@@ -103,12 +60,9 @@ ServerOptions parseServeArgs(const std::vector<std::string>& args, bool& showHel
 }  // namespace
 
 int serveCommand(const std::vector<std::string>& args) {
-  bool showHelp = false;
-  const ServerOptions options = parseServeArgs(args, showHelp);
-  if (showHelp) {
-    std::cout << help(ServerOptions{});
-    return 0;
-  }
+  const std::optional<ServerOptions> parsed = parseServeArgs(args);
+  if (!parsed) return 0;
+  const ServerOptions& options = *parsed;
   // SIGTERM and SIGINT are taken by sigwait below, never by a handler: block them before
   // any thread starts, so every thread inherits the mask.
   sigset_t stopSignals;

@@ -85,7 +85,7 @@ TEST_F(Cli, BatchArgumentsThatCannotWorkAreRefusedFirst) {
       {box + " " + asset("Suzanne/Suzanne.gltf") + " -o " + path("x.png"), "several inputs need --out-dir"},
       {box + " -o " + path("x.png") + " --out-dir " + path("out"), "names one image"},
       {"--manifest " + path("none.jsonl"), "needs --out-dir"},
-      {box + " --out-dir " + path("out") + " --format tiff", "not one of png, jpeg, webp, exr"},
+      {box + " --out-dir " + path("out") + " --format tiff", "--format: tiff not in {png,jpeg,webp,exr}"},
   };
   for (const Case& c : cases) {
     const Result r = run("render " + c.args);

@@ -137,6 +137,42 @@ TEST_F(Cli, AovsWithAnEightBitFormatSayWhatToDo) {
       << r.output;
 }
 
+TEST_F(Cli, SceneFlagsSetTheirKeysAndTheSchemaChecksThem) {
+  const std::string box = asset("Box/Box.glb");
+  const Result r = run("render " + box + " -o " + path("red.png") + " --width 40 --height 30 --background 1,0,0 --antialias none --azimuth 75");
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto in = OIIO::ImageInput::open(path("red.png"));
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().width, 40);
+  EXPECT_EQ(in->spec().height, 30);
+  std::vector<float> row(size_t(in->spec().width) * in->spec().nchannels);
+  ASSERT_TRUE(in->read_scanline(0, 0, OIIO::TypeDesc::FLOAT, row.data()));
+  const float* corner = row.data();
+  EXPECT_FLOAT_EQ(corner[0], 1.0f);  // the background, opaque red (alpha 1 when three values are given)
+  EXPECT_FLOAT_EQ(corner[1], 0.0f);
+  EXPECT_FLOAT_EQ(corner[3], 1.0f);
+
+  const std::string explicitCamera =
+      write("cam.json", R"({"model": {"uri": ")" + box + R"("}, "camera": {"position": [3, 2, 3], "target": [0, 0, 0]}})");
+  struct Case {
+    std::string args, says;
+  } refused[] = {
+      {box + " -o " + path("q.jpg") + " --quality 500", "--quality: Expected number less than or equal to 100"},
+      {box + " -o " + path("t.png") + " --tonemap filmic", "--tonemap: not an allowed value"},
+      {explicitCamera + " -o " + path("e.png") + " --azimuth 10", "--azimuth: turns the framing camera"},
+      {box + " -o " + path("b.png") + " --background 1,0", "--background"},
+  };
+  for (const Case& c : refused) {
+    const Result bad = run("render " + c.args);
+    EXPECT_EQ(bad.status, 2) << c.args;
+    EXPECT_NE(bad.output.find(c.says), std::string::npos) << c.args << "\n" << bad.output;
+  }
+  const Result help = run("render --help");
+  for (const char* flag : {"--background", "--azimuth", "--elevation", "--fov", "--antialias", "--exposure", "--tonemap", "--quality",
+                           "--format", "--out-dir", "--manifest"})
+    EXPECT_NE(help.output.find(flag), std::string::npos) << flag;
+}
+
 TEST_F(Cli, ABakeInsideARenderSaysSoUnlessQuietOrCached) {
   const std::string scene = write("bake.json", R"({"model": {"uri": ")" + asset("StanfordBunny-5k/bunny.glb") + R"("},
     "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"samples": 8, "resolution": 64}}}}],
