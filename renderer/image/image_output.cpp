@@ -24,7 +24,9 @@ struct Layout {
   std::vector<float> arranged;    // where channels had to be added, composited or clamped
 };
 
-// Beauty channels, then every AOV's; JPEG gets RGB over black.
+// Beauty channels, then every AOV's. JPEG has no alpha: it gets RGB composited over white, in
+// linear light, so that the default transparent background is the white page a thumbnail
+// grid shows, not black (an opaque background is itself).
 Layout layout(const RenderedImage& image, const OutputDescription& output) {
   const ImageFormat format = output.resolvedFormat();
   const size_t n = size_t(image.width) * image.height;
@@ -33,7 +35,10 @@ Layout layout(const RenderedImage& image, const OutputDescription& output) {
     l.channels = {"R", "G", "B"};
     l.arranged.resize(n * 3);
     for (size_t p = 0; p < n; ++p)
-      for (int c = 0; c < 3; ++c) l.arranged[p * 3 + c] = srgbEncode(srgbDecode(image.rgba[p * 4 + c]) * image.rgba[p * 4 + 3]);
+      for (int c = 0; c < 3; ++c) {
+        const float alpha = image.rgba[p * 4 + 3];
+        l.arranged[p * 3 + c] = srgbEncode(srgbDecode(image.rgba[p * 4 + c]) * alpha + (1.0f - alpha));
+      }
     l.pixels = l.arranged.data();
     return l;
   }

@@ -173,6 +173,16 @@ TEST_F(Cli, SceneFlagsSetTheirKeysAndTheSchemaChecksThem) {
     EXPECT_NE(help.output.find(flag), std::string::npos) << flag;
 }
 
+TEST_F(Cli, AJpegOfTheDefaultTransparentBackgroundIsWhite) {
+  const Result r = run("render " + asset("Box/Box.glb") + " -o " + path("box.jpg") + " --width 48 --height 32");
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto in = OIIO::ImageInput::open(path("box.jpg"));
+  ASSERT_TRUE(in);
+  std::vector<float> row(size_t(in->spec().width) * in->spec().nchannels);
+  ASSERT_TRUE(in->read_scanline(0, 0, OIIO::TypeDesc::FLOAT, row.data()));
+  for (int c = 0; c < 3; ++c) EXPECT_GT(row[c], 0.9f) << "channel " << c;  // white, JPEG's ringing aside (it was 0, black)
+}
+
 TEST_F(Cli, ABakeInsideARenderSaysSoUnlessQuietOrCached) {
   const std::string scene = write("bake.json", R"({"model": {"uri": ")" + asset("StanfordBunny-5k/bunny.glb") + R"("},
     "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"samples": 8, "resolution": 64}}}}],

@@ -479,6 +479,13 @@ class ServeWithShortDeadline : public Serve {
     const std::string ms = std::to_string(static_cast<int>(kShortSeconds * 1000));
     return {"--workers", "1", "--queue", "0", "--deadline-ms", ms, "--header-timeout-ms", ms, "--body-timeout-ms", ms};
   }
+  // The one worker takes the next request: a busy one, with no queue, answers 503 at once. The
+  // process's first render may itself outlive the 1.5 s deadline on a loaded machine (shader
+  // JIT): a 504 says the worker ran it too.
+  void expectTheWorkerTakesARender() {
+    const int status = postGlb(asset("Box/Box.glb"), "?width=16&height=16")->status;
+    EXPECT_TRUE(status == 200 || status == 504) << status;
+  }
   // A bake of about half a billion rays: far longer than the deadline.
   httplib::Result longBake() {
     return postGlb(asset("BoxTextured/BoxTextured.glb"), "?resolution=1024&samples=1024&mode=texture", "/v1/bake");
@@ -495,7 +502,7 @@ TEST_F(ServeWithShortDeadline, TheDeadlineStopsTheBakeAndFreesTheWorker) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_LT(secondsSince(answered), budget(1.0)) << "the worker was freed within a second of the 504";
   EXPECT_EQ(server->client().Get("/readyz")->status, 200);
-  EXPECT_EQ(postGlb(asset("Box/Box.glb"), "?width=16&height=16")->status, 200);
+  expectTheWorkerTakesARender();
 }
 
 TEST_F(ServeWithShortDeadline, SigtermDuringALongBakeEndsWithinTheDeadline) {
@@ -565,7 +572,7 @@ TEST_F(ServeWithShortDeadline, SixtyFourSlowHeaderClientsLeaveHealthAnsweringAnd
     for (const auto& c : slow) closed += c->closedByServer();
   }
   EXPECT_EQ(closed, slow.size());
-  EXPECT_EQ(postGlb(asset("Box/Box.glb"), "?width=16&height=16")->status, 200);
+  expectTheWorkerTakesARender();
 }
 
 }  // namespace
