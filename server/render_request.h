@@ -7,13 +7,14 @@
 #include <list>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <string>
-#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/file_resolver.h"
-#include <nlohmann/json.hpp>
 #include "model/model.h"
 #include "scene/scene_description.h"
 
