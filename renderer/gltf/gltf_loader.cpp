@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
 
 #include <set>
 #include <unordered_map>
@@ -117,7 +118,31 @@ class Loader {
     return v.Has(key) && v.Get(key).IsNumber() ? v.Get(key).GetNumberAsDouble() : fallback;
   }
 
+  // Material extensions the renderer draws; any other on a material is drawn without, and said.
+  static bool drawsMaterialExtension(const std::string& name) {
+    return name == "KHR_materials_emissive_strength" || name == "KHR_materials_volume" || name == "LUCENT_materials_translucency";
+  }
+
+  // One warning an extension the renderer ignores, naming every material that has it (the
+  // first few by name): a model of 98 materials with sheen is one line, not 98.
+  void warnIgnoredMaterialExtensions() {
+    std::map<std::string, std::vector<std::string>> materialsOf;
+    for (size_t i = 0; i < g_.materials.size(); ++i)
+      for (const auto& [name, value] : g_.materials[i].extensions)
+        if (!drawsMaterialExtension(name))
+          materialsOf[name].push_back("'" + g_.materials[i].name + "' (" + std::to_string(i) + ")");
+    constexpr size_t kNamed = 4;
+    for (const auto& [extension, materials] : materialsOf) {
+      std::string named;
+      for (size_t k = 0; k < std::min(kNamed, materials.size()); ++k) named += (k ? ", " : "") + materials[k];
+      if (materials.size() > kNamed) named += " and " + std::to_string(materials.size() - kNamed) + " more";
+      warnings_.add(where("/materials") + ": " + extension + " is not drawn; the material" + (materials.size() > 1 ? "s " : " ") + named +
+                    (materials.size() > 1 ? " are" : " is") + " drawn without it");
+    }
+  }
+
   void readMaterials() {
+    warnIgnoredMaterialExtensions();
     for (size_t i = 0; i < g_.materials.size(); ++i) {
       const tinygltf::Material& gm = g_.materials[i];
       const std::string at = "/materials/" + std::to_string(i);
