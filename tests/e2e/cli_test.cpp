@@ -1,5 +1,6 @@
 // End to end: the real `lucent` binary, as a user or a thumbnail pipeline runs it.
 #include <OpenImageIO/imageio.h>
+#include <nlohmann/json.hpp>
 
 #include "cli_fixture.h"
 
@@ -181,6 +182,20 @@ TEST_F(Cli, AJpegOfTheDefaultTransparentBackgroundIsWhite) {
   std::vector<float> row(size_t(in->spec().width) * in->spec().nchannels);
   ASSERT_TRUE(in->read_scanline(0, 0, OIIO::TypeDesc::FLOAT, row.data()));
   for (int c = 0; c < 3; ++c) EXPECT_GT(row[c], 0.9f) << "channel " << c;  // white, JPEG's ringing aside (it was 0, black)
+}
+
+TEST_F(Cli, AModelThatRequiresClearcoatIsDrawnAsItsBaseLayerAndSaysSo) {
+  std::ifstream in(asset("Box/glTF/Box.gltf"));
+  nlohmann::json box = nlohmann::json::parse(in);
+  box["extensionsUsed"] = {"KHR_materials_clearcoat"};
+  box["extensionsRequired"] = {"KHR_materials_clearcoat"};
+  box["materials"][0]["extensions"]["KHR_materials_clearcoat"] = {{"clearcoatFactor", 1.0}};
+  write("coat.gltf", box.dump());
+  fs::copy_file(asset("Box/glTF/Box0.bin"), path("Box0.bin"));
+  const Result r = run("render " + path("coat.gltf") + " -o " + path("coat.png") + " --width 32 --height 32");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("KHR_materials_clearcoat is not drawn; the material 'Red' (0) is drawn without it"), std::string::npos)
+      << r.output;
 }
 
 TEST_F(Cli, ABakeInsideARenderSaysSoUnlessQuietOrCached) {
