@@ -20,7 +20,7 @@ namespace {
 // `lucent serve`'s options, each with its range and its default (shown by --help), or nullopt
 // when --help was answered. limits.md lists the same limits.
 std::optional<ServerOptions> parseServeArgs(const std::vector<std::string>& args) {
-  CLI::App app("The HTTP render service (docs/interfaces.md). Defaults in brackets.", "serve");
+  CLI::App app("The HTTP render service (docs/interfaces.md). Each option shows its default after '='; limits.md lists the limits.", "serve");
   ServerOptions o;
   ServiceLimits& l = o.service.limits;
   constexpr uint64_t kMax = 1ull << 50;
