@@ -78,20 +78,13 @@ TEST_F(Cli, AManifestWithLinesThatAreNotJobsRendersNothing) {
 
 TEST_F(Cli, BatchArgumentsThatCannotWorkAreRefusedFirst) {
   const std::string box = asset("Box/Box.glb");
-  struct Case {
-    std::string args, says;
-  } cases[] = {
+  expectRefused("render", {
       {box + " " + box + " --out-dir " + path("out"), "as " + box + " does"},  // two images, one name
       {box + " " + asset("Suzanne/Suzanne.gltf") + " -o " + path("x.png"), "several inputs need --out-dir"},
       {box + " -o " + path("x.png") + " --out-dir " + path("out"), "names one image"},
       {"--manifest " + path("none.jsonl"), "needs --out-dir"},
       {box + " --out-dir " + path("out") + " --format tiff", "--format: tiff not in {png,jpeg,webp,exr}"},
-  };
-  for (const Case& c : cases) {
-    const Result r = run("render " + c.args);
-    EXPECT_EQ(r.status, 2) << c.args;
-    EXPECT_NE(r.output.find(c.says), std::string::npos) << c.args << "\n" << r.output;
-  }
+  });
   EXPECT_EQ(filesIn(path("out")), 0u);
 }
 

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -32,6 +34,19 @@ inline Result shell(const std::string& command) {
 }
 
 inline Result run(const std::string& args) { return shell(std::string(LUCENT_BINARY) + " " + args); }
+
+// A command line lucent must refuse: exit 2, and a message that says `says`.
+struct Refusal {
+  std::string args, says;
+};
+
+inline void expectRefused(const std::string& command, const std::vector<Refusal>& refusals) {
+  for (const Refusal& r : refusals) {
+    const Result result = run(command + " " + r.args);
+    EXPECT_EQ(result.status, 2) << r.args;
+    EXPECT_NE(result.output.find(r.says), std::string::npos) << r.args << "\n" << result.output;
+  }
+}
 
 class Cli : public ::testing::Test {
  protected:

@@ -109,19 +109,12 @@ TEST_F(Cli, Demo) {
 TEST_F(Cli, OutputNamesAndFormatsAgreeOrNothingIsRendered) {
   const std::string box = asset("Box/Box.glb");
   const std::string exrScene = write("exr.json", R"({"model": {"uri": ")" + box + R"("}, "output": {"width": 32, "height": 32, "format": "exr"}})");
-  struct Case {
-    std::string args, says;
-  } refused[] = {
+  expectRefused("render", {
       {box + " -o " + path("x.tiff"), "'" + path("x.tiff") + "' is not named as an image"},
       {exrScene + " -o " + path("x.png"), "is named as png but output.format asks for exr"},
       {box + " -o " + path("x.png") + " --format jpeg", "'" + path("x.png") + "' is named as png but --format asks for jpeg"},
       {path("absent.glb") + " -o " + path("x.png") + " --format exr", "--format asks for exr"},  // before the model is read
-  };
-  for (const Case& c : refused) {
-    const Result r = run("render " + c.args);
-    EXPECT_EQ(r.status, 2) << c.args;
-    EXPECT_NE(r.output.find(c.says), std::string::npos) << c.args << "\n" << r.output;
-  }
+  });
   EXPECT_EQ(images(), 0u);
   // With --out-dir the name follows the format: the scene's own, or png.
   const Result r = run("render " + exrScene + " " + box + " --out-dir " + path("out") + " --width 32 --height 32");
@@ -155,19 +148,12 @@ TEST_F(Cli, SceneFlagsSetTheirKeysAndTheSchemaChecksThem) {
 
   const std::string explicitCamera =
       write("cam.json", R"({"model": {"uri": ")" + box + R"("}, "camera": {"position": [3, 2, 3], "target": [0, 0, 0]}})");
-  struct Case {
-    std::string args, says;
-  } refused[] = {
+  expectRefused("render", {
       {box + " -o " + path("q.jpg") + " --quality 500", "--quality: Expected number less than or equal to 100"},
       {box + " -o " + path("t.png") + " --tonemap filmic", "--tonemap: not an allowed value"},
       {explicitCamera + " -o " + path("e.png") + " --azimuth 10", "--azimuth: turns the framing camera"},
       {box + " -o " + path("b.png") + " --background 1,0", "--background"},
-  };
-  for (const Case& c : refused) {
-    const Result bad = run("render " + c.args);
-    EXPECT_EQ(bad.status, 2) << c.args;
-    EXPECT_NE(bad.output.find(c.says), std::string::npos) << c.args << "\n" << bad.output;
-  }
+  });
   const Result help = run("render --help");
   for (const char* flag : {"--background", "--azimuth", "--elevation", "--fov", "--antialias", "--exposure", "--tonemap", "--quality",
                            "--format", "--out-dir", "--manifest"})
