@@ -117,7 +117,7 @@ class BatchReport {
     return message.rfind(job.label + ":", 0) == 0 ? message : prefix(job) + message;
   }
   void showProgress(const BatchJob& job) {
-    if (!options_.progress) return;
+    if (options_.quiet || jobs_ < 2) return;  // the status line draws nothing off a terminal
     line_.show("lucent: " + std::to_string(written_ + invalid_ + failed_) + "/" + std::to_string(jobs_) + ", " +
                std::to_string(invalid_ + failed_) + " failed: " + job.label);
   }

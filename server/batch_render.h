@@ -43,8 +43,7 @@ std::string settleJobOutput(const BatchJob& job, OutputDescription& output, cons
 
 struct BatchOptions {
   bool verbose = false;   // stage timings and bakes of each job on stderr
-  bool progress = false;  // a progress line (stderr is a terminal and there are several jobs)
-  bool quiet = false;     // -q: no progress of any kind (the batch's line, the bakes')
+  bool quiet = false;     // -q: no progress of any kind (the batch's line on a terminal, the bakes')
 };
 
 // Renders every job; prints each written path on stdout and each failure on stderr. Returns the

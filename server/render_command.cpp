@@ -1,9 +1,6 @@
 #include "render_command.h"
 
-#include <unistd.h>
-
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -20,7 +17,6 @@
 #include "core/file_resolver.h"
 #include "gpu/process_settings.h"
 #include "gpu/renderer.h"
-#include "image/image_output.h"
 #include "model/procedural_mesh.h"
 #include "render_request.h"
 #include "scene/resolved_scene.h"
@@ -228,6 +224,13 @@ std::vector<BatchJob> jobsOfManifest(const RenderArgs& args) {
   return jobs;
 }
 
+// A job whose file -o names, its name checked (against --format) before anything is read.
+BatchJob namedByOption(BatchJob job) {
+  OutputDescription asked;
+  settleJobOutput(job, asked, "-o");
+  return job;
+}
+
 std::vector<BatchJob> jobsOf(const RenderArgs& args) {
   if (!args.manifest.empty()) {
     if (!args.inputs.empty()) throw InputError(args.inputs.front(), "unexpected argument (--manifest names the renders)");
@@ -241,10 +244,7 @@ std::vector<BatchJob> jobsOf(const RenderArgs& args) {
   }
   if (args.inputs.size() > 1) throw InputError(args.inputs[1], "unexpected argument (several inputs need --out-dir DIR)");
   if (args.output.empty()) throw InputError("render", "needs -o OUT (or --out-dir DIR)");
-  BatchJob job = jobOfInput(args.inputs.front(), {args.output}, args);
-  OutputDescription asked;  // the name against --format, before anything is read
-  settleJobOutput(job, asked, "-o");
-  return {std::move(job)};
+  return {namedByOption(jobOfInput(args.inputs.front(), {args.output}, args))};
 }
 
 // The directories the jobs write into (a manifest's outputs may name subdirectories).
@@ -263,8 +263,7 @@ int renderCommandJobs(const RenderArgs& args, const std::vector<BatchJob>& jobs)
   std::future<std::unique_ptr<Renderer>> startingRenderer =
       std::async(std::launch::async, [options = setUpForRendering(args.cacheDir)] { return std::make_unique<Renderer>(options); });
   ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
-  const BatchOptions options{args.verbose || std::getenv("LUCENT_DEBUG") != nullptr, !args.quiet && jobs.size() > 1 && isatty(STDERR_FILENO),
-                             args.quiet};
+  const BatchOptions options{args.verbose || std::getenv("LUCENT_DEBUG") != nullptr, args.quiet};
   return renderBatch(jobs, std::move(startingRenderer), bakes, options);
 }
 
@@ -311,10 +310,7 @@ int demoCommand(const std::vector<std::string>& argv) {
     settle(req.scene.output);
     return req;
   };
-  BatchJob demo{"demo", {fs::absolute(args.output).string()}, std::nullopt, loadDemo};
-  OutputDescription asked;
-  settleJobOutput(demo, asked, "-o");
-  return renderCommandJobs(args, {std::move(demo)});
+  return renderCommandJobs(args, {namedByOption(BatchJob{"demo", {fs::absolute(args.output).string()}, std::nullopt, loadDemo})});
 }
 
 }  // namespace lucent

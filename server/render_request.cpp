@@ -101,21 +101,12 @@ bool isModelFile(const std::string& path) {
 
 LoadedRequest loadRequest(const std::string& input, const SceneOverrides& overrides, ModelFiles& models, Warnings& warnings,
                           const OutputSettler& settle) {
-  if (!isModelFile(input)) {
-    const std::vector<uint8_t> text = readFile(input);
-    const std::string_view json(reinterpret_cast<const char*>(text.data()), text.size());
-    return loadScene(overrides.parse(parseBoundedJson(json, kMaxSceneDepth, input), input), fs::path(input).parent_path(), models, warnings,
-                     settle);
-  }
-  // A thumbnail: every default, and what the command line sets.
-  SceneDescription scene = overrides.parse({{"model", {{"uri", fs::path(input).filename().string()}}}}, input);
-  if (settle) settle(scene.output);
-  checkOutput(scene.output);  // with the format settled
-  LoadedRequest req;
-  req.model = models.load(input, warnings);
-  req.scene = std::move(scene);
-  req.sceneFiles = std::make_unique<DirectoryResolver>(fs::path(input).parent_path().string());
-  return req;
+  const fs::path dir = fs::path(input).parent_path();
+  if (isModelFile(input))  // a thumbnail: a scene of the model beside it, every default and what the command line sets
+    return loadScene(overrides.parse({{"model", {{"uri", fs::path(input).filename().string()}}}}, input), dir, models, warnings, settle);
+  const std::vector<uint8_t> text = readFile(input);
+  const std::string_view json(reinterpret_cast<const char*>(text.data()), text.size());
+  return loadScene(overrides.parse(parseBoundedJson(json, kMaxSceneDepth, input), input), dir, models, warnings, settle);
 }
 
 }  // namespace lucent

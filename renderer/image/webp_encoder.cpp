@@ -1,6 +1,5 @@
 #include "image/webp_encoder.h"
 
-#include <memory>
 #include <stdexcept>
 #include <string>
 
