@@ -15,3 +15,6 @@ add_dependencies(serve_bench lucent)
 add_executable(encode_bench encode_bench.cpp)
 target_compile_definitions(encode_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/tests/assets")
 target_link_libraries(encode_bench PRIVATE lucent_renderer)
+
+add_executable(environment_bench environment_bench.cpp)
+target_link_libraries(environment_bench PRIVATE lucent_renderer)

@@ -78,6 +78,11 @@ std::function<void()> addSceneFlags(CLI::App& app, SceneOverrides& overrides) {
     CLI::Option* o = app.add_option(f.flag, (*words)[f.flag], std::string(f.help) + " (" + f.key + ")")->group("Scene");
     given.emplace_back(o, [&overrides, words, f] { overrides.set(f.flag, f.key, words->at(f.flag)); });
   }
+  auto environment = std::make_shared<std::string>();
+  CLI::Option* env =
+      app.add_option("--environment", *environment, "studio (the default), none, or an equirectangular .hdr or .exr file (/environment)")
+          ->group("Scene");
+  given.emplace_back(env, [&overrides, environment] { overrides.setEnvironment("--environment", *environment); });
   CLI::Option* bg = app.add_option(kBackgroundFlag.flag, *background, std::string(kBackgroundFlag.help) + " (" + kBackgroundFlag.key + ")")
                         ->delimiter(',')
                         ->expected(3, 4)
@@ -187,9 +192,8 @@ BatchJob jobOfManifestLine(const std::string& line, const std::string& label, co
   BatchJob job{label, {(fs::path(args.outDir) / output).string()}, args.format, {}};
   OutputDescription settled = scene.output;
   settleJobOutput(job, settled, label + ": /output");
-  job.load = [scene = std::move(scene), base = fs::path(args.manifest).parent_path()](ModelFiles& m, Warnings& w, const OutputSettler& settle) {
-    return loadScene(scene, base, m, w, settle);
-  };
+  job.load = [scene = std::move(scene), base = fs::path(args.manifest).parent_path(), overrides = args.overrides](
+                 ModelFiles& m, Warnings& w, const OutputSettler& settle) { return loadScene(scene, base, overrides, m, w, settle); };
   return job;
 }
 

@@ -28,7 +28,35 @@ std::string fileIdentity(const std::string& path) {
   return canonical.string() + "\n" + std::to_string(size) + "\n" + std::to_string(modified.time_since_epoch().count());
 }
 
+// The scene's own files, and one file the command line named, by its absolute path.
+class WithNamedFile : public FileResolver {
+ public:
+  WithNamedFile(std::unique_ptr<FileResolver> scene, std::string path) : scene_(std::move(scene)), path_(std::move(path)) {}
+  std::vector<uint8_t> read(const std::string& uri) const override { return uri == path_ ? readFile(path_) : scene_->read(uri); }
+
+ private:
+  std::unique_ptr<FileResolver> scene_;
+  std::string path_;
+};
+
 }  // namespace
+
+void SceneOverrides::setEnvironment(const std::string& flag, const std::string& value) {
+  flagOfKey_.emplace_back("/environment", flag);
+  if (value == "none") {
+    environment_ = nullptr;
+  } else if (value == "studio") {
+    environment_ = nlohmann::json::object();
+  } else {
+    environmentFile_ = fs::absolute(value).lexically_normal().string();
+    environment_ = nlohmann::json::object({{"uri", environmentFile_}});
+  }
+}
+
+std::unique_ptr<FileResolver> SceneOverrides::files(std::unique_ptr<FileResolver> sceneFiles) const {
+  if (environmentFile_.empty()) return sceneFiles;
+  return std::make_unique<WithNamedFile>(std::move(sceneFiles), environmentFile_);
+}
 
 void SceneOverrides::set(const std::string& flag, const std::string& keyPointer, nlohmann::json value) {
   patch_[nlohmann::json::json_pointer(keyPointer)] = std::move(value);
@@ -40,26 +68,29 @@ SceneDescription SceneOverrides::parse(nlohmann::json scene, const std::string& 
     if (key.rfind("/camera/frame/", 0) == 0 && scene.contains("camera") && !(scene["camera"].is_object() && scene["camera"].contains("frame")))
       throw InputError(flag, "turns the framing camera, and " + where + "'s camera is not one (it names a position or a glTF camera)");
   scene.merge_patch(patch_);
+  if (environment_) scene["environment"] = *environment_;
   try {
     return parseSceneJson(scene);
   } catch (InputError& e) {
     std::vector<Problem> problems = e.problems();
     for (Problem& p : problems) {
-      const auto flag = std::find_if(flagOfKey_.begin(), flagOfKey_.end(), [&](const auto& f) { return f.first == p.pointer; });
+      const auto flag = std::find_if(flagOfKey_.begin(), flagOfKey_.end(), [&](const auto& f) {
+        return p.pointer == f.first || (f.first == "/environment" && p.pointer.rfind("/environment/", 0) == 0);
+      });
       p.pointer = flag != flagOfKey_.end() ? flag->second : where + ": " + (p.pointer.empty() ? "/" : p.pointer);
     }
     throw InputError(problems, e.kind());
   }
 }
 
-LoadedRequest loadScene(SceneDescription scene, const fs::path& sceneDir, ModelFiles& models, Warnings& warnings,
-                        const OutputSettler& settle) {
+LoadedRequest loadScene(SceneDescription scene, const fs::path& sceneDir, const SceneOverrides& overrides, ModelFiles& models,
+                        Warnings& warnings, const OutputSettler& settle) {
   if (settle) settle(scene.output);
   checkOutput(scene.output);  // with the format settled
   LoadedRequest req;
   req.model = models.load((sceneDir / scene.modelUri).string(), warnings);
   req.scene = std::move(scene);
-  req.sceneFiles = std::make_unique<DirectoryResolver>(sceneDir.string());
+  req.sceneFiles = overrides.files(std::make_unique<DirectoryResolver>(sceneDir.string()));
   return req;
 }
 
@@ -103,10 +134,10 @@ LoadedRequest loadRequest(const std::string& input, const SceneOverrides& overri
                           const OutputSettler& settle) {
   const fs::path dir = fs::path(input).parent_path();
   if (isModelFile(input))  // a thumbnail: a scene of the model beside it, every default and what the command line sets
-    return loadScene(overrides.parse({{"model", {{"uri", fs::path(input).filename().string()}}}}, input), dir, models, warnings, settle);
+    return loadScene(overrides.parse({{"model", {{"uri", fs::path(input).filename().string()}}}}, input), dir, overrides, models, warnings, settle);
   const std::vector<uint8_t> text = readFile(input);
   const std::string_view json(reinterpret_cast<const char*>(text.data()), text.size());
-  return loadScene(overrides.parse(parseBoundedJson(json, kMaxSceneDepth, input), input), dir, models, warnings, settle);
+  return loadScene(overrides.parse(parseBoundedJson(json, kMaxSceneDepth, input), input), dir, overrides, models, warnings, settle);
 }
 
 }  // namespace lucent

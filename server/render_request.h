@@ -7,6 +7,7 @@
 #include <list>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,15 +28,23 @@ namespace lucent {
 class SceneOverrides {
  public:
   void set(const std::string& flag, const std::string& keyPointer, nlohmann::json value);
-  bool empty() const { return patch_.empty(); }
+  // --environment: "studio", "none", or a .hdr/.exr file (relative to the working directory).
+  // It replaces the scene's environment whole (a merge patch cannot set null).
+  void setEnvironment(const std::string& flag, const std::string& value);
+  bool empty() const { return patch_.empty() && !environment_; }
 
   // The scene with the flags merged in, parsed; its problems at `where` ("scene.json"), those
   // of a flag's key named by the flag. The camera flags turn a framing camera only: a scene
   // whose camera is explicit or the glTF's is refused, naming the flag.
   SceneDescription parse(nlohmann::json scene, const std::string& where) const;
 
+  // The files a scene may read: its own (`sceneFiles`), and the one --environment names.
+  std::unique_ptr<FileResolver> files(std::unique_ptr<FileResolver> sceneFiles) const;
+
  private:
   nlohmann::json patch_ = nlohmann::json::object();
+  std::optional<nlohmann::json> environment_;
+  std::string environmentFile_;  // absolute; its own URI in the scene
   std::vector<std::pair<std::string, std::string>> flagOfKey_;  // JSON pointer, flag
 };
 
@@ -83,7 +92,7 @@ LoadedRequest loadRequest(const std::string& input, const SceneOverrides& overri
 
 // A scene the user wrote (a manifest's line, already parsed with the overrides), with its model,
 // which may sit anywhere relative to `sceneDir` (the user's own files, as a scene file's is).
-LoadedRequest loadScene(SceneDescription scene, const std::filesystem::path& sceneDir, ModelFiles& models, Warnings& warnings,
-                        const OutputSettler& settle = {});
+LoadedRequest loadScene(SceneDescription scene, const std::filesystem::path& sceneDir, const SceneOverrides& overrides, ModelFiles& models,
+                        Warnings& warnings, const OutputSettler& settle = {});
 
 }  // namespace lucent

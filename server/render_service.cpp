@@ -119,6 +119,7 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   out.timings.push_back({"upload", s.uploadMs});
   out.timings.push_back({"render", s.gbufferMs + s.lightingMs + s.postMs + s.readbackMs});
   out.cache["gpu"] = s.gpuSceneReused ? "hit" : "miss";
+  out.cache["environment"] = s.environment;
 
   const auto encodeStart = Clock::now();
   out.body = encodeImage(rendered.frame, l.scene.output);

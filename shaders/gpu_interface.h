@@ -75,6 +75,8 @@ GPU_CONSTANT(BINDING_GBUFFER, 5);     // gb0..gb3 as storage images: 5, 6, 7, 8
 GPU_CONSTANT(BINDING_LIT, 9);         // what the lighting pass writes (OUTPUT_*)
 GPU_CONSTANT(BINDING_AOVS, 10);       // AOV_COUNT storage images
 GPU_CONSTANT(BINDING_COUNTERS, 11);   // buffer Counters
+GPU_CONSTANT(BINDING_ENVIRONMENT, 12);  // the environment's prefiltered specular levels (shading.md I2)
+GPU_CONSTANT(BINDING_BRDF_LUT, 13);     // the split-sum table (A, B)
 // The post passes (SSAA resolve, FXAA), set 0.
 GPU_CONSTANT(BINDING_POST_FILTERED, 0);  // the input, bilinear (FXAA only)
 GPU_CONSTANT(BINDING_POST_OUTPUT, 1);    // the output pixel

@@ -4,7 +4,7 @@
 // lavapipe's 256-bit vectors, 8 pixels of a row): it classifies itself with subgroup
 // reductions: does it hold a translucent pixel, and which lights reach its bounding box;
 // then every pixel sums shading.md's four terms:
-//   radiance = emission + ambient + sum_k (direct_k + translucency_k)
+//   radiance = emission + ambient + environment + sum_k (direct_k + translucency_k)
 // and, unless SSAA follows, takes it on to the display (output.glsl) in the same pass.
 // Tiles are subgroups, not 16x16 workgroups, because a workgroup-wide reduction needs
 // barriers, which llvmpipe compiles into coroutines: they cost a third of the pass.
@@ -15,6 +15,7 @@
 #include "brdf.glsl"
 #include "lights.glsl"
 #include "translucency.glsl"
+#include "environment.glsl"
 #include "tonemap.glsl"
 #include "output.glsl"
 
@@ -23,6 +24,7 @@ layout(constant_id = 1) const bool TRANSLUCENCY = true;   // any translucent mat
 layout(constant_id = 2) const bool WRITE_AOVS = false;
 layout(constant_id = 3) const int TONEMAP = 0;             // TONEMAP_*
 layout(constant_id = 4) const int OUTPUT = OUTPUT_FINAL;   // OUTPUT_*
+layout(constant_id = 5) const bool ENVIRONMENT = false;    // image-based lighting (environment.glsl)
 
 layout(local_size_x = WORKGROUP_SIZE, local_size_y = WORKGROUP_SIZE) in;
 
@@ -155,7 +157,9 @@ void main() {
   vec3 f0 = mix(vec3(0.04), baseColor, metallic);
   float alpha = roughness * roughness;
 
+  // The light of the surroundings: the uniform ambient (A1) and the environment (I1, I2).
   vec3 ambientTerm = cDiff * frame.ambient * occlusion;
+  if (ENVIRONMENT) ambientTerm += environmentLight(N, V, cDiff, f0, roughness, occlusion);
   vec3 directSum = vec3(0.0), translucencySum = vec3(0.0);
   bool translucent = TRANSLUCENCY && tile.translucent && materialTranslucent;
   vec3 t = translucent ? imageLoad(gb3, pixel).rgb : vec3(0.0);  // local thickness, only where it is used

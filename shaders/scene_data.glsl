@@ -58,6 +58,8 @@ layout(std140, set = 0, binding = BINDING_FRAME) uniform Frame {
   uvec2 size;                // width, height of the G-buffer
   uint lightCount;
   uint unused1;
+  vec4 environment;          // x, y: cos, sin of its rotation; z: intensity; w: roughness 1's mip level
+  vec4 irradianceSh[9];      // rgb: E(n)/pi's SH coefficients (shading.md I1)
 } frame;
 
 layout(std430, set = 0, binding = BINDING_MATERIALS) restrict readonly buffer Materials { MaterialData materials[]; };

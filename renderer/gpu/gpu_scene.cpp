@@ -17,35 +17,39 @@ Buffer uploadBuffer(const VulkanContext& vulkan, const void* data, size_t bytes,
   return b;
 }
 
-// Copies every level of `chain` from `staging` and leaves the image in SHADER_READ_ONLY_OPTIMAL.
-void recordUpload(const vk::raii::CommandBuffer& cmd, const Buffer& staging, const Image& img, const MipChain& chain) {
+// Copies every level from `staging` and leaves the image in SHADER_READ_ONLY_OPTIMAL.
+void recordUpload(const vk::raii::CommandBuffer& cmd, const Buffer& staging, const Image& img, const std::vector<MipLevel>& levels) {
   using L = vk::ImageLayout;
   using A = vk::AccessFlagBits;
   using S = vk::PipelineStageFlagBits;
   cmd.pipelineBarrier(S::eTopOfPipe, S::eTransfer, {}, {}, {},
                       imageTransition(img, L::eUndefined, L::eTransferDstOptimal, {}, A::eTransferWrite, 0, img.mipLevels));
   std::vector<vk::BufferImageCopy> copies;
-  for (uint32_t level = 0; level < chain.levels.size(); ++level) {
-    const MipLevel& m = chain.levels[level];
+  for (uint32_t level = 0; level < levels.size(); ++level) {
+    const MipLevel& m = levels[level];
     copies.emplace_back(m.offset, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, level, 0, 1), vk::Offset3D(0, 0, 0),
                         vk::Extent3D(m.width, m.height, 1));
   }
   cmd.copyBufferToImage(*staging.buffer, *img.image, L::eTransferDstOptimal, copies);
-  cmd.pipelineBarrier(S::eTransfer, S::eFragmentShader, {}, {}, {},
+  cmd.pipelineBarrier(S::eTransfer, S::eFragmentShader | S::eComputeShader, {}, {}, {},
                       imageTransition(img, L::eTransferDstOptimal, L::eShaderReadOnlyOptimal, A::eTransferWrite, A::eShaderRead, 0,
                                       img.mipLevels));
 }
 
 }  // namespace
 
+Image uploadImage(const VulkanContext& vulkan, vk::Format format, const std::vector<MipLevel>& levels, const void* texels, size_t bytes) {
+  Image image = vulkan.createImage(vk::Extent2D(levels[0].width, levels[0].height), format,
+                                   vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst,
+                                   static_cast<uint32_t>(levels.size()));
+  Buffer staging = uploadBuffer(vulkan, texels, bytes, vk::BufferUsageFlagBits::eTransferSrc);
+  vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordUpload(cmd, staging, image, levels); });
+  return image;
+}
+
 Image uploadTexture(const VulkanContext& vulkan, const DecodedImage& pixels, bool srgb) {
   const MipChain chain = buildMipChain(pixels, srgb);
-  Image image = vulkan.createImage(vk::Extent2D(pixels.width, pixels.height), srgb ? vk::Format::eR8G8B8A8Srgb : vk::Format::eR8G8B8A8Unorm,
-                                   vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst,
-                                   static_cast<uint32_t>(chain.levels.size()));
-  Buffer staging = uploadBuffer(vulkan, chain.rgba.data(), chain.rgba.size(), vk::BufferUsageFlagBits::eTransferSrc);
-  vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordUpload(cmd, staging, image, chain); });
-  return image;
+  return uploadImage(vulkan, srgb ? vk::Format::eR8G8B8A8Srgb : vk::Format::eR8G8B8A8Unorm, chain.levels, chain.rgba.data(), chain.rgba.size());
 }
 
 GpuScene::GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> model) : vulkan_(vulkan), model_(std::move(model)) {

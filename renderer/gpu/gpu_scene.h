@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gpu/vulkan_context.h"
+#include "image/mip_chain.h"
 #include "image/texture_decode.h"
 #include "model/model.h"
 
@@ -17,6 +18,9 @@ struct GpuTexture {
   Image image;
   SamplerState sampler;
 };
+
+// An image on the device, ready to sample: `levels` of `format` one after the other in `texels`.
+Image uploadImage(const VulkanContext& vulkan, vk::Format format, const std::vector<MipLevel>& levels, const void* texels, size_t bytes);
 
 // An RGBA8 image on the device (R8G8B8A8_SRGB or _UNORM), ready to sample, with its mip chain
 // (built on the CPU: mip_chain.h).

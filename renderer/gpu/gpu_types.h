@@ -63,8 +63,11 @@ struct FrameData {
   glm::uvec2 size;
   uint32_t lightCount;
   uint32_t unused1;
+  glm::vec4 environment;  // cos, sin of its rotation; intensity; the last mip level
+  glm::vec4 irradianceSh[9];
 };
-static_assert(sizeof(FrameData) == 192 && offsetof(FrameData, eye) == 128 && offsetof(FrameData, size) == 176);
+static_assert(sizeof(FrameData) == 352 && offsetof(FrameData, eye) == 128 && offsetof(FrameData, size) == 176 &&
+              offsetof(FrameData, irradianceSh) == 208);
 
 struct DrawConstants {
   int32_t material;

@@ -18,6 +18,8 @@ LightingPass::LightingPass(const vk::raii::Device& device) : device_(device) {
   bindings.push_back(layoutBinding(gpu::BINDING_LIT, T::eStorageImage, compute));
   bindings.push_back(layoutBinding(gpu::BINDING_AOVS, T::eStorageImage, compute, gpu::AOV_COUNT));
   bindings.push_back(layoutBinding(gpu::BINDING_COUNTERS, T::eStorageBuffer, compute));
+  bindings.push_back(layoutBinding(gpu::BINDING_ENVIRONMENT, T::eCombinedImageSampler, compute));
+  bindings.push_back(layoutBinding(gpu::BINDING_BRDF_LUT, T::eCombinedImageSampler, compute));
   setLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
   const vk::PushConstantRange output(compute, 0, sizeof(gpu::OutputConstants));
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, *setLayout_, output));
@@ -25,7 +27,7 @@ LightingPass::LightingPass(const vk::raii::Device& device) : device_(device) {
 }
 
 vk::DescriptorSet LightingPass::bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const FrameTargets& t,
-                                     const vk::raii::Sampler& depthSampler) const {
+                                     const vk::raii::Sampler& depthSampler, const EnvironmentTextures& environment) const {
   const vk::DescriptorSet set = descriptors.allocate(setLayout_);
   const vk::DescriptorBufferInfo frame(*buffers.frame.buffer, 0, sizeof(gpu::FrameData));
   const vk::DescriptorBufferInfo materials(*buffers.materials.buffer, 0, VK_WHOLE_SIZE);
@@ -46,6 +48,8 @@ vk::DescriptorSet LightingPass::bind(FrameDescriptors& descriptors, const FrameB
       {set, gpu::BINDING_LIGHTS, 0, T::eStorageBuffer, {}, lights},     {set, gpu::BINDING_DEPTH, 0, T::eCombinedImageSampler, depth},
       {set, gpu::BINDING_GBUFFER, 0, T::eStorageImage, gbufferAndLit},  {set, gpu::BINDING_AOVS, 0, T::eStorageImage, aovs},
       {set, gpu::BINDING_COUNTERS, 0, T::eStorageBuffer, {}, counters},
+      {set, gpu::BINDING_ENVIRONMENT, 0, T::eCombinedImageSampler, environment.specular},
+      {set, gpu::BINDING_BRDF_LUT, 0, T::eCombinedImageSampler, environment.brdfLut},
   };
   device_.updateDescriptorSets(writes, {});
   return set;
@@ -53,7 +57,7 @@ vk::DescriptorSet LightingPass::bind(FrameDescriptors& descriptors, const FrameB
 
 const vk::raii::Pipeline& LightingPass::pipeline(const Variant& v) {
   if (auto it = pipelines_.find(v); it != pipelines_.end()) return it->second;
-  const Specialization specialization = {v.lights, v.translucency, v.aovs, v.tonemap, v.output};
+  const Specialization specialization = {v.lights, v.translucency, v.aovs, v.tonemap, v.output, v.environment};
   const vk::SpecializationInfo spec = specialization.info();
   vk::ComputePipelineCreateInfo info({}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *shader_, "main", &spec),
                                      *layout_);

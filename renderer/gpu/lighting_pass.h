@@ -21,13 +21,18 @@ class LightingPass {
     bool aovs;
     int tonemap;  // TONEMAP_*
     int output;   // OUTPUT_*: how far towards the output pixel it goes
+    bool environment;  // image-based lighting
     auto operator<=>(const Variant&) const = default;
   };
 
   explicit LightingPass(const vk::raii::Device& device);
 
+  // The environment's two textures, bound whether or not the variant reads them.
+  struct EnvironmentTextures {
+    vk::DescriptorImageInfo specular, brdfLut;
+  };
   vk::DescriptorSet bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const FrameTargets& targets,
-                         const vk::raii::Sampler& depthSampler) const;
+                         const vk::raii::Sampler& depthSampler, const EnvironmentTextures& environment) const;
   void record(const vk::raii::CommandBuffer& cmd, vk::DescriptorSet set, const Variant& variant, const gpu::OutputConstants& output,
               vk::Extent2D extent);
 

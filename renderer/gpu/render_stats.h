@@ -10,6 +10,8 @@ struct RenderStats {
   uint32_t tilesShaded = 0, tilesTranslucent = 0, lightTilePairs = 0, lights = 0;
   bool translucencyPath = false;  // the translucency variant of the lighting pass ran
   bool gpuSceneReused = false;
+  const char* environment = "none";  // "none", "hit" (on the device already) or "miss" (computed: environmentMs)
+  double environmentMs = 0;
   uint64_t decodedTextureBytes = 0;
 };
 

@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "core/recently_used.h"
+#include "gpu/environment_maps.h"
 #include "gpu/frame_descriptors.h"
 #include "gpu/frame_targets.h"
 #include "gpu/gbuffer_pass.h"
@@ -26,6 +27,9 @@ static_assert(gpu::TONEMAP_ACES == static_cast<int>(Tonemap::Aces) && gpu::TONEM
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// The prefiltered levels: trilinear, wrapping in u (azimuth), clamped in v (the poles).
+constexpr SamplerState kEnvironmentSampler{kGltfLinear, kGltfLinearMipmapLinear, kGltfRepeat, kGltfClampToEdge};
 
 // A 1x1 white texture, bound where a material has no texture in a slot.
 Image whiteTexture(const VulkanContext& vulkan) {
@@ -52,12 +56,12 @@ std::vector<gpu::LightData> lightTable(const ResolvedScene& scene) {
   return lights;
 }
 
-gpu::FrameData frameData(const ResolvedScene& scene, vk::Extent2D internal) {
+gpu::FrameData frameData(const ResolvedScene& scene, vk::Extent2D internal, const GpuEnvironment* environment) {
   Camera camera = scene.camera;
   camera.width = internal.width;
   camera.height = internal.height;
   const glm::dmat4 viewProjection = camera.viewProjection();
-  return {glm::mat4(viewProjection),
+  gpu::FrameData frame{glm::mat4(viewProjection),
           glm::mat4(glm::inverse(viewProjection)),
           glm::vec3(camera.eye),
           camera.projection == Projection::Orthographic ? 1.0f : 0.0f,
@@ -67,7 +71,16 @@ gpu::FrameData frameData(const ResolvedScene& scene, vk::Extent2D internal) {
           static_cast<float>(scene.minLightDistance * scene.minLightDistance),
           glm::uvec2(internal.width, internal.height),
           static_cast<uint32_t>(scene.lights.size()),
-          0};
+          0,
+          glm::vec4(0),
+          {}};
+  if (environment) {
+    const ResolvedEnvironment& e = *scene.environment;
+    const float lastLevel = static_cast<float>(environment->specular.mipLevels - 1);
+    frame.environment = glm::vec4(std::cos(e.rotation), std::sin(e.rotation), e.intensity, lastLevel);
+    for (int k = 0; k < 9; ++k) frame.irradianceSh[k] = glm::vec4(glm::vec3(environment->irradiance[k]), 0);
+  }
+  return frame;
 }
 
 }  // namespace
@@ -92,7 +105,8 @@ struct Renderer::Impl {
     gpu::OutputConstants output;
   };
   FrameBindings bindFrame(const GpuScene& gpu, const ResolvedScene& scene, const std::vector<gpu::MaterialData>& materials,
-                          FrameDescriptors& descriptors, const FrameTargets& t);
+                          const GpuEnvironment* environment, FrameDescriptors& descriptors, const FrameTargets& t);
+  const GpuEnvironment* environment(const ResolvedScene& scene, const FileResolver& files, RenderStats& stats);
   void recordFrame(const vk::raii::CommandBuffer& cmd, const GpuScene& gpu, const std::vector<gpu::MaterialData>& materials,
                    const FrameBindings& b, const FrameTargets& t);
 
@@ -103,6 +117,7 @@ struct Renderer::Impl {
   LightingPass lightingPass;
   PostPass resolvePass, fxaaPass;
   StageTimestamps timestamps;
+  EnvironmentMaps environments;
   Image placeholderTexture;
   Buffer frameBuffer, materialBuffer, lightBuffer, counterBuffer;
   std::list<std::pair<const Model*, std::unique_ptr<GpuScene>>> scenes;  // most recent first
@@ -119,6 +134,7 @@ Renderer::Impl::Impl(const RendererOptions& opts)
       resolvePass(vulkan.device(), PostPass::Filter::SsaaResolve),
       fxaaPass(vulkan.device(), PostPass::Filter::Fxaa),
       timestamps(vulkan),
+      environments(vulkan),
       placeholderTexture(whiteTexture(vulkan)),
       frameBuffer(vulkan.createBuffer(sizeof(gpu::FrameData), vk::BufferUsageFlagBits::eUniformBuffer)),
       counterBuffer(vulkan.createBuffer(sizeof(gpu::Counters), vk::BufferUsageFlagBits::eStorageBuffer)) {}
@@ -149,16 +165,36 @@ void Renderer::Impl::upload(Buffer& buffer, const std::vector<T>& values, vk::Bu
   std::memcpy(buffer.mapped, values.data(), bytes);
 }
 
+// The scene's environment on the device, computed on its first use; null when it has none.
+const GpuEnvironment* Renderer::Impl::environment(const ResolvedScene& scene, const FileResolver& files, RenderStats& stats) {
+  if (!scene.environment) return nullptr;
+  const auto start = Clock::now();
+  bool reused = false;
+  const GpuEnvironment& e = environments.environment(*scene.environment, files, reused);
+  environments.brdfLut();
+  stats.environment = reused ? "hit" : "miss";
+  stats.environmentMs = msSince(start);
+  return &e;
+}
+
 Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, const ResolvedScene& scene,
-                                                        const std::vector<gpu::MaterialData>& materials, FrameDescriptors& descriptors,
-                                                        const FrameTargets& t) {
+                                                        const std::vector<gpu::MaterialData>& materials, const GpuEnvironment* environment,
+                                                        FrameDescriptors& descriptors, const FrameTargets& t) {
   const OutputDescription& o = scene.output;
   const FrameBuffers buffers{frameBuffer, materialBuffer, lightBuffer, counterBuffer};
   FrameBindings b;
   b.gbufferSets = gbufferPass.bind(descriptors, buffers, slotTextures(materials, gpu, samplers, placeholderTexture));
-  b.lightingSet = lightingPass.bind(descriptors, buffers, t, samplers.pointClamp());
+  // Without an environment the placeholder stands in for its textures, which that variant never reads.
+  const auto shaderRead = vk::ImageLayout::eShaderReadOnlyOptimal;
+  const LightingPass::EnvironmentTextures environmentTextures =
+      environment ? LightingPass::EnvironmentTextures{{*samplers.sampler(kEnvironmentSampler), *environment->specular.view, shaderRead},
+                                                      {*samplers.linearClamp(), *environments.brdfLut().view, shaderRead}}
+                  : LightingPass::EnvironmentTextures{{*samplers.linearClamp(), *placeholderTexture.view, shaderRead},
+                                                      {*samplers.linearClamp(), *placeholderTexture.view, shaderRead}};
+  b.lightingSet = lightingPass.bind(descriptors, buffers, t, samplers.pointClamp(), environmentTextures);
   b.tonemap = o.resolvedFormat() == ImageFormat::Exr ? gpu::TONEMAP_LINEAR : static_cast<int>(o.tonemap);
-  b.lighting = {static_cast<int>(scene.lights.size()), scene.anyTranslucent(), t.shape.aovs, b.tonemap, t.shape.litOutput()};
+  b.lighting = {static_cast<int>(scene.lights.size()), scene.anyTranslucent(), t.shape.aovs, b.tonemap, t.shape.litOutput(),
+                environment != nullptr};
   b.post = t.shape.ssaa() ? &resolvePass : t.shape.fxaa ? &fxaaPass : nullptr;
   if (b.post) b.postSet = b.post->bind(descriptors, t.lit(), t.final, samplers.linearClamp());
   b.output = {glm::vec4(o.background), static_cast<float>(std::exp2(o.exposure))};
@@ -195,8 +231,9 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   stats.decodedTextureBytes = gpu.decodedTextureBytes();
   upload(materialBuffer, materials, vk::BufferUsageFlagBits::eStorageBuffer);
   upload(lightBuffer, lightTable(scene), vk::BufferUsageFlagBits::eStorageBuffer);
+  const GpuEnvironment* environment = this->environment(scene, files, stats);
   FrameTargets& t = targets(frameShape(scene.output));
-  const gpu::FrameData frame = frameData(scene, t.shape.internal);
+  const gpu::FrameData frame = frameData(scene, t.shape.internal, environment);
   std::memcpy(frameBuffer.mapped, &frame, sizeof(frame));
   std::memset(counterBuffer.mapped, 0, sizeof(gpu::Counters));
   stats.uploadMs = msSince(start);
@@ -204,7 +241,7 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
 
   // The passes: bound first, so that the queue is held only while the frame is recorded and run.
   FrameDescriptors descriptors(vulkan.device(), static_cast<uint32_t>(materials.size()));
-  const FrameBindings bindings = bindFrame(gpu, scene, materials, descriptors, t);
+  const FrameBindings bindings = bindFrame(gpu, scene, materials, environment, descriptors, t);
   const auto frameStart = Clock::now();
   vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordFrame(cmd, gpu, materials, bindings, t); });
 

@@ -21,25 +21,29 @@ std::vector<std::string> candidates() {
   return paths;
 }
 
-WriteImageFunction load() {
+void* load() {
   std::string tried;
   for (const std::string& path : candidates()) {
     // RTLD_LOCAL: OpenImageIO's libraries stay out of the global symbol scope.
     if (void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) {
-      if (auto* f = reinterpret_cast<WriteImageFunction>(dlsym(module, kWriteImageSymbol))) return f;
-      tried += path + ": no " + kWriteImageSymbol + "; ";
+      if (dlsym(module, kWriteImageSymbol) && dlsym(module, kReadImageSymbol)) return module;
+      tried += path + ": no " + kWriteImageSymbol + " or " + kReadImageSymbol + "; ";
     } else {
       tried += std::string(dlerror()) + "; ";
     }
   }
-  throw std::runtime_error("cannot load the image writer module (" + tried + ")");
+  throw std::runtime_error("cannot load the image codec module (" + tried + ")");
+}
+
+void* codecModule() {
+  static void* const module = load();
+  return module;
 }
 
 }  // namespace
 
-WriteImageFunction imageWriter() {
-  static const WriteImageFunction writer = load();
-  return writer;
-}
+WriteImageFunction imageWriter() { return reinterpret_cast<WriteImageFunction>(dlsym(codecModule(), kWriteImageSymbol)); }
+
+ReadImageFunction imageReader() { return reinterpret_cast<ReadImageFunction>(dlsym(codecModule(), kReadImageSymbol)); }
 
 }  // namespace lucent

@@ -1,6 +1,6 @@
 #pragma once
-// The boundary to the OpenImageIO writer (JPEG, EXR; PNG and WebP are png_encoder.h's and
-// webp_encoder.h's), which lives in its own module (liblucent_image_codec.so) and is loaded on
+// The boundary to OpenImageIO: the writer of JPEG and EXR (PNG and WebP are png_encoder.h's and
+// webp_encoder.h's) and the reader of EXR environments (environment/environment_file.h), which live in its own module (liblucent_image_codec.so) and is loaded on
 // the first write. Debian's
 // OpenImageIO brings 265 libraries; in the process's global scope they cost every start 0.2 s
 // and every later dlopen (lavapipe, LLVM) their symbol lookups, and loading them costs a cold
@@ -30,8 +30,22 @@ struct ImageWriteRequest {
 using WriteImageFunction = bool (*)(const ImageWriteRequest* request, char* error, size_t errorSize);
 inline constexpr const char* kWriteImageSymbol = "lucent_write_image";
 
-// The module's writer, loaded once (thread-safe). Throws std::runtime_error if the module
-// cannot be loaded: $LUCENT_IMAGE_CODEC, else beside the executable, else where the build put it.
+// An image read from memory as RGB floats (one channel is repeated, a fourth dropped).
+struct ImageReadRequest {
+  const unsigned char* bytes;
+  size_t size;
+  // Called once with the image's size, before any pixel is decoded: where its width x height x 3
+  // floats go, or null to refuse it.
+  float* (*allocate)(void* context, int width, int height);
+  void* context;
+};
+using ReadImageFunction = bool (*)(const ImageReadRequest* request, char* error, size_t errorSize);
+inline constexpr const char* kReadImageSymbol = "lucent_read_image";
+
+// The module's writer and reader, loaded once (thread-safe). Throws std::runtime_error if the
+// module cannot be loaded: $LUCENT_IMAGE_CODEC, else beside the executable, else where the
+// build put it.
 WriteImageFunction imageWriter();
+ReadImageFunction imageReader();
 
 }  // namespace lucent

@@ -1,5 +1,6 @@
-// liblucent_image_codec.so: every image lucent writes but PNG (png_encoder.h) goes through
-// OpenImageIO here. Display formats are quantised before OpenImageIO sees them (quantise.h).
+// liblucent_image_codec.so: every image lucent writes but PNG and WebP (png_encoder.h,
+// webp_encoder.h), and the EXR environments it reads, go through OpenImageIO here. Display formats are quantised before OpenImageIO sees them (quantise.h).
+#include <algorithm>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 
 namespace {
 
+using lucent::ImageReadRequest;
 using lucent::ImageWriteRequest;
 using lucent::quantised;
 
@@ -54,5 +56,21 @@ extern "C" __attribute__((visibility("default"))) bool lucent_write_image(const 
   if (!out->open(std::string("memory.") + r->plugin, spec) || !writePixels(*out, *r, type) || !out->close())
     return fail(error, errorSize, std::string("cannot encode the ") + r->plugin + " image: " + out->geterror());
   r->deliver(r->context, encoded.data(), encoded.size());
+  return true;
+}
+
+extern "C" __attribute__((visibility("default"))) bool lucent_read_image(const ImageReadRequest* r, char* error, size_t errorSize) {
+  OIIO::Filesystem::IOMemReader memory(r->bytes, r->size);
+  auto in = OIIO::ImageInput::open("memory.exr", nullptr, &memory);
+  if (!in) return fail(error, errorSize, OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  float* pixels = r->allocate(r->context, spec.width, spec.height);
+  if (!pixels) return fail(error, errorSize, "refused by its size");
+  const int channels = std::min(spec.nchannels, 3);
+  if (channels < 1 || !in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels, 3 * sizeof(float)))
+    return fail(error, errorSize, in->geterror());
+  const size_t count = size_t(spec.width) * spec.height;
+  for (size_t i = 0; i < count; ++i)
+    for (int c = channels; c < 3; ++c) pixels[3 * i + c] = pixels[3 * i + (channels == 1 ? 0 : c - 1)];
   return true;
 }

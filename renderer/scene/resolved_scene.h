@@ -55,10 +55,19 @@ struct ResolvedMaterial {
   std::optional<ResolvedTranslucency> translucency;
 };
 
+// The environment lighting the model (shading.md I1, I2); absent when the scene has none or
+// its intensity is 0.
+struct ResolvedEnvironment {
+  std::string uri;  // empty: the built-in studio
+  double intensity = 1;
+  double rotation = 0;  // radians about +Y
+};
+
 struct ResolvedScene {
   Camera camera;
   std::vector<Light> lights;
   glm::dvec3 ambient{0.03};
+  std::optional<ResolvedEnvironment> environment;
   std::vector<ResolvedMaterial> materials;  // parallel to Model::materials
   double minLightDistance = 1e-4;           // 1e-4 x bounding radius (shading.md)
   OutputDescription output;

@@ -352,6 +352,15 @@ OutputDescription readOutput(const json& o) {
   return out;
 }
 
+std::optional<EnvironmentDescription> readEnvironment(const json& e) {
+  if (e.is_null()) return std::nullopt;
+  EnvironmentDescription env;
+  if (e.contains("uri")) env.uri = e["uri"].get<std::string>();
+  read(e, "intensity", env.intensity);
+  read(e, "rotation", env.rotation);
+  return env;
+}
+
 SceneDescription readScene(const json& s) {
   SceneDescription scene;
   scene.modelUri = s["model"]["uri"];
@@ -364,6 +373,7 @@ SceneDescription readScene(const json& s) {
     readVec3(s["ambient"], "color", scene.ambientColor);
     read(s["ambient"], "intensity", scene.ambientIntensity);
   }
+  if (s.contains("environment")) scene.environment = readEnvironment(s["environment"]);
   if (s.contains("materials"))
     for (size_t i = 0; i < s["materials"].size(); ++i) scene.materials.push_back(readMaterialOverride(s["materials"][i], i));
   if (s.contains("output")) scene.output = readOutput(s["output"]);

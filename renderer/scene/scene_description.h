@@ -98,6 +98,14 @@ struct MaterialOverride {
   bool operator==(const MaterialOverride&) const = default;
 };
 
+// Image-based lighting (scene.md "environment").
+struct EnvironmentDescription {
+  std::optional<std::string> uri;  // absent: the built-in studio
+  double intensity = 1;
+  double rotation = 0;  // degrees about +Y
+  bool operator==(const EnvironmentDescription&) const = default;
+};
+
 enum class ImageFormat { Png, Jpeg, Webp, Exr };
 enum class Tonemap { KhrPbrNeutral, Aces, None };
 enum class Antialias { None, Fxaa, Ssaa4 };
@@ -128,6 +136,7 @@ struct SceneDescription {
   std::optional<std::vector<LightDescription>> lights;  // absent: the model's, else the rig
   glm::dvec3 ambientColor{1};
   double ambientIntensity = 0.03;
+  std::optional<EnvironmentDescription> environment = EnvironmentDescription{};  // nullopt: none (null)
   std::vector<MaterialOverride> materials;
   OutputDescription output;
   bool operator==(const SceneDescription&) const = default;

@@ -1,0 +1,74 @@
+// What an environment costs to make ready (issue 12, image-based lighting): each CPU stage of
+// renderer/environment timed on its own, N runs each, medians, side by side in one process:
+// the built-in studio's map, its SH projection, the specular prefilter at a few sample counts,
+// and the BRDF table. The first render of a process with an environment pays the studio's map
+// (once), the SH, the prefilter and the table; later renders pay none of it.
+//   build/bench/environment_bench [runs]
+#include <algorithm>
+#include <cmath>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "environment/brdf_lut.h"
+#include "environment/irradiance_sh.h"
+#include "environment/specular_prefilter.h"
+#include "environment/studio_environment.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double medianMs(int runs, const std::function<void()>& work) {
+  std::vector<double> times;
+  for (int i = 0; i < runs; ++i) {
+    const auto start = Clock::now();
+    work();
+    times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+  }
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace lucent;
+  const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+  const EquirectImage& studio = studioEnvironment();
+  std::printf("%-44s %10s\n", "stage", "median ms");
+  const auto row = [&](const std::string& what, const std::function<void()>& work) {
+    std::printf("%-44s %10.2f\n", what.c_str(), medianMs(runs, work));
+  };
+  row("studio map 256x128, 4x4 directions a texel", [] {
+    EquirectImage e = makeEquirect(256, 128);
+    for (int y = 0; y < e.height; ++y)
+      for (int x = 0; x < e.width; ++x) e.at(x, y) = glm::vec3(studioRadiance(texelDirection(e, x, y)));
+  });
+  row("SH projection of the studio", [&] { projectIrradiance(studio); });
+  for (int samples : {16, 32, 48, 64})
+    row("prefilter, 6 levels from 256x128, " + std::to_string(samples) + " samples", [&] {
+      PrefilterSettings s;
+      s.samples = samples;
+      prefilterSpecular(studio, s);
+    });
+  // The table's error: its largest difference from one made with 4096 samples a texel.
+  const auto table = [](int samples) {
+    std::vector<glm::dvec2> t;
+    for (int y = 0; y < 32; ++y)
+      for (int x = 0; x < 32; ++x) t.push_back(splitSumScaleBias((x + 0.5) / 32, (y + 0.5) / 32, samples));
+    return t;
+  };
+  const std::vector<glm::dvec2> exact = table(4096);
+  for (int samples : {64, 128, 256, 512}) {
+    double error = 0;
+    const std::vector<glm::dvec2> t = table(samples);
+    for (size_t i = 0; i < t.size(); ++i) error = std::max({error, std::abs(t[i].x - exact[i].x), std::abs(t[i].y - exact[i].y)});
+    std::printf("%-44s %10.2f   max error %.1e\n", ("BRDF table 32x32, " + std::to_string(samples) + " samples").c_str(),
+                medianMs(runs, [&] { table(samples); }), error);
+  }
+  return 0;
+}

@@ -1,0 +1,20 @@
+#pragma once
+// An environment named by a scene (scene.md "environment"): an equirectangular Radiance .hdr
+// (decoded by stb_image, as textures are) or OpenEXR (by OpenImageIO, in the image codec
+// module, loaded only for one), told apart by their first bytes. The header is read first:
+// a map larger than the limit is refused before its pixels are decoded.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "environment/equirect_image.h"
+
+namespace lucent {
+
+inline constexpr int kMaxEnvironmentWidth = 8192;  // and half that in height (limits.md)
+
+// Throws InputError naming `name` when the bytes are not an .hdr or .exr image of at most
+// kMaxEnvironmentWidth x kMaxEnvironmentWidth / 2 pixels with finite, non-negative texels.
+EquirectImage decodeEnvironmentFile(const std::vector<uint8_t>& bytes, const std::string& name);
+
+}  // namespace lucent
