@@ -23,10 +23,11 @@ add_executable(renderer_tests
   renderer/compressed_geometry_test.cpp
   renderer/png_encoder_test.cpp
   renderer/mip_chain_test.cpp
-  renderer/webp_encoder_test.cpp)
+  renderer/webp_encoder_test.cpp
+  renderer/environment_test.cpp)
 target_compile_definitions(renderer_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_ASSETS_DIR}")
 target_include_directories(renderer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(renderer_tests PRIVATE lucent_renderer meshoptimizer::meshoptimizer PkgConfig::WEBP GTest::gtest_main)
+target_link_libraries(renderer_tests PRIVATE lucent_renderer meshoptimizer::meshoptimizer PkgConfig::WEBP PkgConfig::STB GTest::gtest_main)
 gtest_discover_tests(renderer_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")
 
 # The baker on its own: closed forms, rules, cache.

@@ -2,7 +2,7 @@
 // The environment's diffuse term (shading.md I1) as nine spherical-harmonic coefficients
 // (Ramamoorthi & Hanrahan 2001, "An Efficient Representation for Irradiance Environment
 // Maps"): the radiance L(w) projected on the real SH basis up to order 2,
-//   L_k = sum over texels of L(w) Y_k(w) dOmega,
+//   L_k = sum over texels of L_texel x (the integral of Y_k over the texel),
 // and each convolved with the clamped cosine, A_0 = pi, A_1 = 2 pi / 3, A_2 = pi / 4. What is
 // kept is E(n) / pi = sum_k (A_l(k) / pi) L_k Y_k(n), the radiance a white Lambertian surface
 // of normal n reflects: under a uniform environment of radiance L it is exactly L.

@@ -77,7 +77,7 @@ PrefilteredSpecular prefilterSpecular(const EquirectImage& radiance, const Prefi
   const std::vector<EquirectImage> chain = boxChain(radiance);
   PrefilteredSpecular out;
   for (int i = 0; i < s.levels; ++i)
-    out.levels.push_back(prefilteredLevel(chain, std::max(2, s.width >> i), double(i) / (s.levels - 1), s.samples));
+    out.levels.push_back(prefilteredLevel(chain, std::max(2, s.width >> i), double(i) / (s.levels - 1), s.samples << std::max(0, i - 1)));
   return out;
 }
 

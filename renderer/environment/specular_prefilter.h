@@ -6,7 +6,8 @@
 // the size of the one before (a rougher lobe needs fewer texels). Each texel is estimated with
 // GGX-distributed samples that read a box-filtered chain of the source at the level whose texel
 // covers the sample's solid angle (filtered importance sampling, Krivanek & Colbert 2008), so
-// a few dozen samples give a smooth result.
+// a few dozen samples give a smooth result (bench/environment_bench: the time; the error, against
+// a quadrature, in tests/renderer/environment_test.cpp).
 #include <vector>
 
 #include "environment/equirect_image.h"
@@ -16,7 +17,8 @@ namespace lucent {
 struct PrefilterSettings {
   int width = 256;  // of level 0; its height is half
   int levels = 6;   // roughness 0, 0.2, ..., 1
-  int samples = 48;
+  int samples = 32;  // of level 1, doubled at each level after it: a rougher level has a wider
+                     // lobe and a quarter of the texels, so each level costs about half the one before
 };
 
 struct PrefilteredSpecular {

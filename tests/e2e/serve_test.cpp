@@ -263,10 +263,10 @@ TEST_F(Serve, TheModelCacheSkipsParseUploadAndBakeForANewMaterial) {
   };
   auto first = c.Post("/v1/render", multipart(scene(2), {{"bunny.glb", kBunny}}));
   ASSERT_EQ(first->status, 200) << first->body;
-  EXPECT_EQ(first->get_header_value("X-Lucent-Cache"), "bake=miss, gpu=miss, model=miss");
+  EXPECT_EQ(first->get_header_value("X-Lucent-Cache"), "bake=miss, environment=miss, gpu=miss, model=miss");
   auto second = c.Post("/v1/render", multipart(scene(6), {{"bunny.glb", kBunny}}));
   ASSERT_EQ(second->status, 200);
-  EXPECT_EQ(second->get_header_value("X-Lucent-Cache"), "bake=reused, gpu=hit, model=hit");
+  EXPECT_EQ(second->get_header_value("X-Lucent-Cache"), "bake=reused, environment=hit, gpu=hit, model=hit");
   EXPECT_NE(first->body, second->body) << "a new power, a new image";
   const std::string m = metrics();
   EXPECT_EQ(metric(m, R"(lucent_cache_requests_total{cache="model",result="hit"})"), 1);

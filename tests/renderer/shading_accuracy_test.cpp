@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "environment/builtin_lighting.h"
 #include "gpu_test.h"
 #include "model/procedural_mesh.h"
 #include "scene/resolved_scene.h"
@@ -42,7 +43,8 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
     ++c.surfacePixels;
     reference::SurfaceInputs s{at(position, p),  at(normal, p),          at(albedo, p),           at(emission, p),
                                at(thickness, p), rm.base.metallicFactor, rm.base.roughnessFactor, 1.0};
-    const glm::dvec3 expected = reference::shade(s, m, scene).total();
+    const reference::EnvironmentInputs studio{studioLighting(), brdfLut()};  // the scenes here light with the default
+    const glm::dvec3 expected = reference::shade(s, m, scene, &studio).total();
     for (int ch = 0; ch < 3; ++ch) {
       const double got = img.rgba[p * 4 + ch];
       // 1e-3 relative, with a floor of 1e-5 of the image's peak for values near zero.

@@ -1,5 +1,6 @@
 #include "shading_reference.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lucent::reference {
@@ -47,9 +48,56 @@ glm::dvec3 brdfDirect(glm::dvec3 N, glm::dvec3 V, glm::dvec3 L, glm::dvec3 E, gl
   return (fDiffuse + F * D * Vis) * E * NdotL;
 }
 
+// (I0) the map's direction for a world direction: turned back by the rotation about +Y.
+glm::dvec3 environmentDirection(glm::dvec3 d, double rotation) {
+  const double c = std::cos(rotation), s = std::sin(rotation);
+  return {c * d.x - s * d.z, d.y, s * d.x + c * d.z};
+}
+
+// A texel-centred bilinear read at (x, y) in texels (x - 0.5, y - 0.5 from the corner), u wrapping and v clamped.
+glm::dvec3 bilinear(const EquirectImage& image, glm::dvec2 uv) {
+  const double x = uv.x * image.width - 0.5, y = std::clamp(uv.y * image.height - 0.5, 0.0, image.height - 1.0);
+  const double x0 = std::floor(x), y0 = std::floor(y), fx = x - x0, fy = y - y0;
+  auto texel = [&](double tx, double ty) {
+    const int ix = ((int(tx) % image.width) + image.width) % image.width, iy = std::min(int(ty), image.height - 1);
+    return glm::dvec3(image.at(ix, iy));
+  };
+  return glm::mix(glm::mix(texel(x0, y0), texel(x0 + 1, y0), fx), glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), fx), fy);
+}
+
+// P(R, roughness): the levels read at lod = roughness x (levels - 1), linearly between two.
+glm::dvec3 prefiltered(const PrefilteredSpecular& specular, glm::dvec3 m, double roughness) {
+  const double u = (m.x == 0 && m.z == 0) ? 0.5 : std::atan2(m.x, -m.z) / (2 * kPi) + 0.5;
+  const glm::dvec2 uv(u, std::acos(std::clamp(m.y, -1.0, 1.0)) / kPi);
+  const double lod = roughness * (specular.levels.size() - 1);
+  const int lower = int(std::floor(lod)), upper = std::min(lower + 1, int(specular.levels.size()) - 1);
+  return glm::mix(bilinear(specular.levels[lower], uv), bilinear(specular.levels[upper], uv), lod - lower);
+}
+
+// (A, B) of the split-sum table at (NdotV, roughness): bilinear, clamped to its texel centres.
+glm::dvec2 scaleBias(const BrdfLut& lut, double NdotV, double roughness) {
+  const double x = std::clamp(NdotV * lut.size - 0.5, 0.0, lut.size - 1.0), y = std::clamp(roughness * lut.size - 0.5, 0.0, lut.size - 1.0);
+  const int x0 = int(x), y0 = int(y), x1 = std::min(x0 + 1, lut.size - 1), y1 = std::min(y0 + 1, lut.size - 1);
+  auto at = [&](int tx, int ty) { return glm::dvec2(lut.scaleBias[size_t(ty) * lut.size + tx]); };
+  return glm::mix(glm::mix(at(x0, y0), at(x1, y0), x - x0), glm::mix(at(x0, y1), at(x1, y1), x - x0), y - y0);
+}
+
+// (I1) + (I2), with (I3) the specular occlusion.
+glm::dvec3 environmentTerm(const SurfaceInputs& s, glm::dvec3 N, glm::dvec3 V, glm::dvec3 cDiff, glm::dvec3 f0,
+                           const ResolvedEnvironment& e, const EnvironmentInputs& in) {
+  const double NdotV = std::clamp(glm::dot(N, V), 0.0, 1.0);
+  const glm::dvec3 diffuse = cDiff * reflectedIrradiance(in.lighting.irradiance, environmentDirection(N, e.rotation)) * s.occlusion;
+  const glm::dvec3 R = 2 * glm::dot(N, V) * N - V;
+  const glm::dvec2 ab = scaleBias(in.lut, NdotV, s.roughness);
+  const double alpha = s.roughness * s.roughness;
+  const double so = std::clamp(std::pow(NdotV + s.occlusion, std::exp2(-16 * alpha - 1)) - 1 + s.occlusion, 0.0, 1.0);
+  const glm::dvec3 specular = prefiltered(in.lighting.specular, environmentDirection(R, e.rotation), s.roughness) * (f0 * ab.x + ab.y) * so;
+  return e.intensity * (diffuse + specular);
+}
+
 }  // namespace
 
-Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedScene& scene) {
+Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedScene& scene, const EnvironmentInputs* environment) {
   const Camera& cam = scene.camera;
   const glm::dvec3 N = unit(s.normal);
   const glm::dvec3 V = cam.projection == Projection::Orthographic ? -cam.forward : unit(cam.eye - s.position);
@@ -59,6 +107,7 @@ Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedSc
   Radiance r;
   r.emission = s.emission;
   r.ambient = cDiff * scene.ambient * s.occlusion;
+  if (scene.environment) r.ambient += environmentTerm(s, N, V, cDiff, f0, *scene.environment, *environment);
   for (const Light& light : scene.lights) {
     glm::dvec3 L;
     const glm::dvec3 E = irradiance(light, s.position, scene.minLightDistance, L);

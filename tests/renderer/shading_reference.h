@@ -4,6 +4,8 @@
 // pixel must hold.
 #include <glm/glm.hpp>
 
+#include "environment/brdf_lut.h"
+#include "environment/environment_lighting.h"
 #include "scene/resolved_scene.h"
 
 namespace lucent::reference {
@@ -19,10 +21,18 @@ struct MaterialInputs {
 };
 
 struct Radiance {
-  glm::dvec3 emission{0}, ambient{0}, direct{0}, translucency{0};
+  glm::dvec3 emission{0}, ambient{0}, direct{0}, translucency{0};  // ambient: (A1) + (I1) + (I2)
   glm::dvec3 total() const { return emission + ambient + direct + translucency; }
 };
 
-Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedScene& scene);
+// The tables the environment terms read (shading.md I1, I2), as the GPU was given them: the
+// reference evaluates the lookups, in double, as shading.md states them.
+struct EnvironmentInputs {
+  const EnvironmentLighting& lighting;
+  const BrdfLut& lut;
+};
+
+// `environment` is required when scene.environment is set.
+Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedScene& scene, const EnvironmentInputs* environment = nullptr);
 
 }  // namespace lucent::reference
