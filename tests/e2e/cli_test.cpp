@@ -156,8 +156,37 @@ TEST_F(Cli, SceneFlagsSetTheirKeysAndTheSchemaChecksThem) {
   });
   const Result help = run("render --help");
   for (const char* flag : {"--background", "--azimuth", "--elevation", "--fov", "--antialias", "--exposure", "--tonemap", "--quality",
-                           "--format", "--out-dir", "--manifest"})
+                           "--environment", "--format", "--out-dir", "--manifest"})
     EXPECT_NE(help.output.find(flag), std::string::npos) << flag;
+}
+
+// --environment: a file lights the model, none turns the environment off, and a file that is
+// missing or not an environment is refused, naming it.
+TEST_F(Cli, TheEnvironmentFlagTakesAFileOrNoneAndNamesABadOne) {
+  const std::string box = asset("Box/Box.glb"), sky = path("sky.hdr");
+  {
+    auto out = OIIO::ImageOutput::create(sky);
+    ASSERT_TRUE(out);
+    const std::vector<float> orange(16 * 8 * 3, 0.5f);
+    ASSERT_TRUE(out->open(sky, OIIO::ImageSpec(16, 8, 3, OIIO::TypeDesc::FLOAT)) && out->write_image(OIIO::TypeDesc::FLOAT, orange.data()));
+    out->close();
+  }
+  const Result lit = run("render " + box + " -o " + path("lit.png") + " --width 32 --height 32 -v --environment " + sky);
+  ASSERT_EQ(lit.status, 0) << lit.output;
+  EXPECT_NE(lit.output.find("environment miss"), std::string::npos) << lit.output;
+  const Result none = run("render " + box + " -o " + path("none.png") + " --width 32 --height 32 -v --environment none");
+  ASSERT_EQ(none.status, 0) << none.output;
+  EXPECT_NE(none.output.find("environment none"), std::string::npos) << none.output;
+  const auto bytes = [&](const std::string& name) {
+    std::ifstream in(path(name), std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_NE(bytes("lit.png"), bytes("none.png"));
+  const std::string notAnImage = write("sky.txt", "not an image");
+  expectRefused("render", {
+      {box + " -o " + path("x.png") + " --environment " + notAnImage, "neither a Radiance .hdr nor an OpenEXR image"},
+      {box + " -o " + path("y.png") + " --environment " + path("missing.hdr"), "missing.hdr"},
+  });
 }
 
 TEST_F(Cli, AJpegOfTheDefaultTransparentBackgroundIsWhite) {

@@ -65,7 +65,8 @@ struct AnalyticCase {
 
 std::string sceneJson(const AnalyticCase& c) {
   return R"({"model": {"uri": "analytic"}, "camera": )" + c.camera + R"(, "lights": )" + c.lights +
-         R"(, "ambient": {"color": [0.9, 1.0, 1.1], "intensity": 0.05}, "materials": [{"match": "*", )" + c.material +
+         R"(, "ambient": {"color": [0.9, 1.0, 1.1], "intensity": 0.05}, "environment": {"intensity": 0.8, "rotation": 40},)"
+         R"( "materials": [{"match": "*", )" + c.material +
          R"(}], "output": {"width": 96, "height": 96, "format": "exr", "antialias": "none",
            "aovs": ["albedo", "normal", "position", "thickness", "emission"]}})";
 }
