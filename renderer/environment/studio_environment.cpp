@@ -27,12 +27,12 @@ double strip(double azimuth, double elevation, double centre, double halfWidth, 
 glm::dvec3 studioRadiance(const glm::dvec3& d) {
   const double elevation = std::asin(std::clamp(d.y, -1.0, 1.0));
   const double azimuth = std::atan2(d.x, d.z);  // from +Z towards +X, as the framing camera's
-  const double floor = 0.12, horizon = 0.35, ceiling = 0.55;
+  const double floor = 0.06, horizon = 0.18, ceiling = 0.28;
   double radiance = elevation < 0 ? glm::mix(horizon, floor, smoothstep(0.0, 0.35, -elevation))
                                   : glm::mix(horizon, ceiling, smoothstep(0.0, 1.2, elevation));
-  radiance += 4.0 * smoothstep(std::cos(0.55), std::cos(0.45), d.y);  // the overhead softbox, ~30 degrees across
-  radiance += 2.5 * strip(azimuth, elevation, 60 * kPi / 180, 0.14, 0.9);
-  radiance += 1.5 * strip(azimuth, elevation, -120 * kPi / 180, 0.14, 0.9);
+  radiance += 2.0 * smoothstep(std::cos(0.55), std::cos(0.45), d.y);  // the overhead softbox, ~30 degrees across
+  radiance += 1.25 * strip(azimuth, elevation, 60 * kPi / 180, 0.14, 0.9);
+  radiance += 0.75 * strip(azimuth, elevation, -120 * kPi / 180, 0.14, 0.9);
   return glm::dvec3(radiance);
 }
 

@@ -188,7 +188,7 @@ bool ResolvedScene::anyTranslucent() const {
   return false;
 }
 
-std::vector<Light> defaultRig(const Camera& camera, const Bounds&) {
+std::vector<Light> defaultRig(const Camera& camera, const Bounds&, bool environmentLit) {
   const glm::dvec3 f = camera.forward;
   const glm::dvec3 right = safeNormalize(glm::cross(f, camera.up), {1, 0, 0});
   const glm::dvec3 up = glm::cross(right, f);
@@ -200,14 +200,15 @@ std::vector<Light> defaultRig(const Camera& camera, const Bounds&) {
     l.translucencyScale = translucencyScale;
     return l;
   };
-  return {
+  std::vector<Light> rig = {
       // Key: from the camera's upper left, slightly in front.
       directional(f * 0.6 + right * 0.6 - up * 0.55, 2.5, 1.0),
-      // Fill: from the right at eye height, dim.
-      directional(f * 0.5 - right * 0.85, 0.8, 1.0),
       // Back: from behind the model towards the camera and a little down, so light shines through.
       directional(-f - up * 0.25, 3.0, 1.0),
   };
+  // Fill: from the right at eye height, dim; an environment fills instead.
+  if (!environmentLit) rig.push_back(directional(f * 0.5 - right * 0.85, 0.8, 1.0));
+  return rig;
 }
 
 namespace {
@@ -223,7 +224,7 @@ Camera resolveCamera(const CameraDescription& camera, const Model& model, int w,
 }
 
 // The scene's lights, else the model's (the first kMaxLights), else the default rig.
-std::vector<Light> resolveLights(const SceneDescription& scene, const Model& model, const Camera& camera) {
+std::vector<Light> resolveLights(const SceneDescription& scene, const Model& model, const Camera& camera, bool environmentLit) {
   std::vector<Light> lights;
   if (scene.lights) {
     for (const LightDescription& d : *scene.lights) lights.push_back(fromDescription(d));
@@ -231,7 +232,7 @@ std::vector<Light> resolveLights(const SceneDescription& scene, const Model& mod
     for (const PunctualLight& p : model.lights) lights.push_back(fromPunctual(p));
     if (lights.size() > kMaxLights) lights.resize(kMaxLights);
   } else {
-    lights = defaultRig(camera, model.bounds);
+    lights = defaultRig(camera, model.bounds, environmentLit);
   }
   return lights;
 }
@@ -292,11 +293,11 @@ ResolvedScene resolveScene(const SceneDescription& scene, const Model& model) {
   ResolvedScene r;
   r.output = scene.output;
   r.camera = resolveCamera(scene.camera, model, scene.output.width, scene.output.height);
-  r.lights = resolveLights(scene, model, r.camera);
   r.ambient = scene.ambientColor * scene.ambientIntensity;
   if (scene.environment && scene.environment->intensity > 0)
     r.environment = ResolvedEnvironment{scene.environment->uri.value_or(""), scene.environment->intensity,
                                         glm::radians(scene.environment->rotation)};
+  r.lights = resolveLights(scene, model, r.camera, r.environment.has_value());
   r.minLightDistance = 1e-4 * model.bounds.radius;
   std::vector<const Primitive*> primitiveOf(model.materials.size(), nullptr);
   for (const Primitive& p : model.primitives)

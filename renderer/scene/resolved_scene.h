@@ -78,8 +78,8 @@ struct ResolvedScene {
 // gltfCamera out of range.
 ResolvedScene resolveScene(const SceneDescription& scene, const Model& model);
 
-// The default light rig of the README: key, fill and a back light behind the model as
-// seen from the camera.
-std::vector<Light> defaultRig(const Camera& camera, const Bounds& bounds);
+// The default light rig of the README: a key and a back light behind the model as seen from
+// the camera, and a fill when no environment lights the model (the environment fills).
+std::vector<Light> defaultRig(const Camera& camera, const Bounds& bounds, bool environmentLit);
 
 }  // namespace lucent
