@@ -1,8 +1,9 @@
 // What an environment costs to make ready (issue 12, image-based lighting): each CPU stage of
 // renderer/environment timed on its own, N runs each, medians, side by side in one process:
 // the built-in studio's map, its SH projection, the specular prefilter at a few sample counts,
-// and the BRDF table. The first render of a process with an environment pays the studio's map
-// (once), the SH, the prefilter and the table; later renders pay none of it.
+// and the BRDF table with its error against 4096 samples. The studio's lighting and the table
+// are computed at build time (builtin_tables.h); an environment file pays the SH and the
+// prefilter (PrefilterSettings: 32 samples at level 1) on its first render in a renderer.
 //   build/bench/environment_bench [runs]
 #include <algorithm>
 #include <cmath>
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
   });
   row("SH projection of the studio", [&] { projectIrradiance(studio); });
   for (int samples : {16, 32, 48, 64})
-    row("prefilter, 6 levels from 256x128, " + std::to_string(samples) + " samples", [&] {
+    row("prefilter, 6 levels, " + std::to_string(samples) + " samples at level 1, doubling", [&] {
       PrefilterSettings s;
       s.samples = samples;
       prefilterSpecular(studio, s);
