@@ -151,6 +151,11 @@ void main() {
   vec3 N = decodeNormal(g1.xy);
   float metallic = g1.z, roughness = g1.w;
   vec3 emission = g2.rgb;
+  if (materials[materialIndex].unlit != 0) {  // (U1) KHR_materials_unlit: its base colour, in the emission term
+    storeLit(pixel, vec4(baseColor, 1.0));
+    if (WRITE_AOVS) writeAovs(pixel, baseColor, N, p, dot(p - frame.eye, frame.forward), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), baseColor);
+    return;
+  }
   vec3 V = viewVector(p);
 
   vec3 cDiff = baseColor * (1.0 - metallic);

@@ -31,7 +31,7 @@ struct MaterialData {
   float volumeThickness;    // volume: thicknessFactor
   float attenuationDistance;  // volume: 0 is unlimited
   int doubleSided;          // 1: a back face turns its normal to the viewer
-  int unused0;
+  int unlit;                // 1: KHR_materials_unlit, drawn as its base colour
   int unused1;
   TextureSlot slots[SLOT_COUNT];
 };

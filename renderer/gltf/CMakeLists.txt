@@ -3,6 +3,7 @@ add_library(lucent_gltf STATIC
   gltf_parse.cpp
   accessor_reader.cpp
   gltf_loader.cpp
+  specular_glossiness.cpp
   gltf_rewrite.cpp
   compressed_geometry.cpp
   meshopt_decode.cpp

@@ -18,6 +18,9 @@
 #include "gltf/accessor_reader.h"
 #include "gltf/gltf_loader.h"
 #include "gltf/gltf_parse.h"
+#include "gltf/specular_glossiness.h"
+#include "image/png_encoder.h"
+#include "image/texture_decode.h"
 #include "model/model.h"
 
 namespace lucent {
@@ -120,7 +123,8 @@ class Loader {
 
   // Material extensions the renderer draws; any other on a material is drawn without, and said.
   static bool drawsMaterialExtension(const std::string& name) {
-    return name == "KHR_materials_emissive_strength" || name == "KHR_materials_volume" || name == "LUCENT_materials_translucency";
+    return name == "KHR_materials_emissive_strength" || name == "KHR_materials_volume" || name == "LUCENT_materials_translucency" ||
+           name == "KHR_materials_unlit" || name == "KHR_materials_pbrSpecularGlossiness";
   }
 
   // One warning an extension the renderer ignores, naming every material that has it (the
@@ -139,6 +143,51 @@ class Loader {
       warnings_.add(where("/materials") + ": " + extension + " is not drawn; the material" + (materials.size() > 1 ? "s " : " ") + named +
                     (materials.size() > 1 ? " are" : " is") + " drawn without it");
     }
+  }
+
+  // KHR_materials_pbrSpecularGlossiness as metallic-roughness (specular_glossiness.h): its
+  // factors alone, or its textures texel by texel into two images added to the model, placed
+  // (texCoord, transform, sampler) as its diffuse texture, else its specular-glossiness one.
+  void convertSpecularGlossiness(Material& m, const tinygltf::Value& v, const std::string& at) {
+    SpecularGlossiness sg;
+    if (v.Has("diffuseFactor"))
+      for (int c = 0; c < 4; ++c) sg.diffuse[c] = static_cast<float>(v.Get("diffuseFactor").Get(c).GetNumberAsDouble());
+    if (v.Has("specularFactor"))
+      for (int c = 0; c < 3; ++c) sg.specular[c] = static_cast<float>(v.Get("specularFactor").Get(c).GetNumberAsDouble());
+    sg.glossiness = static_cast<float>(number(v, "glossinessFactor", 1));
+    const TextureRef diffuse = textureRef(v.Get("diffuseTexture"), at + "/extensions/KHR_materials_pbrSpecularGlossiness");
+    const TextureRef specular = textureRef(v.Get("specularGlossinessTexture"), at + "/extensions/KHR_materials_pbrSpecularGlossiness");
+    m.metallicRoughness = {};
+    if (!diffuse && !specular) {
+      const MetallicRoughness mr = toMetallicRoughness(sg);
+      m.baseColorFactor = mr.baseColor;
+      m.metallicFactor = mr.metallic;
+      m.roughnessFactor = mr.roughness;
+      return;
+    }
+    const DecodedImage d = diffuse ? decodedTexture(diffuse) : DecodedImage{};
+    const DecodedImage s = specular ? decodedTexture(specular) : DecodedImage{};
+    const ConvertedTextures t = toMetallicRoughnessTextures(diffuse ? &d : nullptr, specular ? &s : nullptr, sg);
+    const TextureRef& placed = diffuse ? diffuse : specular;
+    m.baseColor = addedTexture(t.baseColor, placed, at + " base colour (from specular-glossiness)");
+    m.metallicRoughness = addedTexture(t.metallicRoughness, placed, at + " metallic-roughness (from specular-glossiness)");
+    m.baseColorFactor = glm::vec4(1);
+    m.metallicFactor = m.roughnessFactor = 1;
+  }
+  DecodedImage decodedTexture(const TextureRef& ref) const {
+    const ModelImage& image = m_->images[m_->textures[ref.texture].image];
+    const TextureLimits limits;
+    uint64_t budget = limits.maxDecodedBytes;
+    return decodeImage(image.encoded, image.name, limits, budget);
+  }
+  TextureRef addedTexture(const DecodedImage& pixels, const TextureRef& placed, const std::string& name) {
+    std::vector<float> unit(pixels.rgba.size());
+    std::transform(pixels.rgba.begin(), pixels.rgba.end(), unit.begin(), [](uint8_t v) { return v / 255.0f; });
+    m_->images.push_back({name, encodePng({unit.data(), pixels.width, pixels.height, 4, 8, false})});
+    m_->textures.push_back({static_cast<int>(m_->images.size()) - 1, m_->textures[placed.texture].sampler});
+    TextureRef ref = placed;
+    ref.texture = static_cast<int>(m_->textures.size()) - 1;
+    return ref;
   }
 
   void readMaterials() {
@@ -167,7 +216,10 @@ class Loader {
         warnings_.add(where(at) + ": alphaMode BLEND is drawn as MASK with cutoff 0.5");
         m.alphaCutoff = 0.5f;
       }
+      if (auto it = gm.extensions.find("KHR_materials_pbrSpecularGlossiness"); it != gm.extensions.end())
+        convertSpecularGlossiness(m, it->second, at);
       m.doubleSided = gm.doubleSided;
+      m.unlit = gm.extensions.count("KHR_materials_unlit") > 0;
       if (auto it = gm.extensions.find("KHR_materials_emissive_strength"); it != gm.extensions.end())
         m.emissiveStrength = static_cast<float>(number(it->second, "emissiveStrength", 1));
       if (auto it = gm.extensions.find("KHR_materials_volume"); it != gm.extensions.end()) {

@@ -81,6 +81,7 @@ std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene&
     d.normalScale = m.normalScale;
     d.occlusionStrength = m.occlusionStrength;
     d.doubleSided = m.doubleSided ? 1 : 0;
+    d.unlit = m.unlit ? 1 : 0;
     d.slots[gpu::SLOT_BASE_COLOR] = textureSlot(gpu, m.baseColor, true, limits);
     d.slots[gpu::SLOT_METALLIC_ROUGHNESS] = textureSlot(gpu, m.metallicRoughness, false, limits);
     d.slots[gpu::SLOT_NORMAL] = textureSlot(gpu, m.normal, false, limits);

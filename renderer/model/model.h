@@ -83,6 +83,7 @@ struct Material {
   AlphaMode alphaMode = AlphaMode::Opaque;
   float alphaCutoff = 0.5f;
   bool doubleSided = false;
+  bool unlit = false;  // KHR_materials_unlit: drawn as its base colour, no light
   std::optional<VolumeThickness> volume;
   std::optional<MaterialTranslucency> translucency;
 };

@@ -10,7 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test.h"
+#include "gltf/specular_glossiness.h"
 #include "image/image_output.h"
+#include "image/png_encoder.h"
 #include "model/procedural_mesh.h"
 
 namespace lucent::test {
@@ -156,6 +158,80 @@ TEST_F(MaterialInputs, VertexColoursReachTheAlbedoOnlyWhereThePrimitiveHasThem) 
     const glm::vec3 expected = hasColor ? glm::vec3(0.1f, 0.5f, 0.8f) : glm::vec3(0.5f, 1.0f, 1.0f);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(aov(img, Aov::Albedo)[centre + c], expected[c], 2e-3) << hasColor << " " << c;
   }
+}
+
+}  // namespace
+}  // namespace lucent::test
+
+namespace lucent::test {
+namespace {
+
+// KHR_materials_unlit (shading.md U1): the base colour, lit by nothing, in the emission term.
+TEST_F(MaterialInputs, AnUnlitMaterialIsItsBaseColour) {
+  auto model = load(writeQuad(dir, {R"({"pbrMetallicRoughness": {"baseColorFactor": [0.6, 0.3, 0.1, 1]},
+      "extensions": {"KHR_materials_unlit": {}}})",
+                                    R"(, "extensionsRequired": ["KHR_materials_unlit"])", ""}));
+  const RenderedFrame img = render(model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0]},
+    "output": {"width": 32, "height": 32, "format": "exr", "antialias": "none", "aovs": ["emission", "direct"]}})");
+  const size_t centre = (16 * 32 + 16) * 4;
+  ASSERT_EQ(img.rgba[centre + 3], 1.0f);
+  const float base[3] = {0.6f, 0.3f, 0.1f};
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(img.rgba[centre + c], base[c], 0.5 / 255 + 1e-6) << c << ": the base colour, as the 8-bit G-buffer holds it";
+    EXPECT_EQ(aov(img, Aov::Emission)[centre + c], img.rgba[centre + c]) << c;
+    EXPECT_EQ(aov(img, Aov::Direct)[centre + c], 0.0f) << c;
+  }
+}
+
+// The Khronos conversion at two ends: a dielectric keeps its diffuse colour as base colour, and
+// a black-diffuse coloured specular is a metal of that colour.
+TEST(SpecularGlossiness, TheConversionKeepsADielectricsDiffuseAndMakesASpecularColourAMetal) {
+  const MetallicRoughness dielectric = toMetallicRoughness({{0.5f, 0.25f, 0.1f, 0.8f}, glm::vec3(0.04f), 0.7f});
+  EXPECT_EQ(dielectric.metallic, 0.0f);
+  EXPECT_NEAR(dielectric.roughness, 0.3f, 1e-6);
+  for (int c = 0; c < 4; ++c) EXPECT_NEAR(dielectric.baseColor[c], glm::vec4(0.5f, 0.25f, 0.1f, 0.8f)[c], 1e-6) << c;
+  const MetallicRoughness metal = toMetallicRoughness({{0, 0, 0, 1}, {0.9f, 0.6f, 0.3f}, 1.0f});
+  EXPECT_NEAR(metal.metallic, 1.0f, 1e-4);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(metal.baseColor[c], glm::vec3(0.9f, 0.6f, 0.3f)[c], 1e-3) << c;
+}
+
+TEST(SpecularGlossiness, TexturesAreConvertedTexelByTexelAtTheDiffuseTexturesSize) {
+  const DecodedImage diffuse{2, 1, {255, 128, 0, 255, 0, 0, 0, 255}};
+  const DecodedImage specular{1, 1, {60, 60, 60, 204}};  // sRGB 60 is about linear 0.045; glossiness 0.8
+  const ConvertedTextures t = toMetallicRoughnessTextures(&diffuse, &specular, {{1, 1, 1, 1}, glm::vec3(1), 1.0f});
+  ASSERT_EQ(t.baseColor.width, 2);
+  ASSERT_EQ(t.metallicRoughness.width, 2);
+  EXPECT_EQ(t.metallicRoughness.rgba[1], 51) << "roughness 1 - 0.8 in G";
+  EXPECT_EQ(t.baseColor.rgba[3], 255);
+  const auto linear = [](uint8_t code) {
+    const float c = code / 255.0f;
+    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+  };
+  const MetallicRoughness first = toMetallicRoughness({{linear(255), linear(128), linear(0), 1}, glm::vec3(linear(60)), 0.8f});
+  EXPECT_EQ(t.metallicRoughness.rgba[2], uint8_t(std::lround(first.metallic * 255))) << "metallic in B";
+}
+
+// A model that requires the extension renders, its textures converted.
+TEST_F(MaterialInputs, ASpecularGlossinessMaterialRendersAsItsConversion) {
+  const auto png = [&](const std::string& name, std::vector<float> rgba) {
+    std::ofstream(dir / name, std::ios::binary) << std::string([&] {
+      const std::vector<uint8_t> b = encodePng({rgba.data(), 1, 1, 4, 8, false});
+      return std::string(b.begin(), b.end());
+    }());
+  };
+  png("diffuse.png", {0.8f, 0.4f, 0.2f, 1});
+  png("specgloss.png", {0.2f, 0.2f, 0.2f, 0.5f});
+  auto model = load(writeQuad(dir, {R"({"extensions": {"KHR_materials_pbrSpecularGlossiness": {"diffuseTexture": {"index": 0},
+      "specularGlossinessTexture": {"index": 1}}}})",
+                                    R"(, "extensionsRequired": ["KHR_materials_pbrSpecularGlossiness"],
+      "images": [{"uri": "diffuse.png"}, {"uri": "specgloss.png"}], "textures": [{"source": 0}, {"source": 1}])",
+                                    ""}));
+  const RenderedFrame img = render(model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0]},
+    "output": {"width": 16, "height": 16, "format": "exr", "antialias": "none", "aovs": ["albedo"]}})");
+  const size_t centre = (8 * 16 + 8) * 4;
+  ASSERT_EQ(img.rgba[centre + 3], 1.0f);
+  const MetallicRoughness expected = toMetallicRoughness({{0.6038f, 0.1329f, 0.0331f, 1}, glm::vec3(0.0331f), 0.5f});
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(aov(img, Aov::Albedo)[centre + c], expected.baseColor[c], 0.02) << c;
 }
 
 }  // namespace
