@@ -1,7 +1,7 @@
 file(GLOB shader_includes ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 lucent_embed_shaders(
   TARGET lucent_shaders
-  SOURCES gbuffer.vert gbuffer.frag lighting.comp resolve.comp fxaa.comp
+  SOURCES gbuffer.vert gbuffer.frag forward.frag lighting.comp resolve.comp fxaa.comp
   DEPENDS ${shader_includes})
 # gpu_interface.h: the limits, enums and bindings that the renderer's C++ shares with the shaders.
 target_include_directories(lucent_shaders INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,140 +1,26 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// G-buffer pass, fragment stage: evaluates the glTF material inputs of shading.md
-// ("Inputs at a pixel") and packs them:
+// G-buffer pass, fragment stage: the glTF material inputs of shading.md (material_inputs.glsl)
+// of every opaque and masked surface, packed:
 //   gb0 RGBA8      base colour (linear), occlusion
 //   gb1 RGBA16     octahedral normal, metallic, roughness
 //   gb2 RGBA16F    emission, material index
 //   gb3 RGBA16F    local thickness t x tint (0 where not translucent)
 #include "scene_data.glsl"
 #include "normal_encoding.glsl"
-
-// The drawn material's textures, one per SLOT_* (a placeholder where it has none). lavapipe
-// cannot index sampler arrays dynamically, so each draw binds its material's set.
-layout(set = MATERIAL_SET, binding = BINDING_SLOT_TEXTURES) uniform sampler2D slotTextures[SLOT_COUNT];
-
-layout(push_constant) uniform Draw {
-  int material;
-} draw;
-
-// What this draw reads. A varying that is not read is linked away, and each one fewer makes
-// llvmpipe's triangle setup cheaper (four fewer: ~18 % of the pass on a model with only normals).
-layout(constant_id = 0) const bool TEXTURED = true;          // the material has a texture
-layout(constant_id = 1) const bool VERTEX_COLOR = true;      // the primitive has COLOR_0
-layout(constant_id = 2) const bool VERTEX_THICKNESS = true;  // the thickness comes from _THICKNESS
-layout(constant_id = 3) const bool MESH_TANGENTS = true;     // a normal map with the mesh's tangents
-layout(constant_id = 4) const bool DERIVATIVE_FRAME = true;  // a normal map without them
-
-layout(location = 0) in vec3 inPosition;
-layout(location = 1) in vec3 inNormal;
-layout(location = 2) in vec4 inTangent;
-layout(location = 3) in vec4 inUv;
-layout(location = 4) in vec4 inColor;
-layout(location = 5) in vec3 inThickness;
+#include "material_inputs.glsl"
 
 layout(location = 0) out vec4 gb0;
 layout(location = 1) out vec4 gb1;
 layout(location = 2) out vec4 gb2;
 layout(location = 3) out vec4 gb3;
 
-bool hasTexture(TextureSlot s) { return s.indexTexCoord.x >= 0; }
-
-// Screen derivatives of both UV sets, taken once at the top of main() in uniform control
-// flow. Derivatives of anything computed from the material table would be wrong: on
-// lavapipe a helper invocation reads zeros from storage buffers, so next to every triangle
-// edge the transformed UV of the neighbouring lane is 0 and the mip level explodes.
-vec4 uvDx, uvDy;
-vec3 positionDx, positionDy;
-
-vec2 slotUv(TextureSlot s) {
-  vec3 uv = vec3(s.indexTexCoord.y == 0 ? inUv.xy : inUv.zw, 1.0);
-  return vec2(dot(s.uvRow0.xyz, uv), dot(s.uvRow1.xyz, uv));
-}
-
-// KHR_texture_transform's linear part, applied to the derivatives of the raw UV.
-vec2 slotDerivative(TextureSlot s, vec4 d) {
-  vec2 raw = s.indexTexCoord.y == 0 ? d.xy : d.zw;
-  return vec2(dot(s.uvRow0.xy, raw), dot(s.uvRow1.xy, raw));
-}
-
-vec4 sampleSlot(sampler2D tex, TextureSlot s) {
-  return textureGrad(tex, slotUv(s), slotDerivative(s, uvDx), slotDerivative(s, uvDy));
-}
-
-// SLOT must be a constant: it indexes the sampler array.
-#define SAMPLE_SLOT(m, SLOT, fallback) \
-  ((TEXTURED && hasTexture(m.slots[SLOT])) ? sampleSlot(slotTextures[SLOT], m.slots[SLOT]) : (fallback))
-
-vec3 safeNormalize(vec3 v) {
-  float len = length(v);
-  return len > 0.0 ? v / len : vec3(0.0);
-}
-
-// Shading normal N: the interpolated normal, normal-mapped through the mesh tangents or,
-// without them, a per-pixel cotangent frame from screen derivatives (Schüler 2013).
-vec3 shadingNormal(MaterialData m, vec3 n) {
-  TextureSlot s = m.slots[SLOT_NORMAL];
-  if (!(MESH_TANGENTS || DERIVATIVE_FRAME) || !hasTexture(s) || dot(n, n) == 0.0) return n;
-  vec3 tn = sampleSlot(slotTextures[SLOT_NORMAL], s).xyz * 2.0 - 1.0;
-  tn.xy *= m.normalScale;
-  vec3 t, b;
-  if (MESH_TANGENTS) {
-    t = safeNormalize(inTangent.xyz - n * dot(n, inTangent.xyz));
-    b = cross(n, t) * inTangent.w;
-  } else {
-    vec3 dp1 = positionDx, dp2 = positionDy;
-    vec2 duv1 = slotDerivative(s, uvDx), duv2 = slotDerivative(s, uvDy);
-    vec3 dp2perp = cross(dp2, n), dp1perp = cross(n, dp1);
-    t = dp2perp * duv1.x + dp1perp * duv2.x;
-    b = dp2perp * duv1.y + dp1perp * duv2.y;
-    float invmax = inversesqrt(max(max(dot(t, t), dot(b, b)), 1e-30));
-    t *= invmax;
-    b *= invmax;
-  }
-  vec3 mapped = safeNormalize(t * tn.x + b * tn.y + n * tn.z);
-  return dot(mapped, mapped) > 0.0 ? mapped : n;
-}
-
-// Local thickness t (shading.md): map, vertex attribute, constant or Beer-Lambert.
-vec3 localThickness(MaterialData m) {
-  int mode = m.thicknessMode;
-  vec3 t = vec3(0.0);
-  if (mode == THICKNESS_CONSTANT) t = m.thickness;
-  else if (mode == THICKNESS_TEXTURE) t = SAMPLE_SLOT(m, SLOT_THICKNESS, vec4(1.0)).rgb;
-  else if (VERTEX_THICKNESS && mode == THICKNESS_VERTEX) t = inThickness;
-  else if (mode == THICKNESS_VOLUME) {
-    float thickness = m.volumeThickness * SAMPLE_SLOT(m, SLOT_THICKNESS, vec4(1.0)).g;
-    float distance = m.attenuationDistance;
-    t = distance > 0.0 ? pow(max(m.thickness, vec3(1e-30)), vec3(thickness / distance)) : vec3(1.0);
-  }
-  return clamp(t, 0.0, 1.0) * m.tint;
-}
-
 void main() {
-  if (TEXTURED) {
-    uvDx = dFdx(inUv);
-    uvDy = dFdy(inUv);
-  }
-  if (DERIVATIVE_FRAME) {
-    positionDx = dFdx(inPosition);
-    positionDy = dFdy(inPosition);
-  }
   MaterialData m = materials[draw.material];
-  vec4 baseColor = m.baseColorFactor * SAMPLE_SLOT(m, SLOT_BASE_COLOR, vec4(1.0)) * (VERTEX_COLOR ? inColor : vec4(1.0));
-  if (m.alphaCutoff >= 0.0 && baseColor.a < m.alphaCutoff) discard;
-
-  vec3 n = safeNormalize(inNormal);
-  if (!gl_FrontFacing && m.doubleSided != 0) n = -n;  // double-sided: face the viewer
-  n = shadingNormal(m, n);
-
-  vec4 mr = SAMPLE_SLOT(m, SLOT_METALLIC_ROUGHNESS, vec4(1.0));
-  float metallic = clamp(m.metallic * mr.b, 0.0, 1.0);
-  float roughness = clamp(m.roughness * mr.g, 0.0, 1.0);
-  float occlusion = 1.0 + m.occlusionStrength * (SAMPLE_SLOT(m, SLOT_OCCLUSION, vec4(1.0)).r - 1.0);
-  vec3 emission = m.emissive * SAMPLE_SLOT(m, SLOT_EMISSIVE, vec4(1.0)).rgb;
-
-  gb0 = vec4(clamp(baseColor.rgb, 0.0, 1.0), clamp(occlusion, 0.0, 1.0));
-  gb1 = vec4(dot(n, n) > 0.0 ? encodeNormal(n) : vec2(0.5, 0.5), metallic, roughness);
-  gb2 = vec4(min(emission, vec3(65504.0)), float(draw.material));
+  Surface s = materialSurface(m);
+  if (m.alphaCutoff >= 0.0 && s.baseColor.a < m.alphaCutoff) discard;
+  gb0 = vec4(clamp(s.baseColor.rgb, 0.0, 1.0), s.occlusion);
+  gb1 = vec4(dot(s.N, s.N) > 0.0 ? encodeNormal(s.N) : vec2(0.5, 0.5), s.metallic, s.roughness);
+  gb2 = vec4(min(s.emission, vec3(65504.0)), float(draw.material));
   gb3 = vec4(m.thicknessMode == THICKNESS_NONE ? vec3(0.0) : min(localThickness(m), vec3(65504.0)), 0.0);
 }

@@ -16,7 +16,7 @@ namespace lucent::gpu {
 // ---- Limits
 GPU_CONSTANT(MAX_LIGHTS, 64);  // scene.md "lights"; the lighting pass's LIGHT_COUNT is 0..64
 GPU_CONSTANT(AOV_COUNT, 9);    // scene.md "aovs"
-GPU_CONSTANT(SLOT_COUNT, 6);   // textures a material reads
+GPU_CONSTANT(SLOT_COUNT, 7);   // textures a material reads
 GPU_CONSTANT(WORKGROUP_SIZE, 8);  // compute passes: 8x8 (16x16 costs llvmpipe's lighting ~20 % more)
 
 // ---- A material's texture slots (MaterialData.slots, the G-buffer pass's slotTextures)
@@ -26,6 +26,7 @@ GPU_CONSTANT(SLOT_NORMAL, 2);
 GPU_CONSTANT(SLOT_OCCLUSION, 3);
 GPU_CONSTANT(SLOT_EMISSIVE, 4);
 GPU_CONSTANT(SLOT_THICKNESS, 5);
+GPU_CONSTANT(SLOT_TRANSMISSION, 6);
 
 // ---- Where a material's local thickness t comes from (MaterialData.thicknessMode; shading.md T3)
 GPU_CONSTANT(THICKNESS_NONE, 0);  // not translucent

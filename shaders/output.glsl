@@ -6,11 +6,12 @@ layout(push_constant) uniform Output {
   float exposureScale; // 2^exposure
 } outputParams;
 
-// Radiance with its coverage (alpha: 1 on the model, 0 on the background) -> the model,
-// exposed, tone-mapped and premultiplied by its coverage.
+// Radiance premultiplied by its coverage (alpha: 1 on the model, 0 on the background, between
+// where a blended surface lets the background through) -> the model, exposed, tone-mapped
+// and premultiplied by its coverage.
 vec4 displayReferred(vec4 radianceCoverage, int tonemap) {
   if (radianceCoverage.a <= 0.0) return vec4(0.0);
-  vec3 c = toneMap(radianceCoverage.rgb * outputParams.exposureScale, tonemap);
+  vec3 c = toneMap(radianceCoverage.rgb / radianceCoverage.a * outputParams.exposureScale, tonemap);
   return vec4(c * radianceCoverage.a, radianceCoverage.a);
 }
 

@@ -32,7 +32,7 @@ struct MaterialData {
   float attenuationDistance;  // volume: 0 is unlimited
   int doubleSided;          // 1: a back face turns its normal to the viewer
   int unlit;                // 1: KHR_materials_unlit, drawn as its base colour
-  int unused1;
+  float transmission;       // KHR_materials_transmission's factor (x its texture's r)
   TextureSlot slots[SLOT_COUNT];
 };
 

@@ -124,7 +124,7 @@ class Loader {
   // Material extensions the renderer draws; any other on a material is drawn without, and said.
   static bool drawsMaterialExtension(const std::string& name) {
     return name == "KHR_materials_emissive_strength" || name == "KHR_materials_volume" || name == "LUCENT_materials_translucency" ||
-           name == "KHR_materials_unlit" || name == "KHR_materials_pbrSpecularGlossiness";
+           name == "KHR_materials_unlit" || name == "KHR_materials_pbrSpecularGlossiness" || name == "KHR_materials_transmission";
   }
 
   // One warning an extension the renderer ignores, naming every material that has it (the
@@ -212,9 +212,9 @@ class Loader {
       m.emissive = textureRef(gm.emissiveTexture, at);
       m.alphaMode = gm.alphaMode == "MASK" ? AlphaMode::Mask : gm.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
       m.alphaCutoff = static_cast<float>(gm.alphaCutoff);
-      if (m.alphaMode == AlphaMode::Blend) {
-        warnings_.add(where(at) + ": alphaMode BLEND is drawn as MASK with cutoff 0.5");
-        m.alphaCutoff = 0.5f;
+      if (auto it = gm.extensions.find("KHR_materials_transmission"); it != gm.extensions.end()) {
+        m.transmission = std::clamp(static_cast<float>(number(it->second, "transmissionFactor", 0)), 0.0f, 1.0f);
+        m.transmissionTexture = textureRef(it->second.Get("transmissionTexture"), at + "/extensions/KHR_materials_transmission");
       }
       if (auto it = gm.extensions.find("KHR_materials_pbrSpecularGlossiness"); it != gm.extensions.end())
         convertSpecularGlossiness(m, it->second, at);

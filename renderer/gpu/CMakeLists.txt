@@ -11,6 +11,7 @@ add_library(lucent_gpu STATIC
   frame_targets.cpp
   frame_descriptors.cpp
   gbuffer_pass.cpp
+  forward_pass.cpp
   lighting_pass.cpp
   post_pass.cpp
   readback.cpp

@@ -18,6 +18,12 @@ struct FrameBuffers {
   const Buffer& counters;   // Counters
 };
 
+// The environment's two textures (shading.md I2), bound by the passes that light: the
+// prefiltered levels and the BRDF table, or a placeholder for each when there is none.
+struct EnvironmentTextures {
+  vk::DescriptorImageInfo specular, brdfLut;
+};
+
 class FrameDescriptors {
  public:
   // Room for every pass of a frame that draws `materialCount` materials.

@@ -5,12 +5,14 @@
 
 namespace lucent {
 
-FrameTargets::FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPass& gbufferPass, const FrameShape& s) : shape(s) {
+FrameTargets::FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPass& gbufferPass, const vk::raii::RenderPass& forwardPass,
+                           const FrameShape& s)
+    : shape(s) {
   using U = vk::ImageUsageFlagBits;
   depth = vulkan.createImage(s.internal, kDepthFormat, U::eDepthStencilAttachment | U::eSampled, 1, vk::ImageAspectFlagBits::eDepth);
   for (size_t i = 0; i < kGbufferFormats.size(); ++i)
     gbuffer[i] = vulkan.createImage(s.internal, kGbufferFormats[i], U::eColorAttachment | U::eStorage);
-  if (s.ssaa()) radiance = vulkan.createImage(s.internal, kHdrFormat, U::eStorage);
+  if (s.resolve()) radiance = vulkan.createImage(s.internal, kHdrFormat, U::eStorage | U::eColorAttachment);
   if (s.fxaa) resolved = vulkan.createImage(s.output, kHdrFormat, U::eStorage | U::eSampled);
   final = vulkan.createImage(s.output, kHdrFormat, U::eStorage | U::eTransferSrc);
   const vk::Extent2D aovExtent = s.aovs ? s.internal : vk::Extent2D(1, 1);
@@ -22,6 +24,11 @@ FrameTargets::FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPa
   views.push_back(*depth.view);
   framebuffer =
       vk::raii::Framebuffer(vulkan.device(), vk::FramebufferCreateInfo({}, *gbufferPass, views, s.internal.width, s.internal.height, 1));
+  if (s.blended) {
+    const std::array forwardViews = {*radiance.view, *depth.view};
+    forwardFramebuffer = vk::raii::Framebuffer(
+        vulkan.device(), vk::FramebufferCreateInfo({}, *forwardPass, forwardViews, s.internal.width, s.internal.height, 1));
+  }
 
   const size_t texel = 16;  // kHdrFormat
   finalReadback = vulkan.createBuffer(size_t(s.output.width) * s.output.height * texel, vk::BufferUsageFlagBits::eTransferDst);
@@ -37,7 +44,7 @@ void FrameTargets::recordToGeneral(const vk::raii::CommandBuffer& cmd) const {
     barriers.push_back(
         imageTransition(image, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, {}, vk::AccessFlagBits::eShaderWrite));
   };
-  if (shape.ssaa()) toGeneral(radiance);
+  if (shape.resolve()) toGeneral(radiance);
   if (shape.fxaa) toGeneral(resolved);
   toGeneral(final);
   for (const Image& a : aovImages) toGeneral(a);

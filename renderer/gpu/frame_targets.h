@@ -21,17 +21,21 @@ inline constexpr vk::Format kHdrFormat = vk::Format::eR32G32B32A32Sfloat;
 struct FrameShape {
   vk::Extent2D internal, output;  // internal: the output's, or twice it for SSAA
   bool aovs = false, fxaa = false;
+  bool blended = false;  // the forward pass draws blended surfaces over the lit image
 
   bool ssaa() const { return internal != output; }
+  // The resolve runs: after SSAA, or after blended surfaces (which need radiance to blend over).
+  bool resolve() const { return ssaa() || blended; }
   // How far the lighting pass goes towards the output pixel (OUTPUT_*): radiance when the
-  // SSAA resolve follows, display colour when FXAA does, else the output pixel itself.
-  int litOutput() const { return ssaa() ? gpu::OUTPUT_RADIANCE : fxaa ? gpu::OUTPUT_DISPLAY : gpu::OUTPUT_FINAL; }
+  // resolve follows, display colour when FXAA alone does, else the output pixel itself.
+  int litOutput() const { return resolve() ? gpu::OUTPUT_RADIANCE : fxaa ? gpu::OUTPUT_DISPLAY : gpu::OUTPUT_FINAL; }
   bool operator==(const FrameShape&) const = default;
 };
 
 struct FrameTargets {
-  // `gbufferPass` is the render pass the framebuffer is made for (GbufferPass).
-  FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPass& gbufferPass, const FrameShape& shape);
+  // `gbufferPass` and `forwardPass` are the render passes the framebuffers are made for.
+  FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPass& gbufferPass, const vk::raii::RenderPass& forwardPass,
+               const FrameShape& shape);
 
   // The image the lighting pass writes, as litOutput() says: SSAA's samples, FXAA's input, or
   // the output itself; a post pass reads it.
@@ -45,11 +49,12 @@ struct FrameTargets {
   FrameShape shape;
   Image depth;
   std::array<Image, 4> gbuffer;
-  Image radiance;  // SSAA's samples
+  Image radiance;  // the resolve's input: SSAA's samples, blended surfaces' destination
   Image resolved;  // FXAA's input
   Image final;
   std::vector<Image> aovImages;  // AOV_COUNT when AOVs are on, else 1 placeholder
-  vk::raii::Framebuffer framebuffer{nullptr};
+  vk::raii::Framebuffer framebuffer{nullptr};         // the G-buffer pass's
+  vk::raii::Framebuffer forwardFramebuffer{nullptr};  // the forward pass's: radiance and depth, when blended
   Buffer finalReadback;
   std::vector<Buffer> aovReadback;
 };

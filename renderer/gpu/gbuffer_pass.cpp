@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "gpu/shader_stage.h"
+#include "gpu/vertex_layout.h"
 #include "shaders/gbuffer_frag.h"
 #include "shaders/gbuffer_vert.h"
 
@@ -31,19 +32,6 @@ vk::raii::RenderPass gbufferRenderPass(const vk::raii::Device& device) {
       vk::AccessFlagBits::eColorAttachmentWrite | vk::AccessFlagBits::eDepthStencilAttachmentWrite, vk::AccessFlagBits::eShaderRead);
   return vk::raii::RenderPass(device, vk::RenderPassCreateInfo({}, attachments, subpass, toLighting));
 }
-
-// Model::vertices as gbuffer.vert's inputs, location by location.
-struct VertexLayout {
-  vk::VertexInputBindingDescription binding{0, sizeof(Vertex), vk::VertexInputRate::eVertex};
-  std::array<vk::VertexInputAttributeDescription, 7> attributes = {
-      vk::VertexInputAttributeDescription(0, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, position)),
-      vk::VertexInputAttributeDescription(1, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, normal)),
-      vk::VertexInputAttributeDescription(2, 0, vk::Format::eR32G32B32A32Sfloat, offsetof(Vertex, tangent)),
-      vk::VertexInputAttributeDescription(3, 0, vk::Format::eR32G32Sfloat, offsetof(Vertex, uv0)),
-      vk::VertexInputAttributeDescription(4, 0, vk::Format::eR32G32Sfloat, offsetof(Vertex, uv1)),
-      vk::VertexInputAttributeDescription(5, 0, vk::Format::eR32G32B32A32Sfloat, offsetof(Vertex, color)),
-      vk::VertexInputAttributeDescription(6, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, thickness))};
-};
 
 }  // namespace
 
@@ -131,6 +119,7 @@ void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
   cmd.bindIndexBuffer(*gpu.indices().buffer, 0, vk::IndexType::eUint32);
   std::optional<Variant> bound;
   for (const Primitive& p : gpu.model().primitives) {
+    if (gpu.model().materials[p.material].blended()) continue;  // the forward pass's
     const gpu::MaterialData& m = materials[p.material];
     const Variant variant = variantOf(p, m);
     if (variant != bound) {

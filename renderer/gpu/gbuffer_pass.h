@@ -18,6 +18,8 @@ class GbufferPass {
   explicit GbufferPass(const vk::raii::Device& device);
 
   const vk::raii::RenderPass& renderPass() const { return renderPass_; }
+  // Set 1: a material's textures (the forward pass binds the same sets).
+  const vk::raii::DescriptorSetLayout& materialSetLayout() const { return materialSetLayout_; }
 
   struct Sets {
     vk::DescriptorSet frame;                   // set 0: the frame and the material table
@@ -26,16 +28,18 @@ class GbufferPass {
   // `textures`: SLOT_COUNT a material, in the material table's order.
   Sets bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const std::vector<vk::DescriptorImageInfo>& textures) const;
 
+  // Draws every primitive but the blended ones (Material::blended(): the forward pass's).
   void record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu,
               const std::vector<gpu::MaterialData>& materials, const Sets& sets);
 
- private:
-  // What a draw's fragment stage reads (gbuffer.frag's specialisation constants).
+  // What a draw's fragment stage reads (material_inputs.glsl's specialisation constants 0-4).
   struct Variant {
     bool textured, vertexColor, vertexThickness, meshTangents, derivativeFrame;
     auto operator<=>(const Variant&) const = default;
   };
   static Variant variantOf(const Primitive& p, const gpu::MaterialData& m);
+
+ private:
   const vk::raii::Pipeline& pipeline(const Variant& variant);
 
   const vk::raii::Device& device_;

@@ -56,6 +56,14 @@ GpuScene::GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> mod
   vertices_ =
       uploadBuffer(vulkan, model_->vertices.data(), model_->vertices.size() * sizeof(Vertex), vk::BufferUsageFlagBits::eVertexBuffer);
   indices_ = uploadBuffer(vulkan, model_->indices.data(), model_->indices.size() * sizeof(uint32_t), vk::BufferUsageFlagBits::eIndexBuffer);
+  for (const Primitive& p : model_->primitives) {
+    glm::vec3 lo(3e38f), hi(-3e38f);
+    for (uint32_t k = p.firstIndex; k < p.firstIndex + p.indexCount; ++k) {
+      lo = glm::min(lo, model_->vertices[model_->indices[k]].position);
+      hi = glm::max(hi, model_->vertices[model_->indices[k]].position);
+    }
+    primitiveCentres_.push_back(p.indexCount ? 0.5f * (lo + hi) : glm::vec3(0));
+  }
 }
 
 int GpuScene::texture(const std::string& key, bool srgb, const SamplerState& sampler,

@@ -34,6 +34,8 @@ class GpuScene {
   const Buffer& vertices() const { return vertices_; }
   const Buffer& indices() const { return indices_; }
   const std::vector<GpuTexture>& textures() const { return textures_; }
+  // The centre of each primitive's bounding box, in world space: the forward pass's sort key.
+  const std::vector<glm::vec3>& primitiveCentres() const { return primitiveCentres_; }
 
   // The index in textures() of a texture, uploading it on first use. `key` names its
   // source ("gltf:3:srgb", "scene:thick.png"); `encoded` gives its bytes when first needed.
@@ -46,6 +48,7 @@ class GpuScene {
   const VulkanContext& vulkan_;
   std::shared_ptr<const Model> model_;
   Buffer vertices_, indices_;
+  std::vector<glm::vec3> primitiveCentres_;
   std::vector<GpuTexture> textures_;
   std::map<std::string, int> textureByKey_;
   uint64_t decodedBytes_ = 0;

@@ -35,8 +35,8 @@ struct MaterialData {
   float volumeThickness = 0;
   float attenuationDistance = 0;  // 0: unlimited
   int32_t doubleSided = 0;
-  int32_t unlit = 0;  // 1: KHR_materials_unlit
-  int32_t unused1 = 0;
+  int32_t unlit = 0;         // 1: KHR_materials_unlit
+  float transmission = 0;    // KHR_materials_transmission's factor
   TextureSlot slots[SLOT_COUNT];
 };
 static_assert(sizeof(MaterialData) == 7 * 16 + SLOT_COUNT * 48);

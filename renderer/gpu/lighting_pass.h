@@ -27,10 +27,7 @@ class LightingPass {
 
   explicit LightingPass(const vk::raii::Device& device);
 
-  // The environment's two textures, bound whether or not the variant reads them.
-  struct EnvironmentTextures {
-    vk::DescriptorImageInfo specular, brdfLut;
-  };
+  // The environment's textures are bound whether or not the variant reads them.
   vk::DescriptorSet bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const FrameTargets& targets,
                          const vk::raii::Sampler& depthSampler, const EnvironmentTextures& environment) const;
   void record(const vk::raii::CommandBuffer& cmd, vk::DescriptorSet set, const Variant& variant, const gpu::OutputConstants& output,

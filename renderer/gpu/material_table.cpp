@@ -75,18 +75,20 @@ std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene&
     gpu::MaterialData& d = table[i];
     d.baseColorFactor = m.baseColorFactor;
     d.emissive = m.emissiveFactor * m.emissiveStrength;
-    d.alphaCutoff = m.alphaMode == AlphaMode::Opaque ? -1.0f : m.alphaCutoff;
+    d.alphaCutoff = m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f;  // BLEND is blended (the forward pass), not cut
     d.metallic = m.metallicFactor;
     d.roughness = m.roughnessFactor;
     d.normalScale = m.normalScale;
     d.occlusionStrength = m.occlusionStrength;
     d.doubleSided = m.doubleSided ? 1 : 0;
     d.unlit = m.unlit ? 1 : 0;
+    d.transmission = m.transmission;
     d.slots[gpu::SLOT_BASE_COLOR] = textureSlot(gpu, m.baseColor, true, limits);
     d.slots[gpu::SLOT_METALLIC_ROUGHNESS] = textureSlot(gpu, m.metallicRoughness, false, limits);
     d.slots[gpu::SLOT_NORMAL] = textureSlot(gpu, m.normal, false, limits);
     d.slots[gpu::SLOT_OCCLUSION] = textureSlot(gpu, m.occlusion, false, limits);
     d.slots[gpu::SLOT_EMISSIVE] = textureSlot(gpu, m.emissive, true, limits);
+    d.slots[gpu::SLOT_TRANSMISSION] = textureSlot(gpu, m.transmissionTexture, false, limits);
     if (const auto& t = scene.materials[i].translucency) setTranslucency(d, gpu, m, *t, files, limits);
   }
   return table;

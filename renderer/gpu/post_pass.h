@@ -1,7 +1,7 @@
 #pragma once
-// PostPass: a compute pass from one image of the frame to the output pixel: the SSAA resolve
-// (resolve.comp, a box filter of 4 samples) or FXAA (fxaa.comp). Each reads what the pass
-// before it wrote.
+// PostPass: a compute pass from one image of the frame towards the output pixel: the resolve
+// of radiance (resolve.comp: SSAA's box filter of 4 samples, or 1 after blended surfaces) or
+// FXAA (fxaa.comp). Each reads what the pass before it wrote.
 #include <map>
 
 #include <vulkan/vulkan_raii.hpp>
@@ -21,18 +21,25 @@ class PostPass {
   // FXAA also reads `input` bilinearly, through `linearSampler`.
   vk::DescriptorSet bind(FrameDescriptors& descriptors, const Image& input, const Image& output,
                          const vk::raii::Sampler& linearSampler) const;
-  void record(const vk::raii::CommandBuffer& cmd, vk::DescriptorSet set, int tonemap, const gpu::OutputConstants& output,
+  // The specialisation constants; scale and output are the resolve's (resolve.comp).
+  struct Variant {
+    int tonemap;                   // TONEMAP_*
+    int scale = 2;                 // samples a side: 2 for SSAA, 1 for blended surfaces alone
+    int output = gpu::OUTPUT_FINAL;  // OUTPUT_DISPLAY when FXAA follows
+    auto operator<=>(const Variant&) const = default;
+  };
+  void record(const vk::raii::CommandBuffer& cmd, vk::DescriptorSet set, const Variant& variant, const gpu::OutputConstants& output,
               vk::Extent2D extent);
 
  private:
-  const vk::raii::Pipeline& pipeline(int tonemap);
+  const vk::raii::Pipeline& pipeline(const Variant& variant);
 
   const vk::raii::Device& device_;
   Filter filter_;
   vk::raii::DescriptorSetLayout setLayout_{nullptr};
   vk::raii::PipelineLayout layout_{nullptr};
   vk::raii::ShaderModule shader_{nullptr};
-  std::map<int, vk::raii::Pipeline> pipelines_;  // by TONEMAP_*
+  std::map<Variant, vk::raii::Pipeline> pipelines_;
 };
 
 }  // namespace lucent

@@ -1,5 +1,6 @@
 #include "gpu/renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -8,6 +9,7 @@
 
 #include "core/recently_used.h"
 #include "gpu/environment_maps.h"
+#include "gpu/forward_pass.h"
 #include "gpu/frame_descriptors.h"
 #include "gpu/frame_targets.h"
 #include "gpu/gbuffer_pass.h"
@@ -36,11 +38,17 @@ Image whiteTexture(const VulkanContext& vulkan) {
   return uploadTexture(vulkan, DecodedImage{1, 1, {0xff, 0xff, 0xff, 0xff}}, false);
 }
 
-FrameShape frameShape(const OutputDescription& o) {
+// Whether a primitive the frame draws is blended (the forward pass runs).
+bool drawsBlended(const Model& model) {
+  return std::any_of(model.primitives.begin(), model.primitives.end(),
+                     [&](const Primitive& p) { return model.materials[p.material].blended(); });
+}
+
+FrameShape frameShape(const OutputDescription& o, bool blended) {
   const bool ssaa = o.antialias == Antialias::Ssaa4;
   const vk::Extent2D output(o.width, o.height);
   const vk::Extent2D internal(o.width * (ssaa ? 2 : 1), o.height * (ssaa ? 2 : 1));
-  return {internal, output, !o.aovs.empty(), o.antialias == Antialias::Fxaa};
+  return {internal, output, !o.aovs.empty(), o.antialias == Antialias::Fxaa, blended};
 }
 
 std::vector<gpu::LightData> lightTable(const ResolvedScene& scene) {
@@ -99,10 +107,17 @@ struct Renderer::Impl {
     GbufferPass::Sets gbufferSets;
     vk::DescriptorSet lightingSet;
     LightingPass::Variant lighting;
-    PostPass* post = nullptr;  // the SSAA resolve or FXAA, when one follows the lighting pass
-    vk::DescriptorSet postSet;
+    vk::DescriptorSet forwardSet;  // when the frame draws blended surfaces
+    struct Post {
+      PostPass* pass;
+      vk::DescriptorSet set;
+      PostPass::Variant variant;
+      vk::Extent2D extent;
+    };
+    std::vector<Post> posts;  // the resolve, FXAA, or the resolve then FXAA
     int tonemap = 0;
     gpu::OutputConstants output;
+    glm::vec3 eye, forward;  // the camera, for the forward pass's order
   };
   FrameBindings bindFrame(const GpuScene& gpu, const ResolvedScene& scene, const std::vector<gpu::MaterialData>& materials,
                           const GpuEnvironment* environment, FrameDescriptors& descriptors, const FrameTargets& t);
@@ -114,6 +129,7 @@ struct Renderer::Impl {
   VulkanContext vulkan;
   SamplerCache samplers;
   GbufferPass gbufferPass;
+  ForwardPass forwardPass;
   LightingPass lightingPass;
   PostPass resolvePass, fxaaPass;
   StageTimestamps timestamps;
@@ -130,6 +146,7 @@ Renderer::Impl::Impl(const RendererOptions& opts)
       vulkan(options.vulkan),
       samplers(vulkan.device()),
       gbufferPass(vulkan.device()),
+      forwardPass(vulkan.device(), gbufferPass.materialSetLayout()),
       lightingPass(vulkan.device()),
       resolvePass(vulkan.device(), PostPass::Filter::SsaaResolve),
       fxaaPass(vulkan.device(), PostPass::Filter::Fxaa),
@@ -152,7 +169,7 @@ GpuScene& Renderer::Impl::gpuScene(const std::shared_ptr<const Model>& model, bo
 FrameTargets& Renderer::Impl::targets(const FrameShape& shape) {
   if (!frameTargets || !(frameTargets->shape == shape)) {
     frameTargets.reset();  // its memory first, then the new targets'
-    frameTargets = std::make_unique<FrameTargets>(vulkan, gbufferPass.renderPass(), shape);
+    frameTargets = std::make_unique<FrameTargets>(vulkan, gbufferPass.renderPass(), forwardPass.renderPass(), shape);
   }
   return *frameTargets;
 }
@@ -186,18 +203,26 @@ Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, con
   b.gbufferSets = gbufferPass.bind(descriptors, buffers, slotTextures(materials, gpu, samplers, placeholderTexture));
   // Without an environment the placeholder stands in for its textures, which that variant never reads.
   const auto shaderRead = vk::ImageLayout::eShaderReadOnlyOptimal;
-  const LightingPass::EnvironmentTextures environmentTextures =
-      environment ? LightingPass::EnvironmentTextures{{*samplers.sampler(kEnvironmentSampler), *environment->specular.view, shaderRead},
+  const EnvironmentTextures environmentTextures =
+      environment ? EnvironmentTextures{{*samplers.sampler(kEnvironmentSampler), *environment->specular.view, shaderRead},
                                                       {*samplers.linearClamp(), *environments.brdfLut().view, shaderRead}}
-                  : LightingPass::EnvironmentTextures{{*samplers.linearClamp(), *placeholderTexture.view, shaderRead},
+                  : EnvironmentTextures{{*samplers.linearClamp(), *placeholderTexture.view, shaderRead},
                                                       {*samplers.linearClamp(), *placeholderTexture.view, shaderRead}};
   b.lightingSet = lightingPass.bind(descriptors, buffers, t, samplers.pointClamp(), environmentTextures);
   b.tonemap = o.resolvedFormat() == ImageFormat::Exr ? gpu::TONEMAP_LINEAR : static_cast<int>(o.tonemap);
   b.lighting = {static_cast<int>(scene.lights.size()), scene.anyTranslucent(), t.shape.aovs, b.tonemap, t.shape.litOutput(),
                 environment != nullptr};
-  b.post = t.shape.ssaa() ? &resolvePass : t.shape.fxaa ? &fxaaPass : nullptr;
-  if (b.post) b.postSet = b.post->bind(descriptors, t.lit(), t.final, samplers.linearClamp());
+  if (t.shape.blended) b.forwardSet = forwardPass.bind(descriptors, buffers, environmentTextures);
+  if (t.shape.resolve()) {
+    const Image& to = t.shape.fxaa ? t.resolved : t.final;
+    const PostPass::Variant resolve{b.tonemap, t.shape.ssaa() ? 2 : 1, t.shape.fxaa ? gpu::OUTPUT_DISPLAY : gpu::OUTPUT_FINAL};
+    b.posts.push_back({&resolvePass, resolvePass.bind(descriptors, t.radiance, to, samplers.linearClamp()), resolve, t.shape.output});
+  }
+  if (t.shape.fxaa)
+    b.posts.push_back({&fxaaPass, fxaaPass.bind(descriptors, t.resolved, t.final, samplers.linearClamp()), {b.tonemap}, t.shape.output});
   b.output = {glm::vec4(o.background), static_cast<float>(std::exp2(o.exposure))};
+  b.eye = glm::vec3(scene.camera.eye);
+  b.forward = glm::vec3(scene.camera.forward);
   return b;
 }
 
@@ -212,7 +237,10 @@ void Renderer::Impl::recordFrame(const vk::raii::CommandBuffer& cmd, const GpuSc
   timestamps.write(cmd, S::eBottomOfPipe, StageTimestamps::kGbuffer);
   lightingPass.record(cmd, b.lightingSet, b.lighting, b.output, t.shape.internal);
   timestamps.write(cmd, S::eComputeShader, StageTimestamps::kLighting);
-  if (b.post) b.post->record(cmd, b.postSet, b.tonemap, b.output, t.shape.output);
+  if (t.shape.blended)
+    forwardPass.record(cmd, t, gpu, materials,
+                       {b.forwardSet, &b.gbufferSets.materials, b.lighting.lights, b.lighting.environment, b.eye, b.forward});
+  for (const FrameBindings::Post& post : b.posts) post.pass->record(cmd, post.set, post.variant, b.output, post.extent);
   timestamps.write(cmd, S::eComputeShader, StageTimestamps::kPost);
   recordReadback(cmd, t);
   timestamps.write(cmd, S::eTransfer, StageTimestamps::kReadback);
@@ -232,7 +260,7 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   upload(materialBuffer, materials, vk::BufferUsageFlagBits::eStorageBuffer);
   upload(lightBuffer, lightTable(scene), vk::BufferUsageFlagBits::eStorageBuffer);
   const GpuEnvironment* environment = this->environment(scene, files, stats);
-  FrameTargets& t = targets(frameShape(scene.output));
+  FrameTargets& t = targets(frameShape(scene.output, drawsBlended(gpu.model())));
   const gpu::FrameData frame = frameData(scene, t.shape.internal, environment);
   std::memcpy(frameBuffer.mapped, &frame, sizeof(frame));
   std::memset(counterBuffer.mapped, 0, sizeof(gpu::Counters));

@@ -4,9 +4,11 @@
 // anti-aliasing, each compiled on first use) and the samplers; it keeps each Model's
 // GpuScene so that re-rendering a model uploads nothing.
 //
-// A frame: G-buffer pass -> lighting pass (tile classification + light culling, compute;
-// without SSAA it also exposes, tone-maps and encodes) -> SSAA resolve or FXAA -> read-back,
-// each pass a type of its own (gbuffer_pass.h, lighting_pass.h, post_pass.h, readback.h).
+// A frame: G-buffer pass (opaque and masked surfaces) -> lighting pass (tile classification +
+// light culling, compute; without SSAA or blended surfaces it also exposes, tone-maps and
+// encodes) -> forward pass (blended surfaces, back to front) -> resolve and/or FXAA ->
+// read-back, each pass a type of its own (gbuffer_pass.h, lighting_pass.h, forward_pass.h,
+// post_pass.h, readback.h).
 #include <memory>
 
 #include "core/cancellation.h"

@@ -15,11 +15,13 @@ bool layerAvailable(const vk::raii::Context& context, const char* name) {
   return false;
 }
 
-// What the passes need beyond Vulkan 1.3's core: RGBA16 storage images, and subgroup
-// reductions in compute, with which the lighting pass classifies its tiles.
+// What the passes need beyond Vulkan 1.3's core: RGBA16 storage images, dual-source blending
+// (the forward pass's per-channel transmittance), and subgroup reductions in compute, with
+// which the lighting pass classifies its tiles.
 void requireDeviceAbilities(const vk::raii::PhysicalDevice& device) {
   if (!device.getFeatures().shaderStorageImageExtendedFormats)
     throw std::runtime_error("the Vulkan CPU device cannot load RGBA16 storage images (shaderStorageImageExtendedFormats)");
+  if (!device.getFeatures().dualSrcBlend) throw std::runtime_error("the Vulkan CPU device has no dual-source blending (dualSrcBlend)");
   const auto chain = device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceSubgroupProperties>();
   const auto& subgroup = chain.get<vk::PhysicalDeviceSubgroupProperties>();
   const auto needed = vk::SubgroupFeatureFlagBits::eBasic | vk::SubgroupFeatureFlagBits::eVote | vk::SubgroupFeatureFlagBits::eArithmetic;
@@ -91,6 +93,7 @@ VulkanContext::VulkanContext(const VulkanOptions& options) : validation_(options
   vk::DeviceQueueCreateInfo queueInfo({}, queueFamily_, 1, &priority);
   vk::PhysicalDeviceFeatures features;
   features.shaderStorageImageExtendedFormats = true;  // the lighting pass loads the RGBA16 G-buffer target
+  features.dualSrcBlend = true;                       // the forward pass blends by its transmittance
   vk::DeviceCreateInfo deviceInfo({}, queueInfo, {}, {}, &features);
   device_ = vk::raii::Device(physicalDevice_, deviceInfo);
   queue_ = device_.getQueue(queueFamily_, 0);

@@ -84,6 +84,10 @@ struct Material {
   float alphaCutoff = 0.5f;
   bool doubleSided = false;
   bool unlit = false;  // KHR_materials_unlit: drawn as its base colour, no light
+  float transmission = 0;  // KHR_materials_transmission: transmissionFactor (x transmissionTexture.r)
+  TextureRef transmissionTexture;
+  // Drawn by the forward pass, blended over what is behind it: alphaMode BLEND, or transmissive.
+  bool blended() const { return alphaMode == AlphaMode::Blend || transmission > 0; }
   std::optional<VolumeThickness> volume;
   std::optional<MaterialTranslucency> translucency;
 };

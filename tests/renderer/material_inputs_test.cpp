@@ -236,3 +236,106 @@ TEST_F(MaterialInputs, ASpecularGlossinessMaterialRendersAsItsConversion) {
 
 }  // namespace
 }  // namespace lucent::test
+
+namespace lucent::test {
+namespace {
+
+// Quads like writeQuad's, one a material, the i-th at z = zs[i] (the camera looks down -z from
+// z = 2, so a larger z is nearer).
+std::string writeQuads(const fs::path& dir, const std::vector<std::string>& materials, const std::vector<double>& zs,
+                       const std::string& topLevel = "") {
+  writeQuad(dir, {materials[0], "", ""});  // quad.bin
+  std::string meshes, nodes, roots;
+  for (size_t i = 0; i < materials.size(); ++i) {
+    const std::string sep = i ? ", " : "";
+    meshes += sep + R"({"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2}, "indices": 3, "material": )" +
+              std::to_string(i) + "}]}";
+    nodes += sep + R"({"mesh": )" + std::to_string(i) + R"(, "translation": [0, 0, )" + std::to_string(zs[i]) + "]}";
+    roots += sep + std::to_string(i);
+  }
+  std::string all;
+  for (size_t i = 0; i < materials.size(); ++i) all += (i ? ", " : "") + materials[i];
+  std::ofstream(dir / "quads.gltf") << R"({"asset": {"version": "2.0"}, "buffers": [{"uri": "quad.bin", "byteLength": 140}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 48},
+                    {"buffer": 0, "byteOffset": 96, "byteLength": 32}, {"buffer": 0, "byteOffset": 128, "byteLength": 12}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [-1, -1, 0], "max": [1, 1, 0]},
+                  {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
+                  {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
+                  {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"}],
+    "meshes": [)" << meshes << R"(], "materials": [)" << all << R"(], "nodes": [)" << nodes << R"(], "scenes": [{"nodes": [)"
+                                << roots << "]}]" << topLevel << "}";
+  return (dir / "quads.gltf").string();
+}
+
+// Emission only, lit by nothing: what reaches a pixel is (B1)'s blend of the emissions alone.
+const char* kUnlitScene = R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0], "yfov": 30},
+    "lights": [], "ambient": {"intensity": 0}, "environment": null,
+    "output": {"width": 16, "height": 16, "format": "exr", "antialias": "none"}})";
+
+std::string emitter(const std::string& emissive, const std::string& more = "") {
+  return R"({"pbrMetallicRoughness": {"baseColorFactor": [0, 0, 0, 1], "metallicFactor": 0}, "emissiveFactor": )" + emissive + more + "}";
+}
+
+glm::dvec3 centrePixel(const RenderedImage& img) {
+  const size_t c = (8 * 16 + 8) * 4;
+  return {img.rgba[c], img.rgba[c + 1], img.rgba[c + 2]};
+}
+
+void expectNearRelative(const glm::dvec3& got, const glm::dvec3& expected, const char* what) {
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c] / expected[c], 1.0, 1e-3) << what << ", channel " << c;
+}
+
+TEST_F(MaterialInputs, BlendedSurfacesAreBlendedBackToFrontOverTheOpaqueOnes) {
+  const glm::dvec3 back(0.2, 0.4, 0.8), far(0.1, 0.9, 0.3), near(1.0, 0.5, 0.25);
+  // Listed near first, so that only the sort puts them back to front.
+  auto model = load(writeQuads(dir,
+                               {R"({"pbrMetallicRoughness": {"baseColorFactor": [0, 0, 0, 0.25], "metallicFactor": 0}, "emissiveFactor": [1.0, 0.5, 0.25], "alphaMode": "BLEND"})",
+                                R"({"pbrMetallicRoughness": {"baseColorFactor": [0, 0, 0, 0.5], "metallicFactor": 0}, "emissiveFactor": [0.1, 0.9, 0.3], "alphaMode": "BLEND"})",
+                                emitter("[0.2, 0.4, 0.8]")},
+                               {0.5, 0.25, 0.0}));
+  const RenderedFrame img = render(model, kUnlitScene);
+  // (B1): destination = a x emission + (1 - a) x destination, farthest first.
+  const glm::dvec3 expected = 0.25 * near + 0.75 * (0.5 * far + 0.5 * back);
+  expectNearRelative(centrePixel(img), expected, "two blended quads over an opaque one");
+  EXPECT_EQ(img.rgba[(8 * 16 + 8) * 4 + 3], 1.0f);
+}
+
+TEST_F(MaterialInputs, AThinTransmissiveSurfacePassesItsBaseColourOfWhatIsBehind) {
+  auto model = load(writeQuads(dir,
+                               {R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 1], "metallicFactor": 0, "roughnessFactor": 1},
+                                    "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1}}})",
+                                emitter("[0.2, 0.4, 0.8]")},
+                               {0.5, 0.0}, R"(, "extensionsUsed": ["KHR_materials_transmission"])"));
+  const RenderedFrame img = render(model, kUnlitScene);
+  // (B3) at normal incidence: T x baseColor x (1 - f0) of what is behind, f0 = 0.04.
+  expectNearRelative(centrePixel(img), glm::dvec3(1, 0.5, 0.25) * 0.96 * glm::dvec3(0.2, 0.4, 0.8), "glass over an emitter");
+}
+
+TEST_F(MaterialInputs, ABlendedSurfaceOverTheBackgroundCoversItByItsAlpha) {
+  auto model = load(writeQuads(dir, {emitter("[1.0, 0.5, 0.25]", R"(, "alphaMode": "BLEND")")}, {0.0}));
+  // baseColorFactor alpha 1 in emitter(): set 0.25 through the scene's override.
+  const std::string scene = std::string(kUnlitScene).replace(std::string(kUnlitScene).find(R"("output")"), 0,
+                                                             R"("materials": [{"match": "*", "baseColorFactor": [0, 0, 0, 0.25]}], )");
+  const RenderedFrame img = render(model, scene);
+  const size_t c = (8 * 16 + 8) * 4;
+  EXPECT_NEAR(img.rgba[c + 3], 0.25f, 1e-6) << "coverage: the background shows through three quarters";
+  expectNearRelative(centrePixel(img), glm::dvec3(1.0, 0.5, 0.25), "straight colour over a transparent background");
+}
+
+// One warning an ignored extension, naming the first four materials and counting the rest.
+TEST_F(MaterialInputs, AnIgnoredExtensionOnManyMaterialsIsOneWarningNamingTheFirstFour) {
+  std::vector<std::string> materials;
+  for (int i = 0; i < 6; ++i)
+    materials.push_back(R"({"name": "cloth)" + std::to_string(i) + R"(", "extensions": {"KHR_materials_sheen": {"sheenColorFactor": [1, 1, 1]}}})");
+  Warnings w;
+  loadModelFile(writeQuads(dir, materials, {0, 0.1, 0.2, 0.3, 0.4, 0.5}), w);
+  size_t said = 0;
+  for (const std::string& line : w.lines)
+    if (line.find("KHR_materials_sheen is not drawn; the materials 'cloth0' (0), 'cloth1' (1), 'cloth2' (2), 'cloth3' (3) and 2 more "
+                  "are drawn without it") != std::string::npos)
+      ++said;
+  EXPECT_EQ(said, 1u);
+}
+
+}  // namespace
+}  // namespace lucent::test

@@ -75,13 +75,11 @@ TEST(ModelLoading, AMaterialExtensionTheRendererIgnoresIsNamedOnce) {
   for (const std::string& line : w.lines)
     if (line.find("KHR_materials_sheen is not drawn; the material 'SheenClothMat' (0) is drawn without it") != std::string::npos) ++said;
   EXPECT_EQ(said, 1u);
-  Warnings glass;  // AttenuationTest: volume is drawn, transmission is not, on 16 materials
+  Warnings glass;  // AttenuationTest: volume and transmission, both drawn, on 16 materials
   loadModelFile(assetsDir() + "/AttenuationTest/AttenuationTest.glb", glass);
   std::string said2;
   for (const std::string& line : glass.lines) said2 += line + "\n";
-  EXPECT_EQ(said2.find("KHR_materials_volume"), std::string::npos) << said2;
-  EXPECT_NE(said2.find("KHR_materials_transmission is not drawn; the materials 'R2_and_R4_ThicknessFac_1.0' (0)"), std::string::npos) << said2;
-  EXPECT_NE(said2.find("and 12 more are drawn without it"), std::string::npos) << said2;
+  EXPECT_EQ(said2.find("is not drawn"), std::string::npos) << said2;
 }
 
 INSTANTIATE_TEST_SUITE_P(TestAssets, AssetThumbnails, ::testing::ValuesIn(kAssetModels), [](const auto& info) {

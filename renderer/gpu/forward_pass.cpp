@@ -1,0 +1,143 @@
+#include "gpu/forward_pass.h"
+
+#include <algorithm>
+#include <optional>
+
+#include "gpu/shader_stage.h"
+#include "gpu/vertex_layout.h"
+#include "shaders/forward_frag.h"
+#include "shaders/gbuffer_vert.h"
+
+namespace lucent {
+namespace {
+
+// Over the lighting pass's radiance (GENERAL: a storage image before and after), depth-tested
+// against the G-buffer's depth and writing it: the lighting pass has read it already.
+vk::raii::RenderPass forwardRenderPass(const vk::raii::Device& device) {
+  using L = vk::ImageLayout;
+  const std::array attachments = {
+      vk::AttachmentDescription({}, kHdrFormat, vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eLoad, vk::AttachmentStoreOp::eStore,
+                                vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare, L::eGeneral, L::eGeneral),
+      vk::AttachmentDescription({}, kDepthFormat, vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eLoad, vk::AttachmentStoreOp::eStore,
+                                vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare, L::eShaderReadOnlyOptimal,
+                                L::eShaderReadOnlyOptimal)};
+  const vk::AttachmentReference color(0, L::eGeneral), depth(1, L::eDepthStencilAttachmentOptimal);
+  const vk::SubpassDescription subpass({}, vk::PipelineBindPoint::eGraphics, {}, color, {}, &depth);
+  using S = vk::PipelineStageFlagBits;
+  using A = vk::AccessFlagBits;
+  const std::array dependencies = {
+      // After the lighting pass wrote the radiance.
+      vk::SubpassDependency(VK_SUBPASS_EXTERNAL, 0, S::eComputeShader, S::eColorAttachmentOutput | S::eEarlyFragmentTests | S::eLateFragmentTests,
+                            A::eShaderWrite, A::eColorAttachmentRead | A::eColorAttachmentWrite | A::eDepthStencilAttachmentRead |
+                                A::eDepthStencilAttachmentWrite),
+      // Before the resolve reads it.
+      vk::SubpassDependency(0, VK_SUBPASS_EXTERNAL, S::eColorAttachmentOutput, S::eComputeShader, A::eColorAttachmentWrite,
+                            A::eShaderRead)};
+  return vk::raii::RenderPass(device, vk::RenderPassCreateInfo({}, attachments, subpass, dependencies));
+}
+
+}  // namespace
+
+ForwardPass::ForwardPass(const vk::raii::Device& device, const vk::raii::DescriptorSetLayout& materialSetLayout) : device_(device) {
+  using T = vk::DescriptorType;
+  const auto stages = vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment;
+  const auto fragment = vk::ShaderStageFlagBits::eFragment;
+  const std::array frameBindings = {
+      layoutBinding(gpu::BINDING_FRAME, T::eUniformBuffer, stages), layoutBinding(gpu::BINDING_MATERIALS, T::eStorageBuffer, stages),
+      layoutBinding(gpu::BINDING_LIGHTS, T::eStorageBuffer, fragment),
+      layoutBinding(gpu::BINDING_ENVIRONMENT, T::eCombinedImageSampler, fragment),
+      layoutBinding(gpu::BINDING_BRDF_LUT, T::eCombinedImageSampler, fragment)};
+  frameSetLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, frameBindings));
+  const std::array setLayouts = {*frameSetLayout_, *materialSetLayout};
+  const vk::PushConstantRange draw(fragment, 0, sizeof(gpu::DrawConstants));
+  layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayouts, draw));
+  renderPass_ = forwardRenderPass(device);
+  vertexShader_ = shaderModule(device, gbuffer_vert);
+  fragmentShader_ = shaderModule(device, forward_frag);
+}
+
+vk::DescriptorSet ForwardPass::bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const EnvironmentTextures& environment) const {
+  const vk::DescriptorSet set = descriptors.allocate(frameSetLayout_);
+  const vk::DescriptorBufferInfo frame(*buffers.frame.buffer, 0, sizeof(gpu::FrameData));
+  const vk::DescriptorBufferInfo materials(*buffers.materials.buffer, 0, VK_WHOLE_SIZE);
+  const vk::DescriptorBufferInfo lights(*buffers.lights.buffer, 0, VK_WHOLE_SIZE);
+  using T = vk::DescriptorType;
+  const std::vector<vk::WriteDescriptorSet> writes = {
+      {set, gpu::BINDING_FRAME, 0, T::eUniformBuffer, {}, frame},
+      {set, gpu::BINDING_MATERIALS, 0, T::eStorageBuffer, {}, materials},
+      {set, gpu::BINDING_LIGHTS, 0, T::eStorageBuffer, {}, lights},
+      {set, gpu::BINDING_ENVIRONMENT, 0, T::eCombinedImageSampler, environment.specular},
+      {set, gpu::BINDING_BRDF_LUT, 0, T::eCombinedImageSampler, environment.brdfLut},
+  };
+  device_.updateDescriptorSets(writes, {});
+  return set;
+}
+
+const vk::raii::Pipeline& ForwardPass::pipeline(const Variant& v) {
+  if (auto it = pipelines_.find(v); it != pipelines_.end()) return it->second;
+  const GbufferPass::Variant& in = v.inputs;
+  const Specialization specialization = {in.textured, in.vertexColor, in.vertexThickness, in.meshTangents, in.derivativeFrame,
+                                         v.lights,    v.environment};
+  const vk::SpecializationInfo spec = specialization.info();
+  std::array stages = {vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vertexShader_, "main"),
+                       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *fragmentShader_, "main", &spec)};
+  const VertexLayout vertexLayout;
+  vk::PipelineVertexInputStateCreateInfo vertexInput({}, vertexLayout.binding, vertexLayout.attributes);
+  vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
+  vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
+  vk::PipelineRasterizationStateCreateInfo raster({}, false, false, vk::PolygonMode::eFill, vk::CullModeFlagBits::eBack,
+                                                  vk::FrontFace::eCounterClockwise, false, 0, 0, 0, 1.0f);
+  vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
+  // Reversed Z, tested against the opaque surfaces and written (as three.js does): a blended
+  // model that overlaps itself shows its nearest layer, not its triangles in index order.
+  vk::PipelineDepthStencilStateCreateInfo depth({}, true, true, vk::CompareOp::eGreater);
+  // destination = radiance + destination x transmittance, per channel; coverage likewise.
+  using B = vk::BlendFactor;
+  vk::PipelineColorBlendAttachmentState blendState(true, B::eOne, B::eSrc1Color, vk::BlendOp::eAdd, B::eOne, B::eSrc1Alpha,
+                                                   vk::BlendOp::eAdd,
+                                                   vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG |
+                                                       vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA);
+  vk::PipelineColorBlendStateCreateInfo blend({}, false, vk::LogicOp::eCopy, blendState);
+  std::array dynamic = {vk::DynamicState::eViewport, vk::DynamicState::eScissor, vk::DynamicState::eCullMode};
+  vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
+  vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &assembly, nullptr, &viewport, &raster, &multisample, &depth, &blend,
+                                      &dynamicState, *layout_, *renderPass_, 0);
+  return pipelines_.emplace(v, vk::raii::Pipeline(device_, nullptr, info)).first->second;
+}
+
+void ForwardPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu,
+                         const std::vector<gpu::MaterialData>& materials, const Frame& frame) {
+  const Model& model = gpu.model();
+  // Back to front: the farthest centre along the view first.
+  std::vector<std::pair<float, size_t>> order;
+  for (size_t i = 0; i < model.primitives.size(); ++i)
+    if (model.materials[model.primitives[i].material].blended())
+      order.emplace_back(glm::dot(gpu.primitiveCentres()[i] - frame.eye, frame.forward), i);
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+
+  const vk::Extent2D extent = targets.shape.internal;
+  cmd.beginRenderPass(vk::RenderPassBeginInfo(*renderPass_, *targets.forwardFramebuffer, vk::Rect2D({0, 0}, extent)),
+                      vk::SubpassContents::eInline);
+  cmd.setViewport(0, vk::Viewport(0, float(extent.height), float(extent.width), -float(extent.height), 0, 1));
+  cmd.setScissor(0, vk::Rect2D({0, 0}, extent));
+  cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 0, frame.set, {});
+  cmd.bindVertexBuffers(0, *gpu.vertices().buffer, vk::DeviceSize(0));
+  cmd.bindIndexBuffer(*gpu.indices().buffer, 0, vk::IndexType::eUint32);
+  std::optional<Variant> bound;
+  for (const auto& [depth, i] : order) {
+    const Primitive& p = model.primitives[i];
+    const gpu::MaterialData& m = materials[p.material];
+    const Variant variant{GbufferPass::variantOf(p, m), frame.lights, frame.environment};
+    if (variant != bound) {
+      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline(variant));
+      bound = variant;
+    }
+    cmd.setCullMode(m.doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, gpu::MATERIAL_SET, (*frame.materialSets)[p.material], {});
+    cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gpu::DrawConstants{p.material});
+    cmd.drawIndexed(p.indexCount, 1, p.firstIndex, 0, 0);
+  }
+  cmd.endRenderPass();
+}
+
+}  // namespace lucent

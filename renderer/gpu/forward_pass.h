@@ -1,0 +1,55 @@
+#pragma once
+// ForwardPass: the blended surfaces (Material::blended(): alphaMode BLEND, transmission),
+// drawn after the lighting pass over its radiance, back to front, depth-tested against the
+// G-buffer's opaque depth and writing it (forward.frag; shading.md B1-B3).
+#include <map>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan_raii.hpp>
+
+#include "gpu/frame_descriptors.h"
+#include "gpu/frame_targets.h"
+#include "gpu/gbuffer_pass.h"
+#include "gpu/gpu_scene.h"
+#include "gpu/gpu_types.h"
+
+namespace lucent {
+
+class ForwardPass {
+ public:
+  // The material sets are the G-buffer pass's (`materialSetLayout`).
+  ForwardPass(const vk::raii::Device& device, const vk::raii::DescriptorSetLayout& materialSetLayout);
+
+  const vk::raii::RenderPass& renderPass() const { return renderPass_; }
+
+  vk::DescriptorSet bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const EnvironmentTextures& environment) const;
+
+  struct Frame {
+    vk::DescriptorSet set;                               // bind()'s
+    const std::vector<vk::DescriptorSet>* materialSets;  // GbufferPass::Sets::materials
+    int lights;
+    bool environment;
+    glm::vec3 eye, forward;  // the camera: the draws go back to front along `forward`
+  };
+  void record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu,
+              const std::vector<gpu::MaterialData>& materials, const Frame& frame);
+
+ private:
+  struct Variant {
+    GbufferPass::Variant inputs;
+    int lights;
+    bool environment;
+    auto operator<=>(const Variant&) const = default;
+  };
+  const vk::raii::Pipeline& pipeline(const Variant& variant);
+
+  const vk::raii::Device& device_;
+  vk::raii::DescriptorSetLayout frameSetLayout_{nullptr};
+  vk::raii::PipelineLayout layout_{nullptr};
+  vk::raii::RenderPass renderPass_{nullptr};
+  vk::raii::ShaderModule vertexShader_{nullptr}, fragmentShader_{nullptr};
+  std::map<Variant, vk::raii::Pipeline> pipelines_;
+};
+
+}  // namespace lucent

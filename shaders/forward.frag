@@ -1,0 +1,66 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Forward pass, fragment stage: the surfaces that are blended over what is behind them
+// (alphaMode BLEND, KHR_materials_transmission), drawn after deferred lighting back to front,
+// as Filament and Frostbite draw their transparent objects, lit by the same lights and
+// environment (shading.md "Blended surfaces", B1-B3). Dual-source blending:
+//   destination = radiance + destination x transmittance   (per channel; alpha: coverage)
+#include "scene_data.glsl"
+#include "material_inputs.glsl"
+#include "brdf.glsl"
+#include "lights.glsl"
+#include "translucency.glsl"
+#include "environment.glsl"
+
+layout(constant_id = 5) const int LIGHT_COUNT = 0;
+layout(constant_id = 6) const bool ENVIRONMENT = false;
+
+layout(std430, set = 0, binding = BINDING_LIGHTS) restrict readonly buffer Lights { LightData lights[]; };
+
+layout(location = 0, index = 0) out vec4 radiance;       // rgb: (B2); a: coverage 1 - mean(transmittance)
+layout(location = 0, index = 1) out vec4 transmittance;  // rgb: (B3); a: its mean
+
+vec3 viewVector(vec3 p) {
+  if (frame.orthographic != 0.0) return -frame.forward;
+  vec3 v = frame.eye - p;
+  float len = length(v);
+  return len > 0.0 ? v / len : -frame.forward;
+}
+
+// (B2) The surface's own light, the terms of (R) with its diffuse part scaled by what it does
+// not transmit.
+vec3 surfaceRadiance(MaterialData m, Surface s, vec3 V, float transmission) {
+  if (m.unlit != 0) return s.baseColor.rgb;  // (U1)
+  vec3 cDiff = s.baseColor.rgb * (1.0 - s.metallic) * (1.0 - transmission);
+  vec3 f0 = mix(vec3(0.04), s.baseColor.rgb, s.metallic);
+  float alpha = s.roughness * s.roughness;
+  vec3 sum = s.emission + cDiff * frame.ambient * s.occlusion;
+  if (ENVIRONMENT) sum += environmentLight(s.N, V, cDiff, f0, s.roughness, s.occlusion);
+  bool translucent = m.thicknessMode != THICKNESS_NONE;
+  vec3 t = translucent ? localThickness(m) : vec3(0.0);
+  for (int k = 0; k < LIGHT_COUNT; ++k) {
+    vec3 L;
+    vec3 E = incidentLight(lights[k], inPosition, frame.minLightDistanceSq, L);
+    sum += direct(s.N, V, L, E, cDiff, f0, alpha);
+    if (translucent)
+      sum += translucency(s.N, V, L, E, cDiff, t, m.translucency.power, m.translucency.distortion, m.translucency.ambient,
+                          m.translucency.scale * lights[k].radianceAndTranslucencyScale.w);
+  }
+  return sum;
+}
+
+void main() {
+  MaterialData m = materials[draw.material];
+  Surface s = materialSurface(m);
+  vec3 V = viewVector(inPosition);
+  float transmission = m.transmission * SAMPLE_SLOT(m, SLOT_TRANSMISSION, vec4(1.0)).r;
+  float a = clamp(s.baseColor.a, 0.0, 1.0);
+  // (B3) a thin transmissive surface passes the base colour's share of what is behind it
+  // that Fresnel does not reflect; alpha lets the rest through untouched.
+  vec3 f0 = mix(vec3(0.04), s.baseColor.rgb, s.metallic);
+  vec3 passed = transmission * (1.0 - s.metallic) * s.baseColor.rgb * (1.0 - fresnelSchlick(f0, clamp(dot(s.N, V), 0.0, 1.0)));
+  vec3 t = clamp(vec3(1.0 - a) + a * passed, 0.0, 1.0);
+  float meanT = (t.r + t.g + t.b) / 3.0;
+  radiance = vec4(min(a * surfaceRadiance(m, s, V, transmission), vec3(3.0e38)), 1.0 - meanT);
+  transmittance = vec4(t, meanT);
+}
