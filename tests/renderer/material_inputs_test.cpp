@@ -309,6 +309,15 @@ TEST_F(MaterialInputs, AThinTransmissiveSurfacePassesItsBaseColourOfWhatIsBehind
   const RenderedFrame img = render(model, kUnlitScene);
   // (B3) at normal incidence: T x baseColor x (1 - f0) of what is behind, f0 = 0.04.
   expectNearRelative(centrePixel(img), glm::dvec3(1, 0.5, 0.25) * 0.96 * glm::dvec3(0.2, 0.4, 0.8), "glass over an emitter");
+  // With a volume, its Beer-Lambert factor: attenuationColor ^ (thickness / attenuationDistance) = (0.25, 1, 1) ^ 0.5.
+  auto tinted = load(writeQuads(dir,
+                                {R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 1], "metallicFactor": 0, "roughnessFactor": 1},
+                                     "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1},
+                                                    "KHR_materials_volume": {"thicknessFactor": 1, "attenuationDistance": 2, "attenuationColor": [0.25, 1, 1]}}})",
+                                 emitter("[0.2, 0.4, 0.8]")},
+                                {0.5, 0.0}));
+  expectNearRelative(centrePixel(render(tinted, kUnlitScene)), glm::dvec3(0.5, 0.5, 0.25) * 0.96 * glm::dvec3(0.2, 0.4, 0.8),
+                     "glass with a volume over an emitter");
 }
 
 TEST_F(MaterialInputs, ABlendedSurfaceOverTheBackgroundCoversItByItsAlpha) {
