@@ -1,6 +1,8 @@
 // A plain harness that prints a table: a 512x512 thumbnail of StanfordBunny-144k with three
 // lights and translucency from a constant. Cold: a fresh `lucent render` process (Mesa's
-// shader cache warm after the first). Warm: one process, the model already resident.
+// shader cache warm after the first). Warm: one process, the model already resident; each
+// warm frame is followed by the same frame without an environment ("environment": null), so
+// that the cost of image-based lighting is read side by side.
 //   build/bench/render_bench [runs]
 #include <sys/wait.h>
 
@@ -84,8 +86,12 @@ int main(int argc, char** argv) {
   const SceneDescription scene = parseScene(sceneJson());
   const ResolvedScene resolved = resolveScene(scene, *model);
   const double loadMs = ms(t2, Clock::now());
+  SceneDescription bare = scene;
+  bare.environment.reset();
+  ResolvedScene withoutEnvironment = resolveScene(bare, *model);
+  withoutEnvironment.lights = resolved.lights;  // the same three lights: only the environment differs
 
-  std::vector<double> total, upload, gbuffer, lighting, post, readback, encode;
+  std::vector<double> total, upload, gbuffer, lighting, post, readback, encode, bareLighting, bareTotal;
   double firstUpload = 0;
   for (int i = 0; i < runs + 1; ++i) {
     const auto a = Clock::now();
@@ -104,6 +110,11 @@ int main(int argc, char** argv) {
     post.push_back(img.stats.postMs);
     readback.push_back(img.stats.readbackMs);
     encode.push_back(ms(b, c));
+    const auto d = Clock::now();
+    const RenderedFrame bareImg = renderer.render(model, withoutEnvironment, files);
+    encodeImage(bareImg, scene.output);
+    bareTotal.push_back(ms(d, Clock::now()));
+    bareLighting.push_back(bareImg.stats.lightingMs);
   }
 
   std::printf("lucent render benchmark: %s, %zu triangles, 512x512, 3 lights, constant thickness, fxaa, png\n", kModel.c_str(),
@@ -123,6 +134,8 @@ int main(int argc, char** argv) {
   std::printf("%-44s %10.2f\n", "warm: read-back", median(readback));
   std::printf("%-44s %10.2f\n", "warm: PNG encode", median(encode));
   std::printf("%-44s %10.2f\n", "warm: total per image (median)", median(total));
+  std::printf("%-44s %10.2f\n", "warm, no environment: lighting", median(bareLighting));
+  std::printf("%-44s %10.2f\n", "warm, no environment: total per image", median(bareTotal));
   std::printf("\n(%d warm runs; medians)\n", runs);
   return 0;
 }
