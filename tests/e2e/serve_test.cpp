@@ -10,6 +10,7 @@
 #include <regex>
 #include <set>
 
+#include <OpenImageIO/imageio.h>
 #include <openssl/evp.h>
 #include <nlohmann/json.hpp>
 
@@ -253,6 +254,31 @@ TEST_F(Serve, HostileInputIsRefusedAndTheServerStaysHealthy) {
 
   EXPECT_EQ(c.Get("/healthz")->status, 200);
   EXPECT_EQ(postGlb(kBunny)->status, 200);
+}
+
+// An environment is an uploaded part like the model: lit with on the first request, kept for
+// the next, and a part that is not an environment is a 400 naming it.
+TEST_F(Serve, AnUploadedEnvironmentLightsTheModelAndIsKept) {
+  const std::string sky = path("sky.hdr");
+  {
+    auto out = OIIO::ImageOutput::create(sky);
+    ASSERT_TRUE(out);
+    const std::vector<float> texels(16 * 8 * 3, 0.7f);
+    ASSERT_TRUE(out->open(sky, OIIO::ImageSpec(16, 8, 3, OIIO::TypeDesc::FLOAT)) && out->write_image(OIIO::TypeDesc::FLOAT, texels.data()));
+    out->close();
+  }
+  auto c = server->client();
+  const std::string scene = sceneFor("bunny.glb", R"(, "environment": {"uri": "sky.hdr", "rotation": 30})");
+  auto first = c.Post("/v1/render", multipart(scene, {{"bunny.glb", kBunny}, {"sky.hdr", sky}}));
+  ASSERT_EQ(first->status, 200) << first->body;
+  EXPECT_NE(first->get_header_value("X-Lucent-Cache").find("environment=miss"), std::string::npos) << first->get_header_value("X-Lucent-Cache");
+  auto second = c.Post("/v1/render", multipart(scene, {{"bunny.glb", kBunny}, {"sky.hdr", sky}}));
+  ASSERT_EQ(second->status, 200) << second->body;
+  EXPECT_NE(second->get_header_value("X-Lucent-Cache").find("environment=hit"), std::string::npos) << second->get_header_value("X-Lucent-Cache");
+  EXPECT_EQ(first->body, second->body);
+  auto bad = c.Post("/v1/render", multipart(scene, {{"bunny.glb", kBunny}, {"sky.hdr", kBunny}}));
+  ASSERT_EQ(bad->status, 400) << bad->body;
+  EXPECT_NE(problemOf(bad).dump().find("sky.hdr"), std::string::npos) << bad->body;
 }
 
 TEST_F(Serve, TheModelCacheSkipsParseUploadAndBakeForANewMaterial) {
