@@ -10,6 +10,7 @@ add_library(lucent_gpu STATIC
   environment_maps.cpp
   frame_targets.cpp
   frame_descriptors.cpp
+  model_pipeline.cpp
   gbuffer_pass.cpp
   forward_pass.cpp
   lighting_pass.cpp

@@ -4,7 +4,7 @@
 #include <optional>
 
 #include "gpu/shader_stage.h"
-#include "gpu/vertex_layout.h"
+#include "gpu/model_pipeline.h"
 #include "shaders/forward_frag.h"
 #include "shaders/gbuffer_vert.h"
 
@@ -79,15 +79,6 @@ const vk::raii::Pipeline& ForwardPass::pipeline(const Variant& v) {
   const Specialization specialization = {in.textured, in.vertexColor, in.vertexThickness, in.meshTangents, in.derivativeFrame,
                                          v.lights,    v.environment};
   const vk::SpecializationInfo spec = specialization.info();
-  std::array stages = {vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vertexShader_, "main"),
-                       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *fragmentShader_, "main", &spec)};
-  const VertexLayout vertexLayout;
-  vk::PipelineVertexInputStateCreateInfo vertexInput({}, vertexLayout.binding, vertexLayout.attributes);
-  vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
-  vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
-  vk::PipelineRasterizationStateCreateInfo raster({}, false, false, vk::PolygonMode::eFill, vk::CullModeFlagBits::eBack,
-                                                  vk::FrontFace::eCounterClockwise, false, 0, 0, 0, 1.0f);
-  vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
   // Reversed Z, tested against the opaque surfaces and written (as three.js does): a blended
   // model that overlaps itself shows its nearest layer, not its triangles in index order.
   vk::PipelineDepthStencilStateCreateInfo depth({}, true, true, vk::CompareOp::eGreater);
@@ -98,11 +89,8 @@ const vk::raii::Pipeline& ForwardPass::pipeline(const Variant& v) {
                                                    vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG |
                                                        vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA);
   vk::PipelineColorBlendStateCreateInfo blend({}, false, vk::LogicOp::eCopy, blendState);
-  std::array dynamic = {vk::DynamicState::eViewport, vk::DynamicState::eScissor, vk::DynamicState::eCullMode};
-  vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
-  vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &assembly, nullptr, &viewport, &raster, &multisample, &depth, &blend,
-                                      &dynamicState, *layout_, *renderPass_, 0);
-  return pipelines_.emplace(v, vk::raii::Pipeline(device_, nullptr, info)).first->second;
+  return pipelines_.emplace(v, modelPipeline(device_, layout_, renderPass_, {vertexShader_, fragmentShader_, spec}, depth, blend))
+      .first->second;
 }
 
 void ForwardPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu,

@@ -3,7 +3,7 @@
 #include <optional>
 
 #include "gpu/shader_stage.h"
-#include "gpu/vertex_layout.h"
+#include "gpu/model_pipeline.h"
 #include "shaders/gbuffer_frag.h"
 #include "shaders/gbuffer_vert.h"
 
@@ -80,15 +80,6 @@ const vk::raii::Pipeline& GbufferPass::pipeline(const Variant& v) {
   if (auto it = pipelines_.find(v); it != pipelines_.end()) return it->second;
   const Specialization specialization = {v.textured, v.vertexColor, v.vertexThickness, v.meshTangents, v.derivativeFrame};
   const vk::SpecializationInfo spec = specialization.info();
-  std::array stages = {vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vertexShader_, "main"),
-                       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *fragmentShader_, "main", &spec)};
-  const VertexLayout vertexLayout;
-  vk::PipelineVertexInputStateCreateInfo vertexInput({}, vertexLayout.binding, vertexLayout.attributes);
-  vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
-  vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
-  vk::PipelineRasterizationStateCreateInfo raster({}, false, false, vk::PolygonMode::eFill, vk::CullModeFlagBits::eBack,
-                                                  vk::FrontFace::eCounterClockwise, false, 0, 0, 0, 1.0f);
-  vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
   // Reversed Z: nearer is greater.
   vk::PipelineDepthStencilStateCreateInfo depth({}, true, true, vk::CompareOp::eGreater);
   std::vector<vk::PipelineColorBlendAttachmentState> blends(kGbufferFormats.size());
@@ -96,11 +87,8 @@ const vk::raii::Pipeline& GbufferPass::pipeline(const Variant& v) {
     b.colorWriteMask =
         vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG | vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA;
   vk::PipelineColorBlendStateCreateInfo blend({}, false, vk::LogicOp::eCopy, blends);
-  std::array dynamic = {vk::DynamicState::eViewport, vk::DynamicState::eScissor, vk::DynamicState::eCullMode};
-  vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
-  vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &assembly, nullptr, &viewport, &raster, &multisample, &depth, &blend,
-                                      &dynamicState, *layout_, *renderPass_, 0);
-  return pipelines_.emplace(v, vk::raii::Pipeline(device_, nullptr, info)).first->second;
+  return pipelines_.emplace(v, modelPipeline(device_, layout_, renderPass_, {vertexShader_, fragmentShader_, spec}, depth, blend))
+      .first->second;
 }
 
 void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu,

@@ -26,6 +26,15 @@ struct QuadGltf {
   std::string cameraNode;  // a second node, with camera 0, when not empty
 };
 
+// quad.bin's buffer, views and accessors: positions, normals, UVs, indices.
+const char* const kQuadAccessors = R"("buffers": [{"uri": "quad.bin", "byteLength": 140}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 48},
+                    {"buffer": 0, "byteOffset": 96, "byteLength": 32}, {"buffer": 0, "byteOffset": 128, "byteLength": 12}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [-1, -1, 0], "max": [1, 1, 0]},
+                  {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
+                  {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
+                  {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"}],)";
+
 // A 2 x 2 quad in the z = 0 plane facing +z, with UVs (x + 1) / 2, (1 - y) / 2, written as
 // a .gltf + .bin in `dir`.
 std::string writeQuad(const fs::path& dir, const QuadGltf& q) {
@@ -41,13 +50,7 @@ std::string writeQuad(const fs::path& dir, const QuadGltf& q) {
   bin.close();
   const bool camera = !q.cameraNode.empty();
   std::ofstream(dir / "quad.gltf") << R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_texture_transform", "KHR_materials_volume"],
-    "buffers": [{"uri": "quad.bin", "byteLength": 140}],
-    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 48},
-                    {"buffer": 0, "byteOffset": 96, "byteLength": 32}, {"buffer": 0, "byteOffset": 128, "byteLength": 12}],
-    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [-1, -1, 0], "max": [1, 1, 0]},
-                  {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
-                  {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
-                  {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"}],
+    )" << kQuadAccessors << R"(
     "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2}, "indices": 3, "material": 0}]}],
     "materials": [)" << q.material << "], \"nodes\": [{\"mesh\": 0}"
                                    << (camera ? ", " + q.cameraNode : "") << "], \"scenes\": [{\"nodes\": [0" << (camera ? ", 1" : "")
@@ -255,13 +258,7 @@ std::string writeQuads(const fs::path& dir, const std::vector<std::string>& mate
   }
   std::string all;
   for (size_t i = 0; i < materials.size(); ++i) all += (i ? ", " : "") + materials[i];
-  std::ofstream(dir / "quads.gltf") << R"({"asset": {"version": "2.0"}, "buffers": [{"uri": "quad.bin", "byteLength": 140}],
-    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 48},
-                    {"buffer": 0, "byteOffset": 96, "byteLength": 32}, {"buffer": 0, "byteOffset": 128, "byteLength": 12}],
-    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [-1, -1, 0], "max": [1, 1, 0]},
-                  {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
-                  {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
-                  {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"}],
+  std::ofstream(dir / "quads.gltf") << R"({"asset": {"version": "2.0"}, )" << kQuadAccessors << R"(
     "meshes": [)" << meshes << R"(], "materials": [)" << all << R"(], "nodes": [)" << nodes << R"(], "scenes": [{"nodes": [)"
                                 << roots << "]}]" << topLevel << "}";
   return (dir / "quads.gltf").string();

@@ -1,0 +1,20 @@
+#pragma once
+// The graphics pipeline of a pass that draws the model (the G-buffer and forward passes):
+// Model::vertices through gbuffer.vert, triangles, back faces culled unless a draw sets its
+// cull mode (a double-sided material), the viewport and scissor set when the pass records.
+// The pass gives its fragment stage, its depth test and its blending.
+#include <vulkan/vulkan_raii.hpp>
+
+namespace lucent {
+
+struct ModelPipelineStages {
+  const vk::raii::ShaderModule& vertex;
+  const vk::raii::ShaderModule& fragment;
+  const vk::SpecializationInfo& fragmentSpecialization;
+};
+
+vk::raii::Pipeline modelPipeline(const vk::raii::Device& device, const vk::raii::PipelineLayout& layout, const vk::raii::RenderPass& pass,
+                                 const ModelPipelineStages& stages, const vk::PipelineDepthStencilStateCreateInfo& depth,
+                                 const vk::PipelineColorBlendStateCreateInfo& blend);
+
+}  // namespace lucent
