@@ -99,7 +99,7 @@ void ForwardPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
   // Back to front: the farthest centre along the view first.
   std::vector<std::pair<float, size_t>> order;
   for (size_t i = 0; i < model.primitives.size(); ++i)
-    if (model.materials[model.primitives[i].material].blended())
+    if ((*frame.blended)[i])
       order.emplace_back(glm::dot(gpu.primitiveCentres()[i] - frame.eye, frame.forward), i);
   std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
 

@@ -1,5 +1,5 @@
 #pragma once
-// ForwardPass: the blended surfaces (Material::blended(): alphaMode BLEND, transmission),
+// ForwardPass: the blended surfaces (drawnBlended in model.h: alphaMode BLEND, transmission),
 // drawn after the lighting pass over its radiance, back to front, depth-tested against the
 // G-buffer's opaque depth and writing it (forward.frag; shading.md B1-B3).
 #include <map>
@@ -28,6 +28,7 @@ class ForwardPass {
   struct Frame {
     vk::DescriptorSet set;                               // bind()'s
     const std::vector<vk::DescriptorSet>* materialSets;  // GbufferPass::Sets::materials
+    const std::vector<bool>* blended;                    // by primitive: drawn here
     int lights;
     bool environment;
     glm::vec3 eye, forward;  // the camera: the draws go back to front along `forward`

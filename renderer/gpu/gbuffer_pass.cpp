@@ -92,7 +92,7 @@ const vk::raii::Pipeline& GbufferPass::pipeline(const Variant& v) {
 }
 
 void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu,
-                         const std::vector<gpu::MaterialData>& materials, const Sets& sets) {
+                         const std::vector<gpu::MaterialData>& materials, const Sets& sets, const std::vector<bool>& blended) {
   const vk::Extent2D extent = targets.shape.internal;
   std::array<vk::ClearValue, 5> clears;
   for (int i = 0; i < 4; ++i) clears[i].color = vk::ClearColorValue(std::array<float, 4>{0, 0, 0, 0});
@@ -106,8 +106,10 @@ void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
   cmd.bindVertexBuffers(0, *gpu.vertices().buffer, vk::DeviceSize(0));
   cmd.bindIndexBuffer(*gpu.indices().buffer, 0, vk::IndexType::eUint32);
   std::optional<Variant> bound;
-  for (const Primitive& p : gpu.model().primitives) {
-    if (gpu.model().materials[p.material].blended()) continue;  // the forward pass's
+  const std::vector<Primitive>& primitives = gpu.model().primitives;
+  for (size_t i = 0; i < primitives.size(); ++i) {
+    if (blended[i]) continue;  // the forward pass's
+    const Primitive& p = primitives[i];
     const gpu::MaterialData& m = materials[p.material];
     const Variant variant = variantOf(p, m);
     if (variant != bound) {

@@ -28,9 +28,9 @@ class GbufferPass {
   // `textures`: SLOT_COUNT a material, in the material table's order.
   Sets bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const std::vector<vk::DescriptorImageInfo>& textures) const;
 
-  // Draws every primitive but the blended ones (Material::blended(): the forward pass's).
+  // Draws every primitive but the blended ones (`blended`, by primitive: the forward pass's).
   void record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu,
-              const std::vector<gpu::MaterialData>& materials, const Sets& sets);
+              const std::vector<gpu::MaterialData>& materials, const Sets& sets, const std::vector<bool>& blended);
 
   // What a draw's fragment stage reads (material_inputs.glsl's specialisation constants 0-4).
   struct Variant {

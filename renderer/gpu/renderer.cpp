@@ -38,10 +38,11 @@ Image whiteTexture(const VulkanContext& vulkan) {
   return uploadTexture(vulkan, DecodedImage{1, 1, {0xff, 0xff, 0xff, 0xff}}, false);
 }
 
-// Whether a primitive the frame draws is blended (the forward pass runs).
-bool drawsBlended(const Model& model) {
-  return std::any_of(model.primitives.begin(), model.primitives.end(),
-                     [&](const Primitive& p) { return model.materials[p.material].blended(); });
+// Which of the model's primitives the forward pass draws (drawnBlended), with the scene's materials.
+std::vector<bool> blendedPrimitives(const Model& model, const ResolvedScene& scene) {
+  std::vector<bool> blended;
+  for (const Primitive& p : model.primitives) blended.push_back(drawnBlended(p, scene.materials[p.material].base));
+  return blended;
 }
 
 FrameShape frameShape(const OutputDescription& o, bool blended) {
@@ -117,9 +118,11 @@ struct Renderer::Impl {
     std::vector<Post> posts;  // the resolve, FXAA, or the resolve then FXAA
     int tonemap = 0;
     gpu::OutputConstants output;
-    glm::vec3 eye, forward;  // the camera, for the forward pass's order
+    glm::vec3 eye, forward;    // the camera, for the forward pass's order
+    std::vector<bool> blended;  // by primitive: the forward pass draws it (drawnBlended), the G-buffer pass does not
   };
   FrameBindings bindFrame(const GpuScene& gpu, const ResolvedScene& scene, const std::vector<gpu::MaterialData>& materials,
+                          std::vector<bool> blended,
                           const GpuEnvironment* environment, FrameDescriptors& descriptors, const FrameTargets& t);
   const GpuEnvironment* environment(const ResolvedScene& scene, const FileResolver& files, RenderStats& stats);
   void recordFrame(const vk::raii::CommandBuffer& cmd, const GpuScene& gpu, const std::vector<gpu::MaterialData>& materials,
@@ -195,7 +198,8 @@ const GpuEnvironment* Renderer::Impl::environment(const ResolvedScene& scene, co
 }
 
 Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, const ResolvedScene& scene,
-                                                        const std::vector<gpu::MaterialData>& materials, const GpuEnvironment* environment,
+                                                        const std::vector<gpu::MaterialData>& materials, std::vector<bool> blended,
+                                                        const GpuEnvironment* environment,
                                                         FrameDescriptors& descriptors, const FrameTargets& t) {
   const OutputDescription& o = scene.output;
   const FrameBuffers buffers{frameBuffer, materialBuffer, lightBuffer, counterBuffer};
@@ -221,6 +225,7 @@ Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, con
   if (t.shape.fxaa)
     b.posts.push_back({&fxaaPass, fxaaPass.bind(descriptors, t.resolved, t.final, samplers.linearClamp()), {b.tonemap}, t.shape.output});
   b.output = {glm::vec4(o.background), static_cast<float>(std::exp2(o.exposure))};
+  b.blended = std::move(blended);
   b.eye = glm::vec3(scene.camera.eye);
   b.forward = glm::vec3(scene.camera.forward);
   return b;
@@ -233,13 +238,13 @@ void Renderer::Impl::recordFrame(const vk::raii::CommandBuffer& cmd, const GpuSc
   timestamps.reset(cmd);
   timestamps.write(cmd, S::eTopOfPipe, StageTimestamps::kStart);
   t.recordToGeneral(cmd);
-  gbufferPass.record(cmd, t, gpu, materials, b.gbufferSets);
+  gbufferPass.record(cmd, t, gpu, materials, b.gbufferSets, b.blended);
   timestamps.write(cmd, S::eBottomOfPipe, StageTimestamps::kGbuffer);
   lightingPass.record(cmd, b.lightingSet, b.lighting, b.output, t.shape.internal);
   timestamps.write(cmd, S::eComputeShader, StageTimestamps::kLighting);
   if (t.shape.blended)
     forwardPass.record(cmd, t, gpu, materials,
-                       {b.forwardSet, &b.gbufferSets.materials, b.lighting.lights, b.lighting.environment, b.eye, b.forward});
+                       {b.forwardSet, &b.gbufferSets.materials, &b.blended, b.lighting.lights, b.lighting.environment, b.eye, b.forward});
   for (const FrameBindings::Post& post : b.posts) post.pass->record(cmd, post.set, post.variant, b.output, post.extent);
   timestamps.write(cmd, S::eComputeShader, StageTimestamps::kPost);
   recordReadback(cmd, t);
@@ -260,7 +265,8 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   upload(materialBuffer, materials, vk::BufferUsageFlagBits::eStorageBuffer);
   upload(lightBuffer, lightTable(scene), vk::BufferUsageFlagBits::eStorageBuffer);
   const GpuEnvironment* environment = this->environment(scene, files, stats);
-  FrameTargets& t = targets(frameShape(scene.output, drawsBlended(gpu.model())));
+  const std::vector<bool> blended = blendedPrimitives(gpu.model(), scene);
+  FrameTargets& t = targets(frameShape(scene.output, std::find(blended.begin(), blended.end(), true) != blended.end()));
   const gpu::FrameData frame = frameData(scene, t.shape.internal, environment);
   std::memcpy(frameBuffer.mapped, &frame, sizeof(frame));
   std::memset(counterBuffer.mapped, 0, sizeof(gpu::Counters));
@@ -269,7 +275,7 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
 
   // The passes: bound first, so that the queue is held only while the frame is recorded and run.
   FrameDescriptors descriptors(vulkan.device(), static_cast<uint32_t>(materials.size()));
-  const FrameBindings bindings = bindFrame(gpu, scene, materials, environment, descriptors, t);
+  const FrameBindings bindings = bindFrame(gpu, scene, materials, blended, environment, descriptors, t);
   const auto frameStart = Clock::now();
   vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordFrame(cmd, gpu, materials, bindings, t); });
 

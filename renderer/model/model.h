@@ -86,8 +86,7 @@ struct Material {
   bool unlit = false;  // KHR_materials_unlit: drawn as its base colour, no light
   float transmission = 0;  // KHR_materials_transmission: transmissionFactor (x transmissionTexture.r)
   TextureRef transmissionTexture;
-  // Drawn by the forward pass, blended over what is behind it: alphaMode BLEND, or transmissive.
-  bool blended() const { return alphaMode == AlphaMode::Blend || transmission > 0; }
+
   std::optional<VolumeThickness> volume;
   std::optional<MaterialTranslucency> translucency;
 };
@@ -98,6 +97,14 @@ struct Primitive {
   bool hasTangents = false, hasUv0 = false, hasUv1 = false, hasThickness = false, hasColor = false;
   int gltfMesh = -1, gltfPrimitive = -1;  // where it came from; a mesh that several nodes use appears once per node
 };
+
+// Whether the forward pass draws `p` with material `m` (the material as the scene leaves it),
+// blended over what is behind it: transmissive, or alphaMode BLEND with an alpha that can be
+// below 1 (a factor below 1, a base colour texture, or vertex colours). A BLEND surface whose
+// alpha is 1 everywhere is opaque, and the G-buffer draws it.
+inline bool drawnBlended(const Primitive& p, const Material& m) {
+  return m.transmission > 0 || (m.alphaMode == AlphaMode::Blend && (m.baseColorFactor.a < 1 || m.baseColor || p.hasColor));
+}
 
 struct PunctualLight {
   enum class Type { Directional, Point, Spot } type = Type::Point;

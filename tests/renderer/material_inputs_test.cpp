@@ -328,6 +328,22 @@ TEST_F(MaterialInputs, ABlendedSurfaceOverTheBackgroundCoversItByItsAlpha) {
   expectNearRelative(centrePixel(img), glm::dvec3(1.0, 0.5, 0.25), "straight colour over a transparent background");
 }
 
+// A BLEND surface whose alpha is 1 everywhere is opaque: the G-buffer draws it (its AOVs hold
+// it); one of alpha 0.5 is the forward pass's (beauty only).
+TEST_F(MaterialInputs, ABlendSurfaceOfAlphaOneIsDrawnAsOpaque) {
+  auto model = load(writeQuads(dir, {emitter("[0.3, 0.3, 0.3]", R"(, "alphaMode": "BLEND")")}, {0.0}));
+  std::string scene = std::string(kUnlitScene);
+  scene.replace(scene.find(R"("antialias": "none")"), 0, R"("aovs": ["emission"], )");
+  const size_t c = (8 * 16 + 8) * 4;
+  EXPECT_NEAR(aov(render(model, scene), Aov::Emission)[c], 0.3f, 1e-3) << "alpha 1: in the G-buffer";
+  std::string halfAlpha = scene;
+  halfAlpha.replace(halfAlpha.find(R"("output")"), 0, R"("materials": [{"match": "*", "baseColorFactor": [0, 0, 0, 0.5]}], )");
+  const RenderedFrame blended = render(model, halfAlpha);
+  EXPECT_EQ(aov(blended, Aov::Emission)[c], 0.0f) << "alpha 0.5: blended, not in the G-buffer";
+  EXPECT_NEAR(blended.rgba[c], 0.3f, 1e-3) << "straight colour";
+  EXPECT_NEAR(blended.rgba[c + 3], 0.5f, 1e-6) << "over the transparent background";
+}
+
 // One warning an ignored extension, naming the first four materials and counting the rest.
 TEST_F(MaterialInputs, AnIgnoredExtensionOnManyMaterialsIsOneWarningNamingTheFirstFour) {
   std::vector<std::string> materials;
