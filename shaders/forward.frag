@@ -54,13 +54,15 @@ void main() {
   Surface s = materialSurface(m);
   vec3 V = viewVector(inPosition);
   float transmission = m.transmission * SAMPLE_SLOT(m, SLOT_TRANSMISSION, vec4(1.0)).r;
-  float a = clamp(s.baseColor.a, 0.0, 1.0);
+  // glTF: alpha blends only under alphaMode BLEND; MASK cuts, OPAQUE ignores it.
+  if (m.alphaCutoff >= 0.0 && s.baseColor.a < m.alphaCutoff) discard;
+  float a = draw.alphaBlend != 0 ? clamp(s.baseColor.a, 0.0, 1.0) : 1.0;
   // (B3) a thin transmissive surface passes the base colour's share of what is behind it
   // that Fresnel does not reflect, through its volume's Beer-Lambert attenuation if it has
   // one; alpha lets the rest through untouched.
   vec3 f0 = mix(vec3(0.04), s.baseColor.rgb, s.metallic);
   vec3 passed = transmission * (1.0 - s.metallic) * s.baseColor.rgb * (1.0 - fresnelSchlick(f0, clamp(dot(s.N, V), 0.0, 1.0)));
-  if (m.thicknessMode == THICKNESS_VOLUME) passed *= localThickness(m);
+  if (m.thicknessMode == THICKNESS_VOLUME) passed *= volumeAttenuation(m);
   vec3 t = clamp(vec3(1.0 - a) + a * passed, 0.0, 1.0);
   float meanT = (t.r + t.g + t.b) / 3.0;
   radiance = vec4(min(a * surfaceRadiance(m, s, V, transmission), vec3(3.0e38)), 1.0 - meanT);

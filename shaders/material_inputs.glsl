@@ -8,6 +8,7 @@ layout(set = MATERIAL_SET, binding = BINDING_SLOT_TEXTURES) uniform sampler2D sl
 
 layout(push_constant) uniform Draw {
   int material;
+  int alphaBlend;  // forward pass: alphaMode BLEND (else alpha does not blend)
 } draw;
 
 // What this draw reads. A varying that is not read is linked away, and each one fewer makes
@@ -83,6 +84,13 @@ vec3 shadingNormal(MaterialData m, vec3 n) {
   return dot(mapped, mapped) > 0.0 ? mapped : n;
 }
 
+// KHR_materials_volume's Beer-Lambert factor (scene.md): attenuationColor ^ (thickness / attenuationDistance).
+vec3 volumeAttenuation(MaterialData m) {
+  float thickness = m.volumeThickness * SAMPLE_SLOT(m, SLOT_THICKNESS, vec4(1.0)).g;
+  float distance = m.attenuationDistance;
+  return distance > 0.0 ? pow(max(m.thickness, vec3(1e-30)), vec3(thickness / distance)) : vec3(1.0);
+}
+
 // Local thickness t (shading.md): map, vertex attribute, constant or Beer-Lambert.
 vec3 localThickness(MaterialData m) {
   int mode = m.thicknessMode;
@@ -90,11 +98,7 @@ vec3 localThickness(MaterialData m) {
   if (mode == THICKNESS_CONSTANT) t = m.thickness;
   else if (mode == THICKNESS_TEXTURE) t = SAMPLE_SLOT(m, SLOT_THICKNESS, vec4(1.0)).rgb;
   else if (VERTEX_THICKNESS && mode == THICKNESS_VERTEX) t = inThickness;
-  else if (mode == THICKNESS_VOLUME) {
-    float thickness = m.volumeThickness * SAMPLE_SLOT(m, SLOT_THICKNESS, vec4(1.0)).g;
-    float distance = m.attenuationDistance;
-    t = distance > 0.0 ? pow(max(m.thickness, vec3(1e-30)), vec3(thickness / distance)) : vec3(1.0);
-  }
+  else if (mode == THICKNESS_VOLUME) t = volumeAttenuation(m);
   return clamp(t, 0.0, 1.0) * m.tint;
 }
 

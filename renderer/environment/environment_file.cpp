@@ -28,7 +28,7 @@ EquirectImage fromRgb(const float* rgb, int width, int height, const std::string
     if (!std::isfinite(t.r + t.g + t.b) || glm::any(glm::lessThan(t, glm::vec3(0))))
       throw InputError(name, "environment texel " + std::to_string(i % width) + "," + std::to_string(i / width) +
                                  " is negative or not finite; radiance must be finite and >= 0");
-    image.texels[i] = t;
+    image.texels[i] = glm::min(t, glm::vec3(kMaxEnvironmentRadiance));
   }
   return image;
 }

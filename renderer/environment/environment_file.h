@@ -12,6 +12,8 @@
 namespace lucent {
 
 inline constexpr int kMaxEnvironmentWidth = 8192;  // and half that in height (limits.md)
+// Texels above it are clamped to it, so that the box chain's sums stay finite in float.
+inline constexpr float kMaxEnvironmentRadiance = 1e30f;
 
 // Throws InputError naming `name` when the bytes are not an .hdr or .exr image of at most
 // kMaxEnvironmentWidth x kMaxEnvironmentWidth / 2 pixels with finite, non-negative texels.

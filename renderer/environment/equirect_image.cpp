@@ -29,11 +29,6 @@ glm::dvec3 texelDirection(const EquirectImage& image, int x, int y) {
   return equirectDirection({(x + 0.5) / image.width, (y + 0.5) / image.height});
 }
 
-double texelSolidAngle(const EquirectImage& image, int y) {
-  const double top = kPi * y / image.height, bottom = kPi * (y + 1) / image.height;
-  return 2 * kPi / image.width * (std::cos(top) - std::cos(bottom));
-}
-
 glm::vec3 sampleBilinear(const EquirectImage& image, glm::dvec2 uv) {
   const double x = uv.x * image.width - 0.5, y = std::clamp(uv.y * image.height - 0.5, 0.0, image.height - 1.0);
   const double x0 = std::floor(x), y0 = std::floor(y);

@@ -24,8 +24,6 @@ EquirectImage makeEquirect(int width, int height);
 glm::dvec3 equirectDirection(glm::dvec2 uv);
 glm::dvec2 equirectCoordinates(const glm::dvec3& direction);  // u in [0, 1), v in [0, 1]
 glm::dvec3 texelDirection(const EquirectImage& image, int x, int y);
-// The solid angle of a texel of row y: (2 pi / width) (cos theta_top - cos theta_bottom).
-double texelSolidAngle(const EquirectImage& image, int y);
 
 // Bilinear, wrapping in u and clamping in v, texel centres at (x + 0.5) / width.
 glm::vec3 sampleBilinear(const EquirectImage& image, glm::dvec2 uv);

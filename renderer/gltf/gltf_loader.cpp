@@ -165,20 +165,29 @@ class Loader {
       m.roughnessFactor = mr.roughness;
       return;
     }
-    const DecodedImage d = diffuse ? decodedTexture(diffuse) : DecodedImage{};
-    const DecodedImage s = specular ? decodedTexture(specular) : DecodedImage{};
-    const ConvertedTextures t = toMetallicRoughnessTextures(diffuse ? &d : nullptr, specular ? &s : nullptr, sg);
-    const TextureRef& placed = diffuse ? diffuse : specular;
-    m.baseColor = addedTexture(t.baseColor, placed, at + " base colour (from specular-glossiness)");
-    m.metallicRoughness = addedTexture(t.metallicRoughness, placed, at + " metallic-roughness (from specular-glossiness)");
+    // Materials that share their textures and factors share one conversion.
+    const std::vector<float> key = {float(diffuse.texture), float(specular.texture), sg.diffuse.r, sg.diffuse.g, sg.diffuse.b,
+                                    sg.diffuse.a, sg.specular.r, sg.specular.g, sg.specular.b, sg.glossiness};
+    auto& converted = convertedTextures_[key];
+    if (converted.first.texture < 0) {
+      const DecodedImage d = diffuse ? decodedTexture(diffuse) : DecodedImage{};
+      const DecodedImage s = specular ? decodedTexture(specular) : DecodedImage{};
+      const ConvertedTextures t = toMetallicRoughnessTextures(diffuse ? &d : nullptr, specular ? &s : nullptr, sg);
+      const TextureRef& placed = diffuse ? diffuse : specular;
+      converted = {addedTexture(t.baseColor, placed, at + " base colour (from specular-glossiness)"),
+                   addedTexture(t.metallicRoughness, placed, at + " metallic-roughness (from specular-glossiness)")};
+    }
+    m.baseColor = converted.first;
+    m.metallicRoughness = converted.second;
     m.baseColorFactor = glm::vec4(1);
     m.metallicFactor = m.roughnessFactor = 1;
   }
-  DecodedImage decodedTexture(const TextureRef& ref) const {
+  // Decoded for a conversion, within one budget for the whole model: the renderer's default
+  // for all the textures of a render (texture_decode.h), so a model cannot make the loader
+  // decode more than a render of it would.
+  DecodedImage decodedTexture(const TextureRef& ref) {
     const ModelImage& image = m_->images[m_->textures[ref.texture].image];
-    const TextureLimits limits;
-    uint64_t budget = limits.maxDecodedBytes;
-    return decodeImage(image.encoded, image.name, limits, budget);
+    return decodeImage(image.encoded, image.name, TextureLimits{}, conversionBudget_);
   }
   TextureRef addedTexture(const DecodedImage& pixels, const TextureRef& placed, const std::string& name) {
     std::vector<float> unit(pixels.rgba.size());
@@ -558,6 +567,10 @@ class Loader {
   const Cancellation& cancel_;
   uint64_t nodeInstances_ = 0, decodedBytes_ = 0;
   Model* m_ = nullptr;
+  // KHR_materials_pbrSpecularGlossiness: the images converted so far, by their sources and
+  // factors (base colour, metallic-roughness), and the decoding they may still spend.
+  std::map<std::vector<float>, std::pair<TextureRef, TextureRef>> convertedTextures_;
+  uint64_t conversionBudget_ = TextureLimits{}.maxDecodedBytes;
   int defaultMaterial_ = 0;
   bool usesDefaultMaterial_ = false;
 };

@@ -19,7 +19,7 @@ const std::set<std::string> kSupportedRequiredExtensions = {
     "KHR_texture_transform",   "KHR_materials_emissive_strength", "KHR_lights_punctual",     "KHR_materials_volume",
     "KHR_mesh_quantization",   "LUCENT_materials_translucency",   "EXT_meshopt_compression", "KHR_draco_mesh_compression",
     "KHR_materials_clearcoat", "KHR_materials_iridescence",       "KHR_materials_unlit",
-    "KHR_materials_pbrSpecularGlossiness"};
+    "KHR_materials_pbrSpecularGlossiness", "KHR_materials_transmission"};
 
 // tinygltf's file callbacks, routed to a FileResolver so that no path is opened unchecked.
 struct ResolverContext {

@@ -30,8 +30,10 @@ const GpuEnvironment& EnvironmentMaps::environment(const ResolvedEnvironment& en
   const Entry* hit = findAndRaise(entries_, [&](const Entry& e) { return e.source == source && e.bytes == bytes; });
   reused = hit != nullptr;
   if (reused) return *hit->gpu;
+  // A data: URI is named by its key, not by its payload.
+  const std::string name = environment.uri.rfind("data:", 0) == 0 ? "/environment/uri" : environment.uri;
   std::unique_ptr<GpuEnvironment> gpu =
-      upload(vulkan_, studio ? studioLighting() : computeEnvironmentLighting(decodeEnvironmentFile(bytes, environment.uri)));
+      upload(vulkan_, studio ? studioLighting() : computeEnvironmentLighting(decodeEnvironmentFile(bytes, name)));
   entries_.push_front({source, std::move(bytes), std::move(gpu)});
   while (entries_.size() > kKept) entries_.pop_back();
   return *entries_.front().gpu;

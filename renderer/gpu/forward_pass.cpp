@@ -31,8 +31,8 @@ vk::raii::RenderPass forwardRenderPass(const vk::raii::Device& device) {
                             A::eShaderWrite, A::eColorAttachmentRead | A::eColorAttachmentWrite | A::eDepthStencilAttachmentRead |
                                 A::eDepthStencilAttachmentWrite),
       // Before the resolve reads it.
-      vk::SubpassDependency(0, VK_SUBPASS_EXTERNAL, S::eColorAttachmentOutput, S::eComputeShader, A::eColorAttachmentWrite,
-                            A::eShaderRead)};
+      vk::SubpassDependency(0, VK_SUBPASS_EXTERNAL, S::eColorAttachmentOutput | S::eLateFragmentTests, S::eComputeShader,
+                            A::eColorAttachmentWrite | A::eDepthStencilAttachmentWrite, A::eShaderRead)};
   return vk::raii::RenderPass(device, vk::RenderPassCreateInfo({}, attachments, subpass, dependencies));
 }
 
@@ -122,7 +122,8 @@ void ForwardPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
     }
     cmd.setCullMode(m.doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, gpu::MATERIAL_SET, (*frame.materialSets)[p.material], {});
-    cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gpu::DrawConstants{p.material});
+    const bool alphaBlend = model.materials[p.material].alphaMode == AlphaMode::Blend;
+    cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gpu::DrawConstants{p.material, alphaBlend ? 1 : 0});
     cmd.drawIndexed(p.indexCount, 1, p.firstIndex, 0, 0);
   }
   cmd.endRenderPass();

@@ -72,6 +72,7 @@ static_assert(sizeof(FrameData) == 352 && offsetof(FrameData, eye) == 128 && off
 
 struct DrawConstants {
   int32_t material;
+  int32_t alphaBlend = 0;  // the forward pass: 1 when alpha blends (alphaMode BLEND), 0 when it does not (a transmissive OPAQUE or MASK surface)
 };
 
 struct OutputConstants {

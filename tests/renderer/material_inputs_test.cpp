@@ -315,6 +315,14 @@ TEST_F(MaterialInputs, AThinTransmissiveSurfacePassesItsBaseColourOfWhatIsBehind
                                 {0.5, 0.0}));
   expectNearRelative(centrePixel(render(tinted, kUnlitScene)), glm::dvec3(0.5, 0.5, 0.25) * 0.96 * glm::dvec3(0.2, 0.4, 0.8),
                      "glass with a volume over an emitter");
+  // Alpha blends only under BLEND: an OPAQUE glass of alpha 0.5 is the same glass.
+  auto opaque = load(writeQuads(dir,
+                                {R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 0.5], "metallicFactor": 0, "roughnessFactor": 1},
+                                     "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1}}})",
+                                 emitter("[0.2, 0.4, 0.8]")},
+                                {0.5, 0.0}));
+  expectNearRelative(centrePixel(render(opaque, kUnlitScene)), glm::dvec3(1, 0.5, 0.25) * 0.96 * glm::dvec3(0.2, 0.4, 0.8),
+                     "OPAQUE glass ignores its alpha");
 }
 
 TEST_F(MaterialInputs, ABlendedSurfaceOverTheBackgroundCoversItByItsAlpha) {
