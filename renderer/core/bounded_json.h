@@ -9,8 +9,9 @@
 
 namespace lucent {
 
-// Throws InputError at `where`: malformed JSON (with nlohmann's byte position), a number out
-// of double's range, or nesting deeper than `maxDepth` (TooLarge).
+// Throws InputError at `where`: nesting deeper than `maxDepth` (TooLarge); malformed JSON, or
+// a number out of double's range (1e999), at `where` and the JSON pointer of the value being
+// read (`/lights/0/intensity`), with its line and column.
 nlohmann::json parseBoundedJson(std::string_view text, int maxDepth, const std::string& where);
 
 }  // namespace lucent

@@ -146,7 +146,8 @@ struct SceneDescription {
 const std::string& sceneSchemaText();
 
 // Parses and validates a scene. Throws InputError listing every problem at once:
-// malformed JSON (with its byte offset), non-finite numbers, and every schema violation,
+// malformed JSON and numbers JSON cannot hold (1e999), each at the pointer of its value with its
+// line and column, non-finite numbers, and every schema violation,
 // each with its JSON pointer.
 // `maxDepth` bounds the nesting of the JSON (objects and arrays).
 inline constexpr int kMaxSceneDepth = 32;  // the nesting a scene may have, by default

@@ -165,6 +165,12 @@ TEST_F(Serve, EveryStatusCodeWithItsProblem) {
   for (const json& e : p["errors"]) pointers.insert(e["pointer"]);
   EXPECT_TRUE(pointers.count("/lights/0/intensity")) << p.dump();
   EXPECT_TRUE(pointers.count("/output/width")) << p.dump();
+  // 400 for JSON that cannot be read: the pointer of the value, its line and column (issue 13, item 3).
+  auto unreadable = c.Post("/v1/render", "{\"model\": {\"uri\": \"m.glb\"},\n \"lights\": [{\"intensity\": 1e999}]}", "application/json");
+  ASSERT_EQ(unreadable->status, 400) << unreadable->body;
+  EXPECT_EQ(problemOf(unreadable)["errors"][0]["pointer"], "/lights/0/intensity") << unreadable->body;
+  EXPECT_NE(problemOf(unreadable)["errors"][0]["message"].get<std::string>().find("line 2, column 27"), std::string::npos)
+      << unreadable->body;
   // 415
   EXPECT_EQ(c.Post("/v1/render", "hello", "text/plain")->status, 415);
   // 422: well-formed, but several materials cannot be one map.

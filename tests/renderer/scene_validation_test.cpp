@@ -40,9 +40,13 @@ TEST_P(BadScenes, NamesThePointer) {
 INSTANTIATE_TEST_SUITE_P(
     SceneMd, BadScenes,
     ::testing::Values(
-        BadScene{"MalformedJson", R"({"model": )", ""},
-        BadScene{"NaNLiteral", R"({"model": {"uri": "a.glb"}, "ambient": {"intensity": NaN}})", ""},
-        BadScene{"Infinity", R"({"model": {"uri": "a.glb"}, "ambient": {"intensity": 1e999}})", ""}, BadScene{"MissingModel", R"({})", ""},
+        BadScene{"MalformedJson", R"({"model": )", "/model"},
+        BadScene{"NaNLiteral", R"({"model": {"uri": "a.glb"}, "ambient": {"intensity": NaN}})", "/ambient/intensity"},
+        BadScene{"Infinity", R"({"model": {"uri": "a.glb"}, "ambient": {"intensity": 1e999}})", "/ambient/intensity"},
+        BadScene{"InfinityInALight", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "point"}, {"intensity": 1e999}]})",
+                 "/lights/1/intensity"},
+        BadScene{"MalformedInAnArray", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "point"}, {"type": }]})", "/lights/1/type"},
+        BadScene{"MissingModel", R"({})", ""},
         BadScene{"WrongVersion", R"({"version": 2, "model": {"uri": "a.glb"}})", "/version"},
         BadScene{"UnknownTopLevelKey", R"({"model": {"uri": "a.glb"}, "lighs": []})", "/lighs"},
         BadScene{"TypoInLight", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "point", "position": [0,0,0], "intensty": 3}]})",
@@ -130,6 +134,14 @@ TEST(SceneValidation, OverflowingNumberIsNamed) {
   const auto problems = problemsOf(R"({"model": {"uri": "a.glb"}, "ambient": {"intensity": 1e999}})");
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_NE(problems[0].message.find("1e999"), std::string::npos) << problems[0].message;
+}
+
+// Issue 13, item 3: the value's pointer, and where it is in the text.
+TEST(SceneValidation, AnUnreadableNumberIsNamedByItsPointerLineAndColumn) {
+  const auto problems = problemsOf("{\n  \"model\": {\"uri\": \"a.glb\"},\n  \"lights\": [{\"type\": \"point\", \"intensity\": 1e999}]\n}");
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].pointer, "/lights/0/intensity");
+  EXPECT_NE(problems[0].message.find("line 3, column 45"), std::string::npos) << problems[0].message;
 }
 
 TEST(SceneValidation, DeepNestingIsRefused) {
