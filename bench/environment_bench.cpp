@@ -57,19 +57,14 @@ int main(int argc, char** argv) {
       prefilterSpecular(studio, s);
     });
   // The table's error: its largest difference from one made with 4096 samples a texel.
-  const auto table = [](int samples) {
-    std::vector<glm::dvec2> t;
-    for (int y = 0; y < 32; ++y)
-      for (int x = 0; x < 32; ++x) t.push_back(splitSumScaleBias((x + 0.5) / 32, (y + 0.5) / 32, samples));
-    return t;
-  };
-  const std::vector<glm::dvec2> exact = table(4096);
+  const BrdfLut exact = computeBrdfLut(32, 4096);
   for (int samples : {64, 128, 256, 512}) {
     double error = 0;
-    const std::vector<glm::dvec2> t = table(samples);
-    for (size_t i = 0; i < t.size(); ++i) error = std::max({error, std::abs(t[i].x - exact[i].x), std::abs(t[i].y - exact[i].y)});
+    const BrdfLut t = computeBrdfLut(32, samples);
+    for (size_t i = 0; i < t.scaleBias.size(); ++i)
+      error = std::max({error, double(std::abs(t.scaleBias[i].x - exact.scaleBias[i].x)), double(std::abs(t.scaleBias[i].y - exact.scaleBias[i].y))});
     std::printf("%-44s %10.2f   max error %.1e\n", ("BRDF table 32x32, " + std::to_string(samples) + " samples").c_str(),
-                medianMs(runs, [&] { table(samples); }), error);
+                medianMs(runs, [&] { computeBrdfLut(32, samples); }), error);
   }
   return 0;
 }

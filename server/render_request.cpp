@@ -42,15 +42,19 @@ class WithNamedFile : public FileResolver {
 }  // namespace
 
 void SceneOverrides::setEnvironment(const std::string& flag, const std::string& value) {
-  flagOfKey_.emplace_back("/environment", flag);
   if (value == "none") {
-    environment_ = nullptr;
+    replace(flag, "/environment", nullptr);
   } else if (value == "studio") {
-    environment_ = nlohmann::json::object();
+    replace(flag, "/environment", nlohmann::json::object());
   } else {
     environmentFile_ = fs::absolute(value).lexically_normal().string();
-    environment_ = nlohmann::json::object({{"uri", environmentFile_}});
+    replace(flag, "/environment", nlohmann::json::object({{"uri", environmentFile_}}));
   }
+}
+
+void SceneOverrides::replace(const std::string& flag, const std::string& keyPointer, nlohmann::json value) {
+  replaced_.emplace_back(nlohmann::json::json_pointer(keyPointer), std::move(value));
+  flags_.push_back({keyPointer, flag, true});
 }
 
 std::unique_ptr<FileResolver> SceneOverrides::files(std::unique_ptr<FileResolver> sceneFiles) const {
@@ -60,24 +64,24 @@ std::unique_ptr<FileResolver> SceneOverrides::files(std::unique_ptr<FileResolver
 
 void SceneOverrides::set(const std::string& flag, const std::string& keyPointer, nlohmann::json value) {
   patch_[nlohmann::json::json_pointer(keyPointer)] = std::move(value);
-  flagOfKey_.emplace_back(keyPointer, flag);
+  flags_.push_back({keyPointer, flag, false});
 }
 
 SceneDescription SceneOverrides::parse(nlohmann::json scene, const std::string& where) const {
-  for (const auto& [key, flag] : flagOfKey_)
-    if (key.rfind("/camera/frame/", 0) == 0 && scene.contains("camera") && !(scene["camera"].is_object() && scene["camera"].contains("frame")))
-      throw InputError(flag, "turns the framing camera, and " + where + "'s camera is not one (it names a position or a glTF camera)");
+  for (const Flag& f : flags_)
+    if (f.key.rfind("/camera/frame/", 0) == 0 && scene.contains("camera") && !(scene["camera"].is_object() && scene["camera"].contains("frame")))
+      throw InputError(f.flag, "turns the framing camera, and " + where + "'s camera is not one (it names a position or a glTF camera)");
   scene.merge_patch(patch_);
-  if (environment_) scene["environment"] = *environment_;
+  for (const auto& [key, value] : replaced_) scene[key] = value;
   try {
     return parseSceneJson(scene);
   } catch (InputError& e) {
     std::vector<Problem> problems = e.problems();
     for (Problem& p : problems) {
-      const auto flag = std::find_if(flagOfKey_.begin(), flagOfKey_.end(), [&](const auto& f) {
-        return p.pointer == f.first || (f.first == "/environment" && p.pointer.rfind("/environment/", 0) == 0);
+      const auto flag = std::find_if(flags_.begin(), flags_.end(), [&](const Flag& f) {
+        return p.pointer == f.key || (f.whole && p.pointer.rfind(f.key + "/", 0) == 0);
       });
-      p.pointer = flag != flagOfKey_.end() ? flag->second : where + ": " + (p.pointer.empty() ? "/" : p.pointer);
+      p.pointer = flag != flags_.end() ? flag->flag : where + ": " + (p.pointer.empty() ? "/" : p.pointer);
     }
     throw InputError(problems, e.kind());
   }

@@ -7,7 +7,6 @@
 #include <list>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,11 +26,15 @@ namespace lucent {
 // key's, and a problem with it names the flag.
 class SceneOverrides {
  public:
+  // Merges `value` in at `keyPointer` (RFC 7386).
   void set(const std::string& flag, const std::string& keyPointer, nlohmann::json value);
-  // --environment: "studio", "none", or a .hdr/.exr file (relative to the working directory).
-  // It replaces the scene's environment whole (a merge patch cannot set null).
+  // Sets `keyPointer` to `value` whole, after the merge: what a merge patch cannot say (null,
+  // or an object that must not keep the scene's other members). Problems below the key are
+  // the flag's.
+  void replace(const std::string& flag, const std::string& keyPointer, nlohmann::json value);
+  // --environment: "studio", "none", or a .hdr/.exr file (relative to the working directory),
+  // replacing the scene's environment.
   void setEnvironment(const std::string& flag, const std::string& value);
-  bool empty() const { return patch_.empty() && !environment_; }
 
   // The scene with the flags merged in, parsed; its problems at `where` ("scene.json"), those
   // of a flag's key named by the flag. The camera flags turn a framing camera only: a scene
@@ -42,10 +45,15 @@ class SceneOverrides {
   std::unique_ptr<FileResolver> files(std::unique_ptr<FileResolver> sceneFiles) const;
 
  private:
+  struct Flag {
+    std::string key;   // the JSON pointer it sets
+    std::string flag;  // as the command line spells it
+    bool whole;        // replaced: the pointers below the key are the flag's too
+  };
   nlohmann::json patch_ = nlohmann::json::object();
-  std::optional<nlohmann::json> environment_;
+  std::vector<std::pair<nlohmann::json::json_pointer, nlohmann::json>> replaced_;
   std::string environmentFile_;  // absolute; its own URI in the scene
-  std::vector<std::pair<std::string, std::string>> flagOfKey_;  // JSON pointer, flag
+  std::vector<Flag> flags_;
 };
 
 // A scene, its model and where the scene's own files are.

@@ -20,13 +20,6 @@ layout(std430, set = 0, binding = BINDING_LIGHTS) restrict readonly buffer Light
 layout(location = 0, index = 0) out vec4 radiance;       // rgb: (B2); a: coverage 1 - mean(transmittance)
 layout(location = 0, index = 1) out vec4 transmittance;  // rgb: (B3); a: its mean
 
-vec3 viewVector(vec3 p) {
-  if (frame.orthographic != 0.0) return -frame.forward;
-  vec3 v = frame.eye - p;
-  float len = length(v);
-  return len > 0.0 ? v / len : -frame.forward;
-}
-
 // (B2) The surface's own light, the terms of (R) with its diffuse part scaled by what it does
 // not transmit.
 vec3 surfaceRadiance(MaterialData m, Surface s, vec3 V, float transmission) {

@@ -50,13 +50,6 @@ vec3 worldPosition(ivec2 pixel, float depth) {
   return p.xyz / p.w;
 }
 
-vec3 viewVector(vec3 p) {
-  if (frame.orthographic != 0.0) return -frame.forward;
-  vec3 v = frame.eye - p;
-  float len = length(v);
-  return len > 0.0 ? v / len : -frame.forward;
-}
-
 // Whether a light's range sphere touches the tile's bounding box.
 bool lightReachesTile(LightData light, vec3 boxMin, vec3 boxMax) {
   float range = light.directionAndRange.w;

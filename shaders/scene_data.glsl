@@ -63,3 +63,12 @@ layout(std140, set = 0, binding = BINDING_FRAME) uniform Frame {
 } frame;
 
 layout(std430, set = 0, binding = BINDING_MATERIALS) restrict readonly buffer Materials { MaterialData materials[]; };
+
+// V of shading.md: the unit vector from p to the eye; minus the view direction for an
+// orthographic camera, or where p is the eye.
+vec3 viewVector(vec3 p) {
+  if (frame.orthographic != 0.0) return -frame.forward;
+  vec3 v = frame.eye - p;
+  float len = length(v);
+  return len > 0.0 ? v / len : -frame.forward;
+}

@@ -34,4 +34,11 @@ glm::dvec2 splitSumScaleBias(double NdotV, double roughness, int samples) {
   return sum / double(samples);
 }
 
+BrdfLut computeBrdfLut(int size, int samples) {
+  BrdfLut lut{size, {}};
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) lut.scaleBias.push_back(glm::vec2(splitSumScaleBias((x + 0.5) / size, (y + 0.5) / size, samples)));
+  return lut;
+}
+
 }  // namespace lucent

@@ -16,7 +16,10 @@ struct BrdfLut {
 };
 
 // A and B at one point, estimated with `samples` GGX-distributed half vectors (ggx_sampling.h).
-// The table the renderer samples is builtin_lighting.h's brdfLut().
 glm::dvec2 splitSumScaleBias(double NdotV, double roughness, int samples);
+
+// The table of `size` x `size` texel centres. The one the renderer samples is
+// builtin_lighting.h's brdfLut(), made by this at build time.
+BrdfLut computeBrdfLut(int size, int samples);
 
 }  // namespace lucent

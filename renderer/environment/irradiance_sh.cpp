@@ -8,20 +8,21 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 // A_l / pi for the band of each coefficient.
 constexpr std::array<double, 9> kCosineLobe = {1, 2.0 / 3, 2.0 / 3, 2.0 / 3, 0.25, 0.25, 0.25, 0.25, 0.25};
+// The basis's normalisations (irradiance_sh.h).
+const double kC0 = 0.5 / std::sqrt(kPi), kC1 = std::sqrt(3 / (4 * kPi)), kC2 = std::sqrt(15 / (4 * kPi)),
+             kC3 = std::sqrt(5 / (16 * kPi)), kC4 = std::sqrt(15 / (16 * kPi));
 }  // namespace
 
 std::array<double, 9> shBasis(const glm::dvec3& n) {
-  const double c0 = 0.5 / std::sqrt(kPi), c1 = std::sqrt(3 / (4 * kPi)), c2 = std::sqrt(15 / (4 * kPi));
-  const double c3 = std::sqrt(5 / (16 * kPi)), c4 = std::sqrt(15 / (16 * kPi));
-  return {c0,
-          c1 * n.y,
-          c1 * n.z,
-          c1 * n.x,
-          c2 * n.x * n.y,
-          c2 * n.y * n.z,
-          c3 * (3 * n.z * n.z - 1),
-          c2 * n.x * n.z,
-          c4 * (n.x * n.x - n.y * n.y)};
+  return {kC0,
+          kC1 * n.y,
+          kC1 * n.z,
+          kC1 * n.x,
+          kC2 * n.x * n.y,
+          kC2 * n.y * n.z,
+          kC3 * (3 * n.z * n.z - 1),
+          kC2 * n.x * n.z,
+          kC4 * (n.x * n.x - n.y * n.y)};
 }
 
 namespace {
@@ -55,17 +56,15 @@ ColumnIntegrals columnIntegrals(double a, double b) {
 
 // The integral of each Y_k over a texel, with (x, y, z) = (sin t sin p, cos t, -sin t cos p).
 std::array<double, 9> texelBasisIntegrals(const RowIntegrals& r, const ColumnIntegrals& c) {
-  const double c0 = 0.5 / std::sqrt(kPi), c1 = std::sqrt(3 / (4 * kPi)), c2 = std::sqrt(15 / (4 * kPi));
-  const double c3 = std::sqrt(5 / (16 * kPi)), c4 = std::sqrt(15 / (16 * kPi));
-  return {c0 * r.sin1 * c.one,
-          c1 * r.sinCos * c.one,
-          -c1 * r.sin2 * c.cos,
-          c1 * r.sin2 * c.sin,
-          c2 * r.sin2Cos * c.sin,
-          -c2 * r.sin2Cos * c.cos,
-          c3 * (3 * r.sin3 * c.cos2 - r.sin1 * c.one),
-          -c2 * r.sin3 * c.sinCos,
-          c4 * (r.sin3 * c.sin2 - r.cos2Sin * c.one)};
+  return {kC0 * r.sin1 * c.one,
+          kC1 * r.sinCos * c.one,
+          -kC1 * r.sin2 * c.cos,
+          kC1 * r.sin2 * c.sin,
+          kC2 * r.sin2Cos * c.sin,
+          -kC2 * r.sin2Cos * c.cos,
+          kC3 * (3 * r.sin3 * c.cos2 - r.sin1 * c.one),
+          -kC2 * r.sin3 * c.sinCos,
+          kC4 * (r.sin3 * c.sin2 - r.cos2Sin * c.one)};
 }
 
 }  // namespace

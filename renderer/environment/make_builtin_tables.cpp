@@ -27,12 +27,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::vector<float> lut;
-  for (int y = 0; y < builtin::kBrdfLutSize; ++y)
-    for (int x = 0; x < builtin::kBrdfLutSize; ++x) {
-      const glm::dvec2 ab = splitSumScaleBias((x + 0.5) / builtin::kBrdfLutSize, (y + 0.5) / builtin::kBrdfLutSize, builtin::kBrdfLutSamples);
-      lut.push_back(float(ab.x));
-      lut.push_back(float(ab.y));
-    }
+  for (const glm::vec2& ab : computeBrdfLut(builtin::kBrdfLutSize, builtin::kBrdfLutSamples).scaleBias) lut.insert(lut.end(), {ab.x, ab.y});
   const EnvironmentLighting studio = computeEnvironmentLighting(studioEnvironment());
   std::vector<float> sh, specular;
   for (const glm::dvec3& c : studio.irradiance.coefficients)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "image/srgb.h"
+
 namespace lucent {
 namespace {
 
@@ -20,18 +22,9 @@ float solveMetallic(float diffuse, float specular, float oneMinusSpecularStrengt
   return std::clamp((-b + std::sqrt(discriminant)) / (2 * a), 0.0f, 1.0f);
 }
 
-float srgbToLinear(uint8_t code) {
-  const float c = code / 255.0f;
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
-
-uint8_t linearToSrgb(float c) {
-  c = std::clamp(c, 0.0f, 1.0f);
-  const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1 / 2.4f) - 0.055f;
-  return static_cast<uint8_t>(std::lround(s * 255));
-}
-
 uint8_t unorm(float c) { return static_cast<uint8_t>(std::lround(std::clamp(c, 0.0f, 1.0f) * 255)); }
+float srgbToLinear(uint8_t code) { return srgbDecode(code / 255.0f); }
+uint8_t linearToSrgb(float c) { return unorm(srgbEncode(std::clamp(c, 0.0f, 1.0f))); }
 
 // The texel of `image` nearest to (x, y) of a width x height image.
 const uint8_t* nearestTexel(const DecodedImage& image, int x, int y, int width, int height) {

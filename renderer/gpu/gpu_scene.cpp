@@ -57,6 +57,13 @@ GpuScene::GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> mod
       uploadBuffer(vulkan, model_->vertices.data(), model_->vertices.size() * sizeof(Vertex), vk::BufferUsageFlagBits::eVertexBuffer);
   indices_ = uploadBuffer(vulkan, model_->indices.data(), model_->indices.size() * sizeof(uint32_t), vk::BufferUsageFlagBits::eIndexBuffer);
   for (const Primitive& p : model_->primitives) {
+    // Only a primitive that may blend is ever sorted: a scene can change a factor's alpha, never
+    // alphaMode or transmission, so an opaque model pays no pass over its indices.
+    const Material& m = model_->materials[p.material];
+    if (m.alphaMode != AlphaMode::Blend && m.transmission <= 0) {
+      primitiveCentres_.emplace_back(0);
+      continue;
+    }
     glm::vec3 lo(3e38f), hi(-3e38f);
     for (uint32_t k = p.firstIndex; k < p.firstIndex + p.indexCount; ++k) {
       lo = glm::min(lo, model_->vertices[model_->indices[k]].position);

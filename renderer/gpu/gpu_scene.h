@@ -34,7 +34,8 @@ class GpuScene {
   const Buffer& vertices() const { return vertices_; }
   const Buffer& indices() const { return indices_; }
   const std::vector<GpuTexture>& textures() const { return textures_; }
-  // The centre of each primitive's bounding box, in world space: the forward pass's sort key.
+  // The centre of each primitive's bounding box, in world space: the forward pass's sort key
+  // (0 for a primitive whose material can never blend).
   const std::vector<glm::vec3>& primitiveCentres() const { return primitiveCentres_; }
 
   // The index in textures() of a texture, uploading it on first use. `key` names its

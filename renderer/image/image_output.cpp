@@ -10,13 +10,12 @@
 
 #include "image/image_codec.h"
 #include "image/png_encoder.h"
+#include "image/srgb.h"
 #include "image/webp_encoder.h"
 
 namespace lucent {
 namespace {
 
-float srgbDecode(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
-float srgbEncode(float c) { return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f; }
 
 struct Layout {
   std::vector<std::string> channels;

@@ -5,11 +5,10 @@
 #include <cmath>
 #include <cstring>
 
+#include "image/srgb.h"
+
 namespace lucent {
 namespace {
-
-float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }  // IEC 61966-2-1
-float linearToSrgb(float l) { return l <= 0.0031308f ? l * 12.92f : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f; }
 
 // An sRGB channel's 8-bit codes in linear light as 16-bit integers, and back: tables, so that a
 // 2048² map's chain costs a few ms. 16 bits resolve a tenth of a code even where sRGB is steepest
@@ -17,8 +16,8 @@ float linearToSrgb(float l) { return l <= 0.0031308f ? l * 12.92f : 1.055f * std
 class SrgbCodes {
  public:
   SrgbCodes() : toCode_(65536) {
-    for (int i = 0; i < 256; ++i) toLinear_[i] = static_cast<uint16_t>(std::lround(srgbToLinear(i / 255.0f) * 65535.0f));
-    for (int i = 0; i < 65536; ++i) toCode_[i] = static_cast<uint8_t>(std::lround(linearToSrgb(i / 65535.0f) * 255.0f));
+    for (int i = 0; i < 256; ++i) toLinear_[i] = static_cast<uint16_t>(std::lround(srgbDecode(i / 255.0f) * 65535.0f));
+    for (int i = 0; i < 65536; ++i) toCode_[i] = static_cast<uint8_t>(std::lround(srgbEncode(i / 65535.0f) * 255.0f));
   }
   uint32_t linear(uint8_t code) const { return toLinear_[code]; }
   uint8_t code(uint32_t linear) const { return toCode_[linear]; }

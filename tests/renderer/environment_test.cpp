@@ -135,12 +135,6 @@ TEST(EnvironmentFile, AFileThatIsNotAnEnvironmentIsRefusedNamingIt) {
   EXPECT_THROW(decodeEnvironmentFile(truncated, "cut.hdr"), InputError);
 }
 
-const std::vector<float>& layer(const RenderedImage& img, Aov aov) {
-  for (const auto& [a, data] : img.aovs)
-    if (a == aov) return data;
-  throw std::logic_error("AOV missing");
-}
-
 // A Radiance .hdr of one radiance everywhere, in memory, as the scene's "sky.hdr".
 class UniformSky : public FileResolver {
  public:

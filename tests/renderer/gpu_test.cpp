@@ -1,6 +1,7 @@
 #include "gpu_test.h"
 
 #include <filesystem>
+#include <stdexcept>
 
 #include "core/file_resolver.h"
 #include "gltf/gltf_loader.h"
@@ -29,6 +30,12 @@ RenderedFrame GpuTest::render(const std::shared_ptr<const Model>& model, const s
 }
 
 std::string assetsDir() { return LUCENT_ASSETS_DIR; }
+
+const std::vector<float>& layer(const RenderedImage& img, Aov aov) {
+  for (const auto& [a, data] : img.aovs)
+    if (a == aov) return data;
+  throw std::logic_error("AOV missing");
+}
 
 std::shared_ptr<const Model> loadModelFile(const std::string& path, Warnings& warnings) {
   const DirectoryResolver files(std::filesystem::path(path).parent_path().string());

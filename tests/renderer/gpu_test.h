@@ -37,6 +37,9 @@ class GpuTest : public ::testing::Test {
 
 std::string assetsDir();  // tests/assets in the source tree
 
+// The AOV layer `aov` of a frame rendered with it (RGBA floats); throws if it was not asked for.
+const std::vector<float>& layer(const RenderedImage& img, Aov aov);
+
 // The model at `path`, its files read from its directory.
 std::shared_ptr<const Model> loadModelFile(const std::string& path, Warnings& warnings);
 

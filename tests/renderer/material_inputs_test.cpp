@@ -67,11 +67,6 @@ class MaterialInputs : public GpuTest {
     Warnings w;
     return loadModelFile(path, w);
   }
-  static const std::vector<float>& aov(const RenderedImage& img, Aov which) {
-    for (const auto& [a, data] : img.aovs)
-      if (a == which) return data;
-    throw std::logic_error("AOV missing");
-  }
   const ScratchDirectory scratch{"lucent-material-inputs"};
   const fs::path& dir = scratch.path();
 };
@@ -91,7 +86,7 @@ TEST_F(MaterialInputs, TextureTransformFollowsTheGltfMatrix) {
   const RenderedFrame img = render(
       model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0], "projection": "orthographic", "ymag": 0.9},
     "output": {"width": 128, "height": 128, "format": "exr", "antialias": "none", "aovs": ["albedo", "position"]}})");
-  const auto &albedo = aov(img, Aov::Albedo), &position = aov(img, Aov::Position);
+  const auto &albedo = layer(img, Aov::Albedo), &position = layer(img, Aov::Position);
   auto srgbDecode = [](double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
   size_t checked = 0, wrong = 0;
   for (size_t p = 0; p < size_t(img.width) * img.height; ++p) {
@@ -141,7 +136,7 @@ TEST_F(MaterialInputs, VolumeThicknessIsBeerLambert) {
                                     "", ""}));
   const RenderedFrame img = render(model, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0]},
     "output": {"width": 32, "height": 32, "format": "exr", "antialias": "none", "aovs": ["thickness"]}})");
-  const auto& t = aov(img, Aov::Thickness);
+  const auto& t = layer(img, Aov::Thickness);
   const size_t centre = (16 * 32 + 16) * 4;
   ASSERT_EQ(img.rgba[centre + 3], 1.0f);
   const double expected[3] = {std::pow(0.5, 0.25), std::pow(0.25, 0.25), 1.0};
@@ -159,7 +154,7 @@ TEST_F(MaterialInputs, VertexColoursReachTheAlbedoOnlyWhereThePrimitiveHasThem) 
     const size_t centre = (16 * 32 + 16) * 4;
     ASSERT_EQ(img.rgba[centre + 3], 1.0f);
     const glm::vec3 expected = hasColor ? glm::vec3(0.1f, 0.5f, 0.8f) : glm::vec3(0.5f, 1.0f, 1.0f);
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(aov(img, Aov::Albedo)[centre + c], expected[c], 2e-3) << hasColor << " " << c;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(layer(img, Aov::Albedo)[centre + c], expected[c], 2e-3) << hasColor << " " << c;
   }
 }
 
@@ -181,8 +176,8 @@ TEST_F(MaterialInputs, AnUnlitMaterialIsItsBaseColour) {
   const float base[3] = {0.6f, 0.3f, 0.1f};
   for (int c = 0; c < 3; ++c) {
     EXPECT_NEAR(img.rgba[centre + c], base[c], 0.5 / 255 + 1e-6) << c << ": the base colour, as the 8-bit G-buffer holds it";
-    EXPECT_EQ(aov(img, Aov::Emission)[centre + c], img.rgba[centre + c]) << c;
-    EXPECT_EQ(aov(img, Aov::Direct)[centre + c], 0.0f) << c;
+    EXPECT_EQ(layer(img, Aov::Emission)[centre + c], img.rgba[centre + c]) << c;
+    EXPECT_EQ(layer(img, Aov::Direct)[centre + c], 0.0f) << c;
   }
 }
 
@@ -234,7 +229,7 @@ TEST_F(MaterialInputs, ASpecularGlossinessMaterialRendersAsItsConversion) {
   const size_t centre = (8 * 16 + 8) * 4;
   ASSERT_EQ(img.rgba[centre + 3], 1.0f);
   const MetallicRoughness expected = toMetallicRoughness({{0.6038f, 0.1329f, 0.0331f, 1}, glm::vec3(0.0331f), 0.5f});
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(aov(img, Aov::Albedo)[centre + c], expected.baseColor[c], 0.02) << c;
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(layer(img, Aov::Albedo)[centre + c], expected.baseColor[c], 0.02) << c;
 }
 
 }  // namespace
@@ -343,11 +338,11 @@ TEST_F(MaterialInputs, ABlendSurfaceOfAlphaOneIsDrawnAsOpaque) {
   std::string scene = std::string(kUnlitScene);
   scene.replace(scene.find(R"("antialias": "none")"), 0, R"("aovs": ["emission"], )");
   const size_t c = (8 * 16 + 8) * 4;
-  EXPECT_NEAR(aov(render(model, scene), Aov::Emission)[c], 0.3f, 1e-3) << "alpha 1: in the G-buffer";
+  EXPECT_NEAR(layer(render(model, scene), Aov::Emission)[c], 0.3f, 1e-3) << "alpha 1: in the G-buffer";
   std::string halfAlpha = scene;
   halfAlpha.replace(halfAlpha.find(R"("output")"), 0, R"("materials": [{"match": "*", "baseColorFactor": [0, 0, 0, 0.5]}], )");
   const RenderedFrame blended = render(model, halfAlpha);
-  EXPECT_EQ(aov(blended, Aov::Emission)[c], 0.0f) << "alpha 0.5: blended, not in the G-buffer";
+  EXPECT_EQ(layer(blended, Aov::Emission)[c], 0.0f) << "alpha 0.5: blended, not in the G-buffer";
   EXPECT_NEAR(blended.rgba[c], 0.3f, 1e-3) << "straight colour";
   EXPECT_NEAR(blended.rgba[c + 3], 0.5f, 1e-6) << "over the transparent background";
 }

@@ -14,12 +14,6 @@
 namespace lucent::test {
 namespace {
 
-const std::vector<float>& layer(const RenderedImage& img, Aov aov) {
-  for (const auto& [a, data] : img.aovs)
-    if (a == aov) return data;
-  throw std::logic_error("AOV missing");
-}
-
 glm::dvec3 at(const std::vector<float>& data, size_t p) { return {data[p * 4], data[p * 4 + 1], data[p * 4 + 2]}; }
 
 struct Comparison {
@@ -36,6 +30,7 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
   const ResolvedMaterial& rm = scene.materials[model.primitives[0].material];
   reference::MaterialInputs m;
   if (rm.translucency) m = {true, rm.translucency->power, rm.translucency->distortion, rm.translucency->ambient, rm.translucency->scale};
+  const reference::EnvironmentInputs studio{studioLighting(), brdfLut()};  // the scenes here light with the default
   double peak = 0;
   for (size_t p = 0; p < size_t(img.width) * img.height; ++p) peak = std::max(peak, double(img.rgba[p * 4]));
   for (size_t p = 0; p < size_t(img.width) * img.height; ++p) {
@@ -43,7 +38,6 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
     ++c.surfacePixels;
     reference::SurfaceInputs s{at(position, p),  at(normal, p),          at(albedo, p),           at(emission, p),
                                at(thickness, p), rm.base.metallicFactor, rm.base.roughnessFactor, 1.0};
-    const reference::EnvironmentInputs studio{studioLighting(), brdfLut()};  // the scenes here light with the default
     const glm::dvec3 expected = reference::shade(s, m, scene, &studio).total();
     for (int ch = 0; ch < 3; ++ch) {
       const double got = img.rgba[p * 4 + ch];
