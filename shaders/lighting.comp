@@ -30,11 +30,18 @@ layout(local_size_x = WORKGROUP_SIZE, local_size_y = WORKGROUP_SIZE) in;
 
 layout(std430, set = 0, binding = BINDING_LIGHTS) restrict readonly buffer Lights { LightData lights[]; };
 layout(set = 0, binding = BINDING_DEPTH) uniform sampler2D gbDepth;
-// The G-buffer as storage images: llvmpipe loads them faster than it fetches texels.
-layout(set = 0, binding = BINDING_GBUFFER + 0, rgba8) uniform readonly image2D gb0;
-layout(set = 0, binding = BINDING_GBUFFER + 1, rgba16) uniform readonly image2D gb1;
-layout(set = 0, binding = BINDING_GBUFFER + 2, rgba16f) uniform readonly image2D gb2;
-layout(set = 0, binding = BINDING_GBUFFER + 3, rgba16f) uniform readonly image2D gb3;
+// The G-buffer as storage images: llvmpipe loads them faster than it fetches texels. Their
+// formats are the frame's precision (frame_targets.h): the build compiles this shader twice,
+// once with FLOAT_GBUFFER defined (lavapipe cannot load a storage image without a format).
+#ifdef FLOAT_GBUFFER
+#define GBUFFER_FORMAT(displayFormat) rgba32f
+#else
+#define GBUFFER_FORMAT(displayFormat) displayFormat
+#endif
+layout(set = 0, binding = BINDING_GBUFFER + 0, GBUFFER_FORMAT(rgba16)) uniform readonly image2D gb0;
+layout(set = 0, binding = BINDING_GBUFFER + 1, GBUFFER_FORMAT(rgba16)) uniform readonly image2D gb1;
+layout(set = 0, binding = BINDING_GBUFFER + 2, GBUFFER_FORMAT(rgba16f)) uniform readonly image2D gb2;
+layout(set = 0, binding = BINDING_GBUFFER + 3, GBUFFER_FORMAT(rgba16f)) uniform readonly image2D gb3;
 layout(set = 0, binding = BINDING_LIT, rgba32f) uniform writeonly image2D litOut;  // what OUTPUT says
 layout(set = 0, binding = BINDING_AOVS, rgba32f) uniform writeonly image2D aovOut[AOV_COUNT];
 layout(std430, set = 0, binding = BINDING_COUNTERS) buffer Counters {

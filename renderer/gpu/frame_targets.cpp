@@ -10,8 +10,8 @@ FrameTargets::FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPa
     : shape(s) {
   using U = vk::ImageUsageFlagBits;
   depth = vulkan.createImage(s.internal, kDepthFormat, U::eDepthStencilAttachment | U::eSampled, 1, vk::ImageAspectFlagBits::eDepth);
-  for (size_t i = 0; i < kGbufferFormats.size(); ++i)
-    gbuffer[i] = vulkan.createImage(s.internal, kGbufferFormats[i], U::eColorAttachment | U::eStorage);
+  for (size_t i = 0; i < gbuffer.size(); ++i)
+    gbuffer[i] = vulkan.createImage(s.internal, gbufferFormats(s.precision)[i], U::eColorAttachment | U::eStorage);
   if (s.resolve()) radiance = vulkan.createImage(s.internal, kHdrFormat, U::eStorage | U::eColorAttachment);
   if (s.fxaa) resolved = vulkan.createImage(s.output, kHdrFormat, U::eStorage | U::eSampled);
   final = vulkan.createImage(s.output, kHdrFormat, U::eStorage | U::eTransferSrc);

@@ -11,9 +11,22 @@
 
 namespace lucent {
 
-// The G-buffer (gbuffer.frag says what each target holds) and its depth, reversed Z.
-inline constexpr std::array<vk::Format, 4> kGbufferFormats = {vk::Format::eR8G8B8A8Unorm, vk::Format::eR16G16B16A16Unorm,
-                                                              vk::Format::eR16G16B16A16Sfloat, vk::Format::eR16G16B16A16Sfloat};
+// How wide the G-buffer's targets are, chosen per frame by what its output needs (docs/shading.md,
+// "Precision"): Display, compact targets whose error stays under half a step of an 8-bit
+// file after the display transform; Float, 32-bit float targets for float outputs and AOVs,
+// which carry the material inputs to the lighting pass unrounded.
+enum class GbufferPrecision { Display, Float };
+
+// The G-buffer's formats (gbuffer.frag says what each target holds).
+using GbufferFormats = std::array<vk::Format, 4>;
+inline constexpr GbufferFormats kDisplayGbufferFormats = {vk::Format::eR16G16B16A16Unorm, vk::Format::eR16G16B16A16Unorm,
+                                                          vk::Format::eR16G16B16A16Sfloat, vk::Format::eR16G16B16A16Sfloat};
+inline constexpr GbufferFormats kFloatGbufferFormats = {vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat,
+                                                        vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat};
+constexpr const GbufferFormats& gbufferFormats(GbufferPrecision p) {
+  return p == GbufferPrecision::Float ? kFloatGbufferFormats : kDisplayGbufferFormats;
+}
+// The G-buffer's depth, reversed Z.
 inline constexpr vk::Format kDepthFormat = vk::Format::eD32Sfloat;
 // Radiance, display colour and AOVs: 32-bit float RGBA.
 inline constexpr vk::Format kHdrFormat = vk::Format::eR32G32B32A32Sfloat;
@@ -22,6 +35,7 @@ struct FrameShape {
   vk::Extent2D internal, output;  // internal: the output's, or twice it for SSAA
   bool aovs = false, fxaa = false;
   bool blended = false;  // the forward pass draws blended surfaces over the lit image
+  GbufferPrecision precision = GbufferPrecision::Display;
 
   bool ssaa() const { return internal != output; }
   // The resolve runs: after SSAA, or after blended surfaces (which need radiance to blend over).

@@ -10,11 +10,11 @@
 namespace lucent {
 namespace {
 
-vk::raii::RenderPass gbufferRenderPass(const vk::raii::Device& device) {
+vk::raii::RenderPass gbufferRenderPass(const vk::raii::Device& device, const GbufferFormats& formats) {
   std::vector<vk::AttachmentDescription> attachments;
   std::vector<vk::AttachmentReference> colorRefs;
-  for (uint32_t i = 0; i < kGbufferFormats.size(); ++i) {
-    attachments.emplace_back(vk::AttachmentDescriptionFlags{}, kGbufferFormats[i], vk::SampleCountFlagBits::e1,
+  for (uint32_t i = 0; i < formats.size(); ++i) {
+    attachments.emplace_back(vk::AttachmentDescriptionFlags{}, formats[i], vk::SampleCountFlagBits::e1,
                              vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare,
                              vk::AttachmentStoreOp::eDontCare, vk::ImageLayout::eUndefined,
                              vk::ImageLayout::eGeneral);  // the lighting pass loads them as storage images
@@ -23,7 +23,7 @@ vk::raii::RenderPass gbufferRenderPass(const vk::raii::Device& device) {
   attachments.emplace_back(vk::AttachmentDescriptionFlags{}, kDepthFormat, vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eClear,
                            vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare,
                            vk::ImageLayout::eUndefined, vk::ImageLayout::eShaderReadOnlyOptimal);
-  vk::AttachmentReference depthRef(static_cast<uint32_t>(kGbufferFormats.size()), vk::ImageLayout::eDepthStencilAttachmentOptimal);
+  vk::AttachmentReference depthRef(static_cast<uint32_t>(formats.size()), vk::ImageLayout::eDepthStencilAttachmentOptimal);
   vk::SubpassDescription subpass({}, vk::PipelineBindPoint::eGraphics, {}, colorRefs, {}, &depthRef);
   // The lighting pass reads every target.
   vk::SubpassDependency toLighting(
@@ -48,7 +48,8 @@ GbufferPass::GbufferPass(const vk::raii::Device& device) : device_(device) {
   const std::array setLayouts = {*frameSetLayout_, *materialSetLayout_};
   const vk::PushConstantRange draw(vk::ShaderStageFlagBits::eFragment, 0, sizeof(gpu::DrawConstants));
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayouts, draw));
-  renderPass_ = gbufferRenderPass(device);
+  for (GbufferPrecision p : {GbufferPrecision::Display, GbufferPrecision::Float})
+    renderPasses_[static_cast<size_t>(p)] = gbufferRenderPass(device, gbufferFormats(p));
   vertexShader_ = shaderModule(device, gbuffer_vert);
   fragmentShader_ = shaderModule(device, gbuffer_frag);
 }
@@ -76,18 +77,20 @@ GbufferPass::Variant GbufferPass::variantOf(const Primitive& p, const gpu::Mater
   return {textured, p.hasColor, m.thicknessMode == gpu::THICKNESS_VERTEX, normalMap && p.hasTangents, normalMap && !p.hasTangents};
 }
 
-const vk::raii::Pipeline& GbufferPass::pipeline(const Variant& v) {
-  if (auto it = pipelines_.find(v); it != pipelines_.end()) return it->second;
+const vk::raii::Pipeline& GbufferPass::pipeline(GbufferPrecision precision, const Variant& v) {
+  const auto key = std::make_pair(precision, v);
+  if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second;
   const Specialization specialization = {v.textured, v.vertexColor, v.vertexThickness, v.meshTangents, v.derivativeFrame};
   const vk::SpecializationInfo spec = specialization.info();
   // Reversed Z: nearer is greater.
   vk::PipelineDepthStencilStateCreateInfo depth({}, true, true, vk::CompareOp::eGreater);
-  std::vector<vk::PipelineColorBlendAttachmentState> blends(kGbufferFormats.size());
+  std::vector<vk::PipelineColorBlendAttachmentState> blends(gbufferFormats(precision).size());
   for (auto& b : blends)
     b.colorWriteMask =
         vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG | vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA;
   vk::PipelineColorBlendStateCreateInfo blend({}, false, vk::LogicOp::eCopy, blends);
-  return pipelines_.emplace(v, modelPipeline(device_, layout_, renderPass_, {vertexShader_, fragmentShader_, spec}, depth, blend))
+  return pipelines_
+      .emplace(key, modelPipeline(device_, layout_, renderPass(precision), {vertexShader_, fragmentShader_, spec}, depth, blend))
       .first->second;
 }
 
@@ -97,7 +100,7 @@ void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
   std::array<vk::ClearValue, 5> clears;
   for (int i = 0; i < 4; ++i) clears[i].color = vk::ClearColorValue(std::array<float, 4>{0, 0, 0, 0});
   clears[4].depthStencil = vk::ClearDepthStencilValue(0.0f, 0);  // reversed Z: 0 is infinitely far
-  cmd.beginRenderPass(vk::RenderPassBeginInfo(*renderPass_, *targets.framebuffer, vk::Rect2D({0, 0}, extent), clears),
+  cmd.beginRenderPass(vk::RenderPassBeginInfo(*renderPass(targets.shape.precision), *targets.framebuffer, vk::Rect2D({0, 0}, extent), clears),
                       vk::SubpassContents::eInline);
   // Negative height: y up in NDC, as in glTF and the projection matrices.
   cmd.setViewport(0, vk::Viewport(0, float(extent.height), float(extent.width), -float(extent.height), 0, 1));
@@ -113,7 +116,7 @@ void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
     const gpu::MaterialData& m = materials[p.material];
     const Variant variant = variantOf(p, m);
     if (variant != bound) {
-      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline(variant));
+      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline(targets.shape.precision, variant));
       bound = variant;
     }
     cmd.setCullMode(m.doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);

@@ -1,7 +1,9 @@
 #pragma once
 // GbufferPass: rasterises the model into the G-buffer (gbuffer.vert, gbuffer.frag): one draw
 // a primitive, each with the pipeline variant its material and attributes need.
+#include <array>
 #include <map>
+#include <utility>
 #include <vector>
 
 #include <vulkan/vulkan_raii.hpp>
@@ -17,7 +19,8 @@ class GbufferPass {
  public:
   explicit GbufferPass(const vk::raii::Device& device);
 
-  const vk::raii::RenderPass& renderPass() const { return renderPass_; }
+  // The render pass of G-buffer targets of that precision.
+  const vk::raii::RenderPass& renderPass(GbufferPrecision p) const { return renderPasses_[static_cast<size_t>(p)]; }
   // Set 1: a material's textures (the forward pass binds the same sets).
   const vk::raii::DescriptorSetLayout& materialSetLayout() const { return materialSetLayout_; }
 
@@ -40,14 +43,14 @@ class GbufferPass {
   static Variant variantOf(const Primitive& p, const gpu::MaterialData& m);
 
  private:
-  const vk::raii::Pipeline& pipeline(const Variant& variant);
+  const vk::raii::Pipeline& pipeline(GbufferPrecision precision, const Variant& variant);
 
   const vk::raii::Device& device_;
   vk::raii::DescriptorSetLayout frameSetLayout_{nullptr}, materialSetLayout_{nullptr};
   vk::raii::PipelineLayout layout_{nullptr};
-  vk::raii::RenderPass renderPass_{nullptr};
+  std::array<vk::raii::RenderPass, 2> renderPasses_{nullptr, nullptr};  // by GbufferPrecision
   vk::raii::ShaderModule vertexShader_{nullptr}, fragmentShader_{nullptr};
-  std::map<Variant, vk::raii::Pipeline> pipelines_;
+  std::map<std::pair<GbufferPrecision, Variant>, vk::raii::Pipeline> pipelines_;
 };
 
 }  // namespace lucent

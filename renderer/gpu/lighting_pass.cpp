@@ -5,6 +5,7 @@
 #include "gpu/compute_dispatch.h"
 #include "gpu/shader_stage.h"
 #include "shaders/lighting_comp.h"
+#include "shaders/lighting_float_gbuffer_comp.h"
 
 namespace lucent {
 
@@ -23,7 +24,8 @@ LightingPass::LightingPass(const vk::raii::Device& device) : device_(device) {
   setLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
   const vk::PushConstantRange output(compute, 0, sizeof(gpu::OutputConstants));
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, *setLayout_, output));
-  shader_ = shaderModule(device, lighting_comp);
+  shaders_[static_cast<size_t>(GbufferPrecision::Display)] = shaderModule(device, lighting_comp);
+  shaders_[static_cast<size_t>(GbufferPrecision::Float)] = shaderModule(device, lighting_float_gbuffer_comp);
 }
 
 vk::DescriptorSet LightingPass::bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const FrameTargets& t,
@@ -59,7 +61,7 @@ const vk::raii::Pipeline& LightingPass::pipeline(const Variant& v) {
   if (auto it = pipelines_.find(v); it != pipelines_.end()) return it->second;
   const Specialization specialization = {v.lights, v.translucency, v.aovs, v.tonemap, v.output, v.environment};
   const vk::SpecializationInfo spec = specialization.info();
-  vk::ComputePipelineCreateInfo info({}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *shader_, "main", &spec),
+  vk::ComputePipelineCreateInfo info({}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *shaders_[static_cast<size_t>(v.precision)], "main", &spec),
                                      *layout_);
   return pipelines_.emplace(v, vk::raii::Pipeline(device_, nullptr, info)).first->second;
 }

@@ -2,6 +2,7 @@
 // LightingPass: shades the G-buffer (lighting.comp): tiles classified and lights culled per
 // subgroup, shading.md's four terms summed, and, unless SSAA follows, the pixel taken on to
 // the display in the same pass.
+#include <array>
 #include <map>
 
 #include <vulkan/vulkan_raii.hpp>
@@ -22,6 +23,7 @@ class LightingPass {
     int tonemap;  // TONEMAP_*
     int output;   // OUTPUT_*: how far towards the output pixel it goes
     bool environment;  // image-based lighting
+    GbufferPrecision precision;  // the G-buffer's: which of the shader's two builds loads it
     auto operator<=>(const Variant&) const = default;
   };
 
@@ -39,7 +41,7 @@ class LightingPass {
   const vk::raii::Device& device_;
   vk::raii::DescriptorSetLayout setLayout_{nullptr};
   vk::raii::PipelineLayout layout_{nullptr};
-  vk::raii::ShaderModule shader_{nullptr};
+  std::array<vk::raii::ShaderModule, 2> shaders_{nullptr, nullptr};  // by GbufferPrecision
   std::map<Variant, vk::raii::Pipeline> pipelines_;
 };
 

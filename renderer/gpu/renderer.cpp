@@ -49,7 +49,10 @@ FrameShape frameShape(const OutputDescription& o, bool blended) {
   const bool ssaa = o.antialias == Antialias::Ssaa4;
   const vk::Extent2D output(o.width, o.height);
   const vk::Extent2D internal(o.width * (ssaa ? 2 : 1), o.height * (ssaa ? 2 : 1));
-  return {internal, output, !o.aovs.empty(), o.antialias == Antialias::Fxaa, blended};
+  // Float targets where the output keeps more than 8 bits, or AOVs, which are float.
+  const bool floatOutput = o.resolvedBitDepth() > 8 || !o.aovs.empty();
+  return {internal, output, !o.aovs.empty(), o.antialias == Antialias::Fxaa, blended,
+          floatOutput ? GbufferPrecision::Float : GbufferPrecision::Display};
 }
 
 std::vector<gpu::LightData> lightTable(const ResolvedScene& scene) {
@@ -172,7 +175,7 @@ GpuScene& Renderer::Impl::gpuScene(const std::shared_ptr<const Model>& model, bo
 FrameTargets& Renderer::Impl::targets(const FrameShape& shape) {
   if (!frameTargets || !(frameTargets->shape == shape)) {
     frameTargets.reset();  // its memory first, then the new targets'
-    frameTargets = std::make_unique<FrameTargets>(vulkan, gbufferPass.renderPass(), forwardPass.renderPass(), shape);
+    frameTargets = std::make_unique<FrameTargets>(vulkan, gbufferPass.renderPass(shape.precision), forwardPass.renderPass(), shape);
   }
   return *frameTargets;
 }
@@ -215,7 +218,7 @@ Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, con
   b.lightingSet = lightingPass.bind(descriptors, buffers, t, samplers.pointClamp(), environmentTextures);
   b.tonemap = o.resolvedFormat() == ImageFormat::Exr ? gpu::TONEMAP_LINEAR : static_cast<int>(o.tonemap);
   b.lighting = {static_cast<int>(scene.lights.size()), scene.anyTranslucent(), t.shape.aovs, b.tonemap, t.shape.litOutput(),
-                environment != nullptr};
+                environment != nullptr, t.shape.precision};
   if (t.shape.blended) b.forwardSet = forwardPass.bind(descriptors, buffers, environmentTextures);
   if (t.shape.resolve()) {
     const Image& to = t.shape.fxaa ? t.resolved : t.final;

@@ -1,7 +1,11 @@
-// The GPU image against the double-precision reference of shading.md, fed the G-buffer AOVs:
-// every surface pixel within 1e-3 relative (scene-linear float output).
+// The GPU image against the double-precision reference of shading.md: every surface pixel within
+// 1e-3 relative (scene-linear float output). The reference takes the material's inputs from the
+// scene where it states them (factors, a constant thickness), so the G-buffer's precision is
+// under test too; from the AOVs only what the surface's geometry or textures give (position,
+// the interpolated normal, texels).
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -22,12 +26,28 @@ struct Comparison {
   std::string firstFailure;
 };
 
-// Material parameters come from the resolved scene (factors only, no textures in these scenes).
+// What the scene states of a surface's inputs: its factors and constant thickness, or, where a
+// texture or vertex attribute gives one, the AOV's value at `p`.
+struct StatedInputs {
+  std::optional<glm::dvec3> baseColor, emission, thickness;
+};
+
+StatedInputs statedInputs(const ResolvedMaterial& rm, const Primitive& primitive) {
+  StatedInputs in;
+  const Material& m = rm.base;
+  if (!m.baseColor && !primitive.hasColor) in.baseColor = glm::clamp(glm::dvec3(m.baseColorFactor), 0.0, 1.0);
+  if (!m.emissive) in.emission = glm::dvec3(m.emissiveFactor) * double(m.emissiveStrength);
+  if (!rm.translucency) in.thickness = glm::dvec3(0);
+  else if (rm.translucency->thickness == ThicknessKind::Constant) in.thickness = rm.translucency->constant * rm.translucency->tint;
+  return in;
+}
+
 Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& scene, const Model& model) {
   Comparison c;
   const auto &albedo = layer(img, Aov::Albedo), &normal = layer(img, Aov::Normal), &position = layer(img, Aov::Position),
              &thickness = layer(img, Aov::Thickness), &emission = layer(img, Aov::Emission);
   const ResolvedMaterial& rm = scene.materials[model.primitives[0].material];
+  const StatedInputs stated = statedInputs(rm, model.primitives[0]);
   reference::MaterialInputs m;
   if (rm.translucency) m = {true, rm.translucency->power, rm.translucency->distortion, rm.translucency->ambient, rm.translucency->scale};
   const reference::EnvironmentInputs studio{studioLighting(), brdfLut()};  // the scenes here light with the default
@@ -36,8 +56,14 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
   for (size_t p = 0; p < size_t(img.width) * img.height; ++p) {
     if (img.rgba[p * 4 + 3] != 1.0f) continue;
     ++c.surfacePixels;
-    reference::SurfaceInputs s{at(position, p),  at(normal, p),          at(albedo, p),           at(emission, p),
-                               at(thickness, p), rm.base.metallicFactor, rm.base.roughnessFactor, 1.0};
+    reference::SurfaceInputs s{at(position, p),
+                               at(normal, p),
+                               stated.baseColor.value_or(at(albedo, p)),
+                               stated.emission.value_or(at(emission, p)),
+                               stated.thickness.value_or(at(thickness, p)),
+                               rm.base.metallicFactor,
+                               rm.base.roughnessFactor,
+                               1.0};
     const glm::dvec3 expected = reference::shade(s, m, scene, &studio).total();
     for (int ch = 0; ch < 3; ++ch) {
       const double got = img.rgba[p * 4 + ch];
@@ -55,6 +81,7 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
 struct AnalyticCase {
   std::string name;
   std::string camera, lights, material;
+  friend void PrintTo(const AnalyticCase& c, std::ostream* os) { *os << c.name; }
 };
 
 std::string sceneJson(const AnalyticCase& c) {
@@ -96,6 +123,28 @@ TEST_F(GpuTest, SharedAssetMatchesReference) {
     const Comparison c = compareWithReference(img, scene, *model);
     EXPECT_GT(c.surfacePixels, 2000u) << asset;
     EXPECT_EQ(c.failures, 0u) << asset << ": " << c.firstFailure << " (worst relative error " << c.worstRelative << ")";
+  }
+}
+
+// An 8-bit file keeps the Display G-buffer targets (shading.md, "Precision"): the display
+// colour they give stays within half an 8-bit step of the Float targets' (a 16-bit PNG's), dark
+// and saturated base colours, translucency and emission included.
+TEST_F(GpuTest, DisplayPrecisionStaysUnderHalfAnEightBitStep) {
+  auto model = sphereModel({0, 0, 0}, 1.0);
+  for (const char* material : {R"("baseColorFactor": [0.02, 0.005, 0.3, 1], "roughnessFactor": 0.4, "emissiveFactor": [0.003, 0, 0])",
+                               R"("baseColorFactor": [0.7, 0.5, 0.3, 1], "roughnessFactor": 0.5, "metallicFactor": 0.3)",
+                               R"("baseColorFactor": [0.9, 0.6, 0.5, 1], "translucency": {"power": 3, "distortion": 0.3, "scale": 2,
+                                  "tint": [1, 0.4, 0.1], "thickness": {"value": 0.03}})"}) {
+    auto scene = [&](int bitDepth) {
+      return R"({"model": {"uri": "m"}, "camera": {"frame": {"azimuth": 20}},
+        "lights": [{"type": "point", "position": [0.5, 1, 3], "intensity": 12}, {"type": "directional", "direction": [0.1, 0, 1], "intensity": 3}],
+        "materials": [{"match": "*", )" + std::string(material) + R"(}],
+        "output": {"width": 96, "height": 96, "format": "png", "bitDepth": )" + std::to_string(bitDepth) + R"(, "antialias": "none"}})";
+    };
+    const RenderedFrame display = render(model, scene(8)), wide = render(model, scene(16));
+    double worstSteps = 0;
+    for (size_t i = 0; i < display.rgba.size(); ++i) worstSteps = std::max(worstSteps, std::abs(display.rgba[i] - wide.rgba[i]) * 255.0);
+    EXPECT_LT(worstSteps, 0.5) << material;
   }
 }
 
@@ -151,6 +200,10 @@ INSTANTIATE_TEST_SUITE_P(
             R"([{"type": "spot", "position": [0, 1, -4], "direction": [0, -0.2, 1], "innerConeAngle": 10, "outerConeAngle": 30, "intensity": 60, "translucencyScale": 2},
                          {"type": "spot", "position": [3, 3, 3], "direction": [-1, -1, -1], "outerConeAngle": 20, "intensity": 40}])",
             kTranslucent},
+        // Issue 13's look-dev case: a coloured dielectric, front-lit by a point light.
+        AnalyticCase{"FrontLitColouredPointLight", R"({"position": [0, 0, 5], "target": [0, 0, 0]})",
+                     R"([{"type": "point", "position": [0.5, 1, 4], "intensity": 20}])",
+                     R"("baseColorFactor": [0.7, 0.5, 0.3, 1], "metallicFactor": 0, "roughnessFactor": 0.5)"},
         AnalyticCase{"OpaqueMetalEveryLightType", R"({"frame": {"azimuth": 10, "elevation": 30, "projection": "orthographic"}})",
                      R"([{"type": "directional", "direction": [0, -1, -1], "intensity": 2},
                          {"type": "point", "position": [1, 2, 3], "intensity": 20},
