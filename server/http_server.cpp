@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <future>
 #include <iostream>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include "preview_page.h"
 #include "problem.h"
 #include "scene/scene_description.h"
 #include "service_request.h"
@@ -73,7 +75,11 @@ struct HttpServer::Impl {
   }
 
   void routes();
-  void job(const httplib::Request& req, httplib::Response& res, bool bake);
+  // What a job does on its worker, from the request parsed on the HTTP thread.
+  using Work = std::function<ServiceResponse(RenderService& service, const Cancellation& cancel)>;
+  // Parses the request with `parse` (which returns the Work); runs the Work on a worker by the
+  // request's deadline and answers its response or its problem.
+  void job(const httplib::Request& req, httplib::Response& res, const std::function<Work(const httplib::Request&)>& parse);
   void log(const httplib::Request& req, const httplib::Response& res);
 
   ServerOptions options;
@@ -83,11 +89,11 @@ struct HttpServer::Impl {
   std::atomic<uint64_t> nextId{1};
 };
 
-void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, bool bake) {
+void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, const std::function<Work(const httplib::Request&)>& parse) {
   const auto deadline = Clock::now() + std::chrono::milliseconds(options.service.limits.deadlineMs);
-  ServiceRequest request;
+  Work task;
   try {
-    request = serviceRequestFrom(req, options.service.limits);
+    task = parse(req);
   } catch (const InputError& e) {
     return sendProblem(res, problemFrom(e));
   } catch (const HttpProblem& p) {
@@ -96,12 +102,11 @@ void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, 
   auto result = std::make_shared<std::promise<ServiceResponse>>();
   std::future<ServiceResponse> done = result->get_future();
   auto work = std::make_shared<WorkerPool::Job>(deadline);
-  auto shared = std::make_shared<ServiceRequest>(std::move(request));
-  work->run = [this, shared, result, bake, job = work.get()]() -> std::function<void()> {
+  work->run = [this, task, result, job = work.get()]() -> std::function<void()> {
     ++service.metrics().inFlight;
     std::function<void()> handOver;
     try {
-      auto response = std::make_shared<ServiceResponse>(bake ? service.bake(*shared, job->cancel) : service.render(*shared, job->cancel));
+      auto response = std::make_shared<ServiceResponse>(task(service, job->cancel));
       handOver = [result, response] { result->set_value(std::move(*response)); };
     } catch (...) {
       handOver = [result, error = std::current_exception()] { result->set_exception(error); };
@@ -126,6 +131,8 @@ void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, 
     res.set_content(std::string(r.body.begin(), r.body.end()), r.contentType);
   } catch (const InputError& e) {
     sendProblem(res, problemFrom(e));
+  } catch (const HttpProblem& p) {
+    sendProblem(res, p);
   } catch (const std::exception& e) {
     sendProblem(res, problem(500, std::string("internal error: ") + e.what()));
   }
@@ -175,8 +182,32 @@ void HttpServer::Impl::routes() {
       [this](const httplib::Request& req, httplib::Response& res) { service.metrics().countRequest(req.path, res.status); });
   http.set_logger([this](const httplib::Request& req, const httplib::Response& res) { log(req, res); });
 
-  http.Post("/v1/render", [this](const httplib::Request& req, httplib::Response& res) { job(req, res, false); });
-  http.Post("/v1/bake", [this](const httplib::Request& req, httplib::Response& res) { job(req, res, true); });
+  // The request is parsed on the HTTP thread, the work done on a worker.
+  const auto& limits = options.service.limits;
+  auto sceneJob = [limits](ServiceResponse (RenderService::*run)(const ServiceRequest&, const Cancellation&)) {
+    return [limits, run](const httplib::Request& req) -> Work {
+      auto request = std::make_shared<ServiceRequest>(serviceRequestFrom(req, limits));
+      return [request, run](RenderService& s, const Cancellation& cancel) { return (s.*run)(*request, cancel); };
+    };
+  };
+  http.Post("/v1/render", [this, parse = sceneJob(&RenderService::render)](const httplib::Request& req, httplib::Response& res) {
+    job(req, res, parse);
+  });
+  http.Post("/v1/bake", [this, parse = sceneJob(&RenderService::bake)](const httplib::Request& req, httplib::Response& res) {
+    job(req, res, parse);
+  });
+  http.Post("/v1/models", [this, limits](const httplib::Request& req, httplib::Response& res) {
+    job(req, res, [limits](const httplib::Request& r) -> Work {
+      auto upload = std::make_shared<const StoredModel>(modelUploadFrom(r, limits));
+      return [upload](RenderService& s, const Cancellation& cancel) { return s.storeModel(upload, cancel); };
+    });
+  });
+  http.Get("/", [](const httplib::Request&, httplib::Response& res) { res.set_content(previewPage(), "text/html; charset=utf-8"); });
+  http.Get(R"(/samples/([A-Za-z0-9_.-]+))", [](const httplib::Request& req, httplib::Response& res) {
+    const std::string_view sample = previewSample(req.matches[1]);
+    if (sample.empty()) return sendProblem(res, problem(404, "no sample model " + std::string(req.matches[1])));
+    res.set_content(std::string(sample), "model/gltf-binary");
+  });
   http.Get("/v1/schema",
            [](const httplib::Request&, httplib::Response& res) { res.set_content(sceneSchemaText(), "application/schema+json"); });
   http.Get("/healthz", [](const httplib::Request&, httplib::Response& res) { res.set_content("{\"status\":\"ok\"}", "application/json"); });

@@ -91,6 +91,8 @@ LoadedRequest loadScene(SceneDescription scene, const fs::path& sceneDir, const 
                         Warnings& warnings, const OutputSettler& settle) {
   if (settle) settle(scene.output);
   checkOutput(scene.output);  // with the format settled
+  if (scene.modelId)
+    throw InputError("/model/id", "names a model uploaded to `lucent serve` (POST /v1/models); the command line reads model.uri");
   LoadedRequest req;
   req.model = models.load((sceneDir / scene.modelUri).string(), warnings);
   req.scene = std::move(scene);

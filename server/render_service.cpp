@@ -2,11 +2,14 @@
 
 #include <chrono>
 
+#include <nlohmann/json.hpp>
+
 #include "content_hash.h"
 #include "gltf/gltf_loader.h"
 #include "gltf/gltf_writer.h"
 #include "image/image_output.h"
 #include "number_text.h"
+#include "problem.h"
 #include "scene/resolved_scene.h"
 #include "scene_render.h"
 
@@ -47,17 +50,21 @@ void checkPixels(const OutputDescription& o, int64_t maxPixels) {
                      InputErrorKind::TooLarge);
 }
 
+// A model uploaded to the store is cached under its id, which is a content hash already: a
+// render by id hashes nothing.
+std::string modelCacheKeyOf(const std::string& storedId) { return "stored:" + storedId; }
+
 }  // namespace
 
 RenderService::RenderService(const ServiceOptions& options)
     : options_(options),
       renderer_(rendererOptions(options)),
       bakes_(std::make_shared<bake::BakeCache>(options.cacheDir + "/bake", options.bakeCacheBytes), options.limits.maxBakeRays),
-      models_(options.modelCacheBytes) {}
+      models_(options.modelCacheBytes),
+      store_(options.modelStoreBytes) {}
 
-std::shared_ptr<const Model> RenderService::model(const std::vector<uint8_t>& bytes, const std::string& name, const UploadedFiles& files,
-                                                  bool& hit, const Cancellation& cancel) {
-  const std::string key = sha256Hex(bytes.data(), bytes.size()) + ":" + files.contentHash(name);
+std::shared_ptr<const Model> RenderService::model(const std::string& key, const std::vector<uint8_t>& bytes, const std::string& name,
+                                                  const UploadedFiles& files, bool& hit, const Cancellation& cancel) {
   std::shared_ptr<const Model> model = models_.find(key);
   hit = model != nullptr;
   metrics_.countCache("model", hit);
@@ -78,14 +85,18 @@ RenderService::Loaded RenderService::load(const ServiceRequest& request, bool ou
   Loaded l;
   if (request.sceneJson) {
     l.scene = parseScene(*request.sceneJson, options_.limits.maxJsonDepth);
-    l.modelName = l.scene.modelUri;
-    l.modelBytes = request.files.readAt(l.scene.modelUri, "/model/uri");
-    if (isDataUri(l.modelName)) l.modelName = "model (data: URI)";
+    if (l.scene.modelId) {
+      l.stored = stored(*l.scene.modelId);
+      l.modelName = l.stored->name;
+    } else {
+      l.modelName = isDataUri(l.scene.modelUri) ? "model (data: URI)" : l.scene.modelUri;
+      l.uploadedBytes = request.files.readAt(l.scene.modelUri, "/model/uri");
+    }
   } else {
     if (!request.bareModel) throw InputError("", "the request has no scene and no model");
     l.scene = thumbnailScene("model.glb");
     l.modelName = "model.glb";
-    l.modelBytes = *request.bareModel;
+    l.uploadedBytes = *request.bareModel;
   }
   if (outputQuery) {
     applyQuery(l.scene, request.query);
@@ -93,8 +104,44 @@ RenderService::Loaded RenderService::load(const ServiceRequest& request, bool ou
     checkOutput(l.scene.output);
     checkPixels(l.scene.output, options_.limits.maxPixels);
   }
-  l.model = model(l.modelBytes, l.modelName, request.files, l.cacheHit, cancel);
+  const std::vector<uint8_t>& bytes = l.modelBytes();
+  const UploadedFiles& files = l.modelFiles(request);
+  const std::string key = l.stored ? modelCacheKeyOf(*l.scene.modelId)
+                                   : sha256Hex(bytes.data(), bytes.size()) + ":" + files.contentHash(l.modelName);
+  l.model = model(key, bytes, l.modelName, files, l.cacheHit, cancel);
   return l;
+}
+
+std::shared_ptr<const StoredModel> RenderService::stored(const std::string& id) {
+  std::shared_ptr<const StoredModel> s = store_.find(id);
+  metrics_.countCache("store", s != nullptr);
+  if (!s)
+    throw HttpProblem(problem(404, "model " + id +
+                                       " is not in this service's model store (never uploaded here, or evicted since): upload it again "
+                                       "with POST /v1/models"));
+  return s;
+}
+
+ServiceResponse RenderService::storeModel(std::shared_ptr<const StoredModel> upload, const Cancellation& cancel) {
+  const auto start = Clock::now();
+  ServiceResponse out;
+  const std::string id = upload->id();
+  bool hit = false;
+  const auto m = model(modelCacheKeyOf(id), upload->bytes, upload->name, upload->files, hit, cancel);
+  store_.insert(upload);
+  metrics_.setCacheBytes("store", store_.bytes());
+  out.cache["model"] = hit ? "hit" : "miss";
+  const Bounds& b = m->bounds;
+  const nlohmann::json answer = {{"id", id},
+                                 {"name", upload->name},
+                                 {"triangles", m->triangleCount()},
+                                 {"bounds", {{"center", {b.center.x, b.center.y, b.center.z}}, {"radius", b.radius}}}};
+  const std::string body = answer.dump();
+  out.body.assign(body.begin(), body.end());
+  out.contentType = "application/json";
+  out.timings.push_back({"parse", msSince(start)});
+  out.timings.push_back({"total", msSince(start)});
+  return out;
 }
 
 ServiceResponse RenderService::render(const ServiceRequest& request, const Cancellation& cancel) {
@@ -103,7 +150,7 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   Loaded l = load(request, true, cancel);
   const double loadMs = msSince(start);
   out.cache["model"] = l.cacheHit ? "hit" : "miss";
-  const SceneRender rendered = renderScene(l.scene, l.model, bakes_, renderer_, request.files, cancel);
+  const SceneRender rendered = renderScene(l.scene, l.model, bakes_, renderer_, request.files, cancel);  // scene files: the request's
   out.timings.push_back({"parse", loadMs + rendered.resolveMs});
 
   const BakedScene& baked = rendered.baked;
@@ -168,7 +215,7 @@ ServiceResponse RenderService::bake(const ServiceRequest& request, const Cancell
   const auto encodeStart = Clock::now();
   if (format == "glb") {
     Warnings warnings;
-    out.body = glbWithThickness(l.modelBytes, l.modelName, request.files, *l.model, attachmentsOf(results), warnings);
+    out.body = glbWithThickness(l.modelBytes(), l.modelName, l.modelFiles(request), *l.model, attachmentsOf(results), warnings);
     out.contentType = "model/gltf-binary";
   } else {
     if (results.size() != 1)

@@ -13,6 +13,7 @@
 #include "gpu/renderer.h"
 #include "metrics.h"
 #include "model_cache.h"
+#include "model_store.h"
 #include "thickness_bakes.h"
 #include "uploaded_files.h"
 
@@ -34,6 +35,7 @@ struct ServiceOptions {
   ServiceLimits limits;
   std::string cacheDir;                   // bake cache and Mesa's shader cache live below it
   uint64_t modelCacheBytes = 1ull << 30;  // 0 turns the model cache off
+  uint64_t modelStoreBytes = 512ull << 20;  // uploaded models kept for renders by id
   uint64_t bakeCacheBytes = 1ull << 30;
   bool validation = false;  // the Vulkan validation layer
 };
@@ -60,6 +62,9 @@ class RenderService {
   // past it throws Cancelled within a fraction of a second.
   ServiceResponse render(const ServiceRequest& request, const Cancellation& cancel = Cancellation::none());
   ServiceResponse bake(const ServiceRequest& request, const Cancellation& cancel = Cancellation::none());
+  // POST /v1/models: loads the model (refused as a render would refuse it), keeps it in the
+  // model store, and answers {"id", "name", "triangles", "bounds": {"center", "radius"}} as JSON.
+  ServiceResponse storeModel(std::shared_ptr<const StoredModel> upload, const Cancellation& cancel = Cancellation::none());
 
   Metrics& metrics() { return metrics_; }
   const ServiceOptions& options() const { return options_; }
@@ -67,20 +72,28 @@ class RenderService {
  private:
   struct Loaded {
     SceneDescription scene;
-    std::shared_ptr<const Model> model;
+    std::shared_ptr<const StoredModel> stored;  // the model named by id
+    std::vector<uint8_t> uploadedBytes;         // else the model file the request carries
     std::string modelName;
-    std::vector<uint8_t> modelBytes;
+    std::shared_ptr<const Model> model;
     bool cacheHit = false;
+
+    const std::vector<uint8_t>& modelBytes() const { return stored ? stored->bytes : uploadedBytes; }
+    // The files beside the model file: the stored model's, or the request's.
+    const UploadedFiles& modelFiles(const ServiceRequest& request) const { return stored ? stored->files : request.files; }
   };
   Loaded load(const ServiceRequest& request, bool outputQuery, const Cancellation& cancel);
-  std::shared_ptr<const Model> model(const std::vector<uint8_t>& bytes, const std::string& name, const UploadedFiles& files, bool& hit,
-                                     const Cancellation& cancel);
+  std::shared_ptr<const StoredModel> stored(const std::string& id);
+  // Through the model cache, by `key` (a content hash).
+  std::shared_ptr<const Model> model(const std::string& key, const std::vector<uint8_t>& bytes, const std::string& name,
+                                     const UploadedFiles& files, bool& hit, const Cancellation& cancel);
 
   ServiceOptions options_;
   Metrics metrics_;
   Renderer renderer_;
   ThicknessBakes bakes_;
   ModelCache models_;
+  ModelStore store_;
 };
 
 }  // namespace lucent

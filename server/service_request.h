@@ -5,11 +5,17 @@
 // without a renderer.
 #include <httplib.h>
 
+#include "model_store.h"
 #include "render_service.h"
 
 namespace lucent {
 
 // Throws InputError (too many parts, no scene part) or HttpProblem (415 for another type).
 ServiceRequest serviceRequestFrom(const httplib::Request& req, const ServiceLimits& limits);
+
+// A model upload (POST /v1/models): a GLB body (model/gltf-binary), or multipart/form-data
+// with the model file in a part named "model" (its filename names it) and the files it
+// refers to in the other parts, matched by filename. Throws as serviceRequestFrom does.
+StoredModel modelUploadFrom(const httplib::Request& req, const ServiceLimits& limits);
 
 }  // namespace lucent

@@ -51,6 +51,12 @@ std::vector<uint8_t> UploadedFiles::readAt(const std::string& uri, const std::st
                                 "); a request may only name its own parts or data: URIs");
 }
 
+uint64_t UploadedFiles::bytes() const {
+  uint64_t total = 0;
+  for (const auto& [name, bytes] : files_) total += bytes.size();
+  return total;
+}
+
 std::string UploadedFiles::contentHash(const std::string& except) const {
   Sha256 h;
   for (const auto& [name, bytes] : files_) {

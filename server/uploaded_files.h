@@ -21,6 +21,7 @@ class UploadedFiles : public FileResolver {
   // Content hash of every uploaded file but `except`: with the model's bytes, the model cache key.
   std::string contentHash(const std::string& except) const;
   size_t size() const { return files_.size(); }
+  uint64_t bytes() const;  // of every file
 
  private:
   std::map<std::string, std::vector<uint8_t>> files_;

@@ -61,6 +61,7 @@ GPU_CONSTANT(AOV_TRANSLUCENCY, 5);
 GPU_CONSTANT(AOV_DIRECT, 6);
 GPU_CONSTANT(AOV_AMBIENT, 7);
 GPU_CONSTANT(AOV_EMISSION, 8);
+GPU_CONSTANT(LAYER_BEAUTY, -1);  // the image's layer (scene.md output.layer): beauty, else an AOV_*
 
 // ---- Descriptor bindings
 // Set 0 of the G-buffer and lighting passes: what every pass of a frame reads.

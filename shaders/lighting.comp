@@ -25,6 +25,7 @@ layout(constant_id = 2) const bool WRITE_AOVS = false;
 layout(constant_id = 3) const int TONEMAP = 0;             // TONEMAP_*
 layout(constant_id = 4) const int OUTPUT = OUTPUT_FINAL;   // OUTPUT_*
 layout(constant_id = 5) const bool ENVIRONMENT = false;    // image-based lighting (environment.glsl)
+layout(constant_id = 6) const int LAYER = LAYER_BEAUTY;    // what the image shows: LAYER_BEAUTY or an AOV_*
 
 layout(local_size_x = WORKGROUP_SIZE, local_size_y = WORKGROUP_SIZE) in;
 
@@ -117,6 +118,20 @@ void writeAovs(ivec2 pixel, vec3 albedo, vec3 N, vec3 p, float depth, vec3 t, ve
   imageStore(aovOut[AOV_EMISSION], pixel, vec4(emi, 1.0));
 }
 
+// What the image shows (scene.md output.layer): the radiance, or one of its terms, as light;
+// or an input as its value. A display format encodes the pixel in sRGB after a clamp
+// (TONEMAP_CLAMP at exposure 0, which the renderer sets for those), so a value is decoded
+// here for the encoding to give it back.
+vec3 shownLayer(vec3 radiance, vec3 albedo, vec3 N, vec3 t, vec3 trans, vec3 dir, vec3 amb, vec3 emi) {
+  if (LAYER == LAYER_BEAUTY) return radiance;
+  if (LAYER == AOV_TRANSLUCENCY) return trans;
+  if (LAYER == AOV_DIRECT) return dir;
+  if (LAYER == AOV_AMBIENT) return amb;
+  if (LAYER == AOV_EMISSION) return emi;
+  vec3 value = LAYER == AOV_ALBEDO ? albedo : LAYER == AOV_NORMAL ? N * 0.5 + 0.5 : t;
+  return TONEMAP == TONEMAP_LINEAR ? value : srgbDecode(value);
+}
+
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   bool inside = all(lessThan(gl_GlobalInvocationID.xy, frame.size.xy));
@@ -152,7 +167,7 @@ void main() {
   float metallic = g1.z, roughness = g1.w;
   vec3 emission = g2.rgb;
   if (materials[materialIndex].unlit != 0) {  // (U1) KHR_materials_unlit: its base colour, in the emission term
-    storeLit(pixel, vec4(baseColor, 1.0));
+    storeLit(pixel, vec4(shownLayer(baseColor, baseColor, N, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), baseColor), 1.0));
     if (WRITE_AOVS) writeAovs(pixel, baseColor, N, p, dot(p - frame.eye, frame.forward), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), baseColor);
     return;
   }
@@ -178,7 +193,9 @@ void main() {
                                       params.scale * lights[k].radianceAndTranslucencyScale.w);
   }
   vec3 radiance = emission + ambientTerm + directSum + translucencySum;
-  storeLit(pixel, vec4(min(radiance, vec3(3.0e38)), 1.0));
+  storeLit(pixel, vec4(min(shownLayer(radiance, baseColor, N, translucent ? t : vec3(0.0), translucencySum, directSum, ambientTerm, emission),
+                           vec3(3.0e38)),
+                       1.0));
   if (WRITE_AOVS)
     writeAovs(pixel, baseColor, N, p, dot(p - frame.eye, frame.forward), translucent ? t : vec3(0.0),
               translucencySum, directSum, ambientTerm, emission);

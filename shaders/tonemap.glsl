@@ -34,7 +34,12 @@ vec3 toneMap(vec3 color, int mode) {
   return color;
 }
 
-// IEC 61966-2-1.
+// IEC 61966-2-1, and its inverse.
+vec3 srgbDecode(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(pow((c + 0.055) / 1.055, vec3(2.4)), c / 12.92, lessThanEqual(c, vec3(0.04045)));
+}
+
 vec3 srgbEncode(vec3 c) {
   c = clamp(c, 0.0, 1.0);
   return mix(1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, 12.92 * c, lessThanEqual(c, vec3(0.0031308)));

@@ -14,6 +14,7 @@ add_executable(renderer_tests
   renderer/shading_reference.cpp
   renderer/shading_accuracy_test.cpp
   renderer/stress_test.cpp
+  renderer/layer_test.cpp
   renderer/scene_validation_test.cpp
   renderer/scene_schema_test.cpp
   renderer/model_test.cpp

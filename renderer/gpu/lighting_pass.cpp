@@ -59,7 +59,7 @@ vk::DescriptorSet LightingPass::bind(FrameDescriptors& descriptors, const FrameB
 
 const vk::raii::Pipeline& LightingPass::pipeline(const Variant& v) {
   if (auto it = pipelines_.find(v); it != pipelines_.end()) return it->second;
-  const Specialization specialization = {v.lights, v.translucency, v.aovs, v.tonemap, v.output, v.environment};
+  const Specialization specialization = {v.lights, v.translucency, v.aovs, v.tonemap, v.output, v.environment, v.layer};
   const vk::SpecializationInfo spec = specialization.info();
   vk::ComputePipelineCreateInfo info({}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *shaders_[static_cast<size_t>(v.precision)], "main", &spec),
                                      *layout_);

@@ -24,6 +24,7 @@ class LightingPass {
     int output;   // OUTPUT_*: how far towards the output pixel it goes
     bool environment;  // image-based lighting
     GbufferPrecision precision;  // the G-buffer's: which of the shader's two builds loads it
+    int layer;                   // LAYER_BEAUTY or the AOV_* the image shows
     auto operator<=>(const Variant&) const = default;
   };
 

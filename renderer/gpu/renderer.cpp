@@ -39,9 +39,11 @@ Image whiteTexture(const VulkanContext& vulkan) {
 }
 
 // Which of the model's primitives the forward pass draws (drawnBlended), with the scene's materials.
+// Blended surfaces are drawn only in beauty: every other layer holds the opaque ones, as AOVs do.
 std::vector<bool> blendedPrimitives(const Model& model, const ResolvedScene& scene) {
   std::vector<bool> blended;
-  for (const Primitive& p : model.primitives) blended.push_back(drawnBlended(p, scene.materials[p.material].base));
+  for (const Primitive& p : model.primitives)
+    blended.push_back(!scene.output.layer && drawnBlended(p, scene.materials[p.material].base));
   return blended;
 }
 
@@ -216,9 +218,13 @@ Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, con
                   : EnvironmentTextures{{*samplers.linearClamp(), *placeholderTexture.view, shaderRead},
                                                       {*samplers.linearClamp(), *placeholderTexture.view, shaderRead}};
   b.lightingSet = lightingPass.bind(descriptors, buffers, t, samplers.pointClamp(), environmentTextures);
-  b.tonemap = o.resolvedFormat() == ImageFormat::Exr ? gpu::TONEMAP_LINEAR : static_cast<int>(o.tonemap);
+  // A data layer (an input shown as its value) is only clamped and encoded; see lighting.comp's shownLayer.
+  const bool dataLayer = o.layer && isDataLayer(*o.layer);
+  b.tonemap = o.resolvedFormat() == ImageFormat::Exr ? gpu::TONEMAP_LINEAR
+              : dataLayer                            ? gpu::TONEMAP_CLAMP
+                                                     : static_cast<int>(o.tonemap);
   b.lighting = {static_cast<int>(scene.lights.size()), scene.anyTranslucent(), t.shape.aovs, b.tonemap, t.shape.litOutput(),
-                environment != nullptr, t.shape.precision};
+                environment != nullptr, t.shape.precision, o.layer ? static_cast<int>(*o.layer) : gpu::LAYER_BEAUTY};
   if (t.shape.blended) b.forwardSet = forwardPass.bind(descriptors, buffers, environmentTextures);
   if (t.shape.resolve()) {
     const Image& to = t.shape.fxaa ? t.resolved : t.final;
@@ -227,7 +233,7 @@ Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, con
   }
   if (t.shape.fxaa)
     b.posts.push_back({&fxaaPass, fxaaPass.bind(descriptors, t.resolved, t.final, samplers.linearClamp()), {b.tonemap}, t.shape.output});
-  b.output = {glm::vec4(o.background), static_cast<float>(std::exp2(o.exposure))};
+  b.output = {glm::vec4(o.background), static_cast<float>(dataLayer ? 1.0 : std::exp2(o.exposure))};
   b.blended = std::move(blended);
   b.eye = glm::vec3(scene.camera.eye);
   b.forward = glm::vec3(scene.camera.forward);

@@ -349,6 +349,7 @@ OutputDescription readOutput(const json& o) {
   out.antialias = aa == "none" ? Antialias::None : aa == "ssaa4" ? Antialias::Ssaa4 : Antialias::Fxaa;
   if (o.contains("aovs"))
     for (const json& a : o["aovs"]) out.aovs.push_back(aovFromName(a));
+  if (o.contains("layer") && o["layer"] != "beauty") out.layer = aovFromName(o["layer"]);
   return out;
 }
 
@@ -363,7 +364,10 @@ std::optional<EnvironmentDescription> readEnvironment(const json& e) {
 
 SceneDescription readScene(const json& s) {
   SceneDescription scene;
-  scene.modelUri = s["model"]["uri"];
+  if (s["model"].contains("id"))
+    scene.modelId = s["model"]["id"].get<std::string>();
+  else
+    scene.modelUri = s["model"]["uri"];
   if (s.contains("camera")) scene.camera = readCamera(s["camera"]);
   if (s.contains("lights")) {
     scene.lights.emplace();
@@ -405,6 +409,8 @@ std::vector<Problem> semanticProblems(const SceneDescription& scene) {
 }
 
 }  // namespace
+
+bool isDataLayer(Aov layer) { return layer == Aov::Albedo || layer == Aov::Normal || layer == Aov::Thickness; }
 
 const char* aovName(Aov aov) {
   static const char* names[kAovCount] = {"albedo",       "normal", "position", "depth",   "thickness",

@@ -113,6 +113,8 @@ enum class Aov { Albedo, Normal, Position, Depth, Thickness, Translucency, Direc
 inline constexpr int kAovCount = 9;
 inline constexpr size_t kMaxLights = 64;  // the schema's lights maxItems; the model's beyond it are dropped
 const char* aovName(Aov aov);
+// An input shown as its value (albedo, normal, thickness), not as light: no exposure, no tone map.
+bool isDataLayer(Aov layer);
 
 struct OutputDescription {
   int width = 512, height = 512;
@@ -124,6 +126,7 @@ struct OutputDescription {
   Tonemap tonemap = Tonemap::KhrPbrNeutral;
   Antialias antialias = Antialias::Fxaa;
   std::vector<Aov> aovs;
+  std::optional<Aov> layer;  // what the image shows; absent: beauty
 
   ImageFormat resolvedFormat() const { return format.value_or(ImageFormat::Png); }
   int resolvedBitDepth() const;
@@ -131,7 +134,8 @@ struct OutputDescription {
 };
 
 struct SceneDescription {
-  std::string modelUri;
+  std::string modelUri;                // empty when the model is named by id
+  std::optional<std::string> modelId;  // the service's model store: POST /v1/models
   CameraDescription camera = FramingCamera{};
   std::optional<std::vector<LightDescription>> lights;  // absent: the model's, else the rig
   glm::dvec3 ambientColor{1};

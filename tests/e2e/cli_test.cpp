@@ -148,7 +148,9 @@ TEST_F(Cli, SceneFlagsSetTheirKeysAndTheSchemaChecksThem) {
 
   const std::string explicitCamera =
       write("cam.json", R"({"model": {"uri": ")" + box + R"("}, "camera": {"position": [3, 2, 3], "target": [0, 0, 0]}})");
+  const std::string byId = write("id.json", R"({"model": {"id": ")" + std::string(64, 'a') + R"("}})");
   expectRefused("render", {
+      {byId + " -o " + path("i.png"), "/model/id: names a model uploaded to `lucent serve`"},
       {box + " -o " + path("q.jpg") + " --quality 500", "--quality: Expected number less than or equal to 100"},
       {box + " -o " + path("t.png") + " --tonemap filmic", "--tonemap: not an allowed value"},
       {explicitCamera + " -o " + path("e.png") + " --azimuth 10", "--azimuth: turns the framing camera"},

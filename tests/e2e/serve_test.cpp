@@ -607,4 +607,83 @@ TEST_F(ServeWithShortDeadline, SixtyFourSlowHeaderClientsLeaveHealthAnsweringAnd
   expectTheWorkerTakesARender();
 }
 
+// POST /v1/models, then renders that name the model by id (interfaces.md): the same upload
+// gets the same id, a render by id sends no model and reuses the parsed one, an unknown id
+// is 404, and a model the loader refuses is refused at upload with its problem.
+TEST_F(Serve, AnUploadedModelRendersByItsId) {
+  auto c = server->client();
+  auto up = postGlb(kBunny, "", "/v1/models");
+  ASSERT_EQ(up->status, 200) << up->body;
+  const json answer = json::parse(up->body);
+  const std::string id = answer["id"];
+  EXPECT_TRUE(std::regex_match(id, std::regex("[0-9a-f]{64}"))) << id;
+  EXPECT_EQ(answer["triangles"], 5696);
+  EXPECT_GT(answer["bounds"]["radius"].get<double>(), 0);
+  EXPECT_EQ(json::parse(postGlb(kBunny, "", "/v1/models")->body)["id"], id) << "the id is the content's";
+
+  const std::string byId = R"({"model": {"id": ")" + id + R"("}, "output": {"width": 64, "height": 64}})";
+  auto first = c.Post("/v1/render", byId, "application/json");
+  ASSERT_EQ(first->status, 200) << first->body;
+  EXPECT_TRUE(isPng(first->body));
+  EXPECT_NE(first->get_header_value("X-Lucent-Cache").find("model=hit"), std::string::npos) << "the upload parsed it";
+  // The same image as the model uploaded with the scene.
+  auto withFile =
+      c.Post("/v1/render", multipart(R"({"model": {"uri": "model.glb"}, "output": {"width": 64, "height": 64}})", {{"model.glb", kBunny}}));
+  ASSERT_EQ(withFile->status, 200) << withFile->body;
+  EXPECT_EQ(withFile->body, first->body);
+
+  auto unknown = c.Post("/v1/render", R"({"model": {"id": ")" + std::string(64, 'a') + R"("}})", "application/json");
+  EXPECT_EQ(unknown->status, 404);
+  EXPECT_NE(problemOf(unknown)["detail"].get<std::string>().find("POST /v1/models"), std::string::npos);
+
+  auto bad = c.Post("/v1/models", "not a model", "model/gltf-binary");
+  EXPECT_EQ(bad->status, 400);
+  EXPECT_NE(problemOf(bad)["detail"].get<std::string>().find("model.glb"), std::string::npos);
+  EXPECT_EQ(c.Post("/v1/models", "{}", "application/json")->status, 415);
+
+  // A .gltf with its .bin and texture, the model in the part named "model".
+  const std::string dir = asset("BoxTextured/glTF/");
+  httplib::MultipartFormDataItems parts = {{"model", fileBytes(dir + "BoxTextured.gltf"), "BoxTextured.gltf", "model/gltf+json"},
+                                           {"BoxTextured0.bin", fileBytes(dir + "BoxTextured0.bin"), "BoxTextured0.bin", ""},
+                                           {"CesiumLogoFlat.png", fileBytes(dir + "CesiumLogoFlat.png"), "CesiumLogoFlat.png", ""}};
+  auto gltf = c.Post("/v1/models", parts);
+  ASSERT_EQ(gltf->status, 200) << gltf->body;
+  auto box = c.Post("/v1/render", R"({"model": {"id": ")" + json::parse(gltf->body)["id"].get<std::string>() + R"("}})", "application/json");
+  EXPECT_EQ(box->status, 200) << box->body;
+  parts.pop_back();
+  EXPECT_EQ(c.Post("/v1/models", parts)->status, 400) << "its texture is missing";
+}
+
+TEST_F(Serve, ThePreviewPageAndItsSamplesAreServed) {
+  auto c = server->client();
+  auto page = c.Get("/");
+  ASSERT_EQ(page->status, 200);
+  EXPECT_EQ(page->get_header_value("Content-Type"), "text/html; charset=utf-8");
+  EXPECT_EQ(page->body, fileBytes(LUCENT_SOURCE_DIR "/server/preview/index.html"));
+  auto bunny = c.Get("/samples/bunny.glb");
+  ASSERT_EQ(bunny->status, 200);
+  EXPECT_EQ(bunny->body, fileBytes(kBunny));
+  EXPECT_EQ(c.Get("/samples/passwd")->status, 404);
+  EXPECT_EQ(c.Get("/samples/../../etc/passwd")->status, 404);
+}
+
+class ServeWithASmallModelStore : public Serve {
+ protected:
+  std::vector<std::string> flags() const override { return {"--model-store-bytes", "300000"}; }
+};
+
+// The store keeps what fits (300 kB here: the bunny is 137 kB, the spheres 291 kB): a second
+// model evicts the first, whose id is then 404 until it is uploaded again.
+TEST_F(ServeWithASmallModelStore, AnEvictedModelIsUnknownUntilUploadedAgain) {
+  auto c = server->client();
+  const std::string bunny = json::parse(postGlb(kBunny, "", "/v1/models")->body)["id"];
+  const std::string render = R"({"model": {"id": ")" + bunny + R"("}, "output": {"width": 32, "height": 32}})";
+  EXPECT_EQ(c.Post("/v1/render", render, "application/json")->status, 200);
+  ASSERT_EQ(postGlb(asset("MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.glb"), "", "/v1/models")->status, 200);
+  EXPECT_EQ(c.Post("/v1/render", render, "application/json")->status, 404);
+  EXPECT_EQ(json::parse(postGlb(kBunny, "", "/v1/models")->body)["id"], bunny);
+  EXPECT_EQ(c.Post("/v1/render", render, "application/json")->status, 200);
+}
+
 }  // namespace
+
