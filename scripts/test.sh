@@ -4,8 +4,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
 # The Khronos glTF validator, which the bake tests run on every GLB lucent writes.
-if [[ ! -d build/tools/node_modules/gltf-validator ]]; then
-  npm install --prefix build/tools --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10
+# playwright-core, which drives Debian's Chromium in the preview page's test (no browser download).
+if [[ ! -d build/tools/node_modules/gltf-validator || ! -d build/tools/node_modules/playwright-core ]]; then
+  npm install --prefix build/tools --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10 playwright-core@1.64.1
 fi
 export LUCENT_VALIDATION=1
 export LUCENT_CACHE_DIR="$PWD/build/test-cache"

@@ -74,3 +74,10 @@ foreach(layer IN LISTS LUCENT_RENDERER_LAYERS)
   list(APPEND layer_graph "${layer}:${uses}")
 endforeach()
 add_test(NAME renderer_layers_include_only_beneath COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${layer_graph})
+
+# The material preview page in Debian's Chromium, driven by playwright-core (scripts/test.sh
+# installs it into build/tools), against a real `lucent serve`.
+find_program(LUCENT_NODE node REQUIRED)
+add_test(NAME browser.PreviewPage COMMAND ${LUCENT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/preview_test.mjs)
+set_tests_properties(browser.PreviewPage PROPERTIES TIMEOUT 300 ENVIRONMENT
+  "LUCENT_VALIDATION=1;LUCENT_BINARY=$<TARGET_FILE:lucent>;LUCENT_ASSETS_DIR=${LUCENT_ASSETS_DIR};LUCENT_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output/browser;NODE_PATH=${PROJECT_BINARY_DIR}/tools/node_modules")

@@ -1,0 +1,187 @@
+// The material preview page in a real browser: Debian's Chromium, driven by playwright-core,
+// against a real `lucent serve` on loopback. Each check compares pixels or bytes, not only
+// that an image arrived. Screenshots go to LUCENT_TEST_OUTPUT; the page's own timings are
+// printed as a table (they are measurements, not assertions: the machine is shared).
+//   LUCENT_BINARY=build/server/lucent LUCENT_ASSETS_DIR=tests/assets LUCENT_TEST_OUTPUT=out \
+//   NODE_PATH=build/tools/node_modules node tests/browser/preview_test.mjs
+import { spawn } from "node:child_process";
+import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from "node:fs";
+import { createRequire } from "node:module";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import assert from "node:assert/strict";
+
+const require = createRequire(import.meta.url);
+const { chromium } = require("playwright-core");
+
+const binary = process.env.LUCENT_BINARY, assets = process.env.LUCENT_ASSETS_DIR;
+const output = process.env.LUCENT_TEST_OUTPUT || mkdtempSync(join(tmpdir(), "lucent-browser-"));
+mkdirSync(output, { recursive: true });
+const scratch = mkdtempSync(join(tmpdir(), "lucent-browser-scratch-"));
+const bunny = join(assets, "StanfordBunny-5k/bunny.glb"), head = join(assets, "LeePerrySmith/LeePerrySmith.glb");
+const spheres = join(assets, "MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.glb");
+
+// `lucent serve` on an ephemeral port, with a model store of 600 kB: the bunny (137 kB) and
+// the head (405 kB) fit together, the spheres (291 kB) then evict the least recent.
+function startServer() {
+  return new Promise((resolve, reject) => {
+    const server = spawn(binary, ["serve", "--port", "0", "--cache-dir", join(scratch, "cache"), "--model-store-bytes", "600000"],
+                         { stdio: ["ignore", "pipe", "pipe"] });
+    let log = "";
+    server.stderr.on("data", (d) => { log += d; });
+    server.stdout.on("data", (d) => {
+      const m = /listening on .*:(\d+)/.exec(String(d));
+      if (m) resolve({ server, url: `http://127.0.0.1:${m[1]}`, log: () => log });
+    });
+    server.on("exit", (code) => reject(new Error(`lucent serve exited with ${code}: ${log}`)));
+  });
+}
+
+// The image on screen, scaled to 64 x 64 RGBA in the page, for comparisons.
+const pixels = (page) => page.evaluate(async () => {
+  const canvas = document.createElement("canvas");
+  canvas.width = canvas.height = 64;
+  const context = canvas.getContext("2d");
+  context.drawImage(await createImageBitmap(state.image.blob), 0, 0, 64, 64);
+  return Array.from(context.getImageData(0, 0, 64, 64).data);
+});
+const meanDifference = (a, b) => a.reduce((sum, v, i) => sum + Math.abs(v - b[i]), 0) / a.length;
+const meanRed = (a) => a.filter((_, i) => i % 4 === 0).reduce((s, v) => s + v, 0) / (a.length / 4);
+
+// Waits until the page has nothing in flight or pending and shows a full-size image.
+async function settled(page) {
+  await page.waitForFunction(() => !state.inFlight && !state.pending && state.image && state.image.size === 512, null,
+                             { timeout: 60000, polling: 50 });
+  await page.waitForTimeout(250);  // past the page's settle delay: no full-size request still to come
+  await page.waitForFunction(() => !state.inFlight && !state.pending, null, { timeout: 60000, polling: 50 });
+}
+
+async function pressKeys(page, selector, key, times) {
+  await page.focus(selector);
+  for (let i = 0; i < times; ++i) await page.keyboard.press(key);
+}
+
+const timings = [];
+// The page's own change-to-screen times of what it showed since `from`.
+function recordTimings(model, shown, from) {
+  for (const s of shown.slice(from)) timings.push({ model, size: s.size, ms: s.ms });
+}
+
+const { server, url, log } = await startServer();
+const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: ["--no-sandbox"] });
+try {
+  const page = await browser.newPage({ viewport: { width: 1000, height: 760 } });
+  const pageErrors = [];
+  page.on("pageerror", (e) => pageErrors.push(String(e)));
+  await page.goto(url + "/");
+
+  // Upload once; the first image is the full size.
+  await page.setInputFiles("#files", bunny);
+  await settled(page);
+  assert.equal(await page.evaluate(() => lucent.uploads), 1);
+  assert.match(await page.textContent("#modelInfo"), /5696 triangles/);
+  await page.screenshot({ path: join(output, "1-uploaded.png") });
+  const first = await pixels(page);
+  assert.ok(first.some((v, i) => i % 4 === 3 && v > 0), "the image is not empty");
+
+  // A slider moved with the keyboard: more translucency scale, a brighter (back-lit) model;
+  // only the scene is sent, never the model again.
+  let shownBefore = await page.evaluate(() => lucent.shown.length);
+  await pressKeys(page, "#scale", "ArrowRight", 40);
+  await settled(page);
+  recordTimings("bunny-5k", await page.evaluate(() => lucent.shown), shownBefore);
+  const brighter = await pixels(page);
+  assert.ok(meanRed(brighter) > meanRed(first) + 1, `scale up brightens: ${meanRed(first)} -> ${meanRed(brighter)}`);
+  assert.equal(await page.evaluate(() => lucent.uploads), 1, "the model is not uploaded again");
+  await page.screenshot({ path: join(output, "2-scale.png") });
+
+  // A two-second drag on the image orbits the camera.
+  const requestsBefore = await page.evaluate(() => lucent.requests);
+  shownBefore = await page.evaluate(() => lucent.shown.length);
+  const box = await page.locator("#view").boundingBox();
+  await page.mouse.move(box.x + 100, box.y + 256);
+  await page.mouse.down();
+  const dragStart = Date.now();
+  for (let i = 1; Date.now() - dragStart < 2000; ++i) {  // a pointer event a frame, left to right
+    await page.mouse.move(box.x + 100 + Math.min(i * 3, 380), box.y + 256);
+    await page.waitForTimeout(16);
+  }
+  await page.mouse.up();
+  await settled(page);
+  const dragRequests = (await page.evaluate(() => lucent.requests)) - requestsBefore;
+  const dragShown = await page.evaluate(() => lucent.shown);
+  recordTimings("bunny-5k", dragShown, shownBefore);
+  const orbited = await pixels(page);
+  assert.ok(meanDifference(orbited, brighter) > 1, "the drag turned the camera");
+
+  // Layers: the thickness layer is not the beauty image, and switching back restores it.
+  await page.selectOption("#layer", "thickness");
+  await settled(page);
+  const thickness = await pixels(page);
+  assert.ok(meanDifference(thickness, orbited) > 5, "the thickness layer differs from beauty");
+  await page.screenshot({ path: join(output, "3-thickness-layer.png") });
+  await page.selectOption("#layer", "beauty");
+  await settled(page);
+  assert.ok(meanDifference(await pixels(page), orbited) < 0.5, "beauty again");
+
+  // The scene JSON offered renders the same image through /v1/render, the model uploaded beside it.
+  const offered = JSON.parse(await page.inputValue("#sceneText"));
+  assert.equal(offered.model.uri, "bunny.glb");
+  const form = new FormData();
+  form.append("scene", JSON.stringify(offered));
+  form.append("bunny.glb", new Blob([readFileSync(bunny)]), "bunny.glb");
+  const direct = Buffer.from(await (await fetch(url + "/v1/render", { method: "POST", body: form })).arrayBuffer());
+  const onScreen = Buffer.from(await page.evaluate(async () => Array.from(new Uint8Array(await state.image.blob.arrayBuffer()))));
+  assert.ok(direct.equals(onScreen), "the offered scene gives the image on screen, byte for byte");
+
+  // The head, for the timings of a 17.7k-triangle model.
+  shownBefore = await page.evaluate(() => lucent.shown.length);
+  await page.setInputFiles("#files", head);
+  await settled(page);
+  shownBefore = await page.evaluate(() => lucent.shown.length);
+  await pressKeys(page, "#power", "ArrowLeft", 20);
+  await settled(page);
+  await pressKeys(page, "#azimuth", "ArrowRight", 20);
+  await settled(page);
+  recordTimings("LeePerrySmith", await page.evaluate(() => lucent.shown), shownBefore);
+  await page.screenshot({ path: join(output, "4-head.png") });
+
+  // Evicted: another upload pushes the head out of the store; the next change uploads it again.
+  const evict = await fetch(url + "/v1/models", { method: "POST", headers: { "Content-Type": "model/gltf-binary" }, body: readFileSync(spheres) });
+  assert.equal(evict.status, 200);
+  const beforeEviction = await pixels(page);
+  const uploads = await page.evaluate(() => lucent.uploads);
+  await pressKeys(page, "#azimuth", "ArrowLeft", 20);
+  await settled(page);
+  assert.equal(await page.evaluate(() => lucent.uploads), uploads + 1, "the evicted model was uploaded again");
+  assert.ok(meanDifference(await pixels(page), beforeEviction) > 0.5, "and the new view is on screen");
+  assert.equal(await page.isVisible("#error"), false);
+
+  // A model the service refuses shows the problem's message on the page.
+  const bad = join(scratch, "broken.glb");
+  writeFileSync(bad, "glTF but not really");
+  await page.setInputFiles("#files", bad);
+  await page.waitForSelector("#error", { state: "visible" });
+  const message = await page.textContent("#error");
+  assert.match(message, /broken\.glb/, message);
+  await page.screenshot({ path: join(output, "5-refused.png") });
+  assert.deepEqual(pageErrors, []);
+
+  // The page's own timings, change to screen, after each model's first (baking) image.
+  const median = (v) => v.sort((a, b) => a - b)[Math.floor(v.length / 2)];
+  console.log("change-to-screen, ms (the page's own timing; median of n)");
+  for (const model of ["bunny-5k", "LeePerrySmith"])
+    for (const size of [256, 512]) {
+      const v = timings.filter((t) => t.model === model && t.size === size).map((t) => t.ms);
+      if (v.length) console.log(`${model.padEnd(14)} ${String(size).padStart(4)}^2  median ${median(v).toFixed(1).padStart(7)}  n ${v.length}`);
+    }
+  console.log(`a 2-second drag sent ${dragRequests} requests`);
+  writeFileSync(join(output, "timings.json"), JSON.stringify({ timings, dragRequests }, null, 2));
+  console.log(`screenshots in ${output}`);
+} catch (e) {
+  console.error(log());
+  throw e;
+} finally {
+  await browser.close();
+  server.kill("SIGTERM");
+}
