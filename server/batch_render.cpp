@@ -3,7 +3,12 @@
 #include <chrono>
 #include <cstdio>
 #include <deque>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "bake_progress.h"
 #include "command_line.h"
@@ -75,6 +80,7 @@ class BatchReport {
       std::cout << finished.path << "\n";
     });
     ++written_;
+    record(job, finished.path, "written", "");
     showProgress(job);
   }
 
@@ -83,12 +89,18 @@ class BatchReport {
       try {
         std::rethrow_exception(error);
       } catch (const InputError& e) {
-        for (const Problem& p : e.problems())
-          std::cerr << "lucent: error: " << named(job, p.pointer.empty() ? "" : p.pointer + ": ") << p.message << "\n";
+        std::string all;
+        for (const Problem& p : e.problems()) {
+          const std::string message = named(job, p.pointer.empty() ? "" : p.pointer + ": ") + p.message;
+          std::cerr << "lucent: error: " << message << "\n";
+          all += (all.empty() ? "" : "; ") + message;
+        }
         ++invalid_;
+        record(job, job.output.path, "invalid", all);
       } catch (const std::exception& e) {
         std::cerr << "lucent: failure: " << prefix(job) << e.what() << "\n";
         ++failed_;
+        record(job, job.output.path, "failed", e.what());
       }
     });
     showProgress(job);
@@ -101,11 +113,13 @@ class BatchReport {
     });
   }
 
-  // The summary line of a batch, and the exit status.
+  // The summary line of a batch, its report, and the exit status.
   int finish(double ms) {
     line_.clear();
-    if (jobs_ > 1)
-      std::fprintf(stderr, "lucent: %zu of %zu images written in %.2f s, %zu failed\n", written_, jobs_, ms / 1000, invalid_ + failed_);
+    if (jobs_ > 1 || !options_.summaryPrefix.empty())
+      std::fprintf(stderr, "lucent: %s%zu of %zu images written in %.2f s, %zu failed\n", options_.summaryPrefix.c_str(), written_, jobs_,
+                   ms / 1000, invalid_ + failed_);
+    if (!options_.reportPath.empty()) writeReport();
     return failed_ ? 1 : invalid_ ? 2 : 0;
   }
 
@@ -122,10 +136,30 @@ class BatchReport {
                std::to_string(invalid_ + failed_) + " failed: " + job.label);
   }
 
+  void record(const BatchJob& job, const std::string& output, const char* status, const std::string& error) {
+    nlohmann::json line = {{"job", job.label}, {"output", output}, {"status", status}};
+    if (!error.empty()) line["error"] = error;
+    report_ += line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  }
+  // To a temporary name, then renamed: a reader never sees half a report. A report that cannot
+  // be written is said, and fails the batch as an image that cannot be written would.
+  void writeReport() {
+    const std::string temp = options_.reportPath + ".tmp-" + std::to_string(::getpid());
+    std::ofstream(temp, std::ios::binary | std::ios::trunc) << report_;
+    std::error_code ec;
+    std::filesystem::rename(temp, options_.reportPath, ec);
+    if (ec) {
+      std::filesystem::remove(temp, ec);
+      std::fprintf(stderr, "lucent: failure: cannot write the report %s\n", options_.reportPath.c_str());
+      ++failed_;
+    }
+  }
+
   size_t jobs_;
   BatchOptions options_;
   StatusLine& line_ = StatusLine::ofStderr();
   size_t written_ = 0, invalid_ = 0, failed_ = 0;
+  std::string report_;  // JSONL, a line a job
 };
 
 // The encode of the last frame drawn, on its own thread while the next is drawn.

@@ -44,6 +44,10 @@ std::string settleJobOutput(const BatchJob& job, OutputDescription& output, cons
 struct BatchOptions {
   bool verbose = false;   // stage timings and bakes of each job on stderr
   bool quiet = false;     // -q: no progress of any kind (the batch's line on a terminal, the bakes')
+  std::string summaryPrefix;  // before the summary line ("shard 2/8: ")
+  // When set, a JSONL file of every job, written (by rename) when the batch ends:
+  // {"job": LABEL, "output": PATH, "status": "written" | "invalid" | "failed", "error": TEXT}.
+  std::string reportPath;
 };
 
 // Renders every job; prints each written path on stdout and each failure on stderr. Returns the

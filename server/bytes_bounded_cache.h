@@ -24,20 +24,20 @@ class BytesBoundedCache {
     return hit ? hit->value : nullptr;
   }
 
-  // Evicts the least recently used until the new value fits. A value larger than the bound
-  // is not kept; a key already present keeps its first value (two workers loaded the same
-  // upload at once).
-  void insert(const std::string& key, std::shared_ptr<const T> value, uint64_t bytes) {
+  // Evicts the least recently used until the new value fits. Returns whether the value is
+  // kept: one larger than the bound is not. A key already present keeps its first value (two
+  // workers loaded the same upload at once), now the most recently used.
+  bool insert(const std::string& key, std::shared_ptr<const T> value, uint64_t bytes) {
     std::lock_guard lock(mutex_);
-    if (bytes > maxBytes_) return;
-    for (const Entry& e : entries_)
-      if (e.key == key) return;
+    if (bytes > maxBytes_) return false;
+    if (findAndRaise(entries_, [&](const Entry& e) { return e.key == key; })) return true;
     entries_.push_front({key, std::move(value), bytes});
     bytes_ += bytes;
     while (bytes_ > maxBytes_) {
       bytes_ -= entries_.back().bytes;
       entries_.pop_back();
     }
+    return true;
   }
 
   uint64_t bytes() const {

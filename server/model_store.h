@@ -18,18 +18,20 @@ struct StoredModel {
   std::vector<uint8_t> bytes;  // the model file
   UploadedFiles files;         // every other file uploaded with it (buffers, images)
 
-  std::string id() const;  // 64 hex digits
+  std::string id() const;  // 64 hex digits, of the name and bytes of every file
 };
 
 class ModelStore {
  public:
-  explicit ModelStore(uint64_t maxBytes) : models_(maxBytes) {}
-  // Returns its id.
+  explicit ModelStore(uint64_t maxBytes) : maxBytes_(maxBytes), models_(maxBytes) {}
+  // Returns its id; InputError (413) when the store cannot hold it (larger than its bound, or
+  // the store is off).
   std::string insert(std::shared_ptr<const StoredModel> model);
   std::shared_ptr<const StoredModel> find(const std::string& id) { return models_.find(id); }
   uint64_t bytes() const { return models_.bytes(); }
 
  private:
+  uint64_t maxBytes_;
   BytesBoundedCache<StoredModel> models_;
 };
 

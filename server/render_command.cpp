@@ -18,6 +18,7 @@
 #include "gpu/process_settings.h"
 #include "gpu/renderer.h"
 #include "model/procedural_mesh.h"
+#include "number_text.h"
 #include "render_request.h"
 #include "scene/resolved_scene.h"
 #include "scene/scene_description.h"
@@ -31,6 +32,7 @@ namespace fs = std::filesystem;
 struct RenderArgs {
   std::vector<std::string> inputs;
   std::string output, outDir, manifest, cacheDir;
+  std::string shard;  // --shard I/N
   SceneOverrides overrides;
   std::optional<ImageFormat> format;
   bool verbose = false, quiet = false;
@@ -127,6 +129,10 @@ std::optional<RenderArgs> parseRenderArgs(const std::vector<std::string>& args) 
   app.add_option("-o,--output", r.output, "the image of a single input");
   app.add_option("--out-dir", r.outDir, "where the images of many inputs, or of a manifest, go");
   app.add_option("--manifest", r.manifest, "a JSONL sweep, one render a line");
+  app.add_option("--shard", r.shard,
+                 "I/N: render only the manifest's lines whose index (0-based, blank lines not counted) is I modulo N, so that N "
+                 "tasks render every line once; default: Slurm's SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN / "
+                 "SLURM_ARRAY_TASK_COUNT in a job array, else 0/1");
   addFormat(app, format);
   const std::function<void()> setSceneFlags = addSceneFlags(app, r.overrides);
   addCacheAndVerbosity(app, r);
@@ -197,10 +203,41 @@ BatchJob jobOfManifestLine(const std::string& line, const std::string& label, co
   return job;
 }
 
+// A task's share of a manifest (--shard I/N, or a Slurm job array's task).
+struct Shard {
+  uint64_t index = 0, count = 1;
+  std::string name() const { return std::to_string(index) + "/" + std::to_string(count); }
+};
+
+uint64_t shardNumber(const std::string& text, const std::string& where) {
+  return parseInteger(where, text, 0, 1'000'000);
+}
+
+// --shard I/N, else the job array's task as Slurm names it (an array of consecutive ids, as
+// `sbatch --array=0-7` or `--array=1-8` makes), else the whole manifest.
+Shard shardOf(const RenderArgs& args) {
+  Shard s;
+  if (!args.shard.empty()) {
+    const size_t slash = args.shard.find('/');
+    if (slash == std::string::npos) throw InputError("--shard", "expects I/N (0 <= I < N), got '" + args.shard + "'");
+    s = {shardNumber(args.shard.substr(0, slash), "--shard"), shardNumber(args.shard.substr(slash + 1), "--shard")};
+  } else if (const char* id = std::getenv("SLURM_ARRAY_TASK_ID"), *count = std::getenv("SLURM_ARRAY_TASK_COUNT"); id && count) {
+    const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
+    const uint64_t first = min ? shardNumber(min, "SLURM_ARRAY_TASK_MIN") : 0, task = shardNumber(id, "SLURM_ARRAY_TASK_ID");
+    if (task < first) throw InputError("SLURM_ARRAY_TASK_ID", "is below SLURM_ARRAY_TASK_MIN");
+    s = {task - first, shardNumber(count, "SLURM_ARRAY_TASK_COUNT")};
+  }
+  if (s.count == 0 || s.index >= s.count)
+    throw InputError(args.shard.empty() ? "SLURM_ARRAY_TASK_ID" : "--shard",
+                     "shard " + s.name() + " is not one of N shards 0..N-1 (an array of ids with a step needs --shard)");
+  return s;
+}
+
 // Every non-blank line of the manifest is a job. Lines that are not jobs are refused together,
 // before anything is rendered: a sweep with a typo is fixed, not half run. A line is at most
-// kMaxManifestLine bytes (a scene with its data: URIs belongs in a file of its own).
-std::vector<BatchJob> jobsOfManifest(const RenderArgs& args) {
+// kMaxManifestLine bytes (a scene with its data: URIs belongs in a file of its own). Every
+// task checks every line, so that all the tasks of a sharded sweep agree, then keeps its share.
+std::vector<BatchJob> jobsOfManifest(const RenderArgs& args, const Shard& shard) {
   constexpr size_t kMaxManifestLine = 16 << 20;
   std::ifstream text(args.manifest);
   if (!text) readFile(args.manifest);  // its error: missing, unreadable or not a file
@@ -208,8 +245,10 @@ std::vector<BatchJob> jobsOfManifest(const RenderArgs& args) {
   std::vector<Problem> problems;
   std::set<std::string> outputs;
   std::string line;
+  uint64_t index = 0;
   for (int number = 1; std::getline(text, line); ++number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const bool mine = index++ % shard.count == shard.index;
     const std::string label = args.manifest + ":" + std::to_string(number);
     try {
       if (line.size() > kMaxManifestLine)
@@ -218,14 +257,14 @@ std::vector<BatchJob> jobsOfManifest(const RenderArgs& args) {
       BatchJob job = jobOfManifestLine(line, label, args);
       if (!outputs.insert(job.output.path).second)
         throw InputError(label + ": /output", "writes " + job.output.path + ", as an earlier line does");
-      jobs.push_back(std::move(job));
+      if (mine) jobs.push_back(std::move(job));
     } catch (const InputError& e) {
       problems.insert(problems.end(), e.problems().begin(), e.problems().end());
     }
   }
   if (!problems.empty()) throw InputError(problems);
-  if (jobs.empty()) throw InputError(args.manifest, "has no lines to render");
-  return jobs;
+  if (index == 0) throw InputError(args.manifest, "has no lines to render");
+  return jobs;  // a shard beyond the manifest's lines has none: it succeeds with nothing to do
 }
 
 // A job whose file -o names, its name checked (against --format) before anything is read.
@@ -239,8 +278,9 @@ std::vector<BatchJob> jobsOf(const RenderArgs& args) {
   if (!args.manifest.empty()) {
     if (!args.inputs.empty()) throw InputError(args.inputs.front(), "unexpected argument (--manifest names the renders)");
     if (args.outDir.empty()) throw InputError("--manifest", "needs --out-dir DIR");
-    return jobsOfManifest(args);
+    return jobsOfManifest(args, shardOf(args));
   }
+  if (!args.shard.empty()) throw InputError("--shard", "shares out a manifest's lines: it needs --manifest");
   if (args.inputs.empty()) throw InputError("render", "needs an input file (lucent render --help)");
   if (!args.outDir.empty()) {
     if (!args.output.empty()) throw InputError("-o", "names one image; --out-dir takes the images of many");
@@ -267,7 +307,13 @@ int renderCommandJobs(const RenderArgs& args, const std::vector<BatchJob>& jobs)
   std::future<std::unique_ptr<Renderer>> startingRenderer =
       std::async(std::launch::async, [options = setUpForRendering(args.cacheDir)] { return std::make_unique<Renderer>(options); });
   ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
-  const BatchOptions options{args.verbose || std::getenv("LUCENT_DEBUG") != nullptr, args.quiet};
+  BatchOptions options{args.verbose || std::getenv("LUCENT_DEBUG") != nullptr, args.quiet};
+  if (!args.manifest.empty()) {  // a task's summary names its shard, and its report lies beside its images
+    const Shard shard = shardOf(args);
+    options.summaryPrefix = "shard " + shard.name() + ": ";
+    options.reportPath =
+        (fs::path(args.outDir) / ("lucent-report-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".jsonl")).string();
+  }
   return renderBatch(jobs, std::move(startingRenderer), bakes, options);
 }
 

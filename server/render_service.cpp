@@ -136,7 +136,7 @@ ServiceResponse RenderService::storeModel(std::shared_ptr<const StoredModel> upl
                                  {"name", upload->name},
                                  {"triangles", m->triangleCount()},
                                  {"bounds", {{"center", {b.center.x, b.center.y, b.center.z}}, {"radius", b.radius}}}};
-  const std::string body = answer.dump();
+  const std::string body = answer.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   out.body.assign(body.begin(), body.end());
   out.contentType = "application/json";
   out.timings.push_back({"parse", msSince(start)});

@@ -3,7 +3,7 @@
 // G-buffer pass, fragment stage: the glTF material inputs of shading.md (material_inputs.glsl)
 // of every opaque and masked surface, packed (formats at Display precision; all RGBA32F at
 // Float precision, frame_targets.h):
-//   gb0 RGBA8      base colour (linear), occlusion
+//   gb0 RGBA16     base colour (linear), occlusion
 //   gb1 RGBA16     octahedral normal, metallic, roughness
 //   gb2 RGBA16F    emission, material index
 //   gb3 RGBA16F    local thickness t x tint (0 where not translucent)

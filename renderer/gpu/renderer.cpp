@@ -39,15 +39,16 @@ Image whiteTexture(const VulkanContext& vulkan) {
 }
 
 // Which of the model's primitives the forward pass draws (drawnBlended), with the scene's materials.
-// Blended surfaces are drawn only in beauty: every other layer holds the opaque ones, as AOVs do.
 std::vector<bool> blendedPrimitives(const Model& model, const ResolvedScene& scene) {
   std::vector<bool> blended;
-  for (const Primitive& p : model.primitives)
-    blended.push_back(!scene.output.layer && drawnBlended(p, scene.materials[p.material].base));
+  for (const Primitive& p : model.primitives) blended.push_back(drawnBlended(p, scene.materials[p.material].base));
   return blended;
 }
 
-FrameShape frameShape(const OutputDescription& o, bool blended) {
+// `anyBlended`: the model has blended surfaces. The forward pass draws them only in beauty: every
+// other layer holds the opaque surfaces, as AOVs do (the G-buffer never draws them).
+FrameShape frameShape(const OutputDescription& o, bool anyBlended) {
+  const bool blended = anyBlended && !o.layer;
   const bool ssaa = o.antialias == Antialias::Ssaa4;
   const vk::Extent2D output(o.width, o.height);
   const vk::Extent2D internal(o.width * (ssaa ? 2 : 1), o.height * (ssaa ? 2 : 1));

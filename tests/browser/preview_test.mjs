@@ -135,8 +135,9 @@ try {
   assert.ok(direct.equals(onScreen), "the offered scene gives the image on screen, byte for byte");
 
   // The head, for the timings of a 17.7k-triangle model.
-  shownBefore = await page.evaluate(() => lucent.shown.length);
   await page.setInputFiles("#files", head);
+  await page.waitForFunction(() => state.model && state.model.name === "LeePerrySmith.glb" && lucent.shown.length > 0 &&
+                                   state.scene.model.uri === "LeePerrySmith.glb", null, { timeout: 60000, polling: 50 });
   await settled(page);
   shownBefore = await page.evaluate(() => lucent.shown.length);
   await pressKeys(page, "#power", "ArrowLeft", 20);

@@ -2,6 +2,10 @@
 // pipeline or a look-dev sweep runs it.
 #include <OpenImageIO/imageio.h>
 
+#include <map>
+
+#include <nlohmann/json.hpp>
+
 #include "cli_fixture.h"
 
 namespace {
@@ -57,7 +61,52 @@ TEST_F(Cli, ManifestLinesRenderToTheirOutputsAndAFailedLineIsNamed) {
   EXPECT_NE(r.output.find("sweep.jsonl:4: "), std::string::npos) << r.output;  // the blank line counts
   EXPECT_TRUE(fs::exists(path("out/a.png")));
   EXPECT_TRUE(fs::exists(path("out/b/c.exr")));
-  EXPECT_EQ(filesIn(path("out")), 2u);
+  EXPECT_EQ(filesIn(path("out")), 3u);  // and the report
+  EXPECT_NE(bytesOf(path("out/lucent-report-0-of-1.jsonl")).find(R"("job":")" + manifest + R"(:4","output")"), std::string::npos);
+}
+
+// The lines of each report, as JSON.
+std::vector<nlohmann::json> reportLines(const std::string& file) {
+  std::vector<nlohmann::json> lines;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+  return lines;
+}
+
+// --shard I/N (or a Slurm job array's task) renders the lines whose index is I modulo N: the
+// N tasks together render every line once, each reports its lines, and a failed line is in
+// the report of the task that had it.
+TEST_F(Cli, ShardsOfAManifestRenderEveryLineOnceAndReportIt) {
+  const std::string box = asset("Box/Box.glb");
+  std::string lines;
+  for (int i = 0; i < 7; ++i)
+    lines += R"({"output": "o)" + std::to_string(i) + R"(.png", "scene": )" + sceneOf(i == 4 ? path("nowhere.glb") : box) + "}\n";
+  const std::string manifest = write("sweep.jsonl", lines);
+  std::map<std::string, std::string> statusOf;
+  for (int shard = 0; shard < 3; ++shard) {
+    const Result r = run("render --manifest " + manifest + " --out-dir " + path("out") + " --shard " + std::to_string(shard) + "/3");
+    EXPECT_EQ(r.status, shard == 1 ? 2 : 0) << r.output;  // line 5 (index 4) is shard 1's
+    EXPECT_NE(r.output.find("shard " + std::to_string(shard) + "/3: "), std::string::npos) << r.output;
+    for (const nlohmann::json& line : reportLines(path("out/lucent-report-" + std::to_string(shard) + "-of-3.jsonl")))
+      EXPECT_TRUE(statusOf.emplace(line["output"], line["status"]).second) << line.dump() << " is in two reports";
+  }
+  ASSERT_EQ(statusOf.size(), 7u);
+  for (int i = 0; i < 7; ++i) {
+    const std::string output = path("out/o" + std::to_string(i) + ".png");
+    EXPECT_EQ(statusOf[output], i == 4 ? "invalid" : "written") << output;
+    EXPECT_EQ(fs::exists(output), i != 4) << output;
+  }
+  // Slurm's array variables name the same shard: task 5 of an array 4..6 is shard 1/3.
+  const Result slurm = shell("SLURM_ARRAY_TASK_ID=5 SLURM_ARRAY_TASK_MIN=4 SLURM_ARRAY_TASK_COUNT=3 " + std::string(LUCENT_BINARY) +
+                             " render --manifest " + manifest + " --out-dir " + path("slurm"));
+  EXPECT_NE(slurm.output.find("shard 1/3: 1 of 2 images written"), std::string::npos) << slurm.output;
+  EXPECT_TRUE(fs::exists(path("slurm/o1.png")));
+  EXPECT_FALSE(fs::exists(path("slurm/o3.png"))) << "shard 0's";
+  expectRefused("render", {
+      {"--manifest " + manifest + " --out-dir " + path("x") + " --shard 3/3", "--shard: shard 3/3 is not one of N shards"},
+      {"--manifest " + manifest + " --out-dir " + path("x") + " --shard 2", "--shard: expects I/N"},
+      {box + " -o " + path("x.png") + " --shard 0/2", "--shard: shares out a manifest's lines"},
+  });
 }
 
 TEST_F(Cli, AManifestWithLinesThatAreNotJobsRendersNothing) {

@@ -683,6 +683,10 @@ TEST_F(ServeWithASmallModelStore, AnEvictedModelIsUnknownUntilUploadedAgain) {
   EXPECT_EQ(c.Post("/v1/render", render, "application/json")->status, 404);
   EXPECT_EQ(json::parse(postGlb(kBunny, "", "/v1/models")->body)["id"], bunny);
   EXPECT_EQ(c.Post("/v1/render", render, "application/json")->status, 200);
+  // A model the store cannot hold is refused, not answered with an id no render could use.
+  auto tooLarge = postGlb(asset("LeePerrySmith/LeePerrySmith.glb"), "", "/v1/models");
+  EXPECT_EQ(tooLarge->status, 413);
+  EXPECT_NE(problemOf(tooLarge)["detail"].get<std::string>().find("--model-store-bytes"), std::string::npos);
 }
 
 }  // namespace

@@ -77,10 +77,10 @@ class StressGrid : public GpuTest {
     }
     return reach;
   }
-  // Every test states how many frames its grid holds, and checks that each was rendered.
-  void expectRendered(size_t frames) {
-    EXPECT_EQ(rendered_, frames);
-    RecordProperty("frames", static_cast<int>(rendered_));
+  // Every test states how many scenes its grid holds, and checks that each was rendered twice.
+  void expectRendered(size_t scenes) {
+    EXPECT_EQ(rendered_, 2 * scenes);
+    RecordProperty("scenes", static_cast<int>(scenes));
   }
 
  private:
@@ -99,7 +99,6 @@ std::string vec3(double x, double y, double z) { return "[" + number(x) + ", " +
 // exactly 0 and exactly 1, under the faintest and the brightest light the schema allows.
 TEST_F(StressGrid, TranslucencyAtTheSchemaBounds) {
   auto model = sphereModel({0, 0, 0}, 1.0, 24);
-  size_t frames = 0;
   float brightest = 0;
   for (int corner = 0; corner < 32; ++corner)
     for (double thickness : {0.0, 1.0})
@@ -113,16 +112,14 @@ TEST_F(StressGrid, TranslucencyAtTheSchemaBounds) {
                      R"(, "tint": )" + bound(4, "[0, 0, 0]", "[1e9, 1e9, 1e9]") + R"(, "thickness": {"value": )" + number(thickness) +
                      "}}";
         brightest = std::max(brightest, expectSane(model, s, "translucency corner " + std::to_string(corner)).brightest);
-        frames += 2;
       }
   EXPECT_GT(brightest, 1e30f) << "the brightest corner reaches radiance beyond any half or 8-bit range";
-  expectRendered(frames);
+  expectRendered(32 * 2 * 2);
 }
 
 // Models from 1e-4 to 1e5 scene units, framed and through explicit cameras (near and far at
 // the schema's extremes among them), each under every light type, at the surface and inside.
 TEST_F(StressGrid, ScalesCamerasAndLights) {
-  size_t frames = 0;
   for (double r : {1e-4, 1e-2, 1.0, 1e2, 1e5}) {
     auto model = sphereModel({0, 0, 0}, r, 24);
     const std::vector<std::string> cameras = {
@@ -153,16 +150,14 @@ TEST_F(StressGrid, ScalesCamerasAndLights) {
         if (camera == cameras.front()) {
           EXPECT_GT(reach.covered, 100u) << "the framing camera sees the model at radius " << r;
         }
-        frames += 2;
       }
   }
-  expectRendered(frames);
+  expectRendered(5 * 6 * 6);
 }
 
 // A camera inside a closed model, at the extremes of its field of view and magnification;
 // the model single-sided (culled: the background) and double-sided (the inside drawn).
 TEST_F(StressGrid, CameraInsideTheModel) {
-  size_t frames = 0;
   for (bool doubleSided : {false, true}) {
     auto model = sphereModel({0, 0, 0}, 1.0, 24);
     model->materials[0].doubleSided = doubleSided;
@@ -182,10 +177,9 @@ TEST_F(StressGrid, CameraInsideTheModel) {
         if (doubleSided && camera.seesTheInside) {
           EXPECT_EQ(reach.covered, 32u * 32u) << camera.json;
         }
-        frames += 2;
       }
   }
-  expectRendered(frames);
+  expectRendered(2 * 4 * 2);
 }
 
 // A glTF mesh as a test writes it: positions, and optionally normals, tangents, UVs and indices.
@@ -286,7 +280,6 @@ TEST_F(StressGrid, DegenerateGeometryFromFiles) {
     for (uint32_t i : m.indices) flat.positions.insert(flat.positions.end(), &m.positions[i * 3], &m.positions[i * 3 + 3]);
     m = flat;
   });
-  size_t frames = 0;
   for (const auto& [name, mesh] : meshes) {
     Warnings warnings;
     const auto model = loadModelFile(writeMesh(scratch.path(), name, mesh), warnings);
@@ -297,10 +290,9 @@ TEST_F(StressGrid, DegenerateGeometryFromFiles) {
         s.material = material;
         s.lights = light;
         EXPECT_GT(expectSane(model, s, name).covered, 0u) << name << " is drawn";
-        frames += 2;
       }
   }
-  expectRendered(frames);
+  expectRendered(9 * 2 * 2);
 }
 
 TEST_F(StressGrid, NoLightsAndNoTranslucencyRender) {
