@@ -12,7 +12,8 @@ packages=(
   libcpp-httplib-dev libssl-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   curl python3 nodejs gnuplot-nox
-  chromium  # the preview page's browser test (tests/browser)
+  chromium                # the preview page's browser test (tests/browser)
+  slurm-wlm munge         # a sweep on a real single-node Slurm (tests/slurm)
 )
 
 # npm (for the glTF validator the tests run) comes with some builds of nodejs; Debian's own

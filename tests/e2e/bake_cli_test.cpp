@@ -164,4 +164,30 @@ TEST_F(Bake, EveryTestAssetBakesOrIsRefusedClearly) {
   EXPECT_GE(baked, 15u);
 }
 
+// A bake cache on a shared filesystem, as the tasks of a sweep share it: four processes bake
+// the same model into one cache at once. Each writes its entry to a temporary name and renames
+// it, so every process succeeds with the same image, the cache ends with one whole entry and
+// no temporary file, and the next render reads it instead of baking.
+TEST_F(Bake, ProcessesBakingOneModelAtOnceShareOneWholeEntry) {
+  const std::string scene = bunnyScene(R"(, "thickness": {"bake": {"samples": 32, "resolution": 128}})");
+  std::string script = "status=0; ";
+  for (int i = 0; i < 4; ++i) script += std::string(LUCENT_BINARY) + " render " + scene + " -o " + path("p" + std::to_string(i) + ".png") +
+                                        " -q" + cache() + " & pids=\"$pids $!\"; ";
+  script += "for p in $pids; do wait $p || status=1; done; exit $status";
+  const Result r = shell("bash -c '" + script + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (int i = 1; i < 4; ++i) EXPECT_EQ(bytesOf(path("p" + std::to_string(i) + ".png")), bytesOf(path("p0.png"))) << i;
+  size_t entries = 0, temporary = 0;
+  for (const auto& e : fs::directory_iterator(path("cache/bake"))) {
+    entries += e.path().extension() == ".bake";
+    temporary += e.path().filename().string().find(".tmp") != std::string::npos;
+  }
+  EXPECT_EQ(entries, 1u);
+  EXPECT_EQ(temporary, 0u);
+  const Result again = run("render " + scene + " -o " + path("again.png") + " -v" + cache());
+  EXPECT_TRUE(contains(again.output, "'base' texture from the cache")) << again.output;
+  EXPECT_EQ(bytesOf(path("again.png")), bytesOf(path("p0.png")));
+}
+
 }  // namespace
+
