@@ -28,6 +28,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # PNG without OpenImageIO (image/png_encoder.h)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)  # WebP without OpenImageIO (image/webp_encoder.h)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)  # the bake cache replicas share (server/redis_bake_store.h)
 find_package(CLI11 CONFIG REQUIRED)  # the command line's arguments (server/command_line.h)
 find_package(TinyGLTF REQUIRED)
 find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression

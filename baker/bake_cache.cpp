@@ -36,7 +36,9 @@ void append(std::string& out, const T* data, size_t count) {
   out.append(reinterpret_cast<const char*>(data), count * sizeof(T));
 }
 
-std::string serialize(const BakeResult& r) {
+}  // namespace
+
+std::string encodeBakeEntry(const BakeResult& r) {
   const std::vector<float>& values = r.mode == Mode::Texture ? r.map : r.vertexValues;
   Header h{};
   std::memcpy(h.magic, kMagic, sizeof kMagic);
@@ -59,7 +61,7 @@ std::string serialize(const BakeResult& r) {
   return out;
 }
 
-std::optional<BakeResult> deserialize(const std::string& bytes) {
+std::optional<BakeResult> decodeBakeEntry(const std::string& bytes) {
   if (bytes.size() < sizeof(Header) + kDigestBytes) return std::nullopt;
   Sha256 sha;
   sha.update(bytes.data(), bytes.size() - kDigestBytes);
@@ -83,7 +85,6 @@ std::optional<BakeResult> deserialize(const std::string& bytes) {
   return r;
 }
 
-}  // namespace
 
 std::string cacheKey(const std::string& geometryHash, int material, const Settings& s) {
   std::ostringstream key;
@@ -108,7 +109,7 @@ std::optional<BakeResult> BakeCache::load(const std::string& key) const {
   std::ifstream in(file, std::ios::binary);
   if (!in) return std::nullopt;
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::optional<BakeResult> r = deserialize(bytes);
+  std::optional<BakeResult> r = decodeBakeEntry(bytes);
   std::error_code ec;
   if (!r) {
     fs::remove(file, ec);  // corrupt or from another version: rebake
@@ -122,7 +123,7 @@ void BakeCache::store(const std::string& key, const BakeResult& result) {
   std::lock_guard lock(mutex_);
   std::error_code ec;
   fs::create_directories(directory_, ec);
-  const std::string bytes = serialize(result);
+  const std::string bytes = encodeBakeEntry(result);
   const std::string temp =
       path(key) + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
   {

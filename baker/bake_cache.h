@@ -18,6 +18,12 @@ namespace lucent::bake {
 
 std::string cacheKey(const std::string& geometryHash, int material, const Settings& settings);
 
+// An entry's bytes, as the disk cache and the shared (Redis) cache hold them: a header, the
+// values and a SHA-256 of both. Decoding checks the hash and every size: nullopt for bytes
+// that are torn, corrupt or of another format version.
+std::string encodeBakeEntry(const BakeResult& result);
+std::optional<BakeResult> decodeBakeEntry(const std::string& bytes);
+
 class BakeCache {
  public:
   BakeCache(std::string directory, uint64_t maxBytes = 1ull << 30);

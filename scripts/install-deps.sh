@@ -9,11 +9,12 @@ packages=(
   libglm-dev libtinygltf-dev libmeshoptimizer-dev libdraco-dev libstb-dev nlohmann-json3-dev libvalijson-dev libspng-dev libwebp-dev
   libopenimageio-dev openimageio-tools
   libembree-dev libtbb-dev
-  libcpp-httplib-dev libssl-dev libcli11-dev
+  libcpp-httplib-dev libssl-dev libcli11-dev libhiredis-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   curl python3 nodejs gnuplot-nox
   chromium                # the preview page's browser test (tests/browser)
   slurm-wlm munge         # a sweep on a real single-node Slurm (tests/slurm)
+  redis-server            # the shared bake cache's tests, against a real Redis on loopback
 )
 
 # npm (for the glTF validator the tests run) comes with some builds of nodejs; Debian's own

@@ -61,7 +61,9 @@ RenderService::RenderService(const ServiceOptions& options)
       renderer_(rendererOptions(options)),
       bakes_(std::make_shared<bake::BakeCache>(options.cacheDir + "/bake", options.bakeCacheBytes), options.limits.maxBakeRays),
       models_(options.modelCacheBytes),
-      store_(options.modelStoreBytes) {}
+      store_(options.modelStoreBytes) {
+  if (!options.bakeRedis.empty()) bakes_.shareThrough(std::make_shared<RedisBakeStore>(options.bakeRedis, "--bake-redis"));
+}
 
 std::shared_ptr<const Model> RenderService::model(const std::string& key, const std::vector<uint8_t>& bytes, const std::string& name,
                                                   const UploadedFiles& files, bool& hit, const Cancellation& cancel) {

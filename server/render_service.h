@@ -37,6 +37,7 @@ struct ServiceOptions {
   uint64_t modelCacheBytes = 1ull << 30;  // 0 turns the model cache off
   uint64_t modelStoreBytes = 512ull << 20;  // uploaded models kept for renders by id
   uint64_t bakeCacheBytes = 1ull << 30;
+  std::string bakeRedis;  // HOST:PORT of a bake cache shared by replicas; empty: none
   bool validation = false;  // the Vulkan validation layer
 };
 

@@ -48,6 +48,8 @@ std::optional<ServerOptions> parseServeArgs(const std::vector<std::string>& args
   number("--deadline-ms", l.deadlineMs, "per request (504 after)", 1, 86'400'000);
   number("--max-bake-rays", l.maxBakeRays, "rays of one bake (413 above)", 1, kMax);
   number("--model-cache-bytes", o.service.modelCacheBytes, "parsed models kept; 0: off", 0, kMax);
+  app.add_option("--bake-redis", o.service.bakeRedis,
+                 "HOST:PORT of a Redis holding a bake cache the replicas share (checked after the disk cache; best effort)");
   number("--model-store-bytes", o.service.modelStoreBytes, "uploaded models kept for renders by id (POST /v1/models); 0: off", 0, kMax);
   number("--bake-cache-bytes", o.service.bakeCacheBytes, "baked thickness kept on disk", 0, kMax);
   if (parseArguments(app, args)) return std::nullopt;

@@ -147,16 +147,17 @@ MaterialBake ThicknessBakes::bakeLocked(const std::shared_ptr<const Model>& mode
   b.material = material;
   b.name = model->materials[material].name;
   const std::string key = bake::cacheKey(g.hash, material, s);
-  if (cache_) {
-    if (auto hit = cache_->load(key)) {
-      b.result = std::move(*hit);
-      b.cacheHit = true;
-      return b;
-    }
+  std::optional<bake::BakeResult> hit = cache_ ? cache_->load(key) : std::nullopt;
+  if (!hit && shared_ && (hit = shared_->load(key)) && cache_) cache_->store(key, *hit);  // another host baked it
+  if (hit) {
+    b.result = std::move(*hit);
+    b.cacheHit = true;
+    return b;
   }
   if (!g.occluders) g.occluders = std::make_unique<bake::OccluderScene>(g.mesh);
   b.result = bake::bakeMaterial(g.mesh, *g.occluders, material, s, progress);
   if (cache_) cache_->store(key, b.result);
+  if (shared_) shared_->store(key, b.result);
   return b;
 }
 

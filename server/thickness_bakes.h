@@ -17,6 +17,7 @@
 
 #include "bake_cache.h"
 #include "bake_mesh.h"
+#include "redis_bake_store.h"
 #include "core/cancellation.h"
 #include "gltf/gltf_writer.h"
 #include "model/model.h"
@@ -75,6 +76,10 @@ class ThicknessBakes {
 
   uint64_t diskCacheBytes() const { return cache_ ? cache_->bytes() : 0; }
 
+  // A cache shared with other processes and hosts, asked after the disk cache misses and given
+  // every new bake (redis_bake_store.h).
+  void shareThrough(std::shared_ptr<RedisBakeStore> shared) { shared_ = std::move(shared); }
+
   // One material's bake through the cache (the `lucent bake` command uses it directly);
   // `progress` may throw to stop the bake (the service's throws Cancelled).
   MaterialBake bakeMaterial(const std::shared_ptr<const Model>& model, int material, const BakeSettings& settings,
@@ -98,6 +103,7 @@ class ThicknessBakes {
   Derived makeDerived(const std::shared_ptr<const Model>& model, const std::string& keys, const std::vector<MaterialBake>& bakes);
 
   std::shared_ptr<bake::BakeCache> cache_;
+  std::shared_ptr<RedisBakeStore> shared_;
   uint64_t maxRays_;
   std::mutex mutex_;
   std::list<Geometry> geometries_;  // most recent first, a few models

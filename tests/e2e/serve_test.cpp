@@ -16,6 +16,8 @@
 
 #include "budget_scale.h"
 #include "cli_fixture.h"
+#include "redis_server.h"
+#include "scratch_directory.h"
 #include "server_process.h"
 
 namespace {
@@ -687,6 +689,37 @@ TEST_F(ServeWithASmallModelStore, AnEvictedModelIsUnknownUntilUploadedAgain) {
   auto tooLarge = postGlb(asset("LeePerrySmith/LeePerrySmith.glb"), "", "/v1/models");
   EXPECT_EQ(tooLarge->status, 413);
   EXPECT_NE(problemOf(tooLarge)["detail"].get<std::string>().find("--model-store-bytes"), std::string::npos);
+}
+
+// Two replicas, each with a disk cache of its own, share a bake cache in a real Redis: what
+// one bakes the other reads instead of baking; with Redis gone mid-run both still answer, baking.
+TEST(ServeReplicas, ShareTheirBakesThroughRedisAndBakeWithoutIt) {
+  lucent::test::RedisServer redis;
+  ASSERT_TRUE(redis.running());
+  const lucent::test::ScratchDirectory scratch("lucent-replicas");
+  ServerProcess a({"--bake-redis", redis.address()}, (scratch.path() / "a").string());
+  ServerProcess b({"--bake-redis", redis.address()}, (scratch.path() / "b").string());
+  ASSERT_GT(a.port(), 0);
+  ASSERT_GT(b.port(), 0);
+  auto render = [&](ServerProcess& server, int samples) {
+    const std::string scene = sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"samples": )" +
+                                                        std::to_string(samples) + R"(, "resolution": 128}}}}])");
+    return server.client().Post("/v1/render", multipart(scene, {{"bunny.glb", kBunny}}));
+  };
+  auto first = render(a, 16);
+  ASSERT_EQ(first->status, 200) << first->body;
+  EXPECT_NE(first->get_header_value("X-Lucent-Cache").find("bake=miss"), std::string::npos);
+  auto second = render(b, 16);
+  ASSERT_EQ(second->status, 200) << second->body;
+  EXPECT_NE(second->get_header_value("X-Lucent-Cache").find("bake=hit"), std::string::npos) << "replica b read replica a's bake";
+  EXPECT_EQ(second->body, first->body);
+  redis.stop();
+  auto without = render(b, 24);
+  ASSERT_EQ(without->status, 200) << without->body;
+  EXPECT_NE(without->get_header_value("X-Lucent-Cache").find("bake=miss"), std::string::npos);
+  EXPECT_NE(b.log().find("the shared bake cache at " + redis.address()), std::string::npos) << b.log();
+  EXPECT_EQ(a.terminate(), 0);
+  EXPECT_EQ(b.terminate(), 0);
 }
 
 }  // namespace
