@@ -32,7 +32,8 @@ namespace fs = std::filesystem;
 struct RenderArgs {
   std::vector<std::string> inputs;
   std::string output, outDir, manifest, cacheDir;
-  std::string shard;  // --shard I/N
+  std::string shard;      // --shard I/N
+  std::string bakeRedis;  // --bake-redis HOST:PORT
   SceneOverrides overrides;
   std::optional<ImageFormat> format;
   bool verbose = false, quiet = false;
@@ -129,6 +130,8 @@ std::optional<RenderArgs> parseRenderArgs(const std::vector<std::string>& args) 
   app.add_option("-o,--output", r.output, "the image of a single input");
   app.add_option("--out-dir", r.outDir, "where the images of many inputs, or of a manifest, go");
   app.add_option("--manifest", r.manifest, "a JSONL sweep, one render a line");
+  app.add_option("--bake-redis", r.bakeRedis,
+                 "HOST:PORT of a Redis holding a bake cache shared with other tasks and hosts (after the disk cache; best effort)");
   app.add_option("--shard", r.shard,
                  "I/N: render only the manifest's lines whose index (0-based, blank lines not counted) is I modulo N, so that N "
                  "tasks render every line once; default: Slurm's SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN / "
@@ -307,6 +310,7 @@ int renderCommandJobs(const RenderArgs& args, const std::vector<BatchJob>& jobs)
   std::future<std::unique_ptr<Renderer>> startingRenderer =
       std::async(std::launch::async, [options = setUpForRendering(args.cacheDir)] { return std::make_unique<Renderer>(options); });
   ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
+  if (!args.bakeRedis.empty()) bakes.shareThrough(std::make_shared<RedisBakeStore>(args.bakeRedis, "--bake-redis"));
   BatchOptions options{args.verbose || std::getenv("LUCENT_DEBUG") != nullptr, args.quiet};
   if (!args.manifest.empty()) {  // a task's summary names its shard, and its report lies beside its images
     const Shard shard = shardOf(args);

@@ -86,3 +86,8 @@ set_tests_properties(browser.PreviewPage PROPERTIES TIMEOUT 300 ENVIRONMENT
 # A sweep on a real single-node Slurm (Debian's slurm-wlm and munge, started on loopback).
 add_test(NAME slurm.SweepOnAJobArray COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:lucent> ${LUCENT_ASSETS_DIR})
 set_tests_properties(slurm.SweepOnAJobArray PROPERTIES TIMEOUT 300 ENVIRONMENT "LUCENT_VALIDATION=1")
+
+# The Kubernetes manifests against the Kubernetes API's schema (npm kubernetes-models, which
+# scripts/test.sh installs into build/tools).
+add_test(NAME deploy.KubernetesManifestsValidate COMMAND ${LUCENT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/deploy/validate_k8s.mjs ${PROJECT_SOURCE_DIR}/deploy/k8s)
+set_tests_properties(deploy.KubernetesManifestsValidate PROPERTIES ENVIRONMENT "NODE_PATH=${PROJECT_BINARY_DIR}/tools/node_modules")
