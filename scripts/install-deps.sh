@@ -11,11 +11,17 @@ packages=(
   libembree-dev libtbb-dev
   libcpp-httplib-dev libssl-dev libcli11-dev libhiredis-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  curl python3 nodejs gnuplot-nox
+  curl python3 nodejs
+)
+# What only the tests and benchmarks run; LUCENT_DEPS=build leaves them out (the container
+# image's build stage, deploy/container/Containerfile).
+test_packages=(
+  gnuplot-nox             # the benchmarks' plots
   chromium                # the preview page's browser test (tests/browser)
   slurm-wlm munge         # a sweep on a real single-node Slurm (tests/slurm)
   redis-server            # the shared bake cache's tests, against a real Redis on loopback
 )
+[[ ${LUCENT_DEPS:-all} == build ]] || packages+=("${test_packages[@]}")
 
 # npm (for the glTF validator the tests run) comes with some builds of nodejs; Debian's own
 # nodejs needs the separate npm package.
