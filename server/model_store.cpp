@@ -14,13 +14,24 @@ std::string StoredModel::id() const {
   return h.hex();
 }
 
-std::string ModelStore::insert(std::shared_ptr<const StoredModel> model) {
-  std::string id = model->id();
-  const uint64_t bytes = model->bytes.size() + model->files.bytes();
-  if (!models_.insert(id, std::move(model), bytes))
-    throw InputError("", "the model and its files are " + std::to_string(bytes) + " bytes; this service's model store keeps " +
+namespace {
+
+uint64_t bytesOf(const StoredModel& m) { return m.bytes.size() + m.files.bytes(); }
+
+}  // namespace
+
+void ModelStore::requireRoomFor(const StoredModel& model) const {
+  if (bytesOf(model) > maxBytes_)
+    throw InputError("", "the model and its files are " + std::to_string(bytesOf(model)) + " bytes; this service's model store keeps " +
                              std::to_string(maxBytes_) + " (--model-store-bytes)",
                      InputErrorKind::TooLarge);
+}
+
+std::string ModelStore::insert(std::shared_ptr<const StoredModel> model) {
+  requireRoomFor(*model);
+  std::string id = model->id();
+  const uint64_t bytes = bytesOf(*model);
+  models_.insert(id, std::move(model), bytes);
   return id;
 }
 

@@ -24,8 +24,10 @@ struct StoredModel {
 class ModelStore {
  public:
   explicit ModelStore(uint64_t maxBytes) : maxBytes_(maxBytes), models_(maxBytes) {}
-  // Returns its id; InputError (413) when the store cannot hold it (larger than its bound, or
-  // the store is off).
+  // InputError (413) when the store cannot hold `model` (larger than its bound, or the store is
+  // off): checked before the model is loaded, so that an upload that cannot be kept costs nothing.
+  void requireRoomFor(const StoredModel& model) const;
+  // Returns its id; throws as requireRoomFor does.
   std::string insert(std::shared_ptr<const StoredModel> model);
   std::shared_ptr<const StoredModel> find(const std::string& id) { return models_.find(id); }
   uint64_t bytes() const { return models_.bytes(); }

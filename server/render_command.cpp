@@ -277,21 +277,28 @@ BatchJob namedByOption(BatchJob job) {
   return job;
 }
 
-std::vector<BatchJob> jobsOf(const RenderArgs& args) {
+// The renders of a command, and, for a manifest, the share of it they are.
+struct CommandJobs {
+  std::vector<BatchJob> jobs;
+  std::optional<Shard> shard;
+};
+
+CommandJobs jobsOf(const RenderArgs& args) {
   if (!args.manifest.empty()) {
     if (!args.inputs.empty()) throw InputError(args.inputs.front(), "unexpected argument (--manifest names the renders)");
     if (args.outDir.empty()) throw InputError("--manifest", "needs --out-dir DIR");
-    return jobsOfManifest(args, shardOf(args));
+    const Shard shard = shardOf(args);
+    return {jobsOfManifest(args, shard), shard};
   }
   if (!args.shard.empty()) throw InputError("--shard", "shares out a manifest's lines: it needs --manifest");
   if (args.inputs.empty()) throw InputError("render", "needs an input file (lucent render --help)");
   if (!args.outDir.empty()) {
     if (!args.output.empty()) throw InputError("-o", "names one image; --out-dir takes the images of many");
-    return jobsOfInputs(args);
+    return {jobsOfInputs(args)};
   }
   if (args.inputs.size() > 1) throw InputError(args.inputs[1], "unexpected argument (several inputs need --out-dir DIR)");
   if (args.output.empty()) throw InputError("render", "needs -o OUT (or --out-dir DIR)");
-  return {namedByOption(jobOfInput(args.inputs.front(), {args.output}, args))};
+  return {{namedByOption(jobOfInput(args.inputs.front(), {args.output}, args))}};
 }
 
 // The directories the jobs write into (a manifest's outputs may name subdirectories).
@@ -303,7 +310,8 @@ void createOutputDirectories(const std::vector<BatchJob>& jobs) {
 }
 
 // The jobs of a command rendered as one batch.
-int renderCommandJobs(const RenderArgs& args, const std::vector<BatchJob>& jobs) {
+int renderCommandJobs(const RenderArgs& args, const CommandJobs& command) {
+  const std::vector<BatchJob>& jobs = command.jobs;
   createOutputDirectories(jobs);
   // The Vulkan device (the loader, lavapipe and LLVM: ~100 ms) starts while the first models
   // load. setUpForRendering sets the process's environment, so it runs before that thread exists.
@@ -312,8 +320,8 @@ int renderCommandJobs(const RenderArgs& args, const std::vector<BatchJob>& jobs)
   ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
   if (!args.bakeRedis.empty()) bakes.shareThrough(std::make_shared<RedisBakeStore>(args.bakeRedis, "--bake-redis"));
   BatchOptions options{args.verbose || std::getenv("LUCENT_DEBUG") != nullptr, args.quiet};
-  if (!args.manifest.empty()) {  // a task's summary names its shard, and its report lies beside its images
-    const Shard shard = shardOf(args);
+  if (command.shard) {  // a task's summary names its shard, and its report lies beside its images
+    const Shard& shard = *command.shard;
     options.summaryPrefix = "shard " + shard.name() + ": ";
     options.reportPath =
         (fs::path(args.outDir) / ("lucent-report-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".jsonl")).string();
@@ -364,7 +372,7 @@ int demoCommand(const std::vector<std::string>& argv) {
     settle(req.scene.output);
     return req;
   };
-  return renderCommandJobs(args, {namedByOption(BatchJob{"demo", {fs::absolute(args.output).string()}, std::nullopt, loadDemo})});
+  return renderCommandJobs(args, {{namedByOption(BatchJob{"demo", {fs::absolute(args.output).string()}, std::nullopt, loadDemo})}});
 }
 
 }  // namespace lucent

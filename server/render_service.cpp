@@ -127,6 +127,7 @@ std::shared_ptr<const StoredModel> RenderService::stored(const std::string& id) 
 ServiceResponse RenderService::storeModel(std::shared_ptr<const StoredModel> upload, const Cancellation& cancel) {
   const auto start = Clock::now();
   ServiceResponse out;
+  store_.requireRoomFor(*upload);
   const std::string id = upload->id();
   bool hit = false;
   const auto m = model(modelCacheKeyOf(id), upload->bytes, upload->name, upload->files, hit, cancel);

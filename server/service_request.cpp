@@ -22,6 +22,22 @@ void checkPartCount(const httplib::Request& req, const ServiceLimits& limits) {
 
 std::vector<uint8_t> bytesOf(const std::string& s) { return {s.begin(), s.end()}; }
 
+// A multipart body's parts: the one named `special` (the scene, or the model file; the last of
+// that name), returned, and every other in `files` by its filename (else its name); nullptr
+// when no part has that name.
+const httplib::MultipartFormData* splitParts(const httplib::Request& req, const ServiceLimits& limits, const std::string& special,
+                                             UploadedFiles& files) {
+  checkPartCount(req, limits);
+  const httplib::MultipartFormData* chosen = nullptr;
+  for (const auto& [name, part] : req.files) {
+    if (name == special)
+      chosen = &part;
+    else
+      files.add(part.filename.empty() ? name : part.filename, bytesOf(part.content));
+  }
+  return chosen;
+}
+
 }  // namespace
 
 ServiceRequest serviceRequestFrom(const httplib::Request& req, const ServiceLimits& limits) {
@@ -29,14 +45,9 @@ ServiceRequest serviceRequestFrom(const httplib::Request& req, const ServiceLimi
   for (const auto& [name, value] : req.params) r.query.emplace(name, value);
   const std::string type = mediaType(req);
   if (type == "multipart/form-data") {
-    checkPartCount(req, limits);
-    for (const auto& [name, part] : req.files) {
-      if (name == "scene")
-        r.sceneJson = part.content;
-      else
-        r.files.add(part.filename.empty() ? name : part.filename, bytesOf(part.content));
-    }
-    if (!r.sceneJson) throw InputError("", "a multipart request needs a part named 'scene' holding the scene JSON");
+    const httplib::MultipartFormData* scene = splitParts(req, limits, "scene", r.files);
+    if (!scene) throw InputError("", "a multipart request needs a part named 'scene' holding the scene JSON");
+    r.sceneJson = scene->content;
   } else if (type == "application/json") {
     r.sceneJson = req.body;
   } else if (type == "model/gltf-binary") {
@@ -55,18 +66,10 @@ StoredModel modelUploadFrom(const httplib::Request& req, const ServiceLimits& li
     m.name = "model.glb";
     m.bytes = bytesOf(req.body);
   } else if (type == "multipart/form-data") {
-    checkPartCount(req, limits);
-    bool found = false;
-    for (const auto& [name, part] : req.files) {
-      if (name == "model" && !found) {
-        m.name = part.filename.empty() ? "model.glb" : part.filename;
-        m.bytes = bytesOf(part.content);
-        found = true;
-      } else {
-        m.files.add(part.filename.empty() ? name : part.filename, bytesOf(part.content));
-      }
-    }
-    if (!found) throw InputError("", "a multipart model upload needs a part named 'model' holding the .glb or .gltf");
+    const httplib::MultipartFormData* model = splitParts(req, limits, "model", m.files);
+    if (!model) throw InputError("", "a multipart model upload needs a part named 'model' holding the .glb or .gltf");
+    m.name = model->filename.empty() ? "model.glb" : model->filename;
+    m.bytes = bytesOf(model->content);
   } else {
     throw HttpProblem(problem(415, "Content-Type '" + req.get_header_value("Content-Type") +
                                        "' is not accepted for a model: send model/gltf-binary or multipart/form-data"));

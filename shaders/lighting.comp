@@ -193,10 +193,10 @@ void main() {
                                       params.scale * lights[k].radianceAndTranslucencyScale.w);
   }
   vec3 radiance = emission + ambientTerm + directSum + translucencySum;
-  storeLit(pixel, vec4(min(shownLayer(radiance, baseColor, N, translucent ? t : vec3(0.0), translucencySum, directSum, ambientTerm, emission),
+  storeLit(pixel, vec4(min(shownLayer(radiance, baseColor, N, t, translucencySum, directSum, ambientTerm, emission),
                            vec3(3.0e38)),
                        1.0));
   if (WRITE_AOVS)
-    writeAovs(pixel, baseColor, N, p, dot(p - frame.eye, frame.forward), translucent ? t : vec3(0.0),
+    writeAovs(pixel, baseColor, N, p, dot(p - frame.eye, frame.forward), t,
               translucencySum, directSum, ambientTerm, emission);
 }

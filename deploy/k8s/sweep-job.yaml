@@ -21,19 +21,19 @@ spec:
       containers:
         - name: lucent
           image: lucent:latest
-          args: ["render", "--manifest", "/sweep/sweep.jsonl", "--out-dir", "/work/out", "--shard", "$(JOB_COMPLETION_INDEX)/8",
+          args: ["render", "--manifest", "/sweep/sweep.jsonl", "--out-dir", "/output/images", "--shard", "$(JOB_COMPLETION_INDEX)/8",
                  "--cache-dir", "/cache", "--bake-redis", "lucent-redis:6379", "-q"]
           resources:
             requests: {cpu: "2", memory: 2Gi}
             limits: {cpu: "2", memory: 4Gi}
           volumeMounts:
             - {name: sweep, mountPath: /sweep, readOnly: true}
-            - {name: work, mountPath: /work}
+            - {name: output, mountPath: /output}
             - {name: cache, mountPath: /cache}
       volumes:
         - name: sweep
           configMap: {name: lucent-sweep}
-        - name: work
-          persistentVolumeClaim: {claimName: lucent-work}
+        - name: output
+          persistentVolumeClaim: {claimName: lucent-output}
         - name: cache
           emptyDir: {}
