@@ -36,6 +36,7 @@ find_package(draco REQUIRED)          # KHR_draco_mesh_compression
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_package(NLopt CONFIG REQUIRED)  # the translucency fit's optimiser, BOBYQA (server/translucency_fit.h)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 include(cmake/Shaders.cmake)

@@ -6,6 +6,7 @@
 
 #include "bake_command.h"
 #include "core/error.h"
+#include "fit_command.h"
 #include "gpu/process_settings.h"
 #include "render_command.h"
 #include "serve_command.h"
@@ -20,6 +21,7 @@ const char* kUsage =
     "  demo [-o OUT.png]                    render the built-in demo\n"
     "  bake MODEL -o OUT.glb|.png|.exr      bake the local thickness of its materials\n"
     "  serve [--port N ...]                 the HTTP render service\n"
+    "  fit MANIFEST.json [-o RESULT.json]   fit translucency to reference renders\n"
     "  --help, --version\n"
     "Run 'lucent <command> --help' for a command's options.\n";
 
@@ -38,6 +40,7 @@ int run(const std::vector<std::string>& args) {
   if (args[0] == "demo") return lucent::demoCommand(rest);
   if (args[0] == "bake") return lucent::bakeCommand(rest);
   if (args[0] == "serve") return lucent::serveCommand(rest);
+  if (args[0] == "fit") return lucent::fitCommand(rest);
   std::cerr << "lucent: unknown command '" << args[0] << "'\n" << kUsage;
   return 2;
 }

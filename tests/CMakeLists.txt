@@ -17,6 +17,7 @@ add_executable(renderer_tests
   renderer/layer_test.cpp
   renderer/scene_validation_test.cpp
   renderer/scene_schema_test.cpp
+  renderer/translucency_preset_test.cpp
   renderer/model_test.cpp
   renderer/hostile_gltf_test.cpp
   renderer/texture_sampling_test.cpp
@@ -91,3 +92,9 @@ set_tests_properties(slurm.SweepOnAJobArray PROPERTIES TIMEOUT 300 ENVIRONMENT "
 # scripts/test.sh installs into build/tools).
 add_test(NAME deploy.KubernetesManifestsValidate COMMAND ${LUCENT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/deploy/validate_k8s.mjs ${PROJECT_SOURCE_DIR}/deploy/k8s)
 set_tests_properties(deploy.KubernetesManifestsValidate PROPERTIES ENVIRONMENT "NODE_PATH=${PROJECT_BINARY_DIR}/tools/node_modules")
+
+# The translucency fit and its presets, against the Cycles references committed in tests/fit.
+add_executable(fit_tests fit/translucency_fit_test.cpp)
+target_compile_definitions(fit_tests PRIVATE LUCENT_FIT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fit")
+target_link_libraries(fit_tests PRIVATE lucent_service GTest::gtest_main)
+gtest_discover_tests(fit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")

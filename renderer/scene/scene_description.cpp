@@ -51,6 +51,33 @@ const json& sceneSchema() {
   return schema;
 }
 
+}  // namespace
+
+const json& translucencyPresets() {
+  static const json& presets = sceneSchema().at(json::json_pointer("/definitions/translucency/properties/preset/x-presets"));
+  return presets;
+}
+
+json mergeTranslucency(json base, const json& over) {
+  for (const auto& [key, value] : over.items()) {
+    const bool bothBake = key == "thickness" && value.contains("bake") && base.contains("thickness") && base["thickness"].contains("bake");
+    if (bothBake)
+      base["thickness"]["bake"].merge_patch(value["bake"]);
+    else
+      base[key] = value;
+  }
+  return base;
+}
+
+json withPreset(const json& translucency) {
+  if (!translucency.is_object() || !translucency.contains("preset")) return translucency;
+  json own = translucency;
+  own.erase("preset");
+  return mergeTranslucency(translucencyPresets().at(translucency["preset"].get<std::string>()), own);
+}
+
+namespace {
+
 const json& resolveRef(const json& node) {
   const json* n = &node;
   while (n->is_object() && n->contains("$ref")) {
@@ -291,7 +318,8 @@ ThicknessSource readThickness(const json& t) {
   return ThicknessBake{readBake(t["bake"])};
 }
 
-Translucency readTranslucency(const json& t) {
+Translucency readTranslucency(const json& given) {
+  const json t = withPreset(given);
   Translucency tr;
   read(t, "power", tr.power);
   read(t, "distortion", tr.distortion);

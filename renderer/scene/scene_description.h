@@ -149,6 +149,18 @@ struct SceneDescription {
 // The scene schema, as shipped in schemas/scene.schema.json (embedded at build time).
 const std::string& sceneSchemaText();
 
+// The translucency presets (docs/presets.md): the schema's `x-presets` of
+// /definitions/translucency/properties/preset, each a translucency object by name.
+const nlohmann::json& translucencyPresets();
+
+// `over`'s keys set into the translucency object `base`: each replaces base's, except that the
+// members of a thickness bake merge into base's bake (RFC 7386) when both thicknesses are bakes.
+nlohmann::json mergeTranslucency(nlohmann::json base, const nlohmann::json& over);
+
+// A translucency object with its preset's parameters under its own keys (mergeTranslucency of
+// the object over its preset, "preset" left out). Without "preset", the object itself.
+nlohmann::json withPreset(const nlohmann::json& translucency);
+
 // Parses and validates a scene. Throws InputError listing every problem at once:
 // malformed JSON and numbers JSON cannot hold (1e999), each at the pointer of its value with its
 // line and column, non-finite numbers, and every schema violation,

@@ -1,0 +1,111 @@
+#!/usr/bin/python3
+"""Publishes the fitted presets (issue 16, docs/presets.md) from tests/fit/results/MEDIUM.json
+(written by `lucent fit`, scripts/fit/fit_presets.sh):
+- each result's translucency object becomes the schema's preset of that name
+  (schemas/scene.schema.json, /definitions/translucency/properties/preset/x-presets);
+- docs/presets.md gets the results table between its "results" markers: per medium, the
+  relative RMSE against the converged reference of lucent with its default translucency, with
+  the fitted preset, and of Cycles at 16 samples, on the training and the held-out views; the
+  time lucent takes for a view, bake included, against the reference's render time;
+- docs/presets/MEDIUM.png: per held-out and training view, reference | default | fitted, as
+  the sRGB display of the linear images (no tone map), the back-lit views at +2 EV (they are
+  dark); needs oiiotool and the images `lucent fit --images` wrote to build/fit-images.
+Run from the repository root."""
+import json
+import statistics
+import subprocess
+from pathlib import Path
+
+FIT = Path("tests/fit")
+SCHEMA = Path("schemas/scene.schema.json")
+DOC = Path("docs/presets.md")
+IMAGES = Path("build/fit-images")
+PICTURES = Path("docs/presets")
+
+
+def rounded(value):
+    if isinstance(value, float):
+        return float(f"{value:.4g}")
+    if isinstance(value, list):
+        return [rounded(v) for v in value]
+    if isinstance(value, dict):
+        return {k: rounded(v) for k, v in value.items()}
+    return value
+
+
+def percent(values):
+    return f"{100 * statistics.mean(values):.1f} %"
+
+
+def table(results):
+    rows = ["| medium | split | default | fitted | Cycles 16 spp | lucent ms (bake included) | Cycles reference s | reference / lucent |",
+            "|---|---|---|---|---|---|---|---|"]
+    for medium, result in results.items():
+        for split in ("train", "test"):
+            views = [v for v in result["views"] if v["split"] == split]
+            seconds = [json.loads((FIT / "references" / f"{medium}-{v['name']}.json").read_text())["seconds"] for v in views]
+            lucent_ms = [v["lucentMs"] for v in views]
+            ratio = statistics.median(1000 * s / ms for s, ms in zip(seconds, lucent_ms))
+            rows.append(f"| {medium} | {'training' if split == 'train' else 'held out'} ({len(views)}) | "
+                        f"{percent([v['default']['relative'] for v in views])} | {percent([v['fitted']['relative'] for v in views])} | "
+                        f"{percent([v['compare']['Cycles 16 spp']['relative'] for v in views])} | "
+                        f"{statistics.median(lucent_ms):.0f} | {statistics.median(seconds):.1f} | {ratio:.0f}x |")
+    return "\n".join(rows)
+
+
+def view_table(results):
+    rows = ["| medium | view | split | default | fitted | Cycles 16 spp |", "|---|---|---|---|---|---|"]
+    for medium, result in results.items():
+        for v in result["views"]:
+            rows.append(f"| {medium} | {v['name']} | {v['split']} | {100 * v['default']['relative']:.1f} % | "
+                        f"{100 * v['fitted']['relative']:.1f} % | {100 * v['compare']['Cycles 16 spp']['relative']:.1f} % |")
+    return "\n".join(rows)
+
+
+def noise_table(results):
+    rows = ["| medium | view | seed 0 against seed 2 | the reference's own error (/ sqrt 2) |", "|---|---|---|---|"]
+    for medium, result in results.items():
+        for v in result["views"]:
+            other = v.get("compare", {}).get("Cycles, another seed")
+            if other:
+                rows.append(f"| {medium} | {v['name']} | {100 * other['relative']:.2f} % | {100 * other['relative'] / 2 ** 0.5:.2f} % |")
+    return "\n".join(rows)
+
+
+def presets_table(results):
+    rows = ["| preset | power | distortion | ambient | scale | tint | maxDistance (m) | falloff |", "|---|---|---|---|---|---|---|---|"]
+    for medium, result in results.items():
+        t = rounded(result["translucency"])
+        bake = t["thickness"]["bake"]
+        rows.append(f"| `{medium}` | {t['power']} | {t['distortion']} | {t['ambient']} | {t['scale']} | {t['tint']} | "
+                    f"{bake['maxDistance']} | {bake['falloff']} |")
+    return "\n".join(rows)
+
+
+def picture(medium, result):
+    tiles = []
+    for v in sorted(result["views"], key=lambda v: (v["split"] != "test", v["name"])):
+        gain = 4 if v["name"].endswith("back") else 1
+        for image in (FIT / "references" / f"{medium}-{v['name']}.exr", IMAGES / medium / f"{v['name']}-default.exr",
+                      IMAGES / medium / f"{v['name']}-fitted.exr"):
+            tiles += [str(image), "--ch", "R,G,B", "--mulc", str(gain)]
+    PICTURES.mkdir(exist_ok=True)
+    subprocess.run(["oiiotool", *tiles, "--mosaic:pad=4", "6x3", "--colorconvert", "linear", "sRGB", "-d", "uint8",
+                    "-o", str(PICTURES / f"{medium}.png")], check=True)
+
+
+def main():
+    media = [m["name"] for m in json.loads((FIT / "media.json").read_text())["media"]]
+    results = {m: json.loads((FIT / "results" / f"{m}.json").read_text()) for m in media}
+    schema = json.loads(SCHEMA.read_text())
+    schema["definitions"]["translucency"]["properties"]["preset"]["x-presets"] = {m: r["translucency"] for m, r in results.items()}
+    SCHEMA.write_text(json.dumps(schema, indent=2, ensure_ascii=False) + "\n")
+    doc = DOC.read_text()
+    begin, end = "<!-- results: scripts/fit/publish_presets.py -->", "<!-- /results -->"
+    body = "\n\n".join([table(results), presets_table(results), view_table(results), noise_table(results)])
+    DOC.write_text(doc[:doc.index(begin) + len(begin)] + "\n" + body + "\n" + doc[doc.index(end):])
+    for medium, result in results.items():
+        picture(medium, result)
+
+
+main()

@@ -1,0 +1,398 @@
+#include "translucency_fit.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include <nlopt.hpp>
+
+#include "core/bounded_json.h"
+#include "core/error.h"
+#include "core/file_resolver.h"
+#include "gltf/gltf_loader.h"
+#include "image/image_codec.h"
+#include "scene/resolved_scene.h"
+#include "scene_render.h"
+
+namespace lucent {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct ReadTarget {
+  LinearImage image;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Four significant digits: what a preset is written with, and so what every fitted image shows.
+double fourDigits(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", v);
+  return std::strtod(text, nullptr);  // the double nearest the text, so that JSON prints the text
+}
+
+// The unknowns BOBYQA moves: power and maxDistance as logarithms (each spans decades), distortion.
+std::vector<double> nonlinearPointOf(const FitParameters& p) { return {std::log(p.power), p.distortion, std::log(p.maxDistance)}; }
+
+FitParameters withNonlinearPoint(FitParameters p, const std::vector<double>& x) {
+  p.power = std::exp(x[0]);
+  p.distortion = x[1];
+  p.maxDistance = std::exp(x[2]);
+  return p;
+}
+
+// An image's RGB over the pixels of a mask, packed.
+std::vector<float> maskedRgb(const float* pixels, int channels, const std::vector<uint8_t>& mask) {
+  std::vector<float> out;
+  for (size_t p = 0; p < mask.size(); ++p)
+    if (mask[p]) out.insert(out.end(), pixels + channels * p, pixels + channels * p + 3);
+  return out;
+}
+
+struct LinearSolution {
+  glm::dvec3 transmission{0};
+  double sumOfSquares = 0;  // of the training views' relative errors
+};
+
+// The scene's own translucency (its first translucent override's, preset applied), as the fit's
+// starting point; its bake's maxDistance, when null, is lucent's default for the view's model.
+FitParameters startOf(const FitView& view) {
+  FitParameters p;
+  for (const json& m : view.scene.value("materials", json::array())) {
+    if (!m.contains("translucency") || !m["translucency"].is_object()) continue;
+    const json t = withPreset(m["translucency"]);
+    p.power = t.value("power", p.power);
+    p.distortion = t.value("distortion", p.distortion);
+    const double scale = t.value("scale", 1.0);
+    const std::vector<double> tint = t.value("tint", std::vector<double>{1, 1, 1});
+    p.transmission = glm::dvec3(tint[0], tint[1], tint[2]) * scale;
+    p.ambientShare = scale > 0 ? t.value("ambient", 0.0) / scale : 0;
+    const json bake = t.contains("thickness") ? t["thickness"].value("bake", json::object()) : json::object();
+    p.maxDistance = bake.contains("maxDistance") && bake["maxDistance"].is_number() ? bake["maxDistance"].get<double>()
+                                                                                      : 0.5 * view.model->bounds.radius;
+    p.falloff = bake.value("falloff", "none");
+    return p;
+  }
+  throw InputError("/views/" + view.name, "the scene has no material override with a translucency object: nothing to fit");
+}
+
+json readJsonFile(const std::string& path) {
+  const std::vector<uint8_t> bytes = readFile(path);
+  return parseBoundedJson(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), kMaxSceneDepth, path);
+}
+
+}  // namespace
+
+LinearImage readLinearImage(const std::string& path) {
+  const std::vector<uint8_t> bytes = readFile(path);
+  ReadTarget target;
+  auto allocate = [](void* context, int width, int height) -> float* {
+    auto* t = static_cast<ReadTarget*>(context);
+    if (width <= 0 || height <= 0 || width > 16384 || height > 16384) return nullptr;
+    t->image.width = width;
+    t->image.height = height;
+    t->image.rgb.assign(size_t(width) * height * 3, 0.0f);
+    return t->image.rgb.data();
+  };
+  const ImageReadRequest request{bytes.data(), bytes.size(), allocate, &target};
+  char error[512] = "";
+  if (!imageReader()(&request, error, sizeof error)) throw InputError(path, std::string("image could not be read: ") + error);
+  return target.image;
+}
+
+ImageError imageError(const LinearImage& image, const LinearImage& reference, const std::vector<uint8_t>& mask) {
+  double squares = 0, referenceSquares = 0;
+  size_t n = 0;
+  for (size_t p = 0; p < mask.size(); ++p) {
+    if (!mask[p]) continue;
+    for (int c = 0; c < 3; ++c) {
+      const double r = reference.rgb[3 * p + c], d = image.rgb[3 * p + c] - r;
+      squares += d * d;
+      referenceSquares += r * r;
+    }
+    n += 3;
+  }
+  ImageError e;
+  if (n == 0) return e;
+  e.rmse = std::sqrt(squares / n);
+  e.relative = referenceSquares > 0 ? std::sqrt(squares / referenceSquares) : 0;
+  return e;
+}
+
+ImageError imageError(const std::vector<float>& rgba, const LinearImage& reference, const std::vector<uint8_t>& mask) {
+  LinearImage rgb{reference.width, reference.height, std::vector<float>(mask.size() * 3)};
+  for (size_t p = 0; p < mask.size(); ++p)
+    for (int c = 0; c < 3; ++c) rgb.rgb[3 * p + c] = rgba[4 * p + c];
+  return imageError(rgb, reference, mask);
+}
+
+std::vector<uint8_t> interiorPixels(const RenderedImage& image) {
+  const int w = image.width, h = image.height;
+  auto covered = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && image.rgba[4 * (size_t(y) * w + x) + 3] >= 1.0f; };
+  std::vector<uint8_t> mask(size_t(w) * h, 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      bool all = true;
+      for (int dy = -1; dy <= 1 && all; ++dy)
+        for (int dx = -1; dx <= 1 && all; ++dx) all = covered(x + dx, y + dy);
+      mask[size_t(y) * w + x] = all;
+    }
+  return mask;
+}
+
+std::vector<FitView> readFitManifest(const std::string& path) {
+  const fs::path dir = fs::path(path).parent_path();
+  const json manifest = readJsonFile(path);
+  if (!manifest.is_object() || !manifest.contains("views") || !manifest["views"].is_array() || manifest["views"].empty())
+    throw InputError(path + ": /views", "a fit manifest needs a non-empty array of views");
+  std::vector<FitView> views;
+  for (size_t i = 0; i < manifest["views"].size(); ++i) {
+    const json& v = manifest["views"][i];
+    const std::string where = path + ": /views/" + std::to_string(i);
+    if (!v.is_object() || !v.contains("scene") || !v.contains("reference") || !v["scene"].is_string() || !v["reference"].is_string())
+      throw InputError(where, "each view needs \"scene\" and \"reference\", paths relative to the manifest");
+    FitView view;
+    view.name = v.value("name", "view " + std::to_string(i));
+    const std::string split = v.value("split", "train");
+    if (split != "train" && split != "test") throw InputError(where + "/split", "must be \"train\" or \"test\"");
+    view.heldOut = split == "test";
+    const fs::path scenePath = dir / v["scene"].get<std::string>();
+    view.scene = readJsonFile(scenePath.string());
+    view.sceneDir = scenePath.parent_path();
+    try {
+      parseSceneJson(view.scene);  // its problems now, before any render
+    } catch (const InputError& e) {
+      std::vector<Problem> problems = e.problems();
+      for (Problem& p : problems) p.pointer = scenePath.string() + ": " + p.pointer;
+      throw InputError(problems);
+    }
+    if (!view.scene["model"].contains("uri")) throw InputError(scenePath.string() + ": /model", "a fit's scene names its model by uri");
+    const fs::path modelPath = view.sceneDir / view.scene["model"]["uri"].get<std::string>();
+    Warnings warnings;
+    view.model = loadModel(readFile(modelPath.string()), modelPath.string(), DirectoryResolver(modelPath.parent_path().string()), warnings);
+    view.reference = readLinearImage((dir / v["reference"].get<std::string>()).string());
+    const json compare = v.value("compare", json::object());
+    for (const auto& [label, file] : compare.items()) {
+      if (!file.is_string()) throw InputError(where + "/compare/" + label, "must be the path of an image");
+      view.compare.emplace_back(label, readLinearImage((dir / file.get<std::string>()).string()));
+    }
+    views.push_back(std::move(view));
+  }
+  return views;
+}
+
+json FitParameters::translucency() const {
+  const double scale = std::max({transmission.r, transmission.g, transmission.b});
+  const glm::dvec3 tint = scale > 0 ? transmission / scale : glm::dvec3(1);
+  return {{"power", fourDigits(power)},
+          {"distortion", fourDigits(distortion)},
+          {"ambient", fourDigits(ambientShare * scale)},
+          {"scale", fourDigits(scale)},
+          {"tint", {fourDigits(tint.r), fourDigits(tint.g), fourDigits(tint.b)}},
+          {"thickness", {{"bake", {{"maxDistance", fourDigits(maxDistance)}, {"falloff", falloff}}}}}};
+}
+
+json sceneWithTranslucency(const json& scene, const json& translucency) {
+  json out = scene;
+  for (json& m : out["materials"]) {
+    if (!m.contains("translucency") || !m["translucency"].is_object()) continue;
+    m["translucency"] = mergeTranslucency(withPreset(m["translucency"]), translucency);
+  }
+  out["output"]["format"] = "exr";
+  return out;
+}
+
+TranslucencyFit::TranslucencyFit(std::vector<FitView> views, Renderer& renderer) : views_(std::move(views)), renderer_(renderer) {
+  for (size_t i = 0; i < views_.size(); ++i) {
+    const RenderedFrame frame = render(i, nullptr);
+    if (frame.width != views_[i].reference.width || frame.height != views_[i].reference.height)
+      throw InputError(views_[i].name, "the reference is " + std::to_string(views_[i].reference.width) + "x" +
+                                           std::to_string(views_[i].reference.height) + ", the scene's output " +
+                                           std::to_string(frame.width) + "x" + std::to_string(frame.height));
+    for (const auto& [label, image] : views_[i].compare)
+      if (image.width != frame.width || image.height != frame.height)
+        throw InputError(views_[i].name, "'" + label + "' is not the size of the reference");
+    masks_.push_back(interiorPixels(frame));
+    if (views_[i].heldOut) continue;
+    training_.push_back(i);
+    references_.push_back(maskedRgb(views_[i].reference.rgb.data(), 3, masks_[i]));
+    double squares = 0;
+    for (float r : references_.back()) squares += double(r) * r;
+    if (squares <= 0) throw InputError(views_[i].name, "the reference is black over the model: there is nothing to fit to");
+    weights_.push_back(1 / squares);
+  }
+}
+
+RenderedFrame TranslucencyFit::render(size_t i, const json& translucency, const std::vector<Aov>& aovs) {
+  const FitView& v = views_[i];
+  json scene = sceneWithTranslucency(v.scene, translucency.is_null() ? json::object() : translucency);
+  for (Aov aov : aovs) scene["output"]["aovs"].push_back(aovName(aov));
+  const DirectoryResolver files(v.sceneDir.string());
+  return renderScene(parseSceneJson(scene), v.model, bakes_, renderer_, files).frame;
+}
+
+ImageError TranslucencyFit::error(size_t i, const json& translucency) {
+  return imageError(render(i, translucency).rgba, views_[i].reference, masks_[i]);
+}
+
+double TranslucencyFit::coldMs(size_t i, const json& translucency) {
+  const FitView& v = views_[i];
+  const SceneDescription scene = parseSceneJson(sceneWithTranslucency(v.scene, translucency));
+  const DirectoryResolver files(v.sceneDir.string());
+  std::vector<double> ms;
+  for (int run = 0; run < 3; ++run) {
+    ThicknessBakes uncached(nullptr);
+    const auto start = std::chrono::steady_clock::now();
+    renderScene(scene, v.model, uncached, renderer_, files);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  return median(ms);
+}
+
+double TranslucencyFit::trainingError(const FitParameters& p) {
+  const json translucency = p.translucency();
+  double sum = 0;
+  for (size_t i : training_) {
+    const double e = error(i, translucency).relative;
+    sum += e * e;
+  }
+  return std::sqrt(sum / training_.size());
+}
+
+std::vector<TranslucencyFit::Terms> TranslucencyFit::termsAt(const FitParameters& p) {
+  FitParameters unit = p;
+  unit.transmission = glm::dvec3(1);
+  unit.ambientShare = 0;
+  const json backOnly = unit.translucency();
+  unit.ambientShare = 1;
+  const json withAmbient = unit.translucency();
+  std::vector<Terms> terms;
+  for (size_t i : training_) {
+    const RenderedFrame first = render(i, backOnly, {Aov::Translucency});
+    const RenderedFrame second = render(i, withAmbient);
+    Terms t;
+    t.back = maskedRgb(first.aovs.at(0).second.data(), 4, masks_[i]);
+    const std::vector<float> beauty = maskedRgb(first.rgba.data(), 4, masks_[i]);
+    const std::vector<float> ambient = maskedRgb(second.rgba.data(), 4, masks_[i]);
+    t.direct.resize(beauty.size());
+    t.ambient.resize(beauty.size());
+    for (size_t k = 0; k < beauty.size(); ++k) {
+      t.direct[k] = beauty[k] - t.back[k];
+      t.ambient[k] = ambient[k] - beauty[k];
+    }
+    terms.push_back(std::move(t));
+  }
+  return terms;
+}
+
+namespace {
+
+// The transmission (scale x tint) that minimises the sum over the training views of their
+// squared relative errors at one ambient share: per channel c, with u = back + share x ambient,
+// T_c = sum_v w_v sum (u (reference - direct)) / sum_v w_v sum u^2, w_v = 1 / (view v's sum of
+// squares of its reference), clamped to the bounds of the search.
+LinearSolution solveTransmission(const std::vector<std::vector<float>>& references, const std::vector<double>& weights,
+                                 const std::vector<TranslucencyFit::Terms>& terms, double share, double maxTransmission) {
+  glm::dvec3 numerator(0), denominator(0);
+  for (size_t v = 0; v < terms.size(); ++v)
+    for (size_t k = 0; k < references[v].size(); ++k) {
+      const double u = terms[v].back[k] + share * terms[v].ambient[k];
+      numerator[k % 3] += weights[v] * u * (references[v][k] - terms[v].direct[k]);
+      denominator[k % 3] += weights[v] * u * u;
+    }
+  LinearSolution s;
+  for (int c = 0; c < 3; ++c) s.transmission[c] = denominator[c] > 0 ? std::clamp(numerator[c] / denominator[c], 0.0, maxTransmission) : 0;
+  for (size_t v = 0; v < terms.size(); ++v) {
+    double squares = 0;
+    for (size_t k = 0; k < references[v].size(); ++k) {
+      const double d = terms[v].direct[k] + s.transmission[k % 3] * (terms[v].back[k] + share * terms[v].ambient[k]) - references[v][k];
+      squares += d * d;
+    }
+    s.sumOfSquares += weights[v] * squares;
+  }
+  return s;
+}
+
+}  // namespace
+
+TranslucencyFit::Result TranslucencyFit::fit(const std::vector<std::string>& falloffs, int evaluations) {
+  if (training_.empty()) throw InputError("views", "every view is held out: nothing to fit to");
+  const FitParameters start = startOf(views_[training_[0]]);
+  const double radius = views_[training_[0]].model->bounds.radius;
+  // Bounds wide enough for every medium tried, narrow enough that BOBYQA's first steps land on
+  // images that differ.
+  const std::vector<double> lower{std::log(0.25), -1, std::log(radius / 500)};
+  const std::vector<double> upper{std::log(64.0), 1.5, std::log(2 * radius)};
+  constexpr double kMaxTransmission = 10, kMaxShare = 2;
+  struct Search {
+    TranslucencyFit* fit;
+    FitParameters from;  // the falloff being tried, and where it starts
+    FitParameters best;  // of every falloff tried
+    double bestSquares = INFINITY;
+    int calls = 0;
+  } search{this};
+  for (const std::string& falloff : falloffs) {
+    search.from = start;
+    search.from.falloff = falloff;
+    auto objective = [](const std::vector<double>& x, std::vector<double>&, void* data) {
+      auto* s = static_cast<Search*>(data);
+      ++s->calls;
+      FitParameters p = withNonlinearPoint(s->from, x);
+      const std::vector<Terms> terms = s->fit->termsAt(p);
+      // The ambient share, in one dimension, each of its points solved for the transmission.
+      struct Share {
+        const std::vector<Terms>* terms;
+        TranslucencyFit* fit;
+      } share{&terms, s->fit};
+      nlopt::opt inner(nlopt::LN_SBPLX, 1);
+      inner.set_lower_bounds(0.0);
+      inner.set_upper_bounds(kMaxShare);
+      inner.set_xtol_abs(1e-4);
+      inner.set_maxeval(60);
+      inner.set_min_objective(
+          [](const std::vector<double>& a, std::vector<double>&, void* data) {
+            auto* sh = static_cast<Share*>(data);
+            return solveTransmission(sh->fit->references_, sh->fit->weights_, *sh->terms, a[0], kMaxTransmission).sumOfSquares;
+          },
+          &share);
+      std::vector<double> a{p.ambientShare};
+      double squares = 0;
+      inner.optimize(a, squares);
+      p.ambientShare = a[0];
+      p.transmission = solveTransmission(s->fit->references_, s->fit->weights_, terms, a[0], kMaxTransmission).transmission;
+      if (squares < s->bestSquares) {
+        s->bestSquares = squares;
+        s->best = p;
+      }
+      return squares;
+    };
+    nlopt::opt opt(nlopt::LN_BOBYQA, 3);
+    opt.set_lower_bounds(lower);
+    opt.set_upper_bounds(upper);
+    opt.set_maxeval(evaluations);
+    opt.set_xtol_rel(1e-3);
+    opt.set_min_objective(objective, &search);
+    std::vector<double> x = nonlinearPointOf(search.from);
+    for (size_t k = 0; k < x.size(); ++k) x[k] = std::clamp(x[k], lower[k], upper[k]);
+    double value = 0;
+    try {
+      opt.optimize(x, value);
+    } catch (const nlopt::roundoff_limited&) {
+      // BOBYQA stopped where rounding hides further progress: the search holds its best point.
+    }
+  }
+  Result result;
+  result.best = search.best;
+  result.evaluations = search.calls;
+  result.trainingError = trainingError(result.best);  // of the written, rounded values
+  return result;
+}
+
+}  // namespace lucent
