@@ -1,5 +1,6 @@
 #include "fit_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -48,7 +49,7 @@ void writeViewImage(TranslucencyFit& fit, size_t i, const json& translucency, co
 }
 
 // Every view with the scene's own translucency and with the fitted one, the comparisons each
-// view lists, and what lucent takes for the view, baked afresh.
+// view lists, and what lucent takes for the view, baked afresh and with the bake kept.
 json report(TranslucencyFit& fit, const json& fitted, const std::string& imagesDir) {
   json views = json::array();
   for (size_t i = 0; i < fit.views().size(); ++i) {
@@ -57,7 +58,8 @@ json report(TranslucencyFit& fit, const json& fitted, const std::string& imagesD
              {"split", v.heldOut ? "test" : "train"},
              {"default", errorJson(fit.error(i, nullptr))},
              {"fitted", errorJson(fit.error(i, fitted))},
-             {"lucentMs", fit.coldMs(i, fitted)}};
+             {"lucentMs", fit.viewMs(i, fitted, TranslucencyFit::Bake::Afresh)},
+             {"lucentKeptBakeMs", fit.viewMs(i, fitted, TranslucencyFit::Bake::Kept)}};
     for (const auto& [label, image] : v.compare) row["compare"][label] = errorJson(imageError(image, v.reference, fit.mask(i)));
     if (!imagesDir.empty()) {
       writeViewImage(fit, i, nullptr, fs::path(imagesDir) / (v.name + "-default.exr"));
@@ -69,16 +71,26 @@ json report(TranslucencyFit& fit, const json& fitted, const std::string& imagesD
 }
 
 void printTable(const json& views) {
-  std::printf("%-16s %-6s %10s %10s", "view", "split", "default", "fitted");
-  const json labels = views[0].value("compare", json::object());
-  for (const auto& [label, _] : labels.items()) std::printf(" %14s", label.c_str());
-  std::printf(" %10s\n", "lucent ms");
+  std::vector<std::string> labels;  // every comparison any view lists, in order
   for (const json& v : views) {
-    std::printf("%-16s %-6s %9.1f%% %9.1f%%", v["name"].get<std::string>().c_str(), v["split"].get<std::string>().c_str(),
-                100 * v["default"]["relative"].get<double>(), 100 * v["fitted"]["relative"].get<double>());
     const json compare = v.value("compare", json::object());
-    for (const auto& [_, e] : compare.items()) std::printf(" %13.1f%%", 100 * e["relative"].get<double>());
-    std::printf(" %10.1f\n", v["lucentMs"].get<double>());
+    for (const auto& [label, _] : compare.items())
+      if (std::find(labels.begin(), labels.end(), label) == labels.end()) labels.push_back(label);
+  }
+  std::printf("%-16s %-6s %9s %9s", "view", "split", "default", "fitted");
+  for (const std::string& label : labels) std::printf(" %*s", int(std::max<size_t>(label.size(), 9)), label.c_str());
+  std::printf(" %10s %10s\n", "lucent ms", "kept bake");
+  for (const json& v : views) {
+    std::printf("%-16s %-6s %8.1f%% %8.1f%%", v["name"].get<std::string>().c_str(), v["split"].get<std::string>().c_str(),
+                100 * v["default"]["relative"].get<double>(), 100 * v["fitted"]["relative"].get<double>());
+    for (const std::string& label : labels) {
+      const int width = int(std::max<size_t>(label.size(), 9));
+      if (v.contains("compare") && v["compare"].contains(label))
+        std::printf(" %*.1f%%", width - 1, 100 * v["compare"][label]["relative"].get<double>());
+      else
+        std::printf(" %*s", width, "-");
+    }
+    std::printf(" %10.1f %10.1f\n", v["lucentMs"].get<double>(), v["lucentKeptBakeMs"].get<double>());
   }
 }
 

@@ -201,10 +201,11 @@ json FitParameters::translucency() const {
 
 json sceneWithTranslucency(const json& scene, const json& translucency) {
   json out = scene;
-  for (json& m : out["materials"]) {
-    if (!m.contains("translucency") || !m["translucency"].is_object()) continue;
-    m["translucency"] = mergeTranslucency(withPreset(m["translucency"]), translucency);
-  }
+  if (out.contains("materials"))
+    for (json& m : out["materials"]) {
+      if (m.contains("translucency") && m["translucency"].is_object())
+        m["translucency"] = mergeTranslucency(withPreset(m["translucency"]), translucency);
+    }
   out["output"]["format"] = "exr";
   return out;
 }
@@ -242,15 +243,16 @@ ImageError TranslucencyFit::error(size_t i, const json& translucency) {
   return imageError(render(i, translucency).rgba, views_[i].reference, masks_[i]);
 }
 
-double TranslucencyFit::coldMs(size_t i, const json& translucency) {
+double TranslucencyFit::viewMs(size_t i, const json& translucency, Bake bake) {
   const FitView& v = views_[i];
   const SceneDescription scene = parseSceneJson(sceneWithTranslucency(v.scene, translucency));
   const DirectoryResolver files(v.sceneDir.string());
+  if (bake == Bake::Kept) renderScene(scene, v.model, bakes_, renderer_, files);
   std::vector<double> ms;
   for (int run = 0; run < 3; ++run) {
     ThicknessBakes uncached(nullptr);
     const auto start = std::chrono::steady_clock::now();
-    renderScene(scene, v.model, uncached, renderer_, files);
+    renderScene(scene, v.model, bake == Bake::Afresh ? uncached : bakes_, renderer_, files);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
   return median(ms);
@@ -328,8 +330,8 @@ TranslucencyFit::Result TranslucencyFit::fit(const std::vector<std::string>& fal
   const double radius = views_[training_[0]].model->bounds.radius;
   // Bounds wide enough for every medium tried, narrow enough that BOBYQA's first steps land on
   // images that differ.
-  const std::vector<double> lower{std::log(0.25), -1, std::log(radius / 500)};
-  const std::vector<double> upper{std::log(64.0), 1.5, std::log(2 * radius)};
+  const std::vector<double> lower{std::log(0.1), -2, std::log(radius / 500)};
+  const std::vector<double> upper{std::log(128.0), 4, std::log(20 * radius)};
   constexpr double kMaxTransmission = 10, kMaxShare = 2;
   struct Search {
     TranslucencyFit* fit;

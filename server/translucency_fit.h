@@ -84,8 +84,10 @@ class TranslucencyFit {
   // `translucency` applied to view `i` (null: the scene as written).
   RenderedFrame render(size_t i, const nlohmann::json& translucency, const std::vector<Aov>& aovs = {});
   ImageError error(size_t i, const nlohmann::json& translucency);
-  // Bake and frame of view `i`, baked afresh, in ms: what lucent takes for the view.
-  double coldMs(size_t i, const nlohmann::json& translucency);
+  // What lucent takes for view `i` (median of three, ms, the renderer warm): with the bake done
+  // afresh, or read from memory as a re-render with other parameters of the same bake reads it.
+  enum class Bake { Afresh, Kept };
+  double viewMs(size_t i, const nlohmann::json& translucency, Bake bake);
 
   struct Result {
     FitParameters best;

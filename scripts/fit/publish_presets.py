@@ -5,8 +5,9 @@
   (schemas/scene.schema.json, /definitions/translucency/properties/preset/x-presets);
 - docs/presets.md gets the results table between its "results" markers: per medium, the
   relative RMSE against the converged reference of lucent with its default translucency, with
-  the fitted preset, and of Cycles at 16 samples, on the training and the held-out views; the
-  time lucent takes for a view, bake included, against the reference's render time;
+  the fitted preset, and of Cycles at 16 samples, on the training and the held-out views (the
+  mean over the views); the time lucent takes for a view, baked afresh and with the bake kept,
+  against the reference's render time (medians over the views);
 - docs/presets/MEDIUM.png: per held-out and training view, reference | default | fitted, as
   the sRGB display of the linear images (no tone map), the back-lit views at +2 EV (they are
   dark); needs oiiotool and the images `lucent fit --images` wrote to build/fit-images.
@@ -38,37 +39,34 @@ def percent(values):
 
 
 def table(results):
-    rows = ["| medium | split | default | fitted | Cycles 16 spp | lucent ms (bake included) | Cycles reference s | reference / lucent |",
+    rows = ["| medium | views | default | fitted | Cycles 16 spp | lucent ms, baked / bake kept | Cycles 512 spp s | Cycles / lucent, baked / bake kept |",
             "|---|---|---|---|---|---|---|---|"]
     for medium, result in results.items():
         for split in ("train", "test"):
             views = [v for v in result["views"] if v["split"] == split]
             seconds = [json.loads((FIT / "references" / f"{medium}-{v['name']}.json").read_text())["seconds"] for v in views]
-            lucent_ms = [v["lucentMs"] for v in views]
-            ratio = statistics.median(1000 * s / ms for s, ms in zip(seconds, lucent_ms))
+            baked = [v["lucentMs"] for v in views]
+            kept = [v["lucentKeptBakeMs"] for v in views]
+            ratio = [statistics.median(1000 * s / ms for s, ms in zip(seconds, times)) for times in (baked, kept)]
             rows.append(f"| {medium} | {'training' if split == 'train' else 'held out'} ({len(views)}) | "
                         f"{percent([v['default']['relative'] for v in views])} | {percent([v['fitted']['relative'] for v in views])} | "
                         f"{percent([v['compare']['Cycles 16 spp']['relative'] for v in views])} | "
-                        f"{statistics.median(lucent_ms):.0f} | {statistics.median(seconds):.1f} | {ratio:.0f}x |")
+                        f"{statistics.median(baked):.0f} / {statistics.median(kept):.0f} | {statistics.median(seconds):.1f} | "
+                        f"{ratio[0]:.0f}x / {ratio[1]:.0f}x |")
     return "\n".join(rows)
 
 
 def view_table(results):
-    rows = ["| medium | view | split | default | fitted | Cycles 16 spp |", "|---|---|---|---|---|---|"]
-    for medium, result in results.items():
-        for v in result["views"]:
-            rows.append(f"| {medium} | {v['name']} | {v['split']} | {100 * v['default']['relative']:.1f} % | "
-                        f"{100 * v['fitted']['relative']:.1f} % | {100 * v['compare']['Cycles 16 spp']['relative']:.1f} % |")
-    return "\n".join(rows)
-
-
-def noise_table(results):
-    rows = ["| medium | view | seed 0 against seed 2 | the reference's own error (/ sqrt 2) |", "|---|---|---|---|"]
+    """Every view; the last column, where the reference was rendered again with another seed, is
+    the relative RMSE between the two: sqrt 2 times the reference's own noise."""
+    rows = ["| medium | view | split | default | fitted | Cycles 16 spp | Cycles 512 spp, seed 2 |", "|---|---|---|---|---|---|---|"]
     for medium, result in results.items():
         for v in result["views"]:
             other = v.get("compare", {}).get("Cycles, another seed")
-            if other:
-                rows.append(f"| {medium} | {v['name']} | {100 * other['relative']:.2f} % | {100 * other['relative'] / 2 ** 0.5:.2f} % |")
+            seed2 = f"{100 * other['relative']:.1f} %" if other else "-"
+            rows.append(f"| {medium} | {v['name']} | {v['split']} | {100 * v['default']['relative']:.1f} % | "
+                        f"{100 * v['fitted']['relative']:.1f} % | {100 * v['compare']['Cycles 16 spp']['relative']:.1f} % | "
+                        f"{seed2} |")
     return "\n".join(rows)
 
 
@@ -102,7 +100,7 @@ def main():
     SCHEMA.write_text(json.dumps(schema, indent=2, ensure_ascii=False) + "\n")
     doc = DOC.read_text()
     begin, end = "<!-- results: scripts/fit/publish_presets.py -->", "<!-- /results -->"
-    body = "\n\n".join([table(results), presets_table(results), view_table(results), noise_table(results)])
+    body = "\n\n".join([table(results), presets_table(results), view_table(results)])
     DOC.write_text(doc[:doc.index(begin) + len(begin)] + "\n" + body + "\n" + doc[doc.index(end):])
     for medium, result in results.items():
         picture(medium, result)

@@ -235,3 +235,47 @@ TEST_F(Cli, ABakeInsideARenderSaysSoUnlessQuietOrCached) {
 }
 
 }  // namespace
+
+// `lucent fit` as a user runs it on their own references: the committed skin manifest, a short
+// search, the result written; and manifests it cannot use refused, naming what and where.
+TEST_F(Cli, FitWritesTheFittedTranslucencyAndEveryView) {
+  const std::string manifest = std::string(LUCENT_SOURCE_DIR) + "/tests/fit/skin.fit.json";
+  const Result r = run("fit " + manifest + " --evaluations 10 --falloff linear -o " + path("fit.json"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(path("fit.json"));
+  const nlohmann::json fit = nlohmann::json::parse(in);
+  EXPECT_EQ(fit["views"].size(), 6u);
+  EXPECT_EQ(fit["translucency"]["thickness"]["bake"]["falloff"], "linear");
+  for (const auto& v : fit["views"]) {
+    EXPECT_GT(v["default"]["relative"].get<double>(), 0) << v["name"];
+    if (v["split"] == "train") EXPECT_LE(v["fitted"]["relative"].get<double>(), v["default"]["relative"].get<double>() + 1e-6) << v["name"];
+  }
+  EXPECT_NE(r.output.find("head-back"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, FitRefusesManifestsItCannotUse) {
+  write("sphere.json", R"({"model": {"uri": ")" + std::string(LUCENT_SOURCE_DIR) + R"(/tests/fit/shapes/sphere.glb"},
+                           "materials": [{"match": "*", "translucency": {}}], "output": {"width": 64, "height": 64}})");
+  write("opaque.json", R"({"model": {"uri": ")" + std::string(LUCENT_SOURCE_DIR) + R"(/tests/fit/shapes/sphere.glb"},
+                           "output": {"width": 32, "height": 32}})");
+  write("bad-scene.json", R"({"model": {"uri": "sphere.glb"}, "lights": [{"type": "point", "intensity": -1}]})");
+  write("no-views.json", R"({"views": []})");
+  write("no-reference.json", R"({"views": [{"scene": "sphere.json"}]})");
+  write("missing-reference.json", R"({"views": [{"scene": "sphere.json", "reference": "nowhere.exr"}]})");
+  write("bad-scene-manifest.json", R"({"views": [{"scene": "bad-scene.json", "reference": "nowhere.exr"}]})");
+  write("split.json", R"({"views": [{"scene": "sphere.json", "reference": "sphere.json", "split": "validation"}]})");
+  write("opaque-manifest.json", R"({"views": [{"scene": "opaque.json", "reference": "r.exr"}]})");
+  // A reference of the wrong size: a 32x32 EXR lucent renders itself.
+  ASSERT_EQ(run("render " + asset("Box/Box.glb") + " -o " + path("r.exr") + " --width 32 --height 32").status, 0);
+  write("wrong-size.json", R"({"views": [{"scene": "sphere.json", "reference": "r.exr"}]})");
+  expectRefused("fit", {
+      {path("no-views.json"), "a fit manifest needs a non-empty array of views"},
+      {path("no-reference.json"), "/views/0: each view needs \"scene\" and \"reference\""},
+      {path("missing-reference.json"), "nowhere.exr"},
+      {path("bad-scene-manifest.json"), "bad-scene.json: /lights/0/intensity"},
+      {path("split.json"), "/views/0/split: must be \"train\" or \"test\""},
+      {path("wrong-size.json"), "the reference is 32x32, the scene's output 64x64"},
+      {path("opaque-manifest.json"), "nothing to fit"},
+      {path("nonexistent.json"), "nonexistent.json"},
+  });
+}
