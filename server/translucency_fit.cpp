@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
+#include <stdexcept>
 
 #include <nlopt.hpp>
 
@@ -22,10 +24,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct ReadTarget {
-  LinearImage image;
-};
-
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -37,6 +35,9 @@ double fourDigits(double v) {
   std::snprintf(text, sizeof text, "%.4g", v);
   return std::strtod(text, nullptr);  // the double nearest the text, so that JSON prints the text
 }
+
+// The bounds of the linear unknowns: scale x tint, and ambient / scale.
+constexpr double kMaxTransmission = 10, kMaxShare = 2;
 
 // The unknowns BOBYQA moves: power and maxDistance as logarithms (each spans decades), distortion.
 std::vector<double> nonlinearPointOf(const FitParameters& p) { return {std::log(p.power), p.distortion, std::log(p.maxDistance)}; }
@@ -90,20 +91,30 @@ json readJsonFile(const std::string& path) {
 
 }  // namespace
 
-LinearImage readLinearImage(const std::string& path) {
+LinearImage readLinearImage(const std::string& path, int width, int height) {
   const std::vector<uint8_t> bytes = readFile(path);
-  ReadTarget target;
-  auto allocate = [](void* context, int width, int height) -> float* {
-    auto* t = static_cast<ReadTarget*>(context);
-    if (width <= 0 || height <= 0 || width > 16384 || height > 16384) return nullptr;
-    t->image.width = width;
-    t->image.height = height;
-    t->image.rgb.assign(size_t(width) * height * 3, 0.0f);
+  struct Target {
+    LinearImage image;
+    int width, height;
+  } target{{}, width, height};
+  // Told the size before any pixel is decoded: an image not the scene's size is refused unread.
+  auto allocate = [](void* context, int w, int h) -> float* {
+    auto* t = static_cast<Target*>(context);
+    t->image.width = w;
+    t->image.height = h;
+    if (w != t->width || h != t->height) return nullptr;
+    t->image.rgb.assign(size_t(w) * h * 3, 0.0f);
     return t->image.rgb.data();
   };
   const ImageReadRequest request{bytes.data(), bytes.size(), allocate, &target};
   char error[512] = "";
-  if (!imageReader()(&request, error, sizeof error)) throw InputError(path, std::string("image could not be read: ") + error);
+  const bool read = imageReader()(&request, error, sizeof error);
+  if (target.image.width != 0 && (target.image.width != width || target.image.height != height))
+    throw InputError(path, "the image is " + std::to_string(target.image.width) + "x" + std::to_string(target.image.height) +
+                               ", the scene's output " + std::to_string(width) + "x" + std::to_string(height));
+  if (!read) throw InputError(path, std::string("image could not be read: ") + error);
+  for (float v : target.image.rgb)
+    if (!std::isfinite(v)) throw InputError(path, "the image holds a pixel that is not a finite number");
   return target.image;
 }
 
@@ -159,15 +170,22 @@ std::vector<FitView> readFitManifest(const std::string& path) {
     if (!v.is_object() || !v.contains("scene") || !v.contains("reference") || !v["scene"].is_string() || !v["reference"].is_string())
       throw InputError(where, "each view needs \"scene\" and \"reference\", paths relative to the manifest");
     FitView view;
-    view.name = v.value("name", "view " + std::to_string(i));
+    if (v.contains("name") && !v["name"].is_string()) throw InputError(where + "/name", "must be a string");
+    view.name = v.value("name", "view-" + std::to_string(i));
+    const bool pathSafe = !view.name.empty() && view.name.find_first_of("/\\") == std::string::npos && view.name != "." && view.name != "..";
+    if (!pathSafe) throw InputError(where + "/name", "must be a file name (it names the view's images): no slash, not . or ..");
+    for (const FitView& earlier : views)
+      if (earlier.name == view.name) throw InputError(where + "/name", "'" + view.name + "' names an earlier view too");
+    if (v.contains("split") && !v["split"].is_string()) throw InputError(where + "/split", "must be \"train\" or \"test\"");
     const std::string split = v.value("split", "train");
     if (split != "train" && split != "test") throw InputError(where + "/split", "must be \"train\" or \"test\"");
     view.heldOut = split == "test";
     const fs::path scenePath = dir / v["scene"].get<std::string>();
     view.scene = readJsonFile(scenePath.string());
     view.sceneDir = scenePath.parent_path();
+    OutputDescription output;
     try {
-      parseSceneJson(view.scene);  // its problems now, before any render
+      output = parseSceneJson(view.scene).output;  // its problems now, before any render
     } catch (const InputError& e) {
       std::vector<Problem> problems = e.problems();
       for (Problem& p : problems) p.pointer = scenePath.string() + ": " + p.pointer;
@@ -177,11 +195,12 @@ std::vector<FitView> readFitManifest(const std::string& path) {
     const fs::path modelPath = view.sceneDir / view.scene["model"]["uri"].get<std::string>();
     Warnings warnings;
     view.model = loadModel(readFile(modelPath.string()), modelPath.string(), DirectoryResolver(modelPath.parent_path().string()), warnings);
-    view.reference = readLinearImage((dir / v["reference"].get<std::string>()).string());
+    view.reference = readLinearImage((dir / v["reference"].get<std::string>()).string(), output.width, output.height);
     const json compare = v.value("compare", json::object());
+    if (!compare.is_object()) throw InputError(where + "/compare", "must be an object: a label for each image");
     for (const auto& [label, file] : compare.items()) {
       if (!file.is_string()) throw InputError(where + "/compare/" + label, "must be the path of an image");
-      view.compare.emplace_back(label, readLinearImage((dir / file.get<std::string>()).string()));
+      view.compare.emplace_back(label, readLinearImage((dir / file.get<std::string>()).string(), output.width, output.height));
     }
     views.push_back(std::move(view));
   }
@@ -206,20 +225,18 @@ json sceneWithTranslucency(const json& scene, const json& translucency) {
       if (m.contains("translucency") && m["translucency"].is_object())
         m["translucency"] = mergeTranslucency(withPreset(m["translucency"]), translucency);
     }
+  // What the fit's decomposition of the image into terms needs: scene-linear radiance as the
+  // AOVs hold it (no exposure, no anti-aliasing, the beauty layer).
   out["output"]["format"] = "exr";
+  out["output"]["exposure"] = 0;
+  out["output"]["antialias"] = "none";
+  out["output"].erase("layer");
   return out;
 }
 
 TranslucencyFit::TranslucencyFit(std::vector<FitView> views, Renderer& renderer) : views_(std::move(views)), renderer_(renderer) {
   for (size_t i = 0; i < views_.size(); ++i) {
     const RenderedFrame frame = render(i, nullptr);
-    if (frame.width != views_[i].reference.width || frame.height != views_[i].reference.height)
-      throw InputError(views_[i].name, "the reference is " + std::to_string(views_[i].reference.width) + "x" +
-                                           std::to_string(views_[i].reference.height) + ", the scene's output " +
-                                           std::to_string(frame.width) + "x" + std::to_string(frame.height));
-    for (const auto& [label, image] : views_[i].compare)
-      if (image.width != frame.width || image.height != frame.height)
-        throw InputError(views_[i].name, "'" + label + "' is not the size of the reference");
     masks_.push_back(interiorPixels(frame));
     if (views_[i].heldOut) continue;
     training_.push_back(i);
@@ -332,22 +349,28 @@ TranslucencyFit::Result TranslucencyFit::fit(const std::vector<std::string>& fal
   // images that differ.
   const std::vector<double> lower{std::log(0.1), -2, std::log(radius / 500)};
   const std::vector<double> upper{std::log(128.0), 4, std::log(20 * radius)};
-  constexpr double kMaxTransmission = 10, kMaxShare = 2;
   struct Search {
     TranslucencyFit* fit;
     FitParameters from;  // the falloff being tried, and where it starts
     FitParameters best;  // of every falloff tried
     double bestSquares = INFINITY;
     int calls = 0;
+    std::exception_ptr failure;  // what a render threw: NLopt would turn it into "nlopt failure"
   } search{this};
   for (const std::string& falloff : falloffs) {
     search.from = start;
     search.from.falloff = falloff;
-    auto objective = [](const std::vector<double>& x, std::vector<double>&, void* data) {
+    auto objective = [](const std::vector<double>& x, std::vector<double>&, void* data) -> double {
       auto* s = static_cast<Search*>(data);
       ++s->calls;
       FitParameters p = withNonlinearPoint(s->from, x);
-      const std::vector<Terms> terms = s->fit->termsAt(p);
+      std::vector<Terms> terms;
+      try {
+        terms = s->fit->termsAt(p);
+      } catch (...) {
+        s->failure = std::current_exception();
+        throw nlopt::forced_stop();
+      }
       // The ambient share, in one dimension, each of its points solved for the transmission.
       struct Share {
         const std::vector<Terms>* terms;
@@ -364,9 +387,14 @@ TranslucencyFit::Result TranslucencyFit::fit(const std::vector<std::string>& fal
             return solveTransmission(sh->fit->references_, sh->fit->weights_, *sh->terms, a[0], kMaxTransmission).sumOfSquares;
           },
           &share);
-      std::vector<double> a{p.ambientShare};
+      std::vector<double> a{std::clamp(p.ambientShare, 0.0, kMaxShare)};
       double squares = 0;
-      inner.optimize(a, squares);
+      try {
+        inner.optimize(a, squares);
+      } catch (const nlopt::roundoff_limited&) {
+        // Sbplx stopped where rounding hides further progress: `a` holds its best point.
+        squares = solveTransmission(s->fit->references_, s->fit->weights_, terms, a[0], kMaxTransmission).sumOfSquares;
+      }
       p.ambientShare = a[0];
       p.transmission = solveTransmission(s->fit->references_, s->fit->weights_, terms, a[0], kMaxTransmission).transmission;
       if (squares < s->bestSquares) {
@@ -388,8 +416,11 @@ TranslucencyFit::Result TranslucencyFit::fit(const std::vector<std::string>& fal
       opt.optimize(x, value);
     } catch (const nlopt::roundoff_limited&) {
       // BOBYQA stopped where rounding hides further progress: the search holds its best point.
+    } catch (const nlopt::forced_stop&) {
+      std::rethrow_exception(search.failure);
     }
   }
+  if (!std::isfinite(search.bestSquares)) throw std::runtime_error("the fit found no point with a finite error");
   Result result;
   result.best = search.best;
   result.evaluations = search.calls;

@@ -21,12 +21,13 @@
 
 namespace lucent {
 
-// A scene-linear RGB image: an EXR as lucent's image codec reads it.
+// A scene-linear RGB image: an EXR as lucent's image codec reads it. Refused, naming the file,
+// unless it is width x height (checked before its pixels are decoded) and every value finite.
 struct LinearImage {
   int width = 0, height = 0;
   std::vector<float> rgb;
 };
-LinearImage readLinearImage(const std::string& path);
+LinearImage readLinearImage(const std::string& path, int width, int height);
 
 // How far an image is from its reference, over the pixels of a mask, every channel alike:
 // `rmse`, and `relative` = rmse / RMS of the reference (the fit's goal is stated in it).
@@ -67,7 +68,8 @@ struct FitParameters {
 
 // A view's scene with `translucency` set into every material override that has a translucency
 // object: its keys replace the override's, a thickness bake's members merge into its bake (as a
-// preset's do, scene.md). The output is scene-linear EXR.
+// preset's do, scene.md). The output is what the fit compares and splits into terms:
+// scene-linear EXR, exposure 0, no anti-aliasing, the beauty layer.
 nlohmann::json sceneWithTranslucency(const nlohmann::json& scene, const nlohmann::json& translucency);
 
 // How the fit searches: the image is linear in scale x tint and in ambient once power,

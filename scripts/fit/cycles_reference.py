@@ -8,13 +8,14 @@
 #   importer turns glTF's +Y up into Blender's +Z up, (x, y, z) -> (x, -z, y), and every
 #   position and direction below is turned the same way;
 # - camera: explicit position, target, up and yfov (perspective);
-# - lights: point (candela) and directional (lux), with colour; no spot;
-# - materials: one override matching "*": baseColorFactor, metallicFactor, roughnessFactor.
+# - lights: point (candela) and directional (lux), with colour; no spot; at least one;
+# - materials: one override matching "*" with baseColorFactor, metallicFactor, roughnessFactor.
 #   Every material of the model becomes one Principled BSDF with that base colour, random-walk
 #   subsurface scattering of that albedo (Subsurface Color = base colour, Subsurface 1) and the
 #   given mean free path per channel in mm (Subsurface Radius, converted to metres);
 # - ambient must be 0 and environment null: the world is black;
-# - output: width and height. The image is scene-linear half-float RGBA, alpha 0 off the model.
+# - output: width and height (format exr, antialias read as lucent's fit reads it: none). The
+#   image is scene-linear half-float RGBA, alpha 0 off the model.
 # Units (lucent's shading.md L1, L2 against Cycles): a point light of I candela gives
 # E = I / d^2; a Cycles point light of P watts gives E = P / (4 pi d^2) in the same units, so
 # P = 4 pi I, radius 0 (a point, as in lucent). A directional light of E lux is a sun of
@@ -74,6 +75,15 @@ def check_scene(scene):
     if len(materials) != 1 or materials[0].get("match") != "*":
         refuse("/materials", "must be one override matching \"*\"")
     only_keys(materials[0], "/materials/0", {"match", "baseColorFactor", "metallicFactor", "roughnessFactor", "translucency"})
+    for key in ("baseColorFactor", "metallicFactor", "roughnessFactor"):
+        if key not in materials[0]:  # lucent would use the model's own: say it, so both agree
+            refuse(f"/materials/0/{key}", "must be given: the reference replaces the model's materials")
+    if not scene.get("lights"):
+        refuse("/lights", "must be given: without them lucent lights the model with its own lights or its rig")
+    output = scene.get("output", {})
+    only_keys(output, "/output", {"width", "height", "format", "antialias"})
+    if output.get("format", "exr") != "exr":
+        refuse("/output/format", "must be exr: the reference is scene-linear")
 
 
 def import_model(scene, scene_path):
@@ -89,15 +99,15 @@ def medium_material(override, args):
     material = bpy.data.materials.new("medium")
     material.use_nodes = True
     bsdf = material.node_tree.nodes["Principled BSDF"]
-    colour = list(override.get("baseColorFactor", [1, 1, 1, 1]))[:3] + [1]
+    colour = list(override["baseColorFactor"])[:3] + [1]
     bsdf.inputs["Base Color"].default_value = colour
     bsdf.inputs["Subsurface"].default_value = 1.0  # Blender 3.x: the radius is multiplied by it
     bsdf.inputs["Subsurface Color"].default_value = colour
     bsdf.inputs["Subsurface Radius"].default_value = [mm / 1000 for mm in args.mean_free_path]
     bsdf.inputs["Subsurface IOR"].default_value = args.ior
     bsdf.inputs["Subsurface Anisotropy"].default_value = args.anisotropy
-    bsdf.inputs["Metallic"].default_value = override.get("metallicFactor", 1.0)
-    bsdf.inputs["Roughness"].default_value = override.get("roughnessFactor", 1.0)
+    bsdf.inputs["Metallic"].default_value = override["metallicFactor"]
+    bsdf.inputs["Roughness"].default_value = override["roughnessFactor"]
     bsdf.inputs["Specular"].default_value = 0.5  # f0 = 0.04, glTF's dielectric
     bsdf.subsurface_method = "RANDOM_WALK"
     return material

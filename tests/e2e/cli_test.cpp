@@ -1,3 +1,4 @@
+#include <cmath>
 // End to end: the real `lucent` binary, as a user or a thumbnail pipeline runs it.
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
@@ -246,10 +247,17 @@ TEST_F(Cli, FitWritesTheFittedTranslucencyAndEveryView) {
   const nlohmann::json fit = nlohmann::json::parse(in);
   EXPECT_EQ(fit["views"].size(), 6u);
   EXPECT_EQ(fit["translucency"]["thickness"]["bake"]["falloff"], "linear");
+  // The fit lowers the training views' error taken together (one view alone may rise).
+  double defaultSquares = 0;
+  int training = 0;
   for (const auto& v : fit["views"]) {
     EXPECT_GT(v["default"]["relative"].get<double>(), 0) << v["name"];
-    if (v["split"] == "train") EXPECT_LE(v["fitted"]["relative"].get<double>(), v["default"]["relative"].get<double>() + 1e-6) << v["name"];
+    if (v["split"] != "train") continue;
+    defaultSquares += std::pow(v["default"]["relative"].get<double>(), 2);
+    ++training;
   }
+  EXPECT_EQ(training, 4);
+  EXPECT_LT(fit["trainingError"].get<double>(), std::sqrt(defaultSquares / training));
   EXPECT_NE(r.output.find("head-back"), std::string::npos) << r.output;
 }
 
@@ -267,6 +275,10 @@ TEST_F(Cli, FitRefusesManifestsItCannotUse) {
   write("opaque-manifest.json", R"({"views": [{"scene": "opaque.json", "reference": "r.exr"}]})");
   // A reference of the wrong size: a 32x32 EXR lucent renders itself.
   ASSERT_EQ(run("render " + asset("Box/Box.glb") + " -o " + path("r.exr") + " --width 32 --height 32").status, 0);
+  write("two-names.json", R"({"views": [{"name": "a", "scene": "opaque.json", "reference": "r.exr"},
+                                         {"name": "a", "scene": "opaque.json", "reference": "r.exr"}]})");
+  write("escaping-name.json", R"({"views": [{"name": "../up", "scene": "sphere.json", "reference": "r.exr"}]})");
+  write("compare-string.json", R"({"views": [{"scene": "opaque.json", "reference": "r.exr", "compare": "r.exr"}]})");
   write("wrong-size.json", R"({"views": [{"scene": "sphere.json", "reference": "r.exr"}]})");
   expectRefused("fit", {
       {path("no-views.json"), "a fit manifest needs a non-empty array of views"},
@@ -274,8 +286,11 @@ TEST_F(Cli, FitRefusesManifestsItCannotUse) {
       {path("missing-reference.json"), "nowhere.exr"},
       {path("bad-scene-manifest.json"), "bad-scene.json: /lights/0/intensity"},
       {path("split.json"), "/views/0/split: must be \"train\" or \"test\""},
-      {path("wrong-size.json"), "the reference is 32x32, the scene's output 64x64"},
-      {path("opaque-manifest.json"), "nothing to fit"},
+      {path("wrong-size.json"), "r.exr: the image is 32x32, the scene's output 64x64"},
+      {path("opaque-manifest.json"), "the scene has no material override with a translucency object"},
+      {path("two-names.json"), "/views/1/name: 'a' names an earlier view too"},
+      {path("escaping-name.json"), "/views/0/name: must be a file name"},
+      {path("compare-string.json"), "/views/0/compare: must be an object"},
       {path("nonexistent.json"), "nonexistent.json"},
   });
 }
