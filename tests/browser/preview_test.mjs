@@ -134,6 +134,20 @@ try {
   const onScreen = Buffer.from(await page.evaluate(async () => Array.from(new Uint8Array(await state.image.blob.arrayBuffer()))));
   assert.ok(direct.equals(onScreen), "the offered scene gives the image on screen, byte for byte");
 
+  // A preset from the service's schema: the scene names it, the parameters it brings are
+  // greyed, the image changes (skin is far dimmer back-lit than the defaults), and none again
+  // gives the image of the controls back.
+  await page.waitForFunction(() => document.querySelectorAll("#preset option").length > 5);
+  await page.selectOption("#preset", "skin");
+  await settled(page);
+  assert.equal(await page.evaluate(() => state.scene.materials[0].translucency.preset), "skin");
+  assert.equal(await page.isDisabled("#power"), true, "a preset's parameters are not the controls'");
+  assert.ok(meanDifference(await pixels(page), orbited) > 0.5, "the skin preset changes the image");
+  await page.screenshot({ path: join(output, "3-preset-skin.png") });
+  await page.selectOption("#preset", "");
+  await settled(page);
+  assert.ok(meanDifference(await pixels(page), orbited) < 0.5, "no preset: the controls' image again");
+
   // The head, for the timings of a 17.7k-triangle model.
   await page.setInputFiles("#files", head);
   await page.waitForFunction(() => state.model && state.model.name === "LeePerrySmith.glb" && lucent.shown.length > 0 &&
