@@ -30,12 +30,13 @@ add_library(lucent_service STATIC
   deadline_server.cpp
   service_request.cpp
   scene_render.cpp
+  render_request.cpp
   translucency_fit.cpp
   http_server.cpp)
 target_include_directories(lucent_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/preview)
 target_link_libraries(lucent_service PUBLIC lucent_renderer lucent_baker PRIVATE PkgConfig::HTTPLIB PkgConfig::HIREDIS NLopt::nlopt OpenSSL::Crypto Threads::Threads)
 
-add_executable(lucent main.cpp command_line.cpp status_line.cpp bake_progress.cpp render_request.cpp batch_render.cpp render_command.cpp bake_command.cpp
+add_executable(lucent main.cpp command_line.cpp status_line.cpp bake_progress.cpp batch_render.cpp render_command.cpp bake_command.cpp
                       serve_command.cpp fit_command.cpp)
 target_compile_definitions(lucent PRIVATE LUCENT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lucent PRIVATE lucent_service CLI11::CLI11)

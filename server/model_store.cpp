@@ -27,12 +27,9 @@ void ModelStore::requireRoomFor(const StoredModel& model) const {
                      InputErrorKind::TooLarge);
 }
 
-std::string ModelStore::insert(std::shared_ptr<const StoredModel> model) {
-  requireRoomFor(*model);
-  std::string id = model->id();
+void ModelStore::insert(const std::string& id, std::shared_ptr<const StoredModel> model) {
   const uint64_t bytes = bytesOf(*model);
   models_.insert(id, std::move(model), bytes);
-  return id;
 }
 
 }  // namespace lucent

@@ -27,8 +27,9 @@ class ModelStore {
   // InputError (413) when the store cannot hold `model` (larger than its bound, or the store is
   // off): checked before the model is loaded, so that an upload that cannot be kept costs nothing.
   void requireRoomFor(const StoredModel& model) const;
-  // Returns its id; throws as requireRoomFor does.
-  std::string insert(std::shared_ptr<const StoredModel> model);
+  // Keeps `model` under `id` (its id(), which the caller has already computed: the hash reads
+  // every byte); one the store cannot hold is not kept (requireRoomFor says so first).
+  void insert(const std::string& id, std::shared_ptr<const StoredModel> model);
   std::shared_ptr<const StoredModel> find(const std::string& id) { return models_.find(id); }
   uint64_t bytes() const { return models_.bytes(); }
 

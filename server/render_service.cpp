@@ -131,7 +131,7 @@ ServiceResponse RenderService::storeModel(std::shared_ptr<const StoredModel> upl
   const std::string id = upload->id();
   bool hit = false;
   const auto m = model(modelCacheKeyOf(id), upload->bytes, upload->name, upload->files, hit, cancel);
-  store_.insert(upload);
+  store_.insert(id, upload);
   metrics_.setCacheBytes("store", store_.bytes());
   out.cache["model"] = hit ? "hit" : "miss";
   const Bounds& b = m->bounds;

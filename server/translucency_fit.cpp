@@ -13,8 +13,8 @@
 #include "core/bounded_json.h"
 #include "core/error.h"
 #include "core/file_resolver.h"
-#include "gltf/gltf_loader.h"
 #include "image/image_codec.h"
+#include "render_request.h"
 #include "scene/resolved_scene.h"
 #include "scene_render.h"
 
@@ -57,11 +57,6 @@ std::vector<float> maskedRgb(const float* pixels, int channels, const std::vecto
   return out;
 }
 
-struct LinearSolution {
-  glm::dvec3 transmission{0};
-  double sumOfSquares = 0;  // of the training views' relative errors
-};
-
 // The scene's own translucency (its first translucent override's, preset applied), as the fit's
 // starting point; its bake's maxDistance, when null, is lucent's default for the view's model.
 FitParameters startOf(const FitView& view) {
@@ -82,6 +77,21 @@ FitParameters startOf(const FitView& view) {
     return p;
   }
   throw InputError("/views/" + view.name, "the scene has no material override with a translucency object: nothing to fit");
+}
+
+// The error of an image against its reference, both RGB over the same mask, packed.
+ImageError errorOver(const std::vector<float>& image, const std::vector<float>& reference) {
+  double squares = 0, referenceSquares = 0;
+  for (size_t k = 0; k < reference.size(); ++k) {
+    const double d = image[k] - reference[k];
+    squares += d * d;
+    referenceSquares += double(reference[k]) * reference[k];
+  }
+  ImageError e;
+  if (reference.empty()) return e;
+  e.rmse = std::sqrt(squares / reference.size());
+  e.relative = referenceSquares > 0 ? std::sqrt(squares / referenceSquares) : 0;
+  return e;
 }
 
 json readJsonFile(const std::string& path) {
@@ -119,29 +129,11 @@ LinearImage readLinearImage(const std::string& path, int width, int height) {
 }
 
 ImageError imageError(const LinearImage& image, const LinearImage& reference, const std::vector<uint8_t>& mask) {
-  double squares = 0, referenceSquares = 0;
-  size_t n = 0;
-  for (size_t p = 0; p < mask.size(); ++p) {
-    if (!mask[p]) continue;
-    for (int c = 0; c < 3; ++c) {
-      const double r = reference.rgb[3 * p + c], d = image.rgb[3 * p + c] - r;
-      squares += d * d;
-      referenceSquares += r * r;
-    }
-    n += 3;
-  }
-  ImageError e;
-  if (n == 0) return e;
-  e.rmse = std::sqrt(squares / n);
-  e.relative = referenceSquares > 0 ? std::sqrt(squares / referenceSquares) : 0;
-  return e;
+  return errorOver(maskedRgb(image.rgb.data(), 3, mask), maskedRgb(reference.rgb.data(), 3, mask));
 }
 
 ImageError imageError(const std::vector<float>& rgba, const LinearImage& reference, const std::vector<uint8_t>& mask) {
-  LinearImage rgb{reference.width, reference.height, std::vector<float>(mask.size() * 3)};
-  for (size_t p = 0; p < mask.size(); ++p)
-    for (int c = 0; c < 3; ++c) rgb.rgb[3 * p + c] = rgba[4 * p + c];
-  return imageError(rgb, reference, mask);
+  return errorOver(maskedRgb(rgba.data(), 4, mask), maskedRgb(reference.rgb.data(), 3, mask));
 }
 
 std::vector<uint8_t> interiorPixels(const RenderedImage& image) {
@@ -164,6 +156,8 @@ std::vector<FitView> readFitManifest(const std::string& path) {
   if (!manifest.is_object() || !manifest.contains("views") || !manifest["views"].is_array() || manifest["views"].empty())
     throw InputError(path + ": /views", "a fit manifest needs a non-empty array of views");
   std::vector<FitView> views;
+  const SceneOverrides noOverrides;
+  ModelFiles models;
   for (size_t i = 0; i < manifest["views"].size(); ++i) {
     const json& v = manifest["views"][i];
     const std::string where = path + ": /views/" + std::to_string(i);
@@ -183,18 +177,12 @@ std::vector<FitView> readFitManifest(const std::string& path) {
     const fs::path scenePath = dir / v["scene"].get<std::string>();
     view.scene = readJsonFile(scenePath.string());
     view.sceneDir = scenePath.parent_path();
-    OutputDescription output;
-    try {
-      output = parseSceneJson(view.scene).output;  // its problems now, before any render
-    } catch (const InputError& e) {
-      std::vector<Problem> problems = e.problems();
-      for (Problem& p : problems) p.pointer = scenePath.string() + ": " + p.pointer;
-      throw InputError(problems);
-    }
-    if (!view.scene["model"].contains("uri")) throw InputError(scenePath.string() + ": /model", "a fit's scene names its model by uri");
-    const fs::path modelPath = view.sceneDir / view.scene["model"]["uri"].get<std::string>();
+    // Checked and loaded as `lucent render` loads a scene file: its problems named by the file,
+    // its model read once however many views show it (one Model: one GPU scene, one bake BVH).
     Warnings warnings;
-    view.model = loadModel(readFile(modelPath.string()), modelPath.string(), DirectoryResolver(modelPath.parent_path().string()), warnings);
+    const LoadedRequest loaded = loadScene(noOverrides.parse(view.scene, scenePath.string()), view.sceneDir, noOverrides, models, warnings);
+    const OutputDescription& output = loaded.scene.output;
+    view.model = loaded.model;
     view.reference = readLinearImage((dir / v["reference"].get<std::string>()).string(), output.width, output.height);
     const json compare = v.value("compare", json::object());
     if (!compare.is_object()) throw InputError(where + "/compare", "must be an object: a label for each image");
@@ -239,12 +227,12 @@ TranslucencyFit::TranslucencyFit(std::vector<FitView> views, Renderer& renderer)
     const RenderedFrame frame = render(i, nullptr);
     masks_.push_back(interiorPixels(frame));
     if (views_[i].heldOut) continue;
-    training_.push_back(i);
-    references_.push_back(maskedRgb(views_[i].reference.rgb.data(), 3, masks_[i]));
+    TrainingView t{i, maskedRgb(views_[i].reference.rgb.data(), 3, masks_[i]), 0};
     double squares = 0;
-    for (float r : references_.back()) squares += double(r) * r;
+    for (float r : t.reference) squares += double(r) * r;
     if (squares <= 0) throw InputError(views_[i].name, "the reference is black over the model: there is nothing to fit to");
-    weights_.push_back(1 / squares);
+    t.weight = 1 / squares;
+    training_.push_back(std::move(t));
   }
 }
 
@@ -278,8 +266,8 @@ double TranslucencyFit::viewMs(size_t i, const json& translucency, Bake bake) {
 double TranslucencyFit::trainingError(const FitParameters& p) {
   const json translucency = p.translucency();
   double sum = 0;
-  for (size_t i : training_) {
-    const double e = error(i, translucency).relative;
+  for (const TrainingView& t : training_) {
+    const double e = error(t.view, translucency).relative;
     sum += e * e;
   }
   return std::sqrt(sum / training_.size());
@@ -293,7 +281,8 @@ std::vector<TranslucencyFit::Terms> TranslucencyFit::termsAt(const FitParameters
   unit.ambientShare = 1;
   const json withAmbient = unit.translucency();
   std::vector<Terms> terms;
-  for (size_t i : training_) {
+  for (const TrainingView& view : training_) {
+    const size_t i = view.view;
     const RenderedFrame first = render(i, backOnly, {Aov::Translucency});
     const RenderedFrame second = render(i, withAmbient);
     Terms t;
@@ -315,36 +304,67 @@ namespace {
 
 // The transmission (scale x tint) that minimises the sum over the training views of their
 // squared relative errors at one ambient share: per channel c, with u = back + share x ambient,
-// T_c = sum_v w_v sum (u (reference - direct)) / sum_v w_v sum u^2, w_v = 1 / (view v's sum of
-// squares of its reference), clamped to the bounds of the search.
-LinearSolution solveTransmission(const std::vector<std::vector<float>>& references, const std::vector<double>& weights,
-                                 const std::vector<TranslucencyFit::Terms>& terms, double share, double maxTransmission) {
+// T_c = sum_v w_v sum (u (reference - direct)) / sum_v w_v sum u^2, clamped to its bounds.
+TranslucencyFit::LinearPart solveTransmission(const std::vector<TranslucencyFit::TrainingView>& training,
+                                              const std::vector<TranslucencyFit::Terms>& terms, double share) {
   glm::dvec3 numerator(0), denominator(0);
   for (size_t v = 0; v < terms.size(); ++v)
-    for (size_t k = 0; k < references[v].size(); ++k) {
+    for (size_t k = 0; k < training[v].reference.size(); ++k) {
       const double u = terms[v].back[k] + share * terms[v].ambient[k];
-      numerator[k % 3] += weights[v] * u * (references[v][k] - terms[v].direct[k]);
-      denominator[k % 3] += weights[v] * u * u;
+      numerator[k % 3] += training[v].weight * u * (training[v].reference[k] - terms[v].direct[k]);
+      denominator[k % 3] += training[v].weight * u * u;
     }
-  LinearSolution s;
-  for (int c = 0; c < 3; ++c) s.transmission[c] = denominator[c] > 0 ? std::clamp(numerator[c] / denominator[c], 0.0, maxTransmission) : 0;
+  TranslucencyFit::LinearPart s;
+  s.share = share;
+  for (int c = 0; c < 3; ++c) s.transmission[c] = denominator[c] > 0 ? std::clamp(numerator[c] / denominator[c], 0.0, kMaxTransmission) : 0;
   for (size_t v = 0; v < terms.size(); ++v) {
     double squares = 0;
-    for (size_t k = 0; k < references[v].size(); ++k) {
-      const double d = terms[v].direct[k] + s.transmission[k % 3] * (terms[v].back[k] + share * terms[v].ambient[k]) - references[v][k];
+    for (size_t k = 0; k < training[v].reference.size(); ++k) {
+      const double d = terms[v].direct[k] + s.transmission[k % 3] * (terms[v].back[k] + share * terms[v].ambient[k]) - training[v].reference[k];
       squares += d * d;
     }
-    s.sumOfSquares += weights[v] * squares;
+    s.sumOfSquares += training[v].weight * squares;
   }
   return s;
 }
 
 }  // namespace
 
+TranslucencyFit::LinearPart TranslucencyFit::bestLinearPart(const std::vector<Terms>& terms, double startShare) const {
+  // The ambient share in one dimension (Sbplx), each point it tries solved for the transmission.
+  struct Search {
+    const std::vector<TrainingView>& training;
+    const std::vector<Terms>& terms;
+    LinearPart best;
+  } search{training_, terms, {0, glm::dvec3(0), INFINITY}};
+  nlopt::opt opt(nlopt::LN_SBPLX, 1);
+  opt.set_lower_bounds(0.0);
+  opt.set_upper_bounds(kMaxShare);
+  opt.set_xtol_abs(1e-4);
+  opt.set_maxeval(60);
+  opt.set_min_objective(
+      [](const std::vector<double>& a, std::vector<double>&, void* data) {
+        auto* s = static_cast<Search*>(data);
+        const LinearPart part = solveTransmission(s->training, s->terms, a[0]);
+        if (part.sumOfSquares < s->best.sumOfSquares) s->best = part;
+        return part.sumOfSquares;
+      },
+      &search);
+  std::vector<double> a{std::clamp(startShare, 0.0, kMaxShare)};
+  double squares = 0;
+  try {
+    opt.optimize(a, squares);
+  } catch (const nlopt::roundoff_limited&) {
+    // Sbplx stopped where rounding hides further progress: the search holds its best point.
+  }
+  return search.best;
+}
+
 TranslucencyFit::Result TranslucencyFit::fit(const std::vector<std::string>& falloffs, int evaluations) {
   if (training_.empty()) throw InputError("views", "every view is held out: nothing to fit to");
-  const FitParameters start = startOf(views_[training_[0]]);
-  const double radius = views_[training_[0]].model->bounds.radius;
+  const FitView& first = views_[training_[0].view];
+  const FitParameters start = startOf(first);
+  const double radius = first.model->bounds.radius;
   // Bounds wide enough for every medium tried, narrow enough that BOBYQA's first steps land on
   // images that differ.
   const std::vector<double> lower{std::log(0.1), -2, std::log(radius / 500)};
@@ -357,52 +377,29 @@ TranslucencyFit::Result TranslucencyFit::fit(const std::vector<std::string>& fal
     int calls = 0;
     std::exception_ptr failure;  // what a render threw: NLopt would turn it into "nlopt failure"
   } search{this};
+  auto objective = [](const std::vector<double>& x, std::vector<double>&, void* data) -> double {
+    auto* s = static_cast<Search*>(data);
+    ++s->calls;
+    FitParameters p = withNonlinearPoint(s->from, x);
+    std::vector<Terms> terms;
+    try {
+      terms = s->fit->termsAt(p);
+    } catch (...) {
+      s->failure = std::current_exception();
+      throw nlopt::forced_stop();
+    }
+    const LinearPart linear = s->fit->bestLinearPart(terms, p.ambientShare);
+    p.ambientShare = linear.share;
+    p.transmission = linear.transmission;
+    if (linear.sumOfSquares < s->bestSquares) {
+      s->bestSquares = linear.sumOfSquares;
+      s->best = p;
+    }
+    return linear.sumOfSquares;
+  };
   for (const std::string& falloff : falloffs) {
     search.from = start;
     search.from.falloff = falloff;
-    auto objective = [](const std::vector<double>& x, std::vector<double>&, void* data) -> double {
-      auto* s = static_cast<Search*>(data);
-      ++s->calls;
-      FitParameters p = withNonlinearPoint(s->from, x);
-      std::vector<Terms> terms;
-      try {
-        terms = s->fit->termsAt(p);
-      } catch (...) {
-        s->failure = std::current_exception();
-        throw nlopt::forced_stop();
-      }
-      // The ambient share, in one dimension, each of its points solved for the transmission.
-      struct Share {
-        const std::vector<Terms>* terms;
-        TranslucencyFit* fit;
-      } share{&terms, s->fit};
-      nlopt::opt inner(nlopt::LN_SBPLX, 1);
-      inner.set_lower_bounds(0.0);
-      inner.set_upper_bounds(kMaxShare);
-      inner.set_xtol_abs(1e-4);
-      inner.set_maxeval(60);
-      inner.set_min_objective(
-          [](const std::vector<double>& a, std::vector<double>&, void* data) {
-            auto* sh = static_cast<Share*>(data);
-            return solveTransmission(sh->fit->references_, sh->fit->weights_, *sh->terms, a[0], kMaxTransmission).sumOfSquares;
-          },
-          &share);
-      std::vector<double> a{std::clamp(p.ambientShare, 0.0, kMaxShare)};
-      double squares = 0;
-      try {
-        inner.optimize(a, squares);
-      } catch (const nlopt::roundoff_limited&) {
-        // Sbplx stopped where rounding hides further progress: `a` holds its best point.
-        squares = solveTransmission(s->fit->references_, s->fit->weights_, terms, a[0], kMaxTransmission).sumOfSquares;
-      }
-      p.ambientShare = a[0];
-      p.transmission = solveTransmission(s->fit->references_, s->fit->weights_, terms, a[0], kMaxTransmission).transmission;
-      if (squares < s->bestSquares) {
-        s->bestSquares = squares;
-        s->best = p;
-      }
-      return squares;
-    };
     nlopt::opt opt(nlopt::LN_BOBYQA, 3);
     opt.set_lower_bounds(lower);
     opt.set_upper_bounds(upper);

@@ -103,21 +103,35 @@ class TranslucencyFit {
   const std::vector<FitView>& views() const { return views_; }
   const std::vector<uint8_t>& mask(size_t i) const { return masks_[i]; }
 
+  // A training view: which view, its reference over its mask (RGB, packed), and its weight,
+  // 1 / the reference's sum of squares there (a view's squared relative error is its weighted
+  // sum of squares).
+  struct TrainingView {
+    size_t view;
+    std::vector<float> reference;
+    double weight;
+  };
   // A training view's terms at one power, distortion and bake, over its mask, RGB: direct,
   // back (x^power summed over the lights, at unit scale and tint) and the ambient term.
   struct Terms {
     std::vector<float> direct, back, ambient;
   };
+  // The linear unknowns solved at one point: the ambient share, its transmission, and the sum
+  // over the training views of their squared relative errors there.
+  struct LinearPart {
+    double share = 0;
+    glm::dvec3 transmission{0};
+    double sumOfSquares = 0;
+  };
 
  private:
   std::vector<Terms> termsAt(const FitParameters& p);
+  LinearPart bestLinearPart(const std::vector<Terms>& terms, double startShare) const;
   double trainingError(const FitParameters& p);
 
   std::vector<FitView> views_;
   std::vector<std::vector<uint8_t>> masks_;
-  std::vector<size_t> training_;                 // indices of the training views
-  std::vector<std::vector<float>> references_;   // each training view's reference over its mask
-  std::vector<double> weights_;                  // 1 / the reference's sum of squares
+  std::vector<TrainingView> training_;
   Renderer& renderer_;
   ThicknessBakes bakes_{nullptr};
 };
