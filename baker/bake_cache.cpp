@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "content_hash.h"
+#include "core/checked_math.h"
 
 namespace lucent::bake {
 namespace fs = std::filesystem;
@@ -19,6 +20,7 @@ namespace {
 constexpr char kMagic[8] = {'L', 'C', 'N', 'T', 'B', 'A', 'K', 'E'};
 constexpr uint32_t kFormatVersion = 1;
 constexpr size_t kDigestBytes = 32;
+constexpr uint32_t kMaxReasonBytes = 4096;  // a sentence of the baker's (BakeResult::reason)
 
 // Entry layout: magic, version, mode, resolution, reason length, value count, overlap,
 // maxDistance, rays, seconds, reason bytes, values (float32), then SHA-256 of all before.
@@ -45,7 +47,8 @@ std::string encodeBakeEntry(const BakeResult& r) {
   h.version = kFormatVersion;
   h.mode = static_cast<uint32_t>(r.mode);
   h.resolution = static_cast<uint32_t>(r.resolution);
-  h.reasonBytes = static_cast<uint32_t>(r.reason.size());
+  const std::string reason = r.reason.substr(0, kMaxReasonBytes);
+  h.reasonBytes = static_cast<uint32_t>(reason.size());
   h.valueCount = values.size();
   h.overlapFraction = r.overlapFraction;
   h.maxDistance = r.maxDistance;
@@ -53,7 +56,7 @@ std::string encodeBakeEntry(const BakeResult& r) {
   h.seconds = r.seconds;
   std::string out;
   append(out, &h, 1);
-  out += r.reason;
+  out += reason;
   append(out, values.data(), values.size());
   Sha256 sha;
   sha.update(out);
@@ -66,12 +69,21 @@ std::optional<BakeResult> decodeBakeEntry(const std::string& bytes) {
   Sha256 sha;
   sha.update(bytes.data(), bytes.size() - kDigestBytes);
   if (sha.digest() != bytes.substr(bytes.size() - kDigestBytes)) return std::nullopt;
+  // A matching hash says the bytes are whole, not who wrote them (a shared Redis is written by
+  // every replica): the header is checked as a stranger's file would be.
   Header h;
   std::memcpy(&h, bytes.data(), sizeof h);
   if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0 || h.version != kFormatVersion) return std::nullopt;
-  if (sizeof(Header) + h.reasonBytes + h.valueCount * sizeof(float) + kDigestBytes != bytes.size()) return std::nullopt;
+  if (h.reasonBytes > kMaxReasonBytes) return std::nullopt;
+  const Mode mode = static_cast<Mode>(h.mode);
+  if (mode != Mode::Texture && mode != Mode::Vertex) return std::nullopt;
+  if (mode == Mode::Texture && (h.resolution > uint32_t(kResolutionRange.max) || uint64_t(h.resolution) * h.resolution != h.valueCount))
+    return std::nullopt;
+  const std::optional<uint64_t> valueBytes = checkedMul(h.valueCount, sizeof(float));
+  const std::optional<uint64_t> withReason = valueBytes ? checkedAdd(*valueBytes, h.reasonBytes) : std::nullopt;
+  if (!withReason || *withReason != bytes.size() - sizeof(Header) - kDigestBytes) return std::nullopt;
   BakeResult r;
-  r.mode = static_cast<Mode>(h.mode);
+  r.mode = mode;
   r.resolution = static_cast<int>(h.resolution);
   r.overlapFraction = h.overlapFraction;
   r.maxDistance = h.maxDistance;
@@ -80,11 +92,20 @@ std::optional<BakeResult> decodeBakeEntry(const std::string& bytes) {
   r.reason = bytes.substr(sizeof(Header), h.reasonBytes);
   std::vector<float>& values = r.mode == Mode::Texture ? r.map : r.vertexValues;
   values.resize(h.valueCount);
-  std::memcpy(values.data(), bytes.data() + sizeof(Header) + h.reasonBytes, h.valueCount * sizeof(float));
-  if (r.mode == Mode::Texture && uint64_t(r.resolution) * r.resolution != h.valueCount) return std::nullopt;
+  std::memcpy(values.data(), bytes.data() + sizeof(Header) + h.reasonBytes, *valueBytes);
+  // t is a fraction of rays (baking.md): anything else would reach the shader as NaN or glare.
+  if (!std::all_of(values.begin(), values.end(), [](float t) { return t >= 0.0f && t <= 1.0f; })) return std::nullopt;
   return r;
 }
 
+uint64_t maxEntryBytes(const Settings& s, size_t vertexCount) {
+  const uint64_t texels = s.mode == Mode::Vertex ? 0 : uint64_t(s.resolution) * s.resolution;
+  return sizeof(Header) + kMaxReasonBytes + std::max<uint64_t>(texels, vertexCount) * sizeof(float) + kDigestBytes;
+}
+
+bool entryFitsMesh(const BakeResult& r, const Mesh& mesh) {
+  return r.mode == Mode::Texture || r.vertexValues.size() == mesh.positions.size();
+}
 
 std::string cacheKey(const std::string& geometryHash, int material, const Settings& s) {
   std::ostringstream key;

@@ -19,10 +19,19 @@ namespace lucent::bake {
 std::string cacheKey(const std::string& geometryHash, int material, const Settings& settings);
 
 // An entry's bytes, as the disk cache and the shared (Redis) cache hold them: a header, the
-// values and a SHA-256 of both. Decoding checks the hash and every size: nullopt for bytes
-// that are torn, corrupt or of another format version.
+// values and a SHA-256 of both. Decoding checks the hash, then the header as a stranger's file:
+// the mode, the resolution against baking.md's range, every size without wrapping, and every
+// value in [0, 1]; nullopt for bytes that are torn, corrupt, hostile or of another version.
 std::string encodeBakeEntry(const BakeResult& result);
 std::optional<BakeResult> decodeBakeEntry(const std::string& bytes);
+
+// The most bytes an entry baked with `settings` for a mesh of `vertexCount` vertices can take:
+// what a reader of a shared cache allows itself to receive.
+uint64_t maxEntryBytes(const Settings& settings, size_t vertexCount);
+
+// Whether a decoded entry can be attached to `mesh`: a vertex bake has a value per vertex. The
+// key names the geometry, but a shared cache's writer may not have.
+bool entryFitsMesh(const BakeResult& result, const Mesh& mesh);
 
 class BakeCache {
  public:

@@ -2,29 +2,15 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
-#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <functional>
+#include "socket_wait.h"
 
 namespace lucent {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Whether `events` happen on `fd` before `deadline`. Polls in slices of 100 ms so that a
-// wait can also end when `keepWaiting` turns false (the server being stopped).
-bool waitFor(int fd, short events, Clock::time_point deadline, const std::function<bool()>& keepWaiting = {}) {
-  for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-    if (left <= 0 || (keepWaiting && !keepWaiting())) return false;
-    pollfd p{fd, events, 0};
-    const int r = ::poll(&p, 1, static_cast<int>(std::min<int64_t>(left, 100)));
-    if (r > 0) return true;
-    if (r < 0 && errno != EINTR) return false;
-  }
-}
 
 // A connection's socket, read and written under the deadline of the phase it is in.
 class DeadlineStream final : public httplib::Stream {

@@ -1,11 +1,14 @@
 #include "redis_bake_store.h"
 
+#include <sys/socket.h>
+
 #include <cstdio>
 
 #include <hiredis/hiredis.h>
 
 #include "core/error.h"
 #include "number_text.h"
+#include "socket_wait.h"
 
 namespace lucent {
 namespace {
@@ -15,6 +18,9 @@ timeval timevalOf(std::chrono::milliseconds ms) {
 }
 
 constexpr const char* kPrefix = "lucent:bake:";
+// What a reply carries besides an entry: "$<length>\r\n" before it and "\r\n" after, or a
+// status or error line.
+constexpr size_t kReplyFraming = 1024;
 
 }  // namespace
 
@@ -54,15 +60,53 @@ redisContext* RedisBakeStore::connection() {
   return context_;
 }
 
+// Sends the command the context holds and reads its reply, within one deadline for the whole
+// exchange and `maxReplyBytes` for what the server sends. hiredis's own timeout is per read, so
+// a server trickling a byte at a time held a worker for good, and it buffers a reply whole
+// before handing it over, so "$9000000000" grew to 4.3 GB: here the socket is read by us and
+// fed to hiredis's parser, counted. Null, with `what` said, on a failure.
+redisReply* RedisBakeStore::exchange(redisContext* c, std::chrono::steady_clock::time_point deadline, size_t maxReplyBytes,
+                                     const char*& what) {
+  what = "did not answer in time";
+  for (int sent = 0; !sent;)
+    if (!waitFor(c->fd, POLLOUT, deadline) || redisBufferWrite(c, &sent) != REDIS_OK) return nullptr;
+  size_t received = 0;
+  for (;;) {
+    void* reply = nullptr;
+    if (redisGetReplyFromReader(c, &reply) != REDIS_OK) {
+      what = "sent a reply that is not RESP";
+      return nullptr;
+    }
+    if (reply) return static_cast<redisReply*>(reply);
+    if (!waitFor(c->fd, POLLIN, deadline)) return nullptr;
+    char buffer[16384];
+    const ssize_t n = ::recv(c->fd, buffer, sizeof buffer, 0);
+    if (n <= 0) {
+      what = "closed the connection";
+      return nullptr;
+    }
+    if ((received += size_t(n)) > maxReplyBytes) {
+      what = "sent a reply larger than the entry asked for could be";
+      return nullptr;
+    }
+    redisReaderFeed(c->reader, buffer, size_t(n));
+  }
+}
+
 template <typename Use>
-bool RedisBakeStore::run(Use&& use, const char* command, const std::string& key, const std::string* value) {
+bool RedisBakeStore::run(Use&& use, size_t maxReplyBytes, const char* command, const std::string& key, const std::string* value) {
   redisContext* c = connection();
   if (!c) return false;
   const std::string k = kPrefix + key;
-  auto* reply = static_cast<redisReply*>(value ? redisCommand(c, command, k.data(), k.size(), value->data(), value->size())
-                                               : redisCommand(c, command, k.data(), k.size()));
+  const int appended = value ? redisAppendCommand(c, command, k.data(), k.size(), value->data(), value->size())
+                             : redisAppendCommand(c, command, k.data(), k.size());
+  // The deadline: the timeout, and a second for each 64 MiB the command moves.
+  const size_t moved = maxReplyBytes + (value ? value->size() : 0);
+  const auto deadline = std::chrono::steady_clock::now() + timeout_ + std::chrono::milliseconds(moved / (64 << 20) * 1000);
+  const char* what = "could not be sent the command";
+  redisReply* reply = appended == REDIS_OK ? exchange(c, deadline, maxReplyBytes, what) : nullptr;
   if (!reply) {
-    failed("did not answer");
+    failed(what);
     return false;
   }
   const bool ok = reply->type != REDIS_REPLY_ERROR && use(*reply);
@@ -71,7 +115,7 @@ bool RedisBakeStore::run(Use&& use, const char* command, const std::string& key,
   return ok;
 }
 
-std::optional<bake::BakeResult> RedisBakeStore::load(const std::string& key) {
+std::optional<bake::BakeResult> RedisBakeStore::load(const std::string& key, size_t maxEntryBytes) {
   std::lock_guard lock(mutex_);
   std::optional<bake::BakeResult> result;
   run(
@@ -79,14 +123,14 @@ std::optional<bake::BakeResult> RedisBakeStore::load(const std::string& key) {
         if (r.type == REDIS_REPLY_STRING) result = bake::decodeBakeEntry(std::string(r.str, r.len));  // torn or corrupt: a miss
         return r.type == REDIS_REPLY_STRING || r.type == REDIS_REPLY_NIL;
       },
-      "GET %b", key);
+      maxEntryBytes + kReplyFraming, "GET %b", key);
   return result;
 }
 
 void RedisBakeStore::store(const std::string& key, const bake::BakeResult& result) {
   const std::string bytes = bake::encodeBakeEntry(result);
   std::lock_guard lock(mutex_);
-  run([](const redisReply& r) { return r.type == REDIS_REPLY_STATUS; }, "SET %b %b", key, &bytes);
+  run([](const redisReply& r) { return r.type == REDIS_REPLY_STATUS; }, kReplyFraming, "SET %b %b", key, &bytes);
 }
 
 uint64_t RedisBakeStore::errors() const {

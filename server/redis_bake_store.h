@@ -14,6 +14,7 @@
 #include "bake_cache.h"
 
 struct redisContext;
+struct redisReply;
 
 namespace lucent {
 
@@ -24,7 +25,10 @@ class RedisBakeStore {
                  std::chrono::milliseconds timeout = std::chrono::milliseconds(300));
   ~RedisBakeStore();
 
-  std::optional<bake::BakeResult> load(const std::string& key);
+  // `maxEntryBytes`: the most an entry for this key can be (bake::maxEntryBytes); a server that
+  // sends more is a failure, and so is one that does not answer within the timeout (and a
+  // second a 64 MiB it moves), however slowly it trickles.
+  std::optional<bake::BakeResult> load(const std::string& key, size_t maxEntryBytes);
   void store(const std::string& key, const bake::BakeResult& result);
 
   uint64_t errors() const;  // commands that failed: the server unreachable, slow, or odd
@@ -33,9 +37,11 @@ class RedisBakeStore {
   // The connection, made (again) when there is none and no failure in the last second.
   redisContext* connection();
   void failed(const char* what);
-  // Runs `command` (a format with %b arguments) and hands its reply to `use`; false on failure.
+  // Runs `command` (a format with %b arguments) and hands its reply, of at most `maxReplyBytes`,
+  // to `use`; false on failure.
   template <typename Use>
-  bool run(Use&& use, const char* command, const std::string& key, const std::string* value = nullptr);
+  bool run(Use&& use, size_t maxReplyBytes, const char* command, const std::string& key, const std::string* value = nullptr);
+  redisReply* exchange(redisContext* c, std::chrono::steady_clock::time_point deadline, size_t maxReplyBytes, const char*& what);
 
   std::string host_;
   int port_ = 0;

@@ -1,5 +1,7 @@
 #include "thickness_bakes.h"
 
+#include <cstdio>
+
 #include "core/recently_used.h"
 #include "image/image_output.h"
 #include "number_text.h"
@@ -138,6 +140,21 @@ MaterialBake ThicknessBakes::bakeMaterial(const std::shared_ptr<const Model>& mo
   return bakeLocked(model, material, settings, progress);
 }
 
+std::optional<bake::BakeResult> ThicknessBakes::cached(const std::string& key, const Geometry& g, const bake::Settings& s) {
+  std::optional<bake::BakeResult> hit = cache_ ? cache_->load(key) : std::nullopt;
+  const bool onDisk = hit.has_value();
+  if (!hit && shared_) hit = shared_->load(key, bake::maxEntryBytes(s, g.mesh.positions.size()));
+  if (hit && !bake::entryFitsMesh(*hit, g.mesh)) {
+    if (!saidUnfitEntry_)
+      std::fprintf(stderr, "lucent: the bake cache's entry %s does not fit the model it is keyed for (%zu values, %zu vertices); rebaking\n",
+                   key.c_str(), hit->vertexValues.size(), g.mesh.positions.size());
+    saidUnfitEntry_ = true;
+    return std::nullopt;
+  }
+  if (hit && !onDisk && cache_) cache_->store(key, *hit);  // another host baked it
+  return hit;
+}
+
 MaterialBake ThicknessBakes::bakeLocked(const std::shared_ptr<const Model>& model, int material, const BakeSettings& settings,
                                         const std::function<void(double)>& progress) {
   Geometry& g = geometry(model);
@@ -147,8 +164,7 @@ MaterialBake ThicknessBakes::bakeLocked(const std::shared_ptr<const Model>& mode
   b.material = material;
   b.name = model->materials[material].name;
   const std::string key = bake::cacheKey(g.hash, material, s);
-  std::optional<bake::BakeResult> hit = cache_ ? cache_->load(key) : std::nullopt;
-  if (!hit && shared_ && (hit = shared_->load(key)) && cache_) cache_->store(key, *hit);  // another host baked it
+  std::optional<bake::BakeResult> hit = cached(key, g, s);
   if (hit) {
     b.result = std::move(*hit);
     b.cacheHit = true;

@@ -98,6 +98,9 @@ class ThicknessBakes {
     std::map<int, TextureRef> textureOf;  // texture-mode materials; the others use _THICKNESS
   };
   Geometry& geometry(const std::shared_ptr<const Model>& model);
+  // The entry for `key` from the disk cache, else the shared one (copied to disk), if it fits
+  // the geometry; one that does not is a miss, logged once.
+  std::optional<bake::BakeResult> cached(const std::string& key, const Geometry& g, const bake::Settings& settings);
   MaterialBake bakeLocked(const std::shared_ptr<const Model>& model, int material, const BakeSettings& settings,
                           const std::function<void(double)>& progress);
   Derived makeDerived(const std::shared_ptr<const Model>& model, const std::string& keys, const std::vector<MaterialBake>& bakes);
@@ -108,6 +111,7 @@ class ThicknessBakes {
   std::mutex mutex_;
   std::list<Geometry> geometries_;  // most recent first, a few models
   std::list<Derived> derived_;      // most recent first
+  bool saidUnfitEntry_ = false;
 };
 
 }  // namespace lucent

@@ -116,7 +116,7 @@ LinearImage readLinearImage(const std::string& path, int width, int height) {
     t->image.rgb.assign(size_t(w) * h * 3, 0.0f);
     return t->image.rgb.data();
   };
-  const ImageReadRequest request{bytes.data(), bytes.size(), allocate, &target};
+  const ImageReadRequest request{"exr", bytes.data(), bytes.size(), allocate, nullptr, &target};
   char error[512] = "";
   const bool read = imageReader()(&request, error, sizeof error);
   if (target.image.width != 0 && (target.image.width != width || target.image.height != height))

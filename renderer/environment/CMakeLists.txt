@@ -14,4 +14,4 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_tables.cpp
 
 add_library(lucent_environment STATIC ${environment_math} environment_file.cpp builtin_lighting.cpp
                                       ${CMAKE_CURRENT_BINARY_DIR}/builtin_tables.cpp)
-target_link_libraries(lucent_environment PUBLIC lucent_image lucent_core PRIVATE PkgConfig::STB TBB::tbb)
+target_link_libraries(lucent_environment PUBLIC lucent_image lucent_core PRIVATE TBB::tbb)

@@ -3,8 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
-
-#include <stb/stb_image.h>
+#include <vector>
 
 #include "core/error.h"
 #include "image/image_codec.h"
@@ -33,37 +32,31 @@ EquirectImage fromRgb(const float* rgb, int width, int height, const std::string
   return image;
 }
 
-EquirectImage decodeHdr(const std::vector<uint8_t>& bytes, const std::string& name) {
-  int w = 0, h = 0, channels = 0;
-  if (bytes.size() > size_t(INT32_MAX) || !stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels))
-    throw InputError(name, "environment is not a Radiance .hdr image that can be decoded");
-  checkSize(w, h, name);
-  std::unique_ptr<float, decltype(&stbi_image_free)> pixels(stbi_loadf_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels, 3),
-                                                            &stbi_image_free);
-  if (!pixels)
-    throw InputError(name, std::string("environment could not be decoded: ") + (stbi_failure_reason() ? stbi_failure_reason() : "corrupt"));
-  return fromRgb(pixels.get(), w, h, name);
-}
-
-struct ExrTarget {
+struct DecodeTarget {
   std::vector<float> rgb;
   int width = 0, height = 0;
+  const Cancellation* cancel;
 };
 
-EquirectImage decodeExr(const std::vector<uint8_t>& bytes, const std::string& name) {
-  ExrTarget target;
+// Both formats through OpenImageIO (image_codec.h). Not stb_image for .hdr: its RLE loop does not
+// advance at the end of the data, so a 55-byte truncated file decoded forever while holding the
+// renderer; OpenImageIO's Radiance reader refuses a run past the scanline or the file.
+EquirectImage decode(const char* format, const std::vector<uint8_t>& bytes, const std::string& name, const Cancellation& cancel) {
+  DecodeTarget target{{}, 0, 0, &cancel};
   // Told the size before any pixel is decoded; refuses (null) a map over the limit.
   auto allocate = [](void* context, int width, int height) -> float* {
-    auto* t = static_cast<ExrTarget*>(context);
+    auto* t = static_cast<DecodeTarget*>(context);
     t->width = width;
     t->height = height;
     if (width <= 0 || height <= 0 || width > kMaxEnvironmentWidth || height > kMaxEnvironmentWidth / 2) return nullptr;
     t->rgb.assign(size_t(width) * height * 3, 0.0f);
     return t->rgb.data();
   };
-  const ImageReadRequest request{bytes.data(), bytes.size(), allocate, &target};
+  auto cancelled = [](void* context) { return static_cast<DecodeTarget*>(context)->cancel->cancelled(); };
+  const ImageReadRequest request{format, bytes.data(), bytes.size(), allocate, cancelled, &target};
   char error[512] = "";
   const bool read = imageReader()(&request, error, sizeof error);
+  cancel.check();
   if (target.width != 0 || target.height != 0) checkSize(target.width, target.height, name);
   if (!read) throw InputError(name, std::string("environment could not be decoded: ") + error);
   return fromRgb(target.rgb.data(), target.width, target.height, name);
@@ -71,10 +64,10 @@ EquirectImage decodeExr(const std::vector<uint8_t>& bytes, const std::string& na
 
 }  // namespace
 
-EquirectImage decodeEnvironmentFile(const std::vector<uint8_t>& bytes, const std::string& name) {
+EquirectImage decodeEnvironmentFile(const std::vector<uint8_t>& bytes, const std::string& name, const Cancellation& cancel) {
   static const uint8_t exrMagic[4] = {0x76, 0x2f, 0x31, 0x01};
-  if (bytes.size() >= 4 && std::memcmp(bytes.data(), exrMagic, 4) == 0) return decodeExr(bytes, name);
-  if (bytes.size() >= 2 && bytes[0] == '#' && bytes[1] == '?') return decodeHdr(bytes, name);
+  if (bytes.size() >= 4 && std::memcmp(bytes.data(), exrMagic, 4) == 0) return decode("exr", bytes, name, cancel);
+  if (bytes.size() >= 2 && bytes[0] == '#' && bytes[1] == '?') return decode("hdr", bytes, name, cancel);
   throw InputError(name, "environment is neither a Radiance .hdr nor an OpenEXR image");
 }
 

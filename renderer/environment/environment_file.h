@@ -1,12 +1,13 @@
 #pragma once
-// An environment named by a scene (scene.md "environment"): an equirectangular Radiance .hdr
-// (decoded by stb_image, as textures are) or OpenEXR (by OpenImageIO, in the image codec
-// module, loaded only for one), told apart by their first bytes. The header is read first:
-// a map larger than the limit is refused before its pixels are decoded.
+// An environment named by a scene (scene.md "environment"): an equirectangular Radiance .hdr or
+// OpenEXR, told apart by their first bytes, both decoded by OpenImageIO in the image codec
+// module (loaded only for one). The header is read first: a map larger than the limit is
+// refused before its pixels are decoded, and the decode stops when the request is cancelled.
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "core/cancellation.h"
 #include "environment/equirect_image.h"
 
 namespace lucent {
@@ -17,6 +18,8 @@ inline constexpr float kMaxEnvironmentRadiance = 1e30f;
 
 // Throws InputError naming `name` when the bytes are not an .hdr or .exr image of at most
 // kMaxEnvironmentWidth x kMaxEnvironmentWidth / 2 pixels with finite, non-negative texels.
-EquirectImage decodeEnvironmentFile(const std::vector<uint8_t>& bytes, const std::string& name);
+// Throws Cancelled when `cancel` fires during the decode.
+EquirectImage decodeEnvironmentFile(const std::vector<uint8_t>& bytes, const std::string& name,
+                                    const Cancellation& cancel = Cancellation::none());
 
 }  // namespace lucent

@@ -1,6 +1,7 @@
 add_library(lucent_gltf STATIC
   glb_container.cpp
   gltf_parse.cpp
+  gltf_properties.cpp
   accessor_reader.cpp
   gltf_loader.cpp
   specular_glossiness.cpp

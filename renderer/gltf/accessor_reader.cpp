@@ -82,28 +82,32 @@ void AccessorReader::applySparse(const tinygltf::Accessor& a, int components, st
   }
 }
 
+std::span<const uint8_t> bufferViewBytes(const tinygltf::Model& g, int viewIndex, const std::string& name, const std::string& pointer) {
+  if (viewIndex < 0 || viewIndex >= static_cast<int>(g.bufferViews.size()))
+    throw InputError(name + ": " + pointer + "/bufferView", "bufferView " + std::to_string(viewIndex) + " out of range");
+  const tinygltf::BufferView& v = g.bufferViews[viewIndex];
+  const std::string viewAt = name + ": /bufferViews/" + std::to_string(viewIndex);
+  if (v.buffer < 0 || v.buffer >= static_cast<int>(g.buffers.size())) throw InputError(viewAt + "/buffer", "buffer index out of range");
+  const auto& data = g.buffers[v.buffer].data;
+  if (!insideRange(v.byteOffset, v.byteLength, data.size()))
+    throw InputError(viewAt, "byteOffset " + std::to_string(v.byteOffset) + " + byteLength " + std::to_string(v.byteLength) +
+                                 " runs past the end of buffer " + std::to_string(v.buffer) + " (" + std::to_string(data.size()) + " bytes)");
+  return {data.data() + v.byteOffset, v.byteLength};
+}
+
 // Bytes of `count` elements of `elementSize` at `offset` in a buffer view, and the stride
 // between them; every bound computed without wrapping (checked_math.h).
 AccessorReader::ViewBytes AccessorReader::viewBytes(int viewIndex, uint64_t offset, uint64_t count, uint64_t elementSize,
                                                     const std::string& pointer) const {
-  if (viewIndex < 0 || viewIndex >= static_cast<int>(g_.bufferViews.size()))
-    throw InputError(where(pointer + "/bufferView"), "bufferView " + std::to_string(viewIndex) + " out of range");
-  const tinygltf::BufferView& v = g_.bufferViews[viewIndex];
-  const std::string viewAt = "/bufferViews/" + std::to_string(viewIndex);
-  if (v.buffer < 0 || v.buffer >= static_cast<int>(g_.buffers.size()))
-    throw InputError(where(viewAt + "/buffer"), "buffer index out of range");
-  const auto& data = g_.buffers[v.buffer].data;
-  if (!insideRange(v.byteOffset, v.byteLength, data.size()))
-    throw InputError(where(viewAt), "byteOffset " + std::to_string(v.byteOffset) + " + byteLength " + std::to_string(v.byteLength) +
-                                        " runs past the end of buffer " + std::to_string(v.buffer) + " (" + std::to_string(data.size()) +
-                                        " bytes)");
-  const uint64_t stride = v.byteStride ? v.byteStride : elementSize;
+  const std::span<const uint8_t> view = bufferViewBytes(g_, viewIndex, name_, pointer);
+  const uint64_t byteStride = g_.bufferViews[viewIndex].byteStride;
+  const uint64_t stride = byteStride ? byteStride : elementSize;
   const std::optional<uint64_t> extent = stridedExtent(count, stride, elementSize);
-  if (!extent || !insideRange(offset, *extent, v.byteLength))
+  if (!extent || !insideRange(offset, *extent, view.size()))
     throw InputError(where(pointer), "byteOffset " + std::to_string(offset) + " + " + std::to_string(count) +
                                          " elements read past the end of bufferView " + std::to_string(viewIndex) + " (" +
-                                         std::to_string(v.byteLength) + " bytes)");
-  return {data.data() + v.byteOffset + offset, stride};
+                                         std::to_string(view.size()) + " bytes)");
+  return {view.data() + offset, stride};
 }
 
 namespace {

@@ -3,12 +3,18 @@
 // inside its buffer view and its buffer, with bounds computed without wrapping
 // (core/checked_math.h), so that a hostile file can name any offset, stride or count.
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
 #include <tiny_gltf.h>
 
 namespace lucent {
+
+// The bytes of buffer view `viewIndex`, proven inside its buffer: the one way any consumer of
+// the model (accessors, images) reaches a buffer view. InputError at "name: pointer" otherwise.
+std::span<const uint8_t> bufferViewBytes(const tinygltf::Model& gltf, int viewIndex, const std::string& name,
+                                         const std::string& pointer);
 
 class AccessorReader {
  public:

@@ -1,13 +1,17 @@
 #include "gltf/gltf_parse.h"
 
+#include <algorithm>
 #include <limits>
 #include <set>
+#include <span>
 
 #include <nlohmann/json.hpp>
 
 #include "core/bounded_json.h"
 #include "core/error.h"
+#include "gltf/accessor_reader.h"
 #include "gltf/compressed_geometry.h"
+#include "gltf/gltf_properties.h"
 
 namespace lucent {
 namespace {
@@ -21,9 +25,11 @@ const std::set<std::string> kSupportedRequiredExtensions = {
     "KHR_materials_clearcoat", "KHR_materials_iridescence",       "KHR_materials_unlit",
     "KHR_materials_pbrSpecularGlossiness", "KHR_materials_transmission"};
 
-// tinygltf's file callbacks, routed to a FileResolver so that no path is opened unchecked.
-struct ResolverContext {
+// tinygltf's file and image callbacks: files read only through a FileResolver, so that no
+// path is opened unchecked, and image bytes only through a checked buffer view.
+struct ParseContext {
   const FileResolver* resolver;
+  const tinygltf::Model* gltf;  // the model being parsed: its buffers and views come before its images
   std::string modelName;
   std::vector<Problem> problems;
 };
@@ -31,7 +37,7 @@ struct ResolverContext {
 bool resolverFileExists(const std::string&, void*) { return true; }
 std::string resolverExpandPath(const std::string& path, void*) { return path; }
 bool resolverReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
-  auto* ctx = static_cast<ResolverContext*>(user);
+  auto* ctx = static_cast<ParseContext*>(user);
   try {
     *out = ctx->resolver->read(path);  // tinygltf has percent-decoded it
     return true;
@@ -46,12 +52,25 @@ bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigne
   return false;
 }
 
-// Keeps image bytes encoded: a texture is decoded only if a drawn material uses it.
-bool keepImageEncoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes, int size,
-                      void*) {
-  image->image.assign(bytes, bytes + size);
-  image->as_is = true;
-  return true;
+// Keeps image bytes encoded: a texture is decoded only if a drawn material uses it. An image in
+// a buffer view is read through bufferViewBytes: tinygltf hands over the view's byteLength from
+// its byteOffset without checking either against the buffer.
+bool keepImageEncoded(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int, const unsigned char* bytes,
+                      int size, void* user) {
+  auto* ctx = static_cast<ParseContext*>(user);
+  try {
+    const std::span<const uint8_t> encoded =
+        image->bufferView >= 0
+            ? bufferViewBytes(*ctx->gltf, image->bufferView, ctx->modelName, "/images/" + std::to_string(index))
+            : std::span<const uint8_t>(bytes, size_t(std::max(size, 0)));  // a file or data: URI tinygltf read itself
+    image->image.assign(encoded.begin(), encoded.end());
+    image->as_is = true;
+    return true;
+  } catch (const InputError& e) {
+    for (const Problem& p : e.problems()) ctx->problems.push_back(p);
+    if (err) *err += e.what();
+    return false;
+  }
 }
 
 // Refuses a model that requires an extension we do not decode, before tinygltf reads it
@@ -78,17 +97,18 @@ tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& 
                      InputErrorKind::TooLarge);
   const nlohmann::json doc = parseBoundedJson(chunks.json, limits.maxJsonDepth, name);
   checkRequiredExtensions(doc, name);
+  checkGltfProperties(doc, name);
   const std::optional<std::vector<uint8_t>> decoded = decodeCompressedGeometry(doc, chunks, name, resolver);
   const std::vector<uint8_t>& bytes = decoded ? *decoded : input;
   if (bytes.size() > std::numeric_limits<unsigned int>::max())
     throw InputError(name, "model is larger than 4 GiB once its compressed geometry is decoded", InputErrorKind::TooLarge);
   binary = binary || decoded;
 
-  ResolverContext ctx{&resolver, name, {}};
+  tinygltf::Model gltf;
+  ParseContext ctx{&resolver, &gltf, name, {}};
   tinygltf::TinyGLTF parser;
   parser.SetFsCallbacks({&resolverFileExists, &resolverExpandPath, &resolverReadWholeFile, &refuseWrite, &ctx});
-  parser.SetImageLoader(&keepImageEncoded, nullptr);
-  tinygltf::Model gltf;
+  parser.SetImageLoader(&keepImageEncoded, &ctx);
   std::string err, warn;
   const bool ok = binary ? parser.LoadBinaryFromMemory(&gltf, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), "")
                          : parser.LoadASCIIFromString(&gltf, &err, &warn, reinterpret_cast<const char*>(bytes.data()),

@@ -23,7 +23,8 @@ std::unique_ptr<GpuEnvironment> upload(const VulkanContext& vulkan, const Enviro
 
 }  // namespace
 
-const GpuEnvironment& EnvironmentMaps::environment(const ResolvedEnvironment& environment, const FileResolver& files, bool& reused) {
+const GpuEnvironment& EnvironmentMaps::environment(const ResolvedEnvironment& environment, const FileResolver& files,
+                                                   const Cancellation& cancel, bool& reused) {
   const bool studio = environment.uri.empty();
   std::vector<uint8_t> bytes = studio ? std::vector<uint8_t>{} : files.read(environment.uri);
   const std::string source = studio ? "studio" : environment.uri;
@@ -33,7 +34,7 @@ const GpuEnvironment& EnvironmentMaps::environment(const ResolvedEnvironment& en
   // A data: URI is named by its key, not by its payload.
   const std::string name = environment.uri.rfind("data:", 0) == 0 ? "/environment/uri" : environment.uri;
   std::unique_ptr<GpuEnvironment> gpu =
-      upload(vulkan_, studio ? studioLighting() : computeEnvironmentLighting(decodeEnvironmentFile(bytes, name)));
+      upload(vulkan_, studio ? studioLighting() : computeEnvironmentLighting(decodeEnvironmentFile(bytes, name, cancel)));
   entries_.push_front({source, std::move(bytes), std::move(gpu)});
   while (entries_.size() > kKept) entries_.pop_back();
   return *entries_.front().gpu;

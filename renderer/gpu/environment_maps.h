@@ -13,6 +13,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/cancellation.h"
 #include "core/file_resolver.h"
 #include "gpu/vulkan_context.h"
 #include "scene/resolved_scene.h"
@@ -30,7 +31,8 @@ class EnvironmentMaps {
 
   // The studio, or the scene's file read through `files`. Throws InputError for a file that is
   // not an environment (environment_file.h). `reused`: it was on the device already.
-  const GpuEnvironment& environment(const ResolvedEnvironment& environment, const FileResolver& files, bool& reused);
+  const GpuEnvironment& environment(const ResolvedEnvironment& environment, const FileResolver& files, const Cancellation& cancel,
+                                    bool& reused);
   const Image& brdfLut();
 
  private:

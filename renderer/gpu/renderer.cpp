@@ -130,7 +130,7 @@ struct Renderer::Impl {
   FrameBindings bindFrame(const GpuScene& gpu, const ResolvedScene& scene, const std::vector<gpu::MaterialData>& materials,
                           std::vector<bool> blended,
                           const GpuEnvironment* environment, FrameDescriptors& descriptors, const FrameTargets& t);
-  const GpuEnvironment* environment(const ResolvedScene& scene, const FileResolver& files, RenderStats& stats);
+  const GpuEnvironment* environment(const ResolvedScene& scene, const FileResolver& files, const Cancellation& cancel, RenderStats& stats);
   void recordFrame(const vk::raii::CommandBuffer& cmd, const GpuScene& gpu, const std::vector<gpu::MaterialData>& materials,
                    const FrameBindings& b, const FrameTargets& t);
 
@@ -192,11 +192,12 @@ void Renderer::Impl::upload(Buffer& buffer, const std::vector<T>& values, vk::Bu
 }
 
 // The scene's environment on the device, computed on its first use; null when it has none.
-const GpuEnvironment* Renderer::Impl::environment(const ResolvedScene& scene, const FileResolver& files, RenderStats& stats) {
+const GpuEnvironment* Renderer::Impl::environment(const ResolvedScene& scene, const FileResolver& files, const Cancellation& cancel,
+                                                  RenderStats& stats) {
   if (!scene.environment) return nullptr;
   const auto start = Clock::now();
   bool reused = false;
-  const GpuEnvironment& e = environments.environment(*scene.environment, files, reused);
+  const GpuEnvironment& e = environments.environment(*scene.environment, files, cancel, reused);
   environments.brdfLut();
   stats.environment = reused ? "hit" : "miss";
   stats.environmentMs = msSince(start);
@@ -274,7 +275,7 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   stats.decodedTextureBytes = gpu.decodedTextureBytes();
   upload(materialBuffer, materials, vk::BufferUsageFlagBits::eStorageBuffer);
   upload(lightBuffer, lightTable(scene), vk::BufferUsageFlagBits::eStorageBuffer);
-  const GpuEnvironment* environment = this->environment(scene, files, stats);
+  const GpuEnvironment* environment = this->environment(scene, files, cancel, stats);
   const std::vector<bool> blended = blendedPrimitives(gpu.model(), scene);
   FrameTargets& t = targets(frameShape(scene.output, std::find(blended.begin(), blended.end(), true) != blended.end()));
   const gpu::FrameData frame = frameData(scene, t.shape.internal, environment);

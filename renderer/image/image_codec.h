@@ -1,7 +1,7 @@
 #pragma once
 // The boundary to OpenImageIO: the writer of JPEG and EXR (PNG and WebP are png_encoder.h's and
-// webp_encoder.h's) and the reader of EXR environments (environment/environment_file.h), which live in its own module (liblucent_image_codec.so) and is loaded on
-// the first write. Debian's
+// webp_encoder.h's) and the reader of environment maps (environment/environment_file.h), which
+// live in its own module (liblucent_image_codec.so), loaded on first use. Debian's
 // OpenImageIO brings 265 libraries; in the process's global scope they cost every start 0.2 s
 // and every later dlopen (lavapipe, LLVM) their symbol lookups, and loading them costs a cold
 // process about 0.5 s, so a process that writes none of those formats never loads them. A
@@ -32,11 +32,14 @@ inline constexpr const char* kWriteImageSymbol = "lucent_write_image";
 
 // An image read from memory as RGB floats (one channel is repeated, a fourth dropped).
 struct ImageReadRequest {
+  const char* format;  // the file name extension OpenImageIO picks its reader by: "exr", "hdr"
   const unsigned char* bytes;
   size_t size;
   // Called once with the image's size, before any pixel is decoded: where its width x height x 3
   // floats go, or null to refuse it.
   float* (*allocate)(void* context, int width, int height);
+  // Asked between bands of scanlines while pixels are decoded: true stops the read (null: never).
+  bool (*cancelled)(void* context);
   void* context;
 };
 using ReadImageFunction = bool (*)(const ImageReadRequest* request, char* error, size_t errorSize);

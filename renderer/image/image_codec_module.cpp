@@ -1,5 +1,5 @@
 // liblucent_image_codec.so: every image lucent writes but PNG and WebP (png_encoder.h,
-// webp_encoder.h), and the EXR environments it reads, go through OpenImageIO here. Display formats are quantised before OpenImageIO sees them (quantise.h).
+// webp_encoder.h), and the environment maps it reads (.exr and .hdr), go through OpenImageIO here. Display formats are quantised before OpenImageIO sees them (quantise.h).
 #include <algorithm>
 #include <cstring>
 #include <string>
@@ -61,14 +61,20 @@ extern "C" __attribute__((visibility("default"))) bool lucent_write_image(const 
 
 extern "C" __attribute__((visibility("default"))) bool lucent_read_image(const ImageReadRequest* r, char* error, size_t errorSize) {
   OIIO::Filesystem::IOMemReader memory(r->bytes, r->size);
-  auto in = OIIO::ImageInput::open("memory.exr", nullptr, &memory);
+  auto in = OIIO::ImageInput::open(std::string("memory.") + r->format, nullptr, &memory);
   if (!in) return fail(error, errorSize, OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
   float* pixels = r->allocate(r->context, spec.width, spec.height);
   if (!pixels) return fail(error, errorSize, "refused by its size");
   const int channels = std::min(spec.nchannels, 3);
-  if (channels < 1 || !in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels, 3 * sizeof(float)))
-    return fail(error, errorSize, in->geterror());
+  // OpenImageIO's progress callback stops the read when it returns true.
+  const auto stop = [](void* request, float) {
+    const auto* q = static_cast<const ImageReadRequest*>(request);
+    return q->cancelled && q->cancelled(q->context);
+  };
+  if (channels < 1 || !in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels, 3 * sizeof(float), OIIO::AutoStride,
+                                      OIIO::AutoStride, stop, const_cast<ImageReadRequest*>(r)))
+    return fail(error, errorSize, stop(const_cast<ImageReadRequest*>(r), 0) ? "cancelled" : in->geterror());
   const size_t count = size_t(spec.width) * spec.height;
   for (size_t i = 0; i < count; ++i)
     for (int c = channels; c < 3; ++c) pixels[3 * i + c] = pixels[3 * i + (channels == 1 ? 0 : c - 1)];

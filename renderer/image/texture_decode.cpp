@@ -4,6 +4,14 @@
 #include <memory>
 #include <optional>
 
+// stb_image compiled into this file alone, its functions static. Debian's libdraco.so.7 exports
+// a copy of its own (55 stbi_* symbols), and a call through the dynamic linker bound to
+// whichever library was loaded first: this is the copy lucent means, and nothing else can
+// take its calls. PNG and JPEG only, the two formats of glTF 2.0's core.
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#define STBI_ONLY_JPEG
 #include <stb/stb_image.h>
 
 #include "core/error.h"

@@ -1,9 +1,13 @@
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include <gtest/gtest.h>
 
 #include "bake_cache.h"
+#include "content_hash.h"
 #include "scratch_directory.h"
 
 namespace lucent::bake {
@@ -51,6 +55,51 @@ TEST_F(BakeCacheTest, ACorruptEntryIsDetectedAndRemoved) {
   cache.store("t", sampleResult(16));
   fs::resize_file(dir / "t.bake", 100);  // torn
   EXPECT_FALSE(cache.load("t"));
+}
+
+// An entry as a poisoned shared cache would hold it: `edit` changes the header or the values,
+// then the entry's own SHA-256 is made to match again, so that only the structure can tell.
+std::string poisoned(const BakeResult& r, const std::function<void(std::string&)>& edit) {
+  std::string bytes = encodeBakeEntry(r);
+  bytes.resize(bytes.size() - 32);
+  edit(bytes);
+  Sha256 sha;
+  sha.update(bytes);
+  return bytes + sha.digest();
+}
+template <typename T>
+void put(std::string& bytes, size_t offset, T value) {
+  std::memcpy(bytes.data() + offset, &value, sizeof value);
+}
+// The header's fields (bake_cache.cpp): magic 0, version 8, mode 12, resolution 16, reason 20, values 24.
+constexpr size_t kModeAt = 12, kResolutionAt = 16, kValueCountAt = 24;
+
+TEST_F(BakeCacheTest, AnEntryWhoseHashMatchesIsStillCheckedByItsStructure) {
+  BakeResult vertex;
+  vertex.mode = Mode::Vertex;
+  vertex.vertexValues = {0.25f, 0.5f, 0.75f};
+  ASSERT_TRUE(decodeBakeEntry(poisoned(vertex, [](std::string&) {})));
+  EXPECT_FALSE(decodeBakeEntry(poisoned(vertex, [](std::string& b) { put<uint32_t>(b, kModeAt, 7); }))) << "unknown mode";
+  EXPECT_FALSE(decodeBakeEntry(poisoned(vertex, [](std::string& b) { put<uint64_t>(b, kValueCountAt, uint64_t(1) << 62); })))
+      << "valueCount * 4 wraps to the real size";
+  EXPECT_FALSE(decodeBakeEntry(poisoned(vertex, [](std::string& b) { put<float>(b, b.size() - 4, NAN); }))) << "a NaN value";
+  EXPECT_FALSE(decodeBakeEntry(poisoned(vertex, [](std::string& b) { put<float>(b, b.size() - 4, 7.0f); }))) << "t > 1";
+  const BakeResult texture = sampleResult(16);
+  EXPECT_FALSE(decodeBakeEntry(poisoned(texture, [](std::string& b) { put<uint32_t>(b, kResolutionAt, 0xFFFFFFFFu); })));
+  EXPECT_FALSE(decodeBakeEntry(poisoned(texture, [](std::string& b) { put<uint32_t>(b, kResolutionAt, 8); }))) << "8^2 != 256 values";
+}
+
+TEST_F(BakeCacheTest, AVertexEntryMustHaveAValuePerVertexOfItsMesh) {
+  Mesh mesh;
+  mesh.positions.resize(3);
+  BakeResult r;
+  r.mode = Mode::Vertex;
+  r.vertexValues = {0.5f, 0.5f, 0.5f};
+  EXPECT_TRUE(entryFitsMesh(r, mesh));
+  for (size_t n : {0, 1, 4}) {
+    r.vertexValues.assign(n, 0.5f);
+    EXPECT_FALSE(entryFitsMesh(r, mesh)) << n << " values";
+  }
 }
 
 TEST_F(BakeCacheTest, EvictsTheLeastRecentlyUsedBeyondItsBound) {

@@ -5,6 +5,7 @@
 // term of a sphere under a uniform environment is exactly c_diff x L everywhere, and a white
 // metal sphere in a white furnace reflects the directional albedo; a file that is not an
 // environment is refused, naming it.
+#include <chrono>
 #include <cmath>
 #include <map>
 
@@ -135,18 +136,49 @@ TEST(EnvironmentFile, AFileThatIsNotAnEnvironmentIsRefusedNamingIt) {
   EXPECT_THROW(decodeEnvironmentFile(truncated, "cut.hdr"), InputError);
 }
 
+// The second probe (issue 24): a run-length scanline cut short. stb_image's RLE loop read a count
+// of 0 at the end of the data for ever, holding the renderer; every cut of it is an error now.
+std::vector<uint8_t> truncatedRleHdr(size_t keep) {
+  const std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 4 +X 64\n";
+  std::vector<uint8_t> bytes(header.begin(), header.end());
+  for (uint8_t b : {2, 2, 0, 64, 0x80 + 10, 7}) bytes.push_back(b);  // an RLE scanline of 64 pixels: a run of 10, then nothing
+  bytes.resize(std::min(bytes.size(), keep));
+  return bytes;
+}
+
+TEST(EnvironmentFile, ATruncatedRunLengthHdrIsRefusedAtOnce) {
+  for (size_t keep = 40; keep <= truncatedRleHdr(SIZE_MAX).size(); ++keep) {
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_THROW(decodeEnvironmentFile(truncatedRleHdr(keep), "cut.hdr"), InputError) << keep << " bytes";
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1)) << keep << " bytes";
+  }
+}
+
+// A Radiance .hdr of `width` x `height` texels of one radiance.
+std::vector<uint8_t> uniformHdr(int width, int height, float radiance) {
+  std::vector<uint8_t> bytes;
+  const std::vector<float> rgb(size_t(width) * height * 3, radiance);
+  stbi_write_hdr_to_func(
+      [](void* context, void* data, int size) {
+        auto* out = static_cast<std::vector<uint8_t>*>(context);
+        out->insert(out->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
+      },
+      &bytes, width, height, 3, rgb.data());
+  return bytes;
+}
+
+TEST(EnvironmentFile, ACancelledDecodeStops) {
+  const std::vector<uint8_t> hdr = uniformHdr(1024, 512, 1.0f);
+  Cancellation cancel;
+  cancel.cancel();
+  EXPECT_THROW(decodeEnvironmentFile(hdr, "sky.hdr", cancel), Cancelled);
+  EXPECT_EQ(decodeEnvironmentFile(hdr, "sky.hdr").width, 1024);
+}
+
 // A Radiance .hdr of one radiance everywhere, in memory, as the scene's "sky.hdr".
 class UniformSky : public FileResolver {
  public:
-  explicit UniformSky(float radiance) {
-    const std::vector<float> rgb(32 * 16 * 3, radiance);
-    stbi_write_hdr_to_func(
-        [](void* context, void* data, int size) {
-          auto* out = static_cast<std::vector<uint8_t>*>(context);
-          out->insert(out->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
-        },
-        &bytes_, 32, 16, 3, rgb.data());
-  }
+  explicit UniformSky(float radiance) : bytes_(uniformHdr(32, 16, radiance)) {}
   std::vector<uint8_t> read(const std::string& uri) const override {
     if (uri != "sky.hdr") throw InputError(uri, "not in this test");
     return bytes_;

@@ -112,6 +112,47 @@ TEST(HostileGltf, WrappingSparseAccessorIsRefused) {
   }
 }
 
+// The second probe (issue 24): tinygltf handed an image's bufferView to the image callback
+// unchecked, and the callback copied byteLength bytes from past the BIN chunk.
+TEST(HostileGltf, ImageBufferViewPastTheBinChunkIsRefused) {
+  json g = triangle();
+  g["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 4}, {"byteLength", 1 << 20}});
+  g["images"] = {{{"bufferView", 1}, {"mimeType", "image/png"}}};
+  expectRefused(glbOf(g), "hostile.glb: /bufferViews/1");
+  g["bufferViews"][1] = {{"buffer", 0}, {"byteOffset", 1 << 20}, {"byteLength", 4}};
+  expectRefused(glbOf(g), "hostile.glb: /bufferViews/1");
+}
+
+// tinygltf keeps these as int: 2^62 arrived as 0 (accepted) and 2^32 as 0 (another mesh).
+TEST(HostileGltf, IntegersPastTheirWidthAreRefusedNotTruncated) {
+  json g = triangle();
+  g["bufferViews"].push_back({{"buffer", 0}, {"byteLength", 36}});
+  g["accessors"][0]["sparse"] = {{"count", uint64_t(1) << 62}, {"indices", {{"bufferView", 1}, {"componentType", 5125}}}, {"values", {{"bufferView", 1}}}};
+  expectRefused(glbOf(g), "hostile.glb: /accessors/0/sparse/count");
+  json n = triangle();
+  n["nodes"][0]["mesh"] = uint64_t(1) << 32;
+  expectRefused(glbOf(n), "hostile.glb: /nodes/0/mesh");
+  json t = triangle();
+  t["nodes"][0]["children"] = {-1};
+  expectRefused(glbOf(t), "hostile.glb: /nodes/0/children/0");
+}
+
+// tinygltf (and the loader) replaced a value of the wrong type by its default without a word.
+TEST(HostileGltf, WrongTypesAreRefusedNamingTheProperty) {
+  json g = triangle();
+  g["materials"] = {{{"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", "9"}}}}}}};
+  expectRefused(glbOf(g), "hostile.glb: /materials/0/extensions/KHR_materials_emissive_strength/emissiveStrength");
+  g["materials"][0] = {{"pbrMetallicRoughness", {{"baseColorFactor", {1, 0, 0}}}}};
+  expectRefused(glbOf(g), "/materials/0/pbrMetallicRoughness/baseColorFactor");
+  g["materials"][0] = {{"emissiveTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"rotation", "half"}}}}}}}};
+  expectRefused(glbOf(g), "/materials/0/emissiveTexture/extensions/KHR_texture_transform/rotation");
+  // extras are the application's own: anything goes there.
+  g["materials"][0] = {{"extras", {{"fooTexture", {{"index", "not checked"}}}}}};
+  g["meshes"][0]["primitives"][0]["material"] = 0;
+  Warnings w;
+  EXPECT_EQ(loadModel(glbOf(g), "extras.glb", DirectoryResolver(""), w)->triangleCount(), 1u);
+}
+
 TEST(HostileGltf, HugeIndexCountIsRefusedNamingTheAccessor) {
   json g = triangle();
   g["bufferViews"].push_back({{"buffer", 0}, {"byteLength", 36}});

@@ -1,0 +1,221 @@
+#include "gltf/gltf_properties.h"
+
+#include <climits>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+
+namespace lucent {
+namespace {
+
+using nlohmann::json;
+
+enum class Type { Integer, Number, NumberArray, Text };
+
+// A property: where it is (a JSON pointer in which `*` is every member or element and `**` any
+// depth), its type, and for an integer its range (for a number array, its length).
+struct Property {
+  std::string_view pattern;
+  Type type;
+  int64_t min = 0, max = 0;
+};
+
+// tinygltf keeps indices, sparse counts and sparse offsets as `int`, sizes as `size_t`; 2^53 is
+// the largest integer a JSON number carries exactly (and well past any file lucent opens).
+constexpr int64_t kInt = INT_MAX;
+constexpr int64_t kSize = int64_t(1) << 53;
+constexpr Property index(std::string_view p) { return {p, Type::Integer, 0, kInt}; }
+constexpr Property integer(std::string_view p, int64_t min, int64_t max) { return {p, Type::Integer, min, max}; }
+constexpr Property number(std::string_view p) { return {p, Type::Number}; }
+constexpr Property numbers(std::string_view p, int64_t length) { return {p, Type::NumberArray, length, length}; }
+constexpr Property text(std::string_view p) { return {p, Type::Text}; }
+
+// glTF 2.0's schema (section 5) and the extensions' schemas, for what lucent or tinygltf reads.
+const Property kProperties[] = {
+    index("/scene"),
+    index("/scenes/*/nodes/*"),
+    index("/nodes/*/children/*"),
+    index("/nodes/*/mesh"),
+    index("/nodes/*/camera"),
+    index("/nodes/*/skin"),
+    numbers("/nodes/*/matrix", 16),
+    numbers("/nodes/*/translation", 3),
+    numbers("/nodes/*/rotation", 4),
+    numbers("/nodes/*/scale", 3),
+    index("/nodes/*/extensions/KHR_lights_punctual/light"),
+    index("/meshes/*/primitives/*/attributes/*"),
+    index("/meshes/*/primitives/*/targets/*/*"),
+    index("/meshes/*/primitives/*/indices"),
+    index("/meshes/*/primitives/*/material"),
+    integer("/meshes/*/primitives/*/mode", 0, 6),
+    index("/accessors/*/bufferView"),
+    integer("/accessors/*/byteOffset", 0, kSize),
+    integer("/accessors/*/componentType", 5120, 5126),
+    integer("/accessors/*/count", 0, kSize),
+    text("/accessors/*/type"),
+    integer("/accessors/*/sparse/count", 1, kInt),
+    index("/accessors/*/sparse/indices/bufferView"),
+    index("/accessors/*/sparse/indices/byteOffset"),
+    integer("/accessors/*/sparse/indices/componentType", 5121, 5125),
+    index("/accessors/*/sparse/values/bufferView"),
+    index("/accessors/*/sparse/values/byteOffset"),
+    index("/bufferViews/*/buffer"),
+    integer("/bufferViews/*/byteOffset", 0, kSize),
+    integer("/bufferViews/*/byteLength", 0, kSize),
+    integer("/bufferViews/*/byteStride", 4, 252),
+    integer("/buffers/*/byteLength", 0, kSize),
+    index("/images/*/bufferView"),
+    index("/textures/*/source"),
+    index("/textures/*/sampler"),
+    integer("/samplers/*/magFilter", 9728, 9729),
+    integer("/samplers/*/minFilter", 9728, 9987),
+    integer("/samplers/*/wrapS", 10497, 33648),
+    integer("/samplers/*/wrapT", 10497, 33648),
+    index("/skins/*/inverseBindMatrices"),
+    index("/skins/*/skeleton"),
+    index("/skins/*/joints/*"),
+    index("/animations/*/channels/*/sampler"),
+    index("/animations/*/channels/*/target/node"),
+    index("/animations/*/samplers/*/input"),
+    index("/animations/*/samplers/*/output"),
+    number("/cameras/*/perspective/yfov"),
+    number("/cameras/*/perspective/znear"),
+    number("/cameras/*/perspective/zfar"),
+    number("/cameras/*/perspective/aspectRatio"),
+    number("/cameras/*/orthographic/xmag"),
+    number("/cameras/*/orthographic/ymag"),
+    number("/cameras/*/orthographic/znear"),
+    number("/cameras/*/orthographic/zfar"),
+    numbers("/materials/*/pbrMetallicRoughness/baseColorFactor", 4),
+    number("/materials/*/pbrMetallicRoughness/metallicFactor"),
+    number("/materials/*/pbrMetallicRoughness/roughnessFactor"),
+    numbers("/materials/*/emissiveFactor", 3),
+    number("/materials/*/normalTexture/scale"),
+    number("/materials/*/occlusionTexture/strength"),
+    text("/materials/*/alphaMode"),
+    number("/materials/*/alphaCutoff"),
+    // Every textureInfo, the core material's and the extensions' alike.
+    index("**/*Texture/index"),
+    index("**/*Texture/texCoord"),
+    numbers("**/extensions/KHR_texture_transform/offset", 2),
+    numbers("**/extensions/KHR_texture_transform/scale", 2),
+    number("**/extensions/KHR_texture_transform/rotation"),
+    index("**/extensions/KHR_texture_transform/texCoord"),
+    number("/materials/*/extensions/KHR_materials_emissive_strength/emissiveStrength"),
+    number("/materials/*/extensions/KHR_materials_transmission/transmissionFactor"),
+    number("/materials/*/extensions/KHR_materials_volume/thicknessFactor"),
+    number("/materials/*/extensions/KHR_materials_volume/attenuationDistance"),
+    numbers("/materials/*/extensions/KHR_materials_volume/attenuationColor", 3),
+    numbers("/materials/*/extensions/KHR_materials_pbrSpecularGlossiness/diffuseFactor", 4),
+    numbers("/materials/*/extensions/KHR_materials_pbrSpecularGlossiness/specularFactor", 3),
+    number("/materials/*/extensions/KHR_materials_pbrSpecularGlossiness/glossinessFactor"),
+    number("/materials/*/extensions/LUCENT_materials_translucency/power"),
+    number("/materials/*/extensions/LUCENT_materials_translucency/distortion"),
+    number("/materials/*/extensions/LUCENT_materials_translucency/ambient"),
+    number("/materials/*/extensions/LUCENT_materials_translucency/scale"),
+    numbers("/materials/*/extensions/LUCENT_materials_translucency/tint", 3),
+    text("/extensions/KHR_lights_punctual/lights/*/type"),
+    numbers("/extensions/KHR_lights_punctual/lights/*/color", 3),
+    number("/extensions/KHR_lights_punctual/lights/*/intensity"),
+    number("/extensions/KHR_lights_punctual/lights/*/range"),
+    number("/extensions/KHR_lights_punctual/lights/*/spot/innerConeAngle"),
+    number("/extensions/KHR_lights_punctual/lights/*/spot/outerConeAngle"),
+};
+
+std::vector<std::string_view> segments(std::string_view pattern) {
+  std::vector<std::string_view> out;
+  while (!pattern.empty()) {
+    pattern.remove_prefix(1);  // the "/"
+    const size_t end = pattern.find('/');
+    out.push_back(pattern.substr(0, end));
+    pattern = end == std::string_view::npos ? std::string_view() : pattern.substr(end);
+  }
+  return out;
+}
+
+// A segment as a key: exact, "*", or "*Suffix" (every key that ends so).
+bool keyMatches(std::string_view segment, std::string_view key) {
+  if (segment == "*") return true;
+  if (segment.front() == '*') return key.size() > segment.size() - 1 && key.substr(key.size() - (segment.size() - 1)) == segment.substr(1);
+  return key == segment;
+}
+
+class Checker {
+ public:
+  Checker(const json& doc, const std::string& name) : doc_(doc), name_(name) {}
+
+  void check(const Property& property) {
+    property_ = &property;
+    const bool anyDepth = property.pattern.substr(0, 2) == "**";
+    segments_ = segments(anyDepth ? property.pattern.substr(2) : property.pattern);
+    visit(doc_, 0, "", anyDepth);
+  }
+
+ private:
+  void visit(const json& value, size_t segment, const std::string& at, bool anyDepth) {
+    if (segment == segments_.size()) return checkValue(value, at);
+    if (anyDepth) forEachChild(value, at, [&](const json& child, const std::string& childAt) { visit(child, segment, childAt, true); });
+    const std::string_view key = segments_[segment];
+    if (value.is_object()) {
+      for (const auto& [k, child] : value.items())
+        if (keyMatches(key, k)) visit(child, segment + 1, at + "/" + k, false);
+    } else if (value.is_array() && key == "*") {
+      for (size_t i = 0; i < value.size(); ++i) visit(value[i], segment + 1, at + "/" + std::to_string(i), false);
+    }
+  }
+
+  // Every child but `extras`, which is the application's own and has no schema.
+  template <typename Visit>
+  static void forEachChild(const json& value, const std::string& at, Visit&& visit) {
+    if (value.is_object()) {
+      for (const auto& [k, child] : value.items())
+        if (k != "extras") visit(child, at + "/" + k);
+    }
+    else if (value.is_array())
+      for (size_t i = 0; i < value.size(); ++i) visit(value[i], at + "/" + std::to_string(i));
+  }
+
+  void checkValue(const json& v, const std::string& at) const {
+    const Property& p = *property_;
+    switch (p.type) {
+      case Type::Text:
+        if (!v.is_string()) refuse(at, "must be a string");
+        return;
+      case Type::Number:
+        if (!v.is_number()) refuse(at, "must be a number");
+        return;
+      case Type::NumberArray:
+        if (!v.is_array() || int64_t(v.size()) != p.min) refuse(at, "must be an array of " + std::to_string(p.min) + " numbers");
+        for (const json& e : v)
+          if (!e.is_number()) refuse(at, "must be an array of " + std::to_string(p.min) + " numbers");
+        return;
+      case Type::Integer: {
+        const bool inRange = v.is_number_unsigned()  ? v.get<uint64_t>() >= uint64_t(p.min) && v.get<uint64_t>() <= uint64_t(p.max)
+                             : v.is_number_integer() ? v.get<int64_t>() >= p.min && v.get<int64_t>() <= p.max
+                                                     : false;
+        if (!inRange) refuse(at, "must be an integer from " + std::to_string(p.min) + " to " + std::to_string(p.max) + ", got " + v.dump());
+        return;
+      }
+    }
+  }
+
+  [[noreturn]] void refuse(const std::string& at, const std::string& what) const { throw InputError(name_ + ": " + at, what); }
+
+  const json& doc_;
+  std::string name_;
+  const Property* property_ = nullptr;
+  std::vector<std::string_view> segments_;
+};
+
+}  // namespace
+
+void checkGltfProperties(const json& doc, const std::string& name) {
+  Checker checker(doc, name);
+  for (const Property& p : kProperties) checker.check(p);
+}
+
+}  // namespace lucent
