@@ -153,8 +153,13 @@ void HttpServer::Impl::log(const httplib::Request& req, const httplib::Response&
 }
 
 void HttpServer::Impl::routes() {
-  http.set_pre_routing_handler([this](const httplib::Request&, httplib::Response& res) {
+  http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
     res.set_header("X-Request-Id", std::to_string(nextId++));
+    addResponseHeaders(res);
+    if (const std::optional<HttpProblem> refused = refusedByBrowserPolicy(req, options.browser)) {
+      sendProblem(res, *refused);
+      return httplib::Server::HandlerResponse::Handled;
+    }
     return httplib::Server::HandlerResponse::Unhandled;
   });
   http.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
@@ -202,7 +207,11 @@ void HttpServer::Impl::routes() {
       return [upload](RenderService& s, const Cancellation& cancel) { return s.storeModel(upload, cancel); };
     });
   });
-  http.Get("/", [](const httplib::Request&, httplib::Response& res) { res.set_content(previewPage(), "text/html; charset=utf-8"); });
+  http.Get("/", [policy = pageSecurityPolicy(previewPage())](const httplib::Request&, httplib::Response& res) {
+    res.set_header("Content-Security-Policy", policy);
+    res.set_header("X-Frame-Options", "DENY");
+    res.set_content(previewPage(), "text/html; charset=utf-8");
+  });
   http.Get(R"(/samples/([A-Za-z0-9_.-]+))", [](const httplib::Request& req, httplib::Response& res) {
     const std::string_view sample = previewSample(req.matches[1]);
     if (sample.empty()) return sendProblem(res, problem(404, "no sample model " + std::string(req.matches[1])));

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "browser_policy.h"
 #include "deadline_server.h"
 #include "render_service.h"
 #include "worker_pool.h"
@@ -20,6 +21,7 @@ struct ServerOptions {
   size_t workers = 2, queue = 8;
   size_t connections = 128;  // HTTP threads: connections served at once (slow ones included)
   ConnectionLimits connection;
+  BrowserPolicy browser;
   ServiceOptions service;
 };
 

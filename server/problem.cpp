@@ -7,10 +7,12 @@ namespace lucent {
 const char* statusTitle(int status) {
   switch (status) {
     case 400: return "Invalid scene or model";
+    case 403: return "Cross-site request refused";
     case 404: return "Not found";
     case 405: return "Method not allowed";
     case 413: return "Too large";
     case 415: return "Unsupported media type";
+    case 421: return "Host not served";
     case 422: return "Cannot be rendered";
     case 503: return "Busy";
     case 504: return "Past the request deadline";

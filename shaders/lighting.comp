@@ -21,7 +21,7 @@
 
 layout(constant_id = 0) const int LIGHT_COUNT = 1;        // lights in the scene, 1..64
 layout(constant_id = 1) const bool TRANSLUCENCY = true;   // any translucent material in the scene
-layout(constant_id = 2) const bool WRITE_AOVS = false;
+layout(constant_id = 2) const int AOV_MASK = 0;  // bit AOV_* set: that AOV is written (the others are not even allocated)
 layout(constant_id = 3) const int TONEMAP = 0;             // TONEMAP_*
 layout(constant_id = 4) const int OUTPUT = OUTPUT_FINAL;   // OUTPUT_*
 layout(constant_id = 5) const bool ENVIRONMENT = false;    // image-based lighting (environment.glsl)
@@ -106,16 +106,20 @@ void storeLit(ivec2 pixel, vec4 radianceCoverage) {
   imageStore(litOut, pixel, OUTPUT == OUTPUT_FINAL ? outputPixel(display, TONEMAP) : display);
 }
 
+void storeAov(int aov, ivec2 pixel, vec4 value) {
+  if ((AOV_MASK & (1 << aov)) != 0) imageStore(aovOut[aov], pixel, value);
+}
+
 void writeAovs(ivec2 pixel, vec3 albedo, vec3 N, vec3 p, float depth, vec3 t, vec3 trans, vec3 dir, vec3 amb, vec3 emi) {
-  imageStore(aovOut[AOV_ALBEDO], pixel, vec4(albedo, 1.0));
-  imageStore(aovOut[AOV_NORMAL], pixel, vec4(N, 1.0));
-  imageStore(aovOut[AOV_POSITION], pixel, vec4(p, 1.0));
-  imageStore(aovOut[AOV_DEPTH], pixel, vec4(depth, 0.0, 0.0, 1.0));
-  imageStore(aovOut[AOV_THICKNESS], pixel, vec4(t, 1.0));
-  imageStore(aovOut[AOV_TRANSLUCENCY], pixel, vec4(trans, 1.0));
-  imageStore(aovOut[AOV_DIRECT], pixel, vec4(dir, 1.0));
-  imageStore(aovOut[AOV_AMBIENT], pixel, vec4(amb, 1.0));
-  imageStore(aovOut[AOV_EMISSION], pixel, vec4(emi, 1.0));
+  storeAov(AOV_ALBEDO, pixel, vec4(albedo, 1.0));
+  storeAov(AOV_NORMAL, pixel, vec4(N, 1.0));
+  storeAov(AOV_POSITION, pixel, vec4(p, 1.0));
+  storeAov(AOV_DEPTH, pixel, vec4(depth, 0.0, 0.0, 1.0));
+  storeAov(AOV_THICKNESS, pixel, vec4(t, 1.0));
+  storeAov(AOV_TRANSLUCENCY, pixel, vec4(trans, 1.0));
+  storeAov(AOV_DIRECT, pixel, vec4(dir, 1.0));
+  storeAov(AOV_AMBIENT, pixel, vec4(amb, 1.0));
+  storeAov(AOV_EMISSION, pixel, vec4(emi, 1.0));
 }
 
 // What the image shows (scene.md output.layer): the radiance, or one of its terms, as light;
@@ -152,8 +156,7 @@ void main() {
   if (!inside) return;
   if (!surface) {
     storeLit(pixel, vec4(0.0));
-    if (WRITE_AOVS)
-      for (int i = 0; i < AOV_COUNT; ++i) imageStore(aovOut[i], pixel, vec4(0.0));
+    for (int i = 0; i < AOV_COUNT; ++i) storeAov(i, pixel, vec4(0.0));
     return;
   }
 
@@ -168,7 +171,7 @@ void main() {
   vec3 emission = g2.rgb;
   if (materials[materialIndex].unlit != 0) {  // (U1) KHR_materials_unlit: its base colour, in the emission term
     storeLit(pixel, vec4(shownLayer(baseColor, baseColor, N, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), baseColor), 1.0));
-    if (WRITE_AOVS) writeAovs(pixel, baseColor, N, p, dot(p - frame.eye, frame.forward), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), baseColor);
+    if (AOV_MASK != 0) writeAovs(pixel, baseColor, N, p, dot(p - frame.eye, frame.forward), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), baseColor);
     return;
   }
   vec3 V = viewVector(p);
@@ -196,7 +199,7 @@ void main() {
   storeLit(pixel, vec4(min(shownLayer(radiance, baseColor, N, t, translucencySum, directSum, ambientTerm, emission),
                            vec3(3.0e38)),
                        1.0));
-  if (WRITE_AOVS)
+  if (AOV_MASK != 0)
     writeAovs(pixel, baseColor, N, p, dot(p - frame.eye, frame.forward), t,
               translucencySum, directSum, ambientTerm, emission);
 }

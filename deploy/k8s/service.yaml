@@ -24,7 +24,9 @@ spec:
       containers:
         - name: lucent
           image: lucent:latest
-          args: ["serve", "--bind", "0.0.0.0", "--port", "8080", "--workers", "2", "--queue", "8",
+          # Any Host: the Service is reached inside the cluster, by its name, not by a developer's browser
+          # (put the Ingress's host name here instead of "*" if one serves it to browsers).
+          args: ["serve", "--bind", "0.0.0.0", "--port", "8080", "--allowed-host", "*", "--workers", "2", "--queue", "8",
                  "--deadline-ms", "30000", "--cache-dir", "/cache", "--bake-redis", "lucent-redis:6379"]
           ports:
             - {name: http, containerPort: 8080}

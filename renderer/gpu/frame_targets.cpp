@@ -15,9 +15,9 @@ FrameTargets::FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPa
   if (s.resolve()) radiance = vulkan.createImage(s.internal, kHdrFormat, U::eStorage | U::eColorAttachment);
   if (s.fxaa) resolved = vulkan.createImage(s.output, kHdrFormat, U::eStorage | U::eSampled);
   final = vulkan.createImage(s.output, kHdrFormat, U::eStorage | U::eTransferSrc);
-  const vk::Extent2D aovExtent = s.aovs ? s.internal : vk::Extent2D(1, 1);
-  for (int i = 0; i < (s.aovs ? gpu::AOV_COUNT : 1); ++i)
-    aovImages.push_back(vulkan.createImage(aovExtent, kHdrFormat, U::eStorage | U::eTransferSrc));
+  // limits.md's bytes a pixel: 16 an AOV asked for (and 16 more to read it back), none for the others.
+  for (int i = 0; i < gpu::AOV_COUNT; ++i)
+    aovImages[i] = vulkan.createImage(s.writes(i) ? s.internal : vk::Extent2D(1, 1), kHdrFormat, U::eStorage | U::eTransferSrc);
 
   std::vector<vk::ImageView> views;
   for (const Image& g : gbuffer) views.push_back(*g.view);
@@ -32,10 +32,9 @@ FrameTargets::FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPa
 
   const size_t texel = 16;  // kHdrFormat
   finalReadback = vulkan.createBuffer(size_t(s.output.width) * s.output.height * texel, vk::BufferUsageFlagBits::eTransferDst);
-  if (s.aovs)
-    for (int i = 0; i < gpu::AOV_COUNT; ++i)
-      aovReadback.push_back(
-          vulkan.createBuffer(size_t(s.internal.width) * s.internal.height * texel, vk::BufferUsageFlagBits::eTransferDst));
+  for (int i = 0; i < gpu::AOV_COUNT; ++i)
+    if (s.writes(i))
+      aovReadback[i] = vulkan.createBuffer(size_t(s.internal.width) * s.internal.height * texel, vk::BufferUsageFlagBits::eTransferDst);
 }
 
 void FrameTargets::recordToGeneral(const vk::raii::CommandBuffer& cmd) const {

@@ -33,11 +33,13 @@ inline constexpr vk::Format kHdrFormat = vk::Format::eR32G32B32A32Sfloat;
 
 struct FrameShape {
   vk::Extent2D internal, output;  // internal: the output's, or twice it for SSAA
-  bool aovs = false, fxaa = false;
+  uint32_t aovs = 0;  // bit AOV_* set: that AOV is written and read back (scene.md "aovs")
+  bool fxaa = false;
   bool blended = false;  // the forward pass draws blended surfaces over the lit image
   GbufferPrecision precision = GbufferPrecision::Display;
 
   bool ssaa() const { return internal != output; }
+  bool writes(int aov) const { return (aovs >> aov) & 1u; }
   // The resolve runs: after SSAA, or after blended surfaces (which need radiance to blend over).
   bool resolve() const { return ssaa() || blended; }
   // How far the lighting pass goes towards the output pixel (OUTPUT_*): radiance when the
@@ -66,11 +68,11 @@ struct FrameTargets {
   Image radiance;  // the resolve's input: SSAA's samples, blended surfaces' destination
   Image resolved;  // FXAA's input
   Image final;
-  std::vector<Image> aovImages;  // AOV_COUNT when AOVs are on, else 1 placeholder
+  std::array<Image, gpu::AOV_COUNT> aovImages;  // the internal size where written, else 1x1
   vk::raii::Framebuffer framebuffer{nullptr};         // the G-buffer pass's
   vk::raii::Framebuffer forwardFramebuffer{nullptr};  // the forward pass's: radiance and depth, when blended
   Buffer finalReadback;
-  std::vector<Buffer> aovReadback;
+  std::array<Buffer, gpu::AOV_COUNT> aovReadback;  // where written, else none
 };
 
 }  // namespace lucent

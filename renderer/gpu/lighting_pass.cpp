@@ -41,9 +41,9 @@ vk::DescriptorSet LightingPass::bind(FrameDescriptors& descriptors, const FrameB
   static_assert(gpu::BINDING_LIT == gpu::BINDING_GBUFFER + 4);
   const std::array gbufferAndLit = {storage(t.gbuffer[0]), storage(t.gbuffer[1]), storage(t.gbuffer[2]), storage(t.gbuffer[3]),
                                     storage(t.lit())};
-  // Without AOVs every element is the one placeholder image.
+  // An AOV not asked for is a 1x1 placeholder the shader never writes.
   std::vector<vk::DescriptorImageInfo> aovs;
-  for (int i = 0; i < gpu::AOV_COUNT; ++i) aovs.push_back(storage(t.aovImages[t.shape.aovs ? i : 0]));
+  for (const Image& aov : t.aovImages) aovs.push_back(storage(aov));
   using T = vk::DescriptorType;
   const std::vector<vk::WriteDescriptorSet> writes = {
       {set, gpu::BINDING_FRAME, 0, T::eUniformBuffer, {}, frame},       {set, gpu::BINDING_MATERIALS, 0, T::eStorageBuffer, {}, materials},

@@ -19,7 +19,7 @@ class LightingPass {
   struct Variant {
     int lights;         // LIGHT_COUNT, 0..MAX_LIGHTS
     bool translucency;  // any translucent material in the scene
-    bool aovs;
+    int aovs;           // AOV_MASK: FrameShape::aovs
     int tonemap;  // TONEMAP_*
     int output;   // OUTPUT_*: how far towards the output pixel it goes
     bool environment;  // image-based lighting

@@ -37,8 +37,8 @@ void recordReadback(const vk::raii::CommandBuffer& cmd, const FrameTargets& t) {
   using A = vk::AccessFlagBits;
   using S = vk::PipelineStageFlagBits;
   std::vector<const Image*> sources = {&t.final};
-  if (t.shape.aovs)
-    for (const Image& a : t.aovImages) sources.push_back(&a);
+  for (int i = 0; i < gpu::AOV_COUNT; ++i)
+    if (t.shape.writes(i)) sources.push_back(&t.aovImages[i]);
   std::vector<vk::ImageMemoryBarrier> toCopy;
   for (const Image* image : sources)
     toCopy.push_back(
@@ -50,8 +50,8 @@ void recordReadback(const vk::raii::CommandBuffer& cmd, const FrameTargets& t) {
         vk::BufferImageCopy(0, 0, 0, {vk::ImageAspectFlagBits::eColor, 0, 0, 1}, {0, 0, 0}, vk::Extent3D(image.extent, 1)));
   };
   copy(t.final, t.finalReadback);
-  if (t.shape.aovs)
-    for (int i = 0; i < gpu::AOV_COUNT; ++i) copy(t.aovImages[i], t.aovReadback[i]);
+  for (int i = 0; i < gpu::AOV_COUNT; ++i)
+    if (t.shape.writes(i)) copy(t.aovImages[i], t.aovReadback[i]);
   const vk::MemoryBarrier toHost(A::eTransferWrite, A::eHostRead);
   cmd.pipelineBarrier(S::eTransfer, S::eHost, {}, toHost, {}, {});
 }

@@ -54,7 +54,9 @@ FrameShape frameShape(const OutputDescription& o, bool anyBlended) {
   const vk::Extent2D internal(o.width * (ssaa ? 2 : 1), o.height * (ssaa ? 2 : 1));
   // Float targets where the output keeps more than 8 bits, or AOVs, which are float.
   const bool floatOutput = o.resolvedBitDepth() > 8 || !o.aovs.empty();
-  return {internal, output, !o.aovs.empty(), o.antialias == Antialias::Fxaa, blended,
+  uint32_t aovs = 0;
+  for (Aov aov : o.aovs) aovs |= 1u << static_cast<int>(aov);
+  return {internal, output, aovs, o.antialias == Antialias::Fxaa, blended,
           floatOutput ? GbufferPrecision::Float : GbufferPrecision::Display};
 }
 
@@ -225,7 +227,7 @@ Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, con
   b.tonemap = o.resolvedFormat() == ImageFormat::Exr ? gpu::TONEMAP_LINEAR
               : dataLayer                            ? gpu::TONEMAP_CLAMP
                                                      : static_cast<int>(o.tonemap);
-  b.lighting = {static_cast<int>(scene.lights.size()), scene.anyTranslucent(), t.shape.aovs, b.tonemap, t.shape.litOutput(),
+  b.lighting = {static_cast<int>(scene.lights.size()), scene.anyTranslucent(), static_cast<int>(t.shape.aovs), b.tonemap, t.shape.litOutput(),
                 environment != nullptr, t.shape.precision, o.layer ? static_cast<int>(*o.layer) : gpu::LAYER_BEAUTY};
   if (t.shape.blended) b.forwardSet = forwardPass.bind(descriptors, buffers, environmentTextures);
   if (t.shape.resolve()) {

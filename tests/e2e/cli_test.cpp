@@ -1,8 +1,12 @@
+#include <sys/resource.h>
+
 #include <cmath>
+#include <cstdio>
 // End to end: the real `lucent` binary, as a user or a thumbnail pipeline runs it.
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
+#include "budget_scale.h"
 #include "cli_fixture.h"
 
 namespace {
@@ -38,6 +42,31 @@ TEST_F(Cli, SceneWithExrAndAovs) {
   for (const char* c : {"R", "G", "B", "A", "albedo.R", "albedo.G", "albedo.B", "depth.Z", "translucency.R"})
     EXPECT_TRUE(names.count(c)) << c;
   EXPECT_EQ(in->spec().format, OIIO::TypeDesc::HALF);
+}
+
+// The largest resident size of any process this one has run and waited for, in bytes.
+double peakChildRssBytes() {
+  rusage usage{};
+  getrusage(RUSAGE_CHILDREN, &usage);
+  return usage.ru_maxrss * 1024.0;
+}
+
+// limits.md's frame memory: the targets and read-back of the AOVs asked for, not of all nine
+// (issue 24: a 4096^2 EXR with one AOV took 8.0 GB).
+TEST_F(Cli, FrameMemoryFollowsTheLayersAskedFor) {
+  const std::string model = asset("StanfordBunny-5k/bunny.glb");
+  const auto render = [&](int size, const std::string& aovs) {
+    const std::string scene = write("frame.json", R"({"model": {"uri": ")" + model + R"("}, "output": {"width": )" +
+                                                      std::to_string(size) + ", \"height\": " + std::to_string(size) +
+                                                      R"(, "format": "exr", "aovs": )" + aovs + "}}");
+    ASSERT_EQ(run("render " + scene + " -o " + path("frame.exr")).status, 0);
+  };
+  render(64, "[]");
+  const double process = peakChildRssBytes();
+  render(2048, R"(["albedo"])");
+  const double perPixel = (peakChildRssBytes() - process) / (2048.0 * 2048.0);
+  std::printf("a 2048^2 EXR with one AOV: %.0f bytes a pixel above the process\n", perPixel);
+  EXPECT_LT(perPixel, lucent::test::budget(150 + 80)) << "limits.md: 150 bytes a pixel, and 80 for each AOV";
 }
 
 TEST_F(Cli, EveryFormatFromTheExtension) {

@@ -489,6 +489,18 @@ TEST_F(Serve, HostileModelsAreRefusedQuicklyAndTheServerStaysFree) {
          }
        }},
       {"nested deeper", [](json& g) { g["extras"] = json::parse(std::string(200, '[') + std::string(200, ']')); }},
+      // issue 24: an image's bufferView past its buffer was copied by the image callback (SIGSEGV
+      // for every client), and a sparse count of 2^62 reached tinygltf's int as 0.
+      {"/bufferViews/1",
+       [](json& g) {
+         g["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 4}, {"byteLength", 1 << 20}});
+         g["images"] = {{{"bufferView", 1}, {"mimeType", "image/png"}}};
+       }},
+      {"/accessors/0/sparse/count",
+       [](json& g) {
+         g["accessors"][0]["sparse"] = {
+             {"count", uint64_t(1) << 62}, {"indices", {{"bufferView", 0}, {"componentType", 5125}}}, {"values", {{"bufferView", 0}}}};
+       }},
   };
   for (const auto& [needle, edit] : hostile) {
     const auto start = std::chrono::steady_clock::now();
@@ -559,7 +571,7 @@ class SlowClient {
     addr.sin_port = htons(static_cast<uint16_t>(port));
     addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
     connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0;
-    send("POST /v1/render HTTP/1.1\r\nHost: x\r\n");
+    send("POST /v1/render HTTP/1.1\r\nHost: 127.0.0.1\r\n");
   }
   ~SlowClient() { ::close(fd_); }
   bool connected() const { return connected_; }
@@ -667,6 +679,34 @@ TEST_F(Serve, ThePreviewPageAndItsSamplesAreServed) {
   EXPECT_EQ(bunny->body, fileBytes(kBunny));
   EXPECT_EQ(c.Get("/samples/passwd")->status, 404);
   EXPECT_EQ(c.Get("/samples/../../etc/passwd")->status, 404);
+}
+
+// issue 24: a developer's local service is reachable from every page the developer opens.
+TEST_F(Serve, WhatABrowserMustNotSendIsRefusedAndEveryResponseSaysNosniff) {
+  auto c = server->client();
+  const std::string self = "127.0.0.1:" + std::to_string(server->port());
+  // DNS rebinding: a name the service was not told it answers to.
+  auto rebound = c.Get("/healthz", {{"Host", "attacker.example:" + std::to_string(server->port())}});
+  ASSERT_TRUE(rebound);
+  EXPECT_EQ(rebound->status, 421);
+  EXPECT_NE(problemOf(rebound)["detail"].get<std::string>().find("--allowed-host"), std::string::npos);
+  EXPECT_EQ(c.Get("/healthz", {{"Host", "localhost:" + std::to_string(server->port())}})->status, 200);
+  // A page elsewhere posting a model (a "simple" request: no preflight) is refused before its body is read.
+  auto crossSite = c.Post("/v1/models", {{"Origin", "https://attacker.example"}}, fileBytes(kBunny), "model/gltf-binary");
+  EXPECT_EQ(crossSite->status, 403);
+  EXPECT_EQ(c.Post("/v1/models", {{"Sec-Fetch-Site", "cross-site"}}, fileBytes(kBunny), "model/gltf-binary")->status, 403);
+  EXPECT_EQ(c.Post("/v1/models", {{"Origin", "null"}}, fileBytes(kBunny), "model/gltf-binary")->status, 403);
+  // The service's own page, and clients that are not browsers, are not affected.
+  EXPECT_EQ(c.Post("/v1/models", {{"Origin", "http://" + self}}, fileBytes(kBunny), "model/gltf-binary")->status, 200);
+  EXPECT_EQ(postGlb(kBunny, "", "/v1/models")->status, 200);
+  for (const char* route : {"/", "/healthz", "/v1/schema", "/no-such-route"}) {
+    auto r = c.Get(route);
+    EXPECT_EQ(r->get_header_value("X-Content-Type-Options"), "nosniff") << route;
+    EXPECT_EQ(r->get_header_value("Cache-Control"), "no-store") << route;
+  }
+  const std::string policy = c.Get("/")->get_header_value("Content-Security-Policy");
+  EXPECT_NE(policy.find("frame-ancestors 'none'"), std::string::npos) << policy;
+  EXPECT_NE(policy.find("script-src 'sha256-"), std::string::npos) << policy;
 }
 
 class ServeWithASmallModelStore : public Serve {
