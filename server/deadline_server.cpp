@@ -93,6 +93,19 @@ class DeadlineStream final : public httplib::Stream {
 
 }  // namespace
 
+thread_local DeadlineServer::RequestTicket* DeadlineServer::ticket_ = nullptr;
+
+bool DeadlineServer::reserveBody(uint64_t bytes) {
+  uint64_t used = bodiesInFlight_;
+  do {
+    if (used != 0 && used + bytes > limits_.bodiesInFlightBytes) return false;
+  } while (!bodiesInFlight_.compare_exchange_weak(used, used + bytes));
+  ticket_->reservedBytes += bytes;
+  return true;
+}
+
+void DeadlineServer::closeAfterResponse() { ticket_->close = true; }
+
 bool DeadlineServer::awaitRequest(socket_t sock) const {
   // A server being stopped lets its idle connections go at once.
   return waitFor(sock, POLLIN, Clock::now() + limits_.keepAliveTimeout, [this] { return svr_sock_ != INVALID_SOCKET; });
@@ -105,9 +118,13 @@ bool DeadlineServer::process_and_close_socket(socket_t sock) {
   // keep-alive timeout, while the server runs.
   for (size_t left = keep_alive_max_count_; left > 0 && awaitRequest(sock); --left) {
     stream.startRequest();
+    RequestTicket ticket;
+    ticket_ = &ticket;
     bool closed = false;
     ok = process_request(stream, left == 1, closed, nullptr);
-    if (!ok || closed || stream.expired()) break;
+    ticket_ = nullptr;
+    bodiesInFlight_ -= ticket.reservedBytes;
+    if (!ok || closed || ticket.close || stream.expired()) break;
   }
   ::shutdown(sock, SHUT_RDWR);
   ::close(sock);

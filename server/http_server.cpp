@@ -1,10 +1,12 @@
 #include "http_server.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <functional>
 #include <future>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include <httplib.h>
@@ -58,6 +60,22 @@ nlohmann::json headerObject(const std::string& header, char assign) {
       out[name] = value;
   }
   return out;
+}
+
+// The bytes a request's body will take: its Content-Length, or the most allowed when it is
+// chunked (a larger one is answered 413 before it is read).
+uint64_t announcedBodyBytes(const httplib::Request& req, uint64_t maxBodyBytes) {
+  if (req.has_header("Content-Length")) return std::min<uint64_t>(std::strtoull(req.get_header_value("Content-Length").c_str(), nullptr, 10), maxBodyBytes);
+  return req.has_header("Transfer-Encoding") ? maxBodyBytes : 0;
+}
+
+// The route a request is counted under in /metrics: its path where the service has that route,
+// else one label, so that requests for made-up paths cannot grow the series without bound.
+std::string routeLabel(const std::string& path) {
+  static const std::set<std::string> kRoutes = {"/",          "/healthz",   "/readyz",   "/metrics",
+                                                "/v1/schema", "/v1/render", "/v1/bake",  "/v1/models"};
+  if (kRoutes.count(path)) return path;
+  return path.rfind("/samples/", 0) == 0 ? "/samples/" : "unrouted";
 }
 
 }  // namespace
@@ -153,14 +171,24 @@ void HttpServer::Impl::log(const httplib::Request& req, const httplib::Response&
 }
 
 void HttpServer::Impl::routes() {
+  // Runs before a body is read: a request refused here has its body left unread, so its
+  // connection closes after the answer.
   http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
     res.set_header("X-Request-Id", std::to_string(nextId++));
     addResponseHeaders(res);
-    if (const std::optional<HttpProblem> refused = refusedByBrowserPolicy(req, options.browser)) {
-      sendProblem(res, *refused);
-      return httplib::Server::HandlerResponse::Handled;
+    const uint64_t bodyBytes = announcedBodyBytes(req, options.service.limits.maxBodyBytes);
+    std::optional<HttpProblem> refused = refusedByBrowserPolicy(req, options.browser);
+    if (!refused && bodyBytes > 0 && !req.has_header("Content-Type"))
+      refused = problem(415, "a request body needs a Content-Type: multipart/form-data, application/json or model/gltf-binary");
+    if (!refused && !http.reserveBody(bodyBytes)) {
+      refused = problem(503, "the service is reading as many request bodies as it holds at once (--max-bodies-bytes); retry shortly");
+      refused->headers["Retry-After"] = "1";
     }
-    return httplib::Server::HandlerResponse::Unhandled;
+    if (!refused) return httplib::Server::HandlerResponse::Unhandled;
+    sendProblem(res, *refused);
+    res.set_header("Connection", "close");
+    http.closeAfterResponse();
+    return httplib::Server::HandlerResponse::Handled;
   });
   http.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
     if (!res.body.empty()) return;
@@ -183,8 +211,9 @@ void HttpServer::Impl::routes() {
   });
   // Counted before the response is written (the logger runs after): a client that has its
   // answer finds it in /metrics.
-  http.set_post_routing_handler(
-      [this](const httplib::Request& req, httplib::Response& res) { service.metrics().countRequest(req.path, res.status); });
+  http.set_post_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+    service.metrics().countRequest(routeLabel(req.path), res.status);
+  });
   http.set_logger([this](const httplib::Request& req, const httplib::Response& res) { log(req, res); });
 
   // The request is parsed on the HTTP thread, the work done on a worker.

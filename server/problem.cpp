@@ -36,6 +36,15 @@ HttpProblem problem(int status, std::string detail) {
   return p;
 }
 
+// Where a problem is, as problem+json says it: "pointer" is a JSON pointer (or a query
+// parameter, "?material"), "file" the file of the request it is in; "model.glb: /meshes/3" is both.
+nlohmann::json location(const std::string& where) {
+  const size_t split = where.find(": /");
+  if (split != std::string::npos) return {{"file", where.substr(0, split)}, {"pointer", where.substr(split + 2)}};
+  if (where.empty() || where[0] == '/' || where[0] == '?') return {{"pointer", where}};
+  return {{"file", where}};
+}
+
 std::string problemJson(const HttpProblem& p) {
   nlohmann::json j = {{"type", "https://lucent.dev/problems/" + std::to_string(p.status)},
                       {"title", statusTitle(p.status)},
@@ -43,7 +52,11 @@ std::string problemJson(const HttpProblem& p) {
                       {"detail", p.detail}};
   if (!p.errors.empty()) {
     j["errors"] = nlohmann::json::array();
-    for (const Problem& e : p.errors) j["errors"].push_back({{"pointer", e.pointer}, {"message", e.message}});
+    for (const Problem& e : p.errors) {
+      nlohmann::json error = location(e.pointer);
+      error["message"] = e.message;
+      j["errors"].push_back(std::move(error));
+    }
   }
   // Messages may quote bytes of a broken upload: invalid UTF-8 is replaced, never an error.
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);

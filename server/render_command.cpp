@@ -298,6 +298,11 @@ CommandJobs jobsOf(const RenderArgs& args) {
   }
   if (args.inputs.size() > 1) throw InputError(args.inputs[1], "unexpected argument (several inputs need --out-dir DIR)");
   if (args.output.empty()) throw InputError("render", "needs -o OUT (or --out-dir DIR)");
+  // One named file goes into a folder that is there: a typo in it is an error, not a new folder
+  // (--out-dir and a manifest's subfolders are made).
+  const fs::path folder = fs::path(args.output).parent_path();
+  if (!folder.empty() && !fs::is_directory(folder))
+    throw InputError("-o", "the folder '" + folder.string() + "' does not exist");
   return {{namedByOption(jobOfInput(args.inputs.front(), {args.output}, args))}};
 }
 

@@ -41,6 +41,7 @@ std::optional<ServerOptions> parseServeArgs(const std::vector<std::string>& args
   std::string cacheFlag;
   app.add_option("--cache-dir", cacheFlag, "bake and shader caches [$LUCENT_CACHE_DIR, $XDG_CACHE_HOME/lucent]");
   number("--max-body-bytes", l.maxBodyBytes, "request body (413 above)", 1, kMax);
+  number("--max-bodies-bytes", o.connection.bodiesInFlightBytes, "request bodies being read at once (503 above; one is always read)", 1, kMax);
   number("--max-pixels", l.maxPixels, "output width x height", 1, kMax);
   number("--max-triangles", l.maxTriangles, "triangles of a model", 1, kMax);
   number("--max-geometry-bytes", l.maxGeometryBytes, "decoded geometry of a model", 1, kMax);

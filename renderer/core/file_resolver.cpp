@@ -85,7 +85,9 @@ std::vector<uint8_t> DirectoryResolver::read(const std::string& uri) const {
   const std::string path = directory_.empty() ? uri : directory_ + "/" + uri;
   // '..' is refused above; a symbolic link inside the directory could still lead out of it.
   std::error_code error;
-  const std::filesystem::path target = std::filesystem::weakly_canonical(path, error);
+  // Absolute first: a relative path none of whose parts exist stays relative, and would not be
+  // inside the root only because it is missing.
+  const std::filesystem::path target = std::filesystem::weakly_canonical(std::filesystem::absolute(path, error), error);
   if (!root_.empty() && !target.empty()) {
     const auto [rootEnd, targetIt] = std::mismatch(root_.begin(), root_.end(), target.begin(), target.end());
     if (rootEnd != root_.end()) throw InputError(uri, "leads outside the model's directory (through a symbolic link)");

@@ -1,6 +1,7 @@
 #include "gltf/gltf_parse.h"
 
 #include <algorithm>
+#include <cctype>
 #include <limits>
 #include <set>
 #include <span>
@@ -89,6 +90,10 @@ tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& 
   if (input.size() > std::numeric_limits<unsigned int>::max())
     throw InputError(name, "model file is larger than 4 GiB", InputErrorKind::TooLarge);
   bool binary = isGlb(input);
+  // Told apart before the JSON's nesting is scanned: random bytes are "not a glTF", not "nested too deep".
+  const auto firstByte = std::find_if(input.begin(), input.end(), [](uint8_t c) { return !std::isspace(c); });
+  if (!binary && (firstByte == input.end() || *firstByte != '{'))
+    throw InputError(name, "not a glTF: neither a GLB (which starts with 'glTF') nor glTF JSON (which starts with '{')");
   const GlbChunks chunks = binary ? checkedGlbChunks(input, name) : GlbChunks{{reinterpret_cast<const char*>(input.data()), input.size()}};
   if (chunks.json.size() > limits.maxJsonBytes)
     throw InputError(name,

@@ -13,9 +13,11 @@ void StageTimestamps::write(const vk::raii::CommandBuffer& cmd, vk::PipelineStag
 }
 
 void StageTimestamps::read(RenderStats& stats, double frameMs) const {
-  auto [result, ticks] = pool_.getResults<uint64_t>(0, kCount, kCount * sizeof(uint64_t), sizeof(uint64_t),
-                                                    vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
-  if (result != vk::Result::eSuccess) {
+  // Not a structured binding: clang 14 (scripts/fuzz.sh) cannot capture one in the lambda below.
+  const auto results = pool_.getResults<uint64_t>(0, kCount, kCount * sizeof(uint64_t), sizeof(uint64_t),
+                                                  vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+  const std::vector<uint64_t>& ticks = results.second;
+  if (results.first != vk::Result::eSuccess) {
     stats.gbufferMs = frameMs;
     return;
   }

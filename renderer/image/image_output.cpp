@@ -1,7 +1,9 @@
 #include "image/image_output.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -136,7 +138,7 @@ void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& by
     std::ofstream out(partial, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     out.close();
-    if (!out) throw std::runtime_error("cannot write " + path);
+    if (!out) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
     std::filesystem::rename(partial, path);
   } catch (...) {
     std::error_code ec;

@@ -86,6 +86,16 @@ TEST_F(Cli, BadSceneExitsTwoWithPointerAndNoFile) {
   EXPECT_EQ(images(), 0u);
 }
 
+TEST_F(Cli, AnOutputIntoAMissingFolderIsRefusedAndAnUnwritableOneSaysWhy) {
+  const Result missing = run("render " + asset("Box/Box.glb") + " -o " + path("no-such-folder/out.png"));
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.output.find("the folder '" + path("no-such-folder") + "' does not exist"), std::string::npos) << missing.output;
+  EXPECT_FALSE(fs::exists(path("no-such-folder")));
+  const Result unwritable = run("render " + asset("Box/Box.glb") + " -o /proc/out.png");
+  EXPECT_NE(unwritable.status, 0);
+  EXPECT_NE(unwritable.output.find("cannot write /proc/out.png: "), std::string::npos) << unwritable.output;
+}
+
 TEST_F(Cli, SizeOverridesAreCheckedToo) {
   const std::string scene = write("s.json", R"({"model": {"uri": ")" + asset("Box/Box.glb") + R"("}})");
   const Result r = run("render " + scene + " -o " + path("o.png") + " --width 8192 --height 8192");

@@ -95,6 +95,11 @@ TEST_F(Serve, HealthReadinessSchemaAndMetrics) {
   EXPECT_NE(m.find("# TYPE lucent_requests_total counter"), std::string::npos);
   EXPECT_NE(m.find("lucent_requests_total{route=\"/healthz\",status=\"200\"} 1"), std::string::npos) << m;
   EXPECT_NE(m.find("lucent_queue_depth 0"), std::string::npos);
+  // Made-up paths share one series (issue 24: a label per path grew /metrics without bound).
+  for (int i = 0; i < 20; ++i) c.Get(("/made-up/" + std::to_string(i)).c_str());
+  const std::string after = metrics();
+  EXPECT_EQ(after.find("/made-up/"), std::string::npos);
+  EXPECT_NE(after.find("lucent_requests_total{route=\"unrouted\",status=\"404\"} 21"), std::string::npos) << after;
 }
 
 TEST_F(Serve, EachRequestFormRendersWithServerTiming) {
@@ -510,6 +515,10 @@ TEST_F(Serve, HostileModelsAreRefusedQuicklyAndTheServerStaysFree) {
     EXPECT_LT(r->status, 500) << needle << ": " << r->body;
     EXPECT_NE(r->body.find(needle), std::string::npos) << r->body;
     EXPECT_LT(secondsSince(start), budget(1.0)) << needle;
+    if (needle[0] == '/') {  // a problem inside the file: the file, and a JSON pointer that is one
+      EXPECT_EQ(problemOf(r)["errors"][0]["file"], "m.gltf") << r->body;
+      EXPECT_EQ(problemOf(r)["errors"][0]["pointer"].get<std::string>().rfind(needle, 0), 0u) << r->body;
+    }
   }
   EXPECT_EQ(server->client().Get("/healthz")->status, 200);
   EXPECT_EQ(postGltf(*server, triangleGltf())->status, 200) << "a worker is still free";
@@ -591,6 +600,31 @@ class SlowClient {
   int fd_ = -1;
   bool connected_ = false;
 };
+
+// issue 24: bodies were read (and copied) before anything counted them, so 16 uploads of 63 MB
+// at once took 2.9 GB. Here the budget is 1 MB: a body that would pass it waits its turn as a
+// 503, refused before it is read.
+class ServeWithASmallBodyBudget : public Serve {
+ protected:
+  std::vector<std::string> flags() const override { return {"--max-bodies-bytes", "1000000"}; }
+};
+
+TEST_F(ServeWithASmallBodyBudget, ABodyPastTheBudgetIsRefusedBeforeItIsRead) {
+  auto slow = std::make_unique<SlowClient>(server->port());
+  ASSERT_TRUE(slow->send("Content-Type: model/gltf-binary\r\nContent-Length: 900000\r\n\r\n"));  // and no body yet
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  auto busy = postGlb(kBunny, "", "/v1/models");  // 137 kB more than the budget leaves
+  ASSERT_TRUE(busy);
+  EXPECT_EQ(busy->status, 503);
+  EXPECT_EQ(busy->get_header_value("Retry-After"), "1");
+  EXPECT_NE(problemOf(busy)["detail"].get<std::string>().find("--max-bodies-bytes"), std::string::npos);
+  EXPECT_EQ(server->client().Get("/healthz")->status, 200) << "a request without a body is not held";
+  slow.reset();  // the slow upload gives up: its share of the budget is free again
+  int status = 0;
+  for (int i = 0; i < 50 && status != 200; ++i, std::this_thread::sleep_for(std::chrono::milliseconds(100)))
+    status = postGlb(kBunny, "", "/v1/models")->status;
+  EXPECT_EQ(status, 200);
+}
 
 TEST_F(ServeWithShortDeadline, SixtyFourSlowHeaderClientsLeaveHealthAnsweringAndAreClosed) {
   std::vector<std::unique_ptr<SlowClient>> slow;
@@ -696,6 +730,9 @@ TEST_F(Serve, WhatABrowserMustNotSendIsRefusedAndEveryResponseSaysNosniff) {
   EXPECT_EQ(crossSite->status, 403);
   EXPECT_EQ(c.Post("/v1/models", {{"Sec-Fetch-Site", "cross-site"}}, fileBytes(kBunny), "model/gltf-binary")->status, 403);
   EXPECT_EQ(c.Post("/v1/models", {{"Origin", "null"}}, fileBytes(kBunny), "model/gltf-binary")->status, 403);
+  // A body without a Content-Type was answered 413 "too large" from 10 kB up.
+  auto untyped = c.Post("/v1/models", {}, fileBytes(kBunny), "");
+  EXPECT_EQ(untyped->status, 415) << untyped->body;
   // The service's own page, and clients that are not browsers, are not affected.
   EXPECT_EQ(c.Post("/v1/models", {{"Origin", "http://" + self}}, fileBytes(kBunny), "model/gltf-binary")->status, 200);
   EXPECT_EQ(postGlb(kBunny, "", "/v1/models")->status, 200);

@@ -16,5 +16,9 @@ void sceneParser(const uint8_t* data, size_t size);
 // Raw bytes of an HTTP request, through cpp-httplib's request and multipart parsing and the
 // service's request mapping.
 void requestParser(const uint8_t* data, size_t size);
+// An environment map (.hdr or .exr), through the OpenImageIO module.
+void environmentDecoder(const uint8_t* data, size_t size);
+// A bake cache entry as a shared cache may hold it: decoded, then checked against a mesh.
+void bakeEntryParser(const uint8_t* data, size_t size);
 
 }  // namespace lucent::fuzz

@@ -33,6 +33,8 @@ void replay(const std::string& target, const std::function<void(const uint8_t*, 
 TEST(FuzzRegressions, GltfLoader) { replay("gltf", gltfLoader); }
 TEST(FuzzRegressions, SceneParser) { replay("scene", sceneParser); }
 TEST(FuzzRegressions, RequestParser) { replay("request", requestParser); }
+TEST(FuzzRegressions, EnvironmentDecoder) { replay("environment", environmentDecoder); }
+TEST(FuzzRegressions, BakeEntryParser) { replay("bake-entry", bakeEntryParser); }
 
 }  // namespace
 }  // namespace lucent::fuzz

@@ -123,6 +123,23 @@ TEST(HostileGltf, ImageBufferViewPastTheBinChunkIsRefused) {
   expectRefused(glbOf(g), "hostile.glb: /bufferViews/1");
 }
 
+TEST(HostileGltf, RandomBytesAreNotAGltfRatherThanNestedTooDeep) {
+  std::vector<uint8_t> bytes(1 << 20);
+  std::mt19937 random(7);
+  for (uint8_t& b : bytes) b = static_cast<uint8_t>(random());
+  bytes[0] = '[';
+  expectRefused(bytes, "not a glTF");
+}
+
+TEST(HostileGltf, AMissingFileIsReportedAsMissingNotAsAnEscape) {
+  try {
+    DirectoryResolver("").read("no-such-file.bin");
+    FAIL() << "read a file that is not there";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("No such file"), std::string::npos) << e.what();
+  }
+}
+
 // tinygltf keeps these as int: 2^62 arrived as 0 (accepted) and 2^32 as 0 (another mesh).
 TEST(HostileGltf, IntegersPastTheirWidthAreRefusedNotTruncated) {
   json g = triangle();
