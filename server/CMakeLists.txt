@@ -28,6 +28,7 @@ add_library(lucent_service STATIC
   redis_bake_store.cpp
   render_service.cpp
   deadline_server.cpp
+  idle_connections.cpp
   browser_policy.cpp
   service_request.cpp
   scene_render.cpp

@@ -32,8 +32,10 @@ class DeadlineStream final : public httplib::Stream {
   bool expired() const { return expired_; }
 
   ssize_t read(char* ptr, size_t size) override {
+    // A read that cannot go on (the phase's deadline, to the millisecond poll rounds to, or a
+    // failed poll) ends the connection.
     if (expired_ || !is_readable()) {
-      expired_ = expired_ || Clock::now() >= deadline_;
+      expired_ = true;
       return -1;
     }
     const ssize_t n = ::recv(fd_, ptr, size, 0);
@@ -106,17 +108,54 @@ bool DeadlineServer::reserveBody(uint64_t bytes) {
 
 void DeadlineServer::closeAfterResponse() { ticket_->close = true; }
 
-bool DeadlineServer::awaitRequest(socket_t sock) const {
-  // A server being stopped lets its idle connections go at once.
-  return waitFor(sock, POLLIN, Clock::now() + limits_.keepAliveTimeout, [this] { return svr_sock_ != INVALID_SOCKET; });
+void DeadlineServer::widenAcceptQueue() { ::listen(svr_sock_, SOMAXCONN); }
+
+// httplib's task queue: a handle to the pool the server owns.
+class PoolHandle final : public httplib::TaskQueue {
+ public:
+  PoolHandle(httplib::ThreadPool& pool, std::atomic<bool>& shutDown) : pool_(pool), shutDown_(shutDown) {}
+  void enqueue(std::function<void()> fn) override { pool_.enqueue(std::move(fn)); }
+  void shutdown() override {
+    if (!shutDown_.exchange(true)) pool_.shutdown();
+  }
+
+ private:
+  httplib::ThreadPool& pool_;
+  std::atomic<bool>& shutDown_;
+};
+
+DeadlineServer::DeadlineServer(const ConnectionLimits& limits, size_t threads) : limits_(limits), threads_(threads) {
+  new_task_queue = [this] {
+    pool_ = std::make_unique<httplib::ThreadPool>(threads_);
+    return new PoolHandle(*pool_, poolShutDown_);
+  };
+  // A stopping server lets its idle connections go at once.
+  idle_ = std::make_unique<IdleConnections>(
+      limits_.idleConnections,
+      [this](int fd, size_t left) {
+        if (poolShutDown_) return static_cast<void>(::close(fd));
+        pool_->enqueue([this, fd, left] { serve(fd, left); });
+      },
+      [this] { return svr_sock_ != INVALID_SOCKET; });
 }
 
-bool DeadlineServer::process_and_close_socket(socket_t sock) {
+DeadlineServer::~DeadlineServer() {
+  idle_.reset();
+  if (pool_ && !poolShutDown_.exchange(true)) pool_->shutdown();
+}
+
+bool DeadlineServer::process_and_close_socket(socket_t sock) { return serve(sock, keep_alive_max_count_); }
+
+bool DeadlineServer::serve(socket_t sock, size_t left) {
   DeadlineStream stream(sock, limits_);
-  bool ok = false;
-  // As httplib's own loop: up to keep_alive_max_count_ requests, each awaited for at most the
-  // keep-alive timeout, while the server runs.
-  for (size_t left = keep_alive_max_count_; left > 0 && awaitRequest(sock); --left) {
+  bool ok = true;
+  // As httplib's own loop: up to keep_alive_max_count_ requests while the server runs; one whose
+  // first byte has not come waits in idle_, for at most the keep-alive timeout, on no thread.
+  for (; left > 0 && svr_sock_ != INVALID_SOCKET; --left) {
+    if (!readableNow(sock)) {
+      idle_->add(sock, left, Clock::now() + limits_.keepAliveTimeout);
+      return ok;
+    }
     stream.startRequest();
     RequestTicket ticket;
     ticket_ = &ticket;

@@ -8,6 +8,9 @@
 // thread pool is sized so that slow connections, each held at most that long, leave threads
 // for everyone else.
 //
+// Between requests, and before the first, a connection holds no thread: IdleConnections polls
+// every idle one and hands it back to the pool when its next request begins.
+//
 // Why cpp-httplib still: its protected `process_request(Stream&)` lets a subclass own the
 // socket stream, which is all the deadlines need; an event-driven server (Boost.Beast) would
 // hold no thread per slow connection, but would replace the request, multipart and response
@@ -15,8 +18,11 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <memory>
 
 #include <httplib.h>
+
+#include "idle_connections.h"
 
 namespace lucent {
 
@@ -26,13 +32,16 @@ struct ConnectionLimits {
   uint64_t bodiesInFlightBytes = 256ull << 20;
   std::chrono::milliseconds headerTimeout{5'000};
   std::chrono::milliseconds bodyTimeout{30'000};
-  std::chrono::milliseconds keepAliveTimeout{5'000};  // idle between two requests of a connection
+  std::chrono::milliseconds keepAliveTimeout{5'000};  // idle before the first request and between two of a connection
+  size_t idleConnections = 4096;                      // held at once; past it the longest idle is closed
   std::chrono::milliseconds writeTimeout{30'000};     // a response the client does not read
 };
 
 class DeadlineServer : public httplib::Server {
  public:
-  explicit DeadlineServer(const ConnectionLimits& limits) : limits_(limits) {}
+  // `threads`: the connections served at once (each reading, waiting for a worker, or writing).
+  DeadlineServer(const ConnectionLimits& limits, size_t threads);
+  ~DeadlineServer() override;
 
   // For the request being handled on the calling thread (from a pre-routing handler, before its
   // body is read): holds `bytes` of the bodies-in-flight budget until its response is written;
@@ -41,6 +50,9 @@ class DeadlineServer : public httplib::Server {
   // The connection closes after this response: the request's body was left unread.
   void closeAfterResponse();
   uint64_t bodiesInFlight() const { return bodiesInFlight_; }
+  // After a bind: the kernel's queue of connections not yet accepted, from httplib's 5 to
+  // SOMAXCONN, so that a burst of connections is not made to retry its handshake a second later.
+  void widenAcceptQueue();
 
  private:
   // What the request on a connection's thread holds of the server.
@@ -52,10 +64,17 @@ class DeadlineServer : public httplib::Server {
 
   // httplib calls this (virtually) on a pool thread for every accepted connection.
   bool process_and_close_socket(socket_t sock) override;
-  // Whether the next request's first byte arrives within the keep-alive timeout.
-  bool awaitRequest(socket_t sock) const;
+  // Serves the requests that are ready on `sock`, at most `requestsLeft`, then leaves it idle
+  // (or closes it).
+  bool serve(socket_t sock, size_t requestsLeft);
 
   ConnectionLimits limits_;
+  size_t threads_;
+  // The threads connections are served on. Owned here, not by httplib, which deletes its task
+  // queue as it stops: IdleConnections may still hand the pool a connection then.
+  std::unique_ptr<httplib::ThreadPool> pool_;
+  std::atomic<bool> poolShutDown_{false};
+  std::unique_ptr<IdleConnections> idle_;  // declared after the pool: stopped before it
   std::atomic<uint64_t> bodiesInFlight_{0};
 };
 

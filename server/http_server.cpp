@@ -82,12 +82,13 @@ std::string routeLabel(const std::string& path) {
 
 struct HttpServer::Impl {
   explicit Impl(const ServerOptions& o)
-      : options(o), service(o.service), pool(std::max<size_t>(o.workers, 1), o.queue), http(o.connection) {
-    // A connection holds an HTTP thread while it sends its request (at most the header and
-    // body timeouts) and while it waits for a worker: at least enough threads for every
-    // worker, every queued request and a margin to answer 503, health and metrics.
-    const size_t threads = std::max(options.connections, options.workers + options.queue + 16);
-    http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+      : options(o),
+        service(o.service),
+        pool(std::max<size_t>(o.workers, 1), o.queue),
+        // A connection holds an HTTP thread while it sends its request (at most the header and
+        // body timeouts) and while it waits for a worker: at least enough threads for every
+        // worker, every queued request and a margin to answer 503, health and metrics.
+        http(o.connection, std::max(o.connections, o.workers + o.queue + 16)) {
     http.set_payload_max_length(options.service.limits.maxBodyBytes);
     routes();
   }
@@ -272,6 +273,7 @@ int HttpServer::bind() {
   const int port = i.options.port == 0 ? i.http.bind_to_any_port(i.options.bind)
                                        : (i.http.bind_to_port(i.options.bind, i.options.port) ? i.options.port : -1);
   if (port < 0) throw std::runtime_error("cannot listen on " + i.options.bind + ":" + std::to_string(i.options.port));
+  i.http.widenAcceptQueue();
   return port;
 }
 

@@ -15,13 +15,19 @@ namespace lucent {
 // Whether `events` happen on `fd` before `deadline`; false at once when `keepWaiting` turns false.
 inline bool waitFor(int fd, short events, std::chrono::steady_clock::time_point deadline, const std::function<bool()>& keepWaiting = {}) {
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
+    const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
     if (left <= 0 || (keepWaiting && !keepWaiting())) return false;
     pollfd p{fd, events, 0};
     const int r = ::poll(&p, 1, static_cast<int>(std::min<int64_t>(left, 100)));
     if (r > 0) return true;
     if (r < 0 && errno != EINTR) return false;
   }
+}
+
+// Whether `fd` has something to read (or has hung up) now, without waiting.
+inline bool readableNow(int fd) {
+  pollfd p{fd, POLLIN, 0};
+  return ::poll(&p, 1, 0) > 0;
 }
 
 }  // namespace lucent

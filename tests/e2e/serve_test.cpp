@@ -626,6 +626,33 @@ TEST_F(ServeWithASmallBodyBudget, ABodyPastTheBudgetIsRefusedBeforeItIsRead) {
   EXPECT_EQ(status, 200);
 }
 
+// issue 24: 140 connections that sent nothing made /healthz take 4.5 s (300: 9.5 s), each holding
+// one of 128 HTTP threads through the keep-alive wait; idle, they hold none now.
+TEST_F(Serve, ThreeHundredIdleConnectionsLeaveHealthUnder100Ms) {
+  std::vector<int> idle;
+  for (int i = 0; i < 300; ++i) {
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(static_cast<uint16_t>(server->port()));
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)), 0);
+    idle.push_back(fd);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // accepted, and waiting
+  double slowest = 0;
+  for (int i = 0; i < 5; ++i) {
+    const auto asked = std::chrono::steady_clock::now();
+    auto health = server->client().Get("/healthz");
+    ASSERT_TRUE(health);
+    EXPECT_EQ(health->status, 200);
+    slowest = std::max(slowest, secondsSince(asked));
+  }
+  std::printf("/healthz under 300 idle connections: %.1f ms at most\n", slowest * 1000);
+  EXPECT_LT(slowest, budget(0.1));
+  for (int fd : idle) ::close(fd);
+}
+
 TEST_F(ServeWithShortDeadline, SixtyFourSlowHeaderClientsLeaveHealthAnsweringAndAreClosed) {
   std::vector<std::unique_ptr<SlowClient>> slow;
   for (int i = 0; i < 64; ++i) slow.push_back(std::make_unique<SlowClient>(server->port()));
