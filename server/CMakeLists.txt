@@ -26,6 +26,7 @@ add_library(lucent_service STATIC
   model_cache.cpp
   model_store.cpp
   redis_bake_store.cpp
+  renderer_pool.cpp
   render_service.cpp
   deadline_server.cpp
   idle_connections.cpp

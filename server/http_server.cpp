@@ -83,7 +83,11 @@ std::string routeLabel(const std::string& path) {
 struct HttpServer::Impl {
   explicit Impl(const ServerOptions& o)
       : options(o),
-        service(o.service),
+        service([&] {
+          ServiceOptions s = o.service;
+          s.renderers = std::max<size_t>(o.workers, 1);
+          return s;
+        }()),
         pool(std::max<size_t>(o.workers, 1), o.queue),
         // A connection holds an HTTP thread while it sends its request (at most the header and
         // body timeouts) and while it waits for a worker: at least enough threads for every
@@ -139,7 +143,7 @@ void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, 
     return sendProblem(res, p);
   }
   if (done.wait_until(deadline) == std::future_status::timeout) {
-    work->cancel.cancel();  // dropped if still queued; stopped at its next check if running
+    pool.withdraw(work);  // out of the queue if still there; stopped at its next check if running
     return sendProblem(
         res, problem(504, "the request took longer than the deadline of " + std::to_string(options.service.limits.deadlineMs) + " ms"));
   }

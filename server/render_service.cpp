@@ -58,7 +58,7 @@ std::string modelCacheKeyOf(const std::string& storedId) { return "stored:" + st
 
 RenderService::RenderService(const ServiceOptions& options)
     : options_(options),
-      renderer_(rendererOptions(options)),
+      renderers_(rendererOptions(options), options.renderers),
       bakes_(std::make_shared<bake::BakeCache>(options.cacheDir + "/bake", options.bakeCacheBytes), options.limits.maxBakeRays),
       models_(options.modelCacheBytes),
       store_(options.modelStoreBytes) {
@@ -153,7 +153,8 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   Loaded l = load(request, true, cancel);
   const double loadMs = msSince(start);
   out.cache["model"] = l.cacheHit ? "hit" : "miss";
-  const SceneRender rendered = renderScene(l.scene, l.model, bakes_, renderer_, request.files, cancel);  // scene files: the request's
+  const RendererPool::Lease renderer = renderers_.acquire(l.model.get());
+  const SceneRender rendered = renderScene(l.scene, l.model, bakes_, renderer.renderer(), request.files, cancel);  // scene files: the request's
   out.timings.push_back({"parse", loadMs + rendered.resolveMs});
 
   const BakedScene& baked = rendered.baked;

@@ -1,7 +1,6 @@
 #pragma once
-// RenderService: what `lucent serve` does for a request, apart from HTTP. One Renderer
-// (one Vulkan device for every worker), one bake step with its disk cache, one model
-// cache. A request arrives as a scene (or none: a bare model) and its uploaded files, and
+// RenderService: what `lucent serve` does for a request, apart from HTTP. A Renderer for
+// each worker (renderer_pool.h), one bake step with its disk cache, one model cache. A request arrives as a scene (or none: a bare model) and its uploaded files, and
 // leaves as encoded bytes with the time of each stage.
 #include <map>
 #include <memory>
@@ -14,6 +13,7 @@
 #include "metrics.h"
 #include "model_cache.h"
 #include "model_store.h"
+#include "renderer_pool.h"
 #include "thickness_bakes.h"
 #include "uploaded_files.h"
 
@@ -39,6 +39,7 @@ struct ServiceOptions {
   uint64_t bakeCacheBytes = 1ull << 30;
   std::string bakeRedis;  // HOST:PORT of a bake cache shared by replicas; empty: none
   bool validation = false;  // the Vulkan validation layer
+  size_t renderers = 1;     // renderers made at most: one for each worker that renders at once
 };
 
 struct ServiceRequest {
@@ -91,7 +92,7 @@ class RenderService {
 
   ServiceOptions options_;
   Metrics metrics_;
-  Renderer renderer_;
+  RendererPool renderers_;
   ThicknessBakes bakes_;
   ModelCache models_;
   ModelStore store_;

@@ -45,6 +45,14 @@ class WorkerPool {
     return true;
   }
 
+  // A job whose caller has given up (answered 504) leaves the queue at once, so that its place
+  // is free for the next request; one a worker has taken already stops at its next check.
+  void withdraw(const std::shared_ptr<Job>& job) {
+    job->cancel.cancel();
+    std::lock_guard lock(mutex_);
+    std::erase(queue_, job);
+  }
+
   // Jobs waiting for a worker.
   size_t queued() const {
     std::lock_guard lock(mutex_);

@@ -43,6 +43,10 @@ double metric(const std::string& text, const std::string& series) {
   return at == std::string::npos ? -1 : std::atof(text.c_str() + at + series.size() + 2);
 }
 
+double secondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
 json problemOf(const httplib::Result& r) {
   EXPECT_EQ(r->get_header_value("Content-Type"), "application/problem+json");
   return json::parse(r->body);
@@ -447,6 +451,32 @@ TEST_F(ServeWithDeadline, PastTheDeadlineIs504) {
   EXPECT_EQ(server->client().Get("/healthz")->status, 200);
 }
 
+// issue 24: a frame, once submitted, runs to its end past any deadline; with one renderer for
+// every worker a 4096^2 frame made every render of the next 12 s a 504. Each worker renders on
+// its own now: the long frame holds one, and the other answers.
+class ServeTwoWorkersWithADeadline : public Serve {
+ protected:
+  std::vector<std::string> flags() const override {
+    return {"--workers", "2", "--queue", "0", "--deadline-ms", std::to_string(static_cast<int>(budget(1.5) * 1000))};
+  }
+};
+
+TEST_F(ServeTwoWorkersWithADeadline, AFrameThatRunsLongHoldsOnlyItsOwnWorker) {
+  ASSERT_EQ(postGlb(kBunny, "?width=64&height=64")->status, 200);  // the first renderer made, its shaders compiled
+  std::thread large([&] { postGlb(kBunny, "?width=4096&height=4096&format=exr"); });
+  for (int i = 0; i < 1000 && metric(metrics(), "lucent_renders_in_flight") < 1; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // its frame submitted
+  for (int i = 0; i < 3; ++i) {
+    const auto asked = std::chrono::steady_clock::now();
+    auto small = postGlb(kBunny, "?width=64&height=64");
+    ASSERT_TRUE(small);
+    EXPECT_EQ(small->status, 200) << "render " << i << " waited for the long frame's renderer: " << small->body;
+    EXPECT_LT(secondsSince(asked), budget(1.5)) << i;
+  }
+  large.join();
+}
+
 // ---- issue 9: the deadline stops the work, slow clients cannot starve the service, hostile
 // models over HTTP leave it alive and free.
 
@@ -468,10 +498,6 @@ httplib::Result postGltf(const ServerProcess& server, const std::string& gltf) {
   const httplib::MultipartFormDataItems items = {{"scene", sceneFor("m.gltf"), "", "application/json"},
                                                  {"m.gltf", gltf, "m.gltf", "model/gltf+json"}};
   return server.client().Post("/v1/render", items);
-}
-
-double secondsSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
 TEST_F(Serve, HostileModelsAreRefusedQuicklyAndTheServerStaysFree) {

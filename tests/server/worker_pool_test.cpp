@@ -57,6 +57,26 @@ TEST(WorkerPool, ACancelledJobIsDroppedUnrun) {
   EXPECT_FALSE(cancelled.ran);
 }
 
+// issue 24: a request answered 504 kept its queue slot until a worker reached it, and the
+// service answered 503 meanwhile.
+TEST(WorkerPool, AWithdrawnJobFreesItsQueueSlotAtOnce) {
+  WorkerPool pool(1, 1);
+  BlockingJob running, withdrawn, next;
+  ASSERT_TRUE(pool.trySubmit(running.job));
+  running.started.get_future().wait();
+  ASSERT_TRUE(pool.trySubmit(withdrawn.job));
+  EXPECT_TRUE(pool.full());
+  pool.withdraw(withdrawn.job);
+  EXPECT_EQ(pool.queued(), 0u);
+  EXPECT_TRUE(pool.trySubmit(next.job)) << "the slot is free while the worker is still busy";
+  running.release.set_value();
+  withdrawn.release.set_value();
+  next.release.set_value();
+  pool.shutdown();
+  EXPECT_FALSE(withdrawn.ran);
+  EXPECT_TRUE(next.ran);
+}
+
 TEST(WorkerPool, TheWorkerIsFreeBeforeTheResultIsHandedOver) {
   WorkerPool pool(1, 0);
   std::promise<bool> fullDuringHandOver;
