@@ -75,6 +75,7 @@ std::shared_ptr<const Model> RenderService::model(const std::string& key, const 
     ModelLimits limits;
     limits.maxTriangles = options_.limits.maxTriangles;
     limits.maxDecodedBytes = options_.limits.maxGeometryBytes;
+    limits.textures.maxDecodedBytes = options_.limits.maxTextureBytes;
     model = loadModel(bytes, name, files, warnings, limits, cancel);
     models_.insert(key, model);
     metrics_.setCacheBytes("model", models_.bytes());

@@ -10,5 +10,5 @@ add_library(lucent_gltf STATIC
   meshopt_decode.cpp
   draco_decode.cpp
   gltf_writer.cpp)
-target_link_libraries(lucent_gltf PUBLIC lucent_model lucent_core
-                      PRIVATE lucent_image tinygltf meshoptimizer::meshoptimizer draco::draco)
+target_link_libraries(lucent_gltf PUBLIC lucent_image lucent_model lucent_core
+                      PRIVATE tinygltf meshoptimizer::meshoptimizer draco::draco)

@@ -16,8 +16,10 @@
 namespace lucent {
 
 // The plain GLB, or nothing when the file uses neither extension. `doc` is the file's JSON,
-// `chunks` where parseGltf found it.
+// `chunks` where parseGltf found it; the decoded data is held to `maxDecodedBytes`, and the
+// decode stops when `cancel` fires (GltfRewrite).
 std::optional<std::vector<uint8_t>> decodeCompressedGeometry(const nlohmann::json& doc, const GlbChunks& chunks, const std::string& name,
-                                                             const FileResolver& resolver);
+                                                             const FileResolver& resolver, uint64_t maxDecodedBytes,
+                                                             const Cancellation& cancel);
 
 }  // namespace lucent

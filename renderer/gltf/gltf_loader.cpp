@@ -170,10 +170,11 @@ class Loader {
                                     sg.diffuse.a, sg.specular.r, sg.specular.g, sg.specular.b, sg.glossiness};
     auto& converted = convertedTextures_[key];
     if (converted.first.texture < 0) {
+      const TextureRef& placed = diffuse ? diffuse : specular;
+      chargeConversion(placed, at + "/extensions/KHR_materials_pbrSpecularGlossiness");
       const DecodedImage d = diffuse ? decodedTexture(diffuse) : DecodedImage{};
       const DecodedImage s = specular ? decodedTexture(specular) : DecodedImage{};
-      const ConvertedTextures t = toMetallicRoughnessTextures(diffuse ? &d : nullptr, specular ? &s : nullptr, sg);
-      const TextureRef& placed = diffuse ? diffuse : specular;
+      const ConvertedTextures t = toMetallicRoughnessTextures(diffuse ? &d : nullptr, specular ? &s : nullptr, sg, cancel_);
       converted = {addedTexture(t.baseColor, placed, at + " base colour (from specular-glossiness)"),
                    addedTexture(t.metallicRoughness, placed, at + " metallic-roughness (from specular-glossiness)")};
     }
@@ -182,12 +183,29 @@ class Loader {
     m.baseColorFactor = glm::vec4(1);
     m.metallicFactor = m.roughnessFactor = 1;
   }
-  // Decoded for a conversion, within one budget for the whole model: the renderer's default
-  // for all the textures of a render (texture_decode.h), so a model cannot make the loader
-  // decode more than a render of it would.
+  // Decoded for a conversion, within one budget for the whole model: the renderer's for all
+  // the textures of a render, so a model cannot make the loader decode more than a render of it
+  // would.
   DecodedImage decodedTexture(const TextureRef& ref) {
+    cancel_.check();
     const ModelImage& image = m_->images[m_->textures[ref.texture].image];
-    return decodeImage(image.encoded, image.name, TextureLimits{}, conversionBudget_);
+    return decodeImage(image.encoded, image.name, limits_.textures, conversionBudget_);
+  }
+  // What a conversion at the size of `placed` allocates besides its inputs (charged as they are
+  // decoded), charged to the same budget from the image's header, before any of it is: the two
+  // RGBA8 outputs and the float copy each is encoded from (PngPixels), one at a time. An 11000^2
+  // texture took 4.3 GB and over a minute outside every budget.
+  void chargeConversion(const TextureRef& placed, const std::string& at) {
+    const ModelImage& image = m_->images[m_->textures[placed.texture].image];
+    const auto [width, height] = imageDimensions(image.encoded, image.name);
+    const uint64_t bytes = uint64_t(width) * uint64_t(height) * (2 * 4 + 4 * sizeof(float));
+    if (bytes > conversionBudget_)
+      throw InputError(where(at),
+                       "converting a " + std::to_string(width) + "x" + std::to_string(height) +
+                           " specular-glossiness texture would exceed the decoded texture limit of " +
+                           std::to_string(limits_.textures.maxDecodedBytes) + " bytes",
+                       InputErrorKind::TooLarge);
+    conversionBudget_ -= bytes;
   }
   TextureRef addedTexture(const DecodedImage& pixels, const TextureRef& placed, const std::string& name) {
     std::vector<float> unit(pixels.rgba.size());
@@ -207,11 +225,14 @@ class Loader {
       const auto& pbr = gm.pbrMetallicRoughness;
       Material m;
       m.name = gm.name;
+      // glTF 2.0 section 5.22: these factors are in [0, 1]; a file's 1.0000001 is drawn as 1.
       if (pbr.baseColorFactor.size() == 4)
-        m.baseColorFactor = glm::make_vec4(std::vector<float>(pbr.baseColorFactor.begin(), pbr.baseColorFactor.end()).data());
-      m.metallicFactor = static_cast<float>(pbr.metallicFactor);
-      m.roughnessFactor = static_cast<float>(pbr.roughnessFactor);
-      if (gm.emissiveFactor.size() == 3) m.emissiveFactor = {gm.emissiveFactor[0], gm.emissiveFactor[1], gm.emissiveFactor[2]};
+        m.baseColorFactor = glm::clamp(glm::dvec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2], pbr.baseColorFactor[3]),
+                                       0.0, 1.0);
+      m.metallicFactor = static_cast<float>(std::clamp(pbr.metallicFactor, 0.0, 1.0));
+      m.roughnessFactor = static_cast<float>(std::clamp(pbr.roughnessFactor, 0.0, 1.0));
+      if (gm.emissiveFactor.size() == 3)
+        m.emissiveFactor = glm::clamp(glm::dvec3(gm.emissiveFactor[0], gm.emissiveFactor[1], gm.emissiveFactor[2]), 0.0, 1.0);
       m.baseColor = textureRef(pbr.baseColorTexture, at);
       m.metallicRoughness = textureRef(pbr.metallicRoughnessTexture, at);
       m.normal = textureRef(gm.normalTexture.index, gm.normalTexture.texCoord, gm.normalTexture.extensions, at);
@@ -570,7 +591,7 @@ class Loader {
   // KHR_materials_pbrSpecularGlossiness: the images converted so far, by their sources and
   // factors (base colour, metallic-roughness), and the decoding they may still spend.
   std::map<std::vector<float>, std::pair<TextureRef, TextureRef>> convertedTextures_;
-  uint64_t conversionBudget_ = TextureLimits{}.maxDecodedBytes;
+  uint64_t conversionBudget_ = limits_.textures.maxDecodedBytes;
   int defaultMaterial_ = 0;
   bool usesDefaultMaterial_ = false;
 };
@@ -580,7 +601,7 @@ class Loader {
 std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver,
                                        Warnings& warnings, const ModelLimits& limits, const Cancellation& cancel) {
   try {
-    const tinygltf::Model gltf = parseGltf(bytes, name, resolver, limits);
+    const tinygltf::Model gltf = parseGltf(bytes, name, resolver, limits, cancel);
     return Loader(gltf, name, warnings, limits, cancel).load();
   } catch (const nlohmann::json::exception& e) {
     // A value of the wrong JSON type where a decoder expected another: the file's fault.

@@ -8,6 +8,7 @@
 #include "core/cancellation.h"
 #include "core/error.h"
 #include "core/file_resolver.h"
+#include "image/texture_decode.h"
 #include "model/model.h"
 
 namespace lucent {
@@ -19,6 +20,9 @@ struct ModelLimits {
   uint64_t maxNodeInstances = 100'000;    // nodes placed by the default scene, counted once per path to them
   uint64_t maxJsonBytes = 256ull << 20;   // the glTF's JSON (a GLB's JSON chunk, a .gltf's text)
   int maxJsonDepth = 64;                  // nesting of that JSON (extras included)
+  // What converting KHR_materials_pbrSpecularGlossiness's textures may decode and allocate,
+  // the whole model together: the renderer's own texture budget (texture_decode.h).
+  TextureLimits textures;
 };
 
 // Loads a .glb or .gltf from its bytes; `resolver` supplies its external buffers and images.

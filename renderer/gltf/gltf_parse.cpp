@@ -86,7 +86,7 @@ void checkRequiredExtensions(const nlohmann::json& doc, const std::string& name)
 }  // namespace
 
 tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& name, const FileResolver& resolver,
-                          const ModelLimits& limits) {
+                          const ModelLimits& limits, const Cancellation& cancel) {
   if (input.size() > std::numeric_limits<unsigned int>::max())
     throw InputError(name, "model file is larger than 4 GiB", InputErrorKind::TooLarge);
   bool binary = isGlb(input);
@@ -103,7 +103,7 @@ tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& 
   const nlohmann::json doc = parseBoundedJson(chunks.json, limits.maxJsonDepth, name);
   checkRequiredExtensions(doc, name);
   checkGltfProperties(doc, name);
-  const std::optional<std::vector<uint8_t>> decoded = decodeCompressedGeometry(doc, chunks, name, resolver);
+  const std::optional<std::vector<uint8_t>> decoded = decodeCompressedGeometry(doc, chunks, name, resolver, limits.maxDecodedBytes, cancel);
   const std::vector<uint8_t>& bytes = decoded ? *decoded : input;
   if (bytes.size() > std::numeric_limits<unsigned int>::max())
     throw InputError(name, "model is larger than 4 GiB once its compressed geometry is decoded", InputErrorKind::TooLarge);

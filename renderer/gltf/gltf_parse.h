@@ -11,7 +11,8 @@
 
 namespace lucent {
 
+// `cancel` stops the decoding of compressed geometry.
 tinygltf::Model parseGltf(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver,
-                          const ModelLimits& limits = {});
+                          const ModelLimits& limits = {}, const Cancellation& cancel = Cancellation::none());
 
 }  // namespace lucent

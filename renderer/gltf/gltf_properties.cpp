@@ -1,6 +1,9 @@
 #include "gltf/gltf_properties.h"
 
+#include <algorithm>
 #include <climits>
+#include <cmath>
+#include <limits>
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -186,12 +189,11 @@ class Checker {
         if (!v.is_string()) refuse(at, "must be a string");
         return;
       case Type::Number:
-        if (!v.is_number()) refuse(at, "must be a number");
+        if (!isFloat(v)) refuse(at, "must be a number a 32-bit float holds (at most 3.4e38 in magnitude), got " + v.dump());
         return;
       case Type::NumberArray:
-        if (!v.is_array() || int64_t(v.size()) != p.min) refuse(at, "must be an array of " + std::to_string(p.min) + " numbers");
-        for (const json& e : v)
-          if (!e.is_number()) refuse(at, "must be an array of " + std::to_string(p.min) + " numbers");
+        if (!v.is_array() || int64_t(v.size()) != p.min || !std::all_of(v.begin(), v.end(), isFloat))
+          refuse(at, "must be an array of " + std::to_string(p.min) + " numbers, each one a 32-bit float holds");
         return;
       case Type::Integer: {
         const bool inRange = v.is_number_unsigned()  ? v.get<uint64_t>() >= uint64_t(p.min) && v.get<uint64_t>() <= uint64_t(p.max)
@@ -202,6 +204,9 @@ class Checker {
       }
     }
   }
+
+  // Every number lucent reads becomes a float: 1e308 would be infinite, and so would the image.
+  static bool isFloat(const json& v) { return v.is_number() && std::abs(v.get<double>()) <= std::numeric_limits<float>::max(); }
 
   [[noreturn]] void refuse(const std::string& at, const std::string& what) const { throw InputError(name_ + ": " + at, what); }
 

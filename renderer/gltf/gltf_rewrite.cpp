@@ -70,8 +70,9 @@ std::string stringField(const json& o, const char* key, const std::string& at, s
   return o[key].get<std::string>();
 }
 
-GltfRewrite::GltfRewrite(json doc, const GlbChunks& glb, const std::string& name, const FileResolver& resolver)
-    : doc_(std::move(doc)), glb_(glb), name_(name), resolver_(resolver) {
+GltfRewrite::GltfRewrite(json doc, const GlbChunks& glb, const std::string& name, const FileResolver& resolver, uint64_t maxDecodedBytes,
+                         const Cancellation& cancel)
+    : doc_(std::move(doc)), glb_(glb), name_(name), resolver_(resolver), maxDecodedBytes_(maxDecodedBytes), cancel_(cancel) {
   inputBuffers_ = doc_.value("buffers", json::array());
   if (!inputBuffers_.is_array()) throw InputError(name + ": /buffers", "must be an array");
   keepsBin_ = glb.bin && !inputBuffers_.empty() && inputBuffers_[0].is_object() && !inputBuffers_[0].contains("uri");
@@ -134,9 +135,10 @@ std::vector<uint8_t> GltfRewrite::viewBytes(uint64_t index, const std::string& a
 }
 
 size_t GltfRewrite::appendToBinary(uint64_t bytes, const std::string& at) {
+  cancel_.check();
   const std::optional<uint64_t> total = checkedAdd(decoded_, bytes);
-  if (!total || *total > kMaxDecodedGeometryBytes)
-    throw InputError(at, "decoded geometry exceeds " + std::to_string(kMaxDecodedGeometryBytes >> 20) + " MiB", InputErrorKind::TooLarge);
+  if (!total || *total > maxDecodedBytes_)
+    throw InputError(at, "decoded geometry exceeds the limit of " + std::to_string(maxDecodedBytes_) + " bytes", InputErrorKind::TooLarge);
   decoded_ = *total;
   const size_t offset = bin_.size();
   bin_.resize(offset + aligned(bytes, 16));

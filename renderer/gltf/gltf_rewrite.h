@@ -12,20 +12,21 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/cancellation.h"
 #include "core/file_resolver.h"
 #include "gltf/gltf_parse.h"
 #include "model/model.h"
 
 namespace lucent {
 
-// Decoded data a model may add (a few bytes of zeros can decode to gigabytes).
-inline constexpr uint64_t kMaxDecodedGeometryBytes = uint64_t(1) << 30;
-
 class GltfRewrite {
  public:
   // `glb`: the chunks of `bytes` when it is a GLB, else only its JSON. Throws InputError for
-  // a buffer table it cannot follow.
-  GltfRewrite(nlohmann::json doc, const GlbChunks& glb, const std::string& name, const FileResolver& resolver);
+  // a buffer table it cannot follow. What the decoders add is held to `maxDecodedBytes` (a few
+  // bytes of zeros can decode to gigabytes: the model's geometry budget, ModelLimits), and
+  // `cancel` is checked before each addition.
+  GltfRewrite(nlohmann::json doc, const GlbChunks& glb, const std::string& name, const FileResolver& resolver, uint64_t maxDecodedBytes,
+              const Cancellation& cancel);
 
   nlohmann::json& doc() { return doc_; }
   const std::string& name() const { return name_; }
@@ -36,7 +37,7 @@ class GltfRewrite {
   std::vector<uint8_t> viewBytes(uint64_t index, const std::string& at);
 
   // `bytes` zeroed bytes at the end of the binary chunk (16-byte aligned); returns their
-  // offset. TooLarge past kMaxDecodedGeometryBytes in all.
+  // offset. TooLarge past maxDecodedBytes in all, before any of it is allocated.
   size_t appendToBinary(uint64_t bytes, const std::string& at);
   uint8_t* binaryAt(size_t offset) { return bin_.data() + offset; }
   // A new bufferView over `bytes` bytes appended to the binary chunk; returns its index.
@@ -57,7 +58,8 @@ class GltfRewrite {
   std::vector<uint64_t> inputIndex_;  // output buffer -> input buffer ([0] unused: the binary chunk)
   bool keepsBin_ = false;
   std::vector<uint8_t> bin_;
-  uint64_t decoded_ = 0;
+  uint64_t decoded_ = 0, maxDecodedBytes_;
+  const Cancellation& cancel_;
   std::map<uint64_t, std::vector<uint8_t>> loaded_;
 };
 

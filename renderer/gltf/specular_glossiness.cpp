@@ -36,12 +36,13 @@ const uint8_t* nearestTexel(const DecodedImage& image, int x, int y, int width, 
 }  // namespace
 
 ConvertedTextures toMetallicRoughnessTextures(const DecodedImage* diffuse, const DecodedImage* specularGlossiness,
-                                              const SpecularGlossiness& sg) {
+                                              const SpecularGlossiness& sg, const Cancellation& cancel) {
   const DecodedImage& size = diffuse ? *diffuse : *specularGlossiness;
   ConvertedTextures out{{size.width, size.height, {}}, {size.width, size.height, {}}};
   out.baseColor.rgba.resize(size_t(size.width) * size.height * 4);
   out.metallicRoughness.rgba.resize(out.baseColor.rgba.size());
-  for (int y = 0; y < size.height; ++y)
+  for (int y = 0; y < size.height; ++y) {
+    cancel.check();
     for (int x = 0; x < size.width; ++x) {
       SpecularGlossiness texel = sg;
       if (diffuse) {
@@ -60,6 +61,7 @@ ConvertedTextures toMetallicRoughnessTextures(const DecodedImage* diffuse, const
       base[3] = unorm(mr.baseColor.a);
       orm[0] = 255, orm[1] = unorm(mr.roughness), orm[2] = unorm(mr.metallic), orm[3] = 255;
     }
+  }
   return out;
 }
 

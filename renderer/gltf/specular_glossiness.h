@@ -10,6 +10,7 @@
 //   roughness = 1 - glossiness; alpha = diffuse alpha.
 #include <glm/glm.hpp>
 
+#include "core/cancellation.h"
 #include "image/texture_decode.h"
 
 namespace lucent {
@@ -35,7 +36,8 @@ MetallicRoughness toMetallicRoughness(const SpecularGlossiness& sg);
 struct ConvertedTextures {
   DecodedImage baseColor, metallicRoughness;
 };
+// `cancel` is checked every row.
 ConvertedTextures toMetallicRoughnessTextures(const DecodedImage* diffuse, const DecodedImage* specularGlossiness,
-                                              const SpecularGlossiness& sg);
+                                              const SpecularGlossiness& sg, const Cancellation& cancel = Cancellation::none());
 
 }  // namespace lucent

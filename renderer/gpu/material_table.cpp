@@ -65,12 +65,13 @@ void setTranslucency(gpu::MaterialData& d, GpuScene& gpu, const Material& m, con
 }  // namespace
 
 std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene& scene, const FileResolver& files,
-                                             const TextureLimits& limits) {
+                                             const TextureLimits& limits, const Cancellation& cancel) {
   const Model& model = gpu.model();
   const std::vector<bool> drawn = model.drawnMaterials();
   std::vector<gpu::MaterialData> table(model.materials.size());
   for (size_t i = 0; i < model.materials.size(); ++i) {
     if (!drawn[i]) continue;
+    cancel.check();
     const Material& m = scene.materials[i].base;
     gpu::MaterialData& d = table[i];
     d.baseColorFactor = m.baseColorFactor;

@@ -7,6 +7,7 @@
 
 #include "core/file_resolver.h"
 #include "gpu/gpu_scene.h"
+#include "core/cancellation.h"
 #include "gpu/gpu_types.h"
 #include "gpu/sampler_cache.h"
 #include "image/texture_decode.h"
@@ -15,9 +16,10 @@
 namespace lucent {
 
 // Materials no primitive draws keep their defaults, and their textures are never decoded.
-// `sceneFiles` supplies the thickness textures the scene names.
+// `sceneFiles` supplies the thickness textures the scene names; `cancel` is checked before each
+// material's textures are decoded.
 std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene& scene, const FileResolver& sceneFiles,
-                                             const TextureLimits& limits);
+                                             const TextureLimits& limits, const Cancellation& cancel);
 
 // SLOT_COUNT descriptors a material: its texture, or `placeholder` (white) where it has none.
 std::vector<vk::DescriptorImageInfo> slotTextures(const std::vector<gpu::MaterialData>& materials, const GpuScene& gpu,

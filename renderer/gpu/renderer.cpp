@@ -273,7 +273,7 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
 
   // Upload: geometry once per model, textures once per use, the small tables every frame.
   GpuScene& gpu = gpuScene(model, stats.gpuSceneReused);
-  const std::vector<gpu::MaterialData> materials = materialTable(gpu, scene, files, options.textureLimits);
+  const std::vector<gpu::MaterialData> materials = materialTable(gpu, scene, files, options.textureLimits, cancel);
   stats.decodedTextureBytes = gpu.decodedTextureBytes();
   upload(materialBuffer, materials, vk::BufferUsageFlagBits::eStorageBuffer);
   upload(lightBuffer, lightTable(scene), vk::BufferUsageFlagBits::eStorageBuffer);

@@ -173,8 +173,8 @@ TEST(Meshopt, UncompressedViewOfTheFallbackIsRefused) {
 
 TEST(Meshopt, DecodedSizeIsBounded) {
   PackedQuad quad;
-  quad.gltf["bufferViews"][0]["byteLength"] = kMaxDecodedGeometryBytes + 12;
-  quad.expectRefused("MiB", InputErrorKind::TooLarge);
+  quad.gltf["bufferViews"][0]["byteLength"] = ModelLimits{}.maxDecodedBytes + 12;  // the model's geometry budget
+  quad.expectRefused("decoded geometry exceeds the limit", InputErrorKind::TooLarge);
 }
 
 // ---- Draco

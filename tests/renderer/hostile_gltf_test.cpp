@@ -161,6 +161,9 @@ TEST(HostileGltf, WrongTypesAreRefusedNamingTheProperty) {
   expectRefused(glbOf(g), "hostile.glb: /materials/0/extensions/KHR_materials_emissive_strength/emissiveStrength");
   g["materials"][0] = {{"pbrMetallicRoughness", {{"baseColorFactor", {1, 0, 0}}}}};
   expectRefused(glbOf(g), "/materials/0/pbrMetallicRoughness/baseColorFactor");
+  // issue 24: an unlit BLEND material of baseColorFactor 1e308 wrote Inf into the EXR.
+  g["materials"][0] = {{"pbrMetallicRoughness", {{"baseColorFactor", {1e308, 0, 0, 1}}}}};
+  expectRefused(glbOf(g), "/materials/0/pbrMetallicRoughness/baseColorFactor");
   g["materials"][0] = {{"emissiveTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"rotation", "half"}}}}}}}};
   expectRefused(glbOf(g), "/materials/0/emissiveTexture/extensions/KHR_texture_transform/rotation");
   // extras are the application's own: anything goes there.
@@ -335,6 +338,25 @@ TEST(HostileGltf, NoTrianglesIsAnError) {
   g["meshes"][0]["primitives"][0]["mode"] = 0;  // points
   DirectoryResolver files(assetsDir() + "/Box/glTF");
   expectInputError(bytesOf(g.dump()), "no triangles", files);
+}
+
+// issue 24: a specular-glossiness conversion of an 11000^2 texture ran outside the texture
+// budget and the cancellation (over 60 s, 4.3 GB). Its cost is charged from the header now.
+TEST(HostileGltf, AHugeSpecularGlossinessConversionIsRefusedBeforeItAllocates) {
+  const std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
+                                    0, 0, 0x2a, 0xf8, 0, 0, 0x2a, 0xf8, 8, 6, 0, 0, 0, 0, 0, 0, 0};  // 11000 x 11000 RGBA
+  const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  std::vector<uint8_t> bin(reinterpret_cast<const uint8_t*>(positions), reinterpret_cast<const uint8_t*>(positions) + 36);
+  bin.insert(bin.end(), png.begin(), png.end());
+  json g = triangle();
+  g["buffers"][0]["byteLength"] = bin.size();
+  g["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 36}, {"byteLength", png.size()}});
+  g["images"] = {{{"bufferView", 1}, {"mimeType", "image/png"}}};
+  g["textures"] = {{{"source", 0}}};
+  g["materials"] = {{{"extensions", {{"KHR_materials_pbrSpecularGlossiness", {{"diffuseTexture", {{"index", 0}}}}}}}}};
+  g["meshes"][0]["primitives"][0]["material"] = 0;
+  expectRefused(assembleGlb(g.dump(), bin), "hostile.glb: /materials/0/extensions/KHR_materials_pbrSpecularGlossiness");
+  expectRefused(assembleGlb(g.dump(), bin), "would exceed the decoded texture limit");
 }
 
 TEST(HostileGltf, ImageClaimingHugeSizeIsRefusedBeforeDecoding) {
