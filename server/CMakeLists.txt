@@ -34,6 +34,7 @@ add_library(lucent_service STATIC
   service_request.cpp
   scene_render.cpp
   render_request.cpp
+  sweep_manifest.cpp
   translucency_fit.cpp
   http_server.cpp)
 target_include_directories(lucent_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/preview)

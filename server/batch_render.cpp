@@ -208,11 +208,6 @@ std::string settleJobOutput(const BatchJob& job, OutputDescription& output, cons
   return job.output.path;
 }
 
-ImageFormat formatOfOutputName(const std::string& path, const std::string& where) {
-  if (const std::optional<ImageFormat> f = formatFromExtension(path)) return *f;
-  throw InputError(where.empty() ? path : where, "'" + path + "' is not named as an image: end it in .png, .jpg, .jpeg, .webp or .exr");
-}
-
 int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<Renderer>> startingRenderer, ThicknessBakes& bakes,
                 const BatchOptions& options) {
   const auto start = Clock::now();

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "sweep_manifest.h"
 #include "gpu/renderer.h"
 #include "render_request.h"
 #include "thickness_bakes.h"
@@ -32,10 +33,6 @@ struct BatchJob {
   std::optional<ImageFormat> format;  // --format
   std::function<LoadedRequest(ModelFiles&, Warnings&, const OutputSettler&)> load;
 };
-
-// The format a named output's extension gives; InputError at `where` (else the path) when it
-// gives none.
-ImageFormat formatOfOutputName(const std::string& path, const std::string& where = "");
 
 // The file a job's image goes to, with its format set in `output` (JobOutput's rules);
 // InputError at `where` (else the file) when the name and a format asked for disagree.

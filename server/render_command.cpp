@@ -175,30 +175,13 @@ std::vector<BatchJob> jobsOfInputs(const RenderArgs& args) {
   return jobs;
 }
 
-// A manifest's output: a relative path below --out-dir, without "..", and an image's name.
-// Links already inside --out-dir are followed: the directory is the user's own.
-std::string manifestOutput(const nlohmann::json& entry, const std::string& where) {
-  const std::string output = entry["output"].get<std::string>();
-  try {
-    checkRelativeUri(output, where);
-  } catch (const InputError&) {
-    throw InputError(where, "'" + output + "' must be a relative path inside --out-dir, without '..'");
-  }
-  formatOfOutputName(output, where);
-  return fs::path(output).lexically_normal().string();
-}
-
 // A manifest's line: {"output": "NAME.png", "scene": {...}}. The scene is parsed and its output
 // settled here, so that a line that cannot render stops the sweep before it starts; its model,
 // relative to the manifest (or absolute), is read when the job runs.
 BatchJob jobOfManifestLine(const std::string& line, const std::string& label, const RenderArgs& args) {
-  const nlohmann::json entry = parseBoundedJson(line, kMaxSceneDepth + 1, label);
-  if (!entry.is_object() || !entry.contains("output") || !entry["output"].is_string() || !entry.contains("scene") ||
-      !entry["scene"].is_object())
-    throw InputError(label, "a line is {\"output\": \"NAME.png\", \"scene\": {...}}");
-  const std::string output = manifestOutput(entry, label + ": /output");
-  SceneDescription scene = args.overrides.parse(entry["scene"], label);
-  BatchJob job{label, {(fs::path(args.outDir) / output).string()}, args.format, {}};
+  const ManifestLine entry = readManifestLine(line, label);
+  SceneDescription scene = args.overrides.parse(entry.scene, label);
+  BatchJob job{label, {(fs::path(args.outDir) / entry.output).string()}, args.format, {}};
   OutputDescription settled = scene.output;
   settleJobOutput(job, settled, label + ": /output");
   job.load = [scene = std::move(scene), base = fs::path(args.manifest).parent_path(), overrides = args.overrides](

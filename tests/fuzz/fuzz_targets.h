@@ -20,5 +20,7 @@ void requestParser(const uint8_t* data, size_t size);
 void environmentDecoder(const uint8_t* data, size_t size);
 // A bake cache entry as a shared cache may hold it: decoded, then checked against a mesh.
 void bakeEntryParser(const uint8_t* data, size_t size);
+// A line of a sweep manifest, and the scene it holds.
+void manifestParser(const uint8_t* data, size_t size);
 
 }  // namespace lucent::fuzz

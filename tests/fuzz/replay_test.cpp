@@ -35,6 +35,7 @@ TEST(FuzzRegressions, SceneParser) { replay("scene", sceneParser); }
 TEST(FuzzRegressions, RequestParser) { replay("request", requestParser); }
 TEST(FuzzRegressions, EnvironmentDecoder) { replay("environment", environmentDecoder); }
 TEST(FuzzRegressions, BakeEntryParser) { replay("bake-entry", bakeEntryParser); }
+TEST(FuzzRegressions, ManifestParser) { replay("manifest", manifestParser); }
 
 }  // namespace
 }  // namespace lucent::fuzz

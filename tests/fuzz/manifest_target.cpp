@@ -1,0 +1,18 @@
+#include "fuzz_targets.h"
+
+#include <string>
+
+#include "scene/scene_description.h"
+#include "sweep_manifest.h"
+
+namespace lucent::fuzz {
+
+void manifestParser(const uint8_t* data, size_t size) {
+  try {
+    const ManifestLine line = readManifestLine(std::string(reinterpret_cast<const char*>(data), size), "fuzz.jsonl:1");
+    parseScene(line.scene.dump());
+  } catch (const InputError&) {
+  }
+}
+
+}  // namespace lucent::fuzz
