@@ -73,21 +73,22 @@ GpuScene::GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> mod
   }
 }
 
-int GpuScene::texture(const std::string& key, bool srgb, const SamplerState& sampler,
+int GpuScene::texture(const std::string& imageKey, bool srgb, const SamplerState& sampler,
                       const std::function<const std::vector<uint8_t>&()>& encoded, const std::string& name, const TextureLimits& limits) {
+  const auto key = std::tuple(imageKey, srgb, sampler);
   if (auto it = textureByKey_.find(key); it != textureByKey_.end()) return it->second;
   if (textures_.size() >= gpu::kMaxTextures)
     throw InputError(name, "the scene uses more than " + std::to_string(gpu::kMaxTextures) + " textures", InputErrorKind::Unrenderable);
-  uint64_t budget = limits.maxDecodedBytes > decodedBytes_ ? limits.maxDecodedBytes - decodedBytes_ : 0;
-  const uint64_t before = budget;
-  DecodedImage decoded = decodeImage(encoded(), name, limits, budget);
-  decodedBytes_ += before - budget;
-
-  GpuTexture tex{uploadTexture(vulkan_, decoded, srgb), sampler};
-  textures_.push_back(std::move(tex));
-  const int index = static_cast<int>(textures_.size()) - 1;
-  textureByKey_[key] = index;
-  return index;
+  std::shared_ptr<const Image>& image = imageByKey_[{imageKey, srgb}];
+  if (!image) {
+    uint64_t budget = limits.maxDecodedBytes > decodedBytes_ ? limits.maxDecodedBytes - decodedBytes_ : 0;
+    const uint64_t before = budget;
+    const DecodedImage decoded = decodeImage(encoded(), name, limits, budget);
+    decodedBytes_ += before - budget;
+    image = std::make_shared<const Image>(uploadTexture(vulkan_, decoded, srgb));
+  }
+  textures_.push_back({image, sampler});
+  return textureByKey_[key] = static_cast<int>(textures_.size()) - 1;
 }
 
 }  // namespace lucent

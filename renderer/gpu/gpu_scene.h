@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "gpu/vulkan_context.h"
@@ -14,8 +15,11 @@
 
 namespace lucent {
 
+// A texture as a material samples it: an image, shared by every texture of the same source and
+// colour space, and the sampler of this use (glTF 2.0 section 5.29: a texture is an image and a
+// sampler, and many textures may name one image with different samplers).
 struct GpuTexture {
-  Image image;
+  std::shared_ptr<const Image> image;
   SamplerState sampler;
 };
 
@@ -38,10 +42,13 @@ class GpuScene {
   // (0 for a primitive whose material can never blend).
   const std::vector<glm::vec3>& primitiveCentres() const { return primitiveCentres_; }
 
-  // The index in textures() of a texture, uploading it on first use. `key` names its
-  // source ("gltf:3:srgb", "scene:thick.png"); `encoded` gives its bytes when first needed.
-  int texture(const std::string& key, bool srgb, const SamplerState& sampler, const std::function<const std::vector<uint8_t>&()>& encoded,
-              const std::string& name, const TextureLimits& limits);
+  // The index in textures() of the texture of `imageKey`'s image sampled with `sampler`, its
+  // image decoded and uploaded on first use of that image in that colour space. `imageKey`
+  // names the image's source ("gltf:3", "scene:thick.png"); `encoded` gives its bytes when
+  // first needed.
+  int texture(const std::string& imageKey, bool srgb, const SamplerState& sampler,
+              const std::function<const std::vector<uint8_t>&()>& encoded, const std::string& name, const TextureLimits& limits);
+  size_t imageCount() const { return imageByKey_.size(); }
 
   uint64_t decodedTextureBytes() const { return decodedBytes_; }
 
@@ -51,7 +58,8 @@ class GpuScene {
   Buffer vertices_, indices_;
   std::vector<glm::vec3> primitiveCentres_;
   std::vector<GpuTexture> textures_;
-  std::map<std::string, int> textureByKey_;
+  std::map<std::tuple<std::string, bool, SamplerState>, int> textureByKey_;  // by image key, sRGB and sampler
+  std::map<std::pair<std::string, bool>, std::shared_ptr<const Image>> imageByKey_;  // by image key and sRGB
   uint64_t decodedBytes_ = 0;
 };
 

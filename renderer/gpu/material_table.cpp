@@ -13,9 +13,8 @@ gpu::TextureSlot textureSlot(GpuScene& gpu, const TextureRef& ref, bool srgb, co
   const Model& model = gpu.model();
   const ModelTexture& tex = model.textures[ref.texture];
   const ModelImage& image = model.images[tex.image];
-  const std::string key = "gltf:" + std::to_string(tex.image) + (srgb ? ":srgb" : ":linear");
   const int index = gpu.texture(
-      key, srgb, tex.sampler, [&]() -> const std::vector<uint8_t>& { return image.encoded; }, image.name, limits);
+      "gltf:" + std::to_string(tex.image), srgb, tex.sampler, [&]() -> const std::vector<uint8_t>& { return image.encoded; }, image.name, limits);
   slot.indexTexCoord = {index, ref.texCoord, 0, 0};
   slot.uvRow0 = row(ref.uvTransform, 0);
   slot.uvRow1 = row(ref.uvTransform, 1);
@@ -103,7 +102,7 @@ std::vector<vk::DescriptorImageInfo> slotTextures(const std::vector<gpu::Materia
       const int index = slot.indexTexCoord.x;
       infos.push_back(index < 0 ? vk::DescriptorImageInfo(*samplers.sampler({}), *placeholder.view, vk::ImageLayout::eShaderReadOnlyOptimal)
                                 : vk::DescriptorImageInfo(*samplers.sampler(gpu.textures()[index].sampler),
-                                                          *gpu.textures()[index].image.view, vk::ImageLayout::eShaderReadOnlyOptimal));
+                                                          *gpu.textures()[index].image->view, vk::ImageLayout::eShaderReadOnlyOptimal));
     }
   return infos;
 }

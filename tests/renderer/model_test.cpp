@@ -34,6 +34,7 @@ const char* const kAssetModels[] = {
     "StanfordBunny-144k/bunny-144k.glb",
     "StanfordBunny-5k/bunny.glb",
     "Suzanne/Suzanne.gltf",
+    "TextureSettingsTest/TextureSettingsTest.glb",
     "TextureTransformTest/TextureTransformTest.gltf",
     "TriangleWithoutIndices/TriangleWithoutIndices.gltf",
 };

@@ -54,4 +54,20 @@ TEST_F(GpuTest, ThicknessMapKeepsItsStripesNextToTriangleEdges) {
 }
 
 }  // namespace
+// Khronos' TextureSettingsTest samples one image with several samplers (repeat, clamp, mirror):
+// a row shows a green tick where its sampler is honoured and a red cross where it is not. The
+// GPU texture was once kept by image alone, so the first sampler to use an image won for all,
+// and four rows showed the cross (issue 26).
+TEST_F(GpuTest, EachUseOfAnImageKeepsItsOwnSampler) {
+  Warnings w;
+  const auto model = loadModelFile(assetsDir() + "/TextureSettingsTest/TextureSettingsTest.glb", w);
+  const RenderedFrame frame = render(model, R"({"model": {"uri": "m"}, "output": {"width": 256, "height": 256}})");
+  size_t red = 0;
+  for (size_t p = 0; p < frame.rgba.size(); p += 4) {
+    const float* c = &frame.rgba[p];
+    red += c[0] > 0.5f && c[1] < 0.25f && c[2] < 0.25f;
+  }
+  EXPECT_EQ(red, 0u) << "pixels of a red cross: a row's sampler was not the one its texture names";
+}
+
 }  // namespace lucent::test
