@@ -77,7 +77,8 @@ std::optional<BakeResult> decodeBakeEntry(const std::string& bytes) {
   if (h.reasonBytes > kMaxReasonBytes) return std::nullopt;
   const Mode mode = static_cast<Mode>(h.mode);
   if (mode != Mode::Texture && mode != Mode::Vertex) return std::nullopt;
-  if (mode == Mode::Texture && (h.resolution > uint32_t(kResolutionRange.max) || uint64_t(h.resolution) * h.resolution != h.valueCount))
+  if (mode == Mode::Texture && (!kResolutionRange.contains(int(std::min<uint32_t>(h.resolution, INT32_MAX))) ||
+                                uint64_t(h.resolution) * h.resolution != h.valueCount))
     return std::nullopt;
   const std::optional<uint64_t> valueBytes = checkedMul(h.valueCount, sizeof(float));
   const std::optional<uint64_t> withReason = valueBytes ? checkedAdd(*valueBytes, h.reasonBytes) : std::nullopt;
@@ -103,8 +104,9 @@ uint64_t maxEntryBytes(const Settings& s, size_t vertexCount) {
   return sizeof(Header) + kMaxReasonBytes + std::max<uint64_t>(texels, vertexCount) * sizeof(float) + kDigestBytes;
 }
 
-bool entryFitsMesh(const BakeResult& r, const Mesh& mesh) {
-  return r.mode == Mode::Texture || r.vertexValues.size() == mesh.positions.size();
+bool entryFits(const BakeResult& r, const Mesh& mesh, const Settings& settings) {
+  if (r.mode == Mode::Texture) return settings.mode != Mode::Vertex && r.resolution == settings.resolution;
+  return settings.mode != Mode::Texture && r.vertexValues.size() == mesh.positions.size();
 }
 
 std::string cacheKey(const std::string& geometryHash, int material, const Settings& s) {

@@ -29,9 +29,10 @@ std::optional<BakeResult> decodeBakeEntry(const std::string& bytes);
 // what a reader of a shared cache allows itself to receive.
 uint64_t maxEntryBytes(const Settings& settings, size_t vertexCount);
 
-// Whether a decoded entry can be attached to `mesh`: a vertex bake has a value per vertex. The
-// key names the geometry, but a shared cache's writer may not have.
-bool entryFitsMesh(const BakeResult& result, const Mesh& mesh);
+// Whether a decoded entry is one `settings` could have baked for `mesh`: its mode, a texture at
+// the resolution asked for, a value for each vertex. The key names the geometry and the
+// settings, but a shared cache's writer may not have.
+bool entryFits(const BakeResult& result, const Mesh& mesh, const Settings& settings);
 
 class BakeCache {
  public:

@@ -98,6 +98,7 @@ class DeadlineStream final : public httplib::Stream {
 thread_local DeadlineServer::RequestTicket* DeadlineServer::ticket_ = nullptr;
 
 bool DeadlineServer::reserveBody(uint64_t bytes) {
+  if (bytes == 0) return true;  // health, metrics and every GET: never held back
   uint64_t used = bodiesInFlight_;
   do {
     if (used != 0 && used + bytes > limits_.bodiesInFlightBytes) return false;
@@ -111,38 +112,70 @@ void DeadlineServer::closeAfterResponse() { ticket_->close = true; }
 void DeadlineServer::widenAcceptQueue() { ::listen(svr_sock_, SOMAXCONN); }
 
 // httplib's task queue: a handle to the pool the server owns.
-class PoolHandle final : public httplib::TaskQueue {
+class DeadlineServer::PoolHandle final : public httplib::TaskQueue {
  public:
-  PoolHandle(httplib::ThreadPool& pool, std::atomic<bool>& shutDown) : pool_(pool), shutDown_(shutDown) {}
-  void enqueue(std::function<void()> fn) override { pool_.enqueue(std::move(fn)); }
-  void shutdown() override {
-    if (!shutDown_.exchange(true)) pool_.shutdown();
-  }
+  explicit PoolHandle(DeadlineServer& server) : server_(server) {}
+  void enqueue(std::function<void()> fn) override { server_.toPool(std::move(fn)); }  // refused only after the accept loop ends
+  void shutdown() override { server_.shutDownPool(); }
 
  private:
-  httplib::ThreadPool& pool_;
-  std::atomic<bool>& shutDown_;
+  DeadlineServer& server_;
 };
 
 DeadlineServer::DeadlineServer(const ConnectionLimits& limits, size_t threads) : limits_(limits), threads_(threads) {
   new_task_queue = [this] {
+    std::lock_guard lock(poolMutex_);
     pool_ = std::make_unique<httplib::ThreadPool>(threads_);
-    return new PoolHandle(*pool_, poolShutDown_);
+    return new PoolHandle(*this);
   };
   // A stopping server lets its idle connections go at once.
   idle_ = std::make_unique<IdleConnections>(
       limits_.idleConnections,
       [this](int fd, size_t left) {
-        if (poolShutDown_) return static_cast<void>(::close(fd));
-        pool_->enqueue([this, fd, left] { serve(fd, left); });
+        if (!toPool([this, fd, left] { serve(fd, left); })) ::close(fd);
       },
       [this] { return svr_sock_ != INVALID_SOCKET; });
 }
 
 DeadlineServer::~DeadlineServer() {
   idle_.reset();
-  if (pool_ && !poolShutDown_.exchange(true)) pool_->shutdown();
+  shutDownPool();
 }
+
+bool DeadlineServer::toPool(std::function<void()> task) {
+  std::lock_guard lock(poolMutex_);
+  if (!pool_ || poolShutDown_) return false;
+  pool_->enqueue(std::move(task));
+  return true;
+}
+
+void DeadlineServer::shutDownPool() {
+  {
+    std::lock_guard lock(poolMutex_);
+    if (!pool_ || poolShutDown_) return;
+    poolShutDown_ = true;
+  }
+  pool_->shutdown();  // runs what it was given, then joins its threads
+}
+
+namespace {
+
+// A connection refused with its body unread: the answer is sent, then what the client still
+// sends is read and dropped for a moment before the close, since closing a socket with unread
+// data resets it, and the client would see the reset instead of the answer.
+void closeAfterUnreadBody(int fd) {
+  ::shutdown(fd, SHUT_WR);
+  const auto until = Clock::now() + std::chrono::milliseconds(250);
+  char drained[16384];
+  for (size_t total = 0; total < (1u << 20) && waitFor(fd, POLLIN, until);) {
+    const ssize_t n = ::recv(fd, drained, sizeof drained, 0);
+    if (n <= 0) break;
+    total += size_t(n);
+  }
+  ::close(fd);
+}
+
+}  // namespace
 
 bool DeadlineServer::process_and_close_socket(socket_t sock) { return serve(sock, keep_alive_max_count_); }
 
@@ -163,7 +196,11 @@ bool DeadlineServer::serve(socket_t sock, size_t left) {
     ok = process_request(stream, left == 1, closed, nullptr);
     ticket_ = nullptr;
     bodiesInFlight_ -= ticket.reservedBytes;
-    if (!ok || closed || ticket.close || stream.expired()) break;
+    if (ticket.close) {
+      closeAfterUnreadBody(sock);
+      return ok;
+    }
+    if (!ok || closed || stream.expired()) break;
   }
   ::shutdown(sock, SHUT_RDWR);
   ::close(sock);

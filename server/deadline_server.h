@@ -18,7 +18,9 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <mutex>
 
 #include <httplib.h>
 
@@ -72,8 +74,12 @@ class DeadlineServer : public httplib::Server {
   size_t threads_;
   // The threads connections are served on. Owned here, not by httplib, which deletes its task
   // queue as it stops: IdleConnections may still hand the pool a connection then.
+  class PoolHandle;
+  bool toPool(std::function<void()> task);  // false, the task dropped, once the pool is shut down
+  void shutDownPool();
+  std::mutex poolMutex_;
   std::unique_ptr<httplib::ThreadPool> pool_;
-  std::atomic<bool> poolShutDown_{false};
+  bool poolShutDown_ = false;
   std::unique_ptr<IdleConnections> idle_;  // declared after the pool: stopped before it
   std::atomic<uint64_t> bodiesInFlight_{0};
 };

@@ -62,11 +62,21 @@ nlohmann::json headerObject(const std::string& header, char assign) {
   return out;
 }
 
-// The bytes a request's body will take: its Content-Length, or the most allowed when it is
-// chunked (a larger one is answered 413 before it is read).
-uint64_t announcedBodyBytes(const httplib::Request& req, uint64_t maxBodyBytes) {
-  if (req.has_header("Content-Length")) return std::min<uint64_t>(std::strtoull(req.get_header_value("Content-Length").c_str(), nullptr, 10), maxBodyBytes);
-  return req.has_header("Transfer-Encoding") ? maxBodyBytes : 0;
+uint64_t bodyBytes(const httplib::Request& req) { return std::strtoull(req.get_header_value("Content-Length").c_str(), nullptr, 10); }
+
+// A body the service will not read, refused from its headers: the service reads a body only
+// by its Content-Length (cpp-httplib 0.11 reads a chunked body, or one without a length, with
+// no bound: CVE-2025-46728), of at most `maxBodyBytes`, and with its Content-Type.
+std::optional<HttpProblem> refusedBody(const httplib::Request& req, uint64_t maxBodyBytes) {
+  const bool hasBody = req.has_header("Content-Length") && bodyBytes(req) > 0;
+  if (req.has_header("Transfer-Encoding") || (!req.has_header("Content-Length") && req.method != "GET" && req.method != "HEAD"))
+    return problem(411, "a request body is sent with a Content-Length (not chunked), and a request without one says Content-Length: 0");
+  if (bodyBytes(req) > maxBodyBytes)
+    return problem(413, "the request body is " + std::to_string(bodyBytes(req)) + " bytes; this service accepts at most " +
+                            std::to_string(maxBodyBytes) + " (--max-body-bytes)");
+  if (hasBody && !req.has_header("Content-Type"))
+    return problem(415, "a request body needs a Content-Type: multipart/form-data, application/json or model/gltf-binary");
+  return std::nullopt;
 }
 
 // The route a request is counted under in /metrics: its path where the service has that route,
@@ -168,7 +178,7 @@ void HttpServer::Impl::log(const httplib::Request& req, const httplib::Response&
       {"route", req.path},
       {"status", res.status},
       {"bytesIn",
-       req.has_header("Content-Length") ? std::strtoull(req.get_header_value("Content-Length").c_str(), nullptr, 10) : req.body.size()},
+       req.has_header("Content-Length") ? bodyBytes(req) : req.body.size()},
       {"bytesOut", res.body.size()}};
   if (res.has_header("Server-Timing")) line["ms"] = headerObject(res.get_header_value("Server-Timing"), ';');
   if (res.has_header("X-Lucent-Cache")) line["cache"] = headerObject(res.get_header_value("X-Lucent-Cache"), '=');
@@ -181,11 +191,9 @@ void HttpServer::Impl::routes() {
   http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
     res.set_header("X-Request-Id", std::to_string(nextId++));
     addResponseHeaders(res);
-    const uint64_t bodyBytes = announcedBodyBytes(req, options.service.limits.maxBodyBytes);
     std::optional<HttpProblem> refused = refusedByBrowserPolicy(req, options.browser);
-    if (!refused && bodyBytes > 0 && !req.has_header("Content-Type"))
-      refused = problem(415, "a request body needs a Content-Type: multipart/form-data, application/json or model/gltf-binary");
-    if (!refused && !http.reserveBody(bodyBytes)) {
+    if (!refused) refused = refusedBody(req, options.service.limits.maxBodyBytes);
+    if (!refused && !http.reserveBody(bodyBytes(req))) {
       refused = problem(503, "the service is reading as many request bodies as it holds at once (--max-bodies-bytes); retry shortly");
       refused->headers["Retry-After"] = "1";
     }

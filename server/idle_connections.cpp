@@ -95,7 +95,13 @@ void IdleConnections::poll() {
         return true;
       });
     }
-    for (const Connection& c : readable) ready_(c.fd, c.requestsLeft);
+    for (const Connection& c : readable) {
+      try {
+        ready_(c.fd, c.requestsLeft);
+      } catch (const std::exception&) {  // no memory for the task: this connection is dropped, not the process
+        closeSocket(c.fd);
+      }
+    }
   }
 }
 

@@ -10,6 +10,7 @@ const char* statusTitle(int status) {
     case 403: return "Cross-site request refused";
     case 404: return "Not found";
     case 405: return "Method not allowed";
+    case 411: return "Length required";
     case 413: return "Too large";
     case 415: return "Unsupported media type";
     case 421: return "Host not served";

@@ -4,7 +4,11 @@
 
 namespace lucent {
 
-RendererPool::RendererPool(const RendererOptions& options, size_t count) : options_(options), slots_(std::max<size_t>(count, 1)) {}
+// The first renderer is made at once: a service that cannot make a device says so when it
+// starts, not on its first request.
+RendererPool::RendererPool(const RendererOptions& options, size_t count) : options_(options), slots_(std::max<size_t>(count, 1)) {
+  slots_[0].renderer = std::make_unique<Renderer>(options_);
+}
 
 RendererPool::Lease RendererPool::acquire(const void* model) {
   std::unique_lock lock(mutex_);

@@ -1,6 +1,6 @@
 #pragma once
-// RendererPool: a Renderer, each a Vulkan device of its own, for every worker of the service,
-// made when first needed. A frame cannot be stopped once it is submitted (a Vulkan submission
+// RendererPool: a Renderer, each a Vulkan device of its own, for every worker of the service:
+// the first made with the pool, the others when first needed. A frame cannot be stopped once it is submitted (a Vulkan submission
 // runs to its end, past any deadline), and with one renderer for every worker a 4096^2 frame
 // made every render of the next 12 s a 504: now it holds its own worker's renderer alone, and
 // the other workers render on. A request takes the free renderer that drew its model last (its

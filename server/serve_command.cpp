@@ -1,5 +1,6 @@
 #include "serve_command.h"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -7,6 +8,7 @@
 #include <thread>
 
 #include <pthread.h>
+#include <sys/resource.h>
 
 #include "cache_dir.h"
 #include "command_line.h"
@@ -63,11 +65,28 @@ std::optional<ServerOptions> parseServeArgs(const std::vector<std::string>& args
   return o;
 }
 
+// Every connection is a file descriptor, idle ones too: the soft limit is raised to the hard one
+// (Debian's soft default of 1024 is below the 4096 idle connections held), and the idle
+// connections held stay below it by a margin for the serving threads' connections, the
+// caches' files and the device's.
+size_t idleConnectionsWithinFileLimit(const ServerOptions& o) {
+  rlimit files{};
+  if (getrlimit(RLIMIT_NOFILE, &files) != 0) return o.connection.idleConnections;
+  if (files.rlim_cur < files.rlim_max) {
+    files.rlim_cur = files.rlim_max;
+    setrlimit(RLIMIT_NOFILE, &files);
+    getrlimit(RLIMIT_NOFILE, &files);
+  }
+  const uint64_t reserve = o.connections + o.workers + o.queue + 256;
+  return files.rlim_cur > reserve + 64 ? std::min<uint64_t>(o.connection.idleConnections, files.rlim_cur - reserve) : 64;
+}
+
 }  // namespace
 
 int serveCommand(const std::vector<std::string>& args) {
-  const std::optional<ServerOptions> parsed = parseServeArgs(args);
+  std::optional<ServerOptions> parsed = parseServeArgs(args);
   if (!parsed) return 0;
+  parsed->connection.idleConnections = idleConnectionsWithinFileLimit(*parsed);
   const ServerOptions& options = *parsed;
   // SIGTERM and SIGINT are taken by sigwait below, never by a handler: block them before
   // any thread starts, so every thread inherits the mask.

@@ -144,7 +144,7 @@ std::optional<bake::BakeResult> ThicknessBakes::cached(const std::string& key, c
   std::optional<bake::BakeResult> hit = cache_ ? cache_->load(key) : std::nullopt;
   const bool onDisk = hit.has_value();
   if (!hit && shared_) hit = shared_->load(key, bake::maxEntryBytes(s, g.mesh.positions.size()));
-  if (hit && !bake::entryFitsMesh(*hit, g.mesh)) {
+  if (hit && !bake::entryFits(*hit, g.mesh, s)) {
     if (!saidUnfitEntry_)
       std::fprintf(stderr, "lucent: the bake cache's entry %s does not fit the model it is keyed for (%zu values, %zu vertices); rebaking\n",
                    key.c_str(), hit->vertexValues.size(), g.mesh.positions.size());

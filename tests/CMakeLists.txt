@@ -56,9 +56,10 @@ add_subdirectory(fuzz)
 
 # The service's pieces on their own: no process, no HTTP.
 add_executable(server_tests server/worker_pool_test.cpp server/model_cache_test.cpp server/problem_and_numbers_test.cpp
-                            server/bake_ranges_test.cpp server/redis_bake_store_test.cpp)
+                            server/bake_ranges_test.cpp server/redis_bake_store_test.cpp server/browser_policy_test.cpp
+                            server/idle_connections_test.cpp)
 target_include_directories(server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(server_tests PRIVATE lucent_service GTest::gtest_main)
+target_link_libraries(server_tests PRIVATE lucent_service PkgConfig::HTTPLIB GTest::gtest_main)
 gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60)
 
 # The renderer's layers include only the layers beneath them: each layer's "name:uses,..." as

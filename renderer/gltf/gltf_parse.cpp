@@ -102,7 +102,7 @@ tinygltf::Model parseGltf(const std::vector<uint8_t>& input, const std::string& 
                      InputErrorKind::TooLarge);
   const nlohmann::json doc = parseBoundedJson(chunks.json, limits.maxJsonDepth, name);
   checkRequiredExtensions(doc, name);
-  checkGltfProperties(doc, name);
+  checkGltfProperties(doc, name, cancel);
   const std::optional<std::vector<uint8_t>> decoded = decodeCompressedGeometry(doc, chunks, name, resolver, limits.maxDecodedBytes, cancel);
   const std::vector<uint8_t>& bytes = decoded ? *decoded : input;
   if (bytes.size() > std::numeric_limits<unsigned int>::max())

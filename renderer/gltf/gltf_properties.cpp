@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/checked_math.h"
 #include "core/error.h"
 
 namespace lucent {
@@ -147,59 +148,75 @@ bool keyMatches(std::string_view segment, std::string_view key) {
   return key == segment;
 }
 
+// Walks the document once a property, the pointer it is at kept as a stack of keys and
+// indices and written out only for a refusal: formatting it at every node of a document of
+// long keys cost the length of the key at each of millions of nodes.
 class Checker {
  public:
-  Checker(const json& doc, const std::string& name) : doc_(doc), name_(name) {}
+  Checker(const json& doc, const std::string& name, const Cancellation& cancel) : doc_(doc), name_(name), cancel_(cancel) {}
 
   void check(const Property& property) {
     property_ = &property;
     const bool anyDepth = property.pattern.substr(0, 2) == "**";
     segments_ = segments(anyDepth ? property.pattern.substr(2) : property.pattern);
-    visit(doc_, 0, "", anyDepth);
+    visit(doc_, 0, anyDepth);
   }
 
  private:
-  void visit(const json& value, size_t segment, const std::string& at, bool anyDepth) {
-    if (segment == segments_.size()) return checkValue(value, at);
-    if (anyDepth) forEachChild(value, at, [&](const json& child, const std::string& childAt) { visit(child, segment, childAt, true); });
+  struct Step {
+    const std::string* key;  // null: an array element
+    size_t index;
+  };
+
+  void visit(const json& value, size_t segment, bool anyDepth) {
+    if ((++visited_ & 0xFFFF) == 0) cancel_.check();
+    if (segment == segments_.size()) return checkValue(value);
+    if (anyDepth) forEachChild(value, [&](const json& child) { visit(child, segment, true); });
     const std::string_view key = segments_[segment];
     if (value.is_object()) {
-      for (const auto& [k, child] : value.items())
-        if (keyMatches(key, k)) visit(child, segment + 1, at + "/" + k, false);
+      for (auto it = value.begin(); it != value.end(); ++it)
+        if (keyMatches(key, it.key())) within({&it.key(), 0}, [&] { visit(it.value(), segment + 1, false); });
     } else if (value.is_array() && key == "*") {
-      for (size_t i = 0; i < value.size(); ++i) visit(value[i], segment + 1, at + "/" + std::to_string(i), false);
+      for (size_t i = 0; i < value.size(); ++i) within({nullptr, i}, [&] { visit(value[i], segment + 1, false); });
     }
+  }
+
+  template <typename Visit>
+  void within(Step step, Visit&& visit) {
+    path_.push_back(step);
+    visit();
+    path_.pop_back();
   }
 
   // Every child but `extras`, which is the application's own and has no schema.
   template <typename Visit>
-  static void forEachChild(const json& value, const std::string& at, Visit&& visit) {
+  void forEachChild(const json& value, Visit&& visit) {
     if (value.is_object()) {
-      for (const auto& [k, child] : value.items())
-        if (k != "extras") visit(child, at + "/" + k);
+      for (auto it = value.begin(); it != value.end(); ++it)
+        if (it.key() != "extras") within({&it.key(), 0}, [&] { visit(it.value()); });
+    } else if (value.is_array()) {
+      for (size_t i = 0; i < value.size(); ++i) within({nullptr, i}, [&] { visit(value[i]); });
     }
-    else if (value.is_array())
-      for (size_t i = 0; i < value.size(); ++i) visit(value[i], at + "/" + std::to_string(i));
   }
 
-  void checkValue(const json& v, const std::string& at) const {
+  void checkValue(const json& v) const {
     const Property& p = *property_;
     switch (p.type) {
       case Type::Text:
-        if (!v.is_string()) refuse(at, "must be a string");
+        if (!v.is_string()) refuse("must be a string");
         return;
       case Type::Number:
-        if (!isFloat(v)) refuse(at, "must be a number a 32-bit float holds (at most 3.4e38 in magnitude), got " + v.dump());
+        if (!isFloat(v)) refuse("must be a number a 32-bit float holds (at most 3.4e38 in magnitude), got " + v.dump());
         return;
       case Type::NumberArray:
         if (!v.is_array() || int64_t(v.size()) != p.min || !std::all_of(v.begin(), v.end(), isFloat))
-          refuse(at, "must be an array of " + std::to_string(p.min) + " numbers, each one a 32-bit float holds");
+          refuse("must be an array of " + std::to_string(p.min) + " numbers, each one a 32-bit float holds");
         return;
       case Type::Integer: {
         const bool inRange = v.is_number_unsigned()  ? v.get<uint64_t>() >= uint64_t(p.min) && v.get<uint64_t>() <= uint64_t(p.max)
                              : v.is_number_integer() ? v.get<int64_t>() >= p.min && v.get<int64_t>() <= p.max
                                                      : false;
-        if (!inRange) refuse(at, "must be an integer from " + std::to_string(p.min) + " to " + std::to_string(p.max) + ", got " + v.dump());
+        if (!inRange) refuse("must be an integer from " + std::to_string(p.min) + " to " + std::to_string(p.max) + ", got " + v.dump());
         return;
       }
     }
@@ -208,19 +225,50 @@ class Checker {
   // Every number lucent reads becomes a float: 1e308 would be infinite, and so would the image.
   static bool isFloat(const json& v) { return v.is_number() && std::abs(v.get<double>()) <= std::numeric_limits<float>::max(); }
 
-  [[noreturn]] void refuse(const std::string& at, const std::string& what) const { throw InputError(name_ + ": " + at, what); }
+  [[noreturn]] void refuse(const std::string& what) const {
+    std::string at;
+    for (const Step& s : path_) at += "/" + (s.key ? *s.key : std::to_string(s.index));
+    throw InputError(name_ + ": " + at, what);
+  }
 
   const json& doc_;
   std::string name_;
+  const Cancellation& cancel_;
   const Property* property_ = nullptr;
   std::vector<std::string_view> segments_;
+  std::vector<Step> path_;
+  uint64_t visited_ = 0;
 };
+
+// After the table: every value read here has its type and range.
+void checkImageViews(const json& doc, const std::string& name) {
+  const auto array = [&](const char* key) -> const json& {
+    static const json kNone = json::array();
+    const auto it = doc.find(key);
+    return it != doc.end() && it->is_array() ? *it : kNone;
+  };
+  const json &images = array("images"), &views = array("bufferViews"), &buffers = array("buffers");
+  for (const json& image : images) {
+    if (!image.is_object() || !image.contains("bufferView") || image["bufferView"].get<size_t>() >= views.size()) continue;
+    const size_t index = image["bufferView"].get<size_t>();
+    const json& view = views[index];
+    if (!view.is_object() || !view.contains("buffer") || view["buffer"].get<size_t>() >= buffers.size()) continue;
+    const json& buffer = buffers[view["buffer"].get<size_t>()];
+    const uint64_t offset = view.value<uint64_t>("byteOffset", 0), length = view.value<uint64_t>("byteLength", 0);
+    if (!insideRange(offset, length, buffer.is_object() ? buffer.value<uint64_t>("byteLength", 0) : 0))
+      throw InputError(name + ": /bufferViews/" + std::to_string(index),
+                       "byteOffset " + std::to_string(offset) + " + byteLength " + std::to_string(length) +
+                           " of an image's view runs past its buffer's byteLength");
+  }
+}
 
 }  // namespace
 
-void checkGltfProperties(const json& doc, const std::string& name) {
-  Checker checker(doc, name);
+void checkGltfProperties(const json& doc, const std::string& name, const Cancellation& cancel) {
+  if (!doc.is_object()) return;  // tinygltf says what it is instead
+  Checker checker(doc, name, cancel);
   for (const Property& p : kProperties) checker.check(p);
+  checkImageViews(doc, name);
 }
 
 }  // namespace lucent

@@ -11,9 +11,13 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "core/cancellation.h"
+
 namespace lucent {
 
-// InputError at "name: /pointer" for the first property outside its type or range.
-void checkGltfProperties(const nlohmann::json& doc, const std::string& name);
+// InputError at "name: /pointer" for the first property outside its type or range, and for an
+// image's bufferView past its buffer's declared byteLength (tinygltf takes the address of the
+// view's first byte before lucent's image callback can check it). Cancelled when `cancel` fires.
+void checkGltfProperties(const nlohmann::json& doc, const std::string& name, const Cancellation& cancel);
 
 }  // namespace lucent

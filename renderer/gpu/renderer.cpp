@@ -301,6 +301,9 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   stats.lights = static_cast<uint32_t>(scene.lights.size());
   stats.translucencyPath = bindings.lighting.translucency;
   RenderedFrame out{readBack(t, scene.output), stats};
+  // A large frame's targets are not kept for the next: a 4096^2 EXR's are gigabytes, and a
+  // service keeps a renderer for each worker.
+  if (uint64_t(t.shape.internal.width) * t.shape.internal.height > kKeptTargetPixels) frameTargets.reset();
   out.stats.totalMs = msSince(start);
   return out;
 }

@@ -33,6 +33,10 @@ struct RenderedFrame : RenderedImage {
   RenderStats stats;
 };
 
+// Frames of at most this many internal pixels keep their targets for the next frame of the
+// same shape; larger ones free them when done (limits.md).
+inline constexpr uint64_t kKeptTargetPixels = 2048 * 2048;
+
 class Renderer {
  public:
   explicit Renderer(const RendererOptions& options = {});

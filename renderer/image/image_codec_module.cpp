@@ -60,9 +60,13 @@ extern "C" __attribute__((visibility("default"))) bool lucent_write_image(const 
 }
 
 extern "C" __attribute__((visibility("default"))) bool lucent_read_image(const ImageReadRequest* r, char* error, size_t errorSize) {
+  // The reader of the format asked for, and no other: open() by a file name would try every
+  // reader OpenImageIO has on bytes its own reader refused.
   OIIO::Filesystem::IOMemReader memory(r->bytes, r->size);
-  auto in = OIIO::ImageInput::open(std::string("memory.") + r->format, nullptr, &memory);
-  if (!in) return fail(error, errorSize, OIIO::geterror());
+  auto in = OIIO::ImageInput::create(r->format);
+  OIIO::ImageSpec opened;
+  if (!in || !in->set_ioproxy(&memory) || !in->open(std::string("memory.") + r->format, opened))
+    return fail(error, errorSize, in ? in->geterror() : OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
   float* pixels = r->allocate(r->context, spec.width, spec.height);
   if (!pixels) return fail(error, errorSize, "refused by its size");

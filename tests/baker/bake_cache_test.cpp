@@ -87,19 +87,31 @@ TEST_F(BakeCacheTest, AnEntryWhoseHashMatchesIsStillCheckedByItsStructure) {
   const BakeResult texture = sampleResult(16);
   EXPECT_FALSE(decodeBakeEntry(poisoned(texture, [](std::string& b) { put<uint32_t>(b, kResolutionAt, 0xFFFFFFFFu); })));
   EXPECT_FALSE(decodeBakeEntry(poisoned(texture, [](std::string& b) { put<uint32_t>(b, kResolutionAt, 8); }))) << "8^2 != 256 values";
+  BakeResult empty;
+  empty.mode = Mode::Texture;
+  EXPECT_FALSE(decodeBakeEntry(poisoned(empty, [](std::string&) {}))) << "resolution 0, no values: below baking.md's range";
 }
 
-TEST_F(BakeCacheTest, AVertexEntryMustHaveAValuePerVertexOfItsMesh) {
+TEST_F(BakeCacheTest, AnEntryMustBeOneItsSettingsCouldHaveBakedForItsMesh) {
   Mesh mesh;
   mesh.positions.resize(3);
   BakeResult r;
   r.mode = Mode::Vertex;
   r.vertexValues = {0.5f, 0.5f, 0.5f};
-  EXPECT_TRUE(entryFitsMesh(r, mesh));
+  const Settings vertex{Mode::Vertex}, texture{Mode::Texture}, automatic{Mode::Auto};
+  EXPECT_TRUE(entryFits(r, mesh, vertex));
+  EXPECT_TRUE(entryFits(r, mesh, automatic));
+  EXPECT_FALSE(entryFits(r, mesh, texture));
   for (size_t n : {0, 1, 4}) {
     r.vertexValues.assign(n, 0.5f);
-    EXPECT_FALSE(entryFitsMesh(r, mesh)) << n << " values";
+    EXPECT_FALSE(entryFits(r, mesh, vertex)) << n << " values";
   }
+  const BakeResult map = sampleResult(16);
+  Settings sixteen{Mode::Texture};
+  sixteen.resolution = 16;
+  EXPECT_TRUE(entryFits(map, mesh, sixteen));
+  EXPECT_FALSE(entryFits(map, mesh, texture)) << "512 asked for, 16 held";
+  EXPECT_FALSE(entryFits(map, mesh, vertex));
 }
 
 TEST_F(BakeCacheTest, EvictsTheLeastRecentlyUsedBeyondItsBound) {

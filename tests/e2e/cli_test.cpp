@@ -1,13 +1,18 @@
+// End to end: the real `lucent` binary, as a user or a thumbnail pipeline runs it.
+#include <spawn.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
-// End to end: the real `lucent` binary, as a user or a thumbnail pipeline runs it.
+
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
 #include "budget_scale.h"
 #include "cli_fixture.h"
+
+extern char** environ;
 
 namespace {
 
@@ -44,10 +49,19 @@ TEST_F(Cli, SceneWithExrAndAovs) {
   EXPECT_EQ(in->spec().format, OIIO::TypeDesc::HALF);
 }
 
-// The largest resident size of any process this one has run and waited for, in bytes.
-double peakChildRssBytes() {
+// The largest resident size `lucent ARGS` reached, in bytes, measured for that process alone.
+double peakRssOf(const std::vector<std::string>& args) {
+  std::vector<std::string> argv = {LUCENT_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> pointers;
+  for (std::string& a : argv) pointers.push_back(a.data());
+  pointers.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, LUCENT_BINARY, nullptr, nullptr, pointers.data(), environ) != 0) return -1;
+  int status = 0;
   rusage usage{};
-  getrusage(RUSAGE_CHILDREN, &usage);
+  wait4(pid, &status, 0, &usage);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "lucent " << args.front() << " failed";
   return usage.ru_maxrss * 1024.0;
 }
 
@@ -59,12 +73,10 @@ TEST_F(Cli, FrameMemoryFollowsTheLayersAskedFor) {
     const std::string scene = write("frame.json", R"({"model": {"uri": ")" + model + R"("}, "output": {"width": )" +
                                                       std::to_string(size) + ", \"height\": " + std::to_string(size) +
                                                       R"(, "format": "exr", "aovs": )" + aovs + "}}");
-    ASSERT_EQ(run("render " + scene + " -o " + path("frame.exr")).status, 0);
+    return peakRssOf({"render", scene, "-o", path("frame.exr")});
   };
-  render(64, "[]");
-  const double process = peakChildRssBytes();
-  render(2048, R"(["albedo"])");
-  const double perPixel = (peakChildRssBytes() - process) / (2048.0 * 2048.0);
+  const double process = render(64, "[]");
+  const double perPixel = (render(2048, R"(["albedo"])") - process) / (2048.0 * 2048.0);
   std::printf("a 2048^2 EXR with one AOV: %.0f bytes a pixel above the process\n", perPixel);
   EXPECT_LT(perPixel, lucent::test::budget(150 + 80)) << "limits.md: 150 bytes a pixel, and 80 for each AOV";
 }

@@ -612,6 +612,18 @@ class SlowClient {
   bool connected() const { return connected_; }
   // False once the server has closed the connection.
   bool send(const std::string& text) { return ::send(fd_, text.data(), text.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(text.size()); }
+  // What the server answers, until it closes the connection or 5 s pass.
+  std::string answer() {
+    std::string out;
+    char buffer[4096];
+    pollfd p{fd_, POLLIN, 0};
+    while (::poll(&p, 1, 5000) > 0) {
+      const ssize_t n = ::recv(fd_, buffer, sizeof(buffer), 0);
+      if (n <= 0) break;
+      out.append(buffer, static_cast<size_t>(n));
+    }
+    return out;
+  }
   // Whether the server has closed the connection (whatever it answered before).
   bool closedByServer() {
     char buffer[4096];
@@ -645,6 +657,17 @@ TEST_F(ServeWithASmallBodyBudget, ABodyPastTheBudgetIsRefusedBeforeItIsRead) {
   EXPECT_EQ(busy->get_header_value("Retry-After"), "1");
   EXPECT_NE(problemOf(busy)["detail"].get<std::string>().find("--max-bodies-bytes"), std::string::npos);
   EXPECT_EQ(server->client().Get("/healthz")->status, 200) << "a request without a body is not held";
+  // cpp-httplib 0.11 reads a chunked body, or one with no length, without a bound (CVE-2025-46728):
+  // only a Content-Length is read, and one past --max-body-bytes is refused before it is.
+  SlowClient chunked(server->port());
+  chunked.send("Content-Type: model/gltf-binary\r\nTransfer-Encoding: chunked\r\n\r\n");
+  SlowClient unmeasured(server->port());
+  unmeasured.send("Content-Type: model/gltf-binary\r\n\r\n");
+  SlowClient huge(server->port());
+  huge.send("Content-Type: model/gltf-binary\r\nContent-Length: 99999999999\r\n\r\n");
+  EXPECT_NE(chunked.answer().find("HTTP/1.1 411"), std::string::npos);
+  EXPECT_NE(unmeasured.answer().find("HTTP/1.1 411"), std::string::npos);
+  EXPECT_NE(huge.answer().find("HTTP/1.1 413"), std::string::npos);
   slow.reset();  // the slow upload gives up: its share of the budget is free again
   int status = 0;
   for (int i = 0; i < 50 && status != 200; ++i, std::this_thread::sleep_for(std::chrono::milliseconds(100)))

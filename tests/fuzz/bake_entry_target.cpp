@@ -18,7 +18,7 @@ void bakeEntryParser(const uint8_t* data, size_t size) {
   if (!result) return;
   bake::Mesh mesh;
   mesh.positions.resize(3);
-  if (!bake::entryFitsMesh(*result, mesh) || result->mode != bake::Mode::Vertex) return;
+  if (!bake::entryFits(*result, mesh, bake::Settings{bake::Mode::Vertex}) || result->mode != bake::Mode::Vertex) return;
   // What attachVertexValues reads: a value per vertex, each a fraction of rays.
   for (size_t v = 0; v < mesh.positions.size(); ++v)
     if (!(result->vertexValues[v] >= 0.0f && result->vertexValues[v] <= 1.0f)) __builtin_trap();
