@@ -45,16 +45,28 @@ struct SceneFlag {
   const char* flag;
   const char* key;  // JSON pointer into the scene
   const char* help;
+  bool integer = false;  // the schema's type at `key` is integer: the flag says INT and refuses 300.5 by its own name
 };
 constexpr SceneFlag kNumberFlags[] = {
-    {"--width", "/output/width", "output width in pixels"},
-    {"--height", "/output/height", "output height in pixels"},
+    {"--width", "/output/width", "output width in pixels", true},
+    {"--height", "/output/height", "output height in pixels", true},
     {"--azimuth", "/camera/frame/azimuth", "framing camera: degrees around the model"},
     {"--elevation", "/camera/frame/elevation", "framing camera: degrees above the horizon"},
     {"--fov", "/camera/frame/yfov", "framing camera: vertical field of view, degrees"},
     {"--exposure", "/output/exposure", "EV: radiance times 2^EV"},
-    {"--quality", "/output/quality", "JPEG and WebP quality, 1..100"},
+    {"--quality", "/output/quality", "JPEG and WebP quality, 1..100", true},
 };
+
+// An integer flag's value: a whole number, said so when it is not.
+CLI::Validator wholeNumber() {
+  return CLI::Validator(
+      [](const std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        return end != text.c_str() && *end == '\0' && v == std::floor(v) ? std::string() : "expects a whole number, got '" + text + "'";
+      },
+      "");
+}
 constexpr SceneFlag kWordFlags[] = {
     {"--antialias", "/output/antialias", "none, fxaa or ssaa4"},
     {"--tonemap", "/output/tonemap", "khr-pbr-neutral, aces or none"},
@@ -75,6 +87,7 @@ std::function<void()> addSceneFlags(CLI::App& app, SceneOverrides& overrides) {
   std::vector<std::pair<CLI::Option*, std::function<void()>>> given;
   for (const SceneFlag& f : kNumberFlags) {
     CLI::Option* o = app.add_option(f.flag, (*numbers)[f.flag], std::string(f.help) + " (" + f.key + ")")->group("Scene");
+    if (f.integer) o->check(wholeNumber())->type_name("INT");
     given.emplace_back(o, [&overrides, numbers, f] { overrides.set(f.flag, f.key, jsonNumber(numbers->at(f.flag))); });
   }
   for (const SceneFlag& f : kWordFlags) {

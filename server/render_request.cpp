@@ -94,7 +94,11 @@ LoadedRequest loadScene(SceneDescription scene, const fs::path& sceneDir, const 
   if (scene.modelId)
     throw InputError("/model/id", "names a model uploaded to `lucent serve` (POST /v1/models); the command line reads model.uri");
   LoadedRequest req;
-  req.model = models.load((sceneDir / scene.modelUri).string(), warnings);
+  const fs::path modelPath = sceneDir / scene.modelUri;
+  if (!fs::exists(modelPath) && !fs::is_symlink(modelPath))
+    throw InputError(modelPath.string(), "no such file (looked for in " + fs::absolute(modelPath).parent_path().lexically_normal().string() +
+                                             ": a scene names its model from its own folder, a manifest's line from the manifest's)");
+  req.model = models.load(modelPath.string(), warnings);
   req.scene = std::move(scene);
   req.sceneFiles = overrides.files(std::make_unique<DirectoryResolver>(sceneDir.string()));
   return req;

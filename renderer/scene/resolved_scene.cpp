@@ -267,6 +267,16 @@ void applyOverride(const MaterialOverride& o, ResolvedMaterial& rm, const Materi
     rm.translucency.reset();
 }
 
+// "'skin' (0), 'eyes' (1)", the first eight, then how many more: what a match could have named.
+std::string materialNames(const Model& model) {
+  constexpr size_t kNamed = 8;
+  std::string out;
+  for (size_t i = 0; i < std::min(kNamed, model.materials.size()); ++i)
+    out += (i ? ", '" : "'") + model.materials[i].name + "' (" + std::to_string(i) + ")";
+  if (model.materials.size() > kNamed) out += " and " + std::to_string(model.materials.size() - kNamed) + " more";
+  return out.empty() ? "none" : out;
+}
+
 // The scene's overrides in order, later ones winning; a match that selects nothing is an error.
 void applyOverrides(const std::vector<MaterialOverride>& overrides, const Model& model, const std::vector<const Primitive*>& primitiveOf,
                     std::vector<ResolvedMaterial>& materials) {
@@ -281,7 +291,7 @@ void applyOverrides(const std::vector<MaterialOverride>& overrides, const Model&
     if (!any) {
       const std::string what = o.match.kind == MaterialMatch::Kind::Name ? "no material is named '" + o.match.name + "'"
                                                                          : "no material has index " + std::to_string(o.match.index);
-      problems.push_back({o.pointer + "/match", what + " (the model has " + std::to_string(model.materials.size()) + " materials)"});
+      problems.push_back({o.pointer + "/match", what + " (the model's materials: " + materialNames(model) + ")"});
     }
   }
   if (!problems.empty()) throw InputError(problems);

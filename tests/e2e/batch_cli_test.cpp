@@ -32,7 +32,7 @@ TEST_F(Cli, ManyModelsEachToTheOutDirAndAFailureDoesNotStopTheRest) {
   const Result r = run("render " + asset("Box/Box.glb") + " " + path("missing.glb") + " " + asset("Suzanne/Suzanne.gltf") +
                        " --out-dir " + path("out") + " --width 64 --height 48");
   EXPECT_EQ(r.status, 2) << r.output;  // the one that failed had invalid input
-  EXPECT_NE(r.output.find("missing.glb: cannot open file"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("missing.glb: no such file"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("2 of 3 images written"), std::string::npos) << r.output;
   EXPECT_EQ(filesIn(path("out")), 2u);
   auto in = OIIO::ImageInput::open(path("out/Suzanne.png"));

@@ -108,6 +108,27 @@ TEST_F(Cli, AnOutputIntoAMissingFolderIsRefusedAndAnUnwritableOneSaysWhy) {
   EXPECT_NE(unwritable.output.find("cannot write /proc/out.png: "), std::string::npos) << unwritable.output;
 }
 
+// issue 29: --help called width FLOAT, and --width 300.5 was "Value type not permitted by 'type'
+// constraint"; a material match that selected nothing named no material; a manifest's missing
+// model did not say where it was looked for.
+TEST_F(Cli, IntegerFlagsMatchesAndMissingModelsSayWhatTheyExpect) {
+  const Result help = run("render --help");
+  EXPECT_NE(help.output.find("--width INT "), std::string::npos) << help.output;
+  EXPECT_NE(help.output.find("--quality INT "), std::string::npos) << help.output;
+  const std::string box = asset("Box/Box.glb");
+  expectRefused("render " + box + " -o " + path("x.png"), {{"--width 300.5", "--width: expects a whole number, got '300.5'"},
+                                                            {"--height 2e0.5", "--height: expects a whole number"}});
+  EXPECT_EQ(run("render " + box + " -o " + path("x.png") + " --width 64 --height 64").status, 0) << "64 is whole";
+  const std::string match =
+      write("match.json", R"({"model": {"uri": ")" + box + R"("}, "materials": [{"match": {"name": "skin"}, "baseColorFactor": [1, 0, 0, 1]}]})");
+  expectRefused("render " + match + " -o " + path("y.png"), {{"", "no material is named 'skin' (the model's materials: 'Red' (0))"}});
+  fs::create_directories(path("sweep"));
+  const std::string manifest = write("sweep/sweep.jsonl", R"({"output": "a.png", "scene": {"model": {"uri": "bunny.glb"}}})" "\n");
+  const Result missing = run("render --manifest " + manifest + " --out-dir " + path("out"));
+  EXPECT_NE(missing.output.find("bunny.glb: no such file (looked for in " + fs::canonical(path("sweep")).string()), std::string::npos)
+      << missing.output;
+}
+
 TEST_F(Cli, SizeOverridesAreCheckedToo) {
   const std::string scene = write("s.json", R"({"model": {"uri": ")" + asset("Box/Box.glb") + R"("}})");
   const Result r = run("render " + scene + " -o " + path("o.png") + " --width 8192 --height 8192");

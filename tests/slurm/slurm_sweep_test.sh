@@ -94,7 +94,7 @@ for i in 0 1 2 4; do [[ -s $work/sweep/first/o$i.png ]] || fail "o$i.png was not
 reports=$(cat "$work"/sweep/first/lucent-report-{0,1,2}-of-3.jsonl)
 [[ $(grep -c '"status":"written"' <<<"$reports") == 4 ]] || fail "reports: $reports"
 [[ $(grep -c '"status":"invalid"' <<<"$reports") == 1 ]] || fail "reports: $reports"
-grep -q 'sweep.jsonl:4: .*nowhere.glb: cannot open file' <<<"$reports" || fail "the failed line's error: $reports"
+grep -q 'sweep.jsonl:4: .*nowhere.glb: no such file' <<<"$reports" || fail "the failed line's error: $reports"
 for line in 1 2 3 4 5; do [[ $(grep -c "sweep.jsonl:$line\"" <<<"$reports") == 1 ]] || fail "line $line is not in one report"; done
 grep -q "shard 1/3: " "$work"/sweep/first-1.log || fail "no summary line"
 
