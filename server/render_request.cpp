@@ -131,7 +131,10 @@ std::shared_ptr<const Model> ModelFiles::load(const std::string& path, Warnings&
     }
   }
   const Loaded& l = loaded.get();
-  warnings.lines.insert(warnings.lines.end(), l.warnings.lines.begin(), l.warnings.lines.end());
+  const std::lock_guard lock(mutex_);
+  const auto entry = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.key == key; });
+  if (entry == entries_.end() || !std::exchange(entry->warned, true))
+    warnings.lines.insert(warnings.lines.end(), l.warnings.lines.begin(), l.warnings.lines.end());
   return l.model;
 }
 

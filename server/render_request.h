@@ -71,7 +71,8 @@ struct LoadedRequest {
 // change while its own file does not is not read again.
 class ModelFiles {
  public:
-  // The model and its loader's warnings; its failure, every time it is asked for.
+  // The model, and its loader's warnings the first time it is asked for (a batch says a model's
+  // warnings once, not once a line that renders it); its failure, every time.
   std::shared_ptr<const Model> load(const std::string& path, Warnings& warnings);
 
  private:
@@ -83,6 +84,7 @@ class ModelFiles {
   struct Entry {
     std::string key;  // the canonical path, size and modification time
     std::shared_future<Loaded> loaded;
+    bool warned = false;  // its warnings were handed to a caller
   };
   std::mutex mutex_;
   std::list<Entry> entries_;  // most recent first

@@ -76,6 +76,20 @@ std::vector<nlohmann::json> reportLines(const std::string& file) {
 // --shard I/N (or a Slurm job array's task) renders the lines whose index is I modulo N: the
 // N tasks together render every line once, each reports its lines, and a failed line is in
 // the report of the task that had it.
+// issue 29: a batch repeated a model's warnings for every manifest line that rendered it.
+TEST_F(Cli, AModelsWarningsAreSaidOnceInABatch) {
+  const std::string sheen = asset("SheenCloth/SheenCloth.gltf");
+  std::string lines;
+  for (int i = 0; i < 3; ++i) lines += R"({"output": "s)" + std::to_string(i) + R"(.png", "scene": )" + sceneOf(sheen) + "}\n";
+  const Result r = run("render --manifest " + write("sweep.jsonl", lines) + " --out-dir " + path("out"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  size_t said = 0;
+  for (size_t at = r.output.find("KHR_materials_sheen is not drawn"); at != std::string::npos;
+       at = r.output.find("KHR_materials_sheen is not drawn", at + 1))
+    ++said;
+  EXPECT_EQ(said, 1u) << r.output;
+}
+
 TEST_F(Cli, ShardsOfAManifestRenderEveryLineOnceAndReportIt) {
   const std::string box = asset("Box/Box.glb");
   std::string lines;
