@@ -353,7 +353,7 @@ int validateCommand(const std::vector<std::string>& argv) {
 }
 
 int demoCommand(const std::vector<std::string>& argv) {
-  CLI::App app("Renders the built-in demo: a translucent torus lit from behind.", "demo");
+  CLI::App app("Renders the built-in demo: a translucent torus lit from behind, on a dark background.", "demo");
   RenderArgs args;
   args.output = "lucent-demo.png";
   app.add_option("-o,--output", args.output, "the image")->capture_default_str();
@@ -361,12 +361,21 @@ int demoCommand(const std::vector<std::string>& argv) {
   if (parseArguments(app, argv)) return 0;
   const auto loadDemo = [](ModelFiles&, Warnings&, const OutputSettler& settle) {
     LoadedRequest req;
+    // As the talk shows the technique: against a dark background, a strong light behind the
+    // model travelling towards the camera, which the thin parts let through and the thick ones
+    // hold back, and a dim key from the upper left for the form.
     req.scene = parseScene(std::string(R"({
       "model": {"uri": "demo"},
-      "camera": {"frame": {"azimuth": 20, "elevation": 35}},
+      "camera": {"frame": {"azimuth": 20, "elevation": 30}},
+      "lights": [
+        {"type": "directional", "direction": [0.33, 0.38, 0.86], "intensity": 5, "color": [1.0, 0.92, 0.85], "translucencyScale": 2.5},
+        {"type": "directional", "direction": [0.492, -0.766, -0.413], "intensity": 0.9}
+      ],
+      "environment": null,
+      "ambient": {"color": [0.55, 0.6, 0.75], "intensity": 0.04},
       "materials": [{"match": "*", "translucency": {"power": 3, "distortion": 0.25, "ambient": 0.05, "scale": 2.0,
                      "tint": [1.0, 0.45, 0.3]}}],
-      "output": {"width": 768, "height": 512}
+      "output": {"width": 768, "height": 512, "background": [0.012, 0.012, 0.016, 1]}
     })"));
     req.model = demoModel();  // a torus carrying _THICKNESS: its translucency takes the thickness from the vertices
     req.sceneFiles = std::make_unique<DirectoryResolver>("");
