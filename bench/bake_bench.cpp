@@ -34,7 +34,9 @@ using Clock = std::chrono::steady_clock;
 // incoherent or coherent), or packets of 8 (a point's rays, one origin, eight directions).
 enum class EmbreeCall { IncoherentStream, CoherentStream, Packet8 };
 const char* nameOf(EmbreeCall c) {
-  return c == EmbreeCall::IncoherentStream ? "rtcOccluded1M incoherent" : c == EmbreeCall::CoherentStream ? "rtcOccluded1M coherent" : "rtcOccluded8";
+  return c == EmbreeCall::IncoherentStream ? "rtcOccluded1M incoherent"
+         : c == EmbreeCall::CoherentStream ? "rtcOccluded1M coherent"
+                                           : "rtcOccluded8";
 }
 
 // The rays of a bare reference, filled point by point and traced kStream at a time.
@@ -99,7 +101,8 @@ double rawMrays(const bake::OccluderScene& occluders, const std::vector<bake::Su
       const glm::vec3 o = p.position - p.normal * (bake::kRelativeRayOffset * p.magnitude);
       for (int k = 0; k < kRays; ++k) {
         const uint32_t h = bake::hashCombine(static_cast<uint32_t>(i), static_cast<uint32_t>(k));
-        rays.add(o, frame.toWorld(bake::cosineHemisphere({(h & 0xffff) / 65536.0f, (h >> 16) / 65536.0f})), static_cast<float>(maxDistance));
+        rays.add(o, frame.toWorld(bake::cosineHemisphere({(h & 0xffff) / 65536.0f, (h >> 16) / 65536.0f})),
+                 static_cast<float>(maxDistance));
       }
     }
     rays.flush();

@@ -48,7 +48,16 @@ std::vector<uint8_t> webpThroughOpenImageIo(const lucent::RenderedImage& image, 
   static const char* names[] = {"R", "G", "B", "A"};
   std::vector<uint8_t> bytes;
   const lucent::ImageWriteRequest request{
-      "webp", image.width, image.height, 4, names, image.rgba.data(), 8, quality, true, false,
+      "webp",
+      image.width,
+      image.height,
+      4,
+      names,
+      image.rgba.data(),
+      8,
+      quality,
+      true,
+      false,
       [](void* context, const unsigned char* data, size_t size) { static_cast<std::vector<uint8_t>*>(context)->assign(data, data + size); },
       &bytes};
   char error[1024];
@@ -77,8 +86,9 @@ int main(int argc, char** argv) {
     rows.push_back(measure(std::string(formatName(f)) + " (lucent's path)", runs, [&] { return encodeImage(image, scene.output); }));
   }
   for (int method = 0; method <= 6; ++method)
-    rows.push_back(measure("webp, libwebp method " + std::to_string(method), runs,
-                           [&] { return encodeWebp({image.rgba.data(), image.width, image.height, 4, scene.output.quality}, method); }));
+    rows.push_back(measure("webp, libwebp method " + std::to_string(method), runs, [&] {
+      return encodeWebp({image.rgba.data(), image.width, image.height, 4, scene.output.quality}, method);
+    }));
   rows.push_back(measure("webp through OpenImageIO (before)", runs, [&] { return webpThroughOpenImageIo(image, scene.output.quality); }));
 
   std::printf("encoding a 512x512 thumbnail of Suzanne, quality %d, median of %d runs\n", scene.output.quality, runs);

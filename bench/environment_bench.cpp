@@ -6,8 +6,8 @@
 // prefilter (PrefilterSettings: 32 samples at level 1) on its first render in a renderer.
 //   build/bench/environment_bench [runs]
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -62,7 +62,8 @@ int main(int argc, char** argv) {
     double error = 0;
     const BrdfLut t = computeBrdfLut(32, samples);
     for (size_t i = 0; i < t.scaleBias.size(); ++i)
-      error = std::max({error, double(std::abs(t.scaleBias[i].x - exact.scaleBias[i].x)), double(std::abs(t.scaleBias[i].y - exact.scaleBias[i].y))});
+      error = std::max(
+          {error, double(std::abs(t.scaleBias[i].x - exact.scaleBias[i].x)), double(std::abs(t.scaleBias[i].y - exact.scaleBias[i].y))});
     std::printf("%-44s %10.2f   max error %.1e\n", ("BRDF table 32x32, " + std::to_string(samples) + " samples").c_str(),
                 medianMs(runs, [&] { computeBrdfLut(32, samples); }), error);
   }

@@ -206,8 +206,8 @@ class Bench {
 
  private:
   std::string thicknessScene(const Subject& s, const std::string& translucency, const std::string& bake) const {
-    return sceneJson(R"("translucency": {)" + translucency + R"(, "thickness": {"bake": {)" + bake + "}}}", 512,
-                     R"("antialias": "none")", s.lights);
+    return sceneJson(R"("translucency": {)" + translucency + R"(, "thickness": {"bake": {)" + bake + "}}}", 512, R"("antialias": "none")",
+                     s.lights);
   }
 
   int runs_;

@@ -21,6 +21,7 @@ test_packages=(
   chromium                # the preview page's browser test (tests/browser)
   slurm-wlm munge         # a sweep on a real single-node Slurm (tests/slurm)
   redis-server            # the shared bake cache's tests, against a real Redis on loopback
+  clang-format-14         # the sources' format, checked by a test (scripts/check_format.sh)
 )
 [[ ${LUCENT_DEPS:-all} == build ]] || packages+=("${test_packages[@]}")
 

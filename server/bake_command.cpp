@@ -41,14 +41,13 @@ std::optional<BakeArgs> parseBakeArgs(const std::vector<std::string>& args) {
   app.add_option("--material", r.materials, "bake this material only (repeatable)");
   const auto range = [](bake::SettingRange s) { return std::to_string(s.min) + ".." + std::to_string(s.max); };
   std::map<std::string, std::string> values;
-  const std::pair<const char*, std::string> settings[] = {
-      {"samples", "rays a point, " + range(bake::kSamplesRange) + " (default 64)"},
-      {"resolution", "map side, " + range(bake::kResolutionRange) + " (default 512)"},
-      {"max-distance", "model units (default: half the bounding-sphere radius)"},
-      {"falloff", "none (default) or linear"},
-      {"mode", "auto (default), texture or vertex"},
-      {"seed", "(default 0)"},
-      {"dilate", "texels, " + range(bake::kDilateRange) + " (default 4)"}};
+  const std::pair<const char*, std::string> settings[] = {{"samples", "rays a point, " + range(bake::kSamplesRange) + " (default 64)"},
+                                                          {"resolution", "map side, " + range(bake::kResolutionRange) + " (default 512)"},
+                                                          {"max-distance", "model units (default: half the bounding-sphere radius)"},
+                                                          {"falloff", "none (default) or linear"},
+                                                          {"mode", "auto (default), texture or vertex"},
+                                                          {"seed", "(default 0)"},
+                                                          {"dilate", "texels, " + range(bake::kDilateRange) + " (default 4)"}};
   std::vector<std::pair<std::string, CLI::Option*>> given;
   for (const auto& [name, help] : settings) given.emplace_back(name, app.add_option(std::string("--") + name, values[name], help));
   app.add_option("--bit-depth", r.bitDepth, "PNG depth; EXR is 32-bit float")->check(CLI::IsMember({8, 16}))->capture_default_str();

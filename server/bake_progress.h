@@ -23,8 +23,8 @@ class BakeProgress {
  private:
   const bool quiet_;
   std::mutex mutex_;
-  std::string label_;           // the bake shown
-  int percent_ = -1;            // its bar's percentage
+  std::string label_;            // the bake shown
+  int percent_ = -1;             // its bar's percentage
   std::set<std::string> ended_;  // bakes done: late reports of their workers are dropped
 };
 

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <iostream>
 
-#include <nlohmann/json.hpp>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include "bake_progress.h"
 #include "command_line.h"
@@ -61,7 +61,8 @@ void printStats(const std::string& label, const FinishedJob& f) {
                "readback %.2f ms, encode %.2f ms; lights %u, tiles shaded %u, tiles with translucency %u, "
                "light-tile pairs after culling %u, translucency path %s, gpu scene %s, environment %s (%.2f ms of the upload)\n",
                label.c_str(), f.loadMs, s.uploadMs, s.gbufferMs, s.lightingMs, s.postMs, s.readbackMs, f.encodeMs, s.lights, s.tilesShaded,
-               s.tilesTranslucent, s.lightTilePairs, s.translucencyPath ? "on" : "off", s.gpuSceneReused ? "reused" : "uploaded", s.environment, s.environmentMs);
+               s.tilesTranslucent, s.lightTilePairs, s.translucencyPath ? "on" : "off", s.gpuSceneReused ? "reused" : "uploaded",
+               s.environment, s.environmentMs);
   std::fprintf(stderr, "lucent: debug: %sbake %.2f ms, %zu materials needed a bake", label.c_str(), f.baked.ms, f.baked.needed);
   for (const MaterialBake& m : f.baked.bakes)
     std::fprintf(stderr, "; '%s' %s %s", m.name.c_str(), bake::modeName(m.result.mode), m.cacheHit ? "from the cache" : "baked");
@@ -224,7 +225,7 @@ int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<R
   const auto prepareAhead = [&] {
     for (; nextToPrepare < jobs.size() && preparing.size() < kPrepareAhead; ++nextToPrepare)
       preparing.push_back(std::async(std::launch::async, prepareJob, std::cref(jobs[nextToPrepare]), std::ref(models), std::ref(bakes),
-                                       bakeProgressOf(jobs[nextToPrepare])));
+                                     bakeProgressOf(jobs[nextToPrepare])));
   };
   prepareAhead();
   const std::unique_ptr<Renderer> renderer = startingRenderer.get();  // no device: the whole command fails

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "sweep_manifest.h"
 #include "gpu/renderer.h"
 #include "render_request.h"
+#include "sweep_manifest.h"
 #include "thickness_bakes.h"
 
 namespace lucent {
@@ -39,8 +39,8 @@ struct BatchJob {
 std::string settleJobOutput(const BatchJob& job, OutputDescription& output, const std::string& where = "");
 
 struct BatchOptions {
-  bool verbose = false;   // stage timings and bakes of each job on stderr
-  bool quiet = false;     // -q: no progress of any kind (the batch's line on a terminal, the bakes')
+  bool verbose = false;       // stage timings and bakes of each job on stderr
+  bool quiet = false;         // -q: no progress of any kind (the batch's line on a terminal, the bakes')
   std::string summaryPrefix;  // before the summary line ("shard 2/8: ")
   // When set, a JSONL file of every job, written (by rename) when the batch ends:
   // {"job": LABEL, "output": PATH, "status": "written" | "invalid" | "failed", "error": TEXT}.

@@ -33,8 +33,12 @@ std::optional<FitArgs> parseFitArgs(const std::vector<std::string>& args) {
   app.add_option("manifest", r.manifest, "the fit manifest (.json)")->required();
   app.add_option("-o,--output", r.output, "write the result as JSON here");
   app.add_option("--images", r.imagesDir, "write each view's default and fitted render here (NAME-default.exr, NAME-fitted.exr)");
-  app.add_option("--evaluations", r.evaluations, "points BOBYQA tries a falloff (two renders of the training set each)")->check(CLI::Range(10, 100000))->capture_default_str();
-  app.add_option("--falloff", r.falloff, "the bake falloffs tried")->check(CLI::IsMember({"none", "linear", "both"}))->capture_default_str();
+  app.add_option("--evaluations", r.evaluations, "points BOBYQA tries a falloff (two renders of the training set each)")
+      ->check(CLI::Range(10, 100000))
+      ->capture_default_str();
+  app.add_option("--falloff", r.falloff, "the bake falloffs tried")
+      ->check(CLI::IsMember({"none", "linear", "both"}))
+      ->capture_default_str();
   if (parseArguments(app, args)) return std::nullopt;
   return r;
 }
@@ -115,10 +119,11 @@ int fitCommand(const std::vector<std::string>& args) {
                  {"views", views}};
   printTable(views);
   std::printf("fitted in %.1f s, %d evaluations of the training set: %s\n", fitSeconds, result.evaluations, fitted.dump().c_str());
-  if (!a->output.empty()) writeFileAtomically(a->output, [&] {
-    const std::string text = out.dump(2) + "\n";
-    return std::vector<uint8_t>(text.begin(), text.end());
-  }());
+  if (!a->output.empty())
+    writeFileAtomically(a->output, [&] {
+      const std::string text = out.dump(2) + "\n";
+      return std::vector<uint8_t>(text.begin(), text.end());
+    }());
   return 0;
 }
 

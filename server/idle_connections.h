@@ -42,7 +42,7 @@ class IdleConnections {
   std::function<bool()> running_;
   mutable std::mutex mutex_;
   std::vector<Connection> connections_;  // oldest first
-  int wake_[2] = {-1, -1};                // a pipe: add() and the destructor wake the poller
+  int wake_[2] = {-1, -1};               // a pipe: add() and the destructor wake the poller
   bool stopping_ = false;
   std::thread thread_;
 };

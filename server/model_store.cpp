@@ -22,8 +22,9 @@ uint64_t bytesOf(const StoredModel& m) { return m.bytes.size() + m.files.bytes()
 
 void ModelStore::requireRoomFor(const StoredModel& model) const {
   if (bytesOf(model) > maxBytes_)
-    throw InputError("", "the model and its files are " + std::to_string(bytesOf(model)) + " bytes; this service's model store keeps " +
-                             std::to_string(maxBytes_) + " (--model-store-bytes)",
+    throw InputError("",
+                     "the model and its files are " + std::to_string(bytesOf(model)) + " bytes; this service's model store keeps " +
+                         std::to_string(maxBytes_) + " (--model-store-bytes)",
                      InputErrorKind::TooLarge);
 }
 

@@ -21,8 +21,7 @@ namespace lucent {
 class RedisBakeStore {
  public:
   // `address`: HOST:PORT; InputError at `where` when it is not one.
-  RedisBakeStore(const std::string& address, const std::string& where,
-                 std::chrono::milliseconds timeout = std::chrono::milliseconds(300));
+  RedisBakeStore(const std::string& address, const std::string& where, std::chrono::milliseconds timeout = std::chrono::milliseconds(300));
   ~RedisBakeStore();
 
   // `maxEntryBytes`: the most an entry for this key can be (bake::maxEntryBytes); a server that

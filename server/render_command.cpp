@@ -208,9 +208,7 @@ struct Shard {
   std::string name() const { return std::to_string(index) + "/" + std::to_string(count); }
 };
 
-uint64_t shardNumber(const std::string& text, const std::string& where) {
-  return parseInteger(where, text, 0, 1'000'000);
-}
+uint64_t shardNumber(const std::string& text, const std::string& where) { return parseInteger(where, text, 0, 1'000'000); }
 
 // --shard I/N, else the job array's task as Slurm names it (an array of consecutive ids, as
 // `sbatch --array=0-7` or `--array=1-8` makes), else the whole manifest.
@@ -251,8 +249,9 @@ std::vector<BatchJob> jobsOfManifest(const RenderArgs& args, const Shard& shard)
     const std::string label = args.manifest + ":" + std::to_string(number);
     try {
       if (line.size() > kMaxManifestLine)
-        throw InputError(label, "the line is " + std::to_string(line.size()) + " bytes; at most " + std::to_string(kMaxManifestLine) +
-                                    " are allowed", InputErrorKind::TooLarge);
+        throw InputError(
+            label, "the line is " + std::to_string(line.size()) + " bytes; at most " + std::to_string(kMaxManifestLine) + " are allowed",
+            InputErrorKind::TooLarge);
       BatchJob job = jobOfManifestLine(line, label, args);
       if (!outputs.insert(job.output.path).second)
         throw InputError(label + ": /output", "writes " + job.output.path + ", as an earlier line does");
@@ -297,8 +296,7 @@ CommandJobs jobsOf(const RenderArgs& args) {
   // One named file goes into a folder that is there: a typo in it is an error, not a new folder
   // (--out-dir and a manifest's subfolders are made).
   const fs::path folder = fs::path(args.output).parent_path();
-  if (!folder.empty() && !fs::is_directory(folder))
-    throw InputError("-o", "the folder '" + folder.string() + "' does not exist");
+  if (!folder.empty() && !fs::is_directory(folder)) throw InputError("-o", "the folder '" + folder.string() + "' does not exist");
   return {{namedByOption(jobOfInput(args.inputs.front(), {args.output}, args))}};
 }
 
@@ -325,7 +323,8 @@ int renderCommandJobs(const RenderArgs& args, const CommandJobs& command) {
     const Shard& shard = *command.shard;
     options.summaryPrefix = "shard " + shard.name() + ": ";
     options.reportPath =
-        (fs::path(args.outDir) / ("lucent-report-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".jsonl")).string();
+        (fs::path(args.outDir) / ("lucent-report-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".jsonl"))
+            .string();
   }
   return renderBatch(jobs, std::move(startingRenderer), bakes, options);
 }

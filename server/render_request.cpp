@@ -69,7 +69,8 @@ void SceneOverrides::set(const std::string& flag, const std::string& keyPointer,
 
 SceneDescription SceneOverrides::parse(nlohmann::json scene, const std::string& where) const {
   for (const Flag& f : flags_)
-    if (f.key.rfind("/camera/frame/", 0) == 0 && scene.contains("camera") && !(scene["camera"].is_object() && scene["camera"].contains("frame")))
+    if (f.key.rfind("/camera/frame/", 0) == 0 && scene.contains("camera") &&
+        !(scene["camera"].is_object() && scene["camera"].contains("frame")))
       throw InputError(f.flag, "turns the framing camera, and " + where + "'s camera is not one (it names a position or a glTF camera)");
   scene.merge_patch(patch_);
   for (const auto& [key, value] : replaced_) scene[key] = value;
@@ -96,7 +97,8 @@ LoadedRequest loadScene(SceneDescription scene, const fs::path& sceneDir, const 
   LoadedRequest req;
   const fs::path modelPath = sceneDir / scene.modelUri;
   if (!fs::exists(modelPath) && !fs::is_symlink(modelPath))
-    throw InputError(modelPath.string(), "no such file (looked for in " + fs::absolute(modelPath).parent_path().lexically_normal().string() +
+    throw InputError(modelPath.string(), "no such file (looked for in " +
+                                             fs::absolute(modelPath).parent_path().lexically_normal().string() +
                                              ": a scene names its model from its own folder, a manifest's line from the manifest's)");
   req.model = models.load(modelPath.string(), warnings);
   req.scene = std::move(scene);
@@ -147,7 +149,8 @@ LoadedRequest loadRequest(const std::string& input, const SceneOverrides& overri
                           const OutputSettler& settle) {
   const fs::path dir = fs::path(input).parent_path();
   if (isModelFile(input))  // a thumbnail: a scene of the model beside it, every default and what the command line sets
-    return loadScene(overrides.parse({{"model", {{"uri", fs::path(input).filename().string()}}}}, input), dir, overrides, models, warnings, settle);
+    return loadScene(overrides.parse({{"model", {{"uri", fs::path(input).filename().string()}}}}, input), dir, overrides, models, warnings,
+                     settle);
   const std::vector<uint8_t> text = readFile(input);
   const std::string_view json(reinterpret_cast<const char*>(text.data()), text.size());
   return loadScene(overrides.parse(parseBoundedJson(json, kMaxSceneDepth, input), input), dir, overrides, models, warnings, settle);

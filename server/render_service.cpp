@@ -109,8 +109,8 @@ RenderService::Loaded RenderService::load(const ServiceRequest& request, bool ou
   }
   const std::vector<uint8_t>& bytes = l.modelBytes();
   const UploadedFiles& files = l.modelFiles(request);
-  const std::string key = l.stored ? modelCacheKeyOf(*l.scene.modelId)
-                                   : sha256Hex(bytes.data(), bytes.size()) + ":" + files.contentHash(l.modelName);
+  const std::string key =
+      l.stored ? modelCacheKeyOf(*l.scene.modelId) : sha256Hex(bytes.data(), bytes.size()) + ":" + files.contentHash(l.modelName);
   l.model = model(key, bytes, l.modelName, files, l.cacheHit, cancel);
   return l;
 }
@@ -155,7 +155,8 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   const double loadMs = msSince(start);
   out.cache["model"] = l.cacheHit ? "hit" : "miss";
   const RendererPool::Lease renderer = renderers_.acquire(l.model.get());
-  const SceneRender rendered = renderScene(l.scene, l.model, bakes_, renderer.renderer(), request.files, cancel);  // scene files: the request's
+  const SceneRender rendered =
+      renderScene(l.scene, l.model, bakes_, renderer.renderer(), request.files, cancel);  // scene files: the request's
   out.timings.push_back({"parse", loadMs + rendered.resolveMs});
 
   const BakedScene& baked = rendered.baked;

@@ -1,7 +1,7 @@
 #pragma once
 // RenderService: what `lucent serve` does for a request, apart from HTTP. A Renderer for
-// each worker (renderer_pool.h), one bake step with its disk cache, one model cache. A request arrives as a scene (or none: a bare model) and its uploaded files, and
-// leaves as encoded bytes with the time of each stage.
+// each worker (renderer_pool.h), one bake step with its disk cache, one model cache. A request arrives as a scene (or none: a bare model)
+// and its uploaded files, and leaves as encoded bytes with the time of each stage.
 #include <map>
 #include <memory>
 #include <optional>
@@ -33,11 +33,11 @@ struct ServiceLimits {
 
 struct ServiceOptions {
   ServiceLimits limits;
-  std::string cacheDir;                   // bake cache and Mesa's shader cache live below it
-  uint64_t modelCacheBytes = 1ull << 30;  // 0 turns the model cache off
+  std::string cacheDir;                     // bake cache and Mesa's shader cache live below it
+  uint64_t modelCacheBytes = 1ull << 30;    // 0 turns the model cache off
   uint64_t modelStoreBytes = 512ull << 20;  // uploaded models kept for renders by id
   uint64_t bakeCacheBytes = 1ull << 30;
-  std::string bakeRedis;  // HOST:PORT of a bake cache shared by replicas; empty: none
+  std::string bakeRedis;    // HOST:PORT of a bake cache shared by replicas; empty: none
   bool validation = false;  // the Vulkan validation layer
   size_t renderers = 1;     // renderers made at most: one for each worker that renders at once
 };

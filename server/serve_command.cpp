@@ -22,7 +22,8 @@ namespace {
 // `lucent serve`'s options, each with its range and its default (shown by --help), or nullopt
 // when --help was answered. limits.md lists the same limits.
 std::optional<ServerOptions> parseServeArgs(const std::vector<std::string>& args) {
-  CLI::App app("The HTTP render service (docs/interfaces.md). Each option shows its default after '='; limits.md lists the limits.", "serve");
+  CLI::App app("The HTTP render service (docs/interfaces.md). Each option shows its default after '='; limits.md lists the limits.",
+               "serve");
   ServerOptions o;
   ServiceLimits& l = o.service.limits;
   constexpr uint64_t kMax = 1ull << 50;
@@ -43,7 +44,8 @@ std::optional<ServerOptions> parseServeArgs(const std::vector<std::string>& args
   std::string cacheFlag;
   app.add_option("--cache-dir", cacheFlag, "bake and shader caches [$LUCENT_CACHE_DIR, $XDG_CACHE_HOME/lucent]");
   number("--max-body-bytes", l.maxBodyBytes, "request body (413 above)", 1, kMax);
-  number("--max-bodies-bytes", o.connection.bodiesInFlightBytes, "request bodies being read at once (503 above; one is always read)", 1, kMax);
+  number("--max-bodies-bytes", o.connection.bodiesInFlightBytes, "request bodies being read at once (503 above; one is always read)", 1,
+         kMax);
   number("--max-pixels", l.maxPixels, "output width x height", 1, kMax);
   number("--max-triangles", l.maxTriangles, "triangles of a model", 1, kMax);
   number("--max-geometry-bytes", l.maxGeometryBytes, "decoded geometry of a model", 1, kMax);

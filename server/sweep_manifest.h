@@ -11,8 +11,8 @@
 namespace lucent {
 
 struct ManifestLine {
-  std::string output;     // normalised, relative to --out-dir
-  nlohmann::json scene;   // an object; not yet parsed as a scene
+  std::string output;    // normalised, relative to --out-dir
+  nlohmann::json scene;  // an object; not yet parsed as a scene
 };
 
 // InputError naming `label` ("SWEEP.jsonl:LINE") and the field at fault.

@@ -146,7 +146,8 @@ std::optional<bake::BakeResult> ThicknessBakes::cached(const std::string& key, c
   if (!hit && shared_) hit = shared_->load(key, bake::maxEntryBytes(s, g.mesh.positions.size()));
   if (hit && !bake::entryFits(*hit, g.mesh, s)) {
     if (!saidUnfitEntry_)
-      std::fprintf(stderr, "lucent: the bake cache's entry %s does not fit the model it is keyed for (%zu values, %zu vertices); rebaking\n",
+      std::fprintf(stderr,
+                   "lucent: the bake cache's entry %s does not fit the model it is keyed for (%zu values, %zu vertices); rebaking\n",
                    key.c_str(), hit->vertexValues.size(), g.mesh.positions.size());
     saidUnfitEntry_ = true;
     return std::nullopt;

@@ -17,10 +17,10 @@
 
 #include "bake_cache.h"
 #include "bake_mesh.h"
-#include "redis_bake_store.h"
 #include "core/cancellation.h"
 #include "gltf/gltf_writer.h"
 #include "model/model.h"
+#include "redis_bake_store.h"
 #include "scene/resolved_scene.h"
 
 namespace lucent {

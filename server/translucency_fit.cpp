@@ -72,7 +72,7 @@ FitParameters startOf(const FitView& view) {
     p.ambientShare = scale > 0 ? t.value("ambient", 0.0) / scale : 0;
     const json bake = t.contains("thickness") ? t["thickness"].value("bake", json::object()) : json::object();
     p.maxDistance = bake.contains("maxDistance") && bake["maxDistance"].is_number() ? bake["maxDistance"].get<double>()
-                                                                                      : 0.5 * view.model->bounds.radius;
+                                                                                    : 0.5 * view.model->bounds.radius;
     p.falloff = bake.value("falloff", "none");
     return p;
   }
@@ -166,7 +166,8 @@ std::vector<FitView> readFitManifest(const std::string& path) {
     FitView view;
     if (v.contains("name") && !v["name"].is_string()) throw InputError(where + "/name", "must be a string");
     view.name = v.value("name", "view-" + std::to_string(i));
-    const bool pathSafe = !view.name.empty() && view.name.find_first_of("/\\") == std::string::npos && view.name != "." && view.name != "..";
+    const bool pathSafe =
+        !view.name.empty() && view.name.find_first_of("/\\") == std::string::npos && view.name != "." && view.name != "..";
     if (!pathSafe) throw InputError(where + "/name", "must be a file name (it names the view's images): no slash, not . or ..");
     for (const FitView& earlier : views)
       if (earlier.name == view.name) throw InputError(where + "/name", "'" + view.name + "' names an earlier view too");
@@ -320,7 +321,8 @@ TranslucencyFit::LinearPart solveTransmission(const std::vector<TranslucencyFit:
   for (size_t v = 0; v < terms.size(); ++v) {
     double squares = 0;
     for (size_t k = 0; k < training[v].reference.size(); ++k) {
-      const double d = terms[v].direct[k] + s.transmission[k % 3] * (terms[v].back[k] + share * terms[v].ambient[k]) - training[v].reference[k];
+      const double d =
+          terms[v].direct[k] + s.transmission[k % 3] * (terms[v].back[k] + share * terms[v].ambient[k]) - training[v].reference[k];
       squares += d * d;
     }
     s.sumOfSquares += training[v].weight * squares;

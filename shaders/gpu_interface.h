@@ -14,9 +14,9 @@ namespace lucent::gpu {
 #endif
 
 // ---- Limits
-GPU_CONSTANT(MAX_LIGHTS, 64);  // scene.md "lights"; the lighting pass's LIGHT_COUNT is 0..64
-GPU_CONSTANT(AOV_COUNT, 9);    // scene.md "aovs"
-GPU_CONSTANT(SLOT_COUNT, 7);   // textures a material reads
+GPU_CONSTANT(MAX_LIGHTS, 64);     // scene.md "lights"; the lighting pass's LIGHT_COUNT is 0..64
+GPU_CONSTANT(AOV_COUNT, 9);       // scene.md "aovs"
+GPU_CONSTANT(SLOT_COUNT, 7);      // textures a material reads
 GPU_CONSTANT(WORKGROUP_SIZE, 8);  // compute passes: 8x8 (16x16 costs llvmpipe's lighting ~20 % more)
 
 // ---- A material's texture slots (MaterialData.slots, the G-buffer pass's slotTextures)
@@ -71,12 +71,12 @@ GPU_CONSTANT(BINDING_MATERIALS, 1);  // buffer Materials (MaterialData[])
 GPU_CONSTANT(MATERIAL_SET, 1);
 GPU_CONSTANT(BINDING_SLOT_TEXTURES, 0);
 // The rest of the lighting pass's set 0.
-GPU_CONSTANT(BINDING_LIGHTS, 3);      // buffer Lights (LightData[])
-GPU_CONSTANT(BINDING_DEPTH, 4);       // the G-buffer's depth, sampled
-GPU_CONSTANT(BINDING_GBUFFER, 5);     // gb0..gb3 as storage images: 5, 6, 7, 8
-GPU_CONSTANT(BINDING_LIT, 9);         // what the lighting pass writes (OUTPUT_*)
-GPU_CONSTANT(BINDING_AOVS, 10);       // AOV_COUNT storage images
-GPU_CONSTANT(BINDING_COUNTERS, 11);   // buffer Counters
+GPU_CONSTANT(BINDING_LIGHTS, 3);        // buffer Lights (LightData[])
+GPU_CONSTANT(BINDING_DEPTH, 4);         // the G-buffer's depth, sampled
+GPU_CONSTANT(BINDING_GBUFFER, 5);       // gb0..gb3 as storage images: 5, 6, 7, 8
+GPU_CONSTANT(BINDING_LIT, 9);           // what the lighting pass writes (OUTPUT_*)
+GPU_CONSTANT(BINDING_AOVS, 10);         // AOV_COUNT storage images
+GPU_CONSTANT(BINDING_COUNTERS, 11);     // buffer Counters
 GPU_CONSTANT(BINDING_ENVIRONMENT, 12);  // the environment's prefiltered specular levels (shading.md I2)
 GPU_CONSTANT(BINDING_BRDF_LUT, 13);     // the split-sum table (A, B)
 // The post passes (SSAA resolve, FXAA), set 0.

@@ -77,6 +77,8 @@ foreach(layer IN LISTS LUCENT_RENDERER_LAYERS)
   list(APPEND layer_graph "${layer}:${uses}")
 endforeach()
 add_test(NAME renderer_layers_include_only_beneath COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${layer_graph})
+# Every tracked C++ source in the repository's own format (.clang-format).
+add_test(NAME sources_follow_clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
 
 # The material preview page in Debian's Chromium, driven by playwright-core (scripts/test.sh
 # installs it into build/tools), against a real `lucent serve`.

@@ -34,8 +34,8 @@ class RedisServer {
     return out;
   }
   void start() {
-    std::vector<std::string> args = {"redis-server", "--port", std::to_string(port_), "--bind", "127.0.0.1", "--save", "", "--appendonly",
-                                     "no", "--daemonize", "no", "--loglevel", "warning"};
+    std::vector<std::string> args = {"redis-server", "--port", std::to_string(port_), "--bind", "127.0.0.1",  "--save", "",
+                                     "--appendonly", "no",     "--daemonize",         "no",     "--loglevel", "warning"};
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

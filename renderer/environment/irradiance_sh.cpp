@@ -9,8 +9,8 @@ constexpr double kPi = 3.14159265358979323846;
 // A_l / pi for the band of each coefficient.
 constexpr std::array<double, 9> kCosineLobe = {1, 2.0 / 3, 2.0 / 3, 2.0 / 3, 0.25, 0.25, 0.25, 0.25, 0.25};
 // The basis's normalisations (irradiance_sh.h).
-const double kC0 = 0.5 / std::sqrt(kPi), kC1 = std::sqrt(3 / (4 * kPi)), kC2 = std::sqrt(15 / (4 * kPi)),
-             kC3 = std::sqrt(5 / (16 * kPi)), kC4 = std::sqrt(15 / (16 * kPi));
+const double kC0 = 0.5 / std::sqrt(kPi), kC1 = std::sqrt(3 / (4 * kPi)), kC2 = std::sqrt(15 / (4 * kPi)), kC3 = std::sqrt(5 / (16 * kPi)),
+             kC4 = std::sqrt(15 / (16 * kPi));
 }  // namespace
 
 std::array<double, 9> shBasis(const glm::dvec3& n) {

@@ -15,8 +15,8 @@
 namespace lucent {
 
 struct PrefilterSettings {
-  int width = 256;  // of level 0; its height is half
-  int levels = 6;   // roughness 0, 0.2, ..., 1
+  int width = 256;   // of level 0; its height is half
+  int levels = 6;    // roughness 0, 0.2, ..., 1
   int samples = 32;  // of level 1, doubled at each level after it: a rougher level has a wider
                      // lobe and a quarter of the texels, so each level costs about half the one before
 };

@@ -91,7 +91,8 @@ std::span<const uint8_t> bufferViewBytes(const tinygltf::Model& g, int viewIndex
   const auto& data = g.buffers[v.buffer].data;
   if (!insideRange(v.byteOffset, v.byteLength, data.size()))
     throw InputError(viewAt, "byteOffset " + std::to_string(v.byteOffset) + " + byteLength " + std::to_string(v.byteLength) +
-                                 " runs past the end of buffer " + std::to_string(v.buffer) + " (" + std::to_string(data.size()) + " bytes)");
+                                 " runs past the end of buffer " + std::to_string(v.buffer) + " (" + std::to_string(data.size()) +
+                                 " bytes)");
   return {data.data() + v.byteOffset, v.byteLength};
 }
 

@@ -13,8 +13,7 @@ namespace lucent {
 
 // The bytes of buffer view `viewIndex`, proven inside its buffer: the one way any consumer of
 // the model (accessors, images) reaches a buffer view. InputError at "name: pointer" otherwise.
-std::span<const uint8_t> bufferViewBytes(const tinygltf::Model& gltf, int viewIndex, const std::string& name,
-                                         const std::string& pointer);
+std::span<const uint8_t> bufferViewBytes(const tinygltf::Model& gltf, int viewIndex, const std::string& name, const std::string& pointer);
 
 class AccessorReader {
  public:

@@ -133,8 +133,7 @@ class Loader {
     std::map<std::string, std::vector<std::string>> materialsOf;
     for (size_t i = 0; i < g_.materials.size(); ++i)
       for (const auto& [name, value] : g_.materials[i].extensions)
-        if (!drawsMaterialExtension(name))
-          materialsOf[name].push_back("'" + g_.materials[i].name + "' (" + std::to_string(i) + ")");
+        if (!drawsMaterialExtension(name)) materialsOf[name].push_back("'" + g_.materials[i].name + "' (" + std::to_string(i) + ")");
     constexpr size_t kNamed = 4;
     for (const auto& [extension, materials] : materialsOf) {
       std::string named;
@@ -166,8 +165,8 @@ class Loader {
       return;
     }
     // Materials that share their textures and factors share one conversion.
-    const std::vector<float> key = {float(diffuse.texture), float(specular.texture), sg.diffuse.r, sg.diffuse.g, sg.diffuse.b,
-                                    sg.diffuse.a, sg.specular.r, sg.specular.g, sg.specular.b, sg.glossiness};
+    const std::vector<float> key = {float(diffuse.texture), float(specular.texture), sg.diffuse.r,  sg.diffuse.g,  sg.diffuse.b,
+                                    sg.diffuse.a,           sg.specular.r,           sg.specular.g, sg.specular.b, sg.glossiness};
     auto& converted = convertedTextures_[key];
     if (converted.first.texture < 0) {
       const TextureRef& placed = diffuse ? diffuse : specular;
@@ -227,8 +226,8 @@ class Loader {
       m.name = gm.name;
       // glTF 2.0 section 5.22: these factors are in [0, 1]; a file's 1.0000001 is drawn as 1.
       if (pbr.baseColorFactor.size() == 4)
-        m.baseColorFactor = glm::clamp(glm::dvec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2], pbr.baseColorFactor[3]),
-                                       0.0, 1.0);
+        m.baseColorFactor = glm::clamp(
+            glm::dvec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2], pbr.baseColorFactor[3]), 0.0, 1.0);
       m.metallicFactor = static_cast<float>(std::clamp(pbr.metallicFactor, 0.0, 1.0));
       m.roughnessFactor = static_cast<float>(std::clamp(pbr.roughnessFactor, 0.0, 1.0));
       if (gm.emissiveFactor.size() == 3)

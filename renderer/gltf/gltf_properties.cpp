@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
-#include <limits>
 #include <cstdint>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -256,9 +256,9 @@ void checkImageViews(const json& doc, const std::string& name) {
     const json& buffer = buffers[view["buffer"].get<size_t>()];
     const uint64_t offset = view.value<uint64_t>("byteOffset", 0), length = view.value<uint64_t>("byteLength", 0);
     if (!insideRange(offset, length, buffer.is_object() ? buffer.value<uint64_t>("byteLength", 0) : 0))
-      throw InputError(name + ": /bufferViews/" + std::to_string(index),
-                       "byteOffset " + std::to_string(offset) + " + byteLength " + std::to_string(length) +
-                           " of an image's view runs past its buffer's byteLength");
+      throw InputError(name + ": /bufferViews/" + std::to_string(index), "byteOffset " + std::to_string(offset) + " + byteLength " +
+                                                                             std::to_string(length) +
+                                                                             " of an image's view runs past its buffer's byteLength");
   }
 }
 

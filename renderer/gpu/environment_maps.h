@@ -21,7 +21,7 @@
 namespace lucent {
 
 struct GpuEnvironment {
-  Image specular;                         // RGBA32F, one mip level per roughness (specular_prefilter.h)
+  Image specular;                        // RGBA32F, one mip level per roughness (specular_prefilter.h)
   std::array<glm::dvec3, 9> irradiance;  // E(n) / pi (irradiance_sh.h)
 };
 

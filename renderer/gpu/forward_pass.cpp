@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <optional>
 
-#include "gpu/shader_stage.h"
 #include "gpu/model_pipeline.h"
+#include "gpu/shader_stage.h"
 #include "shaders/forward_frag.h"
 #include "shaders/gbuffer_vert.h"
 
@@ -27,9 +27,10 @@ vk::raii::RenderPass forwardRenderPass(const vk::raii::Device& device) {
   using A = vk::AccessFlagBits;
   const std::array dependencies = {
       // After the lighting pass wrote the radiance.
-      vk::SubpassDependency(VK_SUBPASS_EXTERNAL, 0, S::eComputeShader, S::eColorAttachmentOutput | S::eEarlyFragmentTests | S::eLateFragmentTests,
-                            A::eShaderWrite, A::eColorAttachmentRead | A::eColorAttachmentWrite | A::eDepthStencilAttachmentRead |
-                                A::eDepthStencilAttachmentWrite),
+      vk::SubpassDependency(
+          VK_SUBPASS_EXTERNAL, 0, S::eComputeShader, S::eColorAttachmentOutput | S::eEarlyFragmentTests | S::eLateFragmentTests,
+          A::eShaderWrite,
+          A::eColorAttachmentRead | A::eColorAttachmentWrite | A::eDepthStencilAttachmentRead | A::eDepthStencilAttachmentWrite),
       // Before the resolve reads it.
       vk::SubpassDependency(0, VK_SUBPASS_EXTERNAL, S::eColorAttachmentOutput | S::eLateFragmentTests, S::eComputeShader,
                             A::eColorAttachmentWrite | A::eDepthStencilAttachmentWrite, A::eShaderRead)};
@@ -42,11 +43,11 @@ ForwardPass::ForwardPass(const vk::raii::Device& device, const vk::raii::Descrip
   using T = vk::DescriptorType;
   const auto stages = vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment;
   const auto fragment = vk::ShaderStageFlagBits::eFragment;
-  const std::array frameBindings = {
-      layoutBinding(gpu::BINDING_FRAME, T::eUniformBuffer, stages), layoutBinding(gpu::BINDING_MATERIALS, T::eStorageBuffer, stages),
-      layoutBinding(gpu::BINDING_LIGHTS, T::eStorageBuffer, fragment),
-      layoutBinding(gpu::BINDING_ENVIRONMENT, T::eCombinedImageSampler, fragment),
-      layoutBinding(gpu::BINDING_BRDF_LUT, T::eCombinedImageSampler, fragment)};
+  const std::array frameBindings = {layoutBinding(gpu::BINDING_FRAME, T::eUniformBuffer, stages),
+                                    layoutBinding(gpu::BINDING_MATERIALS, T::eStorageBuffer, stages),
+                                    layoutBinding(gpu::BINDING_LIGHTS, T::eStorageBuffer, fragment),
+                                    layoutBinding(gpu::BINDING_ENVIRONMENT, T::eCombinedImageSampler, fragment),
+                                    layoutBinding(gpu::BINDING_BRDF_LUT, T::eCombinedImageSampler, fragment)};
   frameSetLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, frameBindings));
   const std::array setLayouts = {*frameSetLayout_, *materialSetLayout};
   const vk::PushConstantRange draw(fragment, 0, sizeof(gpu::DrawConstants));
@@ -56,7 +57,8 @@ ForwardPass::ForwardPass(const vk::raii::Device& device, const vk::raii::Descrip
   fragmentShader_ = shaderModule(device, forward_frag);
 }
 
-vk::DescriptorSet ForwardPass::bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const EnvironmentTextures& environment) const {
+vk::DescriptorSet ForwardPass::bind(FrameDescriptors& descriptors, const FrameBuffers& buffers,
+                                    const EnvironmentTextures& environment) const {
   const vk::DescriptorSet set = descriptors.allocate(frameSetLayout_);
   const vk::DescriptorBufferInfo frame(*buffers.frame.buffer, 0, sizeof(gpu::FrameData));
   const vk::DescriptorBufferInfo materials(*buffers.materials.buffer, 0, VK_WHOLE_SIZE);
@@ -76,18 +78,17 @@ vk::DescriptorSet ForwardPass::bind(FrameDescriptors& descriptors, const FrameBu
 const vk::raii::Pipeline& ForwardPass::pipeline(const Variant& v) {
   if (auto it = pipelines_.find(v); it != pipelines_.end()) return it->second;
   const GbufferPass::Variant& in = v.inputs;
-  const Specialization specialization = {in.textured, in.vertexColor, in.vertexThickness, in.meshTangents, in.derivativeFrame,
-                                         v.lights,    v.environment};
+  const Specialization specialization = {in.textured,        in.vertexColor, in.vertexThickness, in.meshTangents,
+                                         in.derivativeFrame, v.lights,       v.environment};
   const vk::SpecializationInfo spec = specialization.info();
   // Reversed Z, tested against the opaque surfaces and written (as three.js does): a blended
   // model that overlaps itself shows its nearest layer, not its triangles in index order.
   vk::PipelineDepthStencilStateCreateInfo depth({}, true, true, vk::CompareOp::eGreater);
   // destination = radiance + destination x transmittance, per channel; coverage likewise.
   using B = vk::BlendFactor;
-  vk::PipelineColorBlendAttachmentState blendState(true, B::eOne, B::eSrc1Color, vk::BlendOp::eAdd, B::eOne, B::eSrc1Alpha,
-                                                   vk::BlendOp::eAdd,
-                                                   vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG |
-                                                       vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA);
+  vk::PipelineColorBlendAttachmentState blendState(
+      true, B::eOne, B::eSrc1Color, vk::BlendOp::eAdd, B::eOne, B::eSrc1Alpha, vk::BlendOp::eAdd,
+      vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG | vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA);
   vk::PipelineColorBlendStateCreateInfo blend({}, false, vk::LogicOp::eCopy, blendState);
   return pipelines_.emplace(v, modelPipeline(device_, layout_, renderPass_, {vertexShader_, fragmentShader_, spec}, depth, blend))
       .first->second;
@@ -99,8 +100,7 @@ void ForwardPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
   // Back to front: the farthest centre along the view first.
   std::vector<std::pair<float, size_t>> order;
   for (size_t i = 0; i < model.primitives.size(); ++i)
-    if ((*frame.blended)[i])
-      order.emplace_back(glm::dot(gpu.primitiveCentres()[i] - frame.eye, frame.forward), i);
+    if ((*frame.blended)[i]) order.emplace_back(glm::dot(gpu.primitiveCentres()[i] - frame.eye, frame.forward), i);
   std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
 
   const vk::Extent2D extent = targets.shape.internal;
@@ -123,7 +123,8 @@ void ForwardPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
     cmd.setCullMode(m.doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, gpu::MATERIAL_SET, (*frame.materialSets)[p.material], {});
     const bool alphaBlend = model.materials[p.material].alphaMode == AlphaMode::Blend;
-    cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gpu::DrawConstants{p.material, alphaBlend ? 1 : 0});
+    cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0,
+                                          gpu::DrawConstants{p.material, alphaBlend ? 1 : 0});
     cmd.drawIndexed(p.indexCount, 1, p.firstIndex, 0, 0);
   }
   cmd.endRenderPass();

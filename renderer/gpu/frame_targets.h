@@ -33,7 +33,7 @@ inline constexpr vk::Format kHdrFormat = vk::Format::eR32G32B32A32Sfloat;
 
 struct FrameShape {
   vk::Extent2D internal, output;  // internal: the output's, or twice it for SSAA
-  uint32_t aovs = 0;  // bit AOV_* set: that AOV is written and read back (scene.md "aovs")
+  uint32_t aovs = 0;              // bit AOV_* set: that AOV is written and read back (scene.md "aovs")
   bool fxaa = false;
   bool blended = false;  // the forward pass draws blended surfaces over the lit image
   GbufferPrecision precision = GbufferPrecision::Display;
@@ -68,7 +68,7 @@ struct FrameTargets {
   Image radiance;  // the resolve's input: SSAA's samples, blended surfaces' destination
   Image resolved;  // FXAA's input
   Image final;
-  std::array<Image, gpu::AOV_COUNT> aovImages;  // the internal size where written, else 1x1
+  std::array<Image, gpu::AOV_COUNT> aovImages;        // the internal size where written, else 1x1
   vk::raii::Framebuffer framebuffer{nullptr};         // the G-buffer pass's
   vk::raii::Framebuffer forwardFramebuffer{nullptr};  // the forward pass's: radiance and depth, when blended
   Buffer finalReadback;

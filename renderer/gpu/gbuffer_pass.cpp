@@ -2,8 +2,8 @@
 
 #include <optional>
 
-#include "gpu/shader_stage.h"
 #include "gpu/model_pipeline.h"
+#include "gpu/shader_stage.h"
 #include "shaders/gbuffer_frag.h"
 #include "shaders/gbuffer_vert.h"
 
@@ -14,9 +14,9 @@ vk::raii::RenderPass gbufferRenderPass(const vk::raii::Device& device, const Gbu
   std::vector<vk::AttachmentDescription> attachments;
   std::vector<vk::AttachmentReference> colorRefs;
   for (uint32_t i = 0; i < formats.size(); ++i) {
-    attachments.emplace_back(vk::AttachmentDescriptionFlags{}, formats[i], vk::SampleCountFlagBits::e1,
-                             vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare,
-                             vk::AttachmentStoreOp::eDontCare, vk::ImageLayout::eUndefined,
+    attachments.emplace_back(vk::AttachmentDescriptionFlags{}, formats[i], vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eClear,
+                             vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare,
+                             vk::ImageLayout::eUndefined,
                              vk::ImageLayout::eGeneral);  // the lighting pass loads them as storage images
     colorRefs.emplace_back(i, vk::ImageLayout::eColorAttachmentOptimal);
   }
@@ -100,8 +100,9 @@ void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
   std::array<vk::ClearValue, 5> clears;
   for (int i = 0; i < 4; ++i) clears[i].color = vk::ClearColorValue(std::array<float, 4>{0, 0, 0, 0});
   clears[4].depthStencil = vk::ClearDepthStencilValue(0.0f, 0);  // reversed Z: 0 is infinitely far
-  cmd.beginRenderPass(vk::RenderPassBeginInfo(*renderPass(targets.shape.precision), *targets.framebuffer, vk::Rect2D({0, 0}, extent), clears),
-                      vk::SubpassContents::eInline);
+  cmd.beginRenderPass(
+      vk::RenderPassBeginInfo(*renderPass(targets.shape.precision), *targets.framebuffer, vk::Rect2D({0, 0}, extent), clears),
+      vk::SubpassContents::eInline);
   // Negative height: y up in NDC, as in glTF and the projection matrices.
   cmd.setViewport(0, vk::Viewport(0, float(extent.height), float(extent.width), -float(extent.height), 0, 1));
   cmd.setScissor(0, vk::Rect2D({0, 0}, extent));

@@ -31,17 +31,17 @@ void recordUpload(const vk::raii::CommandBuffer& cmd, const Buffer& staging, con
                         vk::Extent3D(m.width, m.height, 1));
   }
   cmd.copyBufferToImage(*staging.buffer, *img.image, L::eTransferDstOptimal, copies);
-  cmd.pipelineBarrier(S::eTransfer, S::eFragmentShader | S::eComputeShader, {}, {}, {},
-                      imageTransition(img, L::eTransferDstOptimal, L::eShaderReadOnlyOptimal, A::eTransferWrite, A::eShaderRead, 0,
-                                      img.mipLevels));
+  cmd.pipelineBarrier(
+      S::eTransfer, S::eFragmentShader | S::eComputeShader, {}, {}, {},
+      imageTransition(img, L::eTransferDstOptimal, L::eShaderReadOnlyOptimal, A::eTransferWrite, A::eShaderRead, 0, img.mipLevels));
 }
 
 }  // namespace
 
 Image uploadImage(const VulkanContext& vulkan, vk::Format format, const std::vector<MipLevel>& levels, const void* texels, size_t bytes) {
-  Image image = vulkan.createImage(vk::Extent2D(levels[0].width, levels[0].height), format,
-                                   vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst,
-                                   static_cast<uint32_t>(levels.size()));
+  Image image =
+      vulkan.createImage(vk::Extent2D(levels[0].width, levels[0].height), format,
+                         vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst, static_cast<uint32_t>(levels.size()));
   Buffer staging = uploadBuffer(vulkan, texels, bytes, vk::BufferUsageFlagBits::eTransferSrc);
   vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordUpload(cmd, staging, image, levels); });
   return image;
@@ -49,7 +49,8 @@ Image uploadImage(const VulkanContext& vulkan, vk::Format format, const std::vec
 
 Image uploadTexture(const VulkanContext& vulkan, const DecodedImage& pixels, bool srgb) {
   const MipChain chain = buildMipChain(pixels, srgb);
-  return uploadImage(vulkan, srgb ? vk::Format::eR8G8B8A8Srgb : vk::Format::eR8G8B8A8Unorm, chain.levels, chain.rgba.data(), chain.rgba.size());
+  return uploadImage(vulkan, srgb ? vk::Format::eR8G8B8A8Srgb : vk::Format::eR8G8B8A8Unorm, chain.levels, chain.rgba.data(),
+                     chain.rgba.size());
 }
 
 GpuScene::GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> model) : vulkan_(vulkan), model_(std::move(model)) {

@@ -58,7 +58,7 @@ class GpuScene {
   Buffer vertices_, indices_;
   std::vector<glm::vec3> primitiveCentres_;
   std::vector<GpuTexture> textures_;
-  std::map<std::tuple<std::string, bool, SamplerState>, int> textureByKey_;  // by image key, sRGB and sampler
+  std::map<std::tuple<std::string, bool, SamplerState>, int> textureByKey_;          // by image key, sRGB and sampler
   std::map<std::pair<std::string, bool>, std::shared_ptr<const Image>> imageByKey_;  // by image key and sRGB
   uint64_t decodedBytes_ = 0;
 };

@@ -35,8 +35,8 @@ struct MaterialData {
   float volumeThickness = 0;
   float attenuationDistance = 0;  // 0: unlimited
   int32_t doubleSided = 0;
-  int32_t unlit = 0;         // 1: KHR_materials_unlit
-  float transmission = 0;    // KHR_materials_transmission's factor
+  int32_t unlit = 0;       // 1: KHR_materials_unlit
+  float transmission = 0;  // KHR_materials_transmission's factor
   TextureSlot slots[SLOT_COUNT];
 };
 static_assert(sizeof(MaterialData) == 7 * 16 + SLOT_COUNT * 48);
@@ -72,7 +72,8 @@ static_assert(sizeof(FrameData) == 352 && offsetof(FrameData, eye) == 128 && off
 
 struct DrawConstants {
   int32_t material;
-  int32_t alphaBlend = 0;  // the forward pass: 1 when alpha blends (alphaMode BLEND), 0 when it does not (a transmissive OPAQUE or MASK surface)
+  int32_t alphaBlend =
+      0;  // the forward pass: 1 when alpha blends (alphaMode BLEND), 0 when it does not (a transmissive OPAQUE or MASK surface)
 };
 
 struct OutputConstants {

@@ -46,9 +46,12 @@ vk::DescriptorSet LightingPass::bind(FrameDescriptors& descriptors, const FrameB
   for (const Image& aov : t.aovImages) aovs.push_back(storage(aov));
   using T = vk::DescriptorType;
   const std::vector<vk::WriteDescriptorSet> writes = {
-      {set, gpu::BINDING_FRAME, 0, T::eUniformBuffer, {}, frame},       {set, gpu::BINDING_MATERIALS, 0, T::eStorageBuffer, {}, materials},
-      {set, gpu::BINDING_LIGHTS, 0, T::eStorageBuffer, {}, lights},     {set, gpu::BINDING_DEPTH, 0, T::eCombinedImageSampler, depth},
-      {set, gpu::BINDING_GBUFFER, 0, T::eStorageImage, gbufferAndLit},  {set, gpu::BINDING_AOVS, 0, T::eStorageImage, aovs},
+      {set, gpu::BINDING_FRAME, 0, T::eUniformBuffer, {}, frame},
+      {set, gpu::BINDING_MATERIALS, 0, T::eStorageBuffer, {}, materials},
+      {set, gpu::BINDING_LIGHTS, 0, T::eStorageBuffer, {}, lights},
+      {set, gpu::BINDING_DEPTH, 0, T::eCombinedImageSampler, depth},
+      {set, gpu::BINDING_GBUFFER, 0, T::eStorageImage, gbufferAndLit},
+      {set, gpu::BINDING_AOVS, 0, T::eStorageImage, aovs},
       {set, gpu::BINDING_COUNTERS, 0, T::eStorageBuffer, {}, counters},
       {set, gpu::BINDING_ENVIRONMENT, 0, T::eCombinedImageSampler, environment.specular},
       {set, gpu::BINDING_BRDF_LUT, 0, T::eCombinedImageSampler, environment.brdfLut},
@@ -61,8 +64,10 @@ const vk::raii::Pipeline& LightingPass::pipeline(const Variant& v) {
   if (auto it = pipelines_.find(v); it != pipelines_.end()) return it->second;
   const Specialization specialization = {v.lights, v.translucency, v.aovs, v.tonemap, v.output, v.environment, v.layer};
   const vk::SpecializationInfo spec = specialization.info();
-  vk::ComputePipelineCreateInfo info({}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *shaders_[static_cast<size_t>(v.precision)], "main", &spec),
-                                     *layout_);
+  vk::ComputePipelineCreateInfo info(
+      {},
+      vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *shaders_[static_cast<size_t>(v.precision)], "main", &spec),
+      *layout_);
   return pipelines_.emplace(v, vk::raii::Pipeline(device_, nullptr, info)).first->second;
 }
 

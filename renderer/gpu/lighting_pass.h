@@ -17,12 +17,12 @@ class LightingPass {
  public:
   // lighting.comp's specialisation constants.
   struct Variant {
-    int lights;         // LIGHT_COUNT, 0..MAX_LIGHTS
-    bool translucency;  // any translucent material in the scene
-    int aovs;           // AOV_MASK: FrameShape::aovs
-    int tonemap;  // TONEMAP_*
-    int output;   // OUTPUT_*: how far towards the output pixel it goes
-    bool environment;  // image-based lighting
+    int lights;                  // LIGHT_COUNT, 0..MAX_LIGHTS
+    bool translucency;           // any translucent material in the scene
+    int aovs;                    // AOV_MASK: FrameShape::aovs
+    int tonemap;                 // TONEMAP_*
+    int output;                  // OUTPUT_*: how far towards the output pixel it goes
+    bool environment;            // image-based lighting
     GbufferPrecision precision;  // the G-buffer's: which of the shader's two builds loads it
     int layer;                   // LAYER_BEAUTY or the AOV_* the image shows
     auto operator<=>(const Variant&) const = default;

@@ -14,7 +14,8 @@ gpu::TextureSlot textureSlot(GpuScene& gpu, const TextureRef& ref, bool srgb, co
   const ModelTexture& tex = model.textures[ref.texture];
   const ModelImage& image = model.images[tex.image];
   const int index = gpu.texture(
-      "gltf:" + std::to_string(tex.image), srgb, tex.sampler, [&]() -> const std::vector<uint8_t>& { return image.encoded; }, image.name, limits);
+      "gltf:" + std::to_string(tex.image), srgb, tex.sampler, [&]() -> const std::vector<uint8_t>& { return image.encoded; }, image.name,
+      limits);
   slot.indexTexCoord = {index, ref.texCoord, 0, 0};
   slot.uvRow0 = row(ref.uvTransform, 0);
   slot.uvRow1 = row(ref.uvTransform, 1);

@@ -5,9 +5,9 @@
 
 #include <vulkan/vulkan_raii.hpp>
 
+#include "core/cancellation.h"
 #include "core/file_resolver.h"
 #include "gpu/gpu_scene.h"
-#include "core/cancellation.h"
 #include "gpu/gpu_types.h"
 #include "gpu/sampler_cache.h"
 #include "image/texture_decode.h"

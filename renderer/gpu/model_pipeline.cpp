@@ -26,8 +26,9 @@ struct VertexLayout {
 vk::raii::Pipeline modelPipeline(const vk::raii::Device& device, const vk::raii::PipelineLayout& layout, const vk::raii::RenderPass& pass,
                                  const ModelPipelineStages& s, const vk::PipelineDepthStencilStateCreateInfo& depth,
                                  const vk::PipelineColorBlendStateCreateInfo& blend) {
-  std::array stages = {vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *s.vertex, "main"),
-                       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *s.fragment, "main", &s.fragmentSpecialization)};
+  std::array stages = {
+      vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *s.vertex, "main"),
+      vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *s.fragment, "main", &s.fragmentSpecialization)};
   const VertexLayout vertexLayout;
   vk::PipelineVertexInputStateCreateInfo vertexInput({}, vertexLayout.binding, vertexLayout.attributes);
   vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);

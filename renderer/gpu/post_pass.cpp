@@ -37,16 +37,15 @@ vk::DescriptorSet PostPass::bind(FrameDescriptors& descriptors, const Image& inp
 
 const vk::raii::Pipeline& PostPass::pipeline(const Variant& v) {
   if (auto it = pipelines_.find(v); it != pipelines_.end()) return it->second;
-  const Specialization specialization =
-      filter_ == Filter::Fxaa ? Specialization{v.tonemap} : Specialization{v.tonemap, v.scale, v.output};
+  const Specialization specialization = filter_ == Filter::Fxaa ? Specialization{v.tonemap} : Specialization{v.tonemap, v.scale, v.output};
   const vk::SpecializationInfo spec = specialization.info();
   vk::ComputePipelineCreateInfo info({}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *shader_, "main", &spec),
                                      *layout_);
   return pipelines_.emplace(v, vk::raii::Pipeline(device_, nullptr, info)).first->second;
 }
 
-void PostPass::record(const vk::raii::CommandBuffer& cmd, vk::DescriptorSet set, const Variant& variant,
-                      const gpu::OutputConstants& output, vk::Extent2D extent) {
+void PostPass::record(const vk::raii::CommandBuffer& cmd, vk::DescriptorSet set, const Variant& variant, const gpu::OutputConstants& output,
+                      vk::Extent2D extent) {
   const vk::MemoryBarrier written(vk::AccessFlagBits::eShaderWrite, vk::AccessFlagBits::eShaderRead);
   cmd.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader, vk::PipelineStageFlagBits::eComputeShader, {}, written, {}, {});
   cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline(variant));

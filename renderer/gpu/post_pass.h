@@ -23,8 +23,8 @@ class PostPass {
                          const vk::raii::Sampler& linearSampler) const;
   // The specialisation constants; scale and output are the resolve's (resolve.comp).
   struct Variant {
-    int tonemap;                   // TONEMAP_*
-    int scale = 2;                 // samples a side: 2 for SSAA, 1 for blended surfaces alone
+    int tonemap;                     // TONEMAP_*
+    int scale = 2;                   // samples a side: 2 for SSAA, 1 for blended surfaces alone
     int output = gpu::OUTPUT_FINAL;  // OUTPUT_DISPLAY when FXAA follows
     auto operator<=>(const Variant&) const = default;
   };

@@ -34,9 +34,7 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 constexpr SamplerState kEnvironmentSampler{kGltfLinear, kGltfLinearMipmapLinear, kGltfRepeat, kGltfClampToEdge};
 
 // A 1x1 white texture, bound where a material has no texture in a slot.
-Image whiteTexture(const VulkanContext& vulkan) {
-  return uploadTexture(vulkan, DecodedImage{1, 1, {0xff, 0xff, 0xff, 0xff}}, false);
-}
+Image whiteTexture(const VulkanContext& vulkan) { return uploadTexture(vulkan, DecodedImage{1, 1, {0xff, 0xff, 0xff, 0xff}}, false); }
 
 // Which of the model's primitives the forward pass draws (drawnBlended), with the scene's materials.
 std::vector<bool> blendedPrimitives(const Model& model, const ResolvedScene& scene) {
@@ -56,8 +54,8 @@ FrameShape frameShape(const OutputDescription& o, bool anyBlended) {
   const bool floatOutput = o.resolvedBitDepth() > 8 || !o.aovs.empty();
   uint32_t aovs = 0;
   for (Aov aov : o.aovs) aovs |= 1u << static_cast<int>(aov);
-  return {internal, output, aovs, o.antialias == Antialias::Fxaa, blended,
-          floatOutput ? GbufferPrecision::Float : GbufferPrecision::Display};
+  return {
+      internal, output, aovs, o.antialias == Antialias::Fxaa, blended, floatOutput ? GbufferPrecision::Float : GbufferPrecision::Display};
 }
 
 std::vector<gpu::LightData> lightTable(const ResolvedScene& scene) {
@@ -79,18 +77,18 @@ gpu::FrameData frameData(const ResolvedScene& scene, vk::Extent2D internal, cons
   camera.height = internal.height;
   const glm::dmat4 viewProjection = camera.viewProjection();
   gpu::FrameData frame{glm::mat4(viewProjection),
-          glm::mat4(glm::inverse(viewProjection)),
-          glm::vec3(camera.eye),
-          camera.projection == Projection::Orthographic ? 1.0f : 0.0f,
-          glm::vec3(camera.forward),
-          0,
-          glm::vec3(scene.ambient),
-          static_cast<float>(scene.minLightDistance * scene.minLightDistance),
-          glm::uvec2(internal.width, internal.height),
-          static_cast<uint32_t>(scene.lights.size()),
-          0,
-          glm::vec4(0),
-          {}};
+                       glm::mat4(glm::inverse(viewProjection)),
+                       glm::vec3(camera.eye),
+                       camera.projection == Projection::Orthographic ? 1.0f : 0.0f,
+                       glm::vec3(camera.forward),
+                       0,
+                       glm::vec3(scene.ambient),
+                       static_cast<float>(scene.minLightDistance * scene.minLightDistance),
+                       glm::uvec2(internal.width, internal.height),
+                       static_cast<uint32_t>(scene.lights.size()),
+                       0,
+                       glm::vec4(0),
+                       {}};
   if (environment) {
     const ResolvedEnvironment& e = *scene.environment;
     const float lastLevel = static_cast<float>(environment->specular.mipLevels - 1);
@@ -126,12 +124,12 @@ struct Renderer::Impl {
     std::vector<Post> posts;  // the resolve, FXAA, or the resolve then FXAA
     int tonemap = 0;
     gpu::OutputConstants output;
-    glm::vec3 eye, forward;    // the camera, for the forward pass's order
+    glm::vec3 eye, forward;     // the camera, for the forward pass's order
     std::vector<bool> blended;  // by primitive: the forward pass draws it (drawnBlended), the G-buffer pass does not
   };
   FrameBindings bindFrame(const GpuScene& gpu, const ResolvedScene& scene, const std::vector<gpu::MaterialData>& materials,
-                          std::vector<bool> blended,
-                          const GpuEnvironment* environment, FrameDescriptors& descriptors, const FrameTargets& t);
+                          std::vector<bool> blended, const GpuEnvironment* environment, FrameDescriptors& descriptors,
+                          const FrameTargets& t);
   const GpuEnvironment* environment(const ResolvedScene& scene, const FileResolver& files, const Cancellation& cancel, RenderStats& stats);
   void recordFrame(const vk::raii::CommandBuffer& cmd, const GpuScene& gpu, const std::vector<gpu::MaterialData>& materials,
                    const FrameBindings& b, const FrameTargets& t);
@@ -208,8 +206,8 @@ const GpuEnvironment* Renderer::Impl::environment(const ResolvedScene& scene, co
 
 Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, const ResolvedScene& scene,
                                                         const std::vector<gpu::MaterialData>& materials, std::vector<bool> blended,
-                                                        const GpuEnvironment* environment,
-                                                        FrameDescriptors& descriptors, const FrameTargets& t) {
+                                                        const GpuEnvironment* environment, FrameDescriptors& descriptors,
+                                                        const FrameTargets& t) {
   const OutputDescription& o = scene.output;
   const FrameBuffers buffers{frameBuffer, materialBuffer, lightBuffer, counterBuffer};
   FrameBindings b;
@@ -218,17 +216,21 @@ Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, con
   const auto shaderRead = vk::ImageLayout::eShaderReadOnlyOptimal;
   const EnvironmentTextures environmentTextures =
       environment ? EnvironmentTextures{{*samplers.sampler(kEnvironmentSampler), *environment->specular.view, shaderRead},
-                                                      {*samplers.linearClamp(), *environments.brdfLut().view, shaderRead}}
+                                        {*samplers.linearClamp(), *environments.brdfLut().view, shaderRead}}
                   : EnvironmentTextures{{*samplers.linearClamp(), *placeholderTexture.view, shaderRead},
-                                                      {*samplers.linearClamp(), *placeholderTexture.view, shaderRead}};
+                                        {*samplers.linearClamp(), *placeholderTexture.view, shaderRead}};
   b.lightingSet = lightingPass.bind(descriptors, buffers, t, samplers.pointClamp(), environmentTextures);
   // A data layer (an input shown as its value) is only clamped and encoded; see lighting.comp's shownLayer.
   const bool dataLayer = o.layer && isDataLayer(*o.layer);
-  b.tonemap = o.resolvedFormat() == ImageFormat::Exr ? gpu::TONEMAP_LINEAR
-              : dataLayer                            ? gpu::TONEMAP_CLAMP
-                                                     : static_cast<int>(o.tonemap);
-  b.lighting = {static_cast<int>(scene.lights.size()), scene.anyTranslucent(), static_cast<int>(t.shape.aovs), b.tonemap, t.shape.litOutput(),
-                environment != nullptr, t.shape.precision, o.layer ? static_cast<int>(*o.layer) : gpu::LAYER_BEAUTY};
+  b.tonemap = o.resolvedFormat() == ImageFormat::Exr ? gpu::TONEMAP_LINEAR : dataLayer ? gpu::TONEMAP_CLAMP : static_cast<int>(o.tonemap);
+  b.lighting = {static_cast<int>(scene.lights.size()),
+                scene.anyTranslucent(),
+                static_cast<int>(t.shape.aovs),
+                b.tonemap,
+                t.shape.litOutput(),
+                environment != nullptr,
+                t.shape.precision,
+                o.layer ? static_cast<int>(*o.layer) : gpu::LAYER_BEAUTY};
   if (t.shape.blended) b.forwardSet = forwardPass.bind(descriptors, buffers, environmentTextures);
   if (t.shape.resolve()) {
     const Image& to = t.shape.fxaa ? t.resolved : t.final;

@@ -1,5 +1,6 @@
 // liblucent_image_codec.so: every image lucent writes but PNG and WebP (png_encoder.h,
-// webp_encoder.h), and the environment maps it reads (.exr and .hdr), go through OpenImageIO here. Display formats are quantised before OpenImageIO sees them (quantise.h).
+// webp_encoder.h), and the environment maps it reads (.exr and .hdr), go through OpenImageIO here. Display formats are quantised before
+// OpenImageIO sees them (quantise.h).
 #include <algorithm>
 #include <cstring>
 #include <string>

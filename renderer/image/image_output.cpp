@@ -18,7 +18,6 @@
 namespace lucent {
 namespace {
 
-
 struct Layout {
   std::vector<std::string> channels;
   const float* pixels = nullptr;  // interleaved: the image's own, or `arranged`

@@ -54,8 +54,8 @@ std::vector<uint8_t> encodeWebp(const WebpPixels& p, int method) {
   picture.width = p.width;
   picture.height = p.height;
   const int stride = p.width * p.channels;
-  const int imported = p.channels == 4 ? WebPPictureImportRGBA(&picture, samples.data(), stride)
-                                       : WebPPictureImportRGB(&picture, samples.data(), stride);
+  const int imported =
+      p.channels == 4 ? WebPPictureImportRGBA(&picture, samples.data(), stride) : WebPPictureImportRGB(&picture, samples.data(), stride);
   if (!imported) throw std::runtime_error("libwebp: out of memory importing the picture");
   MemoryWriter writer;
   picture.writer = WebPMemoryWrite;

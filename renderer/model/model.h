@@ -83,7 +83,7 @@ struct Material {
   AlphaMode alphaMode = AlphaMode::Opaque;
   float alphaCutoff = 0.5f;
   bool doubleSided = false;
-  bool unlit = false;  // KHR_materials_unlit: drawn as its base colour, no light
+  bool unlit = false;      // KHR_materials_unlit: drawn as its base colour, no light
   float transmission = 0;  // KHR_materials_transmission: transmissionFactor (x transmissionTexture.r)
   TextureRef transmissionTexture;
 

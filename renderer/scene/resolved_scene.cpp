@@ -305,8 +305,8 @@ ResolvedScene resolveScene(const SceneDescription& scene, const Model& model) {
   r.camera = resolveCamera(scene.camera, model, scene.output.width, scene.output.height);
   r.ambient = scene.ambientColor * scene.ambientIntensity;
   if (scene.environment && scene.environment->intensity > 0)
-    r.environment = ResolvedEnvironment{scene.environment->uri.value_or(""), scene.environment->intensity,
-                                        glm::radians(scene.environment->rotation)};
+    r.environment =
+        ResolvedEnvironment{scene.environment->uri.value_or(""), scene.environment->intensity, glm::radians(scene.environment->rotation)};
   r.lights = resolveLights(scene, model, r.camera, r.environment.has_value());
   r.minLightDistance = 1e-4 * model.bounds.radius;
   std::vector<const Primitive*> primitiveOf(model.materials.size(), nullptr);

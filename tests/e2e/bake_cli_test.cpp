@@ -171,8 +171,9 @@ TEST_F(Bake, EveryTestAssetBakesOrIsRefusedClearly) {
 TEST_F(Bake, ProcessesBakingOneModelAtOnceShareOneWholeEntry) {
   const std::string scene = bunnyScene(R"(, "thickness": {"bake": {"samples": 32, "resolution": 128}})");
   std::string script = "status=0; ";
-  for (int i = 0; i < 4; ++i) script += std::string(LUCENT_BINARY) + " render " + scene + " -o " + path("p" + std::to_string(i) + ".png") +
-                                        " -q" + cache() + " & pids=\"$pids $!\"; ";
+  for (int i = 0; i < 4; ++i)
+    script += std::string(LUCENT_BINARY) + " render " + scene + " -o " + path("p" + std::to_string(i) + ".png") + " -q" + cache() +
+              " & pids=\"$pids $!\"; ";
   script += "for p in $pids; do wait $p || status=1; done; exit $status";
   const Result r = shell("bash -c '" + script + "'");
   ASSERT_EQ(r.status, 0) << r.output;
@@ -190,4 +191,3 @@ TEST_F(Bake, ProcessesBakingOneModelAtOnceShareOneWholeEntry) {
 }
 
 }  // namespace
-

@@ -29,8 +29,8 @@ std::string sceneOf(const std::string& model, const std::string& rest = "") {
 }
 
 TEST_F(Cli, ManyModelsEachToTheOutDirAndAFailureDoesNotStopTheRest) {
-  const Result r = run("render " + asset("Box/Box.glb") + " " + path("missing.glb") + " " + asset("Suzanne/Suzanne.gltf") +
-                       " --out-dir " + path("out") + " --width 64 --height 48");
+  const Result r = run("render " + asset("Box/Box.glb") + " " + path("missing.glb") + " " + asset("Suzanne/Suzanne.gltf") + " --out-dir " +
+                       path("out") + " --width 64 --height 48");
   EXPECT_EQ(r.status, 2) << r.output;  // the one that failed had invalid input
   EXPECT_NE(r.output.find("missing.glb: no such file"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("2 of 3 images written"), std::string::npos) << r.output;
@@ -44,8 +44,8 @@ TEST_F(Cli, ManyModelsEachToTheOutDirAndAFailureDoesNotStopTheRest) {
 TEST_F(Cli, ABatchWritesTheSameBytesAsRendersAlone) {
   const std::string args = " --width 96 --height 64 --format png";
   ASSERT_EQ(run("render " + asset("Suzanne/Suzanne.gltf") + " -o " + path("alone.png") + args).status, 0);
-  const Result r = run("render " + asset("Box/Box.glb") + " " + asset("Suzanne/Suzanne.gltf") + " " +
-                       asset("StanfordBunny-5k/bunny.glb") + " --out-dir " + path("out") + args);
+  const Result r = run("render " + asset("Box/Box.glb") + " " + asset("Suzanne/Suzanne.gltf") + " " + asset("StanfordBunny-5k/bunny.glb") +
+                       " --out-dir " + path("out") + args);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_FALSE(bytesOf(path("alone.png")).empty());
   EXPECT_EQ(bytesOf(path("out/Suzanne.png")), bytesOf(path("alone.png")));
@@ -53,9 +53,10 @@ TEST_F(Cli, ABatchWritesTheSameBytesAsRendersAlone) {
 
 TEST_F(Cli, ManifestLinesRenderToTheirOutputsAndAFailedLineIsNamed) {
   const std::string box = asset("Box/Box.glb");
-  const std::string manifest = write("sweep.jsonl", R"({"output": "a.png", "scene": )" + sceneOf(box) + "}\n\n" +
-                                                        R"({"output": "b/c.exr", "scene": )" + sceneOf(box, R"(, "camera": {"frame": {"azimuth": 90}})") + "}\n" +
-                                                        R"({"output": "bad.png", "scene": )" + sceneOf(path("nowhere.glb")) + "}\n");
+  const std::string manifest =
+      write("sweep.jsonl", R"({"output": "a.png", "scene": )" + sceneOf(box) + "}\n\n" + R"({"output": "b/c.exr", "scene": )" +
+                               sceneOf(box, R"(, "camera": {"frame": {"azimuth": 90}})") + "}\n" + R"({"output": "bad.png", "scene": )" +
+                               sceneOf(path("nowhere.glb")) + "}\n");
   const Result r = run("render --manifest " + manifest + " --out-dir " + path("out"));
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("sweep.jsonl:4: "), std::string::npos) << r.output;  // the blank line counts
@@ -116,20 +117,21 @@ TEST_F(Cli, ShardsOfAManifestRenderEveryLineOnceAndReportIt) {
   EXPECT_NE(slurm.output.find("shard 1/3: 1 of 2 images written"), std::string::npos) << slurm.output;
   EXPECT_TRUE(fs::exists(path("slurm/o1.png")));
   EXPECT_FALSE(fs::exists(path("slurm/o3.png"))) << "shard 0's";
-  expectRefused("render", {
-      {"--manifest " + manifest + " --out-dir " + path("x") + " --shard 3/3", "--shard: shard 3/3 is not one of N shards"},
-      {"--manifest " + manifest + " --out-dir " + path("x") + " --shard 2", "--shard: expects I/N"},
-      {box + " -o " + path("x.png") + " --shard 0/2", "--shard: shares out a manifest's lines"},
-  });
+  expectRefused("render",
+                {
+                    {"--manifest " + manifest + " --out-dir " + path("x") + " --shard 3/3", "--shard: shard 3/3 is not one of N shards"},
+                    {"--manifest " + manifest + " --out-dir " + path("x") + " --shard 2", "--shard: expects I/N"},
+                    {box + " -o " + path("x.png") + " --shard 0/2", "--shard: shares out a manifest's lines"},
+                });
 }
 
 TEST_F(Cli, AManifestWithLinesThatAreNotJobsRendersNothing) {
   const std::string good = R"({"output": "a.png", "scene": )" + sceneOf(asset("Box/Box.glb")) + "}";
   const std::string typo = R"({"output": "t.png", "scene": {"model": {"uri": "x.glb"}, "camra": {}}})";
   const std::string sameAsGood = R"({"output": "./a.png", "scene": )" + sceneOf(asset("Box/Box.glb")) + "}";
-  const std::string manifest = write("sweep.jsonl", good + "\n{\"output\": \"../escape.png\", \"scene\": {}}\n" + good +
-                                                        "\nnot json\n{\"scene\": {}}\n" + typo + "\n" + sameAsGood + "\n" +
-                                                        R"({"output": "/abs.png", "scene": {}})" + "\n");
+  const std::string manifest =
+      write("sweep.jsonl", good + "\n{\"output\": \"../escape.png\", \"scene\": {}}\n" + good + "\nnot json\n{\"scene\": {}}\n" + typo +
+                               "\n" + sameAsGood + "\n" + R"({"output": "/abs.png", "scene": {}})" + "\n");
   const Result r = run("render --manifest " + manifest + " --out-dir " + path("out"));
   EXPECT_EQ(r.status, 2) << r.output;
   for (const char* where : {"sweep.jsonl:2: /output: '../escape.png' must be a relative path inside --out-dir", "sweep.jsonl:3: /output",
@@ -142,12 +144,12 @@ TEST_F(Cli, AManifestWithLinesThatAreNotJobsRendersNothing) {
 TEST_F(Cli, BatchArgumentsThatCannotWorkAreRefusedFirst) {
   const std::string box = asset("Box/Box.glb");
   expectRefused("render", {
-      {box + " " + box + " --out-dir " + path("out"), "as " + box + " does"},  // two images, one name
-      {box + " " + asset("Suzanne/Suzanne.gltf") + " -o " + path("x.png"), "several inputs need --out-dir"},
-      {box + " -o " + path("x.png") + " --out-dir " + path("out"), "names one image"},
-      {"--manifest " + path("none.jsonl"), "needs --out-dir"},
-      {box + " --out-dir " + path("out") + " --format tiff", "--format: tiff not in {png,jpeg,webp,exr}"},
-  });
+                              {box + " " + box + " --out-dir " + path("out"), "as " + box + " does"},  // two images, one name
+                              {box + " " + asset("Suzanne/Suzanne.gltf") + " -o " + path("x.png"), "several inputs need --out-dir"},
+                              {box + " -o " + path("x.png") + " --out-dir " + path("out"), "names one image"},
+                              {"--manifest " + path("none.jsonl"), "needs --out-dir"},
+                              {box + " --out-dir " + path("out") + " --format tiff", "--format: tiff not in {png,jpeg,webp,exr}"},
+                          });
   EXPECT_EQ(filesIn(path("out")), 0u);
 }
 

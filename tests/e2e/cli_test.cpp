@@ -70,9 +70,9 @@ double peakRssOf(const std::vector<std::string>& args) {
 TEST_F(Cli, FrameMemoryFollowsTheLayersAskedFor) {
   const std::string model = asset("StanfordBunny-5k/bunny.glb");
   const auto render = [&](int size, const std::string& aovs) {
-    const std::string scene = write("frame.json", R"({"model": {"uri": ")" + model + R"("}, "output": {"width": )" +
-                                                      std::to_string(size) + ", \"height\": " + std::to_string(size) +
-                                                      R"(, "format": "exr", "aovs": )" + aovs + "}}");
+    const std::string scene =
+        write("frame.json", R"({"model": {"uri": ")" + model + R"("}, "output": {"width": )" + std::to_string(size) +
+                                ", \"height\": " + std::to_string(size) + R"(, "format": "exr", "aovs": )" + aovs + "}}");
     return peakRssOf({"render", scene, "-o", path("frame.exr")});
   };
   const double process = render(64, "[]");
@@ -117,13 +117,14 @@ TEST_F(Cli, IntegerFlagsMatchesAndMissingModelsSayWhatTheyExpect) {
   EXPECT_NE(help.output.find("--quality INT "), std::string::npos) << help.output;
   const std::string box = asset("Box/Box.glb");
   expectRefused("render " + box + " -o " + path("x.png"), {{"--width 300.5", "--width: expects a whole number, got '300.5'"},
-                                                            {"--height 2e0.5", "--height: expects a whole number"}});
+                                                           {"--height 2e0.5", "--height: expects a whole number"}});
   EXPECT_EQ(run("render " + box + " -o " + path("x.png") + " --width 64 --height 64").status, 0) << "64 is whole";
-  const std::string match =
-      write("match.json", R"({"model": {"uri": ")" + box + R"("}, "materials": [{"match": {"name": "skin"}, "baseColorFactor": [1, 0, 0, 1]}]})");
+  const std::string match = write(
+      "match.json", R"({"model": {"uri": ")" + box + R"("}, "materials": [{"match": {"name": "skin"}, "baseColorFactor": [1, 0, 0, 1]}]})");
   expectRefused("render " + match + " -o " + path("y.png"), {{"", "no material is named 'skin' (the model's materials: 'Red' (0))"}});
   fs::create_directories(path("sweep"));
-  const std::string manifest = write("sweep/sweep.jsonl", R"({"output": "a.png", "scene": {"model": {"uri": "bunny.glb"}}})" "\n");
+  const std::string manifest = write("sweep/sweep.jsonl", R"({"output": "a.png", "scene": {"model": {"uri": "bunny.glb"}}})"
+                                                          "\n");
   const Result missing = run("render --manifest " + manifest + " --out-dir " + path("out"));
   EXPECT_NE(missing.output.find("bunny.glb: no such file (looked for in " + fs::canonical(path("sweep")).string()), std::string::npos)
       << missing.output;
@@ -181,13 +182,15 @@ TEST_F(Cli, Demo) {
 
 TEST_F(Cli, OutputNamesAndFormatsAgreeOrNothingIsRendered) {
   const std::string box = asset("Box/Box.glb");
-  const std::string exrScene = write("exr.json", R"({"model": {"uri": ")" + box + R"("}, "output": {"width": 32, "height": 32, "format": "exr"}})");
-  expectRefused("render", {
-      {box + " -o " + path("x.tiff"), "'" + path("x.tiff") + "' is not named as an image"},
-      {exrScene + " -o " + path("x.png"), "is named as png but output.format asks for exr"},
-      {box + " -o " + path("x.png") + " --format jpeg", "'" + path("x.png") + "' is named as png but --format asks for jpeg"},
-      {path("absent.glb") + " -o " + path("x.png") + " --format exr", "--format asks for exr"},  // before the model is read
-  });
+  const std::string exrScene =
+      write("exr.json", R"({"model": {"uri": ")" + box + R"("}, "output": {"width": 32, "height": 32, "format": "exr"}})");
+  expectRefused("render",
+                {
+                    {box + " -o " + path("x.tiff"), "'" + path("x.tiff") + "' is not named as an image"},
+                    {exrScene + " -o " + path("x.png"), "is named as png but output.format asks for exr"},
+                    {box + " -o " + path("x.png") + " --format jpeg", "'" + path("x.png") + "' is named as png but --format asks for jpeg"},
+                    {path("absent.glb") + " -o " + path("x.png") + " --format exr", "--format asks for exr"},  // before the model is read
+                });
   EXPECT_EQ(images(), 0u);
   // With --out-dir the name follows the format: the scene's own, or png.
   const Result r = run("render " + exrScene + " " + box + " --out-dir " + path("out") + " --width 32 --height 32");
@@ -206,7 +209,8 @@ TEST_F(Cli, AovsWithAnEightBitFormatSayWhatToDo) {
 
 TEST_F(Cli, SceneFlagsSetTheirKeysAndTheSchemaChecksThem) {
   const std::string box = asset("Box/Box.glb");
-  const Result r = run("render " + box + " -o " + path("red.png") + " --width 40 --height 30 --background 1,0,0 --antialias none --azimuth 75");
+  const Result r =
+      run("render " + box + " -o " + path("red.png") + " --width 40 --height 30 --background 1,0,0 --antialias none --azimuth 75");
   ASSERT_EQ(r.status, 0) << r.output;
   auto in = OIIO::ImageInput::open(path("red.png"));
   ASSERT_TRUE(in);
@@ -223,12 +227,12 @@ TEST_F(Cli, SceneFlagsSetTheirKeysAndTheSchemaChecksThem) {
       write("cam.json", R"({"model": {"uri": ")" + box + R"("}, "camera": {"position": [3, 2, 3], "target": [0, 0, 0]}})");
   const std::string byId = write("id.json", R"({"model": {"id": ")" + std::string(64, 'a') + R"("}})");
   expectRefused("render", {
-      {byId + " -o " + path("i.png"), "/model/id: names a model uploaded to `lucent serve`"},
-      {box + " -o " + path("q.jpg") + " --quality 500", "--quality: Expected number less than or equal to 100"},
-      {box + " -o " + path("t.png") + " --tonemap filmic", "--tonemap: not an allowed value"},
-      {explicitCamera + " -o " + path("e.png") + " --azimuth 10", "--azimuth: turns the framing camera"},
-      {box + " -o " + path("b.png") + " --background 1,0", "--background"},
-  });
+                              {byId + " -o " + path("i.png"), "/model/id: names a model uploaded to `lucent serve`"},
+                              {box + " -o " + path("q.jpg") + " --quality 500", "--quality: Expected number less than or equal to 100"},
+                              {box + " -o " + path("t.png") + " --tonemap filmic", "--tonemap: not an allowed value"},
+                              {explicitCamera + " -o " + path("e.png") + " --azimuth 10", "--azimuth: turns the framing camera"},
+                              {box + " -o " + path("b.png") + " --background 1,0", "--background"},
+                          });
   const Result help = run("render --help");
   for (const char* flag : {"--background", "--azimuth", "--elevation", "--fov", "--antialias", "--exposure", "--tonemap", "--quality",
                            "--environment", "--format", "--out-dir", "--manifest"})
@@ -258,10 +262,11 @@ TEST_F(Cli, TheEnvironmentFlagTakesAFileOrNoneAndNamesABadOne) {
   };
   EXPECT_NE(bytes("lit.png"), bytes("none.png"));
   const std::string notAnImage = write("sky.txt", "not an image");
-  expectRefused("render", {
-      {box + " -o " + path("x.png") + " --environment " + notAnImage, "neither a Radiance .hdr nor an OpenEXR image"},
-      {box + " -o " + path("y.png") + " --environment " + path("missing.hdr"), "missing.hdr"},
-  });
+  expectRefused("render",
+                {
+                    {box + " -o " + path("x.png") + " --environment " + notAnImage, "neither a Radiance .hdr nor an OpenEXR image"},
+                    {box + " -o " + path("y.png") + " --environment " + path("missing.hdr"), "missing.hdr"},
+                });
 }
 
 TEST_F(Cli, AJpegOfTheDefaultTransparentBackgroundIsWhite) {
@@ -353,16 +358,16 @@ TEST_F(Cli, FitRefusesManifestsItCannotUse) {
   write("compare-string.json", R"({"views": [{"scene": "opaque.json", "reference": "r.exr", "compare": "r.exr"}]})");
   write("wrong-size.json", R"({"views": [{"scene": "sphere.json", "reference": "r.exr"}]})");
   expectRefused("fit", {
-      {path("no-views.json"), "a fit manifest needs a non-empty array of views"},
-      {path("no-reference.json"), "/views/0: each view needs \"scene\" and \"reference\""},
-      {path("missing-reference.json"), "nowhere.exr"},
-      {path("bad-scene-manifest.json"), "bad-scene.json: /lights/0/intensity"},
-      {path("split.json"), "/views/0/split: must be \"train\" or \"test\""},
-      {path("wrong-size.json"), "r.exr: the image is 32x32, the scene's output 64x64"},
-      {path("opaque-manifest.json"), "the scene has no material override with a translucency object"},
-      {path("two-names.json"), "/views/1/name: 'a' names an earlier view too"},
-      {path("escaping-name.json"), "/views/0/name: must be a file name"},
-      {path("compare-string.json"), "/views/0/compare: must be an object"},
-      {path("nonexistent.json"), "nonexistent.json"},
-  });
+                           {path("no-views.json"), "a fit manifest needs a non-empty array of views"},
+                           {path("no-reference.json"), "/views/0: each view needs \"scene\" and \"reference\""},
+                           {path("missing-reference.json"), "nowhere.exr"},
+                           {path("bad-scene-manifest.json"), "bad-scene.json: /lights/0/intensity"},
+                           {path("split.json"), "/views/0/split: must be \"train\" or \"test\""},
+                           {path("wrong-size.json"), "r.exr: the image is 32x32, the scene's output 64x64"},
+                           {path("opaque-manifest.json"), "the scene has no material override with a translucency object"},
+                           {path("two-names.json"), "/views/1/name: 'a' names an earlier view too"},
+                           {path("escaping-name.json"), "/views/0/name: must be a file name"},
+                           {path("compare-string.json"), "/views/0/compare: must be an object"},
+                           {path("nonexistent.json"), "nonexistent.json"},
+                       });
 }

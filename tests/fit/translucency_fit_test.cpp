@@ -82,8 +82,8 @@ TEST_F(TranslucencyFitTest, ShippedPresetsReachTheirRecordedError) {
     EXPECT_EQ(recorded["translucency"], translucencyPresets()[medium]) << "the schema's preset is not the one fitted";
     TranslucencyFit fit(readFitManifest((kFitDir / (medium + ".fit.json")).string()), renderer());
     for (size_t i = 0; i < fit.views().size(); ++i) {
-      const auto row = std::find_if(recorded["views"].begin(), recorded["views"].end(),
-                                    [&](const json& r) { return r["name"] == fit.views()[i].name; });
+      const auto row =
+          std::find_if(recorded["views"].begin(), recorded["views"].end(), [&](const json& r) { return r["name"] == fit.views()[i].name; });
       ASSERT_NE(row, recorded["views"].end()) << fit.views()[i].name;
       const double error = fit.error(i, {{"preset", medium}}).relative;
       EXPECT_LE(error, (*row)["fitted"]["relative"].get<double>() + 0.002) << fit.views()[i].name;

@@ -191,7 +191,8 @@ class UniformSky : public FileResolver {
 std::string furnaceScene(const std::string& material) {
   return R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 4], "target": [0, 0, 0], "yfov": 40}, "lights": [],
     "ambient": {"intensity": 0}, "environment": {"uri": "sky.hdr"},
-    "materials": [{"match": "*", )" + material + R"(}],
+    "materials": [{"match": "*", )" +
+         material + R"(}],
     "output": {"width": 64, "height": 64, "format": "exr", "antialias": "none", "aovs": ["albedo", "normal", "position"]}})";
 }
 
@@ -199,10 +200,10 @@ TEST_F(GpuTest, UnderAUniformEnvironmentTheDiffuseTermOfASphereIsItsDiffuseColou
   const UniformSky sky(0.5f);
   auto sphere = sphereModel({0, 0, 0}, 1.0, 48);
   // The same dielectric (f0 = 0.04) twice, black and coloured: the difference is the diffuse term alone.
-  const RenderedFrame black = render(sphere, furnaceScene(R"("baseColorFactor": [0, 0, 0, 1], "metallicFactor": 0, "roughnessFactor": 0.6)"),
-                                     nullptr, &sky);
-  const RenderedFrame coloured = render(
-      sphere, furnaceScene(R"("baseColorFactor": [0.8, 0.5, 0.2, 1], "metallicFactor": 0, "roughnessFactor": 0.6)"), nullptr, &sky);
+  const RenderedFrame black =
+      render(sphere, furnaceScene(R"("baseColorFactor": [0, 0, 0, 1], "metallicFactor": 0, "roughnessFactor": 0.6)"), nullptr, &sky);
+  const RenderedFrame coloured =
+      render(sphere, furnaceScene(R"("baseColorFactor": [0.8, 0.5, 0.2, 1], "metallicFactor": 0, "roughnessFactor": 0.6)"), nullptr, &sky);
   // c_diff as the G-buffer holds it: 8 bits a channel (0.5 is stored as 128/255; issue 13).
   const std::vector<float>& albedo = layer(coloured, Aov::Albedo);
   size_t covered = 0;
@@ -223,10 +224,9 @@ TEST_F(GpuTest, AWhiteMetalSphereInAWhiteFurnaceReflectsTheDirectionalAlbedo) {
   const UniformSky sky(1.0f);
   auto sphere = sphereModel({0, 0, 0}, 1.0, 48);
   for (double roughness : {0.4, 0.7, 1.0}) {
-    const RenderedFrame img = render(sphere,
-                                     furnaceScene(R"("baseColorFactor": [1, 1, 1, 1], "metallicFactor": 1, "roughnessFactor": )" +
-                                                  std::to_string(roughness)),
-                                     nullptr, &sky);
+    const RenderedFrame img = render(
+        sphere, furnaceScene(R"("baseColorFactor": [1, 1, 1, 1], "metallicFactor": 1, "roughnessFactor": )" + std::to_string(roughness)),
+        nullptr, &sky);
     const auto &normal = layer(img, Aov::Normal), &position = layer(img, Aov::Position);
     double worst = 0;
     std::map<int, glm::dvec2> albedoAt;  // by NdotV in hundredths: the quadrature is slow
@@ -249,7 +249,8 @@ TEST_F(GpuTest, AnEnvironmentFileThatCannotBeReadIsAnErrorNamingIt) {
   const UniformSky sky(1.0f);
   auto sphere = sphereModel({0, 0, 0}, 1.0, 16);
   try {
-    render(sphere, R"({"model": {"uri": "m"}, "environment": {"uri": "missing.hdr"}, "output": {"width": 16, "height": 16}})", nullptr, &sky);
+    render(sphere, R"({"model": {"uri": "m"}, "environment": {"uri": "missing.hdr"}, "output": {"width": 16, "height": 16}})", nullptr,
+           &sky);
     FAIL() << "missing.hdr does not exist";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("missing.hdr"), std::string::npos) << e.what();

@@ -144,7 +144,8 @@ TEST(HostileGltf, AMissingFileIsReportedAsMissingNotAsAnEscape) {
 TEST(HostileGltf, IntegersPastTheirWidthAreRefusedNotTruncated) {
   json g = triangle();
   g["bufferViews"].push_back({{"buffer", 0}, {"byteLength", 36}});
-  g["accessors"][0]["sparse"] = {{"count", uint64_t(1) << 62}, {"indices", {{"bufferView", 1}, {"componentType", 5125}}}, {"values", {{"bufferView", 1}}}};
+  g["accessors"][0]["sparse"] = {
+      {"count", uint64_t(1) << 62}, {"indices", {{"bufferView", 1}, {"componentType", 5125}}}, {"values", {{"bufferView", 1}}}};
   expectRefused(glbOf(g), "hostile.glb: /accessors/0/sparse/count");
   json n = triangle();
   n["nodes"][0]["mesh"] = uint64_t(1) << 32;
@@ -343,8 +344,8 @@ TEST(HostileGltf, NoTrianglesIsAnError) {
 // issue 24: a specular-glossiness conversion of an 11000^2 texture ran outside the texture
 // budget and the cancellation (over 60 s, 4.3 GB). Its cost is charged from the header now.
 TEST(HostileGltf, AHugeSpecularGlossinessConversionIsRefusedBeforeItAllocates) {
-  const std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
-                                    0, 0, 0x2a, 0xf8, 0, 0, 0x2a, 0xf8, 8, 6, 0, 0, 0, 0, 0, 0, 0};  // 11000 x 11000 RGBA
+  const std::vector<uint8_t> png = {0x89, 'P',  'N',  'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R', 0,
+                                    0,    0x2a, 0xf8, 0,   0,    0x2a, 0xf8, 8,    6, 0, 0, 0,  0,   0,   0,   0};  // 11000 x 11000 RGBA
   const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   std::vector<uint8_t> bin(reinterpret_cast<const uint8_t*>(positions), reinterpret_cast<const uint8_t*>(positions) + 36);
   bin.insert(bin.end(), png.begin(), png.end());

@@ -19,7 +19,8 @@ std::string scene(const std::string& output) {
     "materials": [{"match": "*", "baseColorFactor": [0.7, 0.5, 0.3, 1], "metallicFactor": 0, "roughnessFactor": 0.5,
                    "emissiveFactor": [0.05, 0.02, 0.01],
                    "translucency": {"power": 3, "distortion": 0.2, "tint": [1, 0.6, 0.4], "thickness": {"value": 0.7}}}],
-    "output": {"width": 48, "height": 48, "antialias": "none", )" + output + "}}";
+    "output": {"width": 48, "height": 48, "antialias": "none", )" +
+         output + "}}";
 }
 
 class Layers : public GpuTest {
@@ -69,8 +70,9 @@ TEST_F(Layers, APngDataLayerHoldsTheValue) {
     for (int bits : {8, 16}) {
       const RenderedFrame png = render(model, scene(R"("format": "png", "bitDepth": )" + std::to_string(bits) +
                                                     R"(, "exposure": 2, "tonemap": "aces", "layer": ")" + aovName(aov) + "\""));
-      expectDisplayedAs(png, layer(exr, aov), exr.rgba, [](float v) { return v; }, bits == 8 ? 0.1f / 255 : 1e-4f,
-                        std::string(aovName(aov)) + " in " + std::to_string(bits) + " bits");
+      expectDisplayedAs(
+          png, layer(exr, aov), exr.rgba, [](float v) { return v; }, bits == 8 ? 0.1f / 255 : 1e-4f,
+          std::string(aovName(aov)) + " in " + std::to_string(bits) + " bits");
     }
 }
 

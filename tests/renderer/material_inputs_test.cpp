@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "gpu_test.h"
 #include "gltf/specular_glossiness.h"
+#include "gpu_test.h"
 #include "image/image_output.h"
 #include "image/png_encoder.h"
 #include "model/procedural_mesh.h"
@@ -254,8 +254,9 @@ std::string writeQuads(const fs::path& dir, const std::vector<std::string>& mate
   std::string all;
   for (size_t i = 0; i < materials.size(); ++i) all += (i ? ", " : "") + materials[i];
   std::ofstream(dir / "quads.gltf") << R"({"asset": {"version": "2.0"}, )" << kQuadAccessors << R"(
-    "meshes": [)" << meshes << R"(], "materials": [)" << all << R"(], "nodes": [)" << nodes << R"(], "scenes": [{"nodes": [)"
-                                << roots << "]}]" << topLevel << "}";
+    "meshes": [)" << meshes << R"(], "materials": [)"
+                                    << all << R"(], "nodes": [)" << nodes << R"(], "scenes": [{"nodes": [)" << roots << "]}]" << topLevel
+                                    << "}";
   return (dir / "quads.gltf").string();
 }
 
@@ -280,11 +281,12 @@ void expectNearRelative(const glm::dvec3& got, const glm::dvec3& expected, const
 TEST_F(MaterialInputs, BlendedSurfacesAreBlendedBackToFrontOverTheOpaqueOnes) {
   const glm::dvec3 back(0.2, 0.4, 0.8), far(0.1, 0.9, 0.3), near(1.0, 0.5, 0.25);
   // Listed near first, so that only the sort puts them back to front.
-  auto model = load(writeQuads(dir,
-                               {R"({"pbrMetallicRoughness": {"baseColorFactor": [0, 0, 0, 0.25], "metallicFactor": 0}, "emissiveFactor": [1.0, 0.5, 0.25], "alphaMode": "BLEND"})",
-                                R"({"pbrMetallicRoughness": {"baseColorFactor": [0, 0, 0, 0.5], "metallicFactor": 0}, "emissiveFactor": [0.1, 0.9, 0.3], "alphaMode": "BLEND"})",
-                                emitter("[0.2, 0.4, 0.8]")},
-                               {0.5, 0.25, 0.0}));
+  auto model = load(writeQuads(
+      dir,
+      {R"({"pbrMetallicRoughness": {"baseColorFactor": [0, 0, 0, 0.25], "metallicFactor": 0}, "emissiveFactor": [1.0, 0.5, 0.25], "alphaMode": "BLEND"})",
+       R"({"pbrMetallicRoughness": {"baseColorFactor": [0, 0, 0, 0.5], "metallicFactor": 0}, "emissiveFactor": [0.1, 0.9, 0.3], "alphaMode": "BLEND"})",
+       emitter("[0.2, 0.4, 0.8]")},
+      {0.5, 0.25, 0.0}));
   const RenderedFrame img = render(model, kUnlitScene);
   // (B1): destination = a x emission + (1 - a) x destination, farthest first.
   const glm::dvec3 expected = 0.25 * near + 0.75 * (0.5 * far + 0.5 * back);
@@ -293,29 +295,32 @@ TEST_F(MaterialInputs, BlendedSurfacesAreBlendedBackToFrontOverTheOpaqueOnes) {
 }
 
 TEST_F(MaterialInputs, AThinTransmissiveSurfacePassesItsBaseColourOfWhatIsBehind) {
-  auto model = load(writeQuads(dir,
-                               {R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 1], "metallicFactor": 0, "roughnessFactor": 1},
+  auto model =
+      load(writeQuads(dir,
+                      {R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 1], "metallicFactor": 0, "roughnessFactor": 1},
                                     "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1}}})",
-                                emitter("[0.2, 0.4, 0.8]")},
-                               {0.5, 0.0}, R"(, "extensionsUsed": ["KHR_materials_transmission"])"));
+                       emitter("[0.2, 0.4, 0.8]")},
+                      {0.5, 0.0}, R"(, "extensionsUsed": ["KHR_materials_transmission"])"));
   const RenderedFrame img = render(model, kUnlitScene);
   // (B3) at normal incidence: T x baseColor x (1 - f0) of what is behind, f0 = 0.04.
   expectNearRelative(centrePixel(img), glm::dvec3(1, 0.5, 0.25) * 0.96 * glm::dvec3(0.2, 0.4, 0.8), "glass over an emitter");
   // With a volume, its Beer-Lambert factor: attenuationColor ^ (thickness / attenuationDistance) = (0.25, 1, 1) ^ 0.5.
-  auto tinted = load(writeQuads(dir,
-                                {R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 1], "metallicFactor": 0, "roughnessFactor": 1},
+  auto tinted =
+      load(writeQuads(dir,
+                      {R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 1], "metallicFactor": 0, "roughnessFactor": 1},
                                      "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1},
                                                     "KHR_materials_volume": {"thicknessFactor": 1, "attenuationDistance": 2, "attenuationColor": [0.25, 1, 1]}}})",
-                                 emitter("[0.2, 0.4, 0.8]")},
-                                {0.5, 0.0}));
+                       emitter("[0.2, 0.4, 0.8]")},
+                      {0.5, 0.0}));
   expectNearRelative(centrePixel(render(tinted, kUnlitScene)), glm::dvec3(0.5, 0.5, 0.25) * 0.96 * glm::dvec3(0.2, 0.4, 0.8),
                      "glass with a volume over an emitter");
   // Alpha blends only under BLEND: an OPAQUE glass of alpha 0.5 is the same glass.
-  auto opaque = load(writeQuads(dir,
-                                {R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 0.5], "metallicFactor": 0, "roughnessFactor": 1},
+  auto opaque =
+      load(writeQuads(dir,
+                      {R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 0.5], "metallicFactor": 0, "roughnessFactor": 1},
                                      "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1}}})",
-                                 emitter("[0.2, 0.4, 0.8]")},
-                                {0.5, 0.0}));
+                       emitter("[0.2, 0.4, 0.8]")},
+                      {0.5, 0.0}));
   expectNearRelative(centrePixel(render(opaque, kUnlitScene)), glm::dvec3(1, 0.5, 0.25) * 0.96 * glm::dvec3(0.2, 0.4, 0.8),
                      "OPAQUE glass ignores its alpha");
 }
@@ -323,8 +328,9 @@ TEST_F(MaterialInputs, AThinTransmissiveSurfacePassesItsBaseColourOfWhatIsBehind
 TEST_F(MaterialInputs, ABlendedSurfaceOverTheBackgroundCoversItByItsAlpha) {
   auto model = load(writeQuads(dir, {emitter("[1.0, 0.5, 0.25]", R"(, "alphaMode": "BLEND")")}, {0.0}));
   // baseColorFactor alpha 1 in emitter(): set 0.25 through the scene's override.
-  const std::string scene = std::string(kUnlitScene).replace(std::string(kUnlitScene).find(R"("output")"), 0,
-                                                             R"("materials": [{"match": "*", "baseColorFactor": [0, 0, 0, 0.25]}], )");
+  const std::string scene = std::string(kUnlitScene)
+                                .replace(std::string(kUnlitScene).find(R"("output")"), 0,
+                                         R"("materials": [{"match": "*", "baseColorFactor": [0, 0, 0, 0.25]}], )");
   const RenderedFrame img = render(model, scene);
   const size_t c = (8 * 16 + 8) * 4;
   EXPECT_NEAR(img.rgba[c + 3], 0.25f, 1e-6) << "coverage: the background shows through three quarters";
@@ -351,7 +357,8 @@ TEST_F(MaterialInputs, ABlendSurfaceOfAlphaOneIsDrawnAsOpaque) {
 TEST_F(MaterialInputs, AnIgnoredExtensionOnManyMaterialsIsOneWarningNamingTheFirstFour) {
   std::vector<std::string> materials;
   for (int i = 0; i < 6; ++i)
-    materials.push_back(R"({"name": "cloth)" + std::to_string(i) + R"(", "extensions": {"KHR_materials_sheen": {"sheenColorFactor": [1, 1, 1]}}})");
+    materials.push_back(R"({"name": "cloth)" + std::to_string(i) +
+                        R"(", "extensions": {"KHR_materials_sheen": {"sheenColorFactor": [1, 1, 1]}}})");
   Warnings w;
   loadModelFile(writeQuads(dir, materials, {0, 0.1, 0.2, 0.3, 0.4, 0.5}), w);
   size_t said = 0;

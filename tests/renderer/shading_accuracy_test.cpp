@@ -37,8 +37,10 @@ StatedInputs statedInputs(const ResolvedMaterial& rm, const Primitive& primitive
   const Material& m = rm.base;
   if (!m.baseColor && !primitive.hasColor) in.baseColor = glm::clamp(glm::dvec3(m.baseColorFactor), 0.0, 1.0);
   if (!m.emissive) in.emission = glm::dvec3(m.emissiveFactor) * double(m.emissiveStrength);
-  if (!rm.translucency) in.thickness = glm::dvec3(0);
-  else if (rm.translucency->thickness == ThicknessKind::Constant) in.thickness = rm.translucency->constant * rm.translucency->tint;
+  if (!rm.translucency)
+    in.thickness = glm::dvec3(0);
+  else if (rm.translucency->thickness == ThicknessKind::Constant)
+    in.thickness = rm.translucency->constant * rm.translucency->tint;
   return in;
 }
 
@@ -87,7 +89,8 @@ struct AnalyticCase {
 std::string sceneJson(const AnalyticCase& c) {
   return R"({"model": {"uri": "analytic"}, "camera": )" + c.camera + R"(, "lights": )" + c.lights +
          R"(, "ambient": {"color": [0.9, 1.0, 1.1], "intensity": 0.05}, "environment": {"intensity": 0.8, "rotation": 40},)"
-         R"( "materials": [{"match": "*", )" + c.material +
+         R"( "materials": [{"match": "*", )" +
+         c.material +
          R"(}], "output": {"width": 96, "height": 96, "format": "exr", "antialias": "none",
            "aovs": ["albedo", "normal", "position", "thickness", "emission"]}})";
 }
@@ -138,8 +141,10 @@ TEST_F(GpuTest, DisplayPrecisionStaysUnderHalfAnEightBitStep) {
     auto scene = [&](int bitDepth) {
       return R"({"model": {"uri": "m"}, "camera": {"frame": {"azimuth": 20}},
         "lights": [{"type": "point", "position": [0.5, 1, 3], "intensity": 12}, {"type": "directional", "direction": [0.1, 0, 1], "intensity": 3}],
-        "materials": [{"match": "*", )" + std::string(material) + R"(}],
-        "output": {"width": 96, "height": 96, "format": "png", "bitDepth": )" + std::to_string(bitDepth) + R"(, "antialias": "none"}})";
+        "materials": [{"match": "*", )" +
+             std::string(material) + R"(}],
+        "output": {"width": 96, "height": 96, "format": "png", "bitDepth": )" +
+             std::to_string(bitDepth) + R"(, "antialias": "none"}})";
     };
     const RenderedFrame display = render(model, scene(8)), wide = render(model, scene(16));
     double worstSteps = 0;

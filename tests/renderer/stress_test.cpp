@@ -50,7 +50,8 @@ struct GridScene {
 
   std::string json(bool exr) const {
     return R"({"model": {"uri": "x"}, "camera": )" + camera + R"(, "lights": )" + lights +
-           R"(, "materials": [{"match": "*", "metallicFactor": 0, "roughnessFactor": 0.5, )" + material + R"(}], "output": {"width": 32, "height": 32, )" +
+           R"(, "materials": [{"match": "*", "metallicFactor": 0, "roughnessFactor": 0.5, )" + material +
+           R"(}], "output": {"width": 32, "height": 32, )" +
            (exr ? std::string(R"("format": "exr", "aovs": )") + kEveryAov : std::string(R"("format": "png")")) + "}}";
   }
 };
@@ -109,8 +110,7 @@ TEST_F(StressGrid, TranslucencyAtTheSchemaBounds) {
         auto bound = [&](int bit, const char* low, const char* high) { return (corner >> bit & 1) ? high : low; };
         s.material = std::string(R"("translucency": {"power": )") + bound(0, "0", "1e6") + R"(, "distortion": )" +
                      bound(1, "-1e15", "1e15") + R"(, "ambient": )" + bound(2, "0", "1e9") + R"(, "scale": )" + bound(3, "0", "1e9") +
-                     R"(, "tint": )" + bound(4, "[0, 0, 0]", "[1e9, 1e9, 1e9]") + R"(, "thickness": {"value": )" + number(thickness) +
-                     "}}";
+                     R"(, "tint": )" + bound(4, "[0, 0, 0]", "[1e9, 1e9, 1e9]") + R"(, "thickness": {"value": )" + number(thickness) + "}}";
         brightest = std::max(brightest, expectSane(model, s, "translucency corner " + std::to_string(corner)).brightest);
       }
   EXPECT_GT(brightest, 1e30f) << "the brightest corner reaches radiance beyond any half or 8-bit range";
@@ -165,10 +165,11 @@ TEST_F(StressGrid, CameraInsideTheModel) {
       const char* json;
       bool seesTheInside;  // every pixel on the model, when it is double-sided (nothing nearer than `near`)
     };
-    for (const Camera& camera : {Camera{R"({"position": [0, 0, 0], "target": [0, 0, -1], "yfov": 1e-6})", true},
-                                 Camera{R"({"position": [0, 0, 0], "target": [0, 0, -1], "yfov": 179.999, "near": 1e-15})", true},
-                                 Camera{R"({"position": [0, 0, 0.1], "target": [0, 0, -1], "projection": "orthographic", "ymag": 1e-12})", false},
-                                 Camera{R"({"position": [0, 0, 0.1], "target": [0, 0, -1], "projection": "orthographic", "ymag": 1e15})", false}})
+    for (const Camera& camera :
+         {Camera{R"({"position": [0, 0, 0], "target": [0, 0, -1], "yfov": 1e-6})", true},
+          Camera{R"({"position": [0, 0, 0], "target": [0, 0, -1], "yfov": 179.999, "near": 1e-15})", true},
+          Camera{R"({"position": [0, 0, 0.1], "target": [0, 0, -1], "projection": "orthographic", "ymag": 1e-12})", false},
+          Camera{R"({"position": [0, 0, 0.1], "target": [0, 0, -1], "projection": "orthographic", "ymag": 1e15})", false}})
       for (const char* material : {R"("translucency": {"thickness": {"value": 1}})", R"("emissiveFactor": [1e9, 1e9, 1e9])"}) {
         GridScene s;
         s.camera = camera.json;
@@ -256,7 +257,7 @@ TEST_F(StressGrid, DegenerateGeometryFromFiles) {
     meshes.emplace_back(name, m);
   };
   variant("zero-area-triangles", [](MeshArrays& m) {
-    m.indices.insert(m.indices.end(), {0, 0, 0, 1, 1, 2, 0, 1, 1});  // repeated corners
+    m.indices.insert(m.indices.end(), {0, 0, 0, 1, 1, 2, 0, 1, 1});         // repeated corners
     m.positions.insert(m.positions.end(), {0, 0, 0, 0.5f, 0, 0, 1, 0, 0});  // three collinear points
     m.normals.insert(m.normals.end(), {0, 0, 1, 0, 0, 1, 0, 0, 1});
     m.tangents.insert(m.tangents.end(), {1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1});

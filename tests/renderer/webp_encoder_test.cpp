@@ -34,7 +34,8 @@ TEST(WebpEncoder, DecodesToTheSizeWithExactAlphaAndNearColour) {
   for (size_t i = 0; i < size_t(w) * h; ++i) {
     ASSERT_EQ(decoded[i * 4 + 3], values[i * 4 + 3] > 0.5f ? 255 : 0) << "alpha at " << i;
     if (decoded[i * 4 + 3] == 0) continue;  // colour under zero alpha is free
-    for (int c = 0; c < 3; ++c) worstColour = std::max(worstColour, std::abs(decoded[i * 4 + c] - int(std::lround(values[i * 4 + c] * 255))));
+    for (int c = 0; c < 3; ++c)
+      worstColour = std::max(worstColour, std::abs(decoded[i * 4 + c] - int(std::lround(values[i * 4 + c] * 255))));
   }
   WebPFree(decoded);
   EXPECT_LE(worstColour, 12);  // lossy at quality 90, 4:2:0 chroma

@@ -62,7 +62,7 @@ TEST(RedisBakeStore, AServerThatGoesAwayIsAMissAndIsUsedAgainWhenBack) {
   redis.stop();
   const auto start = std::chrono::steady_clock::now();
   EXPECT_FALSE(store.load("k", kEntryBytes));
-  store.store("j", sample());  // no throw
+  store.store("j", sample());                  // no throw
   EXPECT_FALSE(store.load("k", kEntryBytes));  // within the second after a failure: not even tried
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
   EXPECT_GE(store.errors(), 1u);
