@@ -82,8 +82,8 @@ std::optional<HttpProblem> refusedBody(const httplib::Request& req, uint64_t max
 // The route a request is counted under in /metrics: its path where the service has that route,
 // else one label, so that requests for made-up paths cannot grow the series without bound.
 std::string routeLabel(const std::string& path) {
-  static const std::set<std::string> kRoutes = {"/",          "/healthz",   "/readyz",   "/metrics",
-                                                "/v1/schema", "/v1/render", "/v1/bake",  "/v1/models"};
+  static const std::set<std::string> kRoutes = {"/",          "/healthz",   "/readyz",  "/metrics",
+                                                "/v1/schema", "/v1/render", "/v1/bake", "/v1/models"};
   if (kRoutes.count(path)) return path;
   return path.rfind("/samples/", 0) == 0 ? "/samples/" : "unrouted";
 }
@@ -152,10 +152,13 @@ void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, 
     p.headers["Retry-After"] = "1";
     return sendProblem(res, p);
   }
+  const auto pastDeadline = [&] {
+    sendProblem(res,
+                problem(504, "the request took longer than the deadline of " + std::to_string(options.service.limits.deadlineMs) + " ms"));
+  };
   if (done.wait_until(deadline) == std::future_status::timeout) {
     pool.withdraw(work);  // out of the queue if still there; stopped at its next check if running
-    return sendProblem(
-        res, problem(504, "the request took longer than the deadline of " + std::to_string(options.service.limits.deadlineMs) + " ms"));
+    return pastDeadline();
   }
   try {
     ServiceResponse r = done.get();
@@ -166,20 +169,20 @@ void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, 
     sendProblem(res, problemFrom(e));
   } catch (const HttpProblem& p) {
     sendProblem(res, p);
+  } catch (const Cancelled&) {  // the work saw the deadline a moment before this thread did
+    pastDeadline();
   } catch (const std::exception& e) {
     sendProblem(res, problem(500, std::string("internal error: ") + e.what()));
   }
 }
 
 void HttpServer::Impl::log(const httplib::Request& req, const httplib::Response& res) {
-  nlohmann::json line = {
-      {"id", res.get_header_value("X-Request-Id")},
-      {"method", req.method},
-      {"route", req.path},
-      {"status", res.status},
-      {"bytesIn",
-       req.has_header("Content-Length") ? bodyBytes(req) : req.body.size()},
-      {"bytesOut", res.body.size()}};
+  nlohmann::json line = {{"id", res.get_header_value("X-Request-Id")},
+                         {"method", req.method},
+                         {"route", req.path},
+                         {"status", res.status},
+                         {"bytesIn", req.has_header("Content-Length") ? bodyBytes(req) : req.body.size()},
+                         {"bytesOut", res.body.size()}};
   if (res.has_header("Server-Timing")) line["ms"] = headerObject(res.get_header_value("Server-Timing"), ';');
   if (res.has_header("X-Lucent-Cache")) line["cache"] = headerObject(res.get_header_value("X-Lucent-Cache"), '=');
   std::fprintf(stderr, "%s\n", line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
@@ -224,9 +227,8 @@ void HttpServer::Impl::routes() {
   });
   // Counted before the response is written (the logger runs after): a client that has its
   // answer finds it in /metrics.
-  http.set_post_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    service.metrics().countRequest(routeLabel(req.path), res.status);
-  });
+  http.set_post_routing_handler(
+      [this](const httplib::Request& req, httplib::Response& res) { service.metrics().countRequest(routeLabel(req.path), res.status); });
   http.set_logger([this](const httplib::Request& req, const httplib::Response& res) { log(req, res); });
 
   // The request is parsed on the HTTP thread, the work done on a worker.
@@ -240,9 +242,8 @@ void HttpServer::Impl::routes() {
   http.Post("/v1/render", [this, parse = sceneJob(&RenderService::render)](const httplib::Request& req, httplib::Response& res) {
     job(req, res, parse);
   });
-  http.Post("/v1/bake", [this, parse = sceneJob(&RenderService::bake)](const httplib::Request& req, httplib::Response& res) {
-    job(req, res, parse);
-  });
+  http.Post("/v1/bake",
+            [this, parse = sceneJob(&RenderService::bake)](const httplib::Request& req, httplib::Response& res) { job(req, res, parse); });
   http.Post("/v1/models", [this, limits](const httplib::Request& req, httplib::Response& res) {
     job(req, res, [limits](const httplib::Request& r) -> Work {
       auto upload = std::make_shared<const StoredModel>(modelUploadFrom(r, limits));

@@ -288,10 +288,12 @@ TEST_F(Serve, AnUploadedEnvironmentLightsTheModelAndIsKept) {
   const std::string scene = sceneFor("bunny.glb", R"(, "environment": {"uri": "sky.hdr", "rotation": 30})");
   auto first = c.Post("/v1/render", multipart(scene, {{"bunny.glb", kBunny}, {"sky.hdr", sky}}));
   ASSERT_EQ(first->status, 200) << first->body;
-  EXPECT_NE(first->get_header_value("X-Lucent-Cache").find("environment=miss"), std::string::npos) << first->get_header_value("X-Lucent-Cache");
+  EXPECT_NE(first->get_header_value("X-Lucent-Cache").find("environment=miss"), std::string::npos)
+      << first->get_header_value("X-Lucent-Cache");
   auto second = c.Post("/v1/render", multipart(scene, {{"bunny.glb", kBunny}, {"sky.hdr", sky}}));
   ASSERT_EQ(second->status, 200) << second->body;
-  EXPECT_NE(second->get_header_value("X-Lucent-Cache").find("environment=hit"), std::string::npos) << second->get_header_value("X-Lucent-Cache");
+  EXPECT_NE(second->get_header_value("X-Lucent-Cache").find("environment=hit"), std::string::npos)
+      << second->get_header_value("X-Lucent-Cache");
   EXPECT_EQ(first->body, second->body);
   auto bad = c.Post("/v1/render", multipart(scene, {{"bunny.glb", kBunny}, {"sky.hdr", kBunny}}));
   ASSERT_EQ(bad->status, 400) << bad->body;
@@ -474,7 +476,9 @@ TEST_F(ServeTwoWorkersWithADeadline, AFrameThatRunsLongHoldsOnlyItsOwnWorker) {
     EXPECT_EQ(small->status, 200) << "render " << i << " waited for the long frame's renderer: " << small->body;
     EXPECT_LT(secondsSince(asked), budget(1.5)) << i;
   }
-  large.join();
+  large.join();  // answered 504 at its deadline, perhaps, while its frame runs on to its end
+  for (int i = 0; i < 3000 && metric(metrics(), "lucent_renders_in_flight") > 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
 }
 
 // ---- issue 9: the deadline stops the work, slow clients cannot starve the service, hostile
@@ -772,7 +776,8 @@ TEST_F(Serve, AnUploadedModelRendersByItsId) {
                                            {"CesiumLogoFlat.png", fileBytes(dir + "CesiumLogoFlat.png"), "CesiumLogoFlat.png", ""}};
   auto gltf = c.Post("/v1/models", parts);
   ASSERT_EQ(gltf->status, 200) << gltf->body;
-  auto box = c.Post("/v1/render", R"({"model": {"id": ")" + json::parse(gltf->body)["id"].get<std::string>() + R"("}})", "application/json");
+  auto box =
+      c.Post("/v1/render", R"({"model": {"id": ")" + json::parse(gltf->body)["id"].get<std::string>() + R"("}})", "application/json");
   EXPECT_EQ(box->status, 200) << box->body;
   parts.pop_back();
   EXPECT_EQ(c.Post("/v1/models", parts)->status, 400) << "its texture is missing";
@@ -855,8 +860,9 @@ TEST(ServeReplicas, ShareTheirBakesThroughRedisAndBakeWithoutIt) {
   ASSERT_GT(a.port(), 0);
   ASSERT_GT(b.port(), 0);
   auto render = [&](ServerProcess& server, int samples) {
-    const std::string scene = sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"samples": )" +
-                                                        std::to_string(samples) + R"(, "resolution": 128}}}}])");
+    const std::string scene =
+        sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"samples": )" +
+                                  std::to_string(samples) + R"(, "resolution": 128}}}}])");
     return server.client().Post("/v1/render", multipart(scene, {{"bunny.glb", kBunny}}));
   };
   auto first = render(a, 16);
@@ -876,4 +882,3 @@ TEST(ServeReplicas, ShareTheirBakesThroughRedisAndBakeWithoutIt) {
 }
 
 }  // namespace
-
