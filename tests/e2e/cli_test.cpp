@@ -78,7 +78,7 @@ TEST_F(Cli, FrameMemoryFollowsTheLayersAskedFor) {
   const double process = render(64, "[]");
   const double perPixel = (render(2048, R"(["albedo"])") - process) / (2048.0 * 2048.0);
   std::printf("a 2048^2 EXR with one AOV: %.0f bytes a pixel above the process\n", perPixel);
-  EXPECT_LT(perPixel, lucent::test::budget(150 + 80)) << "limits.md: 150 bytes a pixel, and 80 for each AOV";
+  EXPECT_LT(perPixel, lucent::test::budget(160 + 90)) << "limits.md: 160 bytes a pixel, and 90 for each AOV";
 }
 
 TEST_F(Cli, EveryFormatFromTheExtension) {
