@@ -229,6 +229,7 @@ int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<R
   };
   prepareAhead();
   const std::unique_ptr<Renderer> renderer = startingRenderer.get();  // no device: the whole command fails
+  if (options.verbose) std::fprintf(stderr, "lucent: debug: rendering on %s\n", renderer->vulkan().deviceName().c_str());
   EncodeInFlight encoding;
   for (const BatchJob& job : jobs) {
     std::future<PreparedJob> next = std::move(preparing.front());

@@ -21,4 +21,11 @@ void printWarnings(const Warnings& warnings) {
   for (const std::string& line : warnings.lines) std::cerr << "lucent: warning: " << line << "\n";
 }
 
+void addDeviceOption(CLI::App& app, DeviceChoice& device) {
+  app.add_option_function<std::string>(
+         "--device", [&device](const std::string& name) { device = *deviceChoiceNamed(name); },
+         "the Vulkan device that renders: cpu (Mesa's lavapipe), gpu (a discrete one first) or auto (a GPU if there is one) [cpu]")
+      ->check(CLI::IsMember({"cpu", "gpu", "auto"}));
+}
+
 }  // namespace lucent

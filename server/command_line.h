@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/error.h"
+#include "gpu/device_choice.h"
 
 namespace lucent {
 
@@ -17,5 +18,8 @@ bool parseArguments(CLI::App& app, const std::vector<std::string>& args);
 
 // "lucent: warning: ..." on stderr, a line each.
 void printWarnings(const Warnings& warnings);
+
+// --device cpu|gpu|auto: which Vulkan device renders (interfaces.md, "Devices").
+void addDeviceOption(CLI::App& app, DeviceChoice& device);
 
 }  // namespace lucent

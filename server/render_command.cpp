@@ -37,6 +37,7 @@ struct RenderArgs {
   SceneOverrides overrides;
   std::optional<ImageFormat> format;
   bool verbose = false, quiet = false;
+  DeviceChoice device = DeviceChoice::Cpu;
 };
 
 // The flags that set a scene key (docs/scene.md), each the key it names: the schema checks the
@@ -118,6 +119,7 @@ void addCacheAndVerbosity(CLI::App& app, RenderArgs& r) {
   app.add_option("--cache-dir", r.cacheDir, "the bake and shader caches (default: $LUCENT_CACHE_DIR, else ~/.cache/lucent)");
   app.add_flag("-v,--verbose", r.verbose, "print stage timings and what the frame skipped");
   app.add_flag("-q,--quiet", r.quiet, "no progress (a bake's bar or line, a batch's progress line)");
+  addDeviceOption(app, r.device);
 }
 
 void addFormat(CLI::App& app, std::string& format) {
@@ -160,10 +162,11 @@ std::optional<RenderArgs> parseRenderArgs(const std::vector<std::string>& args) 
 
 // Sets the command's process settings (before any thread starts) and returns the options of
 // its renderer.
-RendererOptions setUpForRendering(const std::string& cacheDirFlag) {
-  useMesaShaderCache(cacheDirectory(cacheDirFlag) + "/mesa");
+RendererOptions setUpForRendering(const RenderArgs& args) {
+  useMesaShaderCache(cacheDirectory(args.cacheDir) + "/mesa");
   RendererOptions o;
   o.vulkan.validation = validationFromEnvironment();
+  o.vulkan.device = args.device;
   return o;
 }
 
@@ -315,7 +318,7 @@ int renderCommandJobs(const RenderArgs& args, const CommandJobs& command) {
   // The Vulkan device (the loader, lavapipe and LLVM: ~100 ms) starts while the first models
   // load. setUpForRendering sets the process's environment, so it runs before that thread exists.
   std::future<std::unique_ptr<Renderer>> startingRenderer =
-      std::async(std::launch::async, [options = setUpForRendering(args.cacheDir)] { return std::make_unique<Renderer>(options); });
+      std::async(std::launch::async, [options = setUpForRendering(args)] { return std::make_unique<Renderer>(options); });
   ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"));
   if (!args.bakeRedis.empty()) bakes.shareThrough(std::make_shared<RedisBakeStore>(args.bakeRedis, "--bake-redis"));
   BatchOptions options{args.verbose || std::getenv("LUCENT_DEBUG") != nullptr, args.quiet};

@@ -22,6 +22,7 @@ double msSince(Clock::time_point start) { return std::chrono::duration<double, s
 RendererOptions rendererOptions(const ServiceOptions& o) {
   RendererOptions r;
   r.vulkan.validation = o.validation;
+  r.vulkan.device = o.device;
   r.textureLimits.maxDecodedBytes = o.limits.maxTextureBytes;
   return r;
 }

@@ -40,6 +40,7 @@ struct ServiceOptions {
   std::string bakeRedis;    // HOST:PORT of a bake cache shared by replicas; empty: none
   bool validation = false;  // the Vulkan validation layer
   size_t renderers = 1;     // renderers made at most: one for each worker that renders at once
+  DeviceChoice device = DeviceChoice::Cpu;
 };
 
 struct ServiceRequest {

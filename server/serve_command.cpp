@@ -32,6 +32,7 @@ std::optional<ServerOptions> parseServeArgs(const std::vector<std::string>& args
     app.add_option(flag, value, what)->check(CLI::Range(static_cast<T>(lo), static_cast<T>(hi)))->capture_default_str();
   };
   app.add_option("--bind", o.bind, "address to listen on")->capture_default_str();
+  addDeviceOption(app, o.service.device);
   app.add_option("--allowed-host", o.browser.allowedHosts,
                  "a Host name requests may be sent to, besides IP literals and localhost (repeatable; '*': any); others get 421");
   number("--port", o.port, "port; 0 picks a free one", 0, 65535);

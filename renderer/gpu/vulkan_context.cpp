@@ -2,7 +2,9 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 namespace lucent {
 namespace {
@@ -15,27 +17,44 @@ bool layerAvailable(const vk::raii::Context& context, const char* name) {
   return false;
 }
 
-// What the passes need beyond Vulkan 1.3's core: RGBA16 storage images, dual-source blending
-// (the forward pass's per-channel transmittance), and subgroup reductions in compute, with
-// which the lighting pass classifies its tiles.
-void requireDeviceAbilities(const vk::raii::PhysicalDevice& device) {
-  if (!device.getFeatures().shaderStorageImageExtendedFormats)
-    throw std::runtime_error("the Vulkan CPU device cannot load RGBA16 storage images (shaderStorageImageExtendedFormats)");
-  if (!device.getFeatures().dualSrcBlend) throw std::runtime_error("the Vulkan CPU device has no dual-source blending (dualSrcBlend)");
+// The one queue family lucent submits to: it draws the G-buffer and runs the compute passes.
+std::optional<uint32_t> graphicsAndComputeFamily(const vk::raii::PhysicalDevice& device) {
+  const auto families = device.getQueueFamilyProperties();
+  for (uint32_t i = 0; i < families.size(); ++i)
+    if (families[i].queueFlags & vk::QueueFlagBits::eGraphics && families[i].queueFlags & vk::QueueFlagBits::eCompute) return i;
+  return std::nullopt;
+}
+
+// What `device` lacks of what lucent needs (interfaces.md, "Devices"), or "" when it has it all:
+// Vulkan 1.3, and beyond its core RGBA16 storage images, dual-source blending (the forward
+// pass's per-channel transmittance), subgroup reductions in compute (with which the lighting
+// pass classifies its tiles), and one queue for graphics and compute.
+std::string missingAbilities(const vk::raii::PhysicalDevice& device) {
+  if (device.getProperties().apiVersion < VK_API_VERSION_1_3) return "Vulkan 1.3";
+  if (!device.getFeatures().shaderStorageImageExtendedFormats) return "RGBA16 storage images (shaderStorageImageExtendedFormats)";
+  if (!device.getFeatures().dualSrcBlend) return "dual-source blending (dualSrcBlend)";
   const auto chain = device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceSubgroupProperties>();
   const auto& subgroup = chain.get<vk::PhysicalDeviceSubgroupProperties>();
   const auto needed = vk::SubgroupFeatureFlagBits::eBasic | vk::SubgroupFeatureFlagBits::eVote | vk::SubgroupFeatureFlagBits::eArithmetic;
   if ((subgroup.supportedOperations & needed) != needed || !(subgroup.supportedStages & vk::ShaderStageFlagBits::eCompute))
-    throw std::runtime_error("the Vulkan CPU device lacks compute subgroup arithmetic and vote operations (Mesa lavapipe has them)");
+    return "compute subgroup arithmetic and vote operations";
+  if (!graphicsAndComputeFamily(device)) return "a queue family for both graphics and compute";
+  return "";
 }
 
-// The one queue family lucent submits to: it draws the G-buffer and runs the compute passes.
-uint32_t graphicsAndComputeFamily(const vk::raii::PhysicalDevice& device) {
-  const auto families = device.getQueueFamilyProperties();
-  for (uint32_t i = 0; i < families.size(); ++i)
-    if (families[i].queueFlags & vk::QueueFlagBits::eGraphics && families[i].queueFlags & vk::QueueFlagBits::eCompute) return i;
-  throw std::runtime_error("the Vulkan CPU device has no queue family for both graphics and compute");
+// How much `choice` wants a device of `type`: 0 not at all; the highest is taken.
+int preference(DeviceChoice choice, vk::PhysicalDeviceType type) {
+  using T = vk::PhysicalDeviceType;
+  const int gpu = type == T::eDiscreteGpu ? 2 : type == T::eIntegratedGpu ? 1 : 0;
+  switch (choice) {
+    case DeviceChoice::Cpu: return type == T::eCpu ? 1 : 0;
+    case DeviceChoice::Gpu: return gpu;
+    case DeviceChoice::Auto: return gpu ? gpu + 1 : type == T::eCpu ? 1 : 0;
+  }
+  return 0;
 }
+
+const char* choiceName(DeviceChoice choice) { return choice == DeviceChoice::Cpu ? "CPU" : choice == DeviceChoice::Gpu ? "GPU" : ""; }
 
 }  // namespace
 
@@ -74,21 +93,28 @@ VulkanContext::VulkanContext(const VulkanOptions& options) : validation_(options
   instance_ = vk::raii::Instance(context_, instanceInfo);
   if (validation_) messenger_ = vk::raii::DebugUtilsMessengerEXT(instance_, messengerInfo);
 
-  // lavapipe is the CPU device; lucent renders there on any server.
+  // lavapipe is the CPU device; lucent renders there on any server, and elsewhere if asked.
+  int best = 0;
+  std::string passedOver;  // devices of the kind asked for that lack something, and what
   for (auto& candidate : vk::raii::PhysicalDevices(instance_)) {
     const auto props = candidate.getProperties();
-    if (props.deviceType == vk::PhysicalDeviceType::eCpu && props.apiVersion >= VK_API_VERSION_1_3) {
-      physicalDevice_ = std::move(candidate);
-      deviceName_ = props.deviceName.data();
-      timestampPeriod_ = props.limits.timestampPeriod;
-      break;
+    const int wanted = preference(options.device, props.deviceType);
+    if (wanted <= best) continue;
+    if (const std::string missing = missingAbilities(candidate); !missing.empty()) {
+      passedOver += std::string("; ") + props.deviceName.data() + " lacks " + missing;
+      continue;
     }
+    best = wanted;
+    deviceName_ = props.deviceName.data();
+    timestampPeriod_ = props.limits.timestampPeriod;
+    physicalDevice_ = std::move(candidate);
   }
-  if (!*physicalDevice_) throw std::runtime_error("no Vulkan 1.3 CPU device found: install Mesa's lavapipe (Debian: mesa-vulkan-drivers)");
-
-  requireDeviceAbilities(physicalDevice_);
-
-  queueFamily_ = graphicsAndComputeFamily(physicalDevice_);
+  if (!*physicalDevice_)
+    throw std::runtime_error(std::string("no Vulkan ") + choiceName(options.device) + (options.device == DeviceChoice::Auto ? "" : " ") +
+                             "device that lucent can render on" + passedOver +
+                             (options.device == DeviceChoice::Gpu ? " (--device cpu renders on Mesa's lavapipe)"
+                                                                  : ": install Mesa's lavapipe (Debian: mesa-vulkan-drivers)"));
+  queueFamily_ = *graphicsAndComputeFamily(physicalDevice_);
   const float priority = 1.0f;
   vk::DeviceQueueCreateInfo queueInfo({}, queueFamily_, 1, &priority);
   vk::PhysicalDeviceFeatures features;

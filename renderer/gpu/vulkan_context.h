@@ -9,6 +9,8 @@
 
 #include <vulkan/vulkan_raii.hpp>
 
+#include "gpu/device_choice.h"
+
 namespace lucent {
 
 struct Buffer {
@@ -31,6 +33,7 @@ struct VulkanOptions {
   // The Khronos validation layer, with every message counted (tests fail on any). The
   // command line and the service ask for it when LUCENT_VALIDATION is set (process_settings.h).
   bool validation = false;
+  DeviceChoice device = DeviceChoice::Cpu;
 };
 
 class VulkanContext {

@@ -130,6 +130,24 @@ TEST_F(Cli, IntegerFlagsMatchesAndMissingModelsSayWhatTheyExpect) {
       << missing.output;
 }
 
+// issue 27, item 6: --device chooses the Vulkan device. This machine has only lavapipe: cpu and
+// auto render on it, gpu is a failure that says how to render instead.
+TEST_F(Cli, TheDeviceFlagChoosesTheVulkanDevice) {
+  const std::string box = asset("Box/Box.glb");
+  for (const char* device : {"cpu", "auto"}) {
+    const Result r = run("render " + box + " -o " + path("d.png") + " -v --device " + device);
+    EXPECT_EQ(r.status, 0) << device << ": " << r.output;
+    EXPECT_NE(r.output.find("rendering on llvmpipe"), std::string::npos) << r.output;
+  }
+  const Result gpu = run("render " + box + " -o " + path("g.png") + " --device gpu");
+  if (gpu.status == 0) GTEST_SKIP() << "this machine has a GPU Vulkan device";
+  EXPECT_EQ(gpu.status, 1) << gpu.output;
+  EXPECT_NE(gpu.output.find("no Vulkan GPU device that lucent can render on (--device cpu renders on Mesa's lavapipe)"), std::string::npos)
+      << gpu.output;
+  EXPECT_FALSE(fs::exists(path("g.png")));
+  expectRefused("render " + box + " -o " + path("t.png"), {{"--device tpu", "--device: tpu not in {cpu,gpu,auto}"}});
+}
+
 TEST_F(Cli, SizeOverridesAreCheckedToo) {
   const std::string scene = write("s.json", R"({"model": {"uri": ")" + asset("Box/Box.glb") + R"("}})");
   const Result r = run("render " + scene + " -o " + path("o.png") + " --width 8192 --height 8192");
