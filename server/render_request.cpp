@@ -92,6 +92,11 @@ LoadedRequest loadScene(SceneDescription scene, const fs::path& sceneDir, const 
                         Warnings& warnings, const OutputSettler& settle) {
   if (settle) settle(scene.output);
   checkOutput(scene.output);  // with the format settled
+  const OutputDescription& o = scene.output;
+  if (o.resolvedFormat() == ImageFormat::Jpeg && o.backgroundGiven && o.background.a < 1)
+    warnings.add(
+        "/output/background: a JPEG holds no alpha: the image is composited over white, not over the transparent background "
+        "asked for (png, webp and exr keep it)");
   if (scene.modelId)
     throw InputError("/model/id", "names a model uploaded to `lucent serve` (POST /v1/models); the command line reads model.uri");
   LoadedRequest req;

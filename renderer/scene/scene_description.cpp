@@ -369,7 +369,10 @@ OutputDescription readOutput(const json& o) {
   if (o.contains("format")) out.format = formatFromName(o["format"]);
   if (o.contains("bitDepth")) out.bitDepth = o["bitDepth"].get<int>();
   read(o, "quality", out.quality);
-  if (o.contains("background")) out.background = vec4(o["background"]);
+  if (o.contains("background")) {
+    out.background = vec4(o["background"]);
+    out.backgroundGiven = true;
+  }
   read(o, "exposure", out.exposure);
   const std::string tonemap = o.value("tonemap", "khr-pbr-neutral");
   out.tonemap = tonemap == "aces" ? Tonemap::Aces : tonemap == "none" ? Tonemap::None : Tonemap::KhrPbrNeutral;

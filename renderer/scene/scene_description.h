@@ -122,6 +122,7 @@ struct OutputDescription {
   std::optional<int> bitDepth;        // absent: 8 for png/jpeg/webp, 32 for exr
   int quality = 90;
   glm::dvec4 background{0};
+  bool backgroundGiven = false;  // the scene (or --background) chose it: a JPEG then says it drops its alpha
   double exposure = 0;
   Tonemap tonemap = Tonemap::KhrPbrNeutral;
   Antialias antialias = Antialias::Fxaa;

@@ -130,6 +130,18 @@ TEST_F(Cli, IntegerFlagsMatchesAndMissingModelsSayWhatTheyExpect) {
       << missing.output;
 }
 
+// issue 29: a JPEG asked for over a transparent background dropped its alpha without a word.
+TEST_F(Cli, AJpegOverATransparentBackgroundSaysItHoldsNoAlpha) {
+  const std::string box = asset("Box/Box.glb");
+  const Result asked = run("render " + box + " -o " + path("a.jpg") + " --background 0,0,0,0");
+  EXPECT_EQ(asked.status, 0) << asked.output;
+  EXPECT_NE(asked.output.find("a JPEG holds no alpha"), std::string::npos) << asked.output;
+  for (const std::string& quiet :
+       {"render " + box + " -o " + path("b.jpg"), "render " + box + " -o " + path("c.png") + " --background 0,0,0,0",
+        "render " + box + " -o " + path("d.jpg") + " --background 1,1,1"})
+    EXPECT_EQ(run(quiet).output.find("no alpha"), std::string::npos) << quiet;
+}
+
 // issue 27, item 6: --device chooses the Vulkan device. This machine has only lavapipe: cpu and
 // auto render on it, gpu is a failure that says how to render instead.
 TEST_F(Cli, TheDeviceFlagChoosesTheVulkanDevice) {
