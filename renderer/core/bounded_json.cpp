@@ -32,6 +32,13 @@ bool nestsDeeperThan(std::string_view text, int maxDepth) {
   return false;
 }
 
+// nlohmann's message without its "[json.exception.parse_error.101] parse error at line 2,
+// column 1: " prefix: the id means nothing to a user, and the line and column are said already.
+std::string plainMessage(const std::string& what) {
+  const size_t colon = what.find(": ", what.find(']'));
+  return colon == std::string::npos || what.front() != '[' ? what : what.substr(colon + 2);
+}
+
 // Where a parse failed: the JSON pointer of the value being read and its line and column. A
 // SAX pass that tracks the path; run only after nlohmann's DOM parse has failed, so a valid
 // document pays nothing for it.
@@ -65,7 +72,7 @@ class ErrorLocator : public nlohmann::json_sax<nlohmann::json> {
     // not represent (406, 1e999) has been read whole: the spot is its first byte.
     const size_t back = e.id == 406 ? token.size() : 1;
     offset = position > back ? position - back : 0;
-    what = e.what();
+    what = plainMessage(e.what());
     return false;
   }
 

@@ -143,6 +143,14 @@ TEST(SceneValidation, AnUnreadableNumberIsNamedByItsPointerLineAndColumn) {
   EXPECT_NE(problems[0].message.find("line 3, column 45"), std::string::npos) << problems[0].message;
 }
 
+// issue 29: the preview page showed "[json.exception.parse_error.101]" for a file that was not JSON.
+TEST(SceneValidation, MalformedJsonIsSaidInWordsWithoutTheParsersExceptionId) {
+  const auto problems = problemsOf("{\n  \"model\": ");
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].message.find("json.exception"), std::string::npos) << problems[0].message;
+  EXPECT_NE(problems[0].message.find("line 2, column 12: malformed JSON: syntax error"), std::string::npos) << problems[0].message;
+}
+
 TEST(SceneValidation, DeepNestingIsRefused) {
   std::string deep = R"({"model": {"uri": "a.glb"}, "x": )" + std::string(100000, '[') + std::string(100000, ']') + "}";
   EXPECT_FALSE(problemsOf(deep).empty());
