@@ -93,7 +93,8 @@ std::optional<BakeResult> decodeBakeEntry(const std::string& bytes) {
   r.reason = bytes.substr(sizeof(Header), h.reasonBytes);
   std::vector<float>& values = r.mode == Mode::Texture ? r.map : r.vertexValues;
   values.resize(h.valueCount);
-  std::memcpy(values.data(), bytes.data() + sizeof(Header) + h.reasonBytes, *valueBytes);
+  const char* first = bytes.data() + sizeof(Header) + h.reasonBytes;
+  std::copy(first, first + *valueBytes, reinterpret_cast<char*>(values.data()));  // memcpy may not take the null of no values
   // t is a fraction of rays (baking.md): anything else would reach the shader as NaN or glare.
   if (!std::all_of(values.begin(), values.end(), [](float t) { return t >= 0.0f && t <= 1.0f; })) return std::nullopt;
   return r;

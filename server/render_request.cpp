@@ -93,7 +93,7 @@ LoadedRequest loadScene(SceneDescription scene, const fs::path& sceneDir, const 
   if (settle) settle(scene.output);
   checkOutput(scene.output);  // with the format settled
   const OutputDescription& o = scene.output;
-  if (o.resolvedFormat() == ImageFormat::Jpeg && o.backgroundGiven && o.background.a < 1)
+  if (o.resolvedFormat() == ImageFormat::Jpeg && o.backgroundWritten.value && o.background.a < 1)
     warnings.add(
         "/output/background: a JPEG holds no alpha: the image is composited over white, not over the transparent background "
         "asked for (png, webp and exr keep it)");

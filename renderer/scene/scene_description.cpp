@@ -371,7 +371,7 @@ OutputDescription readOutput(const json& o) {
   read(o, "quality", out.quality);
   if (o.contains("background")) {
     out.background = vec4(o["background"]);
-    out.backgroundGiven = true;
+    out.backgroundWritten.value = true;
   }
   read(o, "exposure", out.exposure);
   const std::string tonemap = o.value("tonemap", "khr-pbr-neutral");

@@ -122,7 +122,12 @@ struct OutputDescription {
   std::optional<int> bitDepth;        // absent: 8 for png/jpeg/webp, 32 for exr
   int quality = 90;
   glm::dvec4 background{0};
-  bool backgroundGiven = false;  // the scene (or --background) chose it: a JPEG then says it drops its alpha
+  // Whether the scene (or --background) wrote a background: a JPEG then says it drops its alpha.
+  // How the scene was written, not what it is: two outputs are equal whatever it says.
+  struct Written {
+    bool value = false;
+    bool operator==(const Written&) const { return true; }
+  } backgroundWritten;
   double exposure = 0;
   Tonemap tonemap = Tonemap::KhrPbrNeutral;
   Antialias antialias = Antialias::Fxaa;

@@ -96,6 +96,7 @@ TEST(WorkerPool, AllStuckOnlyWhenEveryWorkerIsPastTheLimit) {
   std::this_thread::sleep_for(20ms);
   EXPECT_TRUE(pool.allStuck(10ms));
   running.release.set_value();
+  pool.shutdown();  // before `running`, which the worker still reads, is destroyed
 }
 
 }  // namespace
