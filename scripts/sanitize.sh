@@ -7,9 +7,7 @@ cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLUCENT_SANITIZE=ON >/dev/null
 cmake --build build-asan --parallel "$(nproc)"
-if [[ ! -d build-asan/tools/node_modules/gltf-validator ]]; then
-  npm install --prefix build-asan/tools --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10
-fi
+./scripts/install-node-tools.sh build-asan
 export LUCENT_VALIDATION=1 LUCENT_CACHE_DIR="$PWD/build-asan/test-cache"
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ctest --test-dir build-asan --output-on-failure --timeout 1200 -j 2
