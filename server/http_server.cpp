@@ -79,15 +79,6 @@ std::optional<HttpProblem> refusedBody(const httplib::Request& req, uint64_t max
   return std::nullopt;
 }
 
-// The route a request is counted under in /metrics: its path where the service has that route,
-// else one label, so that requests for made-up paths cannot grow the series without bound.
-std::string routeLabel(const std::string& path) {
-  static const std::set<std::string> kRoutes = {"/",          "/healthz",   "/readyz",  "/metrics",
-                                                "/v1/schema", "/v1/render", "/v1/bake", "/v1/models"};
-  if (kRoutes.count(path)) return path;
-  return path.rfind("/samples/", 0) == 0 ? "/samples/" : "unrouted";
-}
-
 }  // namespace
 
 struct HttpServer::Impl {
@@ -114,11 +105,28 @@ struct HttpServer::Impl {
   // request's deadline and answers its response or its problem.
   void job(const httplib::Request& req, httplib::Response& res, const std::function<Work(const httplib::Request&)>& parse);
   void log(const httplib::Request& req, const httplib::Response& res);
+  // Registers a route and remembers its path for routeLabel.
+  void get(const std::string& path, httplib::Server::Handler handler) {
+    routePaths.insert(path);
+    http.Get(path, std::move(handler));
+  }
+  void post(const std::string& path, httplib::Server::Handler handler) {
+    routePaths.insert(path);
+    http.Post(path, std::move(handler));
+  }
+  // The route a request is counted under in /metrics: its path where the service has that
+  // route, "/samples/" for a sample, else one label, so that requests for made-up paths cannot
+  // grow the series without bound.
+  std::string routeLabel(const std::string& path) const {
+    if (routePaths.count(path)) return path;
+    return path.rfind("/samples/", 0) == 0 ? "/samples/" : "unrouted";
+  }
 
   ServerOptions options;
   RenderService service;
   WorkerPool pool;
   DeadlineServer http;
+  std::set<std::string> routePaths;  // as registered (the samples' a pattern, which no path equals)
   std::atomic<uint64_t> nextId{1};
 };
 
@@ -239,31 +247,29 @@ void HttpServer::Impl::routes() {
       return [request, run](RenderService& s, const Cancellation& cancel) { return (s.*run)(*request, cancel); };
     };
   };
-  http.Post("/v1/render", [this, parse = sceneJob(&RenderService::render)](const httplib::Request& req, httplib::Response& res) {
-    job(req, res, parse);
-  });
-  http.Post("/v1/bake",
-            [this, parse = sceneJob(&RenderService::bake)](const httplib::Request& req, httplib::Response& res) { job(req, res, parse); });
-  http.Post("/v1/models", [this, limits](const httplib::Request& req, httplib::Response& res) {
+  post("/v1/render",
+       [this, parse = sceneJob(&RenderService::render)](const httplib::Request& req, httplib::Response& res) { job(req, res, parse); });
+  post("/v1/bake",
+       [this, parse = sceneJob(&RenderService::bake)](const httplib::Request& req, httplib::Response& res) { job(req, res, parse); });
+  post("/v1/models", [this, limits](const httplib::Request& req, httplib::Response& res) {
     job(req, res, [limits](const httplib::Request& r) -> Work {
       auto upload = std::make_shared<const StoredModel>(modelUploadFrom(r, limits));
       return [upload](RenderService& s, const Cancellation& cancel) { return s.storeModel(upload, cancel); };
     });
   });
-  http.Get("/", [policy = pageSecurityPolicy(previewPage())](const httplib::Request&, httplib::Response& res) {
+  get("/", [policy = pageSecurityPolicy(previewPage())](const httplib::Request&, httplib::Response& res) {
     res.set_header("Content-Security-Policy", policy);
     res.set_header("X-Frame-Options", "DENY");
     res.set_content(previewPage(), "text/html; charset=utf-8");
   });
-  http.Get(R"(/samples/([A-Za-z0-9_.-]+))", [](const httplib::Request& req, httplib::Response& res) {
+  get(R"(/samples/([A-Za-z0-9_.-]+))", [](const httplib::Request& req, httplib::Response& res) {
     const std::string_view sample = previewSample(req.matches[1]);
     if (sample.empty()) return sendProblem(res, problem(404, "no sample model " + std::string(req.matches[1])));
     res.set_content(std::string(sample), "model/gltf-binary");
   });
-  http.Get("/v1/schema",
-           [](const httplib::Request&, httplib::Response& res) { res.set_content(sceneSchemaText(), "application/schema+json"); });
-  http.Get("/healthz", [](const httplib::Request&, httplib::Response& res) { res.set_content("{\"status\":\"ok\"}", "application/json"); });
-  http.Get("/readyz", [this](const httplib::Request&, httplib::Response& res) {
+  get("/v1/schema", [](const httplib::Request&, httplib::Response& res) { res.set_content(sceneSchemaText(), "application/schema+json"); });
+  get("/healthz", [](const httplib::Request&, httplib::Response& res) { res.set_content("{\"status\":\"ok\"}", "application/json"); });
+  get("/readyz", [this](const httplib::Request&, httplib::Response& res) {
     const bool stuck = pool.allStuck(stuckAfter(options));
     if (stuck || pool.full()) {
       HttpProblem p =
@@ -273,7 +279,7 @@ void HttpServer::Impl::routes() {
     }
     res.set_content("{\"status\":\"ready\"}", "application/json");
   });
-  http.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
+  get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
     res.set_content(service.metrics().prometheus(pool.queued()), "text/plain; version=0.0.4");
   });
 }
