@@ -2,7 +2,8 @@
 // lights and translucency from a constant. Cold: a fresh `lucent render` process (Mesa's
 // shader cache warm after the first). Warm: one process, the model already resident; each
 // warm frame is followed by the same frame without an environment ("environment": null), so
-// that the cost of image-based lighting is read side by side.
+// that the cost of image-based lighting is read side by side; then the default thumbnail (the
+// README's rig, no scene) with and without shadows, frame after frame, for their cost.
 //   build/bench/render_bench [runs]
 #include <sys/wait.h>
 
@@ -91,7 +92,7 @@ int main(int argc, char** argv) {
   ResolvedScene withoutEnvironment = resolveScene(bare, *model);
   withoutEnvironment.lights = resolved.lights;  // the same three lights: only the environment differs
 
-  std::vector<double> total, upload, gbuffer, lighting, post, readback, encode, bareLighting, bareTotal;
+  std::vector<double> total, upload, shadow, gbuffer, lighting, post, readback, encode, bareLighting, bareTotal;
   double firstUpload = 0;
   for (int i = 0; i < runs + 1; ++i) {
     const auto a = Clock::now();
@@ -105,6 +106,7 @@ int main(int argc, char** argv) {
     }
     total.push_back(ms(a, c));
     upload.push_back(img.stats.uploadMs);
+    shadow.push_back(img.stats.shadowMs);
     gbuffer.push_back(img.stats.gbufferMs);
     lighting.push_back(img.stats.lightingMs);
     post.push_back(img.stats.postMs);
@@ -115,6 +117,28 @@ int main(int argc, char** argv) {
     encodeImage(bareImg, scene.output);
     bareTotal.push_back(ms(d, Clock::now()));
     bareLighting.push_back(bareImg.stats.lightingMs);
+  }
+
+  // The default thumbnail, shadows on and off, alternating so that both see the same machine.
+  SceneDescription thumbnail = parseScene(R"({"model": {"uri": ")" + kModel + R"("}})");
+  SceneDescription unshadowed = thumbnail;
+  unshadowed.shadows.enabled = false;
+  const ResolvedScene rig = resolveScene(thumbnail, *model), rigUnshadowed = resolveScene(unshadowed, *model);
+  std::vector<double> rigTotal, rigShadow, rigLighting, flatTotal, flatLighting;
+  for (int i = 0; i < runs + 1; ++i) {
+    const auto a = Clock::now();
+    const RenderedFrame img = renderer.render(model, rig, files);
+    encodeImage(img, thumbnail.output);
+    const auto b = Clock::now();
+    const RenderedFrame flat = renderer.render(model, rigUnshadowed, files);
+    encodeImage(flat, thumbnail.output);
+    const auto c = Clock::now();
+    if (i == 0) continue;  // the shadow pipelines' first use
+    rigTotal.push_back(ms(a, b));
+    rigShadow.push_back(img.stats.shadowMs);
+    rigLighting.push_back(img.stats.lightingMs);
+    flatTotal.push_back(ms(b, c));
+    flatLighting.push_back(flat.stats.lightingMs);
   }
 
   std::printf("lucent render benchmark: %s, %zu triangles, 512x512, 3 lights, constant thickness, fxaa, png\n", kModel.c_str(),
@@ -128,6 +152,7 @@ int main(int argc, char** argv) {
   std::printf("%-44s %10.1f\n", "load (parse glTF, flatten, resolve)", loadMs);
   std::printf("%-44s %10.1f\n", "upload, first frame (geometry)", firstUpload);
   std::printf("%-44s %10.2f\n", "warm: upload (material + light tables)", median(upload));
+  std::printf("%-44s %10.2f\n", "warm: shadow maps (3 lights)", median(shadow));
   std::printf("%-44s %10.2f\n", "warm: G-buffer", median(gbuffer));
   std::printf("%-44s %10.2f\n", "warm: lighting (tiles, 4 terms, tone map)", median(lighting));
   std::printf("%-44s %10.2f\n", "warm: post (SSAA resolve / FXAA)", median(post));
@@ -136,6 +161,13 @@ int main(int argc, char** argv) {
   std::printf("%-44s %10.2f\n", "warm: total per image (median)", median(total));
   std::printf("%-44s %10.2f\n", "warm, no environment: lighting", median(bareLighting));
   std::printf("%-44s %10.2f\n", "warm, no environment: total per image", median(bareTotal));
+  std::printf("\ndefault thumbnail (the rig: 2 directional lights with the studio environment), 512x512 png\n");
+  std::printf("%-44s %10.2f\n", "warm, shadows: shadow maps", median(rigShadow));
+  std::printf("%-44s %10.2f\n", "warm, shadows: lighting", median(rigLighting));
+  std::printf("%-44s %10.2f\n", "warm, shadows: total per image", median(rigTotal));
+  std::printf("%-44s %10.2f\n", "warm, no shadows: lighting", median(flatLighting));
+  std::printf("%-44s %10.2f\n", "warm, no shadows: total per image", median(flatTotal));
+  std::printf("%-44s %10.2f\n", "shadows' cost, median ratio", median(rigTotal) / median(flatTotal));
   std::printf("\n(%d warm runs; medians)\n", runs);
   return 0;
 }

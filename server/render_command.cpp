@@ -56,6 +56,7 @@ constexpr SceneFlag kNumberFlags[] = {
     {"--fov", "/camera/frame/yfov", "framing camera: vertical field of view, degrees"},
     {"--exposure", "/output/exposure", "EV: radiance times 2^EV"},
     {"--quality", "/output/quality", "JPEG and WebP quality, 1..100", true},
+    {"--shadow-resolution", "/shadows/resolution", "texels on a side of each shadow map, 128..4096", true},
 };
 
 // An integer flag's value: a whole number, said so when it is not.
@@ -95,6 +96,12 @@ std::function<void()> addSceneFlags(CLI::App& app, SceneOverrides& overrides) {
     CLI::Option* o = app.add_option(f.flag, (*words)[f.flag], std::string(f.help) + " (" + f.key + ")")->group("Scene");
     given.emplace_back(o, [&overrides, words, f] { overrides.set(f.flag, f.key, words->at(f.flag)); });
   }
+  auto shadows = std::make_shared<std::string>();
+  CLI::Option* shadowSwitch =
+      app.add_option("--shadows", *shadows, "on (the default) or off: whether lights cast shadows (/shadows/enabled)")
+          ->check(CLI::IsMember({"on", "off"}))
+          ->group("Scene");
+  given.emplace_back(shadowSwitch, [&overrides, shadows] { overrides.set("--shadows", "/shadows/enabled", *shadows == "on"); });
   auto environment = std::make_shared<std::string>();
   CLI::Option* env =
       app.add_option("--environment", *environment, "studio (the default), none, or an equirectangular .hdr or .exr file (/environment)")

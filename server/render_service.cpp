@@ -171,7 +171,7 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
 
   const RenderStats& s = rendered.frame.stats;
   out.timings.push_back({"upload", s.uploadMs});
-  out.timings.push_back({"render", s.gbufferMs + s.lightingMs + s.postMs + s.readbackMs});
+  out.timings.push_back({"render", s.shadowMs + s.gbufferMs + s.lightingMs + s.postMs + s.readbackMs});
   out.cache["gpu"] = s.gpuSceneReused ? "hit" : "miss";
   out.cache["environment"] = s.environment;
 

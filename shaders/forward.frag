@@ -11,6 +11,7 @@
 #include "lights.glsl"
 #include "translucency.glsl"
 #include "environment.glsl"
+#include "shadows.glsl"
 
 layout(constant_id = 5) const int LIGHT_COUNT = 0;
 layout(constant_id = 6) const bool ENVIRONMENT = false;
@@ -34,7 +35,7 @@ vec3 surfaceRadiance(MaterialData m, Surface s, vec3 V, float transmission) {
   for (int k = 0; k < LIGHT_COUNT; ++k) {
     vec3 L;
     vec3 E = incidentLight(lights[k], inPosition, frame.minLightDistanceSq, L);
-    sum += direct(s.N, V, L, E, cDiff, f0, alpha);
+    sum += shadowedDirect(lights[k], inPosition, s.N, direct(s.N, V, L, E, cDiff, f0, alpha));
     if (translucent)
       sum += translucency(s.N, V, L, E, cDiff, t, m.translucency.power, m.translucency.distortion, m.translucency.ambient,
                           m.translucency.scale * lights[k].radianceAndTranslucencyScale.w);

@@ -1,6 +1,8 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // G-buffer pass, vertex stage: world-space vertices (the loader applied node transforms).
+// Built a second time with SHADOW_CASTER defined for the shadow pass (shadow_pass.h), which
+// projects the same vertices into a light's view, given by its push constant.
 #include "scene_data.glsl"
 
 layout(location = 0) in vec3 inPosition;
@@ -18,6 +20,11 @@ layout(location = 3) out vec4 outUv;
 layout(location = 4) out vec4 outColor;
 layout(location = 5) out vec3 outThickness;
 
+#ifdef SHADOW_CASTER
+// After the fragment stage's Draw constants (material_inputs.glsl), which a masked caster reads.
+layout(push_constant) uniform ShadowCaster { layout(offset = 16) mat4 viewProjection; } caster;
+#endif
+
 void main() {
   outPosition = inPosition;
   outNormal = inNormal;
@@ -25,5 +32,9 @@ void main() {
   outUv = vec4(inUv0, inUv1);
   outColor = inColor;
   outThickness = inThickness;
+#ifdef SHADOW_CASTER
+  gl_Position = caster.viewProjection * vec4(inPosition, 1.0);
+#else
   gl_Position = frame.viewProjection * vec4(inPosition, 1.0);
+#endif
 }

@@ -14,10 +14,11 @@ namespace lucent::gpu {
 #endif
 
 // ---- Limits
-GPU_CONSTANT(MAX_LIGHTS, 64);     // scene.md "lights"; the lighting pass's LIGHT_COUNT is 0..64
-GPU_CONSTANT(AOV_COUNT, 9);       // scene.md "aovs"
-GPU_CONSTANT(SLOT_COUNT, 7);      // textures a material reads
-GPU_CONSTANT(WORKGROUP_SIZE, 8);  // compute passes: 8x8 (16x16 costs llvmpipe's lighting ~20 % more)
+GPU_CONSTANT(MAX_LIGHTS, 64);        // scene.md "lights"; the lighting pass's LIGHT_COUNT is 0..64
+GPU_CONSTANT(AOV_COUNT, 9);          // scene.md "aovs"
+GPU_CONSTANT(SLOT_COUNT, 7);         // textures a material reads
+GPU_CONSTANT(MAX_SHADOW_VIEWS, 24);  // shadow maps of a frame (a point light inside the model's bounds takes 6)
+GPU_CONSTANT(WORKGROUP_SIZE, 8);     // compute passes: 8x8 (16x16 costs llvmpipe's lighting ~20 % more)
 
 // ---- A material's texture slots (MaterialData.slots, the G-buffer pass's slotTextures)
 GPU_CONSTANT(SLOT_BASE_COLOR, 0);
@@ -39,6 +40,11 @@ GPU_CONSTANT(THICKNESS_VOLUME, 4);  // KHR_materials_volume, Beer-Lambert
 GPU_CONSTANT(LIGHT_DIRECTIONAL, 0);
 GPU_CONSTANT(LIGHT_POINT, 1);
 GPU_CONSTANT(LIGHT_SPOT, 2);
+
+// ---- How a shadow map is read (the passes' SHADOW_FILTER constant; scene.md "shadows.filter")
+GPU_CONSTANT(SHADOW_FILTER_NONE, 0);      // no light casts: no shadow map is read
+GPU_CONSTANT(SHADOW_FILTER_BILINEAR, 1);  // one bilinear depth comparison
+GPU_CONSTANT(SHADOW_FILTER_PCF, 2);       // nine on a 3x3 grid one texel apart
 
 // ---- Tone maps (the passes' TONEMAP constant): scene.md "tonemap" in its order, and linear
 GPU_CONSTANT(TONEMAP_PBR_NEUTRAL, 0);
@@ -70,15 +76,17 @@ GPU_CONSTANT(BINDING_MATERIALS, 1);  // buffer Materials (MaterialData[])
 // Set 1 of the G-buffer pass: the drawn material's textures, SLOT_COUNT of them.
 GPU_CONSTANT(MATERIAL_SET, 1);
 GPU_CONSTANT(BINDING_SLOT_TEXTURES, 0);
-// The rest of the lighting pass's set 0.
-GPU_CONSTANT(BINDING_LIGHTS, 3);        // buffer Lights (LightData[])
-GPU_CONSTANT(BINDING_DEPTH, 4);         // the G-buffer's depth, sampled
-GPU_CONSTANT(BINDING_GBUFFER, 5);       // gb0..gb3 as storage images: 5, 6, 7, 8
-GPU_CONSTANT(BINDING_LIT, 9);           // what the lighting pass writes (OUTPUT_*)
-GPU_CONSTANT(BINDING_AOVS, 10);         // AOV_COUNT storage images
-GPU_CONSTANT(BINDING_COUNTERS, 11);     // buffer Counters
-GPU_CONSTANT(BINDING_ENVIRONMENT, 12);  // the environment's prefiltered specular levels (shading.md I2)
-GPU_CONSTANT(BINDING_BRDF_LUT, 13);     // the split-sum table (A, B)
+// The rest of the lighting pass's set 0 (the forward pass's has the lights, environment and shadows too).
+GPU_CONSTANT(BINDING_LIGHTS, 3);         // buffer Lights (LightData[])
+GPU_CONSTANT(BINDING_DEPTH, 4);          // the G-buffer's depth, sampled
+GPU_CONSTANT(BINDING_GBUFFER, 5);        // gb0..gb3 as storage images: 5, 6, 7, 8
+GPU_CONSTANT(BINDING_LIT, 9);            // what the lighting pass writes (OUTPUT_*)
+GPU_CONSTANT(BINDING_AOVS, 10);          // AOV_COUNT storage images
+GPU_CONSTANT(BINDING_COUNTERS, 11);      // buffer Counters
+GPU_CONSTANT(BINDING_ENVIRONMENT, 14);   // the environment's prefiltered specular levels (shading.md I2)
+GPU_CONSTANT(BINDING_BRDF_LUT, 15);      // the split-sum table (A, B)
+GPU_CONSTANT(BINDING_SHADOW_MAPS, 12);   // the frame's shadow maps, one layer a view, with depth comparison
+GPU_CONSTANT(BINDING_SHADOW_VIEWS, 13);  // buffer ShadowViews (ShadowView[]): where each layer looks
 // The post passes (SSAA resolve, FXAA), set 0.
 GPU_CONSTANT(BINDING_POST_FILTERED, 0);  // the input, bilinear (FXAA only)
 GPU_CONSTANT(BINDING_POST_OUTPUT, 1);    // the output pixel

@@ -5,7 +5,7 @@
 // reductions: does it hold a translucent pixel, and which lights reach its bounding box;
 // then every pixel sums shading.md's four terms:
 //   radiance = emission + ambient + environment + sum_k (direct_k + translucency_k)
-// and, unless SSAA follows, takes it on to the display (output.glsl) in the same pass.
+// (direct_k shadowed by the light's shadow maps, shadows.glsl), and, unless SSAA follows, takes it on to the display (output.glsl) in the same pass.
 // Tiles are subgroups, not 16x16 workgroups, because a workgroup-wide reduction needs
 // barriers, which llvmpipe compiles into coroutines: they cost a third of the pass.
 #extension GL_KHR_shader_subgroup_arithmetic : require
@@ -16,6 +16,7 @@
 #include "lights.glsl"
 #include "translucency.glsl"
 #include "environment.glsl"
+#include "shadows.glsl"
 #include "tonemap.glsl"
 #include "output.glsl"
 
@@ -190,7 +191,7 @@ void main() {
     if (!lightInTile(tile, k)) continue;
     vec3 L;
     vec3 E = incidentLight(lights[k], p, frame.minLightDistanceSq, L);
-    directSum += direct(N, V, L, E, cDiff, f0, alpha);
+    directSum += shadowedDirect(lights[k], p, N, direct(N, V, L, E, cDiff, f0, alpha));
     if (TRANSLUCENCY && translucent)
       translucencySum += translucency(N, V, L, E, cDiff, t, params.power, params.distortion, params.ambient,
                                       params.scale * lights[k].radianceAndTranslucencyScale.w);

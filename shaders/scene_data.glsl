@@ -43,7 +43,15 @@ struct LightData {
   vec4 positionAndType;               // xyz: position; w: LIGHT_*, as a float
   vec4 directionAndRange;             // xyz: unit direction the light travels; w: range (0: unlimited)
   vec4 radianceAndTranslucencyScale;  // rgb: color x intensity; w: translucencyScale
-  vec4 cone;                          // x: cos(outer), y: cos(inner)
+  vec4 cone;                          // x: cos(outer), y: cos(inner), z: first shadow view (-1: casts none), w: its views (1 or 6)
+};
+
+// One shadow map's view (shading.md S1): world to the map's clip space (reversed Z), and the
+// size of one of its texels in world units, at unit distance from the light where the view
+// is a perspective one (its texels grow with distance), else everywhere.
+struct ShadowView {
+  mat4 viewProjection;
+  vec4 texel;  // x: texel size; y: 1 perspective, 0 orthographic; z: the map's texels on a side
 };
 
 layout(std140, set = 0, binding = BINDING_FRAME) uniform Frame {

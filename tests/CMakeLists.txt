@@ -12,6 +12,8 @@ set(LUCENT_ASSETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets)
 add_executable(renderer_tests
   renderer/gpu_test.cpp
   renderer/shading_reference.cpp
+  renderer/reference_occluders.cpp
+  renderer/shadow_test.cpp
   renderer/shading_accuracy_test.cpp
   renderer/stress_test.cpp
   renderer/layer_test.cpp

@@ -1,6 +1,7 @@
 # The device, the scene on it, and the frame: passes that each own their set layouts,
-# pipeline variants and descriptor writes (gbuffer_pass, lighting_pass, post_pass), the
-# images they render into (frame_targets) and the read-back; renderer.cpp chains them.
+# pipeline variants and descriptor writes (shadow_pass, gbuffer_pass, lighting_pass,
+# forward_pass, post_pass), the images they render into (frame_targets, the shadow maps) and
+# the read-back; renderer.cpp chains them.
 add_library(lucent_gpu STATIC
   vulkan_context.cpp
   process_settings.cpp
@@ -14,6 +15,8 @@ add_library(lucent_gpu STATIC
   gbuffer_pass.cpp
   forward_pass.cpp
   lighting_pass.cpp
+  shadow_views.cpp
+  shadow_pass.cpp
   post_pass.cpp
   readback.cpp
   stage_timestamps.cpp

@@ -47,7 +47,9 @@ ForwardPass::ForwardPass(const vk::raii::Device& device, const vk::raii::Descrip
                                     layoutBinding(gpu::BINDING_MATERIALS, T::eStorageBuffer, stages),
                                     layoutBinding(gpu::BINDING_LIGHTS, T::eStorageBuffer, fragment),
                                     layoutBinding(gpu::BINDING_ENVIRONMENT, T::eCombinedImageSampler, fragment),
-                                    layoutBinding(gpu::BINDING_BRDF_LUT, T::eCombinedImageSampler, fragment)};
+                                    layoutBinding(gpu::BINDING_BRDF_LUT, T::eCombinedImageSampler, fragment),
+                                    layoutBinding(gpu::BINDING_SHADOW_MAPS, T::eCombinedImageSampler, fragment),
+                                    layoutBinding(gpu::BINDING_SHADOW_VIEWS, T::eStorageBuffer, fragment)};
   frameSetLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, frameBindings));
   const std::array setLayouts = {*frameSetLayout_, *materialSetLayout};
   const vk::PushConstantRange draw(fragment, 0, sizeof(gpu::DrawConstants));
@@ -57,12 +59,13 @@ ForwardPass::ForwardPass(const vk::raii::Device& device, const vk::raii::Descrip
   fragmentShader_ = shaderModule(device, forward_frag);
 }
 
-vk::DescriptorSet ForwardPass::bind(FrameDescriptors& descriptors, const FrameBuffers& buffers,
-                                    const EnvironmentTextures& environment) const {
+vk::DescriptorSet ForwardPass::bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const EnvironmentTextures& environment,
+                                    const ShadowBindings& shadows) const {
   const vk::DescriptorSet set = descriptors.allocate(frameSetLayout_);
   const vk::DescriptorBufferInfo frame(*buffers.frame.buffer, 0, sizeof(gpu::FrameData));
   const vk::DescriptorBufferInfo materials(*buffers.materials.buffer, 0, VK_WHOLE_SIZE);
   const vk::DescriptorBufferInfo lights(*buffers.lights.buffer, 0, VK_WHOLE_SIZE);
+  const vk::DescriptorBufferInfo shadowViews(*shadows.views.buffer, 0, VK_WHOLE_SIZE);
   using T = vk::DescriptorType;
   const std::vector<vk::WriteDescriptorSet> writes = {
       {set, gpu::BINDING_FRAME, 0, T::eUniformBuffer, {}, frame},
@@ -70,6 +73,8 @@ vk::DescriptorSet ForwardPass::bind(FrameDescriptors& descriptors, const FrameBu
       {set, gpu::BINDING_LIGHTS, 0, T::eStorageBuffer, {}, lights},
       {set, gpu::BINDING_ENVIRONMENT, 0, T::eCombinedImageSampler, environment.specular},
       {set, gpu::BINDING_BRDF_LUT, 0, T::eCombinedImageSampler, environment.brdfLut},
+      {set, gpu::BINDING_SHADOW_MAPS, 0, T::eCombinedImageSampler, shadows.maps},
+      {set, gpu::BINDING_SHADOW_VIEWS, 0, T::eStorageBuffer, {}, shadowViews},
   };
   device_.updateDescriptorSets(writes, {});
   return set;
@@ -79,7 +84,7 @@ const vk::raii::Pipeline& ForwardPass::pipeline(const Variant& v) {
   if (auto it = pipelines_.find(v); it != pipelines_.end()) return it->second;
   const GbufferPass::Variant& in = v.inputs;
   const Specialization specialization = {in.textured,        in.vertexColor, in.vertexThickness, in.meshTangents,
-                                         in.derivativeFrame, v.lights,       v.environment};
+                                         in.derivativeFrame, v.lights,       v.environment,      v.shadowFilter};
   const vk::SpecializationInfo spec = specialization.info();
   // Reversed Z, tested against the opaque surfaces and written (as three.js does): a blended
   // model that overlaps itself shows its nearest layer, not its triangles in index order.
@@ -90,7 +95,7 @@ const vk::raii::Pipeline& ForwardPass::pipeline(const Variant& v) {
       true, B::eOne, B::eSrc1Color, vk::BlendOp::eAdd, B::eOne, B::eSrc1Alpha, vk::BlendOp::eAdd,
       vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG | vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA);
   vk::PipelineColorBlendStateCreateInfo blend({}, false, vk::LogicOp::eCopy, blendState);
-  return pipelines_.emplace(v, modelPipeline(device_, layout_, renderPass_, {vertexShader_, fragmentShader_, spec}, depth, blend))
+  return pipelines_.emplace(v, modelPipeline(device_, layout_, renderPass_, {vertexShader_, &fragmentShader_, &spec}, depth, blend))
       .first->second;
 }
 
@@ -115,7 +120,7 @@ void ForwardPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
   for (const auto& [depth, i] : order) {
     const Primitive& p = model.primitives[i];
     const gpu::MaterialData& m = materials[p.material];
-    const Variant variant{GbufferPass::variantOf(p, m), frame.lights, frame.environment};
+    const Variant variant{GbufferPass::variantOf(p, m), frame.lights, frame.environment, frame.shadowFilter};
     if (variant != bound) {
       cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline(variant));
       bound = variant;

@@ -23,7 +23,8 @@ class ForwardPass {
 
   const vk::raii::RenderPass& renderPass() const { return renderPass_; }
 
-  vk::DescriptorSet bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const EnvironmentTextures& environment) const;
+  vk::DescriptorSet bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const EnvironmentTextures& environment,
+                         const ShadowBindings& shadows) const;
 
   struct Frame {
     vk::DescriptorSet set;                               // bind()'s
@@ -31,6 +32,7 @@ class ForwardPass {
     const std::vector<bool>* blended;                    // by primitive: drawn here
     int lights;
     bool environment;
+    int shadowFilter;        // SHADOW_FILTER_*
     glm::vec3 eye, forward;  // the camera: the draws go back to front along `forward`
   };
   void record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu,
@@ -41,6 +43,7 @@ class ForwardPass {
     GbufferPass::Variant inputs;
     int lights;
     bool environment;
+    int shadowFilter;
     auto operator<=>(const Variant&) const = default;
   };
   const vk::raii::Pipeline& pipeline(const Variant& variant);

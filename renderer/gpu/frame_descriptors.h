@@ -24,6 +24,13 @@ struct EnvironmentTextures {
   vk::DescriptorImageInfo specular, brdfLut;
 };
 
+// The shadow maps (shading.md S1-S4), bound by the passes that light: the maps with their
+// comparison sampler (or a placeholder) and the buffer of their views.
+struct ShadowBindings {
+  vk::DescriptorImageInfo maps;
+  const Buffer& views;  // ShadowView[]
+};
+
 class FrameDescriptors {
  public:
   // Room for every pass of a frame that draws `materialCount` materials.

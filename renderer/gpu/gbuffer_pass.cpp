@@ -90,7 +90,7 @@ const vk::raii::Pipeline& GbufferPass::pipeline(GbufferPrecision precision, cons
         vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG | vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA;
   vk::PipelineColorBlendStateCreateInfo blend({}, false, vk::LogicOp::eCopy, blends);
   return pipelines_
-      .emplace(key, modelPipeline(device_, layout_, renderPass(precision), {vertexShader_, fragmentShader_, spec}, depth, blend))
+      .emplace(key, modelPipeline(device_, layout_, renderPass(precision), {vertexShader_, &fragmentShader_, &spec}, depth, blend))
       .first->second;
 }
 

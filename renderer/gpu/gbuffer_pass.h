@@ -21,7 +21,9 @@ class GbufferPass {
 
   // The render pass of G-buffer targets of that precision.
   const vk::raii::RenderPass& renderPass(GbufferPrecision p) const { return renderPasses_[static_cast<size_t>(p)]; }
-  // Set 1: a material's textures (the forward pass binds the same sets).
+  // Set 0: the frame and the material table; set 1: a material's textures (the forward and
+  // shadow passes bind the same sets).
+  const vk::raii::DescriptorSetLayout& frameSetLayout() const { return frameSetLayout_; }
   const vk::raii::DescriptorSetLayout& materialSetLayout() const { return materialSetLayout_; }
 
   struct Sets {

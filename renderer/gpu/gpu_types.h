@@ -48,9 +48,15 @@ struct LightData {
   glm::vec4 positionAndType{0};               // w: LIGHT_*, as a float
   glm::vec4 directionAndRange{0};             // w: range, 0 unlimited
   glm::vec4 radianceAndTranslucencyScale{0};  // rgb: color x intensity
-  glm::vec4 cone{0};                          // x: cos(outer), y: cos(inner)
+  glm::vec4 cone{0, 0, -1, 0};                // x: cos(outer), y: cos(inner), z: first shadow view (-1: none), w: views
 };
 static_assert(sizeof(LightData) == 64);
+
+struct ShadowView {
+  glm::mat4 viewProjection;  // world to the map's clip space, reversed Z
+  glm::vec4 texel{0};        // x: texel size (at unit distance when perspective); y: 1 perspective; z: texels on a side
+};
+static_assert(sizeof(ShadowView) == 80);
 
 struct FrameData {
   glm::mat4 viewProjection;

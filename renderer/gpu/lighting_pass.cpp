@@ -21,6 +21,8 @@ LightingPass::LightingPass(const vk::raii::Device& device) : device_(device) {
   bindings.push_back(layoutBinding(gpu::BINDING_COUNTERS, T::eStorageBuffer, compute));
   bindings.push_back(layoutBinding(gpu::BINDING_ENVIRONMENT, T::eCombinedImageSampler, compute));
   bindings.push_back(layoutBinding(gpu::BINDING_BRDF_LUT, T::eCombinedImageSampler, compute));
+  bindings.push_back(layoutBinding(gpu::BINDING_SHADOW_MAPS, T::eCombinedImageSampler, compute));
+  bindings.push_back(layoutBinding(gpu::BINDING_SHADOW_VIEWS, T::eStorageBuffer, compute));
   setLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
   const vk::PushConstantRange output(compute, 0, sizeof(gpu::OutputConstants));
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, *setLayout_, output));
@@ -29,12 +31,14 @@ LightingPass::LightingPass(const vk::raii::Device& device) : device_(device) {
 }
 
 vk::DescriptorSet LightingPass::bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const FrameTargets& t,
-                                     const vk::raii::Sampler& depthSampler, const EnvironmentTextures& environment) const {
+                                     const vk::raii::Sampler& depthSampler, const EnvironmentTextures& environment,
+                                     const ShadowBindings& shadows) const {
   const vk::DescriptorSet set = descriptors.allocate(setLayout_);
   const vk::DescriptorBufferInfo frame(*buffers.frame.buffer, 0, sizeof(gpu::FrameData));
   const vk::DescriptorBufferInfo materials(*buffers.materials.buffer, 0, VK_WHOLE_SIZE);
   const vk::DescriptorBufferInfo lights(*buffers.lights.buffer, 0, VK_WHOLE_SIZE);
   const vk::DescriptorBufferInfo counters(*buffers.counters.buffer, 0, VK_WHOLE_SIZE);
+  const vk::DescriptorBufferInfo shadowViews(*shadows.views.buffer, 0, VK_WHOLE_SIZE);
   const vk::DescriptorImageInfo depth(*depthSampler, *t.depth.view, vk::ImageLayout::eShaderReadOnlyOptimal);
   auto storage = [](const Image& image) { return vk::DescriptorImageInfo(nullptr, *image.view, vk::ImageLayout::eGeneral); };
   // The G-buffer and the lit image are consecutive bindings, written as one array.
@@ -55,6 +59,8 @@ vk::DescriptorSet LightingPass::bind(FrameDescriptors& descriptors, const FrameB
       {set, gpu::BINDING_COUNTERS, 0, T::eStorageBuffer, {}, counters},
       {set, gpu::BINDING_ENVIRONMENT, 0, T::eCombinedImageSampler, environment.specular},
       {set, gpu::BINDING_BRDF_LUT, 0, T::eCombinedImageSampler, environment.brdfLut},
+      {set, gpu::BINDING_SHADOW_MAPS, 0, T::eCombinedImageSampler, shadows.maps},
+      {set, gpu::BINDING_SHADOW_VIEWS, 0, T::eStorageBuffer, {}, shadowViews},
   };
   device_.updateDescriptorSets(writes, {});
   return set;
@@ -62,7 +68,7 @@ vk::DescriptorSet LightingPass::bind(FrameDescriptors& descriptors, const FrameB
 
 const vk::raii::Pipeline& LightingPass::pipeline(const Variant& v) {
   if (auto it = pipelines_.find(v); it != pipelines_.end()) return it->second;
-  const Specialization specialization = {v.lights, v.translucency, v.aovs, v.tonemap, v.output, v.environment, v.layer};
+  const Specialization specialization = {v.lights, v.translucency, v.aovs, v.tonemap, v.output, v.environment, v.layer, v.shadowFilter};
   const vk::SpecializationInfo spec = specialization.info();
   vk::ComputePipelineCreateInfo info(
       {},

@@ -25,14 +25,16 @@ class LightingPass {
     bool environment;            // image-based lighting
     GbufferPrecision precision;  // the G-buffer's: which of the shader's two builds loads it
     int layer;                   // LAYER_BEAUTY or the AOV_* the image shows
+    int shadowFilter;            // SHADOW_FILTER_*: NONE when no light casts
     auto operator<=>(const Variant&) const = default;
   };
 
   explicit LightingPass(const vk::raii::Device& device);
 
-  // The environment's textures are bound whether or not the variant reads them.
+  // The environment's textures and the shadow maps are bound whether or not the variant reads them.
   vk::DescriptorSet bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const FrameTargets& targets,
-                         const vk::raii::Sampler& depthSampler, const EnvironmentTextures& environment) const;
+                         const vk::raii::Sampler& depthSampler, const EnvironmentTextures& environment,
+                         const ShadowBindings& shadows) const;
   void record(const vk::raii::CommandBuffer& cmd, vk::DescriptorSet set, const Variant& variant, const gpu::OutputConstants& output,
               vk::Extent2D extent);
 

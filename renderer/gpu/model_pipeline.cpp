@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstddef>
+#include <vector>
 
 #include "model/model.h"
 
@@ -25,16 +26,18 @@ struct VertexLayout {
 
 vk::raii::Pipeline modelPipeline(const vk::raii::Device& device, const vk::raii::PipelineLayout& layout, const vk::raii::RenderPass& pass,
                                  const ModelPipelineStages& s, const vk::PipelineDepthStencilStateCreateInfo& depth,
-                                 const vk::PipelineColorBlendStateCreateInfo& blend) {
-  std::array stages = {
-      vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *s.vertex, "main"),
-      vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *s.fragment, "main", &s.fragmentSpecialization)};
+                                 const vk::PipelineColorBlendStateCreateInfo& blend, const DepthBias* bias) {
+  std::vector stages = {vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *s.vertex, "main")};
+  if (s.fragment)
+    stages.push_back(
+        vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, **s.fragment, "main", s.fragmentSpecialization));
   const VertexLayout vertexLayout;
   vk::PipelineVertexInputStateCreateInfo vertexInput({}, vertexLayout.binding, vertexLayout.attributes);
   vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
   vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
   vk::PipelineRasterizationStateCreateInfo raster({}, false, false, vk::PolygonMode::eFill, vk::CullModeFlagBits::eBack,
-                                                  vk::FrontFace::eCounterClockwise, false, 0, 0, 0, 1.0f);
+                                                  vk::FrontFace::eCounterClockwise, bias != nullptr, bias ? bias->constant : 0, 0,
+                                                  bias ? bias->slope : 0, 1.0f);
   vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
   std::array dynamic = {vk::DynamicState::eViewport, vk::DynamicState::eScissor, vk::DynamicState::eCullMode};
   vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);

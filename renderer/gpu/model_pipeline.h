@@ -2,19 +2,24 @@
 // The graphics pipeline of a pass that draws the model (the G-buffer and forward passes):
 // Model::vertices through gbuffer.vert, triangles, back faces culled unless a draw sets its
 // cull mode (a double-sided material), the viewport and scissor set when the pass records.
-// The pass gives its fragment stage, its depth test and its blending.
+// The pass gives its fragment stage (none: depth only), its depth test and bias, and its blending.
 #include <vulkan/vulkan_raii.hpp>
 
 namespace lucent {
 
 struct ModelPipelineStages {
   const vk::raii::ShaderModule& vertex;
-  const vk::raii::ShaderModule& fragment;
-  const vk::SpecializationInfo& fragmentSpecialization;
+  const vk::raii::ShaderModule* fragment;  // null: no fragment stage
+  const vk::SpecializationInfo* fragmentSpecialization;
+};
+
+// Rasterisation's depth bias (Vulkan's depthBiasConstantFactor and depthBiasSlopeFactor).
+struct DepthBias {
+  float constant = 0, slope = 0;
 };
 
 vk::raii::Pipeline modelPipeline(const vk::raii::Device& device, const vk::raii::PipelineLayout& layout, const vk::raii::RenderPass& pass,
                                  const ModelPipelineStages& stages, const vk::PipelineDepthStencilStateCreateInfo& depth,
-                                 const vk::PipelineColorBlendStateCreateInfo& blend);
+                                 const vk::PipelineColorBlendStateCreateInfo& blend, const DepthBias* bias = nullptr);
 
 }  // namespace lucent

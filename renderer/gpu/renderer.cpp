@@ -19,6 +19,8 @@
 #include "gpu/post_pass.h"
 #include "gpu/readback.h"
 #include "gpu/sampler_cache.h"
+#include "gpu/shadow_pass.h"
+#include "gpu/shadow_views.h"
 #include "gpu/stage_timestamps.h"
 
 namespace lucent {
@@ -58,14 +60,37 @@ FrameShape frameShape(const OutputDescription& o, bool anyBlended) {
       internal, output, aovs, o.antialias == Antialias::Fxaa, blended, floatOutput ? GbufferPrecision::Float : GbufferPrecision::Display};
 }
 
-std::vector<gpu::LightData> lightTable(const ResolvedScene& scene) {
+// The frame's shadow views: none where no light casts, or where nothing would show a shadow
+// (no surface in the G-buffer casts, or every one is unlit, without a direct term to shadow).
+ShadowViews frameShadows(const Model& model, const ResolvedScene& scene, const std::vector<bool>& blended) {
+  bool lit = false;
+  for (size_t i = 0; i < model.primitives.size(); ++i)
+    lit = lit || (!blended[i] && !scene.materials[model.primitives[i].material].base.unlit);
+  if (!lit) return {{}, std::vector<ShadowViews::Range>(scene.lights.size()), 0};
+  const int resolution = scene.shadows.resolution;
+  return shadowViews(scene.lights, model.bounds, resolution, maxShadowViews(resolution));
+}
+
+// The views as shadows.glsl reads them; one placeholder when there are none.
+std::vector<gpu::ShadowView> shadowViewTable(const ShadowViews& shadows, uint32_t resolution) {
+  std::vector<gpu::ShadowView> table;
+  for (const ShadowView& v : shadows.views)
+    table.push_back({glm::mat4(v.viewProjection), glm::vec4(float(v.texel), v.perspective ? 1.0f : 0.0f, float(resolution), 0)});
+  if (table.empty()) table.emplace_back();
+  return table;
+}
+
+std::vector<gpu::LightData> lightTable(const ResolvedScene& scene, const ShadowViews& shadows) {
   std::vector<gpu::LightData> lights;
-  for (const Light& l : scene.lights) {
+  for (size_t k = 0; k < scene.lights.size(); ++k) {
+    const Light& l = scene.lights[k];
     const int type = l.type == LightType::Directional ? gpu::LIGHT_DIRECTIONAL
                      : l.type == LightType::Point     ? gpu::LIGHT_POINT
                                                       : gpu::LIGHT_SPOT;
+    const ShadowViews::Range views = shadows.lights[k];
     lights.push_back({glm::vec4(glm::vec3(l.position), float(type)), glm::vec4(glm::vec3(l.direction), l.range),
-                      glm::vec4(glm::vec3(l.radiantColor), l.translucencyScale), glm::vec4(l.cosOuter, l.cosInner, 0, 0)});
+                      glm::vec4(glm::vec3(l.radiantColor), l.translucencyScale),
+                      glm::vec4(l.cosOuter, l.cosInner, float(views.first), float(views.count))});
   }
   if (lights.empty()) lights.push_back({});  // keeps the buffer non-empty; LIGHT_COUNT stays 0
   return lights;
@@ -124,15 +149,16 @@ struct Renderer::Impl {
     std::vector<Post> posts;  // the resolve, FXAA, or the resolve then FXAA
     int tonemap = 0;
     gpu::OutputConstants output;
-    glm::vec3 eye, forward;     // the camera, for the forward pass's order
-    std::vector<bool> blended;  // by primitive: the forward pass draws it (drawnBlended), the G-buffer pass does not
+    glm::vec3 eye, forward;                  // the camera, for the forward pass's order
+    std::vector<bool> blended;               // by primitive: the forward pass draws it (drawnBlended), the G-buffer pass does not
+    const ShadowMaps* shadowMaps = nullptr;  // null: no shadow pass
   };
   FrameBindings bindFrame(const GpuScene& gpu, const ResolvedScene& scene, const std::vector<gpu::MaterialData>& materials,
-                          std::vector<bool> blended, const GpuEnvironment* environment, FrameDescriptors& descriptors,
-                          const FrameTargets& t);
+                          std::vector<bool> blended, const GpuEnvironment* environment, const ShadowMaps* shadowMaps,
+                          FrameDescriptors& descriptors, const FrameTargets& t);
   const GpuEnvironment* environment(const ResolvedScene& scene, const FileResolver& files, const Cancellation& cancel, RenderStats& stats);
   void recordFrame(const vk::raii::CommandBuffer& cmd, const GpuScene& gpu, const std::vector<gpu::MaterialData>& materials,
-                   const FrameBindings& b, const FrameTargets& t);
+                   const ShadowViews& shadows, const FrameBindings& b, const FrameTargets& t);
 
   RendererOptions options;
   VulkanContext vulkan;
@@ -140,11 +166,12 @@ struct Renderer::Impl {
   GbufferPass gbufferPass;
   ForwardPass forwardPass;
   LightingPass lightingPass;
+  ShadowPass shadowPass;
   PostPass resolvePass, fxaaPass;
   StageTimestamps timestamps;
   EnvironmentMaps environments;
   Image placeholderTexture;
-  Buffer frameBuffer, materialBuffer, lightBuffer, counterBuffer;
+  Buffer frameBuffer, materialBuffer, lightBuffer, counterBuffer, shadowViewBuffer;
   std::list<std::pair<const Model*, std::unique_ptr<GpuScene>>> scenes;  // most recent first
   std::unique_ptr<FrameTargets> frameTargets;
   std::mutex mutex;  // one frame at a time: the per-frame buffers are shared
@@ -157,6 +184,7 @@ Renderer::Impl::Impl(const RendererOptions& opts)
       gbufferPass(vulkan.device()),
       forwardPass(vulkan.device(), gbufferPass.materialSetLayout()),
       lightingPass(vulkan.device()),
+      shadowPass(vulkan, gbufferPass),
       resolvePass(vulkan.device(), PostPass::Filter::SsaaResolve),
       fxaaPass(vulkan.device(), PostPass::Filter::Fxaa),
       timestamps(vulkan),
@@ -206,8 +234,8 @@ const GpuEnvironment* Renderer::Impl::environment(const ResolvedScene& scene, co
 
 Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, const ResolvedScene& scene,
                                                         const std::vector<gpu::MaterialData>& materials, std::vector<bool> blended,
-                                                        const GpuEnvironment* environment, FrameDescriptors& descriptors,
-                                                        const FrameTargets& t) {
+                                                        const GpuEnvironment* environment, const ShadowMaps* shadowMaps,
+                                                        FrameDescriptors& descriptors, const FrameTargets& t) {
   const OutputDescription& o = scene.output;
   const FrameBuffers buffers{frameBuffer, materialBuffer, lightBuffer, counterBuffer};
   FrameBindings b;
@@ -219,7 +247,12 @@ Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, con
                                         {*samplers.linearClamp(), *environments.brdfLut().view, shaderRead}}
                   : EnvironmentTextures{{*samplers.linearClamp(), *placeholderTexture.view, shaderRead},
                                         {*samplers.linearClamp(), *placeholderTexture.view, shaderRead}};
-  b.lightingSet = lightingPass.bind(descriptors, buffers, t, samplers.pointClamp(), environmentTextures);
+  const ShadowBindings shadows{shadowPass.mapsInfo(shadowMaps), shadowViewBuffer};
+  b.shadowMaps = shadowMaps;
+  const int shadowFilter = !shadowMaps                                      ? gpu::SHADOW_FILTER_NONE
+                           : scene.shadows.filter == ShadowFilter::Bilinear ? gpu::SHADOW_FILTER_BILINEAR
+                                                                            : gpu::SHADOW_FILTER_PCF;
+  b.lightingSet = lightingPass.bind(descriptors, buffers, t, samplers.pointClamp(), environmentTextures, shadows);
   // A data layer (an input shown as its value) is only clamped and encoded; see lighting.comp's shownLayer.
   const bool dataLayer = o.layer && isDataLayer(*o.layer);
   b.tonemap = o.resolvedFormat() == ImageFormat::Exr ? gpu::TONEMAP_LINEAR : dataLayer ? gpu::TONEMAP_CLAMP : static_cast<int>(o.tonemap);
@@ -230,8 +263,9 @@ Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, con
                 t.shape.litOutput(),
                 environment != nullptr,
                 t.shape.precision,
-                o.layer ? static_cast<int>(*o.layer) : gpu::LAYER_BEAUTY};
-  if (t.shape.blended) b.forwardSet = forwardPass.bind(descriptors, buffers, environmentTextures);
+                o.layer ? static_cast<int>(*o.layer) : gpu::LAYER_BEAUTY,
+                shadowFilter};
+  if (t.shape.blended) b.forwardSet = forwardPass.bind(descriptors, buffers, environmentTextures, shadows);
   if (t.shape.resolve()) {
     const Image& to = t.shape.fxaa ? t.resolved : t.final;
     const PostPass::Variant resolve{b.tonemap, t.shape.ssaa() ? 2 : 1, t.shape.fxaa ? gpu::OUTPUT_DISPLAY : gpu::OUTPUT_FINAL};
@@ -246,12 +280,17 @@ Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, con
   return b;
 }
 
-// One command buffer for the whole frame: G-buffer -> lighting -> SSAA resolve or FXAA -> read-back.
+// One command buffer for the whole frame: shadow maps -> G-buffer -> lighting -> forward -> SSAA
+// resolve or FXAA -> read-back.
 void Renderer::Impl::recordFrame(const vk::raii::CommandBuffer& cmd, const GpuScene& gpu, const std::vector<gpu::MaterialData>& materials,
-                                 const FrameBindings& b, const FrameTargets& t) {
+                                 const ShadowViews& shadows, const FrameBindings& b, const FrameTargets& t) {
   using S = vk::PipelineStageFlagBits;
   timestamps.reset(cmd);
   timestamps.write(cmd, S::eTopOfPipe, StageTimestamps::kStart);
+  if (b.shadowMaps) shadowPass.record(cmd, *b.shadowMaps, shadows.views, gpu, materials, b.gbufferSets, b.blended);
+  cmd.pipelineBarrier(vk::PipelineStageFlagBits::eAllCommands, vk::PipelineStageFlagBits::eAllCommands, {},
+                      vk::MemoryBarrier(vk::AccessFlagBits::eMemoryWrite, vk::AccessFlagBits::eMemoryRead), {}, {});
+  timestamps.write(cmd, S::eBottomOfPipe, StageTimestamps::kShadows);
   t.recordToGeneral(cmd);
   gbufferPass.record(cmd, t, gpu, materials, b.gbufferSets, b.blended);
   timestamps.write(cmd, S::eBottomOfPipe, StageTimestamps::kGbuffer);
@@ -259,7 +298,8 @@ void Renderer::Impl::recordFrame(const vk::raii::CommandBuffer& cmd, const GpuSc
   timestamps.write(cmd, S::eComputeShader, StageTimestamps::kLighting);
   if (t.shape.blended)
     forwardPass.record(cmd, t, gpu, materials,
-                       {b.forwardSet, &b.gbufferSets.materials, &b.blended, b.lighting.lights, b.lighting.environment, b.eye, b.forward});
+                       {b.forwardSet, &b.gbufferSets.materials, &b.blended, b.lighting.lights, b.lighting.environment,
+                        b.lighting.shadowFilter, b.eye, b.forward});
   for (const FrameBindings::Post& post : b.posts) post.pass->record(cmd, post.set, post.variant, b.output, post.extent);
   timestamps.write(cmd, S::eComputeShader, StageTimestamps::kPost);
   recordReadback(cmd, t);
@@ -278,9 +318,13 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   const std::vector<gpu::MaterialData> materials = materialTable(gpu, scene, files, options.textureLimits, cancel);
   stats.decodedTextureBytes = gpu.decodedTextureBytes();
   upload(materialBuffer, materials, vk::BufferUsageFlagBits::eStorageBuffer);
-  upload(lightBuffer, lightTable(scene), vk::BufferUsageFlagBits::eStorageBuffer);
   const GpuEnvironment* environment = this->environment(scene, files, cancel, stats);
   const std::vector<bool> blended = blendedPrimitives(gpu.model(), scene);
+  const ShadowViews shadows = frameShadows(gpu.model(), scene, blended);
+  upload(lightBuffer, lightTable(scene, shadows), vk::BufferUsageFlagBits::eStorageBuffer);
+  const auto resolution = static_cast<uint32_t>(scene.shadows.resolution);
+  upload(shadowViewBuffer, shadowViewTable(shadows, resolution), vk::BufferUsageFlagBits::eStorageBuffer);
+  const ShadowMaps* shadowMaps = shadows.empty() ? nullptr : &shadowPass.maps(resolution, static_cast<uint32_t>(shadows.views.size()));
   FrameTargets& t = targets(frameShape(scene.output, std::find(blended.begin(), blended.end(), true) != blended.end()));
   const gpu::FrameData frame = frameData(scene, t.shape.internal, environment);
   std::memcpy(frameBuffer.mapped, &frame, sizeof(frame));
@@ -290,9 +334,9 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
 
   // The passes: bound first, so that the queue is held only while the frame is recorded and run.
   FrameDescriptors descriptors(vulkan.device(), static_cast<uint32_t>(materials.size()));
-  const FrameBindings bindings = bindFrame(gpu, scene, materials, blended, environment, descriptors, t);
+  const FrameBindings bindings = bindFrame(gpu, scene, materials, blended, environment, shadowMaps, descriptors, t);
   const auto frameStart = Clock::now();
-  vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordFrame(cmd, gpu, materials, bindings, t); });
+  vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordFrame(cmd, gpu, materials, shadows, bindings, t); });
 
   // Statistics, and the image.
   timestamps.read(stats, msSince(frameStart));
@@ -302,10 +346,13 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   stats.lightTilePairs = counters->lightTilePairs;
   stats.lights = static_cast<uint32_t>(scene.lights.size());
   stats.translucencyPath = bindings.lighting.translucency;
+  stats.shadowViews = static_cast<uint32_t>(shadows.views.size());
+  stats.lightsLeftUnshadowed = shadows.lightsLeftUnshadowed;
   RenderedFrame out{readBack(t, scene.output), stats};
   // A large frame's targets are not kept for the next: a 4096^2 EXR's are gigabytes, and a
   // service keeps a renderer for each worker.
   if (uint64_t(t.shape.internal.width) * t.shape.internal.height > kKeptTargetPixels) frameTargets.reset();
+  if (uint64_t(resolution) * resolution * shadows.views.size() > kKeptTargetPixels) shadowPass.release();
   out.stats.totalMs = msSince(start);
   return out;
 }

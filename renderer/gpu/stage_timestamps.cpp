@@ -22,7 +22,8 @@ void StageTimestamps::read(RenderStats& stats, double frameMs) const {
     return;
   }
   auto ms = [&](Stamp from, Stamp to) { return (ticks[to] - ticks[from]) * msPerTick_; };
-  stats.gbufferMs = ms(kStart, kGbuffer);
+  stats.shadowMs = ms(kStart, kShadows);
+  stats.gbufferMs = ms(kShadows, kGbuffer);
   stats.lightingMs = ms(kGbuffer, kLighting);
   stats.postMs = ms(kLighting, kPost);
   stats.readbackMs = ms(kPost, kReadback);

@@ -10,7 +10,7 @@ namespace lucent {
 
 class StageTimestamps {
  public:
-  enum Stamp { kStart, kGbuffer, kLighting, kPost, kReadback, kCount };
+  enum Stamp { kStart, kShadows, kGbuffer, kLighting, kPost, kReadback, kCount };
 
   explicit StageTimestamps(const VulkanContext& vulkan);
 

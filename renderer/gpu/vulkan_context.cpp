@@ -148,19 +148,20 @@ Buffer VulkanContext::createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usa
 }
 
 Image VulkanContext::createImage(vk::Extent2D extent, vk::Format format, vk::ImageUsageFlags usage, uint32_t mipLevels,
-                                 vk::ImageAspectFlags aspect) const {
+                                 vk::ImageAspectFlags aspect, uint32_t layers) const {
   Image img;
   img.format = format;
   img.extent = extent;
   img.mipLevels = mipLevels;
-  img.image = vk::raii::Image(device_, vk::ImageCreateInfo({}, vk::ImageType::e2D, format, vk::Extent3D(extent, 1), mipLevels, 1,
+  img.image = vk::raii::Image(device_, vk::ImageCreateInfo({}, vk::ImageType::e2D, format, vk::Extent3D(extent, 1), mipLevels, layers,
                                                            vk::SampleCountFlagBits::e1, vk::ImageTiling::eOptimal, usage));
   const auto req = img.image.getMemoryRequirements();
   img.memory = vk::raii::DeviceMemory(
       device_, vk::MemoryAllocateInfo(req.size, memoryType(req.memoryTypeBits, vk::MemoryPropertyFlagBits::eDeviceLocal)));
   img.image.bindMemory(*img.memory, 0);
-  img.view = vk::raii::ImageView(device_, vk::ImageViewCreateInfo({}, *img.image, vk::ImageViewType::e2D, format, {},
-                                                                  vk::ImageSubresourceRange(aspect, 0, mipLevels, 0, 1)));
+  const vk::ImageViewType viewType = layers > 1 ? vk::ImageViewType::e2DArray : vk::ImageViewType::e2D;
+  img.view = vk::raii::ImageView(
+      device_, vk::ImageViewCreateInfo({}, *img.image, viewType, format, {}, vk::ImageSubresourceRange(aspect, 0, mipLevels, 0, layers)));
   return img;
 }
 

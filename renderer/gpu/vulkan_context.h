@@ -47,8 +47,9 @@ class VulkanContext {
   bool validationEnabled() const { return validation_; }
 
   Buffer createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage) const;
+  // `layers` above 1 gives a 2D array and a view of all of them (ImageViewType e2DArray).
   Image createImage(vk::Extent2D extent, vk::Format format, vk::ImageUsageFlags usage, uint32_t mipLevels = 1,
-                    vk::ImageAspectFlags aspect = vk::ImageAspectFlagBits::eColor) const;
+                    vk::ImageAspectFlags aspect = vk::ImageAspectFlagBits::eColor, uint32_t layers = 1) const;
 
   // Records with `record`, submits to the one queue and waits for completion.
   void submitAndWait(const std::function<void(const vk::raii::CommandBuffer&)>& record) const;

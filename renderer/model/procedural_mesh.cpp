@@ -87,6 +87,38 @@ std::shared_ptr<Model> planeModel(glm::dvec3 center, glm::dvec3 normal, double s
   return singleMaterial(std::move(v), gridIndices(n, n), false);
 }
 
+std::shared_ptr<Model> boxModel(glm::dvec3 center, glm::dvec3 half) {
+  std::vector<std::shared_ptr<Model>> faces;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const double side : {-1.0, 1.0}) {
+      glm::dvec3 normal(0);
+      normal[axis] = side;
+      // A square face of side 2: scaled to the box's two other extents.
+      auto face = planeModel(glm::dvec3(0), normal, 2.0);
+      glm::dvec3 scale = half;
+      for (Vertex& v : face->vertices) {
+        glm::dvec3 p = glm::dvec3(v.position);
+        p[axis] = side;
+        v.position = glm::vec3(center + p * scale);
+      }
+      faces.push_back(face);
+    }
+  return mergedModel(faces);
+}
+
+std::shared_ptr<Model> mergedModel(const std::vector<std::shared_ptr<Model>>& parts) {
+  std::vector<Vertex> vertices;
+  std::vector<uint32_t> indices;
+  for (const auto& part : parts) {
+    const auto base = static_cast<uint32_t>(vertices.size());
+    vertices.insert(vertices.end(), part->vertices.begin(), part->vertices.end());
+    for (uint32_t i : part->indices) indices.push_back(base + i);
+  }
+  auto merged = singleMaterial(std::move(vertices), std::move(indices), false);
+  if (!parts.empty()) merged->materials = parts.front()->materials;
+  return merged;
+}
+
 std::shared_ptr<Model> demoModel() {
   const int rings = 160, sides = 48;
   const double major = 1.0, r0 = 0.12;

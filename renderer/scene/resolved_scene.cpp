@@ -93,6 +93,7 @@ Light fromDescription(const LightDescription& d) {
   l.cosOuter = std::cos(d.outerConeAngle * kDegrees);
   l.cosInner = std::cos(d.innerConeAngle * kDegrees);
   l.translucencyScale = d.translucencyScale;
+  l.castShadows = d.castShadows;
   return l;
 }
 
@@ -308,6 +309,9 @@ ResolvedScene resolveScene(const SceneDescription& scene, const Model& model) {
     r.environment =
         ResolvedEnvironment{scene.environment->uri.value_or(""), scene.environment->intensity, glm::radians(scene.environment->rotation)};
   r.lights = resolveLights(scene, model, r.camera, r.environment.has_value());
+  r.shadows = scene.shadows;
+  if (!scene.shadows.enabled)
+    for (Light& l : r.lights) l.castShadows = false;
   r.minLightDistance = 1e-4 * model.bounds.radius;
   std::vector<const Primitive*> primitiveOf(model.materials.size(), nullptr);
   for (const Primitive& p : model.primitives)

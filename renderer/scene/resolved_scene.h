@@ -34,6 +34,7 @@ struct Light {
   double range = 0;
   double cosOuter = 0, cosInner = 1;  // spot
   double translucencyScale = 1;
+  bool castShadows = true;  // the scene's castShadows, and shadows.enabled
 };
 
 enum class ThicknessKind { Constant, Texture, Vertex, Volume, Bake };
@@ -70,6 +71,7 @@ struct ResolvedScene {
   std::optional<ResolvedEnvironment> environment;
   std::vector<ResolvedMaterial> materials;  // parallel to Model::materials
   double minLightDistance = 1e-4;           // 1e-4 x bounding radius (shading.md)
+  ShadowSettings shadows;                   // resolution and filter; whether a light casts is its castShadows
   OutputDescription output;
   bool anyTranslucent() const;
 };

@@ -293,6 +293,7 @@ LightDescription readLight(const json& l) {
   read(l, "innerConeAngle", light.innerConeAngle);
   read(l, "outerConeAngle", light.outerConeAngle);
   read(l, "translucencyScale", light.translucencyScale);
+  read(l, "castShadows", light.castShadows);
   return light;
 }
 
@@ -384,6 +385,14 @@ OutputDescription readOutput(const json& o) {
   return out;
 }
 
+ShadowSettings readShadows(const json& s) {
+  ShadowSettings shadows;
+  read(s, "enabled", shadows.enabled);
+  read(s, "resolution", shadows.resolution);
+  if (s.value("filter", "pcf") == "bilinear") shadows.filter = ShadowFilter::Bilinear;
+  return shadows;
+}
+
 std::optional<EnvironmentDescription> readEnvironment(const json& e) {
   if (e.is_null()) return std::nullopt;
   EnvironmentDescription env;
@@ -411,6 +420,7 @@ SceneDescription readScene(const json& s) {
   if (s.contains("environment")) scene.environment = readEnvironment(s["environment"]);
   if (s.contains("materials"))
     for (size_t i = 0; i < s["materials"].size(); ++i) scene.materials.push_back(readMaterialOverride(s["materials"][i], i));
+  if (s.contains("shadows")) scene.shadows = readShadows(s["shadows"]);
   if (s.contains("output")) scene.output = readOutput(s["output"]);
   return scene;
 }

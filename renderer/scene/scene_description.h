@@ -44,6 +44,7 @@ struct LightDescription {
   double intensity = 10, range = 0;
   double innerConeAngle = 0, outerConeAngle = 45;  // degrees
   double translucencyScale = 1;
+  bool castShadows = true;
   bool operator==(const LightDescription&) const = default;
 };
 
@@ -139,6 +140,15 @@ struct OutputDescription {
   bool operator==(const OutputDescription&) const = default;
 };
 
+// Scene-wide shadow quality (scene.md "shadows"; shading.md S1-S4).
+enum class ShadowFilter { Bilinear, Pcf };
+struct ShadowSettings {
+  bool enabled = true;    // false: no light casts, whatever its castShadows
+  int resolution = 1024;  // texels on a side of each shadow map
+  ShadowFilter filter = ShadowFilter::Pcf;
+  bool operator==(const ShadowSettings&) const = default;
+};
+
 struct SceneDescription {
   std::string modelUri;                // empty when the model is named by id
   std::optional<std::string> modelId;  // the service's model store: POST /v1/models
@@ -148,6 +158,7 @@ struct SceneDescription {
   double ambientIntensity = 0.03;
   std::optional<EnvironmentDescription> environment = EnvironmentDescription{};  // nullopt: none (null)
   std::vector<MaterialOverride> materials;
+  ShadowSettings shadows;
   OutputDescription output;
   bool operator==(const SceneDescription&) const = default;
 };

@@ -124,6 +124,15 @@ try {
   await settled(page);
   assert.ok(meanDifference(await pixels(page), orbited) < 0.5, "beauty again");
 
+  // Shadows off: the scene says so, and the key light reaches what the bunny shadowed.
+  await page.uncheck("#shadows");
+  await settled(page);
+  assert.deepEqual(JSON.parse(await page.inputValue("#sceneText")).shadows, { enabled: false });
+  assert.ok(meanDifference(await pixels(page), orbited) > 0.05, "shadows off lights what they darkened");
+  await page.check("#shadows");
+  await settled(page);
+  assert.ok(meanDifference(await pixels(page), orbited) < 0.5, "shadows again");
+
   // The scene JSON offered renders the same image through /v1/render, the model uploaded beside it.
   const offered = JSON.parse(await page.inputValue("#sceneText"));
   assert.equal(offered.model.uri, "bunny.glb");

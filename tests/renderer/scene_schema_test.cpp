@@ -46,10 +46,13 @@ void collectUndocumented(const json& node, const std::string& pointer, const jso
     if (property.is_boolean() || defined.contains(key)) continue;  // defined elsewhere
     ++keys;
     const std::string where = pointer + "/properties/" + key;
-    const std::string description = property.value("description", "");
+    // An annotation beside a $ref, else the definition's: a key shared by several objects is
+    // documented once, where it is defined.
+    auto annotated = [&](const char* name) { return property.contains(name) ? property : resolved(property); };
+    const std::string description = annotated("description").value("description", "");
     if (description.empty()) missing.push_back(where + ": description");
-    if (!property.contains("examples") || property["examples"].empty()) missing.push_back(where + ": examples");
-    if (!property.contains("default") && !mayLackDefault(node, key, description)) missing.push_back(where + ": default");
+    if (!annotated("examples").contains("examples") || annotated("examples")["examples"].empty()) missing.push_back(where + ": examples");
+    if (!annotated("default").contains("default") && !mayLackDefault(node, key, description)) missing.push_back(where + ": default");
   }
   for (const auto& [key, child] : node.items()) {
     if (key == "if" || key == "examples" || key == "default") continue;

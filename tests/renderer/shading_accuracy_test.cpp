@@ -1,8 +1,10 @@
 // The GPU image against the double-precision reference of shading.md: every surface pixel within
-// 1e-3 relative (scene-linear float output). The reference takes the material's inputs from the
+// 1e-3 relative (scene-linear float output), shadows included (the reference casts rays where
+// the GPU reads shadow maps), away from a shadow's edge. The reference takes the material's inputs from the
 // scene where it states them (factors, a constant thickness), so the G-buffer's precision is
 // under test too; from the AOVs only what the surface's geometry or textures give (position,
 // the interpolated normal, texels).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -10,8 +12,10 @@
 #include <gtest/gtest.h>
 
 #include "environment/builtin_lighting.h"
+#include "gpu/shadow_views.h"
 #include "gpu_test.h"
 #include "model/procedural_mesh.h"
+#include "reference_occluders.h"
 #include "scene/resolved_scene.h"
 #include "shading_reference.h"
 
@@ -21,7 +25,7 @@ namespace {
 glm::dvec3 at(const std::vector<float>& data, size_t p) { return {data[p * 4], data[p * 4 + 1], data[p * 4 + 2]}; }
 
 struct Comparison {
-  size_t surfacePixels = 0, failures = 0;
+  size_t surfacePixels = 0, nearShadowEdges = 0, failures = 0;
   double worstRelative = 0;
   std::string firstFailure;
 };
@@ -44,6 +48,53 @@ StatedInputs statedInputs(const ResolvedMaterial& rm, const Primitive& primitive
   return in;
 }
 
+// Which lights light each pixel, for the reference (shading.md S1): bit k set where light k's
+// visibility (a ray cast, reference_occluders.h) is 1 and it is in front of the surface.
+// A pixel within two pixels of one whose bits differ is near a shadow's edge or a terminator,
+// where the shadow map's filter gives a fraction (S4), and is not compared.
+struct LitPixels {
+  std::vector<uint64_t> bits;
+  std::vector<std::vector<double>> visibility;  // by pixel, by light
+  std::vector<bool> nearEdge;
+};
+
+LitPixels litPixels(const RenderedImage& img, const ResolvedScene& scene, const Model& model) {
+  const auto &normal = layer(img, Aov::Normal), &position = layer(img, Aov::Position);
+  const reference::Occluders occluders(model);
+  // The size of a texel of each light's maps at p, as the renderer placed them (S1): what the
+  // reference checks is visibility, not placement.
+  const ShadowViews views = shadowViews(scene.lights, model.bounds, scene.shadows.resolution, maxShadowViews(scene.shadows.resolution));
+  auto texelAt = [&](size_t k, glm::dvec3 p) {
+    const int first = views.lights[k].first;
+    return first < 0 ? 0.0 : views.views[first].texelAt(p, scene.lights[k].position);
+  };
+  const size_t n = size_t(img.width) * img.height;
+  LitPixels lit{std::vector<uint64_t>(n, 0), std::vector<std::vector<double>>(n), std::vector<bool>(n, false)};
+  for (size_t p = 0; p < n; ++p) {
+    if (img.rgba[p * 4 + 3] != 1.0f) continue;
+    for (size_t k = 0; k < scene.lights.size(); ++k) {
+      const Light& light = scene.lights[k];
+      const glm::dvec3 toLight = light.type == LightType::Directional ? -light.direction : light.position - at(position, p);
+      const double texel = texelAt(k, at(position, p));
+      const double v = occluders.visibility(light, at(position, p), at(normal, p), texel);
+      lit.visibility[p].push_back(v);
+      // A light that casts no shadow needs no terminator either: the direct term is smooth there.
+      // In front by more than rounding: a light in the plane of a surface is behind all of it.
+      const bool inFront = glm::dot(at(normal, p), glm::normalize(toLight)) > 1e-4;
+      if (!light.castShadows || (v > 0 && inFront)) lit.bits[p] |= uint64_t(1) << k;
+    }
+  }
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) {
+          const int nx = std::clamp(x + dx, 0, img.width - 1), ny = std::clamp(y + dy, 0, img.height - 1);
+          const size_t p = size_t(y) * img.width + x, q = size_t(ny) * img.width + nx;
+          if (img.rgba[q * 4 + 3] == 1.0f && lit.bits[q] != lit.bits[p]) lit.nearEdge[p] = true;
+        }
+  return lit;
+}
+
 Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& scene, const Model& model) {
   Comparison c;
   const auto &albedo = layer(img, Aov::Albedo), &normal = layer(img, Aov::Normal), &position = layer(img, Aov::Position),
@@ -53,10 +104,15 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
   reference::MaterialInputs m;
   if (rm.translucency) m = {true, rm.translucency->power, rm.translucency->distortion, rm.translucency->ambient, rm.translucency->scale};
   const reference::EnvironmentInputs studio{studioLighting(), brdfLut()};  // the scenes here light with the default
+  const LitPixels lit = litPixels(img, scene, model);
   double peak = 0;
   for (size_t p = 0; p < size_t(img.width) * img.height; ++p) peak = std::max(peak, double(img.rgba[p * 4]));
   for (size_t p = 0; p < size_t(img.width) * img.height; ++p) {
     if (img.rgba[p * 4 + 3] != 1.0f) continue;
+    if (lit.nearEdge[p]) {
+      ++c.nearShadowEdges;
+      continue;
+    }
     ++c.surfacePixels;
     reference::SurfaceInputs s{at(position, p),
                                at(normal, p),
@@ -66,7 +122,7 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
                                rm.base.metallicFactor,
                                rm.base.roughnessFactor,
                                1.0};
-    const glm::dvec3 expected = reference::shade(s, m, scene, &studio).total();
+    const glm::dvec3 expected = reference::shade(s, m, scene, &studio, lit.visibility[p]).total();
     for (int ch = 0; ch < 3; ++ch) {
       const double got = img.rgba[p * 4 + ch];
       // 1e-3 relative, with a floor of 1e-5 of the image's peak for values near zero.
@@ -110,6 +166,9 @@ TEST_P(AnalyticScenes, SphereMatchesReference) { expectMatchesReference(sphereMo
 
 TEST_P(AnalyticScenes, PlaneMatchesReference) { expectMatchesReference(planeModel({0, 0, 0}, {0.3, 1, 0.2}, 3.0), 500); }
 
+// The shading of real assets, shadows off: their self-shadowing is held to the ray cast in
+// shadow_test.cpp (BunnyShadowsAgreeWithARayCast), where a shadow map's filter is allowed its
+// fraction at the edges of small shadows.
 TEST_F(GpuTest, SharedAssetMatchesReference) {
   for (const char* asset : {"/LeePerrySmith/LeePerrySmith.glb", "/StanfordBunny-144k/bunny-144k.glb"}) {
     Warnings w;
@@ -120,6 +179,7 @@ TEST_F(GpuTest, SharedAssetMatchesReference) {
       "lights": [{"type": "point", "position": [0.3, 0.4, -0.6], "intensity": 2}, {"type": "directional", "direction": [0.2, -1, 0.3]}],
       "materials": [{"match": "*", "baseColorFactor": [0.8, 0.7, 0.6, 1], "metallicFactor": 0, "roughnessFactor": 0.5,
                      "translucency": {"power": 2, "distortion": 0.1, "ambient": 0.05, "thickness": {"value": 0.7}}}],
+      "shadows": {"enabled": false},
       "output": {"width": 128, "height": 128, "format": "exr", "antialias": "none",
                  "aovs": ["albedo", "normal", "position", "thickness", "emission"]}})",
                                      &scene);

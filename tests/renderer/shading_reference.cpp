@@ -97,7 +97,8 @@ glm::dvec3 environmentTerm(const SurfaceInputs& s, glm::dvec3 N, glm::dvec3 V, g
 
 }  // namespace
 
-Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedScene& scene, const EnvironmentInputs* environment) {
+Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedScene& scene, const EnvironmentInputs* environment,
+               const std::vector<double>& visibility) {
   const Camera& cam = scene.camera;
   const glm::dvec3 N = unit(s.normal);
   const glm::dvec3 V = cam.projection == Projection::Orthographic ? -cam.forward : unit(cam.eye - s.position);
@@ -108,10 +109,12 @@ Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedSc
   r.emission = s.emission;
   r.ambient = cDiff * scene.ambient * s.occlusion;
   if (scene.environment) r.ambient += environmentTerm(s, N, V, cDiff, f0, *scene.environment, *environment);
-  for (const Light& light : scene.lights) {
+  for (size_t k = 0; k < scene.lights.size(); ++k) {
+    const Light& light = scene.lights[k];
     glm::dvec3 L;
     const glm::dvec3 E = irradiance(light, s.position, scene.minLightDistance, L);
-    r.direct += brdfDirect(N, V, L, E, cDiff, f0, alpha);
+    // (S1) the light's visibility shadows its direct term; its translucency is light that went through.
+    r.direct += brdfDirect(N, V, L, E, cDiff, f0, alpha) * (visibility.empty() ? 1.0 : visibility[k]);
     if (!m.translucent) continue;
     const glm::dvec3 vLT = L + N * m.distortion;
     const double x = std::clamp(glm::dot(V, -vLT), 0.0, 1.0);

@@ -2,6 +2,8 @@
 // A double-precision CPU implementation of spec/shading.md, term by term, written from the
 // spec alone (not from the shaders). Fed the G-buffer AOVs of a GPU frame, it says what every
 // pixel must hold.
+#include <vector>
+
 #include <glm/glm.hpp>
 
 #include "environment/brdf_lut.h"
@@ -32,7 +34,10 @@ struct EnvironmentInputs {
   const BrdfLut& lut;
 };
 
-// `environment` is required when scene.environment is set.
-Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedScene& scene, const EnvironmentInputs* environment = nullptr);
+// `environment` is required when scene.environment is set. `visibility`: V_k of each light at
+// the surface (shading.md S1; reference_occluders.h casts it), multiplying its direct term
+// alone; empty, every light reaches the surface.
+Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedScene& scene, const EnvironmentInputs* environment = nullptr,
+               const std::vector<double>& visibility = {});
 
 }  // namespace lucent::reference
