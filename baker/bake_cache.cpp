@@ -18,15 +18,16 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr char kMagic[8] = {'L', 'C', 'N', 'T', 'B', 'A', 'K', 'E'};
-constexpr uint32_t kFormatVersion = 1;
+constexpr uint32_t kFormatVersion = 2;  // 2: the channels of the transmittance law
 constexpr size_t kDigestBytes = 32;
 constexpr uint32_t kMaxReasonBytes = 4096;  // a sentence of the baker's (BakeResult::reason)
 
-// Entry layout: magic, version, mode, resolution, reason length, value count, overlap,
-// maxDistance, rays, seconds, reason bytes, values (float32), then SHA-256 of all before.
+// Entry layout: magic, version, mode, resolution, reason length, channels, value count,
+// overlap, maxDistance, rays, seconds, reason bytes, values (float32, channel after channel),
+// then SHA-256 of all before.
 struct Header {
   char magic[8];
-  uint32_t version, mode, resolution, reasonBytes;
+  uint32_t version, mode, resolution, reasonBytes, channels, unused;
   uint64_t valueCount;
   double overlapFraction, maxDistance;
   uint64_t rays;
@@ -49,6 +50,7 @@ std::string encodeBakeEntry(const BakeResult& r) {
   h.resolution = static_cast<uint32_t>(r.resolution);
   const std::string reason = r.reason.substr(0, kMaxReasonBytes);
   h.reasonBytes = static_cast<uint32_t>(reason.size());
+  h.channels = static_cast<uint32_t>(r.channels);
   h.valueCount = values.size();
   h.overlapFraction = r.overlapFraction;
   h.maxDistance = r.maxDistance;
@@ -77,8 +79,10 @@ std::optional<BakeResult> decodeBakeEntry(const std::string& bytes) {
   if (h.reasonBytes > kMaxReasonBytes) return std::nullopt;
   const Mode mode = static_cast<Mode>(h.mode);
   if (mode != Mode::Texture && mode != Mode::Vertex) return std::nullopt;
+  if (h.channels != 1 && h.channels != 3) return std::nullopt;
+  if (h.valueCount % h.channels != 0) return std::nullopt;
   if (mode == Mode::Texture && (!kResolutionRange.contains(int(std::min<uint32_t>(h.resolution, INT32_MAX))) ||
-                                uint64_t(h.resolution) * h.resolution != h.valueCount))
+                                uint64_t(h.resolution) * h.resolution * h.channels != h.valueCount))
     return std::nullopt;
   const std::optional<uint64_t> valueBytes = checkedMul(h.valueCount, sizeof(float));
   const std::optional<uint64_t> withReason = valueBytes ? checkedAdd(*valueBytes, h.reasonBytes) : std::nullopt;
@@ -86,6 +90,7 @@ std::optional<BakeResult> decodeBakeEntry(const std::string& bytes) {
   BakeResult r;
   r.mode = mode;
   r.resolution = static_cast<int>(h.resolution);
+  r.channels = static_cast<int>(h.channels);
   r.overlapFraction = h.overlapFraction;
   r.maxDistance = h.maxDistance;
   r.rays = h.rays;
@@ -95,19 +100,21 @@ std::optional<BakeResult> decodeBakeEntry(const std::string& bytes) {
   values.resize(h.valueCount);
   const char* first = bytes.data() + sizeof(Header) + h.reasonBytes;
   std::copy(first, first + *valueBytes, reinterpret_cast<char*>(values.data()));  // memcpy may not take the null of no values
-  // t is a fraction of rays (baking.md): anything else would reach the shader as NaN or glare.
+  // t is a fraction of rays, or a mean transmittance (baking.md): anything else would reach the
+  // shader as NaN or glare.
   if (!std::all_of(values.begin(), values.end(), [](float t) { return t >= 0.0f && t <= 1.0f; })) return std::nullopt;
   return r;
 }
 
 uint64_t maxEntryBytes(const Settings& s, size_t vertexCount) {
   const uint64_t texels = s.mode == Mode::Vertex ? 0 : uint64_t(s.resolution) * s.resolution;
-  return sizeof(Header) + kMaxReasonBytes + std::max<uint64_t>(texels, vertexCount) * sizeof(float) + kDigestBytes;
+  return sizeof(Header) + kMaxReasonBytes + std::max<uint64_t>(texels, vertexCount) * channelsOf(s.law) * sizeof(float) + kDigestBytes;
 }
 
 bool entryFits(const BakeResult& r, const Mesh& mesh, const Settings& settings) {
+  if (r.channels != channelsOf(settings.law)) return false;
   if (r.mode == Mode::Texture) return settings.mode != Mode::Vertex && r.resolution == settings.resolution;
-  return settings.mode != Mode::Texture && r.vertexValues.size() == mesh.positions.size();
+  return settings.mode != Mode::Texture && r.vertexValues.size() == mesh.positions.size() * size_t(r.channels);
 }
 
 std::string cacheKey(const std::string& geometryHash, int material, const Settings& s) {
@@ -119,7 +126,9 @@ std::string cacheKey(const std::string& geometryHash, int material, const Settin
     key << *s.maxDistance;
   else
     key << "auto";
-  key << " falloff " << int(s.falloff) << " seed " << s.seed << " dilate " << s.dilate << " sampling " << int(s.sampling);
+  key << " falloff " << int(s.falloff) << " law " << int(s.law);
+  if (s.law == Law::Transmittance) key << " meanFreePath " << s.meanFreePath.r << ' ' << s.meanFreePath.g << ' ' << s.meanFreePath.b;
+  key << " seed " << s.seed << " dilate " << s.dilate << " sampling " << int(s.sampling);
   const std::string text = key.str();
   return sha256Hex(text.data(), text.size());
 }

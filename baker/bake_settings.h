@@ -6,10 +6,15 @@
 #include <optional>
 #include <string>
 
+#include <glm/glm.hpp>
+
 namespace lucent::bake {
 
 enum class Mode { Auto, Texture, Vertex };
 enum class Falloff { None, Linear };
+// What t says (baking.md): the talk's occlusion, one channel; or the transmittance of a
+// medium of a mean free path per channel, three.
+enum class Law { Occlusion, Transmittance };
 enum class Sampling { LowDiscrepancy, Independent };
 
 // What each integer setting may be. The `bake` object of schemas/scene.schema.json states the
@@ -29,6 +34,8 @@ struct Settings {
   int samples = 64;                   // rays a point, kSamplesRange
   std::optional<double> maxDistance;  // model units; unset: half the bounding-sphere radius
   Falloff falloff = Falloff::None;
+  Law law = Law::Occlusion;
+  glm::dvec3 meanFreePath{0.001};  // model units, R G B: the transmittance law's
   uint32_t seed = 0;
   int dilate = 4;  // texels, kDilateRange
   Sampling sampling = Sampling::LowDiscrepancy;
@@ -37,6 +44,9 @@ struct Settings {
   // is baked: it does not change the result or the cache key.
   uint64_t maxRays = 0;
 };
+
+// Values a point: 1 (occlusion) or 3 (transmittance, R G B).
+inline int channelsOf(Law law) { return law == Law::Transmittance ? 3 : 1; }
 
 inline const char* modeName(Mode m) { return m == Mode::Texture ? "texture" : m == Mode::Vertex ? "vertex" : "auto"; }
 

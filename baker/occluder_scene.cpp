@@ -31,8 +31,8 @@ class RayStream {
     context_.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
   }
 
-  // Adds the rays of `point`; their weights accumulate into `sum`.
-  void add(const SurfacePoint& point, double& sum) {
+  // Adds the rays of `point`; their weights accumulate into `sum`, a channel each.
+  void add(const SurfacePoint& point, glm::dvec3& sum) {
     const glm::vec3 inward = -point.normal;
     const Frame frame(inward);
     const glm::vec3 origin = point.position + inward * (kRelativeRayOffset * std::max(point.magnitude, 1e-30f));
@@ -44,7 +44,7 @@ class RayStream {
       r.ray.org_x = origin.x, r.ray.org_y = origin.y, r.ray.org_z = origin.z;
       r.ray.dir_x = d.x, r.ray.dir_y = d.y, r.ray.dir_z = d.z;
       r.ray.tnear = 0;
-      r.ray.tfar = e_.falloff == Falloff::None ? static_cast<float>(e_.maxDistance) : kInfinity;
+      r.ray.tfar = e_.law == Law::Occlusion && e_.falloff == Falloff::None ? static_cast<float>(e_.maxDistance) : kInfinity;
       r.ray.mask = 0xffffffffu;
       r.hit.geomID = RTC_INVALID_GEOMETRY_ID;
       owners_[count_] = &sum;
@@ -55,7 +55,9 @@ class RayStream {
   void flush() {
     if (count_ == 0) return;
     cast_ += count_;
-    if (e_.falloff == Falloff::None)
+    if (e_.law == Law::Transmittance)
+      flushTransmittance();
+    else if (e_.falloff == Falloff::None)
       flushHitWithin();
     else
       flushLinear();
@@ -72,7 +74,7 @@ class RayStream {
     for (size_t i = 0; i < count_; ++i) rays[i] = rays_[i].ray;
     rtcOccluded1M(scene_, &context_, rays, static_cast<unsigned>(count_), sizeof(RTCRay));
     size_t misses = 0;
-    double* missOwner[kStream];
+    glm::dvec3* missOwner[kStream];
     for (size_t i = 0; i < count_; ++i) {
       if (rays[i].tfar < 0) {
         *owners_[i] += 1.0;
@@ -88,6 +90,16 @@ class RayStream {
     rtcOccluded1M(scene_, &context_, rays, static_cast<unsigned>(misses), sizeof(RTCRay));
     for (size_t i = 0; i < misses; ++i)
       if (rays[i].tfar >= 0) *missOwner[i] += 1.0;  // escaped: no inside behind the point
+  }
+
+  // The transmittance law: the nearest hit at d, the far side of the medium along the ray,
+  // weighs exp(-d / meanFreePath) a channel; an escape weighs 1, as in the occlusion law.
+  void flushTransmittance() {
+    rtcIntersect1M(scene_, &context_, rays_, static_cast<unsigned>(count_), sizeof(RTCRayHit));
+    for (size_t i = 0; i < count_; ++i) {
+      const RTCRayHit& r = rays_[i];
+      *owners_[i] += r.hit.geomID == RTC_INVALID_GEOMETRY_ID ? glm::dvec3(1) : glm::exp(-double(r.ray.tfar) / e_.meanFreePath);
+    }
   }
 
   // falloff linear: the nearest hit at d weighs 1 - d/maxDistance; an escape weighs 1.
@@ -106,7 +118,7 @@ class RayStream {
   const Estimator& e_;
   RTCIntersectContext context_;
   RTCRayHit rays_[kStream];
-  double* owners_[kStream];
+  glm::dvec3* owners_[kStream];
   size_t count_ = 0;
   uint64_t cast_ = 0;
 };
@@ -182,9 +194,9 @@ OccluderScene::OccluderScene(const Mesh& mesh) {
 
 OccluderScene::~OccluderScene() { rtcReleaseScene(scene_); }
 
-std::vector<float> OccluderScene::thickness(const std::vector<SurfacePoint>& points, const Estimator& estimator,
-                                            std::atomic<uint64_t>& rays, const std::function<void(size_t)>& progress) const {
-  std::vector<float> t(points.size(), 0.0f);
+std::vector<glm::vec3> OccluderScene::thickness(const std::vector<SurfacePoint>& points, const Estimator& estimator,
+                                                std::atomic<uint64_t>& rays, const std::function<void(size_t)>& progress) const {
+  std::vector<glm::vec3> t(points.size(), glm::vec3(0.0f));
   std::atomic<size_t> done{0};
   // About 4096 rays a task: enough to amortise the stream set-up, small enough to balance,
   // and to report progress (where a cancelled bake stops) every few milliseconds. The simple
@@ -194,13 +206,13 @@ std::vector<float> OccluderScene::thickness(const std::vector<SurfacePoint>& poi
   tbb::parallel_for(
       tbb::blocked_range<size_t>(0, points.size(), grain),
       [&](const tbb::blocked_range<size_t>& range) {
-        std::vector<double> sums(range.size(), 0.0);
+        std::vector<glm::dvec3> sums(range.size(), glm::dvec3(0.0));
         auto stream = std::make_unique<RayStream>(scene_, estimator);
         for (size_t i = range.begin(); i < range.end(); ++i)
           if (glm::dot(points[i].normal, points[i].normal) > 0.5f) stream->add(points[i], sums[i - range.begin()]);
         stream->flush();
         for (size_t i = range.begin(); i < range.end(); ++i)
-          t[i] = static_cast<float>(std::min(1.0, sums[i - range.begin()] / estimator.samples));
+          t[i] = glm::vec3(glm::min(glm::dvec3(1.0), sums[i - range.begin()] / double(estimator.samples)));
         rays += stream->cast();
         const size_t finished = done += range.size();
         if (progress) progress(finished);

@@ -20,6 +20,8 @@ struct Estimator {
   int samples = 64;
   double maxDistance = 1;
   Falloff falloff = Falloff::None;
+  Law law = Law::Occlusion;
+  glm::dvec3 meanFreePath{1};  // transmittance: model units
   Sampling sampling = Sampling::LowDiscrepancy;
   uint32_t seed = 0;
   // false when no ray can leave the model (a closed mesh whose normals face out): the
@@ -39,11 +41,11 @@ class OccluderScene {
   OccluderScene(const OccluderScene&) = delete;
   OccluderScene& operator=(const OccluderScene&) = delete;
 
-  // t(p) for every point (baking.md). A point without a unit normal (every triangle at it
-  // degenerate) casts no ray: t = 0. `rays` counts the rays cast; `progress` is called,
-  // from any worker thread, with the number of points finished so far.
-  std::vector<float> thickness(const std::vector<SurfacePoint>& points, const Estimator& estimator, std::atomic<uint64_t>& rays,
-                               const std::function<void(size_t)>& progress = {}) const;
+  // t(p) for every point (baking.md), R G B (occlusion: the same in each). A point without a
+  // unit normal (every triangle at it degenerate) casts no ray: t = 0. `rays` counts the rays
+  // cast; `progress` is called, from any worker thread, with the number of points finished.
+  std::vector<glm::vec3> thickness(const std::vector<SurfacePoint>& points, const Estimator& estimator, std::atomic<uint64_t>& rays,
+                                   const std::function<void(size_t)>& progress = {}) const;
 
   RTCScene handle() const { return scene_; }
 

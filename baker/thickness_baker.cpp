@@ -25,12 +25,12 @@ void checkBudget(size_t points, const Estimator& e, uint64_t maxRays) {
                     true);
 }
 
-std::vector<float> estimate(const OccluderScene& occluders, const std::vector<SurfacePoint>& points, const Estimator& e, uint64_t maxRays,
-                            BakeResult& result, const std::function<void(double)>& progress) {
+std::vector<glm::vec3> estimate(const OccluderScene& occluders, const std::vector<SurfacePoint>& points, const Estimator& e,
+                                uint64_t maxRays, BakeResult& result, const std::function<void(double)>& progress) {
   checkBudget(points.size(), e, maxRays);
   std::atomic<uint64_t> rays{0};
   const double total = static_cast<double>(std::max<size_t>(points.size(), 1));
-  std::vector<float> t = occluders.thickness(points, e, rays, [&](size_t done) {
+  std::vector<glm::vec3> t = occluders.thickness(points, e, rays, [&](size_t done) {
     if (progress) progress(done / total);
   });
   result.rays = rays;
@@ -39,27 +39,33 @@ std::vector<float> estimate(const OccluderScene& occluders, const std::vector<Su
 
 void bakeTexture(const OccluderScene& occluders, const UvLayout& layout, const Settings& s, const Estimator& e, BakeResult& result,
                  const std::function<void(double)>& progress) {
-  const std::vector<float> t = estimate(occluders, layout.points, e, s.maxRays, result, progress);
+  const std::vector<glm::vec3> t = estimate(occluders, layout.points, e, s.maxRays, result, progress);
   const size_t texels = layout.texelPoint.size();
-  result.map.assign(texels, 0.0f);
-  std::vector<uint8_t> filled(texels, 0);
-  for (size_t i = 0; i < texels; ++i) {
-    if (layout.texelPoint[i] >= 0) {
-      result.map[i] = t[layout.texelPoint[i]];
-      filled[i] = 1;
+  result.map.clear();
+  for (int c = 0; c < result.channels; ++c) {
+    std::vector<float> plane(texels, 0.0f);
+    std::vector<uint8_t> filled(texels, 0);
+    for (size_t i = 0; i < texels; ++i) {
+      if (layout.texelPoint[i] >= 0) {
+        plane[i] = t[layout.texelPoint[i]][c];
+        filled[i] = 1;
+      }
     }
+    dilate(plane, filled, layout.resolution, s.dilate);
+    result.map.insert(result.map.end(), plane.begin(), plane.end());
   }
-  dilate(result.map, filled, layout.resolution, s.dilate);
   result.resolution = layout.resolution;
 }
 
 void bakeVertices(const Mesh& mesh, const OccluderScene& occluders, int material, const Estimator& e, uint64_t maxRays, BakeResult& result,
                   const std::function<void(double)>& progress) {
   const VertexPoints welded = weldVertexPoints(mesh, material);
-  const std::vector<float> t = estimate(occluders, welded.points, e, maxRays, result, progress);
-  result.vertexValues.assign(mesh.positions.size(), 0.0f);
-  for (size_t v = 0; v < welded.vertexPoint.size(); ++v)
-    if (welded.vertexPoint[v] >= 0) result.vertexValues[v] = t[welded.vertexPoint[v]];
+  const std::vector<glm::vec3> t = estimate(occluders, welded.points, e, maxRays, result, progress);
+  const size_t vertices = mesh.positions.size();
+  result.vertexValues.assign(vertices * result.channels, 0.0f);
+  for (int c = 0; c < result.channels; ++c)
+    for (size_t v = 0; v < welded.vertexPoint.size(); ++v)
+      if (welded.vertexPoint[v] >= 0) result.vertexValues[c * vertices + v] = t[welded.vertexPoint[v]][c];
 }
 
 }  // namespace
@@ -75,6 +81,9 @@ void checkSettings(const Settings& s) {
   check("dilate", s.dilate, kDilateRange);
   if (s.maxDistance && !(std::isfinite(*s.maxDistance) && *s.maxDistance > 0))
     throw BakeError("maxDistance", "maxDistance must be a positive finite number");
+  for (int c = 0; c < 3; ++c)
+    if (!(std::isfinite(s.meanFreePath[c]) && s.meanFreePath[c] > 0))
+      throw BakeError("meanFreePath", "meanFreePath must be three positive finite numbers");
 }
 
 bool materialHasTriangles(const Mesh& mesh, int material) {
@@ -89,9 +98,10 @@ BakeResult bakeMaterial(const Mesh& mesh, const OccluderScene& occluders, int ma
   checkSettings(s);
   if (!materialHasTriangles(mesh, material)) throw BakeError("material", "the material draws no triangles: nothing to bake");
   BakeResult result;
+  result.channels = channelsOf(s.law);
   result.maxDistance = s.maxDistance ? *s.maxDistance : 0.5 * boundingRadius(mesh);
   if (!(result.maxDistance > 0)) throw BakeError("maxDistance", "the model has no extent: every position is the same point");
-  const Estimator e{s.samples, result.maxDistance, s.falloff, s.sampling, s.seed, !occluders.closedFacingOut()};
+  const Estimator e{s.samples, result.maxDistance, s.falloff, s.law, s.meanFreePath, s.sampling, s.seed, !occluders.closedFacingOut()};
 
   const bool hasUvs = allPrimitivesHaveUvs(mesh, material);
   if (s.mode == Mode::Texture && !hasUvs)

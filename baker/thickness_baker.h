@@ -28,8 +28,9 @@ struct BakeResult {
   Mode mode = Mode::Texture;        // what was baked: never Auto
   std::string reason;               // why auto chose the mode, or what the chosen mode lost
   int resolution = 0;               // texture mode
-  std::vector<float> map;           // texture mode: resolution^2 values of t, row 0 at v = 0; uncovered texels 0
-  std::vector<float> vertexValues;  // vertex mode: t per Mesh vertex (0 for vertices of other materials)
+  int channels = 1;                 // channelsOf(law): the values are channel after channel, each a whole map or vertex array
+  std::vector<float> map;           // texture mode: resolution^2 values of t a channel, row 0 at v = 0; uncovered texels 0
+  std::vector<float> vertexValues;  // vertex mode: t per Mesh vertex a channel (0 for vertices of other materials)
   double overlapFraction = 0;
   double maxDistance = 0;  // the one used (model units)
   uint64_t rays = 0;

@@ -117,7 +117,7 @@ std::string writeMaps(const std::vector<MaterialBake>& results, const BakeArgs& 
   for (const MaterialBake& b : results) {
     const std::string path = mapPath(args.output, b.name, b.material, results.size() > 1);
     writeMap(b.result.map, b.result.resolution, kind == OutputKind::Exr ? ImageFormat::Exr : ImageFormat::Png,
-             kind == OutputKind::Exr ? 32 : args.bitDepth, path);
+             kind == OutputKind::Exr ? 32 : args.bitDepth, path, b.result.channels);
     written += (written.empty() ? "" : ", ") + path;
   }
   return written;

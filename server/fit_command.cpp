@@ -24,7 +24,8 @@ struct FitArgs {
 
 std::optional<FitArgs> parseFitArgs(const std::vector<std::string>& args) {
   CLI::App app(
-      "Fits a translucency object (power, distortion, ambient, scale, tint, and the bake's maxDistance and falloff) to reference "
+      "Fits a translucency object (power, distortion, ambient, scale, tint, and the bake: the occlusion law's maxDistance and falloff, or "
+      "the transmittance law's mean free path) to reference "
       "renders: the manifest lists views, each a scene, its reference EXR and its split (train or test); the fit minimises the RMS "
       "over the training views of the relative RMSE on the pixels the model covers, and reports every view with the scene's own "
       "translucency and the fitted one (docs/presets.md).",
@@ -33,11 +34,13 @@ std::optional<FitArgs> parseFitArgs(const std::vector<std::string>& args) {
   app.add_option("manifest", r.manifest, "the fit manifest (.json)")->required();
   app.add_option("-o,--output", r.output, "write the result as JSON here");
   app.add_option("--images", r.imagesDir, "write each view's default and fitted render here (NAME-default.exr, NAME-fitted.exr)");
-  app.add_option("--evaluations", r.evaluations, "points BOBYQA tries a falloff (two renders of the training set each)")
+  app.add_option("--evaluations", r.evaluations, "points BOBYQA tries a bake (two renders of the training set each)")
       ->check(CLI::Range(10, 100000))
       ->capture_default_str();
-  app.add_option("--falloff", r.falloff, "the bake falloffs tried")
-      ->check(CLI::IsMember({"none", "linear", "both"}))
+  app.add_option("--falloff", r.falloff,
+                 "the bakes tried: the occlusion law's falloff none, linear or both; transmittance (the law, from the scene's "
+                 "meanFreePath); all three")
+      ->check(CLI::IsMember({"none", "linear", "both", "transmittance", "all"}))
       ->capture_default_str();
   if (parseArguments(app, args)) return std::nullopt;
   return r;
@@ -107,7 +110,9 @@ int fitCommand(const std::vector<std::string>& args) {
   const auto start = std::chrono::steady_clock::now();
   Renderer renderer{RendererOptions{}};
   TranslucencyFit fit(readFitManifest(a->manifest), renderer);
-  const std::vector<std::string> falloffs = a->falloff == "both" ? std::vector<std::string>{"none", "linear"} : std::vector{a->falloff};
+  const std::vector<std::string> falloffs = a->falloff == "both"  ? std::vector<std::string>{"none", "linear"}
+                                            : a->falloff == "all" ? std::vector<std::string>{"none", "linear", "transmittance"}
+                                                                  : std::vector{a->falloff};
   const TranslucencyFit::Result result = fit.fit(falloffs, a->evaluations);
   const json fitted = result.best.translucency();
   const double fitSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -235,7 +235,7 @@ ServiceResponse RenderService::bake(const ServiceRequest& request, const Cancell
       throw InputError("?format", "material '" + results[0].name + "' was baked per vertex (" + r.reason + "): ask for ?format=glb",
                        InputErrorKind::Unrenderable);
     const ImageFormat f = format == "exr" ? ImageFormat::Exr : ImageFormat::Png;
-    out.body = encodeMap(r.map, r.resolution, f, f == ImageFormat::Exr ? 32 : 16);
+    out.body = encodeMap(r.map, r.resolution, f, f == ImageFormat::Exr ? 32 : 16, r.channels);
     out.contentType = mimeType(f);
   }
   out.timings.push_back({"encode", msSince(encodeStart)});

@@ -20,10 +20,17 @@ void trim(List& list) {
 TextureRef attachTexture(Model& model, const MaterialBake& b) {
   ModelImage image;
   image.name = "baked thickness of material '" + b.name + "'";
-  image.encoded = encodeMap(b.result.map, b.result.resolution, ImageFormat::Png, 8);
+  image.encoded = encodeMap(b.result.map, b.result.resolution, ImageFormat::Png, 8, b.result.channels);
   model.images.push_back(std::move(image));
   model.textures.push_back({static_cast<int>(model.images.size()) - 1, SamplerState{}});
   return TextureRef{static_cast<int>(model.textures.size()) - 1, 0};
+}
+
+// Vertex v's t: grey, or its three channels.
+glm::vec3 vertexThickness(const bake::BakeResult& r, uint32_t v) {
+  const size_t vertices = r.vertexValues.size() / r.channels;
+  if (r.channels == 1) return glm::vec3(r.vertexValues[v]);
+  return {r.vertexValues[v], r.vertexValues[vertices + v], r.vertexValues[2 * vertices + v]};
 }
 
 void attachVertexValues(Model& model, const MaterialBake& b) {
@@ -32,7 +39,7 @@ void attachVertexValues(Model& model, const MaterialBake& b) {
     p.hasThickness = true;
     for (uint32_t i = p.firstIndex; i < p.firstIndex + p.indexCount; ++i) {
       const uint32_t v = model.indices[i];
-      model.vertices[v].thickness = glm::vec3(b.result.vertexValues[v]);
+      model.vertices[v].thickness = vertexThickness(b.result, v);
     }
   }
 }
@@ -63,6 +70,8 @@ bake::Settings bakeSettingsOf(const BakeSettings& s) {
   b.samples = s.samples;
   b.maxDistance = s.maxDistance;
   b.falloff = s.falloff == BakeSettings::Falloff::Linear ? bake::Falloff::Linear : bake::Falloff::None;
+  b.law = s.law == BakeSettings::Law::Transmittance ? bake::Law::Transmittance : bake::Law::Occlusion;
+  b.meanFreePath = s.meanFreePath;
   b.seed = s.seed;
   b.dilate = s.dilate;
   return b;
@@ -119,7 +128,8 @@ std::vector<int> materialsToBake(const Model& model, const std::vector<std::stri
 
 std::vector<ThicknessAttachment> attachmentsOf(const std::vector<MaterialBake>& bakes) {
   std::vector<ThicknessAttachment> out;
-  for (const MaterialBake& b : bakes) out.push_back({b.material, b.result.resolution, b.result.map, b.result.vertexValues});
+  for (const MaterialBake& b : bakes)
+    out.push_back({b.material, b.result.resolution, b.result.channels, b.result.map, b.result.vertexValues});
   return out;
 }
 

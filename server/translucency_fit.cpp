@@ -39,13 +39,21 @@ double fourDigits(double v) {
 // The bounds of the linear unknowns: scale x tint, and ambient / scale.
 constexpr double kMaxTransmission = 10, kMaxShare = 2;
 
-// The unknowns BOBYQA moves: power and maxDistance as logarithms (each spans decades), distortion.
-std::vector<double> nonlinearPointOf(const FitParameters& p) { return {std::log(p.power), p.distortion, std::log(p.maxDistance)}; }
+// The bake's length the fit moves: maxDistance, or the transmittance law's longest mean free path.
+double bakeLength(const FitParameters& p) {
+  return p.transmittance() ? std::max({p.meanFreePath.r, p.meanFreePath.g, p.meanFreePath.b}) : p.maxDistance;
+}
+
+// The unknowns BOBYQA moves: power and the bake's length as logarithms (each spans decades), distortion.
+std::vector<double> nonlinearPointOf(const FitParameters& p) { return {std::log(p.power), p.distortion, std::log(bakeLength(p))}; }
 
 FitParameters withNonlinearPoint(FitParameters p, const std::vector<double>& x) {
   p.power = std::exp(x[0]);
   p.distortion = x[1];
-  p.maxDistance = std::exp(x[2]);
+  if (p.transmittance())
+    p.meanFreePath *= std::exp(x[2]) / bakeLength(p);
+  else
+    p.maxDistance = std::exp(x[2]);
   return p;
 }
 
@@ -74,6 +82,11 @@ FitParameters startOf(const FitView& view) {
     p.maxDistance = bake.contains("maxDistance") && bake["maxDistance"].is_number() ? bake["maxDistance"].get<double>()
                                                                                     : 0.5 * view.model->bounds.radius;
     p.falloff = bake.value("falloff", "none");
+    p.law = bake.value("law", "occlusion");
+    if (bake.contains("meanFreePath")) {
+      const std::vector<double> l = bake["meanFreePath"].get<std::vector<double>>();
+      p.meanFreePath = {l[0], l[1], l[2]};
+    }
     return p;
   }
   throw InputError("/views/" + view.name, "the scene has no material override with a translucency object: nothing to fit");
@@ -199,12 +212,16 @@ std::vector<FitView> readFitManifest(const std::string& path) {
 json FitParameters::translucency() const {
   const double scale = std::max({transmission.r, transmission.g, transmission.b});
   const glm::dvec3 tint = scale > 0 ? transmission / scale : glm::dvec3(1);
+  const json bake =
+      transmittance()
+          ? json{{"law", law}, {"meanFreePath", {fourDigits(meanFreePath.r), fourDigits(meanFreePath.g), fourDigits(meanFreePath.b)}}}
+          : json{{"maxDistance", fourDigits(maxDistance)}, {"falloff", falloff}};
   return {{"power", fourDigits(power)},
           {"distortion", fourDigits(distortion)},
           {"ambient", fourDigits(ambientShare * scale)},
           {"scale", fourDigits(scale)},
           {"tint", {fourDigits(tint.r), fourDigits(tint.g), fourDigits(tint.b)}},
-          {"thickness", {{"bake", {{"maxDistance", fourDigits(maxDistance)}, {"falloff", falloff}}}}}};
+          {"thickness", {{"bake", bake}}}};
 }
 
 json sceneWithTranslucency(const json& scene, const json& translucency) {
@@ -401,7 +418,12 @@ TranslucencyFit::Result TranslucencyFit::fit(const std::vector<std::string>& fal
   };
   for (const std::string& falloff : falloffs) {
     search.from = start;
-    search.from.falloff = falloff;
+    if (falloff == "transmittance") {
+      search.from.law = falloff;
+    } else {
+      search.from.law = "occlusion";
+      search.from.falloff = falloff;
+    }
     nlopt::opt opt(nlopt::LN_BOBYQA, 3);
     opt.set_lower_bounds(lower);
     opt.set_upper_bounds(upper);

@@ -61,8 +61,13 @@ struct FitParameters {
   double power = 4, distortion = 0.2;
   glm::dvec3 transmission{1};
   double ambientShare = 0;
-  double maxDistance = 0.025;  // of the bake, model units
+  // The bake: the occlusion law's maxDistance and falloff, or the transmittance law's mean free
+  // path (baking.md), whose overall length the fit moves and whose channels keep their ratios.
+  double maxDistance = 0.025;  // model units
   std::string falloff = "none";
+  std::string law = "occlusion";
+  glm::dvec3 meanFreePath{0.001};  // model units
+  bool transmittance() const { return law == "transmittance"; }
   nlohmann::json translucency() const;
 };
 
@@ -96,8 +101,8 @@ class TranslucencyFit {
     double trainingError = 0;  // RMS over the training views of their relative error
     int evaluations = 0;       // points BOBYQA tried (two renders of the training set each)
   };
-  // Fits from the scene's own translucency (the first training view's) for each falloff asked
-  // for, `evaluations` points each, and keeps the best.
+  // Fits from the scene's own translucency (the first training view's) for each bake asked for
+  // (a falloff of the occlusion law, or "transmittance"), `evaluations` points each, and keeps the best.
   Result fit(const std::vector<std::string>& falloffs, int evaluations);
 
   const std::vector<FitView>& views() const { return views_; }

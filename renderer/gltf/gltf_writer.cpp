@@ -61,12 +61,13 @@ class GlbBuilder {
     return static_cast<int>(g_.textures.size()) - 1;
   }
 
-  int addScalarAccessor(const std::vector<float>& values) {
+  // `components` floats an element (1: SCALAR, 3: VEC3), interleaved.
+  int addFloatAccessor(const std::vector<float>& values, int components) {
     tinygltf::Accessor a;
     a.bufferView = addView(values.data(), values.size() * sizeof(float), kArrayBuffer);
     a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-    a.type = TINYGLTF_TYPE_SCALAR;
-    a.count = values.size();
+    a.type = components == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_SCALAR;
+    a.count = values.size() / components;
     g_.accessors.push_back(a);
     return static_cast<int>(g_.accessors.size()) - 1;
   }
@@ -112,12 +113,14 @@ void attachVertexValues(tinygltf::Model& g, GlbBuilder& glb, const Model& model,
       continue;
     }
     tinygltf::Primitive& prim = g.meshes[p.gltfMesh].primitives[p.gltfPrimitive];
-    std::vector<float> values(g.accessors[prim.attributes.at("POSITION")].count, 0.0f);
+    // A scalar of the occlusion law, a VEC3 of the transmittance law's three channels.
+    const size_t channels = static_cast<size_t>(a.channels), vertices = a.vertexValues.size() / channels;
+    std::vector<float> values(g.accessors[prim.attributes.at("POSITION")].count * channels, 0.0f);
     for (uint32_t i = p.firstIndex; i < p.firstIndex + p.indexCount; ++i) {
       const uint32_t v = model.indices[i];
-      values[model.vertexSource[v]] = a.vertexValues[v];
+      for (size_t c = 0; c < channels; ++c) values[model.vertexSource[v] * channels + c] = a.vertexValues[c * vertices + v];
     }
-    prim.attributes["_THICKNESS"] = glb.addScalarAccessor(values);
+    prim.attributes["_THICKNESS"] = glb.addFloatAccessor(values, a.channels);
   }
   if (instanced)
     warnings.add("material '" + model.materials[a.material].name +
@@ -140,7 +143,7 @@ std::vector<uint8_t> glbWithThickness(const std::vector<uint8_t>& input, const s
     tinygltf::Material& m = g.materials[a.material];
     tinygltf::Value::Object& ext = translucencyOf(m);
     if (!a.map.empty()) {
-      const int texture = glb.addTexture("thickness of " + m.name, encodeMap(a.map, a.resolution, ImageFormat::Png, 16));
+      const int texture = glb.addTexture("thickness of " + m.name, encodeMap(a.map, a.resolution, ImageFormat::Png, 16, a.channels));
       ext["thicknessTexture"] = textureInfo(texture);
     } else {
       ext.erase("thicknessTexture");

@@ -16,6 +16,7 @@ namespace lucent {
 struct ThicknessAttachment {
   int material = 0;    // index into Model::materials (== the glTF material)
   int resolution = 0;  // texture mode: a square map, row 0 at v = 0
+  int channels = 1;    // 1 grey, 3 R G B; the values channel after channel
   std::vector<float> map;
   std::vector<float> vertexValues;  // vertex mode: per Model vertex
 };

@@ -1,5 +1,7 @@
 #include "image/image_output.h"
 
+#include "core/invariant.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -102,7 +104,16 @@ std::vector<uint8_t> encode(const Layout& l, int width, int height, const Encodi
   return bytes;
 }
 
-Layout mapLayout(const std::vector<float>& values) { return {{"Y"}, values.data(), {}}; }
+// A map's values, channel after channel (`channels` 1: grey, 3: R G B), as pixels.
+Layout mapLayout(const std::vector<float>& values, int channels) {
+  if (channels == 1) return {{"Y"}, values.data(), {}};
+  Layout l{{"R", "G", "B"}, nullptr, std::vector<float>(values.size())};
+  const size_t texels = values.size() / 3;
+  for (size_t i = 0; i < texels; ++i)
+    for (size_t c = 0; c < 3; ++c) l.arranged[3 * i + c] = values[c * texels + i];
+  l.pixels = l.arranged.data();
+  return l;
+}
 
 std::string temporaryBeside(const std::string& path) {
   const std::filesystem::path p(path);
@@ -127,8 +138,11 @@ std::vector<uint8_t> encodeImage(const RenderedImage& image, const OutputDescrip
                 {format, output.resolvedBitDepth(), output.quality, format != ImageFormat::Jpeg});
 }
 
-std::vector<uint8_t> encodeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth) {
-  return encode(mapLayout(values), resolution, resolution, {format, bitDepth, 90, false, true});
+std::vector<uint8_t> encodeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, int channels) {
+  LUCENT_CHECK((channels == 1 || channels == 3) && values.size() == size_t(resolution) * resolution * channels,
+               "a map of " + std::to_string(values.size()) + " values is not " + std::to_string(channels) + " channels of " +
+                   std::to_string(resolution) + "^2");
+  return encode(mapLayout(values, channels), resolution, resolution, {format, bitDepth, 90, false, true});
 }
 
 void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes) {
@@ -150,8 +164,8 @@ void writeImage(const RenderedImage& image, const OutputDescription& output, con
   writeFileAtomically(path, encodeImage(image, output));
 }
 
-void writeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, const std::string& path) {
-  writeFileAtomically(path, encodeMap(values, resolution, format, bitDepth));
+void writeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, const std::string& path, int channels) {
+  writeFileAtomically(path, encodeMap(values, resolution, format, bitDepth, channels));
 }
 
 }  // namespace lucent

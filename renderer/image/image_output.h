@@ -16,9 +16,11 @@ void writeImage(const RenderedImage& image, const OutputDescription& output, con
 // The encoded bytes, for the service.
 std::vector<uint8_t> encodeImage(const RenderedImage& image, const OutputDescription& output);
 
-// A square single-channel map (a baked thickness, linear): PNG 8/16 or EXR half/float.
-void writeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, const std::string& path);
-std::vector<uint8_t> encodeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth);
+// A square map (a baked thickness, linear) of one channel (grey) or three (R G B, `values`
+// channel after channel): PNG 8/16 or EXR half/float.
+void writeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, const std::string& path,
+              int channels = 1);
+std::vector<uint8_t> encodeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, int channels = 1);
 
 // Any file, written to a temporary name beside `path` and renamed once complete.
 void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes);

@@ -305,6 +305,8 @@ BakeSettings readBake(const json& b) {
   read(b, "samples", s.samples);
   if (b.contains("maxDistance") && !b["maxDistance"].is_null()) s.maxDistance = b["maxDistance"].get<double>();
   s.falloff = b.value("falloff", "none") == "linear" ? BakeSettings::Falloff::Linear : BakeSettings::Falloff::None;
+  s.law = b.value("law", "occlusion") == "transmittance" ? BakeSettings::Law::Transmittance : BakeSettings::Law::Occlusion;
+  readVec3(b, "meanFreePath", s.meanFreePath);
   read(b, "seed", s.seed);
   read(b, "dilate", s.dilate);
   return s;

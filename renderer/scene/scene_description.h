@@ -53,6 +53,8 @@ struct BakeSettings {
   int resolution = 512, samples = 64;
   std::optional<double> maxDistance;  // null: half the bounding-sphere radius
   enum class Falloff { None, Linear } falloff = Falloff::None;
+  enum class Law { Occlusion, Transmittance } law = Law::Occlusion;  // baking.md
+  glm::dvec3 meanFreePath{0.001};                                    // the transmittance law's, model units
   uint32_t seed = 0;
   int dilate = 4;
   bool operator==(const BakeSettings&) const = default;

@@ -14,6 +14,7 @@ Run from the repository root:  scripts/fit/render_references.py [--samples 512] 
 """
 import argparse
 import json
+import math
 import subprocess
 from pathlib import Path
 
@@ -22,15 +23,23 @@ RESOLUTION = 256
 QUICK_SAMPLES = 16
 
 
+def diffusion_length(medium):
+    """1 / sigma_tr in metres a channel, sigma_tr = sqrt(3 sigmaA (sigmaA + sigmaS')) (Jensen et al. 2001,
+    the dipole's effective extinction): how far diffuse light travels in the medium before it falls to 1/e,
+    where the transmittance law (docs/baking.md) starts its fit."""
+    return [round(1e-3 / math.sqrt(3 * a * (a + s)), 7) for s, a in zip(medium["sigmaS"], medium["sigmaA"])]
+
+
 def scene_for(medium, surface, view):
     scene = dict(view["scene"])
     scene["model"] = {"uri": "../" + view["scene"]["model"]["uri"]}
+    bake = {"mode": "vertex", "meanFreePath": diffusion_length(medium)}  # the occlusion law does not read it
     return {
         "version": 1, **scene,
         "ambient": {"intensity": 0}, "environment": None,
         "materials": [{"match": "*", "baseColorFactor": medium["albedo"] + [1], "metallicFactor": 0,
                        "roughnessFactor": surface["roughness"],
-                       "translucency": {"thickness": {"bake": {"mode": "vertex"}}}}],
+                       "translucency": {"thickness": {"bake": bake}}}],
         "output": {"width": RESOLUTION, "height": RESOLUTION, "format": "exr", "antialias": "none"},
     }
 

@@ -114,6 +114,29 @@ TEST_F(BakeCacheTest, AnEntryMustBeOneItsSettingsCouldHaveBakedForItsMesh) {
   EXPECT_FALSE(entryFits(map, mesh, vertex));
 }
 
+// The transmittance law's three channels: kept whole, and an entry of another law never fits.
+TEST_F(BakeCacheTest, ThreeChannelEntriesRoundTripAndFitOnlyTheirLaw) {
+  BakeResult rgb = sampleResult(16);
+  rgb.channels = 3;
+  for (int c = 1; c < 3; ++c)
+    for (int i = 0; i < 16 * 16; ++i) rgb.map.push_back(float(c) / 4);
+  const auto back = decodeBakeEntry(encodeBakeEntry(rgb));
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->channels, 3);
+  EXPECT_EQ(back->map, rgb.map);
+  Settings transmittance{Mode::Texture};
+  transmittance.resolution = 16;
+  transmittance.law = Law::Transmittance;
+  Settings occlusion = transmittance;
+  occlusion.law = Law::Occlusion;
+  const Mesh mesh;
+  EXPECT_TRUE(entryFits(*back, mesh, transmittance));
+  EXPECT_FALSE(entryFits(*back, mesh, occlusion));
+  EXPECT_FALSE(entryFits(sampleResult(16), mesh, transmittance));
+  rgb.map.pop_back();  // a value short of three whole channels
+  EXPECT_FALSE(decodeBakeEntry(encodeBakeEntry(rgb)));
+}
+
 TEST_F(BakeCacheTest, EvictsTheLeastRecentlyUsedBeyondItsBound) {
   const uint64_t entry = 64 * 64 * 4 + 200;
   BakeCache cache(dir.string(), 3 * entry);

@@ -72,10 +72,13 @@ TEST(Escape, NoRayEscapesAClosedMeshThroughItsEdges) {
   const OccluderScene occluders(mesh);
   const UvLayout layout = rasterizeUvLayout(mesh, 0, 64);
   std::atomic<uint64_t> rays{0};
-  const Estimator e{4096, 1e-4, Falloff::None, Sampling::LowDiscrepancy, 0, true};
-  const std::vector<float> t = occluders.thickness(layout.points, e, rays);
+  Estimator e;
+  e.samples = 4096;
+  e.maxDistance = 1e-4;
+  e.escapesPossible = true;
+  const std::vector<glm::vec3> t = occluders.thickness(layout.points, e, rays);
   EXPECT_GT(rays.load(), 2 * 4096 * layout.points.size() - 1) << "every ray went on to the escape test";
-  for (float v : t) ASSERT_EQ(v, 0.0f);
+  for (const glm::vec3& v : t) ASSERT_EQ(v, glm::vec3(0.0f));
 }
 
 TEST(Escape, OnlyClosedMeshesWithOutwardNormalsSkipTheEscapeTest) {

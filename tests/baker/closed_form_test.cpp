@@ -3,12 +3,13 @@
 //   sphere of radius r: chord 2r cos(theta), so t = min(1, (D / 2r)^2);
 //   slab of thickness h (a box much wider than D): chord h / cos(theta), so t = 1 - min(1, h/D)^2.
 // The mean over the points must be within 0.01 of t, and their spread within two standard
-// deviations of Monte Carlo, sqrt(t(1-t)/K).
+// deviations of Monte Carlo, sqrt(t(1-t)/K) (for any weight in [0, 1] of mean t, at most).
 #include <cmath>
 #include <numeric>
 
 #include <gtest/gtest.h>
 
+#include "bake_cache.h"
 #include "occluder_scene.h"
 #include "shapes.h"
 #include "thickness_baker.h"
@@ -133,6 +134,77 @@ INSTANTIATE_TEST_SUITE_P(ScalesAndDistances, SlabClosedForm,
                          ::testing::Values(SlabCase{Mode::Texture, 1, 1.5}, SlabCase{Mode::Texture, 1e-3, 3},
                                            SlabCase{Mode::Texture, 1e4, 0.8}, SlabCase{Mode::Vertex, 1, 3},
                                            SlabCase{Mode::Vertex, 1e4, 1.5}, SlabCase{Mode::Vertex, 1e-3, 2}));
+
+// The transmittance law (baking.md): per channel, the mean of exp(-d / l) over the rays,
+// d the chord to the far side; cosine-weighted, cos(theta) = sqrt(u) with u uniform, so
+//   sphere of radius r, d = 2r cos(theta): T = (2 / a^2) (1 - e^-a (1 + a)), a = 2r / l;
+//   slab of thickness h, d = h / cos(theta): T = 2 E_3(h / l), E_n the exponential integral.
+double sphereTransmittance(double r, double l) {
+  const double a = 2 * r / l;
+  return 2 / (a * a) * (1 - std::exp(-a) * (1 + a));
+}
+
+double slabTransmittance(double h, double l) {
+  const double b = h / l;
+  const double e1 = -std::expint(-b);       // E_1(b)
+  const double e2 = std::exp(-b) - b * e1;  // E_{n+1} = (e^-b - b E_n) / n
+  const double e3 = (std::exp(-b) - b * e2) / 2;
+  return 2 * e3;
+}
+
+// Channel c of a transmittance bake's values (channel after channel).
+std::vector<float> channel(const std::vector<float>& values, int c) {
+  const size_t n = values.size() / 3;
+  return {values.begin() + c * n, values.begin() + (c + 1) * n};
+}
+
+Settings transmittance(Mode mode, glm::dvec3 meanFreePath) {
+  Settings s = settings(mode, 1.0);
+  s.law = Law::Transmittance;
+  s.meanFreePath = meanFreePath;
+  return s;
+}
+
+TEST(TransmittanceClosedForm, SphereMatchesItsChordIntegralInEachChannel) {
+  for (const double r : {1e-3, 1.0}) {
+    const Mesh mesh = test::uvSphere(r);
+    const OccluderScene occluders(mesh);
+    const glm::dvec3 l = glm::dvec3(0.3, 1.0, 3.0) * r;  // red scatters least far: a thick red, a thin blue
+    for (const Mode mode : {Mode::Vertex, Mode::Texture}) {
+      const BakeResult b = bakeMaterial(mesh, occluders, 0, transmittance(mode, l));
+      ASSERT_EQ(b.channels, 3);
+      for (int c = 0; c < 3; ++c) {
+        BakeResult one = b;
+        (mode == Mode::Vertex ? one.vertexValues : one.map) = channel(mode == Mode::Vertex ? b.vertexValues : b.map, c);
+        expectClosedForm(stats(coveredValues(mesh, one), [](size_t) { return true; }), sphereTransmittance(r, l[c]), 64,
+                         std::string(modeName(mode)) + " r=" + std::to_string(r) + " l/r=" + std::to_string(l[c] / r));
+      }
+    }
+  }
+}
+
+TEST(TransmittanceClosedForm, SlabMatchesTwiceE3OfHOverL) {
+  const double h = 1.0;
+  const Mesh mesh = test::box(glm::dvec3(10 * h, h / 2, 10 * h), 48);
+  const OccluderScene occluders(mesh);
+  const glm::dvec3 l(0.25, 1.0, 4.0);
+  const BakeResult r = bakeMaterial(mesh, occluders, 0, transmittance(Mode::Vertex, l));
+  const auto onBroadFace = [&](size_t i) {
+    const glm::vec3 p = mesh.positions[i];
+    return std::abs(std::abs(p.y) - h / 2) < 1e-6 * h && std::abs(p.x) < 5 * h && std::abs(p.z) < 5 * h;
+  };
+  for (int c = 0; c < 3; ++c)
+    expectClosedForm(stats(channel(r.vertexValues, c), onBroadFace), slabTransmittance(h, l[c]), 64,
+                     "slab h/l=" + std::to_string(h / l[c]));
+}
+
+TEST(TransmittanceClosedForm, TheLawAndItsMeanFreePathAreInTheCacheKey) {
+  Settings occlusion, thin = transmittance(Mode::Auto, glm::dvec3(0.001)), thick = transmittance(Mode::Auto, glm::dvec3(0.002));
+  EXPECT_NE(cacheKey("g", 0, occlusion), cacheKey("g", 0, thin));
+  EXPECT_NE(cacheKey("g", 0, thin), cacheKey("g", 0, thick));
+  occlusion.meanFreePath = glm::dvec3(5);  // not read by the occlusion law: the same entry
+  EXPECT_EQ(cacheKey("g", 0, occlusion), cacheKey("g", 0, Settings{}));
+}
 
 TEST(ScaleInvariance, SpheresFromMillimetresToKilometresGiveTheSameMap) {
   std::vector<std::vector<float>> maps;
