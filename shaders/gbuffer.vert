@@ -1,8 +1,9 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // G-buffer pass, vertex stage: world-space vertices (the loader applied node transforms).
-// Built a second time with SHADOW_CASTER defined for the shadow pass (shadow_pass.h), which
-// projects the same vertices into a light's view, given by its push constant.
+// Built a second time with SHADOW_CASTER defined for the shadow pass's masked casters
+// (shadow_pass.h), which projects the same vertices into a light's view, given by its push
+// constant (opaque casters have shadow.vert).
 #include "scene_data.glsl"
 
 layout(location = 0) in vec3 inPosition;

@@ -52,7 +52,7 @@ float shadowVisibility(LightData light, vec3 p, vec3 N) {
   if (clip.w <= 0.0) return 1.0;  // behind a perspective light's view: nothing there casts
   vec3 ndc = clip.xyz / clip.w;
   vec2 size = vec2(texel.z);  // the view's, rather than a textureSize query a look-up
-  vec2 st = (ndc.xy * 0.5 + 0.5) * size - 0.5;
+  vec2 st = vec2(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5) * size - 0.5;  // the maps are drawn y up (shadow_pass.cpp)
   vec2 base = floor(st), f = st - base;
   if (SHADOW_FILTER == SHADOW_FILTER_BILINEAR) {
     vec4 lit = litTexels(base, size, view, ndc.z);

@@ -32,7 +32,10 @@ vk::raii::Pipeline modelPipeline(const vk::raii::Device& device, const vk::raii:
     stages.push_back(
         vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, **s.fragment, "main", s.fragmentSpecialization));
   const VertexLayout vertexLayout;
-  vk::PipelineVertexInputStateCreateInfo vertexInput({}, vertexLayout.binding, vertexLayout.attributes);
+  const vk::ArrayProxyNoTemporaries<const vk::VertexInputAttributeDescription> attributes =
+      s.positionsOnly ? vk::ArrayProxyNoTemporaries<const vk::VertexInputAttributeDescription>(vertexLayout.attributes[0])
+                      : vk::ArrayProxyNoTemporaries<const vk::VertexInputAttributeDescription>(vertexLayout.attributes);
+  vk::PipelineVertexInputStateCreateInfo vertexInput({}, vertexLayout.binding, attributes);
   vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
   vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
   vk::PipelineRasterizationStateCreateInfo raster({}, false, false, vk::PolygonMode::eFill, vk::CullModeFlagBits::eBack,

@@ -7,6 +7,7 @@
 #include "gpu/shader_stage.h"
 #include "shaders/gbuffer_shadow_caster_vert.h"
 #include "shaders/shadow_frag.h"
+#include "shaders/shadow_vert.h"
 
 namespace lucent {
 namespace {
@@ -19,6 +20,13 @@ constexpr DepthBias kCasterBias{-1.0f, -1.5f};
 // Offset 16 in the push constants: the masked casters' Draw constants come first.
 constexpr uint32_t kViewProjectionOffset = 16;
 static_assert(sizeof(gpu::DrawConstants) <= kViewProjectionOffset);
+
+// A single-sided surface casts only where the light sees its front, as the camera sees it only
+// from the front: a face culled for the camera (a glTF test's hidden quad) casts no shadow from
+// nothing. A closed mesh's nearest faces to the light are its front faces either way.
+vk::CullModeFlags castingFaces(const gpu::MaterialData& m) {
+  return m.doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack;
+}
 
 vk::raii::RenderPass shadowRenderPass(const vk::raii::Device& device) {
   using L = vk::ImageLayout;
@@ -79,7 +87,8 @@ ShadowPass::ShadowPass(const VulkanContext& vulkan, const GbufferPass& gbuffer) 
                                     vk::PushConstantRange(vk::ShaderStageFlagBits::eVertex, kViewProjectionOffset, sizeof(glm::mat4))};
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayouts, pushConstants));
   renderPass_ = shadowRenderPass(device);
-  vertexShader_ = shaderModule(device, gbuffer_shadow_caster_vert);
+  opaqueVertexShader_ = shaderModule(device, shadow_vert);
+  maskedVertexShader_ = shaderModule(device, gbuffer_shadow_caster_vert);
   fragmentShader_ = shaderModule(device, shadow_frag);
   sampler_ = gatherSampler(device);
   // The placeholder is cleared once, so that it is in the layout the passes bind it in.
@@ -114,40 +123,51 @@ const vk::raii::Pipeline& ShadowPass::pipeline(const Variant& v) {
   // material_inputs.glsl's constants 0-4: shadow.frag reads the base colour alone.
   const Specialization specialization = {v.textured, v.vertexColor, false, false, false};
   const vk::SpecializationInfo spec = specialization.info();
-  const ModelPipelineStages stages{vertexShader_, v.masked ? &fragmentShader_ : nullptr, &spec};
+  const ModelPipelineStages stages = v.masked ? ModelPipelineStages{maskedVertexShader_, &fragmentShader_, &spec}
+                                              : ModelPipelineStages{opaqueVertexShader_, nullptr, nullptr, true};
   vk::PipelineDepthStencilStateCreateInfo depth({}, true, true, vk::CompareOp::eGreater);
   return pipelines_.emplace(v, modelPipeline(vulkan_.device(), layout_, renderPass_, stages, depth, {}, &kCasterBias)).first->second;
 }
 
 void ShadowPass::record(const vk::raii::CommandBuffer& cmd, const ShadowMaps& maps, const std::vector<ShadowView>& views,
-                        const GpuScene& gpu, const std::vector<gpu::MaterialData>& materials, const GbufferPass::Sets& sets,
-                        const std::vector<bool>& blended) {
+                        const GpuScene& gpu, const GpuScene::ShadowGeometry& casters, const std::vector<gpu::MaterialData>& materials,
+                        const GbufferPass::Sets& sets, const std::vector<bool>& blended) {
   const vk::Extent2D extent(maps.resolution, maps.resolution);
   const vk::ClearValue clear(vk::ClearDepthStencilValue(0.0f, 0));  // reversed Z: 0 is infinitely far, lit
   const std::vector<Primitive>& primitives = gpu.model().primitives;
   for (size_t v = 0; v < views.size(); ++v) {
     cmd.beginRenderPass(vk::RenderPassBeginInfo(*renderPass_, *maps.framebuffers[v], vk::Rect2D({0, 0}, extent), clear),
                         vk::SubpassContents::eInline);
-    cmd.setViewport(0, vk::Viewport(0, 0, float(extent.width), float(extent.height), 0, 1));
+    // y up, as in the G-buffer pass, so that a face's winding means what it means there.
+    cmd.setViewport(0, vk::Viewport(0, float(extent.height), float(extent.width), -float(extent.height), 0, 1));
     cmd.setScissor(0, vk::Rect2D({0, 0}, extent));
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 0, sets.frame, {});
     cmd.bindVertexBuffers(0, *gpu.vertices().buffer, vk::DeviceSize(0));
-    cmd.bindIndexBuffer(*gpu.indices().buffer, 0, vk::IndexType::eUint32);
     cmd.pushConstants<glm::mat4>(*layout_, vk::ShaderStageFlagBits::eVertex, kViewProjectionOffset, glm::mat4(views[v].viewProjection));
+    // The opaque casters' simplified triangles (shadow_casters.h), then the masked ones' own:
+    // their alpha needs the UVs the welding would lose.
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline({false, false, false}));
+    cmd.bindIndexBuffer(*casters.indices.buffer, 0, vk::IndexType::eUint32);
+    for (size_t i = 0; i < primitives.size(); ++i) {
+      const ShadowCasters::Range& r = casters.casters.primitives[i];
+      const gpu::MaterialData& m = materials[primitives[i].material];
+      if (blended[i] || variantOf(primitives[i], m).masked || !r.indexCount) continue;
+      cmd.setCullMode(castingFaces(m));
+      cmd.drawIndexed(r.indexCount, 1, r.firstIndex, 0, 0);
+    }
+    cmd.bindIndexBuffer(*gpu.indices().buffer, 0, vk::IndexType::eUint32);
     std::optional<Variant> bound;
     for (size_t i = 0; i < primitives.size(); ++i) {
-      if (blended[i]) continue;  // the forward pass's surfaces cast none
       const Primitive& p = primitives[i];
       const Variant variant = variantOf(p, materials[p.material]);
+      if (blended[i] || !variant.masked) continue;  // the forward pass's surfaces cast none
       if (variant != bound) {
         cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline(variant));
         bound = variant;
       }
-      cmd.setCullMode(vk::CullModeFlagBits::eNone);
-      if (variant.masked) {
-        cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, gpu::MATERIAL_SET, sets.materials[p.material], {});
-        cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gpu::DrawConstants{p.material});
-      }
+      cmd.setCullMode(castingFaces(materials[p.material]));
+      cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, gpu::MATERIAL_SET, sets.materials[p.material], {});
+      cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gpu::DrawConstants{p.material});
       cmd.drawIndexed(p.indexCount, 1, p.firstIndex, 0, 0);
     }
     cmd.endRenderPass();

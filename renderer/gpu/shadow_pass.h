@@ -1,8 +1,9 @@
 #pragma once
 // ShadowPass: renders the frame's shadow maps (shading.md S1), one depth-only render a view
 // (shadow_views.h), of every surface the G-buffer draws: opaque ones through the vertex stage
-// alone (gbuffer.vert built with SHADOW_CASTER), masked ones with shadow.frag, which cuts
-// them as the G-buffer does. Both faces cast (an open mesh shadows from either side), with a
+// alone (shadow.vert, positions only), masked ones through gbuffer.vert built with
+// SHADOW_CASTER and shadow.frag, which cuts them as the G-buffer does. A double-sided
+// surface casts with both faces, a single-sided one with its front (castingFaces), with a
 // slope-scaled depth bias against acne; the lighting and forward passes gather the maps and
 // compare their depths (shadows.glsl).
 #include <map>
@@ -45,7 +46,8 @@ class ShadowPass {
 
   // One render a view; the G-buffer's sets give the masked casters their material.
   void record(const vk::raii::CommandBuffer& cmd, const ShadowMaps& maps, const std::vector<ShadowView>& views, const GpuScene& gpu,
-              const std::vector<gpu::MaterialData>& materials, const GbufferPass::Sets& sets, const std::vector<bool>& blended);
+              const GpuScene::ShadowGeometry& casters, const std::vector<gpu::MaterialData>& materials, const GbufferPass::Sets& sets,
+              const std::vector<bool>& blended);
 
  private:
   // What a caster's draw needs: an opaque one depth alone, a masked one shadow.frag reading
@@ -60,7 +62,7 @@ class ShadowPass {
   const VulkanContext& vulkan_;
   vk::raii::PipelineLayout layout_{nullptr};
   vk::raii::RenderPass renderPass_{nullptr};
-  vk::raii::ShaderModule vertexShader_{nullptr}, fragmentShader_{nullptr};
+  vk::raii::ShaderModule opaqueVertexShader_{nullptr}, maskedVertexShader_{nullptr}, fragmentShader_{nullptr};
   vk::raii::Sampler sampler_{nullptr};
   std::map<Variant, vk::raii::Pipeline> pipelines_;
   std::unique_ptr<ShadowMaps> placeholder_, maps_;
