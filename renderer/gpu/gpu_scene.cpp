@@ -53,17 +53,6 @@ Image uploadTexture(const VulkanContext& vulkan, const DecodedImage& pixels, boo
                      chain.rgba.size());
 }
 
-const GpuScene::ShadowGeometry& GpuScene::shadowGeometry() {
-  if (!shadowGeometry_) {
-    ShadowCasters casters = shadowCasters(*model_);
-    // A model of no opaque triangle still binds an index buffer: one index, never drawn.
-    const std::vector<uint32_t>& indices = casters.indices.empty() ? std::vector<uint32_t>{0} : casters.indices;
-    Buffer buffer = uploadBuffer(vulkan_, indices.data(), indices.size() * sizeof(uint32_t), vk::BufferUsageFlagBits::eIndexBuffer);
-    shadowGeometry_ = std::make_unique<ShadowGeometry>(ShadowGeometry{std::move(casters), std::move(buffer)});
-  }
-  return *shadowGeometry_;
-}
-
 GpuScene::GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> model) : vulkan_(vulkan), model_(std::move(model)) {
   vertices_ =
       uploadBuffer(vulkan, model_->vertices.data(), model_->vertices.size() * sizeof(Vertex), vk::BufferUsageFlagBits::eVertexBuffer);

@@ -8,7 +8,6 @@
 #include <tuple>
 #include <vector>
 
-#include "gpu/shadow_casters.h"
 #include "gpu/vulkan_context.h"
 #include "image/mip_chain.h"
 #include "image/texture_decode.h"
@@ -39,13 +38,6 @@ class GpuScene {
   const Buffer& vertices() const { return vertices_; }
   const Buffer& indices() const { return indices_; }
   const std::vector<GpuTexture>& textures() const { return textures_; }
-  // The opaque casters' triangles of the shadow maps (shadow_casters.h), simplified and
-  // uploaded on the first frame that draws a shadow.
-  struct ShadowGeometry {
-    ShadowCasters casters;
-    Buffer indices;
-  };
-  const ShadowGeometry& shadowGeometry();
   // The centre of each primitive's bounding box, in world space: the forward pass's sort key
   // (0 for a primitive whose material can never blend).
   const std::vector<glm::vec3>& primitiveCentres() const { return primitiveCentres_; }
@@ -64,7 +56,6 @@ class GpuScene {
   const VulkanContext& vulkan_;
   std::shared_ptr<const Model> model_;
   Buffer vertices_, indices_;
-  std::unique_ptr<ShadowGeometry> shadowGeometry_;
   std::vector<glm::vec3> primitiveCentres_;
   std::vector<GpuTexture> textures_;
   std::map<std::tuple<std::string, bool, SamplerState>, int> textureByKey_;          // by image key, sRGB and sampler

@@ -8,10 +8,9 @@ namespace lucent {
 struct RenderStats {
   double uploadMs = 0, shadowMs = 0, gbufferMs = 0, lightingMs = 0, postMs = 0, readbackMs = 0, totalMs = 0;
   uint32_t tilesShaded = 0, tilesTranslucent = 0, lightTilePairs = 0, lights = 0;
-  uint32_t shadowViews = 0;            // shadow maps rendered (shading.md S1): 0, no shadow pass
-  uint32_t lightsLeftUnshadowed = 0;   // lights that cast but found no room (limits.md)
-  uint64_t shadowCasterTriangles = 0;  // a view's, simplified (shadow_casters.h)
-  bool translucencyPath = false;       // the translucency variant of the lighting pass ran
+  uint32_t shadowViews = 0;           // shadow maps rendered (shading.md S1): 0, no shadow pass
+  uint32_t lightsLeftUnshadowed = 0;  // lights that cast but found no room (limits.md)
+  bool translucencyPath = false;      // the translucency variant of the lighting pass ran
   bool gpuSceneReused = false;
   const char* environment = "none";  // "none", "hit" (on the device already) or "miss" (computed: environmentMs)
   double environmentMs = 0;

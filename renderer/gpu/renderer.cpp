@@ -152,7 +152,6 @@ struct Renderer::Impl {
     glm::vec3 eye, forward;                  // the camera, for the forward pass's order
     std::vector<bool> blended;               // by primitive: the forward pass draws it (drawnBlended), the G-buffer pass does not
     const ShadowMaps* shadowMaps = nullptr;  // null: no shadow pass
-    const GpuScene::ShadowGeometry* shadowCasters = nullptr;
   };
   FrameBindings bindFrame(const GpuScene& gpu, const ResolvedScene& scene, const std::vector<gpu::MaterialData>& materials,
                           std::vector<bool> blended, const GpuEnvironment* environment, const ShadowMaps* shadowMaps,
@@ -288,7 +287,7 @@ void Renderer::Impl::recordFrame(const vk::raii::CommandBuffer& cmd, const GpuSc
   using S = vk::PipelineStageFlagBits;
   timestamps.reset(cmd);
   timestamps.write(cmd, S::eTopOfPipe, StageTimestamps::kStart);
-  if (b.shadowMaps) shadowPass.record(cmd, *b.shadowMaps, shadows.views, gpu, *b.shadowCasters, materials, b.gbufferSets, b.blended);
+  if (b.shadowMaps) shadowPass.record(cmd, *b.shadowMaps, shadows.views, gpu, materials, b.gbufferSets, b.blended);
   cmd.pipelineBarrier(vk::PipelineStageFlagBits::eAllCommands, vk::PipelineStageFlagBits::eAllCommands, {},
                       vk::MemoryBarrier(vk::AccessFlagBits::eMemoryWrite, vk::AccessFlagBits::eMemoryRead), {}, {});
   timestamps.write(cmd, S::eBottomOfPipe, StageTimestamps::kShadows);
@@ -335,11 +334,7 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
 
   // The passes: bound first, so that the queue is held only while the frame is recorded and run.
   FrameDescriptors descriptors(vulkan.device(), static_cast<uint32_t>(materials.size()));
-  FrameBindings bindings = bindFrame(gpu, scene, materials, blended, environment, shadowMaps, descriptors, t);
-  if (shadowMaps) {
-    bindings.shadowCasters = &gpu.shadowGeometry();
-    stats.shadowCasterTriangles = bindings.shadowCasters->casters.indices.size() / 3;
-  }
+  const FrameBindings bindings = bindFrame(gpu, scene, materials, blended, environment, shadowMaps, descriptors, t);
   const auto frameStart = Clock::now();
   vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordFrame(cmd, gpu, materials, shadows, bindings, t); });
 

@@ -130,8 +130,8 @@ const vk::raii::Pipeline& ShadowPass::pipeline(const Variant& v) {
 }
 
 void ShadowPass::record(const vk::raii::CommandBuffer& cmd, const ShadowMaps& maps, const std::vector<ShadowView>& views,
-                        const GpuScene& gpu, const GpuScene::ShadowGeometry& casters, const std::vector<gpu::MaterialData>& materials,
-                        const GbufferPass::Sets& sets, const std::vector<bool>& blended) {
+                        const GpuScene& gpu, const std::vector<gpu::MaterialData>& materials, const GbufferPass::Sets& sets,
+                        const std::vector<bool>& blended) {
   const vk::Extent2D extent(maps.resolution, maps.resolution);
   const vk::ClearValue clear(vk::ClearDepthStencilValue(0.0f, 0));  // reversed Z: 0 is infinitely far, lit
   const std::vector<Primitive>& primitives = gpu.model().primitives;
@@ -144,30 +144,21 @@ void ShadowPass::record(const vk::raii::CommandBuffer& cmd, const ShadowMaps& ma
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 0, sets.frame, {});
     cmd.bindVertexBuffers(0, *gpu.vertices().buffer, vk::DeviceSize(0));
     cmd.pushConstants<glm::mat4>(*layout_, vk::ShaderStageFlagBits::eVertex, kViewProjectionOffset, glm::mat4(views[v].viewProjection));
-    // The opaque casters' simplified triangles (shadow_casters.h), then the masked ones' own:
-    // their alpha needs the UVs the welding would lose.
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline({false, false, false}));
-    cmd.bindIndexBuffer(*casters.indices.buffer, 0, vk::IndexType::eUint32);
-    for (size_t i = 0; i < primitives.size(); ++i) {
-      const ShadowCasters::Range& r = casters.casters.primitives[i];
-      const gpu::MaterialData& m = materials[primitives[i].material];
-      if (blended[i] || variantOf(primitives[i], m).masked || !r.indexCount) continue;
-      cmd.setCullMode(castingFaces(m));
-      cmd.drawIndexed(r.indexCount, 1, r.firstIndex, 0, 0);
-    }
     cmd.bindIndexBuffer(*gpu.indices().buffer, 0, vk::IndexType::eUint32);
     std::optional<Variant> bound;
     for (size_t i = 0; i < primitives.size(); ++i) {
       const Primitive& p = primitives[i];
+      if (blended[i]) continue;  // the forward pass's surfaces cast none
       const Variant variant = variantOf(p, materials[p.material]);
-      if (blended[i] || !variant.masked) continue;  // the forward pass's surfaces cast none
       if (variant != bound) {
         cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline(variant));
         bound = variant;
       }
       cmd.setCullMode(castingFaces(materials[p.material]));
-      cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, gpu::MATERIAL_SET, sets.materials[p.material], {});
-      cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gpu::DrawConstants{p.material});
+      if (variant.masked) {
+        cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, gpu::MATERIAL_SET, sets.materials[p.material], {});
+        cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gpu::DrawConstants{p.material});
+      }
       cmd.drawIndexed(p.indexCount, 1, p.firstIndex, 0, 0);
     }
     cmd.endRenderPass();

@@ -46,8 +46,7 @@ class ShadowPass {
 
   // One render a view; the G-buffer's sets give the masked casters their material.
   void record(const vk::raii::CommandBuffer& cmd, const ShadowMaps& maps, const std::vector<ShadowView>& views, const GpuScene& gpu,
-              const GpuScene::ShadowGeometry& casters, const std::vector<gpu::MaterialData>& materials, const GbufferPass::Sets& sets,
-              const std::vector<bool>& blended);
+              const std::vector<gpu::MaterialData>& materials, const GbufferPass::Sets& sets, const std::vector<bool>& blended);
 
  private:
   // What a caster's draw needs: an opaque one depth alone, a masked one shadow.frag reading

@@ -207,6 +207,9 @@ std::vector<Light> defaultRig(const Camera& camera, const Bounds&, bool environm
       // Back: from behind the model towards the camera and a little down, so light shines through.
       directional(-f - up * 0.25, 3.0, 1.0),
   };
+  // The back light lights the side the camera does not see: its shadows would fall there too,
+  // and cost a shadow map (shading.md S1) a frame for a rim.
+  rig[1].castShadows = false;
   // Fill: from the right at eye height, dim; an environment fills instead.
   if (!environmentLit) rig.push_back(directional(f * 0.5 - right * 0.85, 0.8, 1.0));
   return rig;
