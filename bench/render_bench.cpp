@@ -141,7 +141,9 @@ int main(int argc, char** argv) {
     flatLighting.push_back(flat.stats.lightingMs);
   }
 
-  std::printf("lucent render benchmark: %s, %zu triangles, 512x512, 3 lights, constant thickness, fxaa, png\n", kModel.c_str(),
+  const std::filesystem::path modelPath(kModel);
+  const std::string modelName = (modelPath.parent_path().filename() / modelPath.filename()).string();  // not the machine's checkout
+  std::printf("lucent render benchmark: %s, %zu triangles, 512x512, 3 lights, constant thickness, fxaa, png\n", modelName.c_str(),
               model->triangleCount());
   std::printf("device: %s\n\n", renderer.vulkan().deviceName().c_str());
   std::printf("%-44s %10s\n", "stage", "ms");

@@ -66,12 +66,9 @@ vk::raii::Sampler gatherSampler(const vk::raii::Device& device) {
 ShadowMaps::ShadowMaps(const VulkanContext& vulkan, const vk::raii::RenderPass& pass, uint32_t size, uint32_t count)
     : resolution(size), layers(count) {
   using U = vk::ImageUsageFlagBits;
-  depth =
-      vulkan.createImage({size, size}, kDepthFormat, U::eDepthStencilAttachment | U::eSampled, 1, vk::ImageAspectFlagBits::eDepth, count);
   // An array view even of one layer: shadows.glsl samples a sampler2DArray.
-  depth.view = vk::raii::ImageView(vulkan.device(),
-                                   vk::ImageViewCreateInfo({}, *depth.image, vk::ImageViewType::e2DArray, kDepthFormat, {},
-                                                           vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eDepth, 0, 1, 0, count)));
+  depth = vulkan.createImage({size, size}, kDepthFormat, U::eDepthStencilAttachment | U::eSampled, 1, vk::ImageAspectFlagBits::eDepth,
+                             count, vk::ImageViewType::e2DArray);
   for (uint32_t layer = 0; layer < count; ++layer) {
     layerViews.emplace_back(vulkan.device(),
                             vk::ImageViewCreateInfo({}, *depth.image, vk::ImageViewType::e2D, kDepthFormat, {},

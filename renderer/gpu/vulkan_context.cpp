@@ -148,7 +148,7 @@ Buffer VulkanContext::createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usa
 }
 
 Image VulkanContext::createImage(vk::Extent2D extent, vk::Format format, vk::ImageUsageFlags usage, uint32_t mipLevels,
-                                 vk::ImageAspectFlags aspect, uint32_t layers) const {
+                                 vk::ImageAspectFlags aspect, uint32_t layers, vk::ImageViewType viewType) const {
   Image img;
   img.format = format;
   img.extent = extent;
@@ -159,7 +159,6 @@ Image VulkanContext::createImage(vk::Extent2D extent, vk::Format format, vk::Ima
   img.memory = vk::raii::DeviceMemory(
       device_, vk::MemoryAllocateInfo(req.size, memoryType(req.memoryTypeBits, vk::MemoryPropertyFlagBits::eDeviceLocal)));
   img.image.bindMemory(*img.memory, 0);
-  const vk::ImageViewType viewType = layers > 1 ? vk::ImageViewType::e2DArray : vk::ImageViewType::e2D;
   img.view = vk::raii::ImageView(
       device_, vk::ImageViewCreateInfo({}, *img.image, viewType, format, {}, vk::ImageSubresourceRange(aspect, 0, mipLevels, 0, layers)));
   return img;

@@ -47,9 +47,10 @@ class VulkanContext {
   bool validationEnabled() const { return validation_; }
 
   Buffer createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage) const;
-  // `layers` above 1 gives a 2D array and a view of all of them (ImageViewType e2DArray).
+  // `layers` layers, and a view of `viewType` over all of them (e2DArray for an array, even of one).
   Image createImage(vk::Extent2D extent, vk::Format format, vk::ImageUsageFlags usage, uint32_t mipLevels = 1,
-                    vk::ImageAspectFlags aspect = vk::ImageAspectFlagBits::eColor, uint32_t layers = 1) const;
+                    vk::ImageAspectFlags aspect = vk::ImageAspectFlagBits::eColor, uint32_t layers = 1,
+                    vk::ImageViewType viewType = vk::ImageViewType::e2D) const;
 
   // Records with `record`, submits to the one queue and waits for completion.
   void submitAndWait(const std::function<void(const vk::raii::CommandBuffer&)>& record) const;

@@ -40,6 +40,9 @@ std::string assetsDir();  // tests/assets in the source tree
 // The AOV layer `aov` of a frame rendered with it (RGBA floats); throws if it was not asked for.
 const std::vector<float>& layer(const RenderedImage& img, Aov aov);
 
+// The RGB of pixel `p` of an RGBA float layer.
+inline glm::dvec3 at(const std::vector<float>& data, size_t p) { return {data[p * 4], data[p * 4 + 1], data[p * 4 + 2]}; }
+
 // The model at `path`, its files read from its directory.
 std::shared_ptr<const Model> loadModelFile(const std::string& path, Warnings& warnings);
 

@@ -22,8 +22,6 @@
 namespace lucent::test {
 namespace {
 
-glm::dvec3 at(const std::vector<float>& data, size_t p) { return {data[p * 4], data[p * 4 + 1], data[p * 4 + 2]}; }
-
 struct Comparison {
   size_t surfacePixels = 0, nearShadowEdges = 0, failures = 0;
   double worstRelative = 0;

@@ -21,8 +21,6 @@ namespace {
 
 const glm::dvec3 kCubeCentre(0, 0.6, 0), kCubeHalf(0.4);
 
-glm::dvec3 at(const std::vector<float>& data, size_t p) { return {data[p * 4], data[p * 4 + 1], data[p * 4 + 2]}; }
-
 // Whether the segment from o along d (unit) within (0, tMax) meets the cube: the slab test.
 bool meetsCube(glm::dvec3 o, glm::dvec3 d, double tMax) {
   double t0 = 1e-9, t1 = tMax;
@@ -44,6 +42,18 @@ bool inShadow(const Light& light, glm::dvec3 p) {
   if (light.type == LightType::Directional) return meetsCube(p, -light.direction, std::numeric_limits<double>::max());
   const glm::dvec3 toLight = light.position - p;
   return meetsCube(p, glm::normalize(toLight), glm::length(toLight));
+}
+
+// Whether pixel (x, y) of a classified image (-1: not compared; else its class) is two pixels
+// or more from any pixel of another class: away from an edge. The caller keeps (x, y) two
+// pixels inside the image.
+bool awayFromEdges(const std::vector<int>& classes, int width, int x, int y) {
+  const size_t p = size_t(y) * width + x;
+  if (classes[p] < 0) return false;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx)
+      if (classes[p + dy * width + dx] != classes[p]) return false;
+  return true;
 }
 
 std::shared_ptr<Model> cubeAboveGround() { return mergedModel({planeModel({0, 0, 0}, {0, 1, 0}, 6.0), boxModel(kCubeCentre, kCubeHalf)}); }
@@ -75,11 +85,8 @@ class CubeAboveGround : public GpuTest, public ::testing::WithParamInterface<std
     GroundCounts counts;
     for (int y = 2; y < img.height - 2; ++y)
       for (int x = 2; x < img.width - 2; ++x) {
+        if (!awayFromEdges(state, img.width, x, y)) continue;
         const size_t p = size_t(y) * img.width + x;
-        bool uniform = state[p] >= 0;
-        for (int dy = -2; dy <= 2 && uniform; ++dy)
-          for (int dx = -2; dx <= 2; ++dx) uniform = uniform && state[p + dy * img.width + dx] == state[p];
-        if (!uniform) continue;
         const reference::SurfaceInputs s{at(position, p), at(normal, p), glm::dvec3(0.8), glm::dvec3(0), glm::dvec3(0), 0, 0.7, 1};
         const glm::dvec3 unshadowed = reference::shade(s, {}, scene).direct;
         const glm::dvec3 expected = state[p] == 1 ? glm::dvec3(0) : unshadowed;
@@ -144,11 +151,8 @@ TEST_F(GpuTest, BunnyShadowsAgreeWithARayCast) {
   size_t compared = 0, shadowed = 0, disagreeing = 0;
   for (int y = 2; y < img.height - 2; ++y)
     for (int x = 2; x < img.width - 2; ++x) {
+      if (!awayFromEdges(lit, img.width, x, y)) continue;
       const size_t p = size_t(y) * img.width + x;
-      bool uniform = lit[p] >= 0;
-      for (int dy = -2; dy <= 2 && uniform; ++dy)
-        for (int dx = -2; dx <= 2; ++dx) uniform = uniform && lit[p + dy * img.width + dx] == lit[p];
-      if (!uniform) continue;
       const reference::SurfaceInputs s{at(position, p), at(normal, p), glm::dvec3(0.8), glm::dvec3(0), glm::dvec3(0), 0, 0.7, 1};
       const double unshadowed = reference::shade(s, {}, scene).direct.g;
       if (unshadowed <= 0) continue;
