@@ -288,8 +288,6 @@ void Renderer::Impl::recordFrame(const vk::raii::CommandBuffer& cmd, const GpuSc
   timestamps.reset(cmd);
   timestamps.write(cmd, S::eTopOfPipe, StageTimestamps::kStart);
   if (b.shadowMaps) shadowPass.record(cmd, *b.shadowMaps, shadows.views, gpu, materials, b.gbufferSets, b.blended);
-  cmd.pipelineBarrier(vk::PipelineStageFlagBits::eAllCommands, vk::PipelineStageFlagBits::eAllCommands, {},
-                      vk::MemoryBarrier(vk::AccessFlagBits::eMemoryWrite, vk::AccessFlagBits::eMemoryRead), {}, {});
   timestamps.write(cmd, S::eBottomOfPipe, StageTimestamps::kShadows);
   t.recordToGeneral(cmd);
   gbufferPass.record(cmd, t, gpu, materials, b.gbufferSets, b.blended);
