@@ -52,6 +52,7 @@ struct FinishedJob {
   RenderStats stats;
   BakedScene baked;
   double loadMs = 0, encodeMs = 0;
+  double metresAcross = 0;  // the model's bounding sphere in the world (model.metresPerUnit)
 };
 
 void printStats(const std::string& label, const FinishedJob& f) {
@@ -64,6 +65,8 @@ void printStats(const std::string& label, const FinishedJob& f) {
                label.c_str(), f.loadMs, s.uploadMs, s.shadowMs, s.gbufferMs, s.lightingMs, s.postMs, s.readbackMs, f.encodeMs, s.lights,
                s.shadowViews, s.lightsLeftUnshadowed, s.tilesShaded, s.tilesTranslucent, s.lightTilePairs,
                s.translucencyPath ? "on" : "off", s.gpuSceneReused ? "reused" : "uploaded", s.environment, s.environmentMs);
+  std::fprintf(stderr, "lucent: debug: %smodel %.4g m across (its bounding sphere, model.metresPerUnit applied)\n", label.c_str(),
+               f.metresAcross);
   std::fprintf(stderr, "lucent: debug: %sbake %.2f ms, %zu materials needed a bake", label.c_str(), f.baked.ms, f.baked.needed);
   for (const MaterialBake& m : f.baked.bakes)
     std::fprintf(stderr, "; '%s' %s %s", m.name.c_str(), bake::modeName(m.result.mode), m.cacheHit ? "from the cache" : "baked");
@@ -242,7 +245,12 @@ int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<R
       RenderedFrame frame = renderer->render(p.prepared.baked.model, p.prepared.baked.scene, *p.request.sceneFiles);
       encoding.finish(report);
       encoding.start(job, std::move(frame), p.request.scene.output,
-                     {p.path, {}, std::move(p.prepared.baked), p.loadMs + p.prepared.resolveMs, 0});
+                     {p.path,
+                      {},
+                      std::move(p.prepared.baked),
+                      p.loadMs + p.prepared.resolveMs,
+                      0,
+                      2 * p.request.model->bounds.radius * p.request.scene.metresPerUnit});
     } catch (...) {
       encoding.finish(report);  // reported in order
       report.failed(job, std::current_exception());

@@ -57,6 +57,8 @@ constexpr SceneFlag kNumberFlags[] = {
     {"--exposure", "/output/exposure", "EV: radiance times 2^EV"},
     {"--quality", "/output/quality", "JPEG and WebP quality, 1..100", true},
     {"--shadow-resolution", "/shadows/resolution", "texels on a side of each shadow map, 128..4096", true},
+    {"--metres-per-unit", "/model/metresPerUnit",
+     "the model's unit in metres, e.g. 0.01 for centimetres: the scale a preset's lengths are read at"},
 };
 
 // An integer flag's value: a whole number, said so when it is not.

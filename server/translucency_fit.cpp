@@ -79,8 +79,10 @@ FitParameters startOf(const FitView& view) {
     p.transmission = glm::dvec3(tint[0], tint[1], tint[2]) * scale;
     p.ambientShare = scale > 0 ? t.value("ambient", 0.0) / scale : 0;
     const json bake = t.contains("thickness") ? t["thickness"].value("bake", json::object()) : json::object();
-    p.maxDistance = bake.contains("maxDistance") && bake["maxDistance"].is_number() ? bake["maxDistance"].get<double>()
-                                                                                    : 0.5 * view.model->bounds.radius;
+    // The scene's lengths are in metres; the default's, the model's bounds, in its units.
+    p.maxDistance = bake.contains("maxDistance") && bake["maxDistance"].is_number()
+                        ? bake["maxDistance"].get<double>()
+                        : 0.5 * view.model->bounds.radius * parseSceneJson(view.scene).metresPerUnit;
     p.falloff = bake.value("falloff", "none");
     p.law = bake.value("law", "occlusion");
     if (bake.contains("meanFreePath")) {

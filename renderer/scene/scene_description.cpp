@@ -404,6 +404,17 @@ std::optional<EnvironmentDescription> readEnvironment(const json& e) {
   return env;
 }
 
+// The scene states the medium's lengths in metres (schema: model.metresPerUnit); the baker
+// measures in the model's units.
+void inModelUnits(MaterialOverride& m, double metresPerUnit) {
+  if (!m.translucency || !*m.translucency || !(*m.translucency)->thickness) return;  // absent, null, or no thickness given
+  auto* bake = std::get_if<ThicknessBake>(&*(*m.translucency)->thickness);
+  if (!bake) return;
+  BakeSettings& s = bake->settings;
+  if (s.maxDistance) *s.maxDistance /= metresPerUnit;
+  s.meanFreePath /= metresPerUnit;
+}
+
 SceneDescription readScene(const json& s) {
   SceneDescription scene;
   if (s["model"].contains("id"))
@@ -424,6 +435,8 @@ SceneDescription readScene(const json& s) {
     for (size_t i = 0; i < s["materials"].size(); ++i) scene.materials.push_back(readMaterialOverride(s["materials"][i], i));
   if (s.contains("shadows")) scene.shadows = readShadows(s["shadows"]);
   if (s.contains("output")) scene.output = readOutput(s["output"]);
+  read(s["model"], "metresPerUnit", scene.metresPerUnit);
+  for (MaterialOverride& m : scene.materials) inModelUnits(m, scene.metresPerUnit);
   return scene;
 }
 

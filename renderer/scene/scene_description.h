@@ -51,7 +51,7 @@ struct LightDescription {
 struct BakeSettings {
   enum class Mode { Auto, Texture, Vertex } mode = Mode::Auto;
   int resolution = 512, samples = 64;
-  std::optional<double> maxDistance;  // null: half the bounding-sphere radius
+  std::optional<double> maxDistance;  // model units (the scene gives metres); null: half the bounding-sphere radius
   enum class Falloff { None, Linear } falloff = Falloff::None;
   enum class Law { Occlusion, Transmittance } law = Law::Occlusion;  // baking.md
   glm::dvec3 meanFreePath{0.001};                                    // the transmittance law's, model units
@@ -154,6 +154,7 @@ struct ShadowSettings {
 struct SceneDescription {
   std::string modelUri;                // empty when the model is named by id
   std::optional<std::string> modelId;  // the service's model store: POST /v1/models
+  double metresPerUnit = 1;            // the model's unit in the world; bake lengths are already divided by it
   CameraDescription camera = FramingCamera{};
   std::optional<std::vector<LightDescription>> lights;  // absent: the model's, else the rig
   glm::dvec3 ambientColor{1};

@@ -153,6 +153,23 @@ try {
   assert.equal(await page.isDisabled("#power"), true, "a preset's parameters are not the controls'");
   assert.ok(meanDifference(await pixels(page), orbited) > 0.5, "the skin preset changes the image");
   await page.screenshot({ path: join(output, "3-preset-skin.png") });
+  // The model's size in the world: the page shows it, and the preset's lengths (metres) read at
+  // it: the sample bunny is 2.5 units across, and at 2 cm a unit (5 cm across) skin's bake lets
+  // light through where at 2.5 m it lets none.
+  await page.selectOption("#layer", "thickness");
+  await settled(page);
+  const presetImage = await pixels(page);
+  const across = (text) => parseFloat(text.match(/([0-9.e-]+) m across/)[1]);
+  const sizeAtOne = across(await page.textContent("#modelInfo"));
+  await page.fill("#metresPerUnit", "0.02");
+  await settled(page);
+  assert.equal(await page.evaluate(() => state.scene.model.metresPerUnit), 0.02);
+  assert.ok(Math.abs(across(await page.textContent("#modelInfo")) / sizeAtOne - 0.02) < 1e-4, "the size shown follows metres per unit");
+  assert.ok(meanDifference(await pixels(page), presetImage) > 10, "a smaller model lets light through");
+  await page.fill("#metresPerUnit", "1");
+  await page.selectOption("#layer", "beauty");
+  await settled(page);
+  assert.equal(await page.evaluate(() => state.scene.model.metresPerUnit), undefined, "1, the default, is left out");
   await page.selectOption("#preset", "");
   await settled(page);
   assert.ok(meanDifference(await pixels(page), orbited) < 0.5, "no preset: the controls' image again");

@@ -262,10 +262,15 @@ TEST_F(Cli, SceneFlagsSetTheirKeysAndTheSchemaChecksThem) {
                               {box + " -o " + path("t.png") + " --tonemap filmic", "--tonemap: not an allowed value"},
                               {explicitCamera + " -o " + path("e.png") + " --azimuth 10", "--azimuth: turns the framing camera"},
                               {box + " -o " + path("b.png") + " --background 1,0", "--background"},
+                              {box + " -o " + path("m.png") + " --metres-per-unit 0", "--metres-per-unit"},
                           });
+  // The model's size in the world: the unit cube's bounding sphere, 1.732 units across, in centimetres.
+  const Result sized = run("render " + box + " -o " + path("sized.png") + " --width 16 --height 16 --metres-per-unit 0.01 -v");
+  ASSERT_EQ(sized.status, 0) << sized.output;
+  EXPECT_NE(sized.output.find("model 0.01732 m across"), std::string::npos) << sized.output;
   const Result help = run("render --help");
   for (const char* flag : {"--background", "--azimuth", "--elevation", "--fov", "--antialias", "--exposure", "--tonemap", "--quality",
-                           "--environment", "--format", "--out-dir", "--manifest"})
+                           "--environment", "--format", "--out-dir", "--manifest", "--metres-per-unit"})
     EXPECT_NE(help.output.find(flag), std::string::npos) << flag;
 }
 

@@ -47,6 +47,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "/lights/1/intensity"},
         BadScene{"MalformedInAnArray", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "point"}, {"type": }]})", "/lights/1/type"},
         BadScene{"MissingModel", R"({})", ""}, BadScene{"WrongVersion", R"({"version": 2, "model": {"uri": "a.glb"}})", "/version"},
+        BadScene{"ZeroMetresPerUnit", R"({"model": {"uri": "a.glb", "metresPerUnit": 0}})", "/model/metresPerUnit"},
         BadScene{"UnknownTopLevelKey", R"({"model": {"uri": "a.glb"}, "lighs": []})", "/lighs"},
         BadScene{"TypoInLight", R"({"model": {"uri": "a.glb"}, "lights": [{"type": "point", "position": [0,0,0], "intensty": 3}]})",
                  "/lights/0/intensty"},
@@ -179,6 +180,24 @@ TEST(SceneValidation, TranslucencyDefaultsAndNull) {
   EXPECT_EQ(t.distortion, 0.2);
   EXPECT_FALSE(t.thickness.has_value());
   EXPECT_FALSE(s.materials[1].translucency->has_value());
+}
+
+// A bake's lengths are metres; the baker's are the model's units.
+TEST(SceneValidation, MetresPerUnitTurnsTheMediumsLengthsIntoModelUnits) {
+  const auto bakeOf = [](const SceneDescription& s, size_t i) {
+    return std::get<ThicknessBake>(*(*s.materials[i].translucency)->thickness).settings;
+  };
+  const SceneDescription s = parseScene(R"({"model": {"uri": "a.glb", "metresPerUnit": 0.01}, "materials": [
+      {"match": "*", "translucency": {"thickness": {"bake": {"maxDistance": 0.05, "law": "transmittance", "meanFreePath": [0.001, 0.002, 0.004]}}}},
+      {"match": {"index": 0}, "translucency": {"preset": "marble"}},
+      {"match": {"index": 1}, "translucency": {"thickness": {"bake": {}}}}]})");
+  EXPECT_EQ(s.metresPerUnit, 0.01);
+  EXPECT_DOUBLE_EQ(*bakeOf(s, 0).maxDistance, 5);
+  EXPECT_DOUBLE_EQ(bakeOf(s, 0).meanFreePath.b, 0.4);
+  const double marble = translucencyPresets()["marble"]["thickness"]["bake"]["maxDistance"].get<double>();
+  EXPECT_DOUBLE_EQ(*bakeOf(s, 1).maxDistance, marble / 0.01);
+  EXPECT_FALSE(bakeOf(s, 2).maxDistance.has_value()) << "the default follows the model's bounds at any scale";
+  EXPECT_EQ(parseScene(R"({"model": {"uri": "a.glb"}})").metresPerUnit, 1) << "glTF's unit is the metre";
 }
 
 TEST(SceneResolution, MatchThatSelectsNothingIsAnError) {
