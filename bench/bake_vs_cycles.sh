@@ -16,13 +16,8 @@ rays=${4:-64}
 lucent=build/server/lucent
 [[ -x $lucent ]] || { echo "build lucent first: ./scripts/build.sh" >&2; exit 1; }
 
-missing=()
-for p in blender python3-numpy; do dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p"); done
-if ((${#missing[@]})); then
-  sudo_cmd=""
-  [[ $(id -u) -ne 0 ]] && sudo_cmd="sudo"
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+source bench/debian_packages.sh
+installMissing blender python3-numpy
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT

@@ -1,12 +1,7 @@
 # The peers' set-up, sourced by the benchmarks that compare against f3d: f3d, Xvfb and xauth
 # from Debian when they are missing (never in the tests' path), and one X server for the run.
-missing=()
-for p in f3d xvfb xauth; do dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p"); done
-if ((${#missing[@]})); then
-  sudo_cmd=""
-  [[ $(id -u) -ne 0 ]] && sudo_cmd="sudo"
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+source bench/debian_packages.sh
+installMissing f3d xvfb xauth
 
 # f3d renders with OpenGL under Xvfb, started once for the run and not counted against it.
 startXvfb() {
