@@ -8,6 +8,7 @@
   the fitted preset, and of Cycles at 16 samples, on the training and the held-out views (the
   mean over the views); the time lucent takes for a view, baked afresh and with the bake kept,
   against the reference's render time (medians over the views);
+- the schema's enum of preset names is the media's;
 - docs/presets/MEDIUM.png: per held-out and training view, reference | default | fitted, as
   the sRGB display of the linear images (no tone map), the back-lit views at +2 EV (they are
   dark); needs oiiotool and the images `lucent fit --images` wrote to build/fit-images.
@@ -71,24 +72,28 @@ def view_table(results):
 
 
 def presets_table(results):
-    rows = ["| preset | power | distortion | ambient | scale | tint | maxDistance (m) | falloff |", "|---|---|---|---|---|---|---|---|"]
+    rows = ["| preset | power | distortion | ambient | scale | tint | bake (lengths in m) |", "|---|---|---|---|---|---|---|"]
     for medium, result in results.items():
         t = rounded(result["translucency"])
         bake = t["thickness"]["bake"]
-        rows.append(f"| `{medium}` | {t['power']} | {t['distortion']} | {t['ambient']} | {t['scale']} | {t['tint']} | "
-                    f"{bake['maxDistance']} | {bake['falloff']} |")
+        if bake.get("law") == "transmittance":
+            law = f"transmittance, meanFreePath {bake['meanFreePath']}"
+        else:
+            law = f"occlusion, maxDistance {bake['maxDistance']}, falloff {bake['falloff']}"
+        rows.append(f"| `{medium}` | {t['power']} | {t['distortion']} | {t['ambient']} | {t['scale']} | {t['tint']} | {law} |")
     return "\n".join(rows)
 
 
 def picture(medium, result):
     tiles = []
-    for v in sorted(result["views"], key=lambda v: (v["split"] != "test", v["name"])):
+    views = sorted(result["views"], key=lambda v: (v["split"] != "test", v["name"]))
+    for v in views:
         gain = 4 if v["name"].endswith("back") else 1
         for image in (FIT / "references" / f"{medium}-{v['name']}.exr", IMAGES / medium / f"{v['name']}-default.exr",
                       IMAGES / medium / f"{v['name']}-fitted.exr"):
             tiles += [str(image), "--ch", "R,G,B", "--mulc", str(gain)]
     PICTURES.mkdir(exist_ok=True)
-    subprocess.run(["oiiotool", *tiles, "--mosaic:pad=4", "6x3", "--colorconvert", "linear", "sRGB", "-d", "uint8",
+    subprocess.run(["oiiotool", *tiles, "--mosaic:pad=4", f"6x{len(views) // 2}", "--colorconvert", "linear", "sRGB", "-d", "uint8",
                     "-o", str(PICTURES / f"{medium}.png")], check=True)
 
 
@@ -96,7 +101,9 @@ def main():
     media = [m["name"] for m in json.loads((FIT / "media.json").read_text())["media"]]
     results = {m: json.loads((FIT / "results" / f"{m}.json").read_text()) for m in media}
     schema = json.loads(SCHEMA.read_text())
-    schema["definitions"]["translucency"]["properties"]["preset"]["x-presets"] = {m: r["translucency"] for m, r in results.items()}
+    preset = schema["definitions"]["translucency"]["properties"]["preset"]
+    preset["enum"] = media
+    preset["x-presets"] = {m: r["translucency"] for m, r in results.items()}
     SCHEMA.write_text(json.dumps(schema, indent=2, ensure_ascii=False) + "\n")
     doc = DOC.read_text()
     begin, end = "<!-- results: scripts/fit/publish_presets.py -->", "<!-- /results -->"

@@ -9,8 +9,13 @@
 - references/MEDIUM-VIEW.exr: Cycles' render of the scene (scripts/fit/cycles_reference.py),
   --samples a pixel (seed 0), and MEDIUM-VIEW-16spp.exr (seed 1); with --noise, instead,
   MEDIUM-VIEW-seed2.exr at --samples (seed 2), to measure the reference's own noise (the
-  manifests compare it with the reference where it exists).
-Run from the repository root:  scripts/fit/render_references.py [--samples 512] [--scenes-only] [--noise] [--only NAME...]
+  manifests compare it with the reference where it exists);
+- with --series N... --series-dir DIR, instead, DIR/MEDIUM-VIEW-Nspp.exr of every held-out view at
+  each sample count N (seed 3): the Cycles points of bench/physics_error_vs_time.sh.
+Blender runs Debian's python3, so the script is run as itself (its shebang), not by another
+interpreter whose modules Blender would then look for; it needs python3-numpy.
+Run from the repository root:  scripts/fit/render_references.py [--samples 512] [--scenes-only] [--noise]
+  [--series N... --series-dir DIR] [--only NAME...]
 """
 import argparse
 import json
@@ -59,7 +64,7 @@ def write_data():
                 compare["Cycles, another seed"] = f"references/{name}-seed2.exr"
             entries.append({"name": view["name"], "split": view["split"], "scene": f"scenes/{name}.json",
                             "reference": f"references/{name}.exr", "compare": compare})
-            jobs.append((name, medium, media["surface"]))
+            jobs.append((name, medium, media["surface"], view["split"]))
         (ROOT / f"{medium['name']}.fit.json").write_text(json.dumps({"medium": medium["name"], "views": entries}, indent=2) + "\n")
     return jobs
 
@@ -80,14 +85,23 @@ def main():
     parser.add_argument("--scenes-only", action="store_true")
     parser.add_argument("--noise", action="store_true")
     parser.add_argument("--only", nargs="*")
+    parser.add_argument("--series", type=int, nargs="*")
+    parser.add_argument("--series-dir", type=Path)
     args = parser.parse_args()
     jobs = write_data()
     if args.scenes_only:
         return
     references = ROOT / "references"
     references.mkdir(exist_ok=True)
-    for name, medium, surface in jobs:
+    for name, medium, surface, split in jobs:
         if args.only and name not in args.only:
+            continue
+        if args.series:
+            args.series_dir.mkdir(parents=True, exist_ok=True)
+            for samples in args.series if split == "test" else []:
+                out = args.series_dir / f"{name}-{samples}spp.exr"
+                if not out.exists():
+                    cycles(name, medium, surface, out, samples, 3)
             continue
         if args.noise:
             cycles(name, medium, surface, references / f"{name}-seed2.exr", args.samples, 2)

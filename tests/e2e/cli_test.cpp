@@ -357,7 +357,7 @@ TEST_F(Cli, FitWritesTheFittedTranslucencyAndEveryView) {
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(path("fit.json"));
   const nlohmann::json fit = nlohmann::json::parse(in);
-  EXPECT_EQ(fit["views"].size(), 6u);
+  EXPECT_EQ(fit["views"].size(), 8u);
   EXPECT_EQ(fit["translucency"]["thickness"]["bake"]["falloff"], "linear");
   // The fit lowers the training views' error taken together (one view alone may rise).
   double defaultSquares = 0;

@@ -85,12 +85,15 @@ TEST_F(TranslucencyFitTest, ShippedPresetsReachTheirRecordedError) {
       const auto row =
           std::find_if(recorded["views"].begin(), recorded["views"].end(), [&](const json& r) { return r["name"] == fit.views()[i].name; });
       ASSERT_NE(row, recorded["views"].end()) << fit.views()[i].name;
-      const double error = fit.error(i, {{"preset", medium}}).relative;
+      // The preset's parameters (equal to the schema's, checked above): by name, the fit scene's
+      // own bake keys (its meanFreePath, the transmittance law's starting point) would replace
+      // the preset's, as a scene's keys beside a preset do.
+      const double error = fit.error(i, translucencyPresets()[medium]).relative;
       EXPECT_LE(error, (*row)["fitted"]["relative"].get<double>() + 0.002) << fit.views()[i].name;
       ++checked;
     }
   }
-  EXPECT_EQ(checked, 30);
+  EXPECT_EQ(checked, 88);  // 11 media, 8 views each
 }
 
 }  // namespace

@@ -37,8 +37,12 @@ TEST(TranslucencyPreset, EachIsAValidTranslucencyObjectWithEveryFittedKey) {
     SCOPED_TRACE(name);
     EXPECT_NO_THROW(sceneWith(parameters));
     for (const char* key : {"power", "distortion", "ambient", "scale", "tint"}) EXPECT_TRUE(parameters.contains(key)) << key;
-    EXPECT_TRUE(parameters["thickness"]["bake"].contains("maxDistance"));
-    EXPECT_TRUE(parameters["thickness"]["bake"].contains("falloff"));
+    // The bake's fitted keys: the occlusion law's reach and falloff, or the transmittance law's
+    // mean free path (the fit chooses the law per medium, presets.md).
+    const json& bake = parameters["thickness"]["bake"];
+    const bool transmittance = bake.value("law", "occlusion") == "transmittance";
+    for (const char* key : transmittance ? std::vector<const char*>{"meanFreePath"} : std::vector<const char*>{"maxDistance", "falloff"})
+      EXPECT_TRUE(bake.contains(key)) << key;
     const Translucency viaName = translucencyOf({{"preset", name}});
     EXPECT_EQ(viaName, translucencyOf(parameters));
   }
