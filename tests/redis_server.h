@@ -1,8 +1,10 @@
 #pragma once
 // A real redis-server (Debian's) on loopback for a test: a port of its own, no persistence;
 // stopped (and its data gone) when the object is, or on stop().
+#include <netinet/in.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,7 +19,15 @@ namespace lucent::test {
 
 class RedisServer {
  public:
-  RedisServer() : port_(30000 + ::getpid() % 20000) { start(); }
+  // redis-server cannot be asked for a port of its own (its 0 means no TCP), so it is given
+  // one the kernel has just handed out and taken back; should another process take it first,
+  // redis-server exits, and it is started again on another.
+  RedisServer() {
+    for (int attempt = 0; attempt < 5 && pid_ <= 0; ++attempt) {
+      port_ = freePort();
+      start();
+    }
+  }
   ~RedisServer() { stop(); }
   RedisServer(const RedisServer&) = delete;
   RedisServer& operator=(const RedisServer&) = delete;
@@ -40,8 +50,10 @@ class RedisServer {
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     if (posix_spawnp(&pid_, "redis-server", nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    for (int i = 0; i < 100 && cli("PING").find("PONG") == std::string::npos; ++i)
+    for (int i = 0; i < 100 && pid_ > 0 && cli("PING").find("PONG") == std::string::npos; ++i) {
+      if (waitpid(pid_, nullptr, WNOHANG) == pid_) pid_ = -1;  // it exited: the port was taken
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
   }
   void stop() {
     if (pid_ <= 0) return;
@@ -52,7 +64,19 @@ class RedisServer {
   bool running() const { return pid_ > 0; }
 
  private:
-  int port_;
+  static int freePort() {
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t length = sizeof address;
+    ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
+    ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
+    ::close(fd);
+    return ntohs(address.sin_port);
+  }
+
+  int port_ = 0;
   pid_t pid_ = -1;
 };
 

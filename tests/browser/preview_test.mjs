@@ -198,6 +198,18 @@ try {
   assert.ok(meanDifference(await pixels(page), beforeEviction) > 0.5, "and the new view is on screen");
   assert.equal(await page.isVisible("#error"), false);
 
+  // A bundled sample comes at its real size, so that a preset shows its medium there; a file
+  // chosen after it starts again at glTF's metre.
+  await page.selectOption("#sample", "LeePerrySmith.glb");
+  await page.waitForFunction(() => $("metresPerUnit").value === "0.027" && / 0\.\d+ m across/.test($("modelInfo").textContent), null,
+                             { timeout: 60000, polling: 50 });
+  await settled(page);
+  assert.equal(await page.evaluate(() => state.scene.model.metresPerUnit), 0.027);
+  await page.setInputFiles("#files", bunny);
+  await page.waitForFunction(() => $("metresPerUnit").value === "1" && / 2\.51 m across/.test($("modelInfo").textContent), null,
+                             { timeout: 60000, polling: 50 });
+  await settled(page);
+
   // A model the service refuses shows the problem's message on the page.
   const bad = join(scratch, "broken.glb");
   writeFileSync(bad, "glTF but not really");
