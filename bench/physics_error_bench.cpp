@@ -13,8 +13,6 @@
 //            renders them in one run, so that their times compare).
 // One CSV row a point and view: medium, view, renderer, setting, seconds, relative.
 //   build/bench/physics_error_bench SERIES-DIR [MEDIUM...]   (default: every medium of media.json)
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -65,11 +63,6 @@ const std::vector<Setting>& settings() {
   return all;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 struct Point {
   double seconds, relative;
 };
@@ -79,7 +72,7 @@ class HeldOutView {
   HeldOutView(const FitView& view, std::vector<uint8_t> mask, Renderer& renderer)
       : view_(view), mask_(std::move(mask)), renderer_(renderer), files_(view.sceneDir.string()) {}
 
-  // The scene at `setting`, rendered: its error, and the median of three frames' time.
+  // The scene at `setting`: its error, and its time with the bake kept and done afresh.
   std::pair<Point, Point> lucent(const std::string& medium, const Setting& setting) {
     // The preset's parameters, as the fit recorded its error with them: by name, the fit scene's
     // own bake keys (its meanFreePath, the transmittance law's starting point) would replace the
@@ -90,17 +83,10 @@ class HeldOutView {
     ThicknessBakes kept(nullptr);
     const SceneRender first = renderScene(description, view_.model, kept, renderer_, files_);
     const double relative = imageError(first.frame.rgba, view_.reference, mask_).relative;
-    const auto seconds = [&](bool afresh) {
-      std::vector<double> s;
-      for (int run = 0; run < 3; ++run) {
-        ThicknessBakes uncached(nullptr);
-        const auto start = std::chrono::steady_clock::now();
-        renderScene(description, view_.model, afresh ? uncached : kept, renderer_, files_);
-        s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-      }
-      return median(s);
+    const auto seconds = [&](TranslucencyFit::Bake bake) {
+      return TranslucencyFit::sceneMs(description, view_, renderer_, kept, bake) / 1000;
     };
-    return {{seconds(false), relative}, {seconds(true), relative}};
+    return {{seconds(TranslucencyFit::Bake::Kept), relative}, {seconds(TranslucencyFit::Bake::Afresh), relative}};
   }
 
   // Cycles' render at `samples` a pixel, if it was made.

@@ -269,15 +269,17 @@ ImageError TranslucencyFit::error(size_t i, const json& translucency) {
 }
 
 double TranslucencyFit::viewMs(size_t i, const json& translucency, Bake bake) {
-  const FitView& v = views_[i];
-  const SceneDescription scene = parseSceneJson(sceneWithTranslucency(v.scene, translucency));
-  const DirectoryResolver files(v.sceneDir.string());
-  if (bake == Bake::Kept) renderScene(scene, v.model, bakes_, renderer_, files);
+  return sceneMs(parseSceneJson(sceneWithTranslucency(views_[i].scene, translucency)), views_[i], renderer_, bakes_, bake);
+}
+
+double TranslucencyFit::sceneMs(const SceneDescription& scene, const FitView& view, Renderer& renderer, ThicknessBakes& kept, Bake bake) {
+  const DirectoryResolver files(view.sceneDir.string());
+  if (bake == Bake::Kept) renderScene(scene, view.model, kept, renderer, files);
   std::vector<double> ms;
   for (int run = 0; run < 3; ++run) {
     ThicknessBakes uncached(nullptr);
     const auto start = std::chrono::steady_clock::now();
-    renderScene(scene, v.model, bake == Bake::Afresh ? uncached : bakes_, renderer_, files);
+    renderScene(scene, view.model, bake == Bake::Afresh ? uncached : kept, renderer, files);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
   return median(ms);

@@ -95,6 +95,9 @@ class TranslucencyFit {
   // afresh, or read from memory as a re-render with other parameters of the same bake reads it.
   enum class Bake { Afresh, Kept };
   double viewMs(size_t i, const nlohmann::json& translucency, Bake bake);
+  // The same for any scene of a view (its quality settings changed, say): `kept` holds the bake
+  // a re-render reads, filled by a first render.
+  static double sceneMs(const SceneDescription& scene, const FitView& view, Renderer& renderer, ThicknessBakes& kept, Bake bake);
 
   struct Result {
     FitParameters best;

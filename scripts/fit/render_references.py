@@ -93,11 +93,12 @@ def main():
         return
     references = ROOT / "references"
     references.mkdir(exist_ok=True)
+    if args.series:
+        args.series_dir.mkdir(parents=True, exist_ok=True)
     for name, medium, surface, split in jobs:
         if args.only and name not in args.only:
             continue
         if args.series:
-            args.series_dir.mkdir(parents=True, exist_ok=True)
             for samples in args.series if split == "test" else []:
                 out = args.series_dir / f"{name}-{samples}spp.exr"
                 if not out.exists():
