@@ -44,8 +44,9 @@ double bakeLength(const FitParameters& p) {
   return p.transmittance() ? std::max({p.meanFreePath.r, p.meanFreePath.g, p.meanFreePath.b}) : p.maxDistance;
 }
 
-// The unknowns BOBYQA moves: power and the bake's length as logarithms (each spans decades), distortion.
-std::vector<double> nonlinearPointOf(const FitParameters& p) { return {std::log(p.power), p.distortion, std::log(bakeLength(p))}; }
+// The unknowns BOBYQA moves: power and the bake's length as logarithms (each spans decades),
+// distortion, the wrap.
+std::vector<double> nonlinearPointOf(const FitParameters& p) { return {std::log(p.power), p.distortion, std::log(bakeLength(p)), p.wrap}; }
 
 FitParameters withNonlinearPoint(FitParameters p, const std::vector<double>& x) {
   p.power = std::exp(x[0]);
@@ -54,8 +55,12 @@ FitParameters withNonlinearPoint(FitParameters p, const std::vector<double>& x) 
     p.meanFreePath *= std::exp(x[2]) / bakeLength(p);
   else
     p.maxDistance = std::exp(x[2]);
+  p.wrap = x[3];
   return p;
 }
+
+// The widest wrap BOBYQA tries: past it every medium's key-lit views only got worse (issue 25).
+constexpr double kMaxWrap = 0.5;
 
 // An image's RGB over the pixels of a mask, packed.
 std::vector<float> maskedRgb(const float* pixels, int channels, const std::vector<uint8_t>& mask) {
@@ -76,6 +81,8 @@ FitParameters startOf(const FitView& view) {
     p.distortion = t.value("distortion", p.distortion);
     const double scale = t.value("scale", 1.0);
     const std::vector<double> tint = t.value("tint", std::vector<double>{1, 1, 1});
+    const std::vector<double> wrap = t.value("wrap", std::vector<double>{0, 0, 0});
+    p.wrap = *std::max_element(wrap.begin(), wrap.end());
     p.transmission = glm::dvec3(tint[0], tint[1], tint[2]) * scale;
     p.ambientShare = scale > 0 ? t.value("ambient", 0.0) / scale : 0;
     const json bake = t.contains("thickness") ? t["thickness"].value("bake", json::object()) : json::object();
@@ -223,8 +230,11 @@ json FitParameters::translucency() const {
           {"ambient", fourDigits(ambientShare * scale)},
           {"scale", fourDigits(scale)},
           {"tint", {fourDigits(tint.r), fourDigits(tint.g), fourDigits(tint.b)}},
+          {"wrap", {fourDigits(wrapColour().r), fourDigits(wrapColour().g), fourDigits(wrapColour().b)}},
           {"thickness", {{"bake", bake}}}};
 }
+
+glm::dvec3 FitParameters::wrapColour() const { return wrap * meanFreePath / std::max({meanFreePath.r, meanFreePath.g, meanFreePath.b}); }
 
 json sceneWithTranslucency(const json& scene, const json& translucency) {
   json out = scene;
@@ -390,8 +400,8 @@ TranslucencyFit::Result TranslucencyFit::fit(const std::vector<std::string>& fal
   const double radius = first.model->bounds.radius;
   // Bounds wide enough for every medium tried, narrow enough that BOBYQA's first steps land on
   // images that differ.
-  const std::vector<double> lower{std::log(0.1), -2, std::log(radius / 500)};
-  const std::vector<double> upper{std::log(128.0), 4, std::log(20 * radius)};
+  const std::vector<double> lower{std::log(0.1), -2, std::log(radius / 500), 0};
+  const std::vector<double> upper{std::log(128.0), 4, std::log(20 * radius), kMaxWrap};
   struct Search {
     TranslucencyFit* fit;
     FitParameters from;  // the falloff being tried, and where it starts
@@ -428,7 +438,7 @@ TranslucencyFit::Result TranslucencyFit::fit(const std::vector<std::string>& fal
       search.from.law = "occlusion";
       search.from.falloff = falloff;
     }
-    nlopt::opt opt(nlopt::LN_BOBYQA, 3);
+    nlopt::opt opt(nlopt::LN_BOBYQA, lower.size());
     opt.set_lower_bounds(lower);
     opt.set_upper_bounds(upper);
     opt.set_maxeval(evaluations);

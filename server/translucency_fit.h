@@ -67,7 +67,11 @@ struct FitParameters {
   std::string falloff = "none";
   std::string law = "occlusion";
   glm::dvec3 meanFreePath{0.001};  // model units
+  // T5's wrap in its widest channel; the channels keep the ratios of meanFreePath (the fit
+  // scenes': the medium's diffusion lengths), as light carries furthest where it travels furthest.
+  double wrap = 0;
   bool transmittance() const { return law == "transmittance"; }
+  glm::dvec3 wrapColour() const;
   nlohmann::json translucency() const;
 };
 
@@ -79,8 +83,8 @@ nlohmann::json sceneWithTranslucency(const nlohmann::json& scene, const nlohmann
 
 // How the fit searches: the image is linear in scale x tint and in ambient once power,
 // distortion and the bake are fixed (R, T4: radiance = direct + transmission x (back + share x
-// ambient term) per channel, summed over the lights). So BOBYQA moves only power, distortion
-// and maxDistance; at each of its points two renders give every view's direct, back and
+// ambient term) per channel, summed over the lights; T5's diffusion is part of direct). So
+// BOBYQA moves only power, distortion, maxDistance and the wrap; at each of its points two renders give every view's direct, back and
 // ambient terms (the translucency AOV of a frame at unit scale, and a second frame at unit
 // ambient), and the rest is solved there: transmission in closed form (weighted least squares
 // per channel) for each ambient share that a one-dimensional NLopt search (Sbplx) tries.

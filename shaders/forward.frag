@@ -37,7 +37,8 @@ vec3 surfaceRadiance(MaterialData m, Surface s, vec3 V, float transmission) {
     vec3 E = incidentLight(lights[k], inPosition, frame.minLightDistanceSq, L);
     sum += shadowedDirect(lights[k], inPosition, s.N, direct(s.N, V, L, E, cDiff, f0, alpha));
     if (translucent)
-      sum += translucency(s.N, V, L, E, cDiff, t, m.translucency.power, m.translucency.distortion, m.translucency.ambient,
+      sum += diffusion(s.N, L, E, cDiff, m.wrap) +
+             translucency(s.N, V, L, E, cDiff, t, m.translucency.power, m.translucency.distortion, m.translucency.ambient,
                           m.translucency.scale * lights[k].radianceAndTranslucencyScale.w);
   }
   return sum;

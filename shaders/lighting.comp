@@ -187,11 +187,14 @@ void main() {
   vec3 directSum = vec3(0.0), translucencySum = vec3(0.0);
   bool translucent = TRANSLUCENCY && tile.translucent && materialTranslucent;
   vec3 t = translucent ? imageLoad(gb3, pixel).rgb : vec3(0.0);  // local thickness, only where it is used
+  vec3 wrap = translucent ? materials[materialIndex].wrap : vec3(0.0);
+  bool diffuses = any(greaterThan(wrap, vec3(0.0)));
   for (int k = 0; k < LIGHT_COUNT; ++k) {
     if (!lightInTile(tile, k)) continue;
     vec3 L;
     vec3 E = incidentLight(lights[k], p, frame.minLightDistanceSq, L);
     directSum += shadowedDirect(lights[k], p, N, direct(N, V, L, E, cDiff, f0, alpha));
+    if (diffuses) directSum += diffusion(N, L, E, cDiff, wrap);
     if (TRANSLUCENCY && translucent)
       translucencySum += translucency(N, V, L, E, cDiff, t, params.power, params.distortion, params.ambient,
                                       params.scale * lights[k].radianceAndTranslucencyScale.w);

@@ -27,6 +27,8 @@ struct MaterialData {
   TranslucencyParams translucency;
   vec3 tint;
   int thicknessMode;        // THICKNESS_*
+  vec3 wrap;                // shading.md T5, per channel
+  float wrapPadding;        // fills wrap's 16 bytes
   vec3 thickness;           // the constant t, or the attenuation colour (volume)
   float volumeThickness;    // volume: thicknessFactor
   float attenuationDistance;  // volume: 0 is unlimited

@@ -31,6 +31,8 @@ struct MaterialData {
   TranslucencyParams translucency;
   glm::vec3 tint{0};
   int32_t thicknessMode = THICKNESS_NONE;
+  glm::vec3 wrap{0};  // shading.md T5
+  float wrapPadding = 0;
   glm::vec3 thickness{0};  // the constant t, or the attenuation colour (volume)
   float volumeThickness = 0;
   float attenuationDistance = 0;  // 0: unlimited
@@ -39,9 +41,9 @@ struct MaterialData {
   float transmission = 0;  // KHR_materials_transmission's factor
   TextureSlot slots[SLOT_COUNT];
 };
-static_assert(sizeof(MaterialData) == 7 * 16 + SLOT_COUNT * 48);
-static_assert(offsetof(MaterialData, tint) % 16 == 0 && offsetof(MaterialData, thickness) % 16 == 0 &&
-              offsetof(MaterialData, slots) == 7 * 16);
+static_assert(sizeof(MaterialData) == 8 * 16 + SLOT_COUNT * 48);
+static_assert(offsetof(MaterialData, tint) % 16 == 0 && offsetof(MaterialData, wrap) % 16 == 0 &&
+              offsetof(MaterialData, thickness) % 16 == 0 && offsetof(MaterialData, slots) == 8 * 16);
 
 // Four vec4s, as scene_data.glsl says why.
 struct LightData {

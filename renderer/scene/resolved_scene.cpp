@@ -154,6 +154,7 @@ ResolvedTranslucency fromSceneTranslucency(const Translucency& t, const Material
   r.ambient = t.ambient;
   r.scale = t.scale;
   r.tint = t.tint;
+  r.wrap = t.wrap;
   r.pointer = pointer + "/translucency/thickness";
   if (!t.thickness) {
     ownThickness(r, m, prim);

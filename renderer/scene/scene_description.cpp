@@ -329,6 +329,7 @@ Translucency readTranslucency(const json& given) {
   read(t, "ambient", tr.ambient);
   read(t, "scale", tr.scale);
   readVec3(t, "tint", tr.tint);
+  readVec3(t, "wrap", tr.wrap);
   if (t.contains("thickness")) tr.thickness = readThickness(t["thickness"]);
   return tr;
 }

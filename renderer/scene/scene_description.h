@@ -78,6 +78,7 @@ using ThicknessSource = std::variant<ThicknessBake, ThicknessTexture, ThicknessV
 struct Translucency {
   double power = 4, distortion = 0.2, ambient = 0, scale = 1;
   glm::dvec3 tint{1};
+  glm::dvec3 wrap{0};  // shading.md T5, per channel in [0, 1]
   // Absent: the material's own thickness texture if it has one, else a bake.
   std::optional<ThicknessSource> thickness;
   bool operator==(const Translucency&) const = default;

@@ -100,7 +100,9 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
   const ResolvedMaterial& rm = scene.materials[model.primitives[0].material];
   const StatedInputs stated = statedInputs(rm, model.primitives[0]);
   reference::MaterialInputs m;
-  if (rm.translucency) m = {true, rm.translucency->power, rm.translucency->distortion, rm.translucency->ambient, rm.translucency->scale};
+  if (rm.translucency)
+    m = {
+        true, rm.translucency->power, rm.translucency->distortion, rm.translucency->ambient, rm.translucency->scale, rm.translucency->wrap};
   const reference::EnvironmentInputs studio{studioLighting(), brdfLut()};  // the scenes here light with the default
   const LitPixels lit = litPixels(img, scene, model);
   double peak = 0;
@@ -243,6 +245,10 @@ TEST_F(GpuTest, TransparentBackgroundHasZeroAlphaAndAovsAreZeroThere) {
 const std::string kTranslucent =
     R"("baseColorFactor": [0.9, 0.6, 0.5, 1], "metallicFactor": 0.1, "roughnessFactor": 0.6,
        "translucency": {"power": 3, "distortion": 0.3, "ambient": 0.1, "scale": 1.5, "tint": [1, 0.5, 0.25], "thickness": {"value": [0.9, 0.7, 0.5]}})";
+// T5's wrap, wide enough that the band past the terminator covers many pixels.
+const std::string kWrapped =
+    R"("baseColorFactor": [0.8, 0.5, 0.4, 1], "metallicFactor": 0, "roughnessFactor": 0.5,
+       "translucency": {"power": 8, "distortion": 0.1, "scale": 0.5, "wrap": [0.5, 0.25, 0.1], "thickness": {"value": 0.6}})";
 const std::string kOpaque =
     R"("baseColorFactor": [0.3, 0.8, 0.4, 1], "metallicFactor": 0.7, "roughnessFactor": 0.4, "emissiveFactor": [0.02, 0.01, 0.0])";
 
@@ -263,6 +269,9 @@ INSTANTIATE_TEST_SUITE_P(
             R"([{"type": "spot", "position": [0, 1, -4], "direction": [0, -0.2, 1], "innerConeAngle": 10, "outerConeAngle": 30, "intensity": 60, "translucencyScale": 2},
                          {"type": "spot", "position": [3, 3, 3], "direction": [-1, -1, -1], "outerConeAngle": 20, "intensity": 40}])",
             kTranslucent},
+        // T5: a key from the side, so that the wrap's band past the terminator faces the camera.
+        AnalyticCase{"WrappedDiffusionPastTheTerminator", R"({"position": [0, 0, 5], "target": [0, 0, 0]})",
+                     R"([{"type": "directional", "direction": [-1, -0.1, -0.5], "intensity": 3}])", kWrapped},
         // Issue 13's look-dev case: a coloured dielectric, front-lit by a point light.
         AnalyticCase{"FrontLitColouredPointLight", R"({"position": [0, 0, 5], "target": [0, 0, 0]})",
                      R"([{"type": "point", "position": [0.5, 1, 4], "intensity": 20}])",

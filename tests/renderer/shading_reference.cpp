@@ -116,6 +116,10 @@ Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedSc
     // (S1) the light's visibility shadows its direct term; its translucency is light that went through.
     r.direct += brdfDirect(N, V, L, E, cDiff, f0, alpha) * (visibility.empty() ? 1.0 : visibility[k]);
     if (!m.translucent) continue;
+    // (T5) what wrapping the diffuse term adds, unshadowed: the light the medium carries.
+    const double NdotL = glm::dot(N, L);
+    const glm::dvec3 wrapped = glm::max((NdotL + m.wrap) / (1.0 + m.wrap), glm::dvec3(0));
+    r.direct += (cDiff / kPi) * E * (wrapped - std::max(NdotL, 0.0));
     const glm::dvec3 vLT = L + N * m.distortion;
     const double x = std::clamp(glm::dot(V, -vLT), 0.0, 1.0);
     const double back = (m.power == 0 ? 1.0 : std::pow(x, m.power)) * m.scale * light.translucencyScale;

@@ -20,6 +20,7 @@ struct SurfaceInputs {
 struct MaterialInputs {
   bool translucent = false;
   double power = 0, distortion = 0, ambient = 0, scale = 1;
+  glm::dvec3 wrap{0};
 };
 
 struct Radiance {
