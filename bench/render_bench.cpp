@@ -3,7 +3,8 @@
 // shader cache warm after the first). Warm: one process, the model already resident; each
 // warm frame is followed by the same frame without an environment ("environment": null), so
 // that the cost of image-based lighting is read side by side; then the default thumbnail (the
-// README's rig, no scene) with and without shadows, frame after frame, for their cost.
+// README's rig, no scene) with and without shadows, and the scene with and without
+// translucency's wrap, frame after frame, for their cost.
 //   build/bench/render_bench [runs]
 #include <sys/wait.h>
 
@@ -42,6 +43,29 @@ std::string sceneJson() {
                {"type": "directional", "direction": [0.1, -0.2, 1], "intensity": 3}],
     "materials": [{"match": "*", "translucency": {"power": 4, "distortion": 0.2, "thickness": {"value": 0.6}}}],
     "output": {"width": 512, "height": 512, "format": "png"}})";
+}
+
+// Two scenes' frames, alternating so that both see the same machine: each one's total per image
+// (render and encode) and lighting pass, medians over `runs` (the first pair, pipelines' first
+// use, left out), and the stage `stageMs` reads of the first scene's frames.
+struct Pair {
+  double total[2], lighting[2], stage;
+};
+template <class Stage>
+Pair pairedFrames(lucent::Renderer& renderer, const std::shared_ptr<const lucent::Model>& model, const lucent::ResolvedScene (&scenes)[2],
+                  const lucent::OutputDescription& output, const lucent::FileResolver& files, int runs, Stage stageMs) {
+  std::vector<double> total[2], lighting[2], stage;
+  for (int i = 0; i < runs + 1; ++i)
+    for (int k = 0; k < 2; ++k) {
+      const auto a = Clock::now();
+      const lucent::RenderedFrame img = renderer.render(model, scenes[k], files);
+      lucent::encodeImage(img, output);
+      if (i == 0) continue;
+      total[k].push_back(ms(a, Clock::now()));
+      lighting[k].push_back(img.stats.lightingMs);
+      if (k == 0) stage.push_back(stageMs(img.stats));
+    }
+  return {{median(total[0]), median(total[1])}, {median(lighting[0]), median(lighting[1])}, median(stage)};
 }
 
 double coldProcessMs(const std::string& scenePath, const std::string& out) {
@@ -119,27 +143,17 @@ int main(int argc, char** argv) {
     bareLighting.push_back(bareImg.stats.lightingMs);
   }
 
-  // The default thumbnail, shadows on and off, alternating so that both see the same machine.
+  // The default thumbnail, shadows on and off.
   SceneDescription thumbnail = parseScene(R"({"model": {"uri": ")" + kModel + R"("}})");
   SceneDescription unshadowed = thumbnail;
   unshadowed.shadows.enabled = false;
-  const ResolvedScene rig = resolveScene(thumbnail, *model), rigUnshadowed = resolveScene(unshadowed, *model);
-  std::vector<double> rigTotal, rigShadow, rigLighting, flatTotal, flatLighting;
-  for (int i = 0; i < runs + 1; ++i) {
-    const auto a = Clock::now();
-    const RenderedFrame img = renderer.render(model, rig, files);
-    encodeImage(img, thumbnail.output);
-    const auto b = Clock::now();
-    const RenderedFrame flat = renderer.render(model, rigUnshadowed, files);
-    encodeImage(flat, thumbnail.output);
-    const auto c = Clock::now();
-    if (i == 0) continue;  // the shadow pipelines' first use
-    rigTotal.push_back(ms(a, b));
-    rigShadow.push_back(img.stats.shadowMs);
-    rigLighting.push_back(img.stats.lightingMs);
-    flatTotal.push_back(ms(b, c));
-    flatLighting.push_back(flat.stats.lightingMs);
-  }
+  const ResolvedScene rigs[2] = {resolveScene(thumbnail, *model), resolveScene(unshadowed, *model)};
+  const Pair shadows = pairedFrames(renderer, model, rigs, thumbnail.output, files, runs, [](const RenderStats& s) { return s.shadowMs; });
+  // The benchmark's scene with and without translucency's wrap (shading.md T5).
+  SceneDescription wrapped = scene;
+  (*wrapped.materials[0].translucency)->wrap = glm::dvec3(0.1, 0.06, 0.03);
+  const ResolvedScene wraps[2] = {resolveScene(wrapped, *model), resolved};
+  const Pair wrap = pairedFrames(renderer, model, wraps, scene.output, files, runs, [](const RenderStats& s) { return s.lightingMs; });
 
   const std::filesystem::path modelPath(kModel);
   const std::string modelName = (modelPath.parent_path().filename() / modelPath.filename()).string();  // not the machine's checkout
@@ -164,12 +178,17 @@ int main(int argc, char** argv) {
   std::printf("%-44s %10.2f\n", "warm, no environment: lighting", median(bareLighting));
   std::printf("%-44s %10.2f\n", "warm, no environment: total per image", median(bareTotal));
   std::printf("\ndefault thumbnail (the rig: 2 directional lights with the studio environment), 512x512 png\n");
-  std::printf("%-44s %10.2f\n", "warm, shadows: shadow maps", median(rigShadow));
-  std::printf("%-44s %10.2f\n", "warm, shadows: lighting", median(rigLighting));
-  std::printf("%-44s %10.2f\n", "warm, shadows: total per image", median(rigTotal));
-  std::printf("%-44s %10.2f\n", "warm, no shadows: lighting", median(flatLighting));
-  std::printf("%-44s %10.2f\n", "warm, no shadows: total per image", median(flatTotal));
-  std::printf("%-44s %10.2f\n", "shadows' cost, median ratio", median(rigTotal) / median(flatTotal));
+  std::printf("%-44s %10.2f\n", "warm, shadows: shadow maps", shadows.stage);
+  std::printf("%-44s %10.2f\n", "warm, shadows: lighting", shadows.lighting[0]);
+  std::printf("%-44s %10.2f\n", "warm, shadows: total per image", shadows.total[0]);
+  std::printf("%-44s %10.2f\n", "warm, no shadows: lighting", shadows.lighting[1]);
+  std::printf("%-44s %10.2f\n", "warm, no shadows: total per image", shadows.total[1]);
+  std::printf("%-44s %10.2f\n", "shadows' cost, median ratio", shadows.total[0] / shadows.total[1]);
+  std::printf("\nthe benchmark's scene with translucency's wrap (T5) [0.1, 0.06, 0.03] and without\n");
+  std::printf("%-44s %10.2f\n", "warm, wrap: lighting", wrap.lighting[0]);
+  std::printf("%-44s %10.2f\n", "warm, no wrap: lighting", wrap.lighting[1]);
+  std::printf("%-44s %10.2f\n", "wrap's cost in lighting, median ratio", wrap.lighting[0] / wrap.lighting[1]);
+  std::printf("%-44s %10.2f\n", "wrap's cost per image, median ratio", wrap.total[0] / wrap.total[1]);
   std::printf("\n(%d warm runs; medians)\n", runs);
   return 0;
 }

@@ -3,8 +3,8 @@
 // Lighting pass: tile-based deferred shading as in Frostbite 2. A tile is one subgroup (on
 // lavapipe's 256-bit vectors, 8 pixels of a row): it classifies itself with subgroup
 // reductions: does it hold a translucent pixel, and which lights reach its bounding box;
-// then every pixel sums shading.md's four terms:
-//   radiance = emission + ambient + environment + sum_k (direct_k + translucency_k)
+// then every pixel sums shading.md's terms (R):
+//   radiance = emission + ambient + environment + sum_k (direct_k + diffusion_k + translucency_k)
 // (direct_k shadowed by the light's shadow maps, shadows.glsl), and, unless SSAA follows, takes it on to the display (output.glsl) in the same pass.
 // Tiles are subgroups, not 16x16 workgroups, because a workgroup-wide reduction needs
 // barriers, which llvmpipe compiles into coroutines: they cost a third of the pass.

@@ -1,6 +1,6 @@
 #pragma once
 // LightingPass: shades the G-buffer (lighting.comp): tiles classified and lights culled per
-// subgroup, shading.md's four terms summed, and, unless SSAA follows, the pixel taken on to
+// subgroup, shading.md's terms (R) summed, and, unless SSAA follows, the pixel taken on to
 // the display in the same pass.
 #include <array>
 #include <map>

@@ -173,6 +173,14 @@ try {
   await page.selectOption("#preset", "");
   await settled(page);
   assert.ok(meanDifference(await pixels(page), orbited) < 0.5, "no preset: the controls' image again");
+  // The wrap (shading.md T5): the scene carries it, the terminator brightens; 0 leaves it out.
+  await pressKeys(page, "#wrap", "ArrowRight", 20);
+  await settled(page);
+  assert.deepEqual(await page.evaluate(() => state.scene.materials[0].translucency.wrap), [0.2, 0.2, 0.2]);
+  assert.ok(meanDifference(await pixels(page), orbited) > 0.5, "a wrap changes the image");
+  await pressKeys(page, "#wrap", "ArrowLeft", 20);
+  await settled(page);
+  assert.equal(await page.evaluate(() => state.scene.materials[0].translucency.wrap), undefined, "0, the default, is left out");
 
   // The head, for the timings of a 17.7k-triangle model.
   await page.setInputFiles("#files", head);

@@ -90,6 +90,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "/materials/0/translucency/power"},
         BadScene{"NegativeTint", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"tint": [1, -1, 1]}}]})",
                  "/materials/0/translucency/tint/1"},
+        BadScene{"WrapAboveOne", R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"wrap": [0.1, 1.5, 0]}}]})",
+                 "/materials/0/translucency/wrap/1"},
         BadScene{"ThicknessValueAboveOne",
                  R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 2}}}]})",
                  "/materials/0/translucency/thickness/value"},
@@ -178,6 +180,7 @@ TEST(SceneValidation, TranslucencyDefaultsAndNull) {
   const Translucency& t = **s.materials[0].translucency;
   EXPECT_EQ(t.power, 4);
   EXPECT_EQ(t.distortion, 0.2);
+  EXPECT_EQ(t.wrap, glm::dvec3(0));
   EXPECT_FALSE(t.thickness.has_value());
   EXPECT_FALSE(s.materials[1].translucency->has_value());
 }
