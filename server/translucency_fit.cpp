@@ -45,8 +45,10 @@ double bakeLength(const FitParameters& p) {
 }
 
 // The unknowns BOBYQA moves: power and the bake's length as logarithms (each spans decades),
-// distortion, the wrap.
-std::vector<double> nonlinearPointOf(const FitParameters& p) { return {std::log(p.power), p.distortion, std::log(bakeLength(p)), p.wrap}; }
+// distortion, the wrap, the diffuse scale.
+std::vector<double> nonlinearPointOf(const FitParameters& p) {
+  return {std::log(p.power), p.distortion, std::log(bakeLength(p)), p.wrap, p.diffuseScale};
+}
 
 FitParameters withNonlinearPoint(FitParameters p, const std::vector<double>& x) {
   p.power = std::exp(x[0]);
@@ -56,11 +58,14 @@ FitParameters withNonlinearPoint(FitParameters p, const std::vector<double>& x) 
   else
     p.maxDistance = std::exp(x[2]);
   p.wrap = x[3];
+  p.diffuseScale = x[4];
   return p;
 }
 
 // The widest wrap BOBYQA tries: past it every medium's key-lit views only got worse (issue 25).
 constexpr double kMaxWrap = 0.5;
+// The diffuse scales it tries: a medium returning from half to twice a Lambert surface's light.
+constexpr double kDiffuseScales[2] = {0.5, 2};
 
 // An image's RGB over the pixels of a mask, packed.
 std::vector<float> maskedRgb(const float* pixels, int channels, const std::vector<uint8_t>& mask) {
@@ -83,6 +88,7 @@ FitParameters startOf(const FitView& view) {
     const std::vector<double> tint = t.value("tint", std::vector<double>{1, 1, 1});
     const std::vector<double> wrap = t.value("wrap", std::vector<double>{0, 0, 0});
     p.wrap = *std::max_element(wrap.begin(), wrap.end());
+    p.diffuseScale = t.value("diffuseScale", 1.0);
     p.transmission = glm::dvec3(tint[0], tint[1], tint[2]) * scale;
     p.ambientShare = scale > 0 ? t.value("ambient", 0.0) / scale : 0;
     const json bake = t.contains("thickness") ? t["thickness"].value("bake", json::object()) : json::object();
@@ -231,6 +237,7 @@ json FitParameters::translucency() const {
           {"scale", fourDigits(scale)},
           {"tint", {fourDigits(tint.r), fourDigits(tint.g), fourDigits(tint.b)}},
           {"wrap", {fourDigits(wrapColour().r), fourDigits(wrapColour().g), fourDigits(wrapColour().b)}},
+          {"diffuseScale", fourDigits(diffuseScale)},
           {"thickness", {{"bake", bake}}}};
 }
 
@@ -400,8 +407,8 @@ TranslucencyFit::Result TranslucencyFit::fit(const std::vector<std::string>& fal
   const double radius = first.model->bounds.radius;
   // Bounds wide enough for every medium tried, narrow enough that BOBYQA's first steps land on
   // images that differ.
-  const std::vector<double> lower{std::log(0.1), -2, std::log(radius / 500), 0};
-  const std::vector<double> upper{std::log(128.0), 4, std::log(20 * radius), kMaxWrap};
+  const std::vector<double> lower{std::log(0.1), -2, std::log(radius / 500), 0, kDiffuseScales[0]};
+  const std::vector<double> upper{std::log(128.0), 4, std::log(20 * radius), kMaxWrap, kDiffuseScales[1]};
   struct Search {
     TranslucencyFit* fit;
     FitParameters from;  // the falloff being tried, and where it starts

@@ -70,6 +70,7 @@ struct FitParameters {
   // T5's wrap in its widest channel; the channels keep the ratios of meanFreePath (the fit
   // scenes': the medium's diffusion lengths), as light carries furthest where it travels furthest.
   double wrap = 0;
+  double diffuseScale = 1;  // the medium's diffuse reflectance over its albedo's (shading.md, Inputs)
   bool transmittance() const { return law == "transmittance"; }
   glm::dvec3 wrapColour() const;
   nlohmann::json translucency() const;
@@ -84,10 +85,10 @@ nlohmann::json sceneWithTranslucency(const nlohmann::json& scene, const nlohmann
 // How the fit searches: the image is linear in scale x tint and in ambient once power,
 // distortion and the bake are fixed (R, T4: radiance = direct + transmission x (back + share x
 // ambient term) per channel, summed over the lights; T5's diffusion is part of direct). So
-// BOBYQA moves only power, distortion, maxDistance and the wrap; at each of its points two renders give every view's direct, back and
-// ambient terms (the translucency AOV of a frame at unit scale, and a second frame at unit
-// ambient), and the rest is solved there: transmission in closed form (weighted least squares
-// per channel) for each ambient share that a one-dimensional NLopt search (Sbplx) tries.
+// BOBYQA moves only power, distortion, maxDistance, the wrap and the diffuse scale; at each of its points two renders give every view's
+// direct, back and ambient terms (the translucency AOV of a frame at unit scale, and a second frame at unit ambient), and the rest is
+// solved there: transmission in closed form (weighted least squares per channel) for each ambient share that a one-dimensional NLopt search
+// (Sbplx) tries.
 class TranslucencyFit {
  public:
   TranslucencyFit(std::vector<FitView> views, Renderer& renderer);

@@ -25,19 +25,20 @@ layout(location = 0, index = 1) out vec4 transmittance;  // rgb: (B3); a: its me
 // not transmit.
 vec3 surfaceRadiance(MaterialData m, Surface s, vec3 V, float transmission) {
   if (m.unlit != 0) return s.baseColor.rgb;  // (U1)
-  vec3 cDiff = s.baseColor.rgb * (1.0 - s.metallic) * (1.0 - transmission);
-  vec3 f0 = mix(vec3(0.04), s.baseColor.rgb, s.metallic);
-  float alpha = s.roughness * s.roughness;
-  vec3 sum = s.emission + cDiff * frame.ambient * s.occlusion;
-  if (ENVIRONMENT) sum += environmentLight(s.N, V, cDiff, f0, s.roughness, s.occlusion);
   bool translucent = m.thicknessMode != THICKNESS_NONE;
   vec3 t = translucent ? localThickness(m) : vec3(0.0);
+  vec3 cDiff = s.baseColor.rgb * (1.0 - s.metallic) * (1.0 - transmission);
+  vec3 cReflected = translucent ? cDiff * m.diffuseScale : cDiff;  // c_diff of D3, T5, A1, I1
+  vec3 f0 = mix(vec3(0.04), s.baseColor.rgb, s.metallic);
+  float alpha = s.roughness * s.roughness;
+  vec3 sum = s.emission + cReflected * frame.ambient * s.occlusion;
+  if (ENVIRONMENT) sum += environmentLight(s.N, V, cReflected, f0, s.roughness, s.occlusion);
   for (int k = 0; k < LIGHT_COUNT; ++k) {
     vec3 L;
     vec3 E = incidentLight(lights[k], inPosition, frame.minLightDistanceSq, L);
-    sum += shadowedDirect(lights[k], inPosition, s.N, direct(s.N, V, L, E, cDiff, f0, alpha));
+    sum += shadowedDirect(lights[k], inPosition, s.N, direct(s.N, V, L, E, cReflected, f0, alpha));
     if (translucent)
-      sum += diffusion(s.N, L, E, cDiff, m.wrap) +
+      sum += diffusion(s.N, L, E, cReflected, m.wrap) +
              translucency(s.N, V, L, E, cDiff, t, m.translucency.power, m.translucency.distortion, m.translucency.ambient,
                           m.translucency.scale * lights[k].radianceAndTranslucencyScale.w);
   }

@@ -177,24 +177,25 @@ void main() {
   }
   vec3 V = viewVector(p);
 
-  vec3 cDiff = baseColor * (1.0 - metallic);
-  vec3 f0 = mix(vec3(0.04), baseColor, metallic);
-  float alpha = roughness * roughness;
-
-  // The light of the surroundings: the uniform ambient (A1) and the environment (I1, I2).
-  vec3 ambientTerm = cDiff * frame.ambient * occlusion;
-  if (ENVIRONMENT) ambientTerm += environmentLight(N, V, cDiff, f0, roughness, occlusion);
-  vec3 directSum = vec3(0.0), translucencySum = vec3(0.0);
   bool translucent = TRANSLUCENCY && tile.translucent && materialTranslucent;
   vec3 t = translucent ? imageLoad(gb3, pixel).rgb : vec3(0.0);  // local thickness, only where it is used
   vec3 wrap = translucent ? materials[materialIndex].wrap : vec3(0.0);
   bool diffuses = any(greaterThan(wrap, vec3(0.0)));
+  vec3 cDiff = baseColor * (1.0 - metallic);
+  vec3 cReflected = translucent ? cDiff * materials[materialIndex].diffuseScale : cDiff;  // c_diff of D3, T5, A1, I1
+  vec3 f0 = mix(vec3(0.04), baseColor, metallic);
+  float alpha = roughness * roughness;
+
+  // The light of the surroundings: the uniform ambient (A1) and the environment (I1, I2).
+  vec3 ambientTerm = cReflected * frame.ambient * occlusion;
+  if (ENVIRONMENT) ambientTerm += environmentLight(N, V, cReflected, f0, roughness, occlusion);
+  vec3 directSum = vec3(0.0), translucencySum = vec3(0.0);
   for (int k = 0; k < LIGHT_COUNT; ++k) {
     if (!lightInTile(tile, k)) continue;
     vec3 L;
     vec3 E = incidentLight(lights[k], p, frame.minLightDistanceSq, L);
-    directSum += shadowedDirect(lights[k], p, N, direct(N, V, L, E, cDiff, f0, alpha));
-    if (diffuses) directSum += diffusion(N, L, E, cDiff, wrap);
+    directSum += shadowedDirect(lights[k], p, N, direct(N, V, L, E, cReflected, f0, alpha));
+    if (diffuses) directSum += diffusion(N, L, E, cReflected, wrap);
     if (TRANSLUCENCY && translucent)
       translucencySum += translucency(N, V, L, E, cDiff, t, params.power, params.distortion, params.ambient,
                                       params.scale * lights[k].radianceAndTranslucencyScale.w);

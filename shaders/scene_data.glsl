@@ -28,7 +28,7 @@ struct MaterialData {
   vec3 tint;
   int thicknessMode;        // THICKNESS_*
   vec3 wrap;                // shading.md T5, per channel
-  float wrapPadding;        // fills wrap's 16 bytes
+  float diffuseScale;       // c_diff's factor for a translucent material (shading.md, Inputs)
   vec3 thickness;           // the constant t, or the attenuation colour (volume)
   float volumeThickness;    // volume: thicknessFactor
   float attenuationDistance;  // volume: 0 is unlimited

@@ -31,8 +31,8 @@ struct MaterialData {
   TranslucencyParams translucency;
   glm::vec3 tint{0};
   int32_t thicknessMode = THICKNESS_NONE;
-  glm::vec3 wrap{0};  // shading.md T5
-  float wrapPadding = 0;
+  glm::vec3 wrap{0};       // shading.md T5
+  float diffuseScale = 1;  // shading.md, Inputs
   glm::vec3 thickness{0};  // the constant t, or the attenuation colour (volume)
   float volumeThickness = 0;
   float attenuationDistance = 0;  // 0: unlimited

@@ -39,6 +39,7 @@ void setTranslucency(gpu::MaterialData& d, GpuScene& gpu, const Material& m, con
   d.translucency = {float(t.power), float(t.distortion), float(t.ambient), float(t.scale)};
   d.tint = glm::vec3(t.tint);
   d.wrap = glm::vec3(t.wrap);
+  d.diffuseScale = float(t.diffuseScale);
   LUCENT_CHECK(t.thickness != ThicknessKind::Bake,
                "material '" + m.name + "': a bake is resolved to a map or vertex values before the frame is rendered");
   switch (t.thickness) {

@@ -155,6 +155,7 @@ ResolvedTranslucency fromSceneTranslucency(const Translucency& t, const Material
   r.scale = t.scale;
   r.tint = t.tint;
   r.wrap = t.wrap;
+  r.diffuseScale = t.diffuseScale;
   r.pointer = pointer + "/translucency/thickness";
   if (!t.thickness) {
     ownThickness(r, m, prim);

@@ -42,7 +42,8 @@ enum class ThicknessKind { Constant, Texture, Vertex, Volume, Bake };
 struct ResolvedTranslucency {
   double power = 4, distortion = 0.2, ambient = 0, scale = 1;
   glm::dvec3 tint{1};
-  glm::dvec3 wrap{0};  // the scene's (T5); LUCENT_materials_translucency carries none
+  glm::dvec3 wrap{0};       // the scene's (T5); LUCENT_materials_translucency carries none
+  double diffuseScale = 1;  // the scene's (shading.md, Inputs); the glTF extension carries none
   ThicknessKind thickness = ThicknessKind::Constant;
   glm::dvec3 constant{1};
   TextureRef texture;           // model texture (Texture from the glTF, Volume)

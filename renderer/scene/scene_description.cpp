@@ -330,6 +330,7 @@ Translucency readTranslucency(const json& given) {
   read(t, "scale", tr.scale);
   readVec3(t, "tint", tr.tint);
   readVec3(t, "wrap", tr.wrap);
+  read(t, "diffuseScale", tr.diffuseScale);
   if (t.contains("thickness")) tr.thickness = readThickness(t["thickness"]);
   return tr;
 }

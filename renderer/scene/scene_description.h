@@ -78,7 +78,8 @@ using ThicknessSource = std::variant<ThicknessBake, ThicknessTexture, ThicknessV
 struct Translucency {
   double power = 4, distortion = 0.2, ambient = 0, scale = 1;
   glm::dvec3 tint{1};
-  glm::dvec3 wrap{0};  // shading.md T5, per channel in [0, 1]
+  glm::dvec3 wrap{0};       // shading.md T5, per channel in [0, 1]
+  double diffuseScale = 1;  // shading.md, Inputs: c_diff's factor for a translucent material
   // Absent: the material's own thickness texture if it has one, else a bake.
   std::optional<ThicknessSource> thickness;
   bool operator==(const Translucency&) const = default;

@@ -61,6 +61,7 @@ TEST_F(TranslucencyFitTest, FindsTheParametersThatMadeItsReferences) {
   truth.maxDistance = 0.012;
   truth.falloff = "linear";
   truth.wrap = 0.2;
+  truth.diffuseScale = 0.85;
   // The wrap's colour is shaped by the scene's meanFreePath, as the fit's is.
   const std::vector<double> shape = views[0].scene["materials"][0]["translucency"]["thickness"]["bake"]["meanFreePath"];
   truth.meanFreePath = {shape[0], shape[1], shape[2]};
@@ -74,6 +75,7 @@ TEST_F(TranslucencyFitTest, FindsTheParametersThatMadeItsReferences) {
   EXPECT_GT(before, 0.15) << "the scene's own translucency is already the answer: the test shows nothing";
   EXPECT_LT(result.trainingError, 0.03);
   EXPECT_NEAR(result.best.wrap, truth.wrap, 0.05);
+  EXPECT_NEAR(result.best.diffuseScale, truth.diffuseScale, 0.05);
   for (size_t i = 0; i < views.size(); ++i) EXPECT_LT(fit.error(i, result.best.translucency()).relative, 0.03) << views[i].name;
 }
 

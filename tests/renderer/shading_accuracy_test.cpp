@@ -101,8 +101,13 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
   const StatedInputs stated = statedInputs(rm, model.primitives[0]);
   reference::MaterialInputs m;
   if (rm.translucency)
-    m = {
-        true, rm.translucency->power, rm.translucency->distortion, rm.translucency->ambient, rm.translucency->scale, rm.translucency->wrap};
+    m = {true,
+         rm.translucency->power,
+         rm.translucency->distortion,
+         rm.translucency->ambient,
+         rm.translucency->scale,
+         rm.translucency->wrap,
+         rm.translucency->diffuseScale};
   const reference::EnvironmentInputs studio{studioLighting(), brdfLut()};  // the scenes here light with the default
   const LitPixels lit = litPixels(img, scene, model);
   double peak = 0;
@@ -245,10 +250,12 @@ TEST_F(GpuTest, TransparentBackgroundHasZeroAlphaAndAovsAreZeroThere) {
 const std::string kTranslucent =
     R"("baseColorFactor": [0.9, 0.6, 0.5, 1], "metallicFactor": 0.1, "roughnessFactor": 0.6,
        "translucency": {"power": 3, "distortion": 0.3, "ambient": 0.1, "scale": 1.5, "tint": [1, 0.5, 0.25], "thickness": {"value": [0.9, 0.7, 0.5]}})";
-// T5's wrap, wide enough that the band past the terminator covers many pixels.
+// T5's wrap, wide enough that the band past the terminator covers many pixels, and a medium's
+// diffuse reflectance above its albedo's.
 const std::string kWrapped =
     R"("baseColorFactor": [0.8, 0.5, 0.4, 1], "metallicFactor": 0, "roughnessFactor": 0.5,
-       "translucency": {"power": 8, "distortion": 0.1, "scale": 0.5, "wrap": [0.5, 0.25, 0.1], "thickness": {"value": 0.6}})";
+       "translucency": {"power": 8, "distortion": 0.1, "scale": 0.5, "wrap": [0.5, 0.25, 0.1], "diffuseScale": 1.25,
+                        "thickness": {"value": 0.6}})";
 const std::string kOpaque =
     R"("baseColorFactor": [0.3, 0.8, 0.4, 1], "metallicFactor": 0.7, "roughnessFactor": 0.4, "emissiveFactor": [0.02, 0.01, 0.0])";
 

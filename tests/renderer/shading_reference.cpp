@@ -103,23 +103,25 @@ Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedSc
   const glm::dvec3 N = unit(s.normal);
   const glm::dvec3 V = cam.projection == Projection::Orthographic ? -cam.forward : unit(cam.eye - s.position);
   const glm::dvec3 cDiff = s.baseColor * (1 - s.metallic);
+  // A translucent medium's diffuse reflectance, in every term but T4 (shading.md, Inputs).
+  const glm::dvec3 cReflected = m.translucent ? cDiff * m.diffuseScale : cDiff;
   const glm::dvec3 f0 = glm::mix(glm::dvec3(0.04), s.baseColor, s.metallic);
   const double alpha = s.roughness * s.roughness;
   Radiance r;
   r.emission = s.emission;
-  r.ambient = cDiff * scene.ambient * s.occlusion;
-  if (scene.environment) r.ambient += environmentTerm(s, N, V, cDiff, f0, *scene.environment, *environment);
+  r.ambient = cReflected * scene.ambient * s.occlusion;
+  if (scene.environment) r.ambient += environmentTerm(s, N, V, cReflected, f0, *scene.environment, *environment);
   for (size_t k = 0; k < scene.lights.size(); ++k) {
     const Light& light = scene.lights[k];
     glm::dvec3 L;
     const glm::dvec3 E = irradiance(light, s.position, scene.minLightDistance, L);
     // (S1) the light's visibility shadows its direct term; its translucency is light that went through.
-    r.direct += brdfDirect(N, V, L, E, cDiff, f0, alpha) * (visibility.empty() ? 1.0 : visibility[k]);
+    r.direct += brdfDirect(N, V, L, E, cReflected, f0, alpha) * (visibility.empty() ? 1.0 : visibility[k]);
     if (!m.translucent) continue;
     // (T5) what wrapping the diffuse term adds, unshadowed: the light the medium carries.
     const double NdotL = glm::dot(N, L);
     const glm::dvec3 wrapped = glm::max((NdotL + m.wrap) / (1.0 + m.wrap), glm::dvec3(0));
-    r.direct += (cDiff / kPi) * E * (wrapped - std::max(NdotL, 0.0));
+    r.direct += (cReflected / kPi) * E * (wrapped - std::max(NdotL, 0.0));
     const glm::dvec3 vLT = L + N * m.distortion;
     const double x = std::clamp(glm::dot(V, -vLT), 0.0, 1.0);
     const double back = (m.power == 0 ? 1.0 : std::pow(x, m.power)) * m.scale * light.translucencyScale;

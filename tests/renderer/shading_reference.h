@@ -21,6 +21,7 @@ struct MaterialInputs {
   bool translucent = false;
   double power = 0, distortion = 0, ambient = 0, scale = 1;
   glm::dvec3 wrap{0};
+  double diffuseScale = 1;
 };
 
 struct Radiance {
