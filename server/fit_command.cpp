@@ -24,7 +24,8 @@ struct FitArgs {
 
 std::optional<FitArgs> parseFitArgs(const std::vector<std::string>& args) {
   CLI::App app(
-      "Fits a translucency object (power, distortion, ambient, scale, tint, wrap, and the bake: the occlusion law's maxDistance and "
+      "Fits a translucency object (power, distortion, ambient, scale, tint, wrap, diffuse scale, and the bake: the occlusion law's "
+      "maxDistance and "
       "falloff, or "
       "the transmittance law's mean free path) to reference "
       "renders: the manifest lists views, each a scene, its reference EXR and its split (train or test); the fit minimises the RMS "

@@ -72,7 +72,7 @@ def view_table(results):
 
 
 def presets_table(results):
-    rows = ["| preset | power | distortion | ambient | scale | tint | wrap | bake (lengths in m) |", "|---|---|---|---|---|---|---|---|"]
+    rows = ["| preset | power | distortion | ambient | scale | tint | wrap | diffuse scale | bake (lengths in m) |", "|---|---|---|---|---|---|---|---|---|"]
     for medium, result in results.items():
         t = rounded(result["translucency"])
         bake = t["thickness"]["bake"]
@@ -80,7 +80,7 @@ def presets_table(results):
             law = f"transmittance, meanFreePath {bake['meanFreePath']}"
         else:
             law = f"occlusion, maxDistance {bake['maxDistance']}, falloff {bake['falloff']}"
-        rows.append(f"| `{medium}` | {t['power']} | {t['distortion']} | {t['ambient']} | {t['scale']} | {t['tint']} | {t['wrap']} | {law} |")
+        rows.append(f"| `{medium}` | {t['power']} | {t['distortion']} | {t['ambient']} | {t['scale']} | {t['tint']} | {t['wrap']} | {t['diffuseScale']} | {law} |")
     return "\n".join(rows)
 
 
