@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
 
 #include <set>
 #include <unordered_map>
@@ -26,16 +27,18 @@
 namespace lucent {
 namespace {
 
+// T x R x S (glTF 2.0 section 3.5.3), the rotation a quaternion (x, y, z, w), normalised.
+glm::dmat4 trsMatrix(glm::dvec3 translation, glm::dvec4 rotation, glm::dvec3 scale) {
+  const glm::dquat q(rotation.w, rotation.x, rotation.y, rotation.z);
+  return glm::scale(glm::translate(glm::dmat4(1.0), translation) * glm::mat4_cast(glm::normalize(q)), scale);
+}
+
 glm::dmat4 nodeMatrix(const tinygltf::Node& node) {
   if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());
-  glm::dmat4 m(1.0);
-  if (node.translation.size() == 3) m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
-  if (node.rotation.size() == 4) {
-    glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
-    m = m * glm::mat4_cast(glm::normalize(q));
-  }
-  if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
-  return m;
+  const std::vector<double>&t = node.translation, &r = node.rotation, &s = node.scale;
+  return trsMatrix(t.size() == 3 ? glm::dvec3(t[0], t[1], t[2]) : glm::dvec3(0),
+                   r.size() == 4 ? glm::dvec4(r[0], r[1], r[2], r[3]) : glm::dvec4(0, 0, 0, 1),
+                   s.size() == 3 ? glm::dvec3(s[0], s[1], s[2]) : glm::dvec3(1));
 }
 
 class Loader {
@@ -297,15 +300,17 @@ class Loader {
       throw InputError(where("/nodes"), "node index " + std::to_string(nodeIndex) + " out of range");
     if (depth > 256) throw InputError(where("/nodes/" + std::to_string(nodeIndex)), "node hierarchy deeper than 256 levels (a cycle?)");
     // Depth alone does not bound the work: 41 nodes that each name the next twice are 2^40 paths.
-    if (++nodeInstances_ > limits_.maxNodeInstances)
-      throw InputError(where("/nodes/" + std::to_string(nodeIndex) + "/children"),
-                       "the default scene places more than " + std::to_string(limits_.maxNodeInstances) +
-                           " node instances (nodes reached through many parents)",
-                       InputErrorKind::TooLarge);
+    chargeNodeInstances(1, "/nodes/" + std::to_string(nodeIndex) + "/children");
     cancel_.check();
     const tinygltf::Node& node = g_.nodes[nodeIndex];
     const glm::dmat4 world = parent * nodeMatrix(node);
-    if (node.mesh >= 0) addMesh(node.mesh, world, "/nodes/" + std::to_string(nodeIndex));
+    const std::string at = "/nodes/" + std::to_string(nodeIndex);
+    if (auto it = node.extensions.find("EXT_mesh_gpu_instancing"); node.mesh >= 0 && it != node.extensions.end()) {
+      for (const glm::dmat4& instance : instanceMatrices(it->second, at + "/extensions/EXT_mesh_gpu_instancing"))
+        addMesh(node.mesh, world * instance, at);
+    } else if (node.mesh >= 0) {
+      addMesh(node.mesh, world, at);
+    }
     if (node.camera >= 0 && node.camera < static_cast<int>(g_.cameras.size())) addCamera(node.camera, world);
     if (auto it = node.extensions.find("KHR_lights_punctual"); it != node.extensions.end() && it->second.Has("light"))
       addLight(it->second.Get("light").GetNumberAsInt(), world);
@@ -358,6 +363,53 @@ class Loader {
   int attribute(const tinygltf::Primitive& p, const char* name) const {
     auto it = p.attributes.find(name);
     return it == p.attributes.end() ? -1 : it->second;
+  }
+
+  // `count` more node instances placed (each a draw of the node's mesh), against their limit:
+  // depth alone does not bound the work, as 41 nodes that each name the next twice are 2^40
+  // paths, and one instancing accessor can declare 10^9 instances.
+  void chargeNodeInstances(uint64_t count, const std::string& at) {
+    if (count > limits_.maxNodeInstances || (nodeInstances_ += count) > limits_.maxNodeInstances)
+      throw InputError(where(at),
+                       "the default scene places more than " + std::to_string(limits_.maxNodeInstances) +
+                           " node instances (nodes reached through many parents, or instanced)",
+                       InputErrorKind::TooLarge);
+  }
+
+  // EXT_mesh_gpu_instancing: each instance's T x R x S, from the attributes given (TRANSLATION
+  // and SCALE VEC3, ROTATION VEC4, floats or normalised integers; every one's count the same;
+  // absent: identity), charged as node instances before an accessor is read.
+  std::vector<glm::dmat4> instanceMatrices(const tinygltf::Value& extension, const std::string& at) {
+    const tinygltf::Value& attributes = extension.Get("attributes");
+    if (!attributes.IsObject()) throw InputError(where(at + "/attributes"), "must be an object naming the instances' accessors");
+    struct Channel {
+      const char* name;
+      int type;
+      std::vector<float> values;
+    } channels[3] = {{"TRANSLATION", TINYGLTF_TYPE_VEC3, {}}, {"ROTATION", TINYGLTF_TYPE_VEC4, {}}, {"SCALE", TINYGLTF_TYPE_VEC3, {}}};
+    std::optional<uint64_t> count;
+    for (Channel& c : channels) {
+      if (!attributes.Has(c.name)) continue;
+      const std::string pointer = at + "/attributes/" + c.name;
+      const tinygltf::Value& index = attributes.Get(c.name);
+      if (!index.IsInt()) throw InputError(where(pointer), "must be an accessor index");
+      const tinygltf::Accessor& a = accessors_.accessor(index.GetNumberAsInt(), pointer);
+      if (a.type != c.type)
+        throw InputError(where(pointer), std::string("must be a ") + (c.type == TINYGLTF_TYPE_VEC3 ? "VEC3" : "VEC4") + " accessor");
+      if (count && *count != a.count) throw InputError(where(pointer), "count differs from the other instancing attributes'");
+      if (!count) chargeNodeInstances(a.count, pointer);
+      count = a.count;
+      c.values = accessors_.readFloats(index.GetNumberAsInt(), c.type == TINYGLTF_TYPE_VEC3 ? 3 : 4, pointer);
+    }
+    if (!count) throw InputError(where(at + "/attributes"), "names none of TRANSLATION, ROTATION and SCALE");
+    std::vector<glm::dmat4> matrices(*count);
+    const auto& [t, r, s] = channels;
+    for (size_t i = 0; i < matrices.size(); ++i)
+      matrices[i] = trsMatrix(t.values.empty() ? glm::dvec3(0) : glm::dvec3(t.values[3 * i], t.values[3 * i + 1], t.values[3 * i + 2]),
+                              r.values.empty() ? glm::dvec4(0, 0, 0, 1)
+                                               : glm::dvec4(r.values[4 * i], r.values[4 * i + 1], r.values[4 * i + 2], r.values[4 * i + 3]),
+                              s.values.empty() ? glm::dvec3(1) : glm::dvec3(s.values[3 * i], s.values[3 * i + 1], s.values[3 * i + 2]));
+    return matrices;
   }
 
   void addMesh(int meshIndex, const glm::dmat4& world, const std::string& nodeAt) {

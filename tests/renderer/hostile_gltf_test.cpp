@@ -196,6 +196,33 @@ TEST(HostileGltf, NodeDagWithExponentiallyManyPathsIsRefused) {
   expectRefused(glbOf(g), "node instances");
 }
 
+// EXT_mesh_gpu_instancing over the triangle: its three positions as three instances' offsets.
+json instancedTriangle() {
+  json g = triangle();
+  g["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"] = {{"TRANSLATION", 0}};
+  return g;
+}
+
+TEST(HostileGltf, GpuInstancesAreDrawnAndTheirAttributesChecked) {
+  Warnings w;
+  EXPECT_EQ(loadModel(glbOf(instancedTriangle()), "t.glb", DirectoryResolver(""), w)->triangleCount(), 3u);
+  json g = instancedTriangle();
+  g["accessors"].push_back({{"bufferView", 0}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}});
+  g["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"]["SCALE"] = 1;
+  expectRefused(glbOf(g), "/nodes/0/extensions/EXT_mesh_gpu_instancing/attributes/SCALE: count differs");
+  g["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"] = {{"ROTATION", 0}};
+  expectRefused(glbOf(g), "ROTATION: must be a VEC4 accessor");
+  g["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"] = {{"_ID", 0}};
+  expectRefused(glbOf(g), "names none of TRANSLATION, ROTATION and SCALE");
+}
+
+TEST(HostileGltf, AHugeInstanceCountIsRefusedBeforeItsAccessorIsRead) {
+  json g = instancedTriangle();
+  g["accessors"].push_back({{"componentType", 5126}, {"count", 1000000000}, {"type", "VEC3"}});  // zero-filled: no bytes needed
+  g["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"]["TRANSLATION"] = 1;
+  expectRefused(glbOf(g), "node instances");
+}
+
 TEST(HostileGltf, HugeZeroFilledAccessorsAreRefusedBeforeAllocation) {
   json g = triangle();
   json& attributes = g["meshes"][0]["primitives"][0]["attributes"];

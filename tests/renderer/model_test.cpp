@@ -1,5 +1,6 @@
 // Every test asset renders as a 512x512 thumbnail with defaults (or is refused naming its
 // extension). Hostile glTF: hostile_gltf_test.cpp.
+#include <algorithm>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -30,6 +31,7 @@ const char* const kAssetModels[] = {
     "MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.glb",
     "NormalTangentMirrorTest/NormalTangentMirrorTest.glb",
     "SheenCloth/SheenCloth.gltf",
+    "SimpleInstancing/SimpleInstancing.glb",
     "StanfordBunny-144k/bunny-144k-meshopt.glb",
     "StanfordBunny-144k/bunny-144k.glb",
     "StanfordBunny-5k/bunny.glb",
@@ -81,6 +83,22 @@ TEST(ModelLoading, AMaterialExtensionTheRendererIgnoresIsNamedOnce) {
   std::string said2;
   for (const std::string& line : glass.lines) said2 += line + "\n";
   EXPECT_EQ(said2.find("is not drawn"), std::string::npos) << said2;
+}
+
+// EXT_mesh_gpu_instancing: SimpleInstancing's one cube, [0, 1]^3, drawn at each of its 125
+// instances (its README): the first the cube itself, the last translated by (10, 10, 10),
+// rotated 90 degrees about (1, 1, 1) and scaled by 2, which leaves its corner (1, 1, 1) on the
+// axis, at (12, 12, 12).
+TEST(ModelLoading, EveryGpuInstanceIsDrawn) {
+  Warnings w;
+  const auto model = loadModelFile(assetsDir() + "/SimpleInstancing/SimpleInstancing.glb", w);
+  EXPECT_EQ(model->triangleCount(), 125u * 12u);
+  EXPECT_TRUE(w.lines.empty()) << w.lines.front();
+  auto hasVertexAt = [&](glm::vec3 p) {
+    return std::any_of(model->vertices.begin(), model->vertices.end(),
+                       [&](const Vertex& v) { return glm::distance(v.position, p) < 1e-4f; });
+  };
+  for (glm::vec3 corner : {glm::vec3(0), glm::vec3(1), glm::vec3(10), glm::vec3(12)}) EXPECT_TRUE(hasVertexAt(corner)) << corner.x;
 }
 
 INSTANTIATE_TEST_SUITE_P(TestAssets, AssetThumbnails, ::testing::ValuesIn(kAssetModels), [](const auto& info) {
