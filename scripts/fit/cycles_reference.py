@@ -1,7 +1,7 @@
 # Cycles' physically based rendering of a lucent scene (issue 16, docs/presets.md): the
 # reference the cheap translucency is fitted to. Run as
 #   blender -b --factory-startup --python scripts/fit/cycles_reference.py -- \
-#       SCENE.json OUT.exr --mean-free-path R G B [--ior 1.4] [--anisotropy 0] [--samples 256] [--seed 0]
+#       SCENE.json OUT.exr --mean-free-path R G B [--ior 1.4] [--anisotropy 0] [--samples 256] [--seed 0] [--subsurface 1]
 # SCENE.json is a lucent scene (scene.md) and is read as lucent reads it, for the parts a
 # reference needs; anything else is refused, not approximated:
 # - model: its uri, relative to the scene file, imported with Blender's glTF importer; the
@@ -50,6 +50,9 @@ def arguments():
     parser.add_argument("--mean-free-path", type=float, nargs=3, required=True, metavar=("R", "G", "B"))
     parser.add_argument("--ior", type=float, default=1.4)
     parser.add_argument("--anisotropy", type=float, default=0.0)
+    # 0 renders the same surface opaque (Principled diffuse, no scattering): how far Cycles'
+    # BSDF alone is from the glTF BRDF of the same base colour (presets.md, the diffuse scale).
+    parser.add_argument("--subsurface", type=float, default=1.0)
     parser.add_argument("--samples", type=int, default=256)
     parser.add_argument("--seed", type=int, default=0)
     return parser.parse_args(sys.argv[sys.argv.index("--") + 1:])
@@ -101,7 +104,7 @@ def medium_material(override, args):
     bsdf = material.node_tree.nodes["Principled BSDF"]
     colour = list(override["baseColorFactor"])[:3] + [1]
     bsdf.inputs["Base Color"].default_value = colour
-    bsdf.inputs["Subsurface"].default_value = 1.0  # Blender 3.x: the radius is multiplied by it
+    bsdf.inputs["Subsurface"].default_value = args.subsurface  # Blender 3.x: the radius is multiplied by it
     bsdf.inputs["Subsurface Color"].default_value = colour
     bsdf.inputs["Subsurface Radius"].default_value = [mm / 1000 for mm in args.mean_free_path]
     bsdf.inputs["Subsurface IOR"].default_value = args.ior
