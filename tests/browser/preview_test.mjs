@@ -181,6 +181,14 @@ try {
   await pressKeys(page, "#wrap", "ArrowLeft", 20);
   await settled(page);
   assert.equal(await page.evaluate(() => state.scene.materials[0].translucency.wrap), undefined, "0, the default, is left out");
+  // The diffuse scale: the scene carries it, the lit side brightens; 1 leaves it out.
+  await pressKeys(page, "#diffuseScale", "ArrowRight", 30);
+  await settled(page);
+  assert.equal(await page.evaluate(() => state.scene.materials[0].translucency.diffuseScale), 1.3);
+  assert.ok(meanDifference(await pixels(page), orbited) > 0.5, "a diffuse scale changes the image");
+  await pressKeys(page, "#diffuseScale", "ArrowLeft", 30);
+  await settled(page);
+  assert.equal(await page.evaluate(() => state.scene.materials[0].translucency.diffuseScale), undefined, "1, the default, is left out");
 
   // The head, for the timings of a 17.7k-triangle model.
   await page.setInputFiles("#files", head);
