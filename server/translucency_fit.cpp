@@ -226,7 +226,7 @@ std::vector<FitView> readFitManifest(const std::string& path) {
 
 json FitParameters::translucency() const {
   const double scale = std::max({transmission.r, transmission.g, transmission.b});
-  const glm::dvec3 tint = scale > 0 ? transmission / scale : glm::dvec3(1);
+  const glm::dvec3 tint = scale > 0 ? transmission / scale : glm::dvec3(1), wrap = wrapColour();
   const json bake =
       transmittance()
           ? json{{"law", law}, {"meanFreePath", {fourDigits(meanFreePath.r), fourDigits(meanFreePath.g), fourDigits(meanFreePath.b)}}}
@@ -236,7 +236,7 @@ json FitParameters::translucency() const {
           {"ambient", fourDigits(ambientShare * scale)},
           {"scale", fourDigits(scale)},
           {"tint", {fourDigits(tint.r), fourDigits(tint.g), fourDigits(tint.b)}},
-          {"wrap", {fourDigits(wrapColour().r), fourDigits(wrapColour().g), fourDigits(wrapColour().b)}},
+          {"wrap", {fourDigits(wrap.r), fourDigits(wrap.g), fourDigits(wrap.b)}},
           {"diffuseScale", fourDigits(diffuseScale)},
           {"thickness", {{"bake", bake}}}};
 }

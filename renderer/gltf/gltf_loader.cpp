@@ -304,12 +304,9 @@ class Loader {
     cancel_.check();
     const tinygltf::Node& node = g_.nodes[nodeIndex];
     const glm::dmat4 world = parent * nodeMatrix(node);
-    const std::string at = "/nodes/" + std::to_string(nodeIndex);
-    if (auto it = node.extensions.find("EXT_mesh_gpu_instancing"); node.mesh >= 0 && it != node.extensions.end()) {
-      for (const glm::dmat4& instance : instanceMatrices(it->second, at + "/extensions/EXT_mesh_gpu_instancing"))
-        addMesh(node.mesh, world * instance, at);
-    } else if (node.mesh >= 0) {
-      addMesh(node.mesh, world, at);
+    if (node.mesh >= 0) {
+      const std::string at = "/nodes/" + std::to_string(nodeIndex);
+      addMesh(node.mesh, meshPlacements(node, world, at), at);
     }
     if (node.camera >= 0 && node.camera < static_cast<int>(g_.cameras.size())) addCamera(node.camera, world);
     if (auto it = node.extensions.find("KHR_lights_punctual"); it != node.extensions.end() && it->second.Has("light"))
@@ -376,6 +373,16 @@ class Loader {
                        InputErrorKind::TooLarge);
   }
 
+  // Where a node draws its mesh: at `world`, or, with EXT_mesh_gpu_instancing, at `world` times
+  // each instance's T x R x S.
+  std::vector<glm::dmat4> meshPlacements(const tinygltf::Node& node, const glm::dmat4& world, const std::string& at) {
+    const auto it = node.extensions.find("EXT_mesh_gpu_instancing");
+    if (it == node.extensions.end()) return {world};
+    std::vector<glm::dmat4> placements = instanceMatrices(it->second, at + "/extensions/EXT_mesh_gpu_instancing");
+    for (glm::dmat4& m : placements) m = world * m;
+    return placements;
+  }
+
   // EXT_mesh_gpu_instancing: each instance's T x R x S, from the attributes given (TRANSLATION
   // and SCALE VEC3, ROTATION VEC4, floats or normalised integers; every one's count the same;
   // absent: identity), charged as node instances before an accessor is read.
@@ -402,19 +409,25 @@ class Loader {
       c.values = accessors_.readFloats(index.GetNumberAsInt(), c.type == TINYGLTF_TYPE_VEC3 ? 3 : 4, pointer);
     }
     if (!count) throw InputError(where(at + "/attributes"), "names none of TRANSLATION, ROTATION and SCALE");
+    // Instance i's element of a channel, or the identity's where the channel is absent.
+    auto element = [](const Channel& c, size_t i, glm::dvec4 identity) {
+      const int n = c.type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
+      if (c.values.empty()) return identity;
+      for (int k = 0; k < n; ++k) identity[k] = c.values[n * i + k];
+      return identity;
+    };
     std::vector<glm::dmat4> matrices(*count);
-    const auto& [t, r, s] = channels;
     for (size_t i = 0; i < matrices.size(); ++i)
-      matrices[i] = trsMatrix(t.values.empty() ? glm::dvec3(0) : glm::dvec3(t.values[3 * i], t.values[3 * i + 1], t.values[3 * i + 2]),
-                              r.values.empty() ? glm::dvec4(0, 0, 0, 1)
-                                               : glm::dvec4(r.values[4 * i], r.values[4 * i + 1], r.values[4 * i + 2], r.values[4 * i + 3]),
-                              s.values.empty() ? glm::dvec3(1) : glm::dvec3(s.values[3 * i], s.values[3 * i + 1], s.values[3 * i + 2]));
+      matrices[i] = trsMatrix(glm::dvec3(element(channels[0], i, glm::dvec4(0))), element(channels[1], i, glm::dvec4(0, 0, 0, 1)),
+                              glm::dvec3(element(channels[2], i, glm::dvec4(1))));
     return matrices;
   }
 
-  void addMesh(int meshIndex, const glm::dmat4& world, const std::string& nodeAt) {
+  void addMesh(int meshIndex, const std::vector<glm::dmat4>& worlds, const std::string& nodeAt) {
     if (meshIndex >= static_cast<int>(g_.meshes.size())) throw InputError(where(nodeAt + "/mesh"), "mesh index out of range");
-    const Placement placement{world, glm::transpose(glm::inverse(glm::dmat3(world))), glm::determinant(glm::dmat3(world)) < 0};
+    std::vector<Placement> placements;
+    for (const glm::dmat4& world : worlds)
+      placements.push_back({world, glm::transpose(glm::inverse(glm::dmat3(world))), glm::determinant(glm::dmat3(world)) < 0});
     const tinygltf::Mesh& mesh = g_.meshes[meshIndex];
     for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
       const tinygltf::Primitive& p = mesh.primitives[pi];
@@ -428,15 +441,16 @@ class Loader {
         warnings_.add(where(at) + ": no POSITION attribute; primitive skipped");
         continue;
       }
-      addPrimitive(p, at, positionAccessor, placement, meshIndex, static_cast<int>(pi));
+      addPrimitive(p, at, positionAccessor, placements, meshIndex, static_cast<int>(pi));
     }
   }
 
   // What a primitive will cost, from its accessors' counts alone, charged before a byte of it
   // is read: its triangles against the triangle limit, and the bytes it decodes (each
   // attribute as up to four floats, its indices read and triangulated, the vertices built)
-  // against the model's budget. A 460-byte file can declare 10^8-element accessors.
-  void chargePrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor) {
+  // against the model's budget, once for each of the `copies` placed. A 460-byte file can
+  // declare 10^8-element accessors.
+  void chargePrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, uint64_t copies) {
     uint64_t bytes = 0;
     auto add = [&](std::optional<uint64_t> b, const std::string& what) {
       const std::optional<uint64_t> total = b ? checkedAdd(bytes, *b) : std::nullopt;
@@ -451,11 +465,15 @@ class Loader {
     const uint64_t indexCount = p.indices >= 0 ? accessors_.accessor(p.indices, at + "/indices").count : vertexCount;
     if (p.indices >= 0) add(checkedMul(indexCount, 2 * sizeof(uint32_t)), "/accessors/" + std::to_string(p.indices) + "/count");
     const uint64_t triangles = p.mode == TINYGLTF_MODE_TRIANGLES ? indexCount / 3 : indexCount >= 2 ? indexCount - 2 : 0;
-    if (triangles > limits_.maxTriangles || m_->triangleCount() + triangles > limits_.maxTriangles)
+    const std::optional<uint64_t> placed = checkedMul(triangles, copies);
+    if (!placed || *placed > limits_.maxTriangles || m_->triangleCount() + *placed > limits_.maxTriangles)
       throw InputError(where(at), "the model has more than " + std::to_string(limits_.maxTriangles) + " triangles",
                        InputErrorKind::TooLarge);
     add(checkedMul(triangles, 6 * sizeof(uint32_t)), at);
     add(checkedMul(attribute(p, "NORMAL") >= 0 ? vertexCount : 3 * triangles, sizeof(Vertex) + sizeof(uint32_t)), at);
+    const std::optional<uint64_t> copied = checkedMul(bytes, copies);
+    if (!copied) throw InputError(where(at), "the element count overflows 64 bits", InputErrorKind::TooLarge);
+    bytes = *copied;
     decodedBytes_ += bytes;  // no wrap: each charge is below 2^64 and the sum stops at the budget
     if (bytes > limits_.maxDecodedBytes || decodedBytes_ > limits_.maxDecodedBytes)
       throw InputError(where(at),
@@ -477,13 +495,21 @@ class Loader {
     std::vector<float> position, normal, tangent, uv0, uv1, color, thickness;
   };
 
-  void addPrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const Placement& placement, int meshIndex,
-                    int primitiveIndex) {
+  // The primitive read once and drawn at every placement, each a Primitive of its own.
+  void addPrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const std::vector<Placement>& placements,
+                    int meshIndex, int primitiveIndex) {
     cancel_.check();
-    chargePrimitive(p, at, positionAccessor);
+    chargePrimitive(p, at, positionAccessor, placements.size());
     const Attributes a = readAttributes(p, at, positionAccessor);
     const std::vector<uint32_t> kept = finiteTriangles(triangulate(accessors_.readIndices(p, a.count, at), p.mode), a.position, at);
+    for (const Placement& placement : placements) {
+      cancel_.check();
+      appendPlaced(p, a, kept, placement, meshIndex, primitiveIndex);
+    }
+  }
 
+  void appendPlaced(const tinygltf::Primitive& p, const Attributes& a, const std::vector<uint32_t>& kept, const Placement& placement,
+                    int meshIndex, int primitiveIndex) {
     Primitive prim;
     prim.firstIndex = static_cast<uint32_t>(m_->indices.size());
     prim.material = p.material >= 0 && p.material < defaultMaterial_ ? p.material : useDefaultMaterial();
