@@ -4,7 +4,8 @@
 // warm frame is followed by the same frame without an environment ("environment": null), so
 // that the cost of image-based lighting is read side by side; then the default thumbnail (the
 // README's rig, no scene) with and without shadows, and the scene with and without
-// translucency's wrap, frame after frame, for their cost.
+// translucency's wrap, and with and without a dielectric other than glTF's core one (the
+// specular layer, shading.md F1), frame after frame, for their cost.
 //   build/bench/render_bench [runs]
 #include <sys/wait.h>
 
@@ -47,14 +48,14 @@ std::string sceneJson() {
 
 // Two scenes' frames, alternating so that both see the same machine: each one's total per image
 // (render and encode) and lighting pass, medians over `runs` (the first pair, pipelines' first
-// use, left out), and the stage `stageMs` reads of the first scene's frames.
+// use, left out), and the stage `stageMs` reads.
 struct Pair {
-  double total[2], lighting[2], stage;
+  double total[2], lighting[2], stage[2];
 };
 template <class Stage>
 Pair pairedFrames(lucent::Renderer& renderer, const std::shared_ptr<const lucent::Model>& model, const lucent::ResolvedScene (&scenes)[2],
                   const lucent::OutputDescription& output, const lucent::FileResolver& files, int runs, Stage stageMs) {
-  std::vector<double> total[2], lighting[2], stage;
+  std::vector<double> total[2], lighting[2], stage[2];
   for (int i = 0; i < runs + 1; ++i)
     for (int k = 0; k < 2; ++k) {
       const auto a = Clock::now();
@@ -63,9 +64,9 @@ Pair pairedFrames(lucent::Renderer& renderer, const std::shared_ptr<const lucent
       if (i == 0) continue;
       total[k].push_back(ms(a, Clock::now()));
       lighting[k].push_back(img.stats.lightingMs);
-      if (k == 0) stage.push_back(stageMs(img.stats));
+      stage[k].push_back(stageMs(img.stats));
     }
-  return {{median(total[0]), median(total[1])}, {median(lighting[0]), median(lighting[1])}, median(stage)};
+  return {{median(total[0]), median(total[1])}, {median(lighting[0]), median(lighting[1])}, {median(stage[0]), median(stage[1])}};
 }
 
 double coldProcessMs(const std::string& scenePath, const std::string& out) {
@@ -154,6 +155,12 @@ int main(int argc, char** argv) {
   (*wrapped.materials[0].translucency)->wrap = glm::dvec3(0.1, 0.06, 0.03);
   const ResolvedScene wraps[2] = {resolveScene(wrapped, *model), resolved};
   const Pair wrap = pairedFrames(renderer, model, wraps, scene.output, files, runs, [](const RenderStats& s) { return s.lightingMs; });
+  // The benchmark's scene with a sapphire's index and a coloured specular (F1) and without.
+  SceneDescription specular = scene;
+  specular.materials[0].ior = 1.76;
+  specular.materials[0].specularColorFactor = glm::dvec3(1, 0.8, 0.6);
+  const ResolvedScene speculars[2] = {resolveScene(specular, *model), resolved};
+  const Pair layer = pairedFrames(renderer, model, speculars, scene.output, files, runs, [](const RenderStats& s) { return s.gbufferMs; });
 
   const std::filesystem::path modelPath(kModel);
   const std::string modelName = (modelPath.parent_path().filename() / modelPath.filename()).string();  // not the machine's checkout
@@ -178,7 +185,7 @@ int main(int argc, char** argv) {
   std::printf("%-44s %10.2f\n", "warm, no environment: lighting", median(bareLighting));
   std::printf("%-44s %10.2f\n", "warm, no environment: total per image", median(bareTotal));
   std::printf("\ndefault thumbnail (the rig: 2 directional lights with the studio environment), 512x512 png\n");
-  std::printf("%-44s %10.2f\n", "warm, shadows: shadow maps", shadows.stage);
+  std::printf("%-44s %10.2f\n", "warm, shadows: shadow maps", shadows.stage[0]);
   std::printf("%-44s %10.2f\n", "warm, shadows: lighting", shadows.lighting[0]);
   std::printf("%-44s %10.2f\n", "warm, shadows: total per image", shadows.total[0]);
   std::printf("%-44s %10.2f\n", "warm, no shadows: lighting", shadows.lighting[1]);
@@ -189,6 +196,12 @@ int main(int argc, char** argv) {
   std::printf("%-44s %10.2f\n", "warm, no wrap: lighting", wrap.lighting[1]);
   std::printf("%-44s %10.2f\n", "wrap's cost in lighting, median ratio", wrap.lighting[0] / wrap.lighting[1]);
   std::printf("%-44s %10.2f\n", "wrap's cost per image, median ratio", wrap.total[0] / wrap.total[1]);
+  std::printf("\nthe benchmark's scene with ior 1.76 and specularColorFactor [1, 0.8, 0.6] (F1, the specular layer) and without\n");
+  std::printf("%-44s %10.2f\n", "warm, specular layer: G-buffer", layer.stage[0]);
+  std::printf("%-44s %10.2f\n", "warm, core dielectric: G-buffer", layer.stage[1]);
+  std::printf("%-44s %10.2f\n", "warm, specular layer: lighting", layer.lighting[0]);
+  std::printf("%-44s %10.2f\n", "warm, core dielectric: lighting", layer.lighting[1]);
+  std::printf("%-44s %10.2f\n", "specular layer's cost per image, median ratio", layer.total[0] / layer.total[1]);
   std::printf("\n(%d warm runs; medians)\n", runs);
   return 0;
 }

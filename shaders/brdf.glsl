@@ -1,12 +1,27 @@
 // The glTF 2.0 metallic-roughness BRDF (glTF specification, Appendix B), as docs/shading.md
-// (D1)-(D6) state it: fresnelSchlick (D2), distributionGgx (D4), visibilitySmithGgx (D5). Every division is guarded: a degenerate input gives 0, never NaN.
+// (D1)-(D6) state it: reflectance (F2), fresnelSchlick (D2), distributionGgx (D4),
+// visibilitySmithGgx (D5). Every division is guarded: a degenerate input gives 0, never NaN.
 
 const float PI = 3.14159265358979323846;
 
-vec3 fresnelSchlick(vec3 f0, float VdotH) {
+// The specular reflectance at normal (f0) and grazing (f90) incidence.
+struct Reflectance {
+  vec3 f0, f90;
+};
+
+// glTF's core dielectric, f0 0.04 and f90 1 (shading.md F1 without KHR_materials_ior or _specular).
+const vec4 CORE_DIELECTRIC = vec4(vec3(0.04), 1.0);
+
+// (F2) the dielectric's (F1: rgb f0, a f90) and the metal's (its base colour, and 1), mixed by metallic.
+Reflectance reflectance(vec3 baseColor, float metallic, vec4 dielectric) {
+  return Reflectance(mix(dielectric.rgb, baseColor, metallic), mix(vec3(dielectric.a), vec3(1.0), metallic));
+}
+
+// (D2) F = f0 + (f90 - f0) (1 - |V.H|)^5
+vec3 fresnelSchlick(Reflectance r, float VdotH) {
   float x = 1.0 - abs(VdotH);
   float x2 = x * x;
-  return f0 + (1.0 - f0) * (x2 * x2 * x);
+  return r.f0 + (r.f90 - r.f0) * (x2 * x2 * x);
 }
 
 // GGX / Trowbridge-Reitz normal distribution.
@@ -27,14 +42,14 @@ float visibilitySmithGgx(float NdotL, float NdotV, float alpha) {
 }
 
 // direct_k = (f_diffuse + f_specular) x E x max(dot(N, L), 0)
-vec3 direct(vec3 N, vec3 V, vec3 L, vec3 E, vec3 cDiff, vec3 f0, float alpha) {
+vec3 direct(vec3 N, vec3 V, vec3 L, vec3 E, vec3 cDiff, Reflectance r, float alpha) {
   float NdotL = clamp(dot(N, L), 0.0, 1.0);
   if (NdotL <= 0.0) return vec3(0.0);
   float NdotV = clamp(dot(N, V), 0.0, 1.0);
   vec3 h = L + V;
   float hl = length(h);
   vec3 H = hl > 0.0 ? h / hl : N;
-  vec3 F = fresnelSchlick(f0, dot(V, H));
+  vec3 F = fresnelSchlick(r, dot(V, H));
   vec3 fDiffuse = (1.0 - F) * cDiff / PI;
   vec3 fSpecular = F * distributionGgx(clamp(dot(N, H), 0.0, 1.0), alpha) * visibilitySmithGgx(NdotL, NdotV, alpha);
   return (fDiffuse + fSpecular) * E * NdotL;

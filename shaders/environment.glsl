@@ -34,13 +34,13 @@ float specularOcclusion(float NdotV, float ao, float alpha) {
   return clamp(pow(NdotV + ao, exp2(-16.0 * alpha - 1.0)) - 1.0 + ao, 0.0, 1.0);
 }
 
-// (I1) + (I2): environment = intensity x (c_diff x E(N)/pi x occlusion + P(R, roughness) x (f0 A + B) x so)
-vec3 environmentLight(vec3 N, vec3 V, vec3 cDiff, vec3 f0, float roughness, float occlusion) {
+// (I1) + (I2): environment = intensity x (c_diff x E(N)/pi x occlusion + P(R, roughness) x (f0 A + f90 B) x so)
+vec3 environmentLight(vec3 N, vec3 V, vec3 cDiff, Reflectance r, float roughness, float occlusion) {
   float NdotV = clamp(dot(N, V), 0.0, 1.0);
   vec3 diffuse = cDiff * reflectedIrradiance(environmentDirection(N)) * occlusion;
   vec3 R = 2.0 * dot(N, V) * N - V;
   vec3 prefiltered = textureLod(environmentSpecular, equirectUv(environmentDirection(R)), roughness * frame.environment.w).rgb;
   vec2 scaleBias = texture(brdfLut, vec2(NdotV, roughness)).rg;
-  vec3 specular = prefiltered * (f0 * scaleBias.x + scaleBias.y) * specularOcclusion(NdotV, occlusion, roughness * roughness);
+  vec3 specular = prefiltered * (r.f0 * scaleBias.x + r.f90 * scaleBias.y) * specularOcclusion(NdotV, occlusion, roughness * roughness);
   return frame.environment.z * (diffuse + specular);
 }

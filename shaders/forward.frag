@@ -29,14 +29,14 @@ vec3 surfaceRadiance(MaterialData m, Surface s, vec3 V, float transmission) {
   vec3 t = translucent ? localThickness(m) : vec3(0.0);
   vec3 cDiff = s.baseColor.rgb * (1.0 - s.metallic) * (1.0 - transmission);
   vec3 cReflected = translucent ? cDiff * m.diffuseScale : cDiff;  // c_diff of D3, T5, A1, I1
-  vec3 f0 = mix(vec3(0.04), s.baseColor.rgb, s.metallic);
+  Reflectance r = reflectance(s.baseColor.rgb, s.metallic, s.dielectric);
   float alpha = s.roughness * s.roughness;
   vec3 sum = s.emission + cReflected * frame.ambient * s.occlusion;
-  if (ENVIRONMENT) sum += environmentLight(s.N, V, cReflected, f0, s.roughness, s.occlusion);
+  if (ENVIRONMENT) sum += environmentLight(s.N, V, cReflected, r, s.roughness, s.occlusion);
   for (int k = 0; k < LIGHT_COUNT; ++k) {
     vec3 L;
     vec3 E = incidentLight(lights[k], inPosition, frame.minLightDistanceSq, L);
-    sum += shadowedDirect(lights[k], inPosition, s.N, direct(s.N, V, L, E, cReflected, f0, alpha));
+    sum += shadowedDirect(lights[k], inPosition, s.N, direct(s.N, V, L, E, cReflected, r, alpha));
     if (translucent)
       sum += diffusion(s.N, L, E, cReflected, m.wrap) +
              translucency(s.N, V, L, E, cDiff, t, m.translucency.power, m.translucency.distortion, m.translucency.ambient,
@@ -56,8 +56,8 @@ void main() {
   // (B3) a thin transmissive surface passes the base colour's share of what is behind it
   // that Fresnel does not reflect, through its volume's Beer-Lambert attenuation if it has
   // one; alpha lets the rest through untouched.
-  vec3 f0 = mix(vec3(0.04), s.baseColor.rgb, s.metallic);
-  vec3 passed = transmission * (1.0 - s.metallic) * s.baseColor.rgb * (1.0 - fresnelSchlick(f0, clamp(dot(s.N, V), 0.0, 1.0)));
+  Reflectance r = reflectance(s.baseColor.rgb, s.metallic, s.dielectric);
+  vec3 passed = transmission * (1.0 - s.metallic) * s.baseColor.rgb * (1.0 - fresnelSchlick(r, clamp(dot(s.N, V), 0.0, 1.0)));
   if (m.thicknessMode == THICKNESS_VOLUME) passed *= volumeAttenuation(m);
   vec3 t = clamp(vec3(1.0 - a) + a * passed, 0.0, 1.0);
   float meanT = (t.r + t.g + t.b) / 3.0;

@@ -27,6 +27,7 @@ layout(constant_id = 3) const int TONEMAP = 0;             // TONEMAP_*
 layout(constant_id = 4) const int OUTPUT = OUTPUT_FINAL;   // OUTPUT_*
 layout(constant_id = 5) const bool ENVIRONMENT = false;    // image-based lighting (environment.glsl)
 layout(constant_id = 6) const int LAYER = LAYER_BEAUTY;    // what the image shows: LAYER_BEAUTY or an AOV_*
+layout(constant_id = 8) const bool SPECULAR_LAYER = false;  // the G-buffer has gb4, the dielectric's f0 and f90 (F1)
 
 layout(local_size_x = WORKGROUP_SIZE, local_size_y = WORKGROUP_SIZE) in;
 
@@ -44,6 +45,7 @@ layout(set = 0, binding = BINDING_GBUFFER + 0, GBUFFER_FORMAT(rgba16)) uniform r
 layout(set = 0, binding = BINDING_GBUFFER + 1, GBUFFER_FORMAT(rgba16)) uniform readonly image2D gb1;
 layout(set = 0, binding = BINDING_GBUFFER + 2, GBUFFER_FORMAT(rgba16f)) uniform readonly image2D gb2;
 layout(set = 0, binding = BINDING_GBUFFER + 3, GBUFFER_FORMAT(rgba16f)) uniform readonly image2D gb3;
+layout(set = 0, binding = BINDING_GBUFFER_SPECULAR, GBUFFER_FORMAT(rgba16)) uniform readonly image2D gb4;
 layout(set = 0, binding = BINDING_LIT, rgba32f) uniform writeonly image2D litOut;  // what OUTPUT says
 layout(set = 0, binding = BINDING_AOVS, rgba32f) uniform writeonly image2D aovOut[AOV_COUNT];
 layout(std430, set = 0, binding = BINDING_COUNTERS) buffer Counters {
@@ -183,18 +185,18 @@ void main() {
   bool diffuses = any(greaterThan(wrap, vec3(0.0)));
   vec3 cDiff = baseColor * (1.0 - metallic);
   vec3 cReflected = translucent ? cDiff * materials[materialIndex].diffuseScale : cDiff;  // c_diff of D3, T5, A1, I1
-  vec3 f0 = mix(vec3(0.04), baseColor, metallic);
+  Reflectance r = reflectance(baseColor, metallic, SPECULAR_LAYER ? imageLoad(gb4, pixel) : CORE_DIELECTRIC);
   float alpha = roughness * roughness;
 
   // The light of the surroundings: the uniform ambient (A1) and the environment (I1, I2).
   vec3 ambientTerm = cReflected * frame.ambient * occlusion;
-  if (ENVIRONMENT) ambientTerm += environmentLight(N, V, cReflected, f0, roughness, occlusion);
+  if (ENVIRONMENT) ambientTerm += environmentLight(N, V, cReflected, r, roughness, occlusion);
   vec3 directSum = vec3(0.0), translucencySum = vec3(0.0);
   for (int k = 0; k < LIGHT_COUNT; ++k) {
     if (!lightInTile(tile, k)) continue;
     vec3 L;
     vec3 E = incidentLight(lights[k], p, frame.minLightDistanceSq, L);
-    directSum += shadowedDirect(lights[k], p, N, direct(N, V, L, E, cReflected, f0, alpha));
+    directSum += shadowedDirect(lights[k], p, N, direct(N, V, L, E, cReflected, r, alpha));
     if (diffuses) directSum += diffusion(N, L, E, cReflected, wrap);
     if (TRANSLUCENCY && translucent)
       translucencySum += translucency(N, V, L, E, cDiff, t, params.power, params.distortion, params.ambient,

@@ -102,11 +102,20 @@ vec3 localThickness(MaterialData m) {
   return clamp(t, 0.0, 1.0) * m.tint;
 }
 
+// (F1) The dielectric's specular reflectance: rgb f0 = min(f0_ior x specularColor, 1) x specular,
+// a f90 = specular (KHR_materials_ior, KHR_materials_specular).
+vec4 dielectricSpecular(MaterialData m) {
+  float specular = m.specular * SAMPLE_SLOT(m, SLOT_SPECULAR, vec4(1.0)).a;
+  vec3 f0 = min(m.specularColor * SAMPLE_SLOT(m, SLOT_SPECULAR_COLOR, vec4(1.0)).rgb, vec3(1.0));
+  return vec4(f0 * specular, specular);
+}
+
 struct Surface {
   vec4 baseColor;  // factor x texture x vertex colour; alpha
   vec3 N;          // shading normal, facing the viewer on a double-sided material's back
   float metallic, roughness, occlusion;
   vec3 emission;
+  vec4 dielectric;  // (F1)
 };
 
 // Must be called at the top of main(), in uniform control flow: it takes the derivatives.
@@ -129,5 +138,6 @@ Surface materialSurface(MaterialData m) {
   s.roughness = clamp(m.roughness * mr.g, 0.0, 1.0);
   s.occlusion = clamp(1.0 + m.occlusionStrength * (SAMPLE_SLOT(m, SLOT_OCCLUSION, vec4(1.0)).r - 1.0), 0.0, 1.0);
   s.emission = m.emissive * SAMPLE_SLOT(m, SLOT_EMISSIVE, vec4(1.0)).rgb;
+  s.dielectric = dielectricSpecular(m);
   return s;
 }

@@ -35,6 +35,8 @@ struct MaterialData {
   int doubleSided;          // 1: a back face turns its normal to the viewer
   int unlit;                // 1: KHR_materials_unlit, drawn as its base colour
   float transmission;       // KHR_materials_transmission's factor (x its texture's r)
+  vec3 specularColor;       // shading.md F1: f0_ior x specularColorFactor (x its texture, then at most 1)
+  float specular;           // F1: specularFactor (x its texture's alpha)
   TextureSlot slots[SLOT_COUNT];
 };
 

@@ -127,7 +127,8 @@ class Loader {
   // Material extensions the renderer draws; any other on a material is drawn without, and said.
   static bool drawsMaterialExtension(const std::string& name) {
     return name == "KHR_materials_emissive_strength" || name == "KHR_materials_volume" || name == "LUCENT_materials_translucency" ||
-           name == "KHR_materials_unlit" || name == "KHR_materials_pbrSpecularGlossiness" || name == "KHR_materials_transmission";
+           name == "KHR_materials_unlit" || name == "KHR_materials_pbrSpecularGlossiness" || name == "KHR_materials_transmission" ||
+           name == "KHR_materials_ior" || name == "KHR_materials_specular";
   }
 
   // One warning an extension the renderer ignores, naming every material that has it (the
@@ -219,6 +220,23 @@ class Loader {
     return ref;
   }
 
+  // KHR_materials_ior and KHR_materials_specular (shading.md F1-F2). An ior below 0 is read as
+  // 0 (f0 = 1; the extension allows 0 and values from 1), a negative colour as 0: F1 stays finite.
+  void readSpecular(Material& m, const tinygltf::ExtensionMap& extensions, const std::string& at) const {
+    if (auto it = extensions.find("KHR_materials_ior"); it != extensions.end())
+      m.ior = static_cast<float>(std::max(number(it->second, "ior", 1.5), 0.0));
+    auto it = extensions.find("KHR_materials_specular");
+    if (it == extensions.end()) return;
+    const tinygltf::Value& v = it->second;
+    const std::string ext = at + "/extensions/KHR_materials_specular";
+    m.specularFactor = static_cast<float>(std::clamp(number(v, "specularFactor", 1), 0.0, 1.0));
+    if (v.Has("specularColorFactor"))
+      for (int c = 0; c < 3; ++c)
+        m.specularColorFactor[c] = static_cast<float>(std::max(v.Get("specularColorFactor").Get(c).GetNumberAsDouble(), 0.0));
+    m.specularTexture = textureRef(v.Get("specularTexture"), ext);
+    m.specularColorTexture = textureRef(v.Get("specularColorTexture"), ext);
+  }
+
   void readMaterials() {
     warnIgnoredMaterialExtensions();
     for (size_t i = 0; i < g_.materials.size(); ++i) {
@@ -248,6 +266,7 @@ class Loader {
         m.transmission = std::clamp(static_cast<float>(number(it->second, "transmissionFactor", 0)), 0.0f, 1.0f);
         m.transmissionTexture = textureRef(it->second.Get("transmissionTexture"), at + "/extensions/KHR_materials_transmission");
       }
+      readSpecular(m, gm.extensions, at);
       if (auto it = gm.extensions.find("KHR_materials_pbrSpecularGlossiness"); it != gm.extensions.end())
         convertSpecularGlossiness(m, it->second, at);
       m.doubleSided = gm.doubleSided;

@@ -17,12 +17,18 @@ namespace lucent {
 // which carry the material inputs to the lighting pass unrounded.
 enum class GbufferPrecision { Display, Float };
 
-// The G-buffer's formats (gbuffer.frag says what each target holds).
-using GbufferFormats = std::array<vk::Format, 4>;
+// The G-buffer's formats (gbuffer.frag says what each target holds): gb0-gb3, and gb4, the
+// specular layer, in a frame that has one (FrameShape::specularLayer).
+inline constexpr size_t kGbufferTargets = 5;
+using GbufferFormats = std::array<vk::Format, kGbufferTargets>;
 inline constexpr GbufferFormats kDisplayGbufferFormats = {vk::Format::eR16G16B16A16Unorm, vk::Format::eR16G16B16A16Unorm,
-                                                          vk::Format::eR16G16B16A16Sfloat, vk::Format::eR16G16B16A16Sfloat};
+                                                          vk::Format::eR16G16B16A16Sfloat, vk::Format::eR16G16B16A16Sfloat,
+                                                          vk::Format::eR16G16B16A16Unorm};
 inline constexpr GbufferFormats kFloatGbufferFormats = {vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat,
-                                                        vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat};
+                                                        vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat,
+                                                        vk::Format::eR32G32B32A32Sfloat};
+// The targets a G-buffer of that kind draws: gb4 only with the specular layer.
+constexpr uint32_t gbufferTargets(bool specularLayer) { return specularLayer ? 5 : 4; }
 constexpr const GbufferFormats& gbufferFormats(GbufferPrecision p) {
   return p == GbufferPrecision::Float ? kFloatGbufferFormats : kDisplayGbufferFormats;
 }
@@ -37,6 +43,9 @@ struct FrameShape {
   bool fxaa = false;
   bool blended = false;  // the forward pass draws blended surfaces over the lit image
   GbufferPrecision precision = GbufferPrecision::Display;
+  // The G-buffer has gb4: a surface it draws has a dielectric other than glTF's core one
+  // (MaterialData::coreSpecular). A frame without costs what it did before the layer existed.
+  bool specularLayer = false;
 
   bool ssaa() const { return internal != output; }
   bool writes(int aov) const { return (aovs >> aov) & 1u; }
@@ -64,9 +73,9 @@ struct FrameTargets {
 
   FrameShape shape;
   Image depth;
-  std::array<Image, 4> gbuffer;
-  Image radiance;  // the resolve's input: SSAA's samples, blended surfaces' destination
-  Image resolved;  // FXAA's input
+  std::array<Image, kGbufferTargets> gbuffer;  // gb4 only with the specular layer
+  Image radiance;                              // the resolve's input: SSAA's samples, blended surfaces' destination
+  Image resolved;                              // FXAA's input
   Image final;
   std::array<Image, gpu::AOV_COUNT> aovImages;        // the internal size where written, else 1x1
   vk::raii::Framebuffer framebuffer{nullptr};         // the G-buffer pass's

@@ -5,15 +5,17 @@
 #include "gpu/model_pipeline.h"
 #include "gpu/shader_stage.h"
 #include "shaders/gbuffer_frag.h"
+#include "shaders/gbuffer_specular_layer_frag.h"
 #include "shaders/gbuffer_vert.h"
 
 namespace lucent {
 namespace {
 
-vk::raii::RenderPass gbufferRenderPass(const vk::raii::Device& device, const GbufferFormats& formats) {
+// `targets`: the first of `formats` the G-buffer draws.
+vk::raii::RenderPass gbufferRenderPass(const vk::raii::Device& device, const GbufferFormats& formats, uint32_t targets) {
   std::vector<vk::AttachmentDescription> attachments;
   std::vector<vk::AttachmentReference> colorRefs;
-  for (uint32_t i = 0; i < formats.size(); ++i) {
+  for (uint32_t i = 0; i < targets; ++i) {
     attachments.emplace_back(vk::AttachmentDescriptionFlags{}, formats[i], vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eClear,
                              vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare,
                              vk::ImageLayout::eUndefined,
@@ -23,7 +25,7 @@ vk::raii::RenderPass gbufferRenderPass(const vk::raii::Device& device, const Gbu
   attachments.emplace_back(vk::AttachmentDescriptionFlags{}, kDepthFormat, vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eClear,
                            vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare,
                            vk::ImageLayout::eUndefined, vk::ImageLayout::eShaderReadOnlyOptimal);
-  vk::AttachmentReference depthRef(static_cast<uint32_t>(formats.size()), vk::ImageLayout::eDepthStencilAttachmentOptimal);
+  vk::AttachmentReference depthRef(targets, vk::ImageLayout::eDepthStencilAttachmentOptimal);
   vk::SubpassDescription subpass({}, vk::PipelineBindPoint::eGraphics, {}, colorRefs, {}, &depthRef);
   // The lighting pass reads every target.
   vk::SubpassDependency toLighting(
@@ -49,9 +51,11 @@ GbufferPass::GbufferPass(const vk::raii::Device& device) : device_(device) {
   const vk::PushConstantRange draw(vk::ShaderStageFlagBits::eFragment, 0, sizeof(gpu::DrawConstants));
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayouts, draw));
   for (GbufferPrecision p : {GbufferPrecision::Display, GbufferPrecision::Float})
-    renderPasses_[static_cast<size_t>(p)] = gbufferRenderPass(device, gbufferFormats(p));
+    for (bool specularLayer : {false, true})
+      renderPasses_[static_cast<size_t>(p)][specularLayer] = gbufferRenderPass(device, gbufferFormats(p), gbufferTargets(specularLayer));
   vertexShader_ = shaderModule(device, gbuffer_vert);
-  fragmentShader_ = shaderModule(device, gbuffer_frag);
+  fragmentShaders_[false] = shaderModule(device, gbuffer_frag);
+  fragmentShaders_[true] = shaderModule(device, gbuffer_specular_layer_frag);
 }
 
 GbufferPass::Sets GbufferPass::bind(FrameDescriptors& descriptors, const FrameBuffers& buffers,
@@ -77,32 +81,33 @@ GbufferPass::Variant GbufferPass::variantOf(const Primitive& p, const gpu::Mater
   return {textured, p.hasColor, m.thicknessMode == gpu::THICKNESS_VERTEX, normalMap && p.hasTangents, normalMap && !p.hasTangents};
 }
 
-const vk::raii::Pipeline& GbufferPass::pipeline(GbufferPrecision precision, const Variant& v) {
-  const auto key = std::make_pair(precision, v);
+const vk::raii::Pipeline& GbufferPass::pipeline(const FrameShape& shape, const Variant& v) {
+  const auto key = std::make_tuple(shape.precision, shape.specularLayer, v);
   if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second;
   const Specialization specialization = {v.textured, v.vertexColor, v.vertexThickness, v.meshTangents, v.derivativeFrame};
   const vk::SpecializationInfo spec = specialization.info();
   // Reversed Z: nearer is greater.
   vk::PipelineDepthStencilStateCreateInfo depth({}, true, true, vk::CompareOp::eGreater);
-  std::vector<vk::PipelineColorBlendAttachmentState> blends(gbufferFormats(precision).size());
+  std::vector<vk::PipelineColorBlendAttachmentState> blends(gbufferTargets(shape.specularLayer));
   for (auto& b : blends)
     b.colorWriteMask =
         vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG | vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA;
   vk::PipelineColorBlendStateCreateInfo blend({}, false, vk::LogicOp::eCopy, blends);
   return pipelines_
-      .emplace(key, modelPipeline(device_, layout_, renderPass(precision), {vertexShader_, &fragmentShader_, &spec}, depth, blend))
+      .emplace(key, modelPipeline(device_, layout_, renderPass(shape), {vertexShader_, &fragmentShaders_[shape.specularLayer], &spec},
+                                  depth, blend))
       .first->second;
 }
 
 void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu,
                          const std::vector<gpu::MaterialData>& materials, const Sets& sets, const std::vector<bool>& blended) {
   const vk::Extent2D extent = targets.shape.internal;
-  std::array<vk::ClearValue, 5> clears;
-  for (int i = 0; i < 4; ++i) clears[i].color = vk::ClearColorValue(std::array<float, 4>{0, 0, 0, 0});
-  clears[4].depthStencil = vk::ClearDepthStencilValue(0.0f, 0);  // reversed Z: 0 is infinitely far
-  cmd.beginRenderPass(
-      vk::RenderPassBeginInfo(*renderPass(targets.shape.precision), *targets.framebuffer, vk::Rect2D({0, 0}, extent), clears),
-      vk::SubpassContents::eInline);
+  const uint32_t colors = gbufferTargets(targets.shape.specularLayer);
+  std::vector<vk::ClearValue> clears(colors + 1);
+  for (uint32_t i = 0; i < colors; ++i) clears[i].color = vk::ClearColorValue(std::array<float, 4>{0, 0, 0, 0});
+  clears[colors].depthStencil = vk::ClearDepthStencilValue(0.0f, 0);  // reversed Z: 0 is infinitely far
+  cmd.beginRenderPass(vk::RenderPassBeginInfo(*renderPass(targets.shape), *targets.framebuffer, vk::Rect2D({0, 0}, extent), clears),
+                      vk::SubpassContents::eInline);
   // Negative height: y up in NDC, as in glTF and the projection matrices.
   cmd.setViewport(0, vk::Viewport(0, float(extent.height), float(extent.width), -float(extent.height), 0, 1));
   cmd.setScissor(0, vk::Rect2D({0, 0}, extent));
@@ -117,7 +122,7 @@ void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
     const gpu::MaterialData& m = materials[p.material];
     const Variant variant = variantOf(p, m);
     if (variant != bound) {
-      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline(targets.shape.precision, variant));
+      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline(targets.shape, variant));
       bound = variant;
     }
     cmd.setCullMode(m.doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);

@@ -3,7 +3,7 @@
 // a primitive, each with the pipeline variant its material and attributes need.
 #include <array>
 #include <map>
-#include <utility>
+#include <tuple>
 #include <vector>
 
 #include <vulkan/vulkan_raii.hpp>
@@ -19,8 +19,10 @@ class GbufferPass {
  public:
   explicit GbufferPass(const vk::raii::Device& device);
 
-  // The render pass of G-buffer targets of that precision.
-  const vk::raii::RenderPass& renderPass(GbufferPrecision p) const { return renderPasses_[static_cast<size_t>(p)]; }
+  // The render pass of the G-buffer targets of a frame of that shape (its precision and layers).
+  const vk::raii::RenderPass& renderPass(const FrameShape& shape) const {
+    return renderPasses_[static_cast<size_t>(shape.precision)][shape.specularLayer];
+  }
   // Set 0: the frame and the material table; set 1: a material's textures (the forward and
   // shadow passes bind the same sets).
   const vk::raii::DescriptorSetLayout& frameSetLayout() const { return frameSetLayout_; }
@@ -45,14 +47,16 @@ class GbufferPass {
   static Variant variantOf(const Primitive& p, const gpu::MaterialData& m);
 
  private:
-  const vk::raii::Pipeline& pipeline(GbufferPrecision precision, const Variant& variant);
+  const vk::raii::Pipeline& pipeline(const FrameShape& shape, const Variant& variant);
 
   const vk::raii::Device& device_;
   vk::raii::DescriptorSetLayout frameSetLayout_{nullptr}, materialSetLayout_{nullptr};
   vk::raii::PipelineLayout layout_{nullptr};
-  std::array<vk::raii::RenderPass, 2> renderPasses_{nullptr, nullptr};  // by GbufferPrecision
-  vk::raii::ShaderModule vertexShader_{nullptr}, fragmentShader_{nullptr};
-  std::map<std::pair<GbufferPrecision, Variant>, vk::raii::Pipeline> pipelines_;
+  // By GbufferPrecision, then FrameShape::specularLayer.
+  std::array<std::array<vk::raii::RenderPass, 2>, 2> renderPasses_{{{nullptr, nullptr}, {nullptr, nullptr}}};
+  vk::raii::ShaderModule vertexShader_{nullptr};
+  std::array<vk::raii::ShaderModule, 2> fragmentShaders_{nullptr, nullptr};  // by FrameShape::specularLayer
+  std::map<std::tuple<GbufferPrecision, bool, Variant>, vk::raii::Pipeline> pipelines_;
 };
 
 }  // namespace lucent

@@ -37,13 +37,22 @@ struct MaterialData {
   float volumeThickness = 0;
   float attenuationDistance = 0;  // 0: unlimited
   int32_t doubleSided = 0;
-  int32_t unlit = 0;       // 1: KHR_materials_unlit
-  float transmission = 0;  // KHR_materials_transmission's factor
+  int32_t unlit = 0;               // 1: KHR_materials_unlit
+  float transmission = 0;          // KHR_materials_transmission's factor
+  glm::vec3 specularColor{0.04f};  // shading.md F1: f0_ior x specularColorFactor
+  float specular = 1;              // F1: specularFactor
   TextureSlot slots[SLOT_COUNT];
+
+  // Whether the dielectric's f0 and f90 are glTF's core values, 0.04 and 1 (shading.md F1), everywhere.
+  bool coreSpecular() const {
+    return specularColor == glm::vec3(0.04f) && specular == 1 && slots[SLOT_SPECULAR].indexTexCoord.x < 0 &&
+           slots[SLOT_SPECULAR_COLOR].indexTexCoord.x < 0;
+  }
 };
-static_assert(sizeof(MaterialData) == 8 * 16 + SLOT_COUNT * 48);
+static_assert(sizeof(MaterialData) == 9 * 16 + SLOT_COUNT * 48);
 static_assert(offsetof(MaterialData, tint) % 16 == 0 && offsetof(MaterialData, wrap) % 16 == 0 &&
-              offsetof(MaterialData, thickness) % 16 == 0 && offsetof(MaterialData, slots) == 8 * 16);
+              offsetof(MaterialData, thickness) % 16 == 0 && offsetof(MaterialData, specularColor) == 8 * 16 &&
+              offsetof(MaterialData, slots) == 9 * 16);
 
 // Four vec4s, as scene_data.glsl says why.
 struct LightData {

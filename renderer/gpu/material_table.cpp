@@ -7,6 +7,13 @@ namespace {
 
 glm::vec4 row(const glm::mat3& m, int r) { return {m[0][r], m[1][r], m[2][r], 0}; }
 
+// shading.md F1: a dielectric's reflectance at normal incidence from its index of refraction,
+// in double so that glTF's 1.5 gives exactly the float 0.04 of a material without the extension.
+float f0FromIor(float ior) {
+  const double r = (double(ior) - 1) / (double(ior) + 1);
+  return static_cast<float>(r * r);
+}
+
 gpu::TextureSlot textureSlot(GpuScene& gpu, const TextureRef& ref, bool srgb, const TextureLimits& limits) {
   gpu::TextureSlot slot;
   if (!ref) return slot;
@@ -92,6 +99,10 @@ std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene&
     d.slots[gpu::SLOT_OCCLUSION] = textureSlot(gpu, m.occlusion, false, limits);
     d.slots[gpu::SLOT_EMISSIVE] = textureSlot(gpu, m.emissive, true, limits);
     d.slots[gpu::SLOT_TRANSMISSION] = textureSlot(gpu, m.transmissionTexture, false, limits);
+    d.specularColor = f0FromIor(m.ior) * m.specularColorFactor;
+    d.specular = m.specularFactor;
+    d.slots[gpu::SLOT_SPECULAR] = textureSlot(gpu, m.specularTexture, false, limits);
+    d.slots[gpu::SLOT_SPECULAR_COLOR] = textureSlot(gpu, m.specularColorTexture, true, limits);
     if (const auto& t = scene.materials[i].translucency) setTranslucency(d, gpu, m, *t, files, limits);
   }
   return table;

@@ -45,10 +45,19 @@ std::vector<bool> blendedPrimitives(const Model& model, const ResolvedScene& sce
   return blended;
 }
 
-// `anyBlended`: the model has blended surfaces. The forward pass draws them only in beauty: every
-// other layer holds the opaque surfaces, as AOVs do (the G-buffer never draws them).
-FrameShape frameShape(const OutputDescription& o, bool anyBlended) {
-  const bool blended = anyBlended && !o.layer;
+// Whether a surface the G-buffer draws has a dielectric other than glTF's core one, and so
+// needs the specular layer (FrameShape::specularLayer).
+bool needsSpecularLayer(const Model& model, const std::vector<gpu::MaterialData>& materials, const std::vector<bool>& blended) {
+  for (size_t i = 0; i < model.primitives.size(); ++i)
+    if (!blended[i] && !materials[model.primitives[i].material].coreSpecular()) return true;
+  return false;
+}
+
+// `blended`, by primitive: the forward pass draws it, only in beauty: every other layer holds
+// the opaque surfaces, as AOVs do (the G-buffer never draws them).
+FrameShape frameShape(const OutputDescription& o, const Model& model, const std::vector<gpu::MaterialData>& materials,
+                      const std::vector<bool>& blended) {
+  const bool anyBlended = std::find(blended.begin(), blended.end(), true) != blended.end() && !o.layer;
   const bool ssaa = o.antialias == Antialias::Ssaa4;
   const vk::Extent2D output(o.width, o.height);
   const vk::Extent2D internal(o.width * (ssaa ? 2 : 1), o.height * (ssaa ? 2 : 1));
@@ -56,8 +65,13 @@ FrameShape frameShape(const OutputDescription& o, bool anyBlended) {
   const bool floatOutput = o.resolvedBitDepth() > 8 || !o.aovs.empty();
   uint32_t aovs = 0;
   for (Aov aov : o.aovs) aovs |= 1u << static_cast<int>(aov);
-  return {
-      internal, output, aovs, o.antialias == Antialias::Fxaa, blended, floatOutput ? GbufferPrecision::Float : GbufferPrecision::Display};
+  return {internal,
+          output,
+          aovs,
+          o.antialias == Antialias::Fxaa,
+          anyBlended,
+          floatOutput ? GbufferPrecision::Float : GbufferPrecision::Display,
+          needsSpecularLayer(model, materials, blended)};
 }
 
 // The frame's shadow views: none where no light casts, or where nothing would show a shadow
@@ -206,7 +220,7 @@ GpuScene& Renderer::Impl::gpuScene(const std::shared_ptr<const Model>& model, bo
 FrameTargets& Renderer::Impl::targets(const FrameShape& shape) {
   if (!frameTargets || !(frameTargets->shape == shape)) {
     frameTargets.reset();  // its memory first, then the new targets'
-    frameTargets = std::make_unique<FrameTargets>(vulkan, gbufferPass.renderPass(shape.precision), forwardPass.renderPass(), shape);
+    frameTargets = std::make_unique<FrameTargets>(vulkan, gbufferPass.renderPass(shape), forwardPass.renderPass(), shape);
   }
   return *frameTargets;
 }
@@ -264,7 +278,8 @@ Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, con
                 environment != nullptr,
                 t.shape.precision,
                 o.layer ? static_cast<int>(*o.layer) : gpu::LAYER_BEAUTY,
-                shadowFilter};
+                shadowFilter,
+                t.shape.specularLayer};
   if (t.shape.blended) b.forwardSet = forwardPass.bind(descriptors, buffers, environmentTextures, shadows);
   if (t.shape.resolve()) {
     const Image& to = t.shape.fxaa ? t.resolved : t.final;
@@ -323,7 +338,7 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   const auto resolution = static_cast<uint32_t>(scene.shadows.resolution);
   upload(shadowViewBuffer, shadowViewTable(shadows, resolution), vk::BufferUsageFlagBits::eStorageBuffer);
   const ShadowMaps* shadowMaps = shadows.empty() ? nullptr : &shadowPass.maps(resolution, static_cast<uint32_t>(shadows.views.size()));
-  FrameTargets& t = targets(frameShape(scene.output, std::find(blended.begin(), blended.end(), true) != blended.end()));
+  FrameTargets& t = targets(frameShape(scene.output, gpu.model(), materials, blended));
   const gpu::FrameData frame = frameData(scene, t.shape.internal, environment);
   std::memcpy(frameBuffer.mapped, &frame, sizeof(frame));
   std::memset(counterBuffer.mapped, 0, sizeof(gpu::Counters));

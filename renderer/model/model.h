@@ -86,6 +86,12 @@ struct Material {
   bool unlit = false;      // KHR_materials_unlit: drawn as its base colour, no light
   float transmission = 0;  // KHR_materials_transmission: transmissionFactor (x transmissionTexture.r)
   TextureRef transmissionTexture;
+  float ior = 1.5f;  // KHR_materials_ior: the dielectric's f0 is ((ior - 1) / (ior + 1))^2 (shading.md F1)
+  // KHR_materials_specular: the dielectric's specular strength (x specularTexture.a) and f0
+  // colour (x specularColorTexture.rgb, sRGB), shading.md F1-F2.
+  float specularFactor = 1;
+  glm::vec3 specularColorFactor{1};
+  TextureRef specularTexture, specularColorTexture;
 
   std::optional<VolumeThickness> volume;
   std::optional<MaterialTranslucency> translucency;

@@ -266,6 +266,9 @@ void applyOverride(const MaterialOverride& o, ResolvedMaterial& rm, const Materi
   if (o.metallicFactor) rm.base.metallicFactor = static_cast<float>(*o.metallicFactor);
   if (o.roughnessFactor) rm.base.roughnessFactor = static_cast<float>(*o.roughnessFactor);
   if (o.emissiveFactor) rm.base.emissiveFactor = glm::vec3(*o.emissiveFactor);
+  if (o.ior) rm.base.ior = static_cast<float>(*o.ior);
+  if (o.specularFactor) rm.base.specularFactor = static_cast<float>(*o.specularFactor);
+  if (o.specularColorFactor) rm.base.specularColorFactor = glm::vec3(*o.specularColorFactor);
   if (!o.translucency) return;
   if (*o.translucency)
     rm.translucency = fromSceneTranslucency(**o.translucency, gltf, primitive, o.pointer);

@@ -347,6 +347,9 @@ MaterialOverride readMaterialOverride(const json& m, size_t index) {
   if (m.contains("metallicFactor")) o.metallicFactor = m["metallicFactor"].get<double>();
   if (m.contains("roughnessFactor")) o.roughnessFactor = m["roughnessFactor"].get<double>();
   if (m.contains("emissiveFactor")) o.emissiveFactor = vec3(m["emissiveFactor"]);
+  if (m.contains("ior")) o.ior = m["ior"].get<double>();
+  if (m.contains("specularFactor")) o.specularFactor = m["specularFactor"].get<double>();
+  if (m.contains("specularColorFactor")) o.specularColorFactor = vec3(m["specularColorFactor"]);
   if (m.contains("translucency"))
     o.translucency = m["translucency"].is_null() ? std::optional<Translucency>() : readTranslucency(m["translucency"]);
   return o;

@@ -98,6 +98,8 @@ struct MaterialOverride {
   std::optional<glm::dvec4> baseColorFactor;
   std::optional<double> metallicFactor, roughnessFactor;
   std::optional<glm::dvec3> emissiveFactor;
+  std::optional<double> ior, specularFactor;  // KHR_materials_ior, KHR_materials_specular
+  std::optional<glm::dvec3> specularColorFactor;
   // Absent: unchanged; holds nullopt: translucency turned off; holds a value: turned on.
   std::optional<std::optional<Translucency>> translucency;
   bool operator==(const MaterialOverride&) const = default;

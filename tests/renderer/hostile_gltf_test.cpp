@@ -79,6 +79,19 @@ TEST(HostileGltf, TheTriangleItselfLoads) {
   EXPECT_EQ(loadModel(glbOf(triangle()), "t.glb", DirectoryResolver(""), w)->triangleCount(), 1u);
 }
 
+// KHR_materials_ior and KHR_materials_specular outside their ranges keep shading.md F1 finite:
+// a negative index is read as 0 (f0 = 1), a negative colour as 0.
+TEST(HostileGltf, ANegativeIorOrSpecularColourIsReadAsZero) {
+  json g = triangle();
+  g["materials"] = {
+      {{"extensions", {{"KHR_materials_ior", {{"ior", -1}}}, {"KHR_materials_specular", {{"specularColorFactor", {-2, 0.5, 3}}}}}}}};
+  g["meshes"][0]["primitives"][0]["material"] = 0;
+  Warnings w;
+  const Material m = loadModel(glbOf(g), "t.glb", DirectoryResolver(""), w)->materials[0];
+  EXPECT_EQ(m.ior, 0.0f);
+  EXPECT_EQ(m.specularColorFactor, glm::vec3(0, 0.5f, 3));
+}
+
 TEST(HostileGltf, WrappingBufferViewOffsetIsRefused) {
   json g = triangle();
   g["bufferViews"][0]["byteOffset"] = kTwo64Minus(16);

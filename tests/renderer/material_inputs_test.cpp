@@ -323,6 +323,49 @@ TEST_F(MaterialInputs, AThinTransmissiveSurfacePassesItsBaseColourOfWhatIsBehind
                       {0.5, 0.0}));
   expectNearRelative(centrePixel(render(opaque, kUnlitScene)), glm::dvec3(1, 0.5, 0.25) * 0.96 * glm::dvec3(0.2, 0.4, 0.8),
                      "OPAQUE glass ignores its alpha");
+  // KHR_materials_ior (F1): a diamond's index reflects f0 = (1.42 / 3.42)^2 and passes the rest.
+  auto diamond =
+      load(writeQuads(dir,
+                      {R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 1], "metallicFactor": 0, "roughnessFactor": 1},
+                                     "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1}, "KHR_materials_ior": {"ior": 2.42}}})",
+                       emitter("[0.2, 0.4, 0.8]")},
+                      {0.5, 0.0}));
+  const double f0 = std::pow(1.42 / 3.42, 2);
+  expectNearRelative(centrePixel(render(diamond, kUnlitScene)), glm::dvec3(1, 0.5, 0.25) * (1 - f0) * glm::dvec3(0.2, 0.4, 0.8),
+                     "diamond over an emitter");
+}
+
+// KHR_materials_specular's textures are its factors texel by texel (F1): specularTexture's alpha
+// (linear) and specularColorTexture's colour (sRGB), here one image read both ways, give the
+// image the same factors give; and that image is not the core dielectric's.
+TEST_F(MaterialInputs, SpecularTexturesAreReadAsTheirFactors) {
+  const std::vector<float> texel = {1.0f, 128 / 255.0f, 0.0f, 51 / 255.0f};
+  const std::vector<uint8_t> png = encodePng({texel.data(), 1, 1, 4, 8, false});
+  std::ofstream(dir / "specular.png", std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+  const std::string images = R"(, "images": [{"uri": "specular.png"}], "textures": [{"source": 0}])";
+  auto quad = [&](const std::string& specular) {
+    return load(
+        writeQuad(dir, {R"({"pbrMetallicRoughness": {"baseColorFactor": [0.1, 0.1, 0.1, 1], "metallicFactor": 0, "roughnessFactor": 0.35},
+                  "extensions": {"KHR_materials_specular": )" +
+                            specular + "}}",
+                        images, ""}));
+  };
+  const char* scene = R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0], "yfov": 50},
+    "lights": [{"type": "point", "position": [0.3, 0.2, 1.5], "intensity": 4}], "environment": {"intensity": 0.5},
+    "output": {"width": 48, "height": 48, "format": "exr", "antialias": "none"}})";
+  const double srgb128 = std::pow((128 / 255.0 + 0.055) / 1.055, 2.4);
+  const RenderedFrame textured = render(quad(R"({"specularTexture": {"index": 0}, "specularColorTexture": {"index": 0}})"), scene);
+  const RenderedFrame factors =
+      render(quad(R"({"specularFactor": 0.2, "specularColorFactor": [1, )" + std::to_string(srgb128) + ", 0]}"), scene);
+  const RenderedFrame core = render(quad("{}"), scene);
+  double worst = 0, fromCore = 0;
+  for (size_t i = 0; i < textured.rgba.size(); ++i) {
+    if (i % 4 == 3 || textured.rgba[i - i % 4 + 3] != 1.0f) continue;
+    worst = std::max(worst, std::abs(textured.rgba[i] - factors.rgba[i]) / std::max(double(factors.rgba[i]), 1e-3));
+    fromCore = std::max(fromCore, std::abs(double(core.rgba[i]) - factors.rgba[i]) / std::max(double(factors.rgba[i]), 1e-3));
+  }
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_GT(fromCore, 0.3);
 }
 
 TEST_F(MaterialInputs, ABlendedSurfaceOverTheBackgroundCoversItByItsAlpha) {

@@ -32,12 +32,14 @@ const char* const kAssetModels[] = {
     "NormalTangentMirrorTest/NormalTangentMirrorTest.glb",
     "SheenCloth/SheenCloth.gltf",
     "SimpleInstancing/SimpleInstancing.glb",
+    "SpecularTest/SpecularTest.glb",
     "StanfordBunny-144k/bunny-144k-meshopt.glb",
     "StanfordBunny-144k/bunny-144k.glb",
     "StanfordBunny-5k/bunny.glb",
     "Suzanne/Suzanne.gltf",
     "TextureSettingsTest/TextureSettingsTest.glb",
     "TextureTransformTest/TextureTransformTest.gltf",
+    "TransmissionRoughnessTest/TransmissionRoughnessTest.glb",
     "TriangleWithoutIndices/TriangleWithoutIndices.gltf",
 };
 
@@ -78,11 +80,16 @@ TEST(ModelLoading, AMaterialExtensionTheRendererIgnoresIsNamedOnce) {
   for (const std::string& line : w.lines)
     if (line.find("KHR_materials_sheen is not drawn; the material 'SheenClothMat' (0) is drawn without it") != std::string::npos) ++said;
   EXPECT_EQ(said, 1u);
-  Warnings glass;  // AttenuationTest: volume and transmission, both drawn, on 16 materials
-  loadModelFile(assetsDir() + "/AttenuationTest/AttenuationTest.glb", glass);
-  std::string said2;
-  for (const std::string& line : glass.lines) said2 += line + "\n";
-  EXPECT_EQ(said2.find("is not drawn"), std::string::npos) << said2;
+  // Extensions that are drawn: AttenuationTest's volume and transmission on 16 materials,
+  // SpecularTest's specular, TransmissionRoughnessTest's ior.
+  for (const char* drawn : {"/AttenuationTest/AttenuationTest.glb", "/SpecularTest/SpecularTest.glb",
+                            "/TransmissionRoughnessTest/TransmissionRoughnessTest.glb"}) {
+    Warnings w2;
+    loadModelFile(assetsDir() + drawn, w2);
+    std::string said2;
+    for (const std::string& line : w2.lines) said2 += line + "\n";
+    EXPECT_EQ(said2.find("is not drawn"), std::string::npos) << drawn << ": " << said2;
+  }
 }
 
 // EXT_mesh_gpu_instancing: SimpleInstancing's one cube, [0, 1]^3, drawn at each of its 125

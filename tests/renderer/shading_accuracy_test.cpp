@@ -126,7 +126,10 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
                                stated.thickness.value_or(at(thickness, p)),
                                rm.base.metallicFactor,
                                rm.base.roughnessFactor,
-                               1.0};
+                               1.0,
+                               rm.base.ior,
+                               rm.base.specularFactor,
+                               rm.base.specularColorFactor};
     const glm::dvec3 expected = reference::shade(s, m, scene, &studio, lit.visibility[p]).total();
     for (int ch = 0; ch < 3; ++ch) {
       const double got = img.rgba[p * 4 + ch];
@@ -256,6 +259,11 @@ const std::string kWrapped =
     R"("baseColorFactor": [0.8, 0.5, 0.4, 1], "metallicFactor": 0, "roughnessFactor": 0.5,
        "translucency": {"power": 8, "distortion": 0.1, "scale": 0.5, "wrap": [0.5, 0.25, 0.1], "diffuseScale": 1.25,
                         "thickness": {"value": 0.6}})";
+// KHR_materials_ior and KHR_materials_specular (F1): a sapphire's index, a coloured and weakened
+// dielectric reflection, on a partly metallic surface so that both halves of F2 count.
+const std::string kSpecular =
+    R"("baseColorFactor": [0.2, 0.3, 0.6, 1], "metallicFactor": 0.25, "roughnessFactor": 0.3, "ior": 1.76,
+       "specularFactor": 0.6, "specularColorFactor": [1.5, 0.8, 0.3])";
 const std::string kOpaque =
     R"("baseColorFactor": [0.3, 0.8, 0.4, 1], "metallicFactor": 0.7, "roughnessFactor": 0.4, "emissiveFactor": [0.02, 0.01, 0.0])";
 
@@ -283,6 +291,10 @@ INSTANTIATE_TEST_SUITE_P(
         AnalyticCase{"FrontLitColouredPointLight", R"({"position": [0, 0, 5], "target": [0, 0, 0]})",
                      R"([{"type": "point", "position": [0.5, 1, 4], "intensity": 20}])",
                      R"("baseColorFactor": [0.7, 0.5, 0.3, 1], "metallicFactor": 0, "roughnessFactor": 0.5)"},
+        AnalyticCase{
+            "ColouredSpecularWithIor", R"({"frame": {"azimuth": 25, "elevation": 15}})",
+            R"([{"type": "point", "position": [1.5, 2, 3], "intensity": 25}, {"type": "directional", "direction": [0.3, -0.4, -1], "intensity": 2}])",
+            kSpecular},
         AnalyticCase{"OpaqueMetalEveryLightType", R"({"frame": {"azimuth": 10, "elevation": 30, "projection": "orthographic"}})",
                      R"([{"type": "directional", "direction": [0, -1, -1], "intensity": 2},
                          {"type": "point", "position": [1, 2, 3], "intensity": 20},

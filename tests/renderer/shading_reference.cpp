@@ -32,13 +32,23 @@ glm::dvec3 irradiance(const Light& light, glm::dvec3 p, double minDistance, glm:
   return E;
 }
 
+// docs/shading.md (F1)-(F2): the specular reflectance at normal and grazing incidence.
+struct Reflectance {
+  glm::dvec3 f0, f90;
+};
+Reflectance reflectance(const SurfaceInputs& s) {
+  const double r = (s.ior - 1) / (s.ior + 1);
+  const glm::dvec3 dielectricF0 = glm::min(r * r * s.specularColor, glm::dvec3(1)) * s.specular;
+  return {glm::mix(dielectricF0, s.baseColor, s.metallic), glm::mix(glm::dvec3(s.specular), glm::dvec3(1), s.metallic)};
+}
+
 // docs/shading.md (D1)-(D6): the glTF BRDF times E and NdotL.
-glm::dvec3 brdfDirect(glm::dvec3 N, glm::dvec3 V, glm::dvec3 L, glm::dvec3 E, glm::dvec3 cDiff, glm::dvec3 f0, double alpha) {
+glm::dvec3 brdfDirect(glm::dvec3 N, glm::dvec3 V, glm::dvec3 L, glm::dvec3 E, glm::dvec3 cDiff, const Reflectance& f, double alpha) {
   const double NdotL = std::clamp(glm::dot(N, L), 0.0, 1.0);
   if (NdotL <= 0) return glm::dvec3(0);
   const double NdotV = std::clamp(glm::dot(N, V), 0.0, 1.0);
   const glm::dvec3 H = glm::length(L + V) > 0 ? unit(L + V) : N;
-  const glm::dvec3 F = f0 + (1.0 - f0) * std::pow(1 - std::abs(glm::dot(V, H)), 5);
+  const glm::dvec3 F = f.f0 + (f.f90 - f.f0) * std::pow(1 - std::abs(glm::dot(V, H)), 5);
   const glm::dvec3 fDiffuse = (1.0 - F) * cDiff / kPi;
   const double a2 = alpha * alpha, NdotH = std::clamp(glm::dot(N, H), 0.0, 1.0);
   const double dd = NdotH * NdotH * (a2 - 1) + 1;
@@ -83,7 +93,7 @@ glm::dvec2 scaleBias(const BrdfLut& lut, double NdotV, double roughness) {
 }
 
 // (I1) + (I2), with (I3) the specular occlusion.
-glm::dvec3 environmentTerm(const SurfaceInputs& s, glm::dvec3 N, glm::dvec3 V, glm::dvec3 cDiff, glm::dvec3 f0,
+glm::dvec3 environmentTerm(const SurfaceInputs& s, glm::dvec3 N, glm::dvec3 V, glm::dvec3 cDiff, const Reflectance& f,
                            const ResolvedEnvironment& e, const EnvironmentInputs& in) {
   const double NdotV = std::clamp(glm::dot(N, V), 0.0, 1.0);
   const glm::dvec3 diffuse = cDiff * reflectedIrradiance(in.lighting.irradiance, environmentDirection(N, e.rotation)) * s.occlusion;
@@ -91,7 +101,8 @@ glm::dvec3 environmentTerm(const SurfaceInputs& s, glm::dvec3 N, glm::dvec3 V, g
   const glm::dvec2 ab = scaleBias(in.lut, NdotV, s.roughness);
   const double alpha = s.roughness * s.roughness;
   const double so = std::clamp(std::pow(NdotV + s.occlusion, std::exp2(-16 * alpha - 1)) - 1 + s.occlusion, 0.0, 1.0);
-  const glm::dvec3 specular = prefiltered(in.lighting.specular, environmentDirection(R, e.rotation), s.roughness) * (f0 * ab.x + ab.y) * so;
+  const glm::dvec3 specular =
+      prefiltered(in.lighting.specular, environmentDirection(R, e.rotation), s.roughness) * (f.f0 * ab.x + f.f90 * ab.y) * so;
   return e.intensity * (diffuse + specular);
 }
 
@@ -105,18 +116,18 @@ Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedSc
   const glm::dvec3 cDiff = s.baseColor * (1 - s.metallic);
   // A translucent medium's diffuse reflectance, in every term but T4 (shading.md, Inputs).
   const glm::dvec3 cReflected = m.translucent ? cDiff * m.diffuseScale : cDiff;
-  const glm::dvec3 f0 = glm::mix(glm::dvec3(0.04), s.baseColor, s.metallic);
+  const Reflectance f = reflectance(s);
   const double alpha = s.roughness * s.roughness;
   Radiance r;
   r.emission = s.emission;
   r.ambient = cReflected * scene.ambient * s.occlusion;
-  if (scene.environment) r.ambient += environmentTerm(s, N, V, cReflected, f0, *scene.environment, *environment);
+  if (scene.environment) r.ambient += environmentTerm(s, N, V, cReflected, f, *scene.environment, *environment);
   for (size_t k = 0; k < scene.lights.size(); ++k) {
     const Light& light = scene.lights[k];
     glm::dvec3 L;
     const glm::dvec3 E = irradiance(light, s.position, scene.minLightDistance, L);
     // (S1) the light's visibility shadows its direct term; its translucency is light that went through.
-    r.direct += brdfDirect(N, V, L, E, cReflected, f0, alpha) * (visibility.empty() ? 1.0 : visibility[k]);
+    r.direct += brdfDirect(N, V, L, E, cReflected, f, alpha) * (visibility.empty() ? 1.0 : visibility[k]);
     if (!m.translucent) continue;
     // (T5) what wrapping the diffuse term adds, unshadowed: the light the medium carries.
     const double NdotL = glm::dot(N, L);

@@ -15,6 +15,9 @@ namespace lucent::reference {
 struct SurfaceInputs {
   glm::dvec3 position, normal, baseColor, emission, thickness;  // thickness: t x tint (0 if opaque)
   double metallic = 0, roughness = 1, occlusion = 1;
+  // The dielectric's (shading.md F1): KHR_materials_ior's, KHR_materials_specular's (factor x texture).
+  double ior = 1.5, specular = 1;
+  glm::dvec3 specularColor{1};
 };
 
 struct MaterialInputs {
