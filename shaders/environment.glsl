@@ -1,7 +1,7 @@
 // Image-based lighting, as docs/shading.md "The environment" states it (I0)-(I3): the
 // environment's radiance as nine SH coefficients for the diffuse term and GGX-prefiltered
 // levels with the split-sum table for the specular term, computed once per environment on the
-// CPU (renderer/environment). Needs scene_data.glsl (frame) and brdf.glsl (PI).
+// CPU (renderer/environment). Needs scene_data.glsl (frame), brdf.glsl and clearcoat.glsl.
 
 layout(set = 0, binding = BINDING_ENVIRONMENT) uniform sampler2D environmentSpecular;
 layout(set = 0, binding = BINDING_BRDF_LUT) uniform sampler2D brdfLut;
@@ -34,13 +34,23 @@ float specularOcclusion(float NdotV, float ao, float alpha) {
   return clamp(pow(NdotV + ao, exp2(-16.0 * alpha - 1.0)) - 1.0 + ao, 0.0, 1.0);
 }
 
-// (I1) + (I2): environment = intensity x (c_diff x E(N)/pi x occlusion + P(R, roughness) x (f0 A + f90 B) x so)
-vec3 environmentLight(vec3 N, vec3 V, vec3 cDiff, Reflectance r, float roughness, float occlusion) {
+// (I2) P(R, roughness) x (f0 A + f90 B) x so, before the intensity.
+vec3 environmentSpecularTerm(vec3 N, vec3 V, Reflectance r, float roughness, float occlusion) {
   float NdotV = clamp(dot(N, V), 0.0, 1.0);
-  vec3 diffuse = cDiff * reflectedIrradiance(environmentDirection(N)) * occlusion;
   vec3 R = 2.0 * dot(N, V) * N - V;
   vec3 prefiltered = textureLod(environmentSpecular, equirectUv(environmentDirection(R)), roughness * frame.environment.w).rgb;
   vec2 scaleBias = texture(brdfLut, vec2(NdotV, roughness)).rg;
-  vec3 specular = prefiltered * (r.f0 * scaleBias.x + r.f90 * scaleBias.y) * specularOcclusion(NdotV, occlusion, roughness * roughness);
-  return frame.environment.z * (diffuse + specular);
+  return prefiltered * (r.f0 * scaleBias.x + r.f90 * scaleBias.y) * specularOcclusion(NdotV, occlusion, roughness * roughness);
+}
+
+// (I1) + (I2): environment = intensity x (c_diff x E(N)/pi x occlusion + P(R, roughness) x (f0 A + f90 B) x so)
+vec3 environmentLight(vec3 N, vec3 V, vec3 cDiff, Reflectance r, float roughness, float occlusion) {
+  vec3 diffuse = cDiff * reflectedIrradiance(environmentDirection(N)) * occlusion;
+  return frame.environment.z * (diffuse + environmentSpecularTerm(N, V, r, roughness, occlusion));
+}
+
+// (C3) The clear coat's reflection of the environment, its Fresnel left to C1's cover:
+// intensity x P(R_c, roughness_c) x (A + B) x so, the lobe's I2 at f0 = f90 = 1. Needs clearcoat.glsl.
+vec3 clearcoatEnvironment(Clearcoat c, vec3 V, float occlusion) {
+  return frame.environment.z * environmentSpecularTerm(c.N, V, Reflectance(vec3(1.0), vec3(1.0)), c.roughness, occlusion);
 }

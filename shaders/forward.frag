@@ -6,8 +6,9 @@
 // environment (shading.md "Blended surfaces", B1-B3). Dual-source blending:
 //   destination = radiance + destination x transmittance   (per channel; alpha: coverage)
 #include "scene_data.glsl"
-#include "material_inputs.glsl"
 #include "brdf.glsl"
+#include "clearcoat.glsl"
+#include "material_inputs.glsl"
 #include "lights.glsl"
 #include "translucency.glsl"
 #include "environment.glsl"
@@ -22,27 +23,35 @@ layout(location = 0, index = 0) out vec4 radiance;       // rgb: (B2); a: covera
 layout(location = 0, index = 1) out vec4 transmittance;  // rgb: (B3); a: its mean
 
 // (B2) The surface's own light, the terms of (R) with its diffuse part scaled by what it does
-// not transmit.
-vec3 surfaceRadiance(MaterialData m, Surface s, vec3 V, float transmission) {
+// not transmit, under its clear coat (C4; `cover` of C1, 0 without a coat).
+vec3 surfaceRadiance(MaterialData m, Surface s, vec3 V, float transmission, float cover) {
   if (m.unlit != 0) return s.baseColor.rgb;  // (U1)
   bool translucent = m.thicknessMode != THICKNESS_NONE;
+  bool coated = cover > 0.0;
   vec3 t = translucent ? localThickness(m) : vec3(0.0);
   vec3 cDiff = s.baseColor.rgb * (1.0 - s.metallic) * (1.0 - transmission);
   vec3 cReflected = translucent ? cDiff * m.diffuseScale : cDiff;  // c_diff of D3, T5, A1, I1
   Reflectance r = reflectance(s.baseColor.rgb, s.metallic, s.dielectric);
   float alpha = s.roughness * s.roughness;
-  vec3 sum = s.emission + cReflected * frame.ambient * s.occlusion;
-  if (ENVIRONMENT) sum += environmentLight(s.N, V, cReflected, r, s.roughness, s.occlusion);
+  vec3 under = s.emission + cReflected * frame.ambient * s.occlusion;  // what the coat covers, but the direct terms
+  vec3 coat = vec3(0.0);                                                // the coat's own light, but its direct terms
+  if (ENVIRONMENT) {
+    under += environmentLight(s.N, V, cReflected, r, s.roughness, s.occlusion);
+    if (coated) coat = clearcoatEnvironment(s.coat, V, s.occlusion);
+  }
+  vec3 directs = vec3(0.0);  // each light's direct term and the coat's, split at the coat, then shadowed
   for (int k = 0; k < LIGHT_COUNT; ++k) {
     vec3 L;
     vec3 E = incidentLight(lights[k], inPosition, frame.minLightDistanceSq, L);
-    sum += shadowedDirect(lights[k], inPosition, s.N, direct(s.N, V, L, E, cReflected, r, alpha));
+    vec3 lit = direct(s.N, V, L, E, cReflected, r, alpha);
+    if (coated) lit = lit * (1.0 - cover) + cover * clearcoatDirect(s.coat, V, L, E);
+    directs += shadowedDirect(lights[k], inPosition, s.N, lit);
     if (translucent)
-      sum += diffusion(s.N, L, E, cReflected, m.wrap) +
-             translucency(s.N, V, L, E, cDiff, t, m.translucency.power, m.translucency.distortion, m.translucency.ambient,
-                          m.translucency.scale * lights[k].radianceAndTranslucencyScale.w);
+      under += diffusion(s.N, L, E, cReflected, m.wrap) +
+               translucency(s.N, V, L, E, cDiff, t, m.translucency.power, m.translucency.distortion, m.translucency.ambient,
+                            m.translucency.scale * lights[k].radianceAndTranslucencyScale.w);
   }
-  return sum;
+  return under * (1.0 - cover) + cover * coat + directs;
 }
 
 void main() {
@@ -54,13 +63,14 @@ void main() {
   if (m.alphaCutoff >= 0.0 && s.baseColor.a < m.alphaCutoff) discard;
   float a = draw.alphaBlend != 0 ? clamp(s.baseColor.a, 0.0, 1.0) : 1.0;
   // (B3) a thin transmissive surface passes the base colour's share of what is behind it
-  // that Fresnel does not reflect, through its volume's Beer-Lambert attenuation if it has
-  // one; alpha lets the rest through untouched.
+  // that Fresnel (and its clear coat's) does not reflect, through its volume's Beer-Lambert
+  // attenuation if it has one; alpha lets the rest through untouched.
   Reflectance r = reflectance(s.baseColor.rgb, s.metallic, s.dielectric);
-  vec3 passed = transmission * (1.0 - s.metallic) * s.baseColor.rgb * (1.0 - fresnelSchlick(r, clamp(dot(s.N, V), 0.0, 1.0)));
+  float cover = s.coat.strength > 0.0 ? clearcoatCover(s.coat, V) : 0.0;  // (C1)
+  vec3 passed = transmission * (1.0 - s.metallic) * s.baseColor.rgb * (1.0 - fresnelSchlick(r, clamp(dot(s.N, V), 0.0, 1.0))) * (1.0 - cover);
   if (m.thicknessMode == THICKNESS_VOLUME) passed *= volumeAttenuation(m);
   vec3 t = clamp(vec3(1.0 - a) + a * passed, 0.0, 1.0);
   float meanT = (t.r + t.g + t.b) / 3.0;
-  radiance = vec4(min(a * surfaceRadiance(m, s, V, transmission), vec3(3.0e38)), 1.0 - meanT);
+  radiance = vec4(min(a * surfaceRadiance(m, s, V, transmission, cover), vec3(3.0e38)), 1.0 - meanT);
   transmittance = vec4(t, meanT);
 }

@@ -7,30 +7,36 @@
 //   gb1 RGBA16     octahedral normal, metallic, roughness
 //   gb2 RGBA16F    emission, material index
 //   gb3 RGBA16F    local thickness t x tint (0 where not translucent)
-// and, built with SPECULAR_LAYER for a frame with a material whose dielectric is not glTF's
-// core one (KHR_materials_ior, KHR_materials_specular; renderer/gpu/frame_targets.h):
-//   gb4 RGBA16     the dielectric's f0, f90 (shading.md F1)
+// and the layers a frame has only where a surface it draws needs them (GBUFFER_LAYER_*; an
+// attachment the frame lacks is VK_ATTACHMENT_UNUSED, and its output is not written):
+//   RGBA16         specular: the dielectric's f0, f90 (shading.md F1)
+//   RGBA16         clear coat: strength, roughness, octahedral normal (C0)
 #include "scene_data.glsl"
 #include "normal_encoding.glsl"
+#include "brdf.glsl"
+#include "clearcoat.glsl"
 #include "material_inputs.glsl"
+
+layout(constant_id = 5) const bool SPECULAR_LAYER = false;
+layout(constant_id = 6) const bool CLEARCOAT_LAYER = false;
 
 layout(location = 0) out vec4 gb0;
 layout(location = 1) out vec4 gb1;
 layout(location = 2) out vec4 gb2;
 layout(location = 3) out vec4 gb3;
-#ifdef SPECULAR_LAYER
-layout(location = 4) out vec4 gb4;
-#endif
+layout(location = 4 + GBUFFER_LAYER_SPECULAR) out vec4 specularLayer;
+layout(location = 4 + GBUFFER_LAYER_CLEARCOAT) out vec4 clearcoatLayer;
+
+vec2 encodedNormal(vec3 N) { return dot(N, N) > 0.0 ? encodeNormal(N) : vec2(0.5, 0.5); }
 
 void main() {
   MaterialData m = materials[draw.material];
   Surface s = materialSurface(m);
   if (m.alphaCutoff >= 0.0 && s.baseColor.a < m.alphaCutoff) discard;
   gb0 = vec4(clamp(s.baseColor.rgb, 0.0, 1.0), s.occlusion);
-  gb1 = vec4(dot(s.N, s.N) > 0.0 ? encodeNormal(s.N) : vec2(0.5, 0.5), s.metallic, s.roughness);
+  gb1 = vec4(encodedNormal(s.N), s.metallic, s.roughness);
   gb2 = vec4(min(s.emission, vec3(65504.0)), float(draw.material));
   gb3 = vec4(m.thicknessMode == THICKNESS_NONE ? vec3(0.0) : min(localThickness(m), vec3(65504.0)), 0.0);
-#ifdef SPECULAR_LAYER
-  gb4 = s.dielectric;
-#endif
+  if (SPECULAR_LAYER) specularLayer = s.dielectric;
+  if (CLEARCOAT_LAYER) clearcoatLayer = vec4(s.coat.strength, s.coat.roughness, encodedNormal(s.coat.N));
 }

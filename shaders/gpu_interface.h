@@ -16,7 +16,7 @@ namespace lucent::gpu {
 // ---- Limits
 GPU_CONSTANT(MAX_LIGHTS, 64);        // scene.md "lights"; the lighting pass's LIGHT_COUNT is 0..64
 GPU_CONSTANT(AOV_COUNT, 9);          // scene.md "aovs"
-GPU_CONSTANT(SLOT_COUNT, 9);         // textures a material reads
+GPU_CONSTANT(SLOT_COUNT, 12);        // textures a material reads
 GPU_CONSTANT(MAX_SHADOW_VIEWS, 24);  // shadow maps of a frame (a point light inside the model's bounds takes 6)
 GPU_CONSTANT(WORKGROUP_SIZE, 8);     // compute passes: 8x8 (16x16 costs llvmpipe's lighting ~20 % more)
 
@@ -28,8 +28,17 @@ GPU_CONSTANT(SLOT_OCCLUSION, 3);
 GPU_CONSTANT(SLOT_EMISSIVE, 4);
 GPU_CONSTANT(SLOT_THICKNESS, 5);
 GPU_CONSTANT(SLOT_TRANSMISSION, 6);
-GPU_CONSTANT(SLOT_SPECULAR, 7);        // KHR_materials_specular's specularTexture (its alpha)
-GPU_CONSTANT(SLOT_SPECULAR_COLOR, 8);  // and its specularColorTexture (sRGB)
+GPU_CONSTANT(SLOT_SPECULAR, 7);              // KHR_materials_specular's specularTexture (its alpha)
+GPU_CONSTANT(SLOT_SPECULAR_COLOR, 8);        // and its specularColorTexture (sRGB)
+GPU_CONSTANT(SLOT_CLEARCOAT, 9);             // KHR_materials_clearcoat's clearcoatTexture (r)
+GPU_CONSTANT(SLOT_CLEARCOAT_ROUGHNESS, 10);  // its clearcoatRoughnessTexture (g)
+GPU_CONSTANT(SLOT_CLEARCOAT_NORMAL, 11);     // its clearcoatNormalTexture
+
+// ---- The G-buffer's layers: targets past gb0-gb3 that a frame has only where a surface it
+// draws needs one (FrameShape::layers, bit GBUFFER_LAYER_* set; gbuffer.frag gbLayer*).
+GPU_CONSTANT(GBUFFER_LAYER_SPECULAR, 0);   // the dielectric's f0, f90 (shading.md F1)
+GPU_CONSTANT(GBUFFER_LAYER_CLEARCOAT, 1);  // the clear coat's strength, roughness, normal (C0)
+GPU_CONSTANT(GBUFFER_LAYER_COUNT, 2);
 
 // ---- Where a material's local thickness t comes from (MaterialData.thicknessMode; shading.md T3)
 GPU_CONSTANT(THICKNESS_NONE, 0);  // not translucent
@@ -79,17 +88,17 @@ GPU_CONSTANT(BINDING_MATERIALS, 1);  // buffer Materials (MaterialData[])
 GPU_CONSTANT(MATERIAL_SET, 1);
 GPU_CONSTANT(BINDING_SLOT_TEXTURES, 0);
 // The rest of the lighting pass's set 0 (the forward pass's has the lights, environment and shadows too).
-GPU_CONSTANT(BINDING_LIGHTS, 3);             // buffer Lights (LightData[])
-GPU_CONSTANT(BINDING_DEPTH, 4);              // the G-buffer's depth, sampled
-GPU_CONSTANT(BINDING_GBUFFER, 5);            // gb0..gb3 as storage images: 5, 6, 7, 8
-GPU_CONSTANT(BINDING_GBUFFER_SPECULAR, 16);  // gb4, the specular layer, where the frame has one (else gb0, unread)
-GPU_CONSTANT(BINDING_LIT, 9);                // what the lighting pass writes (OUTPUT_*)
-GPU_CONSTANT(BINDING_AOVS, 10);              // AOV_COUNT storage images
-GPU_CONSTANT(BINDING_COUNTERS, 11);          // buffer Counters
-GPU_CONSTANT(BINDING_ENVIRONMENT, 14);       // the environment's prefiltered specular levels (shading.md I2)
-GPU_CONSTANT(BINDING_BRDF_LUT, 15);          // the split-sum table (A, B)
-GPU_CONSTANT(BINDING_SHADOW_MAPS, 12);       // the frame's shadow maps, one layer a view, with depth comparison
-GPU_CONSTANT(BINDING_SHADOW_VIEWS, 13);      // buffer ShadowViews (ShadowView[]): where each layer looks
+GPU_CONSTANT(BINDING_LIGHTS, 3);           // buffer Lights (LightData[])
+GPU_CONSTANT(BINDING_DEPTH, 4);            // the G-buffer's depth, sampled
+GPU_CONSTANT(BINDING_GBUFFER, 5);          // gb0..gb3 as storage images: 5, 6, 7, 8
+GPU_CONSTANT(BINDING_GBUFFER_LAYERS, 16);  // the layers, GBUFFER_LAYER_COUNT storage images (gb0, unread, for one the frame lacks)
+GPU_CONSTANT(BINDING_LIT, 9);              // what the lighting pass writes (OUTPUT_*)
+GPU_CONSTANT(BINDING_AOVS, 10);            // AOV_COUNT storage images
+GPU_CONSTANT(BINDING_COUNTERS, 11);        // buffer Counters
+GPU_CONSTANT(BINDING_ENVIRONMENT, 14);     // the environment's prefiltered specular levels (shading.md I2)
+GPU_CONSTANT(BINDING_BRDF_LUT, 15);        // the split-sum table (A, B)
+GPU_CONSTANT(BINDING_SHADOW_MAPS, 12);     // the frame's shadow maps, one layer a view, with depth comparison
+GPU_CONSTANT(BINDING_SHADOW_VIEWS, 13);    // buffer ShadowViews (ShadowView[]): where each layer looks
 // The post passes (SSAA resolve, FXAA), set 0.
 GPU_CONSTANT(BINDING_POST_FILTERED, 0);  // the input, bilinear (FXAA only)
 GPU_CONSTANT(BINDING_POST_OUTPUT, 1);    // the output pixel

@@ -5,6 +5,7 @@
 // reductions: does it hold a translucent pixel, and which lights reach its bounding box;
 // then every pixel sums shading.md's terms (R):
 //   radiance = emission + ambient + environment + sum_k (direct_k + diffusion_k + translucency_k)
+// under the clear coat where there is one (C4),
 // (direct_k shadowed by the light's shadow maps, shadows.glsl), and, unless SSAA follows, takes it on to the display (output.glsl) in the same pass.
 // Tiles are subgroups, not 16x16 workgroups, because a workgroup-wide reduction needs
 // barriers, which llvmpipe compiles into coroutines: they cost a third of the pass.
@@ -13,6 +14,7 @@
 #include "scene_data.glsl"
 #include "normal_encoding.glsl"
 #include "brdf.glsl"
+#include "clearcoat.glsl"
 #include "lights.glsl"
 #include "translucency.glsl"
 #include "environment.glsl"
@@ -27,7 +29,8 @@ layout(constant_id = 3) const int TONEMAP = 0;             // TONEMAP_*
 layout(constant_id = 4) const int OUTPUT = OUTPUT_FINAL;   // OUTPUT_*
 layout(constant_id = 5) const bool ENVIRONMENT = false;    // image-based lighting (environment.glsl)
 layout(constant_id = 6) const int LAYER = LAYER_BEAUTY;    // what the image shows: LAYER_BEAUTY or an AOV_*
-layout(constant_id = 8) const bool SPECULAR_LAYER = false;  // the G-buffer has gb4, the dielectric's f0 and f90 (F1)
+layout(constant_id = 8) const bool SPECULAR_LAYER = false;   // the G-buffer has the specular layer (F1)
+layout(constant_id = 9) const bool CLEARCOAT_LAYER = false;  // the G-buffer has the clear coat layer (C0)
 
 layout(local_size_x = WORKGROUP_SIZE, local_size_y = WORKGROUP_SIZE) in;
 
@@ -45,7 +48,7 @@ layout(set = 0, binding = BINDING_GBUFFER + 0, GBUFFER_FORMAT(rgba16)) uniform r
 layout(set = 0, binding = BINDING_GBUFFER + 1, GBUFFER_FORMAT(rgba16)) uniform readonly image2D gb1;
 layout(set = 0, binding = BINDING_GBUFFER + 2, GBUFFER_FORMAT(rgba16f)) uniform readonly image2D gb2;
 layout(set = 0, binding = BINDING_GBUFFER + 3, GBUFFER_FORMAT(rgba16f)) uniform readonly image2D gb3;
-layout(set = 0, binding = BINDING_GBUFFER_SPECULAR, GBUFFER_FORMAT(rgba16)) uniform readonly image2D gb4;
+layout(set = 0, binding = BINDING_GBUFFER_LAYERS, GBUFFER_FORMAT(rgba16)) uniform readonly image2D gbLayers[GBUFFER_LAYER_COUNT];
 layout(set = 0, binding = BINDING_LIT, rgba32f) uniform writeonly image2D litOut;  // what OUTPUT says
 layout(set = 0, binding = BINDING_AOVS, rgba32f) uniform writeonly image2D aovOut[AOV_COUNT];
 layout(std430, set = 0, binding = BINDING_COUNTERS) buffer Counters {
@@ -68,6 +71,13 @@ bool lightReachesTile(LightData light, vec3 boxMin, vec3 boxMax) {
   vec3 c = clamp(light.positionAndType.xyz, boxMin, boxMax);
   vec3 d = c - light.positionAndType.xyz;
   return dot(d, d) <= range * range;
+}
+
+// (C0) The clear coat at a pixel, from its layer; none (strength 0) in a frame without one.
+Clearcoat clearcoatLayer(ivec2 pixel, vec3 N) {
+  if (!CLEARCOAT_LAYER) return Clearcoat(0.0, 0.0, N);
+  vec4 g = imageLoad(gbLayers[GBUFFER_LAYER_CLEARCOAT], pixel);
+  return Clearcoat(g.x, g.y, decodeNormal(g.zw));
 }
 
 // What a tile needs; the same in every invocation of the subgroup.
@@ -185,22 +195,32 @@ void main() {
   bool diffuses = any(greaterThan(wrap, vec3(0.0)));
   vec3 cDiff = baseColor * (1.0 - metallic);
   vec3 cReflected = translucent ? cDiff * materials[materialIndex].diffuseScale : cDiff;  // c_diff of D3, T5, A1, I1
-  Reflectance r = reflectance(baseColor, metallic, SPECULAR_LAYER ? imageLoad(gb4, pixel) : CORE_DIELECTRIC);
+  Reflectance r = reflectance(baseColor, metallic, SPECULAR_LAYER ? imageLoad(gbLayers[GBUFFER_LAYER_SPECULAR], pixel) : CORE_DIELECTRIC);
   float alpha = roughness * roughness;
+  // (C1) the clear coat's cover; every term but its own is taken down by it (C4).
+  Clearcoat coat = clearcoatLayer(pixel, N);
+  bool coated = CLEARCOAT_LAYER && coat.strength > 0.0;
+  float cover = coated ? clearcoatCover(coat, V) : 0.0;
+  float under = 1.0 - cover;
 
-  // The light of the surroundings: the uniform ambient (A1) and the environment (I1, I2).
+  // The light of the surroundings: the uniform ambient (A1) and the environment (I1, I2; C3).
   vec3 ambientTerm = cReflected * frame.ambient * occlusion;
   if (ENVIRONMENT) ambientTerm += environmentLight(N, V, cReflected, r, roughness, occlusion);
+  ambientTerm *= under;
+  if (ENVIRONMENT && coated) ambientTerm += cover * clearcoatEnvironment(coat, V, occlusion);
+  emission *= under;
   vec3 directSum = vec3(0.0), translucencySum = vec3(0.0);
   for (int k = 0; k < LIGHT_COUNT; ++k) {
     if (!lightInTile(tile, k)) continue;
     vec3 L;
     vec3 E = incidentLight(lights[k], p, frame.minLightDistanceSq, L);
-    directSum += shadowedDirect(lights[k], p, N, direct(N, V, L, E, cReflected, r, alpha));
-    if (diffuses) directSum += diffusion(N, L, E, cReflected, wrap);
+    vec3 lit = direct(N, V, L, E, cReflected, r, alpha);
+    if (coated) lit = lit * under + cover * clearcoatDirect(coat, V, L, E);
+    directSum += shadowedDirect(lights[k], p, N, lit);
+    if (diffuses) directSum += under * diffusion(N, L, E, cReflected, wrap);
     if (TRANSLUCENCY && translucent)
-      translucencySum += translucency(N, V, L, E, cDiff, t, params.power, params.distortion, params.ambient,
-                                      params.scale * lights[k].radianceAndTranslucencyScale.w);
+      translucencySum += under * translucency(N, V, L, E, cDiff, t, params.power, params.distortion, params.ambient,
+                                              params.scale * lights[k].radianceAndTranslucencyScale.w);
   }
   vec3 radiance = emission + ambientTerm + directSum + translucencySum;
   storeLit(pixel, vec4(min(shownLayer(radiance, baseColor, N, t, translucencySum, directSum, ambientTerm, emission),

@@ -1,7 +1,7 @@
 // The glTF material inputs of docs/shading.md ("Inputs at a pixel") at a fragment, shared by
 // the G-buffer pass (gbuffer.frag), which packs them, and the forward pass (forward.frag),
 // which shades them: textures through KHR_texture_transform, the shading normal, the local
-// thickness. Needs scene_data.glsl. Specialisation constants 0-4 are this file's.
+// thickness. Needs scene_data.glsl and clearcoat.glsl. Specialisation constants 0-4 are this file's.
 // The drawn material's textures, one per SLOT_* (a placeholder where it has none). lavapipe
 // cannot index sampler arrays dynamically, so each draw binds its material's set.
 layout(set = MATERIAL_SET, binding = BINDING_SLOT_TEXTURES) uniform sampler2D slotTextures[SLOT_COUNT];
@@ -59,13 +59,13 @@ vec3 safeNormalize(vec3 v) {
   return len > 0.0 ? v / len : vec3(0.0);
 }
 
-// Shading normal N: the interpolated normal, normal-mapped through the mesh tangents or,
-// without them, a per-pixel cotangent frame from screen derivatives (Schüler 2013).
-vec3 shadingNormal(MaterialData m, vec3 n) {
-  TextureSlot s = m.slots[SLOT_NORMAL];
+// A normal map's normal (the base's N, or the clear coat's): the interpolated normal n mapped
+// through the mesh tangents or, without them, a per-pixel cotangent frame from screen
+// derivatives (Schüler 2013); n itself without a map.
+vec3 mappedNormal(sampler2D map, TextureSlot s, float scale, vec3 n) {
   if (!(MESH_TANGENTS || DERIVATIVE_FRAME) || !hasTexture(s) || dot(n, n) == 0.0) return n;
-  vec3 tn = sampleSlot(slotTextures[SLOT_NORMAL], s).xyz * 2.0 - 1.0;
-  tn.xy *= m.normalScale;
+  vec3 tn = sampleSlot(map, s).xyz * 2.0 - 1.0;
+  tn.xy *= scale;
   vec3 t, b;
   if (MESH_TANGENTS) {
     t = safeNormalize(inTangent.xyz - n * dot(n, inTangent.xyz));
@@ -116,7 +116,17 @@ struct Surface {
   float metallic, roughness, occlusion;
   vec3 emission;
   vec4 dielectric;  // (F1)
+  Clearcoat coat;   // (C0)
 };
+
+// (C0) The clear coat: its strength, roughness and normal, mapped by its own normal map only
+// (the base's normal map is under it).
+Clearcoat clearcoatOf(MaterialData m, vec3 n) {
+  if (m.clearcoat <= 0.0) return Clearcoat(0.0, 0.0, n);
+  return Clearcoat(clamp(m.clearcoat * SAMPLE_SLOT(m, SLOT_CLEARCOAT, vec4(1.0)).r, 0.0, 1.0),
+                   clamp(m.clearcoatRoughness * SAMPLE_SLOT(m, SLOT_CLEARCOAT_ROUGHNESS, vec4(1.0)).g, 0.0, 1.0),
+                   mappedNormal(slotTextures[SLOT_CLEARCOAT_NORMAL], m.slots[SLOT_CLEARCOAT_NORMAL], m.clearcoatNormalScale, n));
+}
 
 // Must be called at the top of main(), in uniform control flow: it takes the derivatives.
 Surface materialSurface(MaterialData m) {
@@ -132,12 +142,13 @@ Surface materialSurface(MaterialData m) {
   s.baseColor = m.baseColorFactor * SAMPLE_SLOT(m, SLOT_BASE_COLOR, vec4(1.0)) * (VERTEX_COLOR ? inColor : vec4(1.0));
   vec3 n = safeNormalize(inNormal);
   if (!gl_FrontFacing && m.doubleSided != 0) n = -n;  // double-sided: face the viewer
-  s.N = shadingNormal(m, n);
+  s.N = mappedNormal(slotTextures[SLOT_NORMAL], m.slots[SLOT_NORMAL], m.normalScale, n);
   vec4 mr = SAMPLE_SLOT(m, SLOT_METALLIC_ROUGHNESS, vec4(1.0));
   s.metallic = clamp(m.metallic * mr.b, 0.0, 1.0);
   s.roughness = clamp(m.roughness * mr.g, 0.0, 1.0);
   s.occlusion = clamp(1.0 + m.occlusionStrength * (SAMPLE_SLOT(m, SLOT_OCCLUSION, vec4(1.0)).r - 1.0), 0.0, 1.0);
   s.emission = m.emissive * SAMPLE_SLOT(m, SLOT_EMISSIVE, vec4(1.0)).rgb;
   s.dielectric = dielectricSpecular(m);
+  s.coat = clearcoatOf(m, n);
   return s;
 }

@@ -37,6 +37,10 @@ struct MaterialData {
   float transmission;       // KHR_materials_transmission's factor (x its texture's r)
   vec3 specularColor;       // shading.md F1: f0_ior x specularColorFactor (x its texture, then at most 1)
   float specular;           // F1: specularFactor (x its texture's alpha)
+  float clearcoat;          // C0: clearcoatFactor (x its texture's r); 0 without a coat
+  float clearcoatRoughness; // C0: clearcoatRoughnessFactor (x its texture's g)
+  float clearcoatNormalScale;
+  float unused;
   TextureSlot slots[SLOT_COUNT];
 };
 

@@ -4,6 +4,8 @@
 // covered where the surface's alpha (base colour factor x texture x vertex colour) reaches
 // the cutoff, as in the G-buffer. Opaque casters have no fragment stage: depth alone.
 #include "scene_data.glsl"
+#include "brdf.glsl"
+#include "clearcoat.glsl"
 #include "material_inputs.glsl"
 
 void main() {

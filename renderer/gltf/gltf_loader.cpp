@@ -128,7 +128,7 @@ class Loader {
   static bool drawsMaterialExtension(const std::string& name) {
     return name == "KHR_materials_emissive_strength" || name == "KHR_materials_volume" || name == "LUCENT_materials_translucency" ||
            name == "KHR_materials_unlit" || name == "KHR_materials_pbrSpecularGlossiness" || name == "KHR_materials_transmission" ||
-           name == "KHR_materials_ior" || name == "KHR_materials_specular";
+           name == "KHR_materials_ior" || name == "KHR_materials_specular" || name == "KHR_materials_clearcoat";
   }
 
   // One warning an extension the renderer ignores, naming every material that has it (the
@@ -237,6 +237,20 @@ class Loader {
     m.specularColorTexture = textureRef(v.Get("specularColorTexture"), ext);
   }
 
+  // KHR_materials_clearcoat (shading.md C0).
+  void readClearcoat(Material& m, const tinygltf::ExtensionMap& extensions, const std::string& at) const {
+    auto it = extensions.find("KHR_materials_clearcoat");
+    if (it == extensions.end()) return;
+    const tinygltf::Value& v = it->second;
+    const std::string ext = at + "/extensions/KHR_materials_clearcoat";
+    m.clearcoatFactor = static_cast<float>(std::clamp(number(v, "clearcoatFactor", 0), 0.0, 1.0));
+    m.clearcoatRoughnessFactor = static_cast<float>(std::clamp(number(v, "clearcoatRoughnessFactor", 0), 0.0, 1.0));
+    m.clearcoatTexture = textureRef(v.Get("clearcoatTexture"), ext);
+    m.clearcoatRoughnessTexture = textureRef(v.Get("clearcoatRoughnessTexture"), ext);
+    m.clearcoatNormalTexture = textureRef(v.Get("clearcoatNormalTexture"), ext);
+    if (m.clearcoatNormalTexture) m.clearcoatNormalScale = static_cast<float>(number(v.Get("clearcoatNormalTexture"), "scale", 1));
+  }
+
   void readMaterials() {
     warnIgnoredMaterialExtensions();
     for (size_t i = 0; i < g_.materials.size(); ++i) {
@@ -267,6 +281,7 @@ class Loader {
         m.transmissionTexture = textureRef(it->second.Get("transmissionTexture"), at + "/extensions/KHR_materials_transmission");
       }
       readSpecular(m, gm.extensions, at);
+      readClearcoat(m, gm.extensions, at);
       if (auto it = gm.extensions.find("KHR_materials_pbrSpecularGlossiness"); it != gm.extensions.end())
         convertSpecularGlossiness(m, it->second, at);
       m.doubleSided = gm.doubleSided;

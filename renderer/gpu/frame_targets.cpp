@@ -10,8 +10,9 @@ FrameTargets::FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPa
     : shape(s) {
   using U = vk::ImageUsageFlagBits;
   depth = vulkan.createImage(s.internal, kDepthFormat, U::eDepthStencilAttachment | U::eSampled, 1, vk::ImageAspectFlagBits::eDepth);
-  for (size_t i = 0; i < gbufferTargets(s.specularLayer); ++i)
-    gbuffer[i] = vulkan.createImage(s.internal, gbufferFormats(s.precision)[i], U::eColorAttachment | U::eStorage);
+  for (uint32_t i = 0; i < kGbufferTargets; ++i)
+    if (hasGbufferTarget(s.layers, i))
+      gbuffer[i] = vulkan.createImage(s.internal, gbufferFormats(s.precision)[i], U::eColorAttachment | U::eStorage);
   if (s.resolve()) radiance = vulkan.createImage(s.internal, kHdrFormat, U::eStorage | U::eColorAttachment);
   if (s.fxaa) resolved = vulkan.createImage(s.output, kHdrFormat, U::eStorage | U::eSampled);
   final = vulkan.createImage(s.output, kHdrFormat, U::eStorage | U::eTransferSrc);
@@ -20,7 +21,8 @@ FrameTargets::FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPa
     aovImages[i] = vulkan.createImage(s.writes(i) ? s.internal : vk::Extent2D(1, 1), kHdrFormat, U::eStorage | U::eTransferSrc);
 
   std::vector<vk::ImageView> views;
-  for (size_t i = 0; i < gbufferTargets(s.specularLayer); ++i) views.push_back(*gbuffer[i].view);
+  for (uint32_t i = 0; i < kGbufferTargets; ++i)
+    if (hasGbufferTarget(s.layers, i)) views.push_back(*gbuffer[i].view);
   views.push_back(*depth.view);
   framebuffer =
       vk::raii::Framebuffer(vulkan.device(), vk::FramebufferCreateInfo({}, *gbufferPass, views, s.internal.width, s.internal.height, 1));

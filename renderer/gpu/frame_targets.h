@@ -17,18 +17,21 @@ namespace lucent {
 // which carry the material inputs to the lighting pass unrounded.
 enum class GbufferPrecision { Display, Float };
 
-// The G-buffer's formats (gbuffer.frag says what each target holds): gb0-gb3, and gb4, the
-// specular layer, in a frame that has one (FrameShape::specularLayer).
-inline constexpr size_t kGbufferTargets = 5;
+// The G-buffer's formats (gbuffer.frag says what each target holds): gb0-gb3, then its layers
+// (GBUFFER_LAYER_*), each in a frame that has it (FrameShape::layers).
+inline constexpr uint32_t kBaseGbufferTargets = 4;
+inline constexpr uint32_t kGbufferTargets = kBaseGbufferTargets + gpu::GBUFFER_LAYER_COUNT;
 using GbufferFormats = std::array<vk::Format, kGbufferTargets>;
-inline constexpr GbufferFormats kDisplayGbufferFormats = {vk::Format::eR16G16B16A16Unorm, vk::Format::eR16G16B16A16Unorm,
+inline constexpr GbufferFormats kDisplayGbufferFormats = {vk::Format::eR16G16B16A16Unorm,  vk::Format::eR16G16B16A16Unorm,
                                                           vk::Format::eR16G16B16A16Sfloat, vk::Format::eR16G16B16A16Sfloat,
-                                                          vk::Format::eR16G16B16A16Unorm};
+                                                          vk::Format::eR16G16B16A16Unorm,  vk::Format::eR16G16B16A16Unorm};
 inline constexpr GbufferFormats kFloatGbufferFormats = {vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat,
                                                         vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat,
-                                                        vk::Format::eR32G32B32A32Sfloat};
-// The targets a G-buffer of that kind draws: gb4 only with the specular layer.
-constexpr uint32_t gbufferTargets(bool specularLayer) { return specularLayer ? 5 : 4; }
+                                                        vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat};
+// Whether a G-buffer with `layers` (bit GBUFFER_LAYER_* set) has target i.
+constexpr bool hasGbufferTarget(uint32_t layers, uint32_t i) {
+  return i < kBaseGbufferTargets || ((layers >> (i - kBaseGbufferTargets)) & 1u);
+}
 constexpr const GbufferFormats& gbufferFormats(GbufferPrecision p) {
   return p == GbufferPrecision::Float ? kFloatGbufferFormats : kDisplayGbufferFormats;
 }
@@ -43,9 +46,10 @@ struct FrameShape {
   bool fxaa = false;
   bool blended = false;  // the forward pass draws blended surfaces over the lit image
   GbufferPrecision precision = GbufferPrecision::Display;
-  // The G-buffer has gb4: a surface it draws has a dielectric other than glTF's core one
-  // (MaterialData::coreSpecular). A frame without costs what it did before the layer existed.
-  bool specularLayer = false;
+  // The G-buffer's layers, bit GBUFFER_LAYER_* set: those a surface it draws needs
+  // (MaterialData::layers). A frame without a layer costs what it did before layers existed.
+  uint32_t layers = 0;
+  bool hasLayer(int layer) const { return (layers >> layer) & 1u; }
 
   bool ssaa() const { return internal != output; }
   bool writes(int aov) const { return (aovs >> aov) & 1u; }
@@ -73,7 +77,7 @@ struct FrameTargets {
 
   FrameShape shape;
   Image depth;
-  std::array<Image, kGbufferTargets> gbuffer;  // gb4 only with the specular layer
+  std::array<Image, kGbufferTargets> gbuffer;  // a layer's only where the frame has it
   Image radiance;                              // the resolve's input: SSAA's samples, blended surfaces' destination
   Image resolved;                              // FXAA's input
   Image final;

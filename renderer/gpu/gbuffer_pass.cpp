@@ -5,27 +5,31 @@
 #include "gpu/model_pipeline.h"
 #include "gpu/shader_stage.h"
 #include "shaders/gbuffer_frag.h"
-#include "shaders/gbuffer_specular_layer_frag.h"
 #include "shaders/gbuffer_vert.h"
 
 namespace lucent {
 namespace {
 
-// `targets`: the first of `formats` the G-buffer draws.
-vk::raii::RenderPass gbufferRenderPass(const vk::raii::Device& device, const GbufferFormats& formats, uint32_t targets) {
+// Every pipeline has kGbufferTargets colour outputs: a layer the frame lacks is
+// VK_ATTACHMENT_UNUSED, its writes discarded (gbuffer.frag makes none).
+vk::raii::RenderPass gbufferRenderPass(const vk::raii::Device& device, const GbufferFormats& formats, uint32_t layers) {
   std::vector<vk::AttachmentDescription> attachments;
   std::vector<vk::AttachmentReference> colorRefs;
-  for (uint32_t i = 0; i < targets; ++i) {
+  for (uint32_t i = 0; i < kGbufferTargets; ++i) {
+    if (!hasGbufferTarget(layers, i)) {
+      colorRefs.emplace_back(VK_ATTACHMENT_UNUSED, vk::ImageLayout::eUndefined);
+      continue;
+    }
+    colorRefs.emplace_back(static_cast<uint32_t>(attachments.size()), vk::ImageLayout::eColorAttachmentOptimal);
     attachments.emplace_back(vk::AttachmentDescriptionFlags{}, formats[i], vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eClear,
                              vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare,
                              vk::ImageLayout::eUndefined,
                              vk::ImageLayout::eGeneral);  // the lighting pass loads them as storage images
-    colorRefs.emplace_back(i, vk::ImageLayout::eColorAttachmentOptimal);
   }
+  vk::AttachmentReference depthRef(static_cast<uint32_t>(attachments.size()), vk::ImageLayout::eDepthStencilAttachmentOptimal);
   attachments.emplace_back(vk::AttachmentDescriptionFlags{}, kDepthFormat, vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eClear,
                            vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare,
                            vk::ImageLayout::eUndefined, vk::ImageLayout::eShaderReadOnlyOptimal);
-  vk::AttachmentReference depthRef(targets, vk::ImageLayout::eDepthStencilAttachmentOptimal);
   vk::SubpassDescription subpass({}, vk::PipelineBindPoint::eGraphics, {}, colorRefs, {}, &depthRef);
   // The lighting pass reads every target.
   vk::SubpassDependency toLighting(
@@ -50,12 +54,14 @@ GbufferPass::GbufferPass(const vk::raii::Device& device) : device_(device) {
   const std::array setLayouts = {*frameSetLayout_, *materialSetLayout_};
   const vk::PushConstantRange draw(vk::ShaderStageFlagBits::eFragment, 0, sizeof(gpu::DrawConstants));
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayouts, draw));
-  for (GbufferPrecision p : {GbufferPrecision::Display, GbufferPrecision::Float})
-    for (bool specularLayer : {false, true})
-      renderPasses_[static_cast<size_t>(p)][specularLayer] = gbufferRenderPass(device, gbufferFormats(p), gbufferTargets(specularLayer));
   vertexShader_ = shaderModule(device, gbuffer_vert);
-  fragmentShaders_[false] = shaderModule(device, gbuffer_frag);
-  fragmentShaders_[true] = shaderModule(device, gbuffer_specular_layer_frag);
+  fragmentShader_ = shaderModule(device, gbuffer_frag);
+}
+
+const vk::raii::RenderPass& GbufferPass::renderPass(const FrameShape& shape) {
+  const auto key = std::make_pair(shape.precision, shape.layers);
+  if (auto it = renderPasses_.find(key); it != renderPasses_.end()) return it->second;
+  return renderPasses_.emplace(key, gbufferRenderPass(device_, gbufferFormats(shape.precision), shape.layers)).first->second;
 }
 
 GbufferPass::Sets GbufferPass::bind(FrameDescriptors& descriptors, const FrameBuffers& buffers,
@@ -77,35 +83,41 @@ GbufferPass::Sets GbufferPass::bind(FrameDescriptors& descriptors, const FrameBu
 GbufferPass::Variant GbufferPass::variantOf(const Primitive& p, const gpu::MaterialData& m) {
   bool textured = false;
   for (const gpu::TextureSlot& slot : m.slots) textured = textured || slot.indexTexCoord.x >= 0;
-  const bool normalMap = m.slots[gpu::SLOT_NORMAL].indexTexCoord.x >= 0;
+  // The base's normal map, or the clear coat's: both read the same tangent frame.
+  const bool normalMap = m.slots[gpu::SLOT_NORMAL].indexTexCoord.x >= 0 || m.slots[gpu::SLOT_CLEARCOAT_NORMAL].indexTexCoord.x >= 0;
   return {textured, p.hasColor, m.thicknessMode == gpu::THICKNESS_VERTEX, normalMap && p.hasTangents, normalMap && !p.hasTangents};
 }
 
 const vk::raii::Pipeline& GbufferPass::pipeline(const FrameShape& shape, const Variant& v) {
-  const auto key = std::make_tuple(shape.precision, shape.specularLayer, v);
+  const auto key = std::make_tuple(shape.precision, shape.layers, v);
   if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second;
-  const Specialization specialization = {v.textured, v.vertexColor, v.vertexThickness, v.meshTangents, v.derivativeFrame};
+  const Specialization specialization = {v.textured,
+                                         v.vertexColor,
+                                         v.vertexThickness,
+                                         v.meshTangents,
+                                         v.derivativeFrame,
+                                         shape.hasLayer(gpu::GBUFFER_LAYER_SPECULAR),
+                                         shape.hasLayer(gpu::GBUFFER_LAYER_CLEARCOAT)};
   const vk::SpecializationInfo spec = specialization.info();
   // Reversed Z: nearer is greater.
   vk::PipelineDepthStencilStateCreateInfo depth({}, true, true, vk::CompareOp::eGreater);
-  std::vector<vk::PipelineColorBlendAttachmentState> blends(gbufferTargets(shape.specularLayer));
+  std::vector<vk::PipelineColorBlendAttachmentState> blends(kGbufferTargets);
   for (auto& b : blends)
     b.colorWriteMask =
         vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG | vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA;
   vk::PipelineColorBlendStateCreateInfo blend({}, false, vk::LogicOp::eCopy, blends);
-  return pipelines_
-      .emplace(key, modelPipeline(device_, layout_, renderPass(shape), {vertexShader_, &fragmentShaders_[shape.specularLayer], &spec},
-                                  depth, blend))
+  return pipelines_.emplace(key, modelPipeline(device_, layout_, renderPass(shape), {vertexShader_, &fragmentShader_, &spec}, depth, blend))
       .first->second;
 }
 
 void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu,
                          const std::vector<gpu::MaterialData>& materials, const Sets& sets, const std::vector<bool>& blended) {
   const vk::Extent2D extent = targets.shape.internal;
-  const uint32_t colors = gbufferTargets(targets.shape.specularLayer);
-  std::vector<vk::ClearValue> clears(colors + 1);
-  for (uint32_t i = 0; i < colors; ++i) clears[i].color = vk::ClearColorValue(std::array<float, 4>{0, 0, 0, 0});
-  clears[colors].depthStencil = vk::ClearDepthStencilValue(0.0f, 0);  // reversed Z: 0 is infinitely far
+  // One clear value an attachment: the colour targets the frame has, then the depth.
+  std::vector<vk::ClearValue> clears;
+  for (uint32_t i = 0; i < kGbufferTargets; ++i)
+    if (hasGbufferTarget(targets.shape.layers, i)) clears.emplace_back(vk::ClearColorValue(std::array<float, 4>{0, 0, 0, 0}));
+  clears.emplace_back(vk::ClearDepthStencilValue(0.0f, 0));  // reversed Z: 0 is infinitely far
   cmd.beginRenderPass(vk::RenderPassBeginInfo(*renderPass(targets.shape), *targets.framebuffer, vk::Rect2D({0, 0}, extent), clears),
                       vk::SubpassContents::eInline);
   // Negative height: y up in NDC, as in glTF and the projection matrices.

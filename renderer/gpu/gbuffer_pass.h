@@ -19,10 +19,9 @@ class GbufferPass {
  public:
   explicit GbufferPass(const vk::raii::Device& device);
 
-  // The render pass of the G-buffer targets of a frame of that shape (its precision and layers).
-  const vk::raii::RenderPass& renderPass(const FrameShape& shape) const {
-    return renderPasses_[static_cast<size_t>(shape.precision)][shape.specularLayer];
-  }
+  // The render pass of the G-buffer targets of a frame of that shape (its precision and
+  // layers), made on its first use.
+  const vk::raii::RenderPass& renderPass(const FrameShape& shape);
   // Set 0: the frame and the material table; set 1: a material's textures (the forward and
   // shadow passes bind the same sets).
   const vk::raii::DescriptorSetLayout& frameSetLayout() const { return frameSetLayout_; }
@@ -52,11 +51,9 @@ class GbufferPass {
   const vk::raii::Device& device_;
   vk::raii::DescriptorSetLayout frameSetLayout_{nullptr}, materialSetLayout_{nullptr};
   vk::raii::PipelineLayout layout_{nullptr};
-  // By GbufferPrecision, then FrameShape::specularLayer.
-  std::array<std::array<vk::raii::RenderPass, 2>, 2> renderPasses_{{{nullptr, nullptr}, {nullptr, nullptr}}};
-  vk::raii::ShaderModule vertexShader_{nullptr};
-  std::array<vk::raii::ShaderModule, 2> fragmentShaders_{nullptr, nullptr};  // by FrameShape::specularLayer
-  std::map<std::tuple<GbufferPrecision, bool, Variant>, vk::raii::Pipeline> pipelines_;
+  std::map<std::pair<GbufferPrecision, uint32_t>, vk::raii::RenderPass> renderPasses_;  // by precision and layers
+  vk::raii::ShaderModule vertexShader_{nullptr}, fragmentShader_{nullptr};
+  std::map<std::tuple<GbufferPrecision, uint32_t, Variant>, vk::raii::Pipeline> pipelines_;
 };
 
 }  // namespace lucent

@@ -41,6 +41,10 @@ struct MaterialData {
   float transmission = 0;          // KHR_materials_transmission's factor
   glm::vec3 specularColor{0.04f};  // shading.md F1: f0_ior x specularColorFactor
   float specular = 1;              // F1: specularFactor
+  float clearcoat = 0;             // C0: clearcoatFactor
+  float clearcoatRoughness = 0;
+  float clearcoatNormalScale = 1;
+  float unused = 0;
   TextureSlot slots[SLOT_COUNT];
 
   // Whether the dielectric's f0 and f90 are glTF's core values, 0.04 and 1 (shading.md F1), everywhere.
@@ -48,11 +52,14 @@ struct MaterialData {
     return specularColor == glm::vec3(0.04f) && specular == 1 && slots[SLOT_SPECULAR].indexTexCoord.x < 0 &&
            slots[SLOT_SPECULAR_COLOR].indexTexCoord.x < 0;
   }
+  bool coated() const { return clearcoat > 0; }  // a clearcoatTexture only scales the factor
+  // The G-buffer layers (GBUFFER_LAYER_*) a surface of this material needs, as bits.
+  uint32_t layers() const { return (coreSpecular() ? 0u : 1u << GBUFFER_LAYER_SPECULAR) | (coated() ? 1u << GBUFFER_LAYER_CLEARCOAT : 0u); }
 };
-static_assert(sizeof(MaterialData) == 9 * 16 + SLOT_COUNT * 48);
+static_assert(sizeof(MaterialData) == 10 * 16 + SLOT_COUNT * 48);
 static_assert(offsetof(MaterialData, tint) % 16 == 0 && offsetof(MaterialData, wrap) % 16 == 0 &&
               offsetof(MaterialData, thickness) % 16 == 0 && offsetof(MaterialData, specularColor) == 8 * 16 &&
-              offsetof(MaterialData, slots) == 9 * 16);
+              offsetof(MaterialData, slots) == 10 * 16);
 
 // Four vec4s, as scene_data.glsl says why.
 struct LightData {

@@ -16,7 +16,7 @@ LightingPass::LightingPass(const vk::raii::Device& device) : device_(device) {
       layoutBinding(gpu::BINDING_FRAME, T::eUniformBuffer, compute), layoutBinding(gpu::BINDING_MATERIALS, T::eStorageBuffer, compute),
       layoutBinding(gpu::BINDING_LIGHTS, T::eStorageBuffer, compute), layoutBinding(gpu::BINDING_DEPTH, T::eCombinedImageSampler, compute)};
   for (int g = 0; g < 4; ++g) bindings.push_back(layoutBinding(gpu::BINDING_GBUFFER + g, T::eStorageImage, compute));
-  bindings.push_back(layoutBinding(gpu::BINDING_GBUFFER_SPECULAR, T::eStorageImage, compute));
+  bindings.push_back(layoutBinding(gpu::BINDING_GBUFFER_LAYERS, T::eStorageImage, compute, gpu::GBUFFER_LAYER_COUNT));
   bindings.push_back(layoutBinding(gpu::BINDING_LIT, T::eStorageImage, compute));
   bindings.push_back(layoutBinding(gpu::BINDING_AOVS, T::eStorageImage, compute, gpu::AOV_COUNT));
   bindings.push_back(layoutBinding(gpu::BINDING_COUNTERS, T::eStorageBuffer, compute));
@@ -46,8 +46,10 @@ vk::DescriptorSet LightingPass::bind(FrameDescriptors& descriptors, const FrameB
   static_assert(gpu::BINDING_LIT == gpu::BINDING_GBUFFER + 4);
   const std::array gbufferAndLit = {storage(t.gbuffer[0]), storage(t.gbuffer[1]), storage(t.gbuffer[2]), storage(t.gbuffer[3]),
                                     storage(t.lit())};
-  // Without the specular layer gb0, of the same format, stands in for gb4, which that variant never reads.
-  const vk::DescriptorImageInfo specularLayer = storage(t.gbuffer[t.shape.specularLayer ? 4 : 0]);
+  // gb0, of the same format, stands in for a layer the frame lacks, which its variant never reads.
+  std::vector<vk::DescriptorImageInfo> layers;
+  for (uint32_t i = kBaseGbufferTargets; i < kGbufferTargets; ++i)
+    layers.push_back(storage(t.gbuffer[hasGbufferTarget(t.shape.layers, i) ? i : 0]));
   // An AOV not asked for is a 1x1 placeholder the shader never writes.
   std::vector<vk::DescriptorImageInfo> aovs;
   for (const Image& aov : t.aovImages) aovs.push_back(storage(aov));
@@ -58,7 +60,7 @@ vk::DescriptorSet LightingPass::bind(FrameDescriptors& descriptors, const FrameB
       {set, gpu::BINDING_LIGHTS, 0, T::eStorageBuffer, {}, lights},
       {set, gpu::BINDING_DEPTH, 0, T::eCombinedImageSampler, depth},
       {set, gpu::BINDING_GBUFFER, 0, T::eStorageImage, gbufferAndLit},
-      {set, gpu::BINDING_GBUFFER_SPECULAR, 0, T::eStorageImage, specularLayer},
+      {set, gpu::BINDING_GBUFFER_LAYERS, 0, T::eStorageImage, layers},
       {set, gpu::BINDING_AOVS, 0, T::eStorageImage, aovs},
       {set, gpu::BINDING_COUNTERS, 0, T::eStorageBuffer, {}, counters},
       {set, gpu::BINDING_ENVIRONMENT, 0, T::eCombinedImageSampler, environment.specular},
@@ -72,8 +74,17 @@ vk::DescriptorSet LightingPass::bind(FrameDescriptors& descriptors, const FrameB
 
 const vk::raii::Pipeline& LightingPass::pipeline(const Variant& v) {
   if (auto it = pipelines_.find(v); it != pipelines_.end()) return it->second;
-  const Specialization specialization = {v.lights,      v.translucency, v.aovs,         v.tonemap,      v.output,
-                                         v.environment, v.layer,        v.shadowFilter, v.specularLayer};
+  auto hasLayer = [&](int layer) { return static_cast<int>((v.layers >> layer) & 1u); };
+  const Specialization specialization = {v.lights,
+                                         v.translucency,
+                                         v.aovs,
+                                         v.tonemap,
+                                         v.output,
+                                         v.environment,
+                                         v.layer,
+                                         v.shadowFilter,
+                                         hasLayer(gpu::GBUFFER_LAYER_SPECULAR),
+                                         hasLayer(gpu::GBUFFER_LAYER_CLEARCOAT)};
   const vk::SpecializationInfo spec = specialization.info();
   vk::ComputePipelineCreateInfo info(
       {},

@@ -29,6 +29,16 @@ gpu::TextureSlot textureSlot(GpuScene& gpu, const TextureRef& ref, bool srgb, co
   return slot;
 }
 
+// The clear coat of shading.md C0; a material without keeps clearcoat 0 and decodes none of its textures.
+void setClearcoat(gpu::MaterialData& d, GpuScene& gpu, const Material& m, const TextureLimits& limits) {
+  d.clearcoat = m.clearcoatFactor;
+  d.clearcoatRoughness = m.clearcoatRoughnessFactor;
+  d.clearcoatNormalScale = m.clearcoatNormalScale;
+  d.slots[gpu::SLOT_CLEARCOAT] = textureSlot(gpu, m.clearcoatTexture, false, limits);
+  d.slots[gpu::SLOT_CLEARCOAT_ROUGHNESS] = textureSlot(gpu, m.clearcoatRoughnessTexture, false, limits);
+  d.slots[gpu::SLOT_CLEARCOAT_NORMAL] = textureSlot(gpu, m.clearcoatNormalTexture, false, limits);
+}
+
 // A thickness map the scene names (not the glTF): read through `files` on first use.
 gpu::TextureSlot sceneTextureSlot(GpuScene& gpu, const ResolvedTranslucency& t, const FileResolver& files, const TextureLimits& limits) {
   std::vector<uint8_t> bytes;
@@ -103,6 +113,7 @@ std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene&
     d.specular = m.specularFactor;
     d.slots[gpu::SLOT_SPECULAR] = textureSlot(gpu, m.specularTexture, false, limits);
     d.slots[gpu::SLOT_SPECULAR_COLOR] = textureSlot(gpu, m.specularColorTexture, true, limits);
+    if (m.clearcoatFactor > 0) setClearcoat(d, gpu, m, limits);
     if (const auto& t = scene.materials[i].translucency) setTranslucency(d, gpu, m, *t, files, limits);
   }
   return table;

@@ -45,12 +45,12 @@ std::vector<bool> blendedPrimitives(const Model& model, const ResolvedScene& sce
   return blended;
 }
 
-// Whether a surface the G-buffer draws has a dielectric other than glTF's core one, and so
-// needs the specular layer (FrameShape::specularLayer).
-bool needsSpecularLayer(const Model& model, const std::vector<gpu::MaterialData>& materials, const std::vector<bool>& blended) {
+// The G-buffer layers the surfaces it draws need (FrameShape::layers).
+uint32_t gbufferLayers(const Model& model, const std::vector<gpu::MaterialData>& materials, const std::vector<bool>& blended) {
+  uint32_t layers = 0;
   for (size_t i = 0; i < model.primitives.size(); ++i)
-    if (!blended[i] && !materials[model.primitives[i].material].coreSpecular()) return true;
-  return false;
+    if (!blended[i]) layers |= materials[model.primitives[i].material].layers();
+  return layers;
 }
 
 // `blended`, by primitive: the forward pass draws it, only in beauty: every other layer holds
@@ -71,7 +71,7 @@ FrameShape frameShape(const OutputDescription& o, const Model& model, const std:
           o.antialias == Antialias::Fxaa,
           anyBlended,
           floatOutput ? GbufferPrecision::Float : GbufferPrecision::Display,
-          needsSpecularLayer(model, materials, blended)};
+          gbufferLayers(model, materials, blended)};
 }
 
 // The frame's shadow views: none where no light casts, or where nothing would show a shadow
@@ -279,7 +279,7 @@ Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, con
                 t.shape.precision,
                 o.layer ? static_cast<int>(*o.layer) : gpu::LAYER_BEAUTY,
                 shadowFilter,
-                t.shape.specularLayer};
+                t.shape.layers};
   if (t.shape.blended) b.forwardSet = forwardPass.bind(descriptors, buffers, environmentTextures, shadows);
   if (t.shape.resolve()) {
     const Image& to = t.shape.fxaa ? t.resolved : t.final;

@@ -92,6 +92,10 @@ struct Material {
   float specularFactor = 1;
   glm::vec3 specularColorFactor{1};
   TextureRef specularTexture, specularColorTexture;
+  // KHR_materials_clearcoat (shading.md C0-C4): the coat's strength (x clearcoatTexture.r; 0,
+  // the default, is no coat), roughness (x clearcoatRoughnessTexture.g) and normal map.
+  float clearcoatFactor = 0, clearcoatRoughnessFactor = 0, clearcoatNormalScale = 1;
+  TextureRef clearcoatTexture, clearcoatRoughnessTexture, clearcoatNormalTexture;
 
   std::optional<VolumeThickness> volume;
   std::optional<MaterialTranslucency> translucency;

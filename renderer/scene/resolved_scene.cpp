@@ -269,6 +269,8 @@ void applyOverride(const MaterialOverride& o, ResolvedMaterial& rm, const Materi
   if (o.ior) rm.base.ior = static_cast<float>(*o.ior);
   if (o.specularFactor) rm.base.specularFactor = static_cast<float>(*o.specularFactor);
   if (o.specularColorFactor) rm.base.specularColorFactor = glm::vec3(*o.specularColorFactor);
+  if (o.clearcoatFactor) rm.base.clearcoatFactor = static_cast<float>(*o.clearcoatFactor);
+  if (o.clearcoatRoughnessFactor) rm.base.clearcoatRoughnessFactor = static_cast<float>(*o.clearcoatRoughnessFactor);
   if (!o.translucency) return;
   if (*o.translucency)
     rm.translucency = fromSceneTranslucency(**o.translucency, gltf, primitive, o.pointer);

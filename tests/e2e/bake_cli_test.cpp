@@ -1,6 +1,9 @@
 // `lucent bake` and the bake step of `lucent render`, through the real binary.
 #include <OpenImageIO/imageio.h>
 
+#include <set>
+#include <sstream>
+
 #include "cli_fixture.h"
 
 namespace {
@@ -25,6 +28,14 @@ class Bake : public Cli {
   // The Khronos glTF validator (npm gltf-validator, installed by scripts/install-deps.sh).
   static Result validate(const std::string& file) {
     return shell("LUCENT_GLTF_VALIDATOR=" LUCENT_GLTF_VALIDATOR " node " LUCENT_SOURCE_DIR "/tests/e2e/validate_gltf.js " + file);
+  }
+  // The errors validate(file) named (each "CODE at POINTER: message"), without the file's name.
+  static std::set<std::string> errorsOf(const Result& validation, const std::string& file) {
+    std::set<std::string> errors;
+    std::istringstream lines(validation.output);
+    for (std::string line; std::getline(lines, line);)
+      if (line.rfind(file + ": ", 0) == 0 && line.find(" at ") != std::string::npos) errors.insert(line.substr(file.size() + 2));
+    return errors;
   }
 };
 
@@ -157,8 +168,15 @@ TEST_F(Bake, EveryTestAssetBakesOrIsRefusedClearly) {
     }
     ASSERT_EQ(r.status, 0) << e.path() << "\n" << r.output;
     ++baked;
+    // The output is valid, or has only the errors of its input: ClearCoatTest's coat normal map
+    // without tangents (MESH_PRIMITIVE_NO_TANGENT_SPACE) is the file's own.
     const Result v = validate(out);
-    EXPECT_EQ(v.status, 0) << e.path() << "\n" << v.output;
+    if (v.status != 0) {
+      const std::string in = e.path().string();
+      const std::set<std::string> own = errorsOf(validate(in), in);
+      EXPECT_FALSE(own.empty()) << e.path() << "\n" << v.output;
+      for (const std::string& error : errorsOf(v, out)) EXPECT_TRUE(own.count(error)) << e.path() << ": the bake added " << error;
+    }
     fs::remove(out);
   }
   EXPECT_GE(baked, 15u);

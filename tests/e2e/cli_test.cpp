@@ -314,17 +314,17 @@ TEST_F(Cli, AJpegOfTheDefaultTransparentBackgroundIsWhite) {
   for (int c = 0; c < 3; ++c) EXPECT_GT(row[c], 0.9f) << "channel " << c;  // white, JPEG's ringing aside (it was 0, black)
 }
 
-TEST_F(Cli, AModelThatRequiresClearcoatIsDrawnAsItsBaseLayerAndSaysSo) {
+TEST_F(Cli, AModelThatRequiresIridescenceIsDrawnAsItsBaseLayerAndSaysSo) {
   std::ifstream in(asset("Box/glTF/Box.gltf"));
   nlohmann::json box = nlohmann::json::parse(in);
-  box["extensionsUsed"] = {"KHR_materials_clearcoat"};
-  box["extensionsRequired"] = {"KHR_materials_clearcoat"};
-  box["materials"][0]["extensions"]["KHR_materials_clearcoat"] = {{"clearcoatFactor", 1.0}};
-  write("coat.gltf", box.dump());
+  box["extensionsUsed"] = {"KHR_materials_iridescence"};
+  box["extensionsRequired"] = {"KHR_materials_iridescence"};
+  box["materials"][0]["extensions"]["KHR_materials_iridescence"] = {{"iridescenceFactor", 1.0}};
+  write("film.gltf", box.dump());
   fs::copy_file(asset("Box/glTF/Box0.bin"), path("Box0.bin"));
-  const Result r = run("render " + path("coat.gltf") + " -o " + path("coat.png") + " --width 32 --height 32");
+  const Result r = run("render " + path("film.gltf") + " -o " + path("film.png") + " --width 32 --height 32");
   EXPECT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("KHR_materials_clearcoat is not drawn; the material 'Red' (0) is drawn without it"), std::string::npos)
+  EXPECT_NE(r.output.find("KHR_materials_iridescence is not drawn; the material 'Red' (0) is drawn without it"), std::string::npos)
       << r.output;
 }
 

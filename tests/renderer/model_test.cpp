@@ -24,6 +24,7 @@ const char* const kAssetModels[] = {
     "BoxTextured/glTF/BoxTextured.gltf",
     "CesiumMan/CesiumMan.glb",
     "CesiumMilkTruck/CesiumMilkTruck.glb",
+    "ClearCoatTest/ClearCoatTest.glb",
     "Flower/Flower.glb",
     "GlassHurricaneCandleHolder/GlassHurricaneCandleHolder.glb",
     "LeePerrySmith/LeePerrySmith.glb",
@@ -81,9 +82,9 @@ TEST(ModelLoading, AMaterialExtensionTheRendererIgnoresIsNamedOnce) {
     if (line.find("KHR_materials_sheen is not drawn; the material 'SheenClothMat' (0) is drawn without it") != std::string::npos) ++said;
   EXPECT_EQ(said, 1u);
   // Extensions that are drawn: AttenuationTest's volume and transmission on 16 materials,
-  // SpecularTest's specular, TransmissionRoughnessTest's ior.
+  // SpecularTest's specular, TransmissionRoughnessTest's ior, ClearCoatTest's clear coat.
   for (const char* drawn : {"/AttenuationTest/AttenuationTest.glb", "/SpecularTest/SpecularTest.glb",
-                            "/TransmissionRoughnessTest/TransmissionRoughnessTest.glb"}) {
+                            "/TransmissionRoughnessTest/TransmissionRoughnessTest.glb", "/ClearCoatTest/ClearCoatTest.glb"}) {
     Warnings w2;
     loadModelFile(assetsDir() + drawn, w2);
     std::string said2;

@@ -129,7 +129,9 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
                                1.0,
                                rm.base.ior,
                                rm.base.specularFactor,
-                               rm.base.specularColorFactor};
+                               rm.base.specularColorFactor,
+                               rm.base.clearcoatFactor,
+                               rm.base.clearcoatRoughnessFactor};
     const glm::dvec3 expected = reference::shade(s, m, scene, &studio, lit.visibility[p]).total();
     for (int ch = 0; ch < 3; ++ch) {
       const double got = img.rgba[p * 4 + ch];
@@ -264,6 +266,11 @@ const std::string kWrapped =
 const std::string kSpecular =
     R"("baseColorFactor": [0.2, 0.3, 0.6, 1], "metallicFactor": 0.25, "roughnessFactor": 0.3, "ior": 1.76,
        "specularFactor": 0.6, "specularColorFactor": [1.5, 0.8, 0.3])";
+// KHR_materials_clearcoat (C0-C4): a smooth coat over a rough, partly metallic base, so that
+// both lobes and the cover's take from every term count.
+const std::string kCoated =
+    R"("baseColorFactor": [0.7, 0.1, 0.1, 1], "metallicFactor": 0.3, "roughnessFactor": 0.7, "emissiveFactor": [0.02, 0, 0],
+       "clearcoatFactor": 0.8, "clearcoatRoughnessFactor": 0.15)";
 const std::string kOpaque =
     R"("baseColorFactor": [0.3, 0.8, 0.4, 1], "metallicFactor": 0.7, "roughnessFactor": 0.4, "emissiveFactor": [0.02, 0.01, 0.0])";
 
@@ -295,6 +302,14 @@ INSTANTIATE_TEST_SUITE_P(
             "ColouredSpecularWithIor", R"({"frame": {"azimuth": 25, "elevation": 15}})",
             R"([{"type": "point", "position": [1.5, 2, 3], "intensity": 25}, {"type": "directional", "direction": [0.3, -0.4, -1], "intensity": 2}])",
             kSpecular},
+        AnalyticCase{
+            "ClearcoatOverARoughBase", R"({"frame": {"azimuth": -20, "elevation": 20}})",
+            R"([{"type": "point", "position": [1.5, 2, 3], "intensity": 25}, {"type": "spot", "position": [-2, 1, 2], "direction": [1, -0.5, -1], "outerConeAngle": 35, "intensity": 30}])",
+            kCoated},
+        AnalyticCase{
+            "TranslucentUnderAClearcoat", R"({"position": [0.5, 0.8, 5], "target": [0, 0, 0]})",
+            R"([{"type": "directional", "direction": [0.1, -0.2, 1], "intensity": 4}, {"type": "point", "position": [2, 2, 2], "intensity": 15}])",
+            kTranslucent + R"(, "clearcoatFactor": 1, "clearcoatRoughnessFactor": 0.2)"},
         AnalyticCase{"OpaqueMetalEveryLightType", R"({"frame": {"azimuth": 10, "elevation": 30, "projection": "orthographic"}})",
                      R"([{"type": "directional", "direction": [0, -1, -1], "intensity": 2},
                          {"type": "point", "position": [1, 2, 3], "intensity": 20},

@@ -42,6 +42,15 @@ Reflectance reflectance(const SurfaceInputs& s) {
   return {glm::mix(dielectricF0, s.baseColor, s.metallic), glm::mix(glm::dvec3(s.specular), glm::dvec3(1), s.metallic)};
 }
 
+// (D4) x (D5): the GGX lobe without its Fresnel.
+double ggxLobe(double NdotH, double NdotL, double NdotV, double alpha) {
+  const double a2 = alpha * alpha;
+  const double dd = NdotH * NdotH * (a2 - 1) + 1;
+  const double D = kPi * dd * dd > 0 ? a2 / (kPi * dd * dd) : 0;
+  const double den = NdotL * std::sqrt(NdotV * NdotV * (1 - a2) + a2) + NdotV * std::sqrt(NdotL * NdotL * (1 - a2) + a2);
+  return D * (den > 0 ? 0.5 / den : 0);
+}
+
 // docs/shading.md (D1)-(D6): the glTF BRDF times E and NdotL.
 glm::dvec3 brdfDirect(glm::dvec3 N, glm::dvec3 V, glm::dvec3 L, glm::dvec3 E, glm::dvec3 cDiff, const Reflectance& f, double alpha) {
   const double NdotL = std::clamp(glm::dot(N, L), 0.0, 1.0);
@@ -50,12 +59,15 @@ glm::dvec3 brdfDirect(glm::dvec3 N, glm::dvec3 V, glm::dvec3 L, glm::dvec3 E, gl
   const glm::dvec3 H = glm::length(L + V) > 0 ? unit(L + V) : N;
   const glm::dvec3 F = f.f0 + (f.f90 - f.f0) * std::pow(1 - std::abs(glm::dot(V, H)), 5);
   const glm::dvec3 fDiffuse = (1.0 - F) * cDiff / kPi;
-  const double a2 = alpha * alpha, NdotH = std::clamp(glm::dot(N, H), 0.0, 1.0);
-  const double dd = NdotH * NdotH * (a2 - 1) + 1;
-  const double D = kPi * dd * dd > 0 ? a2 / (kPi * dd * dd) : 0;
-  const double den = NdotL * std::sqrt(NdotV * NdotV * (1 - a2) + a2) + NdotV * std::sqrt(NdotL * NdotL * (1 - a2) + a2);
-  const double Vis = den > 0 ? 0.5 / den : 0;
-  return (fDiffuse + F * D * Vis) * E * NdotL;
+  return (fDiffuse + F * ggxLobe(std::clamp(glm::dot(N, H), 0.0, 1.0), NdotL, NdotV, alpha)) * E * NdotL;
+}
+
+// (C2) the clear coat's lobe at its normal, times E and N_c.L.
+glm::dvec3 clearcoatDirect(glm::dvec3 Nc, glm::dvec3 V, glm::dvec3 L, glm::dvec3 E, double roughness) {
+  const double NdotL = std::clamp(glm::dot(Nc, L), 0.0, 1.0);
+  if (NdotL <= 0) return glm::dvec3(0);
+  const glm::dvec3 H = glm::length(L + V) > 0 ? unit(L + V) : Nc;
+  return E * ggxLobe(std::clamp(glm::dot(Nc, H), 0.0, 1.0), NdotL, std::clamp(glm::dot(Nc, V), 0.0, 1.0), roughness * roughness) * NdotL;
 }
 
 // (I0) the map's direction for a world direction: turned back by the rotation about +Y.
@@ -92,18 +104,22 @@ glm::dvec2 scaleBias(const BrdfLut& lut, double NdotV, double roughness) {
   return glm::mix(glm::mix(at(x0, y0), at(x1, y0), x - x0), glm::mix(at(x0, y1), at(x1, y1), x - x0), y - y0);
 }
 
-// (I1) + (I2), with (I3) the specular occlusion.
+// (I2) with (I3) the specular occlusion, before the intensity: a lobe of that roughness about N.
+glm::dvec3 environmentSpecular(glm::dvec3 N, glm::dvec3 V, double roughness, double occlusion, const Reflectance& f,
+                               const ResolvedEnvironment& e, const EnvironmentInputs& in) {
+  const double NdotV = std::clamp(glm::dot(N, V), 0.0, 1.0);
+  const glm::dvec3 R = 2 * glm::dot(N, V) * N - V;
+  const glm::dvec2 ab = scaleBias(in.lut, NdotV, roughness);
+  const double alpha = roughness * roughness;
+  const double so = std::clamp(std::pow(NdotV + occlusion, std::exp2(-16 * alpha - 1)) - 1 + occlusion, 0.0, 1.0);
+  return prefiltered(in.lighting.specular, environmentDirection(R, e.rotation), roughness) * (f.f0 * ab.x + f.f90 * ab.y) * so;
+}
+
+// (I1) + (I2).
 glm::dvec3 environmentTerm(const SurfaceInputs& s, glm::dvec3 N, glm::dvec3 V, glm::dvec3 cDiff, const Reflectance& f,
                            const ResolvedEnvironment& e, const EnvironmentInputs& in) {
-  const double NdotV = std::clamp(glm::dot(N, V), 0.0, 1.0);
   const glm::dvec3 diffuse = cDiff * reflectedIrradiance(in.lighting.irradiance, environmentDirection(N, e.rotation)) * s.occlusion;
-  const glm::dvec3 R = 2 * glm::dot(N, V) * N - V;
-  const glm::dvec2 ab = scaleBias(in.lut, NdotV, s.roughness);
-  const double alpha = s.roughness * s.roughness;
-  const double so = std::clamp(std::pow(NdotV + s.occlusion, std::exp2(-16 * alpha - 1)) - 1 + s.occlusion, 0.0, 1.0);
-  const glm::dvec3 specular =
-      prefiltered(in.lighting.specular, environmentDirection(R, e.rotation), s.roughness) * (f.f0 * ab.x + f.f90 * ab.y) * so;
-  return e.intensity * (diffuse + specular);
+  return e.intensity * (diffuse + environmentSpecular(N, V, s.roughness, s.occlusion, f, e, in));
 }
 
 }  // namespace
@@ -122,12 +138,16 @@ Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedSc
   r.emission = s.emission;
   r.ambient = cReflected * scene.ambient * s.occlusion;
   if (scene.environment) r.ambient += environmentTerm(s, N, V, cReflected, f, *scene.environment, *environment);
+  glm::dvec3 coatDirect(0);  // (C2), each light's, shadowed as its direct term
+  const glm::dvec3 Nc = glm::length(s.clearcoatNormal) > 0 ? unit(s.clearcoatNormal) : N;
   for (size_t k = 0; k < scene.lights.size(); ++k) {
     const Light& light = scene.lights[k];
     glm::dvec3 L;
     const glm::dvec3 E = irradiance(light, s.position, scene.minLightDistance, L);
     // (S1) the light's visibility shadows its direct term; its translucency is light that went through.
-    r.direct += brdfDirect(N, V, L, E, cReflected, f, alpha) * (visibility.empty() ? 1.0 : visibility[k]);
+    const double v = visibility.empty() ? 1.0 : visibility[k];
+    r.direct += brdfDirect(N, V, L, E, cReflected, f, alpha) * v;
+    coatDirect += clearcoatDirect(Nc, V, L, E, s.clearcoatRoughness) * v;
     if (!m.translucent) continue;
     // (T5) what wrapping the diffuse term adds, unshadowed: the light the medium carries.
     const double NdotL = glm::dot(N, L);
@@ -138,6 +158,18 @@ Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedSc
     const double back = (m.power == 0 ? 1.0 : std::pow(x, m.power)) * m.scale * light.translucencyScale;
     r.translucency += (cDiff / kPi) * E * (back + m.ambient) * s.thickness;
   }
+  if (s.clearcoat <= 0) return r;
+  // (C1) the coat's cover, (C3) its environment, (C4) every other term under it.
+  const double cover = s.clearcoat * (0.04 + 0.96 * std::pow(1 - std::clamp(glm::dot(Nc, V), 0.0, 1.0), 5));
+  const Radiance under = r;
+  r.emission = under.emission * (1 - cover);
+  r.translucency = under.translucency * (1 - cover);
+  r.direct = under.direct * (1 - cover) + cover * coatDirect;
+  r.ambient = under.ambient * (1 - cover);
+  if (scene.environment)
+    r.ambient +=
+        cover * scene.environment->intensity *
+        environmentSpecular(Nc, V, s.clearcoatRoughness, s.occlusion, {glm::dvec3(1), glm::dvec3(1)}, *scene.environment, *environment);
   return r;
 }
 
