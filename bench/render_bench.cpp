@@ -4,8 +4,9 @@
 // warm frame is followed by the same frame without an environment ("environment": null), so
 // that the cost of image-based lighting is read side by side; then the default thumbnail (the
 // README's rig, no scene) with and without shadows, and the scene with and without
-// translucency's wrap, and with and without a dielectric other than glTF's core one (the
-// specular layer, shading.md F1), frame after frame, for their cost.
+// translucency's wrap, with and without a dielectric other than glTF's core one (the specular
+// layer, shading.md F1), and with and without a clear coat (C0-C4), frame after frame, for
+// their cost.
 //   build/bench/render_bench [runs]
 #include <sys/wait.h>
 
@@ -161,6 +162,12 @@ int main(int argc, char** argv) {
   specular.materials[0].specularColorFactor = glm::dvec3(1, 0.8, 0.6);
   const ResolvedScene speculars[2] = {resolveScene(specular, *model), resolved};
   const Pair layer = pairedFrames(renderer, model, speculars, scene.output, files, runs, [](const RenderStats& s) { return s.gbufferMs; });
+  // The benchmark's scene under a clear coat and without.
+  SceneDescription coated = scene;
+  coated.materials[0].clearcoatFactor = 1;
+  coated.materials[0].clearcoatRoughnessFactor = 0.1;
+  const ResolvedScene coats[2] = {resolveScene(coated, *model), resolved};
+  const Pair coat = pairedFrames(renderer, model, coats, scene.output, files, runs, [](const RenderStats& s) { return s.gbufferMs; });
 
   const std::filesystem::path modelPath(kModel);
   const std::string modelName = (modelPath.parent_path().filename() / modelPath.filename()).string();  // not the machine's checkout
@@ -202,6 +209,12 @@ int main(int argc, char** argv) {
   std::printf("%-44s %10.2f\n", "warm, specular layer: lighting", layer.lighting[0]);
   std::printf("%-44s %10.2f\n", "warm, core dielectric: lighting", layer.lighting[1]);
   std::printf("%-44s %10.2f\n", "specular layer's cost per image, median ratio", layer.total[0] / layer.total[1]);
+  std::printf("\nthe benchmark's scene under a clear coat (C0-C4: factor 1, roughness 0.1) and without\n");
+  std::printf("%-44s %10.2f\n", "warm, clear coat: G-buffer", coat.stage[0]);
+  std::printf("%-44s %10.2f\n", "warm, no coat: G-buffer", coat.stage[1]);
+  std::printf("%-44s %10.2f\n", "warm, clear coat: lighting", coat.lighting[0]);
+  std::printf("%-44s %10.2f\n", "warm, no coat: lighting", coat.lighting[1]);
+  std::printf("%-44s %10.2f\n", "clear coat's cost per image, median ratio", coat.total[0] / coat.total[1]);
   std::printf("\n(%d warm runs; medians)\n", runs);
   return 0;
 }

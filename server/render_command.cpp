@@ -74,6 +74,7 @@ CLI::Validator wholeNumber() {
 constexpr SceneFlag kWordFlags[] = {
     {"--antialias", "/output/antialias", "none, fxaa or ssaa4"},
     {"--tonemap", "/output/tonemap", "khr-pbr-neutral, aces or none"},
+    {"--variant", "/model/variant", "a KHR_materials_variants variant by name (lucent validate lists the model's)"},
 };
 constexpr SceneFlag kBackgroundFlag = {"--background", "/output/background", "R,G,B[,A], linear (alpha 1 if absent)"};
 
@@ -360,6 +361,7 @@ int validateCommand(const std::vector<std::string>& argv) {
   resolveScene(req.scene, *req.model);
   printWarnings(warnings);
   std::cout << input << ": valid\n";
+  if (!req.model->variants.empty()) std::cout << input << ": variants (model.variant) " << variantList(*req.model) << "\n";
   return 0;
 }
 

@@ -195,7 +195,9 @@ void main() {
   bool diffuses = any(greaterThan(wrap, vec3(0.0)));
   vec3 cDiff = baseColor * (1.0 - metallic);
   vec3 cReflected = translucent ? cDiff * materials[materialIndex].diffuseScale : cDiff;  // c_diff of D3, T5, A1, I1
-  Reflectance r = reflectance(baseColor, metallic, SPECULAR_LAYER ? imageLoad(gbLayers[GBUFFER_LAYER_SPECULAR], pixel) : CORE_DIELECTRIC);
+  // (F2); without the layer, glTF's core dielectric, whose f90 is 1 at any metallic.
+  Reflectance r = SPECULAR_LAYER ? reflectance(baseColor, metallic, imageLoad(gbLayers[GBUFFER_LAYER_SPECULAR], pixel))
+                                 : Reflectance(mix(CORE_DIELECTRIC.rgb, baseColor, metallic), vec3(1.0));
   float alpha = roughness * roughness;
   // (C1) the clear coat's cover; every term but its own is taken down by it (C4).
   Clearcoat coat = clearcoatLayer(pixel, N);

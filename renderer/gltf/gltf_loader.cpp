@@ -50,11 +50,13 @@ class Loader {
     auto model = std::make_shared<Model>();
     m_ = model.get();
     readImagesAndTextures();
+    readVariantNames();
     readMaterials();
     defaultMaterial_ = static_cast<int>(m_->materials.size());
     m_->cameras.resize(g_.cameras.size());
     for (int root : sceneRoots()) visit(root, glm::dmat4(1.0), 0);
     if (usesDefaultMaterial_) m_->materials.push_back(Material{"default"});
+    assignVariantMaterials();
     if (m_->indices.empty()) throw InputError(where("/meshes"), "the default scene has no triangles to draw");
     computeBounds();
     return model;
@@ -62,6 +64,66 @@ class Loader {
 
  private:
   std::string where(const std::string& pointer) const { return name_ + ": " + pointer; }
+
+  // KHR_materials_variants' names, at the top level.
+  void readVariantNames() {
+    auto it = g_.extensions.find("KHR_materials_variants");
+    if (it == g_.extensions.end() || !it->second.Has("variants")) return;
+    const tinygltf::Value& variants = it->second.Get("variants");
+    for (size_t i = 0; i < variants.ArrayLen(); ++i) {
+      const tinygltf::Value& name = variants.Get(static_cast<int>(i)).Get("name");
+      m_->variants.push_back(name.IsString() ? name.Get<std::string>() : "variant " + std::to_string(i));
+    }
+  }
+
+  // A primitive's KHR_materials_variants mappings: for each variant, the material it draws (-1: its own).
+  std::vector<int> variantMapping(const tinygltf::Primitive& p, const std::string& at) const {
+    std::vector<int> mapping(m_->variants.size(), -1);
+    auto it = p.extensions.find("KHR_materials_variants");
+    if (it == p.extensions.end() || !it->second.Has("mappings")) return mapping;
+    const tinygltf::Value& mappings = it->second.Get("mappings");
+    for (int k = 0; k < static_cast<int>(mappings.ArrayLen()); ++k) {
+      const std::string here = at + "/extensions/KHR_materials_variants/mappings/" + std::to_string(k);
+      const tinygltf::Value& m = mappings.Get(k);
+      const int material = m.Has("material") ? m.Get("material").GetNumberAsInt() : -1;
+      if (material < 0 || material >= defaultMaterial_) throw InputError(where(here + "/material"), "material index out of range");
+      const tinygltf::Value& variants = m.Get("variants");
+      for (int v = 0; v < static_cast<int>(variants.ArrayLen()); ++v) {
+        const int variant = variants.Get(v).GetNumberAsInt();
+        if (variant < 0 || variant >= static_cast<int>(mapping.size()))
+          throw InputError(where(here + "/variants/" + std::to_string(v)), "variant index out of range");
+        mapping[variant] = material;
+      }
+    }
+    return mapping;
+  }
+
+  // Model::variantMaterials from the primitives' mappings: a material whose primitives map it
+  // differently gets a copy for each other mapping, its primitives moved to it.
+  void assignVariantMaterials() {
+    if (m_->variants.empty()) return;
+    const std::vector<int> own(m_->variants.size(), -1);
+    m_->variantMaterials.assign(m_->materials.size(), own);
+    std::vector<bool> assigned(m_->materials.size(), false);
+    std::map<std::pair<int, std::vector<int>>, int> copies;
+    for (size_t k = 0; k < m_->primitives.size(); ++k) {
+      Primitive& p = m_->primitives[k];
+      const std::vector<int>& mapping = primitiveMappings_[k];
+      if (!assigned[p.material] || m_->variantMaterials[p.material] == mapping) {
+        assigned[p.material] = true;
+        m_->variantMaterials[p.material] = mapping;
+        continue;
+      }
+      auto [copy, added] = copies.try_emplace({p.material, mapping}, static_cast<int>(m_->materials.size()));
+      if (added) {
+        Material m = m_->materials[p.material];
+        m.copyOf = p.material;
+        m_->materials.push_back(m);
+        m_->variantMaterials.push_back(mapping);
+      }
+      p.material = copy->second;
+    }
+  }
 
   void readImagesAndTextures() {
     for (size_t i = 0; i < g_.images.size(); ++i)
@@ -559,7 +621,10 @@ class Loader {
     else
       appendIndexed(a, kept, placement);
     prim.indexCount = static_cast<uint32_t>(m_->indices.size()) - prim.firstIndex;
-    if (prim.indexCount) m_->primitives.push_back(prim);
+    if (!prim.indexCount) return;
+    m_->primitives.push_back(prim);
+    primitiveMappings_.push_back(
+        variantMapping(p, "/meshes/" + std::to_string(meshIndex) + "/primitives/" + std::to_string(primitiveIndex)));
   }
 
   Attributes readAttributes(const tinygltf::Primitive& p, const std::string& at, int positionAccessor) const {
@@ -704,6 +769,7 @@ class Loader {
   std::map<std::vector<float>, std::pair<TextureRef, TextureRef>> convertedTextures_;
   uint64_t conversionBudget_ = limits_.textures.maxDecodedBytes;
   int defaultMaterial_ = 0;
+  std::vector<std::vector<int>> primitiveMappings_;  // by Model::primitives: variantMapping's
   bool usesDefaultMaterial_ = false;
 };
 

@@ -99,6 +99,9 @@ struct Material {
 
   std::optional<VolumeThickness> volume;
   std::optional<MaterialTranslucency> translucency;
+  // The glTF material this one copies, where the loader gave primitives of one material whose
+  // KHR_materials_variants mappings differ a copy each (Model::variantMaterials); -1 otherwise.
+  int copyOf = -1;
 };
 
 struct Primitive {
@@ -147,6 +150,12 @@ struct Model {
   std::vector<ModelImage> images;
   std::vector<PunctualLight> lights;
   std::vector<ModelCamera> cameras;  // by glTF camera index, as placed by the first node using it
+  // KHR_materials_variants: the variants' names, and for each material the material that each
+  // variant draws in its place (-1: itself). The mapping is the glTF's, per primitive; the
+  // loader makes it one a material by giving primitives that share a material but not its
+  // mappings a copy of it (Material::copyOf).
+  std::vector<std::string> variants;
+  std::vector<std::vector<int>> variantMaterials;  // [material][variant]; empty without variants
   Bounds bounds;
   size_t triangleCount() const { return indices.size() / 3; }
   // Per material, whether a primitive draws it (every primitive kept has triangles).

@@ -1,5 +1,6 @@
 #include "scene/resolved_scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -111,13 +112,33 @@ Light fromPunctual(const PunctualLight& p) {
   return l;
 }
 
-bool matches(const MaterialMatch& match, const Material& m, int index) {
+// Whether an override's match selects glTF material `index` (a loader's copy is its original).
+bool matches(const MaterialMatch& match, const Model& model, int index) {
+  const Material& m = model.materials[index];
   switch (match.kind) {
     case MaterialMatch::Kind::All: return true;
     case MaterialMatch::Kind::Name: return m.name == match.name;
-    case MaterialMatch::Kind::Index: return match.index == index;
+    case MaterialMatch::Kind::Index: return match.index == (m.copyOf >= 0 ? m.copyOf : index);
   }
   return false;
+}
+
+// KHR_materials_variants: for each of the model's materials, the one it draws as under the
+// scene's variant (model.variant), itself without one.
+std::vector<int> variantSources(const Model& model, const std::optional<std::string>& variant) {
+  std::vector<int> sources(model.materials.size());
+  for (size_t i = 0; i < sources.size(); ++i) sources[i] = static_cast<int>(i);
+  if (!variant) return sources;
+  const auto it = std::find(model.variants.begin(), model.variants.end(), *variant);
+  if (it == model.variants.end())
+    throw InputError(
+        "/model/variant",
+        "no variant is named '" + *variant + "' (" +
+            (model.variants.empty() ? "the model has no KHR_materials_variants" : "the model's variants: " + variantList(model)) + ")");
+  const size_t v = static_cast<size_t>(it - model.variants.begin());
+  for (size_t i = 0; i < sources.size(); ++i)
+    if (model.variantMaterials[i][v] >= 0) sources[i] = model.variantMaterials[i][v];
+  return sources;
 }
 
 // The thickness a material has of its own, when the scene names none.
@@ -244,11 +265,13 @@ std::vector<Light> resolveLights(const SceneDescription& scene, const Model& mod
 }
 
 // The glTF's materials, translucent where they carry LUCENT_materials_translucency or
-// KHR_materials_volume. `primitiveOf`: a primitive of each material, to know its attributes.
-std::vector<ResolvedMaterial> gltfMaterials(const Model& model, const std::vector<const Primitive*>& primitiveOf) {
+// KHR_materials_volume; material i as glTF material sources[i] (variantSources). `primitiveOf`:
+// a primitive of each material, to know its attributes.
+std::vector<ResolvedMaterial> gltfMaterials(const Model& model, const std::vector<int>& sources,
+                                            const std::vector<const Primitive*>& primitiveOf) {
   std::vector<ResolvedMaterial> materials;
   for (size_t i = 0; i < model.materials.size(); ++i) {
-    const Material& m = model.materials[i];
+    const Material& m = model.materials[sources[i]];
     ResolvedMaterial rm{m, std::nullopt};
     if (m.translucency) {
       rm.translucency = fromGltfTranslucency(*m.translucency, m, primitiveOf[i]);
@@ -289,15 +312,16 @@ std::string materialNames(const Model& model) {
 }
 
 // The scene's overrides in order, later ones winning; a match that selects nothing is an error.
-void applyOverrides(const std::vector<MaterialOverride>& overrides, const Model& model, const std::vector<const Primitive*>& primitiveOf,
-                    std::vector<ResolvedMaterial>& materials) {
+// An override matches the glTF material a material draws as (`sources`, variantSources).
+void applyOverrides(const std::vector<MaterialOverride>& overrides, const Model& model, const std::vector<int>& sources,
+                    const std::vector<const Primitive*>& primitiveOf, std::vector<ResolvedMaterial>& materials) {
   std::vector<Problem> problems;
   for (const MaterialOverride& o : overrides) {
     bool any = false;
     for (size_t i = 0; i < materials.size(); ++i) {
-      if (!matches(o.match, model.materials[i], static_cast<int>(i))) continue;
+      if (!matches(o.match, model, sources[i])) continue;
       any = true;
-      applyOverride(o, materials[i], model.materials[i], primitiveOf[i]);
+      applyOverride(o, materials[i], model.materials[sources[i]], primitiveOf[i]);
     }
     if (!any) {
       const std::string what = o.match.kind == MaterialMatch::Kind::Name ? "no material is named '" + o.match.name + "'"
@@ -309,6 +333,12 @@ void applyOverrides(const std::vector<MaterialOverride>& overrides, const Model&
 }
 
 }  // namespace
+
+std::string variantList(const Model& model) {
+  std::string names;
+  for (const std::string& name : model.variants) names += (names.empty() ? "'" : ", '") + name + "'";
+  return names;
+}
 
 ResolvedScene resolveScene(const SceneDescription& scene, const Model& model) {
   ResolvedScene r;
@@ -326,8 +356,9 @@ ResolvedScene resolveScene(const SceneDescription& scene, const Model& model) {
   std::vector<const Primitive*> primitiveOf(model.materials.size(), nullptr);
   for (const Primitive& p : model.primitives)
     if (!primitiveOf[p.material]) primitiveOf[p.material] = &p;
-  r.materials = gltfMaterials(model, primitiveOf);
-  applyOverrides(scene.materials, model, primitiveOf, r.materials);
+  const std::vector<int> sources = variantSources(model, scene.variant);
+  r.materials = gltfMaterials(model, sources, primitiveOf);
+  applyOverrides(scene.materials, model, sources, primitiveOf, r.materials);
   return r;
 }
 

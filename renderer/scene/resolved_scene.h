@@ -79,8 +79,11 @@ struct ResolvedScene {
 };
 
 // Throws InputError for rules that need the model: a match that selects nothing,
-// gltfCamera out of range.
+// gltfCamera out of range, a variant the model has not.
 ResolvedScene resolveScene(const SceneDescription& scene, const Model& model);
+
+// The model's KHR_materials_variants by name, quoted: "'midnight', 'beach', 'street'".
+std::string variantList(const Model& model);
 
 // The default light rig of the README: a key and a back light behind the model as seen from
 // the camera, and a fill when no environment lights the model (the environment fills).

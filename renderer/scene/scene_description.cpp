@@ -443,6 +443,7 @@ SceneDescription readScene(const json& s) {
   if (s.contains("shadows")) scene.shadows = readShadows(s["shadows"]);
   if (s.contains("output")) scene.output = readOutput(s["output"]);
   read(s["model"], "metresPerUnit", scene.metresPerUnit);
+  if (s["model"].contains("variant")) scene.variant = s["model"]["variant"].get<std::string>();
   for (MaterialOverride& m : scene.materials) inModelUnits(m, scene.metresPerUnit);
   return scene;
 }

@@ -314,6 +314,40 @@ TEST_F(Cli, AJpegOfTheDefaultTransparentBackgroundIsWhite) {
   for (int c = 0; c < 3; ++c) EXPECT_GT(row[c], 0.9f) << "channel " << c;  // white, JPEG's ringing aside (it was 0, black)
 }
 
+// KHR_materials_variants from the command line: --variant chooses one, validate and -v list
+// them, an unknown one is refused with the list.
+TEST_F(Cli, AVariantIsChosenByNameAndTheModelsAreListed) {
+  std::ifstream in(asset("Box/glTF/Box.gltf"));
+  nlohmann::json box = nlohmann::json::parse(in);
+  box["extensionsUsed"] = {"KHR_materials_variants"};
+  box["extensions"]["KHR_materials_variants"]["variants"] = {{{"name", "blue"}}, {{"name", "green"}}};
+  nlohmann::json blue = box["materials"][0], green = box["materials"][0];
+  blue["pbrMetallicRoughness"]["baseColorFactor"] = {0, 0, 1, 1};
+  green["pbrMetallicRoughness"]["baseColorFactor"] = {0, 1, 0, 1};
+  box["materials"].push_back(blue);
+  box["materials"].push_back(green);
+  box["meshes"][0]["primitives"][0]["extensions"]["KHR_materials_variants"]["mappings"] = {{{"material", 1}, {"variants", {0}}},
+                                                                                           {{"material", 2}, {"variants", {1}}}};
+  write("variants.gltf", box.dump());
+  fs::copy_file(asset("Box/glTF/Box0.bin"), path("Box0.bin"));
+  const Result r = run("render " + path("variants.gltf") + " --variant green -o " + path("green.png") + " --width 32 --height 32 -v");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("variants (model.variant) 'blue', 'green'"), std::string::npos) << r.output;
+  auto image = OIIO::ImageInput::open(path("green.png"));
+  ASSERT_TRUE(image);
+  std::vector<float> pixels(32 * 32 * 4);
+  ASSERT_TRUE(image->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, pixels.data()));
+  const float* centre = &pixels[(16 * 32 + 16) * 4];
+  EXPECT_GT(centre[1], 2 * std::max(centre[0], centre[2])) << "the green variant is drawn";
+  const std::string scene = write("scene.json", R"({"model": {"uri": "variants.gltf"}})");
+  const Result v = run("validate " + scene);
+  EXPECT_EQ(v.status, 0) << v.output;
+  EXPECT_NE(v.output.find("variants (model.variant) 'blue', 'green'"), std::string::npos) << v.output;
+  const Result unknown = run("render " + path("variants.gltf") + " --variant red -o " + path("red.png"));
+  EXPECT_EQ(unknown.status, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("no variant is named 'red' (the model's variants: 'blue', 'green')"), std::string::npos) << unknown.output;
+}
+
 TEST_F(Cli, AModelThatRequiresIridescenceIsDrawnAsItsBaseLayerAndSaysSo) {
   std::ifstream in(asset("Box/glTF/Box.gltf"));
   nlohmann::json box = nlohmann::json::parse(in);

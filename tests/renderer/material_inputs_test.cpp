@@ -335,6 +335,54 @@ TEST_F(MaterialInputs, AThinTransmissiveSurfacePassesItsBaseColourOfWhatIsBehind
                      "diamond over an emitter");
 }
 
+// KHR_materials_variants: each primitive draws the material the scene's variant maps it to.
+// Two quads share material 0 but map it differently (the loader gives the second a copy), so
+// that a variant paints them apart; an override matches the material drawn; an unknown
+// variant is refused with the model's.
+TEST_F(MaterialInputs, AVariantDrawsTheMaterialEachPrimitiveMapsItTo) {
+  writeQuad(dir, {emitter("[1, 0, 0]"), "", ""});  // quad.bin
+  auto primitive = [](const std::string& mappings) {
+    return R"({"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2}, "indices": 3, "material": 0,
+               "extensions": {"KHR_materials_variants": {"mappings": )" +
+           mappings + "}}}]}";
+  };
+  std::ofstream(dir / "variants.gltf") << R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_materials_variants"],
+    "extensions": {"KHR_materials_variants": {"variants": [{"name": "a"}, {"name": "b"}]}}, )"
+                                       << kQuadAccessors << R"("meshes": [)"
+                                       << primitive(R"([{"material": 1, "variants": [0]}, {"material": 2, "variants": [1]}])") << ", "
+                                       << primitive(R"([{"material": 2, "variants": [0]}])") << R"(], "materials": [)"
+                                       << emitter("[1, 0, 0]") << ", " << emitter("[0, 1, 0]", R"(, "name": "green")") << ", "
+                                       << emitter("[0, 0, 1]") << R"(],
+    "nodes": [{"mesh": 0, "translation": [-1.5, 0, 0]}, {"mesh": 1, "translation": [1.5, 0, 0]}], "scenes": [{"nodes": [0, 1]}]})";
+  auto model = load((dir / "variants.gltf").string());
+  EXPECT_EQ(model->variants, (std::vector<std::string>{"a", "b"}));
+  auto scene = [](const std::string& model, const std::string& materials = "[]") {
+    return R"({"model": {"uri": "m")" + model +
+           R"(}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0], "projection": "orthographic", "ymag": 1.5},
+      "lights": [], "ambient": {"intensity": 0}, "environment": null, "materials": )" +
+           materials + R"(, "output": {"width": 32, "height": 16, "format": "exr", "antialias": "none"}})";
+  };
+  auto sides = [&](const std::string& json) {
+    const RenderedFrame img = render(model, json);
+    auto at = [&](int x) { return glm::dvec3(img.rgba[(8 * 32 + x) * 4], img.rgba[(8 * 32 + x) * 4 + 1], img.rgba[(8 * 32 + x) * 4 + 2]); };
+    return std::make_pair(at(8), at(24));
+  };
+  const glm::dvec3 red(1, 0, 0), green(0, 1, 0), blue(0, 0, 1);
+  EXPECT_EQ(sides(scene("")), std::make_pair(red, red)) << "the default materials";
+  EXPECT_EQ(sides(scene(R"(, "variant": "a")")), std::make_pair(green, blue));
+  EXPECT_EQ(sides(scene(R"(, "variant": "b")")), std::make_pair(blue, red)) << "b maps the right quad to none: its own";
+  EXPECT_EQ(sides(scene(R"(, "variant": "a")", R"([{"match": {"name": "green"}, "emissiveFactor": [0.5, 0.5, 0]}])")),
+            std::make_pair(glm::dvec3(0.5, 0.5, 0), blue))
+      << "an override matches the material drawn";
+  try {
+    render(model, scene(R"(, "variant": "c")"));
+    ADD_FAILURE() << "an unknown variant was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/model/variant: no variant is named 'c' (the model's variants: 'a', 'b')"), std::string::npos)
+        << e.what();
+  }
+}
+
 // KHR_materials_specular's textures are its factors texel by texel (F1): specularTexture's alpha
 // (linear) and specularColorTexture's colour (sRGB), here one image read both ways, give the
 // image the same factors give; and that image is not the core dielectric's.
