@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -22,6 +23,35 @@ void fitDepthRange(Camera& c, const Bounds& b) {
   c.near = std::max(along - b.radius * 1.01, c.far * 1e-5);
 }
 
+// The model's drawn vertices (those a triangle uses, as its bounds) in the view's frame about
+// the bounding sphere's centre: x right, y up, z towards the eye; and the centre of their
+// extent across the view.
+struct ViewedVertices {
+  std::vector<glm::dvec3> points;
+  glm::dvec2 centre{0};
+};
+ViewedVertices viewedVertices(const Model& model, glm::dvec3 right, glm::dvec3 up, glm::dvec3 toEye) {
+  std::vector<bool> drawn(model.vertices.size(), false);
+  for (uint32_t i : model.indices) drawn[i] = true;
+  ViewedVertices v;
+  glm::dvec2 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+  v.points.reserve(model.vertices.size());
+  for (size_t i = 0; i < model.vertices.size(); ++i) {
+    if (!drawn[i]) continue;
+    const glm::dvec3 d = glm::dvec3(model.vertices[i].position) - model.bounds.center;
+    v.points.emplace_back(glm::dot(d, right), glm::dot(d, up), glm::dot(d, toEye));
+    lo = glm::min(lo, glm::dvec2(v.points.back()));
+    hi = glm::max(hi, glm::dvec2(v.points.back()));
+  }
+  if (!v.points.empty()) v.centre = (lo + hi) / 2.0;
+  return v;
+}
+
+// Framing (scene.md camera.frame): from the azimuth and elevation, the camera looks at the
+// centre of the model's extent across the view, from the distance at which every vertex lies
+// inside the image less its padding on each side, in both of the image's directions. For a
+// perspective view, a vertex (x, y, z) about the look-at point is inside where
+// |x| <= tanX (d - z) and |y| <= tanY (d - z): d = max(z + max(|x| / tanX, |y| / tanY)).
 Camera framingCamera(const FramingCamera& f, const Model& model, int width, int height) {
   const Bounds& b = model.bounds;
   Camera c;
@@ -33,18 +63,29 @@ Camera framingCamera(const FramingCamera& f, const Model& model, int width, int 
   c.forward = -toEye;
   c.up =
       std::abs(f.elevation) > 89.999 ? glm::dvec3(-std::sin(az), 0, -std::cos(az)) * (f.elevation > 0 ? 1.0 : -1.0) : glm::dvec3(0, 1, 0);
+  const glm::dvec3 right = glm::normalize(glm::cross(c.forward, c.up)), up = glm::cross(right, c.forward);
   const double aspect = double(width) / height;
-  const double fill = 1.0 - 2.0 * f.padding;  // the sphere spans this fraction of the narrower side
+  const double fill = 1.0 - 2.0 * f.padding;  // the model spans at most this fraction of each side
   c.yfov = f.yfov * kDegrees;
+  const ViewedVertices v = viewedVertices(model, right, up, toEye);
+  const glm::dvec3 target = b.center + right * v.centre.x + up * v.centre.y;
+  // A floor of a thousandth of the bounding radius on every extent: a point or a line still frames.
+  const double floor = 1e-3 * b.radius;
   if (f.projection == Projection::Perspective) {
-    const double tanY = std::tan(c.yfov / 2), tanX = tanY * aspect;
-    const double halfAngle = std::atan(fill * std::min(tanX, tanY));
-    const double distance = b.radius / std::sin(halfAngle);
-    c.eye = b.center + toEye * distance;
+    const double tanY = fill * std::tan(c.yfov / 2), tanX = tanY * aspect;
+    // The floor keeps the eye off the nearest vertex as well.
+    double distance = 0;
+    for (const glm::dvec3& p : v.points) {
+      const double x = std::max(std::abs(p.x - v.centre.x), floor), y = std::max(std::abs(p.y - v.centre.y), floor);
+      distance = std::max(distance, p.z + std::max(x / tanX, y / tanY));
+    }
+    c.eye = target + toEye * distance;
   } else {
-    const double halfNarrow = b.radius / fill;
-    c.ymag = aspect >= 1 ? halfNarrow : halfNarrow / aspect;
-    c.eye = b.center + toEye * (b.radius * 2.0);
+    double halfHeight = floor;
+    for (const glm::dvec3& p : v.points)
+      halfHeight = std::max({halfHeight, std::abs(p.y - v.centre.y), std::abs(p.x - v.centre.x) / aspect});
+    c.ymag = halfHeight / fill;
+    c.eye = target + toEye * (b.radius * 2.0);
   }
   fitDepthRange(c, b);
   return c;

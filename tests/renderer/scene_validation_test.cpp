@@ -220,6 +220,43 @@ TEST(SceneResolution, GltfCameraOutOfRange) {
   EXPECT_THROW(resolveScene(s, *model), InputError);
 }
 
+// Framing fills the image's aspect (scene.md camera.frame): the vertex nearest an edge lies on
+// the padding of the limiting side, every other inside, the extent centred. A 4 x 1 x 1 box
+// looked at along -Z fills the width of a wide image and of a square one; along -X (its 1 x 1
+// end), the height of the wide one; perspective and orthographic alike.
+TEST(SceneResolution, FramingFillsTheImagesAspect) {
+  auto model = boxModel({1, 2, 3}, {2, 0.5, 0.5});
+  struct Case {
+    const char* frame;
+    int width, height;
+    double x, y;  // the largest |ndc| expected across and up, 0: below the limit
+  };
+  for (const Case& c : {Case{R"({"azimuth": 0, "elevation": 0, "padding": 0.1})", 200, 100, 0.8, 0},
+                        Case{R"({"azimuth": 0, "elevation": 0, "padding": 0.1})", 100, 100, 0.8, 0},
+                        Case{R"({"azimuth": 90, "elevation": 0, "padding": 0.1})", 200, 100, 0, 0.8},
+                        Case{R"({"azimuth": 0, "elevation": 0, "padding": 0.1, "projection": "orthographic"})", 200, 100, 0.8, 0},
+                        Case{R"({"azimuth": 90, "elevation": 0, "padding": 0.1, "projection": "orthographic"})", 200, 100, 0, 0.8}}) {
+    const SceneDescription s =
+        parseScene(R"({"model": {"uri": "a.glb"}, "camera": {"frame": )" + std::string(c.frame) + R"(}, "output": {"width": )" +
+                   std::to_string(c.width) + R"(, "height": )" + std::to_string(c.height) + "}}");
+    const ResolvedScene r = resolveScene(s, *model);
+    glm::dvec2 lo(1e9), hi(-1e9);
+    for (const Vertex& v : model->vertices) {
+      const glm::dvec4 clip = r.camera.viewProjection() * glm::dvec4(glm::dvec3(v.position), 1.0);
+      lo = glm::min(lo, glm::dvec2(clip) / clip.w);
+      hi = glm::max(hi, glm::dvec2(clip) / clip.w);
+    }
+    const std::string what = std::string(c.frame) + " at " + std::to_string(c.width) + "x" + std::to_string(c.height);
+    EXPECT_NEAR(lo.x, -hi.x, 1e-6) << what << ": centred across";
+    EXPECT_NEAR(lo.y, -hi.y, 1e-6) << what << ": centred up";
+    if (c.x) EXPECT_NEAR(hi.x, c.x, 1e-6) << what;
+    if (c.y) EXPECT_NEAR(hi.y, c.y, 1e-6) << what;
+    EXPECT_LE(hi.x, 0.8 + 1e-6) << what;
+    EXPECT_LE(hi.y, 0.8 + 1e-6) << what;
+  }
+}
+
+// A sphere's framing is the distance at which it just fits the narrower side.
 TEST(SceneResolution, FramingFitsTheBoundingSphere) {
   auto model = sphereModel({1, 2, 3}, 2);
   const SceneDescription s =
