@@ -54,6 +54,7 @@ constexpr SceneFlag kNumberFlags[] = {
     {"--azimuth", "/camera/frame/azimuth", "framing camera: degrees around the model"},
     {"--elevation", "/camera/frame/elevation", "framing camera: degrees above the horizon"},
     {"--fov", "/camera/frame/yfov", "framing camera: vertical field of view, degrees"},
+    {"--gltf-camera", "/camera/gltfCamera", "the glTF's camera of that index, at its node, in place of the framing", true},
     {"--exposure", "/output/exposure", "EV: radiance times 2^EV"},
     {"--quality", "/output/quality", "JPEG and WebP quality, 1..100", true},
     {"--shadow-resolution", "/shadows/resolution", "texels on a side of each shadow map, 128..4096", true},

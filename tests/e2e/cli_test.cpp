@@ -348,6 +348,13 @@ TEST_F(Cli, AVariantIsChosenByNameAndTheModelsAreListed) {
   EXPECT_NE(unknown.output.find("no variant is named 'red' (the model's variants: 'blue', 'green')"), std::string::npos) << unknown.output;
 }
 
+// --gltf-camera names the glTF's camera: Box has none, and the refusal says so by the flag's key.
+TEST_F(Cli, TheGltfCameraFlagNamesTheFilesCamera) {
+  const Result r = run("render " + asset("Box/Box.glb") + " --gltf-camera 0 -o " + path("box.png"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("/camera/gltfCamera: camera 0 does not exist; the model has 0 cameras"), std::string::npos) << r.output;
+}
+
 TEST_F(Cli, AModelThatRequiresIridescenceIsDrawnAsItsBaseLayerAndSaysSo) {
   std::ifstream in(asset("Box/glTF/Box.gltf"));
   nlohmann::json box = nlohmann::json::parse(in);
