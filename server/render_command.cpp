@@ -36,6 +36,7 @@ struct RenderArgs {
   std::string bakeRedis;  // --bake-redis HOST:PORT
   SceneOverrides overrides;
   std::optional<ImageFormat> format;
+  int views = 1;  // --views N: a turntable of N images an input
   bool verbose = false, quiet = false;
   DeviceChoice device = DeviceChoice::Cpu;
 };
@@ -156,6 +157,11 @@ std::optional<RenderArgs> parseRenderArgs(const std::vector<std::string>& args) 
   app.add_option("-o,--output", r.output, "the image of a single input");
   app.add_option("--out-dir", r.outDir, "where the images of many inputs, or of a manifest, go");
   app.add_option("--manifest", r.manifest, "a JSONL sweep, one render a line");
+  app.add_option("--views", r.views,
+                 "a turntable: N images of each render, the framing camera turned 360/N degrees about +Y between them from its "
+                 "azimuth at one distance (camera.frame.turntable), written as OUT-0, OUT-1, ... (the model, its bake and its GPU "
+                 "copy are reused)")
+      ->check(CLI::Range(1, 360));
   app.add_option("--bake-redis", r.bakeRedis,
                  "HOST:PORT of a Redis holding a bake cache shared with other tasks and hosts (after the disk cache; best effort)");
   app.add_option("--shard", r.shard,
@@ -322,6 +328,34 @@ void createOutputDirectories(const std::vector<BatchJob>& jobs) {
   }
 }
 
+// A turntable (--views N): each job as N, the i-th with its framing camera's azimuth turned by
+// 360 i / N degrees and its output named NAME-i (before the extension of a named file). The
+// jobs of one input share its model, bake and GPU copy (ModelFiles, the bake cache, the renderer).
+std::vector<BatchJob> turntableJobs(const std::vector<BatchJob>& jobs, int views) {
+  if (views == 1) return jobs;
+  std::vector<BatchJob> turned;
+  for (const BatchJob& job : jobs)
+    for (int i = 0; i < views; ++i) {
+      BatchJob view = job;
+      const fs::path path(job.output.path);
+      const std::string suffix = "-" + std::to_string(i);
+      view.output.path = job.output.stemOnly ? job.output.path + suffix
+                                             : (path.parent_path() / (path.stem().string() + suffix + path.extension().string())).string();
+      view.label = job.label + " (view " + std::to_string(i) + ")";
+      const double turn = 360.0 * i / views;
+      view.load = [load = job.load, turn](ModelFiles& m, Warnings& w, const OutputSettler& settle) {
+        LoadedRequest request = load(m, w, settle);
+        auto* frame = std::get_if<FramingCamera>(&request.scene.camera);
+        if (!frame) throw InputError("--views", "turns the framing camera: this scene's camera is explicit or the glTF's");
+        frame->azimuth = std::fmod(frame->azimuth + turn, 360.0);
+        frame->turntable = true;
+        return request;
+      };
+      turned.push_back(std::move(view));
+    }
+  return turned;
+}
+
 // The jobs of a command rendered as one batch.
 int renderCommandJobs(const RenderArgs& args, const CommandJobs& command) {
   const std::vector<BatchJob>& jobs = command.jobs;
@@ -347,7 +381,10 @@ int renderCommandJobs(const RenderArgs& args, const CommandJobs& command) {
 
 int renderCommand(const std::vector<std::string>& argv) {
   const std::optional<RenderArgs> args = parseRenderArgs(argv);
-  return args ? renderCommandJobs(*args, jobsOf(*args)) : 0;
+  if (!args) return 0;
+  CommandJobs command = jobsOf(*args);
+  command.jobs = turntableJobs(command.jobs, args->views);
+  return renderCommandJobs(*args, command);
 }
 
 int validateCommand(const std::vector<std::string>& argv) {

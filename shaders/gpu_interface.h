@@ -35,7 +35,8 @@ GPU_CONSTANT(SLOT_CLEARCOAT_ROUGHNESS, 10);  // its clearcoatRoughnessTexture (g
 GPU_CONSTANT(SLOT_CLEARCOAT_NORMAL, 11);     // its clearcoatNormalTexture
 
 // ---- The G-buffer's layers: targets past gb0-gb3 that a frame has only where a surface it
-// draws needs one (FrameShape::layers, bit GBUFFER_LAYER_* set; gbuffer.frag gbLayer*).
+// draws needs one (FrameShape::layers, bit GBUFFER_LAYER_* set; gbuffer.frag's specularLayer and
+// clearcoatLayer outputs, lighting.comp's gbLayers).
 GPU_CONSTANT(GBUFFER_LAYER_SPECULAR, 0);   // the dielectric's f0, f90 (shading.md F1)
 GPU_CONSTANT(GBUFFER_LAYER_CLEARCOAT, 1);  // the clear coat's strength, roughness, normal (C0)
 GPU_CONSTANT(GBUFFER_LAYER_COUNT, 2);

@@ -40,7 +40,7 @@ struct MaterialData {
   float clearcoat;          // C0: clearcoatFactor (x its texture's r); 0 without a coat
   float clearcoatRoughness; // C0: clearcoatRoughnessFactor (x its texture's g)
   float clearcoatNormalScale;
-  float unused;
+  int alphaBlend;           // 1: alphaMode BLEND, as the scene resolves it (the forward pass blends by alpha)
   TextureSlot slots[SLOT_COUNT];
 };
 

@@ -70,58 +70,67 @@ class Loader {
     auto it = g_.extensions.find("KHR_materials_variants");
     if (it == g_.extensions.end() || !it->second.Has("variants")) return;
     const tinygltf::Value& variants = it->second.Get("variants");
+    if (variants.ArrayLen() > kMaxVariants)
+      throw InputError(where("/extensions/KHR_materials_variants/variants"),
+                       std::to_string(variants.ArrayLen()) + " variants; at most " + std::to_string(kMaxVariants),
+                       InputErrorKind::TooLarge);
     for (size_t i = 0; i < variants.ArrayLen(); ++i) {
-      const tinygltf::Value& name = variants.Get(static_cast<int>(i)).Get("name");
-      m_->variants.push_back(name.IsString() ? name.Get<std::string>() : "variant " + std::to_string(i));
+      const tinygltf::Value& variant = variants.Get(static_cast<int>(i));
+      const bool named = variant.IsObject() && variant.Has("name") && variant.Get("name").IsString();
+      m_->variants.push_back(named ? variant.Get("name").Get<std::string>() : "variant " + std::to_string(i));
     }
   }
 
-  // A primitive's KHR_materials_variants mappings: for each variant, the material it draws (-1: its own).
-  std::vector<int> variantMapping(const tinygltf::Primitive& p, const std::string& at) const {
-    std::vector<int> mapping(m_->variants.size(), -1);
+  // A primitive's KHR_materials_variants mappings: the (variant, material) pairs, by variant,
+  // the last of a variant's winning; as large as the file's mappings, not the variants' count.
+  Model::VariantMapping variantMapping(const tinygltf::Primitive& p, const std::string& at) const {
+    std::map<int, int> byVariant;
     auto it = p.extensions.find("KHR_materials_variants");
-    if (it == p.extensions.end() || !it->second.Has("mappings")) return mapping;
+    if (it == p.extensions.end() || !it->second.IsObject() || !it->second.Has("mappings")) return {};
     const tinygltf::Value& mappings = it->second.Get("mappings");
     for (int k = 0; k < static_cast<int>(mappings.ArrayLen()); ++k) {
       const std::string here = at + "/extensions/KHR_materials_variants/mappings/" + std::to_string(k);
       const tinygltf::Value& m = mappings.Get(k);
-      const int material = m.Has("material") ? m.Get("material").GetNumberAsInt() : -1;
+      const int material = m.IsObject() && m.Has("material") ? m.Get("material").GetNumberAsInt() : -1;
       if (material < 0 || material >= defaultMaterial_) throw InputError(where(here + "/material"), "material index out of range");
       const tinygltf::Value& variants = m.Get("variants");
       for (int v = 0; v < static_cast<int>(variants.ArrayLen()); ++v) {
         const int variant = variants.Get(v).GetNumberAsInt();
-        if (variant < 0 || variant >= static_cast<int>(mapping.size()))
+        if (variant < 0 || variant >= static_cast<int>(m_->variants.size()))
           throw InputError(where(here + "/variants/" + std::to_string(v)), "variant index out of range");
-        mapping[variant] = material;
+        byVariant[variant] = material;
       }
     }
-    return mapping;
+    return {byVariant.begin(), byVariant.end()};
   }
 
   // Model::variantMaterials from the primitives' mappings: a material whose primitives map it
-  // differently gets a copy for each other mapping, its primitives moved to it.
+  // differently gets a copy for each other mapping, its primitives moved to it. Work is done
+  // once a glTF primitive, not once an instance of it (its instances share one mapping).
   void assignVariantMaterials() {
     if (m_->variants.empty()) return;
-    const std::vector<int> own(m_->variants.size(), -1);
-    m_->variantMaterials.assign(m_->materials.size(), own);
-    std::vector<bool> assigned(m_->materials.size(), false);
-    std::map<std::pair<int, std::vector<int>>, int> copies;
+    m_->variantMaterials.assign(m_->materials.size(), {});
+    std::vector<bool> taken(m_->materials.size(), false);                 // a mapping is the material's own
+    std::map<std::pair<int, const Model::VariantMapping*>, int> drawnAs;  // (material, mapping) -> the material drawn
+    std::map<std::pair<int, Model::VariantMapping>, int> copies;          // (material, mapping) -> its copy
     for (size_t k = 0; k < m_->primitives.size(); ++k) {
       Primitive& p = m_->primitives[k];
-      const std::vector<int>& mapping = primitiveMappings_[k];
-      if (!assigned[p.material] || m_->variantMaterials[p.material] == mapping) {
-        assigned[p.material] = true;
+      const Model::VariantMapping& mapping = *primitiveMappings_[k];
+      auto [drawn, fresh] = drawnAs.try_emplace({p.material, &mapping}, p.material);
+      if (fresh && !taken[p.material]) {
+        taken[p.material] = true;
         m_->variantMaterials[p.material] = mapping;
-        continue;
+      } else if (fresh && m_->variantMaterials[p.material] != mapping) {
+        auto [copy, added] = copies.try_emplace({p.material, mapping}, static_cast<int>(m_->materials.size()));
+        if (added) {
+          Material m = m_->materials[p.material];
+          m.copyOf = p.material;
+          m_->materials.push_back(m);
+          m_->variantMaterials.push_back(mapping);
+        }
+        drawn->second = copy->second;
       }
-      auto [copy, added] = copies.try_emplace({p.material, mapping}, static_cast<int>(m_->materials.size()));
-      if (added) {
-        Material m = m_->materials[p.material];
-        m.copyOf = p.material;
-        m_->materials.push_back(m);
-        m_->variantMaterials.push_back(mapping);
-      }
-      p.material = copy->second;
+      p.material = drawn->second;
     }
   }
 
@@ -598,9 +607,12 @@ class Loader {
     chargePrimitive(p, at, positionAccessor, placements.size());
     const Attributes a = readAttributes(p, at, positionAccessor);
     const std::vector<uint32_t> kept = finiteTriangles(triangulate(accessors_.readIndices(p, a.count, at), p.mode), a.position, at);
+    // Read once, shared by the placements: an instanced primitive's mappings are not copied per instance.
+    const auto mapping = std::make_shared<const Model::VariantMapping>(variantMapping(p, at));
     for (const Placement& placement : placements) {
       cancel_.check();
       appendPlaced(p, a, kept, placement, meshIndex, primitiveIndex);
+      if (m_->primitives.size() > primitiveMappings_.size()) primitiveMappings_.push_back(mapping);
     }
   }
 
@@ -621,10 +633,7 @@ class Loader {
     else
       appendIndexed(a, kept, placement);
     prim.indexCount = static_cast<uint32_t>(m_->indices.size()) - prim.firstIndex;
-    if (!prim.indexCount) return;
-    m_->primitives.push_back(prim);
-    primitiveMappings_.push_back(
-        variantMapping(p, "/meshes/" + std::to_string(meshIndex) + "/primitives/" + std::to_string(primitiveIndex)));
+    if (prim.indexCount) m_->primitives.push_back(prim);
   }
 
   Attributes readAttributes(const tinygltf::Primitive& p, const std::string& at, int positionAccessor) const {
@@ -769,7 +778,7 @@ class Loader {
   std::map<std::vector<float>, std::pair<TextureRef, TextureRef>> convertedTextures_;
   uint64_t conversionBudget_ = limits_.textures.maxDecodedBytes;
   int defaultMaterial_ = 0;
-  std::vector<std::vector<int>> primitiveMappings_;  // by Model::primitives: variantMapping's
+  std::vector<std::shared_ptr<const Model::VariantMapping>> primitiveMappings_;  // by Model::primitives: variantMapping's
   bool usesDefaultMaterial_ = false;
 };
 

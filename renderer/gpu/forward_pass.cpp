@@ -127,9 +127,7 @@ void ForwardPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
     }
     cmd.setCullMode(m.doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, gpu::MATERIAL_SET, (*frame.materialSets)[p.material], {});
-    const bool alphaBlend = model.materials[p.material].alphaMode == AlphaMode::Blend;
-    cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0,
-                                          gpu::DrawConstants{p.material, alphaBlend ? 1 : 0});
+    cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gpu::DrawConstants{p.material, m.alphaBlend});
     cmd.drawIndexed(p.indexCount, 1, p.firstIndex, 0, 0);
   }
   cmd.endRenderPass();

@@ -10,7 +10,7 @@ namespace {
 // What the passes of one frame bind: the G-buffer pass the frame and material buffers (set 0)
 // and SLOT_COUNT textures a material (set 1); the lighting pass the frame, material, light
 // and counter buffers, the depth, the environment's two textures, the shadow maps and their
-// views, the G-buffer, its output and the AOVs; the forward pass the frame, material, light
+// views, the G-buffer and its layers, its output and the AOVs; the forward pass the frame, material, light
 // and shadow-view buffers, the environment's textures and the shadow maps (and the G-buffer
 // pass's material sets, as the shadow pass does); each post pass at most one sampled and two
 // storage images.
@@ -18,7 +18,7 @@ vk::raii::DescriptorPool framePool(const vk::raii::Device& device, uint32_t mate
   using T = vk::DescriptorType;
   const std::array sizes = {vk::DescriptorPoolSize(T::eUniformBuffer, 3), vk::DescriptorPoolSize(T::eStorageBuffer, 9),
                             vk::DescriptorPoolSize(T::eCombinedImageSampler, materialCount * gpu::SLOT_COUNT + 10),
-                            vk::DescriptorPoolSize(T::eStorageImage, gpu::AOV_COUNT + 9)};
+                            vk::DescriptorPoolSize(T::eStorageImage, gpu::AOV_COUNT + gpu::GBUFFER_LAYER_COUNT + 9)};
   const uint32_t sets = 5 + materialCount;  // G-buffer, lighting, forward, resolve, FXAA, and one a material
   return vk::raii::DescriptorPool(device, vk::DescriptorPoolCreateInfo({}, sets, sizes));
 }

@@ -28,9 +28,10 @@ inline constexpr GbufferFormats kDisplayGbufferFormats = {vk::Format::eR16G16B16
 inline constexpr GbufferFormats kFloatGbufferFormats = {vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat,
                                                         vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat,
                                                         vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat};
-// Whether a G-buffer with `layers` (bit GBUFFER_LAYER_* set) has target i.
+// Whether a G-buffer with `layers` (bit GBUFFER_LAYER_* set) has that layer, and target i.
+constexpr bool hasLayer(uint32_t layers, int layer) { return (layers >> layer) & 1u; }
 constexpr bool hasGbufferTarget(uint32_t layers, uint32_t i) {
-  return i < kBaseGbufferTargets || ((layers >> (i - kBaseGbufferTargets)) & 1u);
+  return i < kBaseGbufferTargets || hasLayer(layers, static_cast<int>(i - kBaseGbufferTargets));
 }
 constexpr const GbufferFormats& gbufferFormats(GbufferPrecision p) {
   return p == GbufferPrecision::Float ? kFloatGbufferFormats : kDisplayGbufferFormats;
@@ -49,7 +50,7 @@ struct FrameShape {
   // The G-buffer's layers, bit GBUFFER_LAYER_* set: those a surface it draws needs
   // (MaterialData::layers). A frame without a layer costs what it did before layers existed.
   uint32_t layers = 0;
-  bool hasLayer(int layer) const { return (layers >> layer) & 1u; }
+  bool hasLayer(int layer) const { return lucent::hasLayer(layers, layer); }
 
   bool ssaa() const { return internal != output; }
   bool writes(int aov) const { return (aovs >> aov) & 1u; }

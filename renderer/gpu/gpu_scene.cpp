@@ -53,15 +53,29 @@ Image uploadTexture(const VulkanContext& vulkan, const DecodedImage& pixels, boo
                      chain.rgba.size());
 }
 
+namespace {
+
+// Whether material `index`, or one a variant draws in its place, can blend.
+bool mayBlend(const Model& model, int index) {
+  auto blends = [&](int i) { return model.materials[i].alphaMode == AlphaMode::Blend || model.materials[i].transmission > 0; };
+  if (blends(index)) return true;
+  if (model.variantMaterials.empty()) return false;
+  for (const auto& [variant, material] : model.variantMaterials[index])
+    if (blends(material)) return true;
+  return false;
+}
+
+}  // namespace
+
 GpuScene::GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> model) : vulkan_(vulkan), model_(std::move(model)) {
   vertices_ =
       uploadBuffer(vulkan, model_->vertices.data(), model_->vertices.size() * sizeof(Vertex), vk::BufferUsageFlagBits::eVertexBuffer);
   indices_ = uploadBuffer(vulkan, model_->indices.data(), model_->indices.size() * sizeof(uint32_t), vk::BufferUsageFlagBits::eIndexBuffer);
   for (const Primitive& p : model_->primitives) {
     // Only a primitive that may blend is ever sorted: a scene can change a factor's alpha, never
-    // alphaMode or transmission, so an opaque model pays no pass over its indices.
-    const Material& m = model_->materials[p.material];
-    if (m.alphaMode != AlphaMode::Blend && m.transmission <= 0) {
+    // alphaMode or transmission, so an opaque model pays no pass over its indices; but a
+    // variant (model.variant) can draw it with another material.
+    if (!mayBlend(*model_, p.material)) {
       primitiveCentres_.emplace_back(0);
       continue;
     }

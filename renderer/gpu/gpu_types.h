@@ -44,7 +44,7 @@ struct MaterialData {
   float clearcoat = 0;             // C0: clearcoatFactor
   float clearcoatRoughness = 0;
   float clearcoatNormalScale = 1;
-  float unused = 0;
+  int32_t alphaBlend = 0;  // 1: alphaMode BLEND, as the scene resolves it
   TextureSlot slots[SLOT_COUNT];
 
   // Whether the dielectric's f0 and f90 are glTF's core values, 0.04 and 1 (shading.md F1), everywhere.

@@ -74,7 +74,6 @@ vk::DescriptorSet LightingPass::bind(FrameDescriptors& descriptors, const FrameB
 
 const vk::raii::Pipeline& LightingPass::pipeline(const Variant& v) {
   if (auto it = pipelines_.find(v); it != pipelines_.end()) return it->second;
-  auto hasLayer = [&](int layer) { return static_cast<int>((v.layers >> layer) & 1u); };
   const Specialization specialization = {v.lights,
                                          v.translucency,
                                          v.aovs,
@@ -83,8 +82,8 @@ const vk::raii::Pipeline& LightingPass::pipeline(const Variant& v) {
                                          v.environment,
                                          v.layer,
                                          v.shadowFilter,
-                                         hasLayer(gpu::GBUFFER_LAYER_SPECULAR),
-                                         hasLayer(gpu::GBUFFER_LAYER_CLEARCOAT)};
+                                         hasLayer(v.layers, gpu::GBUFFER_LAYER_SPECULAR),
+                                         hasLayer(v.layers, gpu::GBUFFER_LAYER_CLEARCOAT)};
   const vk::SpecializationInfo spec = specialization.info();
   vk::ComputePipelineCreateInfo info(
       {},

@@ -96,6 +96,7 @@ std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene&
     d.baseColorFactor = m.baseColorFactor;
     d.emissive = m.emissiveFactor * m.emissiveStrength;
     d.alphaCutoff = m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f;  // BLEND is blended (the forward pass), not cut
+    d.alphaBlend = m.alphaMode == AlphaMode::Blend ? 1 : 0;
     d.metallic = m.metallicFactor;
     d.roughness = m.roughnessFactor;
     d.normalScale = m.normalScale;

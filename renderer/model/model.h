@@ -72,6 +72,8 @@ struct MaterialTranslucency {  // LUCENT_materials_translucency
   TextureRef thicknessTexture;
 };
 
+inline constexpr size_t kMaxVariants = 4096;  // KHR_materials_variants a model may name (limits.md)
+
 struct Material {
   std::string name;
   glm::vec4 baseColorFactor{1};
@@ -150,12 +152,13 @@ struct Model {
   std::vector<ModelImage> images;
   std::vector<PunctualLight> lights;
   std::vector<ModelCamera> cameras;  // by glTF camera index, as placed by the first node using it
-  // KHR_materials_variants: the variants' names, and for each material the material that each
-  // variant draws in its place (-1: itself). The mapping is the glTF's, per primitive; the
-  // loader makes it one a material by giving primitives that share a material but not its
-  // mappings a copy of it (Material::copyOf).
+  // KHR_materials_variants: the variants' names (at most kMaxVariants), and for each material
+  // the (variant, material) pairs of the variants that draw another in its place, by variant.
+  // The mapping is the glTF's, per primitive; the loader makes it one a material by giving
+  // primitives that share a material but not its mappings a copy of it (Material::copyOf).
+  using VariantMapping = std::vector<std::pair<int, int>>;
   std::vector<std::string> variants;
-  std::vector<std::vector<int>> variantMaterials;  // [material][variant]; empty without variants
+  std::vector<VariantMapping> variantMaterials;  // by material; empty without variants
   Bounds bounds;
   size_t triangleCount() const { return indices.size() / 3; }
   // Per material, whether a primitive draws it (every primitive kept has triangles).

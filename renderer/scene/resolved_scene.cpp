@@ -23,34 +23,47 @@ void fitDepthRange(Camera& c, const Bounds& b) {
   c.near = std::max(along - b.radius * 1.01, c.far * 1e-5);
 }
 
-// The model's drawn vertices (those a triangle uses, as its bounds) in the view's frame about
-// the bounding sphere's centre: x right, y up, z towards the eye; and the centre of their
-// extent across the view.
-struct ViewedVertices {
-  std::vector<glm::dvec3> points;
-  glm::dvec2 centre{0};
-};
-ViewedVertices viewedVertices(const Model& model, glm::dvec3 right, glm::dvec3 up, glm::dvec3 toEye) {
-  std::vector<bool> drawn(model.vertices.size(), false);
-  for (uint32_t i : model.indices) drawn[i] = true;
-  ViewedVertices v;
-  glm::dvec2 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  v.points.reserve(model.vertices.size());
-  for (size_t i = 0; i < model.vertices.size(); ++i) {
-    if (!drawn[i]) continue;
-    const glm::dvec3 d = glm::dvec3(model.vertices[i].position) - model.bounds.center;
-    v.points.emplace_back(glm::dot(d, right), glm::dot(d, up), glm::dot(d, toEye));
-    lo = glm::min(lo, glm::dvec2(v.points.back()));
-    hi = glm::max(hi, glm::dvec2(v.points.back()));
+// What a framing holds, in world space: the model's drawn vertices (those a triangle uses, as
+// its bounds); for a turntable, the rims of its bounding cylinder about the vertical through
+// the bounding sphere's centre, as two 32-gons about it, so that every azimuth frames alike.
+// `visit` is called with each, as many times as the caller passes over them: nothing is kept.
+class FramedPoints {
+ public:
+  FramedPoints(const Model& model, bool turntable) : model_(model), turntable_(turntable), drawn_(model.vertices.size(), false) {
+    for (uint32_t i : model.indices) drawn_[i] = true;
+    if (turntable)
+      forEachVertex([&](glm::dvec3 p) {
+        radius_ = std::max(radius_, glm::length(glm::dvec2(p.x - model.bounds.center.x, p.z - model.bounds.center.z)));
+      });
   }
-  if (!v.points.empty()) v.centre = (lo + hi) / 2.0;
-  return v;
-}
+  template <class Visit>
+  void forEach(Visit visit) const {
+    if (!turntable_) return forEachVertex(visit);
+    constexpr int kSides = 32;
+    const double circumscribed = radius_ / std::cos(M_PI / kSides);
+    const glm::dvec3 c = model_.bounds.center;
+    for (int k = 0; k < kSides; ++k)
+      for (double y : {model_.bounds.min.y, model_.bounds.max.y})
+        visit(glm::dvec3(c.x + circumscribed * std::cos(2 * M_PI * k / kSides), y, c.z + circumscribed * std::sin(2 * M_PI * k / kSides)));
+  }
+
+ private:
+  template <class Visit>
+  void forEachVertex(Visit visit) const {
+    for (size_t i = 0; i < model_.vertices.size(); ++i)
+      if (drawn_[i]) visit(glm::dvec3(model_.vertices[i].position));
+  }
+  const Model& model_;
+  bool turntable_;
+  std::vector<bool> drawn_;
+  double radius_ = 0;
+};
 
 // Framing (scene.md camera.frame): from the azimuth and elevation, the camera looks at the
 // centre of the model's extent across the view, from the distance at which every vertex lies
-// inside the image less its padding on each side, in both of the image's directions. For a
-// perspective view, a vertex (x, y, z) about the look-at point is inside where
+// inside the image less its padding on each side, in both of the image's directions (of a
+// turntable, every point of the FramedPoints cylinder). With (x, y, z) a point about the
+// look-at point (x right, y up, z towards the eye), a perspective view holds it where
 // |x| <= tanX (d - z) and |y| <= tanY (d - z): d = max(z + max(|x| / tanX, |y| / tanY)).
 Camera framingCamera(const FramingCamera& f, const Model& model, int width, int height) {
   const Bounds& b = model.bounds;
@@ -64,26 +77,38 @@ Camera framingCamera(const FramingCamera& f, const Model& model, int width, int 
   c.up =
       std::abs(f.elevation) > 89.999 ? glm::dvec3(-std::sin(az), 0, -std::cos(az)) * (f.elevation > 0 ? 1.0 : -1.0) : glm::dvec3(0, 1, 0);
   const glm::dvec3 right = glm::normalize(glm::cross(c.forward, c.up)), up = glm::cross(right, c.forward);
+  auto viewed = [&](glm::dvec3 p) {
+    return glm::dvec3(glm::dot(p - b.center, right), glm::dot(p - b.center, up), glm::dot(p - b.center, toEye));
+  };
+  const FramedPoints points(model, f.turntable);
+  glm::dvec2 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+  points.forEach([&](glm::dvec3 p) {
+    lo = glm::min(lo, glm::dvec2(viewed(p)));
+    hi = glm::max(hi, glm::dvec2(viewed(p)));
+  });
+  const glm::dvec2 centre = lo.x <= hi.x ? (lo + hi) / 2.0 : glm::dvec2(0);
+  const glm::dvec3 target = b.center + right * centre.x + up * centre.y;
   const double aspect = double(width) / height;
   const double fill = 1.0 - 2.0 * f.padding;  // the model spans at most this fraction of each side
-  c.yfov = f.yfov * kDegrees;
-  const ViewedVertices v = viewedVertices(model, right, up, toEye);
-  const glm::dvec3 target = b.center + right * v.centre.x + up * v.centre.y;
-  // A floor of a thousandth of the bounding radius on every extent: a point or a line still frames.
+  // A floor of a thousandth of the bounding radius on every extent: a point or a line still
+  // frames, and the eye stays off the nearest vertex.
   const double floor = 1e-3 * b.radius;
+  c.yfov = f.yfov * kDegrees;
   if (f.projection == Projection::Perspective) {
     const double tanY = fill * std::tan(c.yfov / 2), tanX = tanY * aspect;
-    // The floor keeps the eye off the nearest vertex as well.
     double distance = 0;
-    for (const glm::dvec3& p : v.points) {
-      const double x = std::max(std::abs(p.x - v.centre.x), floor), y = std::max(std::abs(p.y - v.centre.y), floor);
+    points.forEach([&](glm::dvec3 world) {
+      const glm::dvec3 p = viewed(world);
+      const double x = std::max(std::abs(p.x - centre.x), floor), y = std::max(std::abs(p.y - centre.y), floor);
       distance = std::max(distance, p.z + std::max(x / tanX, y / tanY));
-    }
+    });
     c.eye = target + toEye * distance;
   } else {
     double halfHeight = floor;
-    for (const glm::dvec3& p : v.points)
-      halfHeight = std::max({halfHeight, std::abs(p.y - v.centre.y), std::abs(p.x - v.centre.x) / aspect});
+    points.forEach([&](glm::dvec3 world) {
+      const glm::dvec3 p = viewed(world);
+      halfHeight = std::max({halfHeight, std::abs(p.y - centre.y), std::abs(p.x - centre.x) / aspect});
+    });
     c.ymag = halfHeight / fill;
     c.eye = target + toEye * (b.radius * 2.0);
   }
@@ -176,9 +201,10 @@ std::vector<int> variantSources(const Model& model, const std::optional<std::str
         "/model/variant",
         "no variant is named '" + *variant + "' (" +
             (model.variants.empty() ? "the model has no KHR_materials_variants" : "the model's variants: " + variantList(model)) + ")");
-  const size_t v = static_cast<size_t>(it - model.variants.begin());
+  const int v = static_cast<int>(it - model.variants.begin());
   for (size_t i = 0; i < sources.size(); ++i)
-    if (model.variantMaterials[i][v] >= 0) sources[i] = model.variantMaterials[i][v];
+    for (const auto& [variant, material] : model.variantMaterials[i])
+      if (variant == v) sources[i] = material;
   return sources;
 }
 
@@ -347,7 +373,7 @@ std::string materialNames(const Model& model) {
   constexpr size_t kNamed = 8;
   std::string out;
   for (size_t i = 0; i < std::min(kNamed, model.materials.size()); ++i)
-    out += (i ? ", '" : "'") + model.materials[i].name + "' (" + std::to_string(i) + ")";
+    if (model.materials[i].copyOf < 0) out += (out.empty() ? "'" : ", '") + model.materials[i].name + "' (" + std::to_string(i) + ")";
   if (model.materials.size() > kNamed) out += " and " + std::to_string(model.materials.size() - kNamed) + " more";
   return out.empty() ? "none" : out;
 }

@@ -264,6 +264,7 @@ CameraDescription readCamera(const json& c) {
     read(fr, "elevation", f.elevation);
     read(fr, "yfov", f.yfov);
     read(fr, "padding", f.padding);
+    read(fr, "turntable", f.turntable);
     f.projection = projectionOf(fr);
     return f;
   }

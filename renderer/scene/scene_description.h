@@ -21,6 +21,7 @@ enum class Projection { Perspective, Orthographic };
 struct FramingCamera {
   double azimuth = 30, elevation = 15, yfov = 35, padding = 0.05;
   Projection projection = Projection::Perspective;
+  bool turntable = false;  // frame the model's vertical bounding cylinder: every azimuth alike
   bool operator==(const FramingCamera&) const = default;
 };
 struct ExplicitCamera {

@@ -355,6 +355,32 @@ TEST_F(Cli, TheGltfCameraFlagNamesTheFilesCamera) {
   EXPECT_NE(r.output.find("/camera/gltfCamera: camera 0 does not exist; the model has 0 cameras"), std::string::npos) << r.output;
 }
 
+// --views N: a turntable of N images, each a quarter turn apart here, named OUT-i; the first is
+// the render of a turntable framing without --views, the others differ; an explicit camera is
+// refused by the flag.
+TEST_F(Cli, ATurntableWritesOneImageAView) {
+  const std::string box = asset("BoxTextured/BoxTextured.glb");
+  Result r = run("render " + box + " --views 4 -o " + path("turn.png") + " --width 48 --height 48");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string turntable =
+      write("turntable.json", R"({"model": {"uri": ")" + box + R"("}, "camera": {"frame": {"turntable": true}}})");
+  ASSERT_EQ(run("render " + turntable + " -o " + path("plain.png") + " --width 48 --height 48").status, 0);
+  auto pixels = [](const std::string& file) {
+    auto in = OIIO::ImageInput::open(file);
+    std::vector<float> p(48 * 48 * 4);
+    if (in) in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, p.data());
+    return p;
+  };
+  EXPECT_EQ(pixels(path("turn-0.png")), pixels(path("plain.png")));
+  for (int i = 1; i < 4; ++i) EXPECT_NE(pixels(path("turn-" + std::to_string(i) + ".png")), pixels(path("turn-0.png"))) << i;
+  EXPECT_FALSE(fs::exists(path("turn-4.png")));
+  const std::string scene =
+      write("explicit.json", R"({"model": {"uri": ")" + box + R"("}, "camera": {"position": [0, 0, 3], "target": [0, 0, 0]}})");
+  r = run("render " + scene + " --views 2 -o " + path("e.png"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--views: turns the framing camera"), std::string::npos) << r.output;
+}
+
 TEST_F(Cli, AModelThatRequiresIridescenceIsDrawnAsItsBaseLayerAndSaysSo) {
   std::ifstream in(asset("Box/glTF/Box.gltf"));
   nlohmann::json box = nlohmann::json::parse(in);

@@ -337,8 +337,9 @@ TEST_F(MaterialInputs, AThinTransmissiveSurfacePassesItsBaseColourOfWhatIsBehind
 
 // KHR_materials_variants: each primitive draws the material the scene's variant maps it to.
 // Two quads share material 0 but map it differently (the loader gives the second a copy), so
-// that a variant paints them apart; an override matches the material drawn; an unknown
-// variant is refused with the model's.
+// that a variant paints them apart; an override matches the material drawn; a variant that
+// draws an opaque quad with a BLEND material blends it; an unknown variant is refused with the
+// model's.
 TEST_F(MaterialInputs, AVariantDrawsTheMaterialEachPrimitiveMapsItTo) {
   writeQuad(dir, {emitter("[1, 0, 0]"), "", ""});  // quad.bin
   auto primitive = [](const std::string& mappings) {
@@ -346,16 +347,18 @@ TEST_F(MaterialInputs, AVariantDrawsTheMaterialEachPrimitiveMapsItTo) {
                "extensions": {"KHR_materials_variants": {"mappings": )" +
            mappings + "}}}]}";
   };
-  std::ofstream(dir / "variants.gltf") << R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_materials_variants"],
-    "extensions": {"KHR_materials_variants": {"variants": [{"name": "a"}, {"name": "b"}]}}, )"
-                                       << kQuadAccessors << R"("meshes": [)"
-                                       << primitive(R"([{"material": 1, "variants": [0]}, {"material": 2, "variants": [1]}])") << ", "
-                                       << primitive(R"([{"material": 2, "variants": [0]}])") << R"(], "materials": [)"
-                                       << emitter("[1, 0, 0]") << ", " << emitter("[0, 1, 0]", R"(, "name": "green")") << ", "
-                                       << emitter("[0, 0, 1]") << R"(],
+  const std::string glass =
+      R"({"pbrMetallicRoughness": {"baseColorFactor": [0, 0, 0, 0.5], "metallicFactor": 0}, "emissiveFactor": [0, 0, 1], "alphaMode": "BLEND"})";
+  std::ofstream(dir / "variants.gltf")
+      << R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_materials_variants"],
+    "extensions": {"KHR_materials_variants": {"variants": [{"name": "a"}, {"name": "b"}, {"name": "glass"}]}}, )"
+      << kQuadAccessors << R"("meshes": [)"
+      << primitive(R"([{"material": 1, "variants": [0]}, {"material": 2, "variants": [1]}, {"material": 3, "variants": [2]}])") << ", "
+      << primitive(R"([{"material": 2, "variants": [0]}])") << R"(], "materials": [)" << emitter("[1, 0, 0]") << ", "
+      << emitter("[0, 1, 0]", R"(, "name": "green")") << ", " << emitter("[0, 0, 1]") << ", " << glass << R"(],
     "nodes": [{"mesh": 0, "translation": [-1.5, 0, 0]}, {"mesh": 1, "translation": [1.5, 0, 0]}], "scenes": [{"nodes": [0, 1]}]})";
   auto model = load((dir / "variants.gltf").string());
-  EXPECT_EQ(model->variants, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(model->variants, (std::vector<std::string>{"a", "b", "glass"}));
   auto scene = [](const std::string& model, const std::string& materials = "[]") {
     return R"({"model": {"uri": "m")" + model +
            R"(}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0], "projection": "orthographic", "ymag": 1.5},
@@ -374,11 +377,15 @@ TEST_F(MaterialInputs, AVariantDrawsTheMaterialEachPrimitiveMapsItTo) {
   EXPECT_EQ(sides(scene(R"(, "variant": "a")", R"([{"match": {"name": "green"}, "emissiveFactor": [0.5, 0.5, 0]}])")),
             std::make_pair(glm::dvec3(0.5, 0.5, 0), blue))
       << "an override matches the material drawn";
+  // (B1) at alpha 0.5 over a transparent background: its straight colour, half covering.
+  EXPECT_EQ(sides(scene(R"(, "variant": "glass")")), std::make_pair(blue, red));
+  EXPECT_EQ(render(model, scene(R"(, "variant": "glass")")).rgba[(8 * 32 + 8) * 4 + 3], 0.5f) << "the glass variant blends";
   try {
     render(model, scene(R"(, "variant": "c")"));
     ADD_FAILURE() << "an unknown variant was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/model/variant: no variant is named 'c' (the model's variants: 'a', 'b')"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("/model/variant: no variant is named 'c' (the model's variants: 'a', 'b', 'glass')"),
+              std::string::npos)
         << e.what();
   }
 }

@@ -18,7 +18,9 @@ struct SurfaceInputs {
   // The dielectric's (shading.md F1): KHR_materials_ior's, KHR_materials_specular's (factor x texture).
   double ior = 1.5, specular = 1;
   glm::dvec3 specularColor{1};
-  // The clear coat's (C0): strength (0: none), roughness, and normal (the normal's where zero).
+  // The clear coat's (C0): strength (0: none), roughness, and normal; zero: `normal`, which is
+  // the interpolated normal C0 asks for where the surface has no normal map (every scene the
+  // reference is given).
   double clearcoat = 0, clearcoatRoughness = 0;
   glm::dvec3 clearcoatNormal{0};
 };
