@@ -92,6 +92,23 @@ TEST(HostileGltf, ANegativeIorOrSpecularColourIsReadAsZero) {
   EXPECT_EQ(m.specularColorFactor, glm::vec3(0, 0.5f, 3));
 }
 
+// KHR_materials_variants: more variants than kMaxVariants are refused before any is read, and a
+// mapping's material or variant out of range is refused naming it.
+TEST(HostileGltf, VariantsPastTheLimitOrOutOfRangeAreRefused) {
+  json g = triangle();
+  g["materials"] = {json::object()};
+  g["meshes"][0]["primitives"][0]["material"] = 0;
+  g["extensions"]["KHR_materials_variants"]["variants"] = json::array();
+  for (size_t i = 0; i <= kMaxVariants; ++i) g["extensions"]["KHR_materials_variants"]["variants"].push_back({{"name", "v"}});
+  expectRefused(glbOf(g), "/extensions/KHR_materials_variants/variants: 4097 variants; at most 4096");
+  g["extensions"]["KHR_materials_variants"]["variants"] = {{{"name", "a"}}};
+  json& mappings = g["meshes"][0]["primitives"][0]["extensions"]["KHR_materials_variants"]["mappings"];
+  mappings = {{{"material", 7}, {"variants", {0}}}};
+  expectRefused(glbOf(g), "/meshes/0/primitives/0/extensions/KHR_materials_variants/mappings/0/material: material index out of range");
+  mappings = {{{"material", 0}, {"variants", {3}}}};
+  expectRefused(glbOf(g), "/meshes/0/primitives/0/extensions/KHR_materials_variants/mappings/0/variants/0: variant index out of range");
+}
+
 TEST(HostileGltf, WrappingBufferViewOffsetIsRefused) {
   json g = triangle();
   g["bufferViews"][0]["byteOffset"] = kTwo64Minus(16);
