@@ -1,5 +1,6 @@
 #include "bake_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -91,6 +92,18 @@ void checkBakeArgs(const BakeArgs& args, OutputKind kind) {
     throw InputError("--mode", "vertex values cannot be written as an image; write a .glb");
 }
 
+// The model as the file's materials draw it: the loader's copies for KHR_materials_variants
+// (Material::copyOf) folded back into their originals, so that a glTF material's bake covers
+// every primitive of it, as the file written carries one map or set of values for each.
+std::shared_ptr<const Model> asFileMaterials(std::shared_ptr<const Model> model) {
+  const auto isCopy = [&](const Primitive& p) { return model->materials[p.material].copyOf >= 0; };
+  if (std::none_of(model->primitives.begin(), model->primitives.end(), isCopy)) return model;
+  auto folded = std::make_shared<Model>(*model);
+  for (Primitive& p : folded->primitives)
+    if (isCopy(p)) p.material = model->materials[p.material].copyOf;
+  return folded;
+}
+
 // Each material in turn, with its progress (bake_progress.h). Asked for by name: no ray budget.
 std::vector<MaterialBake> bakeEach(const std::shared_ptr<const Model>& model, const std::vector<int>& materials, const BakeArgs& args) {
   ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"), 0);
@@ -155,7 +168,7 @@ int bakeCommand(const std::vector<std::string>& argv) {
   Warnings warnings;
   const std::vector<uint8_t> bytes = readFile(args.input);
   const DirectoryResolver files(fs::path(args.input).parent_path().string());
-  const std::shared_ptr<const Model> model = loadModel(bytes, args.input, files, warnings);
+  const std::shared_ptr<const Model> model = asFileMaterials(loadModel(bytes, args.input, files, warnings));
   const std::vector<MaterialBake> results = bakeEach(model, materialsToBake(*model, args.materials, args.input, "--material"), args);
 
   std::string written = args.output;

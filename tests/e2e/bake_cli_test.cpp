@@ -1,6 +1,9 @@
 // `lucent bake` and the bake step of `lucent render`, through the real binary.
 #include <OpenImageIO/imageio.h>
+#include <nlohmann/json.hpp>
 
+#include <cstring>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -153,6 +156,34 @@ TEST_F(Bake, BadInputExitsTwoNamingItAndWritesNothing) {
     EXPECT_FALSE(contains(r.output, "failure")) << r.output;
   }
   EXPECT_EQ(images(), 2u) << "only points.gltf and future.gltf";
+}
+
+// KHR_materials_variants: two primitives share a material but not its mappings, so the loader
+// gives the second a copy of it; the bake folds the copy back, and the file written carries
+// the material's values on both primitives, with no warning of a primitive left out.
+TEST_F(Bake, APrimitiveWhoseVariantsDifferIsBakedWithItsMaterial) {
+  std::ifstream in(asset("Box/glTF/Box.gltf"));
+  nlohmann::json box = nlohmann::json::parse(in);
+  box["extensionsUsed"] = {"KHR_materials_variants"};
+  box["extensions"]["KHR_materials_variants"]["variants"] = {{{"name", "blue"}}};
+  box["materials"].push_back(box["materials"][0]);
+  box["meshes"].push_back(box["meshes"][0]);
+  box["meshes"][1]["primitives"][0]["extensions"]["KHR_materials_variants"]["mappings"] = {{{"material", 1}, {"variants", {0}}}};
+  box["nodes"].push_back({{"mesh", 1}, {"translation", {2, 0, 0}}});
+  box["scenes"][0]["nodes"].push_back(static_cast<int>(box["nodes"].size()) - 1);
+  write("variants.gltf", box.dump());
+  fs::copy_file(asset("Box/glTF/Box0.bin"), path("Box0.bin"));
+  const Result r = run("bake " + path("variants.gltf") + " -o " + path("baked.glb") + " --samples 2 --mode vertex" + cache());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_FALSE(contains(r.output, "without a material")) << r.output;
+  std::ifstream glb(path("baked.glb"), std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(glb)), {});
+  ASSERT_GT(bytes.size(), 20u);
+  uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + 12, 4);
+  const nlohmann::json baked = nlohmann::json::parse(std::string(bytes.data() + 20, length));
+  for (const auto& mesh : baked["meshes"])
+    for (const auto& primitive : mesh["primitives"]) EXPECT_TRUE(primitive["attributes"].contains("_THICKNESS")) << primitive.dump();
 }
 
 TEST_F(Bake, EveryTestAssetBakesOrIsRefusedClearly) {
