@@ -24,12 +24,16 @@ vec3 fresnelSchlick(Reflectance r, float VdotH) {
   return r.f0 + (r.f90 - r.f0) * (x2 * x2 * x);
 }
 
-// GGX / Trowbridge-Reitz normal distribution.
-float distributionGgx(float NdotH, float alpha) {
-  float a2 = alpha * alpha;
-  float d = NdotH * NdotH * (a2 - 1.0) + 1.0;
+// GGX / Trowbridge-Reitz normal distribution (D4), its denominator's NdotH^2 (alpha^2 - 1) + 1
+// evaluated as |N x H|^2 + (NdotH alpha)^2, the same number: near a highlight's peak of a smooth
+// surface 1 - NdotH^2 cancels to nothing in single precision, |N x H|^2 does not (Filament's
+// form). N and H unit vectors.
+float distributionGgx(vec3 N, vec3 H, float alpha) {
+  vec3 NxH = cross(N, H);
+  float NdotH = clamp(dot(N, H), 0.0, 1.0);
+  float d = dot(NxH, NxH) + NdotH * NdotH * alpha * alpha;
   float denominator = PI * d * d;
-  return denominator > 0.0 ? a2 / denominator : 0.0;
+  return denominator > 0.0 ? alpha * alpha / denominator : 0.0;
 }
 
 // Height-correlated Smith visibility, NdotL and NdotV clamped to [0, 1].
@@ -51,6 +55,6 @@ vec3 direct(vec3 N, vec3 V, vec3 L, vec3 E, vec3 cDiff, Reflectance r, float alp
   vec3 H = hl > 0.0 ? h / hl : N;
   vec3 F = fresnelSchlick(r, dot(V, H));
   vec3 fDiffuse = (1.0 - F) * cDiff / PI;
-  vec3 fSpecular = F * distributionGgx(clamp(dot(N, H), 0.0, 1.0), alpha) * visibilitySmithGgx(NdotL, NdotV, alpha);
+  vec3 fSpecular = F * distributionGgx(N, H, alpha) * visibilitySmithGgx(NdotL, NdotV, alpha);
   return (fDiffuse + fSpecular) * E * NdotL;
 }

@@ -27,5 +27,5 @@ vec3 clearcoatDirect(Clearcoat c, vec3 V, vec3 L, vec3 E) {
   float hl = length(h);
   vec3 H = hl > 0.0 ? h / hl : c.N;
   float alpha = c.roughness * c.roughness;
-  return E * (distributionGgx(clamp(dot(c.N, H), 0.0, 1.0), alpha) * visibilitySmithGgx(NdotL, NdotV, alpha) * NdotL);
+  return E * (distributionGgx(c.N, H, alpha) * visibilitySmithGgx(NdotL, NdotV, alpha) * NdotL);
 }

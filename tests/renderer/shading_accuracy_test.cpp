@@ -309,7 +309,7 @@ INSTANTIATE_TEST_SUITE_P(
         AnalyticCase{
             "TranslucentUnderAClearcoat", R"({"position": [0.5, 0.8, 5], "target": [0, 0, 0]})",
             R"([{"type": "directional", "direction": [0.1, -0.2, 1], "intensity": 4}, {"type": "point", "position": [2, 2, 2], "intensity": 15}])",
-            kTranslucent + R"(, "clearcoatFactor": 1, "clearcoatRoughnessFactor": 0.2)"},
+            kTranslucent + R"(, "clearcoatFactor": 1, "clearcoatRoughnessFactor": 0.05)"},
         AnalyticCase{"OpaqueMetalEveryLightType", R"({"frame": {"azimuth": 10, "elevation": 30, "projection": "orthographic"}})",
                      R"([{"type": "directional", "direction": [0, -1, -1], "intensity": 2},
                          {"type": "point", "position": [1, 2, 3], "intensity": 20},
