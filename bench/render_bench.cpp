@@ -70,6 +70,17 @@ Pair pairedFrames(lucent::Renderer& renderer, const std::shared_ptr<const lucent
   return {{median(total[0]), median(total[1])}, {median(lighting[0]), median(lighting[1])}, {median(stage[0]), median(stage[1])}};
 }
 
+// A feature's pair of pairedFrames (with it, then without, `stage` the G-buffer): both stages,
+// both lighting passes, and the cost per image.
+void printFeaturePair(const char* title, const char* with, const char* without, const Pair& pair) {
+  std::printf("\n%s\n", title);
+  std::printf("warm, %-38s %10.2f\n", (std::string(with) + ": G-buffer").c_str(), pair.stage[0]);
+  std::printf("warm, %-38s %10.2f\n", (std::string(without) + ": G-buffer").c_str(), pair.stage[1]);
+  std::printf("warm, %-38s %10.2f\n", (std::string(with) + ": lighting").c_str(), pair.lighting[0]);
+  std::printf("warm, %-38s %10.2f\n", (std::string(without) + ": lighting").c_str(), pair.lighting[1]);
+  std::printf("%-44s %10.2f\n", (std::string(with) + "'s cost per image, median ratio").c_str(), pair.total[0] / pair.total[1]);
+}
+
 double coldProcessMs(const std::string& scenePath, const std::string& out) {
   const auto t0 = Clock::now();
   const std::string cmd = std::string(LUCENT_BINARY) + " render " + scenePath + " -o " + out + " > /dev/null";
@@ -203,18 +214,9 @@ int main(int argc, char** argv) {
   std::printf("%-44s %10.2f\n", "warm, no wrap: lighting", wrap.lighting[1]);
   std::printf("%-44s %10.2f\n", "wrap's cost in lighting, median ratio", wrap.lighting[0] / wrap.lighting[1]);
   std::printf("%-44s %10.2f\n", "wrap's cost per image, median ratio", wrap.total[0] / wrap.total[1]);
-  std::printf("\nthe benchmark's scene with ior 1.76 and specularColorFactor [1, 0.8, 0.6] (F1, the specular layer) and without\n");
-  std::printf("%-44s %10.2f\n", "warm, specular layer: G-buffer", layer.stage[0]);
-  std::printf("%-44s %10.2f\n", "warm, core dielectric: G-buffer", layer.stage[1]);
-  std::printf("%-44s %10.2f\n", "warm, specular layer: lighting", layer.lighting[0]);
-  std::printf("%-44s %10.2f\n", "warm, core dielectric: lighting", layer.lighting[1]);
-  std::printf("%-44s %10.2f\n", "specular layer's cost per image, median ratio", layer.total[0] / layer.total[1]);
-  std::printf("\nthe benchmark's scene under a clear coat (C0-C4: factor 1, roughness 0.1) and without\n");
-  std::printf("%-44s %10.2f\n", "warm, clear coat: G-buffer", coat.stage[0]);
-  std::printf("%-44s %10.2f\n", "warm, no coat: G-buffer", coat.stage[1]);
-  std::printf("%-44s %10.2f\n", "warm, clear coat: lighting", coat.lighting[0]);
-  std::printf("%-44s %10.2f\n", "warm, no coat: lighting", coat.lighting[1]);
-  std::printf("%-44s %10.2f\n", "clear coat's cost per image, median ratio", coat.total[0] / coat.total[1]);
+  printFeaturePair("the benchmark's scene with ior 1.76 and specularColorFactor [1, 0.8, 0.6] (F1, the specular layer) and without",
+                   "specular layer", "core dielectric", layer);
+  printFeaturePair("the benchmark's scene under a clear coat (C0-C4: factor 1, roughness 0.1) and without", "clear coat", "no coat", coat);
   std::printf("\n(%d warm runs; medians)\n", runs);
   return 0;
 }

@@ -29,3 +29,8 @@ vec3 clearcoatDirect(Clearcoat c, vec3 V, vec3 L, vec3 E) {
   float alpha = c.roughness * c.roughness;
   return E * (distributionGgx(c.N, H, alpha) * visibilitySmithGgx(NdotL, NdotV, alpha) * NdotL);
 }
+
+// (C4) for one light: the direct term under the coat, and the coat's own (C2) over it.
+vec3 coatedDirect(vec3 direct, Clearcoat c, float cover, vec3 V, vec3 L, vec3 E) {
+  return direct * (1.0 - cover) + cover * clearcoatDirect(c, V, L, E);
+}

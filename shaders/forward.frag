@@ -24,14 +24,13 @@ layout(location = 0, index = 1) out vec4 transmittance;  // rgb: (B3); a: its me
 
 // (B2) The surface's own light, the terms of (R) with its diffuse part scaled by what it does
 // not transmit, under its clear coat (C4; `cover` of C1, 0 without a coat).
-vec3 surfaceRadiance(MaterialData m, Surface s, vec3 V, float transmission, float cover) {
+vec3 surfaceRadiance(MaterialData m, Surface s, vec3 V, Reflectance r, float transmission, float cover) {
   if (m.unlit != 0) return s.baseColor.rgb;  // (U1)
   bool translucent = m.thicknessMode != THICKNESS_NONE;
   bool coated = cover > 0.0;
   vec3 t = translucent ? localThickness(m) : vec3(0.0);
   vec3 cDiff = s.baseColor.rgb * (1.0 - s.metallic) * (1.0 - transmission);
   vec3 cReflected = translucent ? cDiff * m.diffuseScale : cDiff;  // c_diff of D3, T5, A1, I1
-  Reflectance r = reflectance(s.baseColor.rgb, s.metallic, s.dielectric);
   float alpha = s.roughness * s.roughness;
   vec3 under = s.emission + cReflected * frame.ambient * s.occlusion;  // what the coat covers, but the direct terms
   vec3 coat = vec3(0.0);                                                // the coat's own light, but its direct terms
@@ -44,7 +43,7 @@ vec3 surfaceRadiance(MaterialData m, Surface s, vec3 V, float transmission, floa
     vec3 L;
     vec3 E = incidentLight(lights[k], inPosition, frame.minLightDistanceSq, L);
     vec3 lit = direct(s.N, V, L, E, cReflected, r, alpha);
-    if (coated) lit = lit * (1.0 - cover) + cover * clearcoatDirect(s.coat, V, L, E);
+    if (coated) lit = coatedDirect(lit, s.coat, cover, V, L, E);
     directs += shadowedDirect(lights[k], inPosition, s.N, lit);
     if (translucent)
       under += diffusion(s.N, L, E, cReflected, m.wrap) +
@@ -71,6 +70,6 @@ void main() {
   if (m.thicknessMode == THICKNESS_VOLUME) passed *= volumeAttenuation(m);
   vec3 t = clamp(vec3(1.0 - a) + a * passed, 0.0, 1.0);
   float meanT = (t.r + t.g + t.b) / 3.0;
-  radiance = vec4(min(a * surfaceRadiance(m, s, V, transmission, cover), vec3(3.0e38)), 1.0 - meanT);
+  radiance = vec4(min(a * surfaceRadiance(m, s, V, r, transmission, cover), vec3(3.0e38)), 1.0 - meanT);
   transmittance = vec4(t, meanT);
 }

@@ -217,7 +217,7 @@ void main() {
     vec3 L;
     vec3 E = incidentLight(lights[k], p, frame.minLightDistanceSq, L);
     vec3 lit = direct(N, V, L, E, cReflected, r, alpha);
-    if (coated) lit = lit * under + cover * clearcoatDirect(coat, V, L, E);
+    if (coated) lit = coatedDirect(lit, coat, cover, V, L, E);
     directSum += shadowedDirect(lights[k], p, N, lit);
     if (diffuses) directSum += under * diffusion(N, L, E, cReflected, wrap);
     if (TRANSLUCENCY && translucent)

@@ -607,8 +607,9 @@ class Loader {
     chargePrimitive(p, at, positionAccessor, placements.size());
     const Attributes a = readAttributes(p, at, positionAccessor);
     const std::vector<uint32_t> kept = finiteTriangles(triangulate(accessors_.readIndices(p, a.count, at), p.mode), a.position, at);
-    // Read once, shared by the placements: an instanced primitive's mappings are not copied per instance.
-    const auto mapping = std::make_shared<const Model::VariantMapping>(variantMapping(p, at));
+    // Read once a glTF primitive, shared by every node and instance that places it.
+    auto& mapping = mappingOf_[{meshIndex, primitiveIndex}];
+    if (!mapping) mapping = std::make_shared<const Model::VariantMapping>(variantMapping(p, at));
     for (const Placement& placement : placements) {
       cancel_.check();
       appendPlaced(p, a, kept, placement, meshIndex, primitiveIndex);
@@ -778,7 +779,8 @@ class Loader {
   std::map<std::vector<float>, std::pair<TextureRef, TextureRef>> convertedTextures_;
   uint64_t conversionBudget_ = limits_.textures.maxDecodedBytes;
   int defaultMaterial_ = 0;
-  std::vector<std::shared_ptr<const Model::VariantMapping>> primitiveMappings_;  // by Model::primitives: variantMapping's
+  std::vector<std::shared_ptr<const Model::VariantMapping>> primitiveMappings_;            // by Model::primitives: variantMapping's
+  std::map<std::pair<int, int>, std::shared_ptr<const Model::VariantMapping>> mappingOf_;  // by glTF mesh and primitive
   bool usesDefaultMaterial_ = false;
 };
 

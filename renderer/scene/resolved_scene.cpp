@@ -82,9 +82,10 @@ Camera framingCamera(const FramingCamera& f, const Model& model, int width, int 
   };
   const FramedPoints points(model, f.turntable);
   glm::dvec2 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  points.forEach([&](glm::dvec3 p) {
-    lo = glm::min(lo, glm::dvec2(viewed(p)));
-    hi = glm::max(hi, glm::dvec2(viewed(p)));
+  points.forEach([&](glm::dvec3 world) {
+    const glm::dvec2 p(viewed(world));
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
   });
   const glm::dvec2 centre = lo.x <= hi.x ? (lo + hi) / 2.0 : glm::dvec2(0);
   const glm::dvec3 target = b.center + right * centre.x + up * centre.y;
