@@ -61,9 +61,8 @@ int main(int argc, char** argv) {
   for (int samples : {64, 128, 256, 512}) {
     double error = 0;
     const BrdfLut t = computeBrdfLut(32, samples);
-    for (size_t i = 0; i < t.scaleBias.size(); ++i)
-      error = std::max(
-          {error, double(std::abs(t.scaleBias[i].x - exact.scaleBias[i].x)), double(std::abs(t.scaleBias[i].y - exact.scaleBias[i].y))});
+    for (size_t i = 0; i < t.texels.size(); ++i)
+      for (int c = 0; c < 3; ++c) error = std::max(error, double(std::abs(t.texels[i][c] - exact.texels[i][c])));
     std::printf("%-44s %10.2f   max error %.1e\n", ("BRDF table 32x32, " + std::to_string(samples) + " samples").c_str(),
                 medianMs(runs, [&] { computeBrdfLut(32, samples); }), error);
   }

@@ -179,6 +179,12 @@ int main(int argc, char** argv) {
   coated.materials[0].clearcoatRoughnessFactor = 0.1;
   const ResolvedScene coats[2] = {resolveScene(coated, *model), resolved};
   const Pair coat = pairedFrames(renderer, model, coats, scene.output, files, runs, [](const RenderStats& s) { return s.gbufferMs; });
+  // The benchmark's scene under a sheen and without.
+  SceneDescription sheened = scene;
+  sheened.materials[0].sheenColorFactor = glm::dvec3(1, 0.9, 0.8);
+  sheened.materials[0].sheenRoughnessFactor = 0.4;
+  const ResolvedScene sheens[2] = {resolveScene(sheened, *model), resolved};
+  const Pair sheen = pairedFrames(renderer, model, sheens, scene.output, files, runs, [](const RenderStats& s) { return s.gbufferMs; });
 
   const std::filesystem::path modelPath(kModel);
   const std::string modelName = (modelPath.parent_path().filename() / modelPath.filename()).string();  // not the machine's checkout
@@ -217,6 +223,8 @@ int main(int argc, char** argv) {
   printFeaturePair("the benchmark's scene with ior 1.76 and specularColorFactor [1, 0.8, 0.6] (F1, the specular layer) and without",
                    "specular layer", "core dielectric", layer);
   printFeaturePair("the benchmark's scene under a clear coat (C0-C4: factor 1, roughness 0.1) and without", "clear coat", "no coat", coat);
+  printFeaturePair("the benchmark's scene under a sheen (H0-H5: colour [1, 0.9, 0.8], roughness 0.4) and without", "sheen", "no sheen",
+                   sheen);
   std::printf("\n(%d warm runs; medians)\n", runs);
   return 0;
 }

@@ -1,7 +1,8 @@
 // Image-based lighting, as docs/shading.md "The environment" states it (I0)-(I3): the
 // environment's radiance as nine SH coefficients for the diffuse term and GGX-prefiltered
 // levels with the split-sum table for the specular term, computed once per environment on the
-// CPU (renderer/environment). Needs scene_data.glsl (frame), brdf.glsl and clearcoat.glsl.
+// CPU (renderer/environment); and what the sheen reads of the BRDF table, whose third channel is
+// its albedo (H4, H5). Needs scene_data.glsl (frame), brdf.glsl, clearcoat.glsl and sheen.glsl.
 
 layout(set = 0, binding = BINDING_ENVIRONMENT) uniform sampler2D environmentSpecular;
 layout(set = 0, binding = BINDING_BRDF_LUT) uniform sampler2D brdfLut;
@@ -34,13 +35,20 @@ float specularOcclusion(float NdotV, float ao, float alpha) {
   return clamp(pow(NdotV + ao, exp2(-16.0 * alpha - 1.0)) - 1.0 + ao, 0.0, 1.0);
 }
 
+// The BRDF table at (NdotV, roughness): (A, B) of I2, and the sheen's albedo E_s (H4).
+vec3 brdfTable(float NdotV, float roughness) { return texture(brdfLut, vec2(NdotV, roughness)).rgb; }
+
+// P(m(R), roughness) of I2: the prefiltered levels about the mirror direction of V.
+vec3 prefilteredRadiance(vec3 N, vec3 V, float roughness) {
+  vec3 R = 2.0 * dot(N, V) * N - V;
+  return textureLod(environmentSpecular, equirectUv(environmentDirection(R)), roughness * frame.environment.w).rgb;
+}
+
 // (I2) P(R, roughness) x (f0 A + f90 B) x so, before the intensity.
 vec3 environmentSpecularTerm(vec3 N, vec3 V, Reflectance r, float roughness, float occlusion) {
   float NdotV = clamp(dot(N, V), 0.0, 1.0);
-  vec3 R = 2.0 * dot(N, V) * N - V;
-  vec3 prefiltered = textureLod(environmentSpecular, equirectUv(environmentDirection(R)), roughness * frame.environment.w).rgb;
-  vec2 scaleBias = texture(brdfLut, vec2(NdotV, roughness)).rg;
-  return prefiltered * (r.f0 * scaleBias.x + r.f90 * scaleBias.y) * specularOcclusion(NdotV, occlusion, roughness * roughness);
+  vec2 scaleBias = brdfTable(NdotV, roughness).rg;
+  return prefilteredRadiance(N, V, roughness) * (r.f0 * scaleBias.x + r.f90 * scaleBias.y) * specularOcclusion(NdotV, occlusion, roughness * roughness);
 }
 
 // (I1) + (I2): environment = intensity x (c_diff x E(N)/pi x occlusion + P(R, roughness) x (f0 A + f90 B) x so)
@@ -53,4 +61,16 @@ vec3 environmentLight(vec3 N, vec3 V, vec3 cDiff, Reflectance r, float roughness
 // intensity x P(R_c, roughness_c) x (A + B) x so, the lobe's I2 at f0 = f90 = 1. Needs clearcoat.glsl.
 vec3 clearcoatEnvironment(Clearcoat c, vec3 V, float occlusion) {
   return frame.environment.z * environmentSpecularTerm(c.N, V, Reflectance(vec3(1.0), vec3(1.0)), c.roughness, occlusion);
+}
+
+// E_s(N.V, sheenRoughness), the sheen's directional albedo (H4), from the BRDF table.
+float sheenAlbedo(Sheen s, float NdotV) { return brdfTable(NdotV, s.roughness).b; }
+
+// (H5) What the sheen leaves to the base: 1 - max(sheenColor) x E_s(N.V).
+float sheenBaseScale(Sheen s, float NdotV) { return 1.0 - max(max(s.color.r, s.color.g), s.color.b) * sheenAlbedo(s, NdotV); }
+
+// (H4) sheen_env = intensity x sheenColor x P(m(R), sheenRoughness) x E_s(N.V) x occlusion.
+vec3 sheenEnvironment(Sheen s, vec3 N, vec3 V, float occlusion) {
+  float NdotV = clamp(dot(N, V), 0.0, 1.0);
+  return frame.environment.z * s.color * prefilteredRadiance(N, V, s.roughness) * (sheenAlbedo(s, NdotV) * occlusion);
 }

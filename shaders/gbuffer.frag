@@ -11,14 +11,17 @@
 // attachment the frame lacks is VK_ATTACHMENT_UNUSED, and its output is not written):
 //   RGBA16         specular: the dielectric's f0, f90 (shading.md F1)
 //   RGBA16         clear coat: strength, roughness, octahedral normal (C0)
+//   RGBA16         sheen: colour, roughness (H0)
 #include "scene_data.glsl"
 #include "normal_encoding.glsl"
 #include "brdf.glsl"
 #include "clearcoat.glsl"
+#include "sheen.glsl"
 #include "material_inputs.glsl"
 
 layout(constant_id = 5) const bool SPECULAR_LAYER = false;
 layout(constant_id = 6) const bool CLEARCOAT_LAYER = false;
+layout(constant_id = 7) const bool SHEEN_LAYER = false;
 
 layout(location = 0) out vec4 gb0;
 layout(location = 1) out vec4 gb1;
@@ -26,6 +29,7 @@ layout(location = 2) out vec4 gb2;
 layout(location = 3) out vec4 gb3;
 layout(location = 4 + GBUFFER_LAYER_SPECULAR) out vec4 specularLayer;
 layout(location = 4 + GBUFFER_LAYER_CLEARCOAT) out vec4 clearcoatLayer;
+layout(location = 4 + GBUFFER_LAYER_SHEEN) out vec4 sheenLayer;
 
 vec2 encodedNormal(vec3 N) { return dot(N, N) > 0.0 ? encodeNormal(N) : vec2(0.5, 0.5); }
 
@@ -39,4 +43,5 @@ void main() {
   gb3 = vec4(m.thicknessMode == THICKNESS_NONE ? vec3(0.0) : min(localThickness(m), vec3(65504.0)), 0.0);
   if (SPECULAR_LAYER) specularLayer = s.dielectric;
   if (CLEARCOAT_LAYER) clearcoatLayer = vec4(s.coat.strength, s.coat.roughness, encodedNormal(s.coat.N));
+  if (SHEEN_LAYER) sheenLayer = vec4(s.sheen.color, s.sheen.roughness);
 }

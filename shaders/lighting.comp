@@ -5,7 +5,7 @@
 // reductions: does it hold a translucent pixel, and which lights reach its bounding box;
 // then every pixel sums shading.md's terms (R):
 //   radiance = emission + ambient + environment + sum_k (direct_k + diffusion_k + translucency_k)
-// under the clear coat where there is one (C4),
+// under the sheen (H5) and the clear coat (C4) where there are,
 // (direct_k shadowed by the light's shadow maps, shadows.glsl), and, unless SSAA follows, takes it on to the display (output.glsl) in the same pass.
 // Tiles are subgroups, not 16x16 workgroups, because a workgroup-wide reduction needs
 // barriers, which llvmpipe compiles into coroutines: they cost a third of the pass.
@@ -15,6 +15,7 @@
 #include "normal_encoding.glsl"
 #include "brdf.glsl"
 #include "clearcoat.glsl"
+#include "sheen.glsl"
 #include "lights.glsl"
 #include "translucency.glsl"
 #include "environment.glsl"
@@ -31,6 +32,7 @@ layout(constant_id = 5) const bool ENVIRONMENT = false;    // image-based lighti
 layout(constant_id = 6) const int LAYER = LAYER_BEAUTY;    // what the image shows: LAYER_BEAUTY or an AOV_*
 layout(constant_id = 8) const bool SPECULAR_LAYER = false;   // the G-buffer has the specular layer (F1)
 layout(constant_id = 9) const bool CLEARCOAT_LAYER = false;  // the G-buffer has the clear coat layer (C0)
+layout(constant_id = 10) const bool SHEEN_LAYER = false;     // the G-buffer has the sheen layer (H0)
 
 layout(local_size_x = WORKGROUP_SIZE, local_size_y = WORKGROUP_SIZE) in;
 
@@ -78,6 +80,13 @@ Clearcoat clearcoatLayer(ivec2 pixel, vec3 N) {
   if (!CLEARCOAT_LAYER) return Clearcoat(0.0, 0.0, N);
   vec4 g = imageLoad(gbLayers[GBUFFER_LAYER_CLEARCOAT], pixel);
   return Clearcoat(g.x, g.y, decodeNormal(g.zw));
+}
+
+// (H0) The sheen at a pixel, from its layer; none (black) in a frame without one.
+Sheen sheenLayer(ivec2 pixel) {
+  if (!SHEEN_LAYER) return Sheen(vec3(0.0), 0.0);
+  vec4 g = imageLoad(gbLayers[GBUFFER_LAYER_SHEEN], pixel);
+  return Sheen(g.rgb, g.a);
 }
 
 // What a tile needs; the same in every invocation of the subgroup.
@@ -204,10 +213,17 @@ void main() {
   bool coated = CLEARCOAT_LAYER && coat.strength > 0.0;
   float cover = coated ? clearcoatCover(coat, V) : 0.0;
   float under = 1.0 - cover;
+  // (H5) the sheen's share of what reaches the base; every term of the base is taken down by it.
+  Sheen sheen = sheenLayer(pixel);
+  bool sheened = SHEEN_LAYER && hasSheen(sheen);
+  float baseScale = sheened ? sheenBaseScale(sheen, clamp(dot(N, V), 0.0, 1.0)) : 1.0;
+  float layered = under * baseScale;  // what the base's unshadowed terms keep under both layers
 
-  // The light of the surroundings: the uniform ambient (A1) and the environment (I1, I2; C3).
+  // The light of the surroundings: the uniform ambient (A1) and the environment (I1, I2; H4; C3).
   vec3 ambientTerm = cReflected * frame.ambient * occlusion;
   if (ENVIRONMENT) ambientTerm += environmentLight(N, V, cReflected, r, roughness, occlusion);
+  ambientTerm *= baseScale;
+  if (ENVIRONMENT && sheened) ambientTerm += sheenEnvironment(sheen, N, V, occlusion);
   ambientTerm *= under;
   if (ENVIRONMENT && coated) ambientTerm += cover * clearcoatEnvironment(coat, V, occlusion);
   emission *= under;
@@ -217,11 +233,12 @@ void main() {
     vec3 L;
     vec3 E = incidentLight(lights[k], p, frame.minLightDistanceSq, L);
     vec3 lit = direct(N, V, L, E, cReflected, r, alpha);
+    if (sheened) lit = sheenedDirect(lit, sheen, baseScale, N, V, L, E);
     if (coated) lit = coatedDirect(lit, coat, cover, V, L, E);
     directSum += shadowedDirect(lights[k], p, N, lit);
-    if (diffuses) directSum += under * diffusion(N, L, E, cReflected, wrap);
+    if (diffuses) directSum += layered * diffusion(N, L, E, cReflected, wrap);
     if (TRANSLUCENCY && translucent)
-      translucencySum += under * translucency(N, V, L, E, cDiff, t, params.power, params.distortion, params.ambient,
+      translucencySum += layered * translucency(N, V, L, E, cDiff, t, params.power, params.distortion, params.ambient,
                                               params.scale * lights[k].radianceAndTranslucencyScale.w);
   }
   vec3 radiance = emission + ambientTerm + directSum + translucencySum;

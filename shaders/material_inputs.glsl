@@ -1,7 +1,7 @@
 // The glTF material inputs of docs/shading.md ("Inputs at a pixel") at a fragment, shared by
 // the G-buffer pass (gbuffer.frag), which packs them, and the forward pass (forward.frag),
 // which shades them: textures through KHR_texture_transform, the shading normal, the local
-// thickness. Needs scene_data.glsl and clearcoat.glsl. Specialisation constants 0-4 are this file's.
+// thickness. Needs scene_data.glsl, clearcoat.glsl and sheen.glsl. Specialisation constants 0-4 are this file's.
 // The drawn material's textures, one per SLOT_* (a placeholder where it has none). lavapipe
 // cannot index sampler arrays dynamically, so each draw binds its material's set.
 layout(set = MATERIAL_SET, binding = BINDING_SLOT_TEXTURES) uniform sampler2D slotTextures[SLOT_COUNT];
@@ -117,6 +117,7 @@ struct Surface {
   vec3 emission;
   vec4 dielectric;  // (F1)
   Clearcoat coat;   // (C0)
+  Sheen sheen;      // (H0)
 };
 
 // (C0) The clear coat: its strength, roughness and normal, mapped by its own normal map only
@@ -126,6 +127,13 @@ Clearcoat clearcoatOf(MaterialData m, vec3 n) {
   return Clearcoat(clamp(m.clearcoat * SAMPLE_SLOT(m, SLOT_CLEARCOAT, vec4(1.0)).r, 0.0, 1.0),
                    clamp(m.clearcoatRoughness * SAMPLE_SLOT(m, SLOT_CLEARCOAT_ROUGHNESS, vec4(1.0)).g, 0.0, 1.0),
                    mappedNormal(slotTextures[SLOT_CLEARCOAT_NORMAL], m.slots[SLOT_CLEARCOAT_NORMAL], m.clearcoatNormalScale, n));
+}
+
+// (H0) The sheen: its colour (sRGB texture) and roughness (the alpha of its texture).
+Sheen sheenOf(MaterialData m) {
+  if (m.sheenColor == vec3(0.0)) return Sheen(vec3(0.0), 0.0);
+  return Sheen(clamp(m.sheenColor * SAMPLE_SLOT(m, SLOT_SHEEN_COLOR, vec4(1.0)).rgb, 0.0, 1.0),
+               clamp(m.sheenRoughness * SAMPLE_SLOT(m, SLOT_SHEEN_ROUGHNESS, vec4(1.0)).a, 0.0, 1.0));
 }
 
 // Must be called at the top of main(), in uniform control flow: it takes the derivatives.
@@ -150,5 +158,6 @@ Surface materialSurface(MaterialData m) {
   s.emission = m.emissive * SAMPLE_SLOT(m, SLOT_EMISSIVE, vec4(1.0)).rgb;
   s.dielectric = dielectricSpecular(m);
   s.coat = clearcoatOf(m, n);
+  s.sheen = sheenOf(m);
   return s;
 }

@@ -41,6 +41,8 @@ struct MaterialData {
   float clearcoatRoughness; // C0: clearcoatRoughnessFactor (x its texture's g)
   float clearcoatNormalScale;
   int alphaBlend;           // 1: alphaMode BLEND, as the scene resolves it (the forward pass blends by alpha)
+  vec3 sheenColor;          // H0: sheenColorFactor (x its texture's rgb); black without a sheen
+  float sheenRoughness;     // H0: sheenRoughnessFactor (x its texture's a)
   TextureSlot slots[SLOT_COUNT];
 };
 

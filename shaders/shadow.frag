@@ -6,6 +6,7 @@
 #include "scene_data.glsl"
 #include "brdf.glsl"
 #include "clearcoat.glsl"
+#include "sheen.glsl"
 #include "material_inputs.glsl"
 
 void main() {

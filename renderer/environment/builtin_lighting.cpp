@@ -8,7 +8,8 @@ namespace lucent {
 const BrdfLut& brdfLut() {
   static const BrdfLut lut = [] {
     BrdfLut t{builtin::kBrdfLutSize, {}};
-    for (int i = 0; i < t.size * t.size; ++i) t.scaleBias.emplace_back(builtin::kBrdfLut[2 * i], builtin::kBrdfLut[2 * i + 1]);
+    for (int i = 0; i < t.size * t.size; ++i)
+      t.texels.emplace_back(builtin::kBrdfLut[3 * i], builtin::kBrdfLut[3 * i + 1], builtin::kBrdfLut[3 * i + 2], 0);
     return t;
   }();
   return lut;

@@ -199,7 +199,8 @@ class Loader {
   static bool drawsMaterialExtension(const std::string& name) {
     return name == "KHR_materials_emissive_strength" || name == "KHR_materials_volume" || name == "LUCENT_materials_translucency" ||
            name == "KHR_materials_unlit" || name == "KHR_materials_pbrSpecularGlossiness" || name == "KHR_materials_transmission" ||
-           name == "KHR_materials_ior" || name == "KHR_materials_specular" || name == "KHR_materials_clearcoat";
+           name == "KHR_materials_ior" || name == "KHR_materials_specular" || name == "KHR_materials_clearcoat" ||
+           name == "KHR_materials_sheen";
   }
 
   // One warning an extension the renderer ignores, naming every material that has it (the
@@ -322,6 +323,20 @@ class Loader {
     if (m.clearcoatNormalTexture) m.clearcoatNormalScale = static_cast<float>(number(v.Get("clearcoatNormalTexture"), "scale", 1));
   }
 
+  // KHR_materials_sheen (shading.md H0).
+  void readSheen(Material& m, const tinygltf::ExtensionMap& extensions, const std::string& at) const {
+    auto it = extensions.find("KHR_materials_sheen");
+    if (it == extensions.end()) return;
+    const tinygltf::Value& v = it->second;
+    const std::string ext = at + "/extensions/KHR_materials_sheen";
+    if (v.Has("sheenColorFactor"))
+      for (int c = 0; c < 3; ++c)
+        m.sheenColorFactor[c] = static_cast<float>(std::clamp(v.Get("sheenColorFactor").Get(c).GetNumberAsDouble(), 0.0, 1.0));
+    m.sheenRoughnessFactor = static_cast<float>(std::clamp(number(v, "sheenRoughnessFactor", 0), 0.0, 1.0));
+    m.sheenColorTexture = textureRef(v.Get("sheenColorTexture"), ext);
+    m.sheenRoughnessTexture = textureRef(v.Get("sheenRoughnessTexture"), ext);
+  }
+
   void readMaterials() {
     warnIgnoredMaterialExtensions();
     for (size_t i = 0; i < g_.materials.size(); ++i) {
@@ -353,6 +368,7 @@ class Loader {
       }
       readSpecular(m, gm.extensions, at);
       readClearcoat(m, gm.extensions, at);
+      readSheen(m, gm.extensions, at);
       if (auto it = gm.extensions.find("KHR_materials_pbrSpecularGlossiness"); it != gm.extensions.end())
         convertSpecularGlossiness(m, it->second, at);
       m.doubleSided = gm.doubleSided;

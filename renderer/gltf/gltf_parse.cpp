@@ -20,12 +20,15 @@ namespace {
 // Extensions whose presence in extensionsRequired we can honour. Iridescence is a layer over
 // the base material: a model that requires it is drawn as its base layer, with the loader's
 // warning that names it (docs/shading.md), rather than refused.
-const std::set<std::string> kSupportedRequiredExtensions = {
-    "KHR_texture_transform",      "KHR_materials_emissive_strength", "KHR_lights_punctual",     "KHR_materials_volume",
-    "KHR_mesh_quantization",      "LUCENT_materials_translucency",   "EXT_meshopt_compression", "KHR_draco_mesh_compression",
-    "KHR_materials_clearcoat",    "KHR_materials_iridescence",       "KHR_materials_unlit",     "KHR_materials_pbrSpecularGlossiness",
-    "KHR_materials_transmission", "EXT_mesh_gpu_instancing",         "KHR_materials_ior",       "KHR_materials_specular",
-    "KHR_materials_variants"};
+const std::set<std::string> kSupportedRequiredExtensions = {"KHR_texture_transform",      "KHR_materials_emissive_strength",
+                                                            "KHR_lights_punctual",        "KHR_materials_volume",
+                                                            "KHR_mesh_quantization",      "LUCENT_materials_translucency",
+                                                            "EXT_meshopt_compression",    "KHR_draco_mesh_compression",
+                                                            "KHR_materials_clearcoat",    "KHR_materials_iridescence",
+                                                            "KHR_materials_unlit",        "KHR_materials_pbrSpecularGlossiness",
+                                                            "KHR_materials_transmission", "EXT_mesh_gpu_instancing",
+                                                            "KHR_materials_ior",          "KHR_materials_specular",
+                                                            "KHR_materials_variants",     "KHR_materials_sheen"};
 
 // tinygltf's file and image callbacks: files read only through a FileResolver, so that no
 // path is opened unchecked, and image bytes only through a checked buffer view.

@@ -117,6 +117,8 @@ const Property kProperties[] = {
     number("/materials/*/extensions/KHR_materials_clearcoat/clearcoatFactor"),
     number("/materials/*/extensions/KHR_materials_clearcoat/clearcoatRoughnessFactor"),
     number("/materials/*/extensions/KHR_materials_clearcoat/clearcoatNormalTexture/scale"),
+    numbers("/materials/*/extensions/KHR_materials_sheen/sheenColorFactor", 3),
+    number("/materials/*/extensions/KHR_materials_sheen/sheenRoughnessFactor"),
     number("/materials/*/extensions/KHR_materials_volume/thicknessFactor"),
     number("/materials/*/extensions/KHR_materials_volume/attenuationDistance"),
     numbers("/materials/*/extensions/KHR_materials_volume/attenuationColor", 3),

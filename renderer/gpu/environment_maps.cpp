@@ -44,7 +44,7 @@ const Image& EnvironmentMaps::brdfLut() {
   if (!*brdfLut_.image) {
     const BrdfLut& lut = lucent::brdfLut();
     const std::vector<MipLevel> level = {{uint32_t(lut.size), uint32_t(lut.size), 0}};
-    brdfLut_ = uploadImage(vulkan_, vk::Format::eR32G32Sfloat, level, lut.scaleBias.data(), lut.scaleBias.size() * sizeof(glm::vec2));
+    brdfLut_ = uploadImage(vulkan_, vk::Format::eR32G32B32A32Sfloat, level, lut.texels.data(), lut.texels.size() * sizeof(glm::vec4));
   }
   return brdfLut_;
 }

@@ -97,7 +97,8 @@ const vk::raii::Pipeline& GbufferPass::pipeline(const FrameShape& shape, const V
                                          v.meshTangents,
                                          v.derivativeFrame,
                                          shape.hasLayer(gpu::GBUFFER_LAYER_SPECULAR),
-                                         shape.hasLayer(gpu::GBUFFER_LAYER_CLEARCOAT)};
+                                         shape.hasLayer(gpu::GBUFFER_LAYER_CLEARCOAT),
+                                         shape.hasLayer(gpu::GBUFFER_LAYER_SHEEN)};
   const vk::SpecializationInfo spec = specialization.info();
   // Reversed Z: nearer is greater.
   vk::PipelineDepthStencilStateCreateInfo depth({}, true, true, vk::CompareOp::eGreater);

@@ -44,7 +44,9 @@ struct MaterialData {
   float clearcoat = 0;             // C0: clearcoatFactor
   float clearcoatRoughness = 0;
   float clearcoatNormalScale = 1;
-  int32_t alphaBlend = 0;  // 1: alphaMode BLEND, as the scene resolves it
+  int32_t alphaBlend = 0;    // 1: alphaMode BLEND, as the scene resolves it
+  glm::vec3 sheenColor{0};   // H0: sheenColorFactor; black without a sheen
+  float sheenRoughness = 0;  // H0: sheenRoughnessFactor
   TextureSlot slots[SLOT_COUNT];
 
   // Whether the dielectric's f0 and f90 are glTF's core values, 0.04 and 1 (shading.md F1), everywhere.
@@ -52,14 +54,18 @@ struct MaterialData {
     return specularColor == glm::vec3(0.04f) && specular == 1 && slots[SLOT_SPECULAR].indexTexCoord.x < 0 &&
            slots[SLOT_SPECULAR_COLOR].indexTexCoord.x < 0;
   }
-  bool coated() const { return clearcoat > 0; }  // a clearcoatTexture only scales the factor
+  bool coated() const { return clearcoat > 0; }                // a clearcoatTexture only scales the factor
+  bool sheened() const { return sheenColor != glm::vec3(0); }  // and a sheenColorTexture the colour
   // The G-buffer layers (GBUFFER_LAYER_*) a surface of this material needs, as bits.
-  uint32_t layers() const { return (coreSpecular() ? 0u : 1u << GBUFFER_LAYER_SPECULAR) | (coated() ? 1u << GBUFFER_LAYER_CLEARCOAT : 0u); }
+  uint32_t layers() const {
+    return (coreSpecular() ? 0u : 1u << GBUFFER_LAYER_SPECULAR) | (coated() ? 1u << GBUFFER_LAYER_CLEARCOAT : 0u) |
+           (sheened() ? 1u << GBUFFER_LAYER_SHEEN : 0u);
+  }
 };
-static_assert(sizeof(MaterialData) == 10 * 16 + SLOT_COUNT * 48);
+static_assert(sizeof(MaterialData) == 11 * 16 + SLOT_COUNT * 48);
 static_assert(offsetof(MaterialData, tint) % 16 == 0 && offsetof(MaterialData, wrap) % 16 == 0 &&
               offsetof(MaterialData, thickness) % 16 == 0 && offsetof(MaterialData, specularColor) == 8 * 16 &&
-              offsetof(MaterialData, slots) == 10 * 16);
+              offsetof(MaterialData, sheenColor) == 10 * 16 && offsetof(MaterialData, slots) == 11 * 16);
 
 // Four vec4s, as scene_data.glsl says why.
 struct LightData {

@@ -83,7 +83,8 @@ const vk::raii::Pipeline& LightingPass::pipeline(const Variant& v) {
                                          v.layer,
                                          v.shadowFilter,
                                          hasLayer(v.layers, gpu::GBUFFER_LAYER_SPECULAR),
-                                         hasLayer(v.layers, gpu::GBUFFER_LAYER_CLEARCOAT)};
+                                         hasLayer(v.layers, gpu::GBUFFER_LAYER_CLEARCOAT),
+                                         hasLayer(v.layers, gpu::GBUFFER_LAYER_SHEEN)};
   const vk::SpecializationInfo spec = specialization.info();
   vk::ComputePipelineCreateInfo info(
       {},

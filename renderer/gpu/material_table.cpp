@@ -39,6 +39,14 @@ void setClearcoat(gpu::MaterialData& d, GpuScene& gpu, const Material& m, const 
   d.slots[gpu::SLOT_CLEARCOAT_NORMAL] = textureSlot(gpu, m.clearcoatNormalTexture, false, limits);
 }
 
+// The sheen of shading.md H0; a material without keeps a black sheen and decodes none of its textures.
+void setSheen(gpu::MaterialData& d, GpuScene& gpu, const Material& m, const TextureLimits& limits) {
+  d.sheenColor = m.sheenColorFactor;
+  d.sheenRoughness = m.sheenRoughnessFactor;
+  d.slots[gpu::SLOT_SHEEN_COLOR] = textureSlot(gpu, m.sheenColorTexture, true, limits);
+  d.slots[gpu::SLOT_SHEEN_ROUGHNESS] = textureSlot(gpu, m.sheenRoughnessTexture, false, limits);
+}
+
 // A thickness map the scene names (not the glTF): read through `files` on first use.
 gpu::TextureSlot sceneTextureSlot(GpuScene& gpu, const ResolvedTranslucency& t, const FileResolver& files, const TextureLimits& limits) {
   std::vector<uint8_t> bytes;
@@ -115,6 +123,7 @@ std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene&
     d.slots[gpu::SLOT_SPECULAR] = textureSlot(gpu, m.specularTexture, false, limits);
     d.slots[gpu::SLOT_SPECULAR_COLOR] = textureSlot(gpu, m.specularColorTexture, true, limits);
     if (m.clearcoatFactor > 0) setClearcoat(d, gpu, m, limits);
+    if (m.sheenColorFactor != glm::vec3(0)) setSheen(d, gpu, m, limits);
     if (const auto& t = scene.materials[i].translucency) setTranslucency(d, gpu, m, *t, files, limits);
   }
   return table;

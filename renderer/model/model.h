@@ -98,6 +98,11 @@ struct Material {
   // the default, is no coat), roughness (x clearcoatRoughnessTexture.g) and normal map.
   float clearcoatFactor = 0, clearcoatRoughnessFactor = 0, clearcoatNormalScale = 1;
   TextureRef clearcoatTexture, clearcoatRoughnessTexture, clearcoatNormalTexture;
+  // KHR_materials_sheen (shading.md H0-H5): the sheen's colour (x sheenColorTexture.rgb, sRGB;
+  // black, the default, is no sheen) and roughness (x sheenRoughnessTexture.a).
+  glm::vec3 sheenColorFactor{0};
+  float sheenRoughnessFactor = 0;
+  TextureRef sheenColorTexture, sheenRoughnessTexture;
 
   std::optional<VolumeThickness> volume;
   std::optional<MaterialTranslucency> translucency;

@@ -362,6 +362,8 @@ void applyOverride(const MaterialOverride& o, ResolvedMaterial& rm, const Materi
   if (o.specularColorFactor) rm.base.specularColorFactor = glm::vec3(*o.specularColorFactor);
   if (o.clearcoatFactor) rm.base.clearcoatFactor = static_cast<float>(*o.clearcoatFactor);
   if (o.clearcoatRoughnessFactor) rm.base.clearcoatRoughnessFactor = static_cast<float>(*o.clearcoatRoughnessFactor);
+  if (o.sheenColorFactor) rm.base.sheenColorFactor = glm::vec3(*o.sheenColorFactor);
+  if (o.sheenRoughnessFactor) rm.base.sheenRoughnessFactor = static_cast<float>(*o.sheenRoughnessFactor);
   if (!o.translucency) return;
   if (*o.translucency)
     rm.translucency = fromSceneTranslucency(**o.translucency, gltf, primitive, o.pointer);

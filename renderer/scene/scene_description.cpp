@@ -353,6 +353,8 @@ MaterialOverride readMaterialOverride(const json& m, size_t index) {
   if (m.contains("specularColorFactor")) o.specularColorFactor = vec3(m["specularColorFactor"]);
   if (m.contains("clearcoatFactor")) o.clearcoatFactor = m["clearcoatFactor"].get<double>();
   if (m.contains("clearcoatRoughnessFactor")) o.clearcoatRoughnessFactor = m["clearcoatRoughnessFactor"].get<double>();
+  if (m.contains("sheenColorFactor")) o.sheenColorFactor = vec3(m["sheenColorFactor"]);
+  if (m.contains("sheenRoughnessFactor")) o.sheenRoughnessFactor = m["sheenRoughnessFactor"].get<double>();
   if (m.contains("translucency"))
     o.translucency = m["translucency"].is_null() ? std::optional<Translucency>() : readTranslucency(m["translucency"]);
   return o;

@@ -102,6 +102,8 @@ struct MaterialOverride {
   std::optional<double> ior, specularFactor;  // KHR_materials_ior, KHR_materials_specular
   std::optional<glm::dvec3> specularColorFactor;
   std::optional<double> clearcoatFactor, clearcoatRoughnessFactor;  // KHR_materials_clearcoat
+  std::optional<glm::dvec3> sheenColorFactor;                       // KHR_materials_sheen
+  std::optional<double> sheenRoughnessFactor;
   // Absent: unchanged; holds nullopt: translucency turned off; holds a value: turned on.
   std::optional<std::optional<Translucency>> translucency;
   bool operator==(const MaterialOverride&) const = default;

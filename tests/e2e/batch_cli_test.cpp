@@ -79,14 +79,18 @@ std::vector<nlohmann::json> reportLines(const std::string& file) {
 // the report of the task that had it.
 // issue 29: a batch repeated a model's warnings for every manifest line that rendered it.
 TEST_F(Cli, AModelsWarningsAreSaidOnceInABatch) {
-  const std::string sheen = asset("SheenCloth/SheenCloth.gltf");
+  // Box with an extension lucent does not draw on its material, beside its buffer.
+  nlohmann::json box = nlohmann::json::parse(bytesOf(asset("Box/glTF/Box.gltf")));
+  box["materials"][0]["extensions"]["KHR_materials_iridescence"] = {{"iridescenceFactor", 1}};
+  write("Box0.bin", bytesOf(asset("Box/glTF/Box0.bin")));
+  const std::string model = write("box.gltf", box.dump());
   std::string lines;
-  for (int i = 0; i < 3; ++i) lines += R"({"output": "s)" + std::to_string(i) + R"(.png", "scene": )" + sceneOf(sheen) + "}\n";
+  for (int i = 0; i < 3; ++i) lines += R"({"output": "s)" + std::to_string(i) + R"(.png", "scene": )" + sceneOf(model) + "}\n";
   const Result r = run("render --manifest " + write("sweep.jsonl", lines) + " --out-dir " + path("out"));
   ASSERT_EQ(r.status, 0) << r.output;
   size_t said = 0;
-  for (size_t at = r.output.find("KHR_materials_sheen is not drawn"); at != std::string::npos;
-       at = r.output.find("KHR_materials_sheen is not drawn", at + 1))
+  for (size_t at = r.output.find("KHR_materials_iridescence is not drawn"); at != std::string::npos;
+       at = r.output.find("KHR_materials_iridescence is not drawn", at + 1))
     ++said;
   EXPECT_EQ(said, 1u) << r.output;
 }

@@ -17,6 +17,7 @@
 #include "environment/environment_file.h"
 #include "environment/ggx_sampling.h"
 #include "environment/irradiance_sh.h"
+#include "environment/sheen_lobe.h"
 #include "environment/specular_prefilter.h"
 #include "environment/studio_environment.h"
 #include "gpu_test.h"
@@ -78,12 +79,56 @@ TEST(EnvironmentClosedForm, TheBrdfTableIsTheDirectionalAlbedoOfTheSpecularBrdf)
   for (int y = 10; y < 32; y += 3)
     for (int x = 3; x < 32; x += 4) {
       const glm::dvec2 expected = albedoByQuadrature((x + 0.5) / 32, (y + 0.5) / 32, 400);
-      const glm::vec2 got = lut.scaleBias[size_t(y) * 32 + x];
+      const glm::vec4 got = lut.texels[size_t(y) * 32 + x];
       worst = std::max({worst, std::abs(got.x - expected.x), std::abs(got.y - expected.y)});
       EXPECT_NEAR(got.x, expected.x, 5e-3) << "A at NdotV " << (x + 0.5) / 32 << ", roughness " << (y + 0.5) / 32;
       EXPECT_NEAR(got.y, expected.y, 5e-3) << "B at NdotV " << (x + 0.5) / 32 << ", roughness " << (y + 0.5) / 32;
     }
   std::printf("BRDF table against the quadrature: largest difference %.2e\n", worst);
+}
+
+// (H1) The Charlie distribution is normalised: integral of D_s(theta) cos(theta) over the
+// hemisphere is (2 + 1/alpha) / (2 + 1/alpha) = 1 at every roughness.
+TEST(EnvironmentClosedForm, TheSheenDistributionIntegratesToOne) {
+  for (double roughness : {0.05, 0.3, 0.7, 1.0}) {
+    const double alpha = sheenAlpha(roughness);
+    const int n = 20000;
+    double sum = 0;
+    for (int i = 0; i < n; ++i) {
+      const double theta = (i + 0.5) / n * kPi / 2;
+      sum += charlieDistribution(std::cos(theta), alpha) * std::cos(theta) * std::sin(theta) * 2 * kPi * (kPi / 2 / n);
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-4) << "sheen roughness " << roughness;
+  }
+}
+
+// (H4) The table's third channel is the sheen lobe's directional albedo, here by a midpoint
+// rule over the hemisphere of L, independent of the table's Charlie-distributed samples.
+TEST(EnvironmentClosedForm, TheBrdfTableHoldsTheSheensDirectionalAlbedo) {
+  const BrdfLut& lut = brdfLut();
+  double worst = 0;
+  // Below 0.3 the lobe is a spike at grazing that the quadrature cannot resolve.
+  for (int y = 10; y < 32; y += 3)
+    for (int x = 3; x < 32; x += 4) {
+      const double NdotV = (x + 0.5) / 32, alpha = sheenAlpha((y + 0.5) / 32);
+      const glm::dvec3 V(std::sqrt(1 - NdotV * NdotV), 0, NdotV);
+      const int n = 400;
+      double expected = 0;
+      for (int i = 0; i < n; ++i) {
+        const double theta = (i + 0.5) / n * kPi / 2;
+        for (int j = 0; j < 2 * n; ++j) {
+          const double phi = (j + 0.5) / (2 * n) * 2 * kPi;
+          const glm::dvec3 L(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+          const glm::dvec3 H = glm::normalize(L + V);
+          expected +=
+              charlieDistribution(H.z, alpha) * sheenVisibility(L.z, NdotV, alpha) * L.z * std::sin(theta) * (kPi / 2 / n) * (kPi / n);
+        }
+      }
+      const double got = lut.texels[size_t(y) * 32 + x].z;
+      worst = std::max(worst, std::abs(got - expected));
+      EXPECT_NEAR(got, expected, 5e-3) << "E_s at NdotV " << NdotV << ", sheen roughness " << (y + 0.5) / 32;
+    }
+  std::printf("Sheen albedo against the quadrature: largest difference %.2e\n", worst);
 }
 
 // L(w) = 1 + 0.5 w.y + 0.3 w.x: smooth, so the prefilter's estimate must be its GGX integral.

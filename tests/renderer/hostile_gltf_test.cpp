@@ -92,6 +92,21 @@ TEST(HostileGltf, ANegativeIorOrSpecularColourIsReadAsZero) {
   EXPECT_EQ(m.specularColorFactor, glm::vec3(0, 0.5f, 3));
 }
 
+// KHR_materials_sheen's factors are in [0, 1] (its schema): a file's values outside are drawn at
+// the nearest bound, so that H5's share of the base stays in [0, 1]; a colour that is not three
+// numbers is refused, naming it.
+TEST(HostileGltf, SheenFactorsOutsideTheirRangeAreClamped) {
+  json g = triangle();
+  g["materials"] = {{{"extensions", {{"KHR_materials_sheen", {{"sheenColorFactor", {2, -1, 0.5}}, {"sheenRoughnessFactor", 7}}}}}}};
+  g["meshes"][0]["primitives"][0]["material"] = 0;
+  Warnings w;
+  const Material m = loadModel(glbOf(g), "t.glb", DirectoryResolver(""), w)->materials[0];
+  EXPECT_EQ(m.sheenColorFactor, glm::vec3(1, 0, 0.5f));
+  EXPECT_EQ(m.sheenRoughnessFactor, 1.0f);
+  g["materials"][0]["extensions"]["KHR_materials_sheen"]["sheenColorFactor"] = {1, "red", 0};
+  expectRefused(glbOf(g), "/materials/0/extensions/KHR_materials_sheen/sheenColorFactor");
+}
+
 // KHR_materials_variants: more variants than kMaxVariants are refused before any is read, and a
 // mapping's material or variant out of range is refused naming it.
 TEST(HostileGltf, VariantsPastTheLimitOrOutOfRangeAreRefused) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gltf/gltf_loader.h"
 #include "gpu_test.h"
 
 namespace lucent::test {
@@ -75,16 +76,24 @@ TEST_P(AssetThumbnails, RendersWithPlausibleCoverage) {
 }
 
 TEST(ModelLoading, AMaterialExtensionTheRendererIgnoresIsNamedOnce) {
+  // SheenCloth with its sheen renamed iridescence, an extension lucent does not draw.
+  const std::string dir = assetsDir() + "/SheenCloth";
+  const std::vector<uint8_t> file = DirectoryResolver(dir).read("SheenCloth.gltf");
+  std::string text(file.begin(), file.end());
+  for (size_t at; (at = text.find("KHR_materials_sheen")) != std::string::npos;) text.replace(at, 19, "KHR_materials_iridescence");
   Warnings w;
-  loadModelFile(assetsDir() + "/SheenCloth/SheenCloth.gltf", w);
+  loadModel(std::vector<uint8_t>(text.begin(), text.end()), "SheenCloth.gltf", DirectoryResolver(dir), w);
   size_t said = 0;
   for (const std::string& line : w.lines)
-    if (line.find("KHR_materials_sheen is not drawn; the material 'SheenClothMat' (0) is drawn without it") != std::string::npos) ++said;
+    if (line.find("KHR_materials_iridescence is not drawn; the material 'SheenClothMat' (0) is drawn without it") != std::string::npos)
+      ++said;
   EXPECT_EQ(said, 1u);
   // Extensions that are drawn: AttenuationTest's volume and transmission on 16 materials,
-  // SpecularTest's specular, TransmissionRoughnessTest's ior, ClearCoatTest's clear coat.
-  for (const char* drawn : {"/AttenuationTest/AttenuationTest.glb", "/SpecularTest/SpecularTest.glb",
-                            "/TransmissionRoughnessTest/TransmissionRoughnessTest.glb", "/ClearCoatTest/ClearCoatTest.glb"}) {
+  // SpecularTest's specular, TransmissionRoughnessTest's ior, ClearCoatTest's clear coat,
+  // SheenCloth's sheen.
+  for (const char* drawn :
+       {"/AttenuationTest/AttenuationTest.glb", "/SpecularTest/SpecularTest.glb",
+        "/TransmissionRoughnessTest/TransmissionRoughnessTest.glb", "/ClearCoatTest/ClearCoatTest.glb", "/SheenCloth/SheenCloth.gltf"}) {
     Warnings w2;
     loadModelFile(assetsDir() + drawn, w2);
     std::string said2;

@@ -131,7 +131,10 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
                                rm.base.specularFactor,
                                rm.base.specularColorFactor,
                                rm.base.clearcoatFactor,
-                               rm.base.clearcoatRoughnessFactor};
+                               rm.base.clearcoatRoughnessFactor,
+                               glm::dvec3(0),
+                               glm::dvec3(rm.base.sheenColorFactor),
+                               rm.base.sheenRoughnessFactor};
     const glm::dvec3 expected = reference::shade(s, m, scene, &studio, lit.visibility[p]).total();
     for (int ch = 0; ch < 3; ++ch) {
       const double got = img.rgba[p * 4 + ch];
@@ -201,13 +204,15 @@ TEST_F(GpuTest, SharedAssetMatchesReference) {
 
 // An 8-bit file keeps the Display G-buffer targets (shading.md, "Precision"): the display
 // colour they give stays within half an 8-bit step of the Float targets' (a 16-bit PNG's), dark
-// and saturated base colours, translucency and emission included.
+// and saturated base colours, translucency, emission and the sheen and clear coat layers included.
 TEST_F(GpuTest, DisplayPrecisionStaysUnderHalfAnEightBitStep) {
   auto model = sphereModel({0, 0, 0}, 1.0);
   for (const char* material : {R"("baseColorFactor": [0.02, 0.005, 0.3, 1], "roughnessFactor": 0.4, "emissiveFactor": [0.003, 0, 0])",
                                R"("baseColorFactor": [0.7, 0.5, 0.3, 1], "roughnessFactor": 0.5, "metallicFactor": 0.3)",
                                R"("baseColorFactor": [0.9, 0.6, 0.5, 1], "translucency": {"power": 3, "distortion": 0.3, "scale": 2,
-                                  "tint": [1, 0.4, 0.1], "thickness": {"value": 0.03}})"}) {
+                                  "tint": [1, 0.4, 0.1], "thickness": {"value": 0.03}})",
+                               R"("baseColorFactor": [0.1, 0.05, 0.2, 1], "roughnessFactor": 0.8, "sheenColorFactor": [0.8, 0.6, 0.9],
+                                  "sheenRoughnessFactor": 0.3, "clearcoatFactor": 0.6, "clearcoatRoughnessFactor": 0.2)"}) {
     auto scene = [&](int bitDepth) {
       return R"({"model": {"uri": "m"}, "camera": {"frame": {"azimuth": 20}},
         "lights": [{"type": "point", "position": [0.5, 1, 3], "intensity": 12}, {"type": "directional", "direction": [0.1, 0, 1], "intensity": 3}],
@@ -271,6 +276,11 @@ const std::string kSpecular =
 const std::string kCoated =
     R"("baseColorFactor": [0.7, 0.1, 0.1, 1], "metallicFactor": 0.3, "roughnessFactor": 0.7, "emissiveFactor": [0.02, 0, 0],
        "clearcoatFactor": 0.8, "clearcoatRoughnessFactor": 0.15)";
+// KHR_materials_sheen (H0-H5): a velvet's sheen over a dark, rough base, seen and lit at
+// grazing angles where the sheen is strongest.
+const std::string kSheen =
+    R"("baseColorFactor": [0.15, 0.05, 0.3, 1], "metallicFactor": 0, "roughnessFactor": 0.8,
+       "sheenColorFactor": [0.9, 0.7, 1.0], "sheenRoughnessFactor": 0.45)";
 const std::string kOpaque =
     R"("baseColorFactor": [0.3, 0.8, 0.4, 1], "metallicFactor": 0.7, "roughnessFactor": 0.4, "emissiveFactor": [0.02, 0.01, 0.0])";
 
@@ -310,6 +320,19 @@ INSTANTIATE_TEST_SUITE_P(
             "TranslucentUnderAClearcoat", R"({"position": [0.5, 0.8, 5], "target": [0, 0, 0]})",
             R"([{"type": "directional", "direction": [0.1, -0.2, 1], "intensity": 4}, {"type": "point", "position": [2, 2, 2], "intensity": 15}])",
             kTranslucent + R"(, "clearcoatFactor": 1, "clearcoatRoughnessFactor": 0.05)"},
+        // Unshadowed: the sheen peaks where light grazes, which is the shadow maps' terminator band,
+        // where PCF's soft edge reaches past the two pixels the comparison leaves out and shadows
+        // the peak by up to 0.4 % (shadow_test.cpp holds the maps to the ray cast).
+        AnalyticCase{
+            "SheenedVelvetAtGrazingLight", R"({"frame": {"azimuth": 30, "elevation": 10}})",
+            R"([{"type": "directional", "direction": [-1, -0.2, 0.3], "intensity": 3, "castShadows": false}, {"type": "point", "position": [0, 2, -3], "intensity": 20, "castShadows": false}])",
+            kSheen},
+        // Every layer at once: a translucent base under a sheen under a clear coat.
+        AnalyticCase{
+            "TranslucentUnderASheenAndAClearcoat", R"({"position": [0.5, 0.8, 5], "target": [0, 0, 0]})",
+            R"([{"type": "directional", "direction": [0.1, -0.2, 1], "intensity": 4}, {"type": "point", "position": [2, 2, 2], "intensity": 15}])",
+            kTranslucent +
+                R"(, "sheenColorFactor": [0.6, 0.6, 0.5], "sheenRoughnessFactor": 0.7, "clearcoatFactor": 0.5, "clearcoatRoughnessFactor": 0.3)"},
         AnalyticCase{"OpaqueMetalEveryLightType", R"({"frame": {"azimuth": 10, "elevation": 30, "projection": "orthographic"}})",
                      R"([{"type": "directional", "direction": [0, -1, -1], "intensity": 2},
                          {"type": "point", "position": [1, 2, 3], "intensity": 20},

@@ -70,6 +70,30 @@ glm::dvec3 clearcoatDirect(glm::dvec3 Nc, glm::dvec3 V, glm::dvec3 L, glm::dvec3
   return E * ggxLobe(std::clamp(glm::dot(Nc, H), 0.0, 1.0), NdotL, std::clamp(glm::dot(Nc, V), 0.0, 1.0), roughness * roughness) * NdotL;
 }
 
+// (H1)-(H3) the sheen's lobe, times E and N.L: Charlie's distribution and visibility, alpha_s
+// the floored roughness squared.
+glm::dvec3 sheenDirect(glm::dvec3 N, glm::dvec3 V, glm::dvec3 L, glm::dvec3 E, glm::dvec3 color, double roughness) {
+  const double NdotL = std::clamp(glm::dot(N, L), 0.0, 1.0);
+  if (NdotL <= 0) return glm::dvec3(0);
+  const double NdotV = std::clamp(glm::dot(N, V), 0.0, 1.0);
+  const glm::dvec3 H = glm::length(L + V) > 0 ? unit(L + V) : N;
+  const double alpha = std::pow(std::max(roughness, 1e-3), 2);
+  const double NdotH = std::clamp(glm::dot(N, H), 0.0, 1.0);
+  const double D = (2 + 1 / alpha) * std::pow(1 - NdotH * NdotH, 1 / (2 * alpha)) / (2 * kPi);
+  auto lambda = [&](double c) {
+    auto l = [&](double x) {
+      const double t = (1 - alpha) * (1 - alpha);
+      auto mix = [&](double a, double b) { return a + (b - a) * t; };
+      return mix(21.5473, 25.3245) / (1 + mix(3.82987, 3.32435) * std::pow(x, mix(0.19823, 0.16801))) + mix(-1.97760, -1.27393) * x +
+             mix(-4.32054, -4.85967);
+    };
+    return c < 0.5 ? std::exp(l(c)) : std::exp(2 * l(0.5) - l(1 - c));
+  };
+  const double den = (1 + lambda(NdotV) + lambda(NdotL)) * 4 * NdotV * NdotL;
+  const double vis = den > 0 ? std::clamp(1 / den, 0.0, 1.0) : 0;
+  return color * D * vis * E * NdotL;
+}
+
 // (I0) the map's direction for a world direction: turned back by the rotation about +Y.
 glm::dvec3 environmentDirection(glm::dvec3 d, double rotation) {
   const double c = std::cos(rotation), s = std::sin(rotation);
@@ -96,11 +120,12 @@ glm::dvec3 prefiltered(const PrefilteredSpecular& specular, glm::dvec3 m, double
   return glm::mix(bilinear(specular.levels[lower], uv), bilinear(specular.levels[upper], uv), lod - lower);
 }
 
-// (A, B) of the split-sum table at (NdotV, roughness): bilinear, clamped to its texel centres.
-glm::dvec2 scaleBias(const BrdfLut& lut, double NdotV, double roughness) {
+// The BRDF table at (NdotV, roughness): (A, B) of the split sum and the sheen's E_s, bilinear,
+// clamped to its texel centres.
+glm::dvec3 brdfTable(const BrdfLut& lut, double NdotV, double roughness) {
   const double x = std::clamp(NdotV * lut.size - 0.5, 0.0, lut.size - 1.0), y = std::clamp(roughness * lut.size - 0.5, 0.0, lut.size - 1.0);
   const int x0 = int(x), y0 = int(y), x1 = std::min(x0 + 1, lut.size - 1), y1 = std::min(y0 + 1, lut.size - 1);
-  auto at = [&](int tx, int ty) { return glm::dvec2(lut.scaleBias[size_t(ty) * lut.size + tx]); };
+  auto at = [&](int tx, int ty) { return glm::dvec3(lut.texels[size_t(ty) * lut.size + tx]); };
   return glm::mix(glm::mix(at(x0, y0), at(x1, y0), x - x0), glm::mix(at(x0, y1), at(x1, y1), x - x0), y - y0);
 }
 
@@ -109,7 +134,7 @@ glm::dvec3 environmentSpecular(glm::dvec3 N, glm::dvec3 V, double roughness, dou
                                const ResolvedEnvironment& e, const EnvironmentInputs& in) {
   const double NdotV = std::clamp(glm::dot(N, V), 0.0, 1.0);
   const glm::dvec3 R = 2 * glm::dot(N, V) * N - V;
-  const glm::dvec2 ab = scaleBias(in.lut, NdotV, roughness);
+  const glm::dvec3 ab = brdfTable(in.lut, NdotV, roughness);
   const double alpha = roughness * roughness;
   const double so = std::clamp(std::pow(NdotV + occlusion, std::exp2(-16 * alpha - 1)) - 1 + occlusion, 0.0, 1.0);
   return prefiltered(in.lighting.specular, environmentDirection(R, e.rotation), roughness) * (f.f0 * ab.x + f.f90 * ab.y) * so;
@@ -138,7 +163,7 @@ Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedSc
   r.emission = s.emission;
   r.ambient = cReflected * scene.ambient * s.occlusion;
   if (scene.environment) r.ambient += environmentTerm(s, N, V, cReflected, f, *scene.environment, *environment);
-  glm::dvec3 coatDirect(0);  // (C2), each light's, shadowed as its direct term
+  glm::dvec3 coatDirect(0), sheenDirectSum(0);  // (C2), (H3): each light's, shadowed as its direct term
   const glm::dvec3 Nc = glm::length(s.clearcoatNormal) > 0 ? unit(s.clearcoatNormal) : N;
   for (size_t k = 0; k < scene.lights.size(); ++k) {
     const Light& light = scene.lights[k];
@@ -148,6 +173,7 @@ Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedSc
     const double v = visibility.empty() ? 1.0 : visibility[k];
     r.direct += brdfDirect(N, V, L, E, cReflected, f, alpha) * v;
     coatDirect += clearcoatDirect(Nc, V, L, E, s.clearcoatRoughness) * v;
+    sheenDirectSum += sheenDirect(N, V, L, E, s.sheenColor, s.sheenRoughness) * v;
     if (!m.translucent) continue;
     // (T5) what wrapping the diffuse term adds, unshadowed: the light the medium carries.
     const double NdotL = glm::dot(N, L);
@@ -157,6 +183,20 @@ Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedSc
     const double x = std::clamp(glm::dot(V, -vLT), 0.0, 1.0);
     const double back = (m.power == 0 ? 1.0 : std::pow(x, m.power)) * m.scale * light.translucencyScale;
     r.translucency += (cDiff / kPi) * E * (back + m.ambient) * s.thickness;
+  }
+  if (s.sheenColor != glm::dvec3(0)) {
+    // (H5) the base under the sheen, everything but its emission; (H3), (H4) the sheen's own.
+    const double NdotV = std::clamp(glm::dot(N, V), 0.0, 1.0);
+    const double albedo = brdfTable(environment->lut, NdotV, s.sheenRoughness).z;
+    const double baseScale = 1 - std::max({s.sheenColor.r, s.sheenColor.g, s.sheenColor.b}) * albedo;
+    r.ambient *= baseScale;
+    r.direct = r.direct * baseScale + sheenDirectSum;
+    r.translucency *= baseScale;
+    if (scene.environment)
+      r.ambient += scene.environment->intensity * s.sheenColor *
+                   prefiltered(environment->lighting.specular,
+                               environmentDirection(2 * glm::dot(N, V) * N - V, scene.environment->rotation), s.sheenRoughness) *
+                   albedo * s.occlusion;
   }
   if (s.clearcoat <= 0) return r;
   // (C1) the coat's cover, (C3) its environment, (C4) every other term under it.

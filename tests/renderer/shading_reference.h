@@ -23,6 +23,9 @@ struct SurfaceInputs {
   // reference is given).
   double clearcoat = 0, clearcoatRoughness = 0;
   glm::dvec3 clearcoatNormal{0};
+  // The sheen's (H0): colour (black: none) and roughness.
+  glm::dvec3 sheenColor{0};
+  double sheenRoughness = 0;
 };
 
 struct MaterialInputs {
@@ -44,7 +47,7 @@ struct EnvironmentInputs {
   const BrdfLut& lut;
 };
 
-// `environment` is required when scene.environment is set. `visibility`: V_k of each light at
+// `environment` is required when scene.environment is set or the surface has a sheen (its table). `visibility`: V_k of each light at
 // the surface (shading.md S1; reference_occluders.h casts it), multiplying its direct term
 // alone; empty, every light reaches the surface.
 Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedScene& scene, const EnvironmentInputs* environment = nullptr,
