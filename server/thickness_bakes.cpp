@@ -108,7 +108,7 @@ void setBakeOption(BakeSettings& s, const std::string& name, const std::string& 
 
 std::vector<int> materialsToBake(const Model& model, const std::vector<std::string>& names, const std::string& modelName,
                                  const std::string& namesWhere) {
-  const std::vector<bool> drawn = model.drawnMaterials();
+  const std::vector<bool> drawn = model.materialsWithTriangles();
   std::vector<int> out;
   if (names.empty()) {
     for (size_t i = 0; i < drawn.size(); ++i)
@@ -207,11 +207,15 @@ BakedScene ThicknessBakes::apply(const std::shared_ptr<const Model>& model, Reso
   const auto start = std::chrono::steady_clock::now();
   BakedScene out;
   out.model = model;
-  const std::vector<bool> drawn = model->drawnMaterials();
+  const std::vector<bool> drawn = model->materialsWithTriangles();
   std::vector<int> needed;
   for (size_t i = 0; i < scene.materials.size(); ++i) {
-    const auto& t = scene.materials[i].translucency;
-    if (t && t->thickness == ThicknessKind::Bake && drawn[i]) needed.push_back(static_cast<int>(i));
+    auto& t = scene.materials[i].translucency;
+    if (!t || t->thickness != ThicknessKind::Bake) continue;
+    if (drawn[i])
+      needed.push_back(static_cast<int>(i));
+    else
+      t.reset();  // only points and lines draw it, if anything: they have no surface to bake, and are drawn opaque
   }
   out.needed = needed.size();
   if (needed.empty()) {

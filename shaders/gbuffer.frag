@@ -22,6 +22,7 @@
 layout(constant_id = 5) const bool SPECULAR_LAYER = false;
 layout(constant_id = 6) const bool CLEARCOAT_LAYER = false;
 layout(constant_id = 7) const bool SHEEN_LAYER = false;
+layout(constant_id = 8) const bool POINTS = false;  // the draw is glTF points: each a disc (shading.md "Points and lines")
 
 layout(location = 0) out vec4 gb0;
 layout(location = 1) out vec4 gb1;
@@ -36,6 +37,7 @@ vec2 encodedNormal(vec3 N) { return dot(N, N) > 0.0 ? encodeNormal(N) : vec2(0.5
 void main() {
   MaterialData m = materials[draw.material];
   Surface s = materialSurface(m);
+  if (POINTS && dot(gl_PointCoord * 2.0 - 1.0, gl_PointCoord * 2.0 - 1.0) > 1.0) discard;
   if (m.alphaCutoff >= 0.0 && s.baseColor.a < m.alphaCutoff) discard;
   gb0 = vec4(clamp(s.baseColor.rgb, 0.0, 1.0), s.occlusion);
   gb1 = vec4(encodedNormal(s.N), s.metallic, s.roughness);

@@ -38,4 +38,5 @@ void main() {
 #else
   gl_Position = frame.viewProjection * vec4(inPosition, 1.0);
 #endif
+  gl_PointSize = frame.pointSize;  // read only where the G-buffer pass draws points
 }

@@ -149,6 +149,7 @@ Surface materialSurface(MaterialData m) {
   Surface s;
   s.baseColor = m.baseColorFactor * SAMPLE_SLOT(m, SLOT_BASE_COLOR, vec4(1.0)) * (VERTEX_COLOR ? inColor : vec4(1.0));
   vec3 n = safeNormalize(inNormal);
+  if (dot(n, n) == 0.0) n = viewVector(inPosition);  // a point or line without normals faces the viewer
   if (!gl_FrontFacing && m.doubleSided != 0) n = -n;  // double-sided: face the viewer
   s.N = mappedNormal(slotTextures[SLOT_NORMAL], m.slots[SLOT_NORMAL], m.normalScale, n);
   vec4 mr = SAMPLE_SLOT(m, SLOT_METALLIC_ROUGHNESS, vec4(1.0));

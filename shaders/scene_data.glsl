@@ -70,7 +70,7 @@ layout(std140, set = 0, binding = BINDING_FRAME) uniform Frame {
   vec3 eye;                  // camera position
   float orthographic;        // 1 when orthographic, else 0
   vec3 forward;              // unit view direction
-  float unused0;
+  float pointSize;           // a point's diameter in the G-buffer's pixels (renderer/gpu/point_and_line_sizes.h)
   vec3 ambient;              // ambient color x intensity
   float minLightDistanceSq;  // (1e-4 R)^2: the closest a light may be, so E stays finite
   uvec2 size;                // width, height of the G-buffer

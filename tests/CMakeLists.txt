@@ -21,6 +21,7 @@ add_executable(renderer_tests
   renderer/scene_schema_test.cpp
   renderer/translucency_preset_test.cpp
   renderer/model_test.cpp
+  renderer/points_and_lines_test.cpp
   renderer/hostile_gltf_test.cpp
   renderer/texture_sampling_test.cpp
   renderer/material_inputs_test.cpp

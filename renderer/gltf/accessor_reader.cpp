@@ -161,4 +161,23 @@ std::vector<uint32_t> triangulate(const std::vector<uint32_t>& in, int mode) {
   return out;
 }
 
+std::vector<uint32_t> lineSegments(const std::vector<uint32_t>& in, int mode) {
+  if (mode == TINYGLTF_MODE_LINE) return {in.begin(), in.begin() + in.size() / 2 * 2};
+  std::vector<uint32_t> out;
+  for (size_t i = 1; i < in.size(); ++i) out.insert(out.end(), {in[i - 1], in[i]});
+  if (mode == TINYGLTF_MODE_LINE_LOOP && in.size() > 2) out.insert(out.end(), {in.back(), in.front()});
+  return out;
+}
+
+uint64_t elementCount(int mode, uint64_t indexCount) {
+  switch (mode) {
+    case TINYGLTF_MODE_POINTS: return indexCount;
+    case TINYGLTF_MODE_LINE: return indexCount / 2;
+    case TINYGLTF_MODE_LINE_LOOP: return indexCount > 2 ? indexCount : indexCount / 2;
+    case TINYGLTF_MODE_LINE_STRIP: return indexCount >= 1 ? indexCount - 1 : 0;
+    case TINYGLTF_MODE_TRIANGLES: return indexCount / 3;
+    default: return indexCount >= 2 ? indexCount - 2 : 0;  // strips and fans
+  }
+}
+
 }  // namespace lucent

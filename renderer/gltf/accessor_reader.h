@@ -46,4 +46,10 @@ class AccessorReader {
 // Triangle lists from lists, strips and fans (glTF 2.0 section 3.7.2.1), in `mode`'s winding.
 std::vector<uint32_t> triangulate(const std::vector<uint32_t>& in, int mode);
 
+// Segment lists (pairs of indices) from lines, line loops and line strips (the same section).
+std::vector<uint32_t> lineSegments(const std::vector<uint32_t>& in, int mode);
+
+// What a primitive of `mode` with `indexCount` indices draws: triangles, segments or points.
+uint64_t elementCount(int mode, uint64_t indexCount);
+
 }  // namespace lucent

@@ -57,7 +57,8 @@ class Loader {
     for (int root : sceneRoots()) visit(root, glm::dmat4(1.0), 0);
     if (usesDefaultMaterial_) m_->materials.push_back(Material{"default"});
     assignVariantMaterials();
-    if (m_->indices.empty()) throw InputError(where("/meshes"), "the default scene has no triangles to draw");
+    if (m_->indices.empty() && m_->pointsAndLines.empty())
+      throw InputError(where("/meshes"), "the default scene has no triangles, lines or points to draw");
     computeBounds();
     return model;
   }
@@ -553,21 +554,21 @@ class Loader {
     for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
       const tinygltf::Primitive& p = mesh.primitives[pi];
       const std::string at = "/meshes/" + std::to_string(meshIndex) + "/primitives/" + std::to_string(pi);
-      if (p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != TINYGLTF_MODE_TRIANGLE_STRIP && p.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-        warnings_.add(where(at) + ": points and lines are not drawn; primitive skipped");
-        continue;
-      }
       const int positionAccessor = attribute(p, "POSITION");
       if (positionAccessor < 0) {
         warnings_.add(where(at) + ": no POSITION attribute; primitive skipped");
         continue;
       }
-      addPrimitive(p, at, positionAccessor, placements, meshIndex, static_cast<int>(pi));
+      if (p.mode >= TINYGLTF_MODE_TRIANGLES)  // 4-6; gltf_properties refuses a mode outside 0-6
+        addPrimitive(p, at, positionAccessor, placements, meshIndex, static_cast<int>(pi));
+      else
+        addPointsOrLines(p, at, positionAccessor, placements);
     }
   }
 
   // What a primitive will cost, from its accessors' counts alone, charged before a byte of it
-  // is read: its triangles against the triangle limit, and the bytes it decodes (each
+  // is read: its triangles (or points, or segments: each counts as a triangle) against the
+  // triangle limit, and the bytes it decodes (each
   // attribute as up to four floats, its indices read and triangulated, the vertices built)
   // against the model's budget, once for each of the `copies` placed. A 460-byte file can
   // declare 10^8-element accessors.
@@ -585,13 +586,14 @@ class Loader {
     const uint64_t vertexCount = accessors_.accessor(positionAccessor, at + "/attributes/POSITION").count;
     const uint64_t indexCount = p.indices >= 0 ? accessors_.accessor(p.indices, at + "/indices").count : vertexCount;
     if (p.indices >= 0) add(checkedMul(indexCount, 2 * sizeof(uint32_t)), "/accessors/" + std::to_string(p.indices) + "/count");
-    const uint64_t triangles = p.mode == TINYGLTF_MODE_TRIANGLES ? indexCount / 3 : indexCount >= 2 ? indexCount - 2 : 0;
+    const uint64_t triangles = elementCount(p.mode, indexCount);
     const std::optional<uint64_t> placed = checkedMul(triangles, copies);
-    if (!placed || *placed > limits_.maxTriangles || m_->triangleCount() + *placed > limits_.maxTriangles)
+    if (!placed || *placed > limits_.maxTriangles || elementsPlaced_ + *placed > limits_.maxTriangles)
       throw InputError(where(at), "the model has more than " + std::to_string(limits_.maxTriangles) + " triangles",
                        InputErrorKind::TooLarge);
     add(checkedMul(triangles, 6 * sizeof(uint32_t)), at);
     add(checkedMul(attribute(p, "NORMAL") >= 0 ? vertexCount : 3 * triangles, sizeof(Vertex) + sizeof(uint32_t)), at);
+    elementsPlaced_ += *placed;
     const std::optional<uint64_t> copied = checkedMul(bytes, copies);
     if (!copied) throw InputError(where(at), "the element count overflows 64 bits", InputErrorKind::TooLarge);
     bytes = *copied;
@@ -622,7 +624,7 @@ class Loader {
     cancel_.check();
     chargePrimitive(p, at, positionAccessor, placements.size());
     const Attributes a = readAttributes(p, at, positionAccessor);
-    const std::vector<uint32_t> kept = finiteTriangles(triangulate(accessors_.readIndices(p, a.count, at), p.mode), a.position, at);
+    const std::vector<uint32_t> kept = finiteElements(triangulate(accessors_.readIndices(p, a.count, at), p.mode), 3, a.position, at);
     // Read once a glTF primitive, shared by every node and instance that places it.
     auto& mapping = mappingOf_[{meshIndex, primitiveIndex}];
     if (!mapping) mapping = std::make_shared<const Model::VariantMapping>(variantMapping(p, at));
@@ -630,6 +632,38 @@ class Loader {
       cancel_.check();
       appendPlaced(p, a, kept, placement, meshIndex, primitiveIndex);
       if (m_->primitives.size() > primitiveMappings_.size()) primitiveMappings_.push_back(mapping);
+    }
+  }
+
+  // Points and lines (modes 0-3): read once, placed at every placement in Model::pointsAndLines,
+  // without tangents (they have no surface to map) and, without NORMAL, facing the viewer.
+  void addPointsOrLines(const tinygltf::Primitive& p, const std::string& at, int positionAccessor,
+                        const std::vector<Placement>& placements) {
+    cancel_.check();
+    chargePrimitive(p, at, positionAccessor, placements.size());
+    const Attributes a = readAttributes(p, at, positionAccessor);
+    const bool points = p.mode == TINYGLTF_MODE_POINTS;
+    const std::vector<uint32_t> read = accessors_.readIndices(p, a.count, at);
+    const std::vector<uint32_t> kept = finiteElements(points ? read : lineSegments(read, p.mode), points ? 1 : 2, a.position, at);
+    PointsAndLines& out = m_->pointsAndLines;
+    for (const Placement& placement : placements) {
+      cancel_.check();
+      Primitive prim;
+      prim.firstIndex = static_cast<uint32_t>(out.indices.size());
+      prim.indexCount = static_cast<uint32_t>(kept.size());
+      prim.material = p.material >= 0 && p.material < defaultMaterial_ ? p.material : useDefaultMaterial();
+      prim.hasUv0 = !a.uv0.empty();
+      prim.hasUv1 = !a.uv1.empty();
+      prim.hasThickness = !a.thickness.empty();
+      prim.hasColor = !a.color.empty();
+      const uint32_t base = static_cast<uint32_t>(out.vertices.size());
+      for (uint32_t i = 0; i < a.count; ++i) {
+        Vertex v = makeVertex(a, i, placement);
+        v.tangent = glm::vec4(0);
+        out.vertices.push_back(v);
+      }
+      for (uint32_t k : kept) out.indices.push_back(base + k);
+      if (prim.indexCount) (points ? out.points : out.lines).push_back(prim);
     }
   }
 
@@ -680,21 +714,24 @@ class Loader {
     return a;
   }
 
-  // The triangles whose three corners are finite; the others are dropped, never drawn.
-  std::vector<uint32_t> finiteTriangles(const std::vector<uint32_t>& triangles, const std::vector<float>& position, const std::string& at) {
+  // The triangles (corners 3), segments (2) or points (1) whose every corner is finite; the
+  // others are dropped, never drawn.
+  std::vector<uint32_t> finiteElements(const std::vector<uint32_t>& elements, size_t corners, const std::vector<float>& position,
+                                       const std::string& at) {
     std::vector<uint32_t> kept;
-    kept.reserve(triangles.size());
+    kept.reserve(elements.size());
     size_t dropped = 0;
     auto finite = [&](uint32_t v) {
       return std::isfinite(position[v * 3]) && std::isfinite(position[v * 3 + 1]) && std::isfinite(position[v * 3 + 2]);
     };
-    for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
-      if (finite(triangles[t]) && finite(triangles[t + 1]) && finite(triangles[t + 2]))
-        kept.insert(kept.end(), {triangles[t], triangles[t + 1], triangles[t + 2]});
+    for (size_t e = 0; e + corners <= elements.size(); e += corners) {
+      if (std::all_of(elements.begin() + e, elements.begin() + e + corners, finite))
+        kept.insert(kept.end(), elements.begin() + e, elements.begin() + e + corners);
       else
         ++dropped;
     }
-    if (dropped) warnings_.add(where(at) + ": " + std::to_string(dropped) + " triangles with NaN or infinite positions dropped");
+    const char* what = corners == 3 ? " triangles" : corners == 2 ? " line segments" : " points";
+    if (dropped) warnings_.add(where(at) + ": " + std::to_string(dropped) + what + " with NaN or infinite positions dropped");
     return kept;
   }
 
@@ -761,21 +798,27 @@ class Loader {
     return defaultMaterial_;
   }
 
-  // Bounding sphere: centre of the bounding box, radius to the farthest vertex in use.
+  // Bounding sphere: centre of the bounding box, radius to the farthest vertex in use (by a
+  // triangle, a line or a point).
   void computeBounds() {
     Bounds& b = m_->bounds;
     b.min = glm::dvec3(std::numeric_limits<double>::max());
     b.max = -b.min;
-    for (uint32_t i : m_->indices) {
-      b.min = glm::min(b.min, glm::dvec3(m_->vertices[i].position));
-      b.max = glm::max(b.max, glm::dvec3(m_->vertices[i].position));
-    }
+    forEachDrawnVertex([&](glm::dvec3 p) {
+      b.min = glm::min(b.min, p);
+      b.max = glm::max(b.max, p);
+    });
     b.center = 0.5 * (b.min + b.max);
     double r2 = 0;
-    for (uint32_t i : m_->indices)
-      r2 = std::max(r2, glm::dot(glm::dvec3(m_->vertices[i].position) - b.center, glm::dvec3(m_->vertices[i].position) - b.center));
+    forEachDrawnVertex([&](glm::dvec3 p) { r2 = std::max(r2, glm::dot(p - b.center, p - b.center)); });
     b.radius = std::sqrt(r2);
     if (!(b.radius > 0)) b.radius = std::max(1e-6, glm::length(b.center) * 1e-6);
+  }
+
+  template <class Visit>
+  void forEachDrawnVertex(Visit visit) const {
+    for (uint32_t i : m_->indices) visit(glm::dvec3(m_->vertices[i].position));
+    for (uint32_t i : m_->pointsAndLines.indices) visit(glm::dvec3(m_->pointsAndLines.vertices[i].position));
   }
 
   // The attributes readAttributes reads; chargePrimitive counts exactly these.
@@ -789,6 +832,7 @@ class Loader {
   ModelLimits limits_;
   const Cancellation& cancel_;
   uint64_t nodeInstances_ = 0, decodedBytes_ = 0;
+  uint64_t elementsPlaced_ = 0;  // triangles, segments and points charged so far (chargePrimitive)
   Model* m_ = nullptr;
   // KHR_materials_pbrSpecularGlossiness: the images converted so far, by their sources and
   // factors (base colour, metallic-roughness), and the decoding they may still spend.

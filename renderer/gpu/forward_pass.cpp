@@ -120,7 +120,7 @@ void ForwardPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
   for (const auto& [depth, i] : order) {
     const Primitive& p = model.primitives[i];
     const gpu::MaterialData& m = materials[p.material];
-    const Variant variant{GbufferPass::variantOf(p, m), frame.lights, frame.environment, frame.shadowFilter};
+    const Variant variant{GbufferPass::variantOf(p, m, true), frame.lights, frame.environment, frame.shadowFilter};
     if (variant != bound) {
       cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline(variant));
       bound = variant;

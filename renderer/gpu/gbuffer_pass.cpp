@@ -80,16 +80,18 @@ GbufferPass::Sets GbufferPass::bind(FrameDescriptors& descriptors, const FrameBu
   return sets;
 }
 
-GbufferPass::Variant GbufferPass::variantOf(const Primitive& p, const gpu::MaterialData& m) {
+GbufferPass::Variant GbufferPass::variantOf(const Primitive& p, const gpu::MaterialData& m, bool surface) {
   bool textured = false;
   for (const gpu::TextureSlot& slot : m.slots) textured = textured || slot.indexTexCoord.x >= 0;
-  // The base's normal map, or the clear coat's: both read the same tangent frame.
-  const bool normalMap = m.slots[gpu::SLOT_NORMAL].indexTexCoord.x >= 0 || m.slots[gpu::SLOT_CLEARCOAT_NORMAL].indexTexCoord.x >= 0;
+  // The base's normal map, or the clear coat's: both read the same tangent frame. A point or a
+  // line has no surface to map.
+  const bool normalMap =
+      surface && (m.slots[gpu::SLOT_NORMAL].indexTexCoord.x >= 0 || m.slots[gpu::SLOT_CLEARCOAT_NORMAL].indexTexCoord.x >= 0);
   return {textured, p.hasColor, m.thicknessMode == gpu::THICKNESS_VERTEX, normalMap && p.hasTangents, normalMap && !p.hasTangents};
 }
 
-const vk::raii::Pipeline& GbufferPass::pipeline(const FrameShape& shape, const Variant& v) {
-  const auto key = std::make_tuple(shape.precision, shape.layers, v);
+const vk::raii::Pipeline& GbufferPass::pipeline(const FrameShape& shape, const Variant& v, vk::PrimitiveTopology topology) {
+  const auto key = std::make_tuple(shape.precision, shape.layers, v, topology);
   if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second;
   const Specialization specialization = {v.textured,
                                          v.vertexColor,
@@ -98,7 +100,8 @@ const vk::raii::Pipeline& GbufferPass::pipeline(const FrameShape& shape, const V
                                          v.derivativeFrame,
                                          shape.hasLayer(gpu::GBUFFER_LAYER_SPECULAR),
                                          shape.hasLayer(gpu::GBUFFER_LAYER_CLEARCOAT),
-                                         shape.hasLayer(gpu::GBUFFER_LAYER_SHEEN)};
+                                         shape.hasLayer(gpu::GBUFFER_LAYER_SHEEN),
+                                         topology == vk::PrimitiveTopology::ePointList};
   const vk::SpecializationInfo spec = specialization.info();
   // Reversed Z: nearer is greater.
   vk::PipelineDepthStencilStateCreateInfo depth({}, true, true, vk::CompareOp::eGreater);
@@ -107,12 +110,13 @@ const vk::raii::Pipeline& GbufferPass::pipeline(const FrameShape& shape, const V
     b.colorWriteMask =
         vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG | vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA;
   vk::PipelineColorBlendStateCreateInfo blend({}, false, vk::LogicOp::eCopy, blends);
-  return pipelines_.emplace(key, modelPipeline(device_, layout_, renderPass(shape), {vertexShader_, &fragmentShader_, &spec}, depth, blend))
-      .first->second;
+  const ModelPipelineStages stages{vertexShader_, &fragmentShader_, &spec, false, topology};
+  return pipelines_.emplace(key, modelPipeline(device_, layout_, renderPass(shape), stages, depth, blend)).first->second;
 }
 
 void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu,
-                         const std::vector<gpu::MaterialData>& materials, const Sets& sets, const std::vector<bool>& blended) {
+                         const std::vector<gpu::MaterialData>& materials, const Sets& sets, const std::vector<bool>& blended,
+                         float lineWidth) {
   const vk::Extent2D extent = targets.shape.internal;
   // One clear value an attachment: the colour targets the frame has, then the depth.
   std::vector<vk::ClearValue> clears;
@@ -127,15 +131,29 @@ void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
   cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 0, sets.frame, {});
   cmd.bindVertexBuffers(0, *gpu.vertices().buffer, vk::DeviceSize(0));
   cmd.bindIndexBuffer(*gpu.indices().buffer, 0, vk::IndexType::eUint32);
+  recordDraws(cmd, targets.shape, gpu.model().primitives, materials, sets, &blended, vk::PrimitiveTopology::eTriangleList);
+  const PointsAndLines& pointsAndLines = gpu.model().pointsAndLines;
+  if (!pointsAndLines.empty()) {
+    cmd.bindVertexBuffers(0, *gpu.pointAndLineVertices().buffer, vk::DeviceSize(0));
+    cmd.bindIndexBuffer(*gpu.pointAndLineIndices().buffer, 0, vk::IndexType::eUint32);
+    recordDraws(cmd, targets.shape, pointsAndLines.points, materials, sets, nullptr, vk::PrimitiveTopology::ePointList);
+    recordDraws(cmd, targets.shape, pointsAndLines.lines, materials, sets, nullptr, vk::PrimitiveTopology::eLineList, lineWidth);
+  }
+  cmd.endRenderPass();
+}
+
+void GbufferPass::recordDraws(const vk::raii::CommandBuffer& cmd, const FrameShape& shape, const std::vector<Primitive>& primitives,
+                              const std::vector<gpu::MaterialData>& materials, const Sets& sets, const std::vector<bool>* blended,
+                              vk::PrimitiveTopology topology, float lineWidth) {
   std::optional<Variant> bound;
-  const std::vector<Primitive>& primitives = gpu.model().primitives;
   for (size_t i = 0; i < primitives.size(); ++i) {
-    if (blended[i]) continue;  // the forward pass's
+    if (blended && (*blended)[i]) continue;  // the forward pass's
     const Primitive& p = primitives[i];
     const gpu::MaterialData& m = materials[p.material];
-    const Variant variant = variantOf(p, m);
+    const Variant variant = variantOf(p, m, topology == vk::PrimitiveTopology::eTriangleList);
     if (variant != bound) {
-      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline(targets.shape, variant));
+      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline(shape, variant, topology));
+      if (topology == vk::PrimitiveTopology::eLineList) cmd.setLineWidth(lineWidth);
       bound = variant;
     }
     cmd.setCullMode(m.doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
@@ -143,7 +161,6 @@ void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
     cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gpu::DrawConstants{p.material});
     cmd.drawIndexed(p.indexCount, 1, p.firstIndex, 0, 0);
   }
-  cmd.endRenderPass();
 }
 
 }  // namespace lucent

@@ -1,6 +1,7 @@
 #pragma once
 // GbufferPass: rasterises the model into the G-buffer (gbuffer.vert, gbuffer.frag): one draw
-// a primitive, each with the pipeline variant its material and attributes need.
+// a primitive, each with the pipeline variant its material and attributes need; then the
+// model's points and lines (Model::pointsAndLines), which no other pass draws.
 #include <array>
 #include <map>
 #include <tuple>
@@ -34,26 +35,33 @@ class GbufferPass {
   // `textures`: SLOT_COUNT a material, in the material table's order.
   Sets bind(FrameDescriptors& descriptors, const FrameBuffers& buffers, const std::vector<vk::DescriptorImageInfo>& textures) const;
 
-  // Draws every primitive but the blended ones (`blended`, by primitive: the forward pass's).
+  // Draws every primitive but the blended ones (`blended`, by primitive: the forward pass's),
+  // then the points and lines, lines `lineWidth` pixels wide (point_and_line_sizes.h).
   void record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu,
-              const std::vector<gpu::MaterialData>& materials, const Sets& sets, const std::vector<bool>& blended);
+              const std::vector<gpu::MaterialData>& materials, const Sets& sets, const std::vector<bool>& blended, float lineWidth);
 
   // What a draw's fragment stage reads (material_inputs.glsl's specialisation constants 0-4).
   struct Variant {
     bool textured, vertexColor, vertexThickness, meshTangents, derivativeFrame;
     auto operator<=>(const Variant&) const = default;
   };
-  static Variant variantOf(const Primitive& p, const gpu::MaterialData& m);
+  // `surface`: a triangle's (a point or a line is drawn without its material's normal maps).
+  static Variant variantOf(const Primitive& p, const gpu::MaterialData& m, bool surface);
 
  private:
-  const vk::raii::Pipeline& pipeline(const FrameShape& shape, const Variant& variant);
+  const vk::raii::Pipeline& pipeline(const FrameShape& shape, const Variant& variant, vk::PrimitiveTopology topology);
+  // One draw a primitive of `primitives` (indices into the buffers bound) but those `blended`
+  // says the forward pass draws, as `topology` (lines `lineWidth` pixels wide).
+  void recordDraws(const vk::raii::CommandBuffer& cmd, const FrameShape& shape, const std::vector<Primitive>& primitives,
+                   const std::vector<gpu::MaterialData>& materials, const Sets& sets, const std::vector<bool>* blended,
+                   vk::PrimitiveTopology topology, float lineWidth = 1);
 
   const vk::raii::Device& device_;
   vk::raii::DescriptorSetLayout frameSetLayout_{nullptr}, materialSetLayout_{nullptr};
   vk::raii::PipelineLayout layout_{nullptr};
   std::map<std::pair<GbufferPrecision, uint32_t>, vk::raii::RenderPass> renderPasses_;  // by precision and layers
   vk::raii::ShaderModule vertexShader_{nullptr}, fragmentShader_{nullptr};
-  std::map<std::tuple<GbufferPrecision, uint32_t, Variant>, vk::raii::Pipeline> pipelines_;
+  std::map<std::tuple<GbufferPrecision, uint32_t, Variant, vk::PrimitiveTopology>, vk::raii::Pipeline> pipelines_;
 };
 
 }  // namespace lucent

@@ -71,6 +71,11 @@ GpuScene::GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> mod
   vertices_ =
       uploadBuffer(vulkan, model_->vertices.data(), model_->vertices.size() * sizeof(Vertex), vk::BufferUsageFlagBits::eVertexBuffer);
   indices_ = uploadBuffer(vulkan, model_->indices.data(), model_->indices.size() * sizeof(uint32_t), vk::BufferUsageFlagBits::eIndexBuffer);
+  const PointsAndLines& pl = model_->pointsAndLines;
+  pointAndLineVertices_ =
+      uploadBuffer(vulkan, pl.vertices.data(), pl.vertices.size() * sizeof(Vertex), vk::BufferUsageFlagBits::eVertexBuffer);
+  pointAndLineIndices_ =
+      uploadBuffer(vulkan, pl.indices.data(), pl.indices.size() * sizeof(uint32_t), vk::BufferUsageFlagBits::eIndexBuffer);
   for (const Primitive& p : model_->primitives) {
     // Only a primitive that may blend is ever sorted: a scene can change a factor's alpha, never
     // alphaMode or transmission, so an opaque model pays no pass over its indices; but a

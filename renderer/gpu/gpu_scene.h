@@ -37,6 +37,9 @@ class GpuScene {
   const Model& model() const { return *model_; }
   const Buffer& vertices() const { return vertices_; }
   const Buffer& indices() const { return indices_; }
+  // Model::pointsAndLines' vertices and indices.
+  const Buffer& pointAndLineVertices() const { return pointAndLineVertices_; }
+  const Buffer& pointAndLineIndices() const { return pointAndLineIndices_; }
   const std::vector<GpuTexture>& textures() const { return textures_; }
   // The centre of each primitive's bounding box, in world space: the forward pass's sort key
   // (0 for a primitive whose material can never blend).
@@ -55,7 +58,7 @@ class GpuScene {
  private:
   const VulkanContext& vulkan_;
   std::shared_ptr<const Model> model_;
-  Buffer vertices_, indices_;
+  Buffer vertices_, indices_, pointAndLineVertices_, pointAndLineIndices_;
   std::vector<glm::vec3> primitiveCentres_;
   std::vector<GpuTexture> textures_;
   std::map<std::tuple<std::string, bool, SamplerState>, int> textureByKey_;          // by image key, sRGB and sampler

@@ -88,7 +88,7 @@ struct FrameData {
   glm::vec3 eye;
   float orthographic;
   glm::vec3 forward;
-  float unused0;
+  float pointSize;  // a point's diameter in the G-buffer's pixels (point_and_line_sizes.h)
   glm::vec3 ambient;
   float minLightDistanceSq;
   glm::uvec2 size;

@@ -36,13 +36,14 @@ vk::raii::Pipeline modelPipeline(const vk::raii::Device& device, const vk::raii:
       s.positionsOnly ? vk::ArrayProxyNoTemporaries<const vk::VertexInputAttributeDescription>(vertexLayout.attributes[0])
                       : vk::ArrayProxyNoTemporaries<const vk::VertexInputAttributeDescription>(vertexLayout.attributes);
   vk::PipelineVertexInputStateCreateInfo vertexInput({}, vertexLayout.binding, attributes);
-  vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
+  vk::PipelineInputAssemblyStateCreateInfo assembly({}, s.topology);
   vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
   vk::PipelineRasterizationStateCreateInfo raster({}, false, false, vk::PolygonMode::eFill, vk::CullModeFlagBits::eBack,
                                                   vk::FrontFace::eCounterClockwise, bias != nullptr, bias ? bias->constant : 0, 0,
                                                   bias ? bias->slope : 0, 1.0f);
   vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
-  std::array dynamic = {vk::DynamicState::eViewport, vk::DynamicState::eScissor, vk::DynamicState::eCullMode};
+  std::vector dynamic = {vk::DynamicState::eViewport, vk::DynamicState::eScissor, vk::DynamicState::eCullMode};
+  if (s.topology == vk::PrimitiveTopology::eLineList) dynamic.push_back(vk::DynamicState::eLineWidth);
   vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
   vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &assembly, nullptr, &viewport, &raster, &multisample, &depth, &blend,
                                       &dynamicState, *layout, *pass, 0);

@@ -16,6 +16,7 @@
 #include "gpu/gpu_types.h"
 #include "gpu/lighting_pass.h"
 #include "gpu/material_table.h"
+#include "gpu/point_and_line_sizes.h"
 #include "gpu/post_pass.h"
 #include "gpu/readback.h"
 #include "gpu/sampler_cache.h"
@@ -50,6 +51,8 @@ uint32_t gbufferLayers(const Model& model, const std::vector<gpu::MaterialData>&
   uint32_t layers = 0;
   for (size_t i = 0; i < model.primitives.size(); ++i)
     if (!blended[i]) layers |= materials[model.primitives[i].material].layers();
+  for (const auto* list : {&model.pointsAndLines.points, &model.pointsAndLines.lines})
+    for (const Primitive& p : *list) layers |= materials[p.material].layers();
   return layers;
 }
 
@@ -110,7 +113,9 @@ std::vector<gpu::LightData> lightTable(const ResolvedScene& scene, const ShadowV
   return lights;
 }
 
-gpu::FrameData frameData(const ResolvedScene& scene, vk::Extent2D internal, const GpuEnvironment* environment) {
+gpu::FrameData frameData(const ResolvedScene& scene, const FrameShape& shape, const VulkanContext::Widest& widest,
+                         const GpuEnvironment* environment) {
+  const vk::Extent2D internal = shape.internal;
   Camera camera = scene.camera;
   camera.width = internal.width;
   camera.height = internal.height;
@@ -120,7 +125,7 @@ gpu::FrameData frameData(const ResolvedScene& scene, vk::Extent2D internal, cons
                        glm::vec3(camera.eye),
                        camera.projection == Projection::Orthographic ? 1.0f : 0.0f,
                        glm::vec3(camera.forward),
-                       0,
+                       pointAndLineSizes(shape, widest).pointSize,
                        glm::vec3(scene.ambient),
                        static_cast<float>(scene.minLightDistance * scene.minLightDistance),
                        glm::uvec2(internal.width, internal.height),
@@ -305,7 +310,7 @@ void Renderer::Impl::recordFrame(const vk::raii::CommandBuffer& cmd, const GpuSc
   if (b.shadowMaps) shadowPass.record(cmd, *b.shadowMaps, shadows.views, gpu, materials, b.gbufferSets, b.blended);
   timestamps.write(cmd, S::eBottomOfPipe, StageTimestamps::kShadows);
   t.recordToGeneral(cmd);
-  gbufferPass.record(cmd, t, gpu, materials, b.gbufferSets, b.blended);
+  gbufferPass.record(cmd, t, gpu, materials, b.gbufferSets, b.blended, pointAndLineSizes(t.shape, vulkan.widest()).lineWidth);
   timestamps.write(cmd, S::eBottomOfPipe, StageTimestamps::kGbuffer);
   lightingPass.record(cmd, b.lightingSet, b.lighting, b.output, t.shape.internal);
   timestamps.write(cmd, S::eComputeShader, StageTimestamps::kLighting);
@@ -339,7 +344,7 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   upload(shadowViewBuffer, shadowViewTable(shadows, resolution), vk::BufferUsageFlagBits::eStorageBuffer);
   const ShadowMaps* shadowMaps = shadows.empty() ? nullptr : &shadowPass.maps(resolution, static_cast<uint32_t>(shadows.views.size()));
   FrameTargets& t = targets(frameShape(scene.output, gpu.model(), materials, blended));
-  const gpu::FrameData frame = frameData(scene, t.shape.internal, environment);
+  const gpu::FrameData frame = frameData(scene, t.shape, vulkan.widest(), environment);
   std::memcpy(frameBuffer.mapped, &frame, sizeof(frame));
   std::memset(counterBuffer.mapped, 0, sizeof(gpu::Counters));
   stats.uploadMs = msSince(start);

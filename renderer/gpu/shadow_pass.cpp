@@ -112,7 +112,7 @@ vk::DescriptorImageInfo ShadowPass::mapsInfo(const ShadowMaps* maps) const {
 
 ShadowPass::Variant ShadowPass::variantOf(const Primitive& p, const gpu::MaterialData& m) {
   if (m.alphaCutoff < 0) return {false, false, false};
-  return {true, GbufferPass::variantOf(p, m).textured, p.hasColor};
+  return {true, GbufferPass::variantOf(p, m, true).textured, p.hasColor};
 }
 
 const vk::raii::Pipeline& ShadowPass::pipeline(const Variant& v) {

@@ -33,6 +33,8 @@ std::string missingAbilities(const vk::raii::PhysicalDevice& device) {
   if (device.getProperties().apiVersion < VK_API_VERSION_1_3) return "Vulkan 1.3";
   if (!device.getFeatures().shaderStorageImageExtendedFormats) return "RGBA16 storage images (shaderStorageImageExtendedFormats)";
   if (!device.getFeatures().dualSrcBlend) return "dual-source blending (dualSrcBlend)";
+  if (!device.getFeatures().largePoints || !device.getFeatures().wideLines)
+    return "points and lines wider than a pixel (largePoints, wideLines)";
   const auto chain = device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceSubgroupProperties>();
   const auto& subgroup = chain.get<vk::PhysicalDeviceSubgroupProperties>();
   const auto needed = vk::SubgroupFeatureFlagBits::eBasic | vk::SubgroupFeatureFlagBits::eVote | vk::SubgroupFeatureFlagBits::eArithmetic;
@@ -107,6 +109,7 @@ VulkanContext::VulkanContext(const VulkanOptions& options) : validation_(options
     best = wanted;
     deviceName_ = props.deviceName.data();
     timestampPeriod_ = props.limits.timestampPeriod;
+    widest_ = {props.limits.pointSizeRange[1], props.limits.lineWidthRange[1]};
     physicalDevice_ = std::move(candidate);
   }
   if (!*physicalDevice_)
@@ -120,6 +123,8 @@ VulkanContext::VulkanContext(const VulkanOptions& options) : validation_(options
   vk::PhysicalDeviceFeatures features;
   features.shaderStorageImageExtendedFormats = true;  // the lighting pass loads the RGBA16 G-buffer target
   features.dualSrcBlend = true;                       // the forward pass blends by its transmittance
+  features.largePoints = true;                        // the G-buffer pass's points are discs a few pixels across
+  features.wideLines = true;                          // and its lines one to a few pixels wide
   vk::DeviceCreateInfo deviceInfo({}, queueInfo, {}, {}, &features);
   device_ = vk::raii::Device(physicalDevice_, deviceInfo);
   queue_ = device_.getQueue(queueFamily_, 0);

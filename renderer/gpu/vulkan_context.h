@@ -44,6 +44,11 @@ class VulkanContext {
   const vk::raii::PhysicalDevice& physicalDevice() const { return physicalDevice_; }
   const std::string& deviceName() const { return deviceName_; }
   float timestampPeriodNs() const { return timestampPeriod_; }
+  // The largest point size and line width the device draws, in pixels.
+  struct Widest {
+    float pointSize = 1, lineWidth = 1;
+  };
+  Widest widest() const { return widest_; }
   bool validationEnabled() const { return validation_; }
 
   Buffer createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage) const;
@@ -76,6 +81,7 @@ class VulkanContext {
   uint32_t queueFamily_ = 0;
   std::string deviceName_;
   float timestampPeriod_ = 1;
+  Widest widest_;
   vk::PhysicalDeviceMemoryProperties memoryProperties_;
   mutable std::mutex queueMutex_;
   std::atomic<uint32_t> messageCount_{0};

@@ -147,6 +147,17 @@ struct Bounds {
   double radius = 1;  // bounding sphere about center
 };
 
+// glTF's points and lines (modes 0-3, loops and strips as pairs of indices), kept apart from
+// the triangles that everything else reads (the baker, the shadow and blended passes, the
+// writer): the G-buffer pass alone draws them, as discs and lines a few pixels wide
+// (shading.md "Points and lines"). A vertex without NORMAL has a zero normal: it faces the viewer.
+struct PointsAndLines {
+  std::vector<Vertex> vertices;
+  std::vector<uint32_t> indices;
+  std::vector<Primitive> points, lines;  // ranges of `indices`: one a point, two a segment
+  bool empty() const { return points.empty() && lines.empty(); }
+};
+
 struct Model {
   std::vector<Vertex> vertices;
   std::vector<uint32_t> vertexSource;  // per vertex: its index in the glTF primitive's accessors
@@ -164,12 +175,20 @@ struct Model {
   using VariantMapping = std::vector<std::pair<int, int>>;
   std::vector<std::string> variants;
   std::vector<VariantMapping> variantMaterials;  // by material; empty without variants
+  PointsAndLines pointsAndLines;
   Bounds bounds;
   size_t triangleCount() const { return indices.size() / 3; }
-  // Per material, whether a primitive draws it (every primitive kept has triangles).
-  std::vector<bool> drawnMaterials() const {
+  // Per material, whether a triangle draws it (every primitive kept has triangles).
+  std::vector<bool> materialsWithTriangles() const {
     std::vector<bool> drawn(materials.size(), false);
     for (const Primitive& p : primitives) drawn[p.material] = true;
+    return drawn;
+  }
+  // Per material, whether anything draws it: a triangle, a point or a line.
+  std::vector<bool> drawnMaterials() const {
+    std::vector<bool> drawn = materialsWithTriangles();
+    for (const auto* list : {&pointsAndLines.points, &pointsAndLines.lines})
+      for (const Primitive& p : *list) drawn[p.material] = true;
     return drawn;
   }
 };

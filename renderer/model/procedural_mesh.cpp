@@ -48,13 +48,15 @@ void updateBounds(Model& m) {
   Bounds& b = m.bounds;
   b.min = glm::dvec3(1e300);
   b.max = glm::dvec3(-1e300);
-  for (const Vertex& v : m.vertices) {
-    b.min = glm::min(b.min, glm::dvec3(v.position));
-    b.max = glm::max(b.max, glm::dvec3(v.position));
-  }
+  for (const auto* vertices : {&m.vertices, &m.pointsAndLines.vertices})
+    for (const Vertex& v : *vertices) {
+      b.min = glm::min(b.min, glm::dvec3(v.position));
+      b.max = glm::max(b.max, glm::dvec3(v.position));
+    }
   b.center = 0.5 * (b.min + b.max);
   double r = 0;
-  for (const Vertex& v : m.vertices) r = std::max(r, glm::length(glm::dvec3(v.position) - b.center));
+  for (const auto* vertices : {&m.vertices, &m.pointsAndLines.vertices})
+    for (const Vertex& v : *vertices) r = std::max(r, glm::length(glm::dvec3(v.position) - b.center));
   b.radius = r > 0 ? r : 1e-6;
 }
 

@@ -92,6 +92,30 @@ TEST(HostileGltf, ANegativeIorOrSpecularColourIsReadAsZero) {
   EXPECT_EQ(m.specularColorFactor, glm::vec3(0, 0.5f, 3));
 }
 
+// Points and lines: a model of points alone is a model; a point with a NaN position is
+// dropped, said; a mode that glTF does not define is refused, naming it.
+TEST(HostileGltf, PointsAloneAreAModelAndUndefinedModesAreSkipped) {
+  json g = triangle();
+  g["meshes"][0]["primitives"][0]["mode"] = 0;
+  Warnings w;
+  const auto points = loadModel(glbOf(g), "t.glb", DirectoryResolver(""), w);
+  EXPECT_EQ(points->triangleCount(), 0u);
+  ASSERT_EQ(points->pointsAndLines.points.size(), 1u);
+  EXPECT_EQ(points->pointsAndLines.points[0].indexCount, 3u);
+  g["meshes"][0]["primitives"][0]["mode"] = 9;
+  expectRefused(glbOf(g), "/meshes/0/primitives/0/mode: must be an integer from 0 to 6, got 9");
+  const float nanPoint[9] = {0, 0, 0, std::nanf(""), 0, 0, 0, 1, 0};
+  const auto* bytes = reinterpret_cast<const uint8_t*>(nanPoint);
+  json one = triangle();
+  one["meshes"][0]["primitives"][0]["mode"] = 0;
+  Warnings w3;
+  const auto dropped =
+      loadModel(assembleGlb(one.dump(), std::vector<uint8_t>(bytes, bytes + sizeof(nanPoint))), "t.glb", DirectoryResolver(""), w3);
+  EXPECT_EQ(dropped->pointsAndLines.points[0].indexCount, 2u);
+  ASSERT_EQ(w3.lines.size(), 1u);
+  EXPECT_NE(w3.lines[0].find("1 points with NaN or infinite positions dropped"), std::string::npos) << w3.lines[0];
+}
+
 // KHR_materials_sheen's factors are in [0, 1] (its schema): a file's values outside are drawn at
 // the nearest bound, so that H5's share of the base stays in [0, 1]; a colour that is not three
 // numbers is refused, naming it.
@@ -406,11 +430,11 @@ TEST(HostileGltf, NodeCycleIsAnError) {
   expectInputError(bytesOf(g.dump()), "deeper than", files);
 }
 
-TEST(HostileGltf, NoTrianglesIsAnError) {
+TEST(HostileGltf, NothingToDrawIsAnError) {
   nlohmann::json g = nlohmann::json::parse(boxGltf());
-  g["meshes"][0]["primitives"][0]["mode"] = 0;  // points
+  g["meshes"][0]["primitives"][0]["attributes"].erase("POSITION");  // skipped, said: nothing is left
   DirectoryResolver files(assetsDir() + "/Box/glTF");
-  expectInputError(bytesOf(g.dump()), "no triangles", files);
+  expectInputError(bytesOf(g.dump()), "the default scene has no triangles, lines or points to draw", files);
 }
 
 // issue 24: a specular-glossiness conversion of an 11000^2 texture ran outside the texture
