@@ -1,12 +1,15 @@
 // The glTF 2.0 metallic-roughness BRDF (glTF specification, Appendix B), as docs/shading.md
-// (D1)-(D6) state it: reflectance (F2), fresnelSchlick (D2), distributionGgx (D4),
-// visibilitySmithGgx (D5). Every division is guarded: a degenerate input gives 0, never NaN.
+// (D1)-(D6) state it: reflectance (F2), fresnelSchlick (D2) and its iridescent mixes (K2),
+// distributionGgx (D4), visibilitySmithGgx (D5). Every division is guarded: a degenerate input
+// gives 0, never NaN.
 
 const float PI = 3.14159265358979323846;
 
-// The specular reflectance at normal (f0) and grazing (f90) incidence.
+// The specular reflectance at normal (f0) and grazing (f90) incidence, and a thin film's
+// (shading.md K0-K1): rgb F_irid, a its strength (0: no film).
 struct Reflectance {
   vec3 f0, f90;
+  vec4 iridescence;
 };
 
 // glTF's core dielectric, f0 0.04 and f90 1 (shading.md F1 without KHR_materials_ior or _specular).
@@ -14,7 +17,7 @@ const vec4 CORE_DIELECTRIC = vec4(vec3(0.04), 1.0);
 
 // (F2) the dielectric's (F1: rgb f0, a f90) and the metal's (its base colour, and 1), mixed by metallic.
 Reflectance reflectance(vec3 baseColor, float metallic, vec4 dielectric) {
-  return Reflectance(mix(dielectric.rgb, baseColor, metallic), mix(vec3(dielectric.a), vec3(1.0), metallic));
+  return Reflectance(mix(dielectric.rgb, baseColor, metallic), mix(vec3(dielectric.a), vec3(1.0), metallic), vec4(0.0));
 }
 
 // (D2) F = f0 + (f90 - f0) (1 - |V.H|)^5
@@ -22,6 +25,14 @@ vec3 fresnelSchlick(Reflectance r, float VdotH) {
   float x = 1.0 - abs(VdotH);
   float x2 = x * x;
   return r.f0 + (r.f90 - r.f0) * (x2 * x2 * x);
+}
+
+// (K2) The Fresnel of the specular lobe, D2's mixed towards the film's by its strength; and of
+// the diffuse term's (1 - F), towards the film's brightest channel.
+vec3 specularFresnel(Reflectance r, float VdotH) { return mix(fresnelSchlick(r, VdotH), r.iridescence.rgb, r.iridescence.a); }
+vec3 diffuseFresnel(Reflectance r, float VdotH) {
+  vec3 film = r.iridescence.rgb;
+  return mix(fresnelSchlick(r, VdotH), vec3(max(max(film.r, film.g), film.b)), r.iridescence.a);
 }
 
 // GGX / Trowbridge-Reitz normal distribution (D4), its denominator's NdotH^2 (alpha^2 - 1) + 1
@@ -53,8 +64,8 @@ vec3 direct(vec3 N, vec3 V, vec3 L, vec3 E, vec3 cDiff, Reflectance r, float alp
   vec3 h = L + V;
   float hl = length(h);
   vec3 H = hl > 0.0 ? h / hl : N;
-  vec3 F = fresnelSchlick(r, dot(V, H));
-  vec3 fDiffuse = (1.0 - F) * cDiff / PI;
-  vec3 fSpecular = F * distributionGgx(N, H, alpha) * visibilitySmithGgx(NdotL, NdotV, alpha);
+  float VdotH = dot(V, H);
+  vec3 fDiffuse = (1.0 - diffuseFresnel(r, VdotH)) * cDiff / PI;
+  vec3 fSpecular = specularFresnel(r, VdotH) * distributionGgx(N, H, alpha) * visibilitySmithGgx(NdotL, NdotV, alpha);
   return (fDiffuse + fSpecular) * E * NdotL;
 }

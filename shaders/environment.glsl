@@ -44,11 +44,20 @@ vec3 prefilteredRadiance(vec3 N, vec3 V, float roughness) {
   return textureLod(environmentSpecular, equirectUv(environmentDirection(R)), roughness * frame.environment.w).rgb;
 }
 
-// (I2) P(R, roughness) x (f0 A + f90 B) x so, before the intensity.
+// (K3) The f0 that gives the film's F_irid at N.V with f90 = 1, Schlick's form solved for f0,
+// clamped to [0, 1] (a film darker than Schlick's floor at grazing angles would give less than 0).
+vec3 iridescentF0(vec3 filmFresnel, float NdotV) {
+  float x = 1.0 - NdotV;
+  float x5 = min(x * x * x * x * x, 0.9999);
+  return clamp((filmFresnel - x5) / (1.0 - x5), 0.0, 1.0);
+}
+
+// (I2) P(R, roughness) x (f0 A + f90 B) x so, before the intensity; f0 mixed towards the film's (K3).
 vec3 environmentSpecularTerm(vec3 N, vec3 V, Reflectance r, float roughness, float occlusion) {
   float NdotV = clamp(dot(N, V), 0.0, 1.0);
   vec2 scaleBias = brdfTable(NdotV, roughness).rg;
-  return prefilteredRadiance(N, V, roughness) * (r.f0 * scaleBias.x + r.f90 * scaleBias.y) * specularOcclusion(NdotV, occlusion, roughness * roughness);
+  vec3 f0 = mix(r.f0, iridescentF0(r.iridescence.rgb, NdotV), r.iridescence.a);
+  return prefilteredRadiance(N, V, roughness) * (f0 * scaleBias.x + r.f90 * scaleBias.y) * specularOcclusion(NdotV, occlusion, roughness * roughness);
 }
 
 // (I1) + (I2): environment = intensity x (c_diff x E(N)/pi x occlusion + P(R, roughness) x (f0 A + f90 B) x so)
@@ -60,7 +69,7 @@ vec3 environmentLight(vec3 N, vec3 V, vec3 cDiff, Reflectance r, float roughness
 // (C3) The clear coat's reflection of the environment, its Fresnel left to C1's cover:
 // intensity x P(R_c, roughness_c) x (A + B) x so, the lobe's I2 at f0 = f90 = 1. Needs clearcoat.glsl.
 vec3 clearcoatEnvironment(Clearcoat c, vec3 V, float occlusion) {
-  return frame.environment.z * environmentSpecularTerm(c.N, V, Reflectance(vec3(1.0), vec3(1.0)), c.roughness, occlusion);
+  return frame.environment.z * environmentSpecularTerm(c.N, V, Reflectance(vec3(1.0), vec3(1.0), vec4(0.0)), c.roughness, occlusion);
 }
 
 // E_s(N.V, sheenRoughness), the sheen's directional albedo (H4), from the BRDF table.

@@ -9,6 +9,7 @@
 #include "brdf.glsl"
 #include "clearcoat.glsl"
 #include "sheen.glsl"
+#include "iridescence.glsl"
 #include "material_inputs.glsl"
 #include "lights.glsl"
 #include "translucency.glsl"
@@ -71,10 +72,11 @@ void main() {
   // that Fresnel (and its sheen's and clear coat's) does not reflect, through its volume's
   // Beer-Lambert attenuation if it has one; alpha lets the rest through untouched.
   Reflectance r = reflectance(s.baseColor.rgb, s.metallic, s.dielectric);
+  r.iridescence = s.iridescence;  // (K2)
   float NdotV = clamp(dot(s.N, V), 0.0, 1.0);
   float baseScale = hasSheen(s.sheen) ? sheenBaseScale(s.sheen, NdotV) : 1.0;  // (H5)
   float cover = s.coat.strength > 0.0 ? clearcoatCover(s.coat, V) : 0.0;     // (C1)
-  vec3 passed = transmission * (1.0 - s.metallic) * s.baseColor.rgb * (1.0 - fresnelSchlick(r, NdotV)) * baseScale * (1.0 - cover);
+  vec3 passed = transmission * (1.0 - s.metallic) * s.baseColor.rgb * (1.0 - specularFresnel(r, NdotV)) * baseScale * (1.0 - cover);
   if (m.thicknessMode == THICKNESS_VOLUME) passed *= volumeAttenuation(m);
   vec3 t = clamp(vec3(1.0 - a) + a * passed, 0.0, 1.0);
   float meanT = (t.r + t.g + t.b) / 3.0;

@@ -12,17 +12,20 @@
 //   RGBA16         specular: the dielectric's f0, f90 (shading.md F1)
 //   RGBA16         clear coat: strength, roughness, octahedral normal (C0)
 //   RGBA16         sheen: colour, roughness (H0)
+//   RGBA16         iridescence: the film's Fresnel at N.V, its strength (K0, K1)
 #include "scene_data.glsl"
 #include "normal_encoding.glsl"
 #include "brdf.glsl"
 #include "clearcoat.glsl"
 #include "sheen.glsl"
+#include "iridescence.glsl"
 #include "material_inputs.glsl"
 
 layout(constant_id = 5) const bool SPECULAR_LAYER = false;
 layout(constant_id = 6) const bool CLEARCOAT_LAYER = false;
 layout(constant_id = 7) const bool SHEEN_LAYER = false;
-layout(constant_id = 8) const bool POINTS = false;  // the draw is glTF points: each a disc (shading.md "Points and lines")
+layout(constant_id = 8) const bool POINTS = false;
+layout(constant_id = 9) const bool IRIDESCENCE_LAYER = false;  // the draw is glTF points: each a disc (shading.md "Points and lines")
 
 layout(location = 0) out vec4 gb0;
 layout(location = 1) out vec4 gb1;
@@ -31,6 +34,7 @@ layout(location = 3) out vec4 gb3;
 layout(location = 4 + GBUFFER_LAYER_SPECULAR) out vec4 specularLayer;
 layout(location = 4 + GBUFFER_LAYER_CLEARCOAT) out vec4 clearcoatLayer;
 layout(location = 4 + GBUFFER_LAYER_SHEEN) out vec4 sheenLayer;
+layout(location = 4 + GBUFFER_LAYER_IRIDESCENCE) out vec4 iridescenceLayer;
 
 vec2 encodedNormal(vec3 N) { return dot(N, N) > 0.0 ? encodeNormal(N) : vec2(0.5, 0.5); }
 
@@ -46,4 +50,5 @@ void main() {
   if (SPECULAR_LAYER) specularLayer = s.dielectric;
   if (CLEARCOAT_LAYER) clearcoatLayer = vec4(s.coat.strength, s.coat.roughness, encodedNormal(s.coat.N));
   if (SHEEN_LAYER) sheenLayer = vec4(s.sheen.color, s.sheen.roughness);
+  if (IRIDESCENCE_LAYER) iridescenceLayer = s.iridescence;
 }

@@ -33,6 +33,7 @@ layout(constant_id = 6) const int LAYER = LAYER_BEAUTY;    // what the image sho
 layout(constant_id = 8) const bool SPECULAR_LAYER = false;   // the G-buffer has the specular layer (F1)
 layout(constant_id = 9) const bool CLEARCOAT_LAYER = false;  // the G-buffer has the clear coat layer (C0)
 layout(constant_id = 10) const bool SHEEN_LAYER = false;     // the G-buffer has the sheen layer (H0)
+layout(constant_id = 11) const bool IRIDESCENCE_LAYER = false;  // the G-buffer has the iridescence layer (K0, K1)
 
 layout(local_size_x = WORKGROUP_SIZE, local_size_y = WORKGROUP_SIZE) in;
 
@@ -204,9 +205,10 @@ void main() {
   bool diffuses = any(greaterThan(wrap, vec3(0.0)));
   vec3 cDiff = baseColor * (1.0 - metallic);
   vec3 cReflected = translucent ? cDiff * materials[materialIndex].diffuseScale : cDiff;  // c_diff of D3, T5, A1, I1
-  // (F2); without the layer, glTF's core dielectric, whose f90 is 1 at any metallic.
+  // (F2); without the layer, glTF's core dielectric, whose f90 is 1 at any metallic; (K2) the film over it.
   Reflectance r = SPECULAR_LAYER ? reflectance(baseColor, metallic, imageLoad(gbLayers[GBUFFER_LAYER_SPECULAR], pixel))
-                                 : Reflectance(mix(CORE_DIELECTRIC.rgb, baseColor, metallic), vec3(1.0));
+                                 : Reflectance(mix(CORE_DIELECTRIC.rgb, baseColor, metallic), vec3(1.0), vec4(0.0));
+  if (IRIDESCENCE_LAYER) r.iridescence = imageLoad(gbLayers[GBUFFER_LAYER_IRIDESCENCE], pixel);
   float alpha = roughness * roughness;
   // (C1) the clear coat's cover; every term but its own is taken down by it (C4).
   Clearcoat coat = clearcoatLayer(pixel, N);

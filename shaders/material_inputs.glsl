@@ -1,7 +1,7 @@
 // The glTF material inputs of docs/shading.md ("Inputs at a pixel") at a fragment, shared by
 // the G-buffer pass (gbuffer.frag), which packs them, and the forward pass (forward.frag),
 // which shades them: textures through KHR_texture_transform, the shading normal, the local
-// thickness. Needs scene_data.glsl, clearcoat.glsl and sheen.glsl. Specialisation constants 0-4 are this file's.
+// thickness. Needs scene_data.glsl, brdf.glsl, clearcoat.glsl, sheen.glsl and iridescence.glsl. Specialisation constants 0-4 are this file's.
 // The drawn material's textures, one per SLOT_* (a placeholder where it has none). lavapipe
 // cannot index sampler arrays dynamically, so each draw binds its material's set.
 layout(set = MATERIAL_SET, binding = BINDING_SLOT_TEXTURES) uniform sampler2D slotTextures[SLOT_COUNT];
@@ -118,6 +118,7 @@ struct Surface {
   vec4 dielectric;  // (F1)
   Clearcoat coat;   // (C0)
   Sheen sheen;      // (H0)
+  vec4 iridescence;  // (K0, K1): rgb the film's Fresnel at N.V, a its strength; 0 without a film
 };
 
 // (C0) The clear coat: its strength, roughness and normal, mapped by its own normal map only
@@ -134,6 +135,16 @@ Sheen sheenOf(MaterialData m) {
   if (m.sheenColor == vec3(0.0)) return Sheen(vec3(0.0), 0.0);
   return Sheen(clamp(m.sheenColor * SAMPLE_SLOT(m, SLOT_SHEEN_COLOR, vec4(1.0)).rgb, 0.0, 1.0),
                clamp(m.sheenRoughness * SAMPLE_SLOT(m, SLOT_SHEEN_ROUGHNESS, vec4(1.0)).a, 0.0, 1.0));
+}
+
+// (K0, K1) The thin film: its strength, and its Fresnel at N.V over the base's reflectance (F2).
+vec4 iridescenceOf(MaterialData m, Surface s) {
+  if (m.iridescence <= 0.0) return vec4(0.0);
+  float strength = clamp(m.iridescence * SAMPLE_SLOT(m, SLOT_IRIDESCENCE, vec4(1.0)).r, 0.0, 1.0);
+  float thickness = mix(m.iridescenceThicknessMinimum, m.iridescenceThicknessMaximum, SAMPLE_SLOT(m, SLOT_IRIDESCENCE_THICKNESS, vec4(1.0)).g);
+  float NdotV = clamp(dot(s.N, viewVector(inPosition)), 0.0, 1.0);
+  Reflectance r = reflectance(s.baseColor.rgb, s.metallic, s.dielectric);
+  return vec4(thinFilmFresnel(NdotV, m.iridescenceIor, thickness, r.f0), strength);
 }
 
 // Must be called at the top of main(), in uniform control flow: it takes the derivatives.
@@ -160,5 +171,6 @@ Surface materialSurface(MaterialData m) {
   s.dielectric = dielectricSpecular(m);
   s.coat = clearcoatOf(m, n);
   s.sheen = sheenOf(m);
+  s.iridescence = iridescenceOf(m, s);
   return s;
 }

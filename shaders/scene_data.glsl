@@ -43,6 +43,9 @@ struct MaterialData {
   int alphaBlend;           // 1: alphaMode BLEND, as the scene resolves it (the forward pass blends by alpha)
   vec3 sheenColor;          // H0: sheenColorFactor (x its texture's rgb); black without a sheen
   float sheenRoughness;     // H0: sheenRoughnessFactor (x its texture's a)
+  float iridescence;        // K0: iridescenceFactor (x its texture's r); 0 without a film
+  float iridescenceIor;     // K0: the film's index
+  float iridescenceThicknessMinimum, iridescenceThicknessMaximum;  // K0: nm, mixed by its texture's g
   TextureSlot slots[SLOT_COUNT];
 };
 

@@ -7,6 +7,7 @@
 #include "brdf.glsl"
 #include "clearcoat.glsl"
 #include "sheen.glsl"
+#include "iridescence.glsl"
 #include "material_inputs.glsl"
 
 void main() {

@@ -201,7 +201,7 @@ class Loader {
     return name == "KHR_materials_emissive_strength" || name == "KHR_materials_volume" || name == "LUCENT_materials_translucency" ||
            name == "KHR_materials_unlit" || name == "KHR_materials_pbrSpecularGlossiness" || name == "KHR_materials_transmission" ||
            name == "KHR_materials_ior" || name == "KHR_materials_specular" || name == "KHR_materials_clearcoat" ||
-           name == "KHR_materials_sheen";
+           name == "KHR_materials_sheen" || name == "KHR_materials_iridescence";
   }
 
   // One warning an extension the renderer ignores, naming every material that has it (the
@@ -338,6 +338,21 @@ class Loader {
     m.sheenRoughnessTexture = textureRef(v.Get("sheenRoughnessTexture"), ext);
   }
 
+  // KHR_materials_iridescence (shading.md K0): its schema's ranges, a file's values outside
+  // drawn at the nearest bound.
+  void readIridescence(Material& m, const tinygltf::ExtensionMap& extensions, const std::string& at) const {
+    auto it = extensions.find("KHR_materials_iridescence");
+    if (it == extensions.end()) return;
+    const tinygltf::Value& v = it->second;
+    const std::string ext = at + "/extensions/KHR_materials_iridescence";
+    m.iridescenceFactor = static_cast<float>(std::clamp(number(v, "iridescenceFactor", 0), 0.0, 1.0));
+    m.iridescenceIor = static_cast<float>(std::clamp(number(v, "iridescenceIor", 1.3), 1.0, 1000.0));
+    m.iridescenceThicknessMinimum = static_cast<float>(std::clamp(number(v, "iridescenceThicknessMinimum", 100), 0.0, 1e5));
+    m.iridescenceThicknessMaximum = static_cast<float>(std::clamp(number(v, "iridescenceThicknessMaximum", 400), 0.0, 1e5));
+    m.iridescenceTexture = textureRef(v.Get("iridescenceTexture"), ext);
+    m.iridescenceThicknessTexture = textureRef(v.Get("iridescenceThicknessTexture"), ext);
+  }
+
   void readMaterials() {
     warnIgnoredMaterialExtensions();
     for (size_t i = 0; i < g_.materials.size(); ++i) {
@@ -370,6 +385,7 @@ class Loader {
       readSpecular(m, gm.extensions, at);
       readClearcoat(m, gm.extensions, at);
       readSheen(m, gm.extensions, at);
+      readIridescence(m, gm.extensions, at);
       if (auto it = gm.extensions.find("KHR_materials_pbrSpecularGlossiness"); it != gm.extensions.end())
         convertSpecularGlossiness(m, it->second, at);
       m.doubleSided = gm.doubleSided;

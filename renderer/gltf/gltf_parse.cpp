@@ -17,9 +17,7 @@
 namespace lucent {
 namespace {
 
-// Extensions whose presence in extensionsRequired we can honour. Iridescence is a layer over
-// the base material: a model that requires it is drawn as its base layer, with the loader's
-// warning that names it (docs/shading.md), rather than refused.
+// Extensions whose presence in extensionsRequired we can honour.
 const std::set<std::string> kSupportedRequiredExtensions = {"KHR_texture_transform",      "KHR_materials_emissive_strength",
                                                             "KHR_lights_punctual",        "KHR_materials_volume",
                                                             "KHR_mesh_quantization",      "LUCENT_materials_translucency",

@@ -24,10 +24,10 @@ inline constexpr uint32_t kGbufferTargets = kBaseGbufferTargets + gpu::GBUFFER_L
 using GbufferFormats = std::array<vk::Format, kGbufferTargets>;
 inline constexpr GbufferFormats kDisplayGbufferFormats = {
     vk::Format::eR16G16B16A16Unorm, vk::Format::eR16G16B16A16Unorm, vk::Format::eR16G16B16A16Sfloat, vk::Format::eR16G16B16A16Sfloat,
-    vk::Format::eR16G16B16A16Unorm, vk::Format::eR16G16B16A16Unorm, vk::Format::eR16G16B16A16Unorm};
+    vk::Format::eR16G16B16A16Unorm, vk::Format::eR16G16B16A16Unorm, vk::Format::eR16G16B16A16Unorm,  vk::Format::eR16G16B16A16Unorm};
 inline constexpr GbufferFormats kFloatGbufferFormats = {
     vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat,
-    vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat};
+    vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat};
 // Whether a G-buffer with `layers` (bit GBUFFER_LAYER_* set) has that layer, and target i.
 constexpr bool hasLayer(uint32_t layers, int layer) { return (layers >> layer) & 1u; }
 constexpr bool hasGbufferTarget(uint32_t layers, uint32_t i) {

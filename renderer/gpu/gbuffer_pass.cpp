@@ -101,7 +101,8 @@ const vk::raii::Pipeline& GbufferPass::pipeline(const FrameShape& shape, const V
                                          shape.hasLayer(gpu::GBUFFER_LAYER_SPECULAR),
                                          shape.hasLayer(gpu::GBUFFER_LAYER_CLEARCOAT),
                                          shape.hasLayer(gpu::GBUFFER_LAYER_SHEEN),
-                                         topology == vk::PrimitiveTopology::ePointList};
+                                         topology == vk::PrimitiveTopology::ePointList,
+                                         shape.hasLayer(gpu::GBUFFER_LAYER_IRIDESCENCE)};
   const vk::SpecializationInfo spec = specialization.info();
   // Reversed Z: nearer is greater.
   vk::PipelineDepthStencilStateCreateInfo depth({}, true, true, vk::CompareOp::eGreater);

@@ -84,7 +84,8 @@ const vk::raii::Pipeline& LightingPass::pipeline(const Variant& v) {
                                          v.shadowFilter,
                                          hasLayer(v.layers, gpu::GBUFFER_LAYER_SPECULAR),
                                          hasLayer(v.layers, gpu::GBUFFER_LAYER_CLEARCOAT),
-                                         hasLayer(v.layers, gpu::GBUFFER_LAYER_SHEEN)};
+                                         hasLayer(v.layers, gpu::GBUFFER_LAYER_SHEEN),
+                                         hasLayer(v.layers, gpu::GBUFFER_LAYER_IRIDESCENCE)};
   const vk::SpecializationInfo spec = specialization.info();
   vk::ComputePipelineCreateInfo info(
       {},

@@ -47,6 +47,16 @@ void setSheen(gpu::MaterialData& d, GpuScene& gpu, const Material& m, const Text
   d.slots[gpu::SLOT_SHEEN_ROUGHNESS] = textureSlot(gpu, m.sheenRoughnessTexture, false, limits);
 }
 
+// The thin film of shading.md K0; a material without keeps iridescence 0 and decodes none of its textures.
+void setIridescence(gpu::MaterialData& d, GpuScene& gpu, const Material& m, const TextureLimits& limits) {
+  d.iridescence = m.iridescenceFactor;
+  d.iridescenceIor = m.iridescenceIor;
+  d.iridescenceThicknessMinimum = m.iridescenceThicknessMinimum;
+  d.iridescenceThicknessMaximum = m.iridescenceThicknessMaximum;
+  d.slots[gpu::SLOT_IRIDESCENCE] = textureSlot(gpu, m.iridescenceTexture, false, limits);
+  d.slots[gpu::SLOT_IRIDESCENCE_THICKNESS] = textureSlot(gpu, m.iridescenceThicknessTexture, false, limits);
+}
+
 // A thickness map the scene names (not the glTF): read through `files` on first use.
 gpu::TextureSlot sceneTextureSlot(GpuScene& gpu, const ResolvedTranslucency& t, const FileResolver& files, const TextureLimits& limits) {
   std::vector<uint8_t> bytes;
@@ -124,6 +134,7 @@ std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene&
     d.slots[gpu::SLOT_SPECULAR_COLOR] = textureSlot(gpu, m.specularColorTexture, true, limits);
     if (m.clearcoatFactor > 0) setClearcoat(d, gpu, m, limits);
     if (m.sheenColorFactor != glm::vec3(0)) setSheen(d, gpu, m, limits);
+    if (m.iridescenceFactor > 0) setIridescence(d, gpu, m, limits);
     if (const auto& t = scene.materials[i].translucency) setTranslucency(d, gpu, m, *t, files, limits);
   }
   return table;

@@ -17,7 +17,8 @@ struct PointAndLineSizes {
 inline PointAndLineSizes pointAndLineSizes(const FrameShape& shape, const VulkanContext::Widest& widest) {
   const float side = static_cast<float>(std::min(shape.output.width, shape.output.height));
   const float samples = static_cast<float>(shape.internal.width) / static_cast<float>(shape.output.width);
-  return {std::min(std::max(2.0f, side / 128) * samples, widest.pointSize), std::min(std::max(1.0f, side / 256) * samples, widest.lineWidth)};
+  return {std::min(std::max(2.0f, side / 128) * samples, widest.pointSize),
+          std::min(std::max(1.0f, side / 256) * samples, widest.lineWidth)};
 }
 
 }  // namespace lucent

@@ -103,6 +103,11 @@ struct Material {
   glm::vec3 sheenColorFactor{0};
   float sheenRoughnessFactor = 0;
   TextureRef sheenColorTexture, sheenRoughnessTexture;
+  // KHR_materials_iridescence (shading.md K0-K3): the thin film's strength (x iridescenceTexture.r;
+  // 0, the default, is no film), index, and thickness in nm, from the minimum to the maximum by
+  // iridescenceThicknessTexture.g (the maximum without it).
+  float iridescenceFactor = 0, iridescenceIor = 1.3f, iridescenceThicknessMinimum = 100, iridescenceThicknessMaximum = 400;
+  TextureRef iridescenceTexture, iridescenceThicknessTexture;
 
   std::optional<VolumeThickness> volume;
   std::optional<MaterialTranslucency> translucency;

@@ -371,6 +371,10 @@ void applyOverride(const MaterialOverride& o, ResolvedMaterial& rm, const Materi
   if (o.clearcoatRoughnessFactor) rm.base.clearcoatRoughnessFactor = static_cast<float>(*o.clearcoatRoughnessFactor);
   if (o.sheenColorFactor) rm.base.sheenColorFactor = glm::vec3(*o.sheenColorFactor);
   if (o.sheenRoughnessFactor) rm.base.sheenRoughnessFactor = static_cast<float>(*o.sheenRoughnessFactor);
+  if (o.iridescenceFactor) rm.base.iridescenceFactor = static_cast<float>(*o.iridescenceFactor);
+  if (o.iridescenceIor) rm.base.iridescenceIor = static_cast<float>(*o.iridescenceIor);
+  if (o.iridescenceThicknessMinimum) rm.base.iridescenceThicknessMinimum = static_cast<float>(*o.iridescenceThicknessMinimum);
+  if (o.iridescenceThicknessMaximum) rm.base.iridescenceThicknessMaximum = static_cast<float>(*o.iridescenceThicknessMaximum);
   if (!o.translucency) return;
   if (*o.translucency)
     rm.translucency = fromSceneTranslucency(**o.translucency, gltf, primitive, o.pointer);

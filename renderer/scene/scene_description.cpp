@@ -355,6 +355,10 @@ MaterialOverride readMaterialOverride(const json& m, size_t index) {
   if (m.contains("clearcoatRoughnessFactor")) o.clearcoatRoughnessFactor = m["clearcoatRoughnessFactor"].get<double>();
   if (m.contains("sheenColorFactor")) o.sheenColorFactor = vec3(m["sheenColorFactor"]);
   if (m.contains("sheenRoughnessFactor")) o.sheenRoughnessFactor = m["sheenRoughnessFactor"].get<double>();
+  if (m.contains("iridescenceFactor")) o.iridescenceFactor = m["iridescenceFactor"].get<double>();
+  if (m.contains("iridescenceIor")) o.iridescenceIor = m["iridescenceIor"].get<double>();
+  if (m.contains("iridescenceThicknessMinimum")) o.iridescenceThicknessMinimum = m["iridescenceThicknessMinimum"].get<double>();
+  if (m.contains("iridescenceThicknessMaximum")) o.iridescenceThicknessMaximum = m["iridescenceThicknessMaximum"].get<double>();
   if (m.contains("translucency"))
     o.translucency = m["translucency"].is_null() ? std::optional<Translucency>() : readTranslucency(m["translucency"]);
   return o;

@@ -104,6 +104,8 @@ struct MaterialOverride {
   std::optional<double> clearcoatFactor, clearcoatRoughnessFactor;  // KHR_materials_clearcoat
   std::optional<glm::dvec3> sheenColorFactor;                       // KHR_materials_sheen
   std::optional<double> sheenRoughnessFactor;
+  std::optional<double> iridescenceFactor, iridescenceIor, iridescenceThicknessMinimum,
+      iridescenceThicknessMaximum;  // KHR_materials_iridescence
   // Absent: unchanged; holds nullopt: translucency turned off; holds a value: turned on.
   std::optional<std::optional<Translucency>> translucency;
   bool operator==(const MaterialOverride&) const = default;

@@ -381,7 +381,8 @@ TEST_F(Cli, ATurntableWritesOneImageAView) {
   EXPECT_NE(r.output.find("--views: turns the framing camera"), std::string::npos) << r.output;
 }
 
-TEST_F(Cli, AModelThatRequiresIridescenceIsDrawnAsItsBaseLayerAndSaysSo) {
+// A model that requires KHR_materials_iridescence is drawn with its film (shading.md K0-K3).
+TEST_F(Cli, AModelThatRequiresIridescenceIsDrawnWithIt) {
   std::ifstream in(asset("Box/glTF/Box.gltf"));
   nlohmann::json box = nlohmann::json::parse(in);
   box["extensionsUsed"] = {"KHR_materials_iridescence"};
@@ -391,8 +392,7 @@ TEST_F(Cli, AModelThatRequiresIridescenceIsDrawnAsItsBaseLayerAndSaysSo) {
   fs::copy_file(asset("Box/glTF/Box0.bin"), path("Box0.bin"));
   const Result r = run("render " + path("film.gltf") + " -o " + path("film.png") + " --width 32 --height 32");
   EXPECT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("KHR_materials_iridescence is not drawn; the material 'Red' (0) is drawn without it"), std::string::npos)
-      << r.output;
+  EXPECT_EQ(r.output.find("is not drawn"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, ABakeInsideARenderSaysSoUnlessQuietOrCached) {

@@ -456,12 +456,12 @@ TEST_F(MaterialInputs, AnIgnoredExtensionOnManyMaterialsIsOneWarningNamingTheFir
   std::vector<std::string> materials;
   for (int i = 0; i < 6; ++i)
     materials.push_back(R"({"name": "cloth)" + std::to_string(i) +
-                        R"(", "extensions": {"KHR_materials_iridescence": {"iridescenceFactor": 1}}})");
+                        R"(", "extensions": {"KHR_materials_anisotropy": {"anisotropyStrength": 1}}})");
   Warnings w;
   loadModelFile(writeQuads(dir, materials, {0, 0.1, 0.2, 0.3, 0.4, 0.5}), w);
   size_t said = 0;
   for (const std::string& line : w.lines)
-    if (line.find("KHR_materials_iridescence is not drawn; the materials 'cloth0' (0), 'cloth1' (1), 'cloth2' (2), 'cloth3' (3) and 2 more "
+    if (line.find("KHR_materials_anisotropy is not drawn; the materials 'cloth0' (0), 'cloth1' (1), 'cloth2' (2), 'cloth3' (3) and 2 more "
                   "are drawn without it") != std::string::npos)
       ++said;
   EXPECT_EQ(said, 1u);

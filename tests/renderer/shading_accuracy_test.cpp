@@ -134,7 +134,10 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
                                rm.base.clearcoatRoughnessFactor,
                                glm::dvec3(0),
                                glm::dvec3(rm.base.sheenColorFactor),
-                               rm.base.sheenRoughnessFactor};
+                               rm.base.sheenRoughnessFactor,
+                               rm.base.iridescenceFactor,
+                               rm.base.iridescenceIor,
+                               rm.base.iridescenceThicknessMaximum};
     const glm::dvec3 expected = reference::shade(s, m, scene, &studio, lit.visibility[p]).total();
     for (int ch = 0; ch < 3; ++ch) {
       const double got = img.rgba[p * 4 + ch];
@@ -204,7 +207,7 @@ TEST_F(GpuTest, SharedAssetMatchesReference) {
 
 // An 8-bit file keeps the Display G-buffer targets (shading.md, "Precision"): the display
 // colour they give stays within half an 8-bit step of the Float targets' (a 16-bit PNG's), dark
-// and saturated base colours, translucency, emission and the sheen and clear coat layers included.
+// and saturated base colours, translucency, emission and the sheen, clear coat and iridescence layers included.
 TEST_F(GpuTest, DisplayPrecisionStaysUnderHalfAnEightBitStep) {
   auto model = sphereModel({0, 0, 0}, 1.0);
   for (const char* material : {R"("baseColorFactor": [0.02, 0.005, 0.3, 1], "roughnessFactor": 0.4, "emissiveFactor": [0.003, 0, 0])",
@@ -212,7 +215,8 @@ TEST_F(GpuTest, DisplayPrecisionStaysUnderHalfAnEightBitStep) {
                                R"("baseColorFactor": [0.9, 0.6, 0.5, 1], "translucency": {"power": 3, "distortion": 0.3, "scale": 2,
                                   "tint": [1, 0.4, 0.1], "thickness": {"value": 0.03}})",
                                R"("baseColorFactor": [0.1, 0.05, 0.2, 1], "roughnessFactor": 0.8, "sheenColorFactor": [0.8, 0.6, 0.9],
-                                  "sheenRoughnessFactor": 0.3, "clearcoatFactor": 0.6, "clearcoatRoughnessFactor": 0.2)"}) {
+                                  "sheenRoughnessFactor": 0.3, "clearcoatFactor": 0.6, "clearcoatRoughnessFactor": 0.2,
+                                  "iridescenceFactor": 0.8, "iridescenceThicknessMaximum": 450)"}) {
     auto scene = [&](int bitDepth) {
       return R"({"model": {"uri": "m"}, "camera": {"frame": {"azimuth": 20}},
         "lights": [{"type": "point", "position": [0.5, 1, 3], "intensity": 12}, {"type": "directional", "direction": [0.1, 0, 1], "intensity": 3}],
@@ -281,6 +285,14 @@ const std::string kCoated =
 const std::string kSheen =
     R"("baseColorFactor": [0.15, 0.05, 0.3, 1], "metallicFactor": 0, "roughnessFactor": 0.8,
        "sheenColorFactor": [0.9, 0.7, 1.0], "sheenRoughnessFactor": 0.45)";
+// KHR_materials_iridescence (K0-K3): a film over a smooth dielectric, thick enough for its
+// second order of colours, and one over a metal, whose base index the film's Fresnel reads.
+const std::string kIridescent =
+    R"("baseColorFactor": [0.05, 0.05, 0.08, 1], "metallicFactor": 0, "roughnessFactor": 0.25,
+       "iridescenceFactor": 1, "iridescenceIor": 1.33, "iridescenceThicknessMaximum": 550)";
+const std::string kIridescentMetal =
+    R"("baseColorFactor": [0.8, 0.6, 0.3, 1], "metallicFactor": 1, "roughnessFactor": 0.35,
+       "iridescenceFactor": 0.7, "iridescenceIor": 1.8, "iridescenceThicknessMaximum": 300)";
 const std::string kOpaque =
     R"("baseColorFactor": [0.3, 0.8, 0.4, 1], "metallicFactor": 0.7, "roughnessFactor": 0.4, "emissiveFactor": [0.02, 0.01, 0.0])";
 
@@ -333,6 +345,13 @@ INSTANTIATE_TEST_SUITE_P(
             R"([{"type": "directional", "direction": [0.1, -0.2, 1], "intensity": 4}, {"type": "point", "position": [2, 2, 2], "intensity": 15}])",
             kTranslucent +
                 R"(, "sheenColorFactor": [0.6, 0.6, 0.5], "sheenRoughnessFactor": 0.7, "clearcoatFactor": 0.5, "clearcoatRoughnessFactor": 0.3)"},
+        AnalyticCase{
+            "IridescentFilmOverADielectric", R"({"frame": {"azimuth": 15, "elevation": 20}})",
+            R"([{"type": "point", "position": [1.5, 2, 3], "intensity": 25}, {"type": "directional", "direction": [0.3, -0.4, -1], "intensity": 2}])",
+            kIridescent},
+        AnalyticCase{"IridescentFilmOverAMetal", R"({"frame": {"azimuth": -35, "elevation": 25}})",
+                     R"([{"type": "spot", "position": [-2, 1, 2], "direction": [1, -0.5, -1], "outerConeAngle": 35, "intensity": 30}])",
+                     kIridescentMetal},
         AnalyticCase{"OpaqueMetalEveryLightType", R"({"frame": {"azimuth": 10, "elevation": 30, "projection": "orthographic"}})",
                      R"([{"type": "directional", "direction": [0, -1, -1], "intensity": 2},
                          {"type": "point", "position": [1, 2, 3], "intensity": 20},

@@ -32,14 +32,60 @@ glm::dvec3 irradiance(const Light& light, glm::dvec3 p, double minDistance, glm:
   return E;
 }
 
-// docs/shading.md (F1)-(F2): the specular reflectance at normal and grazing incidence.
+// (K1) The thin film's Fresnel at cos(theta_1) over a base of reflectance f0 (Belcour and Barla 2017).
+glm::dvec3 thinFilmFresnel(double cos1, double filmIor, double thickness, glm::dvec3 f0) {
+  const double t = std::clamp(thickness / 0.03, 0.0, 1.0);
+  const double n2 = 1 + (filmIor - 1) * t * t * (3 - 2 * t);  // smoothstep(0, 0.03, d)
+  const double sin2 = (1 - cos1 * cos1) / (n2 * n2);
+  if (sin2 >= 1) return glm::dvec3(1);
+  const double cos2 = std::sqrt(1 - sin2);
+  auto schlick = [](auto r0, double c) { return r0 + (1.0 - r0) * std::pow(1 - c, 5); };
+  const double r12 = schlick(std::pow((n2 - 1) / (n2 + 1), 2), cos1), t121 = 1 - r12;
+  const double phi21 = n2 < 1 ? 0 : kPi;
+  glm::dvec3 r23, phi, n3;
+  for (int c = 0; c < 3; ++c) {
+    const double root = std::sqrt(std::clamp(f0[c], 0.0, 0.9999));
+    n3[c] = (1 + root) / (1 - root);
+    r23[c] = schlick(std::pow((n3[c] - n2) / (n3[c] + n2), 2), cos2);
+    phi[c] = phi21 + (n3[c] < n2 ? kPi : 0);
+  }
+  const double opd = 2 * n2 * thickness * cos2;
+  const glm::dvec3 r123 = glm::clamp(r12 * r23, 1e-5, 0.9999);
+  const glm::dvec3 rs = t121 * t121 * r23 / (1.0 - r123);
+  glm::dvec3 reflected = r12 + rs, cm = rs - t121;
+  // The sensitivity's Fourier transform (Belcour and Barla's Gaussian fit of CIE XYZ), to Rec. 709.
+  auto sensitivity = [](double path, glm::dvec3 shift) {
+    const double phase = 2 * kPi * path * 1e-9;
+    const glm::dvec3 val(5.4856e-13, 4.4201e-13, 5.2481e-13), pos(1.6810e+06, 1.7953e+06, 2.2084e+06),
+        var(4.3278e+09, 9.3046e+09, 6.6121e+09);
+    glm::dvec3 xyz;
+    for (int c = 0; c < 3; ++c)
+      xyz[c] = val[c] * std::sqrt(2 * kPi * var[c]) * std::cos(pos[c] * phase + shift[c]) * std::exp(-phase * phase * var[c]);
+    xyz.x += 9.7470e-14 * std::sqrt(2 * kPi * 4.5282e+09) * std::cos(2.2399e+06 * phase + shift.x) * std::exp(-4.5282e+09 * phase * phase);
+    xyz /= 1.0685e-7;
+    return glm::dvec3(3.2404542 * xyz.x - 1.5371385 * xyz.y - 0.4985314 * xyz.z, -0.9692660 * xyz.x + 1.8760108 * xyz.y + 0.0415560 * xyz.z,
+                      0.0556434 * xyz.x - 0.2040259 * xyz.y + 1.0572252 * xyz.z);
+  };
+  for (int m = 1; m <= 2; ++m) {
+    cm *= glm::sqrt(r123);
+    reflected += cm * 2.0 * sensitivity(m * opd, double(m) * phi);
+  }
+  return glm::clamp(reflected, 0.0, 1.0);
+}
+
+// docs/shading.md (F1)-(F2): the specular reflectance at normal and grazing incidence; (K0)-(K1)
+// the thin film's Fresnel at N.V and its strength.
 struct Reflectance {
   glm::dvec3 f0, f90;
+  glm::dvec3 film{0};
+  double filmStrength = 0;
 };
-Reflectance reflectance(const SurfaceInputs& s) {
+Reflectance reflectance(const SurfaceInputs& s, double NdotV) {
   const double r = (s.ior - 1) / (s.ior + 1);
   const glm::dvec3 dielectricF0 = glm::min(r * r * s.specularColor, glm::dvec3(1)) * s.specular;
-  return {glm::mix(dielectricF0, s.baseColor, s.metallic), glm::mix(glm::dvec3(s.specular), glm::dvec3(1), s.metallic)};
+  Reflectance out{glm::mix(dielectricF0, s.baseColor, s.metallic), glm::mix(glm::dvec3(s.specular), glm::dvec3(1), s.metallic)};
+  if (s.iridescence > 0) out = {out.f0, out.f90, thinFilmFresnel(NdotV, s.iridescenceIor, s.iridescenceThickness, out.f0), s.iridescence};
+  return out;
 }
 
 // (D4) x (D5): the GGX lobe without its Fresnel.
@@ -58,8 +104,11 @@ glm::dvec3 brdfDirect(glm::dvec3 N, glm::dvec3 V, glm::dvec3 L, glm::dvec3 E, gl
   const double NdotV = std::clamp(glm::dot(N, V), 0.0, 1.0);
   const glm::dvec3 H = glm::length(L + V) > 0 ? unit(L + V) : N;
   const glm::dvec3 F = f.f0 + (f.f90 - f.f0) * std::pow(1 - std::abs(glm::dot(V, H)), 5);
-  const glm::dvec3 fDiffuse = (1.0 - F) * cDiff / kPi;
-  return (fDiffuse + F * ggxLobe(std::clamp(glm::dot(N, H), 0.0, 1.0), NdotL, NdotV, alpha)) * E * NdotL;
+  // (K2) the film's Fresnel mixed in, the diffuse term's by its brightest channel.
+  const glm::dvec3 Fs = glm::mix(F, f.film, f.filmStrength);
+  const glm::dvec3 Fd = glm::mix(F, glm::dvec3(std::max({f.film.r, f.film.g, f.film.b})), f.filmStrength);
+  const glm::dvec3 fDiffuse = (1.0 - Fd) * cDiff / kPi;
+  return (fDiffuse + Fs * ggxLobe(std::clamp(glm::dot(N, H), 0.0, 1.0), NdotL, NdotV, alpha)) * E * NdotL;
 }
 
 // (C2) the clear coat's lobe at its normal, times E and N_c.L.
@@ -137,7 +186,10 @@ glm::dvec3 environmentSpecular(glm::dvec3 N, glm::dvec3 V, double roughness, dou
   const glm::dvec3 ab = brdfTable(in.lut, NdotV, roughness);
   const double alpha = roughness * roughness;
   const double so = std::clamp(std::pow(NdotV + occlusion, std::exp2(-16 * alpha - 1)) - 1 + occlusion, 0.0, 1.0);
-  return prefiltered(in.lighting.specular, environmentDirection(R, e.rotation), roughness) * (f.f0 * ab.x + f.f90 * ab.y) * so;
+  // (K3) f0 towards the film's: Schlick's form solved for the f0 that gives it at N.V.
+  const double x5 = std::min(std::pow(1 - NdotV, 5), 0.9999);
+  const glm::dvec3 f0 = glm::mix(f.f0, glm::clamp((f.film - x5) / (1 - x5), 0.0, 1.0), f.filmStrength);
+  return prefiltered(in.lighting.specular, environmentDirection(R, e.rotation), roughness) * (f0 * ab.x + f.f90 * ab.y) * so;
 }
 
 // (I1) + (I2).
@@ -157,7 +209,7 @@ Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedSc
   const glm::dvec3 cDiff = s.baseColor * (1 - s.metallic);
   // A translucent medium's diffuse reflectance, in every term but T4 (shading.md, Inputs).
   const glm::dvec3 cReflected = m.translucent ? cDiff * m.diffuseScale : cDiff;
-  const Reflectance f = reflectance(s);
+  const Reflectance f = reflectance(s, std::clamp(glm::dot(N, V), 0.0, 1.0));
   const double alpha = s.roughness * s.roughness;
   Radiance r;
   r.emission = s.emission;

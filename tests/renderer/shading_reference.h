@@ -26,6 +26,8 @@ struct SurfaceInputs {
   // The sheen's (H0): colour (black: none) and roughness.
   glm::dvec3 sheenColor{0};
   double sheenRoughness = 0;
+  // The thin film's (K0): strength (0: none), index, thickness in nm.
+  double iridescence = 0, iridescenceIor = 1.3, iridescenceThickness = 400;
 };
 
 struct MaterialInputs {
