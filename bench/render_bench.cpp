@@ -185,6 +185,12 @@ int main(int argc, char** argv) {
   sheened.materials[0].sheenRoughnessFactor = 0.4;
   const ResolvedScene sheens[2] = {resolveScene(sheened, *model), resolved};
   const Pair sheen = pairedFrames(renderer, model, sheens, scene.output, files, runs, [](const RenderStats& s) { return s.gbufferMs; });
+  // The benchmark's scene under a thin film and without.
+  SceneDescription filmed = scene;
+  filmed.materials[0].iridescenceFactor = 1;
+  filmed.materials[0].iridescenceThicknessMaximum = 450;
+  const ResolvedScene films[2] = {resolveScene(filmed, *model), resolved};
+  const Pair film = pairedFrames(renderer, model, films, scene.output, files, runs, [](const RenderStats& s) { return s.gbufferMs; });
 
   const std::filesystem::path modelPath(kModel);
   const std::string modelName = (modelPath.parent_path().filename() / modelPath.filename()).string();  // not the machine's checkout
@@ -225,6 +231,7 @@ int main(int argc, char** argv) {
   printFeaturePair("the benchmark's scene under a clear coat (C0-C4: factor 1, roughness 0.1) and without", "clear coat", "no coat", coat);
   printFeaturePair("the benchmark's scene under a sheen (H0-H5: colour [1, 0.9, 0.8], roughness 0.4) and without", "sheen", "no sheen",
                    sheen);
+  printFeaturePair("the benchmark's scene under a thin film (K0-K3: factor 1, 450 nm) and without", "film", "no film", film);
   std::printf("\n(%d warm runs; medians)\n", runs);
   return 0;
 }

@@ -24,8 +24,8 @@
 layout(constant_id = 5) const bool SPECULAR_LAYER = false;
 layout(constant_id = 6) const bool CLEARCOAT_LAYER = false;
 layout(constant_id = 7) const bool SHEEN_LAYER = false;
-layout(constant_id = 8) const bool POINTS = false;
-layout(constant_id = 9) const bool IRIDESCENCE_LAYER = false;  // the draw is glTF points: each a disc (shading.md "Points and lines")
+layout(constant_id = 8) const bool POINTS = false;  // the draw is glTF points: each a disc (shading.md "Points and lines")
+layout(constant_id = 9) const bool IRIDESCENCE_LAYER = false;
 
 layout(location = 0) out vec4 gb0;
 layout(location = 1) out vec4 gb1;

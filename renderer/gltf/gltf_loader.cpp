@@ -105,34 +105,38 @@ class Loader {
     return {byVariant.begin(), byVariant.end()};
   }
 
-  // Model::variantMaterials from the primitives' mappings: a material whose primitives map it
-  // differently gets a copy for each other mapping, its primitives moved to it. Work is done
-  // once a glTF primitive, not once an instance of it (its instances share one mapping).
+  // Model::variantMaterials from the primitives' mappings (triangles', points' and lines'): a
+  // material whose primitives map it differently gets a copy for each other mapping, its
+  // primitives moved to it. Work is done once a glTF primitive, not once an instance of it (its
+  // instances share one mapping).
   void assignVariantMaterials() {
     if (m_->variants.empty()) return;
     m_->variantMaterials.assign(m_->materials.size(), {});
     std::vector<bool> taken(m_->materials.size(), false);                 // a mapping is the material's own
     std::map<std::pair<int, const Model::VariantMapping*>, int> drawnAs;  // (material, mapping) -> the material drawn
     std::map<std::pair<int, Model::VariantMapping>, int> copies;          // (material, mapping) -> its copy
-    for (size_t k = 0; k < m_->primitives.size(); ++k) {
-      Primitive& p = m_->primitives[k];
-      const Model::VariantMapping& mapping = *primitiveMappings_[k];
-      auto [drawn, fresh] = drawnAs.try_emplace({p.material, &mapping}, p.material);
-      if (fresh && !taken[p.material]) {
-        taken[p.material] = true;
-        m_->variantMaterials[p.material] = mapping;
-      } else if (fresh && m_->variantMaterials[p.material] != mapping) {
-        auto [copy, added] = copies.try_emplace({p.material, mapping}, static_cast<int>(m_->materials.size()));
-        if (added) {
-          Material m = m_->materials[p.material];
-          m.copyOf = p.material;
-          m_->materials.push_back(m);
-          m_->variantMaterials.push_back(mapping);
+    const std::pair<std::vector<Primitive>*, const MappingList*> lists[] = {
+        {&m_->primitives, &primitiveMappings_}, {&m_->pointsAndLines.points, &pointMappings_}, {&m_->pointsAndLines.lines, &lineMappings_}};
+    for (const auto& [primitives, mappings] : lists)
+      for (size_t k = 0; k < primitives->size(); ++k) {
+        Primitive& p = (*primitives)[k];
+        const Model::VariantMapping& mapping = *(*mappings)[k];
+        auto [drawn, fresh] = drawnAs.try_emplace({p.material, &mapping}, p.material);
+        if (fresh && !taken[p.material]) {
+          taken[p.material] = true;
+          m_->variantMaterials[p.material] = mapping;
+        } else if (fresh && m_->variantMaterials[p.material] != mapping) {
+          auto [copy, added] = copies.try_emplace({p.material, mapping}, static_cast<int>(m_->materials.size()));
+          if (added) {
+            Material m = m_->materials[p.material];
+            m.copyOf = p.material;
+            m_->materials.push_back(m);
+            m_->variantMaterials.push_back(mapping);
+          }
+          drawn->second = copy->second;
         }
-        drawn->second = copy->second;
+        p.material = drawn->second;
       }
-      p.material = drawn->second;
-    }
   }
 
   void readImagesAndTextures() {
@@ -578,7 +582,7 @@ class Loader {
       if (p.mode >= TINYGLTF_MODE_TRIANGLES)  // 4-6; gltf_properties refuses a mode outside 0-6
         addPrimitive(p, at, positionAccessor, placements, meshIndex, static_cast<int>(pi));
       else
-        addPointsOrLines(p, at, positionAccessor, placements);
+        addPointsOrLines(p, at, positionAccessor, placements, meshIndex, static_cast<int>(pi));
     }
   }
 
@@ -608,7 +612,10 @@ class Loader {
       throw InputError(where(at), "the model has more than " + std::to_string(limits_.maxTriangles) + " triangles",
                        InputErrorKind::TooLarge);
     add(checkedMul(triangles, 6 * sizeof(uint32_t)), at);
-    add(checkedMul(attribute(p, "NORMAL") >= 0 ? vertexCount : 3 * triangles, sizeof(Vertex) + sizeof(uint32_t)), at);
+    // The vertices built: three a triangle where flat-shaded (no NORMAL), else the accessors'
+    // every one (points and lines copy them all, used or not).
+    const bool flatShaded = p.mode >= TINYGLTF_MODE_TRIANGLES && attribute(p, "NORMAL") < 0;
+    add(checkedMul(flatShaded ? 3 * triangles : vertexCount, sizeof(Vertex) + sizeof(uint32_t)), at);
     elementsPlaced_ += *placed;
     const std::optional<uint64_t> copied = checkedMul(bytes, copies);
     if (!copied) throw InputError(where(at), "the element count overflows 64 bits", InputErrorKind::TooLarge);
@@ -653,14 +660,17 @@ class Loader {
 
   // Points and lines (modes 0-3): read once, placed at every placement in Model::pointsAndLines,
   // without tangents (they have no surface to map) and, without NORMAL, facing the viewer.
-  void addPointsOrLines(const tinygltf::Primitive& p, const std::string& at, int positionAccessor,
-                        const std::vector<Placement>& placements) {
+  void addPointsOrLines(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const std::vector<Placement>& placements,
+                        int meshIndex, int primitiveIndex) {
     cancel_.check();
     chargePrimitive(p, at, positionAccessor, placements.size());
     const Attributes a = readAttributes(p, at, positionAccessor);
     const bool points = p.mode == TINYGLTF_MODE_POINTS;
     const std::vector<uint32_t> read = accessors_.readIndices(p, a.count, at);
     const std::vector<uint32_t> kept = finiteElements(points ? read : lineSegments(read, p.mode), points ? 1 : 2, a.position, at);
+    if (kept.empty()) return;
+    auto& mapping = mappingOf_[{meshIndex, primitiveIndex}];
+    if (!mapping) mapping = std::make_shared<const Model::VariantMapping>(variantMapping(p, at));
     PointsAndLines& out = m_->pointsAndLines;
     for (const Placement& placement : placements) {
       cancel_.check();
@@ -679,7 +689,8 @@ class Loader {
         out.vertices.push_back(v);
       }
       for (uint32_t k : kept) out.indices.push_back(base + k);
-      if (prim.indexCount) (points ? out.points : out.lines).push_back(prim);
+      (points ? out.points : out.lines).push_back(prim);
+      (points ? pointMappings_ : lineMappings_).push_back(mapping);
     }
   }
 
@@ -855,7 +866,9 @@ class Loader {
   std::map<std::vector<float>, std::pair<TextureRef, TextureRef>> convertedTextures_;
   uint64_t conversionBudget_ = limits_.textures.maxDecodedBytes;
   int defaultMaterial_ = 0;
-  std::vector<std::shared_ptr<const Model::VariantMapping>> primitiveMappings_;            // by Model::primitives: variantMapping's
+  using MappingList = std::vector<std::shared_ptr<const Model::VariantMapping>>;
+  MappingList primitiveMappings_;                                                          // by Model::primitives: variantMapping's
+  MappingList pointMappings_, lineMappings_;                                               // by PointsAndLines::points, ::lines
   std::map<std::pair<int, int>, std::shared_ptr<const Model::VariantMapping>> mappingOf_;  // by glTF mesh and primitive
   bool usesDefaultMaterial_ = false;
 };

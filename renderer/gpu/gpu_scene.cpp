@@ -13,7 +13,7 @@ namespace {
 
 Buffer uploadBuffer(const VulkanContext& vulkan, const void* data, size_t bytes, vk::BufferUsageFlags usage) {
   Buffer b = vulkan.createBuffer(bytes, usage);
-  std::memcpy(b.mapped, data, bytes);
+  if (bytes) std::memcpy(b.mapped, data, bytes);  // a model of points alone has no triangles, and most none of them
   return b;
 }
 

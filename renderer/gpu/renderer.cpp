@@ -78,11 +78,14 @@ FrameShape frameShape(const OutputDescription& o, const Model& model, const std:
 }
 
 // The frame's shadow views: none where no light casts, or where nothing would show a shadow
-// (no surface in the G-buffer casts, or every one is unlit, without a direct term to shadow).
+// (the G-buffer draws nothing lit, without a direct term to shadow: every surface, point and
+// line unlit or blended).
 ShadowViews frameShadows(const Model& model, const ResolvedScene& scene, const std::vector<bool>& blended) {
+  auto litMaterial = [&](const Primitive& p) { return !scene.materials[p.material].base.unlit; };
   bool lit = false;
-  for (size_t i = 0; i < model.primitives.size(); ++i)
-    lit = lit || (!blended[i] && !scene.materials[model.primitives[i].material].base.unlit);
+  for (size_t i = 0; i < model.primitives.size(); ++i) lit = lit || (!blended[i] && litMaterial(model.primitives[i]));
+  for (const auto* list : {&model.pointsAndLines.points, &model.pointsAndLines.lines})
+    lit = lit || std::any_of(list->begin(), list->end(), litMaterial);
   if (!lit) return {{}, std::vector<ShadowViews::Range>(scene.lights.size()), 0};
   const int resolution = scene.shadows.resolution;
   return shadowViews(scene.lights, model.bounds, resolution, maxShadowViews(resolution));
@@ -245,7 +248,6 @@ const GpuEnvironment* Renderer::Impl::environment(const ResolvedScene& scene, co
   const auto start = Clock::now();
   bool reused = false;
   const GpuEnvironment& e = environments.environment(*scene.environment, files, cancel, reused);
-  environments.brdfLut();
   stats.environment = reused ? "hit" : "miss";
   stats.environmentMs = msSince(start);
   return &e;
@@ -259,13 +261,13 @@ Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, con
   const FrameBuffers buffers{frameBuffer, materialBuffer, lightBuffer, counterBuffer};
   FrameBindings b;
   b.gbufferSets = gbufferPass.bind(descriptors, buffers, slotTextures(materials, gpu, samplers, placeholderTexture));
-  // Without an environment the placeholder stands in for its textures, which that variant never reads.
+  // Without an environment the placeholder stands in for its levels, which that variant never
+  // reads; the BRDF table is bound to every frame, as the sheen reads its albedo there (H4, H5).
   const auto shaderRead = vk::ImageLayout::eShaderReadOnlyOptimal;
+  const vk::DescriptorImageInfo brdfTable{*samplers.linearClamp(), *environments.brdfLut().view, shaderRead};
   const EnvironmentTextures environmentTextures =
-      environment ? EnvironmentTextures{{*samplers.sampler(kEnvironmentSampler), *environment->specular.view, shaderRead},
-                                        {*samplers.linearClamp(), *environments.brdfLut().view, shaderRead}}
-                  : EnvironmentTextures{{*samplers.linearClamp(), *placeholderTexture.view, shaderRead},
-                                        {*samplers.linearClamp(), *placeholderTexture.view, shaderRead}};
+      environment ? EnvironmentTextures{{*samplers.sampler(kEnvironmentSampler), *environment->specular.view, shaderRead}, brdfTable}
+                  : EnvironmentTextures{{*samplers.linearClamp(), *placeholderTexture.view, shaderRead}, brdfTable};
   const ShadowBindings shadows{shadowPass.mapsInfo(shadowMaps), shadowViewBuffer};
   b.shadowMaps = shadowMaps;
   const int shadowFilter = !shadowMaps                                      ? gpu::SHADOW_FILTER_NONE

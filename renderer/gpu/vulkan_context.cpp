@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "gpu_interface.h"
+
 namespace lucent {
 namespace {
 
@@ -27,14 +29,24 @@ std::optional<uint32_t> graphicsAndComputeFamily(const vk::raii::PhysicalDevice&
 
 // What `device` lacks of what lucent needs (interfaces.md, "Devices"), or "" when it has it all:
 // Vulkan 1.3, and beyond its core RGBA16 storage images, dual-source blending (the forward
-// pass's per-channel transmittance), subgroup reductions in compute (with which the lighting
-// pass classifies its tiles), and one queue for graphics and compute.
+// pass's per-channel transmittance), points and lines wider than a pixel, subgroup reductions in
+// compute (with which the lighting pass classifies its tiles), the attachments, samplers and
+// storage images the passes bind, and one queue for graphics and compute.
 std::string missingAbilities(const vk::raii::PhysicalDevice& device) {
   if (device.getProperties().apiVersion < VK_API_VERSION_1_3) return "Vulkan 1.3";
   if (!device.getFeatures().shaderStorageImageExtendedFormats) return "RGBA16 storage images (shaderStorageImageExtendedFormats)";
   if (!device.getFeatures().dualSrcBlend) return "dual-source blending (dualSrcBlend)";
   if (!device.getFeatures().largePoints || !device.getFeatures().wideLines)
     return "points and lines wider than a pixel (largePoints, wideLines)";
+  // The G-buffer's targets and layers at once; a material's textures in the forward pass with
+  // the environment's two and the shadow maps; the lighting pass's G-buffer, output and AOVs.
+  const vk::PhysicalDeviceLimits limits = device.getProperties().limits;
+  const uint32_t targets = 4 + gpu::GBUFFER_LAYER_COUNT, samplers = gpu::SLOT_COUNT + 3, images = targets + 1 + gpu::AOV_COUNT;
+  if (limits.maxColorAttachments < targets) return std::to_string(targets) + " colour attachments (maxColorAttachments)";
+  if (limits.maxPerStageDescriptorSamplers < samplers)
+    return std::to_string(samplers) + " samplers a stage (maxPerStageDescriptorSamplers)";
+  if (limits.maxPerStageDescriptorStorageImages < images)
+    return std::to_string(images) + " storage images a stage (maxPerStageDescriptorStorageImages)";
   const auto chain = device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceSubgroupProperties>();
   const auto& subgroup = chain.get<vk::PhysicalDeviceSubgroupProperties>();
   const auto needed = vk::SubgroupFeatureFlagBits::eBasic | vk::SubgroupFeatureFlagBits::eVote | vk::SubgroupFeatureFlagBits::eArithmetic;

@@ -50,6 +50,16 @@ TEST_F(Cli, SceneWithExrAndAovs) {
 }
 
 // The largest resident size `lucent ARGS` reached, in bytes, measured for that process alone.
+// An image's pixels as RGBA floats; none when it cannot be read.
+std::vector<float> pixels(const std::string& file) {
+  auto in = OIIO::ImageInput::open(file);
+  if (!in) return {};
+  const OIIO::ImageSpec& spec = in->spec();
+  std::vector<float> p(size_t(spec.width) * spec.height * 4);
+  in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, p.data());
+  return p;
+}
+
 double peakRssOf(const std::vector<std::string>& args) {
   std::vector<std::string> argv = {LUCENT_BINARY};
   argv.insert(argv.end(), args.begin(), args.end());
@@ -365,12 +375,6 @@ TEST_F(Cli, ATurntableWritesOneImageAView) {
   const std::string turntable =
       write("turntable.json", R"({"model": {"uri": ")" + box + R"("}, "camera": {"frame": {"turntable": true}}})");
   ASSERT_EQ(run("render " + turntable + " -o " + path("plain.png") + " --width 48 --height 48").status, 0);
-  auto pixels = [](const std::string& file) {
-    auto in = OIIO::ImageInput::open(file);
-    std::vector<float> p(48 * 48 * 4);
-    if (in) in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, p.data());
-    return p;
-  };
   EXPECT_EQ(pixels(path("turn-0.png")), pixels(path("plain.png")));
   for (int i = 1; i < 4; ++i) EXPECT_NE(pixels(path("turn-" + std::to_string(i) + ".png")), pixels(path("turn-0.png"))) << i;
   EXPECT_FALSE(fs::exists(path("turn-4.png")));
@@ -393,6 +397,8 @@ TEST_F(Cli, AModelThatRequiresIridescenceIsDrawnWithIt) {
   const Result r = run("render " + path("film.gltf") + " -o " + path("film.png") + " --width 32 --height 32");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.find("is not drawn"), std::string::npos) << r.output;
+  ASSERT_EQ(run("render " + asset("Box/glTF/Box.gltf") + " -o " + path("plain.png") + " --width 32 --height 32").status, 0);
+  EXPECT_NE(pixels(path("film.png")), pixels(path("plain.png"))) << "the film is drawn";
 }
 
 TEST_F(Cli, ABakeInsideARenderSaysSoUnlessQuietOrCached) {

@@ -103,14 +103,28 @@ TEST(EnvironmentClosedForm, TheSheenDistributionIntegratesToOne) {
 }
 
 // (H4) The table's third channel is the sheen lobe's directional albedo, here by a midpoint
-// rule over the hemisphere of L, independent of the table's Charlie-distributed samples.
+// rule over the hemisphere of L with H1 and H2 written again from shading.md: independent of
+// the table's Charlie-distributed samples and of sheen_lobe.h.
+double charlieByShadingMd(double NdotH, double alpha) { return (2 + 1 / alpha) * std::pow(1 - NdotH * NdotH, 1 / (2 * alpha)) / (2 * kPi); }
+double sheenVisibilityByShadingMd(double NdotL, double NdotV, double alpha) {
+  const double t = (1 - alpha) * (1 - alpha);
+  auto l = [&](double x) {
+    const double a = 21.5473 + t * (25.3245 - 21.5473), b = 3.82987 + t * (3.32435 - 3.82987), c = 0.19823 + t * (0.16801 - 0.19823);
+    const double d = -1.97760 + t * (-1.27393 + 1.97760), e = -4.32054 + t * (-4.85967 + 4.32054);
+    return a / (1 + b * std::pow(x, c)) + d * x + e;
+  };
+  auto lambda = [&](double cosine) { return cosine < 0.5 ? std::exp(l(cosine)) : std::exp(2 * l(0.5) - l(1 - cosine)); };
+  const double denominator = (1 + lambda(NdotV) + lambda(NdotL)) * 4 * NdotV * NdotL;
+  return denominator > 0 ? std::clamp(1 / denominator, 0.0, 1.0) : 0;
+}
+
 TEST(EnvironmentClosedForm, TheBrdfTableHoldsTheSheensDirectionalAlbedo) {
   const BrdfLut& lut = brdfLut();
   double worst = 0;
   // Below 0.3 the lobe is a spike at grazing that the quadrature cannot resolve.
   for (int y = 10; y < 32; y += 3)
     for (int x = 3; x < 32; x += 4) {
-      const double NdotV = (x + 0.5) / 32, alpha = sheenAlpha((y + 0.5) / 32);
+      const double NdotV = (x + 0.5) / 32, alpha = std::pow(std::max((y + 0.5) / 32, 1e-3), 2);
       const glm::dvec3 V(std::sqrt(1 - NdotV * NdotV), 0, NdotV);
       const int n = 400;
       double expected = 0;
@@ -120,8 +134,8 @@ TEST(EnvironmentClosedForm, TheBrdfTableHoldsTheSheensDirectionalAlbedo) {
           const double phi = (j + 0.5) / (2 * n) * 2 * kPi;
           const glm::dvec3 L(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
           const glm::dvec3 H = glm::normalize(L + V);
-          expected +=
-              charlieDistribution(H.z, alpha) * sheenVisibility(L.z, NdotV, alpha) * L.z * std::sin(theta) * (kPi / 2 / n) * (kPi / n);
+          expected += charlieByShadingMd(H.z, alpha) * sheenVisibilityByShadingMd(L.z, NdotV, alpha) * L.z * std::sin(theta) *
+                      (kPi / 2 / n) * (kPi / n);
         }
       }
       const double got = lut.texels[size_t(y) * 32 + x].z;

@@ -116,6 +116,38 @@ TEST(HostileGltf, PointsAloneAreAModelAndUndefinedModesAreSkipped) {
   EXPECT_NE(w3.lines[0].find("1 points with NaN or infinite positions dropped"), std::string::npos) << w3.lines[0];
 }
 
+// A point primitive copies all of its POSITION accessor's vertices at every placement, used
+// or not: one index over 20,000 positions, placed by 50 nodes, builds 84 MB of vertices, and is
+// charged them against the geometry budget before any is built.
+TEST(HostileGltf, PointsAreChargedForEveryVertexTheyCopy) {
+  const std::vector<float> positions(3 * 20000, 0.5f);
+  const auto* bytes = reinterpret_cast<const uint8_t*>(positions.data());
+  std::vector<uint8_t> bin(bytes, bytes + positions.size() * sizeof(float));
+  bin.resize(bin.size() + 4, 0);  // one index, 0
+  json g = triangle();
+  g["buffers"][0]["byteLength"] = bin.size();
+  g["bufferViews"] = json::array({{{"buffer", 0}, {"byteLength", 240000}}, {{"buffer", 0}, {"byteOffset", 240000}, {"byteLength", 4}}});
+  g["accessors"][0]["count"] = 20000;
+  g["accessors"].push_back({{"bufferView", 1}, {"componentType", 5125}, {"count", 1}, {"type", "SCALAR"}});
+  g["meshes"][0]["primitives"][0]["indices"] = 1;
+  g["meshes"][0]["primitives"][0]["mode"] = 0;
+  g["nodes"] = json::array();
+  g["scenes"][0]["nodes"] = json::array();
+  for (int i = 0; i < 50; ++i) {
+    g["nodes"].push_back({{"mesh", 0}});
+    g["scenes"][0]["nodes"].push_back(i);
+  }
+  ModelLimits limits;
+  limits.maxDecodedBytes = 64ull << 20;
+  Warnings w;
+  try {
+    loadModel(assembleGlb(g.dump(), bin), "points.glb", DirectoryResolver(""), w, limits);
+    ADD_FAILURE() << "accepted 84 MB of vertices under a 64 MiB budget";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("decoding the model's geometry would take more than 64 MiB"), std::string::npos) << e.what();
+  }
+}
+
 // KHR_materials_sheen's factors are in [0, 1] (its schema): a file's values outside are drawn at
 // the nearest bound, so that H5's share of the base stays in [0, 1]; a colour that is not three
 // numbers is refused, naming it.

@@ -155,14 +155,14 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
 struct AnalyticCase {
   std::string name;
   std::string camera, lights, material;
+  std::string environment = R"({"intensity": 0.8, "rotation": 40})";  // or null: none
   friend void PrintTo(const AnalyticCase& c, std::ostream* os) { *os << c.name; }
 };
 
 std::string sceneJson(const AnalyticCase& c) {
   return R"({"model": {"uri": "analytic"}, "camera": )" + c.camera + R"(, "lights": )" + c.lights +
-         R"(, "ambient": {"color": [0.9, 1.0, 1.1], "intensity": 0.05}, "environment": {"intensity": 0.8, "rotation": 40},)"
-         R"( "materials": [{"match": "*", )" +
-         c.material +
+         R"(, "ambient": {"color": [0.9, 1.0, 1.1], "intensity": 0.05}, "environment": )" + c.environment +
+         R"(, "materials": [{"match": "*", )" + c.material +
          R"(}], "output": {"width": 96, "height": 96, "format": "exr", "antialias": "none",
            "aovs": ["albedo", "normal", "position", "thickness", "emission"]}})";
 }
@@ -339,6 +339,11 @@ INSTANTIATE_TEST_SUITE_P(
             "SheenedVelvetAtGrazingLight", R"({"frame": {"azimuth": 30, "elevation": 10}})",
             R"([{"type": "directional", "direction": [-1, -0.2, 0.3], "intensity": 3, "castShadows": false}, {"type": "point", "position": [0, 2, -3], "intensity": 20, "castShadows": false}])",
             kSheen},
+        // Without an environment the sheen's albedo still comes from the BRDF table (H5).
+        AnalyticCase{"SheenedVelvetWithoutAnEnvironment", R"({"frame": {"azimuth": 30, "elevation": 10}})",
+                     R"([{"type": "point", "position": [0, 2, -3], "intensity": 20, "castShadows": false},
+                         {"type": "directional", "direction": [0.2, -0.3, -1], "intensity": 2, "castShadows": false}])",
+                     kSheen, "null"},
         // Every layer at once: a translucent base under a sheen under a clear coat.
         AnalyticCase{
             "TranslucentUnderASheenAndAClearcoat", R"({"position": [0.5, 0.8, 5], "target": [0, 0, 0]})",
