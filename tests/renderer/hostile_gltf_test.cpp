@@ -116,6 +116,28 @@ TEST(HostileGltf, PointsAloneAreAModelAndUndefinedModesAreSkipped) {
   EXPECT_NE(w3.lines[0].find("1 points with NaN or infinite positions dropped"), std::string::npos) << w3.lines[0];
 }
 
+// A point primitive's KHR_materials_variants mappings are read as a triangle's: a triangle and
+// points of one material mapped differently draw two copies of it, each with its own mapping.
+TEST(HostileGltf, PointsKeepTheirOwnVariantMappings) {
+  json g = triangle();
+  g["extensions"]["KHR_materials_variants"]["variants"] = {{{"name", "red"}}};
+  g["materials"] = {{{"name", "white"}}, {{"name", "red"}}};
+  json& triangles = g["meshes"][0]["primitives"][0];
+  triangles["material"] = 0;
+  json points = triangles;
+  points["mode"] = 0;
+  points["extensions"]["KHR_materials_variants"]["mappings"] = {{{"material", 1}, {"variants", {0}}}};
+  g["meshes"][0]["primitives"].push_back(points);
+  Warnings w;
+  const auto model = loadModel(glbOf(g), "t.glb", DirectoryResolver(""), w);
+  ASSERT_EQ(model->pointsAndLines.points.size(), 1u);
+  const int drawn = model->pointsAndLines.points[0].material;
+  EXPECT_NE(drawn, model->primitives[0].material) << "a copy of 'white' for the points' mapping";
+  EXPECT_EQ(model->materials[drawn].copyOf, 0);
+  EXPECT_EQ(model->variantMaterials[drawn], (Model::VariantMapping{{0, 1}}));
+  EXPECT_TRUE(model->variantMaterials[model->primitives[0].material].empty());
+}
+
 // A point primitive copies all of its POSITION accessor's vertices at every placement, used
 // or not: one index over 20,000 positions, placed by 50 nodes, builds 84 MB of vertices, and is
 // charged them against the geometry budget before any is built.
