@@ -77,16 +77,19 @@ FrameShape frameShape(const OutputDescription& o, const Model& model, const std:
           gbufferLayers(model, materials, blended)};
 }
 
-// The frame's shadow views: none where no light casts, or where nothing would show a shadow
-// (the G-buffer draws nothing lit, without a direct term to shadow: every surface, point and
-// line unlit or blended).
+// The frame's shadow views: none where no light casts, or where nothing would show a shadow:
+// no surface casts (the G-buffer's triangles do, lit or not; blended ones, points and lines do
+// not), or nothing the G-buffer draws is lit, without a direct term to shadow.
 ShadowViews frameShadows(const Model& model, const ResolvedScene& scene, const std::vector<bool>& blended) {
   auto litMaterial = [&](const Primitive& p) { return !scene.materials[p.material].base.unlit; };
-  bool lit = false;
-  for (size_t i = 0; i < model.primitives.size(); ++i) lit = lit || (!blended[i] && litMaterial(model.primitives[i]));
+  bool casts = false, lit = false;
+  for (size_t i = 0; i < model.primitives.size(); ++i) {
+    casts = casts || !blended[i];
+    lit = lit || (!blended[i] && litMaterial(model.primitives[i]));
+  }
   for (const auto* list : {&model.pointsAndLines.points, &model.pointsAndLines.lines})
     lit = lit || std::any_of(list->begin(), list->end(), litMaterial);
-  if (!lit) return {{}, std::vector<ShadowViews::Range>(scene.lights.size()), 0};
+  if (!casts || !lit) return {{}, std::vector<ShadowViews::Range>(scene.lights.size()), 0};
   const int resolution = scene.shadows.resolution;
   return shadowViews(scene.lights, model.bounds, resolution, maxShadowViews(resolution));
 }
