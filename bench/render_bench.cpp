@@ -167,30 +167,30 @@ int main(int argc, char** argv) {
   (*wrapped.materials[0].translucency)->wrap = glm::dvec3(0.1, 0.06, 0.03);
   const ResolvedScene wraps[2] = {resolveScene(wrapped, *model), resolved};
   const Pair wrap = pairedFrames(renderer, model, wraps, scene.output, files, runs, [](const RenderStats& s) { return s.lightingMs; });
-  // The benchmark's scene with a sapphire's index and a coloured specular (F1) and without.
-  SceneDescription specular = scene;
-  specular.materials[0].ior = 1.76;
-  specular.materials[0].specularColorFactor = glm::dvec3(1, 0.8, 0.6);
-  const ResolvedScene speculars[2] = {resolveScene(specular, *model), resolved};
-  const Pair layer = pairedFrames(renderer, model, speculars, scene.output, files, runs, [](const RenderStats& s) { return s.gbufferMs; });
-  // The benchmark's scene under a clear coat and without.
-  SceneDescription coated = scene;
-  coated.materials[0].clearcoatFactor = 1;
-  coated.materials[0].clearcoatRoughnessFactor = 0.1;
-  const ResolvedScene coats[2] = {resolveScene(coated, *model), resolved};
-  const Pair coat = pairedFrames(renderer, model, coats, scene.output, files, runs, [](const RenderStats& s) { return s.gbufferMs; });
-  // The benchmark's scene under a sheen and without.
-  SceneDescription sheened = scene;
-  sheened.materials[0].sheenColorFactor = glm::dvec3(1, 0.9, 0.8);
-  sheened.materials[0].sheenRoughnessFactor = 0.4;
-  const ResolvedScene sheens[2] = {resolveScene(sheened, *model), resolved};
-  const Pair sheen = pairedFrames(renderer, model, sheens, scene.output, files, runs, [](const RenderStats& s) { return s.gbufferMs; });
-  // The benchmark's scene under a thin film and without.
-  SceneDescription filmed = scene;
-  filmed.materials[0].iridescenceFactor = 1;
-  filmed.materials[0].iridescenceThicknessMaximum = 450;
-  const ResolvedScene films[2] = {resolveScene(filmed, *model), resolved};
-  const Pair film = pairedFrames(renderer, model, films, scene.output, files, runs, [](const RenderStats& s) { return s.gbufferMs; });
+  // The benchmark's scene with a change to its material and without, the G-buffer the stage timed.
+  auto materialPair = [&](auto change) {
+    SceneDescription changed = scene;
+    change(changed.materials[0]);
+    const ResolvedScene pair[2] = {resolveScene(changed, *model), resolved};
+    return pairedFrames(renderer, model, pair, scene.output, files, runs, [](const RenderStats& s) { return s.gbufferMs; });
+  };
+  // A sapphire's index and a coloured specular (F1); a clear coat; a sheen; a thin film.
+  const Pair layer = materialPair([](MaterialOverride& m) {
+    m.ior = 1.76;
+    m.specularColorFactor = glm::dvec3(1, 0.8, 0.6);
+  });
+  const Pair coat = materialPair([](MaterialOverride& m) {
+    m.clearcoatFactor = 1;
+    m.clearcoatRoughnessFactor = 0.1;
+  });
+  const Pair sheen = materialPair([](MaterialOverride& m) {
+    m.sheenColorFactor = glm::dvec3(1, 0.9, 0.8);
+    m.sheenRoughnessFactor = 0.4;
+  });
+  const Pair film = materialPair([](MaterialOverride& m) {
+    m.iridescenceFactor = 1;
+    m.iridescenceThicknessMaximum = 450;
+  });
 
   const std::filesystem::path modelPath(kModel);
   const std::string modelName = (modelPath.parent_path().filename() / modelPath.filename()).string();  // not the machine's checkout

@@ -56,14 +56,19 @@ float visibilitySmithGgx(float NdotL, float NdotV, float alpha) {
   return denominator > 0.0 ? 0.5 / denominator : 0.0;
 }
 
+// H = normalize(L + V), the normal N where L = -V; shared by every lobe a light meets.
+vec3 halfVector(vec3 L, vec3 V, vec3 N) {
+  vec3 h = L + V;
+  float hl = length(h);
+  return hl > 0.0 ? h / hl : N;
+}
+
 // direct_k = (f_diffuse + f_specular) x E x max(dot(N, L), 0)
 vec3 direct(vec3 N, vec3 V, vec3 L, vec3 E, vec3 cDiff, Reflectance r, float alpha) {
   float NdotL = clamp(dot(N, L), 0.0, 1.0);
   if (NdotL <= 0.0) return vec3(0.0);
   float NdotV = clamp(dot(N, V), 0.0, 1.0);
-  vec3 h = L + V;
-  float hl = length(h);
-  vec3 H = hl > 0.0 ? h / hl : N;
+  vec3 H = halfVector(L, V, N);
   float VdotH = dot(V, H);
   vec3 fDiffuse = (1.0 - diffuseFresnel(r, VdotH)) * cDiff / PI;
   vec3 fSpecular = specularFresnel(r, VdotH) * distributionGgx(N, H, alpha) * visibilitySmithGgx(NdotL, NdotV, alpha);

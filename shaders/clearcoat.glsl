@@ -23,9 +23,7 @@ vec3 clearcoatDirect(Clearcoat c, vec3 V, vec3 L, vec3 E) {
   float NdotL = clamp(dot(c.N, L), 0.0, 1.0);
   if (NdotL <= 0.0) return vec3(0.0);
   float NdotV = clamp(dot(c.N, V), 0.0, 1.0);
-  vec3 h = L + V;
-  float hl = length(h);
-  vec3 H = hl > 0.0 ? h / hl : c.N;
+  vec3 H = halfVector(L, V, c.N);
   float alpha = c.roughness * c.roughness;
   return E * (distributionGgx(c.N, H, alpha) * visibilitySmithGgx(NdotL, NdotV, alpha) * NdotL);
 }

@@ -46,9 +46,7 @@ vec3 sheenDirect(Sheen s, vec3 N, vec3 V, vec3 L, vec3 E) {
   float NdotL = clamp(dot(N, L), 0.0, 1.0);
   if (NdotL <= 0.0) return vec3(0.0);
   float NdotV = clamp(dot(N, V), 0.0, 1.0);
-  vec3 h = L + V;
-  float hl = length(h);
-  vec3 H = hl > 0.0 ? h / hl : N;
+  vec3 H = halfVector(L, V, N);
   float alpha = sheenAlpha(s.roughness);
   return s.color * E * (charlieDistribution(N, H, alpha) * sheenVisibility(NdotL, NdotV, alpha) * NdotL);
 }

@@ -200,6 +200,18 @@ class Loader {
     return v.Has(key) && v.Get(key).IsNumber() ? v.Get(key).GetNumberAsDouble() : fallback;
   }
 
+  // A material extension's factor, a file's value outside [lo, hi] drawn at the nearest bound.
+  static float factor(const tinygltf::Value& v, const char* key, double fallback, double lo, double hi) {
+    return static_cast<float>(std::clamp(number(v, key, fallback), lo, hi));
+  }
+  // Its colour factor likewise, channel by channel (gltf_properties checked it is three numbers).
+  static glm::vec3 colorFactor(const tinygltf::Value& v, const char* key, glm::vec3 fallback, double lo, double hi) {
+    if (!v.Has(key)) return fallback;
+    glm::vec3 c;
+    for (int i = 0; i < 3; ++i) c[i] = static_cast<float>(std::clamp(v.Get(key).Get(i).GetNumberAsDouble(), lo, hi));
+    return c;
+  }
+
   // Material extensions the renderer draws; any other on a material is drawn without, and said.
   static bool drawsMaterialExtension(const std::string& name) {
     return name == "KHR_materials_emissive_strength" || name == "KHR_materials_volume" || name == "LUCENT_materials_translucency" ||
@@ -306,10 +318,8 @@ class Loader {
     if (it == extensions.end()) return;
     const tinygltf::Value& v = it->second;
     const std::string ext = at + "/extensions/KHR_materials_specular";
-    m.specularFactor = static_cast<float>(std::clamp(number(v, "specularFactor", 1), 0.0, 1.0));
-    if (v.Has("specularColorFactor"))
-      for (int c = 0; c < 3; ++c)
-        m.specularColorFactor[c] = static_cast<float>(std::max(v.Get("specularColorFactor").Get(c).GetNumberAsDouble(), 0.0));
+    m.specularFactor = factor(v, "specularFactor", 1, 0, 1);
+    m.specularColorFactor = colorFactor(v, "specularColorFactor", m.specularColorFactor, 0, HUGE_VAL);
     m.specularTexture = textureRef(v.Get("specularTexture"), ext);
     m.specularColorTexture = textureRef(v.Get("specularColorTexture"), ext);
   }
@@ -320,8 +330,8 @@ class Loader {
     if (it == extensions.end()) return;
     const tinygltf::Value& v = it->second;
     const std::string ext = at + "/extensions/KHR_materials_clearcoat";
-    m.clearcoatFactor = static_cast<float>(std::clamp(number(v, "clearcoatFactor", 0), 0.0, 1.0));
-    m.clearcoatRoughnessFactor = static_cast<float>(std::clamp(number(v, "clearcoatRoughnessFactor", 0), 0.0, 1.0));
+    m.clearcoatFactor = factor(v, "clearcoatFactor", 0, 0, 1);
+    m.clearcoatRoughnessFactor = factor(v, "clearcoatRoughnessFactor", 0, 0, 1);
     m.clearcoatTexture = textureRef(v.Get("clearcoatTexture"), ext);
     m.clearcoatRoughnessTexture = textureRef(v.Get("clearcoatRoughnessTexture"), ext);
     m.clearcoatNormalTexture = textureRef(v.Get("clearcoatNormalTexture"), ext);
@@ -334,10 +344,8 @@ class Loader {
     if (it == extensions.end()) return;
     const tinygltf::Value& v = it->second;
     const std::string ext = at + "/extensions/KHR_materials_sheen";
-    if (v.Has("sheenColorFactor"))
-      for (int c = 0; c < 3; ++c)
-        m.sheenColorFactor[c] = static_cast<float>(std::clamp(v.Get("sheenColorFactor").Get(c).GetNumberAsDouble(), 0.0, 1.0));
-    m.sheenRoughnessFactor = static_cast<float>(std::clamp(number(v, "sheenRoughnessFactor", 0), 0.0, 1.0));
+    m.sheenColorFactor = colorFactor(v, "sheenColorFactor", m.sheenColorFactor, 0, 1);
+    m.sheenRoughnessFactor = factor(v, "sheenRoughnessFactor", 0, 0, 1);
     m.sheenColorTexture = textureRef(v.Get("sheenColorTexture"), ext);
     m.sheenRoughnessTexture = textureRef(v.Get("sheenRoughnessTexture"), ext);
   }
@@ -349,10 +357,10 @@ class Loader {
     if (it == extensions.end()) return;
     const tinygltf::Value& v = it->second;
     const std::string ext = at + "/extensions/KHR_materials_iridescence";
-    m.iridescenceFactor = static_cast<float>(std::clamp(number(v, "iridescenceFactor", 0), 0.0, 1.0));
-    m.iridescenceIor = static_cast<float>(std::clamp(number(v, "iridescenceIor", 1.3), 1.0, 1000.0));
-    m.iridescenceThicknessMinimum = static_cast<float>(std::clamp(number(v, "iridescenceThicknessMinimum", 100), 0.0, 1e5));
-    m.iridescenceThicknessMaximum = static_cast<float>(std::clamp(number(v, "iridescenceThicknessMaximum", 400), 0.0, 1e5));
+    m.iridescenceFactor = factor(v, "iridescenceFactor", 0, 0, 1);
+    m.iridescenceIor = factor(v, "iridescenceIor", 1.3, 1, 1000);
+    m.iridescenceThicknessMinimum = factor(v, "iridescenceThicknessMinimum", 100, 0, 1e5);
+    m.iridescenceThicknessMaximum = factor(v, "iridescenceThicknessMaximum", 400, 0, 1e5);
     m.iridescenceTexture = textureRef(v.Get("iridescenceTexture"), ext);
     m.iridescenceThicknessTexture = textureRef(v.Get("iridescenceThicknessTexture"), ext);
   }
@@ -672,16 +680,11 @@ class Loader {
     auto& mapping = mappingOf_[{meshIndex, primitiveIndex}];
     if (!mapping) mapping = std::make_shared<const Model::VariantMapping>(variantMapping(p, at));
     PointsAndLines& out = m_->pointsAndLines;
+    Primitive prim = primitiveOf(p, a);
+    prim.indexCount = static_cast<uint32_t>(kept.size());
     for (const Placement& placement : placements) {
       cancel_.check();
-      Primitive prim;
       prim.firstIndex = static_cast<uint32_t>(out.indices.size());
-      prim.indexCount = static_cast<uint32_t>(kept.size());
-      prim.material = p.material >= 0 && p.material < defaultMaterial_ ? p.material : useDefaultMaterial();
-      prim.hasUv0 = !a.uv0.empty();
-      prim.hasUv1 = !a.uv1.empty();
-      prim.hasThickness = !a.thickness.empty();
-      prim.hasColor = !a.color.empty();
       const uint32_t base = static_cast<uint32_t>(out.vertices.size());
       for (uint32_t i = 0; i < a.count; ++i) {
         Vertex v = makeVertex(a, i, placement);
@@ -694,16 +697,23 @@ class Loader {
     }
   }
 
-  void appendPlaced(const tinygltf::Primitive& p, const Attributes& a, const std::vector<uint32_t>& kept, const Placement& placement,
-                    int meshIndex, int primitiveIndex) {
+  // The Primitive of a glTF primitive: its material (the default one where it names none) and
+  // the attributes it has; where its indices lie is the caller's.
+  Primitive primitiveOf(const tinygltf::Primitive& p, const Attributes& a) {
     Primitive prim;
-    prim.firstIndex = static_cast<uint32_t>(m_->indices.size());
     prim.material = p.material >= 0 && p.material < defaultMaterial_ ? p.material : useDefaultMaterial();
-    prim.hasTangents = !a.tangent.empty() && !a.normal.empty();
     prim.hasUv0 = !a.uv0.empty();
     prim.hasUv1 = !a.uv1.empty();
     prim.hasThickness = !a.thickness.empty();
     prim.hasColor = !a.color.empty();
+    return prim;
+  }
+
+  void appendPlaced(const tinygltf::Primitive& p, const Attributes& a, const std::vector<uint32_t>& kept, const Placement& placement,
+                    int meshIndex, int primitiveIndex) {
+    Primitive prim = primitiveOf(p, a);
+    prim.firstIndex = static_cast<uint32_t>(m_->indices.size());
+    prim.hasTangents = !a.tangent.empty() && !a.normal.empty();
     prim.gltfMesh = meshIndex;
     prim.gltfPrimitive = primitiveIndex;
     if (a.normal.empty())

@@ -51,8 +51,7 @@ uint32_t gbufferLayers(const Model& model, const std::vector<gpu::MaterialData>&
   uint32_t layers = 0;
   for (size_t i = 0; i < model.primitives.size(); ++i)
     if (!blended[i]) layers |= materials[model.primitives[i].material].layers();
-  for (const auto* list : {&model.pointsAndLines.points, &model.pointsAndLines.lines})
-    for (const Primitive& p : *list) layers |= materials[p.material].layers();
+  model.pointsAndLines.forEachPrimitive([&](const Primitive& p) { layers |= materials[p.material].layers(); });
   return layers;
 }
 
@@ -87,8 +86,7 @@ ShadowViews frameShadows(const Model& model, const ResolvedScene& scene, const s
     casts = casts || !blended[i];
     lit = lit || (!blended[i] && litMaterial(model.primitives[i]));
   }
-  for (const auto* list : {&model.pointsAndLines.points, &model.pointsAndLines.lines})
-    lit = lit || std::any_of(list->begin(), list->end(), litMaterial);
+  model.pointsAndLines.forEachPrimitive([&](const Primitive& p) { lit = lit || litMaterial(p); });
   if (!casts || !lit) return {{}, std::vector<ShadowViews::Range>(scene.lights.size()), 0};
   const int resolution = scene.shadows.resolution;
   return shadowViews(scene.lights, model.bounds, resolution, maxShadowViews(resolution));

@@ -161,6 +161,11 @@ struct PointsAndLines {
   std::vector<uint32_t> indices;
   std::vector<Primitive> points, lines;  // ranges of `indices`: one a point, two a segment
   bool empty() const { return points.empty() && lines.empty(); }
+  template <class Visit>
+  void forEachPrimitive(Visit visit) const {
+    for (const Primitive& p : points) visit(p);
+    for (const Primitive& p : lines) visit(p);
+  }
 };
 
 struct Model {
@@ -192,8 +197,7 @@ struct Model {
   // Per material, whether anything draws it: a triangle, a point or a line.
   std::vector<bool> drawnMaterials() const {
     std::vector<bool> drawn = materialsWithTriangles();
-    for (const auto* list : {&pointsAndLines.points, &pointsAndLines.lines})
-      for (const Primitive& p : *list) drawn[p.material] = true;
+    pointsAndLines.forEachPrimitive([&](const Primitive& p) { drawn[p.material] = true; });
     return drawn;
   }
 };

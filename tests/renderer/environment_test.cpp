@@ -34,25 +34,34 @@ EquirectImage uniformEnvironment(int width, glm::vec3 radiance) {
   return e;
 }
 
-// The directional albedo of the specular BRDF with F = f0 (1 - Fc) + Fc, f0 = 0 or 1, by a
-// midpoint rule over the hemisphere of L (theta, phi): independent of the table's sampling.
-glm::dvec2 albedoByQuadrature(double NdotV, double roughness, int n) {
-  const double alpha = roughness * roughness, a2 = alpha * alpha;
-  const glm::dvec3 V(std::sqrt(1 - NdotV * NdotV), 0, NdotV);
-  glm::dvec2 sum(0);
+// A midpoint rule over the hemisphere about +Z, n x 2n cells in (theta, phi): `visit(L,
+// dOmega)` at each cell's centre with its solid angle.
+template <class Visit>
+void overHemisphere(int n, Visit visit) {
   for (int i = 0; i < n; ++i) {
     const double theta = (i + 0.5) / n * kPi / 2;
     for (int j = 0; j < 2 * n; ++j) {
       const double phi = (j + 0.5) / (2 * n) * 2 * kPi;
-      const glm::dvec3 L(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
-      const glm::dvec3 H = glm::normalize(L + V);
-      const double NdotL = L.z, VdotH = glm::dot(V, H);
-      const double vis = 0.5 / (NdotL * std::sqrt(NdotV * NdotV * (1 - a2) + a2) + NdotV * std::sqrt(NdotL * NdotL * (1 - a2) + a2));
-      const double f = ggxDistribution(H.z, alpha) * vis * NdotL * std::sin(theta) * (kPi / 2 / n) * (kPi / n);
-      const double fc = std::pow(1 - VdotH, 5);
-      sum += f * glm::dvec2(1 - fc, fc);
+      visit(glm::dvec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)),
+            std::sin(theta) * (kPi / 2 / n) * (kPi / n));
     }
   }
+}
+
+// The directional albedo of the specular BRDF with F = f0 (1 - Fc) + Fc, f0 = 0 or 1, by a
+// midpoint rule over the hemisphere of L: independent of the table's sampling.
+glm::dvec2 albedoByQuadrature(double NdotV, double roughness, int n) {
+  const double alpha = roughness * roughness, a2 = alpha * alpha;
+  const glm::dvec3 V(std::sqrt(1 - NdotV * NdotV), 0, NdotV);
+  glm::dvec2 sum(0);
+  overHemisphere(n, [&](const glm::dvec3& L, double dOmega) {
+    const glm::dvec3 H = glm::normalize(L + V);
+    const double NdotL = L.z, VdotH = glm::dot(V, H);
+    const double vis = 0.5 / (NdotL * std::sqrt(NdotV * NdotV * (1 - a2) + a2) + NdotV * std::sqrt(NdotL * NdotL * (1 - a2) + a2));
+    const double f = ggxDistribution(H.z, alpha) * vis * NdotL * dOmega;
+    const double fc = std::pow(1 - VdotH, 5);
+    sum += f * glm::dvec2(1 - fc, fc);
+  });
   return sum;
 }
 
@@ -126,18 +135,11 @@ TEST(EnvironmentClosedForm, TheBrdfTableHoldsTheSheensDirectionalAlbedo) {
     for (int x = 3; x < 32; x += 4) {
       const double NdotV = (x + 0.5) / 32, alpha = std::pow(std::max((y + 0.5) / 32, 1e-3), 2);
       const glm::dvec3 V(std::sqrt(1 - NdotV * NdotV), 0, NdotV);
-      const int n = 400;
       double expected = 0;
-      for (int i = 0; i < n; ++i) {
-        const double theta = (i + 0.5) / n * kPi / 2;
-        for (int j = 0; j < 2 * n; ++j) {
-          const double phi = (j + 0.5) / (2 * n) * 2 * kPi;
-          const glm::dvec3 L(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
-          const glm::dvec3 H = glm::normalize(L + V);
-          expected += charlieByShadingMd(H.z, alpha) * sheenVisibilityByShadingMd(L.z, NdotV, alpha) * L.z * std::sin(theta) *
-                      (kPi / 2 / n) * (kPi / n);
-        }
-      }
+      overHemisphere(400, [&](const glm::dvec3& L, double dOmega) {
+        const glm::dvec3 H = glm::normalize(L + V);
+        expected += charlieByShadingMd(H.z, alpha) * sheenVisibilityByShadingMd(L.z, NdotV, alpha) * L.z * dOmega;
+      });
       const double got = lut.texels[size_t(y) * 32 + x].z;
       worst = std::max(worst, std::abs(got - expected));
       EXPECT_NEAR(got, expected, 5e-3) << "E_s at NdotV " << NdotV << ", sheen roughness " << (y + 0.5) / 32;
@@ -154,16 +156,11 @@ glm::dvec3 prefilteredByQuadrature(const glm::dvec3& R, double roughness) {
   const int n = 400;
   glm::dvec3 sum(0);
   double weight = 0;
-  for (int i = 0; i < n; ++i) {
-    const double theta = (i + 0.5) / n * kPi / 2;
-    for (int j = 0; j < 2 * n; ++j) {
-      const double phi = (j + 0.5) / (2 * n) * 2 * kPi;
-      const glm::dvec3 l(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
-      const double w = ggxDistribution(glm::normalize(l + glm::dvec3(0, 0, 1)).z, alpha) * l.z * std::sin(theta);
-      sum += w * smoothRadiance(frame * l);
-      weight += w;
-    }
-  }
+  overHemisphere(n, [&](const glm::dvec3& l, double dOmega) {
+    const double w = ggxDistribution(glm::normalize(l + glm::dvec3(0, 0, 1)).z, alpha) * l.z * dOmega;
+    sum += w * smoothRadiance(frame * l);
+    weight += w;
+  });
   return sum / weight;
 }
 
