@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
     const ResolvedScene pair[2] = {resolveScene(changed, *model), resolved};
     return pairedFrames(renderer, model, pair, scene.output, files, runs, [](const RenderStats& s) { return s.gbufferMs; });
   };
-  // A sapphire's index and a coloured specular (F1); a clear coat; a sheen; a thin film.
+  // A sapphire's index and a coloured specular (F1); a clear coat; a sheen; a thin film; anisotropy.
   const Pair layer = materialPair([](MaterialOverride& m) {
     m.ior = 1.76;
     m.specularColorFactor = glm::dvec3(1, 0.8, 0.6);
@@ -191,6 +191,7 @@ int main(int argc, char** argv) {
     m.iridescenceFactor = 1;
     m.iridescenceThicknessMaximum = 450;
   });
+  const Pair anisotropy = materialPair([](MaterialOverride& m) { m.anisotropyStrength = 0.8; });
 
   const std::filesystem::path modelPath(kModel);
   const std::string modelName = (modelPath.parent_path().filename() / modelPath.filename()).string();  // not the machine's checkout
@@ -232,6 +233,10 @@ int main(int argc, char** argv) {
   printFeaturePair("the benchmark's scene under a sheen (H0-H5: colour [1, 0.9, 0.8], roughness 0.4) and without", "sheen", "no sheen",
                    sheen);
   printFeaturePair("the benchmark's scene under a thin film (K0-K3: factor 1, 450 nm) and without", "film", "no film", film);
+  printFeaturePair(
+      "the benchmark's scene with anisotropy (N0: strength 0.8; the bunny has no UV or tangents, so the cost of its layer and its frame, "
+      "not of the lobe) and without",
+      "anisotropy", "isotropic", anisotropy);
   std::printf("\n(%d warm runs; medians)\n", runs);
   return 0;
 }

@@ -244,6 +244,7 @@ int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<R
       PreparedJob p = next.get();
       report.warn(job, p.warnings);
       RenderedFrame frame = renderer->render(p.prepared.baked.model, p.prepared.baked.scene, *p.request.sceneFiles);
+      report.warn(job, frame.warnings);
       encoding.finish(report);
       encoding.start(job, std::move(frame), p.request.scene.output,
                      {p.path,

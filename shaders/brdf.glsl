@@ -1,9 +1,11 @@
 // The glTF 2.0 metallic-roughness BRDF (glTF specification, Appendix B), as docs/shading.md
 // (D1)-(D6) state it: reflectance (F2), fresnelSchlick (D2) and its iridescent mixes (K2),
-// distributionGgx (D4), visibilitySmithGgx (D5). Every division is guarded: a degenerate input
-// gives 0, never NaN.
+// distributionGgx (D4), visibilitySmithGgx (D5), and their anisotropic forms (N2, N3). Every
+// division is guarded: a degenerate input gives 0, never NaN.
 
 const float PI = 3.14159265358979323846;
+
+#include "anisotropy.glsl"
 
 // The specular reflectance at normal (f0) and grazing (f90) incidence, and a thin film's
 // (shading.md K0-K1): rgb F_irid, a its strength (0: no film).
@@ -63,14 +65,21 @@ vec3 halfVector(vec3 L, vec3 V, vec3 N) {
   return hl > 0.0 ? h / hl : N;
 }
 
+// D x Vis of the specular lobe: D4 and D5, or with anisotropy N2 and N3.
+float specularDistributionVisibility(vec3 N, vec3 V, vec3 L, vec3 H, float NdotL, float NdotV, float alpha, Anisotropy an) {
+  if (!hasAnisotropy(an)) return distributionGgx(N, H, alpha) * visibilitySmithGgx(NdotL, NdotV, alpha);
+  vec2 alphas = anisotropicAlphas(alpha, an.strength);
+  return distributionGgxAnisotropic(N, H, an, alphas) * visibilitySmithGgxAnisotropic(V, L, NdotL, NdotV, an, alphas);
+}
+
 // direct_k = (f_diffuse + f_specular) x E x max(dot(N, L), 0)
-vec3 direct(vec3 N, vec3 V, vec3 L, vec3 E, vec3 cDiff, Reflectance r, float alpha) {
+vec3 direct(vec3 N, vec3 V, vec3 L, vec3 E, vec3 cDiff, Reflectance r, float alpha, Anisotropy an) {
   float NdotL = clamp(dot(N, L), 0.0, 1.0);
   if (NdotL <= 0.0) return vec3(0.0);
   float NdotV = clamp(dot(N, V), 0.0, 1.0);
   vec3 H = halfVector(L, V, N);
   float VdotH = dot(V, H);
   vec3 fDiffuse = (1.0 - diffuseFresnel(r, VdotH)) * cDiff / PI;
-  vec3 fSpecular = specularFresnel(r, VdotH) * distributionGgx(N, H, alpha) * visibilitySmithGgx(NdotL, NdotV, alpha);
+  vec3 fSpecular = specularFresnel(r, VdotH) * specularDistributionVisibility(N, V, L, H, NdotL, NdotV, alpha, an);
   return (fDiffuse + fSpecular) * E * NdotL;
 }

@@ -52,24 +52,27 @@ vec3 iridescentF0(vec3 filmFresnel, float NdotV) {
   return clamp((filmFresnel - x5) / (1.0 - x5), 0.0, 1.0);
 }
 
-// (I2) P(R, roughness) x (f0 A + f90 B) x so, before the intensity; f0 mixed towards the film's (K3).
-vec3 environmentSpecularTerm(vec3 N, vec3 V, Reflectance r, float roughness, float occlusion) {
+// (I2) P(R, roughness) x (f0 A + f90 B) x so, before the intensity; f0 mixed towards the film's
+// (K3). R is V mirrored about `reflectionNormal`: N, or anisotropy's bent normal (N4).
+vec3 environmentSpecularTerm(vec3 N, vec3 reflectionNormal, vec3 V, Reflectance r, float roughness, float occlusion) {
   float NdotV = clamp(dot(N, V), 0.0, 1.0);
   vec2 scaleBias = brdfTable(NdotV, roughness).rg;
   vec3 f0 = mix(r.f0, iridescentF0(r.iridescence.rgb, NdotV), r.iridescence.a);
-  return prefilteredRadiance(N, V, roughness) * (f0 * scaleBias.x + r.f90 * scaleBias.y) * specularOcclusion(NdotV, occlusion, roughness * roughness);
+  return prefilteredRadiance(reflectionNormal, V, roughness) * (f0 * scaleBias.x + r.f90 * scaleBias.y) *
+         specularOcclusion(NdotV, occlusion, roughness * roughness);
 }
 
 // (I1) + (I2): environment = intensity x (c_diff x E(N)/pi x occlusion + P(R, roughness) x (f0 A + f90 B) x so)
-vec3 environmentLight(vec3 N, vec3 V, vec3 cDiff, Reflectance r, float roughness, float occlusion) {
+vec3 environmentLight(vec3 N, vec3 V, vec3 cDiff, Reflectance r, float roughness, Anisotropy an, float occlusion) {
   vec3 diffuse = cDiff * reflectedIrradiance(environmentDirection(N)) * occlusion;
-  return frame.environment.z * (diffuse + environmentSpecularTerm(N, V, r, roughness, occlusion));
+  vec3 reflectionNormal = hasAnisotropy(an) ? bentNormal(N, V, an, roughness) : N;
+  return frame.environment.z * (diffuse + environmentSpecularTerm(N, reflectionNormal, V, r, roughness, occlusion));
 }
 
 // (C3) The clear coat's reflection of the environment, its Fresnel left to C1's cover:
 // intensity x P(R_c, roughness_c) x (A + B) x so, the lobe's I2 at f0 = f90 = 1. Needs clearcoat.glsl.
 vec3 clearcoatEnvironment(Clearcoat c, vec3 V, float occlusion) {
-  return frame.environment.z * environmentSpecularTerm(c.N, V, Reflectance(vec3(1.0), vec3(1.0), vec4(0.0)), c.roughness, occlusion);
+  return frame.environment.z * environmentSpecularTerm(c.N, c.N, V, Reflectance(vec3(1.0), vec3(1.0), vec4(0.0)), c.roughness, occlusion);
 }
 
 // E_s(N.V, sheenRoughness), the sheen's directional albedo (H4), from the BRDF table.

@@ -40,7 +40,7 @@ vec3 surfaceRadiance(MaterialData m, Surface s, vec3 V, Reflectance r, float tra
   vec3 sheenLight = vec3(0.0);                           // the sheen's own, under the coat, but its direct terms
   vec3 coat = vec3(0.0);                                 // the coat's own light, but its direct terms
   if (ENVIRONMENT) {
-    base += environmentLight(s.N, V, cReflected, r, s.roughness, s.occlusion);
+    base += environmentLight(s.N, V, cReflected, r, s.roughness, s.anisotropy, s.occlusion);
     if (sheened) sheenLight = sheenEnvironment(s.sheen, s.N, V, s.occlusion);
     if (coated) coat = clearcoatEnvironment(s.coat, V, s.occlusion);
   }
@@ -48,7 +48,7 @@ vec3 surfaceRadiance(MaterialData m, Surface s, vec3 V, Reflectance r, float tra
   for (int k = 0; k < LIGHT_COUNT; ++k) {
     vec3 L;
     vec3 E = incidentLight(lights[k], inPosition, frame.minLightDistanceSq, L);
-    vec3 lit = direct(s.N, V, L, E, cReflected, r, alpha);
+    vec3 lit = direct(s.N, V, L, E, cReflected, r, alpha, s.anisotropy);
     if (sheened) lit = sheenedDirect(lit, s.sheen, baseScale, s.N, V, L, E);
     if (coated) lit = coatedDirect(lit, s.coat, cover, V, L, E);
     directs += shadowedDirect(lights[k], inPosition, s.N, lit);

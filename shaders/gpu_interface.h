@@ -16,7 +16,7 @@ namespace lucent::gpu {
 // ---- Limits
 GPU_CONSTANT(MAX_LIGHTS, 64);        // scene.md "lights"; the lighting pass's LIGHT_COUNT is 0..64
 GPU_CONSTANT(AOV_COUNT, 9);          // scene.md "aovs"
-GPU_CONSTANT(SLOT_COUNT, 16);        // textures a material reads
+GPU_CONSTANT(SLOT_COUNT, 17);        // textures a material reads
 GPU_CONSTANT(MAX_SHADOW_VIEWS, 24);  // shadow maps of a frame (a point light inside the model's bounds takes 6)
 GPU_CONSTANT(WORKGROUP_SIZE, 8);     // compute passes: 8x8 (16x16 costs llvmpipe's lighting ~20 % more)
 
@@ -37,15 +37,21 @@ GPU_CONSTANT(SLOT_SHEEN_COLOR, 12);            // KHR_materials_sheen's sheenCol
 GPU_CONSTANT(SLOT_SHEEN_ROUGHNESS, 13);        // its sheenRoughnessTexture (a)
 GPU_CONSTANT(SLOT_IRIDESCENCE, 14);            // KHR_materials_iridescence's iridescenceTexture (r)
 GPU_CONSTANT(SLOT_IRIDESCENCE_THICKNESS, 15);  // its iridescenceThicknessTexture (g)
+GPU_CONSTANT(SLOT_ANISOTROPY, 16);             // KHR_materials_anisotropy's anisotropyTexture (rg direction, b strength)
 
 // ---- The G-buffer's layers: targets past gb0-gb3 that a frame has only where a surface it
-// draws needs one (FrameShape::layers, bit GBUFFER_LAYER_* set; gbuffer.frag's specularLayer,
-// clearcoatLayer, sheenLayer and iridescenceLayer outputs, lighting.comp's gbLayers).
+// draws needs one (FrameShape::layers, bit GBUFFER_LAYER_* set). A frame's layers take the
+// targets after gb3 in this order, as many as it has (layerTarget, frame_targets.h; the
+// *_TARGET specialisation constants of gbuffer.frag and lighting.comp): lavapipe has eight
+// colour attachments, so a frame holds four layers at most, and one whose surfaces need all
+// five leaves out the last, anisotropy (drawn isotropic; shading.md N0).
 GPU_CONSTANT(GBUFFER_LAYER_SPECULAR, 0);     // the dielectric's f0, f90 (shading.md F1)
 GPU_CONSTANT(GBUFFER_LAYER_CLEARCOAT, 1);    // the clear coat's strength, roughness, normal (C0)
 GPU_CONSTANT(GBUFFER_LAYER_SHEEN, 2);        // the sheen's colour and roughness (H0)
 GPU_CONSTANT(GBUFFER_LAYER_IRIDESCENCE, 3);  // the thin film's Fresnel at N.V and its strength (K0, K1)
-GPU_CONSTANT(GBUFFER_LAYER_COUNT, 4);
+GPU_CONSTANT(GBUFFER_LAYER_ANISOTROPY, 4);   // the anisotropy's strength and direction (N0)
+GPU_CONSTANT(GBUFFER_LAYER_COUNT, 5);
+GPU_CONSTANT(GBUFFER_LAYER_TARGETS, 4);  // the targets a frame's layers can take
 
 // ---- Where a material's local thickness t comes from (MaterialData.thicknessMode; shading.md T3)
 GPU_CONSTANT(THICKNESS_NONE, 0);  // not translucent

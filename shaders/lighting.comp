@@ -30,10 +30,17 @@ layout(constant_id = 3) const int TONEMAP = 0;             // TONEMAP_*
 layout(constant_id = 4) const int OUTPUT = OUTPUT_FINAL;   // OUTPUT_*
 layout(constant_id = 5) const bool ENVIRONMENT = false;    // image-based lighting (environment.glsl)
 layout(constant_id = 6) const int LAYER = LAYER_BEAUTY;    // what the image shows: LAYER_BEAUTY or an AOV_*
-layout(constant_id = 8) const bool SPECULAR_LAYER = false;   // the G-buffer has the specular layer (F1)
-layout(constant_id = 9) const bool CLEARCOAT_LAYER = false;  // the G-buffer has the clear coat layer (C0)
-layout(constant_id = 10) const bool SHEEN_LAYER = false;     // the G-buffer has the sheen layer (H0)
-layout(constant_id = 11) const bool IRIDESCENCE_LAYER = false;  // the G-buffer has the iridescence layer (K0, K1)
+// The layer target of each layer of the G-buffer (gbuffer.frag); -1: the frame lacks it.
+layout(constant_id = 8) const int SPECULAR_TARGET = -1;      // the specular layer (F1)
+layout(constant_id = 9) const int CLEARCOAT_TARGET = -1;     // the clear coat's (C0)
+layout(constant_id = 10) const int SHEEN_TARGET = -1;        // the sheen's (H0)
+layout(constant_id = 11) const int IRIDESCENCE_TARGET = -1;  // the film's (K0, K1)
+layout(constant_id = 12) const int ANISOTROPY_TARGET = -1;   // the anisotropy's (N0)
+const bool SPECULAR_LAYER = SPECULAR_TARGET >= 0;
+const bool CLEARCOAT_LAYER = CLEARCOAT_TARGET >= 0;
+const bool SHEEN_LAYER = SHEEN_TARGET >= 0;
+const bool IRIDESCENCE_LAYER = IRIDESCENCE_TARGET >= 0;
+const bool ANISOTROPY_LAYER = ANISOTROPY_TARGET >= 0;
 
 layout(local_size_x = WORKGROUP_SIZE, local_size_y = WORKGROUP_SIZE) in;
 
@@ -51,7 +58,7 @@ layout(set = 0, binding = BINDING_GBUFFER + 0, GBUFFER_FORMAT(rgba16)) uniform r
 layout(set = 0, binding = BINDING_GBUFFER + 1, GBUFFER_FORMAT(rgba16)) uniform readonly image2D gb1;
 layout(set = 0, binding = BINDING_GBUFFER + 2, GBUFFER_FORMAT(rgba16f)) uniform readonly image2D gb2;
 layout(set = 0, binding = BINDING_GBUFFER + 3, GBUFFER_FORMAT(rgba16f)) uniform readonly image2D gb3;
-layout(set = 0, binding = BINDING_GBUFFER_LAYERS, GBUFFER_FORMAT(rgba16)) uniform readonly image2D gbLayers[GBUFFER_LAYER_COUNT];
+layout(set = 0, binding = BINDING_GBUFFER_LAYERS, GBUFFER_FORMAT(rgba16)) uniform readonly image2D gbLayers[GBUFFER_LAYER_TARGETS];
 layout(set = 0, binding = BINDING_LIT, rgba32f) uniform writeonly image2D litOut;  // what OUTPUT says
 layout(set = 0, binding = BINDING_AOVS, rgba32f) uniform writeonly image2D aovOut[AOV_COUNT];
 layout(std430, set = 0, binding = BINDING_COUNTERS) buffer Counters {
@@ -79,15 +86,28 @@ bool lightReachesTile(LightData light, vec3 boxMin, vec3 boxMax) {
 // (C0) The clear coat at a pixel, from its layer; none (strength 0) in a frame without one.
 Clearcoat clearcoatLayer(ivec2 pixel, vec3 N) {
   if (!CLEARCOAT_LAYER) return Clearcoat(0.0, 0.0, N);
-  vec4 g = imageLoad(gbLayers[GBUFFER_LAYER_CLEARCOAT], pixel);
+  vec4 g = imageLoad(gbLayers[CLEARCOAT_TARGET], pixel);
   return Clearcoat(g.x, g.y, decodeNormal(g.zw));
 }
 
 // (H0) The sheen at a pixel, from its layer; none (black) in a frame without one.
 Sheen sheenLayer(ivec2 pixel) {
   if (!SHEEN_LAYER) return Sheen(vec3(0.0), 0.0);
-  vec4 g = imageLoad(gbLayers[GBUFFER_LAYER_SHEEN], pixel);
+  vec4 g = imageLoad(gbLayers[SHEEN_TARGET], pixel);
   return Sheen(g.rgb, g.a);
+}
+
+// (N0) The anisotropy at a pixel, from its layer, T taken back into N's tangent plane (the
+// layer's rounding leaves it a little out); none in a frame without one.
+Anisotropy anisotropyLayer(ivec2 pixel, vec3 N) {
+  if (!ANISOTROPY_LAYER) return NO_ANISOTROPY;
+  vec4 g = imageLoad(gbLayers[ANISOTROPY_TARGET], pixel);
+  vec3 T = decodeNormal(g.yz);
+  T -= N * dot(N, T);
+  float len = length(T);
+  if (g.x <= 0.0 || len == 0.0) return NO_ANISOTROPY;
+  T /= len;
+  return Anisotropy(g.x, T, cross(N, T));
 }
 
 // What a tile needs; the same in every invocation of the subgroup.
@@ -206,10 +226,11 @@ void main() {
   vec3 cDiff = baseColor * (1.0 - metallic);
   vec3 cReflected = translucent ? cDiff * materials[materialIndex].diffuseScale : cDiff;  // c_diff of D3, T5, A1, I1
   // (F2); without the layer, glTF's core dielectric, whose f90 is 1 at any metallic; (K2) the film over it.
-  Reflectance r = SPECULAR_LAYER ? reflectance(baseColor, metallic, imageLoad(gbLayers[GBUFFER_LAYER_SPECULAR], pixel))
+  Reflectance r = SPECULAR_LAYER ? reflectance(baseColor, metallic, imageLoad(gbLayers[SPECULAR_TARGET], pixel))
                                  : Reflectance(mix(CORE_DIELECTRIC.rgb, baseColor, metallic), vec3(1.0), vec4(0.0));
-  if (IRIDESCENCE_LAYER) r.iridescence = imageLoad(gbLayers[GBUFFER_LAYER_IRIDESCENCE], pixel);
+  if (IRIDESCENCE_LAYER) r.iridescence = imageLoad(gbLayers[IRIDESCENCE_TARGET], pixel);
   float alpha = roughness * roughness;
+  Anisotropy anisotropy = anisotropyLayer(pixel, N);
   // (C1) the clear coat's cover; every term but its own is taken down by it (C4).
   Clearcoat coat = clearcoatLayer(pixel, N);
   bool coated = CLEARCOAT_LAYER && coat.strength > 0.0;
@@ -223,7 +244,7 @@ void main() {
 
   // The light of the surroundings: the uniform ambient (A1) and the environment (I1, I2; H4; C3).
   vec3 ambientTerm = cReflected * frame.ambient * occlusion;
-  if (ENVIRONMENT) ambientTerm += environmentLight(N, V, cReflected, r, roughness, occlusion);
+  if (ENVIRONMENT) ambientTerm += environmentLight(N, V, cReflected, r, roughness, anisotropy, occlusion);
   ambientTerm *= baseScale;
   if (ENVIRONMENT && sheened) ambientTerm += sheenEnvironment(sheen, N, V, occlusion);
   ambientTerm *= under;
@@ -234,7 +255,7 @@ void main() {
     if (!lightInTile(tile, k)) continue;
     vec3 L;
     vec3 E = incidentLight(lights[k], p, frame.minLightDistanceSq, L);
-    vec3 lit = direct(N, V, L, E, cReflected, r, alpha);
+    vec3 lit = direct(N, V, L, E, cReflected, r, alpha, anisotropy);
     if (sheened) lit = sheenedDirect(lit, sheen, baseScale, N, V, L, E);
     if (coated) lit = coatedDirect(lit, coat, cover, V, L, E);
     directSum += shadowedDirect(lights[k], p, N, lit);

@@ -1,7 +1,7 @@
 // The glTF material inputs of docs/shading.md ("Inputs at a pixel") at a fragment, shared by
 // the G-buffer pass (gbuffer.frag), which packs them, and the forward pass (forward.frag),
 // which shades them: textures through KHR_texture_transform, the shading normal, the local
-// thickness. Needs scene_data.glsl, brdf.glsl, clearcoat.glsl, sheen.glsl and iridescence.glsl. Specialisation constants 0-4 are this file's.
+// thickness. Needs scene_data.glsl, brdf.glsl (with anisotropy.glsl), clearcoat.glsl, sheen.glsl and iridescence.glsl. Specialisation constants 0-4 are this file's.
 // The drawn material's textures, one per SLOT_* (a placeholder where it has none). lavapipe
 // cannot index sampler arrays dynamically, so each draw binds its material's set.
 layout(set = MATERIAL_SET, binding = BINDING_SLOT_TEXTURES) uniform sampler2D slotTextures[SLOT_COUNT];
@@ -59,27 +59,33 @@ vec3 safeNormalize(vec3 v) {
   return len > 0.0 ? v / len : vec3(0.0);
 }
 
+// The tangent frame about the interpolated normal n that the texture of slot s is mapped in: the
+// mesh tangents or, without them, a per-pixel cotangent frame from screen derivatives of its
+// UV (Schüler 2013). Only where MESH_TANGENTS or DERIVATIVE_FRAME is set.
+void tangentFrame(TextureSlot s, vec3 n, out vec3 t, out vec3 b) {
+  if (MESH_TANGENTS) {
+    t = safeNormalize(inTangent.xyz - n * dot(n, inTangent.xyz));
+    b = cross(n, t) * inTangent.w;
+    return;
+  }
+  vec3 dp1 = positionDx, dp2 = positionDy;
+  vec2 duv1 = slotDerivative(s, uvDx), duv2 = slotDerivative(s, uvDy);
+  vec3 dp2perp = cross(dp2, n), dp1perp = cross(n, dp1);
+  t = dp2perp * duv1.x + dp1perp * duv2.x;
+  b = dp2perp * duv1.y + dp1perp * duv2.y;
+  float invmax = inversesqrt(max(max(dot(t, t), dot(b, b)), 1e-30));
+  t *= invmax;
+  b *= invmax;
+}
+
 // A normal map's normal (the base's N, or the clear coat's): the interpolated normal n mapped
-// through the mesh tangents or, without them, a per-pixel cotangent frame from screen
-// derivatives (Schüler 2013); n itself without a map.
+// through its tangent frame; n itself without a map.
 vec3 mappedNormal(sampler2D map, TextureSlot s, float scale, vec3 n) {
   if (!(MESH_TANGENTS || DERIVATIVE_FRAME) || !hasTexture(s) || dot(n, n) == 0.0) return n;
   vec3 tn = sampleSlot(map, s).xyz * 2.0 - 1.0;
   tn.xy *= scale;
   vec3 t, b;
-  if (MESH_TANGENTS) {
-    t = safeNormalize(inTangent.xyz - n * dot(n, inTangent.xyz));
-    b = cross(n, t) * inTangent.w;
-  } else {
-    vec3 dp1 = positionDx, dp2 = positionDy;
-    vec2 duv1 = slotDerivative(s, uvDx), duv2 = slotDerivative(s, uvDy);
-    vec3 dp2perp = cross(dp2, n), dp1perp = cross(n, dp1);
-    t = dp2perp * duv1.x + dp1perp * duv2.x;
-    b = dp2perp * duv1.y + dp1perp * duv2.y;
-    float invmax = inversesqrt(max(max(dot(t, t), dot(b, b)), 1e-30));
-    t *= invmax;
-    b *= invmax;
-  }
+  tangentFrame(s, n, t, b);
   vec3 mapped = safeNormalize(t * tn.x + b * tn.y + n * tn.z);
   return dot(mapped, mapped) > 0.0 ? mapped : n;
 }
@@ -119,6 +125,7 @@ struct Surface {
   Clearcoat coat;   // (C0)
   Sheen sheen;      // (H0)
   vec4 iridescence;  // (K0, K1): rgb the film's Fresnel at N.V, a its strength; 0 without a film
+  Anisotropy anisotropy;  // (N0)
 };
 
 // (C0) The clear coat: its strength, roughness and normal, mapped by its own normal map only
@@ -147,9 +154,29 @@ vec4 iridescenceOf(MaterialData m, Surface s) {
   return vec4(thinFilmFresnel(NdotV, m.iridescenceIor, thickness, r.f0), strength);
 }
 
+// (N0) The anisotropy: strength x the texture's b; the direction, the texture's rg in [-1, 1]
+// (the tangent without it) turned by anisotropyRotation, through the tangent frame of the
+// interpolated normal n into the shading normal N's tangent plane. None without a frame (a
+// point or a line).
+Anisotropy anisotropyOf(MaterialData m, vec3 N, vec3 n) {
+  if (m.anisotropy <= 0.0 || !(MESH_TANGENTS || DERIVATIVE_FRAME) || dot(n, n) == 0.0) return NO_ANISOTROPY;
+  TextureSlot slot = m.slots[SLOT_ANISOTROPY];
+  vec3 texel = SAMPLE_SLOT(m, SLOT_ANISOTROPY, vec4(1.0, 0.5, 1.0, 1.0)).rgb;
+  vec2 u = texel.rg * 2.0 - 1.0;
+  u = dot(u, u) > 0.0 ? normalize(u) : vec2(1.0, 0.0);
+  vec2 c = m.anisotropyRotation;
+  vec2 direction = vec2(c.x * u.x - c.y * u.y, c.y * u.x + c.x * u.y);
+  vec3 t, b;
+  tangentFrame(slot, n, t, b);
+  vec3 T = t * direction.x + b * direction.y;
+  T = safeNormalize(T - N * dot(N, T));
+  if (dot(T, T) == 0.0) return NO_ANISOTROPY;
+  return Anisotropy(clamp(m.anisotropy * texel.b, 0.0, 1.0), T, cross(N, T));
+}
+
 // Must be called at the top of main(), in uniform control flow: it takes the derivatives.
 Surface materialSurface(MaterialData m) {
-  if (TEXTURED) {
+  if (TEXTURED || DERIVATIVE_FRAME) {  // a frame without mesh tangents is the UV's (tangentFrame)
     uvDx = dFdx(inUv);
     uvDy = dFdy(inUv);
   }
@@ -172,5 +199,6 @@ Surface materialSurface(MaterialData m) {
   s.coat = clearcoatOf(m, n);
   s.sheen = sheenOf(m);
   s.iridescence = iridescenceOf(m, s);
+  s.anisotropy = anisotropyOf(m, s.N, n);
   return s;
 }

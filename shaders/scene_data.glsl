@@ -46,6 +46,9 @@ struct MaterialData {
   float iridescence;        // K0: iridescenceFactor (x its texture's r); 0 without a film
   float iridescenceIor;     // K0: the film's index
   float iridescenceThicknessMinimum, iridescenceThicknessMaximum;  // K0: nm, mixed by its texture's g
+  vec2 anisotropyRotation;  // N0: cos and sin of anisotropyRotation
+  float anisotropy;         // N0: anisotropyStrength (x its texture's b); 0 without anisotropy
+  float unused;
   TextureSlot slots[SLOT_COUNT];
 };
 

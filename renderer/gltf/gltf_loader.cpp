@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <numbers>
 #include <optional>
 
 #include <set>
@@ -217,7 +218,7 @@ class Loader {
     return name == "KHR_materials_emissive_strength" || name == "KHR_materials_volume" || name == "LUCENT_materials_translucency" ||
            name == "KHR_materials_unlit" || name == "KHR_materials_pbrSpecularGlossiness" || name == "KHR_materials_transmission" ||
            name == "KHR_materials_ior" || name == "KHR_materials_specular" || name == "KHR_materials_clearcoat" ||
-           name == "KHR_materials_sheen" || name == "KHR_materials_iridescence";
+           name == "KHR_materials_sheen" || name == "KHR_materials_iridescence" || name == "KHR_materials_anisotropy";
   }
 
   // One warning an extension the renderer ignores, naming every material that has it (the
@@ -365,6 +366,17 @@ class Loader {
     m.iridescenceThicknessTexture = textureRef(v.Get("iridescenceThicknessTexture"), ext);
   }
 
+  // KHR_materials_anisotropy (shading.md N0): the strength in [0, 1], the rotation any angle
+  // (reduced to one turn in double, so that a large one keeps its direction in float).
+  void readAnisotropy(Material& m, const tinygltf::ExtensionMap& extensions, const std::string& at) const {
+    auto it = extensions.find("KHR_materials_anisotropy");
+    if (it == extensions.end()) return;
+    const tinygltf::Value& v = it->second;
+    m.anisotropyStrength = factor(v, "anisotropyStrength", 0, 0, 1);
+    m.anisotropyRotation = static_cast<float>(std::remainder(number(v, "anisotropyRotation", 0), 2 * std::numbers::pi));
+    m.anisotropyTexture = textureRef(v.Get("anisotropyTexture"), at + "/extensions/KHR_materials_anisotropy");
+  }
+
   void readMaterials() {
     warnIgnoredMaterialExtensions();
     for (size_t i = 0; i < g_.materials.size(); ++i) {
@@ -398,6 +410,7 @@ class Loader {
       readClearcoat(m, gm.extensions, at);
       readSheen(m, gm.extensions, at);
       readIridescence(m, gm.extensions, at);
+      readAnisotropy(m, gm.extensions, at);
       if (auto it = gm.extensions.find("KHR_materials_pbrSpecularGlossiness"); it != gm.extensions.end())
         convertSpecularGlossiness(m, it->second, at);
       m.doubleSided = gm.doubleSided;

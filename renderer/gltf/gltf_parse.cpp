@@ -26,7 +26,8 @@ const std::set<std::string> kSupportedRequiredExtensions = {"KHR_texture_transfo
                                                             "KHR_materials_unlit",        "KHR_materials_pbrSpecularGlossiness",
                                                             "KHR_materials_transmission", "EXT_mesh_gpu_instancing",
                                                             "KHR_materials_ior",          "KHR_materials_specular",
-                                                            "KHR_materials_variants",     "KHR_materials_sheen"};
+                                                            "KHR_materials_variants",     "KHR_materials_sheen",
+                                                            "KHR_materials_anisotropy"};
 
 // tinygltf's file and image callbacks: files read only through a FileResolver, so that no
 // path is opened unchecked, and image bytes only through a checked buffer view.

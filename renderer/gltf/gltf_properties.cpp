@@ -123,6 +123,8 @@ const Property kProperties[] = {
     number("/materials/*/extensions/KHR_materials_iridescence/iridescenceIor"),
     number("/materials/*/extensions/KHR_materials_iridescence/iridescenceThicknessMinimum"),
     number("/materials/*/extensions/KHR_materials_iridescence/iridescenceThicknessMaximum"),
+    number("/materials/*/extensions/KHR_materials_anisotropy/anisotropyStrength"),
+    number("/materials/*/extensions/KHR_materials_anisotropy/anisotropyRotation"),
     number("/materials/*/extensions/KHR_materials_volume/thicknessFactor"),
     number("/materials/*/extensions/KHR_materials_volume/attenuationDistance"),
     numbers("/materials/*/extensions/KHR_materials_volume/attenuationColor", 3),

@@ -18,7 +18,7 @@ vk::raii::DescriptorPool framePool(const vk::raii::Device& device, uint32_t mate
   using T = vk::DescriptorType;
   const std::array sizes = {vk::DescriptorPoolSize(T::eUniformBuffer, 3), vk::DescriptorPoolSize(T::eStorageBuffer, 9),
                             vk::DescriptorPoolSize(T::eCombinedImageSampler, materialCount * gpu::SLOT_COUNT + 10),
-                            vk::DescriptorPoolSize(T::eStorageImage, gpu::AOV_COUNT + gpu::GBUFFER_LAYER_COUNT + 9)};
+                            vk::DescriptorPoolSize(T::eStorageImage, gpu::AOV_COUNT + gpu::GBUFFER_LAYER_TARGETS + 9)};
   const uint32_t sets = 5 + materialCount;  // G-buffer, lighting, forward, resolve, FXAA, and one a material
   return vk::raii::DescriptorPool(device, vk::DescriptorPoolCreateInfo({}, sets, sizes));
 }

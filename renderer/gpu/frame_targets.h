@@ -2,6 +2,7 @@
 // FrameTargets: the images one frame renders into and the host-visible buffers it is read
 // back through, kept between frames of the same shape.
 #include <array>
+#include <bit>
 #include <vector>
 
 #include <vulkan/vulkan_raii.hpp>
@@ -17,10 +18,11 @@ namespace lucent {
 // which carry the material inputs to the lighting pass unrounded.
 enum class GbufferPrecision { Display, Float };
 
-// The G-buffer's formats (gbuffer.frag says what each target holds): gb0-gb3, then its layers
-// (GBUFFER_LAYER_*), each in a frame that has it (FrameShape::layers).
+// The G-buffer's formats (gbuffer.frag says what each target holds): gb0-gb3, then the
+// targets its layers take (GBUFFER_LAYER_TARGETS; layerTarget says which), each in a frame that
+// has that many layers (FrameShape::layers).
 inline constexpr uint32_t kBaseGbufferTargets = 4;
-inline constexpr uint32_t kGbufferTargets = kBaseGbufferTargets + gpu::GBUFFER_LAYER_COUNT;
+inline constexpr uint32_t kGbufferTargets = kBaseGbufferTargets + gpu::GBUFFER_LAYER_TARGETS;
 using GbufferFormats = std::array<vk::Format, kGbufferTargets>;
 inline constexpr GbufferFormats kDisplayGbufferFormats = {
     vk::Format::eR16G16B16A16Unorm, vk::Format::eR16G16B16A16Unorm, vk::Format::eR16G16B16A16Sfloat, vk::Format::eR16G16B16A16Sfloat,
@@ -28,10 +30,22 @@ inline constexpr GbufferFormats kDisplayGbufferFormats = {
 inline constexpr GbufferFormats kFloatGbufferFormats = {
     vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat,
     vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32B32A32Sfloat};
-// Whether a G-buffer with `layers` (bit GBUFFER_LAYER_* set) has that layer, and target i.
+// Whether a G-buffer with `layers` (bit GBUFFER_LAYER_* set) has that layer.
 constexpr bool hasLayer(uint32_t layers, int layer) { return (layers >> layer) & 1u; }
+// The layer target a layer takes (0 is the target after gb3): the layers before it that the
+// frame has; -1 where the frame lacks it. The shaders' *_TARGET specialisation constants.
+constexpr int layerTarget(uint32_t layers, int layer) {
+  return hasLayer(layers, layer) ? std::popcount(layers & ((1u << layer) - 1u)) : -1;
+}
+// Whether the G-buffer has target i: gb0-gb3, and one a layer for as many layers as it has.
 constexpr bool hasGbufferTarget(uint32_t layers, uint32_t i) {
-  return i < kBaseGbufferTargets || hasLayer(layers, static_cast<int>(i - kBaseGbufferTargets));
+  return i < kBaseGbufferTargets + static_cast<uint32_t>(std::popcount(layers));
+}
+// The layers a frame's surfaces need, within its targets: where they need more than
+// GBUFFER_LAYER_TARGETS, the last (by GBUFFER_LAYER_*) are left out.
+constexpr uint32_t fittedLayers(uint32_t needed) {
+  while (std::popcount(needed) > gpu::GBUFFER_LAYER_TARGETS) needed &= ~(1u << (31 - std::countl_zero(needed)));
+  return needed;
 }
 constexpr const GbufferFormats& gbufferFormats(GbufferPrecision p) {
   return p == GbufferPrecision::Float ? kFloatGbufferFormats : kDisplayGbufferFormats;
@@ -48,7 +62,8 @@ struct FrameShape {
   bool blended = false;  // the forward pass draws blended surfaces over the lit image
   GbufferPrecision precision = GbufferPrecision::Display;
   // The G-buffer's layers, bit GBUFFER_LAYER_* set: those a surface it draws needs
-  // (MaterialData::layers). A frame without a layer costs what it did before layers existed.
+  // (MaterialData::layers), fitted to its targets (fittedLayers). A frame without a layer costs
+  // what it did before layers existed.
   uint32_t layers = 0;
   bool hasLayer(int layer) const { return lucent::hasLayer(layers, layer); }
 

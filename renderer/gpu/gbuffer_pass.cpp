@@ -83,11 +83,11 @@ GbufferPass::Sets GbufferPass::bind(FrameDescriptors& descriptors, const FrameBu
 GbufferPass::Variant GbufferPass::variantOf(const Primitive& p, const gpu::MaterialData& m, bool surface) {
   bool textured = false;
   for (const gpu::TextureSlot& slot : m.slots) textured = textured || slot.indexTexCoord.x >= 0;
-  // The base's normal map, or the clear coat's: both read the same tangent frame. A point or a
-  // line has no surface to map.
-  const bool normalMap =
-      surface && (m.slots[gpu::SLOT_NORMAL].indexTexCoord.x >= 0 || m.slots[gpu::SLOT_CLEARCOAT_NORMAL].indexTexCoord.x >= 0);
-  return {textured, p.hasColor, m.thicknessMode == gpu::THICKNESS_VERTEX, normalMap && p.hasTangents, normalMap && !p.hasTangents};
+  // The base's normal map, the clear coat's and the anisotropy's direction (N0) all read the same
+  // tangent frame. A point or a line has no surface to map.
+  const bool tangentFrame = surface && (m.slots[gpu::SLOT_NORMAL].indexTexCoord.x >= 0 ||
+                                        m.slots[gpu::SLOT_CLEARCOAT_NORMAL].indexTexCoord.x >= 0 || m.anisotropic());
+  return {textured, p.hasColor, m.thicknessMode == gpu::THICKNESS_VERTEX, tangentFrame && p.hasTangents, tangentFrame && !p.hasTangents};
 }
 
 const vk::raii::Pipeline& GbufferPass::pipeline(const FrameShape& shape, const Variant& v, vk::PrimitiveTopology topology) {
@@ -98,11 +98,12 @@ const vk::raii::Pipeline& GbufferPass::pipeline(const FrameShape& shape, const V
                                          v.vertexThickness,
                                          v.meshTangents,
                                          v.derivativeFrame,
-                                         shape.hasLayer(gpu::GBUFFER_LAYER_SPECULAR),
-                                         shape.hasLayer(gpu::GBUFFER_LAYER_CLEARCOAT),
-                                         shape.hasLayer(gpu::GBUFFER_LAYER_SHEEN),
+                                         layerTarget(shape.layers, gpu::GBUFFER_LAYER_SPECULAR),
+                                         layerTarget(shape.layers, gpu::GBUFFER_LAYER_CLEARCOAT),
+                                         layerTarget(shape.layers, gpu::GBUFFER_LAYER_SHEEN),
                                          topology == vk::PrimitiveTopology::ePointList,
-                                         shape.hasLayer(gpu::GBUFFER_LAYER_IRIDESCENCE)};
+                                         layerTarget(shape.layers, gpu::GBUFFER_LAYER_IRIDESCENCE),
+                                         layerTarget(shape.layers, gpu::GBUFFER_LAYER_ANISOTROPY)};
   const vk::SpecializationInfo spec = specialization.info();
   // Reversed Z: nearer is greater.
   vk::PipelineDepthStencilStateCreateInfo depth({}, true, true, vk::CompareOp::eGreater);

@@ -50,6 +50,9 @@ struct MaterialData {
   float iridescence = 0;     // K0: iridescenceFactor; 0 without a film
   float iridescenceIor = 1.3f;
   float iridescenceThicknessMinimum = 100, iridescenceThicknessMaximum = 400;  // nm
+  glm::vec2 anisotropyRotation{1, 0};                                          // N0: cos and sin of anisotropyRotation
+  float anisotropy = 0;                                                        // N0: anisotropyStrength; 0 without anisotropy
+  float unused = 0;
   TextureSlot slots[SLOT_COUNT];
 
   // Whether the dielectric's f0 and f90 are glTF's core values, 0.04 and 1 (shading.md F1), everywhere.
@@ -60,16 +63,19 @@ struct MaterialData {
   bool coated() const { return clearcoat > 0; }                // a clearcoatTexture only scales the factor
   bool sheened() const { return sheenColor != glm::vec3(0); }  // and a sheenColorTexture the colour
   bool iridescent() const { return iridescence > 0; }          // and an iridescenceTexture the factor
+  bool anisotropic() const { return anisotropy > 0; }          // and an anisotropyTexture the strength
   // The G-buffer layers (GBUFFER_LAYER_*) a surface of this material needs, as bits.
   uint32_t layers() const {
     return (coreSpecular() ? 0u : 1u << GBUFFER_LAYER_SPECULAR) | (coated() ? 1u << GBUFFER_LAYER_CLEARCOAT : 0u) |
-           (sheened() ? 1u << GBUFFER_LAYER_SHEEN : 0u) | (iridescent() ? 1u << GBUFFER_LAYER_IRIDESCENCE : 0u);
+           (sheened() ? 1u << GBUFFER_LAYER_SHEEN : 0u) | (iridescent() ? 1u << GBUFFER_LAYER_IRIDESCENCE : 0u) |
+           (anisotropic() ? 1u << GBUFFER_LAYER_ANISOTROPY : 0u);
   }
 };
-static_assert(sizeof(MaterialData) == 12 * 16 + SLOT_COUNT * 48);
+static_assert(sizeof(MaterialData) == 13 * 16 + SLOT_COUNT * 48);
 static_assert(offsetof(MaterialData, tint) % 16 == 0 && offsetof(MaterialData, wrap) % 16 == 0 &&
               offsetof(MaterialData, thickness) % 16 == 0 && offsetof(MaterialData, specularColor) == 8 * 16 &&
-              offsetof(MaterialData, sheenColor) == 10 * 16 && offsetof(MaterialData, slots) == 12 * 16);
+              offsetof(MaterialData, sheenColor) == 10 * 16 && offsetof(MaterialData, anisotropyRotation) == 12 * 16 &&
+              offsetof(MaterialData, slots) == 13 * 16);
 
 // Four vec4s, as scene_data.glsl says why.
 struct LightData {

@@ -16,7 +16,7 @@ LightingPass::LightingPass(const vk::raii::Device& device) : device_(device) {
       layoutBinding(gpu::BINDING_FRAME, T::eUniformBuffer, compute), layoutBinding(gpu::BINDING_MATERIALS, T::eStorageBuffer, compute),
       layoutBinding(gpu::BINDING_LIGHTS, T::eStorageBuffer, compute), layoutBinding(gpu::BINDING_DEPTH, T::eCombinedImageSampler, compute)};
   for (int g = 0; g < 4; ++g) bindings.push_back(layoutBinding(gpu::BINDING_GBUFFER + g, T::eStorageImage, compute));
-  bindings.push_back(layoutBinding(gpu::BINDING_GBUFFER_LAYERS, T::eStorageImage, compute, gpu::GBUFFER_LAYER_COUNT));
+  bindings.push_back(layoutBinding(gpu::BINDING_GBUFFER_LAYERS, T::eStorageImage, compute, gpu::GBUFFER_LAYER_TARGETS));
   bindings.push_back(layoutBinding(gpu::BINDING_LIT, T::eStorageImage, compute));
   bindings.push_back(layoutBinding(gpu::BINDING_AOVS, T::eStorageImage, compute, gpu::AOV_COUNT));
   bindings.push_back(layoutBinding(gpu::BINDING_COUNTERS, T::eStorageBuffer, compute));
@@ -82,10 +82,11 @@ const vk::raii::Pipeline& LightingPass::pipeline(const Variant& v) {
                                          v.environment,
                                          v.layer,
                                          v.shadowFilter,
-                                         hasLayer(v.layers, gpu::GBUFFER_LAYER_SPECULAR),
-                                         hasLayer(v.layers, gpu::GBUFFER_LAYER_CLEARCOAT),
-                                         hasLayer(v.layers, gpu::GBUFFER_LAYER_SHEEN),
-                                         hasLayer(v.layers, gpu::GBUFFER_LAYER_IRIDESCENCE)};
+                                         layerTarget(v.layers, gpu::GBUFFER_LAYER_SPECULAR),
+                                         layerTarget(v.layers, gpu::GBUFFER_LAYER_CLEARCOAT),
+                                         layerTarget(v.layers, gpu::GBUFFER_LAYER_SHEEN),
+                                         layerTarget(v.layers, gpu::GBUFFER_LAYER_IRIDESCENCE),
+                                         layerTarget(v.layers, gpu::GBUFFER_LAYER_ANISOTROPY)};
   const vk::SpecializationInfo spec = specialization.info();
   vk::ComputePipelineCreateInfo info(
       {},

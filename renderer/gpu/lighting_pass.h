@@ -26,7 +26,7 @@ class LightingPass {
     GbufferPrecision precision;  // the G-buffer's: which of the shader's two builds loads it
     int layer;                   // LAYER_BEAUTY or the AOV_* the image shows
     int shadowFilter;            // SHADOW_FILTER_*: NONE when no light casts
-    uint32_t layers;             // SPECULAR_LAYER ... IRIDESCENCE_LAYER: the G-buffer's (FrameShape::layers)
+    uint32_t layers;             // the *_TARGET constants: the G-buffer's layers (FrameShape::layers)
     auto operator<=>(const Variant&) const = default;
   };
 

@@ -1,5 +1,7 @@
 #include "gpu/material_table.h"
 
+#include <cmath>
+
 #include "core/invariant.h"
 
 namespace lucent {
@@ -55,6 +57,13 @@ void setIridescence(gpu::MaterialData& d, GpuScene& gpu, const Material& m, cons
   d.iridescenceThicknessMaximum = m.iridescenceThicknessMaximum;
   d.slots[gpu::SLOT_IRIDESCENCE] = textureSlot(gpu, m.iridescenceTexture, false, limits);
   d.slots[gpu::SLOT_IRIDESCENCE_THICKNESS] = textureSlot(gpu, m.iridescenceThicknessTexture, false, limits);
+}
+
+// The anisotropy of shading.md N0; a material without keeps strength 0 and decodes no texture.
+void setAnisotropy(gpu::MaterialData& d, GpuScene& gpu, const Material& m, const TextureLimits& limits) {
+  d.anisotropy = m.anisotropyStrength;
+  d.anisotropyRotation = {std::cos(m.anisotropyRotation), std::sin(m.anisotropyRotation)};
+  d.slots[gpu::SLOT_ANISOTROPY] = textureSlot(gpu, m.anisotropyTexture, false, limits);
 }
 
 // A thickness map the scene names (not the glTF): read through `files` on first use.
@@ -135,6 +144,7 @@ std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene&
     if (m.clearcoatFactor > 0) setClearcoat(d, gpu, m, limits);
     if (m.sheenColorFactor != glm::vec3(0)) setSheen(d, gpu, m, limits);
     if (m.iridescenceFactor > 0) setIridescence(d, gpu, m, limits);
+    if (m.anisotropyStrength > 0) setAnisotropy(d, gpu, m, limits);
     if (const auto& t = scene.materials[i].translucency) setTranslucency(d, gpu, m, *t, files, limits);
   }
   return table;

@@ -7,6 +7,7 @@
 #include <list>
 #include <mutex>
 
+#include "core/invariant.h"
 #include "core/recently_used.h"
 #include "gpu/environment_maps.h"
 #include "gpu/forward_pass.h"
@@ -46,7 +47,8 @@ std::vector<bool> blendedPrimitives(const Model& model, const ResolvedScene& sce
   return blended;
 }
 
-// The G-buffer layers the surfaces it draws need (FrameShape::layers).
+// The G-buffer layers the surfaces it draws need, bit GBUFFER_LAYER_* set (fittedLayers fits
+// them to the frame's targets).
 uint32_t gbufferLayers(const Model& model, const std::vector<gpu::MaterialData>& materials, const std::vector<bool>& blended) {
   uint32_t layers = 0;
   for (size_t i = 0; i < model.primitives.size(); ++i)
@@ -55,10 +57,21 @@ uint32_t gbufferLayers(const Model& model, const std::vector<gpu::MaterialData>&
   return layers;
 }
 
+// A frame that needs more layers than its targets hold leaves the last out (fittedLayers): only
+// anisotropy, the last of five, can be.
+Warnings leftOutLayerWarnings(uint32_t leftOut) {
+  Warnings w;
+  LUCENT_CHECK((leftOut & ~(1u << gpu::GBUFFER_LAYER_ANISOTROPY)) == 0, "only the anisotropy layer is left out of a frame");
+  static const std::string kAnisotropyLeftOut =
+      "KHR_materials_anisotropy is drawn isotropic in this frame: its surfaces need five G-buffer layers (specular, clear coat, "
+      "sheen, iridescence, anisotropy) and the device holds four (shading.md, Anisotropy)";
+  if (leftOut) w.add(kAnisotropyLeftOut);
+  return w;
+}
+
 // `blended`, by primitive: the forward pass draws it, only in beauty: every other layer holds
-// the opaque surfaces, as AOVs do (the G-buffer never draws them).
-FrameShape frameShape(const OutputDescription& o, const Model& model, const std::vector<gpu::MaterialData>& materials,
-                      const std::vector<bool>& blended) {
+// the opaque surfaces, as AOVs do (the G-buffer never draws them). `layers`: gbufferLayers'.
+FrameShape frameShape(const OutputDescription& o, uint32_t layers, const std::vector<bool>& blended) {
   const bool anyBlended = std::find(blended.begin(), blended.end(), true) != blended.end() && !o.layer;
   const bool ssaa = o.antialias == Antialias::Ssaa4;
   const vk::Extent2D output(o.width, o.height);
@@ -73,7 +86,7 @@ FrameShape frameShape(const OutputDescription& o, const Model& model, const std:
           o.antialias == Antialias::Fxaa,
           anyBlended,
           floatOutput ? GbufferPrecision::Float : GbufferPrecision::Display,
-          gbufferLayers(model, materials, blended)};
+          fittedLayers(layers)};
 }
 
 // The frame's shadow views: none where no light casts, or where nothing would show a shadow:
@@ -346,7 +359,9 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   const auto resolution = static_cast<uint32_t>(scene.shadows.resolution);
   upload(shadowViewBuffer, shadowViewTable(shadows, resolution), vk::BufferUsageFlagBits::eStorageBuffer);
   const ShadowMaps* shadowMaps = shadows.empty() ? nullptr : &shadowPass.maps(resolution, static_cast<uint32_t>(shadows.views.size()));
-  FrameTargets& t = targets(frameShape(scene.output, gpu.model(), materials, blended));
+  const uint32_t layers = gbufferLayers(gpu.model(), materials, blended);
+  FrameTargets& t = targets(frameShape(scene.output, layers, blended));
+  stats.gbufferLayersLeftOut = layers & ~t.shape.layers;
   const gpu::FrameData frame = frameData(scene, t.shape, vulkan.widest(), environment);
   std::memcpy(frameBuffer.mapped, &frame, sizeof(frame));
   std::memset(counterBuffer.mapped, 0, sizeof(gpu::Counters));
@@ -369,7 +384,7 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   stats.translucencyPath = bindings.lighting.translucency;
   stats.shadowViews = static_cast<uint32_t>(shadows.views.size());
   stats.lightsLeftUnshadowed = shadows.lightsLeftUnshadowed;
-  RenderedFrame out{readBack(t, scene.output), stats};
+  RenderedFrame out{readBack(t, scene.output), stats, leftOutLayerWarnings(stats.gbufferLayersLeftOut)};
   // A large frame's targets are not kept for the next: a 4096^2 EXR's are gigabytes, and a
   // service keeps a renderer for each worker.
   if (uint64_t(t.shape.internal.width) * t.shape.internal.height > kKeptTargetPixels) frameTargets.reset();

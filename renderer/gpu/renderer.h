@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "core/cancellation.h"
+#include "core/error.h"
 #include "core/file_resolver.h"
 #include "gpu/gpu_scene.h"
 #include "gpu/render_stats.h"
@@ -31,6 +32,7 @@ struct RendererOptions {
 // A rendered frame: its pixels, and what making them cost.
 struct RenderedFrame : RenderedImage {
   RenderStats stats;
+  Warnings warnings;  // what the frame drew otherwise than its scene asks (`lucent render` says them)
 };
 
 // Frames of at most this many internal pixels keep their targets for the next frame of the

@@ -41,7 +41,7 @@ std::string missingAbilities(const vk::raii::PhysicalDevice& device) {
   // The G-buffer's targets and layers at once; a material's textures in the forward pass with
   // the environment's two and the shadow maps; the lighting pass's G-buffer, output and AOVs.
   const vk::PhysicalDeviceLimits limits = device.getProperties().limits;
-  const uint32_t targets = 4 + gpu::GBUFFER_LAYER_COUNT, samplers = gpu::SLOT_COUNT + 3, images = targets + 1 + gpu::AOV_COUNT;
+  const uint32_t targets = 4 + gpu::GBUFFER_LAYER_TARGETS, samplers = gpu::SLOT_COUNT + 3, images = targets + 1 + gpu::AOV_COUNT;
   if (limits.maxColorAttachments < targets) return std::to_string(targets) + " colour attachments (maxColorAttachments)";
   if (limits.maxPerStageDescriptorSamplers < samplers)
     return std::to_string(samplers) + " samplers a stage (maxPerStageDescriptorSamplers)";

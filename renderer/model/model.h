@@ -108,6 +108,11 @@ struct Material {
   // iridescenceThicknessTexture.g (the maximum without it).
   float iridescenceFactor = 0, iridescenceIor = 1.3f, iridescenceThicknessMinimum = 100, iridescenceThicknessMaximum = 400;
   TextureRef iridescenceTexture, iridescenceThicknessTexture;
+  // KHR_materials_anisotropy (shading.md N0-N3): the strength (x anisotropyTexture.b; 0, the
+  // default, is none) and the rotation of its direction from the tangent, radians counter-clockwise;
+  // the texture's rg is the direction in tangent space.
+  float anisotropyStrength = 0, anisotropyRotation = 0;
+  TextureRef anisotropyTexture;
 
   std::optional<VolumeThickness> volume;
   std::optional<MaterialTranslucency> translucency;

@@ -375,6 +375,8 @@ void applyOverride(const MaterialOverride& o, ResolvedMaterial& rm, const Materi
   if (o.iridescenceIor) rm.base.iridescenceIor = static_cast<float>(*o.iridescenceIor);
   if (o.iridescenceThicknessMinimum) rm.base.iridescenceThicknessMinimum = static_cast<float>(*o.iridescenceThicknessMinimum);
   if (o.iridescenceThicknessMaximum) rm.base.iridescenceThicknessMaximum = static_cast<float>(*o.iridescenceThicknessMaximum);
+  if (o.anisotropyStrength) rm.base.anisotropyStrength = static_cast<float>(*o.anisotropyStrength);
+  if (o.anisotropyRotation) rm.base.anisotropyRotation = static_cast<float>(*o.anisotropyRotation);
   if (!o.translucency) return;
   if (*o.translucency)
     rm.translucency = fromSceneTranslucency(**o.translucency, gltf, primitive, o.pointer);

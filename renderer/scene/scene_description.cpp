@@ -359,6 +359,8 @@ MaterialOverride readMaterialOverride(const json& m, size_t index) {
   if (m.contains("iridescenceIor")) o.iridescenceIor = m["iridescenceIor"].get<double>();
   if (m.contains("iridescenceThicknessMinimum")) o.iridescenceThicknessMinimum = m["iridescenceThicknessMinimum"].get<double>();
   if (m.contains("iridescenceThicknessMaximum")) o.iridescenceThicknessMaximum = m["iridescenceThicknessMaximum"].get<double>();
+  if (m.contains("anisotropyStrength")) o.anisotropyStrength = m["anisotropyStrength"].get<double>();
+  if (m.contains("anisotropyRotation")) o.anisotropyRotation = m["anisotropyRotation"].get<double>();
   if (m.contains("translucency"))
     o.translucency = m["translucency"].is_null() ? std::optional<Translucency>() : readTranslucency(m["translucency"]);
   return o;

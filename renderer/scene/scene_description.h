@@ -105,7 +105,8 @@ struct MaterialOverride {
   std::optional<glm::dvec3> sheenColorFactor;                       // KHR_materials_sheen
   std::optional<double> sheenRoughnessFactor;
   std::optional<double> iridescenceFactor, iridescenceIor, iridescenceThicknessMinimum,
-      iridescenceThicknessMaximum;  // KHR_materials_iridescence
+      iridescenceThicknessMaximum;                               // KHR_materials_iridescence
+  std::optional<double> anisotropyStrength, anisotropyRotation;  // KHR_materials_anisotropy
   // Absent: unchanged; holds nullopt: translucency turned off; holds a value: turned on.
   std::optional<std::optional<Translucency>> translucency;
   bool operator==(const MaterialOverride&) const = default;

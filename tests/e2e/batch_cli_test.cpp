@@ -81,7 +81,7 @@ std::vector<nlohmann::json> reportLines(const std::string& file) {
 TEST_F(Cli, AModelsWarningsAreSaidOnceInABatch) {
   // Box with an extension lucent does not draw on its material, beside its buffer.
   nlohmann::json box = nlohmann::json::parse(bytesOf(asset("Box/glTF/Box.gltf")));
-  box["materials"][0]["extensions"]["KHR_materials_anisotropy"] = {{"anisotropyStrength", 1}};
+  box["materials"][0]["extensions"]["KHR_materials_dispersion"] = {{"dispersion", 1}};
   write("Box0.bin", bytesOf(asset("Box/glTF/Box0.bin")));
   const std::string model = write("box.gltf", box.dump());
   std::string lines;
@@ -89,8 +89,8 @@ TEST_F(Cli, AModelsWarningsAreSaidOnceInABatch) {
   const Result r = run("render --manifest " + write("sweep.jsonl", lines) + " --out-dir " + path("out"));
   ASSERT_EQ(r.status, 0) << r.output;
   size_t said = 0;
-  for (size_t at = r.output.find("KHR_materials_anisotropy is not drawn"); at != std::string::npos;
-       at = r.output.find("KHR_materials_anisotropy is not drawn", at + 1))
+  for (size_t at = r.output.find("KHR_materials_dispersion is not drawn"); at != std::string::npos;
+       at = r.output.find("KHR_materials_dispersion is not drawn", at + 1))
     ++said;
   EXPECT_EQ(said, 1u) << r.output;
 }

@@ -2,6 +2,7 @@
 // their definitions: KHR_texture_transform (glTF spec: uv' = T * R * S * uv), a glTF
 // camera (the same image as the explicit camera it describes), and KHR_materials_volume
 // (scene.md: t = attenuationColor ^ (thickness / attenuationDistance)).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -451,17 +452,87 @@ TEST_F(MaterialInputs, ABlendSurfaceOfAlphaOneIsDrawnAsOpaque) {
   EXPECT_NEAR(blended.rgba[c + 3], 0.5f, 1e-6) << "over the transparent background";
 }
 
+// KHR_materials_anisotropy (shading.md N0-N2): the highlight of a point light near the camera
+// stretches along the anisotropy's direction. The quad has no TANGENT, so its tangent frame is
+// the derivative frame of its UV: t along +x (u), b along -y (v); a rotation of 90 degrees
+// turns the direction to b.
+struct HighlightSpread {
+  double x = 0, y = 0;  // the standard deviations of the highlight's luminance across the image
+};
+
+HighlightSpread highlightSpread(const RenderedImage& img) {
+  double peak = 0;
+  for (size_t p = 0; p < size_t(img.width) * img.height; ++p) peak = std::max(peak, double(img.rgba[p * 4 + 1]));
+  double w = 0, mx = 0, my = 0, mxx = 0, myy = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const double g = img.rgba[(size_t(y) * img.width + x) * 4 + 1];
+      if (g < 0.25 * peak) continue;  // the highlight, not the diffuse floor
+      w += g, mx += g * x, my += g * y, mxx += g * x * x, myy += g * y * y;
+    }
+  mx /= w, my /= w;
+  return {std::sqrt(mxx / w - mx * mx), std::sqrt(myy / w - my * my)};
+}
+
+TEST_F(MaterialInputs, AnisotropyStretchesTheHighlightAlongItsDirection) {
+  auto quad = load(writeQuad(dir, {R"({"pbrMetallicRoughness": {"baseColorFactor": [0.05, 0.05, 0.05, 1], "metallicFactor": 0.8,
+                                       "roughnessFactor": 0.25}})",
+                                   "", ""}));
+  auto spread = [&](const std::string& anisotropy) {
+    return highlightSpread(render(quad, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0], "yfov": 60},
+      "lights": [{"type": "point", "position": [0, 0, 1.5], "intensity": 4}], "environment": null, "ambient": {"intensity": 0},
+      "materials": [{"match": "*", )" + anisotropy +
+                                            R"(}],
+      "output": {"width": 96, "height": 96, "format": "exr", "antialias": "none"}})"));
+  };
+  const HighlightSpread round = spread(R"("anisotropyStrength": 0)"), along = spread(R"("anisotropyStrength": 0.9)"),
+                        turned = spread(R"("anisotropyStrength": 0.9, "anisotropyRotation": 1.5707963)");
+  EXPECT_NEAR(round.x / round.y, 1.0, 0.05);
+  EXPECT_GT(along.x / along.y, 2.0) << along.x << " x " << along.y;
+  EXPECT_GT(turned.y / turned.x, 2.0) << turned.x << " x " << turned.y;
+}
+
+// A frame holds four G-buffer layers (lavapipe's eight colour attachments): one whose material
+// needs all five (a specular layer from its index, a coat, a sheen, a film and anisotropy)
+// leaves the anisotropy out and draws the rest, as the same material without it; with four
+// (the core index: no specular layer) the anisotropy is drawn.
+TEST_F(MaterialInputs, AFrameNeedingFiveLayersLeavesTheAnisotropyOut) {
+  auto quad = load(writeQuad(dir, {R"({"pbrMetallicRoughness": {"baseColorFactor": [0.3, 0.2, 0.1, 1], "metallicFactor": 0.5,
+                                       "roughnessFactor": 0.3}})",
+                                   "", ""}));
+  auto image = [&](double ior, double anisotropy) {
+    return render(quad, R"({"model": {"uri": "m"}, "camera": {"position": [0.3, 0.2, 2], "target": [0, 0, 0], "yfov": 60},
+      "lights": [{"type": "point", "position": [0.2, 0.4, 1.5], "intensity": 4}],
+      "materials": [{"match": "*", "ior": )" +
+                            std::to_string(ior) + R"(, "clearcoatFactor": 0.5, "clearcoatRoughnessFactor": 0.2,
+        "sheenColorFactor": [0.3, 0.3, 0.5], "sheenRoughnessFactor": 0.4, "iridescenceFactor": 0.6,
+        "anisotropyStrength": )" +
+                            std::to_string(anisotropy) + R"(}],
+      "output": {"width": 48, "height": 48, "format": "exr", "antialias": "none"}})");
+  };
+  auto largestDifference = [](const RenderedImage& a, const RenderedImage& b) {
+    double d = 0;
+    for (size_t i = 0; i < a.rgba.size(); ++i) d = std::max(d, double(std::abs(a.rgba[i] - b.rgba[i])));
+    return d;
+  };
+  const RenderedFrame five = image(1.4, 0.9), four = image(1.5, 0.9);
+  EXPECT_EQ(largestDifference(five, image(1.4, 0)), 0.0);
+  EXPECT_GT(largestDifference(four, image(1.5, 0)), 0.01);
+  ASSERT_EQ(five.warnings.lines.size(), 1u);
+  EXPECT_NE(five.warnings.lines[0].find("KHR_materials_anisotropy is drawn isotropic in this frame"), std::string::npos);
+  EXPECT_TRUE(four.warnings.lines.empty());
+}
+
 // One warning an ignored extension, naming the first four materials and counting the rest.
 TEST_F(MaterialInputs, AnIgnoredExtensionOnManyMaterialsIsOneWarningNamingTheFirstFour) {
   std::vector<std::string> materials;
   for (int i = 0; i < 6; ++i)
-    materials.push_back(R"({"name": "cloth)" + std::to_string(i) +
-                        R"(", "extensions": {"KHR_materials_anisotropy": {"anisotropyStrength": 1}}})");
+    materials.push_back(R"({"name": "cloth)" + std::to_string(i) + R"(", "extensions": {"KHR_materials_dispersion": {"dispersion": 1}}})");
   Warnings w;
   loadModelFile(writeQuads(dir, materials, {0, 0.1, 0.2, 0.3, 0.4, 0.5}), w);
   size_t said = 0;
   for (const std::string& line : w.lines)
-    if (line.find("KHR_materials_anisotropy is not drawn; the materials 'cloth0' (0), 'cloth1' (1), 'cloth2' (2), 'cloth3' (3) and 2 more "
+    if (line.find("KHR_materials_dispersion is not drawn; the materials 'cloth0' (0), 'cloth1' (1), 'cloth2' (2), 'cloth3' (3) and 2 more "
                   "are drawn without it") != std::string::npos)
       ++said;
   EXPECT_EQ(said, 1u);

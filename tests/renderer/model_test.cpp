@@ -17,6 +17,7 @@ namespace fs = std::filesystem;
 // the disk, so that test discovery reads no asset and a missing file is a failed test naming it.
 const char* const kAssetModels[] = {
     "AnimatedMorphCube/AnimatedMorphCube.glb",
+    "AnisotropyStrengthTest/AnisotropyStrengthTest.glb",
     "AttenuationTest/AttenuationTest.glb",
     "Box/Box.glb",
     "Box/glTF-Draco/Box.gltf",
@@ -77,16 +78,16 @@ TEST_P(AssetThumbnails, RendersWithPlausibleCoverage) {
 }
 
 TEST(ModelLoading, AMaterialExtensionTheRendererIgnoresIsNamedOnce) {
-  // SheenCloth with its sheen renamed anisotropy, an extension lucent does not draw.
+  // SheenCloth with its sheen renamed dispersion, an extension lucent does not draw.
   const std::string dir = assetsDir() + "/SheenCloth";
   const std::vector<uint8_t> file = DirectoryResolver(dir).read("SheenCloth.gltf");
   std::string text(file.begin(), file.end());
-  for (size_t at; (at = text.find("KHR_materials_sheen")) != std::string::npos;) text.replace(at, 19, "KHR_materials_anisotropy");
+  for (size_t at; (at = text.find("KHR_materials_sheen")) != std::string::npos;) text.replace(at, 19, "KHR_materials_dispersion");
   Warnings w;
   loadModel(std::vector<uint8_t>(text.begin(), text.end()), "SheenCloth.gltf", DirectoryResolver(dir), w);
   size_t said = 0;
   for (const std::string& line : w.lines)
-    if (line.find("KHR_materials_anisotropy is not drawn; the material 'SheenClothMat' (0) is drawn without it") != std::string::npos)
+    if (line.find("KHR_materials_dispersion is not drawn; the material 'SheenClothMat' (0) is drawn without it") != std::string::npos)
       ++said;
   EXPECT_EQ(said, 1u);
   // Extensions that are drawn: AttenuationTest's volume and transmission on 16 materials,

@@ -93,6 +93,17 @@ LitPixels litPixels(const RenderedImage& img, const ResolvedScene& scene, const 
   return lit;
 }
 
+// The mesh tangent the reference turns the anisotropy's direction from (N0): the analytic
+// models carry one tangent, +X, at every vertex (withUniformTangent), so the interpolated tangent
+// is +X at every pixel, as the reference takes it; other models draw no anisotropy here.
+constexpr glm::vec4 kUniformTangent{1, 0, 0, 1};
+
+std::shared_ptr<const Model> withUniformTangent(std::shared_ptr<Model> model) {
+  for (Vertex& v : model->vertices) v.tangent = kUniformTangent;
+  for (Primitive& p : model->primitives) p.hasTangents = true;
+  return model;
+}
+
 Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& scene, const Model& model) {
   Comparison c;
   const auto &albedo = layer(img, Aov::Albedo), &normal = layer(img, Aov::Normal), &position = layer(img, Aov::Position),
@@ -137,7 +148,10 @@ Comparison compareWithReference(const RenderedImage& img, const ResolvedScene& s
                                rm.base.sheenRoughnessFactor,
                                rm.base.iridescenceFactor,
                                rm.base.iridescenceIor,
-                               rm.base.iridescenceThicknessMaximum};
+                               rm.base.iridescenceThicknessMaximum,
+                               rm.base.anisotropyStrength,
+                               rm.base.anisotropyRotation,
+                               glm::dvec4(kUniformTangent)};
     const glm::dvec3 expected = reference::shade(s, m, scene, &studio, lit.visibility[p]).total();
     for (int ch = 0; ch < 3; ++ch) {
       const double got = img.rgba[p * 4 + ch];
@@ -178,9 +192,11 @@ class AnalyticScenes : public GpuTest, public ::testing::WithParamInterface<Anal
   }
 };
 
-TEST_P(AnalyticScenes, SphereMatchesReference) { expectMatchesReference(sphereModel({0.2, -0.1, 0.3}, 1.3), 1500); }
+TEST_P(AnalyticScenes, SphereMatchesReference) { expectMatchesReference(withUniformTangent(sphereModel({0.2, -0.1, 0.3}, 1.3)), 1500); }
 
-TEST_P(AnalyticScenes, PlaneMatchesReference) { expectMatchesReference(planeModel({0, 0, 0}, {0.3, 1, 0.2}, 3.0), 500); }
+TEST_P(AnalyticScenes, PlaneMatchesReference) {
+  expectMatchesReference(withUniformTangent(planeModel({0, 0, 0}, {0.3, 1, 0.2}, 3.0)), 500);
+}
 
 // The shading of real assets, shadows off: their self-shadowing is held to the ray cast in
 // shadow_test.cpp (BunnyShadowsAgreeWithARayCast), where a shadow map's filter is allowed its
@@ -207,7 +223,8 @@ TEST_F(GpuTest, SharedAssetMatchesReference) {
 
 // An 8-bit file keeps the Display G-buffer targets (shading.md, "Precision"): the display
 // colour they give stays within half an 8-bit step of the Float targets' (a 16-bit PNG's), dark
-// and saturated base colours, translucency, emission and the sheen, clear coat and iridescence layers included.
+// and saturated base colours, translucency, emission and the sheen, clear coat, iridescence and
+// anisotropy layers included.
 TEST_F(GpuTest, DisplayPrecisionStaysUnderHalfAnEightBitStep) {
   auto model = sphereModel({0, 0, 0}, 1.0);
   for (const char* material : {R"("baseColorFactor": [0.02, 0.005, 0.3, 1], "roughnessFactor": 0.4, "emissiveFactor": [0.003, 0, 0])",
@@ -216,7 +233,8 @@ TEST_F(GpuTest, DisplayPrecisionStaysUnderHalfAnEightBitStep) {
                                   "tint": [1, 0.4, 0.1], "thickness": {"value": 0.03}})",
                                R"("baseColorFactor": [0.1, 0.05, 0.2, 1], "roughnessFactor": 0.8, "sheenColorFactor": [0.8, 0.6, 0.9],
                                   "sheenRoughnessFactor": 0.3, "clearcoatFactor": 0.6, "clearcoatRoughnessFactor": 0.2,
-                                  "iridescenceFactor": 0.8, "iridescenceThicknessMaximum": 450)"}) {
+                                  "iridescenceFactor": 0.8, "iridescenceThicknessMaximum": 450, "anisotropyStrength": 0.7,
+                                  "anisotropyRotation": 0.5)"}) {
     auto scene = [&](int bitDepth) {
       return R"({"model": {"uri": "m"}, "camera": {"frame": {"azimuth": 20}},
         "lights": [{"type": "point", "position": [0.5, 1, 3], "intensity": 12}, {"type": "directional", "direction": [0.1, 0, 1], "intensity": 3}],
@@ -293,6 +311,13 @@ const std::string kIridescent =
 const std::string kIridescentMetal =
     R"("baseColorFactor": [0.8, 0.6, 0.3, 1], "metallicFactor": 1, "roughnessFactor": 0.35,
        "iridescenceFactor": 0.7, "iridescenceIor": 1.8, "iridescenceThicknessMaximum": 300)";
+// KHR_materials_anisotropy (N0-N4): brushed metal, its highlight stretched along the tangent,
+// and a dielectric whose direction is turned 60 degrees from it.
+const std::string kBrushedMetal =
+    R"("baseColorFactor": [0.9, 0.85, 0.8, 1], "metallicFactor": 1, "roughnessFactor": 0.3, "anisotropyStrength": 0.8)";
+const std::string kTurnedAnisotropy =
+    R"("baseColorFactor": [0.2, 0.3, 0.6, 1], "metallicFactor": 0, "roughnessFactor": 0.15, "anisotropyStrength": 0.5,
+       "anisotropyRotation": 1.0471976)";
 const std::string kOpaque =
     R"("baseColorFactor": [0.3, 0.8, 0.4, 1], "metallicFactor": 0.7, "roughnessFactor": 0.4, "emissiveFactor": [0.02, 0.01, 0.0])";
 
@@ -357,6 +382,16 @@ INSTANTIATE_TEST_SUITE_P(
         AnalyticCase{"IridescentFilmOverAMetal", R"({"frame": {"azimuth": -35, "elevation": 25}})",
                      R"([{"type": "spot", "position": [-2, 1, 2], "direction": [1, -0.5, -1], "outerConeAngle": 35, "intensity": 30}])",
                      kIridescentMetal},
+        AnalyticCase{
+            "BrushedMetalUnderPointAndSpotLights", R"({"frame": {"azimuth": 20, "elevation": 25}})",
+            R"([{"type": "point", "position": [1.5, 2, 3], "intensity": 25}, {"type": "spot", "position": [-2, 1, 2], "direction": [1, -0.5, -1], "outerConeAngle": 35, "intensity": 30}])",
+            kBrushedMetal},
+        // Unshadowed: with shadows one pixel of the directional light's terminator, past the two
+        // the comparison leaves out, is 0.44 % under the reference in every channel (PCF's edge).
+        AnalyticCase{"TurnedAnisotropyWithoutAnEnvironment", R"({"frame": {"azimuth": -25, "elevation": 15}})",
+                     R"([{"type": "point", "position": [1, 2.5, 3], "intensity": 30, "castShadows": false},
+                         {"type": "directional", "direction": [0.3, -0.4, -1], "intensity": 2, "castShadows": false}])",
+                     kTurnedAnisotropy, "null"},
         AnalyticCase{"OpaqueMetalEveryLightType", R"({"frame": {"azimuth": 10, "elevation": 30, "projection": "orthographic"}})",
                      R"([{"type": "directional", "direction": [0, -1, -1], "intensity": 2},
                          {"type": "point", "position": [1, 2, 3], "intensity": 20},

@@ -88,6 +88,45 @@ Reflectance reflectance(const SurfaceInputs& s, double NdotV) {
   return out;
 }
 
+// (N0) The anisotropy's frame: T the mesh's tangent turned by the rotation towards its
+// bitangent, in N's tangent plane; B = N x T.
+struct Anisotropy {
+  double strength = 0;
+  glm::dvec3 T{0}, B{0};
+};
+Anisotropy anisotropyOf(const SurfaceInputs& s, glm::dvec3 N) {
+  const glm::dvec3 t = unit(glm::dvec3(s.tangent) - N * glm::dot(N, glm::dvec3(s.tangent)));
+  const glm::dvec3 b = glm::cross(N, t) * s.tangent.w;
+  const glm::dvec3 T = unit(std::cos(s.anisotropyRotation) * t + std::sin(s.anisotropyRotation) * b);
+  if (s.anisotropy <= 0 || glm::length(T) == 0) return {};
+  return {s.anisotropy, T, glm::cross(N, T)};
+}
+
+// (N1)-(N3): the anisotropic GGX lobe without its Fresnel, in Burley's form of the distribution,
+// 1 / (pi alpha_t alpha_b ((T.H / alpha_t)^2 + (B.H / alpha_b)^2 + (N.H)^2)^2).
+double anisotropicLobe(glm::dvec3 N, glm::dvec3 V, glm::dvec3 L, glm::dvec3 H, const Anisotropy& a, double alpha) {
+  const double ab = std::clamp(alpha, 1e-3, 1.0), at = ab + (1 - ab) * a.strength * a.strength;
+  const double th = glm::dot(a.T, H) / at, bh = glm::dot(a.B, H) / ab, nh = std::clamp(glm::dot(N, H), 0.0, 1.0);
+  const double k = th * th + bh * bh + nh * nh;
+  const double D = k > 0 ? 1 / (kPi * at * ab * k * k) : 0;
+  const double NdotL = std::clamp(glm::dot(N, L), 0.0, 1.0), NdotV = std::clamp(glm::dot(N, V), 0.0, 1.0);
+  auto lambdaRoot = [&](glm::dvec3 w, double NdotW) {
+    const double tw = at * glm::dot(a.T, w), bw = ab * glm::dot(a.B, w);
+    return std::sqrt(tw * tw + bw * bw + NdotW * NdotW);
+  };
+  const double den = NdotL * lambdaRoot(V, NdotV) + NdotV * lambdaRoot(L, NdotL);
+  return D * (den > 0 ? std::min(0.5 / den, 1.0) : 0);
+}
+
+// (N4) The normal the environment reflects V about: N towards the normal of the plane of B
+// and V by (1 - strength (1 - roughness))^4.
+glm::dvec3 bentNormal(glm::dvec3 N, glm::dvec3 V, const Anisotropy& a, double roughness) {
+  if (a.strength <= 0) return N;
+  const double bend = std::pow(1 - a.strength * (1 - roughness), 4);
+  const glm::dvec3 bent = glm::mix(glm::cross(glm::cross(a.B, V), a.B), N, bend);
+  return glm::length(bent) > 0 ? unit(bent) : N;
+}
+
 // (D4) x (D5): the GGX lobe without its Fresnel.
 double ggxLobe(double NdotH, double NdotL, double NdotV, double alpha) {
   const double a2 = alpha * alpha;
@@ -98,7 +137,8 @@ double ggxLobe(double NdotH, double NdotL, double NdotV, double alpha) {
 }
 
 // docs/shading.md (D1)-(D6): the glTF BRDF times E and NdotL.
-glm::dvec3 brdfDirect(glm::dvec3 N, glm::dvec3 V, glm::dvec3 L, glm::dvec3 E, glm::dvec3 cDiff, const Reflectance& f, double alpha) {
+glm::dvec3 brdfDirect(glm::dvec3 N, glm::dvec3 V, glm::dvec3 L, glm::dvec3 E, glm::dvec3 cDiff, const Reflectance& f, double alpha,
+                      const Anisotropy& a) {
   const double NdotL = std::clamp(glm::dot(N, L), 0.0, 1.0);
   if (NdotL <= 0) return glm::dvec3(0);
   const double NdotV = std::clamp(glm::dot(N, V), 0.0, 1.0);
@@ -108,7 +148,9 @@ glm::dvec3 brdfDirect(glm::dvec3 N, glm::dvec3 V, glm::dvec3 L, glm::dvec3 E, gl
   const glm::dvec3 Fs = glm::mix(F, f.film, f.filmStrength);
   const glm::dvec3 Fd = glm::mix(F, glm::dvec3(std::max({f.film.r, f.film.g, f.film.b})), f.filmStrength);
   const glm::dvec3 fDiffuse = (1.0 - Fd) * cDiff / kPi;
-  return (fDiffuse + Fs * ggxLobe(std::clamp(glm::dot(N, H), 0.0, 1.0), NdotL, NdotV, alpha)) * E * NdotL;
+  const double lobe =
+      a.strength > 0 ? anisotropicLobe(N, V, L, H, a, alpha) : ggxLobe(std::clamp(glm::dot(N, H), 0.0, 1.0), NdotL, NdotV, alpha);
+  return (fDiffuse + Fs * lobe) * E * NdotL;
 }
 
 // (C2) the clear coat's lobe at its normal, times E and N_c.L.
@@ -178,11 +220,12 @@ glm::dvec3 brdfTable(const BrdfLut& lut, double NdotV, double roughness) {
   return glm::mix(glm::mix(at(x0, y0), at(x1, y0), x - x0), glm::mix(at(x0, y1), at(x1, y1), x - x0), y - y0);
 }
 
-// (I2) with (I3) the specular occlusion, before the intensity: a lobe of that roughness about N.
-glm::dvec3 environmentSpecular(glm::dvec3 N, glm::dvec3 V, double roughness, double occlusion, const Reflectance& f,
-                               const ResolvedEnvironment& e, const EnvironmentInputs& in) {
+// (I2) with (I3) the specular occlusion, before the intensity: a lobe of that roughness about N,
+// reflected about `reflectionNormal` (N, or N4's bent normal).
+glm::dvec3 environmentSpecular(glm::dvec3 N, glm::dvec3 reflectionNormal, glm::dvec3 V, double roughness, double occlusion,
+                               const Reflectance& f, const ResolvedEnvironment& e, const EnvironmentInputs& in) {
   const double NdotV = std::clamp(glm::dot(N, V), 0.0, 1.0);
-  const glm::dvec3 R = 2 * glm::dot(N, V) * N - V;
+  const glm::dvec3 R = 2 * glm::dot(reflectionNormal, V) * reflectionNormal - V;
   const glm::dvec3 ab = brdfTable(in.lut, NdotV, roughness);
   const double alpha = roughness * roughness;
   const double so = std::clamp(std::pow(NdotV + occlusion, std::exp2(-16 * alpha - 1)) - 1 + occlusion, 0.0, 1.0);
@@ -193,10 +236,10 @@ glm::dvec3 environmentSpecular(glm::dvec3 N, glm::dvec3 V, double roughness, dou
 }
 
 // (I1) + (I2).
-glm::dvec3 environmentTerm(const SurfaceInputs& s, glm::dvec3 N, glm::dvec3 V, glm::dvec3 cDiff, const Reflectance& f,
+glm::dvec3 environmentTerm(const SurfaceInputs& s, glm::dvec3 N, glm::dvec3 V, glm::dvec3 cDiff, const Reflectance& f, const Anisotropy& a,
                            const ResolvedEnvironment& e, const EnvironmentInputs& in) {
   const glm::dvec3 diffuse = cDiff * reflectedIrradiance(in.lighting.irradiance, environmentDirection(N, e.rotation)) * s.occlusion;
-  return e.intensity * (diffuse + environmentSpecular(N, V, s.roughness, s.occlusion, f, e, in));
+  return e.intensity * (diffuse + environmentSpecular(N, bentNormal(N, V, a, s.roughness), V, s.roughness, s.occlusion, f, e, in));
 }
 
 }  // namespace
@@ -211,10 +254,11 @@ Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedSc
   const glm::dvec3 cReflected = m.translucent ? cDiff * m.diffuseScale : cDiff;
   const Reflectance f = reflectance(s, std::clamp(glm::dot(N, V), 0.0, 1.0));
   const double alpha = s.roughness * s.roughness;
+  const Anisotropy anisotropy = anisotropyOf(s, N);
   Radiance r;
   r.emission = s.emission;
   r.ambient = cReflected * scene.ambient * s.occlusion;
-  if (scene.environment) r.ambient += environmentTerm(s, N, V, cReflected, f, *scene.environment, *environment);
+  if (scene.environment) r.ambient += environmentTerm(s, N, V, cReflected, f, anisotropy, *scene.environment, *environment);
   glm::dvec3 coatDirect(0), sheenDirectSum(0);  // (C2), (H3): each light's, shadowed as its direct term
   const glm::dvec3 Nc = glm::length(s.clearcoatNormal) > 0 ? unit(s.clearcoatNormal) : N;
   for (size_t k = 0; k < scene.lights.size(); ++k) {
@@ -223,7 +267,7 @@ Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedSc
     const glm::dvec3 E = irradiance(light, s.position, scene.minLightDistance, L);
     // (S1) the light's visibility shadows its direct term; its translucency is light that went through.
     const double v = visibility.empty() ? 1.0 : visibility[k];
-    r.direct += brdfDirect(N, V, L, E, cReflected, f, alpha) * v;
+    r.direct += brdfDirect(N, V, L, E, cReflected, f, alpha, anisotropy) * v;
     coatDirect += clearcoatDirect(Nc, V, L, E, s.clearcoatRoughness) * v;
     sheenDirectSum += sheenDirect(N, V, L, E, s.sheenColor, s.sheenRoughness) * v;
     if (!m.translucent) continue;
@@ -261,7 +305,7 @@ Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedSc
   if (scene.environment)
     r.ambient +=
         cover * scene.environment->intensity *
-        environmentSpecular(Nc, V, s.clearcoatRoughness, s.occlusion, {glm::dvec3(1), glm::dvec3(1)}, *scene.environment, *environment);
+        environmentSpecular(Nc, Nc, V, s.clearcoatRoughness, s.occlusion, {glm::dvec3(1), glm::dvec3(1)}, *scene.environment, *environment);
   return r;
 }
 

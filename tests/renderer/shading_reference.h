@@ -28,6 +28,10 @@ struct SurfaceInputs {
   double sheenRoughness = 0;
   // The thin film's (K0): strength (0: none), index, thickness in nm.
   double iridescence = 0, iridescenceIor = 1.3, iridescenceThickness = 400;
+  // The anisotropy's (N0): strength (0: none) and rotation, and the mesh's tangent at the
+  // surface (xyz, w its handedness), which the direction is turned from.
+  double anisotropy = 0, anisotropyRotation = 0;
+  glm::dvec4 tangent{0};
 };
 
 struct MaterialInputs {
