@@ -33,6 +33,7 @@ add_library(lucent_service STATIC
   browser_policy.cpp
   service_request.cpp
   scene_render.cpp
+  turntable.cpp
   render_request.cpp
   sweep_manifest.cpp
   translucency_fit.cpp

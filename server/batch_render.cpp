@@ -83,10 +83,15 @@ class BatchReport {
   void written(const BatchJob& job, const FinishedJob& finished) {
     line_.printAbove([&] {
       if (options_.verbose) printStats(prefix(job), finished);
-      std::cout << finished.path << "\n";
+      if (!finished.path.empty()) std::cout << finished.path << "\n";
     });
-    ++written_;
-    record(job, finished.path, "written", "");
+    if (finished.path.empty()) {
+      ++kept_;
+      record(job, job.output.path, "kept", "");
+    } else {
+      ++written_;
+      record(job, finished.path, "written", "");
+    }
     showProgress(job);
   }
 
@@ -123,8 +128,8 @@ class BatchReport {
   int finish(double ms) {
     line_.clear();
     if (jobs_ > 1 || !options_.summaryPrefix.empty())
-      std::fprintf(stderr, "lucent: %s%zu of %zu images written in %.2f s, %zu failed\n", options_.summaryPrefix.c_str(), written_, jobs_,
-                   ms / 1000, invalid_ + failed_);
+      std::fprintf(stderr, "lucent: %s%zu of %zu images written in %.2f s, %zu failed\n", options_.summaryPrefix.c_str(), written_,
+                   jobs_ - kept_, ms / 1000, invalid_ + failed_);
     if (!options_.reportPath.empty()) writeReport();
     return failed_ ? 1 : invalid_ ? 2 : 0;
   }
@@ -138,7 +143,7 @@ class BatchReport {
   }
   void showProgress(const BatchJob& job) {
     if (options_.quiet || jobs_ < 2) return;  // the status line draws nothing off a terminal
-    line_.show("lucent: " + std::to_string(written_ + invalid_ + failed_) + "/" + std::to_string(jobs_) + ", " +
+    line_.show("lucent: " + std::to_string(written_ + kept_ + invalid_ + failed_) + "/" + std::to_string(jobs_) + ", " +
                std::to_string(invalid_ + failed_) + " failed: " + job.label);
   }
 
@@ -164,8 +169,8 @@ class BatchReport {
   size_t jobs_;
   BatchOptions options_;
   StatusLine& line_ = StatusLine::ofStderr();
-  size_t written_ = 0, invalid_ = 0, failed_ = 0;
-  std::string report_;  // JSONL, a line a job
+  size_t written_ = 0, kept_ = 0, invalid_ = 0, failed_ = 0;  // kept: a turntable's views held for one file, not images
+  std::string report_;                                        // JSONL, a line a job
 };
 
 // The encode of the last frame drawn, on its own thread while the next is drawn.
@@ -173,9 +178,12 @@ class EncodeInFlight {
  public:
   void start(const BatchJob& job, RenderedFrame frame, const OutputDescription& output, FinishedJob finished) {
     job_ = &job;
-    future_ = std::async(std::launch::async, [frame = std::move(frame), output, f = std::move(finished)]() mutable {
+    future_ = std::async(std::launch::async, [&write = job.write, frame = std::move(frame), output, f = std::move(finished)]() mutable {
       const auto start = Clock::now();
-      writeImage(frame, output, f.path);
+      if (!write)
+        writeImage(frame, output, f.path);
+      else if (!write(frame, output, f.path))
+        f.path.clear();  // kept for the file a later job writes
       f.stats = frame.stats;
       f.encodeMs = msSince(start);
       return std::move(f);

@@ -27,11 +27,16 @@ struct JobOutput {
   bool stemOnly = false;
 };
 
+// Writes a job's image to its path and says whether the file is written: a turntable's view
+// is kept until its last (ViewAssembly). Empty: writeImage, which always writes.
+using ImageWriter = std::function<bool(const RenderedImage&, const OutputDescription&, const std::string& path)>;
+
 struct BatchJob {
   std::string label;  // names the job in errors and progress: its input, or "MANIFEST:LINE"
   JobOutput output;
   std::optional<ImageFormat> format;  // --format
   std::function<LoadedRequest(ModelFiles&, Warnings&, const OutputSettler&)> load;
+  ImageWriter write;
 };
 
 // The file a job's image goes to, with its format set in `output` (JobOutput's rules);
@@ -43,7 +48,8 @@ struct BatchOptions {
   bool quiet = false;         // -q: no progress of any kind (the batch's line on a terminal, the bakes')
   std::string summaryPrefix;  // before the summary line ("shard 2/8: ")
   // When set, a JSONL file of every job, written (by rename) when the batch ends:
-  // {"job": LABEL, "output": PATH, "status": "written" | "invalid" | "failed", "error": TEXT}.
+  // {"job": LABEL, "output": PATH, "status": "written" | "kept" | "invalid" | "failed", "error": TEXT}
+  // ("kept": a turntable's view, held for the one file its last view writes).
   std::string reportPath;
 };
 

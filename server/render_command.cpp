@@ -23,6 +23,7 @@
 #include "scene/resolved_scene.h"
 #include "scene/scene_description.h"
 #include "thickness_bakes.h"
+#include "turntable.h"
 
 namespace lucent {
 namespace {
@@ -36,7 +37,8 @@ struct RenderArgs {
   std::string bakeRedis;  // --bake-redis HOST:PORT
   SceneOverrides overrides;
   std::optional<ImageFormat> format;
-  int views = 1;  // --views N: a turntable of N images an input
+  int views = 1;                      // --views N: a turntable of N images an input
+  ViewsAs viewsAs = ViewsAs::Images;  // --views-as
   bool verbose = false, quiet = false;
   DeviceChoice device = DeviceChoice::Cpu;
 };
@@ -162,6 +164,12 @@ std::optional<RenderArgs> parseRenderArgs(const std::vector<std::string>& args) 
                  "azimuth at one distance (camera.frame.turntable), written as OUT-0, OUT-1, ... (the model, its bake and its GPU "
                  "copy are reused)")
       ->check(CLI::Range(1, 360));
+  const std::map<std::string, ViewsAs> viewsAsNames = {
+      {"images", ViewsAs::Images}, {"animation", ViewsAs::Animation}, {"sheet", ViewsAs::Sheet}};
+  app.add_option("--views-as", r.viewsAs,
+                 "how --views are written: images (OUT-0, OUT-1, ...), animation (one animated WebP, OUT itself, each view 100 ms, "
+                 "looping) or sheet (one contact sheet, OUT itself: ceil(sqrt(N)) views a row); default images")
+      ->transform(CLI::CheckedTransformer(viewsAsNames, CLI::ignore_case));
   app.add_option("--bake-redis", r.bakeRedis,
                  "HOST:PORT of a Redis holding a bake cache shared with other tasks and hosts (after the disk cache; best effort)");
   app.add_option("--shard", r.shard,
@@ -328,31 +336,40 @@ void createOutputDirectories(const std::vector<BatchJob>& jobs) {
   }
 }
 
-// A turntable (--views N): each job as N, the i-th with its framing camera's azimuth turned by
-// 360 i / N degrees and its output named NAME-i (before the extension of a named file). The
-// jobs of one input share its model, bake and GPU copy (ModelFiles, the bake cache, the renderer).
-std::vector<BatchJob> turntableJobs(const std::vector<BatchJob>& jobs, int views) {
+// The file view i of a turntable's images goes to: NAME-i (before the extension of a named file).
+std::string viewOutputPath(const JobOutput& output, int i) {
+  const fs::path path(output.path);
+  const std::string suffix = "-" + std::to_string(i);
+  return output.stemOnly ? output.path + suffix
+                         : (path.parent_path() / (path.stem().string() + suffix + path.extension().string())).string();
+}
+
+// A turntable (--views N, turntable.h): each job as N, the i-th turned by 360 i / N degrees,
+// written as NAME-i, or kept for the one file (an animated WebP, a sheet) its last view writes.
+// The jobs of one input share its model, bake and GPU copy (ModelFiles, the bake cache, the renderer).
+std::vector<BatchJob> turntableJobs(const std::vector<BatchJob>& jobs, int views, ViewsAs as) {
   if (views == 1) return jobs;
   std::vector<BatchJob> turned;
-  for (const BatchJob& job : jobs)
+  for (const BatchJob& job : jobs) {
+    const auto assembly = as == ViewsAs::Images ? nullptr : std::make_shared<ViewAssembly>(as, views);
     for (int i = 0; i < views; ++i) {
       BatchJob view = job;
-      const fs::path path(job.output.path);
-      const std::string suffix = "-" + std::to_string(i);
-      view.output.path = job.output.stemOnly ? job.output.path + suffix
-                                             : (path.parent_path() / (path.stem().string() + suffix + path.extension().string())).string();
+      if (as == ViewsAs::Images) view.output.path = viewOutputPath(job.output, i);
+      if (as == ViewsAs::Animation && job.output.stemOnly && !job.format) view.format = ImageFormat::Webp;
+      if (assembly)
+        view.write = [assembly, i](const RenderedImage& image, const OutputDescription& output, const std::string& path) {
+          return assembly->add(i, image, output, path);
+        };
       view.label = job.label + " (view " + std::to_string(i) + ")";
-      const double turn = 360.0 * i / views;
-      view.load = [load = job.load, turn](ModelFiles& m, Warnings& w, const OutputSettler& settle) {
+      view.load = [load = job.load, i, views, assembled = assembly != nullptr](ModelFiles& m, Warnings& w, const OutputSettler& settle) {
         LoadedRequest request = load(m, w, settle);
-        auto* frame = std::get_if<FramingCamera>(&request.scene.camera);
-        if (!frame) throw InputError("--views", "turns the framing camera: this scene's camera is explicit or the glTF's");
-        frame->azimuth = std::fmod(frame->azimuth + turn, 360.0);
-        frame->turntable = true;
+        turnView(request.scene, i, views, "--views");
+        if (assembled) checkAssembledPixels(request.scene.output, views, kMaxOutputPixels, "--views");
         return request;
       };
       turned.push_back(std::move(view));
     }
+  }
   return turned;
 }
 
@@ -383,7 +400,7 @@ int renderCommand(const std::vector<std::string>& argv) {
   const std::optional<RenderArgs> args = parseRenderArgs(argv);
   if (!args) return 0;
   CommandJobs command = jobsOf(*args);
-  command.jobs = turntableJobs(command.jobs, args->views);
+  command.jobs = turntableJobs(command.jobs, args->views, args->viewsAs);
   return renderCommandJobs(*args, command);
 }
 

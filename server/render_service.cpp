@@ -12,6 +12,7 @@
 #include "problem.h"
 #include "scene/resolved_scene.h"
 #include "scene_render.h"
+#include "turntable.h"
 
 namespace lucent {
 namespace {
@@ -49,6 +50,23 @@ void checkPixels(const OutputDescription& o, int64_t maxPixels) {
                      std::to_string(o.width) + "x" + std::to_string(o.height) + " is more than the " + std::to_string(maxPixels) +
                          " pixels this service renders",
                      InputErrorKind::TooLarge);
+}
+
+// ?views=N (1 to 360) and ?views-as=sheet (the default) or animation: a turntable in one response.
+struct TurntableQuery {
+  int views = 1;
+  ViewsAs as = ViewsAs::Sheet;
+};
+TurntableQuery turntableQuery(const std::multimap<std::string, std::string>& query) {
+  TurntableQuery t;
+  if (const auto it = query.find("views"); it != query.end()) t.views = static_cast<int>(parseInteger("?views", it->second, 1, 360));
+  if (const auto it = query.find("views-as"); it != query.end()) {
+    const std::optional<ViewsAs> as = viewsAsFromName(it->second);
+    if (!as || *as == ViewsAs::Images)
+      throw InputError("?views-as", "expects sheet or animation (a response is one file), got '" + it->second + "'");
+    t.as = *as;
+  }
+  return t;
 }
 
 // A model uploaded to the store is cached under its id, which is a content hash already: a
@@ -152,12 +170,21 @@ ServiceResponse RenderService::storeModel(std::shared_ptr<const StoredModel> upl
 ServiceResponse RenderService::render(const ServiceRequest& request, const Cancellation& cancel) {
   const auto start = Clock::now();
   ServiceResponse out;
+  const TurntableQuery turntable = turntableQuery(request.query);
   Loaded l = load(request, true, cancel);
+  if (turntable.views > 1) checkAssembledPixels(l.scene.output, turntable.views, options_.limits.maxPixels, "?views");
   const double loadMs = msSince(start);
   out.cache["model"] = l.cacheHit ? "hit" : "miss";
   const RendererPool::Lease renderer = renderers_.acquire(l.model.get());
-  const SceneRender rendered =
-      renderScene(l.scene, l.model, bakes_, renderer.renderer(), request.files, cancel);  // scene files: the request's
+  // A turntable's views share the model, its bake and its GPU copy; each is a frame of its own.
+  // The first's parse, bake, upload and caches are the request's; the render is every view's.
+  std::vector<SceneRender> views;
+  for (int i = 0; i < turntable.views; ++i) {
+    SceneDescription scene = l.scene;
+    if (turntable.views > 1) turnView(scene, i, turntable.views, "?views");
+    views.push_back(renderScene(scene, l.model, bakes_, renderer.renderer(), request.files, cancel));  // scene files: the request's
+  }
+  const SceneRender& rendered = views.front();
   out.timings.push_back({"parse", loadMs + rendered.resolveMs});
 
   const BakedScene& baked = rendered.baked;
@@ -171,12 +198,23 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
 
   const RenderStats& s = rendered.frame.stats;
   out.timings.push_back({"upload", s.uploadMs});
-  out.timings.push_back({"render", s.shadowMs + s.gbufferMs + s.lightingMs + s.postMs + s.readbackMs});
+  double renderMs = 0;
+  for (const SceneRender& view : views) {
+    const RenderStats& v = view.frame.stats;
+    renderMs += v.shadowMs + v.gbufferMs + v.lightingMs + v.postMs + v.readbackMs;
+  }
+  out.timings.push_back({"render", renderMs});
   out.cache["gpu"] = s.gpuSceneReused ? "hit" : "miss";
   out.cache["environment"] = s.environment;
 
   const auto encodeStart = Clock::now();
-  out.body = encodeImage(rendered.frame, l.scene.output);
+  if (turntable.views == 1) {
+    out.body = encodeImage(rendered.frame, l.scene.output);
+  } else {
+    std::vector<RenderedImage> frames;
+    for (SceneRender& view : views) frames.push_back(std::move(view.frame));
+    out.body = assembledViews(frames, l.scene.output, turntable.as, "?views-as");
+  }
   out.contentType = mimeType(l.scene.output.resolvedFormat());
   out.timings.push_back({"encode", msSince(encodeStart)});
   out.timings.push_back({"total", msSince(start)});

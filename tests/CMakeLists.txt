@@ -52,7 +52,8 @@ add_executable(e2e_tests e2e/cli_test.cpp e2e/batch_cli_test.cpp e2e/bake_cli_te
 target_compile_definitions(e2e_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_ASSETS_DIR}" LUCENT_BINARY="$<TARGET_FILE:lucent>"
                            LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LUCENT_GLTF_VALIDATOR="${LUCENT_GLTF_VALIDATOR}")
 target_include_directories(e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(e2e_tests PRIVATE PkgConfig::OIIO PkgConfig::HTTPLIB OpenSSL::Crypto GTest::gtest_main)
+pkg_check_modules(WEBPDEMUX REQUIRED IMPORTED_TARGET libwebpdemux)  # reads back the turntable's animations
+target_link_libraries(e2e_tests PRIVATE PkgConfig::OIIO PkgConfig::HTTPLIB PkgConfig::WEBPDEMUX OpenSSL::Crypto GTest::gtest_main)
 add_dependencies(e2e_tests lucent)
 gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")
 add_subdirectory(fuzz)

@@ -132,6 +132,36 @@ const char* mimeType(ImageFormat format) {
   return "application/octet-stream";
 }
 
+std::vector<uint8_t> encodeAnimation(const std::vector<RenderedImage>& views, const OutputDescription& output, int frameMs) {
+  LUCENT_CHECK(output.resolvedFormat() == ImageFormat::Webp, "an animation is an animated WebP");
+  std::vector<Layout> layouts;
+  std::vector<WebpPixels> frames;
+  for (const RenderedImage& view : views) {
+    layouts.push_back(layout(view, output));
+    frames.push_back({layouts.back().pixels, view.width, view.height, 4, output.quality});
+  }
+  return encodeWebpAnimation(frames, frameMs);
+}
+
+RenderedImage contactSheet(const std::vector<RenderedImage>& views) {
+  LUCENT_CHECK(!views.empty(), "a contact sheet has a view");
+  const int w = views[0].width, h = views[0].height, n = static_cast<int>(views.size());
+  const int columns = static_cast<int>(std::ceil(std::sqrt(double(n)))), rows = (n + columns - 1) / columns;
+  RenderedImage sheet{w * columns, h * rows, std::vector<float>(size_t(w) * columns * h * rows * 4, 0.0f), {}};
+  for (const auto& [aov, data] : views[0].aovs) sheet.aovs.emplace_back(aov, std::vector<float>(sheet.rgba.size(), 0.0f));
+  // Row y of view v's layer `from` into the sheet's `to`.
+  auto place = [&](int v, const std::vector<float>& from, std::vector<float>& to) {
+    const size_t x0 = size_t(v % columns) * w, y0 = size_t(v / columns) * h;
+    for (int y = 0; y < h; ++y) std::copy_n(&from[size_t(y) * w * 4], size_t(w) * 4, &to[((y0 + y) * sheet.width + x0) * 4]);
+  };
+  for (int v = 0; v < n; ++v) {
+    LUCENT_CHECK(views[v].width == w && views[v].height == h && views[v].aovs.size() == sheet.aovs.size(), "a sheet's views are alike");
+    place(v, views[v].rgba, sheet.rgba);
+    for (size_t a = 0; a < sheet.aovs.size(); ++a) place(v, views[v].aovs[a].second, sheet.aovs[a].second);
+  }
+  return sheet;
+}
+
 std::vector<uint8_t> encodeImage(const RenderedImage& image, const OutputDescription& output) {
   const ImageFormat format = output.resolvedFormat();
   return encode(layout(image, output), image.width, image.height,

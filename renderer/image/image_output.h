@@ -16,6 +16,14 @@ void writeImage(const RenderedImage& image, const OutputDescription& output, con
 // The encoded bytes, for the service.
 std::vector<uint8_t> encodeImage(const RenderedImage& image, const OutputDescription& output);
 
+// Views of one size (a turntable's) as an animated WebP, each shown `frameMs`, looping; the
+// output's format must be WebP (its quality is the frames').
+std::vector<uint8_t> encodeAnimation(const std::vector<RenderedImage>& views, const OutputDescription& output, int frameMs);
+
+// Views of one size as one image: ceil(sqrt(N)) a row, left to right then top to bottom, their
+// AOVs alike; a cell past the last view is transparent.
+RenderedImage contactSheet(const std::vector<RenderedImage>& views);
+
 // A square map (a baked thickness, linear) of one channel (grey) or three (R G B, `values`
 // channel after channel): PNG 8/16 or EXR half/float.
 void writeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, const std::string& path,

@@ -24,4 +24,8 @@ struct WebpPixels {
 // Throws std::runtime_error naming libwebp's error.
 std::vector<uint8_t> encodeWebp(const WebpPixels& pixels, int method = kWebpMethod);
 
+// An animated WebP (libwebpmux's WebPAnimEncoder) of `frames`, each of the first's size and
+// encoded as encodeWebp encodes a still, shown `frameMs` each, looping forever.
+std::vector<uint8_t> encodeWebpAnimation(const std::vector<WebpPixels>& frames, int frameMs, int method = kWebpMethod);
+
 }  // namespace lucent

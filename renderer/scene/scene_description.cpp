@@ -518,8 +518,9 @@ std::optional<ImageFormat> formatFromExtension(const std::string& path) {
 static std::vector<Problem> outputProblems(const OutputDescription& o) {
   std::vector<Problem> problems;
   const int64_t pixels = static_cast<int64_t>(o.width) * o.height;
-  if (pixels > 16777216)
-    problems.push_back({"/output", "width x height is " + std::to_string(pixels) + " pixels; at most 16777216 are allowed"});
+  if (pixels > kMaxOutputPixels)
+    problems.push_back({"/output", "width x height is " + std::to_string(pixels) + " pixels; at most " + std::to_string(kMaxOutputPixels) +
+                                       " are allowed"});
   if (o.antialias == Antialias::Ssaa4 && pixels > 4194304)
     problems.push_back({"/output/antialias", "ssaa4 renders 4 samples a pixel: at most 4194304 output pixels (2048x2048)"});
   if (!o.format) return problems;

@@ -4,6 +4,7 @@
 // SceneDescription is always valid on its own; rules that need the model (a material match
 // that selects nothing, gltfCamera out of range) are checked when it is resolved.
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <variant>
@@ -129,6 +130,9 @@ inline constexpr size_t kMaxLights = 64;  // the schema's lights maxItems; the m
 const char* aovName(Aov aov);
 // An input shown as its value (albedo, normal, thickness), not as light: no exposure, no tone map.
 bool isDataLayer(Aov layer);
+
+// The most pixels an image may have (limits.md): one output, or a turntable's views written as one file.
+inline constexpr int64_t kMaxOutputPixels = 16777216;
 
 struct OutputDescription {
   int width = 512, height = 512;

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include <OpenImageIO/imageio.h>
+#include <webp/demux.h>
 #include <nlohmann/json.hpp>
 
 #include "budget_scale.h"
@@ -383,6 +384,90 @@ TEST_F(Cli, ATurntableWritesOneImageAView) {
   r = run("render " + scene + " --views 2 -o " + path("e.png"));
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--views: turns the framing camera"), std::string::npos) << r.output;
+}
+
+// An animated WebP's frames (libwebpdemux's decoder), RGBA floats, and each one's end in ms.
+struct Animation {
+  int width = 0, height = 0, loops = -1;
+  std::vector<std::vector<float>> frames;
+  std::vector<int> endsMs;
+};
+
+Animation decodeAnimation(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const WebPData data{reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()};
+  WebPAnimDecoderOptions options;
+  WebPAnimDecoderOptionsInit(&options);
+  options.color_mode = MODE_RGBA;
+  Animation a;
+  WebPAnimDecoder* decoder = WebPAnimDecoderNew(&data, &options);
+  if (!decoder) return a;
+  WebPAnimInfo info;
+  WebPAnimDecoderGetInfo(decoder, &info);
+  a.width = int(info.canvas_width), a.height = int(info.canvas_height), a.loops = int(info.loop_count);
+  uint8_t* rgba = nullptr;
+  int end = 0;
+  while (WebPAnimDecoderHasMoreFrames(decoder) && WebPAnimDecoderGetNext(decoder, &rgba, &end)) {
+    a.frames.emplace_back(size_t(a.width) * a.height * 4);
+    for (size_t i = 0; i < a.frames.back().size(); ++i) a.frames.back()[i] = rgba[i] / 255.0f;
+    a.endsMs.push_back(end);
+  }
+  WebPAnimDecoderDelete(decoder);
+  return a;
+}
+
+// Of RGBA pixels, premultiplied: what a colour is under a transparent pixel is not compared
+// (lossy WebP does not keep it).
+double meanAbsoluteDifference(const std::vector<float>& a, const std::vector<float>& b) {
+  if (a.size() != b.size() || a.empty()) return 1e9;
+  double sum = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const size_t alpha = i - i % 4 + 3;
+    sum += i == alpha ? std::abs(a[i] - b[i]) : std::abs(a[i] * a[alpha] - b[i] * b[alpha]);
+  }
+  return sum / double(a.size());
+}
+
+// --views-as sheet: one image, ceil(sqrt(N)) views a row, each cell exactly the view
+// --views-as images writes; animation: one looping animated WebP, 100 ms a view, each frame
+// that view within WebP's lossy steps (nearer it than any other view); an animation not
+// named .webp is refused by the flag, and nothing is written.
+TEST_F(Cli, ATurntableAsOneSheetOrOneAnimation) {
+  const std::string box = asset("BoxTextured/BoxTextured.glb"), size = " --width 48 --height 40";
+  ASSERT_EQ(run("render " + box + " --views 4 -o " + path("turn.png") + size).status, 0);
+  std::vector<std::vector<float>> views;
+  for (int i = 0; i < 4; ++i) views.push_back(pixels(path("turn-" + std::to_string(i) + ".png")));
+
+  Result r = run("render " + box + " --views 4 --views-as sheet -o " + path("sheet.png") + size);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find(path("sheet.png")), std::string::npos) << r.output;
+  const std::vector<float> sheet = pixels(path("sheet.png"));
+  ASSERT_EQ(sheet.size(), size_t(96) * 80 * 4);
+  for (int v = 0; v < 4; ++v)
+    for (int y = 0; y < 40; ++y)
+      for (int x = 0; x < 48 * 4; ++x)
+        ASSERT_EQ(sheet[((size_t(v / 2) * 40 + y) * 96 + size_t(v % 2) * 48) * 4 + x], views[v][size_t(y) * 48 * 4 + x]) << v;
+
+  r = run("render " + box + " --views 4 --views-as animation -o " + path("turn.webp") + size);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Animation a = decodeAnimation(path("turn.webp"));
+  EXPECT_EQ(a.width, 48);
+  EXPECT_EQ(a.height, 40);
+  EXPECT_EQ(a.loops, 0);  // forever
+  ASSERT_EQ(a.frames.size(), 4u);
+  for (int v = 0; v < 4; ++v) {
+    EXPECT_EQ(a.endsMs[v], 100 * (v + 1));
+    const double own = meanAbsoluteDifference(a.frames[v], views[v]);
+    EXPECT_LT(own, 0.02) << v;
+    for (int other = 0; other < 4; ++other)
+      if (other != v) EXPECT_LT(own, meanAbsoluteDifference(a.frames[v], views[other])) << v << " against " << other;
+  }
+
+  r = run("render " + box + " --views 2 --views-as animation -o " + path("turn-animation.png") + size);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--views-as: an animation is an animated WebP, not png"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(path("turn-animation.png")));
 }
 
 // A model that requires KHR_materials_iridescence is drawn with its film (shading.md K0-K3).

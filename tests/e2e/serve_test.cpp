@@ -151,6 +151,35 @@ TEST_F(Serve, EachRequestFormRendersWithServerTiming) {
   EXPECT_TRUE(isPng(inline_->body));
 }
 
+// ?views=N: a turntable in one response, a contact sheet of the N views (the default) or an
+// animated WebP; views-as=images is refused (a response is one file), as is an animation in PNG.
+TEST_F(Serve, ATurntableIsOneSheetOrOneAnimation) {
+  auto sheet = postGlb(kBunny, "?width=40&height=30&views=4");
+  ASSERT_EQ(sheet->status, 200) << sheet->body;
+  ASSERT_TRUE(isPng(sheet->body));
+  auto bigEndian = [&](size_t at) {
+    uint32_t v = 0;
+    for (size_t i = 0; i < 4; ++i) v = v << 8 | static_cast<unsigned char>(sheet->body[at + i]);
+    return v;
+  };
+  EXPECT_EQ(bigEndian(16), 80u);  // IHDR: two views a row, two rows
+  EXPECT_EQ(bigEndian(20), 60u);
+  auto animation = postGlb(kBunny, "?width=40&height=30&format=webp&views=3&views-as=animation");
+  ASSERT_EQ(animation->status, 200) << animation->body;
+  EXPECT_EQ(animation->get_header_value("Content-Type"), "image/webp");
+  const std::string& webp = animation->body;
+  EXPECT_NE(webp.find("ANIM"), std::string::npos);
+  size_t frames = 0;
+  for (size_t at = webp.find("ANMF"); at != std::string::npos; at = webp.find("ANMF", at + 4)) ++frames;
+  EXPECT_EQ(frames, 3u);
+  auto images = postGlb(kBunny, "?views=2&views-as=images");
+  EXPECT_EQ(images->status, 400);
+  EXPECT_EQ(problemOf(images)["errors"][0]["pointer"], "?views-as");
+  auto png = postGlb(kBunny, "?views=2&views-as=animation");
+  EXPECT_EQ(png->status, 400);
+  EXPECT_NE(png->body.find("an animation is an animated WebP, not png"), std::string::npos) << png->body;
+}
+
 TEST_F(Serve, BakeReturnsTheMapOrTheModel) {
   auto map = postGlb(kBunny, "?samples=8&resolution=64", "/v1/bake");
   ASSERT_EQ(map->status, 200) << map->body;
