@@ -180,11 +180,11 @@ class EncodeInFlight {
     job_ = &job;
     future_ = std::async(std::launch::async, [&write = job.write, frame = std::move(frame), output, f = std::move(finished)]() mutable {
       const auto start = Clock::now();
+      f.stats = frame.stats;
       if (!write)
         writeImage(frame, output, f.path);
-      else if (!write(frame, output, f.path))
+      else if (!write(std::move(frame), output, f.path))
         f.path.clear();  // kept for the file a later job writes
-      f.stats = frame.stats;
       f.encodeMs = msSince(start);
       return std::move(f);
     });

@@ -29,7 +29,7 @@ struct JobOutput {
 
 // Writes a job's image to its path and says whether the file is written: a turntable's view
 // is kept until its last (ViewAssembly). Empty: writeImage, which always writes.
-using ImageWriter = std::function<bool(const RenderedImage&, const OutputDescription&, const std::string& path)>;
+using ImageWriter = std::function<bool(RenderedImage, const OutputDescription&, const std::string& path)>;
 
 struct BatchJob {
   std::string label;  // names the job in errors and progress: its input, or "MANIFEST:LINE"

@@ -160,16 +160,14 @@ std::optional<RenderArgs> parseRenderArgs(const std::vector<std::string>& args) 
   app.add_option("--out-dir", r.outDir, "where the images of many inputs, or of a manifest, go");
   app.add_option("--manifest", r.manifest, "a JSONL sweep, one render a line");
   app.add_option("--views", r.views,
-                 "a turntable: N images of each render, the framing camera turned 360/N degrees about +Y between them from its "
-                 "azimuth at one distance (camera.frame.turntable), written as OUT-0, OUT-1, ... (the model, its bake and its GPU "
+                 "a turntable: N views of each render, the framing camera turned 360/N degrees about +Y between them from its "
+                 "azimuth at one distance (camera.frame.turntable), written as --views-as says (the model, its bake and its GPU "
                  "copy are reused)")
       ->check(CLI::Range(1, 360));
-  const std::map<std::string, ViewsAs> viewsAsNames = {
-      {"images", ViewsAs::Images}, {"animation", ViewsAs::Animation}, {"sheet", ViewsAs::Sheet}};
   app.add_option("--views-as", r.viewsAs,
                  "how --views are written: images (OUT-0, OUT-1, ...), animation (one animated WebP, OUT itself, each view 100 ms, "
                  "looping) or sheet (one contact sheet, OUT itself: ceil(sqrt(N)) views a row); default images")
-      ->transform(CLI::CheckedTransformer(viewsAsNames, CLI::ignore_case));
+      ->transform(CLI::CheckedTransformer(kViewsAsNames, CLI::ignore_case));
   app.add_option("--bake-redis", r.bakeRedis,
                  "HOST:PORT of a Redis holding a bake cache shared with other tasks and hosts (after the disk cache; best effort)");
   app.add_option("--shard", r.shard,
@@ -348,7 +346,7 @@ std::string viewOutputPath(const JobOutput& output, int i) {
 // written as NAME-i, or kept for the one file (an animated WebP, a sheet) its last view writes.
 // The jobs of one input share its model, bake and GPU copy (ModelFiles, the bake cache, the renderer).
 std::vector<BatchJob> turntableJobs(const std::vector<BatchJob>& jobs, int views, ViewsAs as) {
-  if (views == 1) return jobs;
+  if (views == 1 && as == ViewsAs::Images) return jobs;
   std::vector<BatchJob> turned;
   for (const BatchJob& job : jobs) {
     const auto assembly = as == ViewsAs::Images ? nullptr : std::make_shared<ViewAssembly>(as, views);
@@ -357,14 +355,14 @@ std::vector<BatchJob> turntableJobs(const std::vector<BatchJob>& jobs, int views
       if (as == ViewsAs::Images) view.output.path = viewOutputPath(job.output, i);
       if (as == ViewsAs::Animation && job.output.stemOnly && !job.format) view.format = ImageFormat::Webp;
       if (assembly)
-        view.write = [assembly, i](const RenderedImage& image, const OutputDescription& output, const std::string& path) {
-          return assembly->add(i, image, output, path);
+        view.write = [assembly, i](RenderedImage image, const OutputDescription& output, const std::string& path) {
+          return assembly->add(i, std::move(image), output, path);
         };
       view.label = job.label + " (view " + std::to_string(i) + ")";
-      view.load = [load = job.load, i, views, assembled = assembly != nullptr](ModelFiles& m, Warnings& w, const OutputSettler& settle) {
+      view.load = [load = job.load, i, views, as](ModelFiles& m, Warnings& w, const OutputSettler& settle) {
         LoadedRequest request = load(m, w, settle);
         turnView(request.scene, i, views, "--views");
-        if (assembled) checkAssembledPixels(request.scene.output, views, kMaxOutputPixels, "--views");
+        if (as != ViewsAs::Images) checkAssembly(request.scene.output, views, as, kMaxOutputPixels, "--views-as");
         return request;
       };
       turned.push_back(std::move(view));

@@ -52,19 +52,23 @@ void checkPixels(const OutputDescription& o, int64_t maxPixels) {
                      InputErrorKind::TooLarge);
 }
 
-// ?views=N (1 to 360) and ?views-as=sheet (the default) or animation: a turntable in one response.
+// ?views=N (1 to 360) and ?views-as=sheet (the default) or animation: a turntable in one
+// response; neither, a single image.
 struct TurntableQuery {
   int views = 1;
-  ViewsAs as = ViewsAs::Sheet;
+  std::optional<ViewsAs> as;  // set: a turntable
 };
 TurntableQuery turntableQuery(const std::multimap<std::string, std::string>& query) {
   TurntableQuery t;
-  if (const auto it = query.find("views"); it != query.end()) t.views = static_cast<int>(parseInteger("?views", it->second, 1, 360));
+  if (const auto it = query.find("views"); it != query.end()) {
+    t.views = static_cast<int>(parseInteger("?views", it->second, 1, 360));
+    t.as = ViewsAs::Sheet;
+  }
   if (const auto it = query.find("views-as"); it != query.end()) {
-    const std::optional<ViewsAs> as = viewsAsFromName(it->second);
-    if (!as || *as == ViewsAs::Images)
+    const auto named = kViewsAsNames.find(it->second);
+    if (named == kViewsAsNames.end() || named->second == ViewsAs::Images)
       throw InputError("?views-as", "expects sheet or animation (a response is one file), got '" + it->second + "'");
-    t.as = *as;
+    t.as = named->second;
   }
   return t;
 }
@@ -172,7 +176,7 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   ServiceResponse out;
   const TurntableQuery turntable = turntableQuery(request.query);
   Loaded l = load(request, true, cancel);
-  if (turntable.views > 1) checkAssembledPixels(l.scene.output, turntable.views, options_.limits.maxPixels, "?views");
+  if (turntable.as) checkAssembly(l.scene.output, turntable.views, *turntable.as, options_.limits.maxPixels, "?views-as");
   const double loadMs = msSince(start);
   out.cache["model"] = l.cacheHit ? "hit" : "miss";
   const RendererPool::Lease renderer = renderers_.acquire(l.model.get());
@@ -181,7 +185,7 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   std::vector<SceneRender> views;
   for (int i = 0; i < turntable.views; ++i) {
     SceneDescription scene = l.scene;
-    if (turntable.views > 1) turnView(scene, i, turntable.views, "?views");
+    if (turntable.as) turnView(scene, i, turntable.views, "?views");
     views.push_back(renderScene(scene, l.model, bakes_, renderer.renderer(), request.files, cancel));  // scene files: the request's
   }
   const SceneRender& rendered = views.front();
@@ -208,12 +212,12 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   out.cache["environment"] = s.environment;
 
   const auto encodeStart = Clock::now();
-  if (turntable.views == 1) {
+  if (!turntable.as) {
     out.body = encodeImage(rendered.frame, l.scene.output);
   } else {
     std::vector<RenderedImage> frames;
     for (SceneRender& view : views) frames.push_back(std::move(view.frame));
-    out.body = assembledViews(frames, l.scene.output, turntable.as, "?views-as");
+    out.body = assembledViews(frames, l.scene.output, *turntable.as);
   }
   out.contentType = mimeType(l.scene.output.resolvedFormat());
   out.timings.push_back({"encode", msSince(encodeStart)});

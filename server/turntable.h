@@ -3,6 +3,7 @@
 // framing camera turned 360/N degrees about +Y between them at one distance, written as N
 // images, an animated WebP or one contact sheet (interfaces.md).
 #include <cstdint>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -15,8 +16,9 @@ namespace lucent {
 
 enum class ViewsAs { Images, Animation, Sheet };
 
-// "images", "animation" or "sheet"; nullopt for any other name.
-std::optional<ViewsAs> viewsAsFromName(const std::string& name);
+// --views-as's and ?views-as's names.
+inline const std::map<std::string, ViewsAs> kViewsAsNames = {
+    {"images", ViewsAs::Images}, {"animation", ViewsAs::Animation}, {"sheet", ViewsAs::Sheet}};
 
 // How long an animation shows each view: a turn of 36 views in 3.6 s.
 inline constexpr int kTurntableFrameMs = 100;
@@ -26,21 +28,22 @@ inline constexpr int kTurntableFrameMs = 100;
 // a camera that is explicit or the glTF's.
 void turnView(SceneDescription& scene, int view, int views, const std::string& where);
 
-// Views written as one file hold no more pixels in all than `maxPixels`: InputError at `where`.
-void checkAssembledPixels(const OutputDescription& output, int views, int64_t maxPixels, const std::string& where);
+// Before the views are rendered, that they can be written as one file: an animation's output is
+// WebP, the file holds no more than `maxPixels` (a sheet's empty cells counted) and a WebP sheet
+// no more than 16383 a side. InputError at `where`.
+void checkAssembly(const OutputDescription& output, int views, ViewsAs as, int64_t maxPixels, const std::string& where);
 
-// The views as one file's bytes: an animated WebP (the output's format must be WebP:
-// InputError at `where` otherwise), or a contact sheet in the output's format.
-std::vector<uint8_t> assembledViews(const std::vector<RenderedImage>& views, const OutputDescription& output, ViewsAs as,
-                                    const std::string& where);
+// The views as one file's bytes (checkAssembly passed): an animated WebP, or a contact sheet
+// in the output's format.
+std::vector<uint8_t> assembledViews(const std::vector<RenderedImage>& views, const OutputDescription& output, ViewsAs as);
 
 // The views of one render as they arrive, in any order, written as one file when the last does.
 class ViewAssembly {
  public:
   ViewAssembly(ViewsAs as, int views) : as_(as), views_(static_cast<size_t>(views)) {}
-  // Keeps view `view`; once every view is kept, writes the file to `path` (atomically) and
-  // returns true.
-  bool add(int view, const RenderedImage& image, const OutputDescription& output, const std::string& path);
+  // Keeps view `view`; once every view is kept, writes the file to `path` (atomically), lets
+  // the views go and returns true.
+  bool add(int view, RenderedImage image, const OutputDescription& output, const std::string& path);
 
  private:
   std::mutex mutex_;

@@ -9,7 +9,8 @@
 //   gb3 RGBA16F    local thickness t x tint (0 where not translucent)
 // and the layers a frame has only where a surface it draws needs them (GBUFFER_LAYER_*), each
 // in the layer target its *_TARGET constant names (-1: the frame lacks it, and nothing is
-// written; an attachment past the frame's layers is VK_ATTACHMENT_UNUSED):
+// written; the index is clamped at 0 so that no compiler meets a negative one; an attachment
+// past the frame's layers is VK_ATTACHMENT_UNUSED):
 //   RGBA16         specular: the dielectric's f0, f90 (shading.md F1)
 //   RGBA16         clear coat: strength, roughness, octahedral normal (C0)
 //   RGBA16         sheen: colour, roughness (H0)
@@ -47,9 +48,9 @@ void main() {
   gb1 = vec4(encodedNormal(s.N), s.metallic, s.roughness);
   gb2 = vec4(min(s.emission, vec3(65504.0)), float(draw.material));
   gb3 = vec4(m.thicknessMode == THICKNESS_NONE ? vec3(0.0) : min(localThickness(m), vec3(65504.0)), 0.0);
-  if (SPECULAR_TARGET >= 0) layerTargets[SPECULAR_TARGET] = s.dielectric;
-  if (CLEARCOAT_TARGET >= 0) layerTargets[CLEARCOAT_TARGET] = vec4(s.coat.strength, s.coat.roughness, encodedNormal(s.coat.N));
-  if (SHEEN_TARGET >= 0) layerTargets[SHEEN_TARGET] = vec4(s.sheen.color, s.sheen.roughness);
-  if (IRIDESCENCE_TARGET >= 0) layerTargets[IRIDESCENCE_TARGET] = s.iridescence;
-  if (ANISOTROPY_TARGET >= 0) layerTargets[ANISOTROPY_TARGET] = vec4(s.anisotropy.strength, encodedNormal(s.anisotropy.T), 0.0);
+  if (SPECULAR_TARGET >= 0) layerTargets[max(SPECULAR_TARGET, 0)] = s.dielectric;
+  if (CLEARCOAT_TARGET >= 0) layerTargets[max(CLEARCOAT_TARGET, 0)] = vec4(s.coat.strength, s.coat.roughness, encodedNormal(s.coat.N));
+  if (SHEEN_TARGET >= 0) layerTargets[max(SHEEN_TARGET, 0)] = vec4(s.sheen.color, s.sheen.roughness);
+  if (IRIDESCENCE_TARGET >= 0) layerTargets[max(IRIDESCENCE_TARGET, 0)] = s.iridescence;
+  if (ANISOTROPY_TARGET >= 0) layerTargets[max(ANISOTROPY_TARGET, 0)] = vec4(s.anisotropy.strength, encodedNormal(s.anisotropy.T), 0.0);
 }

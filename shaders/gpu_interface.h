@@ -50,8 +50,7 @@ GPU_CONSTANT(GBUFFER_LAYER_CLEARCOAT, 1);    // the clear coat's strength, rough
 GPU_CONSTANT(GBUFFER_LAYER_SHEEN, 2);        // the sheen's colour and roughness (H0)
 GPU_CONSTANT(GBUFFER_LAYER_IRIDESCENCE, 3);  // the thin film's Fresnel at N.V and its strength (K0, K1)
 GPU_CONSTANT(GBUFFER_LAYER_ANISOTROPY, 4);   // the anisotropy's strength and direction (N0)
-GPU_CONSTANT(GBUFFER_LAYER_COUNT, 5);
-GPU_CONSTANT(GBUFFER_LAYER_TARGETS, 4);  // the targets a frame's layers can take
+GPU_CONSTANT(GBUFFER_LAYER_TARGETS, 4);      // the targets a frame's layers can take
 
 // ---- Where a material's local thickness t comes from (MaterialData.thicknessMode; shading.md T3)
 GPU_CONSTANT(THICKNESS_NONE, 0);  // not translucent
@@ -104,7 +103,7 @@ GPU_CONSTANT(BINDING_SLOT_TEXTURES, 0);
 GPU_CONSTANT(BINDING_LIGHTS, 3);           // buffer Lights (LightData[])
 GPU_CONSTANT(BINDING_DEPTH, 4);            // the G-buffer's depth, sampled
 GPU_CONSTANT(BINDING_GBUFFER, 5);          // gb0..gb3 as storage images: 5, 6, 7, 8
-GPU_CONSTANT(BINDING_GBUFFER_LAYERS, 16);  // the layers, GBUFFER_LAYER_COUNT storage images (gb0, unread, for one the frame lacks)
+GPU_CONSTANT(BINDING_GBUFFER_LAYERS, 16);  // the layer targets, GBUFFER_LAYER_TARGETS storage images (gb0, unread, for one the frame lacks)
 GPU_CONSTANT(BINDING_LIT, 9);              // what the lighting pass writes (OUTPUT_*)
 GPU_CONSTANT(BINDING_AOVS, 10);            // AOV_COUNT storage images
 GPU_CONSTANT(BINDING_COUNTERS, 11);        // buffer Counters

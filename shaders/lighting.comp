@@ -86,14 +86,14 @@ bool lightReachesTile(LightData light, vec3 boxMin, vec3 boxMax) {
 // (C0) The clear coat at a pixel, from its layer; none (strength 0) in a frame without one.
 Clearcoat clearcoatLayer(ivec2 pixel, vec3 N) {
   if (!CLEARCOAT_LAYER) return Clearcoat(0.0, 0.0, N);
-  vec4 g = imageLoad(gbLayers[CLEARCOAT_TARGET], pixel);
+  vec4 g = imageLoad(gbLayers[max(CLEARCOAT_TARGET, 0)], pixel);
   return Clearcoat(g.x, g.y, decodeNormal(g.zw));
 }
 
 // (H0) The sheen at a pixel, from its layer; none (black) in a frame without one.
 Sheen sheenLayer(ivec2 pixel) {
   if (!SHEEN_LAYER) return Sheen(vec3(0.0), 0.0);
-  vec4 g = imageLoad(gbLayers[SHEEN_TARGET], pixel);
+  vec4 g = imageLoad(gbLayers[max(SHEEN_TARGET, 0)], pixel);
   return Sheen(g.rgb, g.a);
 }
 
@@ -101,7 +101,7 @@ Sheen sheenLayer(ivec2 pixel) {
 // layer's rounding leaves it a little out); none in a frame without one.
 Anisotropy anisotropyLayer(ivec2 pixel, vec3 N) {
   if (!ANISOTROPY_LAYER) return NO_ANISOTROPY;
-  vec4 g = imageLoad(gbLayers[ANISOTROPY_TARGET], pixel);
+  vec4 g = imageLoad(gbLayers[max(ANISOTROPY_TARGET, 0)], pixel);
   vec3 T = decodeNormal(g.yz);
   T -= N * dot(N, T);
   float len = length(T);
@@ -226,9 +226,9 @@ void main() {
   vec3 cDiff = baseColor * (1.0 - metallic);
   vec3 cReflected = translucent ? cDiff * materials[materialIndex].diffuseScale : cDiff;  // c_diff of D3, T5, A1, I1
   // (F2); without the layer, glTF's core dielectric, whose f90 is 1 at any metallic; (K2) the film over it.
-  Reflectance r = SPECULAR_LAYER ? reflectance(baseColor, metallic, imageLoad(gbLayers[SPECULAR_TARGET], pixel))
+  Reflectance r = SPECULAR_LAYER ? reflectance(baseColor, metallic, imageLoad(gbLayers[max(SPECULAR_TARGET, 0)], pixel))
                                  : Reflectance(mix(CORE_DIELECTRIC.rgb, baseColor, metallic), vec3(1.0), vec4(0.0));
-  if (IRIDESCENCE_LAYER) r.iridescence = imageLoad(gbLayers[IRIDESCENCE_TARGET], pixel);
+  if (IRIDESCENCE_LAYER) r.iridescence = imageLoad(gbLayers[max(IRIDESCENCE_TARGET, 0)], pixel);
   float alpha = roughness * roughness;
   Anisotropy anisotropy = anisotropyLayer(pixel, N);
   // (C1) the clear coat's cover; every term but its own is taken down by it (C4).

@@ -34,6 +34,7 @@ bool hasTexture(TextureSlot s) { return s.indexTexCoord.x >= 0; }
 // edge the transformed UV of the neighbouring lane is 0 and the mip level explodes.
 vec4 uvDx, uvDy;
 vec3 positionDx, positionDy;
+float facing = 1.0;  // -1 on a double-sided material's back face, whose normal is turned to the viewer
 
 vec2 slotUv(TextureSlot s) {
   vec3 uv = vec3(s.indexTexCoord.y == 0 ? inUv.xy : inUv.zw, 1.0);
@@ -59,23 +60,23 @@ vec3 safeNormalize(vec3 v) {
   return len > 0.0 ? v / len : vec3(0.0);
 }
 
-// The tangent frame about the interpolated normal n that the texture of slot s is mapped in: the
-// mesh tangents or, without them, a per-pixel cotangent frame from screen derivatives of its
-// UV (Schüler 2013). Only where MESH_TANGENTS or DERIVATIVE_FRAME is set.
+// The tangent frame about the interpolated normal n (turned to the viewer on a double-sided
+// back face) that the texture of slot s is mapped in, as glTF defines it and the Sample Viewer
+// builds it: t along the mesh's TANGENT or, without it, along dp/du of the slot's UV from
+// screen derivatives; b = (n x t) w; on a back face t and b turned with n, so that the frame
+// keeps its handedness. Only where MESH_TANGENTS or DERIVATIVE_FRAME is set.
 void tangentFrame(TextureSlot s, vec3 n, out vec3 t, out vec3 b) {
-  if (MESH_TANGENTS) {
-    t = safeNormalize(inTangent.xyz - n * dot(n, inTangent.xyz));
-    b = cross(n, t) * inTangent.w;
-    return;
+  vec3 along = inTangent.xyz;
+  float handedness = inTangent.w;
+  if (!MESH_TANGENTS) {
+    vec2 duv1 = slotDerivative(s, uvDx), duv2 = slotDerivative(s, uvDy);
+    float det = duv1.x * duv2.y - duv2.x * duv1.y;
+    along = det != 0.0 ? (duv2.y * positionDx - duv1.y * positionDy) / det : vec3(0.0);
+    handedness = 1.0;
   }
-  vec3 dp1 = positionDx, dp2 = positionDy;
-  vec2 duv1 = slotDerivative(s, uvDx), duv2 = slotDerivative(s, uvDy);
-  vec3 dp2perp = cross(dp2, n), dp1perp = cross(n, dp1);
-  t = dp2perp * duv1.x + dp1perp * duv2.x;
-  b = dp2perp * duv1.y + dp1perp * duv2.y;
-  float invmax = inversesqrt(max(max(dot(t, t), dot(b, b)), 1e-30));
-  t *= invmax;
-  b *= invmax;
+  vec3 t0 = safeNormalize(along - n * dot(n, along));
+  t = facing * t0;
+  b = cross(n, t0) * handedness;
 }
 
 // A normal map's normal (the base's N, or the clear coat's): the interpolated normal n mapped
@@ -188,7 +189,8 @@ Surface materialSurface(MaterialData m) {
   s.baseColor = m.baseColorFactor * SAMPLE_SLOT(m, SLOT_BASE_COLOR, vec4(1.0)) * (VERTEX_COLOR ? inColor : vec4(1.0));
   vec3 n = safeNormalize(inNormal);
   if (dot(n, n) == 0.0) n = viewVector(inPosition);  // a point or line without normals faces the viewer
-  if (!gl_FrontFacing && m.doubleSided != 0) n = -n;  // double-sided: face the viewer
+  if (!gl_FrontFacing && m.doubleSided != 0) facing = -1.0;  // double-sided: face the viewer
+  n *= facing;
   s.N = mappedNormal(slotTextures[SLOT_NORMAL], m.slots[SLOT_NORMAL], m.normalScale, n);
   vec4 mr = SAMPLE_SLOT(m, SLOT_METALLIC_ROUGHNESS, vec4(1.0));
   s.metallic = clamp(m.metallic * mr.b, 0.0, 1.0);

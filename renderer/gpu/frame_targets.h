@@ -65,7 +65,6 @@ struct FrameShape {
   // (MaterialData::layers), fitted to its targets (fittedLayers). A frame without a layer costs
   // what it did before layers existed.
   uint32_t layers = 0;
-  bool hasLayer(int layer) const { return lucent::hasLayer(layers, layer); }
 
   bool ssaa() const { return internal != output; }
   bool writes(int aov) const { return (aovs >> aov) & 1u; }

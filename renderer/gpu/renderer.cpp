@@ -63,8 +63,8 @@ Warnings leftOutLayerWarnings(uint32_t leftOut) {
   Warnings w;
   LUCENT_CHECK((leftOut & ~(1u << gpu::GBUFFER_LAYER_ANISOTROPY)) == 0, "only the anisotropy layer is left out of a frame");
   static const std::string kAnisotropyLeftOut =
-      "KHR_materials_anisotropy is drawn isotropic in this frame: its surfaces need five G-buffer layers (specular, clear coat, "
-      "sheen, iridescence, anisotropy) and the device holds four (shading.md, Anisotropy)";
+      "KHR_materials_anisotropy is drawn isotropic on this frame's opaque surfaces: they need five G-buffer layers (specular, "
+      "clear coat, sheen, iridescence, anisotropy) and the device holds four (shading.md, Anisotropy)";
   if (leftOut) w.add(kAnisotropyLeftOut);
   return w;
 }

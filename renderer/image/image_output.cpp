@@ -143,10 +143,15 @@ std::vector<uint8_t> encodeAnimation(const std::vector<RenderedImage>& views, co
   return encodeWebpAnimation(frames, frameMs);
 }
 
+SheetCells sheetCells(int views) {
+  const int columns = static_cast<int>(std::ceil(std::sqrt(double(views))));
+  return {columns, (views + columns - 1) / columns};
+}
+
 RenderedImage contactSheet(const std::vector<RenderedImage>& views) {
   LUCENT_CHECK(!views.empty(), "a contact sheet has a view");
   const int w = views[0].width, h = views[0].height, n = static_cast<int>(views.size());
-  const int columns = static_cast<int>(std::ceil(std::sqrt(double(n)))), rows = (n + columns - 1) / columns;
+  const auto [columns, rows] = sheetCells(n);
   RenderedImage sheet{w * columns, h * rows, std::vector<float>(size_t(w) * columns * h * rows * 4, 0.0f), {}};
   for (const auto& [aov, data] : views[0].aovs) sheet.aovs.emplace_back(aov, std::vector<float>(sheet.rgba.size(), 0.0f));
   // Row y of view v's layer `from` into the sheet's `to`.

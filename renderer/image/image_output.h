@@ -20,8 +20,12 @@ std::vector<uint8_t> encodeImage(const RenderedImage& image, const OutputDescrip
 // output's format must be WebP (its quality is the frames').
 std::vector<uint8_t> encodeAnimation(const std::vector<RenderedImage>& views, const OutputDescription& output, int frameMs);
 
-// Views of one size as one image: ceil(sqrt(N)) a row, left to right then top to bottom, their
-// AOVs alike; a cell past the last view is transparent.
+// Views of one size as one image: ceil(sqrt(N)) a row (sheetCells), left to right then top to
+// bottom, their AOVs alike; a cell past the last view is transparent.
+struct SheetCells {
+  int columns, rows;
+};
+SheetCells sheetCells(int views);
 RenderedImage contactSheet(const std::vector<RenderedImage>& views);
 
 // A square map (a baked thickness, linear) of one channel (grey) or three (R G B, `values`

@@ -51,8 +51,10 @@ WebPConfig configAt(int quality, int method) {
   return config;
 }
 
-void importPixels(Picture& picture, const WebpPixels& p) {
+// `argb`: kept as ARGB, which an animation's encoder converts itself (a still's is imported to YUV).
+void importPixels(Picture& picture, const WebpPixels& p, bool argb = false) {
   const std::vector<uint8_t> samples = quantised<uint8_t>(p.values, size_t(p.width) * p.height * p.channels);
+  picture.use_argb = argb ? 1 : 0;
   picture.width = p.width;
   picture.height = p.height;
   const int stride = p.width * p.channels;
@@ -86,7 +88,7 @@ std::vector<uint8_t> encodeWebpAnimation(const std::vector<WebpPixels>& frames, 
   for (const WebpPixels& frame : frames) {
     const WebPConfig config = configAt(frame.quality, method);
     Picture picture;
-    importPixels(picture, frame);
+    importPixels(picture, frame, true);
     if (!WebPAnimEncoderAdd(animation.encoder, &picture, timestamp, &config)) animation.fail("adding a frame");
     timestamp += frameMs;
   }

@@ -25,16 +25,19 @@ struct QuadGltf {
   std::string material;    // the one material
   std::string topLevel;    // more top-level members (images, textures), each with a leading comma
   std::string cameraNode;  // a second node, with camera 0, when not empty
+  bool tangents = false;   // TANGENT (1, 0, 0, 1): along u, as glTF's frame of this UV has it
 };
 
-// quad.bin's buffer, views and accessors: positions, normals, UVs, indices.
-const char* const kQuadAccessors = R"("buffers": [{"uri": "quad.bin", "byteLength": 140}],
+// quad.bin's buffer, views and accessors: positions, normals, UVs, indices, and the tangents.
+const char* const kQuadAccessors = R"("buffers": [{"uri": "quad.bin", "byteLength": 204}],
     "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 48},
-                    {"buffer": 0, "byteOffset": 96, "byteLength": 32}, {"buffer": 0, "byteOffset": 128, "byteLength": 12}],
+                    {"buffer": 0, "byteOffset": 96, "byteLength": 32}, {"buffer": 0, "byteOffset": 128, "byteLength": 12},
+                    {"buffer": 0, "byteOffset": 140, "byteLength": 64}],
     "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [-1, -1, 0], "max": [1, 1, 0]},
                   {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
                   {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
-                  {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"}],)";
+                  {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"},
+                  {"bufferView": 4, "componentType": 5126, "count": 4, "type": "VEC4"}],)";
 
 // A 2 x 2 quad in the z = 0 plane facing +z, with UVs (x + 1) / 2, (1 - y) / 2, written as
 // a .gltf + .bin in `dir`.
@@ -43,16 +46,19 @@ std::string writeQuad(const fs::path& dir, const QuadGltf& q) {
   const float normals[] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
   const float uvs[] = {0, 1, 1, 1, 1, 0, 0, 0};
   const uint16_t indices[] = {0, 1, 2, 0, 2, 3};
+  const float tangents[] = {1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1};
   std::ofstream bin(dir / "quad.bin", std::ios::binary);
   bin.write(reinterpret_cast<const char*>(positions), sizeof positions);
   bin.write(reinterpret_cast<const char*>(normals), sizeof normals);
   bin.write(reinterpret_cast<const char*>(uvs), sizeof uvs);
   bin.write(reinterpret_cast<const char*>(indices), sizeof indices);
+  bin.write(reinterpret_cast<const char*>(tangents), sizeof tangents);
   bin.close();
   const bool camera = !q.cameraNode.empty();
   std::ofstream(dir / "quad.gltf") << R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_texture_transform", "KHR_materials_volume"],
     )" << kQuadAccessors << R"(
-    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2}, "indices": 3, "material": 0}]}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2)"
+                                   << (q.tangents ? R"(, "TANGENT": 4)" : "") << R"(}, "indices": 3, "material": 0}]}],
     "materials": [)" << q.material << "], \"nodes\": [{\"mesh\": 0}"
                                    << (camera ? ", " + q.cameraNode : "") << "], \"scenes\": [{\"nodes\": [0" << (camera ? ", 1" : "")
                                    << "]}]"
@@ -458,20 +464,21 @@ TEST_F(MaterialInputs, ABlendSurfaceOfAlphaOneIsDrawnAsOpaque) {
 // turns the direction to b.
 struct HighlightSpread {
   double x = 0, y = 0;  // the standard deviations of the highlight's luminance across the image
+  double xy = 0;        // its covariance (image y down): < 0 along up-right, > 0 along up-left
 };
 
 HighlightSpread highlightSpread(const RenderedImage& img) {
   double peak = 0;
   for (size_t p = 0; p < size_t(img.width) * img.height; ++p) peak = std::max(peak, double(img.rgba[p * 4 + 1]));
-  double w = 0, mx = 0, my = 0, mxx = 0, myy = 0;
+  double w = 0, mx = 0, my = 0, mxx = 0, myy = 0, mxy = 0;
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
       const double g = img.rgba[(size_t(y) * img.width + x) * 4 + 1];
       if (g < 0.25 * peak) continue;  // the highlight, not the diffuse floor
-      w += g, mx += g * x, my += g * y, mxx += g * x * x, myy += g * y * y;
+      w += g, mx += g * x, my += g * y, mxx += g * x * x, myy += g * y * y, mxy += g * x * y;
     }
   mx /= w, my /= w;
-  return {std::sqrt(mxx / w - mx * mx), std::sqrt(myy / w - my * my)};
+  return {std::sqrt(mxx / w - mx * mx), std::sqrt(myy / w - my * my), mxy / w - mx * my};
 }
 
 TEST_F(MaterialInputs, AnisotropyStretchesTheHighlightAlongItsDirection) {
@@ -490,6 +497,56 @@ TEST_F(MaterialInputs, AnisotropyStretchesTheHighlightAlongItsDirection) {
   EXPECT_NEAR(round.x / round.y, 1.0, 0.05);
   EXPECT_GT(along.x / along.y, 2.0) << along.x << " x " << along.y;
   EXPECT_GT(turned.y / turned.x, 2.0) << turned.x << " x " << turned.y;
+}
+
+// The direction turns counter-clockwise from the tangent towards b = (n x t) w (N0), the same
+// through the mesh's TANGENT as through the UV's derivative frame, and on a double-sided back
+// face, seen from behind, as a mirror shows it. The quad's u runs along +x and v down, so
+// glTF's frame is t = +x, b = +y: 45 degrees is up-right seen from the front.
+TEST_F(MaterialInputs, AnisotropyTurnsCounterClockwiseFromTheTangentWithOrWithoutTangents) {
+  const std::string brushed = R"({"pbrMetallicRoughness": {"baseColorFactor": [0.05, 0.05, 0.05, 1], "metallicFactor": 0.8,
+    "roughnessFactor": 0.25}, "doubleSided": true, "extensions": {"KHR_materials_anisotropy": {"anisotropyStrength": 0.9,
+    "anisotropyRotation": 0.7853982}}})";
+  for (const bool tangents : {true, false}) {
+    auto quad = load(writeQuad(dir, {brushed, "", "", tangents}));
+    auto covariance = [&](double z) {
+      return highlightSpread(render(quad, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, )" + std::to_string(z) +
+                                              R"(], "target": [0, 0, 0], "yfov": 60}, "lights": [{"type": "point", "position": [0, 0, )" +
+                                              std::to_string(0.75 * z) +
+                                              R"(], "intensity": 4}], "environment": null, "ambient": {"intensity": 0},
+      "output": {"width": 96, "height": 96, "format": "exr", "antialias": "none"}})"))
+          .xy;
+    };
+    EXPECT_LT(covariance(2), -1.0) << "front, tangents " << tangents;
+    EXPECT_GT(covariance(-2), 1.0) << "back, tangents " << tangents;
+  }
+}
+
+// A normal map's +x is right in its image and +y up (glTF: increasing u, decreasing v), through
+// the mesh's TANGENT and through the UV's derivative frame alike: a map tilted up and right is
+// lit by a light there as the same map with tangents is, and brighter than by a light opposite.
+TEST_F(MaterialInputs, ANormalMapReadsTheSameWithOrWithoutTangents) {
+  const std::vector<float> tilted = {0.5f + 0.5f * 0.48f, 0.5f + 0.5f * 0.36f, 0.5f + 0.5f * 0.8f, 1.0f};  // (0.48, 0.36, 0.8)
+  const std::vector<uint8_t> png = encodePng({tilted.data(), 1, 1, 4, 8, false});
+  std::ofstream(dir / "normal.png", std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+  const std::string images = R"(, "images": [{"uri": "normal.png"}], "textures": [{"source": 0}])";
+  const std::string mapped =
+      R"({"pbrMetallicRoughness": {"baseColorFactor": [0.6, 0.6, 0.6, 1], "metallicFactor": 0, "roughnessFactor": 0.6},
+    "normalTexture": {"index": 0}})";
+  auto image = [&](bool tangents, double towards) {
+    return render(load(writeQuad(dir, {mapped, images, "", tangents})),
+                  R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0], "yfov": 50},
+      "lights": [{"type": "directional", "direction": [)" +
+                      std::to_string(-towards) + ", " + std::to_string(-towards) +
+                      R"(, -1], "intensity": 3}], "environment": null, "ambient": {"intensity": 0},
+      "output": {"width": 16, "height": 16, "format": "exr", "antialias": "none"}})");
+  };
+  const RenderedFrame withTangents = image(true, 1), derived = image(false, 1), below = image(false, -1);
+  double worst = 0;
+  for (size_t i = 0; i < withTangents.rgba.size(); ++i)
+    worst = std::max(worst, std::abs(double(withTangents.rgba[i]) - derived.rgba[i]) / std::max(double(withTangents.rgba[i]), 1e-3));
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_GT(centrePixel(derived).g, 1.5 * centrePixel(below).g);
 }
 
 // A frame holds four G-buffer layers (lavapipe's eight colour attachments): one whose material
@@ -519,7 +576,7 @@ TEST_F(MaterialInputs, AFrameNeedingFiveLayersLeavesTheAnisotropyOut) {
   EXPECT_EQ(largestDifference(five, image(1.4, 0)), 0.0);
   EXPECT_GT(largestDifference(four, image(1.5, 0)), 0.01);
   ASSERT_EQ(five.warnings.lines.size(), 1u);
-  EXPECT_NE(five.warnings.lines[0].find("KHR_materials_anisotropy is drawn isotropic in this frame"), std::string::npos);
+  EXPECT_NE(five.warnings.lines[0].find("KHR_materials_anisotropy is drawn isotropic on this frame's opaque surfaces"), std::string::npos);
   EXPECT_TRUE(four.warnings.lines.empty());
 }
 
