@@ -667,8 +667,9 @@ class Loader {
                     int meshIndex, int primitiveIndex) {
     cancel_.check();
     chargePrimitive(p, at, positionAccessor, placements.size());
-    const Attributes a = readAttributes(p, at, positionAccessor);
+    Attributes a = readAttributes(p, at, positionAccessor);
     const std::vector<uint32_t> kept = finiteElements(triangulate(accessors_.readIndices(p, a.count, at), p.mode), 3, a.position, at);
+    if (a.tangent.empty() && !a.normal.empty()) a.tangent = vertexTangents(a, kept, tangentUvSet(p));
     // Read once a glTF primitive, shared by every node and instance that places it.
     auto& mapping = mappingOf_[{meshIndex, primitiveIndex}];
     if (!mapping) mapping = std::make_shared<const Model::VariantMapping>(variantMapping(p, at));
@@ -712,6 +713,57 @@ class Loader {
 
   // The Primitive of a glTF primitive: its material (the default one where it names none) and
   // the attributes it has; where its indices lie is the caller's.
+  // The UV set a primitive's tangent frame follows: its material's normal map's (the texture a
+  // frame is for), else the anisotropy texture's, else TEXCOORD_0.
+  int tangentUvSet(const tinygltf::Primitive& p) const {
+    if (p.material < 0 || p.material >= defaultMaterial_) return 0;
+    const Material& m = m_->materials[p.material];
+    return m.normal ? m.normal.texCoord : m.anisotropyTexture ? m.anisotropyTexture.texCoord : 0;
+  }
+
+  // Per-vertex tangents for a primitive without TANGENT (shading.md, Inputs: glTF's frame), so that
+  // a normal map's and anisotropy's frame is smooth across triangles (the per-pixel derivative
+  // frame is constant over each and steps between them): each triangle's dp/du, summed at its
+  // corners weighted by the corner's angle, orthogonalised to the vertex normal; w makes
+  // (n x t) w point along -dp/dv (up the texture, glTF's bitangent). Lengyel's construction, not
+  // MikkTSpace (which glTF names and Debian does not package): the two differ at mirrored UV
+  // seams, where this one averages both halves. None without the UV set: the derivative frame.
+  static std::vector<float> vertexTangents(const Attributes& a, const std::vector<uint32_t>& triangles, int uvSet) {
+    const std::vector<float>& uv = uvSet == 1 ? a.uv1 : a.uv0;
+    if (uv.empty()) return {};
+    std::vector<glm::dvec3> alongU(a.count, glm::dvec3(0)), alongV(a.count, glm::dvec3(0));
+    auto position = [&](uint32_t i) { return glm::dvec3(a.position[i * 3], a.position[i * 3 + 1], a.position[i * 3 + 2]); };
+    auto texel = [&](uint32_t i) { return glm::dvec2(uv[i * 2], uv[i * 2 + 1]); };
+    for (size_t t = 0; t + 3 <= triangles.size(); t += 3) {
+      const uint32_t c[3] = {triangles[t], triangles[t + 1], triangles[t + 2]};
+      const glm::dvec3 e1 = position(c[1]) - position(c[0]), e2 = position(c[2]) - position(c[0]);
+      const glm::dvec2 d1 = texel(c[1]) - texel(c[0]), d2 = texel(c[2]) - texel(c[0]);
+      const double det = d1.x * d2.y - d2.x * d1.y;
+      if (!(std::abs(det) > 0) || !std::isfinite(det)) continue;
+      const glm::dvec3 du = (d2.y * e1 - d1.y * e2) / det, dv = (d1.x * e2 - d2.x * e1) / det;
+      for (int k = 0; k < 3; ++k) {
+        const glm::dvec3 to1 = position(c[(k + 1) % 3]) - position(c[k]), to2 = position(c[(k + 2) % 3]) - position(c[k]);
+        const double l1 = glm::length(to1), l2 = glm::length(to2);
+        if (!(l1 > 0 && l2 > 0)) continue;
+        const double angle = std::acos(std::clamp(glm::dot(to1, to2) / (l1 * l2), -1.0, 1.0));
+        alongU[c[k]] += angle * du;
+        alongV[c[k]] += angle * dv;
+      }
+    }
+    std::vector<float> tangents(a.count * 4, 0.0f);
+    for (size_t i = 0; i < a.count; ++i) {
+      const glm::dvec3 n(a.normal[i * 3], a.normal[i * 3 + 1], a.normal[i * 3 + 2]);
+      const glm::dvec3 t = alongU[i] - n * glm::dot(n, alongU[i]);
+      const double len = glm::length(t);
+      if (!(len > 0) || !std::isfinite(len)) continue;  // no frame: a zero tangent, the map read flat
+      const glm::dvec3 unitT = t / len;
+      tangents[i * 4] = static_cast<float>(unitT.x), tangents[i * 4 + 1] = static_cast<float>(unitT.y);
+      tangents[i * 4 + 2] = static_cast<float>(unitT.z);
+      tangents[i * 4 + 3] = glm::dot(glm::cross(n, unitT), alongV[i]) > 0 ? -1.0f : 1.0f;
+    }
+    return tangents;
+  }
+
   Primitive primitiveOf(const tinygltf::Primitive& p, const Attributes& a) {
     Primitive prim;
     prim.material = p.material >= 0 && p.material < defaultMaterial_ ? p.material : useDefaultMaterial();

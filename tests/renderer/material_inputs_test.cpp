@@ -522,6 +522,19 @@ TEST_F(MaterialInputs, AnisotropyTurnsCounterClockwiseFromTheTangentWithOrWithou
   }
 }
 
+// A primitive without TANGENT gets glTF's frame at every vertex (vertexTangents): along dp/du,
+// its w making (n x t) w point up the texture; the quad's u runs along +x and v down.
+TEST_F(MaterialInputs, APrimitiveWithoutTangentsGetsGltfsFrameAtEveryVertex) {
+  auto quad = load(writeQuad(dir, {R"({"pbrMetallicRoughness": {}})", "", ""}));
+  ASSERT_EQ(quad->primitives.size(), 1u);
+  EXPECT_TRUE(quad->primitives[0].hasTangents);
+  for (const Vertex& v : quad->vertices) {
+    EXPECT_NEAR(v.tangent.x, 1.0f, 1e-6f);
+    EXPECT_NEAR(std::abs(v.tangent.y) + std::abs(v.tangent.z), 0.0f, 1e-6f);
+    EXPECT_EQ(v.tangent.w, 1.0f);
+  }
+}
+
 // A normal map's +x is right in its image and +y up (glTF: increasing u, decreasing v), through
 // the mesh's TANGENT and through the UV's derivative frame alike: a map tilted up and right is
 // lit by a light there as the same map with tangents is, and brighter than by a light opposite.
