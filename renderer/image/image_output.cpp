@@ -151,7 +151,8 @@ SheetCells sheetCells(int views) {
 RenderedImage contactSheet(const std::vector<RenderedImage>& views) {
   LUCENT_CHECK(!views.empty(), "a contact sheet has a view");
   const int w = views[0].width, h = views[0].height, n = static_cast<int>(views.size());
-  const auto [columns, rows] = sheetCells(n);
+  const SheetCells cells = sheetCells(n);  // not a structured binding: clang 14 cannot capture one
+  const int columns = cells.columns, rows = cells.rows;
   RenderedImage sheet{w * columns, h * rows, std::vector<float>(size_t(w) * columns * h * rows * 4, 0.0f), {}};
   for (const auto& [aov, data] : views[0].aovs) sheet.aovs.emplace_back(aov, std::vector<float>(sheet.rgba.size(), 0.0f));
   // Row y of view v's layer `from` into the sheet's `to`.
