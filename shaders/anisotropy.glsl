@@ -14,6 +14,16 @@ const Anisotropy NO_ANISOTROPY = Anisotropy(0.0, vec3(0.0), vec3(0.0));
 
 bool hasAnisotropy(Anisotropy a) { return a.strength > 0.0; }
 
+// (N0) The anisotropy of `strength` along `direction` taken into N's tangent plane; none where
+// the strength is 0 or the direction lies along N.
+Anisotropy anisotropyAbout(vec3 N, float strength, vec3 direction) {
+  vec3 T = direction - N * dot(N, direction);
+  float len = length(T);
+  if (strength <= 0.0 || len == 0.0) return NO_ANISOTROPY;
+  T /= len;
+  return Anisotropy(strength, T, cross(N, T));
+}
+
 // (N1) alpha_b = clamp(alpha, 1e-3, 1) across T, alpha_t = mix(alpha_b, 1, strength^2) along it.
 vec2 anisotropicAlphas(float alpha, float strength) {
   float ab = clamp(alpha, 1e-3, 1.0);

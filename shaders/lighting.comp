@@ -102,12 +102,7 @@ Sheen sheenLayer(ivec2 pixel) {
 Anisotropy anisotropyLayer(ivec2 pixel, vec3 N) {
   if (!ANISOTROPY_LAYER) return NO_ANISOTROPY;
   vec4 g = imageLoad(gbLayers[max(ANISOTROPY_TARGET, 0)], pixel);
-  vec3 T = decodeNormal(g.yz);
-  T -= N * dot(N, T);
-  float len = length(T);
-  if (g.x <= 0.0 || len == 0.0) return NO_ANISOTROPY;
-  T /= len;
-  return Anisotropy(g.x, T, cross(N, T));
+  return anisotropyAbout(N, g.x, decodeNormal(g.yz));
 }
 
 // What a tile needs; the same in every invocation of the subgroup.

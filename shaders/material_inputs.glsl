@@ -169,10 +169,7 @@ Anisotropy anisotropyOf(MaterialData m, vec3 N, vec3 n) {
   vec2 direction = vec2(c.x * u.x - c.y * u.y, c.y * u.x + c.x * u.y);
   vec3 t, b;
   tangentFrame(slot, n, t, b);
-  vec3 T = t * direction.x + b * direction.y;
-  T = safeNormalize(T - N * dot(N, T));
-  if (dot(T, T) == 0.0) return NO_ANISOTROPY;
-  return Anisotropy(clamp(m.anisotropy * texel.b, 0.0, 1.0), T, cross(N, T));
+  return anisotropyAbout(N, clamp(m.anisotropy * texel.b, 0.0, 1.0), t * direction.x + b * direction.y);
 }
 
 // Must be called at the top of main(), in uniform control flow: it takes the derivatives.

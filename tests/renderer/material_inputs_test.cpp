@@ -481,17 +481,21 @@ HighlightSpread highlightSpread(const RenderedImage& img) {
   return {std::sqrt(mxx / w - mx * mx), std::sqrt(myy / w - my * my), mxy / w - mx * my};
 }
 
+// The quad seen from (0, 0, z), lit by a point light on the way, 3/4 of the distance out, with
+// nothing else; `overrides`: the fields of a material override for every material, or none.
+std::string pointLitFrom(double z, const std::string& overrides = "") {
+  return R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, )" + std::to_string(z) +
+         R"(], "target": [0, 0, 0], "yfov": 60}, "lights": [{"type": "point", "position": [0, 0, )" + std::to_string(0.75 * z) +
+         R"(], "intensity": 4}], "environment": null, "ambient": {"intensity": 0}, )" +
+         (overrides.empty() ? "" : R"("materials": [{"match": "*", )" + overrides + "}], ") +
+         R"("output": {"width": 96, "height": 96, "format": "exr", "antialias": "none"}})";
+}
+
 TEST_F(MaterialInputs, AnisotropyStretchesTheHighlightAlongItsDirection) {
   auto quad = load(writeQuad(dir, {R"({"pbrMetallicRoughness": {"baseColorFactor": [0.05, 0.05, 0.05, 1], "metallicFactor": 0.8,
                                        "roughnessFactor": 0.25}})",
                                    "", ""}));
-  auto spread = [&](const std::string& anisotropy) {
-    return highlightSpread(render(quad, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 2], "target": [0, 0, 0], "yfov": 60},
-      "lights": [{"type": "point", "position": [0, 0, 1.5], "intensity": 4}], "environment": null, "ambient": {"intensity": 0},
-      "materials": [{"match": "*", )" + anisotropy +
-                                            R"(}],
-      "output": {"width": 96, "height": 96, "format": "exr", "antialias": "none"}})"));
-  };
+  auto spread = [&](const std::string& anisotropy) { return highlightSpread(render(quad, pointLitFrom(2, anisotropy))); };
   const HighlightSpread round = spread(R"("anisotropyStrength": 0)"), along = spread(R"("anisotropyStrength": 0.9)"),
                         turned = spread(R"("anisotropyStrength": 0.9, "anisotropyRotation": 1.5707963)");
   EXPECT_NEAR(round.x / round.y, 1.0, 0.05);
@@ -509,14 +513,7 @@ TEST_F(MaterialInputs, AnisotropyTurnsCounterClockwiseFromTheTangentWithOrWithou
     "anisotropyRotation": 0.7853982}}})";
   for (const bool tangents : {true, false}) {
     auto quad = load(writeQuad(dir, {brushed, "", "", tangents}));
-    auto covariance = [&](double z) {
-      return highlightSpread(render(quad, R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, )" + std::to_string(z) +
-                                              R"(], "target": [0, 0, 0], "yfov": 60}, "lights": [{"type": "point", "position": [0, 0, )" +
-                                              std::to_string(0.75 * z) +
-                                              R"(], "intensity": 4}], "environment": null, "ambient": {"intensity": 0},
-      "output": {"width": 96, "height": 96, "format": "exr", "antialias": "none"}})"))
-          .xy;
-    };
+    auto covariance = [&](double z) { return highlightSpread(render(quad, pointLitFrom(z))).xy; };
     EXPECT_LT(covariance(2), -1.0) << "front, tangents " << tangents;
     EXPECT_GT(covariance(-2), 1.0) << "back, tangents " << tangents;
   }
