@@ -53,7 +53,7 @@ struct FinishedJob {
   BakedScene baked;
   double loadMs = 0, encodeMs = 0;
   double metresAcross = 0;  // the model's bounding sphere in the world (model.metresPerUnit)
-  std::string variants;     // variantList's, empty without KHR_materials_variants
+  std::string choices;      // modelChoices': its variants and animations, empty without
 };
 
 void printStats(const std::string& label, const FinishedJob& f) {
@@ -67,7 +67,7 @@ void printStats(const std::string& label, const FinishedJob& f) {
                s.shadowViews, s.lightsLeftUnshadowed, s.tilesShaded, s.tilesTranslucent, s.lightTilePairs,
                s.translucencyPath ? "on" : "off", s.gpuSceneReused ? "reused" : "uploaded", s.environment, s.environmentMs);
   std::fprintf(stderr, "lucent: debug: %smodel %.4g m across (its bounding sphere, model.metresPerUnit applied)%s%s\n", label.c_str(),
-               f.metresAcross, f.variants.empty() ? "" : "; variants (model.variant) ", f.variants.c_str());
+               f.metresAcross, f.choices.empty() ? "" : "; ", f.choices.c_str());
   std::fprintf(stderr, "lucent: debug: %sbake %.2f ms, %zu materials needed a bake", label.c_str(), f.baked.ms, f.baked.needed);
   for (const MaterialBake& m : f.baked.bakes)
     std::fprintf(stderr, "; '%s' %s %s", m.name.c_str(), bake::modeName(m.result.mode), m.cacheHit ? "from the cache" : "baked");
@@ -261,7 +261,7 @@ int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<R
                       p.loadMs + p.prepared.resolveMs,
                       0,
                       2 * p.request.model->bounds.radius * p.request.scene.metresPerUnit,
-                      variantList(*p.request.model)});
+                      modelChoices(*p.request.model)});
     } catch (...) {
       encoding.finish(report);  // reported in order
       report.failed(job, std::current_exception());

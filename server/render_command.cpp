@@ -61,6 +61,7 @@ constexpr SceneFlag kNumberFlags[] = {
     {"--exposure", "/output/exposure", "EV: radiance times 2^EV"},
     {"--quality", "/output/quality", "JPEG and WebP quality, 1..100", true},
     {"--shadow-resolution", "/shadows/resolution", "texels on a side of each shadow map, 128..4096", true},
+    {"--time", "/model/animation/time", "seconds into the animation (--animation; the first one without it)"},
     {"--metres-per-unit", "/model/metresPerUnit",
      "the model's unit in metres, e.g. 0.01 for centimetres: the scale a preset's lengths are read at"},
 };
@@ -79,6 +80,7 @@ constexpr SceneFlag kWordFlags[] = {
     {"--antialias", "/output/antialias", "none, fxaa or ssaa4"},
     {"--tonemap", "/output/tonemap", "khr-pbr-neutral, aces or none"},
     {"--variant", "/model/variant", "a KHR_materials_variants variant by name (lucent validate lists the model's)"},
+    {"--animation", "/model/animation/clip", "the glTF animation to pose the model in, by name or index (lucent validate lists the model's)"},
 };
 constexpr SceneFlag kBackgroundFlag = {"--background", "/output/background", "R,G,B[,A], linear (alpha 1 if absent)"};
 
@@ -414,7 +416,7 @@ int validateCommand(const std::vector<std::string>& argv) {
   resolveScene(req.scene, *req.model);
   printWarnings(warnings);
   std::cout << input << ": valid\n";
-  if (!req.model->variants.empty()) std::cout << input << ": variants (model.variant) " << variantList(*req.model) << "\n";
+  if (const std::string choices = modelChoices(*req.model); !choices.empty()) std::cout << input << ": " << choices << "\n";
   return 0;
 }
 

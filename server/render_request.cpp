@@ -11,10 +11,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::shared_ptr<const Model> loadModelFile(const std::string& path, Warnings& warnings) {
+std::shared_ptr<const Model> loadModelFile(const std::string& path, const std::optional<AnimationTime>& pose, Warnings& warnings) {
   // The glTF's own files must stay in its directory: a model is not trusted to name paths.
   DirectoryResolver modelFiles(fs::path(path).parent_path().string());
-  return loadModel(readFile(path), path, modelFiles, warnings);
+  return loadModel(readFile(path), path, modelFiles, warnings, {}, Cancellation::none(), pose);
 }
 
 // Who a file is now; empty when it cannot be asked (readFile will say why).
@@ -105,15 +105,16 @@ LoadedRequest loadScene(SceneDescription scene, const fs::path& sceneDir, const 
     throw InputError(modelPath.string(), "no such file (looked for in " +
                                              fs::absolute(modelPath).parent_path().lexically_normal().string() +
                                              ": a scene names its model from its own folder, a manifest's line from the manifest's)");
-  req.model = models.load(modelPath.string(), warnings);
+  req.model = models.load(modelPath.string(), scene.animation, warnings);
   req.scene = std::move(scene);
   req.sceneFiles = overrides.files(std::make_unique<DirectoryResolver>(sceneDir.string()));
   return req;
 }
 
-std::shared_ptr<const Model> ModelFiles::load(const std::string& path, Warnings& warnings) {
-  const std::string key = fileIdentity(path);
-  if (key.empty()) return loadModelFile(path, warnings);
+std::shared_ptr<const Model> ModelFiles::load(const std::string& path, const std::optional<AnimationTime>& pose, Warnings& warnings) {
+  const std::string file = fileIdentity(path);
+  if (file.empty()) return loadModelFile(path, pose, warnings);
+  const std::string key = file + poseKey(pose);
   std::shared_future<Loaded> loaded;
   std::promise<Loaded> loading;
   bool loadHere = false;
@@ -131,7 +132,7 @@ std::shared_ptr<const Model> ModelFiles::load(const std::string& path, Warnings&
   if (loadHere) {  // outside the lock: others asking for this file meanwhile wait on `loaded`
     try {
       Loaded l;
-      l.model = loadModelFile(path, l.warnings);
+      l.model = loadModelFile(path, pose, l.warnings);
       loading.set_value(std::move(l));
     } catch (...) {
       loading.set_exception(std::current_exception());

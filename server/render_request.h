@@ -72,8 +72,9 @@ struct LoadedRequest {
 class ModelFiles {
  public:
   // The model, and its loader's warnings the first time it is asked for (a batch says a model's
-  // warnings once, not once a line that renders it); its failure, every time.
-  std::shared_ptr<const Model> load(const std::string& path, Warnings& warnings);
+  // warnings once, not once a line that renders it); its failure, every time. Each pose of a
+  // file is a model of its own.
+  std::shared_ptr<const Model> load(const std::string& path, const std::optional<AnimationTime>& pose, Warnings& warnings);
 
  private:
   static constexpr size_t kKept = 8;
@@ -82,7 +83,7 @@ class ModelFiles {
     Warnings warnings;
   };
   struct Entry {
-    std::string key;  // the canonical path, size and modification time
+    std::string key;  // the canonical path, size and modification time, and the pose (poseKey)
     std::shared_future<Loaded> loaded;
     bool warned = false;  // its warnings were handed to a caller
   };

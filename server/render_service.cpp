@@ -73,6 +73,13 @@ TurntableQuery turntableQuery(const std::multimap<std::string, std::string>& que
   return t;
 }
 
+// The model's animations as POST /v1/models answers them: name and keyframe span, by index.
+nlohmann::json animationsJson(const std::vector<AnimationClip>& clips) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const AnimationClip& c : clips) list.push_back({{"name", c.name}, {"start", c.start}, {"end", c.end}});
+  return list;
+}
+
 // A model uploaded to the store is cached under its id, which is a content hash already: a
 // render by id hashes nothing.
 std::string modelCacheKeyOf(const std::string& storedId) { return "stored:" + storedId; }
@@ -89,7 +96,8 @@ RenderService::RenderService(const ServiceOptions& options)
 }
 
 std::shared_ptr<const Model> RenderService::model(const std::string& key, const std::vector<uint8_t>& bytes, const std::string& name,
-                                                  const UploadedFiles& files, bool& hit, const Cancellation& cancel) {
+                                                  const UploadedFiles& files, const std::optional<AnimationTime>& pose, bool& hit,
+                                                  const Cancellation& cancel) {
   std::shared_ptr<const Model> model = models_.find(key);
   hit = model != nullptr;
   metrics_.countCache("model", hit);
@@ -99,7 +107,7 @@ std::shared_ptr<const Model> RenderService::model(const std::string& key, const 
     limits.maxTriangles = options_.limits.maxTriangles;
     limits.maxDecodedBytes = options_.limits.maxGeometryBytes;
     limits.textures.maxDecodedBytes = options_.limits.maxTextureBytes;
-    model = loadModel(bytes, name, files, warnings, limits, cancel);
+    model = loadModel(bytes, name, files, warnings, limits, cancel, pose);
     models_.insert(key, model);
     metrics_.setCacheBytes("model", models_.bytes());
   }
@@ -133,8 +141,9 @@ RenderService::Loaded RenderService::load(const ServiceRequest& request, bool ou
   const std::vector<uint8_t>& bytes = l.modelBytes();
   const UploadedFiles& files = l.modelFiles(request);
   const std::string key =
-      l.stored ? modelCacheKeyOf(*l.scene.modelId) : sha256Hex(bytes.data(), bytes.size()) + ":" + files.contentHash(l.modelName);
-  l.model = model(key, bytes, l.modelName, files, l.cacheHit, cancel);
+      (l.stored ? modelCacheKeyOf(*l.scene.modelId) : sha256Hex(bytes.data(), bytes.size()) + ":" + files.contentHash(l.modelName)) +
+      poseKey(l.scene.animation);
+  l.model = model(key, bytes, l.modelName, files, l.scene.animation, l.cacheHit, cancel);
   return l;
 }
 
@@ -154,7 +163,7 @@ ServiceResponse RenderService::storeModel(std::shared_ptr<const StoredModel> upl
   store_.requireRoomFor(*upload);
   const std::string id = upload->id();
   bool hit = false;
-  const auto m = model(modelCacheKeyOf(id), upload->bytes, upload->name, upload->files, hit, cancel);
+  const auto m = model(modelCacheKeyOf(id), upload->bytes, upload->name, upload->files, std::nullopt, hit, cancel);
   store_.insert(id, upload);
   metrics_.setCacheBytes("store", store_.bytes());
   out.cache["model"] = hit ? "hit" : "miss";
@@ -162,6 +171,8 @@ ServiceResponse RenderService::storeModel(std::shared_ptr<const StoredModel> upl
   const nlohmann::json answer = {{"id", id},
                                  {"name", upload->name},
                                  {"triangles", m->triangleCount()},
+                                 {"variants", m->variants},
+                                 {"animations", animationsJson(m->animations)},
                                  {"bounds", {{"center", {b.center.x, b.center.y, b.center.z}}, {"radius", b.radius}}}};
   const std::string body = answer.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   out.body.assign(body.begin(), body.end());

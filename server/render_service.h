@@ -87,9 +87,10 @@ class RenderService {
   };
   Loaded load(const ServiceRequest& request, bool outputQuery, const Cancellation& cancel);
   std::shared_ptr<const StoredModel> stored(const std::string& id);
-  // Through the model cache, by `key` (a content hash).
+  // Through the model cache, by `key` (a content hash and the pose's poseKey), loaded in `pose`.
   std::shared_ptr<const Model> model(const std::string& key, const std::vector<uint8_t>& bytes, const std::string& name,
-                                     const UploadedFiles& files, bool& hit, const Cancellation& cancel);
+                                     const UploadedFiles& files, const std::optional<AnimationTime>& pose, bool& hit,
+                                     const Cancellation& cancel);
 
   ServiceOptions options_;
   Metrics metrics_;

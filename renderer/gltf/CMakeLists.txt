@@ -4,6 +4,9 @@ add_library(lucent_gltf STATIC
   gltf_properties.cpp
   accessor_reader.cpp
   gltf_loader.cpp
+  animation_pose.cpp
+  morph_targets.cpp
+  skinning.cpp
   specular_glossiness.cpp
   gltf_rewrite.cpp
   compressed_geometry.cpp

@@ -18,9 +18,13 @@
 
 #include "core/checked_math.h"
 #include "gltf/accessor_reader.h"
+#include "gltf/animation_pose.h"
 #include "gltf/gltf_loader.h"
 #include "gltf/gltf_parse.h"
+#include "gltf/morph_targets.h"
+#include "gltf/skinning.h"
 #include "gltf/specular_glossiness.h"
+#include "gltf/vertex_attributes.h"
 #include "image/png_encoder.h"
 #include "image/texture_decode.h"
 #include "model/model.h"
@@ -28,24 +32,11 @@
 namespace lucent {
 namespace {
 
-// T x R x S (glTF 2.0 section 3.5.3), the rotation a quaternion (x, y, z, w), normalised.
-glm::dmat4 trsMatrix(glm::dvec3 translation, glm::dvec4 rotation, glm::dvec3 scale) {
-  const glm::dquat q(rotation.w, rotation.x, rotation.y, rotation.z);
-  return glm::scale(glm::translate(glm::dmat4(1.0), translation) * glm::mat4_cast(glm::normalize(q)), scale);
-}
-
-glm::dmat4 nodeMatrix(const tinygltf::Node& node) {
-  if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());
-  const std::vector<double>&t = node.translation, &r = node.rotation, &s = node.scale;
-  return trsMatrix(t.size() == 3 ? glm::dvec3(t[0], t[1], t[2]) : glm::dvec3(0),
-                   r.size() == 4 ? glm::dvec4(r[0], r[1], r[2], r[3]) : glm::dvec4(0, 0, 0, 1),
-                   s.size() == 3 ? glm::dvec3(s[0], s[1], s[2]) : glm::dvec3(1));
-}
-
 class Loader {
  public:
-  Loader(const tinygltf::Model& gltf, const std::string& name, Warnings& warnings, const ModelLimits& limits, const Cancellation& cancel)
-      : g_(gltf), name_(name), warnings_(warnings), limits_(limits), cancel_(cancel) {}
+  Loader(const tinygltf::Model& gltf, const std::string& name, Warnings& warnings, const ModelLimits& limits, const Cancellation& cancel,
+         const std::optional<AnimationTime>& animation)
+      : g_(gltf), name_(name), warnings_(warnings), limits_(limits), cancel_(cancel), animation_(animation) {}
 
   std::shared_ptr<Model> load() {
     auto model = std::make_shared<Model>();
@@ -54,6 +45,9 @@ class Loader {
     readVariantNames();
     readMaterials();
     defaultMaterial_ = static_cast<int>(m_->materials.size());
+    m_->animations = animationClips(g_);
+    poses_.emplace(g_, accessors_, animation_, [this](std::optional<uint64_t> bytes, const std::string& at) { chargeBytes(bytes, at); },
+                   name_);
     m_->cameras.resize(g_.cameras.size());
     for (int root : sceneRoots()) visit(root, glm::dmat4(1.0), 0);
     if (usesDefaultMaterial_) m_->materials.push_back(Material{"default"});
@@ -466,11 +460,8 @@ class Loader {
     chargeNodeInstances(1, "/nodes/" + std::to_string(nodeIndex) + "/children");
     cancel_.check();
     const tinygltf::Node& node = g_.nodes[nodeIndex];
-    const glm::dmat4 world = parent * nodeMatrix(node);
-    if (node.mesh >= 0) {
-      const std::string at = "/nodes/" + std::to_string(nodeIndex);
-      addMesh(node.mesh, meshPlacements(node, world, at), at);
-    }
+    const glm::dmat4 world = parent * poses_->local(nodeIndex);
+    if (node.mesh >= 0) addMesh(nodeIndex, world);
     if (node.camera >= 0 && node.camera < static_cast<int>(g_.cameras.size())) addCamera(node.camera, world);
     if (auto it = node.extensions.find("KHR_lights_punctual"); it != node.extensions.end() && it->second.Has("light"))
       addLight(it->second.Get("light").GetNumberAsInt(), world);
@@ -536,14 +527,12 @@ class Loader {
                        InputErrorKind::TooLarge);
   }
 
-  // Where a node draws its mesh: at `world`, or, with EXT_mesh_gpu_instancing, at `world` times
-  // each instance's T x R x S.
-  std::vector<glm::dmat4> meshPlacements(const tinygltf::Node& node, const glm::dmat4& world, const std::string& at) {
+  // Where a node draws its mesh in the node's frame: once, or, with EXT_mesh_gpu_instancing,
+  // at each instance's T x R x S.
+  std::vector<glm::dmat4> meshPlacements(const tinygltf::Node& node, const std::string& at) {
     const auto it = node.extensions.find("EXT_mesh_gpu_instancing");
-    if (it == node.extensions.end()) return {world};
-    std::vector<glm::dmat4> placements = instanceMatrices(it->second, at + "/extensions/EXT_mesh_gpu_instancing");
-    for (glm::dmat4& m : placements) m = world * m;
-    return placements;
+    if (it == node.extensions.end()) return {glm::dmat4(1.0)};
+    return instanceMatrices(it->second, at + "/extensions/EXT_mesh_gpu_instancing");
   }
 
   // EXT_mesh_gpu_instancing: each instance's T x R x S, from the attributes given (TRANSLATION
@@ -580,40 +569,122 @@ class Loader {
       return identity;
     };
     std::vector<glm::dmat4> matrices(*count);
-    for (size_t i = 0; i < matrices.size(); ++i)
-      matrices[i] = trsMatrix(glm::dvec3(element(channels[0], i, glm::dvec4(0))), element(channels[1], i, glm::dvec4(0, 0, 0, 1)),
-                              glm::dvec3(element(channels[2], i, glm::dvec4(1))));
+    for (size_t i = 0; i < matrices.size(); ++i) {
+      const glm::dvec4 r = element(channels[1], i, glm::dvec4(0, 0, 0, 1));
+      matrices[i] = NodeTransform{glm::dvec3(element(channels[0], i, glm::dvec4(0))), glm::dquat(r.w, r.x, r.y, r.z),
+                                  glm::dvec3(element(channels[2], i, glm::dvec4(1)))}
+                        .matrix();
+    }
     return matrices;
   }
 
-  void addMesh(int meshIndex, const std::vector<glm::dmat4>& worlds, const std::string& nodeAt) {
-    if (meshIndex >= static_cast<int>(g_.meshes.size())) throw InputError(where(nodeAt + "/mesh"), "mesh index out of range");
-    std::vector<Placement> placements;
-    for (const glm::dmat4& world : worlds)
-      placements.push_back({world, glm::transpose(glm::inverse(glm::dmat3(world))), glm::determinant(glm::dmat3(world)) < 0});
-    const tinygltf::Mesh& mesh = g_.meshes[meshIndex];
+  // How a node poses its mesh: the morph weights (NodePoses::weights) and, where the node has
+  // a skin, the skin's joint matrices.
+  struct MeshPose {
+    std::vector<double> weights;
+    bool skinned = false;
+    const std::vector<glm::dmat4>* joints = nullptr;
+    // Whether primitive `p` is moved by the joints: skinned, and with joints to be moved by.
+    bool skins(const tinygltf::Primitive& p) const { return skinned && p.attributes.count(kSkinAttributes[0]); }
+  };
+
+  // A node's transform as the vertices need it: positions by `world`, normals by its inverse
+  // transpose, and the winding reversed where it mirrors.
+  struct Placement {
+    glm::dmat4 world;
+    glm::dmat3 normalMatrix;
+    bool flipWinding;
+  };
+  static Placement placementAt(const glm::dmat4& world) {
+    return {world, glm::transpose(glm::inverse(glm::dmat3(world))), glm::determinant(glm::dmat3(world)) < 0};
+  }
+
+  // Node `nodeIndex`'s mesh, placed at `world` (at each EXT_mesh_gpu_instancing instance in
+  // it) and posed: morphed by the node's weights; its skinned primitives moved by their joints
+  // instead (glTF 2.0 section 3.7.3: a skinned mesh's node transform is ignored), placed at the
+  // instances alone.
+  void addMesh(int nodeIndex, const glm::dmat4& world) {
+    const tinygltf::Node& node = g_.nodes[nodeIndex];
+    const std::string nodeAt = "/nodes/" + std::to_string(nodeIndex);
+    if (node.mesh >= static_cast<int>(g_.meshes.size())) throw InputError(where(nodeAt + "/mesh"), "mesh index out of range");
+    const tinygltf::Mesh& mesh = g_.meshes[node.mesh];
+    MeshPose pose{poses_->weights(nodeIndex, mesh)};
+    if (node.skin >= 0) {
+      pose.skinned = true;
+      pose.joints = &jointsOf(node.skin);
+    }
+    std::vector<Placement> placed, skinnedPlaced;
+    for (const glm::dmat4& instance : meshPlacements(node, nodeAt)) {
+      placed.push_back(placementAt(world * instance));
+      if (pose.skinned) skinnedPlaced.push_back(placementAt(instance));
+    }
     for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
       const tinygltf::Primitive& p = mesh.primitives[pi];
-      const std::string at = "/meshes/" + std::to_string(meshIndex) + "/primitives/" + std::to_string(pi);
+      const std::string at = "/meshes/" + std::to_string(node.mesh) + "/primitives/" + std::to_string(pi);
       const int positionAccessor = attribute(p, "POSITION");
       if (positionAccessor < 0) {
         warnings_.add(where(at) + ": no POSITION attribute; primitive skipped");
         continue;
       }
+      const std::vector<Placement>& placements = pose.skins(p) ? skinnedPlaced : placed;
       if (p.mode >= TINYGLTF_MODE_TRIANGLES)  // 4-6; gltf_properties refuses a mode outside 0-6
-        addPrimitive(p, at, positionAccessor, placements, meshIndex, static_cast<int>(pi));
+        addPrimitive(p, at, positionAccessor, placements, pose, node.mesh, static_cast<int>(pi));
       else
-        addPointsOrLines(p, at, positionAccessor, placements, meshIndex, static_cast<int>(pi));
+        addPointsOrLines(p, at, positionAccessor, placements, pose, node.mesh, static_cast<int>(pi));
     }
+  }
+
+  // Skin `skin`'s joint matrices, computed once a skin (they do not depend on the node that
+  // draws it).
+  const std::vector<glm::dmat4>& jointsOf(int skin) {
+    auto& joints = jointsOfSkin_[skin];
+    if (!joints)
+      joints = jointMatrices(
+          g_, skin, accessors_, [this](int n) { return worldOf(n); },
+          [this](std::optional<uint64_t> bytes, const std::string& at) { chargeBytes(bytes, at); }, name_);
+    return *joints;
+  }
+
+  // Node `n`'s world transform in the pose, through its first parent (a joint has one place),
+  // each node's computed once.
+  glm::dmat4 worldOf(int n) {
+    if (worlds_.empty()) {
+      worlds_.resize(g_.nodes.size());
+      parents_.assign(g_.nodes.size(), -1);
+      for (size_t i = 0; i < g_.nodes.size(); ++i)
+        for (int c : g_.nodes[i].children)
+          if (c >= 0 && c < static_cast<int>(g_.nodes.size()) && parents_[c] < 0) parents_[c] = static_cast<int>(i);
+    }
+    std::vector<int> chain;  // n and its ancestors up to the first whose transform is known
+    for (int k = n; k >= 0 && !worlds_[k]; k = parents_[k]) {
+      if (chain.size() > 256) throw InputError(where("/nodes/" + std::to_string(n)), "node hierarchy deeper than 256 levels (a cycle?)");
+      chain.push_back(k);
+    }
+    for (auto k = chain.rbegin(); k != chain.rend(); ++k) {
+      const int parent = parents_[*k];
+      worlds_[*k] = (parent >= 0 ? *worlds_[parent] : glm::dmat4(1.0)) * poses_->local(*k);
+    }
+    return *worlds_[n];
+  }
+
+  // Bytes the model's geometry will take, charged against its budget before they are allocated.
+  void chargeBytes(std::optional<uint64_t> bytes, const std::string& at) {
+    if (!bytes) throw InputError(where(at), "the element count overflows 64 bits", InputErrorKind::TooLarge);
+    decodedBytes_ += *bytes;  // no wrap: each charge is below 2^64 and the sum stops at the budget
+    if (*bytes > limits_.maxDecodedBytes || decodedBytes_ > limits_.maxDecodedBytes)
+      throw InputError(where(at),
+                       "decoding the model's geometry would take more than " + std::to_string(limits_.maxDecodedBytes >> 20) + " MiB",
+                       InputErrorKind::TooLarge);
   }
 
   // What a primitive will cost, from its accessors' counts alone, charged before a byte of it
   // is read: its triangles (or points, or segments: each counts as a triangle) against the
   // triangle limit, and the bytes it decodes (each
   // attribute as up to four floats, its indices read and triangulated, the vertices built)
-  // against the model's budget, once for each of the `copies` placed. A 460-byte file can
-  // declare 10^8-element accessors.
-  void chargePrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, uint64_t copies) {
+  // against the model's budget, once for each of the `copies` placed; and what posing it
+  // reads: the targets its weights move, and a skinned primitive's joints, weights and a
+  // matrix a vertex. A 460-byte file can declare 10^8-element accessors.
+  void chargePrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, uint64_t copies, const MeshPose& pose) {
     uint64_t bytes = 0;
     auto add = [&](std::optional<uint64_t> b, const std::string& what) {
       const std::optional<uint64_t> total = b ? checkedAdd(bytes, *b) : std::nullopt;
@@ -624,7 +695,19 @@ class Loader {
       if (const int index = attribute(p, name); index >= 0)
         add(checkedMul(accessors_.accessor(index, at + "/attributes/" + name).count, 4 * sizeof(float)),
             "/accessors/" + std::to_string(index) + "/count");
+    for (size_t k = 0; k < p.targets.size(); ++k)
+      for (const char* name : kMorphedAttributes)
+        if (const auto it = p.targets[k].find(name); it != p.targets[k].end() && targetMoves(pose.weights, k))
+          add(checkedMul(accessors_.accessor(it->second, at + "/targets/" + std::to_string(k) + "/" + name).count, 3 * sizeof(float)),
+              "/accessors/" + std::to_string(it->second) + "/count");
     const uint64_t vertexCount = accessors_.accessor(positionAccessor, at + "/attributes/POSITION").count;
+    if (pose.skins(p)) {
+      for (const char* name : kSkinAttributes)
+        if (const int index = attribute(p, name); index >= 0)
+          add(checkedMul(accessors_.accessor(index, at + "/attributes/" + name).count, 4 * sizeof(float)),
+              "/accessors/" + std::to_string(index) + "/count");
+      add(checkedMul(vertexCount, sizeof(glm::dmat4) + sizeof(double)), at);
+    }
     const uint64_t indexCount = p.indices >= 0 ? accessors_.accessor(p.indices, at + "/indices").count : vertexCount;
     if (p.indices >= 0) add(checkedMul(indexCount, 2 * sizeof(uint32_t)), "/accessors/" + std::to_string(p.indices) + "/count");
     const uint64_t triangles = elementCount(p.mode, indexCount);
@@ -638,36 +721,15 @@ class Loader {
     const bool flatShaded = p.mode >= TINYGLTF_MODE_TRIANGLES && attribute(p, "NORMAL") < 0;
     add(checkedMul(flatShaded ? 3 * triangles : vertexCount, sizeof(Vertex) + sizeof(uint32_t)), at);
     elementsPlaced_ += *placed;
-    const std::optional<uint64_t> copied = checkedMul(bytes, copies);
-    if (!copied) throw InputError(where(at), "the element count overflows 64 bits", InputErrorKind::TooLarge);
-    bytes = *copied;
-    decodedBytes_ += bytes;  // no wrap: each charge is below 2^64 and the sum stops at the budget
-    if (bytes > limits_.maxDecodedBytes || decodedBytes_ > limits_.maxDecodedBytes)
-      throw InputError(where(at),
-                       "decoding the model's geometry would take more than " + std::to_string(limits_.maxDecodedBytes >> 20) + " MiB",
-                       InputErrorKind::TooLarge);
+    chargeBytes(checkedMul(bytes, copies), at);
   }
-
-  // A node's transform as the vertices need it: positions by `world`, normals by its inverse
-  // transpose, and the winding reversed where it mirrors.
-  struct Placement {
-    glm::dmat4 world;
-    glm::dmat3 normalMatrix;
-    bool flipWinding;
-  };
-
-  // A primitive's vertex attributes as floats (empty where it has none), `count` vertices.
-  struct Attributes {
-    size_t count = 0;
-    std::vector<float> position, normal, tangent, uv0, uv1, color, thickness;
-  };
 
   // The primitive read once and drawn at every placement, each a Primitive of its own.
   void addPrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const std::vector<Placement>& placements,
-                    int meshIndex, int primitiveIndex) {
+                    const MeshPose& pose, int meshIndex, int primitiveIndex) {
     cancel_.check();
-    chargePrimitive(p, at, positionAccessor, placements.size());
-    Attributes a = readAttributes(p, at, positionAccessor);
+    chargePrimitive(p, at, positionAccessor, placements.size(), pose);
+    VertexAttributes a = posedAttributes(p, at, positionAccessor, pose);
     const std::vector<uint32_t> kept = finiteElements(triangulate(accessors_.readIndices(p, a.count, at), p.mode), 3, a.position, at);
     if (a.tangent.empty() && !a.normal.empty()) a.tangent = vertexTangents(a, kept, tangentUvSet(p));
     // Read once a glTF primitive, shared by every node and instance that places it.
@@ -683,10 +745,10 @@ class Loader {
   // Points and lines (modes 0-3): read once, placed at every placement in Model::pointsAndLines,
   // without tangents (they have no surface to map) and, without NORMAL, facing the viewer.
   void addPointsOrLines(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const std::vector<Placement>& placements,
-                        int meshIndex, int primitiveIndex) {
+                        const MeshPose& pose, int meshIndex, int primitiveIndex) {
     cancel_.check();
-    chargePrimitive(p, at, positionAccessor, placements.size());
-    const Attributes a = readAttributes(p, at, positionAccessor);
+    chargePrimitive(p, at, positionAccessor, placements.size(), pose);
+    const VertexAttributes a = posedAttributes(p, at, positionAccessor, pose);
     const bool points = p.mode == TINYGLTF_MODE_POINTS;
     const std::vector<uint32_t> read = accessors_.readIndices(p, a.count, at);
     const std::vector<uint32_t> kept = finiteElements(points ? read : lineSegments(read, p.mode), points ? 1 : 2, a.position, at);
@@ -728,7 +790,7 @@ class Loader {
   // (n x t) w point along -dp/dv (up the texture, glTF's bitangent). Lengyel's construction, not
   // MikkTSpace (which glTF names and Debian does not package): the two differ at mirrored UV
   // seams, where this one averages both halves. None without the UV set: the derivative frame.
-  static std::vector<float> vertexTangents(const Attributes& a, const std::vector<uint32_t>& triangles, int uvSet) {
+  static std::vector<float> vertexTangents(const VertexAttributes& a, const std::vector<uint32_t>& triangles, int uvSet) {
     const std::vector<float>& uv = uvSet == 1 ? a.uv1 : a.uv0;
     if (uv.empty()) return {};
     std::vector<glm::dvec3> alongU(a.count, glm::dvec3(0)), alongV(a.count, glm::dvec3(0));
@@ -764,7 +826,7 @@ class Loader {
     return tangents;
   }
 
-  Primitive primitiveOf(const tinygltf::Primitive& p, const Attributes& a) {
+  Primitive primitiveOf(const tinygltf::Primitive& p, const VertexAttributes& a) {
     Primitive prim;
     prim.material = p.material >= 0 && p.material < defaultMaterial_ ? p.material : useDefaultMaterial();
     prim.hasUv0 = !a.uv0.empty();
@@ -774,7 +836,7 @@ class Loader {
     return prim;
   }
 
-  void appendPlaced(const tinygltf::Primitive& p, const Attributes& a, const std::vector<uint32_t>& kept, const Placement& placement,
+  void appendPlaced(const tinygltf::Primitive& p, const VertexAttributes& a, const std::vector<uint32_t>& kept, const Placement& placement,
                     int meshIndex, int primitiveIndex) {
     Primitive prim = primitiveOf(p, a);
     prim.firstIndex = static_cast<uint32_t>(m_->indices.size());
@@ -789,8 +851,17 @@ class Loader {
     if (prim.indexCount) m_->primitives.push_back(prim);
   }
 
-  Attributes readAttributes(const tinygltf::Primitive& p, const std::string& at, int positionAccessor) const {
-    Attributes a;
+  // The primitive's attributes in its pose: morphed by the node's weights, then, where skinned,
+  // moved by its joints into world space.
+  VertexAttributes posedAttributes(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const MeshPose& pose) const {
+    VertexAttributes a = readAttributes(p, at, positionAccessor);
+    applyMorphTargets(a, p, pose.weights, accessors_, name_, at);
+    if (pose.skins(p)) skinVertices(a, p, *pose.joints, accessors_, name_, at);
+    return a;
+  }
+
+  VertexAttributes readAttributes(const tinygltf::Primitive& p, const std::string& at, int positionAccessor) const {
+    VertexAttributes a;
     a.position = accessors_.readFloats(positionAccessor, 3, at + "/attributes/POSITION");
     a.count = a.position.size() / 3;
     // A vec3 read as 4 components gets `fill` as its fourth (COLOR_0's alpha, TANGENT's w).
@@ -838,7 +909,7 @@ class Loader {
   }
 
   // Vertex `i` in world space; non-finite values become 0, colour and thickness are clamped.
-  static Vertex makeVertex(const Attributes& a, uint32_t i, const Placement& placement) {
+  static Vertex makeVertex(const VertexAttributes& a, uint32_t i, const Placement& placement) {
     Vertex v{};
     v.position = glm::vec3(placement.world * glm::dvec4(a.position[i * 3], a.position[i * 3 + 1], a.position[i * 3 + 2], 1.0));
     if (!a.normal.empty())
@@ -857,7 +928,7 @@ class Loader {
   }
 
   // Without normals: flat face normals, so every triangle gets three vertices of its own.
-  void appendFlatShaded(const Attributes& attributes, const std::vector<uint32_t>& kept, const Placement& placement) {
+  void appendFlatShaded(const VertexAttributes& attributes, const std::vector<uint32_t>& kept, const Placement& placement) {
     for (size_t t = 0; t < kept.size(); t += 3) {
       Vertex a = makeVertex(attributes, kept[t], placement), b = makeVertex(attributes, kept[t + 1], placement),
              c = makeVertex(attributes, kept[t + 2], placement);
@@ -877,7 +948,7 @@ class Loader {
   }
 
   // With normals: the primitive's vertices once each, and its triangles indexing them.
-  void appendIndexed(const Attributes& attributes, const std::vector<uint32_t>& kept, const Placement& placement) {
+  void appendIndexed(const VertexAttributes& attributes, const std::vector<uint32_t>& kept, const Placement& placement) {
     const uint32_t base = static_cast<uint32_t>(m_->vertices.size());
     for (uint32_t i = 0; i < attributes.count; ++i) {
       m_->vertices.push_back(makeVertex(attributes, i, placement));
@@ -935,6 +1006,11 @@ class Loader {
   const Cancellation& cancel_;
   uint64_t nodeInstances_ = 0, decodedBytes_ = 0;
   uint64_t elementsPlaced_ = 0;  // triangles, segments and points charged so far (chargePrimitive)
+  std::optional<AnimationTime> animation_;
+  std::optional<NodePoses> poses_;                                  // every node's transform and weights in the pose drawn
+  std::vector<std::optional<glm::dmat4>> worlds_;                   // worldOf's, by node
+  std::vector<int> parents_;                                        // by node: the first that names it a child; -1 for none
+  std::map<int, std::optional<std::vector<glm::dmat4>>> jointsOfSkin_;  // jointsOf's, by skin
   Model* m_ = nullptr;
   // KHR_materials_pbrSpecularGlossiness: the images converted so far, by their sources and
   // factors (base colour, metallic-roughness), and the decoding they may still spend.
@@ -951,10 +1027,11 @@ class Loader {
 }  // namespace
 
 std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver,
-                                       Warnings& warnings, const ModelLimits& limits, const Cancellation& cancel) {
+                                       Warnings& warnings, const ModelLimits& limits, const Cancellation& cancel,
+                                       const std::optional<AnimationTime>& animation) {
   try {
     const tinygltf::Model gltf = parseGltf(bytes, name, resolver, limits, cancel);
-    return Loader(gltf, name, warnings, limits, cancel).load();
+    return Loader(gltf, name, warnings, limits, cancel, animation).load();
   } catch (const nlohmann::json::exception& e) {
     // A value of the wrong JSON type where a decoder expected another: the file's fault.
     throw InputError(name, std::string("malformed glTF: ") + e.what());

@@ -2,6 +2,7 @@
 // glTF 2.0 in: a .glb or .gltf read into a Model, every budget checked before it is spent.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,9 +28,11 @@ struct ModelLimits {
 
 // Loads a .glb or .gltf from its bytes; `resolver` supplies its external buffers and images.
 // Throws InputError naming the file and glTF object at fault.
-// `cancel` is checked at every node and primitive.
+// `cancel` is checked at every node and primitive. The model is flattened in the pose
+// `animation` gives (animation_pose.h), else in its rest pose: its nodes' own transforms and
+// morph weights, its skins at those.
 std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver,
-                                       Warnings& warnings, const ModelLimits& limits = {},
-                                       const Cancellation& cancel = Cancellation::none());
+                                       Warnings& warnings, const ModelLimits& limits = {}, const Cancellation& cancel = Cancellation::none(),
+                                       const std::optional<AnimationTime>& animation = std::nullopt);
 
 }  // namespace lucent

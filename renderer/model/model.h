@@ -5,9 +5,11 @@
 // uses them), punctual lights, cameras and bounds. Plain data, no Vulkan: the baker reads
 // the same arrays.
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -173,6 +175,42 @@ struct PointsAndLines {
   }
 };
 
+// The pose a model is loaded in (scene.md "model.animation"): one of its animations, by index
+// or by name (a name of digits that names none is read as an index), at `time` seconds on the
+// file's keyframe clock, clamped to each channel's keyframes.
+struct AnimationTime {
+  std::variant<int, std::string> clip = 0;
+  double time = 0;
+  bool operator==(const AnimationTime&) const = default;
+};
+
+// What a cache of loaded models adds to a file's key for its pose: "" for the rest pose.
+inline std::string poseKey(const std::optional<AnimationTime>& pose) {
+  if (!pose) return "";
+  const int* index = std::get_if<int>(&pose->clip);
+  char time[32];
+  std::snprintf(time, sizeof time, "%.17g", pose->time);
+  return "\nanimation " + (index ? "#" + std::to_string(*index) : "'" + std::get<std::string>(pose->clip) + "'") + " at " + time;
+}
+
+// One of a model's animations, as `lucent validate` lists them: its name ("animation i" where
+// the file gives none) and the span of its keyframes, seconds.
+struct AnimationClip {
+  std::string name;
+  double start = 0, end = 0;
+};
+
+// The clips as the command line and errors list them: "0 'walk' (0-1.2 s), 1 'run' (0-0.8 s)".
+inline std::string clipList(const std::vector<AnimationClip>& clips) {
+  std::string list;
+  for (size_t i = 0; i < clips.size(); ++i) {
+    char span[64];
+    std::snprintf(span, sizeof span, " (%.4g-%.4g s)", clips[i].start, clips[i].end);
+    list += (i ? ", " : "") + std::to_string(i) + " '" + clips[i].name + "'" + span;
+  }
+  return list;
+}
+
 struct Model {
   std::vector<Vertex> vertices;
   std::vector<uint32_t> vertexSource;  // per vertex: its index in the glTF primitive's accessors
@@ -190,6 +228,7 @@ struct Model {
   using VariantMapping = std::vector<std::pair<int, int>>;
   std::vector<std::string> variants;
   std::vector<VariantMapping> variantMaterials;  // by material; empty without variants
+  std::vector<AnimationClip> animations;
   PointsAndLines pointsAndLines;
   Bounds bounds;
   size_t triangleCount() const { return indices.size() / 3; }

@@ -423,6 +423,12 @@ std::string variantList(const Model& model) {
   return names;
 }
 
+std::string modelChoices(const Model& model) {
+  std::string choices = model.variants.empty() ? "" : "variants (model.variant) " + variantList(model);
+  if (!model.animations.empty()) choices += (choices.empty() ? "" : "; ") + std::string("animations (model.animation) ") + clipList(model.animations);
+  return choices;
+}
+
 ResolvedScene resolveScene(const SceneDescription& scene, const Model& model) {
   ResolvedScene r;
   r.output = scene.output;

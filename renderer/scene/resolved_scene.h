@@ -84,6 +84,10 @@ ResolvedScene resolveScene(const SceneDescription& scene, const Model& model);
 
 // The model's KHR_materials_variants by name, quoted: "'midnight', 'beach', 'street'".
 std::string variantList(const Model& model);
+// What a scene may choose of the model: its variants and its animations, as `lucent validate`
+// lists them ("variants (model.variant) 'a', 'b'; animations (model.animation) 0 'walk' (0-1 s)");
+// empty for a model with neither.
+std::string modelChoices(const Model& model);
 
 // The default light rig of the README: a key and a back light behind the model as seen from
 // the camera, and a fill when no environment lights the model (the environment fills).

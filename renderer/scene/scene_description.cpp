@@ -453,6 +453,13 @@ SceneDescription readScene(const json& s) {
   if (s.contains("output")) scene.output = readOutput(s["output"]);
   read(s["model"], "metresPerUnit", scene.metresPerUnit);
   if (s["model"].contains("variant")) scene.variant = s["model"]["variant"].get<std::string>();
+  if (s["model"].contains("animation")) {
+    const json& a = s["model"]["animation"];
+    AnimationTime& t = scene.animation.emplace();
+    if (a.contains("clip") && a["clip"].is_string()) t.clip = a["clip"].get<std::string>();
+    if (a.contains("clip") && a["clip"].is_number()) t.clip = a["clip"].get<int>();
+    read(a, "time", t.time);
+  }
   for (MaterialOverride& m : scene.materials) inModelUnits(m, scene.metresPerUnit);
   return scene;
 }

@@ -1,0 +1,26 @@
+#pragma once
+// Morph targets (glTF 2.0 section 3.7.2.2): a primitive's vertices moved by its targets'
+// POSITION, NORMAL and TANGENT deltas, each times its weight.
+#include <span>
+#include <string>
+
+#include <tiny_gltf.h>
+
+#include "gltf/accessor_reader.h"
+#include "gltf/vertex_attributes.h"
+
+namespace lucent {
+
+// The target attributes a morph moves; a target's others (TEXCOORD_n, COLOR_n) are not drawn.
+inline constexpr const char* kMorphedAttributes[] = {"POSITION", "NORMAL", "TANGENT"};
+
+// Whether target `k` moves anything at `weights` (a weight of 0 is not read).
+inline bool targetMoves(std::span<const double> weights, size_t k) { return k < weights.size() && weights[k] != 0; }
+
+// `a` plus each moving target's deltas times its weight, for the attributes `a` has; every
+// delta accessor's count checked against POSITION's. InputError at "name: at/targets/k/..."
+// otherwise.
+void applyMorphTargets(VertexAttributes& a, const tinygltf::Primitive& p, std::span<const double> weights, const AccessorReader& accessors,
+                       const std::string& name, const std::string& at);
+
+}  // namespace lucent
