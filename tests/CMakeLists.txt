@@ -22,6 +22,8 @@ add_executable(renderer_tests
   renderer/translucency_preset_test.cpp
   renderer/model_test.cpp
   renderer/points_and_lines_test.cpp
+  renderer/animation_test.cpp
+  renderer/reference_animation.cpp
   renderer/hostile_gltf_test.cpp
   renderer/texture_sampling_test.cpp
   renderer/material_inputs_test.cpp

@@ -53,9 +53,9 @@ void skinVertices(VertexAttributes& a, const tinygltf::Primitive& p, const std::
         const double w = weight[i * 4 + k];
         if (!(w > 0)) continue;  // negative or NaN weights move nothing
         const float j = index[i * 4 + k];
-        if (!(j >= 0 && j < joints.size()))
-          throw InputError(name + ": " + jointsAt, "vertex " + std::to_string(i) + " names joint " + std::to_string(j) + "; the skin has " +
-                                                       std::to_string(joints.size()));
+        if (!(j >= 0 && j < static_cast<float>(joints.size())))
+          throw InputError(name + ": " + jointsAt, "vertex " + std::to_string(i) + " names joint " + std::to_string(static_cast<int64_t>(j)) +
+                                                       "; the skin has " + std::to_string(joints.size()));
         skinned[i] += w * joints[static_cast<size_t>(j)];
         total[i] += w;
       }
