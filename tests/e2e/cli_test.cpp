@@ -359,6 +359,41 @@ TEST_F(Cli, AVariantIsChosenByNameAndTheModelsAreListed) {
   EXPECT_NE(unknown.output.find("no variant is named 'red' (the model's variants: 'blue', 'green')"), std::string::npos) << unknown.output;
 }
 
+// Animation time from the command line: --animation and --time pose CesiumMan (the scene key
+// model.animation the same), validate and -v list the clips, an unknown one is refused with
+// the list, and each pose bakes once: the bake of one time is not the bake of another.
+TEST_F(Cli, AnAnimationPosesTheModelAndEachPoseBakesOnce) {
+  const std::string man = asset("CesiumMan/CesiumMan.glb");
+  const std::string scene = write("walk.json", R"({"model": {"uri": ")" + man + R"(", "animation": {"clip": 0, "time": 1.2}},
+    "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"samples": 4, "resolution": 32}}}}],
+    "output": {"width": 48, "height": 48}})");
+  const std::string cache = " --cache-dir " + path("cache");
+  Result r = run("render " + scene + " -o " + path("walk.png") + " -v" + cache);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("animations (model.animation) 0 'animation 0' (0.04167-2 s)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'Cesium_Man-effect' texture baked"), std::string::npos) << r.output;
+  r = run("render " + scene + " -o " + path("again.png") + " -v" + cache);
+  EXPECT_NE(r.output.find("'Cesium_Man-effect' texture from the cache"), std::string::npos) << r.output;
+  r = run("render " + scene + " --time 0.4 -o " + path("stride.png") + " -v" + cache);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("'Cesium_Man-effect' texture baked"), std::string::npos) << r.output;
+  EXPECT_NE(pixels(path("walk.png")), pixels(path("stride.png")));
+  ASSERT_EQ(run("render " + man + " --animation 'animation 0' --time 1.2 -o " + path("flags.png") + " --width 48 --height 48").status, 0);
+  ASSERT_EQ(run("render " + man + " -o " + path("rest.png") + " --width 48 --height 48").status, 0);
+  EXPECT_NE(pixels(path("flags.png")), pixels(path("rest.png"))) << "the flags pose it";
+  const Result v = run("validate " + scene);
+  EXPECT_EQ(v.status, 0) << v.output;
+  EXPECT_NE(v.output.find("animations (model.animation) 0 'animation 0' (0.04167-2 s)"), std::string::npos) << v.output;
+  const Result unknown = run("render " + man + " --animation run -o " + path("run.png"));
+  EXPECT_EQ(unknown.status, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("/model/animation/clip: the model has no animation named 'run' (its animations: 0 'animation 0'"),
+            std::string::npos)
+      << unknown.output;
+  const Result negative = run("render " + man + " --time -1 -o " + path("neg.png"));
+  EXPECT_EQ(negative.status, 2) << negative.output;
+  EXPECT_NE(negative.output.find("--time"), std::string::npos) << negative.output;
+}
+
 // --gltf-camera names the glTF's camera: Box has none, and the refusal says so by the flag's key.
 TEST_F(Cli, TheGltfCameraFlagNamesTheFilesCamera) {
   const Result r = run("render " + asset("Box/Box.glb") + " --gltf-camera 0 -o " + path("box.png"));

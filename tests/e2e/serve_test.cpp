@@ -812,6 +812,36 @@ TEST_F(Serve, AnUploadedModelRendersByItsId) {
   EXPECT_EQ(c.Post("/v1/models", parts)->status, 400) << "its texture is missing";
 }
 
+// An uploaded model's animations are in its upload's answer; each pose a render names is a
+// model of its own in the model cache (the rest pose is the upload's), and a second render of
+// a pose reuses it.
+TEST_F(Serve, EachPoseOfAnUploadedModelIsCachedApart) {
+  auto c = server->client();
+  auto up = postGlb(asset("CesiumMan/CesiumMan.glb"), "", "/v1/models");
+  ASSERT_EQ(up->status, 200) << up->body;
+  const json answer = json::parse(up->body);
+  ASSERT_EQ(answer["animations"].size(), 1u) << up->body;
+  EXPECT_EQ(answer["animations"][0]["name"], "animation 0");
+  EXPECT_NEAR(answer["animations"][0]["start"].get<double>(), 1 / 24.0, 1e-6);
+  EXPECT_EQ(answer["animations"][0]["end"], 2.0);
+  EXPECT_EQ(answer["variants"], json::array());
+  auto render = [&](const std::string& animation) {
+    return c.Post("/v1/render",
+                  R"({"model": {"id": ")" + answer["id"].get<std::string>() + R"(")" + animation + R"(}, "output": {"width": 48, "height": 48}})",
+                  "application/json");
+  };
+  auto rest = render(""), walk = render(R"(, "animation": {"time": 1.2})"), again = render(R"(, "animation": {"clip": 0, "time": 1.2})");
+  for (const auto* r : {&rest, &walk, &again}) ASSERT_EQ((*r)->status, 200) << (*r)->body;
+  EXPECT_NE(rest->get_header_value("X-Lucent-Cache").find("model=hit"), std::string::npos) << rest->get_header_value("X-Lucent-Cache");
+  EXPECT_NE(walk->get_header_value("X-Lucent-Cache").find("model=miss"), std::string::npos) << walk->get_header_value("X-Lucent-Cache");
+  EXPECT_NE(again->get_header_value("X-Lucent-Cache").find("model=hit"), std::string::npos) << again->get_header_value("X-Lucent-Cache");
+  EXPECT_NE(walk->body, rest->body);
+  EXPECT_EQ(walk->body, again->body);
+  auto unknown = render(R"(, "animation": {"clip": "run"})");
+  EXPECT_EQ(unknown->status, 400) << unknown->body;
+  EXPECT_NE(problemOf(unknown)["detail"].get<std::string>().find("no animation named 'run'"), std::string::npos) << unknown->body;
+}
+
 TEST_F(Serve, ThePreviewPageAndItsSamplesAreServed) {
   auto c = server->client();
   auto page = c.Get("/");
