@@ -226,6 +226,24 @@ try {
                              { timeout: 60000, polling: 50 });
   await settled(page);
 
+  // An animated model offers its animation; a time poses it, the scene carries the pose, and
+  // the rest pose is the default.
+  await page.setInputFiles("#files", join(assets, "CesiumMan/CesiumMan.glb"));
+  await page.waitForFunction(() => state.model && state.model.name === "CesiumMan.glb" && state.scene && state.scene.model.uri === "CesiumMan.glb",
+                             null, { timeout: 60000, polling: 50 });
+  await settled(page);
+  assert.equal(await page.isVisible("#animationRow"), true);
+  assert.equal(await page.isVisible("#variantRow"), false, "CesiumMan has no variants");
+  assert.equal(await page.evaluate(() => state.scene.model.animation), undefined);
+  const rest = await pixels(page);
+  await page.selectOption("#animation", "0");
+  await page.evaluate(() => { $("time").value = 1.2; $("time").dispatchEvent(new Event("input")); });
+  await page.waitForFunction(() => state.scene.model.animation && state.scene.model.animation.time === 1.2, null, { timeout: 60000, polling: 50 });
+  await settled(page);
+  assert.deepEqual(await page.evaluate(() => state.scene.model.animation), { clip: 0, time: 1.2 });
+  assert.ok(meanDifference(await pixels(page), rest) > 0.5, "the pose changes the image");
+  await page.screenshot({ path: join(output, "5-animation.png") });
+
   // A model the service refuses shows the problem's message on the page.
   const bad = join(scratch, "broken.glb");
   writeFileSync(bad, "glTF but not really");
@@ -233,7 +251,7 @@ try {
   await page.waitForSelector("#error", { state: "visible" });
   const message = await page.textContent("#error");
   assert.match(message, /broken\.glb/, message);
-  await page.screenshot({ path: join(output, "5-refused.png") });
+  await page.screenshot({ path: join(output, "6-refused.png") });
   assert.deepEqual(pageErrors, []);
 
   // The page's own timings, change to screen, after each model's first (baking) image.
