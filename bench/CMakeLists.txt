@@ -26,3 +26,7 @@ target_link_libraries(image_error_bench PRIVATE lucent_service)
 add_executable(physics_error_bench physics_error_bench.cpp)
 target_compile_definitions(physics_error_bench PRIVATE LUCENT_FIT_DIR="${PROJECT_SOURCE_DIR}/tests/fit")
 target_link_libraries(physics_error_bench PRIVATE lucent_service)
+
+add_executable(load_bench load_bench.cpp)
+target_compile_definitions(load_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/tests/assets")
+target_link_libraries(load_bench PRIVATE lucent_renderer)

@@ -80,7 +80,8 @@ constexpr SceneFlag kWordFlags[] = {
     {"--antialias", "/output/antialias", "none, fxaa or ssaa4"},
     {"--tonemap", "/output/tonemap", "khr-pbr-neutral, aces or none"},
     {"--variant", "/model/variant", "a KHR_materials_variants variant by name (lucent validate lists the model's)"},
-    {"--animation", "/model/animation/clip", "the glTF animation to pose the model in, by name or index (lucent validate lists the model's)"},
+    {"--animation", "/model/animation/clip",
+     "the glTF animation to pose the model in, by name or index (lucent validate lists the model's)"},
 };
 constexpr SceneFlag kBackgroundFlag = {"--background", "/output/background", "R,G,B[,A], linear (alpha 1 if absent)"};
 

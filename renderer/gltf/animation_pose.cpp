@@ -3,6 +3,7 @@
 #include "gltf/animation_pose.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -53,7 +54,7 @@ struct Keyframes {
     if (t >= times[last]) return value(last);
     const size_t k = static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
     const double td = double(times[k + 1]) - times[k];
-    const double u = td > 0 ? (t - times[k]) / td : 1.0;
+    const double u = (t - times[k]) / td;  // times[k] <= t < times[k + 1]: td > 0
     if (interpolation == Interpolation::Step) return value(k);
     std::vector<double> v(width);
     if (interpolation == Interpolation::Linear && rotation) return slerp(k, u);
@@ -107,6 +108,7 @@ NodePoses::NodePoses(const tinygltf::Model& gltf, const AccessorReader& accessor
                      const ChargeBytes& charge, const std::string& name)
     : g_(gltf), accessors_(accessors), name_(name), animated_(gltf.nodes.size()), morphed_(gltf.nodes.size()) {
   if (!time) return;
+  if (!std::isfinite(time->time)) throw InputError("/model/animation/time", "must be a finite number of seconds");
   const int clip = clipIndex(*time);
   animate(g_.animations[clip], clip, time->time, charge);
 }
@@ -124,7 +126,8 @@ int NodePoses::clipIndex(const AnimationTime& time) const {
   const std::string& wanted = std::get<std::string>(time.clip);
   for (size_t i = 0; i < clips.size(); ++i)
     if (clips[i].name == wanted) return static_cast<int>(i);
-  const bool digits = !wanted.empty() && wanted.size() < 10 && std::all_of(wanted.begin(), wanted.end(), ::isdigit);
+  const bool digits =
+      !wanted.empty() && wanted.size() < 10 && std::all_of(wanted.begin(), wanted.end(), [](unsigned char c) { return std::isdigit(c); });
   if (digits && std::stoi(wanted) < static_cast<int>(clips.size())) return std::stoi(wanted);
   throw unknown("named '" + wanted + "'");
 }
@@ -167,7 +170,9 @@ void NodePoses::apply(const tinygltf::Animation& animation, int index, int c, do
   const uint64_t perKeyframe = (k.interpolation == Keyframes::Interpolation::CubicSpline ? 3 : 1) * (weights ? k.width : 1);
   if (out.type != expectedType || out.count / perKeyframe != in.count || out.count % perKeyframe != 0)
     throw InputError(where(samplerAt + "/output"), "must hold " + std::to_string(perKeyframe) + " " +
-                                                       (weights ? "SCALAR" : rotation ? "VEC4" : "VEC3") +
+                                                       (weights    ? "SCALAR"
+                                                        : rotation ? "VEC4"
+                                                                   : "VEC3") +
                                                        " a keyframe for the input's " + std::to_string(in.count) + " keyframes");
   charge(checkedMul(in.count, sizeof(float)), samplerAt + "/input");
   charge(checkedMul(out.count, (weights ? 1 : k.width) * sizeof(float)), samplerAt + "/output");
@@ -201,7 +206,12 @@ glm::dmat4 NodePoses::local(int n) const {
 }
 
 std::vector<double> NodePoses::weights(int n, const tinygltf::Mesh& mesh) const {
-  std::vector<double> w = morphed_[n] ? *morphed_[n] : !g_.nodes[n].weights.empty() ? g_.nodes[n].weights : mesh.weights;
+  const bool own = !g_.nodes[n].weights.empty();
+  std::vector<double> w = morphed_[n] ? *morphed_[n] : own ? g_.nodes[n].weights : mesh.weights;
+  for (double v : w)
+    if (!std::isfinite(v))
+      throw InputError(where(own ? "/nodes/" + std::to_string(n) + "/weights" : "/meshes/" + std::to_string(g_.nodes[n].mesh) + "/weights"),
+                       "holds a weight that is not finite");
   w.resize(targetCount(mesh), 0.0);
   return w;
 }

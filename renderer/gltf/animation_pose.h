@@ -37,18 +37,18 @@ class NodePoses {
  public:
   // The rest pose without `time`; else `time`'s clip (by name, else by an index written in
   // digits) evaluated at its time, clamped to each sampler's keyframes. InputError naming the
-  // field for an unknown clip and for a sampler that cannot be evaluated.
+  // field for an unknown clip, a time that is not finite, and a sampler that cannot be evaluated.
   NodePoses(const tinygltf::Model& gltf, const AccessorReader& accessors, const std::optional<AnimationTime>& time,
             const ChargeBytes& charge, const std::string& name);
 
   // Node `n`'s transform relative to its parent.
   glm::dmat4 local(int n) const;
   // The morph weights node `n` draws mesh `mesh` with (section 3.7.2.2): the animation's, else
-  // the node's, else the mesh's; empty where none is given (every weight 0).
+  // the node's, else the mesh's; one a target of the mesh, 0 where none is given. InputError
+  // for a weight that is not finite (0 x infinity would make every vertex NaN).
   std::vector<double> weights(int n, const tinygltf::Mesh& mesh) const;
 
  private:
-  struct Channel;
   void animate(const tinygltf::Animation& animation, int index, double time, const ChargeBytes& charge);
   void apply(const tinygltf::Animation& animation, int index, int channel, double time, const ChargeBytes& charge);
   int clipIndex(const AnimationTime& time) const;
@@ -57,7 +57,7 @@ class NodePoses {
   const tinygltf::Model& g_;
   const AccessorReader& accessors_;
   std::string name_;
-  std::vector<std::optional<NodeTransform>> animated_;   // by node: a channel moved it
+  std::vector<std::optional<NodeTransform>> animated_;       // by node: a channel moved it
   std::vector<std::optional<std::vector<double>>> morphed_;  // by node: a weights channel set them
 };
 

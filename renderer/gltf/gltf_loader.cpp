@@ -46,8 +46,8 @@ class Loader {
     readMaterials();
     defaultMaterial_ = static_cast<int>(m_->materials.size());
     m_->animations = animationClips(g_);
-    poses_.emplace(g_, accessors_, animation_, [this](std::optional<uint64_t> bytes, const std::string& at) { chargeBytes(bytes, at); },
-                   name_);
+    poses_.emplace(
+        g_, accessors_, animation_, [this](std::optional<uint64_t> bytes, const std::string& at) { chargeBytes(bytes, at); }, name_);
     m_->cameras.resize(g_.cameras.size());
     for (int root : sceneRoots()) visit(root, glm::dmat4(1.0), 0);
     if (usesDefaultMaterial_) m_->materials.push_back(Material{"default"});
@@ -585,7 +585,9 @@ class Loader {
     bool skinned = false;
     const std::vector<glm::dmat4>* joints = nullptr;
     // Whether primitive `p` is moved by the joints: skinned, and with joints to be moved by.
-    bool skins(const tinygltf::Primitive& p) const { return skinned && p.attributes.count(kSkinAttributes[0]); }
+    bool skins(const tinygltf::Primitive& p) const {
+      return skinned && p.attributes.count(kSkinAttributes[0]) && p.attributes.count(kSkinAttributes[1]);
+    }
   };
 
   // A node's transform as the vertices need it: positions by `world`, normals by its inverse
@@ -608,11 +610,13 @@ class Loader {
     const std::string nodeAt = "/nodes/" + std::to_string(nodeIndex);
     if (node.mesh >= static_cast<int>(g_.meshes.size())) throw InputError(where(nodeAt + "/mesh"), "mesh index out of range");
     const tinygltf::Mesh& mesh = g_.meshes[node.mesh];
+    // The weights, one a target, charged as each node instance holds them: a mesh's million
+    // targets placed by many nodes are refused before they are looped over.
+    chargeBytes(checkedMul(mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size(), sizeof(double)), nodeAt + "/weights");
     MeshPose pose{poses_->weights(nodeIndex, mesh)};
-    if (node.skin >= 0) {
-      pose.skinned = true;
+    pose.skinned = node.skin >= 0;
+    if (std::any_of(mesh.primitives.begin(), mesh.primitives.end(), [&](const tinygltf::Primitive& p) { return pose.skins(p); }))
       pose.joints = &jointsOf(node.skin);
-    }
     std::vector<Placement> placed, skinnedPlaced;
     for (const glm::dmat4& instance : meshPlacements(node, nodeAt)) {
       placed.push_back(placementAt(world * instance));
@@ -697,7 +701,7 @@ class Loader {
             "/accessors/" + std::to_string(index) + "/count");
     for (size_t k = 0; k < p.targets.size(); ++k)
       for (const char* name : kMorphedAttributes)
-        if (const auto it = p.targets[k].find(name); it != p.targets[k].end() && targetMoves(pose.weights, k))
+        if (const auto it = targetMoves(pose.weights, k) ? p.targets[k].find(name) : p.targets[k].end(); it != p.targets[k].end())
           add(checkedMul(accessors_.accessor(it->second, at + "/targets/" + std::to_string(k) + "/" + name).count, 3 * sizeof(float)),
               "/accessors/" + std::to_string(it->second) + "/count");
     const uint64_t vertexCount = accessors_.accessor(positionAccessor, at + "/attributes/POSITION").count;
@@ -1007,9 +1011,9 @@ class Loader {
   uint64_t nodeInstances_ = 0, decodedBytes_ = 0;
   uint64_t elementsPlaced_ = 0;  // triangles, segments and points charged so far (chargePrimitive)
   std::optional<AnimationTime> animation_;
-  std::optional<NodePoses> poses_;                                  // every node's transform and weights in the pose drawn
-  std::vector<std::optional<glm::dmat4>> worlds_;                   // worldOf's, by node
-  std::vector<int> parents_;                                        // by node: the first that names it a child; -1 for none
+  std::optional<NodePoses> poses_;                                      // every node's transform and weights in the pose drawn
+  std::vector<std::optional<glm::dmat4>> worlds_;                       // worldOf's, by node
+  std::vector<int> parents_;                                            // by node: the first that names it a child; -1 for none
   std::map<int, std::optional<std::vector<glm::dmat4>>> jointsOfSkin_;  // jointsOf's, by skin
   Model* m_ = nullptr;
   // KHR_materials_pbrSpecularGlossiness: the images converted so far, by their sources and

@@ -32,7 +32,8 @@ struct ModelLimits {
 // `animation` gives (animation_pose.h), else in its rest pose: its nodes' own transforms and
 // morph weights, its skins at those.
 std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver,
-                                       Warnings& warnings, const ModelLimits& limits = {}, const Cancellation& cancel = Cancellation::none(),
+                                       Warnings& warnings, const ModelLimits& limits = {},
+                                       const Cancellation& cancel = Cancellation::none(),
                                        const std::optional<AnimationTime>& animation = std::nullopt);
 
 }  // namespace lucent

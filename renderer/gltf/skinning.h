@@ -20,8 +20,7 @@ inline constexpr const char* kSkinAttributes[] = {"JOINTS_0", "WEIGHTS_0", "JOIN
 // Skin `skin`'s joint matrices: each joint node's world transform (`world`) times its inverse
 // bind matrix (identity without inverseBindMatrices), charged before the matrices are read.
 std::vector<glm::dmat4> jointMatrices(const tinygltf::Model& gltf, int skin, const AccessorReader& accessors,
-                                      const std::function<glm::dmat4(int node)>& world, const ChargeBytes& charge,
-                                      const std::string& name);
+                                      const std::function<glm::dmat4(int node)>& world, const ChargeBytes& charge, const std::string& name);
 
 // `a` moved by the primitive's joints: each vertex by the weighted sum S = sum_i w_i J_i of its
 // joints' matrices (the weights divided by their sum, so that quantised weights that miss 1

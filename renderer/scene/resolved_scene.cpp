@@ -425,7 +425,8 @@ std::string variantList(const Model& model) {
 
 std::string modelChoices(const Model& model) {
   std::string choices = model.variants.empty() ? "" : "variants (model.variant) " + variantList(model);
-  if (!model.animations.empty()) choices += (choices.empty() ? "" : "; ") + std::string("animations (model.animation) ") + clipList(model.animations);
+  if (!model.animations.empty())
+    choices += (choices.empty() ? "" : "; ") + std::string("animations (model.animation) ") + clipList(model.animations);
   return choices;
 }
 

@@ -168,10 +168,10 @@ struct ShadowSettings {
 };
 
 struct SceneDescription {
-  std::string modelUri;                // empty when the model is named by id
-  std::optional<std::string> modelId;  // the service's model store: POST /v1/models
-  double metresPerUnit = 1;            // the model's unit in the world; bake lengths are already divided by it
-  std::optional<std::string> variant;  // KHR_materials_variants: the one drawn, by name; absent: the default materials
+  std::string modelUri;                    // empty when the model is named by id
+  std::optional<std::string> modelId;      // the service's model store: POST /v1/models
+  double metresPerUnit = 1;                // the model's unit in the world; bake lengths are already divided by it
+  std::optional<std::string> variant;      // KHR_materials_variants: the one drawn, by name; absent: the default materials
   std::optional<AnimationTime> animation;  // the pose the model is loaded in; absent: its rest pose
   CameraDescription camera = FramingCamera{};
   std::optional<std::vector<LightDescription>> lights;  // absent: the model's, else the rig

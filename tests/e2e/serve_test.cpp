@@ -826,9 +826,10 @@ TEST_F(Serve, EachPoseOfAnUploadedModelIsCachedApart) {
   EXPECT_EQ(answer["animations"][0]["end"], 2.0);
   EXPECT_EQ(answer["variants"], json::array());
   auto render = [&](const std::string& animation) {
-    return c.Post("/v1/render",
-                  R"({"model": {"id": ")" + answer["id"].get<std::string>() + R"(")" + animation + R"(}, "output": {"width": 48, "height": 48}})",
-                  "application/json");
+    return c.Post(
+        "/v1/render",
+        R"({"model": {"id": ")" + answer["id"].get<std::string>() + R"(")" + animation + R"(}, "output": {"width": 48, "height": 48}})",
+        "application/json");
   };
   auto rest = render(""), walk = render(R"(, "animation": {"time": 1.2})"), again = render(R"(, "animation": {"clip": 0, "time": 1.2})");
   for (const auto* r : {&rest, &walk, &again}) ASSERT_EQ((*r)->status, 200) << (*r)->body;

@@ -34,6 +34,12 @@ void gltfLoader(const uint8_t* data, size_t size) {
     loadModel(bytes, "fuzz.glb", EchoResolver(bytes), warnings, limits);
   } catch (const InputError&) {
   }
+  // Posed by its first animation, at a time the input chooses: the samplers, skins and targets
+  // a pose reads.
+  try {
+    loadModel(bytes, "fuzz.glb", EchoResolver(bytes), warnings, limits, Cancellation::none(), AnimationTime{0, (size % 16) * 0.25});
+  } catch (const InputError&) {
+  }
 }
 
 }  // namespace lucent::fuzz

@@ -45,7 +45,8 @@ struct GeneratedGltf {
     while (bin.size() % 4) bin.push_back(0);
     const size_t comps = type == "SCALAR" ? 1 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 16;
     gltf["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bin.size() - offset}});
-    json a = {{"bufferView", gltf["bufferViews"].size() - 1}, {"componentType", componentType}, {"count", values.size() / comps}, {"type", type}};
+    json a = {
+        {"bufferView", gltf["bufferViews"].size() - 1}, {"componentType", componentType}, {"count", values.size() / comps}, {"type", type}};
     if (type == "SCALAR" && componentType == 5126) {
       a["min"] = {*std::min_element(values.begin(), values.end())};
       a["max"] = {*std::max_element(values.begin(), values.end())};
@@ -60,11 +61,11 @@ struct GeneratedGltf {
     gltf["scenes"][0]["nodes"].push_back(n);
     return n;
   }
-  // Animation 0's channel: `node`'s `path` keyed at `times` by `values` (three a keyframe for
+  // A channel of `animation`: `node`'s `path` keyed at `times` by `values` (three a keyframe for
   // CUBICSPLINE: in-tangent, value, out-tangent).
   void channel(int node, const std::string& path, const std::string& interpolation, const std::vector<float>& times,
-               const std::vector<float>& values, const std::string& type) {
-    json& a = gltf["animations"][0];
+               const std::vector<float>& values, const std::string& type, int animation = 0) {
+    json& a = gltf["animations"][animation];
     a["samplers"].push_back({{"input", accessor(times, "SCALAR")}, {"output", accessor(values, type)}, {"interpolation", interpolation}});
     a["channels"].push_back({{"sampler", a["samplers"].size() - 1}, {"target", {{"node", node}, {"path", path}}}});
   }
@@ -157,8 +158,8 @@ TEST(Animation, StepLinearAndCubicSplineOnTranslationRotationAndScale) {
   for (double t : {0.0, 0.3, 1.0, 1.75, 2.5, 9.0}) EXPECT_LT(largestDeparture(glb, std::pair{0, t}), 1e-5) << "at " << t << " s";
 }
 
-// The reference itself against a closed form: LINEAR rotation halfway between the identity and
-// 0.94 pi about y is 0.47 pi about y, which takes the quad's (1, 0, 0) corner there.
+// The loader against a closed form: LINEAR rotation halfway between the identity and 0.94 pi
+// about y is 0.47 pi about y, which takes the quad's (1, 0, 0) corner there.
 TEST(Animation, LinearRotationHalfwayIsHalfTheAngle) {
   Warnings w;
   const auto model = loadModel(interpolationTest(), "i.glb", DirectoryResolver(""), w, {}, Cancellation::none(), AnimationTime{0, 0.5});
@@ -174,6 +175,22 @@ TEST(Animation, LinearRotationHalfwayIsHalfTheAngle) {
       found = true;
     }
   EXPECT_TRUE(found);
+}
+
+// Slerp takes the shorter arc: from 0.9 pi about x to the negated quaternion of 1.1 pi about x
+// (the same rotation), halfway is pi about x, which takes the quad's (0, 1, 0) corner to
+// (0, -1, 0); the long way round would leave it near where it is.
+TEST(Animation, LinearRotationTakesTheShorterArc) {
+  GeneratedGltf g;
+  g.gltf["animations"] = {{{"channels", json::array()}, {"samplers", json::array()}}};
+  const double a = std::numbers::pi * 0.45, b = std::numbers::pi * 0.55;
+  const int node = g.rootNode({{"mesh", quadMesh(g)}});
+  g.channel(node, "rotation", "LINEAR", {0, 1},
+            {float(std::sin(a)), 0, 0, float(std::cos(a)), -float(std::sin(b)), 0, 0, -float(std::cos(b))}, "VEC4");
+  Warnings w;
+  const auto model = loadModel(g.glb(), "arc.glb", DirectoryResolver(""), w, {}, Cancellation::none(), AnimationTime{0, 0.5});
+  for (size_t v = 0; v < model->vertices.size(); ++v)
+    if (model->vertexSource[v] == 3) EXPECT_NEAR(glm::distance(glm::dvec3(model->vertices[v].position), glm::dvec3(0, -1, 0)), 0, 1e-6);
 }
 
 // Eight joints a vertex (JOINTS_0/WEIGHTS_0 and JOINTS_1/WEIGHTS_1), each joint moved by the
@@ -192,8 +209,10 @@ std::vector<uint8_t> eightJointsAndEightTargets(bool animateWeights) {
       weights1.push_back(0.2f - 0.02f * k - 0.01f * v);
     }
   }
-  primitive["attributes"] = {{"JOINTS_0", g.accessor(joints0, "VEC4", 5121)}, {"JOINTS_1", g.accessor(joints1, "VEC4", 5121)},
-                             {"WEIGHTS_0", g.accessor(weights0, "VEC4")}, {"WEIGHTS_1", g.accessor(weights1, "VEC4")}};
+  primitive["attributes"] = {{"JOINTS_0", g.accessor(joints0, "VEC4", 5121)},
+                             {"JOINTS_1", g.accessor(joints1, "VEC4", 5121)},
+                             {"WEIGHTS_0", g.accessor(weights0, "VEC4")},
+                             {"WEIGHTS_1", g.accessor(weights1, "VEC4")}};
   std::vector<float> defaults;
   for (int k = 0; k < 8; ++k) {
     std::vector<float> delta(12, 0.0f);
@@ -212,7 +231,8 @@ std::vector<uint8_t> eightJointsAndEightTargets(bool animateWeights) {
     for (int c = 0; c < 16; ++c) inverseBind.push_back(static_cast<float>(glm::value_ptr(bind)[c]));
     const float s = std::sin(0.2f * j), co = std::cos(0.2f * j);
     g.channel(node, "rotation", j % 2 ? "LINEAR" : "CUBICSPLINE", {0, 1},
-              j % 2 ? std::vector<float>{0, 0, 0, 1, s, 0, 0, co} : std::vector<float>{0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, s, 0, 0, co, 0, 0, 0, 0},
+              j % 2 ? std::vector<float>{0, 0, 0, 1, s, 0, 0, co}
+                    : std::vector<float>{0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, s, 0, 0, co, 0, 0, 0, 0},
               "VEC4");
     g.channel(node, "translation", "LINEAR", {0, 1}, {0.1f * j, 0, 0, 0.1f * j, 0.3f, -0.2f * j}, "VEC3");
   }
@@ -225,7 +245,9 @@ std::vector<uint8_t> eightJointsAndEightTargets(bool animateWeights) {
     for (int part = 0; part < 6; ++part)
       for (int k = 0; k < 8; ++k) cubic.push_back(part == 1 ? 0.2f : part == 4 ? 0.9f : 0.3f * (k % 3));
     g.channel(skinned, "weights", "LINEAR", {0, 1}, linear, "SCALAR");
-    g.channel(skinned, "weights", "CUBICSPLINE", {0.5f, 2}, cubic, "SCALAR");
+    // A second skinned node of a mesh of its own (glTF allows one channel a node and path).
+    const int second = g.rootNode({{"mesh", quadMesh(g, primitive)}, {"skin", 0}});
+    g.channel(second, "weights", "CUBICSPLINE", {0.5f, 2}, cubic, "SCALAR");
   }
   return g.glb();
 }
@@ -259,34 +281,46 @@ TEST(Animation, TheRestPoseDrawsDefaultMorphWeights) {
 // A clip by index or by name (a name of digits that names none is an index); an unknown one
 // is refused naming the clips; the clips are listed with their keyframe spans.
 TEST(Animation, ClipsAreChosenByIndexOrNameAndAnUnknownOneIsRefusedWithTheList) {
-  const std::vector<uint8_t> glb = interpolationTest();
+  GeneratedGltf g;
+  const int node = g.rootNode({{"mesh", quadMesh(g)}});
+  g.gltf["animations"] = {{{"name", "left"}, {"channels", json::array()}, {"samplers", json::array()}},
+                          {{"name", "0"}, {"channels", json::array()}, {"samplers", json::array()}},
+                          {{"name", "up"}, {"channels", json::array()}, {"samplers", json::array()}}};
+  g.channel(node, "translation", "LINEAR", {0, 1}, {0, 0, 0, -1, 0, 0}, "VEC3", 0);
+  g.channel(node, "translation", "LINEAR", {0, 2}, {0, 0, 0, 0, 0, 1}, "VEC3", 1);
+  g.channel(node, "translation", "LINEAR", {0, 1}, {0, 0, 0, 0, 1, 0}, "VEC3", 2);
+  const std::vector<uint8_t> glb = g.glb();
   Warnings w;
   auto load = [&](AnimationTime t) { return loadModel(glb, "i.glb", DirectoryResolver(""), w, {}, Cancellation::none(), t); };
-  const auto byIndex = load({0, 1.75}), byName = load({std::string("every interpolation"), 1.75}), byDigits = load({std::string("0"), 1.75});
-  EXPECT_EQ(byIndex->vertices[5].position, byName->vertices[5].position);
-  EXPECT_EQ(byIndex->vertices[5].position, byDigits->vertices[5].position);
-  EXPECT_EQ(clipList(byIndex->animations), "0 'every interpolation' (0-2.5 s)");
+  auto corner = [&](AnimationTime t) { return glm::dvec3(load(t)->vertices[0].position); };
+  EXPECT_EQ(corner({2, 1}), glm::dvec3(0, 1, 0));
+  EXPECT_EQ(corner({std::string("up"), 1}), glm::dvec3(0, 1, 0));
+  EXPECT_EQ(corner({std::string("0"), 1}), glm::dvec3(0, 0, 0.5)) << "a name before an index: '0' is the second clip";
+  EXPECT_EQ(corner({std::string("2"), 1}), glm::dvec3(0, 1, 0)) << "digits that name none: an index";
+  EXPECT_EQ(corner({0, 1}), glm::dvec3(-1, 0, 0));
+  EXPECT_EQ(clipList(load({0, 0})->animations), "0 'left' (0-1 s), 1 '0' (0-2 s), 2 'up' (0-1 s)");
   try {
     load({std::string("walk"), 0});
     ADD_FAILURE() << "an unknown clip was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/model/animation/clip: the model has no animation named 'walk' (its animations: 0 'every "
-                                         "interpolation' (0-2.5 s))"),
+    EXPECT_NE(std::string(e.what()).find("/model/animation/clip: the model has no animation named 'walk' (its animations: 0 'left' "
+                                         "(0-1 s), 1 '0' (0-2 s), 2 'up' (0-1 s))"),
               std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(load({1, 0}), InputError);
+  EXPECT_THROW(load({3, 0}), InputError);
+  EXPECT_THROW(load({0, std::nan("")}), InputError);
   EXPECT_THROW(loadModel(asset("Box/Box.glb"), "Box.glb", DirectoryResolver(""), w, {}, Cancellation::none(), AnimationTime{}), InputError);
 }
 
 // Animations that cannot be evaluated are refused naming the field, quickly, before what a
 // hostile count claims is allocated.
 TEST(Animation, SamplersSkinsAndTargetsThatCannotBeEvaluatedAreRefused) {
-  auto expectRefused = [](std::vector<uint8_t> glb, const std::string& needle) {
+  auto expectRefused = [](std::vector<uint8_t> glb, const std::string& needle, const ModelLimits& limits = {}) {
     Warnings w;
     const auto start = std::chrono::steady_clock::now();
     try {
-      loadModel(glb, "hostile.glb", DirectoryResolver(""), w, {}, Cancellation::none(), AnimationTime{0, 0.5});
+      loadModel(glb, "hostile.glb", DirectoryResolver(""), w, limits, Cancellation::none(), AnimationTime{0, 0.5});
       ADD_FAILURE() << "accepted; expected " << needle;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
@@ -318,6 +352,18 @@ TEST(Animation, SamplersSkinsAndTargetsThatCannotBeEvaluatedAreRefused) {
     ReferenceGltf r = readReferenceGlb(glb);
     r.json["skins"][0]["joints"] = {r.json["skins"][0]["joints"][0]};  // one joint; the vertices name eight
     expectRefused(assembleGlb(r.json.dump(), r.bin), "/meshes/0/primitives/0/attributes/JOINTS_0: vertex 0 names joint 1; the skin has 1");
+    r = readReferenceGlb(glb);
+    r.json["accessors"][r.json["meshes"][0]["primitives"][0]["attributes"]["JOINTS_1"].get<int>()]["componentType"] = 5126;
+    expectRefused(assembleGlb(r.json.dump(), r.bin), "/attributes/JOINTS_1: must be VEC4 unsigned bytes or shorts (joint indices)");
+    r = readReferenceGlb(glb);
+    r.json["accessors"][r.json["skins"][0]["inverseBindMatrices"].get<int>()]["count"] = 7;
+    expectRefused(assembleGlb(r.json.dump(), r.bin), "/skins/0/inverseBindMatrices: must be float MAT4s, one a joint (8)");
+    r = readReferenceGlb(glb);
+    r.json["skins"][0]["joints"] = json::array();
+    for (int j = 0; j < 1'000'000; ++j) r.json["skins"][0]["joints"].push_back(0);  // 2 MB of JSON asks 128 MB of matrices
+    ModelLimits limits;
+    limits.maxDecodedBytes = 64 << 20;
+    expectRefused(assembleGlb(r.json.dump(), r.bin), "/skins/0/joints: decoding the model's geometry would take more than 64 MiB", limits);
   }
 }
 

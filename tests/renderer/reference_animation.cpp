@@ -3,8 +3,8 @@
 #include <cstring>
 #include <stdexcept>
 
-#include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gltf/glb_container.h"
@@ -105,7 +105,8 @@ struct Pose {
     if (auto v = animated(n, "rotation", 4)) r = *v;
     if (auto v = animated(n, "scale", 3)) s = *v;
     const glm::dquat q = glm::normalize(glm::dquat(r[3], r[0], r[1], r[2]));
-    return glm::translate(glm::dmat4(1), glm::dvec3(t[0], t[1], t[2])) * glm::mat4_cast(q) * glm::scale(glm::dmat4(1), glm::dvec3(s[0], s[1], s[2]));
+    return glm::translate(glm::dmat4(1), glm::dvec3(t[0], t[1], t[2])) * glm::mat4_cast(q) *
+           glm::scale(glm::dmat4(1), glm::dvec3(s[0], s[1], s[2]));
   }
 
   glm::dmat4 world(int n) const {
@@ -124,7 +125,8 @@ ReferenceGltf readReferenceGlb(const std::vector<uint8_t>& glb) {
   return {json::parse(chunks.json), std::vector<uint8_t>(chunks.bin, chunks.bin + chunks.binSize)};
 }
 
-std::vector<glm::dvec3> referencePositions(const ReferenceGltf& g, int n, int primitive, const std::optional<std::pair<int, double>>& clipTime) {
+std::vector<glm::dvec3> referencePositions(const ReferenceGltf& g, int n, int primitive,
+                                           const std::optional<std::pair<int, double>>& clipTime) {
   const Pose pose{g, clipTime};
   const json& node = g.json["nodes"][n];
   const json& mesh = g.json["meshes"][node["mesh"].get<int>()];
