@@ -104,17 +104,17 @@ std::vector<AnimationClip> animationClips(const tinygltf::Model& g) {
   return clips;
 }
 
-NodePoses::NodePoses(const tinygltf::Model& gltf, const AccessorReader& accessors, const std::optional<AnimationTime>& time,
-                     const ChargeBytes& charge, const std::string& name)
+NodePoses::NodePoses(const tinygltf::Model& gltf, const AccessorReader& accessors, const std::vector<AnimationClip>& clips,
+                     const std::optional<AnimationTime>& time, const ChargeBytes& charge, const std::string& name)
     : g_(gltf), accessors_(accessors), name_(name), animated_(gltf.nodes.size()), morphed_(gltf.nodes.size()) {
   if (!time) return;
   if (!std::isfinite(time->time)) throw InputError("/model/animation/time", "must be a finite number of seconds");
-  const int clip = clipIndex(*time);
-  animate(g_.animations[clip], clip, time->time, charge);
+  const int clip = clipIndex(clips, *time);
+  for (size_t c = 0; c < g_.animations[clip].channels.size(); ++c)
+    apply(g_.animations[clip], clip, static_cast<int>(c), time->time, charge);
 }
 
-int NodePoses::clipIndex(const AnimationTime& time) const {
-  const std::vector<AnimationClip> clips = animationClips(g_);
+int NodePoses::clipIndex(const std::vector<AnimationClip>& clips, const AnimationTime& time) {
   if (clips.empty()) throw InputError("/model/animation/clip", "the model has no animations");
   const auto unknown = [&](const std::string& what) {
     return InputError("/model/animation/clip", "the model has no animation " + what + " (its animations: " + clipList(clips) + ")");
@@ -130,10 +130,6 @@ int NodePoses::clipIndex(const AnimationTime& time) const {
       !wanted.empty() && wanted.size() < 10 && std::all_of(wanted.begin(), wanted.end(), [](unsigned char c) { return std::isdigit(c); });
   if (digits && std::stoi(wanted) < static_cast<int>(clips.size())) return std::stoi(wanted);
   throw unknown("named '" + wanted + "'");
-}
-
-void NodePoses::animate(const tinygltf::Animation& animation, int index, double time, const ChargeBytes& charge) {
-  for (size_t c = 0; c < animation.channels.size(); ++c) apply(animation, index, static_cast<int>(c), time, charge);
 }
 
 // Channel `c` of animation `index` at `time`: its sampler's keyframes read (every count

@@ -38,8 +38,9 @@ class NodePoses {
   // The rest pose without `time`; else `time`'s clip (by name, else by an index written in
   // digits) evaluated at its time, clamped to each sampler's keyframes. InputError naming the
   // field for an unknown clip, a time that is not finite, and a sampler that cannot be evaluated.
-  NodePoses(const tinygltf::Model& gltf, const AccessorReader& accessors, const std::optional<AnimationTime>& time,
-            const ChargeBytes& charge, const std::string& name);
+  // `clips` are the model's (animationClips).
+  NodePoses(const tinygltf::Model& gltf, const AccessorReader& accessors, const std::vector<AnimationClip>& clips,
+            const std::optional<AnimationTime>& time, const ChargeBytes& charge, const std::string& name);
 
   // Node `n`'s transform relative to its parent.
   glm::dmat4 local(int n) const;
@@ -49,9 +50,8 @@ class NodePoses {
   std::vector<double> weights(int n, const tinygltf::Mesh& mesh) const;
 
  private:
-  void animate(const tinygltf::Animation& animation, int index, double time, const ChargeBytes& charge);
   void apply(const tinygltf::Animation& animation, int index, int channel, double time, const ChargeBytes& charge);
-  int clipIndex(const AnimationTime& time) const;
+  static int clipIndex(const std::vector<AnimationClip>& clips, const AnimationTime& time);
   std::string where(const std::string& pointer) const { return name_ + ": " + pointer; }
 
   const tinygltf::Model& g_;

@@ -46,8 +46,7 @@ class Loader {
     readMaterials();
     defaultMaterial_ = static_cast<int>(m_->materials.size());
     m_->animations = animationClips(g_);
-    poses_.emplace(
-        g_, accessors_, animation_, [this](std::optional<uint64_t> bytes, const std::string& at) { chargeBytes(bytes, at); }, name_);
+    poses_.emplace(g_, accessors_, m_->animations, animation_, charge_, name_);
     m_->cameras.resize(g_.cameras.size());
     for (int root : sceneRoots()) visit(root, glm::dmat4(1.0), 0);
     if (usesDefaultMaterial_) m_->materials.push_back(Material{"default"});
@@ -641,12 +640,13 @@ class Loader {
   // Skin `skin`'s joint matrices, computed once a skin (they do not depend on the node that
   // draws it).
   const std::vector<glm::dmat4>& jointsOf(int skin) {
-    auto& joints = jointsOfSkin_[skin];
-    if (!joints)
-      joints = jointMatrices(
-          g_, skin, accessors_, [this](int n) { return worldOf(n); },
-          [this](std::optional<uint64_t> bytes, const std::string& at) { chargeBytes(bytes, at); }, name_);
-    return *joints;
+    auto it = jointsOfSkin_.find(skin);
+    if (it == jointsOfSkin_.end())
+      it = jointsOfSkin_
+               .emplace(skin, jointMatrices(
+                                  g_, skin, accessors_, [this](int n) { return worldOf(n); }, charge_, name_))
+               .first;
+    return it->second;
   }
 
   // Node `n`'s world transform in the pose, through its first parent (a joint has one place),
@@ -686,8 +686,8 @@ class Loader {
   // triangle limit, and the bytes it decodes (each
   // attribute as up to four floats, its indices read and triangulated, the vertices built)
   // against the model's budget, once for each of the `copies` placed; and what posing it
-  // reads: the targets its weights move, and a skinned primitive's joints, weights and a
-  // matrix a vertex. A 460-byte file can declare 10^8-element accessors.
+  // reads: the targets its weights move, and a skinned primitive's joints and weights. A
+  // 460-byte file can declare 10^8-element accessors.
   void chargePrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, uint64_t copies, const MeshPose& pose) {
     uint64_t bytes = 0;
     auto add = [&](std::optional<uint64_t> b, const std::string& what) {
@@ -695,23 +695,21 @@ class Loader {
       if (!total) throw InputError(where(what), "the element count overflows 64 bits", InputErrorKind::TooLarge);
       bytes = *total;
     };
-    for (const char* name : kDecodedAttributes)
-      if (const int index = attribute(p, name); index >= 0)
-        add(checkedMul(accessors_.accessor(index, at + "/attributes/" + name).count, 4 * sizeof(float)),
-            "/accessors/" + std::to_string(index) + "/count");
-    for (size_t k = 0; k < p.targets.size(); ++k)
-      for (const char* name : kMorphedAttributes)
-        if (const auto it = targetMoves(pose.weights, k) ? p.targets[k].find(name) : p.targets[k].end(); it != p.targets[k].end())
-          add(checkedMul(accessors_.accessor(it->second, at + "/targets/" + std::to_string(k) + "/" + name).count, 3 * sizeof(float)),
-              "/accessors/" + std::to_string(it->second) + "/count");
-    const uint64_t vertexCount = accessors_.accessor(positionAccessor, at + "/attributes/POSITION").count;
-    if (pose.skins(p)) {
-      for (const char* name : kSkinAttributes)
+    auto addAttributes = [&](const auto& names) {
+      for (const char* name : names)
         if (const int index = attribute(p, name); index >= 0)
           add(checkedMul(accessors_.accessor(index, at + "/attributes/" + name).count, 4 * sizeof(float)),
               "/accessors/" + std::to_string(index) + "/count");
-      add(checkedMul(vertexCount, sizeof(glm::dmat4) + sizeof(double)), at);
-    }
+    };
+    addAttributes(kDecodedAttributes);
+    if (pose.skins(p)) addAttributes(kSkinAttributes);
+    for (size_t k = 0; k < p.targets.size(); ++k)
+      for (const MorphedAttribute& morphed : kMorphedAttributes)
+        if (const auto it = targetMoves(pose.weights, k) ? p.targets[k].find(morphed.name) : p.targets[k].end(); it != p.targets[k].end())
+          add(checkedMul(accessors_.accessor(it->second, at + "/targets/" + std::to_string(k) + "/" + morphed.name).count,
+                         3 * sizeof(float)),
+              "/accessors/" + std::to_string(it->second) + "/count");
+    const uint64_t vertexCount = accessors_.accessor(positionAccessor, at + "/attributes/POSITION").count;
     const uint64_t indexCount = p.indices >= 0 ? accessors_.accessor(p.indices, at + "/indices").count : vertexCount;
     if (p.indices >= 0) add(checkedMul(indexCount, 2 * sizeof(uint32_t)), "/accessors/" + std::to_string(p.indices) + "/count");
     const uint64_t triangles = elementCount(p.mode, indexCount);
@@ -777,8 +775,6 @@ class Loader {
     }
   }
 
-  // The Primitive of a glTF primitive: its material (the default one where it names none) and
-  // the attributes it has; where its indices lie is the caller's.
   // The UV set a primitive's tangent frame follows: its material's normal map's (the texture a
   // frame is for), else the anisotropy texture's, else TEXCOORD_0.
   int tangentUvSet(const tinygltf::Primitive& p) const {
@@ -830,6 +826,8 @@ class Loader {
     return tangents;
   }
 
+  // The Primitive of a glTF primitive: its material (the default one where it names none) and
+  // the attributes it has; where its indices lie is the caller's.
   Primitive primitiveOf(const tinygltf::Primitive& p, const VertexAttributes& a) {
     Primitive prim;
     prim.material = p.material >= 0 && p.material < defaultMaterial_ ? p.material : useDefaultMaterial();
@@ -1011,10 +1009,11 @@ class Loader {
   uint64_t nodeInstances_ = 0, decodedBytes_ = 0;
   uint64_t elementsPlaced_ = 0;  // triangles, segments and points charged so far (chargePrimitive)
   std::optional<AnimationTime> animation_;
-  std::optional<NodePoses> poses_;                                      // every node's transform and weights in the pose drawn
-  std::vector<std::optional<glm::dmat4>> worlds_;                       // worldOf's, by node
-  std::vector<int> parents_;                                            // by node: the first that names it a child; -1 for none
-  std::map<int, std::optional<std::vector<glm::dmat4>>> jointsOfSkin_;  // jointsOf's, by skin
+  std::optional<NodePoses> poses_;                       // every node's transform and weights in the pose drawn
+  std::vector<std::optional<glm::dmat4>> worlds_;        // worldOf's, by node
+  std::vector<int> parents_;                             // by node: the first that names it a child; -1 for none
+  std::map<int, std::vector<glm::dmat4>> jointsOfSkin_;  // jointsOf's, by skin
+  const ChargeBytes charge_ = [this](std::optional<uint64_t> bytes, const std::string& at) { chargeBytes(bytes, at); };
   Model* m_ = nullptr;
   // KHR_materials_pbrSpecularGlossiness: the images converted so far, by their sources and
   // factors (base colour, metallic-roughness), and the decoding they may still spend.

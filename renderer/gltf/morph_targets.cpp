@@ -9,18 +9,15 @@ void applyMorphTargets(VertexAttributes& a, const tinygltf::Primitive& p, std::s
   for (size_t k = 0; k < p.targets.size(); ++k) {
     if (!targetMoves(weights, k)) continue;
     const float w = static_cast<float>(weights[k]);
-    for (const char* attribute : kMorphedAttributes) {
-      const auto it = p.targets[k].find(attribute);
-      if (it == p.targets[k].end()) continue;
-      const std::string here = at + "/targets/" + std::to_string(k) + "/" + attribute;
-      // TANGENT's delta is a direction's (xyz); its w, the handedness, stays.
-      std::vector<float>& values = attribute[0] == 'P' ? a.position : attribute[0] == 'N' ? a.normal : a.tangent;
-      if (values.empty()) continue;
+    for (const MorphedAttribute& attribute : kMorphedAttributes) {
+      const auto it = p.targets[k].find(attribute.name);
+      std::vector<float>& values = a.*attribute.values;
+      if (it == p.targets[k].end() || values.empty()) continue;
+      const std::string here = at + "/targets/" + std::to_string(k) + "/" + attribute.name;
       if (accessors.accessor(it->second, here).count != a.count) throw InputError(name + ": " + here, "count differs from POSITION's");
-      const size_t stride = attribute[0] == 'T' ? 4 : 3;
       const std::vector<float> delta = accessors.readFloats(it->second, 3, here);
       for (size_t i = 0; i < a.count; ++i)
-        for (size_t c = 0; c < 3; ++c) values[i * stride + c] += w * delta[i * 3 + c];
+        for (size_t c = 0; c < 3; ++c) values[i * attribute.stride + c] += w * delta[i * 3 + c];
     }
   }
 }

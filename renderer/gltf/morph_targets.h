@@ -11,8 +11,16 @@
 
 namespace lucent {
 
-// The target attributes a morph moves; a target's others (TEXCOORD_n, COLOR_n) are not drawn.
-inline constexpr const char* kMorphedAttributes[] = {"POSITION", "NORMAL", "TANGENT"};
+// The target attributes a morph moves, each a VEC3 delta to the primitive's attribute of that
+// name (`stride` floats a vertex there: TANGENT's w, the handedness, stays); a target's others
+// (TEXCOORD_n, COLOR_n) are not drawn.
+struct MorphedAttribute {
+  const char* name;
+  std::vector<float> VertexAttributes::*values;
+  size_t stride;
+};
+inline constexpr MorphedAttribute kMorphedAttributes[] = {
+    {"POSITION", &VertexAttributes::position, 3}, {"NORMAL", &VertexAttributes::normal, 3}, {"TANGENT", &VertexAttributes::tangent, 4}};
 
 // Whether target `k` moves anything at `weights` (a weight of 0 is not read).
 inline bool targetMoves(std::span<const double> weights, size_t k) { return k < weights.size() && weights[k] != 0; }

@@ -1,5 +1,8 @@
 #include "gltf/skinning.h"
 
+#include <cmath>
+#include <optional>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/checked_math.h"
@@ -34,40 +37,54 @@ std::vector<glm::dmat4> jointMatrices(const tinygltf::Model& g, int skin, const 
   return joints;
 }
 
+namespace {
+
+// One pair of JOINTS_n and WEIGHTS_n, read and checked against the vertices.
+struct Influences {
+  std::vector<float> joint, weight;  // 4 a vertex
+  std::string jointsAt;
+};
+
+std::optional<Influences> influences(const VertexAttributes& a, const tinygltf::Primitive& p, int set, const AccessorReader& accessors,
+                                     const std::string& name, const std::string& at) {
+  const char *jointsName = kSkinAttributes[2 * set], *weightsName = kSkinAttributes[2 * set + 1];
+  const auto jointsIt = p.attributes.find(jointsName), weightsIt = p.attributes.find(weightsName);
+  if (jointsIt == p.attributes.end() || weightsIt == p.attributes.end()) return std::nullopt;
+  const std::string jointsAt = at + "/attributes/" + jointsName, weightsAt = at + "/attributes/" + weightsName;
+  const tinygltf::Accessor& ja = accessors.accessor(jointsIt->second, jointsAt);
+  if (ja.type != TINYGLTF_TYPE_VEC4 || ja.normalized ||
+      (ja.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ja.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT))
+    throw InputError(name + ": " + jointsAt, "must be VEC4 unsigned bytes or shorts (joint indices)");
+  if (ja.count != a.count) throw InputError(name + ": " + jointsAt, "count differs from POSITION's");
+  if (accessors.accessor(weightsIt->second, weightsAt).count != a.count)
+    throw InputError(name + ": " + weightsAt, "count differs from POSITION's");
+  return Influences{accessors.readFloats(jointsIt->second, 4, jointsAt), accessors.readFloats(weightsIt->second, 4, weightsAt), jointsAt};
+}
+
+}  // namespace
+
 void skinVertices(VertexAttributes& a, const tinygltf::Primitive& p, const std::vector<glm::dmat4>& joints, const AccessorReader& accessors,
                   const std::string& name, const std::string& at) {
-  std::vector<glm::dmat4> skinned(a.count, glm::dmat4(0.0));
-  std::vector<double> total(a.count, 0.0);
-  for (int set = 0; set < 2; ++set) {
-    const auto jointsIt = p.attributes.find(kSkinAttributes[2 * set]), weightsIt = p.attributes.find(kSkinAttributes[2 * set + 1]);
-    if (jointsIt == p.attributes.end() || weightsIt == p.attributes.end()) continue;
-    const std::string jointsAt = at + "/attributes/" + kSkinAttributes[2 * set],
-                      weightsAt = at + "/attributes/" + kSkinAttributes[2 * set + 1];
-    const tinygltf::Accessor& ja = accessors.accessor(jointsIt->second, jointsAt);
-    if (ja.type != TINYGLTF_TYPE_VEC4 || ja.normalized ||
-        (ja.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ja.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT))
-      throw InputError(name + ": " + jointsAt, "must be VEC4 unsigned bytes or shorts (joint indices)");
-    if (ja.count != a.count) throw InputError(name + ": " + jointsAt, "count differs from POSITION's");
-    if (accessors.accessor(weightsIt->second, weightsAt).count != a.count)
-      throw InputError(name + ": " + weightsAt, "count differs from POSITION's");
-    const std::vector<float> index = accessors.readFloats(jointsIt->second, 4, jointsAt);
-    const std::vector<float> weight = accessors.readFloats(weightsIt->second, 4, weightsAt);
-    for (size_t i = 0; i < a.count; ++i)
-      for (int k = 0; k < 4; ++k) {
-        const double w = weight[i * 4 + k];
-        if (!(w > 0)) continue;  // negative or NaN weights move nothing
-        const float j = index[i * 4 + k];
-        if (!(j >= 0 && j < static_cast<float>(joints.size())))
-          throw InputError(name + ": " + jointsAt, "vertex " + std::to_string(i) + " names joint " +
-                                                       std::to_string(static_cast<int64_t>(j)) + "; the skin has " +
-                                                       std::to_string(joints.size()));
-        skinned[i] += w * joints[static_cast<size_t>(j)];
-        total[i] += w;
-      }
-  }
+  std::vector<Influences> sets;
+  for (int set = 0; set < 2; ++set)
+    if (std::optional<Influences> s = influences(a, p, set, accessors, name, at)) sets.push_back(std::move(*s));
   for (size_t i = 0; i < a.count; ++i) {
-    if (!(total[i] > 0) || !std::isfinite(total[i])) continue;
-    const glm::dmat4 s = skinned[i] / total[i];
+    glm::dmat4 sum(0.0);
+    double total = 0;
+    for (const Influences& s : sets)
+      for (int k = 0; k < 4; ++k) {
+        const double w = s.weight[i * 4 + k];
+        if (!(w > 0)) continue;  // negative or NaN weights move nothing
+        const float j = s.joint[i * 4 + k];
+        if (!(j >= 0 && j < static_cast<float>(joints.size())))
+          throw InputError(name + ": " + s.jointsAt, "vertex " + std::to_string(i) + " names joint " +
+                                                         std::to_string(static_cast<int64_t>(j)) + "; the skin has " +
+                                                         std::to_string(joints.size()));
+        sum += w * joints[static_cast<size_t>(j)];
+        total += w;
+      }
+    if (!(total > 0) || !std::isfinite(total)) continue;
+    const glm::dmat4 s = sum / total;
     const glm::dvec3 p3 = glm::dvec3(s * glm::dvec4(a.position[i * 3], a.position[i * 3 + 1], a.position[i * 3 + 2], 1.0));
     for (int c = 0; c < 3; ++c) a.position[i * 3 + c] = static_cast<float>(p3[c]);
     if (!a.normal.empty()) {
