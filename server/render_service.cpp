@@ -220,6 +220,8 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   }
   out.timings.push_back({"render", renderMs});
   out.cache["gpu"] = s.gpuSceneReused ? "hit" : "miss";
+  out.cache["gbuffer"] = s.gbufferReused ? "hit" : "miss";
+  out.cache["shadows"] = s.shadowViews == 0 ? "none" : s.shadowsReused ? "hit" : "miss";
   out.cache["environment"] = s.environment;
 
   const auto encodeStart = Clock::now();

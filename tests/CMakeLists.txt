@@ -14,6 +14,7 @@ add_executable(renderer_tests
   renderer/shading_reference.cpp
   renderer/reference_occluders.cpp
   renderer/shadow_test.cpp
+  renderer/frame_reuse_test.cpp
   renderer/shading_accuracy_test.cpp
   renderer/stress_test.cpp
   renderer/layer_test.cpp

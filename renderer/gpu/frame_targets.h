@@ -7,6 +7,7 @@
 
 #include <vulkan/vulkan_raii.hpp>
 
+#include "gpu/frame_reuse.h"
 #include "gpu/gpu_types.h"
 #include "gpu/vulkan_context.h"
 
@@ -91,6 +92,9 @@ struct FrameTargets {
   void recordToGeneral(const vk::raii::CommandBuffer& cmd) const;
 
   FrameShape shape;
+  // What the G-buffer (depth and gb targets) was last drawn from (frame_reuse.h): empty while
+  // it holds nothing a frame can take, before its first frame and while one draws it.
+  DrawnInputs gbufferDrawnFrom;
   Image depth;
   std::array<Image, kGbufferTargets> gbuffer;  // a layer's only where the frame has it
   Image radiance;                              // the resolve's input: SSAA's samples, blended surfaces' destination

@@ -1,5 +1,6 @@
 #include "gpu/gpu_scene.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -10,6 +11,8 @@
 
 namespace lucent {
 namespace {
+
+std::atomic<uint64_t> nextSerial{1};  // GpuScene::serial
 
 Buffer uploadBuffer(const VulkanContext& vulkan, const void* data, size_t bytes, vk::BufferUsageFlags usage) {
   Buffer b = vulkan.createBuffer(bytes, usage);
@@ -67,7 +70,8 @@ bool mayBlend(const Model& model, int index) {
 
 }  // namespace
 
-GpuScene::GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> model) : vulkan_(vulkan), model_(std::move(model)) {
+GpuScene::GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> model)
+    : vulkan_(vulkan), serial_(nextSerial++), model_(std::move(model)) {
   vertices_ =
       uploadBuffer(vulkan, model_->vertices.data(), model_->vertices.size() * sizeof(Vertex), vk::BufferUsageFlagBits::eVertexBuffer);
   indices_ = uploadBuffer(vulkan, model_->indices.data(), model_->indices.size() * sizeof(uint32_t), vk::BufferUsageFlagBits::eIndexBuffer);

@@ -35,6 +35,9 @@ class GpuScene {
   GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> model);
 
   const Model& model() const { return *model_; }
+  // This GpuScene's number, one of its own among every GpuScene the process makes: what a kept
+  // frame names its scene by (frame_reuse.h), as an address can be another's once it is freed.
+  uint64_t serial() const { return serial_; }
   const Buffer& vertices() const { return vertices_; }
   const Buffer& indices() const { return indices_; }
   // Model::pointsAndLines' vertices and indices.
@@ -57,6 +60,7 @@ class GpuScene {
 
  private:
   const VulkanContext& vulkan_;
+  uint64_t serial_;
   std::shared_ptr<const Model> model_;
   Buffer vertices_, indices_, pointAndLineVertices_, pointAndLineIndices_;
   std::vector<glm::vec3> primitiveCentres_;

@@ -12,6 +12,9 @@ struct RenderStats {
   uint32_t lightsLeftUnshadowed = 0;  // lights that cast but found no room (limits.md)
   bool translucencyPath = false;      // the translucency variant of the lighting pass ran
   bool gpuSceneReused = false;
+  // The frame took the G-buffer or the shadow maps a frame before it drew, as it would have
+  // drawn the same (renderer/gpu/frame_reuse.h): a re-shade.
+  bool gbufferReused = false, shadowsReused = false;
   const char* environment = "none";  // "none", "hit" (on the device already) or "miss" (computed: environmentMs)
   double environmentMs = 0;
   uint64_t decodedTextureBytes = 0;

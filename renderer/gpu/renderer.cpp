@@ -12,6 +12,7 @@
 #include "gpu/environment_maps.h"
 #include "gpu/forward_pass.h"
 #include "gpu/frame_descriptors.h"
+#include "gpu/frame_reuse.h"
 #include "gpu/frame_targets.h"
 #include "gpu/gbuffer_pass.h"
 #include "gpu/gpu_types.h"
@@ -87,6 +88,17 @@ FrameShape frameShape(const OutputDescription& o, uint32_t layers, const std::ve
           anyBlended,
           floatOutput ? GbufferPrecision::Float : GbufferPrecision::Display,
           fittedLayers(layers)};
+}
+
+uint64_t internalPixels(const FrameShape& shape) { return uint64_t(shape.internal.width) * shape.internal.height; }
+
+// A kept G-buffer or shadow map was written by an earlier submission: its writes are made
+// visible to the passes that read them, as a drawn one's are by its render pass's dependency.
+void recordKeptReads(const vk::raii::CommandBuffer& cmd) {
+  using S = vk::PipelineStageFlagBits;
+  using A = vk::AccessFlagBits;
+  const vk::MemoryBarrier written(A::eColorAttachmentWrite | A::eDepthStencilAttachmentWrite, A::eShaderRead);
+  cmd.pipelineBarrier(S::eColorAttachmentOutput | S::eLateFragmentTests, S::eComputeShader | S::eFragmentShader, {}, written, {}, {});
 }
 
 // The frame's shadow views: none where no light casts, or where nothing would show a shadow:
@@ -168,6 +180,7 @@ struct Renderer::Impl {
                        const Cancellation& cancel);
   GpuScene& gpuScene(const std::shared_ptr<const Model>& model, bool& reused);
   FrameTargets& targets(const FrameShape& shape);
+  void trimKeptTargets(uint64_t morePixels);
   template <typename T>
   void upload(Buffer& buffer, const std::vector<T>& values, vk::BufferUsageFlags usage);
   // What a frame binds and which variants it runs, settled before it is recorded.
@@ -193,8 +206,12 @@ struct Renderer::Impl {
                           std::vector<bool> blended, const GpuEnvironment* environment, const ShadowMaps* shadowMaps,
                           FrameDescriptors& descriptors, const FrameTargets& t);
   const GpuEnvironment* environment(const ResolvedScene& scene, const FileResolver& files, const Cancellation& cancel, RenderStats& stats);
+  // What the frame draws of the passes that a kept result can stand for (frame_reuse.h).
+  struct Redrawn {
+    bool shadows, gbuffer;
+  };
   void recordFrame(const vk::raii::CommandBuffer& cmd, const GpuScene& gpu, const std::vector<gpu::MaterialData>& materials,
-                   const ShadowViews& shadows, const FrameBindings& b, const FrameTargets& t);
+                   const ShadowViews& shadows, const FrameBindings& b, const FrameTargets& t, Redrawn redrawn);
 
   RendererOptions options;
   VulkanContext vulkan;
@@ -209,7 +226,10 @@ struct Renderer::Impl {
   Image placeholderTexture;
   Buffer frameBuffer, materialBuffer, lightBuffer, counterBuffer, shadowViewBuffer;
   std::list<std::pair<const Model*, std::unique_ptr<GpuScene>>> scenes;  // most recent first
-  std::unique_ptr<FrameTargets> frameTargets;
+  // The targets of the last frames, most recent first, their internal pixels together at most
+  // kKeptTargetPixels: a frame of a kept shape takes its targets, and its G-buffer where it
+  // would draw the same (the preview page's 256^2 and 512^2 frames are kept side by side).
+  std::list<std::unique_ptr<FrameTargets>> keptTargets;
   std::mutex mutex;  // one frame at a time: the per-frame buffers are shared
 };
 
@@ -240,11 +260,21 @@ GpuScene& Renderer::Impl::gpuScene(const std::shared_ptr<const Model>& model, bo
 }
 
 FrameTargets& Renderer::Impl::targets(const FrameShape& shape) {
-  if (!frameTargets || !(frameTargets->shape == shape)) {
-    frameTargets.reset();  // its memory first, then the new targets'
-    frameTargets = std::make_unique<FrameTargets>(vulkan, gbufferPass.renderPass(shape), forwardPass.renderPass(), shape);
-  }
-  return *frameTargets;
+  if (auto* kept = findAndRaise(keptTargets, [&](const auto& t) { return t->shape == shape; })) return **kept;
+  trimKeptTargets(internalPixels(shape));  // their memory first, then the new targets'
+  keptTargets.push_front(std::make_unique<FrameTargets>(vulkan, gbufferPass.renderPass(shape), forwardPass.renderPass(), shape));
+  return *keptTargets.front();
+}
+
+// Frees the least recently used targets until those kept, and `morePixels` besides, fit
+// kKeptTargetPixels: a frame larger than that keeps none.
+void Renderer::Impl::trimKeptTargets(uint64_t morePixels) {
+  const auto pixels = [&] {
+    uint64_t n = morePixels;
+    for (const auto& t : keptTargets) n += internalPixels(t->shape);
+    return n;
+  };
+  while (!keptTargets.empty() && pixels() > kKeptTargetPixels) keptTargets.pop_back();
 }
 
 // Grows `buffer` (to twice its size, at least) when `values` do not fit, then copies them in.
@@ -317,16 +347,18 @@ Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, con
 }
 
 // One command buffer for the whole frame: shadow maps -> G-buffer -> lighting -> forward -> SSAA
-// resolve or FXAA -> read-back.
+// resolve or FXAA -> read-back; the shadow maps and the G-buffer only where `redrawn` says.
 void Renderer::Impl::recordFrame(const vk::raii::CommandBuffer& cmd, const GpuScene& gpu, const std::vector<gpu::MaterialData>& materials,
-                                 const ShadowViews& shadows, const FrameBindings& b, const FrameTargets& t) {
+                                 const ShadowViews& shadows, const FrameBindings& b, const FrameTargets& t, Redrawn redrawn) {
   using S = vk::PipelineStageFlagBits;
   timestamps.reset(cmd);
   timestamps.write(cmd, S::eTopOfPipe, StageTimestamps::kStart);
-  if (b.shadowMaps) shadowPass.record(cmd, *b.shadowMaps, shadows.views, gpu, materials, b.gbufferSets, b.blended);
+  if (b.shadowMaps && redrawn.shadows) shadowPass.record(cmd, *b.shadowMaps, shadows.views, gpu, materials, b.gbufferSets, b.blended);
   timestamps.write(cmd, S::eBottomOfPipe, StageTimestamps::kShadows);
   t.recordToGeneral(cmd);
-  gbufferPass.record(cmd, t, gpu, materials, b.gbufferSets, b.blended, pointAndLineSizes(t.shape, vulkan.widest()).lineWidth);
+  if (redrawn.gbuffer)
+    gbufferPass.record(cmd, t, gpu, materials, b.gbufferSets, b.blended, pointAndLineSizes(t.shape, vulkan.widest()).lineWidth);
+  if (!redrawn.gbuffer || !redrawn.shadows) recordKeptReads(cmd);
   timestamps.write(cmd, S::eBottomOfPipe, StageTimestamps::kGbuffer);
   lightingPass.record(cmd, b.lightingSet, b.lighting, b.output, t.shape.internal);
   timestamps.write(cmd, S::eComputeShader, StageTimestamps::kLighting);
@@ -358,7 +390,7 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   upload(lightBuffer, lightTable(scene, shadows), vk::BufferUsageFlagBits::eStorageBuffer);
   const auto resolution = static_cast<uint32_t>(scene.shadows.resolution);
   upload(shadowViewBuffer, shadowViewTable(shadows, resolution), vk::BufferUsageFlagBits::eStorageBuffer);
-  const ShadowMaps* shadowMaps = shadows.empty() ? nullptr : &shadowPass.maps(resolution, static_cast<uint32_t>(shadows.views.size()));
+  ShadowMaps* shadowMaps = shadows.empty() ? nullptr : &shadowPass.maps(resolution, static_cast<uint32_t>(shadows.views.size()));
   const uint32_t layers = gbufferLayers(gpu.model(), materials, blended);
   FrameTargets& t = targets(frameShape(scene.output, layers, blended));
   stats.gbufferLayersLeftOut = layers & ~t.shape.layers;
@@ -372,7 +404,20 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   FrameDescriptors descriptors(vulkan.device(), static_cast<uint32_t>(materials.size()));
   const FrameBindings bindings = bindFrame(gpu, scene, materials, blended, environment, shadowMaps, descriptors, t);
   const auto frameStart = Clock::now();
-  vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordFrame(cmd, gpu, materials, shadows, bindings, t); });
+  // A kept G-buffer or shadow map is taken where this frame's pass would draw the same
+  // (frame_reuse.h); one about to be redrawn holds nothing until its frame has run.
+  const DrawnInputs gbufferDrawn =
+      gbufferInputs(gpu.serial(), frame, materials, blended, pointAndLineSizes(t.shape, vulkan.widest()).lineWidth);
+  const DrawnInputs shadowsDrawn = shadowInputs(gpu.serial(), shadowViewTable(shadows, resolution), materials, blended);
+  // The forward pass writes the blended surfaces' depth into the G-buffer's: that one is not kept.
+  const Redrawn redrawn{!shadowMaps || shadowMaps->drawnFrom != shadowsDrawn, t.shape.blended || t.gbufferDrawnFrom != gbufferDrawn};
+  if (redrawn.gbuffer) t.gbufferDrawnFrom.clear();
+  if (shadowMaps && redrawn.shadows) shadowMaps->drawnFrom.clear();
+  vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordFrame(cmd, gpu, materials, shadows, bindings, t, redrawn); });
+  if (!t.shape.blended) t.gbufferDrawnFrom = gbufferDrawn;
+  if (shadowMaps) shadowMaps->drawnFrom = shadowsDrawn;
+  stats.gbufferReused = !redrawn.gbuffer;
+  stats.shadowsReused = shadowMaps && !redrawn.shadows;
 
   // Statistics, and the image.
   timestamps.read(stats, msSince(frameStart));
@@ -387,7 +432,7 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   RenderedFrame out{readBack(t, scene.output), stats, leftOutLayerWarnings(stats.gbufferLayersLeftOut)};
   // A large frame's targets are not kept for the next: a 4096^2 EXR's are gigabytes, and a
   // service keeps a renderer for each worker.
-  if (uint64_t(t.shape.internal.width) * t.shape.internal.height > kKeptTargetPixels) frameTargets.reset();
+  trimKeptTargets(0);
   if (uint64_t(resolution) * resolution * shadows.views.size() > kKeptTargetPixels) shadowPass.release();
   out.stats.totalMs = msSince(start);
   return out;

@@ -8,7 +8,8 @@
 // light culling, compute; without SSAA or blended surfaces it also exposes, tone-maps and
 // encodes) -> forward pass (blended surfaces, back to front) -> resolve and/or FXAA ->
 // read-back, each pass a type of its own (gbuffer_pass.h, lighting_pass.h, forward_pass.h,
-// post_pass.h, readback.h).
+// post_pass.h, readback.h). A frame that changes only what the lighting reads takes the
+// G-buffer and shadow maps the frame before drew (frame_reuse.h): a re-shade.
 #include <memory>
 
 #include "core/cancellation.h"
@@ -35,8 +36,10 @@ struct RenderedFrame : RenderedImage {
   Warnings warnings;  // what the frame drew otherwise than its scene asks (`lucent render` says them)
 };
 
-// Frames of at most this many internal pixels keep their targets for the next frame of the
-// same shape; larger ones free them when done (limits.md).
+// The targets of the last frames are kept, one set a shape, while their internal pixels
+// together are at most this many: a frame of a kept shape takes them, and re-shades their
+// G-buffer where it would draw the same (frame_reuse.h); a larger frame frees them when done
+// (limits.md).
 inline constexpr uint64_t kKeptTargetPixels = 2048 * 2048;
 
 class Renderer {

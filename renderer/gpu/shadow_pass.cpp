@@ -98,7 +98,7 @@ ShadowPass::ShadowPass(const VulkanContext& vulkan, const GbufferPass& gbuffer) 
   });
 }
 
-const ShadowMaps& ShadowPass::maps(uint32_t resolution, uint32_t views) {
+ShadowMaps& ShadowPass::maps(uint32_t resolution, uint32_t views) {
   if (!maps_ || maps_->resolution != resolution || maps_->layers != views) {
     maps_.reset();  // its memory first, then the new maps'
     maps_ = std::make_unique<ShadowMaps>(vulkan_, renderPass_, resolution, views);

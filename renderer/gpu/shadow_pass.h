@@ -12,6 +12,7 @@
 
 #include <vulkan/vulkan_raii.hpp>
 
+#include "gpu/frame_reuse.h"
 #include "gpu/gbuffer_pass.h"
 #include "gpu/gpu_scene.h"
 #include "gpu/gpu_types.h"
@@ -25,7 +26,8 @@ struct ShadowMaps {
   ShadowMaps(const VulkanContext& vulkan, const vk::raii::RenderPass& pass, uint32_t resolution, uint32_t layers);
 
   uint32_t resolution, layers;
-  Image depth;  // a 2D array, its view over every layer
+  DrawnInputs drawnFrom;  // what the maps were last drawn from (frame_reuse.h); empty: nothing
+  Image depth;            // a 2D array, its view over every layer
   std::vector<vk::raii::ImageView> layerViews;
   std::vector<vk::raii::Framebuffer> framebuffers;
 };
@@ -36,7 +38,7 @@ class ShadowPass {
   ShadowPass(const VulkanContext& vulkan, const GbufferPass& gbuffer);
 
   // Maps for `views` layers at `resolution`, kept for the next frame of the same size.
-  const ShadowMaps& maps(uint32_t resolution, uint32_t views);
+  ShadowMaps& maps(uint32_t resolution, uint32_t views);
   // Frees the maps (a large frame's do not stay).
   void release() { maps_.reset(); }
 

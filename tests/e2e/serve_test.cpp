@@ -329,7 +329,7 @@ TEST_F(Serve, AnUploadedEnvironmentLightsTheModelAndIsKept) {
   EXPECT_NE(problemOf(bad).dump().find("sky.hdr"), std::string::npos) << bad->body;
 }
 
-TEST_F(Serve, TheModelCacheSkipsParseUploadAndBakeForANewMaterial) {
+TEST_F(Serve, TheModelCacheSkipsParseUploadBakeAndGbufferForANewTranslucency) {
   auto c = server->client();
   auto scene = [](double power) {
     return sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"power": )" + std::to_string(power) +
@@ -337,10 +337,11 @@ TEST_F(Serve, TheModelCacheSkipsParseUploadAndBakeForANewMaterial) {
   };
   auto first = c.Post("/v1/render", multipart(scene(2), {{"bunny.glb", kBunny}}));
   ASSERT_EQ(first->status, 200) << first->body;
-  EXPECT_EQ(first->get_header_value("X-Lucent-Cache"), "bake=miss, environment=miss, gpu=miss, model=miss");
+  EXPECT_EQ(first->get_header_value("X-Lucent-Cache"), "bake=miss, environment=miss, gbuffer=miss, gpu=miss, model=miss, shadows=miss");
   auto second = c.Post("/v1/render", multipart(scene(6), {{"bunny.glb", kBunny}}));
   ASSERT_EQ(second->status, 200);
-  EXPECT_EQ(second->get_header_value("X-Lucent-Cache"), "bake=reused, environment=hit, gpu=hit, model=hit");
+  // A new power is a re-shade: the G-buffer and the shadow maps are the first frame's.
+  EXPECT_EQ(second->get_header_value("X-Lucent-Cache"), "bake=reused, environment=hit, gbuffer=hit, gpu=hit, model=hit, shadows=hit");
   EXPECT_NE(first->body, second->body) << "a new power, a new image";
   const std::string m = metrics();
   EXPECT_EQ(metric(m, R"(lucent_cache_requests_total{cache="model",result="hit"})"), 1);
