@@ -1,7 +1,8 @@
 // Drives `lucent serve` on loopback with its own HTTP clients (cpp-httplib) and prints
 // requests per second and p50/p99 latency for: thumbnails of distinct models; a material
 // preview (one model, a new translucency power each request) with the model cache on and
-// off, side by side; and a burst that overflows the queue.
+// off, side by side; the preview page's sliders, each moved alone over an uploaded model
+// (the server's render time, and whether it re-shaded); and a burst that overflows the queue.
 //   build/bench/serve_bench [rounds]
 #include <fcntl.h>
 #include <signal.h>
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -136,6 +138,97 @@ httplib::Result preview(httplib::Client& c, const std::string& model, int k) {
                 httplib::MultipartFormDataItems{{"scene", scene, "", "application/json"}, {"bunny.glb", model, "bunny.glb", ""}});
 }
 
+// The preview page's scene (server/preview/index.html) over an uploaded model: a key light and a
+// back light, a translucent material whose thickness is baked, at `size` (512: FXAA, as the page
+// asks once a slider settles; 256: none, while it moves).
+struct PageScene {
+  int size = 512;
+  double power = 4, keyIntensity = 2.5, rigTurn = 0, base = 0.8, azimuth = 30;
+  std::string json(const std::string& id) const {
+    auto travel = [](double azimuthDeg, double elevationDeg) {
+      const double a = azimuthDeg * M_PI / 180, e = elevationDeg * M_PI / 180;
+      return "[" + std::to_string(-std::sin(a) * std::cos(e)) + ", " + std::to_string(-std::sin(e)) + ", " +
+             std::to_string(-std::cos(a) * std::cos(e)) + "]";
+    };
+    const std::string b = std::to_string(base);
+    return R"({"model": {"id": ")" + id + R"("}, "camera": {"frame": {"azimuth": )" + std::to_string(azimuth) +
+           R"(, "elevation": 15}}, "lights": [{"type": "directional", "direction": )" + travel(azimuth + rigTurn + 40, 35) +
+           R"(, "intensity": )" + std::to_string(keyIntensity) + R"(}, {"type": "directional", "direction": )" +
+           travel(azimuth + rigTurn + 180, 10) + R"(, "intensity": 3, "color": [1, 0.5, 0.3]}],
+      "materials": [{"match": "*", "baseColorFactor": [)" +
+           b + ", " + b + ", " + b + R"(, 1], "metallicFactor": 0, "roughnessFactor": 0.5,
+        "translucency": {"power": )" +
+           std::to_string(power) + R"(, "distortion": 0.2, "scale": 1, "tint": [1, 0.3, 0.2],
+                         "thickness": {"bake": {"samples": 64}}}}],
+      "output": {"width": )" +
+           std::to_string(size) + R"(, "height": )" + std::to_string(size) + R"(, "antialias": ")" + (size == 512 ? "fxaa" : "none") +
+           R"("}})";
+  }
+};
+
+// The value of `name;dur=` in a Server-Timing header.
+double timingOf(const std::string& header, const std::string& name) {
+  const size_t at = header.find(name + ";dur=");
+  return at == std::string::npos ? -1 : std::stod(header.substr(at + name.size() + 5));
+}
+
+// Each slider of the page moved alone, `steps` times, one request a step, over the uploaded
+// bunny: the server's render time (Server-Timing `render`), the round trip, and how many frames
+// took the G-buffer and the shadow maps of the frame before (X-Lucent-Cache).
+void previewSliders(int steps) {
+  Server s({"--workers", "1"});
+  httplib::Client c("127.0.0.1", s.port);
+  c.set_read_timeout(300, 0);
+  const auto upload = c.Post(
+      "/v1/models",
+      httplib::MultipartFormDataItems{{"model", bytesOf(std::string(LUCENT_ASSETS_DIR) + "/StanfordBunny-5k/bunny.glb"), "bunny.glb", ""}});
+  const std::string body = upload ? upload->body : "";
+  const size_t at = body.find("\"id\":\"");
+  if (at == std::string::npos) {
+    std::printf("upload failed\n");
+    return;
+  }
+  const std::string id = body.substr(at + 6, 64);
+  struct Slider {
+    const char* name;
+    void (*move)(PageScene&, int);
+  };
+  const Slider sliders[] = {
+      {"translucency power, 512^2", [](PageScene& p, int k) { p.power = 2 + k % 9; }},
+      {"key light intensity, 512^2", [](PageScene& p, int k) { p.keyIntensity = 1 + 0.25 * (k % 9); }},
+      {"rig turn (light directions), 512^2", [](PageScene& p, int k) { p.rigTurn = 5.0 * (k % 9); }},
+      {"base colour, 512^2", [](PageScene& p, int k) { p.base = 0.5 + 0.05 * (k % 9); }},
+      {"camera azimuth, 512^2", [](PageScene& p, int k) { p.azimuth = 30 + 2 * (k % 9); }},
+      {"translucency power, 256^2", [](PageScene& p, int k) { p.size = 256, p.power = 2 + k % 9; }},
+      {"camera azimuth, 256^2", [](PageScene& p, int k) { p.size = 256, p.azimuth = 30 + 2 * (k % 9); }},
+  };
+  for (int warm = 0; warm < 2; ++warm)  // the bake, the pipelines of both sizes
+    for (int size : {512, 256}) c.Post("/v1/render", PageScene{size}.json(id), "application/json");
+  std::printf("\n%-40s %10s %10s %10s %10s\n", "preview slider (bunny 5k)", "render p50", "trip p50", "g-buffer", "shadows");
+  for (const Slider& slider : sliders) {
+    std::vector<double> render, trip;
+    int gbufferHits = 0, shadowHits = 0;
+    for (int k = 1; k <= steps; ++k) {
+      PageScene p;
+      slider.move(p, k);
+      const auto t0 = Clock::now();
+      const auto res = c.Post("/v1/render", p.json(id), "application/json");
+      trip.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      if (!res || res->status != 200) continue;
+      render.push_back(timingOf(res->get_header_value("Server-Timing"), "render"));
+      const std::string cache = res->get_header_value("X-Lucent-Cache");
+      gbufferHits += cache.find("gbuffer=hit") != std::string::npos;
+      shadowHits += cache.find("shadows=hit") != std::string::npos;
+    }
+    auto p50 = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v.empty() ? 0.0 : v[v.size() / 2];
+    };
+    std::printf("%-40s %10.1f %10.1f %6d/%-3d %6d/%-3d\n", slider.name, p50(render), p50(trip), gbufferHits, steps, shadowHits, steps);
+  }
+  std::printf("\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -167,6 +260,7 @@ int main(int argc, char** argv) {
     print(r);
   }
   std::printf("%-40s %.2fx\n", "model cache on / off (req/s)", rps[1] / rps[0]);
+  previewSliders(10 * rounds);
   {
     Server s({"--workers", "2", "--queue", "2"});
     httplib::Client warm("127.0.0.1", s.port);

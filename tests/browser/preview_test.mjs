@@ -62,9 +62,10 @@ async function pressKeys(page, selector, key, times) {
 }
 
 const timings = [];
-// The page's own change-to-screen times of what it showed since `from`.
+// The page's own change-to-screen times of what it showed since `from`, and whether the
+// server re-shaded each (X-Lucent-Cache gbuffer=hit).
 function recordTimings(model, shown, from) {
-  for (const s of shown.slice(from)) timings.push({ model, size: s.size, ms: s.ms });
+  for (const s of shown.slice(from)) timings.push({ model, size: s.size, ms: s.ms, reshaded: s.reshaded });
 }
 
 const { server, url, log } = await startServer();
@@ -89,7 +90,20 @@ try {
   let shownBefore = await page.evaluate(() => lucent.shown.length);
   await pressKeys(page, "#scale", "ArrowRight", 40);
   await settled(page);
-  recordTimings("bunny-5k", await page.evaluate(() => lucent.shown), shownBefore);
+  const scaleShown = await page.evaluate(() => lucent.shown);
+  recordTimings("bunny-5k", scaleShown, shownBefore);
+  assert.ok(scaleShown.at(-1).reshaded && /re-shaded/.test(await page.textContent("#timing")),
+            `a translucency change re-shades the kept G-buffer: ${scaleShown.at(-1).cache}`);
+  // Single steps of the power slider, each left to settle: the preview and the full size of
+  // each are re-shades, timed apart from the drag's frames below.
+  for (let i = 0; i < 5; ++i) {
+    shownBefore = await page.evaluate(() => lucent.shown.length);
+    await pressKeys(page, "#power", "ArrowRight", 1);
+    await settled(page);
+    recordTimings("bunny-5k", await page.evaluate(() => lucent.shown), shownBefore);
+  }
+  await pressKeys(page, "#power", "ArrowLeft", 5);
+  await settled(page);
   const brighter = await pixels(page);
   assert.ok(meanRed(brighter) > meanRed(first) + 1, `scale up brightens: ${meanRed(first)} -> ${meanRed(brighter)}`);
   assert.equal(await page.evaluate(() => lucent.uploads), 1, "the model is not uploaded again");
@@ -111,6 +125,7 @@ try {
   const dragRequests = (await page.evaluate(() => lucent.requests)) - requestsBefore;
   const dragShown = await page.evaluate(() => lucent.shown);
   recordTimings("bunny-5k", dragShown, shownBefore);
+  assert.ok(!dragShown[shownBefore].reshaded, "a new camera draws its G-buffer");
   const orbited = await pixels(page);
   assert.ok(meanDifference(orbited, brighter) > 1, "the drag turned the camera");
 
@@ -256,12 +271,14 @@ try {
 
   // The page's own timings, change to screen, after each model's first (baking) image.
   const median = (v) => v.sort((a, b) => a - b)[Math.floor(v.length / 2)];
-  console.log("change-to-screen, ms (the page's own timing; median of n)");
+  console.log("change-to-screen, ms (the page's own timing; median of n), re-shaded and drawn apart");
   for (const model of ["bunny-5k", "LeePerrySmith"])
-    for (const size of [256, 512]) {
-      const v = timings.filter((t) => t.model === model && t.size === size).map((t) => t.ms);
-      if (v.length) console.log(`${model.padEnd(14)} ${String(size).padStart(4)}^2  median ${median(v).toFixed(1).padStart(7)}  n ${v.length}`);
-    }
+    for (const size of [256, 512])
+      for (const reshaded of [true, false]) {
+        const v = timings.filter((t) => t.model === model && t.size === size && t.reshaded === reshaded).map((t) => t.ms);
+        if (v.length)
+          console.log(`${model.padEnd(14)} ${String(size).padStart(4)}^2 ${reshaded ? "re-shaded" : "drawn    "}  median ${median(v).toFixed(1).padStart(7)}  n ${v.length}`);
+      }
   console.log(`a 2-second drag sent ${dragRequests} requests`);
   writeFileSync(join(output, "timings.json"), JSON.stringify({ timings, dragRequests }, null, 2));
   console.log(`screenshots in ${output}`);
