@@ -12,24 +12,25 @@ namespace lucent {
 namespace {
 
 // Over the lighting pass's radiance (GENERAL: a storage image before and after), depth-tested
-// against the G-buffer's depth and writing it: the lighting pass has read it already.
+// against a copy of the G-buffer's depth (FrameTargets::forwardDepth, TRANSFER_DST from the
+// copy) and writing it.
 vk::raii::RenderPass forwardRenderPass(const vk::raii::Device& device) {
   using L = vk::ImageLayout;
   const std::array attachments = {
       vk::AttachmentDescription({}, kHdrFormat, vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eLoad, vk::AttachmentStoreOp::eStore,
                                 vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare, L::eGeneral, L::eGeneral),
       vk::AttachmentDescription({}, kDepthFormat, vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eLoad, vk::AttachmentStoreOp::eStore,
-                                vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare, L::eShaderReadOnlyOptimal,
-                                L::eShaderReadOnlyOptimal)};
+                                vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare, L::eTransferDstOptimal,
+                                L::eDepthStencilAttachmentOptimal)};
   const vk::AttachmentReference color(0, L::eGeneral), depth(1, L::eDepthStencilAttachmentOptimal);
   const vk::SubpassDescription subpass({}, vk::PipelineBindPoint::eGraphics, {}, color, {}, &depth);
   using S = vk::PipelineStageFlagBits;
   using A = vk::AccessFlagBits;
   const std::array dependencies = {
-      // After the lighting pass wrote the radiance.
+      // After the lighting pass wrote the radiance and the depth was copied.
       vk::SubpassDependency(
-          VK_SUBPASS_EXTERNAL, 0, S::eComputeShader, S::eColorAttachmentOutput | S::eEarlyFragmentTests | S::eLateFragmentTests,
-          A::eShaderWrite,
+          VK_SUBPASS_EXTERNAL, 0, S::eComputeShader | S::eTransfer,
+          S::eColorAttachmentOutput | S::eEarlyFragmentTests | S::eLateFragmentTests, A::eShaderWrite | A::eTransferWrite,
           A::eColorAttachmentRead | A::eColorAttachmentWrite | A::eDepthStencilAttachmentRead | A::eDepthStencilAttachmentWrite),
       // Before the resolve reads it.
       vk::SubpassDependency(0, VK_SUBPASS_EXTERNAL, S::eColorAttachmentOutput | S::eLateFragmentTests, S::eComputeShader,
@@ -109,6 +110,7 @@ void ForwardPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
   std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
 
   const vk::Extent2D extent = targets.shape.internal;
+  targets.recordForwardDepth(cmd);
   cmd.beginRenderPass(vk::RenderPassBeginInfo(*renderPass_, *targets.forwardFramebuffer, vk::Rect2D({0, 0}, extent)),
                       vk::SubpassContents::eInline);
   cmd.setViewport(0, vk::Viewport(0, float(extent.height), float(extent.width), -float(extent.height), 0, 1));

@@ -9,7 +9,9 @@ FrameTargets::FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPa
                            const FrameShape& s)
     : shape(s) {
   using U = vk::ImageUsageFlagBits;
-  depth = vulkan.createImage(s.internal, kDepthFormat, U::eDepthStencilAttachment | U::eSampled, 1, vk::ImageAspectFlagBits::eDepth);
+  const auto depthAspect = vk::ImageAspectFlagBits::eDepth;
+  depth = vulkan.createImage(s.internal, kDepthFormat, U::eDepthStencilAttachment | U::eSampled | U::eTransferSrc, 1, depthAspect);
+  if (s.blended) forwardDepth = vulkan.createImage(s.internal, kDepthFormat, U::eDepthStencilAttachment | U::eTransferDst, 1, depthAspect);
   for (uint32_t i = 0; i < kGbufferTargets; ++i)
     if (hasGbufferTarget(s.layers, i))
       gbuffer[i] = vulkan.createImage(s.internal, gbufferFormats(s.precision)[i], U::eColorAttachment | U::eStorage);
@@ -27,7 +29,7 @@ FrameTargets::FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPa
   framebuffer =
       vk::raii::Framebuffer(vulkan.device(), vk::FramebufferCreateInfo({}, *gbufferPass, views, s.internal.width, s.internal.height, 1));
   if (s.blended) {
-    const std::array forwardViews = {*radiance.view, *depth.view};
+    const std::array forwardViews = {*radiance.view, *forwardDepth.view};
     forwardFramebuffer = vk::raii::Framebuffer(
         vulkan.device(), vk::FramebufferCreateInfo({}, *forwardPass, forwardViews, s.internal.width, s.internal.height, 1));
   }
@@ -51,6 +53,26 @@ void FrameTargets::recordToGeneral(const vk::raii::CommandBuffer& cmd) const {
   for (const Image& a : aovImages) toGeneral(a);
   cmd.pipelineBarrier(vk::PipelineStageFlagBits::eTopOfPipe | vk::PipelineStageFlagBits::eTransfer,
                       vk::PipelineStageFlagBits::eComputeShader, {}, {}, {}, barriers);
+}
+
+void FrameTargets::recordForwardDepth(const vk::raii::CommandBuffer& cmd) const {
+  using A = vk::AccessFlagBits;
+  using L = vk::ImageLayout;
+  using S = vk::PipelineStageFlagBits;
+  const vk::ImageSubresourceRange depthRange(vk::ImageAspectFlagBits::eDepth, 0, 1, 0, 1);
+  auto transition = [&](const Image& image, L from, L to, vk::AccessFlags src, vk::AccessFlags dst) {
+    return vk::ImageMemoryBarrier(src, dst, from, to, VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED, *image.image, depthRange);
+  };
+  // The G-buffer's depth as drawn (this frame or a kept one's), the last frame's forward pass done with its copy.
+  const std::array toCopy = {
+      transition(depth, L::eShaderReadOnlyOptimal, L::eTransferSrcOptimal, A::eDepthStencilAttachmentWrite, A::eTransferRead),
+      transition(forwardDepth, L::eUndefined, L::eTransferDstOptimal, A::eDepthStencilAttachmentWrite, A::eTransferWrite)};
+  cmd.pipelineBarrier(S::eLateFragmentTests | S::eComputeShader, S::eTransfer, {}, {}, {}, toCopy);
+  const vk::ImageSubresourceLayers layers(vk::ImageAspectFlagBits::eDepth, 0, 0, 1);
+  cmd.copyImage(*depth.image, L::eTransferSrcOptimal, *forwardDepth.image, L::eTransferDstOptimal,
+                vk::ImageCopy(layers, {0, 0, 0}, layers, {0, 0, 0}, vk::Extent3D(shape.internal, 1)));
+  const auto back = transition(depth, L::eTransferSrcOptimal, L::eShaderReadOnlyOptimal, A::eTransferRead, A::eShaderRead);
+  cmd.pipelineBarrier(S::eTransfer, S::eComputeShader | S::eFragmentShader, {}, {}, {}, back);
 }
 
 }  // namespace lucent

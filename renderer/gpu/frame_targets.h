@@ -90,6 +90,9 @@ struct FrameTargets {
   }
   // The storage images a frame writes, moved to GENERAL; what they held is not needed.
   void recordToGeneral(const vk::raii::CommandBuffer& cmd) const;
+  // The G-buffer's depth copied into forwardDepth (TRANSFER_DST, as the forward pass takes it),
+  // after the lighting pass and before the forward pass.
+  void recordForwardDepth(const vk::raii::CommandBuffer& cmd) const;
 
   FrameShape shape;
   // What the G-buffer (depth and gb targets) was last drawn from (frame_reuse.h): empty while
@@ -97,8 +100,11 @@ struct FrameTargets {
   DrawnInputs gbufferDrawnFrom;
   Image depth;
   std::array<Image, kGbufferTargets> gbuffer;  // a layer's only where the frame has it
-  Image radiance;                              // the resolve's input: SSAA's samples, blended surfaces' destination
-  Image resolved;                              // FXAA's input
+  // The forward pass's depth, where the frame has blended surfaces: the G-buffer's, copied, as
+  // the pass writes the blended surfaces' depth and the G-buffer's stays as drawn for a re-shade.
+  Image forwardDepth;
+  Image radiance;  // the resolve's input: SSAA's samples, blended surfaces' destination
+  Image resolved;  // FXAA's input
   Image final;
   std::array<Image, gpu::AOV_COUNT> aovImages;        // the internal size where written, else 1x1
   vk::raii::Framebuffer framebuffer{nullptr};         // the G-buffer pass's

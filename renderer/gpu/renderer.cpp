@@ -409,12 +409,11 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   const DrawnInputs gbufferDrawn =
       gbufferInputs(gpu.serial(), frame, materials, blended, pointAndLineSizes(t.shape, vulkan.widest()).lineWidth);
   const DrawnInputs shadowsDrawn = shadowInputs(gpu.serial(), shadowViewTable(shadows, resolution), materials, blended);
-  // The forward pass writes the blended surfaces' depth into the G-buffer's: that one is not kept.
-  const Redrawn redrawn{!shadowMaps || shadowMaps->drawnFrom != shadowsDrawn, t.shape.blended || t.gbufferDrawnFrom != gbufferDrawn};
+  const Redrawn redrawn{!shadowMaps || shadowMaps->drawnFrom != shadowsDrawn, t.gbufferDrawnFrom != gbufferDrawn};
   if (redrawn.gbuffer) t.gbufferDrawnFrom.clear();
   if (shadowMaps && redrawn.shadows) shadowMaps->drawnFrom.clear();
   vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordFrame(cmd, gpu, materials, shadows, bindings, t, redrawn); });
-  if (!t.shape.blended) t.gbufferDrawnFrom = gbufferDrawn;
+  t.gbufferDrawnFrom = gbufferDrawn;
   if (shadowMaps) shadowMaps->drawnFrom = shadowsDrawn;
   stats.gbufferReused = !redrawn.gbuffer;
   stats.shadowsReused = shadowMaps && !redrawn.shadows;

@@ -152,21 +152,25 @@ TEST_F(FrameReuse, TwoSizesKeepTheirGbuffersSideBySide) {
   EXPECT_TRUE(frame(model, large).stats.gbufferReused);
 }
 
-// Another model, or a frame with blended surfaces (the forward pass writes their depth into
-// the G-buffer's), is drawn anew.
-TEST_F(FrameReuse, AnotherModelOrBlendedSurfacesDrawAnew) {
+// Another model at the same shape draws anew.
+TEST_F(FrameReuse, AnotherModelDrawsAnew) {
   const auto first = bunny(), other = bunny();
   frame(first, baseScene());
   EXPECT_FALSE(frame(other, baseScene()).stats.gbufferReused);
   EXPECT_TRUE(frame(other, baseScene()).stats.gbufferReused);
+}
 
+// Blended surfaces (the forward pass, over the lit image) re-shade too: the forward pass
+// depth-tests against a copy of the G-buffer's depth, which it writes, not the G-buffer's.
+TEST_F(FrameReuse, BlendedSurfacesReshadeAsDrawn) {
   Warnings warnings;
   const auto coated = loadModelFile(assetsDir() + "/ClearCoatTest/ClearCoatTest.glb", warnings);
-  json scene = baseScene();
-  scene["materials"] = json::array();
-  frame(coated, scene);
-  scene["output"]["exposure"] = 1;
-  EXPECT_FALSE(frame(coated, scene).stats.gbufferReused);
+  json before = baseScene();
+  before["materials"] = json::array();
+  json after = before;
+  after["output"]["exposure"] = 1;
+  after["lights"][0]["intensity"] = 4;
+  expectReshadeEqualsScratch(coated, before, after, true, true);
 }
 
 }  // namespace
