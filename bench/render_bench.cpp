@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
 
   // Warm, in one process.
   RendererOptions options;
+  options.reuseFrames = false;  // every pass of every frame timed: no frame re-shades the one before
   const auto t0 = Clock::now();
   Renderer renderer(options);
   const auto t1 = Clock::now();

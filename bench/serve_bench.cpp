@@ -19,6 +19,7 @@
 #include <fstream>
 #include <functional>
 #include <mutex>
+#include <numbers>
 #include <string>
 #include <thread>
 #include <vector>
@@ -146,7 +147,7 @@ struct PageScene {
   double power = 4, keyIntensity = 2.5, rigTurn = 0, base = 0.8, azimuth = 30;
   std::string json(const std::string& id) const {
     auto travel = [](double azimuthDeg, double elevationDeg) {
-      const double a = azimuthDeg * M_PI / 180, e = elevationDeg * M_PI / 180;
+      const double a = azimuthDeg * std::numbers::pi / 180, e = elevationDeg * std::numbers::pi / 180;
       return "[" + std::to_string(-std::sin(a) * std::cos(e)) + ", " + std::to_string(-std::sin(e)) + ", " +
              std::to_string(-std::cos(a) * std::cos(e)) + "]";
     };
@@ -183,12 +184,12 @@ void previewSliders(int steps) {
       "/v1/models",
       httplib::MultipartFormDataItems{{"model", bytesOf(std::string(LUCENT_ASSETS_DIR) + "/StanfordBunny-5k/bunny.glb"), "bunny.glb", ""}});
   const std::string body = upload ? upload->body : "";
-  const size_t at = body.find("\"id\":\"");
-  if (at == std::string::npos) {
+  const size_t at = body.find("\"id\":\""), end = at == std::string::npos ? at : body.find('"', at + 6);
+  if (end == std::string::npos) {
     std::printf("upload failed\n");
     return;
   }
-  const std::string id = body.substr(at + 6, 64);
+  const std::string id = body.substr(at + 6, end - at - 6);
   struct Slider {
     const char* name;
     void (*move)(PageScene&, int);

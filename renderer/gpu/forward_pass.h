@@ -1,7 +1,8 @@
 #pragma once
 // ForwardPass: the blended surfaces (drawnBlended in model.h: alphaMode BLEND, transmission),
-// drawn after the lighting pass over its radiance, back to front, depth-tested against the
-// G-buffer's opaque depth and writing it (forward.frag; shading.md B1-B3).
+// drawn after the lighting pass over its radiance, back to front, depth-tested against a copy
+// of the G-buffer's opaque depth and writing that (forward.frag; shading.md B1-B3): the
+// G-buffer's own stays as drawn, for a re-shade (frame_reuse.h).
 #include <map>
 #include <vector>
 

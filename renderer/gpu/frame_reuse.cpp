@@ -18,8 +18,8 @@ void appendBlended(DrawnInputs& key, const std::vector<bool>& blended) {
   for (bool b : blended) key.push_back(b ? '\1' : '\0');
 }
 
-// A material as the G-buffer pass reads it: what only the lighting and forward passes read at
-// its default.
+}  // namespace
+
 gpu::MaterialData gbufferMaterial(gpu::MaterialData m) {
   const gpu::MaterialData defaults;
   m.translucency = defaults.translucency;
@@ -29,10 +29,23 @@ gpu::MaterialData gbufferMaterial(gpu::MaterialData m) {
   return m;
 }
 
-}  // namespace
+// shadow.frag cuts a masked caster by its alpha (base colour factor x texture x vertex colour)
+// against its cutoff; castingFaces follows doubleSided; the pipeline variant, whether any slot
+// is textured. The material's look is none of these.
+gpu::MaterialData casterMaterial(gpu::MaterialData m) {
+  const gpu::MaterialData defaults;
+  m = gbufferMaterial(m);
+  m.baseColorFactor = glm::vec4(glm::vec3(defaults.baseColorFactor), m.baseColorFactor.a);
+  m.emissive = defaults.emissive;
+  m.metallic = defaults.metallic;
+  m.roughness = defaults.roughness;
+  m.tint = defaults.tint;
+  m.thickness = defaults.thickness;
+  return m;
+}
 
 DrawnInputs gbufferInputs(uint64_t gpuScene, const gpu::FrameData& frame, const std::vector<gpu::MaterialData>& materials,
-                          const std::vector<bool>& blended, float lineWidth) {
+                          const std::vector<bool>& blended) {
   gpu::FrameData camera = frame;
   camera.ambient = glm::vec3(0);
   camera.minLightDistanceSq = 0;
@@ -44,7 +57,6 @@ DrawnInputs gbufferInputs(uint64_t gpuScene, const gpu::FrameData& frame, const 
   append(key, camera);
   for (const gpu::MaterialData& m : materials) append(key, gbufferMaterial(m));
   appendBlended(key, blended);
-  append(key, lineWidth);
   return key;
 }
 
@@ -52,13 +64,9 @@ DrawnInputs shadowInputs(uint64_t gpuScene, const std::vector<gpu::ShadowView>& 
                          const std::vector<bool>& blended) {
   DrawnInputs key;
   append(key, gpuScene);
+  append(key, views.size());
   for (const gpu::ShadowView& v : views) append(key, v);
-  for (const gpu::MaterialData& m : materials) {
-    append(key, m.alphaCutoff);
-    append(key, m.baseColorFactor.a);
-    append(key, m.doubleSided);
-    append(key, m.slots);
-  }
+  for (const gpu::MaterialData& m : materials) append(key, casterMaterial(m));
   appendBlended(key, blended);
   return key;
 }

@@ -22,16 +22,23 @@ using DrawnInputs = std::string;
 
 // The G-buffer pass's: the camera and the frame's size (FrameData but for the lighting's
 // ambient, lights and environment), each material but for what only the lighting and forward
-// passes read (the translucency's power, distortion, ambient and scale, its wrap and diffuse
-// scale, and unlit), which primitives are blended (the G-buffer pass draws the others), and
-// the lines' width. The layers and precision are the targets' own (FrameShape).
+// passes read (gbufferMaterial: the translucency's power, distortion, ambient and scale, its
+// wrap and diffuse scale, and unlit), and which primitives are blended (the G-buffer pass
+// draws the others). The layers, precision and line width are the targets' shape's and the
+// device's: a key is only compared with one of the same shape on the same renderer.
 DrawnInputs gbufferInputs(uint64_t gpuScene, const gpu::FrameData& frame, const std::vector<gpu::MaterialData>& materials,
-                          const std::vector<bool>& blended, float lineWidth);
+                          const std::vector<bool>& blended);
 
-// The shadow pass's: the views (shadow_views.h, as the pass reads them), which primitives
-// cast (those not blended), and what cuts a masked caster (its cutoff, base colour alpha and
-// textures) and which faces it casts with (doubleSided).
+// The shadow pass's: the views (shadow_views.h, as the pass reads them: each light's view and
+// the maps' resolution), which primitives cast (those not blended), and each material but for
+// what a caster's depth cannot depend on (casterMaterial: its colours, metallic, roughness and
+// thickness; its cutoff, base colour alpha, textures and faces are kept).
 DrawnInputs shadowInputs(uint64_t gpuScene, const std::vector<gpu::ShadowView>& views, const std::vector<gpu::MaterialData>& materials,
                          const std::vector<bool>& blended);
+
+// A material as each pass reads it: what it does not read at its default. Whatever is not
+// named here is read, so a field added to MaterialData is in both keys until it is named.
+gpu::MaterialData gbufferMaterial(gpu::MaterialData m);
+gpu::MaterialData casterMaterial(gpu::MaterialData m);
 
 }  // namespace lucent

@@ -10,7 +10,8 @@ FrameTargets::FrameTargets(const VulkanContext& vulkan, const vk::raii::RenderPa
     : shape(s) {
   using U = vk::ImageUsageFlagBits;
   const auto depthAspect = vk::ImageAspectFlagBits::eDepth;
-  depth = vulkan.createImage(s.internal, kDepthFormat, U::eDepthStencilAttachment | U::eSampled | U::eTransferSrc, 1, depthAspect);
+  const vk::ImageUsageFlags copied = s.blended ? U::eTransferSrc : vk::ImageUsageFlags{};  // into forwardDepth
+  depth = vulkan.createImage(s.internal, kDepthFormat, U::eDepthStencilAttachment | U::eSampled | copied, 1, depthAspect);
   if (s.blended) forwardDepth = vulkan.createImage(s.internal, kDepthFormat, U::eDepthStencilAttachment | U::eTransferDst, 1, depthAspect);
   for (uint32_t i = 0; i < kGbufferTargets; ++i)
     if (hasGbufferTarget(s.layers, i))
@@ -59,20 +60,21 @@ void FrameTargets::recordForwardDepth(const vk::raii::CommandBuffer& cmd) const 
   using A = vk::AccessFlagBits;
   using L = vk::ImageLayout;
   using S = vk::PipelineStageFlagBits;
-  const vk::ImageSubresourceRange depthRange(vk::ImageAspectFlagBits::eDepth, 0, 1, 0, 1);
-  auto transition = [&](const Image& image, L from, L to, vk::AccessFlags src, vk::AccessFlags dst) {
-    return vk::ImageMemoryBarrier(src, dst, from, to, VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED, *image.image, depthRange);
-  };
-  // The G-buffer's depth as drawn (this frame or a kept one's), the last frame's forward pass done with its copy.
-  const std::array toCopy = {
-      transition(depth, L::eShaderReadOnlyOptimal, L::eTransferSrcOptimal, A::eDepthStencilAttachmentWrite, A::eTransferRead),
-      transition(forwardDepth, L::eUndefined, L::eTransferDstOptimal, A::eDepthStencilAttachmentWrite, A::eTransferWrite)};
-  cmd.pipelineBarrier(S::eLateFragmentTests | S::eComputeShader, S::eTransfer, {}, {}, {}, toCopy);
-  const vk::ImageSubresourceLayers layers(vk::ImageAspectFlagBits::eDepth, 0, 0, 1);
+  const auto aspect = vk::ImageAspectFlagBits::eDepth;
+  // The G-buffer's depth as drawn (by this frame or a kept one), and its copy once the last
+  // frame's forward pass is done with it.
+  const std::array toCopy = {imageTransition(depth, L::eShaderReadOnlyOptimal, L::eTransferSrcOptimal, A::eDepthStencilAttachmentWrite,
+                                             A::eTransferRead, 0, 1, aspect),
+                             imageTransition(forwardDepth, L::eUndefined, L::eTransferDstOptimal, A::eDepthStencilAttachmentWrite,
+                                             A::eTransferWrite, 0, 1, aspect)};
+  cmd.pipelineBarrier(S::eEarlyFragmentTests | S::eLateFragmentTests | S::eComputeShader, S::eTransfer, {}, {}, {}, toCopy);
+  const vk::ImageSubresourceLayers layers(aspect, 0, 0, 1);
   cmd.copyImage(*depth.image, L::eTransferSrcOptimal, *forwardDepth.image, L::eTransferDstOptimal,
                 vk::ImageCopy(layers, {0, 0, 0}, layers, {0, 0, 0}, vk::Extent3D(shape.internal, 1)));
-  const auto back = transition(depth, L::eTransferSrcOptimal, L::eShaderReadOnlyOptimal, A::eTransferRead, A::eShaderRead);
-  cmd.pipelineBarrier(S::eTransfer, S::eComputeShader | S::eFragmentShader, {}, {}, {}, back);
+  // Back where the lighting pass samples it: a later frame may re-shade this G-buffer.
+  const auto back =
+      imageTransition(depth, L::eTransferSrcOptimal, L::eShaderReadOnlyOptimal, A::eTransferRead, A::eShaderRead, 0, 1, aspect);
+  cmd.pipelineBarrier(S::eTransfer, S::eComputeShader, {}, {}, {}, back);
 }
 
 }  // namespace lucent

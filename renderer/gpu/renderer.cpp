@@ -92,15 +92,6 @@ FrameShape frameShape(const OutputDescription& o, uint32_t layers, const std::ve
 
 uint64_t internalPixels(const FrameShape& shape) { return uint64_t(shape.internal.width) * shape.internal.height; }
 
-// A kept G-buffer or shadow map was written by an earlier submission: its writes are made
-// visible to the passes that read them, as a drawn one's are by its render pass's dependency.
-void recordKeptReads(const vk::raii::CommandBuffer& cmd) {
-  using S = vk::PipelineStageFlagBits;
-  using A = vk::AccessFlagBits;
-  const vk::MemoryBarrier written(A::eColorAttachmentWrite | A::eDepthStencilAttachmentWrite, A::eShaderRead);
-  cmd.pipelineBarrier(S::eColorAttachmentOutput | S::eLateFragmentTests, S::eComputeShader | S::eFragmentShader, {}, written, {}, {});
-}
-
 // The frame's shadow views: none where no light casts, or where nothing would show a shadow:
 // no surface casts (the G-buffer's triangles do, lit or not; blended ones, points and lines do
 // not), or nothing the G-buffer draws is lit, without a direct term to shadow.
@@ -210,6 +201,7 @@ struct Renderer::Impl {
   struct Redrawn {
     bool shadows, gbuffer;
   };
+  Redrawn takeOrRedraw(FrameTargets& t, ShadowMaps* maps, const DrawnInputs& gbuffer, const DrawnInputs& shadows) const;
   void recordFrame(const vk::raii::CommandBuffer& cmd, const GpuScene& gpu, const std::vector<gpu::MaterialData>& materials,
                    const ShadowViews& shadows, const FrameBindings& b, const FrameTargets& t, Redrawn redrawn);
 
@@ -346,6 +338,18 @@ Renderer::Impl::FrameBindings Renderer::Impl::bindFrame(const GpuScene& gpu, con
   return b;
 }
 
+// Which passes the frame draws: those whose kept result was drawn from other inputs than
+// `gbuffer` and `shadows` (frame_reuse.h), or every one where options.reuseFrames is off. A
+// result about to be redrawn holds nothing until its frame has run (a frame that throws leaves
+// none to take).
+Renderer::Impl::Redrawn Renderer::Impl::takeOrRedraw(FrameTargets& t, ShadowMaps* maps, const DrawnInputs& gbuffer,
+                                                     const DrawnInputs& shadows) const {
+  const Redrawn redrawn{!maps || !options.reuseFrames || maps->drawnFrom != shadows, !options.reuseFrames || t.gbufferDrawnFrom != gbuffer};
+  if (redrawn.gbuffer) t.gbufferDrawnFrom.clear();
+  if (maps && redrawn.shadows) maps->drawnFrom.clear();
+  return redrawn;
+}
+
 // One command buffer for the whole frame: shadow maps -> G-buffer -> lighting -> forward -> SSAA
 // resolve or FXAA -> read-back; the shadow maps and the G-buffer only where `redrawn` says.
 void Renderer::Impl::recordFrame(const vk::raii::CommandBuffer& cmd, const GpuScene& gpu, const std::vector<gpu::MaterialData>& materials,
@@ -358,7 +362,6 @@ void Renderer::Impl::recordFrame(const vk::raii::CommandBuffer& cmd, const GpuSc
   t.recordToGeneral(cmd);
   if (redrawn.gbuffer)
     gbufferPass.record(cmd, t, gpu, materials, b.gbufferSets, b.blended, pointAndLineSizes(t.shape, vulkan.widest()).lineWidth);
-  if (!redrawn.gbuffer || !redrawn.shadows) recordKeptReads(cmd);
   timestamps.write(cmd, S::eBottomOfPipe, StageTimestamps::kGbuffer);
   lightingPass.record(cmd, b.lightingSet, b.lighting, b.output, t.shape.internal);
   timestamps.write(cmd, S::eComputeShader, StageTimestamps::kLighting);
@@ -389,7 +392,8 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   const ShadowViews shadows = frameShadows(gpu.model(), scene, blended);
   upload(lightBuffer, lightTable(scene, shadows), vk::BufferUsageFlagBits::eStorageBuffer);
   const auto resolution = static_cast<uint32_t>(scene.shadows.resolution);
-  upload(shadowViewBuffer, shadowViewTable(shadows, resolution), vk::BufferUsageFlagBits::eStorageBuffer);
+  const std::vector<gpu::ShadowView> shadowTable = shadowViewTable(shadows, resolution);
+  upload(shadowViewBuffer, shadowTable, vk::BufferUsageFlagBits::eStorageBuffer);
   ShadowMaps* shadowMaps = shadows.empty() ? nullptr : &shadowPass.maps(resolution, static_cast<uint32_t>(shadows.views.size()));
   const uint32_t layers = gbufferLayers(gpu.model(), materials, blended);
   FrameTargets& t = targets(frameShape(scene.output, layers, blended));
@@ -404,17 +408,14 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
   FrameDescriptors descriptors(vulkan.device(), static_cast<uint32_t>(materials.size()));
   const FrameBindings bindings = bindFrame(gpu, scene, materials, blended, environment, shadowMaps, descriptors, t);
   const auto frameStart = Clock::now();
-  // A kept G-buffer or shadow map is taken where this frame's pass would draw the same
-  // (frame_reuse.h); one about to be redrawn holds nothing until its frame has run.
-  const DrawnInputs gbufferDrawn =
-      gbufferInputs(gpu.serial(), frame, materials, blended, pointAndLineSizes(t.shape, vulkan.widest()).lineWidth);
-  const DrawnInputs shadowsDrawn = shadowInputs(gpu.serial(), shadowViewTable(shadows, resolution), materials, blended);
-  const Redrawn redrawn{!shadowMaps || shadowMaps->drawnFrom != shadowsDrawn, t.gbufferDrawnFrom != gbufferDrawn};
-  if (redrawn.gbuffer) t.gbufferDrawnFrom.clear();
-  if (shadowMaps && redrawn.shadows) shadowMaps->drawnFrom.clear();
+  // What the G-buffer and shadow passes would draw from: the kept results are taken where it is
+  // what they were drawn from (frame_reuse.h).
+  DrawnInputs gbufferDrawn = gbufferInputs(gpu.serial(), frame, materials, blended);
+  DrawnInputs shadowsDrawn = shadowInputs(gpu.serial(), shadowTable, materials, blended);
+  const Redrawn redrawn = takeOrRedraw(t, shadowMaps, gbufferDrawn, shadowsDrawn);
   vulkan.submitAndWait([&](const vk::raii::CommandBuffer& cmd) { recordFrame(cmd, gpu, materials, shadows, bindings, t, redrawn); });
-  t.gbufferDrawnFrom = gbufferDrawn;
-  if (shadowMaps) shadowMaps->drawnFrom = shadowsDrawn;
+  t.gbufferDrawnFrom = std::move(gbufferDrawn);
+  if (shadowMaps) shadowMaps->drawnFrom = std::move(shadowsDrawn);
   stats.gbufferReused = !redrawn.gbuffer;
   stats.shadowsReused = shadowMaps && !redrawn.shadows;
 

@@ -9,7 +9,8 @@
 // encodes) -> forward pass (blended surfaces, back to front) -> resolve and/or FXAA ->
 // read-back, each pass a type of its own (gbuffer_pass.h, lighting_pass.h, forward_pass.h,
 // post_pass.h, readback.h). A frame that changes only what the lighting reads takes the
-// G-buffer and shadow maps the frame before drew (frame_reuse.h): a re-shade.
+// G-buffer the last frame of its shape drew, and the shadow maps the last frame drew
+// (frame_reuse.h): a re-shade.
 #include <memory>
 
 #include "core/cancellation.h"
@@ -28,6 +29,9 @@ struct RendererOptions {
   VulkanOptions vulkan;
   size_t gpuSceneCacheEntries = 8;
   TextureLimits textureLimits;
+  // Re-shading: a frame takes the kept G-buffer and shadow maps where it would draw the same
+  // (frame_reuse.h). Off, every frame draws every pass (bench/render_bench times them).
+  bool reuseFrames = true;
 };
 
 // A rendered frame: its pixels, and what making them cost.

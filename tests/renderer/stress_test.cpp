@@ -342,7 +342,13 @@ TEST_F(StressGrid, SameSceneGivesSameBits) {
   auto model = sphereModel({0, 0, 0}, 1.0, 24);
   const std::string s =
       R"({"model": {"uri": "x"}, "materials": [{"match": "*", "translucency": {"thickness": {"value": 0.6}}}], "output": {"width": 40, "height": 40, "antialias": "ssaa4"}})";
-  EXPECT_EQ(render(model, s).rgba, render(model, s).rgba);
+  // A decoy between them (another camera): the second frame is drawn, not re-shaded.
+  const RenderedFrame first = render(model, s);
+  render(model,
+         R"({"model": {"uri": "x"}, "camera": {"frame": {"azimuth": 90}}, "output": {"width": 40, "height": 40, "antialias": "ssaa4"}})");
+  const RenderedFrame second = render(model, s);
+  EXPECT_FALSE(second.stats.gbufferReused);
+  EXPECT_EQ(first.rgba, second.rgba);
 }
 
 }  // namespace
