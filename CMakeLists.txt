@@ -23,7 +23,8 @@ find_package(Vulkan REQUIRED)
 
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # the tests' independent PNG decoder
+pkg_check_modules(JPEG REQUIRED IMPORTED_TARGET libjpeg)  # libjpeg-turbo: JPEG textures (image/texture_decode.h)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # PNG without OpenImageIO (image/png_encoder.h)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)  # WebP without OpenImageIO (image/webp_encoder.h)

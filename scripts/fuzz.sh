@@ -5,13 +5,13 @@
 # tests/fuzz/regressions/<target>/ so that every test run replays it.
 # Every target runs even after another's finding; the script fails at the end if any found one.
 #   ./scripts/fuzz.sh [SECONDS] [TARGET...]
-#   targets: gltfLoader sceneParser requestParser environmentDecoder bakeEntryParser manifestParser
+#   targets: gltfLoader sceneParser requestParser environmentDecoder bakeEntryParser manifestParser textureDecoder
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(gltfLoader sceneParser requestParser environmentDecoder bakeEntryParser manifestParser)
+((${#targets[@]})) || targets=(gltfLoader sceneParser requestParser environmentDecoder bakeEntryParser manifestParser textureDecoder)
 
 ./scripts/install-deps.sh
 command -v clang++-14 >/dev/null || apt-get install -y -qq --no-install-recommends clang-14 libclang-rt-14-dev
@@ -19,7 +19,7 @@ CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=
 cmake --build build-fuzz --parallel "$(nproc)" --target "${targets[@]/#/fuzz_}"
 
 declare -A regressions=([gltfLoader]=gltf [sceneParser]=scene [requestParser]=request [environmentDecoder]=environment
-                        [bakeEntryParser]=bake-entry [manifestParser]=manifest)
+                        [bakeEntryParser]=bake-entry [manifestParser]=manifest [textureDecoder]=texture)
 found=()
 for target in "${targets[@]}"; do
   corpus=build-fuzz/corpus/$target findings=build-fuzz/findings/$target
@@ -31,6 +31,8 @@ for target in "${targets[@]}"; do
     requestParser) find tests/fuzz/seeds/request -type f -exec cp -n {} "$corpus"/ \; ;;
     environmentDecoder) find tests/assets -name '*.hdr' -size -512k -exec cp -n {} "$corpus"/ \; ;;
     manifestParser) find tests/fuzz/seeds/manifest -type f -exec cp -n {} "$corpus"/ \; ;;
+    textureDecoder) find tests/assets -name '*.png' -size -64k -exec cp -n {} "$corpus"/ \;
+                    find tests/fuzz/seeds/texture -type f -exec cp -n {} "$corpus"/ \; ;;
   esac
   echo "== $target: ${seconds} s"
   ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config ninja-build
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
-  libglm-dev libtinygltf-dev libmeshoptimizer-dev libdraco-dev libstb-dev nlohmann-json3-dev libvalijson-dev libspng-dev libwebp-dev
+  libglm-dev libtinygltf-dev libmeshoptimizer-dev libdraco-dev libstb-dev nlohmann-json3-dev libvalijson-dev libspng-dev libjpeg62-turbo-dev libwebp-dev
   libopenimageio-dev openimageio-tools
   libembree-dev libtbb-dev
   libcpp-httplib-dev libssl-dev libcli11-dev libhiredis-dev

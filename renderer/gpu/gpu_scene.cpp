@@ -50,8 +50,8 @@ Image uploadImage(const VulkanContext& vulkan, vk::Format format, const std::vec
   return image;
 }
 
-Image uploadTexture(const VulkanContext& vulkan, const DecodedImage& pixels, bool srgb) {
-  const MipChain chain = buildMipChain(pixels, srgb);
+Image uploadTexture(const VulkanContext& vulkan, DecodedImage pixels, bool srgb) {
+  const MipChain chain = buildMipChain(std::move(pixels), srgb);
   return uploadImage(vulkan, srgb ? vk::Format::eR8G8B8A8Srgb : vk::Format::eR8G8B8A8Unorm, chain.levels, chain.rgba.data(),
                      chain.rgba.size());
 }
@@ -107,9 +107,9 @@ int GpuScene::texture(const std::string& imageKey, bool srgb, const SamplerState
   if (!image) {
     uint64_t budget = limits.maxDecodedBytes > decodedBytes_ ? limits.maxDecodedBytes - decodedBytes_ : 0;
     const uint64_t before = budget;
-    const DecodedImage decoded = decodeImage(encoded(), name, limits, budget);
+    DecodedImage decoded = decodeImage(encoded(), name, limits, budget);
     decodedBytes_ += before - budget;
-    image = std::make_shared<const Image>(uploadTexture(vulkan_, decoded, srgb));
+    image = std::make_shared<const Image>(uploadTexture(vulkan_, std::move(decoded), srgb));
   }
   textures_.push_back({image, sampler});
   return textureByKey_[key] = static_cast<int>(textures_.size()) - 1;

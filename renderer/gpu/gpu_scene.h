@@ -27,8 +27,8 @@ struct GpuTexture {
 Image uploadImage(const VulkanContext& vulkan, vk::Format format, const std::vector<MipLevel>& levels, const void* texels, size_t bytes);
 
 // An RGBA8 image on the device (R8G8B8A8_SRGB or _UNORM), ready to sample, with its mip chain
-// (built on the CPU: mip_chain.h).
-Image uploadTexture(const VulkanContext& vulkan, const DecodedImage& pixels, bool srgb);
+// (built on the CPU, after the pixels in their own vector: mip_chain.h).
+Image uploadTexture(const VulkanContext& vulkan, DecodedImage pixels, bool srgb);
 
 class GpuScene {
  public:

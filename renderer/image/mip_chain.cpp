@@ -45,21 +45,32 @@ void halve(const uint8_t* above, uint32_t aw, uint32_t ah, uint8_t* out, uint32_
   }
 }
 
-}  // namespace
-
-MipChain buildMipChain(const DecodedImage& image, bool srgb) {
-  MipChain chain;
-  uint32_t w = static_cast<uint32_t>(image.width), h = static_cast<uint32_t>(image.height);
+// Each level's size and offset, level 0 first.
+std::vector<MipLevel> mipLevels(uint32_t w, uint32_t h) {
+  std::vector<MipLevel> levels;
   size_t bytes = 0;
   for (;;) {
-    chain.levels.push_back({w, h, bytes});
+    levels.push_back({w, h, bytes});
     bytes += size_t(w) * h * 4;
-    if (w == 1 && h == 1) break;
+    if (w == 1 && h == 1) return levels;
     w = std::max(w / 2, 1u);
     h = std::max(h / 2, 1u);
   }
-  chain.rgba.resize(bytes);
-  std::memcpy(chain.rgba.data(), image.rgba.data(), size_t(image.width) * image.height * 4);
+}
+
+}  // namespace
+
+size_t mipChainBytes(uint32_t width, uint32_t height) {
+  const MipLevel last = mipLevels(width, height).back();
+  return last.offset + size_t(last.width) * last.height * 4;
+}
+
+MipChain buildMipChain(DecodedImage image, bool srgb) {
+  MipChain chain;
+  const auto w = static_cast<uint32_t>(image.width), h = static_cast<uint32_t>(image.height);
+  chain.levels = mipLevels(w, h);
+  chain.rgba = std::move(image.rgba);
+  chain.rgba.resize(mipChainBytes(w, h));
   static const SrgbCodes srgbCodes;
   for (size_t i = 1; i < chain.levels.size(); ++i) {
     const MipLevel& above = chain.levels[i - 1];

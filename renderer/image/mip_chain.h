@@ -24,7 +24,11 @@ struct MipChain {
   std::vector<uint8_t> rgba;     // every level, RGBA8, one after the other
 };
 
-// floor(log2(max(width, height))) + 1 levels, down to 1x1.
-MipChain buildMipChain(const DecodedImage& image, bool srgb);
+// The bytes of every level of a width x height chain: what buildMipChain fills.
+size_t mipChainBytes(uint32_t width, uint32_t height);
+
+// floor(log2(max(width, height))) + 1 levels, down to 1x1, built after the image in its own
+// pixels' vector (decodeImage leaves room for them: no copy of level 0).
+MipChain buildMipChain(DecodedImage image, bool srgb);
 
 }  // namespace lucent

@@ -20,7 +20,9 @@ struct DecodedImage {
 // Width and height from the header alone; InputError naming `name` if it is not an image.
 std::pair<int, int> imageDimensions(const std::vector<uint8_t>& encoded, const std::string& name);
 
-// Decodes to RGBA8. `budget` is the decoded bytes still allowed; it is reduced by this image.
+// Decodes to RGBA8, PNG by libspng and JPEG by libjpeg-turbo, with room reserved after the
+// pixels for their mip chain (buildMipChain). `budget` is the decoded bytes still allowed; it is
+// reduced by this image.
 DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t& budget);
 
 }  // namespace lucent

@@ -22,5 +22,7 @@ void environmentDecoder(const uint8_t* data, size_t size);
 void bakeEntryParser(const uint8_t* data, size_t size);
 // A line of a sweep manifest, and the scene it holds.
 void manifestParser(const uint8_t* data, size_t size);
+// A PNG or JPEG texture, decoded to RGBA8 (libspng, libjpeg-turbo).
+void textureDecoder(const uint8_t* data, size_t size);
 
 }  // namespace lucent::fuzz

@@ -36,6 +36,7 @@ TEST(FuzzRegressions, RequestParser) { replay("request", requestParser); }
 TEST(FuzzRegressions, EnvironmentDecoder) { replay("environment", environmentDecoder); }
 TEST(FuzzRegressions, BakeEntryParser) { replay("bake-entry", bakeEntryParser); }
 TEST(FuzzRegressions, ManifestParser) { replay("manifest", manifestParser); }
+TEST(FuzzRegressions, TextureDecoder) { replay("texture", textureDecoder); }
 
 }  // namespace
 }  // namespace lucent::fuzz

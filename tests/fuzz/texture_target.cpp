@@ -1,0 +1,22 @@
+#include "fuzz_targets.h"
+
+#include <vector>
+
+#include "core/error.h"
+#include "image/texture_decode.h"
+
+namespace lucent::fuzz {
+
+// At most 4096^2 and 64 MiB decoded, so that the fuzzer explores the formats, not the memory.
+void textureDecoder(const uint8_t* data, size_t size) {
+  TextureLimits limits;
+  limits.maxDimension = 4096;
+  limits.maxDecodedBytes = 64ull << 20;
+  uint64_t budget = limits.maxDecodedBytes;
+  try {
+    decodeImage(std::vector<uint8_t>(data, data + size), "fuzz.png", limits, budget);
+  } catch (const InputError&) {
+  }
+}
+
+}  // namespace lucent::fuzz
