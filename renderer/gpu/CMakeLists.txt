@@ -24,6 +24,6 @@ add_library(lucent_gpu STATIC
   renderer.cpp)
 target_compile_definitions(lucent_gpu PUBLIC VULKAN_HPP_NO_CONSTRUCTORS_DISABLED)
 target_link_libraries(lucent_gpu PUBLIC Vulkan::Vulkan lucent_scene lucent_model lucent_image lucent_environment lucent_core
-                      PRIVATE lucent_shaders Threads::Threads)
+                      PRIVATE lucent_shaders TBB::tbb Threads::Threads)
 # Vulkan-Hpp's RAII header costs each file ~10 s to parse; parsed once for the layer instead.
 target_precompile_headers(lucent_gpu PRIVATE <vulkan/vulkan_raii.hpp>)

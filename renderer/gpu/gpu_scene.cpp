@@ -9,6 +9,8 @@
 #include "gpu/image_transition.h"
 #include "image/mip_chain.h"
 
+#include <tbb/parallel_for.h>
+
 namespace lucent {
 namespace {
 
@@ -50,10 +52,13 @@ Image uploadImage(const VulkanContext& vulkan, vk::Format format, const std::vec
   return image;
 }
 
-Image uploadTexture(const VulkanContext& vulkan, DecodedImage pixels, bool srgb) {
-  const MipChain chain = buildMipChain(std::move(pixels), srgb);
+Image uploadMipChain(const VulkanContext& vulkan, const MipChain& chain, bool srgb) {
   return uploadImage(vulkan, srgb ? vk::Format::eR8G8B8A8Srgb : vk::Format::eR8G8B8A8Unorm, chain.levels, chain.rgba.data(),
                      chain.rgba.size());
+}
+
+Image uploadTexture(const VulkanContext& vulkan, DecodedImage pixels, bool srgb) {
+  return uploadMipChain(vulkan, buildMipChain(std::move(pixels), srgb), srgb);
 }
 
 namespace {
@@ -105,14 +110,44 @@ int GpuScene::texture(const std::string& imageKey, bool srgb, const SamplerState
     throw InputError(name, "the scene uses more than " + std::to_string(gpu::kMaxTextures) + " textures", InputErrorKind::Unrenderable);
   std::shared_ptr<const Image>& image = imageByKey_[{imageKey, srgb}];
   if (!image) {
-    uint64_t budget = limits.maxDecodedBytes > decodedBytes_ ? limits.maxDecodedBytes - decodedBytes_ : 0;
-    const uint64_t before = budget;
-    DecodedImage decoded = decodeImage(encoded(), name, limits, budget);
-    decodedBytes_ += before - budget;
-    image = std::make_shared<const Image>(uploadTexture(vulkan_, std::move(decoded), srgb));
+    PendingImage p{{imageKey, srgb}, std::make_shared<Image>(), encoded(), name, limits, 0};
+    p.bytes = decodedBytes(p.encoded, name, limits, limits.maxDecodedBytes > decodedBytes_ ? limits.maxDecodedBytes - decodedBytes_ : 0);
+    if (pending_.empty()) firstPendingTexture_ = textures_.size();
+    decodedBytes_ += p.bytes;
+    image = p.image;
+    pending_.push_back(std::move(p));
   }
   textures_.push_back({image, sampler});
   return textureByKey_[key] = static_cast<int>(textures_.size()) - 1;
+}
+
+void GpuScene::uploadPending() {
+  std::vector<MipChain> chains(pending_.size());
+  std::vector<std::exception_ptr> failures(pending_.size());
+  tbb::parallel_for(size_t(0), pending_.size(), [&](size_t i) {
+    try {
+      const PendingImage& p = pending_[i];
+      uint64_t budget = p.bytes;
+      chains[i] = buildMipChain(decodeImage(p.encoded, p.name, p.limits, budget), p.key.second);
+    } catch (...) {
+      failures[i] = std::current_exception();  // the first image's failure is the frame's, as when they were decoded in turn
+    }
+  });
+  for (const std::exception_ptr& f : failures)
+    if (f) std::rethrow_exception(f);
+  for (size_t i = 0; i < pending_.size(); ++i) *pending_[i].image = uploadMipChain(vulkan_, chains[i], pending_[i].key.second);
+  pending_.clear();
+}
+
+void GpuScene::discardPending() {
+  if (pending_.empty()) return;
+  for (const PendingImage& p : pending_) {
+    imageByKey_.erase(p.key);
+    decodedBytes_ -= p.bytes;
+  }
+  std::erase_if(textureByKey_, [&](const auto& entry) { return size_t(entry.second) >= firstPendingTexture_; });
+  textures_.resize(firstPendingTexture_);
+  pending_.clear();
 }
 
 }  // namespace lucent

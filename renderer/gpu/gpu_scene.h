@@ -29,6 +29,7 @@ Image uploadImage(const VulkanContext& vulkan, vk::Format format, const std::vec
 // An RGBA8 image on the device (R8G8B8A8_SRGB or _UNORM), ready to sample, with its mip chain
 // (built on the CPU, after the pixels in their own vector: mip_chain.h).
 Image uploadTexture(const VulkanContext& vulkan, DecodedImage pixels, bool srgb);
+Image uploadMipChain(const VulkanContext& vulkan, const MipChain& chain, bool srgb);
 
 class GpuScene {
  public:
@@ -48,12 +49,19 @@ class GpuScene {
   // (0 for a primitive whose material can never blend).
   const std::vector<glm::vec3>& primitiveCentres() const { return primitiveCentres_; }
 
-  // The index in textures() of the texture of `imageKey`'s image sampled with `sampler`, its
-  // image decoded and uploaded on first use of that image in that colour space. `imageKey`
-  // names the image's source ("gltf:3", "scene:thick.png"); `encoded` gives its bytes when
-  // first needed.
+  // The index in textures() of the texture of `imageKey`'s image sampled with `sampler`.
+  // `imageKey` names the image's source ("gltf:3", "scene:thick.png"); `encoded` gives its bytes
+  // when first needed. An image's first use in a colour space charges its decoded bytes (from
+  // its header) and leaves it pending: uploadPending decodes and uploads it.
   int texture(const std::string& imageKey, bool srgb, const SamplerState& sampler,
               const std::function<const std::vector<uint8_t>&()>& encoded, const std::string& name, const TextureLimits& limits);
+  // Decodes the pending images in parallel (oneTBB), each with its mip chain, then uploads them:
+  // a frame's new textures cost about what the largest does on its own, not what they do
+  // together. Where it throws (or a frame fails before it), discardPending must follow.
+  void uploadPending();
+  // Forgets the pending images, what they charged and the textures added since the first (the
+  // next frame adds them again): none is ever bound unless uploaded.
+  void discardPending();
   size_t imageCount() const { return imageByKey_.size(); }
 
   uint64_t decodedTextureBytes() const { return decodedBytes_; }
@@ -68,6 +76,17 @@ class GpuScene {
   std::map<std::tuple<std::string, bool, SamplerState>, int> textureByKey_;          // by image key, sRGB and sampler
   std::map<std::pair<std::string, bool>, std::shared_ptr<const Image>> imageByKey_;  // by image key and sRGB
   uint64_t decodedBytes_ = 0;
+  // An image texture() charged, to be decoded into `image` (which textures_ holds already).
+  struct PendingImage {
+    std::pair<std::string, bool> key;  // in imageByKey_
+    std::shared_ptr<Image> image;
+    std::vector<uint8_t> encoded;
+    std::string name;
+    TextureLimits limits;
+    uint64_t bytes;
+  };
+  std::vector<PendingImage> pending_;
+  size_t firstPendingTexture_ = 0;  // textures_.size() when the first pending image was added
 };
 
 }  // namespace lucent

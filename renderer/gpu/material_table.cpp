@@ -108,10 +108,8 @@ void setTranslucency(gpu::MaterialData& d, GpuScene& gpu, const Material& m, con
   }
 }
 
-}  // namespace
-
-std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene& scene, const FileResolver& files,
-                                             const TextureLimits& limits, const Cancellation& cancel) {
+std::vector<gpu::MaterialData> materialTableOf(GpuScene& gpu, const ResolvedScene& scene, const FileResolver& files,
+                                               const TextureLimits& limits, const Cancellation& cancel) {
   const Model& model = gpu.model();
   const std::vector<bool> drawn = model.drawnMaterials();
   std::vector<gpu::MaterialData> table(model.materials.size());
@@ -148,6 +146,21 @@ std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene&
     if (const auto& t = scene.materials[i].translucency) setTranslucency(d, gpu, m, *t, files, limits);
   }
   return table;
+}
+
+}  // namespace
+
+// The table's new images are decoded together once every slot is known (GpuScene::uploadPending).
+std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene& scene, const FileResolver& files,
+                                             const TextureLimits& limits, const Cancellation& cancel) {
+  try {
+    std::vector<gpu::MaterialData> table = materialTableOf(gpu, scene, files, limits, cancel);
+    gpu.uploadPending();
+    return table;
+  } catch (...) {
+    gpu.discardPending();
+    throw;
+  }
 }
 
 std::vector<vk::DescriptorImageInfo> slotTextures(const std::vector<gpu::MaterialData>& materials, const GpuScene& gpu,

@@ -100,6 +100,10 @@ void jpegScanLimit(j_common_ptr info) {
   }
 }
 
+// libjpeg's own buffers, bounded by the image they decode: a progressive image keeps its
+// coefficients, 2 bytes a sample (6 a pixel, 1.5 an RGBA8 byte), and the rest is rows and tables.
+constexpr uint64_t kJpegWorkingBytesPerImageByte = 2, kJpegWorkingBytes = 16 << 20;
+
 struct JpegHeader {
   int width = 0, height = 0;
   bool cmyk = false;  // four channels (CMYK or YCCK), stored inverted as Adobe's files do
@@ -173,7 +177,7 @@ std::pair<int, int> imageDimensions(const std::vector<uint8_t>& encoded, const s
   return *size;
 }
 
-DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t& budget) {
+uint64_t decodedBytes(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t budget) {
   const auto [w, h] = imageDimensions(encoded, name);
   if (w > limits.maxDimension || h > limits.maxDimension)
     throw InputError(name,
@@ -186,6 +190,12 @@ DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string&
                      "decoding this " + std::to_string(w) + "x" + std::to_string(h) +
                          " texture would exceed the decoded texture limit of " + std::to_string(limits.maxDecodedBytes) + " bytes",
                      InputErrorKind::TooLarge);
+  return bytes;
+}
+
+DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t& budget) {
+  const uint64_t bytes = decodedBytes(encoded, name, limits, budget);
+  const auto [w, h] = imageDimensions(encoded, name);
   // Room for the mip chain after the image, which buildMipChain fills in place: reserved, not
   // touched, it costs no memory until then.
   DecodedImage image{w, h, {}};
@@ -194,7 +204,7 @@ DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string&
   if (codecOf(encoded) == Codec::Png)
     decodePng(encoded, name, image);
   else
-    decodeJpeg(encoded, name, budget - bytes, image);
+    decodeJpeg(encoded, name, kJpegWorkingBytesPerImageByte * bytes + kJpegWorkingBytes, image);
   budget -= bytes;
   return image;
 }

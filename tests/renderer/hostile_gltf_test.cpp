@@ -543,6 +543,37 @@ TEST_F(HostileRender, TextureOfUndrawnMaterialIsNeverDecoded) {
   EXPECT_THROW(render(bad, R"({"model": {"uri": "m"}, "output": {"width": 64, "height": 64}})"), InputError);
 }
 
+// A texture whose header reads but whose pixels do not (a PNG cut short) fails its frame once
+// the frame's textures are decoded together, and leaves none of them behind half-made: the same
+// frame fails again alike, never binding an image that was not uploaded.
+TEST_F(HostileRender, ATextureCutShortFailsEveryFrameAlike) {
+  nlohmann::json g = nlohmann::json::parse([] {
+    auto b = readFile(assetsDir() + "/BoxTextured/glTF/BoxTextured.gltf");
+    return std::string(b.begin(), b.end());
+  }());
+  std::vector<uint8_t> png = readFile(assetsDir() + "/BoxTextured/glTF/CesiumLogoFlat.png");
+  png.resize(png.size() / 2);
+  g["images"].push_back({{"uri", "cut-short.png"}});
+  g["textures"].push_back({{"source", 1}});
+  g["materials"][0]["normalTexture"] = {{"index", 1}};
+  const ScratchDirectory dir("lucent-cut-short");
+  for (const auto& f : std::filesystem::directory_iterator(assetsDir() + "/BoxTextured/glTF"))
+    std::filesystem::copy_file(f.path(), dir.path() / f.path().filename());
+  std::ofstream(dir.path() / "cut-short.png", std::ios::binary)
+      .write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+  DirectoryResolver files(dir.path().string());
+  Warnings w;
+  auto model = loadModel(bytesOf(g.dump()), "cut-short.gltf", files, w);
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    try {
+      render(model, R"({"model": {"uri": "m"}, "output": {"width": 64, "height": 64}})");
+      FAIL() << "a texture cut short was drawn";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("could not be decoded"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // ---- files a .gltf names (the command line's DirectoryResolver)
 
 class HostileUris : public ::testing::Test {
