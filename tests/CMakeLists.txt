@@ -36,7 +36,7 @@ add_executable(renderer_tests
   renderer/environment_test.cpp)
 target_compile_definitions(renderer_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_ASSETS_DIR}")
 target_include_directories(renderer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(renderer_tests PRIVATE lucent_renderer lucent_shaders meshoptimizer::meshoptimizer PkgConfig::WEBP PkgConfig::STB PkgConfig::JPEG GTest::gtest_main)
+target_link_libraries(renderer_tests PRIVATE lucent_renderer lucent_shaders meshoptimizer::meshoptimizer PkgConfig::WEBP PkgConfig::STB PkgConfig::JPEG PkgConfig::SPNG GTest::gtest_main)
 gtest_discover_tests(renderer_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")
 
 # The baker on its own: closed forms, rules, cache.

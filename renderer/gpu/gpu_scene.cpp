@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "core/error.h"
 #include "gpu/gpu_types.h"
@@ -10,6 +11,7 @@
 #include "image/mip_chain.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 namespace lucent {
 namespace {
@@ -113,29 +115,37 @@ int GpuScene::texture(const std::string& imageKey, bool srgb, const SamplerState
     PendingImage p{{imageKey, srgb}, std::make_shared<Image>(), encoded(), name, limits, 0};
     p.bytes = decodedBytes(p.encoded, name, limits, limits.maxDecodedBytes > decodedBytes_ ? limits.maxDecodedBytes - decodedBytes_ : 0);
     if (pending_.empty()) firstPendingTexture_ = textures_.size();
-    decodedBytes_ += p.bytes;
-    image = p.image;
-    pending_.push_back(std::move(p));
+    pending_.push_back(std::move(p));  // first: where it throws, nothing else has changed
+    decodedBytes_ += pending_.back().bytes;
+    image = pending_.back().image;
   }
   textures_.push_back({image, sampler});
   return textureByKey_[key] = static_cast<int>(textures_.size()) - 1;
 }
 
-void GpuScene::uploadPending() {
+void GpuScene::uploadPending(const Cancellation& cancel) {
   std::vector<MipChain> chains(pending_.size());
   std::vector<std::exception_ptr> failures(pending_.size());
-  tbb::parallel_for(size_t(0), pending_.size(), [&](size_t i) {
-    try {
-      const PendingImage& p = pending_[i];
-      uint64_t budget = p.bytes;
-      chains[i] = buildMipChain(decodeImage(p.encoded, p.name, p.limits, budget), p.key.second);
-    } catch (...) {
-      failures[i] = std::current_exception();  // the first image's failure is the frame's, as when they were decoded in turn
-    }
+  std::atomic<bool> failed{false};  // the images not yet begun are not decoded for nothing
+  // Isolated: a thread waiting here takes no other request's tasks (a bake, a prefilter).
+  tbb::this_task_arena::isolate([&] {
+    tbb::parallel_for(size_t(0), pending_.size(), [&](size_t i) {
+      if (failed) return;
+      try {
+        cancel.check();
+        const PendingImage& p = pending_[i];
+        uint64_t budget = p.bytes;
+        chains[i] = buildMipChain(decodeImage(p.encoded, p.name, p.limits, budget, cancel), p.key.second);
+      } catch (...) {
+        failures[i] = std::current_exception();
+        failed = true;
+      }
+    });
   });
-  for (const std::exception_ptr& f : failures)
+  for (const std::exception_ptr& f : failures)  // the first image's, as when they were decoded in turn
     if (f) std::rethrow_exception(f);
-  for (size_t i = 0; i < pending_.size(); ++i) *pending_[i].image = uploadMipChain(vulkan_, chains[i], pending_[i].key.second);
+  for (size_t i = 0; i < pending_.size(); ++i)
+    *pending_[i].image = uploadMipChain(vulkan_, std::exchange(chains[i], {}), pending_[i].key.second);  // each chain freed once up
   pending_.clear();
 }
 

@@ -56,9 +56,11 @@ class GpuScene {
   int texture(const std::string& imageKey, bool srgb, const SamplerState& sampler,
               const std::function<const std::vector<uint8_t>&()>& encoded, const std::string& name, const TextureLimits& limits);
   // Decodes the pending images in parallel (oneTBB), each with its mip chain, then uploads them:
-  // a frame's new textures cost about what the largest does on its own, not what they do
-  // together. Where it throws (or a frame fails before it), discardPending must follow.
-  void uploadPending();
+  // with cores and memory bandwidth to spare, a frame's new textures cost about what the largest
+  // does on its own (on a 2-core VM, about what they do in turn: bench/results/texture_upload.txt).
+  // `cancel` is checked before each image and along a JPEG's rows. Where it throws (or a frame
+  // fails before it), discardPending must follow.
+  void uploadPending(const Cancellation& cancel);
   // Forgets the pending images, what they charged and the textures added since the first (the
   // next frame adds them again): none is ever bound unless uploaded.
   void discardPending();
@@ -83,7 +85,7 @@ class GpuScene {
     std::vector<uint8_t> encoded;
     std::string name;
     TextureLimits limits;
-    uint64_t bytes;
+    uint64_t bytes = 0;
   };
   std::vector<PendingImage> pending_;
   size_t firstPendingTexture_ = 0;  // textures_.size() when the first pending image was added

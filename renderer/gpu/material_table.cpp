@@ -155,7 +155,7 @@ std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene&
                                              const TextureLimits& limits, const Cancellation& cancel) {
   try {
     std::vector<gpu::MaterialData> table = materialTableOf(gpu, scene, files, limits, cancel);
-    gpu.uploadPending();
+    gpu.uploadPending(cancel);
     return table;
   } catch (...) {
     gpu.discardPending();

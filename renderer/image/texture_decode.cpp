@@ -12,6 +12,7 @@
 // libjpeg-turbo. Each decodes straight into the RGBA8 the renderer keeps, one allocation sized
 // from the header (stb_image, before, grew its output as it inflated and was copied once more:
 // a third of a 2048^2 texture's upload was those copies and their page faults).
+#include <jerror.h>  // JERR_NO_BACKING_STORE
 #include <jpeglib.h>
 #include <spng.h>
 
@@ -38,8 +39,9 @@ InputError notDecodable(const std::string& name, const std::string& why) {
 
 using PngReader = std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)>;
 
-// Ancillary chunks (text, ICC profiles) are kept up to this many bytes, compressed or not: a
-// zTXt chunk of a few kB can inflate to gigabytes.
+// Ancillary chunks (text, ICC profiles), which lucent never reads, may hold this many bytes,
+// compressed or inflated; a PNG with more is refused: a zTXt chunk of a few kB can inflate to
+// gigabytes.
 constexpr size_t kPngChunkLimit = 1 << 24;
 
 // A reader over `encoded`. A chunk whose CRC is wrong is read as it is, as stb_image read it: a
@@ -53,11 +55,18 @@ PngReader pngReader(const std::vector<uint8_t>& encoded) {
   return png;
 }
 
-std::optional<std::pair<int, int>> pngDimensions(const std::vector<uint8_t>& encoded) {
+// The header's size (none: what went wrong instead).
+struct Dimensions {
+  std::optional<std::pair<int, int>> size;
+  std::string why;
+};
+
+Dimensions pngDimensions(const std::vector<uint8_t>& encoded) {
   const PngReader png = pngReader(encoded);
   spng_ihdr ihdr{};
-  if (spng_get_ihdr(png.get(), &ihdr) != 0 || ihdr.width > INT32_MAX || ihdr.height > INT32_MAX) return std::nullopt;
-  return std::pair{static_cast<int>(ihdr.width), static_cast<int>(ihdr.height)};
+  if (const int error = spng_get_ihdr(png.get(), &ihdr)) return {std::nullopt, spng_strerror(error)};
+  if (ihdr.width > INT32_MAX || ihdr.height > INT32_MAX) return {std::nullopt, "its size is out of range"};
+  return {std::pair{static_cast<int>(ihdr.width), static_cast<int>(ihdr.height)}, ""};
 }
 
 // Any PNG (palette, grey, 16 bits, interlaced) as RGBA8, tRNS applied, gamma not: glTF's
@@ -66,81 +75,101 @@ void decodePng(const std::vector<uint8_t>& encoded, const std::string& name, Dec
   const PngReader png = pngReader(encoded);
   size_t bytes = 0;
   int error = spng_decoded_image_size(png.get(), SPNG_FMT_RGBA8, &bytes);
-  if (error == 0 && bytes != image.rgba.size()) error = SPNG_EOVERFLOW;
+  if (error == 0 && bytes != image.rgba.size()) throw notDecodable(name, "its decoded size differs from its header's");
   if (error == 0) error = spng_decode_image(png.get(), image.rgba.data(), bytes, SPNG_FMT_RGBA8, SPNG_DECODE_TRNS);
   if (error != 0) throw notDecodable(name, spng_strerror(error));
 }
 
 // ---- JPEG (libjpeg-turbo)
 
-// libjpeg reports a fatal error through error_exit, which must not return: it jumps back into
-// jpegRead with the message. Its warnings (corrupt data, a file cut short, whose missing rows
-// are grey) are not errors: the texture is drawn whole, as a browser draws it.
-struct JpegErrors {
-  jpeg_error_mgr manager;
+// A JPEG decode's state, which libjpeg's callbacks reach through client_data. libjpeg reports a
+// fatal error through error_exit, which must not return: it jumps back into jpegRead with the
+// message. Its warnings (corrupt data, a file cut short, whose missing rows are grey) are not
+// errors: the texture is drawn whole, as a browser draws it. The decompressor lives here, not
+// in jpegRead's frame, so that nothing jpegRead changes after setjmp is lost by the jump.
+struct JpegSession {
+  jpeg_decompress_struct d;
+  jpeg_error_mgr errors;
+  jpeg_progress_mgr progress;
   std::jmp_buf jump;
-  char message[JMSG_LENGTH_MAX];
+  char message[JMSG_LENGTH_MAX] = "";
+  const Cancellation* cancel = nullptr;
+  bool cancelled = false;
 };
 
+JpegSession& sessionOf(j_common_ptr info) { return *static_cast<JpegSession*>(info->client_data); }
+
+[[noreturn]] void jpegFail(JpegSession& s, const char* message) {
+  std::snprintf(s.message, JMSG_LENGTH_MAX, "%s", message);
+  std::longjmp(s.jump, 1);
+}
+
 [[noreturn]] void jpegErrorExit(j_common_ptr info) {
-  auto* errors = reinterpret_cast<JpegErrors*>(info->err);
-  info->err->format_message(info, errors->message);
-  std::longjmp(errors->jump, 1);
+  JpegSession& s = sessionOf(info);
+  // Past its working memory (jmemnobs has no backing store to spill to).
+  if (info->err->msg_code == JERR_NO_BACKING_STORE) jpegFail(s, "it needs more working memory than an image of its size may take");
+  char message[JMSG_LENGTH_MAX];
+  info->err->format_message(info, message);
+  jpegFail(s, message);
 }
 void jpegWarning(j_common_ptr, int) {}
 
 // A progressive JPEG can repeat its scans until one costs minutes; libjpeg-turbo's own tools
-// stop at 500.
+// stop at 500. The monitor runs as each row is read, so it also stops a cancelled decode.
 constexpr int kMaxJpegScans = 500;
-void jpegScanLimit(j_common_ptr info) {
-  const auto* d = reinterpret_cast<j_decompress_ptr>(info);
-  if (d->input_scan_number > kMaxJpegScans) {
-    std::snprintf(reinterpret_cast<JpegErrors*>(info->err)->message, JMSG_LENGTH_MAX, "more than %d progressive scans", kMaxJpegScans);
-    std::longjmp(reinterpret_cast<JpegErrors*>(info->err)->jump, 1);
+void jpegProgress(j_common_ptr info) {
+  JpegSession& s = sessionOf(info);
+  if (s.cancel && s.cancel->cancelled()) {
+    s.cancelled = true;
+    jpegFail(s, "cancelled");
   }
+  if (s.d.input_scan_number > kMaxJpegScans) jpegFail(s, ("more than " + std::to_string(kMaxJpegScans) + " progressive scans").c_str());
 }
 
-// libjpeg's own buffers, bounded by the image they decode: a progressive image keeps its
-// coefficients, 2 bytes a sample (6 a pixel, 1.5 an RGBA8 byte), and the rest is rows and tables.
-constexpr uint64_t kJpegWorkingBytesPerImageByte = 2, kJpegWorkingBytes = 16 << 20;
+// libjpeg's own buffers, bounded by the image they decode: a progressive image keeps every
+// coefficient, 2 bytes a sample (up to 8 a pixel with four components: 2 an RGBA8 byte), and
+// the rest is rows and tables. Beyond it, the JPEG is refused.
+constexpr uint64_t kJpegWorkingBytesPerImageByte = 3, kJpegWorkingBytes = 16 << 20;
 
 struct JpegHeader {
   int width = 0, height = 0;
   bool cmyk = false;  // four channels (CMYK or YCCK), stored inverted as Adobe's files do
 };
 
-// Reads the header into `header` and, where `rgba` is given (width x height x 4 bytes), decodes
-// into it: RGB as RGBA, grey as grey RGB, CMYK as its channels (cmykToRgba turns them). Returns
-// null, or libjpeg's message. `memoryLimit` bounds libjpeg's own buffers (a progressive image's
-// coefficients). No C++ object lives in this function: an error longjmps back into it.
-const char* jpegRead(const std::vector<uint8_t>& encoded, uint64_t memoryLimit, JpegHeader& header, uint8_t* rgba, JpegErrors& errors) {
-  jpeg_decompress_struct d;
-  jpeg_progress_mgr progress{};
-  d.err = jpeg_std_error(&errors.manager);
-  errors.manager.error_exit = jpegErrorExit;
-  errors.manager.emit_message = jpegWarning;
-  if (setjmp(errors.jump)) {
-    jpeg_destroy_decompress(&d);
-    return errors.message;
+// Reads the header into `header` and, where `rgba` is given, decodes into it (`header`'s size on
+// entry, 4 bytes a pixel; another size is refused before a row is written): RGB as RGBA, grey as
+// grey RGB, CMYK as its channels (cmykToRgba turns them). Returns null, or the reason it failed.
+// `memoryLimit` bounds libjpeg's own buffers. No C++ object lives in this function: an error
+// longjmps back into it.
+const char* jpegRead(const std::vector<uint8_t>& encoded, uint64_t memoryLimit, JpegHeader& header, uint8_t* rgba, JpegSession& s) {
+  s.d.err = jpeg_std_error(&s.errors);
+  s.errors.error_exit = jpegErrorExit;
+  s.errors.emit_message = jpegWarning;
+  s.progress.progress_monitor = jpegProgress;
+  if (setjmp(s.jump)) {
+    jpeg_destroy_decompress(&s.d);
+    return s.message;
   }
-  jpeg_create_decompress(&d);
-  d.mem->max_memory_to_use = static_cast<long>(std::clamp<uint64_t>(memoryLimit, 1, LONG_MAX));  // 0 would be none
-  progress.progress_monitor = jpegScanLimit;
-  d.progress = &progress;
-  jpeg_mem_src(&d, encoded.data(), static_cast<unsigned long>(encoded.size()));
-  jpeg_read_header(&d, TRUE);
-  header = {static_cast<int>(d.image_width), static_cast<int>(d.image_height), d.num_components == 4};
+  jpeg_create_decompress(&s.d);
+  s.d.client_data = &s;
+  s.d.mem->max_memory_to_use = static_cast<long>(std::clamp<uint64_t>(memoryLimit, 1, LONG_MAX));  // 0 would be none
+  s.d.progress = &s.progress;
+  jpeg_mem_src(&s.d, encoded.data(), static_cast<unsigned long>(encoded.size()));
+  jpeg_read_header(&s.d, TRUE);
+  const JpegHeader expected = header;
+  header = {static_cast<int>(s.d.image_width), static_cast<int>(s.d.image_height), s.d.num_components == 4};
   if (rgba) {
-    d.out_color_space = header.cmyk ? JCS_CMYK : JCS_EXT_RGBA;
-    jpeg_start_decompress(&d);
-    const size_t stride = size_t(d.output_width) * 4;
-    while (d.output_scanline < d.output_height) {
-      JSAMPROW row = rgba + d.output_scanline * stride;
-      jpeg_read_scanlines(&d, &row, 1);
+    if (header.width != expected.width || header.height != expected.height) jpegFail(s, "its size changed between two reads");
+    s.d.out_color_space = header.cmyk ? JCS_CMYK : JCS_EXT_RGBA;
+    jpeg_start_decompress(&s.d);
+    const size_t stride = size_t(s.d.output_width) * 4;
+    while (s.d.output_scanline < s.d.output_height) {
+      JSAMPROW row = rgba + s.d.output_scanline * stride;
+      if (jpeg_read_scanlines(&s.d, &row, 1) != 1) jpegFail(s, "a row could not be read");  // a memory source never suspends
     }
-    jpeg_finish_decompress(&d);
+    jpeg_finish_decompress(&s.d);
   }
-  jpeg_destroy_decompress(&d);
+  jpeg_destroy_decompress(&s.d);
   return nullptr;
 }
 
@@ -153,18 +182,23 @@ void cmykToRgba(std::vector<uint8_t>& pixels) {
   }
 }
 
-std::optional<std::pair<int, int>> jpegDimensions(const std::vector<uint8_t>& encoded) {
-  JpegErrors errors;
+Dimensions jpegDimensions(const std::vector<uint8_t>& encoded) {
+  JpegSession s;
   JpegHeader header;
-  if (encoded.size() > ULONG_MAX || jpegRead(encoded, LONG_MAX, header, nullptr, errors)) return std::nullopt;
-  return std::pair{header.width, header.height};
+  if (encoded.size() > ULONG_MAX) return {std::nullopt, "it is too large"};
+  if (const char* error = jpegRead(encoded, LONG_MAX, header, nullptr, s)) return {std::nullopt, error};
+  return {std::pair{header.width, header.height}, ""};
 }
 
-void decodeJpeg(const std::vector<uint8_t>& encoded, const std::string& name, uint64_t memoryLimit, DecodedImage& image) {
-  JpegErrors errors;
-  JpegHeader header;
-  if (const char* error = jpegRead(encoded, memoryLimit, header, image.rgba.data(), errors)) throw notDecodable(name, error);
-  if (header.width != image.width || header.height != image.height) throw notDecodable(name, "its size changed between two reads");
+void decodeJpeg(const std::vector<uint8_t>& encoded, const std::string& name, uint64_t memoryLimit, const Cancellation& cancel,
+                DecodedImage& image) {
+  JpegSession s;
+  s.cancel = &cancel;
+  JpegHeader header{image.width, image.height};
+  if (const char* error = jpegRead(encoded, memoryLimit, header, image.rgba.data(), s)) {
+    if (s.cancelled) throw Cancelled();
+    throw notDecodable(name, error);
+  }
   if (header.cmyk) cmykToRgba(image.rgba);
 }
 
@@ -172,9 +206,10 @@ void decodeJpeg(const std::vector<uint8_t>& encoded, const std::string& name, ui
 
 std::pair<int, int> imageDimensions(const std::vector<uint8_t>& encoded, const std::string& name) {
   const std::optional<Codec> codec = codecOf(encoded);
-  const auto size = !codec ? std::nullopt : *codec == Codec::Png ? pngDimensions(encoded) : jpegDimensions(encoded);
-  if (!size || size->first <= 0 || size->second <= 0) throw InputError(name, "texture is not a PNG or JPEG image that can be decoded");
-  return *size;
+  const Dimensions d = !codec ? Dimensions{} : *codec == Codec::Png ? pngDimensions(encoded) : jpegDimensions(encoded);
+  if (!d.size || d.size->first <= 0 || d.size->second <= 0)
+    throw InputError(name, "texture is not a PNG or JPEG image that can be decoded" + (d.why.empty() ? "" : ": " + d.why));
+  return *d.size;
 }
 
 uint64_t decodedBytes(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t budget) {
@@ -193,7 +228,8 @@ uint64_t decodedBytes(const std::vector<uint8_t>& encoded, const std::string& na
   return bytes;
 }
 
-DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t& budget) {
+DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t& budget,
+                         const Cancellation& cancel) {
   const uint64_t bytes = decodedBytes(encoded, name, limits, budget);
   const auto [w, h] = imageDimensions(encoded, name);
   // Room for the mip chain after the image, which buildMipChain fills in place: reserved, not
@@ -204,7 +240,7 @@ DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string&
   if (codecOf(encoded) == Codec::Png)
     decodePng(encoded, name, image);
   else
-    decodeJpeg(encoded, name, kJpegWorkingBytesPerImageByte * bytes + kJpegWorkingBytes, image);
+    decodeJpeg(encoded, name, kJpegWorkingBytesPerImageByte * bytes + kJpegWorkingBytes, cancel, image);
   budget -= bytes;
   return image;
 }

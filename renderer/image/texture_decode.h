@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/cancellation.h"
+
 namespace lucent {
 
 struct TextureLimits {
@@ -28,6 +30,9 @@ uint64_t decodedBytes(const std::vector<uint8_t>& encoded, const std::string& na
 // Decodes to RGBA8, PNG by libspng and JPEG by libjpeg-turbo, with room reserved after the
 // pixels for their mip chain (buildMipChain). `budget` is the decoded bytes still allowed; it is
 // reduced by this image.
-DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t& budget);
+// A JPEG's decode stops with Cancelled as `cancel` fires (its rows are checked); a PNG's runs to
+// its end.
+DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t& budget,
+                         const Cancellation& cancel = Cancellation::none());
 
 }  // namespace lucent

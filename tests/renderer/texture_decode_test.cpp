@@ -2,13 +2,14 @@
 // one, stb_image: every PNG of the test assets the same bytes, JPEGs (the test models' and
 // ones written here by libjpeg's encoder: RGB, grey and progressive, Adobe CMYK) within the
 // few codes two IDCTs differ by; and damaged files refused, or drawn whole, as a browser does.
-#include <csetjmp>
-#include <cstdio>
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 
 #include <gtest/gtest.h>
 #include <jpeglib.h>
+#include <spng.h>
 #include <stb/stb_image.h>
 
 #include "core/error.h"
@@ -73,6 +74,60 @@ std::vector<uint8_t> jpegOf(int width, int height, int components, J_COLOR_SPACE
   return bytes;
 }
 
+// A PNG of a gradient, written by libspng's encoder: `depth` bits a sample of `colourType`,
+// interlaced or not; a palette image has a palette of 256 greys whose even entries are half
+// transparent (tRNS).
+std::vector<uint8_t> pngOf(uint32_t width, uint32_t height, uint8_t colourType, uint8_t depth, bool interlaced) {
+  const int channels = colourType == SPNG_COLOR_TYPE_TRUECOLOR         ? 3
+                       : colourType == SPNG_COLOR_TYPE_TRUECOLOR_ALPHA ? 4
+                       : colourType == SPNG_COLOR_TYPE_GRAYSCALE_ALPHA ? 2
+                                                                       : 1;
+  const size_t rowBytes = (size_t(width) * channels * depth + 7) / 8;
+  std::vector<uint8_t> pixels(rowBytes * height);
+  for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = static_cast<uint8_t>(i * 37 + i / rowBytes * 11);
+  std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> png(spng_ctx_new(SPNG_CTX_ENCODER), &spng_ctx_free);
+  spng_set_option(png.get(), SPNG_ENCODE_TO_BUFFER, 1);
+  spng_ihdr ihdr{width, height, depth, colourType, 0, 0, uint8_t(interlaced ? SPNG_INTERLACE_ADAM7 : SPNG_INTERLACE_NONE)};
+  spng_set_ihdr(png.get(), &ihdr);
+  if (colourType == SPNG_COLOR_TYPE_INDEXED) {
+    spng_plte plte{};
+    plte.n_entries = 1u << depth;
+    for (uint32_t i = 0; i < plte.n_entries; ++i) plte.entries[i] = {uint8_t(i), uint8_t(255 - i), uint8_t(i / 2), 255};
+    spng_set_plte(png.get(), &plte);
+    spng_trns trns{};
+    trns.n_type3_entries = plte.n_entries;
+    for (uint32_t i = 0; i < plte.n_entries; ++i) trns.type3_alpha[i] = i % 2 ? 255 : 128;
+    spng_set_trns(png.get(), &trns);
+  }
+  EXPECT_EQ(spng_encode_image(png.get(), pixels.data(), pixels.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE), 0);
+  size_t size = 0;
+  int error = 0;
+  std::unique_ptr<uint8_t, decltype(&std::free)> bytes(static_cast<uint8_t*>(spng_get_png_buffer(png.get(), &size, &error)), &std::free);
+  EXPECT_EQ(error, 0);
+  return bytes ? std::vector<uint8_t>(bytes.get(), bytes.get() + size) : std::vector<uint8_t>{};
+}
+
+// Every colour type and depth glTF's PNG textures may use, interlaced too, the same bytes as stb.
+TEST(TextureDecode, EveryKindOfPngDecodesToStbsBytes) {
+  struct Kind {
+    const char* what;
+    uint8_t type, depth;
+    bool interlaced;
+  };
+  const Kind kinds[] = {
+      {"grey 1-bit", SPNG_COLOR_TYPE_GRAYSCALE, 1, false},           {"grey 8-bit", SPNG_COLOR_TYPE_GRAYSCALE, 8, false},
+      {"grey 16-bit", SPNG_COLOR_TYPE_GRAYSCALE, 16, false},         {"grey and alpha", SPNG_COLOR_TYPE_GRAYSCALE_ALPHA, 8, false},
+      {"RGB 16-bit", SPNG_COLOR_TYPE_TRUECOLOR, 16, false},          {"RGBA 16-bit, interlaced", SPNG_COLOR_TYPE_TRUECOLOR_ALPHA, 16, true},
+      {"RGB 8-bit, interlaced", SPNG_COLOR_TYPE_TRUECOLOR, 8, true}, {"palette 4-bit with tRNS", SPNG_COLOR_TYPE_INDEXED, 4, false},
+      {"palette 8-bit with tRNS", SPNG_COLOR_TYPE_INDEXED, 8, false}};
+  for (const Kind& k : kinds) {
+    SCOPED_TRACE(k.what);
+    const std::vector<uint8_t> png = pngOf(13, 9, k.type, k.depth, k.interlaced);
+    ASSERT_FALSE(png.empty());
+    EXPECT_EQ(decoded(png).rgba, stbDecoded(png));
+  }
+}
+
 TEST(TextureDecode, EveryAssetPngDecodesToStbsBytes) {
   int compared = 0;
   for (const auto& e : fs::recursive_directory_iterator(assetsDir()))
@@ -107,10 +162,14 @@ TEST(TextureDecode, JpegsDecodeWithinThreeCodesOfStb) {
 }
 
 TEST(TextureDecode, AJpegCutShortIsDrawnWholeAndAPngCutShortIsRefused) {
-  std::vector<uint8_t> jpeg = jpegOf(64, 64, 3, JCS_RGB, false);
+  const std::vector<uint8_t> whole = jpegOf(64, 64, 3, JCS_RGB, false);
+  std::vector<uint8_t> jpeg = whole;
   jpeg.resize(jpeg.size() / 2);
-  const DecodedImage image = decoded(jpeg);
-  EXPECT_EQ(image.rgba.size(), 64u * 64 * 4);
+  const DecodedImage image = decoded(jpeg), wholeImage = decoded(whole);
+  ASSERT_EQ(image.rgba.size(), 64u * 64 * 4);
+  // The rows before the cut are the whole file's (its first 8-row band at least).
+  const size_t band = 64 * 4 * 8;
+  EXPECT_TRUE(std::equal(image.rgba.begin(), image.rgba.begin() + band, wholeImage.rgba.begin()));
 
   std::vector<uint8_t> png = readFile(assetsDir() + "/BoxTextured/glTF/CesiumLogoFlat.png");
   png.resize(png.size() / 2);
@@ -123,6 +182,14 @@ TEST(TextureDecode, AJpegCutShortIsDrawnWholeAndAPngCutShortIsRefused) {
   }
   EXPECT_THROW(decoded({'G', 'I', 'F', '8', '9', 'a'}), InputError);
   EXPECT_THROW(decoded({0xff, 0xd8, 0xff}), InputError);
+}
+
+// A JPEG's decode checks its request's deadline along its rows.
+TEST(TextureDecode, AJpegDecodeStopsWhenCancelled) {
+  Cancellation cancel;
+  cancel.cancel();
+  uint64_t budget = 1ull << 30;
+  EXPECT_THROW(decodeImage(jpegOf(64, 64, 3, JCS_RGB, true), "late.jpg", TextureLimits{}, budget, cancel), Cancelled);
 }
 
 }  // namespace
