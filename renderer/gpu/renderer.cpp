@@ -261,12 +261,9 @@ FrameTargets& Renderer::Impl::targets(const FrameShape& shape) {
 // Frees the least recently used targets until those kept, and `morePixels` besides, fit
 // kKeptTargetPixels: a frame larger than that keeps none.
 void Renderer::Impl::trimKeptTargets(uint64_t morePixels) {
-  const auto pixels = [&] {
-    uint64_t n = morePixels;
-    for (const auto& t : keptTargets) n += internalPixels(t->shape);
-    return n;
-  };
-  while (!keptTargets.empty() && pixels() > kKeptTargetPixels) keptTargets.pop_back();
+  uint64_t pixels = morePixels;
+  for (const auto& t : keptTargets) pixels += internalPixels(t->shape);
+  for (; !keptTargets.empty() && pixels > kKeptTargetPixels; keptTargets.pop_back()) pixels -= internalPixels(keptTargets.back()->shape);
 }
 
 // Grows `buffer` (to twice its size, at least) when `values` do not fit, then copies them in.

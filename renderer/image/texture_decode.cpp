@@ -204,16 +204,21 @@ void decodeJpeg(const std::vector<uint8_t>& encoded, const std::string& name, ui
 
 }  // namespace
 
-std::pair<int, int> imageDimensions(const std::vector<uint8_t>& encoded, const std::string& name) {
+namespace {
+
+// A texture's header, read once: its codec and size, within `limits` and `budget`.
+struct CheckedHeader {
+  Codec codec;
+  int width, height;
+  uint64_t bytes;  // decoded, RGBA8
+};
+
+CheckedHeader checkedHeader(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t budget) {
   const std::optional<Codec> codec = codecOf(encoded);
   const Dimensions d = !codec ? Dimensions{} : *codec == Codec::Png ? pngDimensions(encoded) : jpegDimensions(encoded);
   if (!d.size || d.size->first <= 0 || d.size->second <= 0)
     throw InputError(name, "texture is not a PNG or JPEG image that can be decoded" + (d.why.empty() ? "" : ": " + d.why));
-  return *d.size;
-}
-
-uint64_t decodedBytes(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t budget) {
-  const auto [w, h] = imageDimensions(encoded, name);
+  const auto [w, h] = *d.size;
   if (w > limits.maxDimension || h > limits.maxDimension)
     throw InputError(name,
                      "texture is " + std::to_string(w) + "x" + std::to_string(h) + "; at most " + std::to_string(limits.maxDimension) +
@@ -225,23 +230,33 @@ uint64_t decodedBytes(const std::vector<uint8_t>& encoded, const std::string& na
                      "decoding this " + std::to_string(w) + "x" + std::to_string(h) +
                          " texture would exceed the decoded texture limit of " + std::to_string(limits.maxDecodedBytes) + " bytes",
                      InputErrorKind::TooLarge);
-  return bytes;
+  return {*codec, w, h, bytes};
+}
+
+}  // namespace
+
+std::pair<int, int> imageDimensions(const std::vector<uint8_t>& encoded, const std::string& name) {
+  const CheckedHeader h = checkedHeader(encoded, name, {INT32_MAX, UINT64_MAX}, UINT64_MAX);
+  return {h.width, h.height};
+}
+
+uint64_t decodedBytes(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t budget) {
+  return checkedHeader(encoded, name, limits, budget).bytes;
 }
 
 DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t& budget,
                          const Cancellation& cancel) {
-  const uint64_t bytes = decodedBytes(encoded, name, limits, budget);
-  const auto [w, h] = imageDimensions(encoded, name);
+  const CheckedHeader h = checkedHeader(encoded, name, limits, budget);
   // Room for the mip chain after the image, which buildMipChain fills in place: reserved, not
   // touched, it costs no memory until then.
-  DecodedImage image{w, h, {}};
-  image.rgba.reserve(mipChainBytes(uint32_t(w), uint32_t(h)));
-  image.rgba.resize(bytes);
-  if (codecOf(encoded) == Codec::Png)
+  DecodedImage image{h.width, h.height, {}};
+  image.rgba.reserve(mipChainBytes(uint32_t(h.width), uint32_t(h.height)));
+  image.rgba.resize(h.bytes);
+  if (h.codec == Codec::Png)
     decodePng(encoded, name, image);
   else
-    decodeJpeg(encoded, name, kJpegWorkingBytesPerImageByte * bytes + kJpegWorkingBytes, cancel, image);
-  budget -= bytes;
+    decodeJpeg(encoded, name, kJpegWorkingBytesPerImageByte * h.bytes + kJpegWorkingBytes, cancel, image);
+  budget -= h.bytes;
   return image;
 }
 
