@@ -134,7 +134,7 @@ Subject bunny(int resolution) {
   Warnings w;
   const std::string path = std::string(LUCENT_ASSETS_DIR) + "/StanfordBunny-5k/bunny.glb";
   DirectoryResolver files("");
-  Subject s{"bunny-5k " + std::to_string(resolution) + "^2", bakeMeshOf(*loadModel(readFile(path), path, files, w)), {}, {}, {}};
+  Subject s{"bunny-5k " + std::to_string(resolution) + "^2", bakeGeometryOf(*loadModel(readFile(path), path, files, w)).mesh, {}, {}, {}};
   s.settings.mode = bake::Mode::Texture;
   s.settings.resolution = resolution;
   s.settings.dilate = 0;

@@ -46,8 +46,9 @@ void attachVertexValues(Model& model, const MaterialBake& b) {
 
 }  // namespace
 
-bake::Mesh bakeMeshOf(const Model& model) {
-  bake::Mesh mesh;
+BakeGeometry bakeGeometryOf(const Model& model) {
+  BakeGeometry g;
+  bake::Mesh& mesh = g.mesh;
   mesh.positions.reserve(model.vertices.size());
   mesh.normals.reserve(model.vertices.size());
   mesh.uvs.reserve(model.vertices.size());
@@ -56,9 +57,46 @@ bake::Mesh bakeMeshOf(const Model& model) {
     mesh.normals.push_back(v.normal);
     mesh.uvs.push_back(v.uv0);
   }
-  mesh.indices = model.indices;
-  for (const Primitive& p : model.primitives) mesh.primitives.push_back({p.firstIndex, p.indexCount, p.material, p.hasUv0});
-  return mesh;
+  std::vector<bool> placed(model.vertices.size(), false);  // by a geometry's first vertex: moved to its first placement
+  for (const Primitive& p : model.primitives)
+    for (uint32_t k = p.firstInstance; k < p.firstInstance + p.instanceCount; ++k) {
+      const bool inPlace = k == p.firstInstance && !placed[p.firstVertex];
+      const uint32_t base = inPlace ? p.firstVertex : static_cast<uint32_t>(mesh.positions.size());
+      if (k == p.firstInstance) g.firstPlaced.push_back(base);
+      placed[p.firstVertex] = true;
+      if (!inPlace) {
+        mesh.positions.resize(base + p.vertexCount);
+        mesh.normals.resize(base + p.vertexCount);
+        mesh.uvs.resize(base + p.vertexCount);
+      }
+      // At the identity (Model::instances[0]), a geometry's own vertices stay as loaded.
+      const Instance& instance = model.instances[k];
+      for (uint32_t v = 0; v < p.vertexCount && !(inPlace && k == 0); ++v) {
+        const Vertex& source = model.vertices[p.firstVertex + v];
+        mesh.positions[base + v] = glm::vec3(instance.world * glm::vec4(source.position, 1.0f));
+        mesh.normals[base + v] = instance.normalMatrix * source.normal;
+        mesh.uvs[base + v] = source.uv0;
+      }
+      const uint32_t firstIndex = static_cast<uint32_t>(mesh.indices.size());
+      for (uint32_t i = p.firstIndex; i < p.firstIndex + p.indexCount; ++i) mesh.indices.push_back(base + model.indices[i] - p.firstVertex);
+      mesh.primitives.push_back({firstIndex, p.indexCount, p.material, p.hasUv0});
+    }
+  return g;
+}
+
+std::vector<float> modelVertexValues(const Model& model, const BakeGeometry& geometry, const bake::BakeResult& result, int material) {
+  const size_t channels = static_cast<size_t>(result.channels), baked = geometry.mesh.positions.size(), kept = model.vertices.size();
+  std::vector<float> values(kept * channels, 0.0f);
+  std::vector<bool> written(kept, false);  // by a geometry's first vertex
+  for (size_t i = 0; i < model.primitives.size(); ++i) {
+    const Primitive& p = model.primitives[i];
+    if (p.material != material || written[p.firstVertex]) continue;
+    written[p.firstVertex] = true;
+    for (size_t c = 0; c < channels; ++c)
+      for (uint32_t v = 0; v < p.vertexCount; ++v)
+        values[c * kept + p.firstVertex + v] = result.vertexValues[c * baked + geometry.firstPlaced[i] + v];
+  }
+  return values;
 }
 
 bake::Settings bakeSettingsOf(const BakeSettings& s) {
@@ -137,8 +175,8 @@ ThicknessBakes::Geometry& ThicknessBakes::geometry(const std::shared_ptr<const M
   if (auto* g = findAndRaise(geometries_, [&](const Geometry& g) { return g.model == model; })) return *g;
   Geometry g;
   g.model = model;
-  g.mesh = bakeMeshOf(*model);
-  g.hash = bake::geometryHash(g.mesh);
+  g.baked = bakeGeometryOf(*model);
+  g.hash = bake::geometryHash(g.baked.mesh);
   geometries_.push_front(std::move(g));
   trim(geometries_);
   return geometries_.front();
@@ -153,12 +191,12 @@ MaterialBake ThicknessBakes::bakeMaterial(const std::shared_ptr<const Model>& mo
 std::optional<bake::BakeResult> ThicknessBakes::cached(const std::string& key, const Geometry& g, const bake::Settings& s) {
   std::optional<bake::BakeResult> hit = cache_ ? cache_->load(key) : std::nullopt;
   const bool onDisk = hit.has_value();
-  if (!hit && shared_) hit = shared_->load(key, bake::maxEntryBytes(s, g.mesh.positions.size()));
-  if (hit && !bake::entryFits(*hit, g.mesh, s)) {
+  if (!hit && shared_) hit = shared_->load(key, bake::maxEntryBytes(s, g.baked.mesh.positions.size()));
+  if (hit && !bake::entryFits(*hit, g.baked.mesh, s)) {
     if (!saidUnfitEntry_)
       std::fprintf(stderr,
                    "lucent: the bake cache's entry %s does not fit the model it is keyed for (%zu values, %zu vertices); rebaking\n",
-                   key.c_str(), hit->vertexValues.size(), g.mesh.positions.size());
+                   key.c_str(), hit->vertexValues.size(), g.baked.mesh.positions.size());
     saidUnfitEntry_ = true;
     return std::nullopt;
   }
@@ -176,15 +214,17 @@ MaterialBake ThicknessBakes::bakeLocked(const std::shared_ptr<const Model>& mode
   b.name = model->materials[material].name;
   const std::string key = bake::cacheKey(g.hash, material, s);
   std::optional<bake::BakeResult> hit = cached(key, g, s);
+  b.cacheHit = hit.has_value();
   if (hit) {
     b.result = std::move(*hit);
-    b.cacheHit = true;
-    return b;
+  } else {
+    if (!g.occluders) g.occluders = std::make_unique<bake::OccluderScene>(g.baked.mesh);
+    b.result = bake::bakeMaterial(g.baked.mesh, *g.occluders, material, s, progress);
+    if (cache_) cache_->store(key, b.result);
+    if (shared_) shared_->store(key, b.result);
   }
-  if (!g.occluders) g.occluders = std::make_unique<bake::OccluderScene>(g.mesh);
-  b.result = bake::bakeMaterial(g.mesh, *g.occluders, material, s, progress);
-  if (cache_) cache_->store(key, b.result);
-  if (shared_) shared_->store(key, b.result);
+  // Stored by the bake mesh's vertices; used by the model's.
+  if (b.result.mode != bake::Mode::Texture) b.result.vertexValues = modelVertexValues(*model, g.baked, b.result, material);
   return b;
 }
 

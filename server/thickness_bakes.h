@@ -25,8 +25,20 @@
 
 namespace lucent {
 
-// The bake mesh of a model: its world-space triangles, normals and TEXCOORD_0.
-bake::Mesh bakeMeshOf(const Model& model);
+// The bake mesh of a model: its triangles in world space, each primitive at each of its
+// instances, with their normals and TEXCOORD_0. Model::vertices come first, each placed by
+// the first primitive that draws it at its first instance (unmoved where that is the
+// identity, as for every primitive placed once); the other placements' copies follow.
+struct BakeGeometry {
+  bake::Mesh mesh;
+  std::vector<uint32_t> firstPlaced;  // by Model::primitives: where the mesh holds its first instance's vertices
+};
+BakeGeometry bakeGeometryOf(const Model& model);
+
+// A vertex-mode bake of `material` (values by bake mesh vertex) as Model::vertices hold it: a
+// geometry drawn several times takes the values of the first placement of a primitive of the
+// material, as a mesh written back to glTF does (gltf_writer.h).
+std::vector<float> modelVertexValues(const Model& model, const BakeGeometry& geometry, const bake::BakeResult& result, int material);
 bake::Settings bakeSettingsOf(const BakeSettings& s);
 
 struct MaterialBake {
@@ -88,7 +100,7 @@ class ThicknessBakes {
  private:
   struct Geometry {  // what a model's bakes share: its mesh, hash and Embree scene
     std::shared_ptr<const Model> model;
-    bake::Mesh mesh;
+    BakeGeometry baked;
     std::string hash;
     std::unique_ptr<bake::OccluderScene> occluders;  // built on the first cache miss
   };

@@ -1,6 +1,8 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// G-buffer pass, vertex stage: world-space vertices (the loader applied node transforms).
+// G-buffer pass, vertex stage: a geometry's vertices placed in world space by the instance
+// drawn (Model::instances: the identity for a primitive placed once, whose vertices the
+// loader placed).
 // Built a second time with SHADOW_CASTER defined for the shadow pass's masked casters
 // (shadow_pass.h), which projects the same vertices into a light's view, given by its push
 // constant (opaque casters have shadow.vert).
@@ -13,6 +15,9 @@ layout(location = 3) in vec2 inUv0;
 layout(location = 4) in vec2 inUv1;
 layout(location = 5) in vec4 inColor;
 layout(location = 6) in vec3 inThickness;
+layout(location = 7) in mat4 instanceWorld;
+layout(location = 11) in mat3 instanceNormalMatrix;
+layout(location = 14) in float instanceHandedness;
 
 layout(location = 0) out vec3 outPosition;
 layout(location = 1) out vec3 outNormal;
@@ -27,16 +32,16 @@ layout(push_constant) uniform ShadowCaster { layout(offset = 16) mat4 viewProjec
 #endif
 
 void main() {
-  outPosition = inPosition;
-  outNormal = inNormal;
-  outTangent = inTangent;
+  outPosition = (instanceWorld * vec4(inPosition, 1.0)).xyz;
+  outNormal = instanceNormalMatrix * inNormal;
+  outTangent = vec4(mat3(instanceWorld) * inTangent.xyz, inTangent.w * instanceHandedness);
   outUv = vec4(inUv0, inUv1);
   outColor = inColor;
   outThickness = inThickness;
 #ifdef SHADOW_CASTER
-  gl_Position = caster.viewProjection * vec4(inPosition, 1.0);
+  gl_Position = caster.viewProjection * vec4(outPosition, 1.0);
 #else
-  gl_Position = frame.viewProjection * vec4(inPosition, 1.0);
+  gl_Position = frame.viewProjection * vec4(outPosition, 1.0);
 #endif
   gl_PointSize = frame.pointSize;  // read only where the G-buffer pass draws points
 }

@@ -1,6 +1,7 @@
-// glTF 2.0 -> Model: the parsed glTF (gltf_parse.h) flattened into world space, each
+// glTF 2.0 -> Model: the parsed glTF (gltf_parse.h), each geometry once and placed by instances, each
 // primitive charged to the model's budgets before its accessors are read (accessor_reader.h).
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -8,6 +9,7 @@
 #include <optional>
 
 #include <set>
+#include <tuple>
 #include <unordered_map>
 
 #include <tiny_gltf.h>
@@ -27,6 +29,7 @@
 #include "gltf/vertex_attributes.h"
 #include "image/png_encoder.h"
 #include "image/texture_decode.h"
+#include "model/drawn_positions.h"
 #include "model/model.h"
 
 namespace lucent {
@@ -49,11 +52,12 @@ class Loader {
     poses_.emplace(g_, accessors_, m_->animations, animation_, charge_, name_);
     m_->cameras.resize(g_.cameras.size());
     for (int root : sceneRoots()) visit(root, glm::dmat4(1.0), 0);
+    for (const std::vector<PlacedPrimitive>& sharing : geometries_) addGeometry(sharing);
     if (usesDefaultMaterial_) m_->materials.push_back(Material{"default"});
     assignVariantMaterials();
     if (m_->indices.empty() && m_->pointsAndLines.empty())
       throw InputError(where("/meshes"), "the default scene has no triangles, lines or points to draw");
-    computeBounds();
+    updateBounds(*m_);
     return model;
   }
 
@@ -582,6 +586,7 @@ class Loader {
   struct MeshPose {
     std::vector<double> weights;
     bool skinned = false;
+    int skin = -1;  // the node's
     const std::vector<glm::dmat4>* joints = nullptr;
     // Whether primitive `p` is moved by the joints: skinned, and with joints to be moved by.
     bool skins(const tinygltf::Primitive& p) const {
@@ -600,10 +605,32 @@ class Loader {
     return {world, glm::transpose(glm::inverse(glm::dmat3(world))), glm::determinant(glm::dmat3(world)) < 0};
   }
 
+  // A glTF primitive's geometry as the loader builds it: the accessors its vertices and
+  // elements are read from, the pose that moves them (the weights, as bits, and the skin whose
+  // joints move it, -1 for none), and the UV set its tangents follow where it has none (its
+  // material's choice). Primitives of one key (a mesh that several nodes place; meshes that name
+  // the same accessors) are read and stored once.
+  using GeometryKey =
+      std::tuple<std::map<std::string, int>, int, int, std::vector<std::map<std::string, int>>, std::vector<uint64_t>, int, int>;
+  GeometryKey geometryKey(const tinygltf::Primitive& p, const MeshPose& pose) const {
+    std::vector<uint64_t> weights;
+    for (double w : pose.weights) weights.push_back(std::bit_cast<uint64_t>(w));
+    return {p.attributes, p.indices, p.mode, p.targets, weights, pose.skins(p) ? pose.skin : -1, tangentUvSet(p)};
+  }
+
+  // A glTF primitive as a node places it: its mesh and index, the node's pose of it, and
+  // where it is drawn.
+  struct PlacedPrimitive {
+    int mesh, primitive;
+    MeshPose pose;
+    std::vector<Placement> placements;
+  };
+
   // Node `nodeIndex`'s mesh, placed at `world` (at each EXT_mesh_gpu_instancing instance in
   // it) and posed: morphed by the node's weights; its skinned primitives moved by their joints
   // instead (glTF 2.0 section 3.7.3: a skinned mesh's node transform is ignored), placed at the
-  // instances alone.
+  // instances alone. Its triangles join their geometry's placements (addGeometry builds them
+  // once the scene is traversed); its points and lines are built here.
   void addMesh(int nodeIndex, const glm::dmat4& world) {
     const tinygltf::Node& node = g_.nodes[nodeIndex];
     const std::string nodeAt = "/nodes/" + std::to_string(nodeIndex);
@@ -614,6 +641,7 @@ class Loader {
     chargeBytes(checkedMul(mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size(), sizeof(double)), nodeAt + "/weights");
     MeshPose pose{poses_->weights(nodeIndex, mesh)};
     pose.skinned = node.skin >= 0;
+    pose.skin = node.skin;
     if (std::any_of(mesh.primitives.begin(), mesh.primitives.end(), [&](const tinygltf::Primitive& p) { return pose.skins(p); }))
       pose.joints = &jointsOf(node.skin);
     std::vector<Placement> placed, skinnedPlaced;
@@ -630,10 +658,13 @@ class Loader {
         continue;
       }
       const std::vector<Placement>& placements = pose.skins(p) ? skinnedPlaced : placed;
-      if (p.mode >= TINYGLTF_MODE_TRIANGLES)  // 4-6; gltf_properties refuses a mode outside 0-6
-        addPrimitive(p, at, positionAccessor, placements, pose, node.mesh, static_cast<int>(pi));
-      else
+      if (p.mode < TINYGLTF_MODE_TRIANGLES) {  // 4-6 are triangles; gltf_properties refuses a mode outside 0-6
         addPointsOrLines(p, at, positionAccessor, placements, pose, node.mesh, static_cast<int>(pi));
+        continue;
+      }
+      const auto [it, fresh] = geometryIndex_.try_emplace(geometryKey(p, pose), geometries_.size());
+      if (fresh) geometries_.emplace_back();
+      geometries_[it->second].push_back({node.mesh, static_cast<int>(pi), pose, placements});
     }
   }
 
@@ -683,12 +714,13 @@ class Loader {
 
   // What a primitive will cost, from its accessors' counts alone, charged before a byte of it
   // is read: its triangles (or points, or segments: each counts as a triangle) against the
-  // triangle limit, and the bytes it decodes (each
+  // triangle limit, once for each of the `placements` drawn, and the bytes it decodes (each
   // attribute as up to four floats, its indices read and triangulated, the vertices built)
-  // against the model's budget, once for each of the `copies` placed; and what posing it
-  // reads: the targets its weights move, and a skinned primitive's joints and weights. A
-  // 460-byte file can declare 10^8-element accessors.
-  void chargePrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, uint64_t copies, const MeshPose& pose) {
+  // against the model's budget, once for each of the `copies` stored (one for a geometry drawn
+  // instanced); and what posing it reads: the targets its weights move, and a skinned
+  // primitive's joints and weights. A 460-byte file can declare 10^8-element accessors.
+  void chargePrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, uint64_t placements, uint64_t copies,
+                       const MeshPose& pose) {
     uint64_t bytes = 0;
     auto add = [&](std::optional<uint64_t> b, const std::string& what) {
       const std::optional<uint64_t> total = b ? checkedAdd(bytes, *b) : std::nullopt;
@@ -713,7 +745,7 @@ class Loader {
     const uint64_t indexCount = p.indices >= 0 ? accessors_.accessor(p.indices, at + "/indices").count : vertexCount;
     if (p.indices >= 0) add(checkedMul(indexCount, 2 * sizeof(uint32_t)), "/accessors/" + std::to_string(p.indices) + "/count");
     const uint64_t triangles = elementCount(p.mode, indexCount);
-    const std::optional<uint64_t> placed = checkedMul(triangles, copies);
+    const std::optional<uint64_t> placed = checkedMul(triangles, placements);
     if (!placed || *placed > limits_.maxTriangles || elementsPlaced_ + *placed > limits_.maxTriangles)
       throw InputError(where(at), "the model has more than " + std::to_string(limits_.maxTriangles) + " triangles",
                        InputErrorKind::TooLarge);
@@ -726,22 +758,113 @@ class Loader {
     chargeBytes(checkedMul(bytes, copies), at);
   }
 
-  // The primitive read once and drawn at every placement, each a Primitive of its own.
-  void addPrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const std::vector<Placement>& placements,
-                    const MeshPose& pose, int meshIndex, int primitiveIndex) {
+  // A geometry's triangles, read once for every glTF primitive that shares it (`sharing`, each
+  // with its node's placements). Placed once, its vertices are placed by the loader and drawn
+  // at the identity instance; placed more often, they stay in the geometry's frame, and each
+  // glTF primitive is a Primitive drawn at the instances of every node that places it (two,
+  // where some of them mirror: those draw the triangles wound the other way).
+  void addGeometry(const std::vector<PlacedPrimitive>& sharing) {
     cancel_.check();
-    chargePrimitive(p, at, positionAccessor, placements.size(), pose);
-    VertexAttributes a = posedAttributes(p, at, positionAccessor, pose);
+    const PlacedPrimitive& first = sharing.front();
+    const tinygltf::Primitive& p = g_.meshes[first.mesh].primitives[first.primitive];
+    const std::string at = "/meshes/" + std::to_string(first.mesh) + "/primitives/" + std::to_string(first.primitive);
+    const int positionAccessor = attribute(p, "POSITION");
+    uint64_t placements = 0;
+    for (const PlacedPrimitive& s : sharing) placements += s.placements.size();
+    if (!placements) return;  // an EXT_mesh_gpu_instancing of no instances
+    chargePrimitive(p, at, positionAccessor, placements, 1, first.pose);
+    if (placements > 1) chargeBytes(checkedMul(placements, sizeof(Instance)), at);
+    VertexAttributes a = posedAttributes(p, at, positionAccessor, first.pose);
     const std::vector<uint32_t> kept = finiteElements(triangulate(accessors_.readIndices(p, a.count, at), p.mode), 3, a.position, at);
     if (a.tangent.empty() && !a.normal.empty()) a.tangent = vertexTangents(a, kept, tangentUvSet(p));
-    // Read once a glTF primitive, shared by every node and instance that places it.
-    auto& mapping = mappingOf_[{meshIndex, primitiveIndex}];
-    if (!mapping) mapping = std::make_shared<const Model::VariantMapping>(variantMapping(p, at));
-    for (const Placement& placement : placements) {
-      cancel_.check();
-      appendPlaced(p, a, kept, placement, meshIndex, primitiveIndex);
-      if (m_->primitives.size() > primitiveMappings_.size()) primitiveMappings_.push_back(mapping);
+    if (placements == 1) {
+      const PlacedPrimitive& only = *std::find_if(sharing.begin(), sharing.end(), [](const auto& s) { return !s.placements.empty(); });
+      return addPlacedPrimitive(only, a, appendVertices(a, kept, only.placements.front()), 0, 1);
     }
+    const GeometryRange forward = appendVertices(a, kept, placementAt(glm::dmat4(1.0)));
+    std::optional<GeometryRange> mirrored;  // its triangles wound the other way, made when a placement mirrors
+    std::set<std::pair<int, int>> drawn;    // the glTF primitives (mesh, index) given their Primitives
+    for (const PlacedPrimitive& s : sharing) {
+      if (!drawn.insert({s.mesh, s.primitive}).second) continue;
+      for (const bool mirrors : {false, true}) {
+        const uint32_t firstInstance = static_cast<uint32_t>(m_->instances.size());
+        for (const PlacedPrimitive& same : sharing)
+          for (const Placement& placement : same.placements)
+            if (same.mesh == s.mesh && same.primitive == s.primitive && placement.flipWinding == mirrors)
+              m_->instances.push_back(instanceAt(placement));
+        const uint32_t count = static_cast<uint32_t>(m_->instances.size()) - firstInstance;
+        if (!count) continue;
+        if (mirrors && !mirrored) mirrored = reversedWinding(forward);
+        addPlacedPrimitive(s, a, mirrors ? *mirrored : forward, firstInstance, count);
+      }
+    }
+  }
+
+  // Where a geometry's vertices and triangles lie in Model::vertices and Model::indices.
+  struct GeometryRange {
+    uint32_t firstVertex, vertexCount, firstIndex, indexCount;
+  };
+
+  // The attributes' vertices and the kept triangles appended, placed at `placement`.
+  GeometryRange appendVertices(const VertexAttributes& a, const std::vector<uint32_t>& kept, const Placement& placement) {
+    GeometryRange r{static_cast<uint32_t>(m_->vertices.size()), 0, static_cast<uint32_t>(m_->indices.size()), 0};
+    if (a.normal.empty())
+      appendFlatShaded(a, kept, placement);
+    else
+      appendIndexed(a, kept, placement);
+    r.vertexCount = static_cast<uint32_t>(m_->vertices.size()) - r.firstVertex;
+    r.indexCount = static_cast<uint32_t>(m_->indices.size()) - r.firstIndex;
+    return r;
+  }
+
+  // A copy of `r`'s triangles, each wound the other way, over the same vertices.
+  GeometryRange reversedWinding(const GeometryRange& r) {
+    GeometryRange reversed = r;
+    reversed.firstIndex = static_cast<uint32_t>(m_->indices.size());
+    for (uint32_t t = r.firstIndex; t < r.firstIndex + r.indexCount; t += 3)
+      m_->indices.insert(m_->indices.end(), {m_->indices[t], m_->indices[t + 2], m_->indices[t + 1]});
+    return reversed;
+  }
+
+  // The instance of a placement: its matrices in single precision, the normals' scaled to a
+  // largest element of 1 (the shaders normalise normals; a node scaled by 1e-30 keeps finite
+  // ones), and 0 where it has none finite (a node scaled by 0), as a vertex's own normal is.
+  static Instance instanceAt(const Placement& placement) {
+    Instance instance{glm::mat4(placement.world), glm::mat3(0.0f), placement.flipWinding ? -1.0f : 1.0f};
+    double largest = 0;
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) largest = std::max(largest, std::abs(placement.normalMatrix[c][r]));
+    if (largest > 0 && std::isfinite(largest)) instance.normalMatrix = glm::mat3(placement.normalMatrix / largest);
+    return instance;
+  }
+
+  // The Primitive of `s`'s glTF primitive over `range`, drawn at `instanceCount` instances from
+  // `firstInstance`, with its variant mapping.
+  void addPlacedPrimitive(const PlacedPrimitive& s, const VertexAttributes& a, const GeometryRange& range, uint32_t firstInstance,
+                          uint32_t instanceCount) {
+    if (!range.indexCount) return;
+    const tinygltf::Primitive& p = g_.meshes[s.mesh].primitives[s.primitive];
+    Primitive prim = primitiveOf(p, a);
+    prim.firstIndex = range.firstIndex;
+    prim.indexCount = range.indexCount;
+    prim.firstVertex = range.firstVertex;
+    prim.vertexCount = range.vertexCount;
+    prim.firstInstance = firstInstance;
+    prim.instanceCount = instanceCount;
+    prim.hasTangents = !a.tangent.empty() && !a.normal.empty();
+    prim.gltfMesh = s.mesh;
+    prim.gltfPrimitive = s.primitive;
+    m_->primitives.push_back(prim);
+    primitiveMappings_.push_back(mappingOf(p, s.mesh, s.primitive));
+  }
+
+  // A glTF primitive's variant mapping, read once however many times it is placed.
+  std::shared_ptr<const Model::VariantMapping> mappingOf(const tinygltf::Primitive& p, int meshIndex, int primitiveIndex) {
+    auto& mapping = mappingOf_[{meshIndex, primitiveIndex}];
+    if (!mapping)
+      mapping = std::make_shared<const Model::VariantMapping>(
+          variantMapping(p, "/meshes/" + std::to_string(meshIndex) + "/primitives/" + std::to_string(primitiveIndex)));
+    return mapping;
   }
 
   // Points and lines (modes 0-3): read once, placed at every placement in Model::pointsAndLines,
@@ -749,14 +872,13 @@ class Loader {
   void addPointsOrLines(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const std::vector<Placement>& placements,
                         const MeshPose& pose, int meshIndex, int primitiveIndex) {
     cancel_.check();
-    chargePrimitive(p, at, positionAccessor, placements.size(), pose);
+    chargePrimitive(p, at, positionAccessor, placements.size(), placements.size(), pose);
     const VertexAttributes a = posedAttributes(p, at, positionAccessor, pose);
     const bool points = p.mode == TINYGLTF_MODE_POINTS;
     const std::vector<uint32_t> read = accessors_.readIndices(p, a.count, at);
     const std::vector<uint32_t> kept = finiteElements(points ? read : lineSegments(read, p.mode), points ? 1 : 2, a.position, at);
     if (kept.empty()) return;
-    auto& mapping = mappingOf_[{meshIndex, primitiveIndex}];
-    if (!mapping) mapping = std::make_shared<const Model::VariantMapping>(variantMapping(p, at));
+    const std::shared_ptr<const Model::VariantMapping> mapping = mappingOf(p, meshIndex, primitiveIndex);
     PointsAndLines& out = m_->pointsAndLines;
     Primitive prim = primitiveOf(p, a);
     prim.indexCount = static_cast<uint32_t>(kept.size());
@@ -838,21 +960,6 @@ class Loader {
     return prim;
   }
 
-  void appendPlaced(const tinygltf::Primitive& p, const VertexAttributes& a, const std::vector<uint32_t>& kept, const Placement& placement,
-                    int meshIndex, int primitiveIndex) {
-    Primitive prim = primitiveOf(p, a);
-    prim.firstIndex = static_cast<uint32_t>(m_->indices.size());
-    prim.hasTangents = !a.tangent.empty() && !a.normal.empty();
-    prim.gltfMesh = meshIndex;
-    prim.gltfPrimitive = primitiveIndex;
-    if (a.normal.empty())
-      appendFlatShaded(a, kept, placement);
-    else
-      appendIndexed(a, kept, placement);
-    prim.indexCount = static_cast<uint32_t>(m_->indices.size()) - prim.firstIndex;
-    if (prim.indexCount) m_->primitives.push_back(prim);
-  }
-
   // The primitive's attributes in its pose: morphed by the node's weights, then, where skinned,
   // moved by its joints into world space.
   VertexAttributes posedAttributes(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const MeshPose& pose) const {
@@ -910,7 +1017,7 @@ class Loader {
     return kept;
   }
 
-  // Vertex `i` in world space; non-finite values become 0, colour and thickness are clamped.
+  // Vertex `i` at `placement`; non-finite values become 0, colour and thickness are clamped.
   static Vertex makeVertex(const VertexAttributes& a, uint32_t i, const Placement& placement) {
     Vertex v{};
     v.position = glm::vec3(placement.world * glm::dvec4(a.position[i * 3], a.position[i * 3 + 1], a.position[i * 3 + 2], 1.0));
@@ -973,29 +1080,6 @@ class Loader {
     return defaultMaterial_;
   }
 
-  // Bounding sphere: centre of the bounding box, radius to the farthest vertex in use (by a
-  // triangle, a line or a point).
-  void computeBounds() {
-    Bounds& b = m_->bounds;
-    b.min = glm::dvec3(std::numeric_limits<double>::max());
-    b.max = -b.min;
-    forEachDrawnVertex([&](glm::dvec3 p) {
-      b.min = glm::min(b.min, p);
-      b.max = glm::max(b.max, p);
-    });
-    b.center = 0.5 * (b.min + b.max);
-    double r2 = 0;
-    forEachDrawnVertex([&](glm::dvec3 p) { r2 = std::max(r2, glm::dot(p - b.center, p - b.center)); });
-    b.radius = std::sqrt(r2);
-    if (!(b.radius > 0)) b.radius = std::max(1e-6, glm::length(b.center) * 1e-6);
-  }
-
-  template <class Visit>
-  void forEachDrawnVertex(Visit visit) const {
-    for (uint32_t i : m_->indices) visit(glm::dvec3(m_->vertices[i].position));
-    for (uint32_t i : m_->pointsAndLines.indices) visit(glm::dvec3(m_->pointsAndLines.vertices[i].position));
-  }
-
   // The attributes readAttributes reads; chargePrimitive counts exactly these.
   static constexpr const char* kDecodedAttributes[] = {"POSITION",   "NORMAL",  "TANGENT",   "TEXCOORD_0",
                                                        "TEXCOORD_1", "COLOR_0", "_THICKNESS"};
@@ -1024,6 +1108,8 @@ class Loader {
   MappingList primitiveMappings_;                                                          // by Model::primitives: variantMapping's
   MappingList pointMappings_, lineMappings_;                                               // by PointsAndLines::points, ::lines
   std::map<std::pair<int, int>, std::shared_ptr<const Model::VariantMapping>> mappingOf_;  // by glTF mesh and primitive
+  std::map<GeometryKey, size_t> geometryIndex_;                                            // in geometries_
+  std::vector<std::vector<PlacedPrimitive>> geometries_;  // each geometry's placed glTF primitives, in the order first placed
   bool usesDefaultMaterial_ = false;
 };
 

@@ -28,7 +28,7 @@ struct ModelLimits {
 
 // Loads a .glb or .gltf from its bytes; `resolver` supplies its external buffers and images.
 // Throws InputError naming the file and glTF object at fault.
-// `cancel` is checked at every node and primitive. The model is flattened in the pose
+// `cancel` is checked at every node and primitive. The model is built in the pose
 // `animation` gives (animation_pose.h), else in its rest pose: its nodes' own transforms and
 // morph weights, its skins at those.
 std::shared_ptr<const Model> loadModel(const std::vector<uint8_t>& bytes, const std::string& name, const FileResolver& resolver,

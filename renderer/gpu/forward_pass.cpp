@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <tuple>
 
 #include "gpu/model_pipeline.h"
 #include "gpu/shader_stage.h"
@@ -103,11 +104,18 @@ const vk::raii::Pipeline& ForwardPass::pipeline(const Variant& v) {
 void ForwardPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const GpuScene& gpu,
                          const std::vector<gpu::MaterialData>& materials, const Frame& frame) {
   const Model& model = gpu.model();
-  // Back to front: the farthest centre along the view first.
-  std::vector<std::pair<float, size_t>> order;
-  for (size_t i = 0; i < model.primitives.size(); ++i)
-    if ((*frame.blended)[i]) order.emplace_back(glm::dot(gpu.primitiveCentres()[i] - frame.eye, frame.forward), i);
-  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  // Back to front: the farthest centre along the view first, each instance of a primitive
+  // drawn in its place (by depth, then primitive, then instance).
+  std::vector<std::tuple<float, size_t, uint32_t>> order;
+  for (size_t i = 0; i < model.primitives.size(); ++i) {
+    if (!(*frame.blended)[i]) continue;
+    const Primitive& p = model.primitives[i];
+    for (uint32_t k = p.firstInstance; k < p.firstInstance + p.instanceCount; ++k) {
+      const glm::vec3 centre(model.instances[k].world * glm::vec4(gpu.primitiveCentres()[i], 1.0f));
+      order.emplace_back(-glm::dot(centre - frame.eye, frame.forward), i, k);
+    }
+  }
+  std::sort(order.begin(), order.end());
 
   const vk::Extent2D extent = targets.shape.internal;
   targets.recordForwardDepth(cmd);
@@ -116,10 +124,9 @@ void ForwardPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
   cmd.setViewport(0, vk::Viewport(0, float(extent.height), float(extent.width), -float(extent.height), 0, 1));
   cmd.setScissor(0, vk::Rect2D({0, 0}, extent));
   cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 0, frame.set, {});
-  cmd.bindVertexBuffers(0, *gpu.vertices().buffer, vk::DeviceSize(0));
-  cmd.bindIndexBuffer(*gpu.indices().buffer, 0, vk::IndexType::eUint32);
+  gpu.bindTriangles(cmd);
   std::optional<Variant> bound;
-  for (const auto& [depth, i] : order) {
+  for (const auto& [depth, i, instance] : order) {
     const Primitive& p = model.primitives[i];
     const gpu::MaterialData& m = materials[p.material];
     const Variant variant{GbufferPass::variantOf(p, m, true), frame.lights, frame.environment, frame.shadowFilter};
@@ -130,7 +137,7 @@ void ForwardPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
     cmd.setCullMode(m.doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, gpu::MATERIAL_SET, (*frame.materialSets)[p.material], {});
     cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gpu::DrawConstants{p.material, m.alphaBlend});
-    cmd.drawIndexed(p.indexCount, 1, p.firstIndex, 0, 0);
+    cmd.drawIndexed(p.indexCount, 1, p.firstIndex, 0, instance);
   }
   cmd.endRenderPass();
 }

@@ -131,13 +131,11 @@ void GbufferPass::record(const vk::raii::CommandBuffer& cmd, const FrameTargets&
   cmd.setViewport(0, vk::Viewport(0, float(extent.height), float(extent.width), -float(extent.height), 0, 1));
   cmd.setScissor(0, vk::Rect2D({0, 0}, extent));
   cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 0, sets.frame, {});
-  cmd.bindVertexBuffers(0, *gpu.vertices().buffer, vk::DeviceSize(0));
-  cmd.bindIndexBuffer(*gpu.indices().buffer, 0, vk::IndexType::eUint32);
+  gpu.bindTriangles(cmd);
   recordDraws(cmd, targets.shape, gpu.model().primitives, materials, sets, &blended, vk::PrimitiveTopology::eTriangleList);
   const PointsAndLines& pointsAndLines = gpu.model().pointsAndLines;
   if (!pointsAndLines.empty()) {
-    cmd.bindVertexBuffers(0, *gpu.pointAndLineVertices().buffer, vk::DeviceSize(0));
-    cmd.bindIndexBuffer(*gpu.pointAndLineIndices().buffer, 0, vk::IndexType::eUint32);
+    gpu.bindPointsAndLines(cmd);
     recordDraws(cmd, targets.shape, pointsAndLines.points, materials, sets, nullptr, vk::PrimitiveTopology::ePointList);
     recordDraws(cmd, targets.shape, pointsAndLines.lines, materials, sets, nullptr, vk::PrimitiveTopology::eLineList, lineWidth);
   }
@@ -161,7 +159,7 @@ void GbufferPass::recordDraws(const vk::raii::CommandBuffer& cmd, const FrameSha
     cmd.setCullMode(m.doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, gpu::MATERIAL_SET, sets.materials[p.material], {});
     cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gpu::DrawConstants{p.material});
-    cmd.drawIndexed(p.indexCount, 1, p.firstIndex, 0, 0);
+    cmd.drawIndexed(p.indexCount, p.instanceCount, p.firstIndex, 0, p.firstInstance);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/invariant.h"
 #include "gpu/gpu_types.h"
 #include "gpu/image_transition.h"
 #include "image/mip_chain.h"
@@ -82,6 +83,10 @@ GpuScene::GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> mod
   vertices_ =
       uploadBuffer(vulkan, model_->vertices.data(), model_->vertices.size() * sizeof(Vertex), vk::BufferUsageFlagBits::eVertexBuffer);
   indices_ = uploadBuffer(vulkan, model_->indices.data(), model_->indices.size() * sizeof(uint32_t), vk::BufferUsageFlagBits::eIndexBuffer);
+  LUCENT_CHECK(!model_->instances.empty() && model_->instances[0].world == glm::mat4(1.0f),
+               "points, lines and primitives placed once are drawn at the first instance, the identity");
+  instances_ =
+      uploadBuffer(vulkan, model_->instances.data(), model_->instances.size() * sizeof(Instance), vk::BufferUsageFlagBits::eVertexBuffer);
   const PointsAndLines& pl = model_->pointsAndLines;
   pointAndLineVertices_ =
       uploadBuffer(vulkan, pl.vertices.data(), pl.vertices.size() * sizeof(Vertex), vk::BufferUsageFlagBits::eVertexBuffer);
@@ -102,6 +107,16 @@ GpuScene::GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> mod
     }
     primitiveCentres_.push_back(p.indexCount ? 0.5f * (lo + hi) : glm::vec3(0));
   }
+}
+
+void GpuScene::bindTriangles(const vk::raii::CommandBuffer& cmd) const {
+  cmd.bindVertexBuffers(0, {*vertices_.buffer, *instances_.buffer}, {vk::DeviceSize(0), vk::DeviceSize(0)});
+  cmd.bindIndexBuffer(*indices_.buffer, 0, vk::IndexType::eUint32);
+}
+
+void GpuScene::bindPointsAndLines(const vk::raii::CommandBuffer& cmd) const {
+  cmd.bindVertexBuffers(0, {*pointAndLineVertices_.buffer, *instances_.buffer}, {vk::DeviceSize(0), vk::DeviceSize(0)});
+  cmd.bindIndexBuffer(*pointAndLineIndices_.buffer, 0, vk::IndexType::eUint32);
 }
 
 int GpuScene::texture(const std::string& imageKey, bool srgb, const SamplerState& sampler,

@@ -1,5 +1,5 @@
 #pragma once
-// GpuScene: a Model's vertex and index buffers and its textures on the device. Made once
+// GpuScene: a Model's vertex, instance and index buffers and its textures on the device. Made once
 // per Model and kept with it, so a new camera, light rig or material only rewrites the
 // small per-frame tables. Textures are uploaded the first time a drawn material uses them.
 #include <map>
@@ -39,14 +39,14 @@ class GpuScene {
   // This GpuScene's number, one of its own among every GpuScene the process makes: what a kept
   // frame names its scene by (frame_reuse.h), as an address can be another's once it is freed.
   uint64_t serial() const { return serial_; }
-  const Buffer& vertices() const { return vertices_; }
-  const Buffer& indices() const { return indices_; }
-  // Model::pointsAndLines' vertices and indices.
-  const Buffer& pointAndLineVertices() const { return pointAndLineVertices_; }
-  const Buffer& pointAndLineIndices() const { return pointAndLineIndices_; }
+  // Binds Model::vertices (binding 0), Model::instances (binding 1) and Model::indices, as
+  // model_pipeline.h's pipelines read them; or Model::pointsAndLines' vertices and indices
+  // with the instances (drawn at the first, the identity).
+  void bindTriangles(const vk::raii::CommandBuffer& cmd) const;
+  void bindPointsAndLines(const vk::raii::CommandBuffer& cmd) const;
   const std::vector<GpuTexture>& textures() const { return textures_; }
-  // The centre of each primitive's bounding box, in world space: the forward pass's sort key
-  // (0 for a primitive whose material can never blend).
+  // The centre of each primitive's bounding box, in its vertices' frame (its instances place
+  // it): the forward pass's sort key (0 for a primitive whose material can never blend).
   const std::vector<glm::vec3>& primitiveCentres() const { return primitiveCentres_; }
 
   // The index in textures() of the texture of `imageKey`'s image sampled with `sampler`.
@@ -72,7 +72,7 @@ class GpuScene {
   const VulkanContext& vulkan_;
   uint64_t serial_;
   std::shared_ptr<const Model> model_;
-  Buffer vertices_, indices_, pointAndLineVertices_, pointAndLineIndices_;
+  Buffer vertices_, indices_, instances_, pointAndLineVertices_, pointAndLineIndices_;
   std::vector<glm::vec3> primitiveCentres_;
   std::vector<GpuTexture> textures_;
   std::map<std::tuple<std::string, bool, SamplerState>, int> textureByKey_;          // by image key, sRGB and sampler

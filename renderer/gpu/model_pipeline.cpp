@@ -9,10 +9,13 @@
 namespace lucent {
 namespace {
 
-// Model::vertices as gbuffer.vert's inputs, location by location.
+// Model::vertices (binding 0) and Model::instances (binding 1, a step an instance) as
+// gbuffer.vert's inputs, location by location: a mat4 takes four, a mat3 three.
 struct VertexLayout {
-  vk::VertexInputBindingDescription binding{0, sizeof(Vertex), vk::VertexInputRate::eVertex};
-  std::array<vk::VertexInputAttributeDescription, 7> attributes = {
+  std::array<vk::VertexInputBindingDescription, 2> bindings = {
+      vk::VertexInputBindingDescription(0, sizeof(Vertex), vk::VertexInputRate::eVertex),
+      vk::VertexInputBindingDescription(1, sizeof(Instance), vk::VertexInputRate::eInstance)};
+  std::array<vk::VertexInputAttributeDescription, 7> vertex = {
       vk::VertexInputAttributeDescription(0, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, position)),
       vk::VertexInputAttributeDescription(1, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, normal)),
       vk::VertexInputAttributeDescription(2, 0, vk::Format::eR32G32B32A32Sfloat, offsetof(Vertex, tangent)),
@@ -20,7 +23,23 @@ struct VertexLayout {
       vk::VertexInputAttributeDescription(4, 0, vk::Format::eR32G32Sfloat, offsetof(Vertex, uv1)),
       vk::VertexInputAttributeDescription(5, 0, vk::Format::eR32G32B32A32Sfloat, offsetof(Vertex, color)),
       vk::VertexInputAttributeDescription(6, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, thickness))};
+  std::array<vk::VertexInputAttributeDescription, 8> instance = {
+      vk::VertexInputAttributeDescription(7, 1, vk::Format::eR32G32B32A32Sfloat, offsetof(Instance, world)),
+      vk::VertexInputAttributeDescription(8, 1, vk::Format::eR32G32B32A32Sfloat, offsetof(Instance, world) + 16),
+      vk::VertexInputAttributeDescription(9, 1, vk::Format::eR32G32B32A32Sfloat, offsetof(Instance, world) + 32),
+      vk::VertexInputAttributeDescription(10, 1, vk::Format::eR32G32B32A32Sfloat, offsetof(Instance, world) + 48),
+      vk::VertexInputAttributeDescription(11, 1, vk::Format::eR32G32B32Sfloat, offsetof(Instance, normalMatrix)),
+      vk::VertexInputAttributeDescription(12, 1, vk::Format::eR32G32B32Sfloat, offsetof(Instance, normalMatrix) + 12),
+      vk::VertexInputAttributeDescription(13, 1, vk::Format::eR32G32B32Sfloat, offsetof(Instance, normalMatrix) + 24),
+      vk::VertexInputAttributeDescription(14, 1, vk::Format::eR32Sfloat, offsetof(Instance, handedness))};
+  // What a stage reads: every attribute, or the position and the instance's world matrix.
+  std::vector<vk::VertexInputAttributeDescription> read(bool positionsOnly) const {
+    std::vector<vk::VertexInputAttributeDescription> attributes(vertex.begin(), positionsOnly ? vertex.begin() + 1 : vertex.end());
+    attributes.insert(attributes.end(), instance.begin(), positionsOnly ? instance.begin() + 4 : instance.end());
+    return attributes;
+  }
 };
+static_assert(sizeof(Instance) == 104, "Instance is read as a mat4, a mat3 and a float, tightly packed");
 
 }  // namespace
 
@@ -32,10 +51,8 @@ vk::raii::Pipeline modelPipeline(const vk::raii::Device& device, const vk::raii:
     stages.push_back(
         vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, **s.fragment, "main", s.fragmentSpecialization));
   const VertexLayout vertexLayout;
-  const vk::ArrayProxyNoTemporaries<const vk::VertexInputAttributeDescription> attributes =
-      s.positionsOnly ? vk::ArrayProxyNoTemporaries<const vk::VertexInputAttributeDescription>(vertexLayout.attributes[0])
-                      : vk::ArrayProxyNoTemporaries<const vk::VertexInputAttributeDescription>(vertexLayout.attributes);
-  vk::PipelineVertexInputStateCreateInfo vertexInput({}, vertexLayout.binding, attributes);
+  const std::vector<vk::VertexInputAttributeDescription> attributes = vertexLayout.read(s.positionsOnly);
+  vk::PipelineVertexInputStateCreateInfo vertexInput({}, vertexLayout.bindings, attributes);
   vk::PipelineInputAssemblyStateCreateInfo assembly({}, s.topology);
   vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
   vk::PipelineRasterizationStateCreateInfo raster({}, false, false, vk::PolygonMode::eFill, vk::CullModeFlagBits::eBack,

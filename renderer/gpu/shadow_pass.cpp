@@ -139,9 +139,8 @@ void ShadowPass::record(const vk::raii::CommandBuffer& cmd, const ShadowMaps& ma
     cmd.setViewport(0, vk::Viewport(0, float(extent.height), float(extent.width), -float(extent.height), 0, 1));
     cmd.setScissor(0, vk::Rect2D({0, 0}, extent));
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 0, sets.frame, {});
-    cmd.bindVertexBuffers(0, *gpu.vertices().buffer, vk::DeviceSize(0));
+    gpu.bindTriangles(cmd);
     cmd.pushConstants<glm::mat4>(*layout_, vk::ShaderStageFlagBits::eVertex, kViewProjectionOffset, glm::mat4(views[v].viewProjection));
-    cmd.bindIndexBuffer(*gpu.indices().buffer, 0, vk::IndexType::eUint32);
     std::optional<Variant> bound;
     for (size_t i = 0; i < primitives.size(); ++i) {
       const Primitive& p = primitives[i];
@@ -156,7 +155,7 @@ void ShadowPass::record(const vk::raii::CommandBuffer& cmd, const ShadowMaps& ma
         cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, gpu::MATERIAL_SET, sets.materials[p.material], {});
         cmd.pushConstants<gpu::DrawConstants>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gpu::DrawConstants{p.material});
       }
-      cmd.drawIndexed(p.indexCount, 1, p.firstIndex, 0, 0);
+      cmd.drawIndexed(p.indexCount, p.instanceCount, p.firstIndex, 0, p.firstInstance);
     }
     cmd.endRenderPass();
   }

@@ -1,3 +1,3 @@
-add_library(lucent_model STATIC procedural_mesh.cpp)
+add_library(lucent_model STATIC drawn_positions.cpp procedural_mesh.cpp)
 target_compile_definitions(lucent_model PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(lucent_model PUBLIC lucent_core)

@@ -1,9 +1,9 @@
 #pragma once
-// Model: a glTF 2.0 asset loaded once and flattened into world space: one vertex and
-// index array for the whole default scene (node transforms applied, strips and fans turned
-// into lists), its materials, textures (still encoded: decoded only when a drawn material
-// uses them), punctual lights, cameras and bounds. Plain data, no Vulkan: the baker reads
-// the same arrays.
+// Model: a glTF 2.0 asset loaded once: one vertex and index array for the whole default scene
+// (strips and fans turned into lists), each geometry in it once however many nodes place it,
+// and the instances that place it in world space; its materials, textures (still encoded:
+// decoded only when a drawn material uses them), punctual lights, cameras and bounds. Plain
+// data, no Vulkan: the baker reads the same arrays (flattened by the instances).
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -123,9 +123,23 @@ struct Material {
   int copyOf = -1;
 };
 
+// Where a geometry is drawn: its vertices' frame to world space. A primitive placed once has
+// its placement applied to its vertices by the loader, in double precision, and is drawn at
+// the identity (Model::instances[0]); one placed several times keeps its vertices in its own
+// frame and is drawn at each of its instances (instanced draws: memory follows the file, not
+// the node count).
+struct Instance {
+  glm::mat4 world{1.0f};         // positions; its upper 3x3, tangents
+  glm::mat3 normalMatrix{1.0f};  // normals: the inverse transpose of world's upper 3x3
+  float handedness = 1;          // -1 where world mirrors: a tangent frame's w flips with it
+};
+
 struct Primitive {
   uint32_t firstIndex = 0, indexCount = 0;
-  int material = 0;  // index into Model::materials (a default material is appended when needed)
+  // The vertices its indices name (a geometry's, shared with every primitive that draws it).
+  uint32_t firstVertex = 0, vertexCount = 0;
+  uint32_t firstInstance = 0, instanceCount = 1;  // in Model::instances: where it is drawn
+  int material = 0;                               // index into Model::materials (a default material is appended when needed)
   bool hasTangents = false, hasUv0 = false, hasUv1 = false, hasThickness = false, hasColor = false;
   int gltfMesh = -1, gltfPrimitive = -1;  // where it came from; a mesh that several nodes use appears once per node
 };
@@ -163,6 +177,7 @@ struct Bounds {
 // the triangles that everything else reads (the baker, the shadow and blended passes, the
 // writer): the G-buffer pass alone draws them, as discs and lines a few pixels wide
 // (shading.md "Points and lines"). A vertex without NORMAL has a zero normal: it faces the viewer.
+// Their vertices are in world space, copied for each placement (Model::instances[0] draws them).
 struct PointsAndLines {
   std::vector<Vertex> vertices;
   std::vector<uint32_t> indices;
@@ -212,10 +227,11 @@ inline std::string clipList(const std::vector<AnimationClip>& clips) {
 }
 
 struct Model {
-  std::vector<Vertex> vertices;
+  std::vector<Vertex> vertices;        // in each geometry's frame: Primitive::firstInstance's instances place them
   std::vector<uint32_t> vertexSource;  // per vertex: its index in the glTF primitive's accessors
   std::vector<uint32_t> indices;
   std::vector<Primitive> primitives;
+  std::vector<Instance> instances{Instance{}};  // the first is the identity (Instance)
   std::vector<Material> materials;
   std::vector<ModelTexture> textures;
   std::vector<ModelImage> images;
@@ -231,7 +247,12 @@ struct Model {
   std::vector<AnimationClip> animations;
   PointsAndLines pointsAndLines;
   Bounds bounds;
-  size_t triangleCount() const { return indices.size() / 3; }
+  // The triangles drawn: each primitive's, once for each of its instances.
+  size_t triangleCount() const {
+    size_t triangles = 0;
+    for (const Primitive& p : primitives) triangles += size_t(p.indexCount / 3) * p.instanceCount;
+    return triangles;
+  }
   // Per material, whether a triangle draws it (every primitive kept has triangles).
   std::vector<bool> materialsWithTriangles() const {
     std::vector<bool> drawn(materials.size(), false);

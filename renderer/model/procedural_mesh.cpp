@@ -1,5 +1,7 @@
 #include "model/procedural_mesh.h"
 
+#include "model/drawn_positions.h"
+
 #include <cmath>
 
 namespace lucent {
@@ -14,6 +16,7 @@ std::shared_ptr<Model> singleMaterial(std::vector<Vertex> vertices, std::vector<
   m->materials.push_back(Material{"default"});
   Primitive p;
   p.indexCount = static_cast<uint32_t>(m->indices.size());
+  p.vertexCount = static_cast<uint32_t>(m->vertices.size());
   p.hasUv0 = true;
   p.hasThickness = p.hasColor = thicknessAndColor;
   m->primitives.push_back(p);
@@ -43,22 +46,6 @@ std::vector<uint32_t> gridIndices(int rows, int cols) {
 }
 
 }  // namespace
-
-void updateBounds(Model& m) {
-  Bounds& b = m.bounds;
-  b.min = glm::dvec3(1e300);
-  b.max = glm::dvec3(-1e300);
-  for (const auto* vertices : {&m.vertices, &m.pointsAndLines.vertices})
-    for (const Vertex& v : *vertices) {
-      b.min = glm::min(b.min, glm::dvec3(v.position));
-      b.max = glm::max(b.max, glm::dvec3(v.position));
-    }
-  b.center = 0.5 * (b.min + b.max);
-  double r = 0;
-  for (const auto* vertices : {&m.vertices, &m.pointsAndLines.vertices})
-    for (const Vertex& v : *vertices) r = std::max(r, glm::length(glm::dvec3(v.position) - b.center));
-  b.radius = r > 0 ? r : 1e-6;
-}
 
 std::shared_ptr<Model> sphereModel(glm::dvec3 center, double radius, int segments) {
   const int rows = segments / 2, cols = segments;

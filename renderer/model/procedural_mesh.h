@@ -24,7 +24,4 @@ std::shared_ptr<Model> mergedModel(const std::vector<std::shared_ptr<Model>>& pa
 // attribute of exp(-tube radius / r0) (thin parts let light through).
 std::shared_ptr<Model> demoModel();
 
-// Recomputes bounds after vertices change.
-void updateBounds(Model& model);
-
 }  // namespace lucent

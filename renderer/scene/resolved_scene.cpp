@@ -6,6 +6,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "model/drawn_positions.h"
+
 namespace lucent {
 namespace {
 
@@ -23,27 +25,21 @@ void fitDepthRange(Camera& c, const Bounds& b) {
   c.near = std::max(along - b.radius * 1.01, c.far * 1e-5);
 }
 
-// What a framing holds, in world space: the model's drawn vertices (those a triangle, a line or
-// a point uses, as its bounds); for a turntable, the rims of its bounding cylinder about the vertical through
+// What a framing holds, in world space: the model's drawn positions (DrawnPositions, as its
+// bounds); for a turntable, the rims of its bounding cylinder about the vertical through
 // the bounding sphere's centre, as two 32-gons about it, so that every azimuth frames alike.
 // `visit` is called with each, as many times as the caller passes over them: nothing is kept.
 class FramedPoints {
  public:
-  FramedPoints(const Model& model, bool turntable)
-      : model_(model),
-        turntable_(turntable),
-        drawn_(model.vertices.size(), false),
-        drawnPointsAndLines_(model.pointsAndLines.vertices.size(), false) {
-    for (uint32_t i : model.indices) drawn_[i] = true;
-    for (uint32_t i : model.pointsAndLines.indices) drawnPointsAndLines_[i] = true;
+  FramedPoints(const Model& model, bool turntable) : model_(model), turntable_(turntable), drawn_(model) {
     if (turntable)
-      forEachVertex([&](glm::dvec3 p) {
+      drawn_.forEach([&](glm::dvec3 p) {
         radius_ = std::max(radius_, glm::length(glm::dvec2(p.x - model.bounds.center.x, p.z - model.bounds.center.z)));
       });
   }
   template <class Visit>
   void forEach(Visit visit) const {
-    if (!turntable_) return forEachVertex(visit);
+    if (!turntable_) return drawn_.forEach(visit);
     constexpr int kSides = 32;
     const double circumscribed = radius_ / std::cos(M_PI / kSides);
     const glm::dvec3 c = model_.bounds.center;
@@ -53,16 +49,9 @@ class FramedPoints {
   }
 
  private:
-  template <class Visit>
-  void forEachVertex(Visit visit) const {
-    for (size_t i = 0; i < model_.vertices.size(); ++i)
-      if (drawn_[i]) visit(glm::dvec3(model_.vertices[i].position));
-    for (size_t i = 0; i < model_.pointsAndLines.vertices.size(); ++i)
-      if (drawnPointsAndLines_[i]) visit(glm::dvec3(model_.pointsAndLines.vertices[i].position));
-  }
   const Model& model_;
   bool turntable_;
-  std::vector<bool> drawn_, drawnPointsAndLines_;  // by Model::vertices, by PointsAndLines::vertices
+  DrawnPositions drawn_;
   double radius_ = 0;
 };
 

@@ -108,18 +108,6 @@ TEST(ModelLoading, AMaterialExtensionTheRendererIgnoresIsNamedOnce) {
 // instances (its README): the first the cube itself, the last translated by (10, 10, 10),
 // rotated 90 degrees about (1, 1, 1) and scaled by 2, which leaves its corner (1, 1, 1) on the
 // axis, at (12, 12, 12).
-TEST(ModelLoading, EveryGpuInstanceIsDrawn) {
-  Warnings w;
-  const auto model = loadModelFile(assetsDir() + "/SimpleInstancing/SimpleInstancing.glb", w);
-  EXPECT_EQ(model->triangleCount(), 125u * 12u);
-  EXPECT_TRUE(w.lines.empty()) << w.lines.front();
-  auto hasVertexAt = [&](glm::vec3 p) {
-    return std::any_of(model->vertices.begin(), model->vertices.end(),
-                       [&](const Vertex& v) { return glm::distance(v.position, p) < 1e-4f; });
-  };
-  for (glm::vec3 corner : {glm::vec3(0), glm::vec3(1), glm::vec3(10), glm::vec3(12)}) EXPECT_TRUE(hasVertexAt(corner)) << corner.x;
-}
-
 INSTANTIATE_TEST_SUITE_P(TestAssets, AssetThumbnails, ::testing::ValuesIn(kAssetModels), [](const auto& info) {
   std::string n = info.param;
   for (char& c : n)

@@ -8,6 +8,7 @@
 
 #include "environment/builtin_lighting.h"
 #include "gpu_test.h"
+#include "model/drawn_positions.h"
 #include "model/procedural_mesh.h"
 #include "shading_reference.h"
 

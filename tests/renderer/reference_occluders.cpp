@@ -31,10 +31,12 @@ Occluders::Occluders(const Model& model, const std::vector<bool>& casts) {
   for (size_t i = 0; i < model.primitives.size(); ++i) {
     if (!casts.empty() && !casts[i]) continue;
     const Primitive& p = model.primitives[i];
-    for (uint32_t k = p.firstIndex; k + 2 < p.firstIndex + p.indexCount; k += 3)
-      triangles_.push_back({glm::dvec3(model.vertices[model.indices[k]].position),
-                            glm::dvec3(model.vertices[model.indices[k + 1]].position),
-                            glm::dvec3(model.vertices[model.indices[k + 2]].position)});
+    for (uint32_t instance = p.firstInstance; instance < p.firstInstance + p.instanceCount; ++instance) {
+      const glm::dmat4 world(model.instances[instance].world);
+      auto corner = [&](uint32_t k) { return glm::dvec3(world * glm::dvec4(glm::dvec3(model.vertices[model.indices[k]].position), 1.0)); };
+      for (uint32_t k = p.firstIndex; k + 2 < p.firstIndex + p.indexCount; k += 3)
+        triangles_.push_back({corner(k), corner(k + 1), corner(k + 2)});
+    }
   }
   if (!triangles_.empty()) build(0, static_cast<int>(triangles_.size()));
 }
