@@ -1,6 +1,5 @@
 # The thickness baker: Embree 3 + oneTBB over plain mesh data. No Vulkan, no HTTP.
 add_library(lucent_baker STATIC
-  content_hash.cpp
   bake_mesh.cpp
   direction_sampler.cpp
   occluder_scene.cpp
@@ -10,4 +9,4 @@ add_library(lucent_baker STATIC
   thickness_baker.cpp
   bake_cache.cpp)
 target_include_directories(lucent_baker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lucent_baker PUBLIC embree TBB::tbb PRIVATE lucent_core OpenSSL::Crypto)  # core: checked_math.h
+target_link_libraries(lucent_baker PUBLIC embree TBB::tbb PRIVATE lucent_core)  # core: checked_math.h, content_hash.h

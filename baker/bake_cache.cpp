@@ -10,7 +10,7 @@
 
 #include <unistd.h>
 
-#include "content_hash.h"
+#include "core/content_hash.h"
 #include "core/checked_math.h"
 
 namespace lucent::bake {

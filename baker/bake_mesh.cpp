@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "content_hash.h"
+#include "core/content_hash.h"
 
 namespace lucent::bake {
 

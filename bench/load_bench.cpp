@@ -1,7 +1,7 @@
 // Loading a model, at rest and posed (issue 26, animation time): the loader's median time over
 // N loads of each, side by side in one process, so that the pose's cost (animation_pose,
 // skinning, morph_targets) is read against the rest pose's on the same model, and a model
-// without animation against itself.
+// without animation against itself; and models whose geometry many nodes share (issue 27).
 //   build/bench/load_bench [runs]
 #include <algorithm>
 #include <chrono>
@@ -48,8 +48,10 @@ int main(int argc, char** argv) {
       {"CesiumMan at 1.2 s", "CesiumMan/CesiumMan.glb", lucent::AnimationTime{0, 1.2}},
       {"AnimatedMorphCube, rest", "AnimatedMorphCube/AnimatedMorphCube.glb", std::nullopt},
       {"AnimatedMorphCube at 2.1 s", "AnimatedMorphCube/AnimatedMorphCube.glb", lucent::AnimationTime{0, 2.1}},
+      {"MetalRoughSpheres (98 meshes, 1 sphere)", "MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.glb", std::nullopt},
+      {"SimpleInstancing (125 instances)", "SimpleInstancing/SimpleInstancing.glb", std::nullopt},
   };
-  std::printf("%-36s %12s   (median of %d loads)\n", "model", "load ms", runs);
-  for (const Subject& s : subjects) std::printf("%-36s %12.3f\n", s.label, medianLoadMs(s, runs));
+  std::printf("%-42s %12s   (median of %d loads)\n", "model", "load ms", runs);
+  for (const Subject& s : subjects) std::printf("%-42s %12.3f\n", s.label, medianLoadMs(s, runs));
   return 0;
 }

@@ -7,7 +7,7 @@
 
 #include <openssl/evp.h>
 
-#include "content_hash.h"
+#include "core/content_hash.h"
 
 namespace lucent {
 namespace {

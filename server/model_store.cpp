@@ -1,6 +1,6 @@
 #include "model_store.h"
 
-#include "content_hash.h"
+#include "core/content_hash.h"
 #include "core/error.h"
 
 namespace lucent {

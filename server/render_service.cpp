@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "content_hash.h"
+#include "core/content_hash.h"
 #include "gltf/gltf_loader.h"
 #include "gltf/gltf_writer.h"
 #include "image/image_output.h"

@@ -2,7 +2,7 @@
 
 #include <openssl/evp.h>
 
-#include "content_hash.h"
+#include "core/content_hash.h"
 #include "core/error.h"
 #include "core/file_resolver.h"
 

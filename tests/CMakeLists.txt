@@ -47,7 +47,7 @@ add_executable(baker_tests
   baker/baker_rules_test.cpp
   baker/bake_cache_test.cpp)
 target_include_directories(baker_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(baker_tests PRIVATE lucent_baker GTest::gtest_main)
+target_link_libraries(baker_tests PRIVATE lucent_baker lucent_core GTest::gtest_main)
 gtest_discover_tests(baker_tests DISCOVERY_TIMEOUT 60)
 
 # The real binary, run as a user would.

@@ -50,7 +50,8 @@ class GpuScene {
   const std::vector<glm::vec3>& primitiveCentres() const { return primitiveCentres_; }
 
   // The index in textures() of the texture of `imageKey`'s image sampled with `sampler`.
-  // `imageKey` names the image's source ("gltf:3", "scene:thick.png"); `encoded` gives its bytes
+  // `imageKey` names the image's source ("gltf:3"; "scene:" and the SHA-256 of a file the scene
+  // names); `encoded` gives its bytes
   // when first needed. An image's first use in a colour space charges its decoded bytes (from
   // its header) and leaves it pending: uploadPending decodes and uploads it.
   int texture(const std::string& imageKey, bool srgb, const SamplerState& sampler,

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/content_hash.h"
 #include "core/invariant.h"
 
 namespace lucent {
@@ -66,12 +67,14 @@ void setAnisotropy(gpu::MaterialData& d, GpuScene& gpu, const Material& m, const
   d.slots[gpu::SLOT_ANISOTROPY] = textureSlot(gpu, m.anisotropyTexture, false, limits);
 }
 
-// A thickness map the scene names (not the glTF): read through `files` on first use.
+// A thickness map the scene names (not the glTF), read through this request's `files` and kept
+// by its content: the GpuScene outlives the request, and another request's file of the same
+// name is another image.
 gpu::TextureSlot sceneTextureSlot(GpuScene& gpu, const ResolvedTranslucency& t, const FileResolver& files, const TextureLimits& limits) {
-  std::vector<uint8_t> bytes;
+  const std::vector<uint8_t> bytes = files.read(t.sceneTextureUri);
   const int index = gpu.texture(
-      "scene:" + t.sceneTextureUri, false, SamplerState{},
-      [&]() -> const std::vector<uint8_t>& { return bytes = files.read(t.sceneTextureUri); }, t.sceneTextureUri, limits);
+      "scene:" + sha256Hex(bytes.data(), bytes.size()), false, SamplerState{}, [&]() -> const std::vector<uint8_t>& { return bytes; },
+      t.sceneTextureUri, limits);
   gpu::TextureSlot slot;
   slot.indexTexCoord = {index, t.sceneTexCoord, 0, 0};
   return slot;

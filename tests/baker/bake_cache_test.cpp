@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "bake_cache.h"
-#include "content_hash.h"
+#include "core/content_hash.h"
 #include "scratch_directory.h"
 
 namespace lucent::bake {

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "bake_cache.h"
-#include "content_hash.h"
+#include "core/content_hash.h"
 
 namespace lucent::fuzz {
 

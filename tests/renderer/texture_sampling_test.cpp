@@ -53,6 +53,23 @@ TEST_F(GpuTest, ThicknessMapKeepsItsStripesNextToTriangleEdges) {
   EXPECT_EQ(wrong, 0u) << "of " << checked << " pixels inside a stripe";
 }
 
+// A renderer keeps a model's textures with the model, across requests; a thickness map the
+// scene names is the file this request's files give, not the one an earlier request gave under
+// the same name.
+TEST_F(GpuTest, ASceneTextureIsTheRequestsOwnFile) {
+  const ScratchDirectory dark("lucent-scene-texture-dark"), light("lucent-scene-texture-light");
+  writeMap(std::vector<float>(64 * 64, 0.1f), 64, ImageFormat::Png, 8, (dark.path() / "t.png").string());
+  writeMap(std::vector<float>(64 * 64, 0.9f), 64, ImageFormat::Png, 8, (light.path() / "t.png").string());
+  const auto model = sphereModel({0, 0, 0}, 1.0, 32);
+  const char* const scene = R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 4], "target": [0, 0, 0], "yfov": 30},
+    "materials": [{"match": "*", "translucency": {"thickness": {"texture": "t.png"}}}],
+    "output": {"width": 32, "height": 32, "format": "exr", "antialias": "none", "aovs": ["thickness"]}})";
+  const DirectoryResolver darkFiles(dark.path().string()), lightFiles(light.path().string());
+  const size_t centre = (16 * 32 + 16) * 4;
+  EXPECT_NEAR(layer(render(model, scene, nullptr, &darkFiles), Aov::Thickness)[centre], 0.1, 0.01);
+  EXPECT_NEAR(layer(render(model, scene, nullptr, &lightFiles), Aov::Thickness)[centre], 0.9, 0.01);
+}
+
 }  // namespace
 // Khronos' TextureSettingsTest samples one image with several samplers (repeat, clamp, mirror):
 // a row shows a green tick where its sampler is honoured and a red cross where it is not. The

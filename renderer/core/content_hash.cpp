@@ -1,4 +1,4 @@
-#include "content_hash.h"
+#include "core/content_hash.h"
 
 #include <stdexcept>
 

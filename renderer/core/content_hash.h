@@ -1,5 +1,6 @@
 #pragma once
-// SHA-256 through OpenSSL: the content addresses of the bake cache and the model cache.
+// SHA-256 through OpenSSL: the content addresses of the bake cache, the model cache and the
+// images a scene names (gpu_scene.h).
 #include <cstddef>
 #include <memory>
 #include <string>
