@@ -10,8 +10,8 @@
 
 #include <unistd.h>
 
-#include "core/content_hash.h"
 #include "core/checked_math.h"
+#include "core/content_hash.h"
 
 namespace lucent::bake {
 namespace fs = std::filesystem;

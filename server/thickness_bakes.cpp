@@ -1,7 +1,10 @@
 #include "thickness_bakes.h"
 
 #include <cstdio>
+#include <map>
+#include <set>
 
+#include "core/error.h"
 #include "core/recently_used.h"
 #include "image/image_output.h"
 #include "number_text.h"
@@ -33,17 +36,6 @@ glm::vec3 vertexThickness(const bake::BakeResult& r, uint32_t v) {
   return {r.vertexValues[v], r.vertexValues[vertices + v], r.vertexValues[2 * vertices + v]};
 }
 
-void attachVertexValues(Model& model, const MaterialBake& b) {
-  for (Primitive& p : model.primitives) {
-    if (p.material != b.material) continue;
-    p.hasThickness = true;
-    for (uint32_t i = p.firstIndex; i < p.firstIndex + p.indexCount; ++i) {
-      const uint32_t v = model.indices[i];
-      model.vertices[v].thickness = vertexThickness(b.result, v);
-    }
-  }
-}
-
 }  // namespace
 
 BakeGeometry bakeGeometryOf(const Model& model) {
@@ -57,46 +49,79 @@ BakeGeometry bakeGeometryOf(const Model& model) {
     mesh.normals.push_back(v.normal);
     mesh.uvs.push_back(v.uv0);
   }
-  std::vector<bool> placed(model.vertices.size(), false);  // by a geometry's first vertex: moved to its first placement
-  for (const Primitive& p : model.primitives)
-    for (uint32_t k = p.firstInstance; k < p.firstInstance + p.instanceCount; ++k) {
-      const bool inPlace = k == p.firstInstance && !placed[p.firstVertex];
-      const uint32_t base = inPlace ? p.firstVertex : static_cast<uint32_t>(mesh.positions.size());
-      if (k == p.firstInstance) g.firstPlaced.push_back(base);
-      placed[p.firstVertex] = true;
-      if (!inPlace) {
-        mesh.positions.resize(base + p.vertexCount);
-        mesh.normals.resize(base + p.vertexCount);
-        mesh.uvs.resize(base + p.vertexCount);
-      }
-      // At the identity (Model::instances[0]), a geometry's own vertices stay as loaded.
+  // By vertex: the instance the first placement to use it moved it to (none yet: UINT32_MAX),
+  // and its copy at the placement being built, made on the placement's first use (`mark`).
+  std::vector<uint32_t> placedAt(model.vertices.size(), UINT32_MAX), copied(model.vertices.size()), mark(model.vertices.size(), UINT32_MAX);
+  uint32_t pass = 0;
+  for (const Primitive& p : model.primitives) {
+    g.firstPlaced.push_back(static_cast<uint32_t>(mesh.indices.size()));
+    for (uint32_t k = p.firstInstance; k < p.firstInstance + p.instanceCount; ++k, ++pass) {
+      if (mesh.positions.size() + 3ull * p.indexCount > UINT32_MAX || mesh.indices.size() + p.indexCount > UINT32_MAX)
+        throw InputError("the model", "its placed triangles are too many to bake: 2^32 vertices or indices", InputErrorKind::TooLarge);
       const Instance& instance = model.instances[k];
-      for (uint32_t v = 0; v < p.vertexCount && !(inPlace && k == 0); ++v) {
-        const Vertex& source = model.vertices[p.firstVertex + v];
-        mesh.positions[base + v] = glm::vec3(instance.world * glm::vec4(source.position, 1.0f));
-        mesh.normals[base + v] = instance.normalMatrix * source.normal;
-        mesh.uvs[base + v] = source.uv0;
+      for (uint32_t i = p.firstIndex; i < p.firstIndex + p.indexCount; ++i) {
+        const uint32_t v = model.indices[i];
+        if (mark[v] != pass) {
+          mark[v] = pass;
+          if (placedAt[v] == UINT32_MAX) placedAt[v] = k;
+          copied[v] = placedAt[v] == k ? v : static_cast<uint32_t>(mesh.positions.size());
+          if (copied[v] != v) {
+            mesh.positions.emplace_back();
+            mesh.normals.emplace_back();
+            mesh.uvs.push_back(model.vertices[v].uv0);
+          }
+          if (k != 0) {  // Model::instances[0] is the identity: a vertex there stays as loaded
+            mesh.positions[copied[v]] = glm::vec3(instance.world * glm::vec4(model.vertices[v].position, 1.0f));
+            mesh.normals[copied[v]] = instance.normalMatrix * model.vertices[v].normal;
+          }
+        }
+        mesh.indices.push_back(copied[v]);
       }
-      const uint32_t firstIndex = static_cast<uint32_t>(mesh.indices.size());
-      for (uint32_t i = p.firstIndex; i < p.firstIndex + p.indexCount; ++i) mesh.indices.push_back(base + model.indices[i] - p.firstVertex);
-      mesh.primitives.push_back({firstIndex, p.indexCount, p.material, p.hasUv0});
+      mesh.primitives.push_back({static_cast<uint32_t>(mesh.indices.size()) - p.indexCount, p.indexCount, p.material, p.hasUv0});
     }
+  }
   return g;
 }
 
 std::vector<float> modelVertexValues(const Model& model, const BakeGeometry& geometry, const bake::BakeResult& result, int material) {
   const size_t channels = static_cast<size_t>(result.channels), baked = geometry.mesh.positions.size(), kept = model.vertices.size();
   std::vector<float> values(kept * channels, 0.0f);
-  std::vector<bool> written(kept, false);  // by a geometry's first vertex
-  for (size_t i = 0; i < model.primitives.size(); ++i) {
-    const Primitive& p = model.primitives[i];
-    if (p.material != material || written[p.firstVertex]) continue;
-    written[p.firstVertex] = true;
-    for (size_t c = 0; c < channels; ++c)
-      for (uint32_t v = 0; v < p.vertexCount; ++v)
-        values[c * kept + p.firstVertex + v] = result.vertexValues[c * baked + geometry.firstPlaced[i] + v];
+  std::vector<bool> written(kept, false);  // by vertex: the first placement of the material's first primitive using it wins
+  for (size_t k = 0; k < model.primitives.size(); ++k) {
+    const Primitive& p = model.primitives[k];
+    if (p.material != material || !p.instanceCount) continue;
+    for (uint32_t i = 0; i < p.indexCount; ++i) {
+      const uint32_t v = model.indices[p.firstIndex + i], at = geometry.mesh.indices[geometry.firstPlaced[k] + i];
+      if (written[v]) continue;
+      written[v] = true;
+      for (size_t c = 0; c < channels; ++c) values[c * kept + v] = result.vertexValues[c * baked + at];
+    }
   }
   return values;
+}
+
+void attachVertexValues(Model& model, const MaterialBake& b) {
+  std::set<uint32_t> others;  // the first vertices of the geometries other materials draw
+  for (const Primitive& p : model.primitives)
+    if (p.material != b.material) others.insert(p.firstVertex);
+  std::map<uint32_t, uint32_t> copyOf;  // a shared geometry's first vertex -> its copy's
+  for (Primitive& p : model.primitives) {
+    if (p.material != b.material) continue;
+    p.hasThickness = true;
+    const uint32_t valuesFrom = p.firstIndex;  // the indices the values follow
+    if (others.count(p.firstVertex)) {
+      const auto [it, fresh] = copyOf.try_emplace(p.firstVertex, static_cast<uint32_t>(model.vertices.size()));
+      for (uint32_t v = 0; fresh && v < p.vertexCount; ++v) {
+        model.vertices.push_back(model.vertices[p.firstVertex + v]);
+        model.vertexSource.push_back(model.vertexSource[p.firstVertex + v]);
+      }
+      p.firstIndex = static_cast<uint32_t>(model.indices.size());
+      for (uint32_t i = 0; i < p.indexCount; ++i) model.indices.push_back(model.indices[valuesFrom + i] - p.firstVertex + it->second);
+      p.firstVertex = it->second;
+    }
+    for (uint32_t i = 0; i < p.indexCount; ++i)
+      model.vertices[model.indices[p.firstIndex + i]].thickness = vertexThickness(b.result, model.indices[valuesFrom + i]);
+  }
 }
 
 bake::Settings bakeSettingsOf(const BakeSettings& s) {

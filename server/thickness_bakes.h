@@ -27,11 +27,12 @@ namespace lucent {
 
 // The bake mesh of a model: its triangles in world space, each primitive at each of its
 // instances, with their normals and TEXCOORD_0. Model::vertices come first, each placed by
-// the first primitive that draws it at its first instance (unmoved where that is the
-// identity, as for every primitive placed once); the other placements' copies follow.
+// the first primitive that draws it, at its first instance (unmoved where that is the
+// identity, as for every primitive placed once); the other placements' copies of the vertices
+// their triangles use follow (at most three a placed triangle: within the triangle limit).
 struct BakeGeometry {
   bake::Mesh mesh;
-  std::vector<uint32_t> firstPlaced;  // by Model::primitives: where the mesh holds its first instance's vertices
+  std::vector<uint32_t> firstPlaced;  // by Model::primitives: where its first placement's indices start in mesh.indices
 };
 BakeGeometry bakeGeometryOf(const Model& model);
 
@@ -39,6 +40,7 @@ BakeGeometry bakeGeometryOf(const Model& model);
 // geometry drawn several times takes the values of the first placement of a primitive of the
 // material, as a mesh written back to glTF does (gltf_writer.h).
 std::vector<float> modelVertexValues(const Model& model, const BakeGeometry& geometry, const bake::BakeResult& result, int material);
+
 bake::Settings bakeSettingsOf(const BakeSettings& s);
 
 struct MaterialBake {
@@ -47,6 +49,12 @@ struct MaterialBake {
   bake::BakeResult result;
   bool cacheHit = false;
 };
+
+// A vertex-mode bake's values (by Model::vertices, modelVertexValues) as the material's
+// vertices' thickness. Where the material's geometry is shared with another material's
+// (meshes that name the same accessors), its primitives first get a copy of its vertices and
+// their indices, once a geometry, so that the values stay the material's.
+void attachVertexValues(Model& model, const MaterialBake& bake);
 
 // One bake setting by its command-line / query name (samples, resolution, max-distance,
 // seed, dilate, mode, falloff); InputError at `where` for a value out of range.

@@ -618,12 +618,19 @@ class Loader {
     return {p.attributes, p.indices, p.mode, p.targets, weights, pose.skins(p) ? pose.skin : -1, tangentUvSet(p)};
   }
 
-  // A glTF primitive as a node places it: its mesh and index, the node's pose of it, and
-  // where it is drawn.
+  // How one node draws its mesh: the pose, and where: at the node's placements, or, for a
+  // skinned primitive, at its instances alone. Held once a node, however many primitives.
+  struct NodeDraw {
+    MeshPose pose;
+    std::vector<Placement> placed, skinnedPlaced;
+  };
+  // A glTF primitive as a node places it: its mesh and index, and the node's draw of it.
   struct PlacedPrimitive {
     int mesh, primitive;
-    MeshPose pose;
-    std::vector<Placement> placements;
+    std::shared_ptr<const NodeDraw> node;
+    bool skinned;  // placed at skinnedPlaced
+    const MeshPose& pose() const { return node->pose; }
+    const std::vector<Placement>& placements() const { return skinned ? node->skinnedPlaced : node->placed; }
   };
 
   // Node `nodeIndex`'s mesh, placed at `world` (at each EXT_mesh_gpu_instancing instance in
@@ -639,15 +646,18 @@ class Loader {
     // The weights, one a target, charged as each node instance holds them: a mesh's million
     // targets placed by many nodes are refused before they are looped over.
     chargeBytes(checkedMul(mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size(), sizeof(double)), nodeAt + "/weights");
-    MeshPose pose{poses_->weights(nodeIndex, mesh)};
+    auto draw = std::make_shared<NodeDraw>();
+    MeshPose& pose = draw->pose;
+    pose.weights = poses_->weights(nodeIndex, mesh);
     pose.skinned = node.skin >= 0;
     pose.skin = node.skin;
     if (std::any_of(mesh.primitives.begin(), mesh.primitives.end(), [&](const tinygltf::Primitive& p) { return pose.skins(p); }))
       pose.joints = &jointsOf(node.skin);
-    std::vector<Placement> placed, skinnedPlaced;
-    for (const glm::dmat4& instance : meshPlacements(node, nodeAt)) {
-      placed.push_back(placementAt(world * instance));
-      if (pose.skinned) skinnedPlaced.push_back(placementAt(instance));
+    const std::vector<glm::dmat4> instances = meshPlacements(node, nodeAt);
+    chargeBytes(checkedMul(instances.size(), 2 * sizeof(Placement)), nodeAt);
+    for (const glm::dmat4& instance : instances) {
+      draw->placed.push_back(placementAt(world * instance));
+      if (pose.skinned) draw->skinnedPlaced.push_back(placementAt(instance));
     }
     for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
       const tinygltf::Primitive& p = mesh.primitives[pi];
@@ -657,14 +667,17 @@ class Loader {
         warnings_.add(where(at) + ": no POSITION attribute; primitive skipped");
         continue;
       }
-      const std::vector<Placement>& placements = pose.skins(p) ? skinnedPlaced : placed;
+      const PlacedPrimitive placed{node.mesh, static_cast<int>(pi), draw, pose.skins(p)};
       if (p.mode < TINYGLTF_MODE_TRIANGLES) {  // 4-6 are triangles; gltf_properties refuses a mode outside 0-6
-        addPointsOrLines(p, at, positionAccessor, placements, pose, node.mesh, static_cast<int>(pi));
+        addPointsOrLines(p, at, positionAccessor, placed);
         continue;
       }
+      // Charged as it is placed, before the scene is traversed to its end.
+      chargeElements(p, at, positionAccessor, placed.placements().size());
+      chargeBytes(sizeof(PlacedPrimitive), at);
       const auto [it, fresh] = geometryIndex_.try_emplace(geometryKey(p, pose), geometries_.size());
       if (fresh) geometries_.emplace_back();
-      geometries_[it->second].push_back({node.mesh, static_cast<int>(pi), pose, placements});
+      geometries_[it->second].push_back(placed);
     }
   }
 
@@ -712,15 +725,30 @@ class Loader {
                        InputErrorKind::TooLarge);
   }
 
-  // What a primitive will cost, from its accessors' counts alone, charged before a byte of it
-  // is read: its triangles (or points, or segments: each counts as a triangle) against the
-  // triangle limit, once for each of the `placements` drawn, and the bytes it decodes (each
-  // attribute as up to four floats, its indices read and triangulated, the vertices built)
-  // against the model's budget, once for each of the `copies` stored (one for a geometry drawn
-  // instanced); and what posing it reads: the targets its weights move, and a skinned
-  // primitive's joints and weights. A 460-byte file can declare 10^8-element accessors.
-  void chargePrimitive(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, uint64_t placements, uint64_t copies,
-                       const MeshPose& pose) {
+  // A primitive's elements (triangles, points or segments: each counts as a triangle), from its
+  // accessors' counts alone, charged against the triangle limit once for each of the
+  // `placements` drawn before a byte of it is read. A 460-byte file can declare
+  // 10^8-element accessors.
+  void chargeElements(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, uint64_t placements) {
+    const std::optional<uint64_t> placed = checkedMul(elementCount(p.mode, indexCount(p, at, positionAccessor)), placements);
+    if (!placed || *placed > limits_.maxTriangles || elementsPlaced_ + *placed > limits_.maxTriangles)
+      throw InputError(where(at), "the model has more than " + std::to_string(limits_.maxTriangles) + " triangles",
+                       InputErrorKind::TooLarge);
+    elementsPlaced_ += *placed;
+  }
+
+  // The indices a primitive reads: its indices accessor's count, else its vertices'.
+  uint64_t indexCount(const tinygltf::Primitive& p, const std::string& at, int positionAccessor) const {
+    return p.indices >= 0 ? accessors_.accessor(p.indices, at + "/indices").count
+                          : accessors_.accessor(positionAccessor, at + "/attributes/POSITION").count;
+  }
+
+  // The bytes a primitive decodes (each attribute as up to four floats, its indices read and
+  // triangulated, the vertices built) and what posing it reads (the targets its weights move,
+  // a skinned primitive's joints and weights), from its accessors' counts alone, charged
+  // against the model's budget before a byte of it is read, once for each of the `copies`
+  // stored (one for a geometry drawn instanced).
+  void chargeDecoding(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, uint64_t copies, const MeshPose& pose) {
     uint64_t bytes = 0;
     auto add = [&](std::optional<uint64_t> b, const std::string& what) {
       const std::optional<uint64_t> total = b ? checkedAdd(bytes, *b) : std::nullopt;
@@ -742,19 +770,14 @@ class Loader {
                          3 * sizeof(float)),
               "/accessors/" + std::to_string(it->second) + "/count");
     const uint64_t vertexCount = accessors_.accessor(positionAccessor, at + "/attributes/POSITION").count;
-    const uint64_t indexCount = p.indices >= 0 ? accessors_.accessor(p.indices, at + "/indices").count : vertexCount;
-    if (p.indices >= 0) add(checkedMul(indexCount, 2 * sizeof(uint32_t)), "/accessors/" + std::to_string(p.indices) + "/count");
-    const uint64_t triangles = elementCount(p.mode, indexCount);
-    const std::optional<uint64_t> placed = checkedMul(triangles, placements);
-    if (!placed || *placed > limits_.maxTriangles || elementsPlaced_ + *placed > limits_.maxTriangles)
-      throw InputError(where(at), "the model has more than " + std::to_string(limits_.maxTriangles) + " triangles",
-                       InputErrorKind::TooLarge);
+    const uint64_t indices = indexCount(p, at, positionAccessor);
+    if (p.indices >= 0) add(checkedMul(indices, 2 * sizeof(uint32_t)), "/accessors/" + std::to_string(p.indices) + "/count");
+    const uint64_t triangles = elementCount(p.mode, indices);
     add(checkedMul(triangles, 6 * sizeof(uint32_t)), at);
     // The vertices built: three a triangle where flat-shaded (no NORMAL), else the accessors'
     // every one (points and lines copy them all, used or not).
     const bool flatShaded = p.mode >= TINYGLTF_MODE_TRIANGLES && attribute(p, "NORMAL") < 0;
     add(checkedMul(flatShaded ? 3 * triangles : vertexCount, sizeof(Vertex) + sizeof(uint32_t)), at);
-    elementsPlaced_ += *placed;
     chargeBytes(checkedMul(bytes, copies), at);
   }
 
@@ -769,33 +792,44 @@ class Loader {
     const tinygltf::Primitive& p = g_.meshes[first.mesh].primitives[first.primitive];
     const std::string at = "/meshes/" + std::to_string(first.mesh) + "/primitives/" + std::to_string(first.primitive);
     const int positionAccessor = attribute(p, "POSITION");
+    // The nodes that place each glTF primitive of the geometry, by (mesh, index) in the order
+    // first placed.
+    std::map<std::pair<int, int>, size_t> slotOf;
+    std::vector<std::vector<const PlacedPrimitive*>> byPrimitive;
     uint64_t placements = 0;
-    for (const PlacedPrimitive& s : sharing) placements += s.placements.size();
+    for (const PlacedPrimitive& s : sharing) {
+      const auto [it, fresh] = slotOf.try_emplace({s.mesh, s.primitive}, byPrimitive.size());
+      if (fresh) byPrimitive.emplace_back();
+      byPrimitive[it->second].push_back(&s);
+      placements += s.placements().size();
+    }
     if (!placements) return;  // an EXT_mesh_gpu_instancing of no instances
-    chargePrimitive(p, at, positionAccessor, placements, 1, first.pose);
+    chargeDecoding(p, at, positionAccessor, 1, first.pose());
     if (placements > 1) chargeBytes(checkedMul(placements, sizeof(Instance)), at);
-    VertexAttributes a = posedAttributes(p, at, positionAccessor, first.pose);
+    VertexAttributes a = posedAttributes(p, at, positionAccessor, first.pose());
     const std::vector<uint32_t> kept = finiteElements(triangulate(accessors_.readIndices(p, a.count, at), p.mode), 3, a.position, at);
     if (a.tangent.empty() && !a.normal.empty()) a.tangent = vertexTangents(a, kept, tangentUvSet(p));
     if (placements == 1) {
-      const PlacedPrimitive& only = *std::find_if(sharing.begin(), sharing.end(), [](const auto& s) { return !s.placements.empty(); });
-      return addPlacedPrimitive(only, a, appendVertices(a, kept, only.placements.front()), 0, 1);
+      const PlacedPrimitive& only = *std::find_if(sharing.begin(), sharing.end(), [](const auto& s) { return !s.placements().empty(); });
+      return addPlacedPrimitive(only, a, appendVertices(a, kept, only.placements().front()), 0, 1);
     }
     const GeometryRange forward = appendVertices(a, kept, placementAt(glm::dmat4(1.0)));
+    if (!forward.indexCount) return;
     std::optional<GeometryRange> mirrored;  // its triangles wound the other way, made when a placement mirrors
-    std::set<std::pair<int, int>> drawn;    // the glTF primitives (mesh, index) given their Primitives
-    for (const PlacedPrimitive& s : sharing) {
-      if (!drawn.insert({s.mesh, s.primitive}).second) continue;
+    for (const std::vector<const PlacedPrimitive*>& nodes : byPrimitive) {
+      cancel_.check();
       for (const bool mirrors : {false, true}) {
         const uint32_t firstInstance = static_cast<uint32_t>(m_->instances.size());
-        for (const PlacedPrimitive& same : sharing)
-          for (const Placement& placement : same.placements)
-            if (same.mesh == s.mesh && same.primitive == s.primitive && placement.flipWinding == mirrors)
-              m_->instances.push_back(instanceAt(placement));
+        for (const PlacedPrimitive* s : nodes)
+          for (const Placement& placement : s->placements())
+            if (placement.flipWinding == mirrors) m_->instances.push_back(instanceAt(placement));
         const uint32_t count = static_cast<uint32_t>(m_->instances.size()) - firstInstance;
         if (!count) continue;
-        if (mirrors && !mirrored) mirrored = reversedWinding(forward);
-        addPlacedPrimitive(s, a, mirrors ? *mirrored : forward, firstInstance, count);
+        if (mirrors && !mirrored) {
+          chargeBytes(checkedMul(forward.indexCount, sizeof(uint32_t)), at);
+          mirrored = reversedWinding(forward);
+        }
+        addPlacedPrimitive(*nodes.front(), a, mirrors ? *mirrored : forward, firstInstance, count);
       }
     }
   }
@@ -869,16 +903,18 @@ class Loader {
 
   // Points and lines (modes 0-3): read once, placed at every placement in Model::pointsAndLines,
   // without tangents (they have no surface to map) and, without NORMAL, facing the viewer.
-  void addPointsOrLines(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const std::vector<Placement>& placements,
-                        const MeshPose& pose, int meshIndex, int primitiveIndex) {
+  void addPointsOrLines(const tinygltf::Primitive& p, const std::string& at, int positionAccessor, const PlacedPrimitive& placed) {
     cancel_.check();
-    chargePrimitive(p, at, positionAccessor, placements.size(), placements.size(), pose);
-    const VertexAttributes a = posedAttributes(p, at, positionAccessor, pose);
+    const std::vector<Placement>& placements = placed.placements();
+    if (placements.empty()) return;  // an EXT_mesh_gpu_instancing of no instances
+    chargeElements(p, at, positionAccessor, placements.size());
+    chargeDecoding(p, at, positionAccessor, placements.size(), placed.pose());
+    const VertexAttributes a = posedAttributes(p, at, positionAccessor, placed.pose());
     const bool points = p.mode == TINYGLTF_MODE_POINTS;
     const std::vector<uint32_t> read = accessors_.readIndices(p, a.count, at);
     const std::vector<uint32_t> kept = finiteElements(points ? read : lineSegments(read, p.mode), points ? 1 : 2, a.position, at);
     if (kept.empty()) return;
-    const std::shared_ptr<const Model::VariantMapping> mapping = mappingOf(p, meshIndex, primitiveIndex);
+    const std::shared_ptr<const Model::VariantMapping> mapping = mappingOf(p, placed.mesh, placed.primitive);
     PointsAndLines& out = m_->pointsAndLines;
     Primitive prim = primitiveOf(p, a);
     prim.indexCount = static_cast<uint32_t>(kept.size());

@@ -108,6 +108,7 @@ void attachVertexValues(tinygltf::Model& g, GlbBuilder& glb, const Model& model,
   bool instanced = false;
   for (const Primitive& p : model.primitives) {
     if (p.material != a.material || p.gltfMesh < 0) continue;
+    instanced = instanced || p.instanceCount > 1;
     if (!done.insert({p.gltfMesh, p.gltfPrimitive}).second) {
       instanced = true;
       continue;

@@ -346,6 +346,40 @@ TEST(HostileGltf, AHugeInstanceCountIsRefusedBeforeItsAccessorIsRead) {
   expectRefused(glbOf(g), "node instances");
 }
 
+// Instanced geometry is read after the scene is traversed (every node's placements joined),
+// yet charged as each node places it: 99,000 instances of a mesh of 10,000 triangles, each a
+// primitive of its own, are refused at the first node, not after gathering 10^9 placements.
+TEST(HostileGltf, ManyPrimitivesAtManyInstancesAreRefusedAsTheyArePlaced) {
+  json g = instancedTriangle();
+  g["accessors"].push_back({{"componentType", 5126}, {"count", 99000}, {"type", "VEC3"}});  // zero-filled: no bytes needed
+  g["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"]["TRANSLATION"] = 1;
+  json& primitives = g["meshes"][0]["primitives"];
+  for (int k = 1; k < 10000; ++k) primitives.push_back(primitives[0]);
+  expectRefused(glbOf(g), "triangles");
+}
+
+// Twenty nodes of one mesh of 5,000 primitives that all name the same accessors: one geometry,
+// its 100,000 placed primitives grouped by glTF primitive in one pass (not a pass over all of
+// them for each of the 5,000).
+TEST(HostileGltf, AGeometryManyPrimitivesShareLoadsInLinearTime) {
+  json g = triangle();
+  json& primitives = g["meshes"][0]["primitives"];
+  for (int k = 1; k < 5000; ++k) primitives.push_back(primitives[0]);
+  g["nodes"] = json::array();
+  g["scenes"][0]["nodes"] = json::array();
+  for (int n = 0; n < 20; ++n) {
+    g["nodes"].push_back({{"mesh", 0}, {"translation", {n, 0, 0}}});
+    g["scenes"][0]["nodes"].push_back(n);
+  }
+  Warnings w;
+  const auto start = std::chrono::steady_clock::now();
+  const auto model = loadModel(glbOf(g), "t.glb", DirectoryResolver(""), w);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), budget(1.0));
+  EXPECT_EQ(model->triangleCount(), 5000u * 20u);
+  EXPECT_EQ(model->vertices.size(), 3u) << "one geometry";
+  EXPECT_EQ(model->primitives.size(), 5000u) << "each glTF primitive drawn at its 20 instances";
+}
+
 TEST(HostileGltf, HugeZeroFilledAccessorsAreRefusedBeforeAllocation) {
   json g = triangle();
   json& attributes = g["meshes"][0]["primitives"][0]["attributes"];

@@ -113,6 +113,10 @@ TEST(Instancing, AGeometryPlacedManyTimesIsStoredOnce) {
   EXPECT_NEAR(shared->bounds.radius, copied->bounds.radius, 1e-6);
 }
 
+// EXT_mesh_gpu_instancing: SimpleInstancing's one cube, [0, 1]^3, drawn at each of its 125
+// instances (its README): the first the cube itself, the last translated by (10, 10, 10),
+// rotated 90 degrees about (1, 1, 1) and scaled by 2, which leaves its corner (1, 1, 1) on the
+// axis, at (12, 12, 12).
 TEST(Instancing, EveryGpuInstanceIsDrawnFromOneCopyOfItsMesh) {
   Warnings w;
   const auto model = loadModelFile(assetsDir() + "/SimpleInstancing/SimpleInstancing.glb", w);

@@ -104,10 +104,6 @@ TEST(ModelLoading, AMaterialExtensionTheRendererIgnoresIsNamedOnce) {
   }
 }
 
-// EXT_mesh_gpu_instancing: SimpleInstancing's one cube, [0, 1]^3, drawn at each of its 125
-// instances (its README): the first the cube itself, the last translated by (10, 10, 10),
-// rotated 90 degrees about (1, 1, 1) and scaled by 2, which leaves its corner (1, 1, 1) on the
-// axis, at (12, 12, 12).
 INSTANTIATE_TEST_SUITE_P(TestAssets, AssetThumbnails, ::testing::ValuesIn(kAssetModels), [](const auto& info) {
   std::string n = info.param;
   for (char& c : n)

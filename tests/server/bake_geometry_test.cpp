@@ -72,5 +72,28 @@ TEST(BakeGeometry, OfAModelPlacedOnceIsItsVerticesAsLoaded) {
   EXPECT_EQ(g.mesh.indices, m.indices);
 }
 
+// Two materials drawing one geometry (meshes that name the same accessors): a bake of the
+// first must leave the second's vertices as they were.
+TEST(BakeGeometry, AVertexBakeOfOneMaterialLeavesAnotherThatSharesItsVertices) {
+  Model m = twiceDrawnTriangle();
+  for (Vertex& v : m.vertices) v.thickness = glm::vec3(1);
+  m.vertexSource = {0, 1, 2};
+  MaterialBake b;
+  b.material = 0;
+  b.result.mode = bake::Mode::Vertex;
+  b.result.vertexValues = {0.2f, 0.3f, 0.4f};
+  attachVertexValues(m, b);
+  const Primitive &a = m.primitives[0], &other = m.primitives[1];
+  EXPECT_TRUE(a.hasThickness);
+  EXPECT_FALSE(other.hasThickness);
+  ASSERT_EQ(m.vertices.size(), 6u) << "the baked material's own copy of the shared vertices";
+  EXPECT_EQ(a.firstVertex, 3u);
+  for (uint32_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(m.vertices[m.indices[a.firstIndex + i]].thickness, glm::vec3(0.2f + 0.1f * i));
+    EXPECT_EQ(m.vertices[m.indices[other.firstIndex + i]].thickness, glm::vec3(1));
+    EXPECT_EQ(m.vertexSource[m.indices[a.firstIndex + i]], i);
+  }
+}
+
 }  // namespace
 }  // namespace lucent
