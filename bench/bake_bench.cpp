@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -148,7 +149,7 @@ Subject sphere() {
   const int seg = 128, rings = 64;
   for (int i = 0; i <= rings; ++i) {
     for (int j = 0; j < seg; ++j) {
-      const double th = M_PI * i / rings, ph = 2 * M_PI * j / seg;
+      const double th = std::numbers::pi * i / rings, ph = 2 * std::numbers::pi * j / seg;
       const double st = (i == 0 || i == rings) ? 0 : std::sin(th), ct = i == 0 ? 1 : i == rings ? -1 : std::cos(th);
       const glm::vec3 n(st * std::cos(ph), ct, st * std::sin(ph));
       s.mesh.positions.push_back(n);

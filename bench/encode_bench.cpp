@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/elapsed.h"
 #include "core/file_resolver.h"
 #include "gltf/gltf_loader.h"
 #include "gpu/process_settings.h"
@@ -37,7 +38,7 @@ Row measure(const std::string& what, int runs, Encode&& encode) {
   for (int i = 0; i < runs; ++i) {
     const auto start = Clock::now();
     bytes = encode().size();
-    times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    times.push_back(lucent::msSince(start));
   }
   std::sort(times.begin(), times.end());
   return {what, times[times.size() / 2], bytes};

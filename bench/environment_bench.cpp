@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/elapsed.h"
 #include "environment/brdf_lut.h"
 #include "environment/irradiance_sh.h"
 #include "environment/specular_prefilter.h"
@@ -28,7 +29,7 @@ double medianMs(int runs, const std::function<void()>& work) {
   for (int i = 0; i < runs; ++i) {
     const auto start = Clock::now();
     work();
-    times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    times.push_back(lucent::msSince(start));
   }
   std::sort(times.begin(), times.end());
   return times[times.size() / 2];

@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -192,7 +193,7 @@ class Bench {
     for (int n : {1, 4, 16, 64}) {
       std::string rig = "[";
       for (int i = 0; i < n; ++i) {
-        const double a = 6.2831853 * i / n;
+        const double a = 2 * std::numbers::pi * i / n;
         rig += std::string(i ? ", " : "") + R"({"type": "point", "intensity": )" + std::to_string(8.0 / n) + R"(, "position": [)" +
                std::to_string(2 * std::cos(a)) + ", 1, " + std::to_string(2 * std::sin(a)) + "]}";
       }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/elapsed.h"
 #include "core/file_resolver.h"
 #include "gltf/gltf_loader.h"
 
@@ -32,7 +33,7 @@ double medianLoadMs(const Subject& s, int runs) {
     lucent::Warnings warnings;
     const auto start = Clock::now();
     lucent::loadModel(bytes, path, files, warnings, {}, lucent::Cancellation::none(), s.pose);
-    times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    times.push_back(lucent::msSince(start));
   }
   std::sort(times.begin(), times.end());
   return times[times.size() / 2];

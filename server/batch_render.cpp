@@ -12,6 +12,7 @@
 
 #include "bake_progress.h"
 #include "command_line.h"
+#include "core/elapsed.h"
 #include "image/image_output.h"
 #include "scene_render.h"
 #include "status_line.h"
@@ -20,8 +21,6 @@ namespace lucent {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
 
 // Scenes read and baked ahead of the one being drawn: enough to hide a load behind a frame,
 // few enough that little is loaded for a render that may never come (a failing device). The

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/content_hash.h"
+#include "core/elapsed.h"
 #include "gltf/gltf_loader.h"
 #include "gltf/gltf_writer.h"
 #include "image/image_output.h"
@@ -18,7 +19,6 @@ namespace lucent {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
 
 RendererOptions rendererOptions(const ServiceOptions& o) {
   RendererOptions r;

@@ -1,6 +1,7 @@
 #include "scene_render.h"
 
 #include <chrono>
+#include "core/elapsed.h"
 
 namespace lucent {
 
@@ -9,7 +10,7 @@ PreparedScene prepareScene(const SceneDescription& scene, const std::shared_ptr<
   const auto start = std::chrono::steady_clock::now();
   ResolvedScene resolved = resolveScene(scene, *model);
   PreparedScene out;
-  out.resolveMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.resolveMs = msSince(start);
   out.baked = bakes.apply(model, std::move(resolved), cancel, progress);
   return out;
 }

@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "core/elapsed.h"
 #include "core/error.h"
 #include "core/recently_used.h"
 #include "image/image_output.h"
@@ -322,7 +323,7 @@ BakedScene ThicknessBakes::apply(const std::shared_ptr<const Model>& model, Reso
   }
   out.model = d->model;
   out.scene = std::move(scene);
-  out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.ms = msSince(start);
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <nlopt.hpp>
 
 #include "core/bounded_json.h"
+#include "core/elapsed.h"
 #include "core/error.h"
 #include "core/file_resolver.h"
 #include "image/image_codec.h"
@@ -297,7 +298,7 @@ double TranslucencyFit::sceneMs(const SceneDescription& scene, const FitView& vi
     ThicknessBakes uncached(nullptr);
     const auto start = std::chrono::steady_clock::now();
     renderScene(scene, view.model, bake == Bake::Afresh ? uncached : kept, renderer, files);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    ms.push_back(msSince(start));
   }
   return median(ms);
 }

@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace lucent {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace {}
 
 EquirectImage makeEquirect(int width, int height) {
   EquirectImage image{width, height, {}};
@@ -15,13 +14,13 @@ EquirectImage makeEquirect(int width, int height) {
 }
 
 glm::dvec3 equirectDirection(glm::dvec2 uv) {
-  const double phi = 2 * kPi * (uv.x - 0.5), theta = kPi * uv.y;
+  const double phi = 2 * std::numbers::pi * (uv.x - 0.5), theta = std::numbers::pi * uv.y;
   return {std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi)};
 }
 
 glm::dvec2 equirectCoordinates(const glm::dvec3& d) {
-  const double u = std::atan2(d.x, -d.z) / (2 * kPi) + 0.5;
-  const double v = std::acos(std::clamp(d.y / std::max(glm::length(d), 1e-300), -1.0, 1.0)) / kPi;
+  const double u = std::atan2(d.x, -d.z) / (2 * std::numbers::pi) + 0.5;
+  const double v = std::acos(std::clamp(d.y / std::max(glm::length(d), 1e-300), -1.0, 1.0)) / std::numbers::pi;
   return {u >= 1.0 ? 0.0 : u, v};
 }
 

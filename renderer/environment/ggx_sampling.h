@@ -4,6 +4,7 @@
 // Hammersley point set, so that both are deterministic.
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 
 #include <glm/glm.hpp>
 
@@ -22,7 +23,7 @@ inline glm::dvec2 hammersley(uint32_t i, uint32_t n) {
 
 // A half vector about +Z for GGX of roughness alpha = roughness^2: cos^2 theta_h = (1 - xi) / (1 + (alpha^2 - 1) xi).
 inline glm::dvec3 sampleGgxHalfVector(glm::dvec2 xi, double alpha) {
-  const double phi = 2 * 3.14159265358979323846 * xi.x;
+  const double phi = 2 * std::numbers::pi * xi.x;
   const double cos2 = (1 - xi.y) / (1 + (alpha * alpha - 1) * xi.y);
   const double cosTheta = std::sqrt(cos2), sinTheta = std::sqrt(std::max(0.0, 1 - cos2));
   return {sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta};
@@ -31,7 +32,7 @@ inline glm::dvec3 sampleGgxHalfVector(glm::dvec2 xi, double alpha) {
 // D(H) of shading.md (D4), in double.
 inline double ggxDistribution(double NdotH, double alpha) {
   const double a2 = alpha * alpha, d = NdotH * NdotH * (a2 - 1) + 1;
-  return d > 0 ? a2 / (3.14159265358979323846 * d * d) : 0;
+  return d > 0 ? a2 / (std::numbers::pi * d * d) : 0;
 }
 
 // An orthonormal frame whose third axis is n (Duff et al. 2017).

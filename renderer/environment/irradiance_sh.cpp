@@ -1,16 +1,17 @@
 #include "environment/irradiance_sh.h"
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 namespace lucent {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // A_l / pi for the band of each coefficient.
 constexpr std::array<double, 9> kCosineLobe = {1, 2.0 / 3, 2.0 / 3, 2.0 / 3, 0.25, 0.25, 0.25, 0.25, 0.25};
 // The basis's normalisations (irradiance_sh.h).
-const double kC0 = 0.5 / std::sqrt(kPi), kC1 = std::sqrt(3 / (4 * kPi)), kC2 = std::sqrt(15 / (4 * kPi)), kC3 = std::sqrt(5 / (16 * kPi)),
-             kC4 = std::sqrt(15 / (16 * kPi));
+const double kC0 = 0.5 / std::sqrt(std::numbers::pi), kC1 = std::sqrt(3 / (4 * std::numbers::pi)),
+             kC2 = std::sqrt(15 / (4 * std::numbers::pi)), kC3 = std::sqrt(5 / (16 * std::numbers::pi)),
+             kC4 = std::sqrt(15 / (16 * std::numbers::pi));
 }  // namespace
 
 std::array<double, 9> shBasis(const glm::dvec3& n) {
@@ -72,10 +73,11 @@ std::array<double, 9> texelBasisIntegrals(const RowIntegrals& r, const ColumnInt
 IrradianceSh projectIrradiance(const EquirectImage& radiance) {
   std::vector<ColumnIntegrals> columns;
   for (int x = 0; x < radiance.width; ++x)
-    columns.push_back(columnIntegrals(2 * kPi * (double(x) / radiance.width - 0.5), 2 * kPi * (double(x + 1) / radiance.width - 0.5)));
+    columns.push_back(columnIntegrals(2 * std::numbers::pi * (double(x) / radiance.width - 0.5),
+                                      2 * std::numbers::pi * (double(x + 1) / radiance.width - 0.5)));
   IrradianceSh sh;
   for (int y = 0; y < radiance.height; ++y) {
-    const RowIntegrals row = rowIntegrals(kPi * y / radiance.height, kPi * (y + 1) / radiance.height);
+    const RowIntegrals row = rowIntegrals(std::numbers::pi * y / radiance.height, std::numbers::pi * (y + 1) / radiance.height);
     for (int x = 0; x < radiance.width; ++x) {
       const std::array<double, 9> Y = texelBasisIntegrals(row, columns[x]);
       const glm::dvec3 L(radiance.at(x, y));

@@ -4,6 +4,7 @@
 // Kulla (2017), its visibility, and half vectors drawn with pdf(H) = D(H) (N.H).
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <glm/glm.hpp>
 
@@ -19,7 +20,7 @@ inline double sheenAlpha(double sheenRoughness) {
 // integrates to 1 against N.H over the hemisphere, as a microfacet distribution must.
 inline double charlieDistribution(double NdotH, double alpha) {
   const double sin2 = std::max(0.0, 1 - NdotH * NdotH);
-  return (2 + 1 / alpha) * std::pow(sin2, 0.5 / alpha) / (2 * 3.14159265358979323846);
+  return (2 + 1 / alpha) * std::pow(sin2, 0.5 / alpha) / (2 * std::numbers::pi);
 }
 
 // Lambda of (H2): the fit of Conty and Kulla, as KHR_materials_sheen states it.
@@ -43,7 +44,7 @@ inline double sheenVisibility(double NdotL, double NdotV, double alpha) {
 // A half vector about +Z drawn from D_s: its cumulative distribution in theta is
 // sin(theta)^(2 + 1/alpha), so sin(theta) = xi^(alpha / (2 alpha + 1)).
 inline glm::dvec3 sampleCharlieHalfVector(glm::dvec2 xi, double alpha) {
-  const double phi = 2 * 3.14159265358979323846 * xi.x;
+  const double phi = 2 * std::numbers::pi * xi.x;
   const double sinTheta = std::pow(xi.y, alpha / (2 * alpha + 1)), cosTheta = std::sqrt(std::max(0.0, 1 - sinTheta * sinTheta));
   return {sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta};
 }

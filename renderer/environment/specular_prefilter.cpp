@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <tbb/parallel_for.h>
 
@@ -9,8 +10,6 @@
 
 namespace lucent {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The samples of one level's lobe, the same for every texel: L about +Z (N = V = R), its
 // N.L, and the chain level whose texels are as large as the solid angle 1 / (samples pdf) the
@@ -21,7 +20,7 @@ struct LobeSample {
 };
 
 std::vector<LobeSample> lobeSamples(double alpha, int samples, const EquirectImage& source) {
-  const double texelAngle = 4 * kPi / (double(source.width) * source.height);
+  const double texelAngle = 4 * std::numbers::pi / (double(source.width) * source.height);
   std::vector<LobeSample> lobe;
   for (int i = 0; i < samples; ++i) {
     const glm::dvec3 H = sampleGgxHalfVector(hammersley(i, samples), alpha);

@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace lucent {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // 0 below edge0, 1 above edge1, a smooth step between: the soft edge of a softbox.
 double smoothstep(double edge0, double edge1, double x) {
@@ -17,7 +16,7 @@ double smoothstep(double edge0, double edge1, double x) {
 // A strip softbox centred at azimuth `centre` (radians), `halfWidth` wide each side, from the
 // horizon to `top` in elevation (radians).
 double strip(double azimuth, double elevation, double centre, double halfWidth, double top) {
-  const double offset = std::remainder(azimuth - centre, 2 * kPi);
+  const double offset = std::remainder(azimuth - centre, 2 * std::numbers::pi);
   return smoothstep(-halfWidth - 0.04, -halfWidth + 0.04, offset) * smoothstep(-halfWidth - 0.04, -halfWidth + 0.04, -offset) *
          smoothstep(-0.05, 0.0, elevation) * smoothstep(-top - 0.04, -top + 0.04, -elevation);
 }
@@ -31,8 +30,8 @@ glm::dvec3 studioRadiance(const glm::dvec3& d) {
   double radiance = elevation < 0 ? glm::mix(horizon, floor, smoothstep(0.0, 0.35, -elevation))
                                   : glm::mix(horizon, ceiling, smoothstep(0.0, 1.2, elevation));
   radiance += 2.0 * smoothstep(std::cos(0.55), std::cos(0.45), d.y);  // the overhead softbox, ~30 degrees across
-  radiance += 1.25 * strip(azimuth, elevation, 60 * kPi / 180, 0.14, 0.9);
-  radiance += 0.75 * strip(azimuth, elevation, -120 * kPi / 180, 0.14, 0.9);
+  radiance += 1.25 * strip(azimuth, elevation, 60 * std::numbers::pi / 180, 0.14, 0.9);
+  radiance += 0.75 * strip(azimuth, elevation, -120 * std::numbers::pi / 180, 0.14, 0.9);
   return glm::dvec3(radiance);
 }
 

@@ -43,9 +43,6 @@ class GltfRewrite {
   // A new bufferView over `bytes` bytes appended to the binary chunk; returns its index.
   uint64_t appendView(uint64_t bytes, const std::string& at);
 
-  // Whether input buffer `index` is a fallback (no data of its own).
-  bool isFallback(uint64_t index) const { return index < newIndex_.size() && newIndex_[index] < 0; }
-
   // The GLB, with `decodedExtensions` taken out of extensionsUsed and extensionsRequired.
   std::vector<uint8_t> finish(const std::vector<std::string>& decodedExtensions);
 

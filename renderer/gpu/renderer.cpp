@@ -7,6 +7,7 @@
 #include <list>
 #include <mutex>
 
+#include "core/elapsed.h"
 #include "core/invariant.h"
 #include "core/recently_used.h"
 #include "gpu/environment_maps.h"
@@ -33,7 +34,6 @@ static_assert(gpu::MAX_LIGHTS == kMaxLights && gpu::AOV_COUNT == kAovCount && gp
 static_assert(gpu::TONEMAP_ACES == static_cast<int>(Tonemap::Aces) && gpu::TONEMAP_CLAMP == static_cast<int>(Tonemap::None));
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 // The prefiltered levels: trilinear, wrapping in u (azimuth), clamped in v (the poles).
 constexpr SamplerState kEnvironmentSampler{kGltfLinear, kGltfLinearMipmapLinear, kGltfRepeat, kGltfClampToEdge};

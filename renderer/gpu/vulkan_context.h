@@ -41,7 +41,6 @@ class VulkanContext {
   explicit VulkanContext(const VulkanOptions& options);
 
   const vk::raii::Device& device() const { return device_; }
-  const vk::raii::PhysicalDevice& physicalDevice() const { return physicalDevice_; }
   const std::string& deviceName() const { return deviceName_; }
   float timestampPeriodNs() const { return timestampPeriod_; }
   // The largest point size and line width the device draws, in pixels.
@@ -49,7 +48,6 @@ class VulkanContext {
     float pointSize = 1, lineWidth = 1;
   };
   Widest widest() const { return widest_; }
-  bool validationEnabled() const { return validation_; }
 
   Buffer createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage) const;
   // `layers` layers, and a view of `viewType` over all of them (e2DArray for an array, even of one).

@@ -1,13 +1,12 @@
 #include "model/procedural_mesh.h"
 
-#include "model/drawn_positions.h"
-
 #include <cmath>
+#include <numbers>
+
+#include "model/drawn_positions.h"
 
 namespace lucent {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::shared_ptr<Model> singleMaterial(std::vector<Vertex> vertices, std::vector<uint32_t> indices, bool thicknessAndColor) {
   auto m = std::make_shared<Model>();
@@ -51,9 +50,9 @@ std::shared_ptr<Model> sphereModel(glm::dvec3 center, double radius, int segment
   const int rows = segments / 2, cols = segments;
   std::vector<Vertex> v;
   for (int r = 0; r <= rows; ++r) {
-    const double theta = kPi * r / rows;  // from +Y down
+    const double theta = std::numbers::pi * r / rows;  // from +Y down
     for (int c = 0; c <= cols; ++c) {
-      const double phi = 2 * kPi * c / cols;
+      const double phi = 2 * std::numbers::pi * c / cols;
       const glm::dvec3 n(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
       v.push_back(vertex(center + radius * n, n, {double(c) / cols, double(r) / rows}));
     }
@@ -113,12 +112,12 @@ std::shared_ptr<Model> demoModel() {
   const double major = 1.0, r0 = 0.12;
   std::vector<Vertex> v;
   for (int i = 0; i <= rings; ++i) {
-    const double u = 2 * kPi * i / rings;
+    const double u = 2 * std::numbers::pi * i / rings;
     const double tube = 0.08 + 0.22 * (0.5 + 0.5 * std::cos(3 * u));  // three swellings
     const glm::dvec3 c(major * std::cos(u), 0.15 * std::sin(3 * u), major * std::sin(u));
     const glm::dvec3 radial(std::cos(u), 0, std::sin(u));
     for (int j = 0; j <= sides; ++j) {
-      const double a = 2 * kPi * j / sides;
+      const double a = 2 * std::numbers::pi * j / sides;
       const glm::dvec3 n = std::cos(a) * radial + std::sin(a) * glm::dvec3(0, 1, 0);
       Vertex vx = vertex(c + tube * n, n, {double(i) / rings, double(j) / sides});
       vx.thickness = glm::vec3(static_cast<float>(std::exp(-tube / r0)));

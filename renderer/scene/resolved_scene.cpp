@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -11,7 +12,7 @@
 namespace lucent {
 namespace {
 
-constexpr double kDegrees = 3.14159265358979323846 / 180.0;
+constexpr double kDegrees = std::numbers::pi / 180.0;
 
 glm::dvec3 safeNormalize(glm::dvec3 v, glm::dvec3 fallback) {
   const double len = glm::length(v);
@@ -41,11 +42,12 @@ class FramedPoints {
   void forEach(Visit visit) const {
     if (!turntable_) return drawn_.forEach(visit);
     constexpr int kSides = 32;
-    const double circumscribed = radius_ / std::cos(M_PI / kSides);
+    const double circumscribed = radius_ / std::cos(std::numbers::pi / kSides);
     const glm::dvec3 c = model_.bounds.center;
     for (int k = 0; k < kSides; ++k)
       for (double y : {model_.bounds.min.y, model_.bounds.max.y})
-        visit(glm::dvec3(c.x + circumscribed * std::cos(2 * M_PI * k / kSides), y, c.z + circumscribed * std::sin(2 * M_PI * k / kSides)));
+        visit(glm::dvec3(c.x + circumscribed * std::cos(2 * std::numbers::pi * k / kSides), y,
+                         c.z + circumscribed * std::sin(2 * std::numbers::pi * k / kSides)));
   }
 
  private:

@@ -1,6 +1,7 @@
 #include "shapes.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace lucent::bake::test {
 namespace {
@@ -21,7 +22,7 @@ void finish(Mesh& m) { m.primitives = {{0, static_cast<uint32_t>(m.indices.size(
 
 Mesh sphere(double radius, int segments, int rings, glm::dvec3 centre, bool mirrored) {
   Mesh m;
-  const double pi = 3.14159265358979323846;
+  const double pi = std::numbers::pi;
   for (int i = 0; i <= rings; ++i) {
     for (int j = 0; j <= segments; ++j) {
       // The seam column repeats column 0 exactly, and the poles are single points.

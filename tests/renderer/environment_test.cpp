@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <numbers>
 
 #include <gtest/gtest.h>
 #include <stb/stb_image_write.h>
@@ -26,8 +27,6 @@
 namespace lucent::test {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 EquirectImage uniformEnvironment(int width, glm::vec3 radiance) {
   EquirectImage e = makeEquirect(width, width / 2);
   for (glm::vec3& t : e.texels) t = radiance;
@@ -39,11 +38,11 @@ EquirectImage uniformEnvironment(int width, glm::vec3 radiance) {
 template <class Visit>
 void overHemisphere(int n, Visit visit) {
   for (int i = 0; i < n; ++i) {
-    const double theta = (i + 0.5) / n * kPi / 2;
+    const double theta = (i + 0.5) / n * std::numbers::pi / 2;
     for (int j = 0; j < 2 * n; ++j) {
-      const double phi = (j + 0.5) / (2 * n) * 2 * kPi;
+      const double phi = (j + 0.5) / (2 * n) * 2 * std::numbers::pi;
       visit(glm::dvec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)),
-            std::sin(theta) * (kPi / 2 / n) * (kPi / n));
+            std::sin(theta) * (std::numbers::pi / 2 / n) * (std::numbers::pi / n));
     }
   }
 }
@@ -104,8 +103,9 @@ TEST(EnvironmentClosedForm, TheSheenDistributionIntegratesToOne) {
     const int n = 20000;
     double sum = 0;
     for (int i = 0; i < n; ++i) {
-      const double theta = (i + 0.5) / n * kPi / 2;
-      sum += charlieDistribution(std::cos(theta), alpha) * std::cos(theta) * std::sin(theta) * 2 * kPi * (kPi / 2 / n);
+      const double theta = (i + 0.5) / n * std::numbers::pi / 2;
+      sum += charlieDistribution(std::cos(theta), alpha) * std::cos(theta) * std::sin(theta) * 2 * std::numbers::pi *
+             (std::numbers::pi / 2 / n);
     }
     EXPECT_NEAR(sum, 1.0, 1e-4) << "sheen roughness " << roughness;
   }
@@ -114,7 +114,9 @@ TEST(EnvironmentClosedForm, TheSheenDistributionIntegratesToOne) {
 // (H4) The table's third channel is the sheen lobe's directional albedo, here by a midpoint
 // rule over the hemisphere of L with H1 and H2 written again from shading.md: independent of
 // the table's Charlie-distributed samples and of sheen_lobe.h.
-double charlieByShadingMd(double NdotH, double alpha) { return (2 + 1 / alpha) * std::pow(1 - NdotH * NdotH, 1 / (2 * alpha)) / (2 * kPi); }
+double charlieByShadingMd(double NdotH, double alpha) {
+  return (2 + 1 / alpha) * std::pow(1 - NdotH * NdotH, 1 / (2 * alpha)) / (2 * std::numbers::pi);
+}
 double sheenVisibilityByShadingMd(double NdotL, double NdotV, double alpha) {
   const double t = (1 - alpha) * (1 - alpha);
   auto l = [&](double x) {

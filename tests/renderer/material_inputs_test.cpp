@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -124,7 +125,7 @@ TEST_F(MaterialInputs, AGltfCameraRendersAsTheExplicitCameraItDescribes) {
   std::ostringstream camera;
   camera.precision(17);
   camera << R"({"position": [0.3, 0.2, 3], "target": [)" << 0.3 - std::sin(0.1) << ", 0.2, " << 3 - std::cos(0.1) << R"(], "yfov": )"
-         << 0.7 * 180 / M_PI << R"(, "near": 0.1})";
+         << 0.7 * 180 / std::numbers::pi << R"(, "near": 0.1})";
   const RenderedFrame explicitCamera = render(model, R"({"model": {"uri": "m"}, "camera": )" + camera.str() + ", " + output + "}");
   ASSERT_EQ(fromGltf.rgba.size(), explicitCamera.rgba.size());
   size_t covered = 0;

@@ -3,6 +3,7 @@
 // the documented width (point_and_line_sizes.h), both facing the viewer without normals and
 // shaded as shading.md says; a model of points alone is a model.
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -14,8 +15,6 @@
 
 namespace lucent::test {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 TEST(PointsAndLinesLoading, EveryModeOfMeshPrimitiveModesIsKept) {
   Warnings w;
@@ -70,7 +69,7 @@ size_t covered(const RenderedFrame& img) {
 TEST_F(GpuTest, APointIsADiscFacingTheViewer) {
   ResolvedScene scene;
   const RenderedFrame img = render(pointOrLine(false), kHeadOn, &scene);
-  EXPECT_NEAR(double(covered(img)), kPi * 16, 8.0);
+  EXPECT_NEAR(double(covered(img)), std::numbers::pi * 16, 8.0);
   const auto &normal = layer(img, Aov::Normal), &position = layer(img, Aov::Position), &albedo = layer(img, Aov::Albedo);
   const reference::EnvironmentInputs studio{studioLighting(), brdfLut()};
   size_t checked = 0;

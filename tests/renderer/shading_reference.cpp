@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace lucent::reference {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 glm::dvec3 unit(glm::dvec3 v) {
   const double l = glm::length(v);
@@ -41,13 +40,13 @@ glm::dvec3 thinFilmFresnel(double cos1, double filmIor, double thickness, glm::d
   const double cos2 = std::sqrt(1 - sin2);
   auto schlick = [](auto r0, double c) { return r0 + (1.0 - r0) * std::pow(1 - c, 5); };
   const double r12 = schlick(std::pow((n2 - 1) / (n2 + 1), 2), cos1), t121 = 1 - r12;
-  const double phi21 = n2 < 1 ? 0 : kPi;
+  const double phi21 = n2 < 1 ? 0 : std::numbers::pi;
   glm::dvec3 r23, phi, n3;
   for (int c = 0; c < 3; ++c) {
     const double root = std::sqrt(std::clamp(f0[c], 0.0, 0.9999));
     n3[c] = (1 + root) / (1 - root);
     r23[c] = schlick(std::pow((n3[c] - n2) / (n3[c] + n2), 2), cos2);
-    phi[c] = phi21 + (n3[c] < n2 ? kPi : 0);
+    phi[c] = phi21 + (n3[c] < n2 ? std::numbers::pi : 0);
   }
   const double opd = 2 * n2 * thickness * cos2;
   const glm::dvec3 r123 = glm::clamp(r12 * r23, 1e-5, 0.9999);
@@ -55,13 +54,14 @@ glm::dvec3 thinFilmFresnel(double cos1, double filmIor, double thickness, glm::d
   glm::dvec3 reflected = r12 + rs, cm = rs - t121;
   // The sensitivity's Fourier transform (Belcour and Barla's Gaussian fit of CIE XYZ), to Rec. 709.
   auto sensitivity = [](double path, glm::dvec3 shift) {
-    const double phase = 2 * kPi * path * 1e-9;
+    const double phase = 2 * std::numbers::pi * path * 1e-9;
     const glm::dvec3 val(5.4856e-13, 4.4201e-13, 5.2481e-13), pos(1.6810e+06, 1.7953e+06, 2.2084e+06),
         var(4.3278e+09, 9.3046e+09, 6.6121e+09);
     glm::dvec3 xyz;
     for (int c = 0; c < 3; ++c)
-      xyz[c] = val[c] * std::sqrt(2 * kPi * var[c]) * std::cos(pos[c] * phase + shift[c]) * std::exp(-phase * phase * var[c]);
-    xyz.x += 9.7470e-14 * std::sqrt(2 * kPi * 4.5282e+09) * std::cos(2.2399e+06 * phase + shift.x) * std::exp(-4.5282e+09 * phase * phase);
+      xyz[c] = val[c] * std::sqrt(2 * std::numbers::pi * var[c]) * std::cos(pos[c] * phase + shift[c]) * std::exp(-phase * phase * var[c]);
+    xyz.x += 9.7470e-14 * std::sqrt(2 * std::numbers::pi * 4.5282e+09) * std::cos(2.2399e+06 * phase + shift.x) *
+             std::exp(-4.5282e+09 * phase * phase);
     xyz /= 1.0685e-7;
     return glm::dvec3(3.2404542 * xyz.x - 1.5371385 * xyz.y - 0.4985314 * xyz.z, -0.9692660 * xyz.x + 1.8760108 * xyz.y + 0.0415560 * xyz.z,
                       0.0556434 * xyz.x - 0.2040259 * xyz.y + 1.0572252 * xyz.z);
@@ -108,7 +108,7 @@ double anisotropicLobe(glm::dvec3 N, glm::dvec3 V, glm::dvec3 L, glm::dvec3 H, c
   const double ab = std::clamp(alpha, 1e-3, 1.0), at = ab + (1 - ab) * a.strength * a.strength;
   const double th = glm::dot(a.T, H) / at, bh = glm::dot(a.B, H) / ab, nh = std::clamp(glm::dot(N, H), 0.0, 1.0);
   const double k = th * th + bh * bh + nh * nh;
-  const double D = k > 0 ? 1 / (kPi * at * ab * k * k) : 0;
+  const double D = k > 0 ? 1 / (std::numbers::pi * at * ab * k * k) : 0;
   const double NdotL = std::clamp(glm::dot(N, L), 0.0, 1.0), NdotV = std::clamp(glm::dot(N, V), 0.0, 1.0);
   auto lambdaRoot = [&](glm::dvec3 w, double NdotW) {
     const double tw = at * glm::dot(a.T, w), bw = ab * glm::dot(a.B, w);
@@ -131,7 +131,7 @@ glm::dvec3 bentNormal(glm::dvec3 N, glm::dvec3 V, const Anisotropy& a, double ro
 double ggxLobe(double NdotH, double NdotL, double NdotV, double alpha) {
   const double a2 = alpha * alpha;
   const double dd = NdotH * NdotH * (a2 - 1) + 1;
-  const double D = kPi * dd * dd > 0 ? a2 / (kPi * dd * dd) : 0;
+  const double D = std::numbers::pi * dd * dd > 0 ? a2 / (std::numbers::pi * dd * dd) : 0;
   const double den = NdotL * std::sqrt(NdotV * NdotV * (1 - a2) + a2) + NdotV * std::sqrt(NdotL * NdotL * (1 - a2) + a2);
   return D * (den > 0 ? 0.5 / den : 0);
 }
@@ -147,7 +147,7 @@ glm::dvec3 brdfDirect(glm::dvec3 N, glm::dvec3 V, glm::dvec3 L, glm::dvec3 E, gl
   // (K2) the film's Fresnel mixed in, the diffuse term's by its brightest channel.
   const glm::dvec3 Fs = glm::mix(F, f.film, f.filmStrength);
   const glm::dvec3 Fd = glm::mix(F, glm::dvec3(std::max({f.film.r, f.film.g, f.film.b})), f.filmStrength);
-  const glm::dvec3 fDiffuse = (1.0 - Fd) * cDiff / kPi;
+  const glm::dvec3 fDiffuse = (1.0 - Fd) * cDiff / std::numbers::pi;
   const double lobe =
       a.strength > 0 ? anisotropicLobe(N, V, L, H, a, alpha) : ggxLobe(std::clamp(glm::dot(N, H), 0.0, 1.0), NdotL, NdotV, alpha);
   return (fDiffuse + Fs * lobe) * E * NdotL;
@@ -170,7 +170,7 @@ glm::dvec3 sheenDirect(glm::dvec3 N, glm::dvec3 V, glm::dvec3 L, glm::dvec3 E, g
   const glm::dvec3 H = glm::length(L + V) > 0 ? unit(L + V) : N;
   const double alpha = std::pow(std::max(roughness, 1e-3), 2);
   const double NdotH = std::clamp(glm::dot(N, H), 0.0, 1.0);
-  const double D = (2 + 1 / alpha) * std::pow(1 - NdotH * NdotH, 1 / (2 * alpha)) / (2 * kPi);
+  const double D = (2 + 1 / alpha) * std::pow(1 - NdotH * NdotH, 1 / (2 * alpha)) / (2 * std::numbers::pi);
   auto lambda = [&](double c) {
     auto l = [&](double x) {
       const double t = (1 - alpha) * (1 - alpha);
@@ -204,8 +204,8 @@ glm::dvec3 bilinear(const EquirectImage& image, glm::dvec2 uv) {
 
 // P(R, roughness): the levels read at lod = roughness x (levels - 1), linearly between two.
 glm::dvec3 prefiltered(const PrefilteredSpecular& specular, glm::dvec3 m, double roughness) {
-  const double u = (m.x == 0 && m.z == 0) ? 0.5 : std::atan2(m.x, -m.z) / (2 * kPi) + 0.5;
-  const glm::dvec2 uv(u, std::acos(std::clamp(m.y, -1.0, 1.0)) / kPi);
+  const double u = (m.x == 0 && m.z == 0) ? 0.5 : std::atan2(m.x, -m.z) / (2 * std::numbers::pi) + 0.5;
+  const glm::dvec2 uv(u, std::acos(std::clamp(m.y, -1.0, 1.0)) / std::numbers::pi);
   const double lod = roughness * (specular.levels.size() - 1);
   const int lower = int(std::floor(lod)), upper = std::min(lower + 1, int(specular.levels.size()) - 1);
   return glm::mix(bilinear(specular.levels[lower], uv), bilinear(specular.levels[upper], uv), lod - lower);
@@ -274,11 +274,11 @@ Radiance shade(const SurfaceInputs& s, const MaterialInputs& m, const ResolvedSc
     // (T5) what wrapping the diffuse term adds, unshadowed: the light the medium carries.
     const double NdotL = glm::dot(N, L);
     const glm::dvec3 wrapped = glm::max((NdotL + m.wrap) / (1.0 + m.wrap), glm::dvec3(0));
-    r.direct += (cReflected / kPi) * E * (wrapped - std::max(NdotL, 0.0));
+    r.direct += (cReflected / std::numbers::pi) * E * (wrapped - std::max(NdotL, 0.0));
     const glm::dvec3 vLT = L + N * m.distortion;
     const double x = std::clamp(glm::dot(V, -vLT), 0.0, 1.0);
     const double back = (m.power == 0 ? 1.0 : std::pow(x, m.power)) * m.scale * light.translucencyScale;
-    r.translucency += (cDiff / kPi) * E * (back + m.ambient) * s.thickness;
+    r.translucency += (cDiff / std::numbers::pi) * E * (back + m.ambient) * s.thickness;
   }
   if (s.sheenColor != glm::dvec3(0)) {
     // (H5) the base under the sheen, everything but its emission; (H3), (H4) the sheen's own.

@@ -4,6 +4,7 @@
 // derivatives there and picked mip levels that average the whole map.)
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -43,7 +44,7 @@ TEST_F(GpuTest, ThicknessMapKeepsItsStripesNextToTriangleEdges) {
   for (size_t p = 0; p < size_t(img.width) * img.height; ++p) {
     const glm::dvec3 pos((*position)[p * 4], (*position)[p * 4 + 1], (*position)[p * 4 + 2]);
     if (img.rgba[p * 4 + 3] != 1.0f || std::abs(pos.x) > 0.5 || std::abs(pos.y) > 0.5) continue;
-    const double phi = std::atan2(pos.x, pos.z), u = (phi < 0 ? phi + 2 * M_PI : phi) / (2 * M_PI);
+    const double phi = std::atan2(pos.x, pos.z), u = (phi < 0 ? phi + 2 * std::numbers::pi : phi) / (2 * std::numbers::pi);
     const double texel = u * kMap, intoStripe = std::fmod(texel, kStripe);
     if (intoStripe < 4 || intoStripe > kStripe - 4) continue;  // near a stripe's edge, filtering blends
     ++checked;
