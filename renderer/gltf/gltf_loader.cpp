@@ -585,12 +585,11 @@ class Loader {
   // a skin, the skin's joint matrices.
   struct MeshPose {
     std::vector<double> weights;
-    bool skinned = false;
-    int skin = -1;  // the node's
+    int skin = -1;  // the node's; -1 for none
     const std::vector<glm::dmat4>* joints = nullptr;
     // Whether primitive `p` is moved by the joints: skinned, and with joints to be moved by.
     bool skins(const tinygltf::Primitive& p) const {
-      return skinned && p.attributes.count(kSkinAttributes[0]) && p.attributes.count(kSkinAttributes[1]);
+      return skin >= 0 && p.attributes.count(kSkinAttributes[0]) && p.attributes.count(kSkinAttributes[1]);
     }
   };
 
@@ -649,7 +648,6 @@ class Loader {
     auto draw = std::make_shared<NodeDraw>();
     MeshPose& pose = draw->pose;
     pose.weights = poses_->weights(nodeIndex, mesh);
-    pose.skinned = node.skin >= 0;
     pose.skin = node.skin;
     if (std::any_of(mesh.primitives.begin(), mesh.primitives.end(), [&](const tinygltf::Primitive& p) { return pose.skins(p); }))
       pose.joints = &jointsOf(node.skin);
@@ -657,7 +655,7 @@ class Loader {
     chargeBytes(checkedMul(instances.size(), 2 * sizeof(Placement)), nodeAt);
     for (const glm::dmat4& instance : instances) {
       draw->placed.push_back(placementAt(world * instance));
-      if (pose.skinned) draw->skinnedPlaced.push_back(placementAt(instance));
+      if (pose.skin >= 0) draw->skinnedPlaced.push_back(placementAt(instance));
     }
     for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
       const tinygltf::Primitive& p = mesh.primitives[pi];

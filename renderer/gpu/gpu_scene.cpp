@@ -119,15 +119,15 @@ void GpuScene::bindPointsAndLines(const vk::raii::CommandBuffer& cmd) const {
   cmd.bindIndexBuffer(*pointAndLineIndices_.buffer, 0, vk::IndexType::eUint32);
 }
 
-int GpuScene::texture(const std::string& imageKey, bool srgb, const SamplerState& sampler,
-                      const std::function<const std::vector<uint8_t>&()>& encoded, const std::string& name, const TextureLimits& limits) {
+int GpuScene::texture(const std::string& imageKey, bool srgb, const SamplerState& sampler, const std::vector<uint8_t>& encoded,
+                      const std::string& name, const TextureLimits& limits) {
   const auto key = std::tuple(imageKey, srgb, sampler);
   if (auto it = textureByKey_.find(key); it != textureByKey_.end()) return it->second;
   if (textures_.size() >= gpu::kMaxTextures)
     throw InputError(name, "the scene uses more than " + std::to_string(gpu::kMaxTextures) + " textures", InputErrorKind::Unrenderable);
   std::shared_ptr<const Image>& image = imageByKey_[{imageKey, srgb}];
   if (!image) {
-    PendingImage p{{imageKey, srgb}, std::make_shared<Image>(), encoded(), name, limits, 0};
+    PendingImage p{{imageKey, srgb}, std::make_shared<Image>(), encoded, name, limits, 0};
     p.bytes = decodedBytes(p.encoded, name, limits, limits.maxDecodedBytes > decodedBytes_ ? limits.maxDecodedBytes - decodedBytes_ : 0);
     if (pending_.empty()) firstPendingTexture_ = textures_.size();
     pending_.push_back(std::move(p));  // first: where it throws, nothing else has changed

@@ -51,11 +51,10 @@ class GpuScene {
 
   // The index in textures() of the texture of `imageKey`'s image sampled with `sampler`.
   // `imageKey` names the image's source ("gltf:3"; "scene:" and the SHA-256 of a file the scene
-  // names); `encoded` gives its bytes
-  // when first needed. An image's first use in a colour space charges its decoded bytes (from
-  // its header) and leaves it pending: uploadPending decodes and uploads it.
-  int texture(const std::string& imageKey, bool srgb, const SamplerState& sampler,
-              const std::function<const std::vector<uint8_t>&()>& encoded, const std::string& name, const TextureLimits& limits);
+  // names), `encoded` its bytes. An image's first use in a colour space charges its decoded
+  // bytes (from its header) and leaves it pending: uploadPending decodes and uploads it.
+  int texture(const std::string& imageKey, bool srgb, const SamplerState& sampler, const std::vector<uint8_t>& encoded,
+              const std::string& name, const TextureLimits& limits);
   // Decodes the pending images in parallel (oneTBB), each with its mip chain, then uploads them:
   // with cores and memory bandwidth to spare, a frame's new textures cost about what the largest
   // does on its own (on a 2-core VM, about what they do in turn: bench/results/texture_upload.txt).

@@ -23,9 +23,7 @@ gpu::TextureSlot textureSlot(GpuScene& gpu, const TextureRef& ref, bool srgb, co
   const Model& model = gpu.model();
   const ModelTexture& tex = model.textures[ref.texture];
   const ModelImage& image = model.images[tex.image];
-  const int index = gpu.texture(
-      "gltf:" + std::to_string(tex.image), srgb, tex.sampler, [&]() -> const std::vector<uint8_t>& { return image.encoded; }, image.name,
-      limits);
+  const int index = gpu.texture("gltf:" + std::to_string(tex.image), srgb, tex.sampler, image.encoded, image.name, limits);
   slot.indexTexCoord = {index, ref.texCoord, 0, 0};
   slot.uvRow0 = row(ref.uvTransform, 0);
   slot.uvRow1 = row(ref.uvTransform, 1);
@@ -72,9 +70,7 @@ void setAnisotropy(gpu::MaterialData& d, GpuScene& gpu, const Material& m, const
 // name is another image.
 gpu::TextureSlot sceneTextureSlot(GpuScene& gpu, const ResolvedTranslucency& t, const FileResolver& files, const TextureLimits& limits) {
   const std::vector<uint8_t> bytes = files.read(t.sceneTextureUri);
-  const int index = gpu.texture(
-      "scene:" + sha256Hex(bytes.data(), bytes.size()), false, SamplerState{}, [&]() -> const std::vector<uint8_t>& { return bytes; },
-      t.sceneTextureUri, limits);
+  const int index = gpu.texture("scene:" + sha256Hex(bytes.data(), bytes.size()), false, SamplerState{}, bytes, t.sceneTextureUri, limits);
   gpu::TextureSlot slot;
   slot.indexTexCoord = {index, t.sceneTexCoord, 0, 0};
   return slot;
