@@ -61,14 +61,15 @@ void printStats(const std::string& label, const FinishedJob& f) {
                "lucent: debug: %sload %.2f ms, upload %.2f ms, shadows %.2f ms, gbuffer %.2f ms, lighting %.2f ms, post %.2f ms, "
                "readback %.2f ms, encode %.2f ms; lights %u, shadow maps %u (lights left unshadowed %u), tiles shaded %u, "
                "tiles with translucency %u, light-tile pairs after culling %u, translucency path %s, gpu scene %s, "
-               "g-buffer %s, shadow maps %s, environment %s (%.2f ms of the upload)\n",
+               "g-buffer %s, shadow maps %s, environment %s (%.2f ms of the upload), textures %.1f MiB decoded, %.1f MiB on the "
+               "device\n",
                label.c_str(), f.loadMs, s.uploadMs, s.shadowMs, s.gbufferMs, s.lightingMs, s.postMs, s.readbackMs, f.encodeMs, s.lights,
                s.shadowViews, s.lightsLeftUnshadowed, s.tilesShaded, s.tilesTranslucent, s.lightTilePairs,
                s.translucencyPath ? "on" : "off", s.gpuSceneReused ? "reused" : "uploaded", s.gbufferReused ? "reused" : "drawn",
                s.shadowViews == 0 ? "none"
                : s.shadowsReused  ? "reused"
                                   : "drawn",
-               s.environment, s.environmentMs);
+               s.environment, s.environmentMs, double(s.decodedTextureBytes) / (1 << 20), double(s.deviceTextureBytes) / (1 << 20));
   std::fprintf(stderr, "lucent: debug: %smodel %.4g m across (its bounding sphere, model.metresPerUnit applied)%s%s\n", label.c_str(),
                f.metresAcross, f.choices.empty() ? "" : "; ", f.choices.c_str());
   std::fprintf(stderr, "lucent: debug: %sbake %.2f ms, %zu materials needed a bake", label.c_str(), f.baked.ms, f.baked.needed);

@@ -24,6 +24,7 @@ add_executable(renderer_tests
   renderer/translucency_preset_test.cpp
   renderer/model_test.cpp
   renderer/instancing_test.cpp
+  renderer/finest_mip_level_test.cpp
   renderer/points_and_lines_test.cpp
   renderer/animation_test.cpp
   renderer/reference_animation.cpp

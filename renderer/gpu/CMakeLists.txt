@@ -6,6 +6,7 @@ add_library(lucent_gpu STATIC
   vulkan_context.cpp
   process_settings.cpp
   frame_reuse.cpp
+  finest_mip_level.cpp
   gpu_scene.cpp
   sampler_cache.cpp
   material_table.cpp

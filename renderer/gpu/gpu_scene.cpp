@@ -1,5 +1,6 @@
 #include "gpu/gpu_scene.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -55,9 +56,13 @@ Image uploadImage(const VulkanContext& vulkan, vk::Format format, const std::vec
   return image;
 }
 
-Image uploadMipChain(const VulkanContext& vulkan, const MipChain& chain, bool srgb) {
-  return uploadImage(vulkan, srgb ? vk::Format::eR8G8B8A8Srgb : vk::Format::eR8G8B8A8Unorm, chain.levels, chain.rgba.data(),
-                     chain.rgba.size());
+Image uploadMipChain(const VulkanContext& vulkan, const MipChain& chain, bool srgb, uint32_t firstLevel) {
+  LUCENT_CHECK(firstLevel < chain.levels.size(), "a chain is uploaded from one of its levels");
+  const size_t skipped = chain.levels[firstLevel].offset;
+  std::vector<MipLevel> levels(chain.levels.begin() + firstLevel, chain.levels.end());
+  for (MipLevel& level : levels) level.offset -= skipped;
+  return uploadImage(vulkan, srgb ? vk::Format::eR8G8B8A8Srgb : vk::Format::eR8G8B8A8Unorm, levels, chain.rgba.data() + skipped,
+                     chain.rgba.size() - skipped);
 }
 
 Image uploadTexture(const VulkanContext& vulkan, DecodedImage pixels, bool srgb) {
@@ -120,22 +125,48 @@ void GpuScene::bindPointsAndLines(const vk::raii::CommandBuffer& cmd) const {
 }
 
 int GpuScene::texture(const std::string& imageKey, bool srgb, const SamplerState& sampler, const std::vector<uint8_t>& encoded,
-                      const std::string& name, const TextureLimits& limits) {
+                      const std::string& name, const TextureLimits& limits, const TextureReach& reach) {
   const auto key = std::tuple(imageKey, srgb, sampler);
-  if (auto it = textureByKey_.find(key); it != textureByKey_.end()) return it->second;
-  if (textures_.size() >= gpu::kMaxTextures)
+  const auto found = textureByKey_.find(key);
+  if (found == textureByKey_.end() && textures_.size() >= gpu::kMaxTextures)
     throw InputError(name, "the scene uses more than " + std::to_string(gpu::kMaxTextures) + " textures", InputErrorKind::Unrenderable);
-  std::shared_ptr<const Image>& image = imageByKey_[{imageKey, srgb}];
-  if (!image) {
-    PendingImage p{{imageKey, srgb}, std::make_shared<Image>(), encoded, name, limits, 0};
-    p.bytes = decodedBytes(p.encoded, name, limits, limits.maxDecodedBytes > decodedBytes_ ? limits.maxDecodedBytes - decodedBytes_ : 0);
-    if (pending_.empty()) firstPendingTexture_ = textures_.size();
-    pending_.push_back(std::move(p));  // first: where it throws, nothing else has changed
-    decodedBytes_ += pending_.back().bytes;
-    image = pending_.back().image;
-  }
-  textures_.push_back({image, sampler});
+  const ResidentImage& image = residentImage({imageKey, srgb}, encoded, name, limits, sampler, reach);
+  if (found != textureByKey_.end()) return found->second;
+  textures_.push_back({image.image, sampler});
   return textureByKey_[key] = static_cast<int>(textures_.size()) - 1;
+}
+
+GpuScene::ResidentImage& GpuScene::residentImage(const std::pair<std::string, bool>& key, const std::vector<uint8_t>& encoded,
+                                                 const std::string& name, const TextureLimits& limits, const SamplerState& sampler,
+                                                 const TextureReach& reach) {
+  auto level = [&](uint32_t width, uint32_t height) {
+    return sampler.mipmapped() ? finestMipLevel(reach.uvPerPixel, reach.uvTransform, width, height) : 0u;
+  };
+  if (auto it = imageByKey_.find(key); it != imageByKey_.end()) {
+    ResidentImage& image = it->second;
+    const uint32_t needed = level(image.width, image.height);
+    if (needed >= image.firstLevel) return image;
+    auto pending = std::find_if(pending_.begin(), pending_.end(), [&](const PendingImage& p) { return p.key == key; });
+    if (pending != pending_.end())
+      pending->firstLevel = needed;
+    else
+      addPending({key, image.image, encoded, name, limits, image.bytes, needed, image.firstLevel});
+    image.firstLevel = needed;
+    return image;
+  }
+  const TextureHeader header =
+      textureHeader(encoded, name, limits, limits.maxDecodedBytes > decodedBytes_ ? limits.maxDecodedBytes - decodedBytes_ : 0);
+  const ResidentImage image{std::make_shared<Image>(), uint32_t(header.width), uint32_t(header.height), header.bytes,
+                            level(uint32_t(header.width), uint32_t(header.height))};
+  PendingImage p{key, image.image, encoded, name, limits, header.bytes, image.firstLevel};
+  addPending(std::move(p));  // first: where it throws, nothing else has changed
+  decodedBytes_ += pending_.back().bytes;
+  return imageByKey_[key] = image;
+}
+
+void GpuScene::addPending(PendingImage pending) {
+  if (pending_.empty()) firstPendingTexture_ = textures_.size();
+  pending_.push_back(std::move(pending));
 }
 
 void GpuScene::uploadPending(const Cancellation& cancel) {
@@ -159,20 +190,40 @@ void GpuScene::uploadPending(const Cancellation& cancel) {
   });
   for (const std::exception_ptr& f : failures)  // the first image's, as when they were decoded in turn
     if (f) std::rethrow_exception(f);
-  for (size_t i = 0; i < pending_.size(); ++i)
-    *pending_[i].image = uploadMipChain(vulkan_, std::exchange(chains[i], {}), pending_[i].key.second);  // each chain freed once up
+  for (size_t i = 0; i < pending_.size(); ++i) {
+    const PendingImage& p = pending_[i];
+    *p.image = uploadMipChain(vulkan_, std::exchange(chains[i], {}), p.key.second, p.firstLevel);  // each chain freed once up
+  }
   pending_.clear();
 }
 
 void GpuScene::discardPending() {
   if (pending_.empty()) return;
   for (const PendingImage& p : pending_) {
+    if (p.replacedLevel) {
+      imageByKey_[p.key].firstLevel = *p.replacedLevel;
+      continue;
+    }
     imageByKey_.erase(p.key);
     decodedBytes_ -= p.bytes;
   }
   std::erase_if(textureByKey_, [&](const auto& entry) { return size_t(entry.second) >= firstPendingTexture_; });
   textures_.resize(firstPendingTexture_);
   pending_.clear();
+}
+
+uint64_t GpuScene::deviceTextureBytes() const {
+  uint64_t bytes = 0;
+  for (const auto& [key, image] : imageByKey_)
+    bytes += mipChainBytes(std::max(1u, image.width >> image.firstLevel), std::max(1u, image.height >> image.firstLevel));
+  return bytes;
+}
+
+const std::vector<UvCluster>& GpuScene::uvClusters(size_t index) {
+  if (uvClusters_.empty()) uvClusters_.resize(model_->primitives.size());
+  std::optional<std::vector<UvCluster>>& clusters = uvClusters_[index];
+  if (!clusters) clusters = uvClustersOf(*model_, model_->primitives[index]);
+  return *clusters;
 }
 
 }  // namespace lucent

@@ -1,6 +1,8 @@
 #include "gpu/material_table.h"
 
 #include <cmath>
+#include <limits>
+#include <optional>
 
 #include "core/content_hash.h"
 #include "core/invariant.h"
@@ -17,68 +19,121 @@ float f0FromIor(float ior) {
   return static_cast<float>(r * r);
 }
 
-gpu::TextureSlot textureSlot(GpuScene& gpu, const TextureRef& ref, bool srgb, const TextureLimits& limits) {
-  gpu::TextureSlot slot;
-  if (!ref) return slot;
-  const Model& model = gpu.model();
-  const ModelTexture& tex = model.textures[ref.texture];
-  const ModelImage& image = model.images[tex.image];
-  const int index = gpu.texture("gltf:" + std::to_string(tex.image), srgb, tex.sampler, image.encoded, image.name, limits);
-  slot.indexTexCoord = {index, ref.texCoord, 0, 0};
-  slot.uvRow0 = row(ref.uvTransform, 0);
-  slot.uvRow1 = row(ref.uvTransform, 1);
-  return slot;
-}
+// The textures of one material: each made resident from the finest level a pixel of the
+// frame's views can sample on the material's surfaces (finest_mip_level.h), worked out when its
+// first texture asks.
+class MaterialTextures {
+ public:
+  MaterialTextures(GpuScene& gpu, const SamplingViews& views, const TextureLimits& limits, int material)
+      : gpu_(gpu), views_(views), limits_(limits), material_(material) {}
+
+  // `inShadowMaps`: the shadow maps sample it too (a masked material's base colour: shadow.frag).
+  gpu::TextureSlot slot(const TextureRef& ref, bool srgb, bool inShadowMaps = false) {
+    gpu::TextureSlot slot;
+    if (!ref) return slot;
+    const Model& model = gpu_.model();
+    const ModelTexture& tex = model.textures[ref.texture];
+    const ModelImage& image = model.images[tex.image];
+    const TextureReach reach{uvPerPixel(ref.texCoord, inShadowMaps), ref.uvTransform};
+    const int index = gpu_.texture("gltf:" + std::to_string(tex.image), srgb, tex.sampler, image.encoded, image.name, limits_, reach);
+    slot.indexTexCoord = {index, ref.texCoord, 0, 0};
+    slot.uvRow0 = row(ref.uvTransform, 0);
+    slot.uvRow1 = row(ref.uvTransform, 1);
+    return slot;
+  }
+
+  // A thickness map the scene names (not the glTF), read through this request's `files` and
+  // kept by its content: the GpuScene outlives the request, and another request's file of the
+  // same name is another image.
+  gpu::TextureSlot sceneSlot(const ResolvedTranslucency& t, const FileResolver& files) {
+    const std::vector<uint8_t> bytes = files.read(t.sceneTextureUri);
+    const TextureReach reach{uvPerPixel(t.sceneTexCoord, false)};
+    const int index =
+        gpu_.texture("scene:" + sha256Hex(bytes.data(), bytes.size()), false, SamplerState{}, bytes, t.sceneTextureUri, limits_, reach);
+    gpu::TextureSlot slot;
+    slot.indexTexCoord = {index, t.sceneTexCoord, 0, 0};
+    return slot;
+  }
+
+ private:
+  // The least change of UV set `texCoord` from one pixel to the next of the camera (and of the
+  // shadow maps) on the material's surfaces: 0 where a point or line draws it.
+  double uvPerPixel(int texCoord, bool inShadowMaps) {
+    if (texCoord < 0 || texCoord > 1) return 0;
+    std::optional<double>& known = known_[texCoord][inShadowMaps];
+    if (!known) known = leastUvPerPixel(texCoord, inShadowMaps);
+    return *known;
+  }
+
+  double leastUvPerPixel(int texCoord, bool inShadowMaps) {
+    const Model& model = gpu_.model();
+    double least = std::numeric_limits<double>::infinity();
+    model.pointsAndLines.forEachPrimitive([&](const Primitive& p) { least = p.material == material_ ? 0 : least; });
+    std::vector<PixelDensity> densities;  // of each view at each placement
+    for (size_t i = 0; i < model.primitives.size() && least > 0; ++i) {
+      const Primitive& p = model.primitives[i];
+      if (p.material != material_) continue;
+      densities.clear();
+      for (uint32_t k = p.firstInstance; k < p.firstInstance + p.instanceCount; ++k) {
+        const glm::dmat4 place(model.instances[k].world);
+        densities.push_back(pixelDensity(views_.camera, place));
+        if (inShadowMaps)
+          for (const SamplingView& map : views_.shadowMaps) densities.push_back(pixelDensity(map, place));
+      }
+      for (const UvCluster& c : gpu_.uvClusters(i))
+        for (const PixelDensity& d : densities) {
+          const double most = d.mostWithin(c.lo, c.hi);
+          least = std::min(least, std::isinf(most) ? 0 : c.least[texCoord] / most);
+        }
+    }
+    return least;
+  }
+
+  GpuScene& gpu_;
+  const SamplingViews& views_;
+  const TextureLimits& limits_;
+  int material_;
+  std::optional<double> known_[2][2];  // by texCoord and inShadowMaps
+};
 
 // The clear coat of shading.md C0; a material without keeps clearcoat 0 and decodes none of its textures.
-void setClearcoat(gpu::MaterialData& d, GpuScene& gpu, const Material& m, const TextureLimits& limits) {
+void setClearcoat(gpu::MaterialData& d, MaterialTextures& textures, const Material& m) {
   d.clearcoat = m.clearcoatFactor;
   d.clearcoatRoughness = m.clearcoatRoughnessFactor;
   d.clearcoatNormalScale = m.clearcoatNormalScale;
-  d.slots[gpu::SLOT_CLEARCOAT] = textureSlot(gpu, m.clearcoatTexture, false, limits);
-  d.slots[gpu::SLOT_CLEARCOAT_ROUGHNESS] = textureSlot(gpu, m.clearcoatRoughnessTexture, false, limits);
-  d.slots[gpu::SLOT_CLEARCOAT_NORMAL] = textureSlot(gpu, m.clearcoatNormalTexture, false, limits);
+  d.slots[gpu::SLOT_CLEARCOAT] = textures.slot(m.clearcoatTexture, false);
+  d.slots[gpu::SLOT_CLEARCOAT_ROUGHNESS] = textures.slot(m.clearcoatRoughnessTexture, false);
+  d.slots[gpu::SLOT_CLEARCOAT_NORMAL] = textures.slot(m.clearcoatNormalTexture, false);
 }
 
 // The sheen of shading.md H0; a material without keeps a black sheen and decodes none of its textures.
-void setSheen(gpu::MaterialData& d, GpuScene& gpu, const Material& m, const TextureLimits& limits) {
+void setSheen(gpu::MaterialData& d, MaterialTextures& textures, const Material& m) {
   d.sheenColor = m.sheenColorFactor;
   d.sheenRoughness = m.sheenRoughnessFactor;
-  d.slots[gpu::SLOT_SHEEN_COLOR] = textureSlot(gpu, m.sheenColorTexture, true, limits);
-  d.slots[gpu::SLOT_SHEEN_ROUGHNESS] = textureSlot(gpu, m.sheenRoughnessTexture, false, limits);
+  d.slots[gpu::SLOT_SHEEN_COLOR] = textures.slot(m.sheenColorTexture, true);
+  d.slots[gpu::SLOT_SHEEN_ROUGHNESS] = textures.slot(m.sheenRoughnessTexture, false);
 }
 
 // The thin film of shading.md K0; a material without keeps iridescence 0 and decodes none of its textures.
-void setIridescence(gpu::MaterialData& d, GpuScene& gpu, const Material& m, const TextureLimits& limits) {
+void setIridescence(gpu::MaterialData& d, MaterialTextures& textures, const Material& m) {
   d.iridescence = m.iridescenceFactor;
   d.iridescenceIor = m.iridescenceIor;
   d.iridescenceThicknessMinimum = m.iridescenceThicknessMinimum;
   d.iridescenceThicknessMaximum = m.iridescenceThicknessMaximum;
-  d.slots[gpu::SLOT_IRIDESCENCE] = textureSlot(gpu, m.iridescenceTexture, false, limits);
-  d.slots[gpu::SLOT_IRIDESCENCE_THICKNESS] = textureSlot(gpu, m.iridescenceThicknessTexture, false, limits);
+  d.slots[gpu::SLOT_IRIDESCENCE] = textures.slot(m.iridescenceTexture, false);
+  d.slots[gpu::SLOT_IRIDESCENCE_THICKNESS] = textures.slot(m.iridescenceThicknessTexture, false);
 }
 
 // The anisotropy of shading.md N0; a material without keeps strength 0 and decodes no texture.
-void setAnisotropy(gpu::MaterialData& d, GpuScene& gpu, const Material& m, const TextureLimits& limits) {
+void setAnisotropy(gpu::MaterialData& d, MaterialTextures& textures, const Material& m) {
   d.anisotropy = m.anisotropyStrength;
   d.anisotropyRotation = {std::cos(m.anisotropyRotation), std::sin(m.anisotropyRotation)};
-  d.slots[gpu::SLOT_ANISOTROPY] = textureSlot(gpu, m.anisotropyTexture, false, limits);
-}
-
-// A thickness map the scene names (not the glTF), read through this request's `files` and kept
-// by its content: the GpuScene outlives the request, and another request's file of the same
-// name is another image.
-gpu::TextureSlot sceneTextureSlot(GpuScene& gpu, const ResolvedTranslucency& t, const FileResolver& files, const TextureLimits& limits) {
-  const std::vector<uint8_t> bytes = files.read(t.sceneTextureUri);
-  const int index = gpu.texture("scene:" + sha256Hex(bytes.data(), bytes.size()), false, SamplerState{}, bytes, t.sceneTextureUri, limits);
-  gpu::TextureSlot slot;
-  slot.indexTexCoord = {index, t.sceneTexCoord, 0, 0};
-  return slot;
+  d.slots[gpu::SLOT_ANISOTROPY] = textures.slot(m.anisotropyTexture, false);
 }
 
 // The translucency of shading.md T1-T3: its parameters and where t comes from.
-void setTranslucency(gpu::MaterialData& d, GpuScene& gpu, const Material& m, const ResolvedTranslucency& t, const FileResolver& files,
-                     const TextureLimits& limits) {
+void setTranslucency(gpu::MaterialData& d, MaterialTextures& textures, const Material& m, const ResolvedTranslucency& t,
+                     const FileResolver& files) {
   d.translucency = {float(t.power), float(t.distortion), float(t.ambient), float(t.scale)};
   d.tint = glm::vec3(t.tint);
   d.wrap = glm::vec3(t.wrap);
@@ -96,19 +151,18 @@ void setTranslucency(gpu::MaterialData& d, GpuScene& gpu, const Material& m, con
       d.thickness = m.volume->attenuationColor;
       d.volumeThickness = m.volume->thicknessFactor;
       d.attenuationDistance = m.volume->attenuationDistance;
-      d.slots[gpu::SLOT_THICKNESS] = textureSlot(gpu, t.texture, false, limits);
+      d.slots[gpu::SLOT_THICKNESS] = textures.slot(t.texture, false);
       break;
     case ThicknessKind::Texture:
       d.thicknessMode = gpu::THICKNESS_TEXTURE;
-      d.slots[gpu::SLOT_THICKNESS] =
-          t.sceneTextureUri.empty() ? textureSlot(gpu, t.texture, false, limits) : sceneTextureSlot(gpu, t, files, limits);
+      d.slots[gpu::SLOT_THICKNESS] = t.sceneTextureUri.empty() ? textures.slot(t.texture, false) : textures.sceneSlot(t, files);
       break;
     case ThicknessKind::Bake: break;  // refused above
   }
 }
 
-std::vector<gpu::MaterialData> materialTableOf(GpuScene& gpu, const ResolvedScene& scene, const FileResolver& files,
-                                               const TextureLimits& limits, const Cancellation& cancel) {
+std::vector<gpu::MaterialData> materialTableOf(GpuScene& gpu, const ResolvedScene& scene, const SamplingViews& views,
+                                               const FileResolver& files, const TextureLimits& limits, const Cancellation& cancel) {
   const Model& model = gpu.model();
   const std::vector<bool> drawn = model.drawnMaterials();
   std::vector<gpu::MaterialData> table(model.materials.size());
@@ -117,6 +171,7 @@ std::vector<gpu::MaterialData> materialTableOf(GpuScene& gpu, const ResolvedScen
     cancel.check();
     const Material& m = scene.materials[i].base;
     gpu::MaterialData& d = table[i];
+    MaterialTextures textures(gpu, views, limits, int(i));
     d.baseColorFactor = m.baseColorFactor;
     d.emissive = m.emissiveFactor * m.emissiveStrength;
     d.alphaCutoff = m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f;  // BLEND is blended (the forward pass), not cut
@@ -128,21 +183,21 @@ std::vector<gpu::MaterialData> materialTableOf(GpuScene& gpu, const ResolvedScen
     d.doubleSided = m.doubleSided ? 1 : 0;
     d.unlit = m.unlit ? 1 : 0;
     d.transmission = m.transmission;
-    d.slots[gpu::SLOT_BASE_COLOR] = textureSlot(gpu, m.baseColor, true, limits);
-    d.slots[gpu::SLOT_METALLIC_ROUGHNESS] = textureSlot(gpu, m.metallicRoughness, false, limits);
-    d.slots[gpu::SLOT_NORMAL] = textureSlot(gpu, m.normal, false, limits);
-    d.slots[gpu::SLOT_OCCLUSION] = textureSlot(gpu, m.occlusion, false, limits);
-    d.slots[gpu::SLOT_EMISSIVE] = textureSlot(gpu, m.emissive, true, limits);
-    d.slots[gpu::SLOT_TRANSMISSION] = textureSlot(gpu, m.transmissionTexture, false, limits);
+    d.slots[gpu::SLOT_BASE_COLOR] = textures.slot(m.baseColor, true, m.alphaMode == AlphaMode::Mask);
+    d.slots[gpu::SLOT_METALLIC_ROUGHNESS] = textures.slot(m.metallicRoughness, false);
+    d.slots[gpu::SLOT_NORMAL] = textures.slot(m.normal, false);
+    d.slots[gpu::SLOT_OCCLUSION] = textures.slot(m.occlusion, false);
+    d.slots[gpu::SLOT_EMISSIVE] = textures.slot(m.emissive, true);
+    d.slots[gpu::SLOT_TRANSMISSION] = textures.slot(m.transmissionTexture, false);
     d.specularColor = f0FromIor(m.ior) * m.specularColorFactor;
     d.specular = m.specularFactor;
-    d.slots[gpu::SLOT_SPECULAR] = textureSlot(gpu, m.specularTexture, false, limits);
-    d.slots[gpu::SLOT_SPECULAR_COLOR] = textureSlot(gpu, m.specularColorTexture, true, limits);
-    if (m.clearcoatFactor > 0) setClearcoat(d, gpu, m, limits);
-    if (m.sheenColorFactor != glm::vec3(0)) setSheen(d, gpu, m, limits);
-    if (m.iridescenceFactor > 0) setIridescence(d, gpu, m, limits);
-    if (m.anisotropyStrength > 0) setAnisotropy(d, gpu, m, limits);
-    if (const auto& t = scene.materials[i].translucency) setTranslucency(d, gpu, m, *t, files, limits);
+    d.slots[gpu::SLOT_SPECULAR] = textures.slot(m.specularTexture, false);
+    d.slots[gpu::SLOT_SPECULAR_COLOR] = textures.slot(m.specularColorTexture, true);
+    if (m.clearcoatFactor > 0) setClearcoat(d, textures, m);
+    if (m.sheenColorFactor != glm::vec3(0)) setSheen(d, textures, m);
+    if (m.iridescenceFactor > 0) setIridescence(d, textures, m);
+    if (m.anisotropyStrength > 0) setAnisotropy(d, textures, m);
+    if (const auto& t = scene.materials[i].translucency) setTranslucency(d, textures, m, *t, files);
   }
   return table;
 }
@@ -150,10 +205,10 @@ std::vector<gpu::MaterialData> materialTableOf(GpuScene& gpu, const ResolvedScen
 }  // namespace
 
 // The table's new images are decoded together once every slot is known (GpuScene::uploadPending).
-std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene& scene, const FileResolver& files,
-                                             const TextureLimits& limits, const Cancellation& cancel) {
+std::vector<gpu::MaterialData> materialTable(GpuScene& gpu, const ResolvedScene& scene, const SamplingViews& views,
+                                             const FileResolver& files, const TextureLimits& limits, const Cancellation& cancel) {
   try {
-    std::vector<gpu::MaterialData> table = materialTableOf(gpu, scene, files, limits, cancel);
+    std::vector<gpu::MaterialData> table = materialTableOf(gpu, scene, views, files, limits, cancel);
     gpu.uploadPending(cancel);
     return table;
   } catch (...) {

@@ -18,6 +18,9 @@ struct RenderStats {
   const char* environment = "none";  // "none", "hit" (on the device already) or "miss" (computed: environmentMs)
   double environmentMs = 0;
   uint64_t decodedTextureBytes = 0;
+  // What the textures' levels hold on the device: the finest level each frame can sample and
+  // those below it (renderer/gpu/finest_mip_level.h), not the levels above.
+  uint64_t deviceTextureBytes = 0;
   // The G-buffer layers (bit GBUFFER_LAYER_* set) the frame's surfaces needed past its targets,
   // left out (shading.md "Anisotropy"): 0 but where a frame needs all five.
   uint32_t gbufferLayersLeftOut = 0;

@@ -72,11 +72,16 @@ Warnings leftOutLayerWarnings(uint32_t leftOut) {
 
 // `blended`, by primitive: the forward pass draws it, only in beauty: every other layer holds
 // the opaque surfaces, as AOVs do (the G-buffer never draws them). `layers`: gbufferLayers'.
+// The size a frame renders at: the output's, twice on a side for SSAA 4x.
+vk::Extent2D internalExtent(const OutputDescription& o) {
+  const uint32_t scale = o.antialias == Antialias::Ssaa4 ? 2 : 1;
+  return {o.width * scale, o.height * scale};
+}
+
 FrameShape frameShape(const OutputDescription& o, uint32_t layers, const std::vector<bool>& blended) {
   const bool anyBlended = std::find(blended.begin(), blended.end(), true) != blended.end() && !o.layer;
-  const bool ssaa = o.antialias == Antialias::Ssaa4;
   const vk::Extent2D output(o.width, o.height);
-  const vk::Extent2D internal(o.width * (ssaa ? 2 : 1), o.height * (ssaa ? 2 : 1));
+  const vk::Extent2D internal = internalExtent(o);
   // Float targets where the output keeps more than 8 bits, or AOVs, which are float.
   const bool floatOutput = o.resolvedBitDepth() > 8 || !o.aovs.empty();
   uint32_t aovs = 0;
@@ -133,12 +138,28 @@ std::vector<gpu::LightData> lightTable(const ResolvedScene& scene, const ShadowV
   return lights;
 }
 
+// The scene's camera at the frame's internal size.
+Camera internalCamera(const ResolvedScene& scene) {
+  Camera camera = scene.camera;
+  const vk::Extent2D internal = internalExtent(scene.output);
+  camera.width = internal.width;
+  camera.height = internal.height;
+  return camera;
+}
+
+// Where the frame samples textures: the camera, and the shadow maps (material_table.h).
+SamplingViews samplingViews(const ResolvedScene& scene, const ShadowViews& shadows) {
+  const Camera camera = internalCamera(scene);
+  SamplingViews views{{camera.viewProjection(), double(camera.width), double(camera.height)}, {}};
+  const double resolution = scene.shadows.resolution;
+  for (const ShadowView& v : shadows.views) views.shadowMaps.push_back({v.viewProjection, resolution, resolution});
+  return views;
+}
+
 gpu::FrameData frameData(const ResolvedScene& scene, const FrameShape& shape, const VulkanContext::Widest& widest,
                          const GpuEnvironment* environment) {
   const vk::Extent2D internal = shape.internal;
-  Camera camera = scene.camera;
-  camera.width = internal.width;
-  camera.height = internal.height;
+  const Camera camera = internalCamera(scene);
   const glm::dmat4 viewProjection = camera.viewProjection();
   gpu::FrameData frame{glm::mat4(viewProjection),
                        glm::mat4(glm::inverse(viewProjection)),
@@ -381,12 +402,14 @@ RenderedFrame Renderer::Impl::render(const std::shared_ptr<const Model>& model, 
 
   // Upload: geometry once per model, textures once per use, the small tables every frame.
   GpuScene& gpu = gpuScene(model, stats.gpuSceneReused);
-  const std::vector<gpu::MaterialData> materials = materialTable(gpu, scene, files, options.textureLimits, cancel);
-  stats.decodedTextureBytes = gpu.decodedTextureBytes();
-  upload(materialBuffer, materials, vk::BufferUsageFlagBits::eStorageBuffer);
-  const GpuEnvironment* environment = this->environment(scene, files, cancel, stats);
   const std::vector<bool> blended = blendedPrimitives(gpu.model(), scene);
   const ShadowViews shadows = frameShadows(gpu.model(), scene, blended);
+  const std::vector<gpu::MaterialData> materials =
+      materialTable(gpu, scene, samplingViews(scene, shadows), files, options.textureLimits, cancel);
+  stats.decodedTextureBytes = gpu.decodedTextureBytes();
+  stats.deviceTextureBytes = gpu.deviceTextureBytes();
+  upload(materialBuffer, materials, vk::BufferUsageFlagBits::eStorageBuffer);
+  const GpuEnvironment* environment = this->environment(scene, files, cancel, stats);
   upload(lightBuffer, lightTable(scene, shadows), vk::BufferUsageFlagBits::eStorageBuffer);
   const auto resolution = static_cast<uint32_t>(scene.shadows.resolution);
   const std::vector<gpu::ShadowView> shadowTable = shadowViewTable(shadows, resolution);

@@ -12,8 +12,6 @@ vk::SamplerMipmapMode mipmapOf(int minFilter) {
   return minFilter == kGltfNearestMipmapNearest || minFilter == kGltfLinearMipmapNearest ? vk::SamplerMipmapMode::eNearest
                                                                                          : vk::SamplerMipmapMode::eLinear;
 }
-// Unset, or one of the four mipmapped filters.
-bool mipmapped(int minFilter) { return minFilter == 0 || minFilter >= kGltfNearestMipmapNearest; }
 vk::SamplerAddressMode wrapOf(int gltf) {
   if (gltf == kGltfClampToEdge) return vk::SamplerAddressMode::eClampToEdge;
   if (gltf == kGltfMirroredRepeat) return vk::SamplerAddressMode::eMirroredRepeat;
@@ -33,7 +31,7 @@ SamplerCache::SamplerCache(const vk::raii::Device& device)
 const vk::raii::Sampler& SamplerCache::sampler(const SamplerState& s) {
   if (auto it = samplers_.find(s); it != samplers_.end()) return it->second;
   // A texture without mipmaps samples level 0 only (maxLod 0.25 keeps the magnification filter).
-  const bool mips = mipmapped(s.minFilter);
+  const bool mips = s.mipmapped();
   vk::SamplerCreateInfo info({}, filterOf(s.magFilter, vk::Filter::eLinear), filterOf(s.minFilter, vk::Filter::eLinear),
                              mipmapOf(s.minFilter), wrapOf(s.wrapS), wrapOf(s.wrapT), vk::SamplerAddressMode::eRepeat, 0.0f, false, 1.0f,
                              false, vk::CompareOp::eNever, 0.0f, mips ? VK_LOD_CLAMP_NONE : 0.25f);

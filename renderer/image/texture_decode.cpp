@@ -240,8 +240,9 @@ std::pair<int, int> imageDimensions(const std::vector<uint8_t>& encoded, const s
   return {h.width, h.height};
 }
 
-uint64_t decodedBytes(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t budget) {
-  return checkedHeader(encoded, name, limits, budget).bytes;
+TextureHeader textureHeader(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t budget) {
+  const CheckedHeader h = checkedHeader(encoded, name, limits, budget);
+  return {h.width, h.height, h.bytes};
 }
 
 DecodedImage decodeImage(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t& budget,

@@ -22,10 +22,15 @@ struct DecodedImage {
 // Width and height from the header alone; InputError naming `name` if it is not an image.
 std::pair<int, int> imageDimensions(const std::vector<uint8_t>& encoded, const std::string& name);
 
-// The RGBA8 bytes `encoded` decodes to, from its header: InputError naming `name` if it is not
-// an image, has a side over limits.maxDimension or more bytes than `budget` (the decoded bytes
-// still allowed).
-uint64_t decodedBytes(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t budget);
+// What an image's header says of it: its size and the RGBA8 bytes it decodes to.
+struct TextureHeader {
+  int width = 0, height = 0;
+  uint64_t bytes = 0;
+};
+
+// `encoded`'s header: InputError naming `name` if it is not an image, has a side over
+// limits.maxDimension or more bytes than `budget` (the decoded bytes still allowed).
+TextureHeader textureHeader(const std::vector<uint8_t>& encoded, const std::string& name, const TextureLimits& limits, uint64_t budget);
 
 // Decodes to RGBA8, PNG by libspng and JPEG by libjpeg-turbo, with room reserved after the
 // pixels for their mip chain (buildMipChain). `budget` is the decoded bytes still allowed; it is

@@ -40,6 +40,8 @@ struct SamplerState {
   int magFilter = 0, minFilter = 0;  // GltfFilter; 0 = unset (linear, trilinear)
   int wrapS = kGltfRepeat, wrapT = kGltfRepeat;
   auto operator<=>(const SamplerState&) const = default;  // also ==
+  // Unset, or one of the four mipmapped filters: without mipmaps, level 0 alone is sampled.
+  bool mipmapped() const { return minFilter == 0 || minFilter >= kGltfNearestMipmapNearest; }
 };
 
 struct TextureRef {
