@@ -30,15 +30,15 @@ pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # PNG without OpenImageIO
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)  # WebP without OpenImageIO (image/webp_encoder.h)
 pkg_check_modules(WEBPMUX REQUIRED IMPORTED_TARGET libwebpmux)  # its animations (encodeWebpAnimation)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)  # the bake cache replicas share (server/redis_bake_store.h)
-find_package(CLI11 CONFIG REQUIRED)  # the command line's arguments (server/command_line.h)
+pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)  # the bake cache replicas share (server/pipeline/redis_bake_store.h)
+find_package(CLI11 CONFIG REQUIRED)  # the command line's arguments (server/cli/command_line.h)
 find_package(TinyGLTF REQUIRED)
 find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression
 find_package(draco REQUIRED)          # KHR_draco_mesh_compression
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(OpenSSL REQUIRED)
-find_package(NLopt CONFIG REQUIRED)  # the translucency fit's optimiser, BOBYQA (server/translucency_fit.h)
+find_package(NLopt CONFIG REQUIRED)  # the translucency fit's optimiser, BOBYQA (server/fit/translucency_fit.h)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 include(cmake/Shaders.cmake)

@@ -5,7 +5,7 @@ add_dependencies(render_bench lucent)
 
 add_executable(bake_bench bake_bench.cpp)
 target_compile_definitions(bake_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/tests/assets")
-target_link_libraries(bake_bench PRIVATE lucent_service)
+target_link_libraries(bake_bench PRIVATE lucent_pipeline)
 
 add_executable(serve_bench serve_bench.cpp)
 target_compile_definitions(serve_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/tests/assets" LUCENT_BINARY="$<TARGET_FILE:lucent>")
@@ -21,11 +21,11 @@ target_link_libraries(environment_bench PRIVATE lucent_renderer)
 
 add_executable(image_error_bench image_error_bench.cpp)
 target_compile_definitions(image_error_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/tests/assets")
-target_link_libraries(image_error_bench PRIVATE lucent_service)
+target_link_libraries(image_error_bench PRIVATE lucent_pipeline)
 
 add_executable(physics_error_bench physics_error_bench.cpp)
 target_compile_definitions(physics_error_bench PRIVATE LUCENT_FIT_DIR="${PROJECT_SOURCE_DIR}/tests/fit")
-target_link_libraries(physics_error_bench PRIVATE lucent_service)
+target_link_libraries(physics_error_bench PRIVATE lucent_fit)
 
 add_executable(load_bench load_bench.cpp)
 target_compile_definitions(load_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/tests/assets")

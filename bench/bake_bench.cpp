@@ -22,8 +22,8 @@
 #include "direction_sampler.h"
 #include "gltf/gltf_loader.h"
 #include "occluder_scene.h"
+#include "pipeline/thickness_bakes.h"
 #include "thickness_baker.h"
-#include "thickness_bakes.h"
 #include "uv_layout.h"
 
 namespace {

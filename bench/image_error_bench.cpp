@@ -32,7 +32,7 @@
 #include "gpu/process_settings.h"
 #include "gpu/renderer.h"
 #include "image/srgb.h"
-#include "scene_render.h"
+#include "pipeline/scene_render.h"
 
 namespace {
 

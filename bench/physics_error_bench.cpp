@@ -22,9 +22,9 @@
 #include <vector>
 
 #include "core/file_resolver.h"
+#include "fit/translucency_fit.h"
 #include "gpu/renderer.h"
-#include "scene_render.h"
-#include "translucency_fit.h"
+#include "pipeline/scene_render.h"
 
 namespace {
 

@@ -139,7 +139,7 @@ httplib::Result preview(httplib::Client& c, const std::string& model, int k) {
                 httplib::MultipartFormDataItems{{"scene", scene, "", "application/json"}, {"bunny.glb", model, "bunny.glb", ""}});
 }
 
-// The preview page's scene (server/preview/index.html) over an uploaded model: a key light and a
+// The preview page's scene (server/service/preview/index.html) over an uploaded model: a key light and a
 // back light, a translucent material whose thickness is baked, at `size` (512: FXAA, as the page
 // asks once a slider settles; 256: none, while it moves).
 struct PageScene {

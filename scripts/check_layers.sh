@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# Checks the renderer's layering: a file in renderer/<layer>/ includes only headers of its own
-# layer and of the layers it links, directly or through others. The links come as arguments,
-# one "layer:uses,uses" each, read by tests/CMakeLists.txt from the targets' link lines:
-#   scripts/check_layers.sh core: model:core scene:model,core ...
+# Checks a folder's layering (renderer/'s libraries, server/'s parts): a file in FOLDER/<layer>/
+# includes only headers of its own layer and of the layers it links, directly or through others.
+# The links come as arguments, one "layer:uses,uses" each, read by tests/CMakeLists.txt from the
+# targets' link lines:
+#   scripts/check_layers.sh renderer core: model:core scene:model,core ...
+#   scripts/check_layers.sh server pipeline: service:pipeline fit:pipeline cli:service,fit
 # Prints each include that breaks the rule; exits 1 if there is one.
 set -euo pipefail
-cd "$(dirname "$0")/../renderer"
+folder=$1
+shift
+cd "$(dirname "$0")/../$folder"
 declare -A uses
 for arg in "$@"; do uses[${arg%%:*}]=${arg#*:}; done
 
@@ -31,7 +35,7 @@ for layer in "${!uses[@]}"; do
     target=${included%%/*}
     [[ -n ${uses[$target]+known} ]] || continue  # not a layer (shaders/, the generated SPIR-V)
     if [[ "$allowed" != *" $target "* ]]; then
-      echo "renderer/$file includes $included: $layer may include only$allowed"
+      echo "$folder/$file includes $included: $layer may include only$allowed"
       status=1
     fi
   done < <(grep -rHo '#include "[a-z]*/[a-z_]*\.h"' "$layer" | sed 's/#include "\(.*\)"/\1/' | sed 's/:/::/')

@@ -10,7 +10,7 @@ packages=(
   libopenimageio-dev openimageio-tools
   libembree-dev libtbb-dev
   libcpp-httplib-dev libssl-dev libcli11-dev libhiredis-dev
-  libnlopt-dev libnlopt-cxx-dev  # the translucency fit's optimiser (server/translucency_fit.h)
+  libnlopt-dev libnlopt-cxx-dev  # the translucency fit's optimiser (server/fit/translucency_fit.h)
   libgtest-dev libgmock-dev libbenchmark-dev
   curl python3 nodejs
 )

@@ -72,21 +72,30 @@ target_include_directories(server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(server_tests PRIVATE lucent_service PkgConfig::HTTPLIB GTest::gtest_main)
 gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60)
 
-# The renderer's layers include only the layers beneath them: each layer's "name:uses,..." as
-# its target links them (renderer/CMakeLists.txt), so the arrows are stated once.
-set(layer_graph)
-foreach(layer IN LISTS LUCENT_RENDERER_LAYERS)
-  get_target_property(links lucent_${layer} LINK_LIBRARIES)
-  set(uses)
-  foreach(link IN LISTS links)
-    if(link MATCHES "^lucent_(.+)$" AND CMAKE_MATCH_1 IN_LIST LUCENT_RENDERER_LAYERS)
-      list(APPEND uses ${CMAKE_MATCH_1})
+# The renderer's layers and the server's parts include only those beneath them: each one's
+# "name:uses,..." as its target links them (renderer/CMakeLists.txt, server/CMakeLists.txt), so
+# the arrows are stated once. The server's cli part is the `lucent` executable.
+function(lucent_layer_test folder layers)
+  set(graph)
+  foreach(layer IN LISTS layers)
+    set(target lucent_${layer})
+    if(NOT TARGET ${target})
+      set(target lucent)
     endif()
+    get_target_property(links ${target} LINK_LIBRARIES)
+    set(uses)
+    foreach(link IN LISTS links)
+      if(link MATCHES "^lucent_(.+)$" AND CMAKE_MATCH_1 IN_LIST layers)
+        list(APPEND uses ${CMAKE_MATCH_1})
+      endif()
+    endforeach()
+    string(JOIN "," uses ${uses})
+    list(APPEND graph "${layer}:${uses}")
   endforeach()
-  string(JOIN "," uses ${uses})
-  list(APPEND layer_graph "${layer}:${uses}")
-endforeach()
-add_test(NAME renderer_layers_include_only_beneath COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${layer_graph})
+  add_test(NAME ${folder}_layers_include_only_beneath COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${folder} ${graph})
+endfunction()
+lucent_layer_test(renderer "${LUCENT_RENDERER_LAYERS}")
+lucent_layer_test(server "${LUCENT_SERVER_PARTS}")
 # Every tracked C++ source in the repository's own format (.clang-format).
 add_test(NAME sources_follow_clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
 
@@ -109,5 +118,5 @@ set_tests_properties(deploy.KubernetesManifestsValidate PROPERTIES ENVIRONMENT "
 # The translucency fit and its presets, against the Cycles references committed in tests/fit.
 add_executable(fit_tests fit/translucency_fit_test.cpp)
 target_compile_definitions(fit_tests PRIVATE LUCENT_FIT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fit")
-target_link_libraries(fit_tests PRIVATE lucent_service GTest::gtest_main)
+target_link_libraries(fit_tests PRIVATE lucent_fit GTest::gtest_main)
 gtest_discover_tests(fit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")

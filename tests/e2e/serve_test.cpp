@@ -849,7 +849,7 @@ TEST_F(Serve, ThePreviewPageAndItsSamplesAreServed) {
   auto page = c.Get("/");
   ASSERT_EQ(page->status, 200);
   EXPECT_EQ(page->get_header_value("Content-Type"), "text/html; charset=utf-8");
-  EXPECT_EQ(page->body, fileBytes(LUCENT_SOURCE_DIR "/server/preview/index.html"));
+  EXPECT_EQ(page->body, fileBytes(LUCENT_SOURCE_DIR "/server/service/preview/index.html"));
   auto bunny = c.Get("/samples/bunny.glb");
   ASSERT_EQ(bunny->status, 200);
   EXPECT_EQ(bunny->body, fileBytes(kBunny));

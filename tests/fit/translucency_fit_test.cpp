@@ -1,4 +1,4 @@
-// The translucency fit (server/translucency_fit.h) and the presets it made (docs/presets.md):
+// The translucency fit (server/fit/translucency_fit.h) and the presets it made (docs/presets.md):
 // the fitter finds parameters it knows the answer for, and every shipped preset still reaches,
 // against the committed Cycles references, the error recorded when it was fitted.
 #include <gtest/gtest.h>
@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "fit/translucency_fit.h"
 #include "scene/scene_description.h"
-#include "translucency_fit.h"
 
 namespace lucent {
 namespace {

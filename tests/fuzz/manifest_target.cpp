@@ -2,8 +2,8 @@
 
 #include <string>
 
+#include "pipeline/sweep_manifest.h"
 #include "scene/scene_description.h"
-#include "sweep_manifest.h"
 
 namespace lucent::fuzz {
 

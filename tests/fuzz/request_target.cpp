@@ -2,8 +2,8 @@
 
 #include <httplib.h>
 
-#include "problem.h"
-#include "service_request.h"
+#include "service/problem.h"
+#include "service/service_request.h"
 
 namespace lucent::fuzz {
 namespace {

@@ -3,7 +3,7 @@
 // Model::vertices from that first placement.
 #include <gtest/gtest.h>
 
-#include "thickness_bakes.h"
+#include "pipeline/thickness_bakes.h"
 
 namespace lucent {
 namespace {

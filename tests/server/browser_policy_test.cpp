@@ -2,7 +2,7 @@
 // POSTs a browser may make (cross-site requests), with ports, IPv6 literals and case.
 #include <gtest/gtest.h>
 
-#include "browser_policy.h"
+#include "service/browser_policy.h"
 
 namespace lucent {
 namespace {

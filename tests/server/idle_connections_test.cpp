@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "idle_connections.h"
+#include "service/idle_connections.h"
 
 namespace lucent {
 namespace {

@@ -2,7 +2,7 @@
 // past the byte bound, and a model larger than the whole cache is not kept.
 #include <gtest/gtest.h>
 
-#include "model_cache.h"
+#include "service/model_cache.h"
 
 namespace lucent {
 namespace {

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "number_text.h"
-#include "problem.h"
+#include "pipeline/number_text.h"
+#include "service/problem.h"
 
 namespace lucent {
 namespace {

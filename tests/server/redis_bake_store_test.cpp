@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "redis_bake_store.h"
+#include "pipeline/redis_bake_store.h"
 #include "redis_server.h"
 
 namespace lucent {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "worker_pool.h"
+#include "service/worker_pool.h"
 
 namespace lucent {
 namespace {

@@ -1,0 +1,184 @@
+#include "cli/bake_command.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+
+#include "cli/bake_progress.h"
+#include "cli/cache_dir.h"
+#include "cli/command_line.h"
+#include "core/file_resolver.h"
+#include "gltf/gltf_loader.h"
+#include "gltf/gltf_writer.h"
+#include "image/image_output.h"
+#include "pipeline/thickness_bakes.h"
+
+namespace lucent {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BakeArgs {
+  std::string input, output, cacheDir;
+  std::vector<std::string> materials;
+  BakeSettings settings;
+  int bitDepth = 16;
+};
+
+// `lucent bake`'s arguments, or nullopt when --help was answered. The bake settings are read by
+// setBakeOption, which the service's query parameters share: one range for each.
+std::optional<BakeArgs> parseBakeArgs(const std::vector<std::string>& args) {
+  CLI::App app(
+      "Bakes the local thickness (inverted-normal ambient occlusion, docs/baking.md) of every material, or of those named by "
+      "--material. PNG/EXR: one map, or OUT-<material>.png per material. GLB: the model with LUCENT_materials_translucency and the "
+      "map or a _THICKNESS attribute.",
+      "bake");
+  BakeArgs r;
+  app.add_option("model", r.input, "the model (.glb, .gltf)")->required();
+  app.add_option("-o,--output", r.output, "OUT.glb, OUT.png or OUT.exr")->required();
+  app.add_option("--material", r.materials, "bake this material only (repeatable)");
+  const auto range = [](bake::SettingRange s) { return std::to_string(s.min) + ".." + std::to_string(s.max); };
+  std::map<std::string, std::string> values;
+  const std::pair<const char*, std::string> settings[] = {{"samples", "rays a point, " + range(bake::kSamplesRange) + " (default 64)"},
+                                                          {"resolution", "map side, " + range(bake::kResolutionRange) + " (default 512)"},
+                                                          {"max-distance", "model units (default: half the bounding-sphere radius)"},
+                                                          {"falloff", "none (default) or linear"},
+                                                          {"mode", "auto (default), texture or vertex"},
+                                                          {"seed", "(default 0)"},
+                                                          {"dilate", "texels, " + range(bake::kDilateRange) + " (default 4)"}};
+  std::vector<std::pair<std::string, CLI::Option*>> given;
+  for (const auto& [name, help] : settings) given.emplace_back(name, app.add_option(std::string("--") + name, values[name], help));
+  app.add_option("--bit-depth", r.bitDepth, "PNG depth; EXR is 32-bit float")->check(CLI::IsMember({8, 16}))->capture_default_str();
+  app.add_option("--cache-dir", r.cacheDir, "the bake cache's parent folder");
+  if (parseArguments(app, args)) return std::nullopt;
+  for (const auto& [name, option] : given)
+    if (option->count()) setBakeOption(r.settings, name, values[name], "--" + name);
+  return r;
+}
+
+enum class OutputKind { Glb, Png, Exr };
+
+OutputKind outputKind(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".glb") return OutputKind::Glb;
+  if (ext == ".png") return OutputKind::Png;
+  if (ext == ".exr") return OutputKind::Exr;
+  throw InputError("-o", "the output must end in .glb, .png or .exr, got '" + path + "'");
+}
+
+std::string fileSafe(const std::string& name, int index) {
+  std::string out;
+  for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+  return out.empty() ? "material" + std::to_string(index) : out;
+}
+
+std::string mapPath(const std::string& output, const std::string& material, int index, bool several) {
+  if (!several) return output;
+  const fs::path p(output);
+  return (p.parent_path() / (p.stem().string() + "-" + fileSafe(material, index) + p.extension().string())).string();
+}
+
+void checkBakeArgs(const BakeArgs& args, OutputKind kind) {
+  try {
+    bake::checkSettings(bakeSettingsOf(args.settings));
+  } catch (const bake::BakeError& e) {
+    throw InputError("--" + e.field, e.what());
+  }
+  if (kind != OutputKind::Glb && args.settings.mode == BakeSettings::Mode::Vertex)
+    throw InputError("--mode", "vertex values cannot be written as an image; write a .glb");
+}
+
+// The model as the file's materials draw it: the loader's copies for KHR_materials_variants
+// (Material::copyOf) folded back into their originals, so that a glTF material's bake covers
+// every primitive of it, as the file written carries one map or set of values for each.
+std::shared_ptr<const Model> asFileMaterials(std::shared_ptr<const Model> model) {
+  const auto isCopy = [&](const Primitive& p) { return model->materials[p.material].copyOf >= 0; };
+  if (std::none_of(model->primitives.begin(), model->primitives.end(), isCopy)) return model;
+  auto folded = std::make_shared<Model>(*model);
+  for (Primitive& p : folded->primitives)
+    if (isCopy(p)) p.material = model->materials[p.material].copyOf;
+  return folded;
+}
+
+// Each material in turn, with its progress (bake_progress.h). Asked for by name: no ray budget.
+std::vector<MaterialBake> bakeEach(const std::shared_ptr<const Model>& model, const std::vector<int>& materials, const BakeArgs& args) {
+  ThicknessBakes bakes(std::make_shared<bake::BakeCache>(cacheDirectory(args.cacheDir) + "/bake"), 0);
+  std::vector<MaterialBake> results;
+  BakeProgress progress(false);
+  for (int m : materials) {
+    const std::string label = "'" + model->materials[m].name + "'";
+    try {
+      results.push_back(bakes.bakeMaterial(model, m, args.settings, [&](double f) { progress(label, f); }));
+    } catch (const bake::BakeError& e) {
+      throw InputError(args.input, "cannot bake material '" + model->materials[m].name + "': " + e.what());
+    }
+  }
+  return results;
+}
+
+// One map a material (PNG or EXR; texture bakes only), named after it when there are several.
+std::string writeMaps(const std::vector<MaterialBake>& results, const BakeArgs& args, OutputKind kind) {
+  for (const MaterialBake& b : results)
+    if (b.result.mode != bake::Mode::Texture)
+      throw InputError(args.input,
+                       "material '" + b.name + "' was baked per vertex (" + b.result.reason + "): write a .glb to keep its values");
+  std::string written;
+  for (const MaterialBake& b : results) {
+    const std::string path = mapPath(args.output, b.name, b.material, results.size() > 1);
+    writeMap(b.result.map, b.result.resolution, kind == OutputKind::Exr ? ImageFormat::Exr : ImageFormat::Png,
+             kind == OutputKind::Exr ? 32 : args.bitDepth, path, b.result.channels);
+    written += (written.empty() ? "" : ", ") + path;
+  }
+  return written;
+}
+
+// "lucent bake: N rays in S s (R Mrays/s); 'Skin' texture 512x512 [cached]; wrote OUT"
+void printSummary(const std::vector<MaterialBake>& results, const std::string& written) {
+  uint64_t rays = 0;
+  double seconds = 0;
+  std::string modes;
+  for (const MaterialBake& b : results) {
+    if (!b.cacheHit) {
+      rays += b.result.rays;
+      seconds += b.result.seconds;
+    }
+    modes += (modes.empty() ? "" : "; ") + ("'" + b.name + "' " + bake::modeName(b.result.mode));
+    if (b.result.mode == bake::Mode::Texture)
+      modes += " " + std::to_string(b.result.resolution) + "x" + std::to_string(b.result.resolution);
+    if (!b.result.reason.empty()) modes += " (" + b.result.reason + ")";
+    if (b.cacheHit) modes += " [cached]";
+  }
+  std::printf("lucent bake: %llu rays in %.2f s (%.1f Mrays/s); %s; wrote %s\n", static_cast<unsigned long long>(rays), seconds,
+              seconds > 0 ? rays / seconds * 1e-6 : 0.0, modes.c_str(), written.c_str());
+}
+
+}  // namespace
+
+int bakeCommand(const std::vector<std::string>& argv) {
+  const std::optional<BakeArgs> parsed = parseBakeArgs(argv);
+  if (!parsed) return 0;
+  const BakeArgs& args = *parsed;
+  const OutputKind kind = outputKind(args.output);
+  checkBakeArgs(args, kind);
+
+  Warnings warnings;
+  const std::vector<uint8_t> bytes = readFile(args.input);
+  const DirectoryResolver files(fs::path(args.input).parent_path().string());
+  const std::shared_ptr<const Model> model = asFileMaterials(loadModel(bytes, args.input, files, warnings));
+  const std::vector<MaterialBake> results = bakeEach(model, materialsToBake(*model, args.materials, args.input, "--material"), args);
+
+  std::string written = args.output;
+  if (kind == OutputKind::Glb)
+    writeFileAtomically(args.output, glbWithThickness(bytes, args.input, files, *model, attachmentsOf(results), warnings));
+  else
+    written = writeMaps(results, args, kind);
+  printWarnings(warnings);
+  printSummary(results, written);
+  return 0;
+}
+
+}  // namespace lucent

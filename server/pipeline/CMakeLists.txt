@@ -1,0 +1,12 @@
+# What the command line, the service and the fit share: a request loaded and its scene resolved,
+# thickness bakes and their stores (the cache folder, Redis), a scene rendered with its views.
+add_library(lucent_pipeline STATIC
+  number_text.cpp
+  thickness_bakes.cpp
+  redis_bake_store.cpp
+  scene_render.cpp
+  turntable.cpp
+  render_request.cpp
+  sweep_manifest.cpp)
+target_include_directories(lucent_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/server)
+target_link_libraries(lucent_pipeline PUBLIC lucent_renderer lucent_baker PRIVATE PkgConfig::HIREDIS Threads::Threads)

@@ -1,0 +1,32 @@
+#pragma once
+// The steps every render takes once its scene is parsed and its model loaded, the same for
+// `lucent render` and the service: the scene resolved against the model, the thickness baked
+// for the materials that need it, the frame rendered. Encoding is the caller's (a file, or
+// the bytes of a response). A batch runs the two halves on different threads: prepareScene
+// (resolve and bake, on the CPU) for the next scene while the renderer draws this one.
+#include <memory>
+
+#include "core/cancellation.h"
+#include "core/file_resolver.h"
+#include "gpu/renderer.h"
+#include "pipeline/thickness_bakes.h"
+#include "scene/scene_description.h"
+
+namespace lucent {
+
+struct PreparedScene {
+  double resolveMs = 0;
+  BakedScene baked;  // what was baked, and the model and scene the frame is made from
+};
+
+struct SceneRender : PreparedScene {
+  RenderedFrame frame;
+};
+
+PreparedScene prepareScene(const SceneDescription& scene, const std::shared_ptr<const Model>& model, ThicknessBakes& bakes,
+                           const Cancellation& cancel = Cancellation::none(), const ThicknessBakes::Progress& progress = {});
+
+SceneRender renderScene(const SceneDescription& scene, const std::shared_ptr<const Model>& model, ThicknessBakes& bakes, Renderer& renderer,
+                        const FileResolver& sceneFiles, const Cancellation& cancel = Cancellation::none());
+
+}  // namespace lucent
