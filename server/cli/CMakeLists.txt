@@ -4,3 +4,5 @@ add_executable(lucent main.cpp command_line.cpp status_line.cpp bake_progress.cp
                       serve_command.cpp fit_command.cpp cache_dir.cpp)
 target_compile_definitions(lucent PRIVATE LUCENT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lucent PRIVATE lucent_service lucent_fit CLI11::CLI11)
+# At build/server/lucent, where the README, the scripts and the container image find it.
+set_target_properties(lucent PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/server)
