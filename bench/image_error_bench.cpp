@@ -278,7 +278,7 @@ int main(int argc, char** argv) {
   if (wanted("lights")) bench.lights(bunny, constant);
 
   std::printf("lucent image error against run time: 512x512, %d warm runs a point (medians); device: %s\n\n", runs,
-              bench.renderer().vulkan().deviceName().c_str());
+              bench.renderer().deviceName().c_str());
   print(bench.points, csvPath);
   std::printf("\n%s written\n", csvPath.c_str());
   return 0;

@@ -198,7 +198,7 @@ int main(int argc, char** argv) {
   const std::string modelName = (modelPath.parent_path().filename() / modelPath.filename()).string();  // not the machine's checkout
   std::printf("lucent render benchmark: %s, %zu triangles, 512x512, 3 lights, constant thickness, fxaa, png\n", modelName.c_str(),
               model->triangleCount());
-  std::printf("device: %s\n\n", renderer.vulkan().deviceName().c_str());
+  std::printf("device: %s\n\n", renderer.deviceName().c_str());
   std::printf("%-44s %10s\n", "stage", "ms");
   std::printf("%-44s %10.1f\n", "cold process, first run (shader cache cold?)", cold[0]);
   std::printf("%-44s %10.1f\n", "cold process, median of next 3 (cache warm)", median({cold.begin() + 1, cold.end()}));

@@ -466,6 +466,8 @@ RenderedFrame Renderer::render(const std::shared_ptr<const Model>& model, const 
   return impl_->render(model, scene, files, cancel);
 }
 
-const VulkanContext& Renderer::vulkan() const { return impl_->vulkan; }
+const std::string& Renderer::deviceName() const { return impl_->vulkan.deviceName(); }
+std::vector<std::string> Renderer::validationMessages() const { return impl_->vulkan.validationMessages(); }
+uint32_t Renderer::validationMessageCount() const { return impl_->vulkan.validationMessageCount(); }
 
 }  // namespace lucent

@@ -11,14 +11,19 @@
 // post_pass.h, readback.h). A frame that changes only what the lighting reads takes the
 // G-buffer the last frame of its shape drew, and the shadow maps the last frame drew
 // (frame_reuse.h): a re-shade.
+//
+// No Vulkan header: what callers need of the device (its name, the validation layer's
+// messages) are plain functions, so that the pipeline, the service and the tools compile
+// without Vulkan-Hpp.
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "core/cancellation.h"
 #include "core/error.h"
 #include "core/file_resolver.h"
-#include "gpu/gpu_scene.h"
+#include "gpu/device_choice.h"
 #include "gpu/render_stats.h"
-#include "gpu/vulkan_context.h"
 #include "image/rendered_image.h"
 #include "image/texture_decode.h"
 #include "scene/resolved_scene.h"
@@ -57,7 +62,11 @@ class Renderer {
   RenderedFrame render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& sceneFiles,
                        const Cancellation& cancel = Cancellation::none());
 
-  const VulkanContext& vulkan() const;
+  // The device it renders on, as the driver names it.
+  const std::string& deviceName() const;
+  // What the validation layer said (VulkanOptions::validation), in order, and how many times.
+  std::vector<std::string> validationMessages() const;
+  uint32_t validationMessageCount() const;
 
  private:
   struct Impl;

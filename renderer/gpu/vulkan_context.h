@@ -29,13 +29,6 @@ struct Image {
   uint32_t mipLevels = 1;
 };
 
-struct VulkanOptions {
-  // The Khronos validation layer, with every message counted (tests fail on any). The
-  // command line and the service ask for it when LUCENT_VALIDATION is set (process_settings.h).
-  bool validation = false;
-  DeviceChoice device = DeviceChoice::Cpu;
-};
-
 class VulkanContext {
  public:
   explicit VulkanContext(const VulkanOptions& options);

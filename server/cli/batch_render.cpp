@@ -246,7 +246,7 @@ int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<R
   };
   prepareAhead();
   const std::unique_ptr<Renderer> renderer = startingRenderer.get();  // no device: the whole command fails
-  if (options.verbose) std::fprintf(stderr, "lucent: debug: rendering on %s\n", renderer->vulkan().deviceName().c_str());
+  if (options.verbose) std::fprintf(stderr, "lucent: debug: rendering on %s\n", renderer->deviceName().c_str());
   EncodeInFlight encoding;
   for (const BatchJob& job : jobs) {
     std::future<PreparedJob> next = std::move(preparing.front());
@@ -273,8 +273,8 @@ int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<R
   }
   encoding.finish(report);
   int status = report.finish(msSince(start));
-  if (renderer->vulkan().validationMessageCount() > 0) {
-    for (const std::string& m : renderer->vulkan().validationMessages()) std::cerr << "lucent: vulkan validation: " << m << "\n";
+  if (renderer->validationMessageCount() > 0) {
+    for (const std::string& m : renderer->validationMessages()) std::cerr << "lucent: vulkan validation: " << m << "\n";
     status = 1;
   }
   return status;

@@ -27,8 +27,8 @@ class TranslucencyFitTest : public ::testing::Test {
     }();
     return r;
   }
-  void SetUp() override { before_ = renderer().vulkan().validationMessageCount(); }
-  void TearDown() override { EXPECT_EQ(renderer().vulkan().validationMessageCount(), before_) << "Vulkan validation messages"; }
+  void SetUp() override { before_ = renderer().validationMessageCount(); }
+  void TearDown() override { EXPECT_EQ(renderer().validationMessageCount(), before_) << "Vulkan validation messages"; }
 
  private:
   uint32_t before_ = 0;

@@ -15,9 +15,9 @@ Renderer& sharedRenderer();
 
 class GpuTest : public ::testing::Test {
  protected:
-  void SetUp() override { before_ = sharedRenderer().vulkan().validationMessageCount(); }
+  void SetUp() override { before_ = sharedRenderer().validationMessageCount(); }
   void TearDown() override {
-    const auto& vk = sharedRenderer().vulkan();
+    const Renderer& vk = sharedRenderer();
     EXPECT_EQ(vk.validationMessageCount(), before_) << "Vulkan validation messages:\n"
                                                     << [&] {
                                                          std::string all;
