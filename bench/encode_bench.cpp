@@ -84,7 +84,8 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   for (const ImageFormat f : {ImageFormat::Png, ImageFormat::Jpeg, ImageFormat::Webp}) {
     scene.output.format = f;
-    rows.push_back(measure(std::string(formatName(f)) + " (lucent's path)", runs, [&] { return encodeImage(image, scene.output); }));
+    rows.push_back(
+        measure(std::string(formatName(f)) + " (lucent's path)", runs, [&] { return encodeImage(image, scene.output.encoding()); }));
   }
   for (int method = 0; method <= 6; ++method)
     rows.push_back(measure("webp, libwebp method " + std::to_string(method), runs, [&] {

@@ -61,7 +61,7 @@ Pair pairedFrames(lucent::Renderer& renderer, const std::shared_ptr<const lucent
     for (int k = 0; k < 2; ++k) {
       const auto a = Clock::now();
       const lucent::RenderedFrame img = renderer.render(model, scenes[k], files);
-      lucent::encodeImage(img, output);
+      lucent::encodeImage(img, output.encoding());
       if (i == 0) continue;
       total[k].push_back(ms(a, Clock::now()));
       lighting[k].push_back(img.stats.lightingMs);
@@ -136,7 +136,7 @@ int main(int argc, char** argv) {
     const auto a = Clock::now();
     const RenderedFrame img = renderer.render(model, resolved, files);
     const auto b = Clock::now();
-    const std::vector<uint8_t> png = encodeImage(img, scene.output);
+    const std::vector<uint8_t> png = encodeImage(img, scene.output.encoding());
     const auto c = Clock::now();
     if (i == 0) {
       firstUpload = img.stats.uploadMs;
@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
     encode.push_back(ms(b, c));
     const auto d = Clock::now();
     const RenderedFrame bareImg = renderer.render(model, withoutEnvironment, files);
-    encodeImage(bareImg, scene.output);
+    encodeImage(bareImg, scene.output.encoding());
     bareTotal.push_back(ms(d, Clock::now()));
     bareLighting.push_back(bareImg.stats.lightingMs);
   }

@@ -3,14 +3,14 @@
 #
 #   core   errors, cancellation, bounded arithmetic and JSON, the file policy
 #   model  the flattened model (plain data) and the built-in meshes
+#   image  image formats and encoding (PNG, JPEG, WebP, EXR), texture decoding
 #   scene  the scene format: schema validation, defaults, resolution against a model
-#   image  image encoding (PNG, JPEG, WebP, EXR) and texture decoding
 #   gltf   glTF 2.0 in (loading, meshopt and Draco) and out (GLB with baked thickness)
 #   environment  image-based lighting on the CPU: the studio, .hdr/.exr maps, SH, prefilter, BRDF table
 #   gpu    Vulkan: the device, GPU-resident scenes, the deferred passes, read-back
 # The target link lines of the layers are the one statement of the arrows: the layering test
 # (scripts/check_layers.sh) reads them from the targets.
-set(LUCENT_RENDERER_LAYERS core model scene image gltf environment gpu CACHE INTERNAL "the renderer's layers, lowest first")
+set(LUCENT_RENDERER_LAYERS core model image scene gltf environment gpu CACHE INTERNAL "the renderer's layers, lowest first")
 foreach(layer IN LISTS LUCENT_RENDERER_LAYERS)
   add_subdirectory(${layer})
 endforeach()

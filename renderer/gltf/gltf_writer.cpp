@@ -1,5 +1,6 @@
 #include "gltf/gltf_writer.h"
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <set>

@@ -1,5 +1,5 @@
-add_library(lucent_image STATIC image_output.cpp png_encoder.cpp image_codec.cpp texture_decode.cpp mip_chain.cpp webp_encoder.cpp)
-target_link_libraries(lucent_image PUBLIC lucent_scene lucent_core PRIVATE PkgConfig::SPNG PkgConfig::JPEG PkgConfig::WEBP PkgConfig::WEBPMUX ${CMAKE_DL_LIBS})
+add_library(lucent_image STATIC image_format.cpp image_output.cpp png_encoder.cpp image_codec.cpp texture_decode.cpp mip_chain.cpp webp_encoder.cpp)
+target_link_libraries(lucent_image PUBLIC lucent_core PRIVATE PkgConfig::SPNG PkgConfig::JPEG PkgConfig::WEBP PkgConfig::WEBPMUX ${CMAKE_DL_LIBS})
 
 # OpenImageIO, in a module loaded on the first image written (image_codec.h says why).
 add_library(lucent_image_codec MODULE image_codec_module.cpp)

@@ -29,8 +29,8 @@ struct Layout {
 // Beauty channels, then every AOV's. JPEG has no alpha: it gets RGB composited over white, in
 // linear light, so that the default transparent background is the white page a thumbnail
 // grid shows, not black (an opaque background is itself).
-Layout layout(const RenderedImage& image, const OutputDescription& output) {
-  const ImageFormat format = output.resolvedFormat();
+Layout layout(const RenderedImage& image, const EncodeOptions& options) {
+  const ImageFormat format = options.format;
   const size_t n = size_t(image.width) * image.height;
   Layout l;
   if (format == ImageFormat::Jpeg) {
@@ -45,7 +45,7 @@ Layout layout(const RenderedImage& image, const OutputDescription& output) {
     return l;
   }
   l.channels = {"R", "G", "B", "A"};
-  const bool halfExr = format == ImageFormat::Exr && output.resolvedBitDepth() == 16;
+  const bool halfExr = format == ImageFormat::Exr && options.bitDepth == 16;
   if (image.aovs.empty() && !halfExr) {
     l.pixels = image.rgba.data();  // RGBA as rendered: no copy
     return l;
@@ -122,23 +122,13 @@ std::string temporaryBeside(const std::string& path) {
 
 }  // namespace
 
-const char* mimeType(ImageFormat format) {
-  switch (format) {
-    case ImageFormat::Png: return "image/png";
-    case ImageFormat::Jpeg: return "image/jpeg";
-    case ImageFormat::Webp: return "image/webp";
-    case ImageFormat::Exr: return "image/x-exr";
-  }
-  return "application/octet-stream";
-}
-
-std::vector<uint8_t> encodeAnimation(const std::vector<RenderedImage>& views, const OutputDescription& output, int frameMs) {
-  LUCENT_CHECK(output.resolvedFormat() == ImageFormat::Webp, "an animation is an animated WebP");
+std::vector<uint8_t> encodeAnimation(const std::vector<RenderedImage>& views, const EncodeOptions& options, int frameMs) {
+  LUCENT_CHECK(options.format == ImageFormat::Webp, "an animation is an animated WebP");
   std::vector<Layout> layouts;
   std::vector<WebpPixels> frames;
   for (const RenderedImage& view : views) {
-    layouts.push_back(layout(view, output));
-    frames.push_back({layouts.back().pixels, view.width, view.height, 4, output.quality});
+    layouts.push_back(layout(view, options));
+    frames.push_back({layouts.back().pixels, view.width, view.height, 4, options.quality});
   }
   return encodeWebpAnimation(frames, frameMs);
 }
@@ -168,10 +158,9 @@ RenderedImage contactSheet(const std::vector<RenderedImage>& views) {
   return sheet;
 }
 
-std::vector<uint8_t> encodeImage(const RenderedImage& image, const OutputDescription& output) {
-  const ImageFormat format = output.resolvedFormat();
-  return encode(layout(image, output), image.width, image.height,
-                {format, output.resolvedBitDepth(), output.quality, format != ImageFormat::Jpeg});
+std::vector<uint8_t> encodeImage(const RenderedImage& image, const EncodeOptions& options) {
+  return encode(layout(image, options), image.width, image.height,
+                {options.format, options.bitDepth, options.quality, options.format != ImageFormat::Jpeg});
 }
 
 std::vector<uint8_t> encodeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, int channels) {
@@ -196,8 +185,8 @@ void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& by
   }
 }
 
-void writeImage(const RenderedImage& image, const OutputDescription& output, const std::string& path) {
-  writeFileAtomically(path, encodeImage(image, output));
+void writeImage(const RenderedImage& image, const EncodeOptions& options, const std::string& path) {
+  writeFileAtomically(path, encodeImage(image, options));
 }
 
 void writeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, const std::string& path, int channels) {

@@ -4,21 +4,21 @@
 #include <string>
 #include <vector>
 
+#include "image/image_format.h"
 #include "image/rendered_image.h"
-#include "scene/scene_description.h"
 
 namespace lucent {
 
 // Writes `image` to `path` atomically: to a temporary name beside it, renamed once complete,
 // so that a failure never leaves a partial file.
-void writeImage(const RenderedImage& image, const OutputDescription& output, const std::string& path);
+void writeImage(const RenderedImage& image, const EncodeOptions& options, const std::string& path);
 
 // The encoded bytes, for the service.
-std::vector<uint8_t> encodeImage(const RenderedImage& image, const OutputDescription& output);
+std::vector<uint8_t> encodeImage(const RenderedImage& image, const EncodeOptions& options);
 
 // Views of one size (a turntable's) as an animated WebP, each shown `frameMs`, looping; the
-// output's format must be WebP (its quality is the frames').
-std::vector<uint8_t> encodeAnimation(const std::vector<RenderedImage>& views, const OutputDescription& output, int frameMs);
+// format must be WebP (its quality is the frames').
+std::vector<uint8_t> encodeAnimation(const std::vector<RenderedImage>& views, const EncodeOptions& options, int frameMs);
 
 // Views of one size as one image: ceil(sqrt(N)) a row (sheetCells), left to right then top to
 // bottom, their AOVs alike; a cell past the last view is transparent.
@@ -36,7 +36,5 @@ std::vector<uint8_t> encodeMap(const std::vector<float>& values, int resolution,
 
 // Any file, written to a temporary name beside `path` and renamed once complete.
 void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes);
-
-const char* mimeType(ImageFormat format);
 
 }  // namespace lucent

@@ -3,7 +3,7 @@
 #include <utility>
 #include <vector>
 
-#include "scene/scene_description.h"
+#include "image/image_format.h"
 
 namespace lucent {
 

@@ -366,14 +366,6 @@ MaterialOverride readMaterialOverride(const json& m, size_t index) {
   return o;
 }
 
-std::optional<ImageFormat> formatFromName(const std::string& name) {
-  if (name == "png") return ImageFormat::Png;
-  if (name == "jpeg" || name == "jpg") return ImageFormat::Jpeg;
-  if (name == "webp") return ImageFormat::Webp;
-  if (name == "exr") return ImageFormat::Exr;
-  return std::nullopt;
-}
-
 Aov aovFromName(const std::string& name) {
   int i = 0;
   while (i < kAovCount && name != aovName(static_cast<Aov>(i))) ++i;
@@ -490,35 +482,9 @@ std::vector<Problem> semanticProblems(const SceneDescription& scene) {
 
 }  // namespace
 
-bool isDataLayer(Aov layer) { return layer == Aov::Albedo || layer == Aov::Normal || layer == Aov::Thickness; }
-
-const char* aovName(Aov aov) {
-  static const char* names[kAovCount] = {"albedo",       "normal", "position", "depth",   "thickness",
-                                         "translucency", "direct", "ambient",  "emission"};
-  return names[static_cast<int>(aov)];
-}
-
 int OutputDescription::resolvedBitDepth() const {
   if (bitDepth) return *bitDepth;
   return resolvedFormat() == ImageFormat::Exr ? 32 : 8;
-}
-
-const char* formatName(ImageFormat format) {
-  switch (format) {
-    case ImageFormat::Png: return "png";
-    case ImageFormat::Jpeg: return "jpeg";
-    case ImageFormat::Webp: return "webp";
-    case ImageFormat::Exr: return "exr";
-  }
-  return "png";
-}
-
-std::optional<ImageFormat> formatFromExtension(const std::string& path) {
-  size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return std::nullopt;
-  std::string ext = path.substr(dot + 1);
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return formatFromName(ext);
 }
 
 // The size rules, and, once the format is known, the rules that depend on it.

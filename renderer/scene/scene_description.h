@@ -11,7 +11,9 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+
 #include <nlohmann/json.hpp>
+#include "image/image_format.h"
 
 #include "core/error.h"
 #include "model/model.h"
@@ -122,15 +124,9 @@ struct EnvironmentDescription {
   bool operator==(const EnvironmentDescription&) const = default;
 };
 
-enum class ImageFormat { Png, Jpeg, Webp, Exr };
 enum class Tonemap { KhrPbrNeutral, Aces, None };
 enum class Antialias { None, Fxaa, Ssaa4 };
-enum class Aov { Albedo, Normal, Position, Depth, Thickness, Translucency, Direct, Ambient, Emission };
-inline constexpr int kAovCount = 9;
 inline constexpr size_t kMaxLights = 64;  // the schema's lights maxItems; the model's beyond it are dropped
-const char* aovName(Aov aov);
-// An input shown as its value (albedo, normal, thickness), not as light: no exposure, no tone map.
-bool isDataLayer(Aov layer);
 
 // The most pixels an image may have (limits.md): one output, or a turntable's views written as one file.
 inline constexpr int64_t kMaxOutputPixels = 16777216;
@@ -155,6 +151,7 @@ struct OutputDescription {
 
   ImageFormat resolvedFormat() const { return format.value_or(ImageFormat::Png); }
   int resolvedBitDepth() const;
+  EncodeOptions encoding() const { return {resolvedFormat(), resolvedBitDepth(), quality}; }
   bool operator==(const OutputDescription&) const = default;
 };
 
@@ -210,10 +207,6 @@ SceneDescription parseSceneJson(const nlohmann::json& scene);
 
 // A scene for a bare model: every default.
 SceneDescription thumbnailScene(std::string modelUri, int width = 512, int height = 512);
-
-// Format named by a file extension (".png", ".exr", ...), if any.
-std::optional<ImageFormat> formatFromExtension(const std::string& path);
-const char* formatName(ImageFormat format);
 
 // Checks that need the output format resolved (AOVs only with EXR, bit depth per format).
 void checkOutput(const OutputDescription& output);

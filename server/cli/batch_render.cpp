@@ -186,7 +186,7 @@ class EncodeInFlight {
       const auto start = Clock::now();
       f.stats = frame.stats;
       if (!write)
-        writeImage(frame, output, f.path);
+        writeImage(frame, output.encoding(), f.path);
       else if (!write(std::move(frame), output, f.path))
         f.path.clear();  // kept for the file a later job writes
       f.encodeMs = msSince(start);

@@ -54,7 +54,7 @@ void writeViewImage(TranslucencyFit& fit, size_t i, const json& translucency, co
   const RenderedFrame frame = fit.render(i, translucency);
   OutputDescription output;
   output.format = ImageFormat::Exr;
-  writeImage(frame, output, path.string());
+  writeImage(frame, output.encoding(), path.string());
 }
 
 // Every view with the scene's own translucency and with the fitted one, the comparisons each

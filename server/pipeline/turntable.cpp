@@ -40,7 +40,8 @@ void checkAssembly(const OutputDescription& output, int views, ViewsAs as, int64
 
 std::vector<uint8_t> assembledViews(const std::vector<RenderedImage>& views, const OutputDescription& output, ViewsAs as) {
   LUCENT_CHECK(as != ViewsAs::Images, "images are written one by one");
-  return as == ViewsAs::Sheet ? encodeImage(contactSheet(views), output) : encodeAnimation(views, output, kTurntableFrameMs);
+  return as == ViewsAs::Sheet ? encodeImage(contactSheet(views), output.encoding())
+                              : encodeAnimation(views, output.encoding(), kTurntableFrameMs);
 }
 
 bool ViewAssembly::add(int view, RenderedImage image, const OutputDescription& output, const std::string& path) {

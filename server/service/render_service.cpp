@@ -226,7 +226,7 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
 
   const auto encodeStart = Clock::now();
   if (!turntable.as) {
-    out.body = encodeImage(rendered.frame, l.scene.output);
+    out.body = encodeImage(rendered.frame, l.scene.output.encoding());
   } else {
     std::vector<RenderedImage> frames;
     for (SceneRender& view : views) frames.push_back(std::move(view.frame));
