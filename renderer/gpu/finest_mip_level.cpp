@@ -11,13 +11,14 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// The singular values of a 2x2 matrix, largest first: from its Frobenius norm and determinant,
-// sigma^2 = (F^2 +- sqrt(F^4 - 4 det^2)) / 2.
+// The singular values of a 2x2 matrix, largest first: the largest from its Frobenius norm and
+// determinant, sigma^2 = (F^2 + sqrt(F^4 - 4 det^2)) / 2, the smallest as |det| / sigma_max (the
+// difference of the two roots cancels where their ratio is large).
 std::pair<double, double> singularValues(const glm::dmat2& a) {
   const double f2 = a[0][0] * a[0][0] + a[0][1] * a[0][1] + a[1][0] * a[1][0] + a[1][1] * a[1][1];
   const double det = glm::determinant(a);
-  const double root = std::sqrt(std::max(0.0, f2 * f2 - 4 * det * det));
-  return {std::sqrt((f2 + root) / 2), std::sqrt(std::max(0.0, (f2 - root) / 2))};
+  const double largest = std::sqrt((f2 + std::sqrt(std::max(0.0, f2 * f2 - 4 * det * det))) / 2);
+  return {largest, largest > 0 ? std::abs(det) / largest : 0.0};
 }
 
 // The largest singular value of the 2x3 matrix with rows a and b: the root of the largest
@@ -102,8 +103,10 @@ uint32_t finestMipLevel(double uvPerPixel, const glm::mat3& uvTransform, uint32_
   const glm::dmat2 texels = glm::dmat2(width, 0, 0, height) * glm::dmat2(glm::dvec2(uvTransform[0]), glm::dvec2(uvTransform[1]));
   const double rho = singularValues(texels).second * uvPerPixel / (2 * std::numbers::sqrt2);  // the approximation's 2, half a level
   if (!(rho >= 1)) return 0;                                                                  // also NaN
-  const auto coarsest = static_cast<uint32_t>(std::bit_width(std::max(width, height)) - 1);
-  return std::min(coarsest, static_cast<uint32_t>(std::floor(std::log2(std::min(rho, 1e30)))));
+  // No finer than the last level whose sides are the image's halved exactly: from it on, the
+  // image's level k is the chain's level first + k, texel for texel, and lambda moves by first.
+  const auto exact = static_cast<uint32_t>(std::min(std::countr_zero(width), std::countr_zero(height)));
+  return std::min(exact, static_cast<uint32_t>(std::floor(std::log2(std::min(rho, 1e30)))));
 }
 
 }  // namespace lucent

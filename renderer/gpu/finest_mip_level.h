@@ -1,6 +1,6 @@
 #pragma once
-// The finest mip level a frame can sample of a texture (limits.md, "Textures at the size the
-// image needs"): the levels finer than it are built on the CPU but never uploaded.
+// The finest mip level a frame can sample of a texture (architecture.md, "Texture levels"): the
+// levels finer than it are built on the CPU but never uploaded.
 //
 // The bound, for a surface that samples a texture of W x H texels through the linear part T of
 // its KHR_texture_transform:
@@ -61,8 +61,9 @@ struct PixelDensity {
 PixelDensity pixelDensity(const SamplingView& view, const glm::dmat4& place);
 
 // The finest level of a width x height texture, through KHR_texture_transform's `uvTransform`,
-// that surfaces whose UV changes by at least `uvPerPixel` from one pixel to the next can sample.
-// 0 for a uvPerPixel of 0.
+// that surfaces whose UV changes by at least `uvPerPixel` from one pixel to the next can sample,
+// and no finer than the last level whose sides are exactly the image's halved (an image
+// uploaded from there samples as the whole chain does). 0 for a uvPerPixel of 0.
 uint32_t finestMipLevel(double uvPerPixel, const glm::mat3& uvTransform, uint32_t width, uint32_t height);
 
 }  // namespace lucent

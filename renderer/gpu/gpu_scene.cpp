@@ -190,9 +190,17 @@ void GpuScene::uploadPending(const Cancellation& cancel) {
   });
   for (const std::exception_ptr& f : failures)  // the first image's, as when they were decoded in turn
     if (f) std::rethrow_exception(f);
-  for (size_t i = 0; i < pending_.size(); ++i) {
-    const PendingImage& p = pending_[i];
-    *p.image = uploadMipChain(vulkan_, std::exchange(chains[i], {}), p.key.second, p.firstLevel);  // each chain freed once up
+  size_t uploaded = 0;  // left out of discardPending's undoing where a later upload throws
+  try {
+    for (; uploaded < pending_.size(); ++uploaded) {
+      const PendingImage& p = pending_[uploaded];
+      // The image replaced, if any, is destroyed as a whole once the new one is in place.
+      const Image replaced = std::exchange(*p.image, uploadMipChain(vulkan_, std::exchange(chains[uploaded], {}), p.key.second,
+                                                                    p.firstLevel));  // each chain freed once up
+    }
+  } catch (...) {
+    pending_.erase(pending_.begin(), pending_.begin() + std::ptrdiff_t(uploaded));
+    throw;
   }
   pending_.clear();
 }
@@ -217,6 +225,19 @@ uint64_t GpuScene::deviceTextureBytes() const {
   for (const auto& [key, image] : imageByKey_)
     bytes += mipChainBytes(std::max(1u, image.width >> image.firstLevel), std::max(1u, image.height >> image.firstLevel));
   return bytes;
+}
+
+bool GpuScene::holdsEveryLevel(const std::string& imageKey, bool srgb, const SamplerState& sampler) const {
+  const auto it = imageByKey_.find({imageKey, srgb});
+  return !sampler.mipmapped() || (it != imageByKey_.end() && it->second.firstLevel == 0);
+}
+
+const std::vector<uint32_t>& GpuScene::primitivesOf(int material) {
+  if (primitivesByMaterial_.empty()) {
+    primitivesByMaterial_.resize(model_->materials.size());
+    for (size_t i = 0; i < model_->primitives.size(); ++i) primitivesByMaterial_[model_->primitives[i].material].push_back(uint32_t(i));
+  }
+  return primitivesByMaterial_[material];
 }
 
 const std::vector<UvCluster>& GpuScene::uvClusters(size_t index) {

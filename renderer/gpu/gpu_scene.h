@@ -37,8 +37,9 @@ struct GpuTexture {
 Image uploadImage(const VulkanContext& vulkan, vk::Format format, const std::vector<MipLevel>& levels, const void* texels, size_t bytes);
 
 // An RGBA8 image on the device (R8G8B8A8_SRGB or _UNORM), ready to sample, with its mip chain
-// (built on the CPU, after the pixels in their own vector: mip_chain.h), from `firstLevel` down.
+// (built on the CPU, after the pixels in their own vector: mip_chain.h).
 Image uploadTexture(const VulkanContext& vulkan, DecodedImage pixels, bool srgb);
+// The same from a chain's level `firstLevel` down: the image's level 0 is the chain's firstLevel.
 Image uploadMipChain(const VulkanContext& vulkan, const MipChain& chain, bool srgb, uint32_t firstLevel = 0);
 
 class GpuScene {
@@ -77,6 +78,11 @@ class GpuScene {
   // next frame adds them again); a pending replacement leaves the image it would replace: none
   // is ever bound unless uploaded.
   void discardPending();
+  // Whether `imageKey`'s image sampled with `sampler` has every level a frame could ask of it:
+  // resident from level 0, or sampled without mipmaps. A frame need not work out its bound.
+  bool holdsEveryLevel(const std::string& imageKey, bool srgb, const SamplerState& sampler) const;
+  // The primitives (indices in Model::primitives) that draw material `material`.
+  const std::vector<uint32_t>& primitivesOf(int material);
   // The view-independent part of primitive `index`'s mip bound, worked out on first use.
   const std::vector<UvCluster>& uvClusters(size_t index);
   size_t imageCount() const { return imageByKey_.size(); }
@@ -119,6 +125,7 @@ class GpuScene {
                                const TextureLimits& limits, const SamplerState& sampler, const TextureReach& reach);
   void addPending(PendingImage pending);
   std::vector<std::optional<std::vector<UvCluster>>> uvClusters_;  // by primitive
+  std::vector<std::vector<uint32_t>> primitivesByMaterial_;
   std::vector<PendingImage> pending_;
   size_t firstPendingTexture_ = 0;  // textures_.size() when the first pending image was added
 };

@@ -34,8 +34,9 @@ class MaterialTextures {
     const Model& model = gpu_.model();
     const ModelTexture& tex = model.textures[ref.texture];
     const ModelImage& image = model.images[tex.image];
-    const TextureReach reach{uvPerPixel(ref.texCoord, inShadowMaps), ref.uvTransform};
-    const int index = gpu_.texture("gltf:" + std::to_string(tex.image), srgb, tex.sampler, image.encoded, image.name, limits_, reach);
+    const std::string key = "gltf:" + std::to_string(tex.image);
+    const double uv = gpu_.holdsEveryLevel(key, srgb, tex.sampler) ? 0 : uvPerPixel(ref.texCoord, inShadowMaps);
+    const int index = gpu_.texture(key, srgb, tex.sampler, image.encoded, image.name, limits_, {uv, ref.uvTransform});
     slot.indexTexCoord = {index, ref.texCoord, 0, 0};
     slot.uvRow0 = row(ref.uvTransform, 0);
     slot.uvRow1 = row(ref.uvTransform, 1);
@@ -47,9 +48,9 @@ class MaterialTextures {
   // same name is another image.
   gpu::TextureSlot sceneSlot(const ResolvedTranslucency& t, const FileResolver& files) {
     const std::vector<uint8_t> bytes = files.read(t.sceneTextureUri);
-    const TextureReach reach{uvPerPixel(t.sceneTexCoord, false)};
-    const int index =
-        gpu_.texture("scene:" + sha256Hex(bytes.data(), bytes.size()), false, SamplerState{}, bytes, t.sceneTextureUri, limits_, reach);
+    const std::string key = "scene:" + sha256Hex(bytes.data(), bytes.size());
+    const double uv = gpu_.holdsEveryLevel(key, false, SamplerState{}) ? 0 : uvPerPixel(t.sceneTexCoord, false);
+    const int index = gpu_.texture(key, false, SamplerState{}, bytes, t.sceneTextureUri, limits_, {uv});
     gpu::TextureSlot slot;
     slot.indexTexCoord = {index, t.sceneTexCoord, 0, 0};
     return slot;
@@ -70,9 +71,9 @@ class MaterialTextures {
     double least = std::numeric_limits<double>::infinity();
     model.pointsAndLines.forEachPrimitive([&](const Primitive& p) { least = p.material == material_ ? 0 : least; });
     std::vector<PixelDensity> densities;  // of each view at each placement
-    for (size_t i = 0; i < model.primitives.size() && least > 0; ++i) {
+    for (const uint32_t i : gpu_.primitivesOf(material_)) {
+      if (least == 0) break;
       const Primitive& p = model.primitives[i];
-      if (p.material != material_) continue;
       densities.clear();
       for (uint32_t k = p.firstInstance; k < p.firstInstance + p.instanceCount; ++k) {
         const glm::dmat4 place(model.instances[k].world);
@@ -82,8 +83,8 @@ class MaterialTextures {
       }
       for (const UvCluster& c : gpu_.uvClusters(i))
         for (const PixelDensity& d : densities) {
-          const double most = d.mostWithin(c.lo, c.hi);
-          least = std::min(least, std::isinf(most) ? 0 : c.least[texCoord] / most);
+          const double most = d.mostWithin(c.lo, c.hi), spread = c.least[texCoord] / most;
+          least = std::isinf(most) || std::isnan(spread) ? 0 : std::min(least, spread);  // NaN: a view of no pixels
         }
     }
     return least;

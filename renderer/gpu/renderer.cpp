@@ -70,14 +70,14 @@ Warnings leftOutLayerWarnings(uint32_t leftOut) {
   return w;
 }
 
-// `blended`, by primitive: the forward pass draws it, only in beauty: every other layer holds
-// the opaque surfaces, as AOVs do (the G-buffer never draws them). `layers`: gbufferLayers'.
 // The size a frame renders at: the output's, twice on a side for SSAA 4x.
 vk::Extent2D internalExtent(const OutputDescription& o) {
   const uint32_t scale = o.antialias == Antialias::Ssaa4 ? 2 : 1;
   return {o.width * scale, o.height * scale};
 }
 
+// `blended`, by primitive: the forward pass draws it, only in beauty: every other layer holds
+// the opaque surfaces, as AOVs do (the G-buffer never draws them). `layers`: gbufferLayers'.
 FrameShape frameShape(const OutputDescription& o, uint32_t layers, const std::vector<bool>& blended) {
   const bool anyBlended = std::find(blended.begin(), blended.end(), true) != blended.end() && !o.layer;
   const vk::Extent2D output(o.width, o.height);

@@ -1,5 +1,7 @@
 # What the command line, the service and the fit share: a request loaded and its scene resolved,
-# thickness bakes and their stores (the cache folder, Redis), a scene rendered with its views.
+# thickness bakes and their stores (the cache folder, Redis), a scene rendered with its views;
+# and a sweep's manifest lines, which the command line reads and the manifest fuzz target
+# replays (the fuzz targets link libraries, not the executable).
 add_library(lucent_pipeline STATIC
   number_text.cpp
   thickness_bakes.cpp

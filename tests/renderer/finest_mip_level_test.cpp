@@ -13,6 +13,8 @@
 
 #include "gpu/finest_mip_level.h"
 #include "gpu_test.h"
+#include "image/image_output.h"
+#include "model/procedural_mesh.h"
 #include "scene/resolved_scene.h"
 
 namespace lucent::test {
@@ -145,7 +147,14 @@ TEST(FinestMipLevel, TheLevelKeepsALevelAndAHalfOfMargin) {
   EXPECT_EQ(finestMipLevel(5.6 / 1024, glm::mat3(1), 1024, 1024), 0u);
   EXPECT_EQ(finestMipLevel(0, glm::mat3(1), 1024, 1024), 0u);
   EXPECT_EQ(finestMipLevel(std::nan(""), glm::mat3(1), 1024, 1024), 0u);
-  EXPECT_EQ(finestMipLevel(kInf, glm::mat3(1), 1024, 512), 10u);  // never sampled: the 1x1 level
+  EXPECT_EQ(finestMipLevel(kInf, glm::mat3(1), 1024, 512), 9u);  // never sampled: the last level halved exactly, 2x1
+  // Sides that are not powers of two: no finer than the last level they halve to exactly.
+  EXPECT_EQ(finestMipLevel(1.0 / 32, glm::mat3(1), 1000, 1000), 3u);  // 31 texels a pixel; 1000 / 8 = 125
+  EXPECT_EQ(finestMipLevel(1.0 / 8, glm::mat3(1), 1000, 1000), 3u);   // 125 texels a pixel, still 3
+  EXPECT_EQ(finestMipLevel(1.0 / 8, glm::mat3(1), 999, 1024), 0u);
+  // A transform that stretches one way 1e10 times the other: its smaller scale decides.
+  const glm::mat3 stretched(glm::vec3(1e5f, 0, 0), glm::vec3(0, 1e-5f, 0), glm::vec3(0, 0, 1));
+  EXPECT_EQ(finestMipLevel(1.0 / 32, stretched, 1024, 1024), 0u);
 }
 
 // A model's textured frames, drawn small then large by one GpuScene and large then small by
@@ -157,13 +166,18 @@ class LeftOutLevels : public GpuTest {
     float most = 0;
     size_t values = 0;  // that differ at all
   };
+  // Over the beauty and every AOV.
   static Difference difference(const RenderedImage& a, const RenderedImage& b) {
     Difference d;
-    for (size_t k = 0; k < a.rgba.size(); ++k) {
-      const float e = std::abs(a.rgba[k] - b.rgba[k]);
-      d.most = std::max(d.most, e);
-      d.values += e > 0;
-    }
+    auto add = [&](const std::vector<float>& x, const std::vector<float>& y) {
+      for (size_t k = 0; k < x.size(); ++k) {
+        const float e = std::abs(x[k] - y[k]);
+        d.most = std::max(d.most, e);
+        d.values += e > 0;
+      }
+    };
+    add(a.rgba, b.rgba);
+    for (size_t l = 0; l < a.aovs.size(); ++l) add(a.aovs[l].second, b.aovs[l].second);
     return d;
   }
   static std::string scene(int size) {
@@ -171,33 +185,50 @@ class LeftOutLevels : public GpuTest {
       "output": {"width": )" +
            std::to_string(size) + R"(, "height": )" + std::to_string(size) + R"(, "format": "png"}})";
   }
-  // `exact`: every map's sides are powers of two, so that a level's texels are the same
-  // whichever level the image starts from (otherwise lambda moves by log2 of the sides' ratio).
-  void expectTheSameFramesInEitherOrder(const std::string& file, bool exact) {
+  void expectTheSameFramesInEitherOrder(const std::string& file) {
     Warnings w;
-    const auto smallFirst = loadModelFile(assetsDir() + "/" + file, w);
-    const auto largeFirst = loadModelFile(assetsDir() + "/" + file, w);
-    const RenderedFrame smallA = render(smallFirst, scene(kSmall)), largeA = render(smallFirst, scene(kLarge));
-    const RenderedFrame largeB = render(largeFirst, scene(kLarge)), smallB = render(largeFirst, scene(kSmall));
+    expectTheSameFramesInEitherOrder(loadModelFile(assetsDir() + "/" + file, w), loadModelFile(assetsDir() + "/" + file, w), scene);
+  }
+  // The same for two copies of a model, each frame's scene from `sceneOf(size)`.
+  void expectTheSameFramesInEitherOrder(const std::shared_ptr<const Model>& smallFirst, const std::shared_ptr<const Model>& largeFirst,
+                                        const std::function<std::string(int)>& sceneOf, const FileResolver* files = nullptr) {
+    auto draw = [&](const std::shared_ptr<const Model>& m, int size) { return render(m, sceneOf(size), nullptr, files); };
+    const RenderedFrame smallA = draw(smallFirst, kSmall), largeA = draw(smallFirst, kLarge);
+    const RenderedFrame largeB = draw(largeFirst, kLarge), smallB = draw(largeFirst, kSmall);
     EXPECT_LT(smallA.stats.deviceTextureBytes, smallB.stats.deviceTextureBytes) << "the small frame left no level out";
     EXPECT_EQ(largeA.stats.deviceTextureBytes, largeB.stats.deviceTextureBytes) << "the large frame replaced its images";
     EXPECT_EQ(smallA.stats.decodedTextureBytes, smallB.stats.decodedTextureBytes);
     for (const auto& [a, b] : {std::pair(&smallA, &smallB), std::pair(&largeA, &largeB)}) {
       const Difference d = difference(*a, *b);
-      if (exact)
-        EXPECT_EQ(d.values, 0u) << a->width << "^2: " << d.values << " values differ, by up to " << d.most;
-      else
-        EXPECT_LE(d.most, 1.0f / 255) << a->width << "^2: " << d.values << " values differ";
+      EXPECT_EQ(d.values, 0u) << a->width << "^2: " << d.values << " values differ, by up to " << d.most;
     }
   }
   static constexpr int kSmall = 48, kLarge = 384;
 };
 
-TEST_F(LeftOutLevels, NormalTangentMirrorTest) {
-  expectTheSameFramesInEitherOrder("NormalTangentMirrorTest/NormalTangentMirrorTest.glb", true);
+TEST_F(LeftOutLevels, NormalTangentMirrorTest) { expectTheSameFramesInEitherOrder("NormalTangentMirrorTest/NormalTangentMirrorTest.glb"); }
+TEST_F(LeftOutLevels, CesiumMilkTruck) { expectTheSameFramesInEitherOrder("CesiumMilkTruck/CesiumMilkTruck.glb"); }
+TEST_F(LeftOutLevels, TextureTransformTest) { expectTheSameFramesInEitherOrder("TextureTransformTest/TextureTransformTest.gltf"); }
+
+// A thickness map the scene names, 2050 texels a side of noise (2 x 1025: its levels halve
+// exactly once, so that the small frame's bound, level 2, is held to level 1), on a sphere: its
+// thickness layer and its image.
+TEST_F(LeftOutLevels, ASceneMapWhoseSidesAreNotPowersOfTwo) {
+  const ScratchDirectory scratch("lucent-levels-test");
+  constexpr int kSide = 2050;
+  std::vector<float> noise(size_t(kSide) * kSide);
+  uint32_t state = 12345;
+  for (float& v : noise) v = float((state = state * 1664525u + 1013904223u) >> 8) / float(1 << 24);
+  writeMap(noise, kSide, ImageFormat::Png, 8, (scratch.path() / "noise.png").string());
+  const DirectoryResolver files(scratch.path().string());
+  auto sceneOf = [](int size) {
+    return R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 4], "target": [0, 0, 0], "yfov": 30},
+      "materials": [{"match": "*", "translucency": {"thickness": {"texture": "noise.png"}}}],
+      "output": {"width": )" +
+           std::to_string(size) + R"(, "height": )" + std::to_string(size) + R"(, "format": "exr", "aovs": ["thickness"]}})";
+  };
+  expectTheSameFramesInEitherOrder(sphereModel({0, 0, 0}, 1.0, 64), sphereModel({0, 0, 0}, 1.0, 64), sceneOf, &files);
 }
-TEST_F(LeftOutLevels, CesiumMilkTruck) { expectTheSameFramesInEitherOrder("CesiumMilkTruck/CesiumMilkTruck.glb", true); }
-TEST_F(LeftOutLevels, TextureTransformTest) { expectTheSameFramesInEitherOrder("TextureTransformTest/TextureTransformTest.gltf", true); }
 
 }  // namespace
 }  // namespace lucent::test

@@ -17,13 +17,13 @@ class GpuTest : public ::testing::Test {
  protected:
   void SetUp() override { before_ = sharedRenderer().validationMessageCount(); }
   void TearDown() override {
-    const Renderer& vk = sharedRenderer();
-    EXPECT_EQ(vk.validationMessageCount(), before_) << "Vulkan validation messages:\n"
-                                                    << [&] {
-                                                         std::string all;
-                                                         for (const auto& m : vk.validationMessages()) all += m + "\n";
-                                                         return all;
-                                                       }();
+    const Renderer& renderer = sharedRenderer();
+    EXPECT_EQ(renderer.validationMessageCount(), before_) << "Vulkan validation messages:\n"
+                                                          << [&] {
+                                                               std::string all;
+                                                               for (const auto& m : renderer.validationMessages()) all += m + "\n";
+                                                               return all;
+                                                             }();
   }
 
   // Renders `model` under the scene JSON (its model.uri is ignored); the textures it names
