@@ -27,6 +27,9 @@ struct SettingRange {
 inline constexpr SettingRange kResolutionRange{16, 8192};  // texels a side
 inline constexpr SettingRange kSamplesRange{1, 65536};     // rays a point
 inline constexpr SettingRange kDilateRange{0, 64};         // texels
+// The longest ray a scene, a query or a flag may ask for (in the units scene.md gives each):
+// above 0 and at most this, the schema's maximum (tests/server/bake_ranges_test.cpp).
+inline constexpr double kMaxDistanceLimit = 1e15;
 
 struct Settings {
   Mode mode = Mode::Auto;
