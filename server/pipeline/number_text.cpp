@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <type_traits>
 
@@ -12,6 +13,23 @@ namespace {
 
 // std::stoull and std::stod skip leading white space; the whole text must be the number.
 bool startsWithSpace(const std::string& value) { return !value.empty() && std::isspace(static_cast<unsigned char>(value[0])); }
+
+// The finite number the whole of `value` spells, if it does.
+std::optional<double> wholeNumber(const std::string& value) {
+  try {
+    size_t used = 0;
+    const double v = std::stod(value, &used);
+    if (!startsWithSpace(value) && used == value.size() && std::isfinite(v)) return v;
+  } catch (...) {
+  }
+  return std::nullopt;
+}
+
+std::string numberText(double v) {
+  std::ostringstream text;
+  text << v;
+  return text.str();
+}
 
 }  // namespace
 
@@ -27,17 +45,15 @@ uint64_t parseInteger(const std::string& where, const std::string& value, uint64
 
 template <typename T>
 T parseNumber(const std::string& where, const std::string& value, double lo, double hi) {
-  try {
-    size_t used = 0;
-    const double v = std::stod(value, &used);
-    if (!startsWithSpace(value) && used == value.size() && std::isfinite(v) && v >= lo && v <= hi &&
-        (std::is_floating_point_v<T> || v == std::floor(v)))
-      return static_cast<T>(v);
-  } catch (...) {
-  }
-  std::ostringstream range;
-  range << lo << " to " << hi;
-  throw InputError(where, "expects a number from " + range.str() + ", got '" + value + "'");
+  const std::optional<double> v = wholeNumber(value);
+  if (v && *v >= lo && *v <= hi && (std::is_floating_point_v<T> || *v == std::floor(*v))) return static_cast<T>(*v);
+  throw InputError(where, "expects a number from " + numberText(lo) + " to " + numberText(hi) + ", got '" + value + "'");
+}
+
+double parseNumberAbove(const std::string& where, const std::string& value, double lo, double hi) {
+  const std::optional<double> v = wholeNumber(value);
+  if (v && *v > lo && *v <= hi) return *v;
+  throw InputError(where, "expects a number above " + numberText(lo) + " and at most " + numberText(hi) + ", got '" + value + "'");
 }
 
 template int parseNumber<int>(const std::string&, const std::string&, double, double);

@@ -13,4 +13,7 @@ uint64_t parseInteger(const std::string& where, const std::string& value, uint64
 template <typename T>
 T parseNumber(const std::string& where, const std::string& value, double lo, double hi);
 
+// A finite number above lo (not lo itself) and at most hi: "expects a number above lo and at most hi".
+double parseNumberAbove(const std::string& where, const std::string& value, double lo, double hi);
+
 }  // namespace lucent

@@ -142,25 +142,6 @@ bake::Settings bakeSettingsOf(const BakeSettings& s) {
   return b;
 }
 
-namespace {
-
-// A longest ray as the scene's schema admits it: above 0, at most bake::kMaxDistanceLimit; one
-// message for every value outside (parseNumber's range would read as if 0 were allowed).
-double positiveDistance(const std::string& where, const std::string& value) {
-  double d = 0;
-  try {
-    d = parseNumber<double>(where, value, 0, bake::kMaxDistanceLimit);
-  } catch (const InputError&) {
-    d = 0;
-  }
-  char limit[32];
-  std::snprintf(limit, sizeof limit, "%g", bake::kMaxDistanceLimit);
-  if (!(d > 0)) throw InputError(where, std::string("expects a number above 0 and at most ") + limit + ", got '" + value + "'");
-  return d;
-}
-
-}  // namespace
-
 void setBakeOption(BakeSettings& s, const std::string& name, const std::string& value, const std::string& where) {
   auto within = [&](bake::SettingRange range) { return parseNumber<int>(where, value, range.min, range.max); };
   if (name == "samples")
@@ -168,7 +149,7 @@ void setBakeOption(BakeSettings& s, const std::string& name, const std::string& 
   else if (name == "resolution")
     s.resolution = within(bake::kResolutionRange);
   else if (name == "max-distance")
-    s.maxDistance = positiveDistance(where, value);
+    s.maxDistance = parseNumberAbove(where, value, 0, bake::kMaxDistanceLimit);  // the schema's exclusiveMinimum
   else if (name == "seed")
     s.seed = parseNumber<uint32_t>(where, value, 0, 4294967295.0);
   else if (name == "dilate")
