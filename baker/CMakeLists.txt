@@ -9,4 +9,4 @@ add_library(lucent_baker STATIC
   thickness_baker.cpp
   bake_cache.cpp)
 target_include_directories(lucent_baker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lucent_baker PUBLIC embree TBB::tbb PRIVATE lucent_core)  # core: checked_math.h, content_hash.h
+target_link_libraries(lucent_baker PUBLIC embree TBB::tbb lucent_core)  # core: bake_settings.h, checked_math.h, content_hash.h

@@ -10,6 +10,8 @@
 
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "core/checked_math.h"
 #include "core/content_hash.h"
 
@@ -81,8 +83,8 @@ std::optional<BakeResult> decodeBakeEntry(const std::string& bytes) {
   if (mode != Mode::Texture && mode != Mode::Vertex) return std::nullopt;
   if (h.channels != 1 && h.channels != 3) return std::nullopt;
   if (h.valueCount % h.channels != 0) return std::nullopt;
-  if (mode == Mode::Texture && (!kResolutionRange.contains(int(std::min<uint32_t>(h.resolution, INT32_MAX))) ||
-                                uint64_t(h.resolution) * h.resolution * h.channels != h.valueCount))
+  if (mode == Mode::Texture &&
+      (problemWith(*settingNamed("resolution"), h.resolution) || uint64_t(h.resolution) * h.resolution * h.channels != h.valueCount))
     return std::nullopt;
   const std::optional<uint64_t> valueBytes = checkedMul(h.valueCount, sizeof(float));
   const std::optional<uint64_t> withReason = valueBytes ? checkedAdd(*valueBytes, h.reasonBytes) : std::nullopt;

@@ -11,7 +11,7 @@
 #include <optional>
 #include <string>
 
-#include "bake_settings.h"
+#include "core/bake_settings.h"
 #include "thickness_baker.h"
 
 namespace lucent::bake {

@@ -8,7 +8,7 @@
 
 #include <glm/glm.hpp>
 
-#include "bake_settings.h"
+#include "core/bake_settings.h"
 
 namespace lucent::bake {
 

@@ -11,7 +11,7 @@
 #include <embree3/rtcore.h>
 
 #include "bake_mesh.h"
-#include "bake_settings.h"
+#include "core/bake_settings.h"
 #include "surface_point.h"
 
 namespace lucent::bake {

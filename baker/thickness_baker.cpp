@@ -71,19 +71,7 @@ void bakeVertices(const Mesh& mesh, const OccluderScene& occluders, int material
 }  // namespace
 
 void checkSettings(const Settings& s) {
-  auto check = [](const char* name, int value, SettingRange range) {
-    if (!range.contains(value))
-      throw BakeError(name, std::string(name) + " must be " + std::to_string(range.min) + ".." + std::to_string(range.max) + ", got " +
-                                std::to_string(value));
-  };
-  check("resolution", s.resolution, kResolutionRange);
-  check("samples", s.samples, kSamplesRange);
-  check("dilate", s.dilate, kDilateRange);
-  if (s.maxDistance && !(std::isfinite(*s.maxDistance) && *s.maxDistance > 0))
-    throw BakeError("maxDistance", "maxDistance must be a positive finite number");
-  for (int c = 0; c < 3; ++c)
-    if (!(std::isfinite(s.meanFreePath[c]) && s.meanFreePath[c] > 0))
-      throw BakeError("meanFreePath", "meanFreePath must be three positive finite numbers");
+  if (const auto problem = firstProblem(s)) throw BakeError(std::string(problem->first->name), problem->second);
 }
 
 bool materialHasTriangles(const Mesh& mesh, int material) {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "bake_mesh.h"
-#include "bake_settings.h"
+#include "core/bake_settings.h"
 #include "occluder_scene.h"
 
 namespace lucent::bake {

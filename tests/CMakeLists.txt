@@ -22,6 +22,7 @@ add_executable(renderer_tests
   renderer/scene_validation_test.cpp
   renderer/scene_schema_test.cpp
   renderer/translucency_preset_test.cpp
+  renderer/bake_settings_test.cpp
   renderer/model_test.cpp
   renderer/instancing_test.cpp
   renderer/finest_mip_level_test.cpp
@@ -66,7 +67,7 @@ add_subdirectory(fuzz)
 
 # The service's pieces on their own: no process, no HTTP.
 add_executable(server_tests server/worker_pool_test.cpp server/model_cache_test.cpp server/problem_and_numbers_test.cpp
-                            server/bake_ranges_test.cpp server/redis_bake_store_test.cpp server/browser_policy_test.cpp
+                            server/redis_bake_store_test.cpp server/browser_policy_test.cpp
                             server/idle_connections_test.cpp server/bake_geometry_test.cpp)
 target_include_directories(server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(server_tests PRIVATE lucent_service PkgConfig::HTTPLIB GTest::gtest_main)

@@ -49,7 +49,7 @@ struct ResolvedTranslucency {
   TextureRef texture;           // model texture (Texture from the glTF, Volume)
   std::string sceneTextureUri;  // Texture named by the scene
   int sceneTexCoord = 0;
-  BakeSettings bake;
+  bake::Settings bake;
   std::string pointer;  // where the thickness was chosen, for errors
 };
 

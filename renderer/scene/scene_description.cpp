@@ -298,18 +298,12 @@ LightDescription readLight(const json& l) {
   return light;
 }
 
-BakeSettings readBake(const json& b) {
-  BakeSettings s;
-  const std::string mode = b.value("mode", "auto");
-  s.mode = mode == "texture" ? BakeSettings::Mode::Texture : mode == "vertex" ? BakeSettings::Mode::Vertex : BakeSettings::Mode::Auto;
-  read(b, "resolution", s.resolution);
-  read(b, "samples", s.samples);
-  if (b.contains("maxDistance") && !b["maxDistance"].is_null()) s.maxDistance = b["maxDistance"].get<double>();
-  s.falloff = b.value("falloff", "none") == "linear" ? BakeSettings::Falloff::Linear : BakeSettings::Falloff::None;
-  s.law = b.value("law", "occlusion") == "transmittance" ? BakeSettings::Law::Transmittance : BakeSettings::Law::Occlusion;
-  readVec3(b, "meanFreePath", s.meanFreePath);
-  read(b, "seed", s.seed);
-  read(b, "dilate", s.dilate);
+// Each setting the object gives, by the one table of them (bake_settings.h); the schema has
+// checked their values.
+bake::Settings readBake(const json& b) {
+  bake::Settings s;
+  for (const bake::SettingDescription& d : bake::userSettings())
+    if (b.contains(d.name)) d.set(s, b[d.name]);
   return s;
 }
 
@@ -418,9 +412,7 @@ void inModelUnits(MaterialOverride& m, double metresPerUnit) {
   if (!m.translucency || !*m.translucency || !(*m.translucency)->thickness) return;  // absent, null, or no thickness given
   auto* bake = std::get_if<ThicknessBake>(&*(*m.translucency)->thickness);
   if (!bake) return;
-  BakeSettings& s = bake->settings;
-  if (s.maxDistance) *s.maxDistance /= metresPerUnit;
-  s.meanFreePath /= metresPerUnit;
+  bake::lengthsInModelUnits(bake->settings, metresPerUnit);
 }
 
 SceneDescription readScene(const json& s) {

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include "image/image_format.h"
 
+#include "core/bake_settings.h"
 #include "core/error.h"
 #include "model/model.h"
 
@@ -53,18 +54,6 @@ struct LightDescription {
   bool operator==(const LightDescription&) const = default;
 };
 
-struct BakeSettings {
-  enum class Mode { Auto, Texture, Vertex } mode = Mode::Auto;
-  int resolution = 512, samples = 64;
-  std::optional<double> maxDistance;  // model units (the scene gives metres); null: half the bounding-sphere radius
-  enum class Falloff { None, Linear } falloff = Falloff::None;
-  enum class Law { Occlusion, Transmittance } law = Law::Occlusion;  // baking.md
-  glm::dvec3 meanFreePath{0.001};                                    // the transmittance law's, model units
-  uint32_t seed = 0;
-  int dilate = 4;
-  bool operator==(const BakeSettings&) const = default;
-};
-
 struct ThicknessTexture {
   std::string uri;
   int texCoord = 0;
@@ -75,7 +64,7 @@ struct ThicknessValue {
   bool operator==(const ThicknessValue&) const = default;
 };
 struct ThicknessBake {
-  BakeSettings settings;
+  bake::Settings settings;  // in the model's units once read (readScene)
   bool operator==(const ThicknessBake&) const = default;
 };
 using ThicknessSource = std::variant<ThicknessBake, ThicknessTexture, ThicknessValue>;

@@ -24,12 +24,25 @@ namespace fs = std::filesystem;
 struct BakeArgs {
   std::string input, output, cacheDir;
   std::vector<std::string> materials;
-  BakeSettings settings;
+  bake::Settings settings;
   int bitDepth = 16;
 };
 
-// `lucent bake`'s arguments, or nullopt when --help was answered. The bake settings are read by
-// setBakeOption, which the service's query parameters share: one range for each.
+// What --help shows a setting's value as: INT, NUMBER, R[,G,B], auto|texture|vertex.
+std::string typeName(const bake::SettingDescription& d) {
+  switch (d.kind) {
+    case bake::SettingKind::Integer: return "INT";
+    case bake::SettingKind::Length: return "NUMBER";
+    case bake::SettingKind::Lengths: return "R[,G,B]";
+    case bake::SettingKind::Choice: break;
+  }
+  std::string choices;
+  for (std::string_view c : d.choices) choices += (choices.empty() ? "" : "|") + std::string(c);
+  return choices;
+}
+
+// `lucent bake`'s arguments, or nullopt when --help was answered. A flag for each bake setting,
+// with the query's name and the same table's range, default and help (bake_settings.h).
 std::optional<BakeArgs> parseBakeArgs(const std::vector<std::string>& args) {
   CLI::App app(
       "Bakes the local thickness (inverted-normal ambient occlusion, docs/baking.md) of every material, or of those named by "
@@ -40,22 +53,16 @@ std::optional<BakeArgs> parseBakeArgs(const std::vector<std::string>& args) {
   app.add_option("model", r.input, "the model (.glb, .gltf)")->required();
   app.add_option("-o,--output", r.output, "OUT.glb, OUT.png or OUT.exr")->required();
   app.add_option("--material", r.materials, "bake this material only (repeatable)");
-  const auto range = [](bake::SettingRange s) { return std::to_string(s.min) + ".." + std::to_string(s.max); };
-  std::map<std::string, std::string> values;
-  const std::pair<const char*, std::string> settings[] = {{"samples", "rays a point, " + range(bake::kSamplesRange) + " (default 64)"},
-                                                          {"resolution", "map side, " + range(bake::kResolutionRange) + " (default 512)"},
-                                                          {"max-distance", "model units (default: half the bounding-sphere radius)"},
-                                                          {"falloff", "none (default) or linear"},
-                                                          {"mode", "auto (default), texture or vertex"},
-                                                          {"seed", "(default 0)"},
-                                                          {"dilate", "texels, " + range(bake::kDilateRange) + " (default 4)"}};
-  std::vector<std::pair<std::string, CLI::Option*>> given;
-  for (const auto& [name, help] : settings) given.emplace_back(name, app.add_option(std::string("--") + name, values[name], help));
+  std::map<std::string_view, std::string> texts;
+  std::vector<std::pair<const bake::SettingDescription*, CLI::Option*>> given;
+  for (const bake::SettingDescription& d : bake::userSettings())
+    given.emplace_back(&d, app.add_option("--" + std::string(d.flag), texts[d.flag], std::string(d.help) + "; " + bake::rangeAndDefault(d))
+                               ->type_name(typeName(d)));
   app.add_option("--bit-depth", r.bitDepth, "PNG depth; EXR is 32-bit float")->check(CLI::IsMember({8, 16}))->capture_default_str();
   app.add_option("--cache-dir", r.cacheDir, "the bake cache's parent folder");
   if (parseArguments(app, args)) return std::nullopt;
-  for (const auto& [name, option] : given)
-    if (option->count()) setBakeOption(r.settings, name, values[name], "--" + name);
+  for (const auto& [d, option] : given)
+    if (option->count()) bake::setFromText(r.settings, *d, texts[d->flag], "--" + std::string(d->flag));
   return r;
 }
 
@@ -83,12 +90,7 @@ std::string mapPath(const std::string& output, const std::string& material, int 
 }
 
 void checkBakeArgs(const BakeArgs& args, OutputKind kind) {
-  try {
-    bake::checkSettings(bakeSettingsOf(args.settings));
-  } catch (const bake::BakeError& e) {
-    throw InputError("--" + e.field, e.what());
-  }
-  if (kind != OutputKind::Glb && args.settings.mode == BakeSettings::Mode::Vertex)
+  if (kind != OutputKind::Glb && args.settings.mode == bake::Mode::Vertex)
     throw InputError("--mode", "vertex values cannot be written as an image; write a .glb");
 }
 

@@ -3,7 +3,6 @@
 # and a sweep's manifest lines, which the command line reads and the manifest fuzz target
 # replays (the fuzz targets link libraries, not the executable).
 add_library(lucent_pipeline STATIC
-  number_text.cpp
   thickness_bakes.cpp
   redis_bake_store.cpp
   scene_render.cpp

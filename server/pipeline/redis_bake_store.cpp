@@ -7,7 +7,7 @@
 #include <hiredis/hiredis.h>
 
 #include "core/error.h"
-#include "pipeline/number_text.h"
+#include "core/number_text.h"
 #include "pipeline/socket_wait.h"
 
 namespace lucent {

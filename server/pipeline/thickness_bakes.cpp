@@ -9,7 +9,6 @@
 #include "core/error.h"
 #include "core/recently_used.h"
 #include "image/image_output.h"
-#include "pipeline/number_text.h"
 
 namespace lucent {
 namespace {
@@ -126,51 +125,6 @@ void attachVertexValues(Model& model, const MaterialBake& b) {
   }
 }
 
-bake::Settings bakeSettingsOf(const BakeSettings& s) {
-  bake::Settings b;
-  b.mode = s.mode == BakeSettings::Mode::Texture  ? bake::Mode::Texture
-           : s.mode == BakeSettings::Mode::Vertex ? bake::Mode::Vertex
-                                                  : bake::Mode::Auto;
-  b.resolution = s.resolution;
-  b.samples = s.samples;
-  b.maxDistance = s.maxDistance;
-  b.falloff = s.falloff == BakeSettings::Falloff::Linear ? bake::Falloff::Linear : bake::Falloff::None;
-  b.law = s.law == BakeSettings::Law::Transmittance ? bake::Law::Transmittance : bake::Law::Occlusion;
-  b.meanFreePath = s.meanFreePath;
-  b.seed = s.seed;
-  b.dilate = s.dilate;
-  return b;
-}
-
-void setBakeOption(BakeSettings& s, const std::string& name, const std::string& value, const std::string& where) {
-  auto within = [&](bake::SettingRange range) { return parseNumber<int>(where, value, range.min, range.max); };
-  if (name == "samples")
-    s.samples = within(bake::kSamplesRange);
-  else if (name == "resolution")
-    s.resolution = within(bake::kResolutionRange);
-  else if (name == "max-distance")
-    s.maxDistance = parseNumberAbove(where, value, 0, bake::kMaxDistanceLimit);  // the schema's exclusiveMinimum
-  else if (name == "seed")
-    s.seed = parseNumber<uint32_t>(where, value, 0, 4294967295.0);
-  else if (name == "dilate")
-    s.dilate = within(bake::kDilateRange);
-  else if (name == "mode") {
-    if (value == "auto")
-      s.mode = BakeSettings::Mode::Auto;
-    else if (value == "texture")
-      s.mode = BakeSettings::Mode::Texture;
-    else if (value == "vertex")
-      s.mode = BakeSettings::Mode::Vertex;
-    else
-      throw InputError(where, "expects auto, texture or vertex, got '" + value + "'");
-  } else if (name == "falloff") {
-    if (value != "none" && value != "linear") throw InputError(where, "expects none or linear, got '" + value + "'");
-    s.falloff = value == "linear" ? BakeSettings::Falloff::Linear : BakeSettings::Falloff::None;
-  } else {
-    throw InputError(where, "unknown bake setting");
-  }
-}
-
 std::vector<int> materialsToBake(const Model& model, const std::vector<std::string>& names, const std::string& modelName,
                                  const std::string& namesWhere) {
   const std::vector<bool> drawn = model.materialsWithTriangles();
@@ -209,7 +163,7 @@ ThicknessBakes::Geometry& ThicknessBakes::geometry(const std::shared_ptr<const M
   return geometries_.front();
 }
 
-MaterialBake ThicknessBakes::bakeMaterial(const std::shared_ptr<const Model>& model, int material, const BakeSettings& settings,
+MaterialBake ThicknessBakes::bakeMaterial(const std::shared_ptr<const Model>& model, int material, const bake::Settings& settings,
                                           const std::function<void(double)>& progress) {
   std::lock_guard lock(mutex_);
   return bakeLocked(model, material, settings, progress);
@@ -231,10 +185,10 @@ std::optional<bake::BakeResult> ThicknessBakes::cached(const std::string& key, c
   return hit;
 }
 
-MaterialBake ThicknessBakes::bakeLocked(const std::shared_ptr<const Model>& model, int material, const BakeSettings& settings,
+MaterialBake ThicknessBakes::bakeLocked(const std::shared_ptr<const Model>& model, int material, const bake::Settings& settings,
                                         const std::function<void(double)>& progress) {
   Geometry& g = geometry(model);
-  bake::Settings s = bakeSettingsOf(settings);
+  bake::Settings s = settings;
   s.maxRays = maxRays_;
   MaterialBake b;
   b.material = material;
@@ -293,7 +247,7 @@ BakedScene ThicknessBakes::apply(const std::shared_ptr<const Model>& model, Reso
   std::lock_guard lock(mutex_);
   const std::string& hash = geometry(model).hash;
   std::string keys;
-  for (int i : needed) keys += bake::cacheKey(hash, i, bakeSettingsOf(scene.materials[i].translucency->bake)) + ";";
+  for (int i : needed) keys += bake::cacheKey(hash, i, scene.materials[i].translucency->bake) + ";";
   Derived* d = findAndRaise(derived_, [&](const Derived& d) { return d.source == model && d.keys == keys; });
   out.reused = d != nullptr;
   if (!d) {

@@ -41,8 +41,6 @@ BakeGeometry bakeGeometryOf(const Model& model);
 // material, as a mesh written back to glTF does (gltf_writer.h).
 std::vector<float> modelVertexValues(const Model& model, const BakeGeometry& geometry, const bake::BakeResult& result, int material);
 
-bake::Settings bakeSettingsOf(const BakeSettings& s);
-
 struct MaterialBake {
   int material = 0;
   std::string name;
@@ -55,10 +53,6 @@ struct MaterialBake {
 // (meshes that name the same accessors), its primitives first get a copy of its vertices and
 // their indices, once a geometry, so that the values stay the material's.
 void attachVertexValues(Model& model, const MaterialBake& bake);
-
-// One bake setting by its command-line / query name (samples, resolution, max-distance,
-// seed, dilate, mode, falloff); InputError at `where` for a value out of range.
-void setBakeOption(BakeSettings& s, const std::string& name, const std::string& value, const std::string& where);
 
 // The materials to bake: those named, or every one that draws a triangle. `namesWhere` is where
 // the names were given, for errors ("--material" on the command line, "?material" over HTTP).
@@ -102,7 +96,7 @@ class ThicknessBakes {
 
   // One material's bake through the cache (the `lucent bake` command uses it directly);
   // `progress` may throw to stop the bake (the service's throws Cancelled).
-  MaterialBake bakeMaterial(const std::shared_ptr<const Model>& model, int material, const BakeSettings& settings,
+  MaterialBake bakeMaterial(const std::shared_ptr<const Model>& model, int material, const bake::Settings& settings,
                             const std::function<void(double)>& progress = {});
 
  private:
@@ -121,7 +115,7 @@ class ThicknessBakes {
   // The entry for `key` from the disk cache, else the shared one (copied to disk), if it fits
   // the geometry; one that does not is a miss, logged once.
   std::optional<bake::BakeResult> cached(const std::string& key, const Geometry& g, const bake::Settings& settings);
-  MaterialBake bakeLocked(const std::shared_ptr<const Model>& model, int material, const BakeSettings& settings,
+  MaterialBake bakeLocked(const std::shared_ptr<const Model>& model, int material, const bake::Settings& settings,
                           const std::function<void(double)>& progress);
   Derived makeDerived(const std::shared_ptr<const Model>& model, const std::string& keys, const std::vector<MaterialBake>& bakes);
 

@@ -4,12 +4,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/bake_settings.h"
 #include "core/content_hash.h"
 #include "core/elapsed.h"
+#include "core/number_text.h"
 #include "gltf/gltf_loader.h"
 #include "gltf/gltf_writer.h"
 #include "image/image_output.h"
-#include "pipeline/number_text.h"
 #include "pipeline/scene_render.h"
 #include "pipeline/turntable.h"
 #include "scene/resolved_scene.h"
@@ -19,6 +20,13 @@ namespace lucent {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// A bake setting given as a query parameter, by its flag's name (bake_settings.h).
+void setBakeSetting(bake::Settings& settings, const std::string& name, const std::string& value) {
+  const bake::SettingDescription* d = bake::settingFlagged(name);
+  if (!d) throw InputError("?" + name, "is not a bake setting, nor material or format");
+  bake::setFromText(settings, *d, value, "?" + name);
+}
 
 RendererOptions rendererOptions(const ServiceOptions& o) {
   RendererOptions r;
@@ -245,7 +253,7 @@ ServiceResponse RenderService::bake(const ServiceRequest& request, const Cancell
   ServiceResponse out;
   Loaded l = load(request, false, cancel);
   out.cache["model"] = l.cacheHit ? "hit" : "miss";
-  BakeSettings settings;
+  bake::Settings settings;
   std::vector<std::string> names;
   std::string format = "png";
   for (const auto& [name, value] : request.query) {
@@ -254,7 +262,7 @@ ServiceResponse RenderService::bake(const ServiceRequest& request, const Cancell
     else if (name == "format")
       format = value;
     else if (name != "width" && name != "height")
-      setBakeOption(settings, name, value, "?" + name);
+      setBakeSetting(settings, name, value);
   }
   if (format != "png" && format != "exr" && format != "glb") throw InputError("?format", "expects png, exr or glb, got '" + format + "'");
   const std::vector<int> materials = materialsToBake(*l.model, names, l.modelName, "?material");
@@ -266,7 +274,7 @@ ServiceResponse RenderService::bake(const ServiceRequest& request, const Cancell
     try {
       results.push_back(bakes_.bakeMaterial(l.model, m, settings, [&](double) { cancel.check(); }));
     } catch (const bake::BakeError& e) {
-      throw InputError("?" + e.field, "cannot bake material '" + l.model->materials[m].name + "': " + e.what(),
+      throw InputError("?" + bake::flagOf(e.field), "cannot bake material '" + l.model->materials[m].name + "': " + e.what(),
                        e.overBudget ? InputErrorKind::TooLarge : InputErrorKind::Unrenderable);
     }
     metrics_.countCache("bake", results.back().cacheHit);

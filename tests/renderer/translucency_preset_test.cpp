@@ -62,7 +62,7 @@ TEST(TranslucencyPreset, ABakeGivenBesideItMergesIntoItsBake) {
   const Translucency t = translucencyOf({{"preset", "marble"}, {"thickness", {{"bake", {{"samples", 256}, {"mode", "vertex"}}}}}});
   const auto& bake = std::get<ThicknessBake>(*t.thickness).settings;
   EXPECT_EQ(bake.samples, 256);
-  EXPECT_EQ(bake.mode, BakeSettings::Mode::Vertex);
+  EXPECT_EQ(bake.mode, bake::Mode::Vertex);
   EXPECT_EQ(bake.maxDistance, std::optional<double>(marble["thickness"]["bake"]["maxDistance"].get<double>()));
 }
 

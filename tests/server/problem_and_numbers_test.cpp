@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "pipeline/number_text.h"
+#include "core/number_text.h"
 #include "service/problem.h"
 
 namespace lucent {
@@ -34,10 +34,9 @@ TEST(NumberText, TheWholeTextMustBeTheNumberInItsRange) {
   EXPECT_EQ(parseInteger("--n", "42", 1, 100), 42u);
   for (const char* bad : {"", "4x", "x4", "-1", "0", "101", "1e2", " 5", "99999999999999999999999"})
     EXPECT_THROW(parseInteger("--n", bad, 1, 100), InputError) << bad;
-  EXPECT_DOUBLE_EQ(parseNumber<double>("?d", "0.25", 0, 1), 0.25);
-  for (const char* bad : {"nan", "inf", "1.5", "-0.1", "0.5x", " 0.5"})
-    EXPECT_THROW(parseNumber<double>("?d", bad, 0, 1), InputError) << bad;
-  EXPECT_THROW(parseNumber<int>("?i", "2.5", 0, 10), InputError) << "an int must be whole";
+  EXPECT_EQ(finiteNumber("0.25"), 0.25);
+  EXPECT_EQ(finiteNumber("-1e-3"), -1e-3);
+  for (const char* bad : {"", "nan", "inf", "1e999", "0.5x", " 0.5", "x"}) EXPECT_EQ(finiteNumber(bad), std::nullopt) << bad;
 }
 
 TEST(NumberText, TheErrorNamesTheFlagAndTheRange) {

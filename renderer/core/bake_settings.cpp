@@ -1,0 +1,237 @@
+#include "core/bake_settings.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/invariant.h"
+#include "core/number_text.h"
+
+namespace lucent::bake {
+namespace {
+
+using json = nlohmann::json;
+
+// The choices in the order of their enum's values.
+constexpr std::string_view kModes[] = {"auto", "texture", "vertex"};
+constexpr std::string_view kFalloffs[] = {"none", "linear"};
+constexpr std::string_view kLaws[] = {"occlusion", "transmittance"};
+// The longest length a scene, a flag or a query may give, the schema's maximum: far past any
+// model, and small enough that a ray's far end stays finite.
+constexpr double kLongestLength = 1e15;
+
+template <auto member>
+json getNumber(const Settings& s) {
+  return s.*member;
+}
+template <auto member>
+void setNumber(Settings& s, const json& v) {
+  v.get_to(s.*member);
+}
+
+template <auto member, const auto& choices>
+json getChoice(const Settings& s) {
+  return choices[static_cast<size_t>(s.*member)];
+}
+template <auto member, const auto& choices>
+void setChoice(Settings& s, const json& v) {
+  const auto at = std::find(std::begin(choices), std::end(choices), v.get<std::string>());
+  s.*member = static_cast<std::remove_reference_t<decltype(s.*member)>>(at - std::begin(choices));
+}
+
+json getMaxDistance(const Settings& s) { return s.maxDistance ? json(*s.maxDistance) : json(nullptr); }
+void setMaxDistance(Settings& s, const json& v) { s.maxDistance = v.is_null() ? std::nullopt : std::optional<double>(v.get<double>()); }
+json getMeanFreePath(const Settings& s) { return {s.meanFreePath.r, s.meanFreePath.g, s.meanFreePath.b}; }
+void setMeanFreePath(Settings& s, const json& v) { s.meanFreePath = {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}; }
+
+using enum SettingKind;
+const SettingDescription kSettings[] = {
+    {"mode", "mode", Choice, 0, 0, kModes,
+     "texture: a map over TEXCOORD_0; vertex: a value a vertex; auto: texture where the UVs exist and do not overlap",
+     &getChoice<&Settings::mode, kModes>, &setChoice<&Settings::mode, kModes>},
+    {"resolution",
+     "resolution",
+     Integer,
+     16,
+     8192,
+     {},
+     "the side of the baked map in texels (texture mode)",
+     &getNumber<&Settings::resolution>,
+     &setNumber<&Settings::resolution>},
+    {"samples", "samples", Integer, 1, 65536, {}, "rays a texel or vertex", &getNumber<&Settings::samples>, &setNumber<&Settings::samples>},
+    {"maxDistance",
+     "max-distance",
+     Length,
+     0,
+     kLongestLength,
+     {},
+     "the longest ray; unset: half the radius of the bounding sphere",
+     &getMaxDistance,
+     &setMaxDistance},
+    {"falloff", "falloff", Choice, 0, 0, kFalloffs, "a hit's weight by its distance: none, or linear (0 at max-distance)",
+     &getChoice<&Settings::falloff, kFalloffs>, &setChoice<&Settings::falloff, kFalloffs>},
+    {"law", "law", Choice, 0, 0, kLaws,
+     "occlusion: the fraction of rays that meet a surface; transmittance: exp(-d / mean-free-path) through the medium",
+     &getChoice<&Settings::law, kLaws>, &setChoice<&Settings::law, kLaws>},
+    {"meanFreePath",
+     "mean-free-path",
+     Lengths,
+     0,
+     kLongestLength,
+     {},
+     "the transmittance law's distance to 1/e, R,G,B",
+     &getMeanFreePath,
+     &setMeanFreePath},
+    {"seed",
+     "seed",
+     Integer,
+     0,
+     4294967295.0,
+     {},
+     "seed of the ray directions (the same seed, the same map)",
+     &getNumber<&Settings::seed>,
+     &setNumber<&Settings::seed>},
+    {"dilate",
+     "dilate",
+     Integer,
+     0,
+     64,
+     {},
+     "texels by which each UV island is grown",
+     &getNumber<&Settings::dilate>,
+     &setNumber<&Settings::dilate>},
+};
+
+std::string numberText(double v) {
+  std::ostringstream text;
+  text << std::setprecision(15) << v;  // 4294967295 whole, 1e+15 short
+  return text.str();
+}
+
+bool isLength(const SettingDescription& d, const json& v) {
+  return v.is_number() && v.get<double>() > 0 && v.get<double>() <= d.max;  // not NaN: the comparisons fail
+}
+
+// What a value of the setting is, as an error says it.
+std::string expected(const SettingDescription& d) {
+  switch (d.kind) {
+    case Integer: return "an integer from " + numberText(d.min) + " to " + numberText(d.max);
+    case Length: return "a number above 0 and at most " + numberText(d.max);
+    case Lengths: return "one number or three (R,G,B), each above 0 and at most " + numberText(d.max);
+    case Choice: {
+      std::string out;
+      for (size_t i = 0; i < d.choices.size(); ++i)
+        out += (i == 0 ? "" : i + 1 == d.choices.size() ? " or " : ", ") + std::string(d.choices[i]);
+      return out;
+    }
+  }
+  invariantViolated("a known SettingKind", std::string(d.name), __FILE__, __LINE__);
+}
+
+bool accepts(const SettingDescription& d, const json& v) {
+  switch (d.kind) {
+    case Integer:
+      return v.is_number() && v.get<double>() >= d.min && v.get<double>() <= d.max && v.get<double>() == std::floor(v.get<double>());
+    case Length: return isLength(d, v) || (v.is_null() && d.get(Settings{}).is_null());
+    case Lengths: return v.is_array() && v.size() == 3 && std::all_of(v.begin(), v.end(), [&](const json& c) { return isLength(d, c); });
+    case Choice: return v.is_string() && std::find(d.choices.begin(), d.choices.end(), v.get<std::string>()) != d.choices.end();
+  }
+  invariantViolated("a known SettingKind", std::string(d.name), __FILE__, __LINE__);
+}
+
+// The text as the schema's form: a number, three numbers ("D" is all three), or a string.
+json fromText(const SettingDescription& d, const std::string& text) {
+  if (d.kind == Choice) return text;
+  if (d.kind != Lengths) {
+    const std::optional<double> v = finiteNumber(text);
+    return v ? json(*v) : json(text);
+  }
+  json channels = json::array();
+  for (size_t start = 0;;) {
+    const size_t comma = text.find(',', start);
+    const std::string part = text.substr(start, comma - start);
+    const std::optional<double> v = finiteNumber(part);
+    channels.push_back(v ? json(*v) : json(part));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (channels.size() == 1) channels = {channels[0], channels[0], channels[0]};
+  return channels;
+}
+
+// A setting's value as its flag takes it: 512, auto, 0.001,0.001,0.001.
+std::string asText(const json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (!v.is_array()) return numberText(v.get<double>());
+  std::string out;
+  for (const json& c : v) out += (out.empty() ? "" : ",") + numberText(c.get<double>());
+  return out;
+}
+
+}  // namespace
+
+std::span<const SettingDescription> userSettings() { return kSettings; }
+
+const SettingDescription* settingNamed(std::string_view name) {
+  for (const SettingDescription& d : kSettings)
+    if (d.name == name) return &d;
+  return nullptr;
+}
+
+const SettingDescription* settingFlagged(std::string_view flag) {
+  for (const SettingDescription& d : kSettings)
+    if (d.flag == flag) return &d;
+  return nullptr;
+}
+
+std::string flagOf(const std::string& name) {
+  const SettingDescription* d = settingNamed(name);
+  return d ? std::string(d->flag) : name;
+}
+
+std::optional<std::string> problemWith(const SettingDescription& d, const json& value) {
+  if (accepts(d, value)) return std::nullopt;
+  return "expects " + expected(d);
+}
+
+std::optional<std::pair<const SettingDescription*, std::string>> firstProblem(const Settings& s) {
+  for (const SettingDescription& d : kSettings) {
+    const json value = d.get(s);
+    if (const std::optional<std::string> problem = problemWith(d, value))
+      return std::pair{&d, std::string(d.name) + " " + *problem + ", got " + value.dump()};
+  }
+  return std::nullopt;
+}
+
+void setFromText(Settings& s, const SettingDescription& d, const std::string& text, const std::string& where) {
+  const json value = fromText(d, text);
+  if (const std::optional<std::string> problem = problemWith(d, value)) throw InputError(where, *problem + ", got '" + text + "'");
+  d.set(s, value);
+}
+
+std::string rangeAndDefault(const SettingDescription& d) {
+  const json fallback = d.get(Settings{});
+  return expected(d) + (d.kind == Length || d.kind == Lengths ? ", in the model's units" : "") +
+         (fallback.is_null() ? "" : "; default " + asText(fallback));
+}
+
+void lengthsInModelUnits(Settings& s, double metresPerUnit) {
+  const auto inModelUnits = [&](const json& metres) { return metres.is_null() ? metres : json(metres.get<double>() / metresPerUnit); };
+  for (const SettingDescription& d : kSettings) {
+    json value = d.get(s);
+    if (d.kind == Length) d.set(s, inModelUnits(value));
+    if (d.kind != Lengths) continue;
+    for (json& channel : value) channel = inModelUnits(channel);
+    d.set(s, value);
+  }
+}
+
+const char* modeName(Mode m) { return kModes[static_cast<size_t>(m)].data(); }
+
+}  // namespace lucent::bake
