@@ -68,7 +68,7 @@ add_subdirectory(fuzz)
 # The service's pieces on their own: no process, no HTTP.
 add_executable(server_tests server/worker_pool_test.cpp server/model_cache_test.cpp server/problem_and_numbers_test.cpp
                             server/redis_bake_store_test.cpp server/browser_policy_test.cpp
-                            server/idle_connections_test.cpp server/bake_geometry_test.cpp)
+                            server/idle_connections_test.cpp server/bake_geometry_test.cpp server/bake_output_test.cpp)
 target_include_directories(server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(server_tests PRIVATE lucent_service PkgConfig::HTTPLIB GTest::gtest_main)
 gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60)

@@ -12,8 +12,8 @@
 #include "cli/command_line.h"
 #include "core/file_resolver.h"
 #include "gltf/gltf_loader.h"
-#include "gltf/gltf_writer.h"
 #include "image/image_output.h"
+#include "pipeline/bake_output.h"
 #include "pipeline/thickness_bakes.h"
 
 namespace lucent {
@@ -66,15 +66,11 @@ std::optional<BakeArgs> parseBakeArgs(const std::vector<std::string>& args) {
   return r;
 }
 
-enum class OutputKind { Glb, Png, Exr };
-
-OutputKind outputKind(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".glb") return OutputKind::Glb;
-  if (ext == ".png") return OutputKind::Png;
-  if (ext == ".exr") return OutputKind::Exr;
-  throw InputError("-o", "the output must end in .glb, .png or .exr, got '" + path + "'");
+BakeOutput outputOf(const std::string& path) {
+  const std::string extension = fs::path(path).extension().string();
+  const std::optional<BakeOutput> output = bakeOutputNamed(extension.empty() ? "" : extension.substr(1));
+  if (!output) throw InputError("-o", "the output must end in .glb, .png or .exr, got '" + path + "'");
+  return *output;
 }
 
 std::string fileSafe(const std::string& name, int index) {
@@ -89,8 +85,8 @@ std::string mapPath(const std::string& output, const std::string& material, int 
   return (p.parent_path() / (p.stem().string() + "-" + fileSafe(material, index) + p.extension().string())).string();
 }
 
-void checkBakeArgs(const BakeArgs& args, OutputKind kind) {
-  if (kind != OutputKind::Glb && args.settings.mode == bake::Mode::Vertex)
+void checkBakeArgs(const BakeArgs& args, BakeOutput output) {
+  if (output != BakeOutput::Glb && args.settings.mode == bake::Mode::Vertex)
     throw InputError("--mode", "vertex values cannot be written as an image; write a .glb");
 }
 
@@ -123,16 +119,15 @@ std::vector<MaterialBake> bakeEach(const std::shared_ptr<const Model>& model, co
 }
 
 // One map a material (PNG or EXR; texture bakes only), named after it when there are several.
-std::string writeMaps(const std::vector<MaterialBake>& results, const BakeArgs& args, OutputKind kind) {
+// Every map is encoded before the first is written: a bake per vertex among them writes none.
+std::string writeMaps(const std::vector<MaterialBake>& results, const BakeArgs& args, BakeOutput output) {
+  std::vector<std::pair<std::string, std::vector<uint8_t>>> files;
   for (const MaterialBake& b : results)
-    if (b.result.mode != bake::Mode::Texture)
-      throw InputError(args.input,
-                       "material '" + b.name + "' was baked per vertex (" + b.result.reason + "): write a .glb to keep its values");
+    files.emplace_back(mapPath(args.output, b.name, b.material, results.size() > 1),
+                       thicknessMapFile(b, output, args.bitDepth, args.input, "write a .glb"));
   std::string written;
-  for (const MaterialBake& b : results) {
-    const std::string path = mapPath(args.output, b.name, b.material, results.size() > 1);
-    writeMap(b.result.map, b.result.resolution, kind == OutputKind::Exr ? ImageFormat::Exr : ImageFormat::Png,
-             kind == OutputKind::Exr ? 32 : args.bitDepth, path, b.result.channels);
+  for (const auto& [path, bytes] : files) {
+    writeFileAtomically(path, bytes);
     written += (written.empty() ? "" : ", ") + path;
   }
   return written;
@@ -164,8 +159,8 @@ int bakeCommand(const std::vector<std::string>& argv) {
   const std::optional<BakeArgs> parsed = parseBakeArgs(argv);
   if (!parsed) return 0;
   const BakeArgs& args = *parsed;
-  const OutputKind kind = outputKind(args.output);
-  checkBakeArgs(args, kind);
+  const BakeOutput output = outputOf(args.output);
+  checkBakeArgs(args, output);
 
   Warnings warnings;
   const std::vector<uint8_t> bytes = readFile(args.input);
@@ -174,10 +169,10 @@ int bakeCommand(const std::vector<std::string>& argv) {
   const std::vector<MaterialBake> results = bakeEach(model, materialsToBake(*model, args.materials, args.input, "--material"), args);
 
   std::string written = args.output;
-  if (kind == OutputKind::Glb)
-    writeFileAtomically(args.output, glbWithThickness(bytes, args.input, files, *model, attachmentsOf(results), warnings));
+  if (output == BakeOutput::Glb)
+    writeFileAtomically(args.output, modelWithBakes(bytes, args.input, files, *model, results, warnings));
   else
-    written = writeMaps(results, args, kind);
+    written = writeMaps(results, args, output);
   printWarnings(warnings);
   printSummary(results, written);
   return 0;

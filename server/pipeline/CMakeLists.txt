@@ -4,6 +4,7 @@
 # replays (the fuzz targets link libraries, not the executable).
 add_library(lucent_pipeline STATIC
   thickness_bakes.cpp
+  bake_output.cpp
   redis_bake_store.cpp
   scene_render.cpp
   turntable.cpp

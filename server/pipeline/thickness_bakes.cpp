@@ -145,13 +145,6 @@ std::vector<int> materialsToBake(const Model& model, const std::vector<std::stri
   return out;
 }
 
-std::vector<ThicknessAttachment> attachmentsOf(const std::vector<MaterialBake>& bakes) {
-  std::vector<ThicknessAttachment> out;
-  for (const MaterialBake& b : bakes)
-    out.push_back({b.material, b.result.resolution, b.result.channels, b.result.map, b.result.vertexValues});
-  return out;
-}
-
 ThicknessBakes::Geometry& ThicknessBakes::geometry(const std::shared_ptr<const Model>& model) {
   if (auto* g = findAndRaise(geometries_, [&](const Geometry& g) { return g.model == model; })) return *g;
   Geometry g;

@@ -59,9 +59,6 @@ void attachVertexValues(Model& model, const MaterialBake& bake);
 std::vector<int> materialsToBake(const Model& model, const std::vector<std::string>& names, const std::string& modelName,
                                  const std::string& namesWhere);
 
-// The bakes as the glTF writer takes them.
-std::vector<ThicknessAttachment> attachmentsOf(const std::vector<MaterialBake>& bakes);
-
 struct BakedScene {
   std::shared_ptr<const Model> model;  // the input, or a copy carrying the baked thickness
   ResolvedScene scene;                 // every Bake thickness replaced by Texture or Vertex

@@ -9,8 +9,8 @@
 #include "core/elapsed.h"
 #include "core/number_text.h"
 #include "gltf/gltf_loader.h"
-#include "gltf/gltf_writer.h"
 #include "image/image_output.h"
+#include "pipeline/bake_output.h"
 #include "pipeline/scene_render.h"
 #include "pipeline/turntable.h"
 #include "scene/resolved_scene.h"
@@ -264,7 +264,8 @@ ServiceResponse RenderService::bake(const ServiceRequest& request, const Cancell
     else if (name != "width" && name != "height")
       setBakeSetting(settings, name, value);
   }
-  if (format != "png" && format != "exr" && format != "glb") throw InputError("?format", "expects png, exr or glb, got '" + format + "'");
+  const std::optional<BakeOutput> output = bakeOutputNamed(format);
+  if (!output) throw InputError("?format", "expects png, exr or glb, got '" + format + "'");
   const std::vector<int> materials = materialsToBake(*l.model, names, l.modelName, "?material");
   out.timings.push_back({"parse", msSince(start)});
 
@@ -283,24 +284,18 @@ ServiceResponse RenderService::bake(const ServiceRequest& request, const Cancell
   out.cache["bake"] = std::all_of(results.begin(), results.end(), [](const MaterialBake& b) { return b.cacheHit; }) ? "hit" : "miss";
 
   const auto encodeStart = Clock::now();
-  if (format == "glb") {
+  if (*output == BakeOutput::Glb) {
     Warnings warnings;
-    out.body = glbWithThickness(l.modelBytes(), l.modelName, l.modelFiles(request), *l.model, attachmentsOf(results), warnings);
-    out.contentType = "model/gltf-binary";
+    out.body = modelWithBakes(l.modelBytes(), l.modelName, l.modelFiles(request), *l.model, results, warnings);
   } else {
     if (results.size() != 1)
       throw InputError(
           "?material",
           "the model has " + std::to_string(results.size()) + " materials to bake: name one with ?material=NAME, or ask for ?format=glb",
           InputErrorKind::Unrenderable);
-    const bake::BakeResult& r = results[0].result;
-    if (r.mode != bake::Mode::Texture)
-      throw InputError("?format", "material '" + results[0].name + "' was baked per vertex (" + r.reason + "): ask for ?format=glb",
-                       InputErrorKind::Unrenderable);
-    const ImageFormat f = format == "exr" ? ImageFormat::Exr : ImageFormat::Png;
-    out.body = encodeMap(r.map, r.resolution, f, f == ImageFormat::Exr ? 32 : 16, r.channels);
-    out.contentType = mimeType(f);
+    out.body = thicknessMapFile(results[0], *output, 16, "?format", "ask for ?format=glb");
   }
+  out.contentType = mediaType(*output);
   out.timings.push_back({"encode", msSince(encodeStart)});
   out.timings.push_back({"total", msSince(start)});
   for (const auto& [stage, ms] : out.timings) metrics_.observeStage(stage, ms / 1000);
