@@ -46,7 +46,7 @@ TEST(BakeOutput, ABakePerVertexHasNoMapAndTheErrorSaysHowToKeepIt) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.problems()[0].pointer, "?format");
-    EXPECT_EQ(std::string(e.what()).find("material 'skin' was baked per vertex (no TEXCOORD_0): ask for ?format=glb to keep its values"),
+    EXPECT_NE(std::string(e.what()).find("material 'skin' was baked per vertex (no TEXCOORD_0): ask for ?format=glb to keep its values"),
               std::string::npos)
         << e.what();
   }
