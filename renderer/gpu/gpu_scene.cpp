@@ -213,6 +213,7 @@ void GpuScene::discardPending() {
       continue;
     }
     imageByKey_.erase(p.key);
+    LUCENT_CHECK(decodedBytes_ >= p.bytes, "the decoded bytes counted include each pending image's");
     decodedBytes_ -= p.bytes;
   }
   std::erase_if(textureByKey_, [&](const auto& entry) { return size_t(entry.second) >= firstPendingTexture_; });

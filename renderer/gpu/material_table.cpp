@@ -166,6 +166,7 @@ std::vector<gpu::MaterialData> materialTableOf(GpuScene& gpu, const ResolvedScen
                                                const FileResolver& files, const TextureLimits& limits, const Cancellation& cancel) {
   const Model& model = gpu.model();
   const std::vector<bool> drawn = model.drawnMaterials();
+  LUCENT_CHECK(scene.materials.size() == model.materials.size(), "the scene resolves each of the model's materials, in its order");
   std::vector<gpu::MaterialData> table(model.materials.size());
   for (size_t i = 0; i < model.materials.size(); ++i) {
     if (!drawn[i]) continue;

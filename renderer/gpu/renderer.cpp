@@ -463,6 +463,7 @@ Renderer::~Renderer() = default;
 
 RenderedFrame Renderer::render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& files,
                                const Cancellation& cancel) {
+  LUCENT_CHECK(scene.lights.size() <= gpu::MAX_LIGHTS, "a resolved scene keeps at most MAX_LIGHTS lights (the schema, resolveLights)");
   return impl_->render(model, scene, files, cancel);
 }
 

@@ -7,6 +7,7 @@
 
 #include "core/elapsed.h"
 #include "core/error.h"
+#include "core/invariant.h"
 #include "core/recently_used.h"
 #include "image/image_output.h"
 
@@ -102,6 +103,8 @@ std::vector<float> modelVertexValues(const Model& model, const BakeGeometry& geo
 }
 
 void attachVertexValues(Model& model, const MaterialBake& b) {
+  LUCENT_CHECK(b.result.vertexValues.size() == model.vertices.size() * b.result.channels,
+               "a vertex bake holds a value a channel for each of the model's vertices (modelVertexValues)");
   std::set<uint32_t> others;  // the first vertices of the geometries other materials draw
   for (const Primitive& p : model.primitives)
     if (p.material != b.material) others.insert(p.firstVertex);

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <string>
 
+#include "core/invariant.h"
 #include "core/recently_used.h"
 
 namespace lucent {
@@ -34,6 +35,7 @@ class BytesBoundedCache {
     entries_.push_front({key, std::move(value), bytes});
     bytes_ += bytes;
     while (bytes_ > maxBytes_) {
+      LUCENT_CHECK(!entries_.empty() && bytes_ >= entries_.back().bytes, "the bytes counted are the entries' sum");
       bytes_ -= entries_.back().bytes;
       entries_.pop_back();
     }
