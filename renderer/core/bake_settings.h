@@ -43,6 +43,10 @@ struct Settings {
   bool operator==(const Settings&) const = default;
 };
 
+// The rays a bake may cast where a budget applies (`lucent render`, the service), by default:
+// about two minutes of rays on a 2-core machine, so a render never waits longer for a bake.
+inline constexpr uint64_t kDefaultMaxRays = 2'000'000'000;
+
 // What a setting's value is:
 // - Integer: a whole number from min to max;
 // - Length: a number above 0 and at most max, in the scene's metres (the flags' and the

@@ -72,11 +72,8 @@ class ThicknessBakes {
  public:
   // `cache` may be null (nothing persists between processes). `maxRays` bounds every bake
   // (0: no limit).
-  explicit ThicknessBakes(std::shared_ptr<bake::BakeCache> cache, uint64_t maxRays = kDefaultMaxBakeRays)
+  explicit ThicknessBakes(std::shared_ptr<bake::BakeCache> cache, uint64_t maxRays = bake::kDefaultMaxRays)
       : cache_(std::move(cache)), maxRays_(maxRays) {}
-
-  // About two minutes of rays on a 2-core machine: a render never waits longer for a bake.
-  static constexpr uint64_t kDefaultMaxBakeRays = 2'000'000'000;
 
   // Throws Cancelled from inside a bake when `cancel` fires (checked after every batch of rays).
   // `progress` (may be empty) hears each bake that casts rays: its material ("'skin'") and the

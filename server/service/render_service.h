@@ -15,21 +15,10 @@
 #include "service/model_cache.h"
 #include "service/model_store.h"
 #include "service/renderer_pool.h"
+#include "service/service_request.h"
 #include "service/uploaded_files.h"
 
 namespace lucent {
-
-struct ServiceLimits {
-  uint64_t maxBodyBytes = 64ull << 20;
-  int64_t maxPixels = 4096 * 4096;
-  uint64_t maxTriangles = 5'000'000;
-  uint64_t maxGeometryBytes = 1ull << 30;   // decoded geometry of a model (ModelLimits::maxDecodedBytes)
-  uint64_t maxTextureBytes = 512ull << 20;  // decoded, all textures of one model
-  size_t maxParts = 64;
-  int maxJsonDepth = 32;
-  int deadlineMs = 30'000;
-  uint64_t maxBakeRays = ThicknessBakes::kDefaultMaxBakeRays;
-};
 
 struct ServiceOptions {
   ServiceLimits limits;
@@ -41,20 +30,6 @@ struct ServiceOptions {
   bool validation = false;  // the Vulkan validation layer
   size_t renderers = 1;     // renderers made at most: one for each worker that renders at once
   DeviceChoice device = DeviceChoice::Cpu;
-};
-
-struct ServiceRequest {
-  std::optional<std::string> sceneJson;           // a scene; absent: `bareModel` as a thumbnail
-  std::optional<std::vector<uint8_t>> bareModel;  // model/gltf-binary body
-  UploadedFiles files;
-  std::multimap<std::string, std::string> query;  // width, height, format; bake settings (material repeats)
-};
-
-struct ServiceResponse {
-  std::vector<uint8_t> body;
-  std::string contentType;
-  std::vector<std::pair<std::string, double>> timings;  // stage -> ms, for Server-Timing
-  std::map<std::string, std::string> cache;             // cache -> "hit" | "miss" | "reused" | "none"
 };
 
 class RenderService {

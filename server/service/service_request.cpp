@@ -1,5 +1,7 @@
 #include "service/service_request.h"
 
+#include <httplib.h>
+
 #include "service/problem.h"
 
 namespace lucent {
