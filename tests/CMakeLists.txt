@@ -65,10 +65,17 @@ add_dependencies(e2e_tests lucent)
 gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")
 add_subdirectory(fuzz)
 
+# The pipeline on its own, linking only it (and what it links): no HTTP, no NLopt, no CLI11.
+add_executable(pipeline_tests pipeline/sweep_manifest_test.cpp pipeline/scene_overrides_test.cpp pipeline/model_files_test.cpp
+                              pipeline/bake_geometry_test.cpp pipeline/bake_output_test.cpp pipeline/redis_bake_store_test.cpp)
+target_compile_definitions(pipeline_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_ASSETS_DIR}")
+target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pipeline_tests PRIVATE lucent_pipeline GTest::gtest_main)
+gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
+
 # The service's pieces on their own: no process, no HTTP.
 add_executable(server_tests server/worker_pool_test.cpp server/model_cache_test.cpp server/problem_and_numbers_test.cpp
-                            server/redis_bake_store_test.cpp server/browser_policy_test.cpp
-                            server/idle_connections_test.cpp server/bake_geometry_test.cpp server/bake_output_test.cpp)
+                            server/browser_policy_test.cpp server/idle_connections_test.cpp)
 target_include_directories(server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(server_tests PRIVATE lucent_service PkgConfig::HTTPLIB GTest::gtest_main)
 gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60)

@@ -2,20 +2,17 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <future>
 #include <iostream>
 #include <map>
 #include <optional>
-#include <set>
 
 #include "cli/batch_render.h"
 #include "cli/cache_dir.h"
 #include "cli/command_line.h"
 #include "core/bounded_json.h"
 #include "core/file_resolver.h"
-#include "core/number_text.h"
 #include "gpu/process_settings.h"
 #include "gpu/renderer.h"
 #include "model/procedural_mesh.h"
@@ -231,67 +228,17 @@ BatchJob jobOfManifestLine(const std::string& line, const std::string& label, co
   return job;
 }
 
-// A task's share of a manifest (--shard I/N, or a Slurm job array's task).
-struct Shard {
-  uint64_t index = 0, count = 1;
-  std::string name() const { return std::to_string(index) + "/" + std::to_string(count); }
-};
-
-uint64_t shardNumber(const std::string& text, const std::string& where) { return parseInteger(where, text, 0, 1'000'000); }
-
-// --shard I/N, else the job array's task as Slurm names it (an array of consecutive ids, as
-// `sbatch --array=0-7` or `--array=1-8` makes), else the whole manifest.
-Shard shardOf(const RenderArgs& args) {
-  Shard s;
-  if (!args.shard.empty()) {
-    const size_t slash = args.shard.find('/');
-    if (slash == std::string::npos) throw InputError("--shard", "expects I/N (0 <= I < N), got '" + args.shard + "'");
-    s = {shardNumber(args.shard.substr(0, slash), "--shard"), shardNumber(args.shard.substr(slash + 1), "--shard")};
-  } else if (const char* id = std::getenv("SLURM_ARRAY_TASK_ID"), *count = std::getenv("SLURM_ARRAY_TASK_COUNT"); id && count) {
-    const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
-    const uint64_t first = min ? shardNumber(min, "SLURM_ARRAY_TASK_MIN") : 0, task = shardNumber(id, "SLURM_ARRAY_TASK_ID");
-    if (task < first) throw InputError("SLURM_ARRAY_TASK_ID", "is below SLURM_ARRAY_TASK_MIN");
-    s = {task - first, shardNumber(count, "SLURM_ARRAY_TASK_COUNT")};
-  }
-  if (s.count == 0 || s.index >= s.count)
-    throw InputError(args.shard.empty() ? "SLURM_ARRAY_TASK_ID" : "--shard",
-                     "shard " + s.name() + " is not one of N shards 0..N-1 (an array of ids with a step needs --shard)");
-  return s;
-}
-
-// Every non-blank line of the manifest is a job. Lines that are not jobs are refused together,
-// before anything is rendered: a sweep with a typo is fixed, not half run. A line is at most
-// kMaxManifestLine bytes (a scene with its data: URIs belongs in a file of its own). Every
-// task checks every line, so that all the tasks of a sharded sweep agree, then keeps its share.
+// The task's share of the manifest's lines, each a job (jobOfManifestLine); a shard beyond the
+// manifest's lines has none: it succeeds with nothing to do.
 std::vector<BatchJob> jobsOfManifest(const RenderArgs& args, const Shard& shard) {
-  constexpr size_t kMaxManifestLine = 16 << 20;
-  std::ifstream text(args.manifest);
-  if (!text) readFile(args.manifest);  // its error: missing, unreadable or not a file
   std::vector<BatchJob> jobs;
-  std::vector<Problem> problems;
-  std::set<std::string> outputs;
-  std::string line;
-  uint64_t index = 0;
-  for (int number = 1; std::getline(text, line); ++number) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const bool mine = index++ % shard.count == shard.index;
-    const std::string label = args.manifest + ":" + std::to_string(number);
-    try {
-      if (line.size() > kMaxManifestLine)
-        throw InputError(
-            label, "the line is " + std::to_string(line.size()) + " bytes; at most " + std::to_string(kMaxManifestLine) + " are allowed",
-            InputErrorKind::TooLarge);
-      BatchJob job = jobOfManifestLine(line, label, args);
-      if (!outputs.insert(job.output.path).second)
-        throw InputError(label + ": /output", "writes " + job.output.path + ", as an earlier line does");
-      if (mine) jobs.push_back(std::move(job));
-    } catch (const InputError& e) {
-      problems.insert(problems.end(), e.problems().begin(), e.problems().end());
-    }
-  }
-  if (!problems.empty()) throw InputError(problems);
-  if (index == 0) throw InputError(args.manifest, "has no lines to render");
-  return jobs;  // a shard beyond the manifest's lines has none: it succeeds with nothing to do
+  readManifest(args.manifest, shard, [&](const std::string& line, const std::string& label, bool mine) {
+    BatchJob job = jobOfManifestLine(line, label, args);
+    std::string output = job.output.path;
+    if (mine) jobs.push_back(std::move(job));
+    return output;
+  });
+  return jobs;
 }
 
 // A job whose file -o names, its name checked (against --format) before anything is read.
@@ -311,7 +258,7 @@ CommandJobs jobsOf(const RenderArgs& args) {
   if (!args.manifest.empty()) {
     if (!args.inputs.empty()) throw InputError(args.inputs.front(), "unexpected argument (--manifest names the renders)");
     if (args.outDir.empty()) throw InputError("--manifest", "needs --out-dir DIR");
-    const Shard shard = shardOf(args);
+    const Shard shard = shardOf(args.shard, [](const char* name) { return std::getenv(name); });
     return {jobsOfManifest(args, shard), shard};
   }
   if (!args.shard.empty()) throw InputError("--shard", "shares out a manifest's lines: it needs --manifest");

@@ -9,6 +9,8 @@ add_library(lucent_pipeline STATIC
   scene_render.cpp
   turntable.cpp
   render_request.cpp
+  scene_overrides.cpp
+  model_files.cpp
   sweep_manifest.cpp)
 target_include_directories(lucent_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(lucent_pipeline PUBLIC lucent_renderer lucent_baker PRIVATE PkgConfig::HIREDIS Threads::Threads)
