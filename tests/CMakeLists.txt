@@ -8,7 +8,17 @@ include(GoogleTest)
 
 set(LUCENT_ASSETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets)
 
-# The renderer library on its own: no CLI, no HTTP.
+# The renderer's layers that can be tested on their own, each linking only its library (and what
+# it links), so that the tests' links hold the layering too.
+add_executable(scene_tests scene/bake_settings_test.cpp scene/scene_schema_test.cpp scene/scene_validation_test.cpp
+                           scene/translucency_preset_test.cpp)
+target_link_libraries(scene_tests PRIVATE lucent_scene GTest::gtest_main)
+gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)
+add_executable(image_tests image/mip_chain_test.cpp image/png_encoder_test.cpp image/webp_encoder_test.cpp)
+target_link_libraries(image_tests PRIVATE lucent_image PkgConfig::WEBP PkgConfig::STB GTest::gtest_main)  # decoders to read back
+gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 60)
+
+# The renderer library on its own, its GPU layer with every layer beneath: no CLI, no HTTP.
 add_executable(renderer_tests
   renderer/gpu_test.cpp
   renderer/shading_reference.cpp
@@ -19,10 +29,6 @@ add_executable(renderer_tests
   renderer/shading_accuracy_test.cpp
   renderer/stress_test.cpp
   renderer/layer_test.cpp
-  renderer/scene_validation_test.cpp
-  renderer/scene_schema_test.cpp
-  renderer/translucency_preset_test.cpp
-  renderer/bake_settings_test.cpp
   renderer/model_test.cpp
   renderer/instancing_test.cpp
   renderer/finest_mip_level_test.cpp
@@ -33,9 +39,6 @@ add_executable(renderer_tests
   renderer/texture_sampling_test.cpp
   renderer/material_inputs_test.cpp
   renderer/compressed_geometry_test.cpp
-  renderer/png_encoder_test.cpp
-  renderer/mip_chain_test.cpp
-  renderer/webp_encoder_test.cpp
   renderer/environment_test.cpp)
 target_compile_definitions(renderer_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_ASSETS_DIR}")
 target_include_directories(renderer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,7 +3,7 @@
 // flags and POST /v1/bake's query ask for, and what the baker (baker/) takes. One type for all
 // of them, and one table of what a user may set: each setting's names, kind, range and help.
 // The defaults are Settings' initialisers; schemas/scene.schema.json states the same names,
-// ranges and defaults, and tests/renderer/bake_settings_test.cpp holds the two equal.
+// ranges and defaults, and tests/scene/bake_settings_test.cpp holds the two equal.
 #include <cstdint>
 #include <optional>
 #include <span>
