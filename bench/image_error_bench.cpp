@@ -126,7 +126,7 @@ class Bench {
   Image frame(const Subject& s, const std::string& json, double* frameMs = nullptr) {
     const SceneDescription scene = parseScene(json);
     const DirectoryResolver files(std::filesystem::path(s.path).parent_path().string());
-    SceneRender r = renderScene(scene, s.model, bakes_, renderer_, files);
+    RenderedScene r = renderScene(scene, s.model, bakes_, renderer_, files);
     if (frameMs) {
       std::vector<double> times;
       for (int i = 0; i < runs_; ++i) times.push_back(renderScene(scene, s.model, bakes_, renderer_, files).frame.stats.totalMs);
@@ -140,7 +140,7 @@ class Bench {
     const SceneDescription scene = parseScene(json);
     const DirectoryResolver files(std::filesystem::path(s.path).parent_path().string());
     ThicknessBakes uncached(nullptr);
-    SceneRender r = renderScene(scene, s.model, uncached, renderer_, files);
+    RenderedScene r = renderScene(scene, s.model, uncached, renderer_, files);
     bakeMs = r.baked.ms;
     return {r.frame.width, std::move(r.frame.rgba)};
   }

@@ -81,7 +81,7 @@ class HeldOutView {
     setting.apply(scene);
     const SceneDescription description = parseSceneJson(scene);
     ThicknessBakes kept(nullptr);
-    const SceneRender first = renderScene(description, view_.model, kept, renderer_, files_);
+    const RenderedScene first = renderScene(description, view_.model, kept, renderer_, files_);
     const double relative = imageError(first.frame.rgba, view_.reference, mask_).relative;
     const auto seconds = [&](TranslucencyFit::Bake bake) {
       return TranslucencyFit::sceneMs(description, view_, renderer_, kept, bake) / 1000;

@@ -25,23 +25,23 @@ using Clock = std::chrono::steady_clock;
 // Scenes read and baked ahead of the one being drawn: enough to hide a load behind a frame,
 // few enough that little is loaded for a render that may never come (a failing device). The
 // models themselves stay in ModelFiles, a few more.
-constexpr size_t kPrepareAhead = 2;
+constexpr size_t kBakedAhead = 2;
 
 // A job up to the frame: its request loaded and its output settled, its scene resolved and baked.
-struct PreparedJob {
+struct BakedJob {
   LoadedRequest request;
   std::string path;  // the image's file
-  PreparedScene prepared;
+  BakedScene baked;
   Warnings warnings;
   double loadMs = 0;
 };
 
-PreparedJob prepareJob(const BatchJob& job, ModelFiles& models, ThicknessBakes& bakes, const ThicknessBakes::Progress& bakeProgress) {
+BakedJob bakeJob(const BatchJob& job, ModelFiles& models, ThicknessBakes& bakes, const ThicknessBakes::Progress& bakeProgress) {
   const auto start = Clock::now();
-  PreparedJob p;
+  BakedJob p;
   p.request = job.load(models, p.warnings, [&](OutputDescription& output) { p.path = settleJobOutput(job, output); });
   p.loadMs = msSince(start);
-  p.prepared = prepareScene(p.request.scene, p.request.model, bakes, Cancellation::none(), bakeProgress);
+  p.baked = bakeScene(p.request.scene, p.request.model, bakes, Cancellation::none(), bakeProgress);
   return p;
 }
 
@@ -237,32 +237,32 @@ int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<R
       bakeProgress(prefix + material, f);
     };
   };
-  std::deque<std::future<PreparedJob>> preparing;
-  size_t nextToPrepare = 0;
-  const auto prepareAhead = [&] {
-    for (; nextToPrepare < jobs.size() && preparing.size() < kPrepareAhead; ++nextToPrepare)
-      preparing.push_back(std::async(std::launch::async, prepareJob, std::cref(jobs[nextToPrepare]), std::ref(models), std::ref(bakes),
-                                     bakeProgressOf(jobs[nextToPrepare])));
+  std::deque<std::future<BakedJob>> baking;
+  size_t nextToBake = 0;
+  const auto bakeAhead = [&] {
+    for (; nextToBake < jobs.size() && baking.size() < kBakedAhead; ++nextToBake)
+      baking.push_back(std::async(std::launch::async, bakeJob, std::cref(jobs[nextToBake]), std::ref(models), std::ref(bakes),
+                                  bakeProgressOf(jobs[nextToBake])));
   };
-  prepareAhead();
+  bakeAhead();
   const std::unique_ptr<Renderer> renderer = startingRenderer.get();  // no device: the whole command fails
   if (options.verbose) std::fprintf(stderr, "lucent: debug: rendering on %s\n", renderer->deviceName().c_str());
   EncodeInFlight encoding;
   for (const BatchJob& job : jobs) {
-    std::future<PreparedJob> next = std::move(preparing.front());
-    preparing.pop_front();
-    prepareAhead();
+    std::future<BakedJob> next = std::move(baking.front());
+    baking.pop_front();
+    bakeAhead();
     try {
-      PreparedJob p = next.get();
+      BakedJob p = next.get();
       report.warn(job, p.warnings);
-      RenderedFrame frame = renderer->render(p.prepared.baked.model, p.prepared.baked.scene, *p.request.sceneFiles);
+      RenderedFrame frame = renderer->render(p.baked.model, p.baked.scene, *p.request.sceneFiles);
       report.warn(job, frame.warnings);
       encoding.finish(report);
       encoding.start(job, std::move(frame), p.request.scene.output,
                      {p.path,
                       {},
-                      std::move(p.prepared.baked),
-                      p.loadMs + p.prepared.resolveMs,
+                      std::move(p.baked),
+                      p.loadMs + p.baked.resolveMs,
                       0,
                       2 * p.request.model->bounds.radius * p.request.scene.metresPerUnit,
                       modelChoices(*p.request.model)});

@@ -2,8 +2,10 @@
 // The steps every render takes once its scene is parsed and its model loaded, the same for
 // `lucent render` and the service: the scene resolved against the model, the thickness baked
 // for the materials that need it, the frame rendered. Encoding is the caller's (a file, or
-// the bytes of a response). A batch runs the two halves on different threads: prepareScene
-// (resolve and bake, on the CPU) for the next scene while the renderer draws this one.
+// the bytes of a response). A batch runs the two halves on different threads: bakeScene
+// (resolve and bake, on the CPU) for the next scene while the renderer draws this one. The
+// stages' results are named by one word each: a request Loaded (render_request.h), a scene
+// Baked (thickness_bakes.h), a scene Rendered.
 #include <memory>
 
 #include "core/cancellation.h"
@@ -14,19 +16,16 @@
 
 namespace lucent {
 
-struct PreparedScene {
-  double resolveMs = 0;
+struct RenderedScene {
   BakedScene baked;  // what was baked, and the model and scene the frame is made from
-};
-
-struct SceneRender : PreparedScene {
   RenderedFrame frame;
 };
 
-PreparedScene prepareScene(const SceneDescription& scene, const std::shared_ptr<const Model>& model, ThicknessBakes& bakes,
-                           const Cancellation& cancel = Cancellation::none(), const ThicknessBakes::Progress& progress = {});
+// The scene resolved against the model (its time in BakedScene::resolveMs), then baked.
+BakedScene bakeScene(const SceneDescription& scene, const std::shared_ptr<const Model>& model, ThicknessBakes& bakes,
+                     const Cancellation& cancel = Cancellation::none(), const ThicknessBakes::Progress& progress = {});
 
-SceneRender renderScene(const SceneDescription& scene, const std::shared_ptr<const Model>& model, ThicknessBakes& bakes, Renderer& renderer,
-                        const FileResolver& sceneFiles, const Cancellation& cancel = Cancellation::none());
+RenderedScene renderScene(const SceneDescription& scene, const std::shared_ptr<const Model>& model, ThicknessBakes& bakes,
+                          Renderer& renderer, const FileResolver& sceneFiles, const Cancellation& cancel = Cancellation::none());
 
 }  // namespace lucent

@@ -65,7 +65,8 @@ struct BakedScene {
   std::vector<MaterialBake> bakes;     // the bakes run or read from the disk cache
   size_t needed = 0;                   // materials that needed a bake (0: nothing was done)
   bool reused = false;                 // the model copy of an earlier render carried them all
-  double ms = 0;
+  double ms = 0;                       // the bakes' (ThicknessBakes::apply)
+  double resolveMs = 0;                // the scene's resolution before them (bakeScene)
 };
 
 class ThicknessBakes {

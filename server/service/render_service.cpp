@@ -201,14 +201,14 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   const RendererPool::Lease renderer = renderers_.acquire(l.model.get());
   // A turntable's views share the model, its bake and its GPU copy; each is a frame of its own.
   // The first's parse, bake, upload and caches are the request's; the render is every view's.
-  std::vector<SceneRender> views;
+  std::vector<RenderedScene> views;
   for (int i = 0; i < turntable.views; ++i) {
     SceneDescription scene = l.scene;
     if (turntable.as) turnView(scene, i, turntable.views, "?views");
     views.push_back(renderScene(scene, l.model, bakes_, renderer.renderer(), request.files, cancel));  // scene files: the request's
   }
-  const SceneRender& rendered = views.front();
-  out.timings.push_back({"parse", loadMs + rendered.resolveMs});
+  const RenderedScene& rendered = views.front();
+  out.timings.push_back({"parse", loadMs + rendered.baked.resolveMs});
 
   const BakedScene& baked = rendered.baked;
   out.timings.push_back({"bake", baked.ms});
@@ -222,7 +222,7 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   const RenderStats& s = rendered.frame.stats;
   out.timings.push_back({"upload", s.uploadMs});
   double renderMs = 0;
-  for (const SceneRender& view : views) {
+  for (const RenderedScene& view : views) {
     const RenderStats& v = view.frame.stats;
     renderMs += v.shadowMs + v.gbufferMs + v.lightingMs + v.postMs + v.readbackMs;
   }
@@ -237,7 +237,7 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
     out.body = encodeImage(rendered.frame, l.scene.output.encoding());
   } else {
     std::vector<RenderedImage> frames;
-    for (SceneRender& view : views) frames.push_back(std::move(view.frame));
+    for (RenderedScene& view : views) frames.push_back(std::move(view.frame));
     out.body = assembledViews(frames, l.scene.output, *turntable.as);
   }
   out.contentType = mimeType(l.scene.output.resolvedFormat());
