@@ -76,12 +76,13 @@ target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pipeline_tests PRIVATE lucent_pipeline GTest::gtest_main)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
 
-# The service's pieces on their own: no process, no HTTP.
+# The service's pieces on their own, and the render service without HTTP: no process, no socket.
 add_executable(server_tests server/worker_pool_test.cpp server/model_cache_test.cpp server/problem_and_numbers_test.cpp
-                            server/browser_policy_test.cpp server/idle_connections_test.cpp)
+                            server/browser_policy_test.cpp server/idle_connections_test.cpp server/render_service_test.cpp)
+target_compile_definitions(server_tests PRIVATE LUCENT_ASSETS_DIR="${LUCENT_ASSETS_DIR}")
 target_include_directories(server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(server_tests PRIVATE lucent_service PkgConfig::HTTPLIB GTest::gtest_main)
-gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1")
 
 # The renderer's layers and the server's parts include only those beneath them: each one's
 # "name:uses,..." as its target links them (renderer/CMakeLists.txt, server/CMakeLists.txt), so

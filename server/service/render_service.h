@@ -45,6 +45,8 @@ class RenderService {
   ServiceResponse storeModel(std::shared_ptr<const StoredModel> upload, const Cancellation& cancel = Cancellation::none());
 
   Metrics& metrics() { return metrics_; }
+  // What the Vulkan validation layer said to the service's renderers (ServiceOptions::validation).
+  std::vector<std::string> validationMessages() const { return renderers_.validationMessages(); }
   const ServiceOptions& options() const { return options_; }
 
  private:

@@ -40,6 +40,17 @@ size_t RendererPool::made() const {
   return std::count_if(slots_.begin(), slots_.end(), [](const Slot& s) { return s.renderer != nullptr; });
 }
 
+std::vector<std::string> RendererPool::validationMessages() const {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> all;
+  for (const Slot& s : slots_)
+    if (s.renderer) {
+      const std::vector<std::string> said = s.renderer->validationMessages();
+      all.insert(all.end(), said.begin(), said.end());
+    }
+  return all;
+}
+
 RendererPool::Lease::~Lease() {
   if (!pool_) return;
   {

@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "gpu/renderer.h"
@@ -34,6 +35,8 @@ class RendererPool {
   // Waits for a free renderer (none is waited for while there are no more workers than renderers).
   Lease acquire(const void* model);
   size_t made() const;  // renderers made so far
+  // What the Vulkan validation layer has said to the renderers made so far (none without it).
+  std::vector<std::string> validationMessages() const;
 
  private:
   struct Slot {

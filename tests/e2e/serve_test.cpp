@@ -180,18 +180,6 @@ TEST_F(Serve, ATurntableIsOneSheetOrOneAnimation) {
   EXPECT_NE(png->body.find("an animation is an animated WebP, not png"), std::string::npos) << png->body;
 }
 
-TEST_F(Serve, BakeReturnsTheMapOrTheModel) {
-  auto map = postGlb(kBunny, "?samples=8&resolution=64", "/v1/bake");
-  ASSERT_EQ(map->status, 200) << map->body;
-  EXPECT_EQ(map->get_header_value("Content-Type"), "image/png");
-  EXPECT_TRUE(isPng(map->body));
-  auto glb = postGlb(kBunny, "?samples=8&resolution=64&format=glb", "/v1/bake");
-  ASSERT_EQ(glb->status, 200) << glb->body;
-  EXPECT_EQ(glb->get_header_value("Content-Type"), "model/gltf-binary");
-  EXPECT_EQ(glb->body.compare(0, 4, "glTF"), 0);
-  EXPECT_NE(glb->get_header_value("X-Lucent-Cache").find("bake=hit"), std::string::npos) << "the second bake is the cache's";
-}
-
 TEST_F(Serve, EveryStatusCodeWithItsProblem) {
   auto c = server->client();
   // 400 with the pointers of the scene validation, all of them.
@@ -329,27 +317,19 @@ TEST_F(Serve, AnUploadedEnvironmentLightsTheModelAndIsKept) {
   EXPECT_NE(problemOf(bad).dump().find("sky.hdr"), std::string::npos) << bad->body;
 }
 
-TEST_F(Serve, TheModelCacheSkipsParseUploadBakeAndGbufferForANewTranslucency) {
+// X-Lucent-Cache names each cache's result (tests/server/render_service_test.cpp checks the
+// results themselves, without HTTP).
+TEST_F(Serve, XLucentCacheNamesEachCachesResult) {
   auto c = server->client();
-  auto scene = [](double power) {
-    return sceneFor("bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"power": )" + std::to_string(power) +
-                                     R"(, "thickness": {"bake": {"samples": 8, "resolution": 64}}}}])");
-  };
-  auto first = c.Post("/v1/render", multipart(scene(2), {{"bunny.glb", kBunny}}));
+  const std::string scene = sceneFor(
+      "bunny.glb", R"(, "materials": [{"match": "*", "translucency": {"thickness": {"bake": {"samples": 8, "resolution": 64}}}}])");
+  auto first = c.Post("/v1/render", multipart(scene, {{"bunny.glb", kBunny}}));
   ASSERT_EQ(first->status, 200) << first->body;
   EXPECT_EQ(first->get_header_value("X-Lucent-Cache"), "bake=miss, environment=miss, gbuffer=miss, gpu=miss, model=miss, shadows=miss");
-  auto second = c.Post("/v1/render", multipart(scene(6), {{"bunny.glb", kBunny}}));
-  ASSERT_EQ(second->status, 200);
-  // A new power is a re-shade: the G-buffer and the shadow maps are the first frame's.
-  EXPECT_EQ(second->get_header_value("X-Lucent-Cache"), "bake=reused, environment=hit, gbuffer=hit, gpu=hit, model=hit, shadows=hit");
-  EXPECT_NE(first->body, second->body) << "a new power, a new image";
-  const std::string m = metrics();
-  EXPECT_EQ(metric(m, R"(lucent_cache_requests_total{cache="model",result="hit"})"), 1);
-  EXPECT_EQ(metric(m, R"(lucent_cache_requests_total{cache="model",result="miss"})"), 1);
-  EXPECT_EQ(metric(m, R"(lucent_cache_requests_total{cache="bake",result="miss"})"), 1);
-  // The same request twice: the same bytes.
-  auto again = c.Post("/v1/render", multipart(scene(6), {{"bunny.glb", kBunny}}));
-  EXPECT_EQ(again->body, second->body);
+  auto map = postGlb(kBunny, "?samples=8&resolution=64", "/v1/bake");
+  ASSERT_EQ(map->status, 200) << map->body;
+  EXPECT_EQ(map->get_header_value("Content-Type"), "image/png");
+  EXPECT_EQ(map->get_header_value("X-Lucent-Cache"), "bake=hit, model=hit") << "the render's bake, of the model it parsed";
 }
 
 TEST_F(Serve, ConcurrentRequestsForOneBakeRunItOnce) {

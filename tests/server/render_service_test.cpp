@@ -1,0 +1,108 @@
+// The render service without HTTP: a request as the routes hand it over, through the pipeline
+// and the caches, answered with the bytes, the media type and the caches' results. What is
+// about sockets (limits on connections, deadlines, status codes) is tests/e2e/serve_test.cpp's.
+#include <fstream>
+#include <iterator>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "scratch_directory.h"
+#include "service/render_service.h"
+
+namespace lucent {
+namespace {
+
+std::vector<uint8_t> bunny() {
+  std::ifstream in(std::string(LUCENT_ASSETS_DIR) + "/StanfordBunny-5k/bunny.glb", std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+ServiceRequest bareModel(std::multimap<std::string, std::string> query) {
+  ServiceRequest r;
+  r.bareModel = bunny();
+  r.query = std::move(query);
+  return r;
+}
+
+// A scene whose model is the request's bunny.glb, its material's translucency at `power`.
+ServiceRequest translucentBunny(double power) {
+  ServiceRequest r;
+  r.sceneJson = R"({"model": {"uri": "bunny.glb"}, "output": {"width": 64, "height": 64}, "materials": [{"match": "*",
+      "translucency": {"power": )" +
+                std::to_string(power) + R"(, "thickness": {"bake": {"samples": 8, "resolution": 64}}}}]})";
+  r.files.add("bunny.glb", bunny());
+  return r;
+}
+
+std::string pointerOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.problems()[0].pointer;
+  }
+  return "(no error)";
+}
+
+class RenderServiceTest : public ::testing::Test {
+ protected:
+  test::ScratchDirectory scratch{"lucent-service"};
+  RenderService service{optionsIn(scratch.path().string())};
+
+  static ServiceOptions optionsIn(const std::string& dir) {
+    ServiceOptions o;
+    o.cacheDir = dir;
+    o.validation = true;
+    return o;
+  }
+  void TearDown() override {
+    const std::vector<std::string> said = service.validationMessages();
+    EXPECT_TRUE(said.empty()) << "Vulkan validation: " << (said.empty() ? "" : said.front());
+  }
+  double metric(const std::string& series) {
+    const std::string text = service.metrics().prometheus(0);
+    const size_t at = text.find("\n" + series + " ");
+    return at == std::string::npos ? -1 : std::atof(text.c_str() + at + series.size() + 2);
+  }
+};
+
+TEST_F(RenderServiceTest, ABakeIsTheMapOrTheModel) {
+  const ServiceResponse map = service.bake(bareModel({{"samples", "8"}, {"resolution", "64"}}));
+  EXPECT_EQ(map.contentType, "image/png");
+  EXPECT_EQ(std::string(map.body.begin(), map.body.begin() + 4), "\x89PNG");
+  EXPECT_EQ(map.cache.at("bake"), "miss");
+  const ServiceResponse glb = service.bake(bareModel({{"samples", "8"}, {"resolution", "64"}, {"format", "glb"}}));
+  EXPECT_EQ(glb.contentType, "model/gltf-binary");
+  EXPECT_EQ(std::string(glb.body.begin(), glb.body.begin() + 4), "glTF");
+  EXPECT_EQ(glb.cache.at("bake"), "hit") << "the second bake is the cache's";
+}
+
+// Each bake setting a query gives is held to the one table (bake_settings.h), and its errors name
+// the parameter.
+TEST_F(RenderServiceTest, ABakesQueryNamesTheParameterAtFault) {
+  EXPECT_EQ(pointerOf([&] { service.bake(bareModel({{"max-distance", "1e20"}})); }), "?max-distance") << "the schema's maximum is 1e15";
+  EXPECT_EQ(pointerOf([&] { service.bake(bareModel({{"mean-free-path", "1,2"}})); }), "?mean-free-path");
+  EXPECT_EQ(pointerOf([&] { service.bake(bareModel({{"maxDistance", "1"}})); }), "?maxDistance") << "the query spells a flag's name";
+  EXPECT_EQ(pointerOf([&] { service.bake(bareModel({{"format", "jpg"}})); }), "?format");
+  EXPECT_EQ(pointerOf([&] { service.bake(bareModel({{"material", "skin"}})); }), "?material");
+}
+
+TEST_F(RenderServiceTest, ANewTranslucencyIsAReshadeOfTheCachedModelBakeAndGbuffer) {
+  const ServiceResponse first = service.render(translucentBunny(2));
+  EXPECT_EQ(first.cache,
+            (std::map<std::string, std::string>{
+                {"bake", "miss"}, {"environment", "miss"}, {"gbuffer", "miss"}, {"gpu", "miss"}, {"model", "miss"}, {"shadows", "miss"}}));
+  const ServiceResponse second = service.render(translucentBunny(6));
+  // A new power is a re-shade: the G-buffer and the shadow maps are the first frame's.
+  EXPECT_EQ(second.cache,
+            (std::map<std::string, std::string>{
+                {"bake", "reused"}, {"environment", "hit"}, {"gbuffer", "hit"}, {"gpu", "hit"}, {"model", "hit"}, {"shadows", "hit"}}));
+  EXPECT_NE(first.body, second.body) << "a new power, a new image";
+  EXPECT_EQ(metric(R"(lucent_cache_requests_total{cache="model",result="hit"})"), 1);
+  EXPECT_EQ(metric(R"(lucent_cache_requests_total{cache="model",result="miss"})"), 1);
+  EXPECT_EQ(metric(R"(lucent_cache_requests_total{cache="bake",result="miss"})"), 1);
+  EXPECT_EQ(service.render(translucentBunny(6)).body, second.body) << "the same request twice: the same bytes";
+}
+
+}  // namespace
+}  // namespace lucent
