@@ -126,6 +126,10 @@ set_tests_properties(slurm.SweepOnAJobArray PROPERTIES TIMEOUT 300 ENVIRONMENT "
 # scripts/test.sh installs into build/tools).
 add_test(NAME deploy.KubernetesManifestsValidate COMMAND ${LUCENT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/deploy/validate_k8s.mjs ${PROJECT_SOURCE_DIR}/deploy/k8s)
 set_tests_properties(deploy.KubernetesManifestsValidate PROPERTIES ENVIRONMENT "NODE_PATH=${PROJECT_BINARY_DIR}/tools/node_modules")
+add_test(NAME deploy.SweepJobGeneratesValidatesAndRuns
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy/sweep_job_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:lucent> ${LUCENT_ASSETS_DIR} ${LUCENT_NODE})
+set_tests_properties(deploy.SweepJobGeneratesValidatesAndRuns
+                     PROPERTIES ENVIRONMENT "LUCENT_VALIDATION=1;LUCENT_CACHE_DIR=${PROJECT_BINARY_DIR}/test-cache;NODE_PATH=${PROJECT_BINARY_DIR}/tools/node_modules")
 
 # The translucency fit and its presets, against the Cycles references committed in tests/fit.
 add_executable(fit_tests fit/translucency_fit_test.cpp)

@@ -23,7 +23,7 @@ spec:
         fsGroup: 10001
       containers:
         - name: lucent
-          image: lucent:latest
+          image: localhost:5000/lucent:latest
           # Any Host: the Service is reached inside the cluster, by its name, not by a developer's browser
           # (put the Ingress's host name here instead of "*" if one serves it to browsers).
           args: ["serve", "--bind", "0.0.0.0", "--port", "8080", "--allowed-host", "*", "--workers", "2", "--queue", "8",

@@ -21,4 +21,7 @@ out=${2:?the output directory}
 shift 2
 export LUCENT_CACHE_DIR=${LUCENT_CACHE_DIR:-$(dirname "$manifest")/.lucent-cache}
 export LP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-2}
-exec "${LUCENT:-lucent}" render --manifest "$manifest" --out-dir "$out" -q "$@"
+# LUCENT is the command that runs lucent, split into words: a path, or
+# "apptainer exec lucent.sif lucent" (deploy/container/lucent.def).
+read -ra lucent <<<"${LUCENT:-lucent}"
+exec "${lucent[@]}" render --manifest "$manifest" --out-dir "$out" -q "$@"

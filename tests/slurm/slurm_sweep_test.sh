@@ -84,8 +84,9 @@ for i in 0 1 2 3 4; do
   echo
 done >"$manifest"
 
+# LUCENT through a wrapper, as "apptainer exec lucent.sif lucent" runs it (deploy/container/lucent.def).
 sweep() {  # $1: the output directory; the tasks' logs are sweep/<dir>-<task>.log
-  LUCENT=$lucent LUCENT_CACHE_DIR=$work/cache sbatch --wait --array=0-2 --cpus-per-task=1 --chdir="$work/sweep" --export=ALL \
+  LUCENT="env LUCENT_WRAPPED=1 $lucent" LUCENT_CACHE_DIR=$work/cache sbatch --wait --array=0-2 --cpus-per-task=1 --chdir="$work/sweep" --export=ALL \
     --output="$work/sweep/$1-%a.log" "$root/deploy/slurm/lucent-sweep.sbatch" "$manifest" "$work/sweep/$1" -v >/dev/null || true
 }
 sweep first
