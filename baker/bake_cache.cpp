@@ -83,8 +83,8 @@ std::optional<BakeResult> decodeBakeEntry(const std::string& bytes) {
   if (mode != Mode::Texture && mode != Mode::Vertex) return std::nullopt;
   if (h.channels != 1 && h.channels != 3) return std::nullopt;
   if (h.valueCount % h.channels != 0) return std::nullopt;
-  if (mode == Mode::Texture &&
-      (problemWith(*settingNamed("resolution"), h.resolution) || uint64_t(h.resolution) * h.resolution * h.channels != h.valueCount))
+  static const SettingDescription* const resolution = settingNamed("resolution");
+  if (mode == Mode::Texture && (!accepted(*resolution, h.resolution) || uint64_t(h.resolution) * h.resolution * h.channels != h.valueCount))
     return std::nullopt;
   const std::optional<uint64_t> valueBytes = checkedMul(h.valueCount, sizeof(float));
   const std::optional<uint64_t> withReason = valueBytes ? checkedAdd(*valueBytes, h.reasonBytes) : std::nullopt;

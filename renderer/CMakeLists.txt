@@ -1,7 +1,8 @@
 # The renderer: one static library per layer, each linking only the layers beneath it
 # (docs/architecture.md draws the arrows). Headers are included by layer ("scene/...").
 #
-#   core   errors, cancellation, bounded arithmetic and JSON, the file policy
+#   core   errors, cancellation, bounded arithmetic and JSON, the file policy, numbers as text,
+#          and the bake settings (the one type and table the scene and the baker share)
 #   model  the flattened model (plain data) and the built-in meshes
 #   image  image formats and encoding (PNG, JPEG, WebP, EXR), texture decoding
 #   scene  the scene format: schema validation, defaults, resolution against a model

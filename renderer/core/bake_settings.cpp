@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -22,6 +24,9 @@ using json = nlohmann::json;
 constexpr std::string_view kModes[] = {"auto", "texture", "vertex"};
 constexpr std::string_view kFalloffs[] = {"none", "linear"};
 constexpr std::string_view kLaws[] = {"occlusion", "transmittance"};
+static_assert(kModes[int(Mode::Auto)] == "auto" && kModes[int(Mode::Texture)] == "texture" && kModes[int(Mode::Vertex)] == "vertex");
+static_assert(kFalloffs[int(Falloff::None)] == "none" && kFalloffs[int(Falloff::Linear)] == "linear");
+static_assert(kLaws[int(Law::Occlusion)] == "occlusion" && kLaws[int(Law::Transmittance)] == "transmittance");
 // The longest length a scene, a flag or a query may give, the schema's maximum: far past any
 // model, and small enough that a ray's far end stays finite.
 constexpr double kLongestLength = 1e15;
@@ -35,13 +40,16 @@ void setNumber(Settings& s, const json& v) {
   v.get_to(s.*member);
 }
 
+// An enum value past its choices (set in code) reads as its number, which no check accepts.
 template <auto member, const auto& choices>
 json getChoice(const Settings& s) {
-  return choices[static_cast<size_t>(s.*member)];
+  const auto i = static_cast<size_t>(s.*member);
+  return i < std::size(choices) ? json(choices[i]) : json(i);
 }
 template <auto member, const auto& choices>
 void setChoice(Settings& s, const json& v) {
   const auto at = std::find(std::begin(choices), std::end(choices), v.get<std::string>());
+  LUCENT_CHECK(at != std::end(choices), "a choice is checked (by the schema or problemWith) before it is set");
   s.*member = static_cast<std::remove_reference_t<decltype(s.*member)>>(at - std::begin(choices));
 }
 
@@ -114,16 +122,26 @@ std::string numberText(double v) {
   return text.str();
 }
 
-bool isLength(const SettingDescription& d, const json& v) {
-  return v.is_number() && v.get<double>() > 0 && v.get<double>() <= d.max;  // not NaN: the comparisons fail
+// The longest length a check allows: the table's for what a user gives (in the scene's metres,
+// or the flag's model units), any finite one once the scene's are in model units (the baker's).
+enum class LengthUnits { AsGiven, InModelUnits };
+
+double longest(const SettingDescription& d, LengthUnits lengths) {
+  return lengths == LengthUnits::AsGiven ? d.max : std::numeric_limits<double>::max();
+}
+
+bool isLength(const json& v, double max) {
+  return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() > 0 && v.get<double>() <= max;
 }
 
 // What a value of the setting is, as an error says it.
-std::string expected(const SettingDescription& d) {
+std::string expected(const SettingDescription& d, LengthUnits lengths) {
+  const std::string range = lengths == LengthUnits::AsGiven ? " above 0 and at most " + numberText(d.max) : " finite and above 0";
   switch (d.kind) {
     case Integer: return "an integer from " + numberText(d.min) + " to " + numberText(d.max);
-    case Length: return "a number above 0 and at most " + numberText(d.max);
-    case Lengths: return "one number or three (R,G,B), each above 0 and at most " + numberText(d.max);
+    case Length: return "a number" + range;
+    case Lengths:
+      return lengths == LengthUnits::AsGiven ? "one number or three (R,G,B), each" + range : "three numbers (R, G, B), each" + range;
     case Choice: {
       std::string out;
       for (size_t i = 0; i < d.choices.size(); ++i)
@@ -134,21 +152,28 @@ std::string expected(const SettingDescription& d) {
   invariantViolated("a known SettingKind", std::string(d.name), __FILE__, __LINE__);
 }
 
-bool accepts(const SettingDescription& d, const json& v) {
+bool accepts(const SettingDescription& d, const json& v, LengthUnits lengths) {
+  const double max = longest(d, lengths);
   switch (d.kind) {
     case Integer:
       return v.is_number() && v.get<double>() >= d.min && v.get<double>() <= d.max && v.get<double>() == std::floor(v.get<double>());
-    case Length: return isLength(d, v) || (v.is_null() && d.get(Settings{}).is_null());
-    case Lengths: return v.is_array() && v.size() == 3 && std::all_of(v.begin(), v.end(), [&](const json& c) { return isLength(d, c); });
+    case Length: return isLength(v, max) || (v.is_null() && d.get(Settings{}).is_null());
+    case Lengths: return v.is_array() && v.size() == 3 && std::all_of(v.begin(), v.end(), [&](const json& c) { return isLength(c, max); });
     case Choice: return v.is_string() && std::find(d.choices.begin(), d.choices.end(), v.get<std::string>()) != d.choices.end();
   }
   invariantViolated("a known SettingKind", std::string(d.name), __FILE__, __LINE__);
 }
 
-// The text as the schema's form: a number, three numbers ("D" is all three), or a string.
+// The text as the schema's form: a number, three numbers ("D" is all three), or a string. An
+// integer is written in digits alone, as parseInteger reads one (not 1e2, 0x40, +64 or 64.0).
 json fromText(const SettingDescription& d, const std::string& text) {
   if (d.kind == Choice) return text;
-  if (d.kind != Lengths) {
+  if (d.kind == Integer) {
+    const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
+    const std::optional<double> v = digits ? finiteNumber(text) : std::nullopt;
+    return v ? json(*v) : json(text);
+  }
+  if (d.kind == Length) {
     const std::optional<double> v = finiteNumber(text);
     return v ? json(*v) : json(text);
   }
@@ -168,6 +193,7 @@ json fromText(const SettingDescription& d, const std::string& text) {
 // A setting's value as its flag takes it: 512, auto, 0.001,0.001,0.001.
 std::string asText(const json& v) {
   if (v.is_string()) return v.get<std::string>();
+  if (v.is_null()) return "null";
   if (!v.is_array()) return numberText(v.get<double>());
   std::string out;
   for (const json& c : v) out += (out.empty() ? "" : ",") + numberText(c.get<double>());
@@ -196,15 +222,15 @@ std::string flagOf(const std::string& name) {
 }
 
 std::optional<std::string> problemWith(const SettingDescription& d, const json& value) {
-  if (accepts(d, value)) return std::nullopt;
-  return "expects " + expected(d);
+  if (accepts(d, value, LengthUnits::AsGiven)) return std::nullopt;
+  return "expects " + expected(d, LengthUnits::AsGiven);
 }
 
 std::optional<std::pair<const SettingDescription*, std::string>> firstProblem(const Settings& s) {
   for (const SettingDescription& d : kSettings) {
     const json value = d.get(s);
-    if (const std::optional<std::string> problem = problemWith(d, value))
-      return std::pair{&d, std::string(d.name) + " " + *problem + ", got " + value.dump()};
+    if (!accepts(d, value, LengthUnits::InModelUnits))
+      return std::pair{&d, std::string(d.name) + " expects " + expected(d, LengthUnits::InModelUnits) + ", got " + asText(value)};
   }
   return std::nullopt;
 }
@@ -217,7 +243,7 @@ void setFromText(Settings& s, const SettingDescription& d, const std::string& te
 
 std::string rangeAndDefault(const SettingDescription& d) {
   const json fallback = d.get(Settings{});
-  return expected(d) + (d.kind == Length || d.kind == Lengths ? ", in the model's units" : "") +
+  return expected(d, LengthUnits::AsGiven) + (d.kind == Length || d.kind == Lengths ? ", in the model's units" : "") +
          (fallback.is_null() ? "" : "; default " + asText(fallback));
 }
 

@@ -79,8 +79,10 @@ std::string flagOf(const std::string& name);
 // Why `value` is not a value of the setting (not of its kind, or out of its range), as
 // "expects an integer from 16 to 8192"; nullopt when it is one.
 std::optional<std::string> problemWith(const SettingDescription& d, const nlohmann::json& value);
-// The first setting of `s` that is not within its range (as the baker checks settings built in
-// code), with its problem; nullopt when every one is.
+inline bool accepted(const SettingDescription& d, const nlohmann::json& value) { return !problemWith(d, value); }
+// The first setting of `s` that is not one of its values, with its problem; nullopt when every
+// one is. The baker's check (thickness_baker.h): the settings in model units, whose lengths may
+// be any finite length above 0 (the table's maximum is for lengths as a user gives them).
 std::optional<std::pair<const SettingDescription*, std::string>> firstProblem(const Settings& s);
 
 // Sets one setting from text (a flag's or a query parameter's): InputError at `where` for a

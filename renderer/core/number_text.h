@@ -1,6 +1,6 @@
 #pragma once
 // Numbers given as text, by a command-line flag or a query parameter: the whole text must be
-// the number, within its range, else an InputError at `where` that says the range.
+// the number (no white space before it, nothing after it).
 #include <cstdint>
 #include <optional>
 #include <string>

@@ -189,8 +189,4 @@ void writeImage(const RenderedImage& image, const EncodeOptions& options, const 
   writeFileAtomically(path, encodeImage(image, options));
 }
 
-void writeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, const std::string& path, int channels) {
-  writeFileAtomically(path, encodeMap(values, resolution, format, bitDepth, channels));
-}
-
 }  // namespace lucent

@@ -30,8 +30,6 @@ RenderedImage contactSheet(const std::vector<RenderedImage>& views);
 
 // A square map (a baked thickness, linear) of one channel (grey) or three (R G B, `values`
 // channel after channel): PNG 8/16 or EXR half/float.
-void writeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, const std::string& path,
-              int channels = 1);
 std::vector<uint8_t> encodeMap(const std::vector<float>& values, int resolution, ImageFormat format, int bitDepth, int channels = 1);
 
 // Any file, written to a temporary name beside `path` and renamed once complete.

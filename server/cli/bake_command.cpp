@@ -112,7 +112,7 @@ std::vector<MaterialBake> bakeEach(const std::shared_ptr<const Model>& model, co
     try {
       results.push_back(bakes.bakeMaterial(model, m, args.settings, [&](double f) { progress(label, f); }));
     } catch (const bake::BakeError& e) {
-      throw InputError(args.input, "cannot bake material '" + model->materials[m].name + "': " + e.what());
+      throw InputError("--" + bake::flagOf(e.field), "cannot bake material '" + model->materials[m].name + "': " + e.what());
     }
   }
   return results;

@@ -258,11 +258,12 @@ int renderBatch(const std::vector<BatchJob>& jobs, std::future<std::unique_ptr<R
       RenderedFrame frame = renderer->render(p.baked.model, p.baked.scene, *p.request.sceneFiles);
       report.warn(job, frame.warnings);
       encoding.finish(report);
+      const double loadMs = p.loadMs + p.baked.resolveMs;  // read before p.baked is moved
       encoding.start(job, std::move(frame), p.request.scene.output,
                      {p.path,
                       {},
                       std::move(p.baked),
-                      p.loadMs + p.baked.resolveMs,
+                      loadMs,
                       0,
                       2 * p.request.model->bounds.radius * p.request.scene.metresPerUnit,
                       modelChoices(*p.request.model)});

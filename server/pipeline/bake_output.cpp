@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "core/invariant.h"
 #include "gltf/gltf_writer.h"
 #include "image/image_output.h"
 
@@ -33,6 +34,7 @@ std::string mediaType(BakeOutput output) {
 
 std::vector<uint8_t> thicknessMapFile(const MaterialBake& bake, BakeOutput output, int pngBitDepth, const std::string& where,
                                       const std::string& askForGlb) {
+  LUCENT_CHECK(output != BakeOutput::Glb, "a map is a PNG or an EXR; a GLB is modelWithBakes'");
   const bake::BakeResult& r = bake.result;
   if (r.mode != bake::Mode::Texture)
     throw InputError(where, "material '" + bake.name + "' was baked per vertex (" + r.reason + "): " + askForGlb + " to keep its values",

@@ -4,8 +4,8 @@
 // for the materials that need it, the frame rendered. Encoding is the caller's (a file, or
 // the bytes of a response). A batch runs the two halves on different threads: bakeScene
 // (resolve and bake, on the CPU) for the next scene while the renderer draws this one. The
-// stages' results are named by one word each: a request Loaded (render_request.h), a scene
-// Baked (thickness_bakes.h), a scene Rendered.
+// stages' results are named by one word each: Loaded (LoadedRequest, render_request.h; the
+// service's RenderService::Loaded), Baked (BakedScene, thickness_bakes.h), Rendered.
 #include <memory>
 
 #include "core/cancellation.h"

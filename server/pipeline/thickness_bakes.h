@@ -18,7 +18,6 @@
 #include "bake_cache.h"
 #include "bake_mesh.h"
 #include "core/cancellation.h"
-#include "gltf/gltf_writer.h"
 #include "model/model.h"
 #include "pipeline/redis_bake_store.h"
 #include "scene/resolved_scene.h"

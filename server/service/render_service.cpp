@@ -24,6 +24,8 @@ using Clock = std::chrono::steady_clock;
 // A bake setting given as a query parameter, by its flag's name (bake_settings.h).
 void setBakeSetting(bake::Settings& settings, const std::string& name, const std::string& value) {
   const bake::SettingDescription* d = bake::settingFlagged(name);
+  if (const bake::SettingDescription* named = d ? nullptr : bake::settingNamed(name))
+    throw InputError("?" + name, "is the scene's name of the bake setting ?" + std::string(named->flag));
   if (!d) throw InputError("?" + name, "is not a bake setting, nor material or format");
   bake::setFromText(settings, *d, value, "?" + name);
 }

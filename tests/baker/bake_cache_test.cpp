@@ -5,6 +5,7 @@
 #include <functional>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "bake_cache.h"
 #include "core/content_hash.h"
@@ -170,6 +171,28 @@ TEST(CacheKey, EverySettingAndTheGeometryChangeTheKey) {
   t = s;
   t.seed = 3;
   EXPECT_NE(base, cacheKey("geo", 0, t));
+}
+
+// A setting added to the table (bake_settings.h) but not to the key would let two different
+// bakes share an entry: each one a user may set changes the key, another value of its own kind
+// (the mean free path under the law that reads it).
+TEST(CacheKey, EachSettingOfTheTableChangesTheKey) {
+  Settings base;
+  base.law = Law::Transmittance;
+  for (const SettingDescription& d : userSettings()) {
+    SCOPED_TRACE(std::string(d.name));
+    nlohmann::json other;
+    switch (d.kind) {
+      case SettingKind::Integer: other = d.get(base) == nlohmann::json(d.min) ? d.max : d.min; break;
+      case SettingKind::Length: other = 0.5; break;
+      case SettingKind::Lengths: other = {1, 2, 3}; break;
+      case SettingKind::Choice: other = d.get(base) == nlohmann::json(d.choices[0]) ? d.choices[1] : d.choices[0]; break;
+    }
+    Settings changed = base;
+    d.set(changed, other);
+    ASSERT_NE(changed, base);
+    EXPECT_NE(cacheKey("geo", 0, changed), cacheKey("geo", 0, base));
+  }
 }
 
 }  // namespace

@@ -95,5 +95,24 @@ TEST(BakeGeometry, AVertexBakeOfOneMaterialLeavesAnotherThatSharesItsVertices) {
   }
 }
 
+// Both materials baked per vertex onto one model copy, as ThicknessBakes attaches a scene's bakes:
+// the second's values are by the loaded model's vertices, though the first added copies.
+TEST(BakeGeometry, EachMaterialOfASharedGeometryKeepsItsOwnVertexBake) {
+  Model m = twiceDrawnTriangle();
+  m.vertexSource = {0, 1, 2};
+  for (int material : {0, 1}) {
+    MaterialBake b;
+    b.material = material;
+    b.result.mode = bake::Mode::Vertex;
+    b.result.vertexValues = {0.1f + material, 0.2f + material, 0.3f + material};
+    attachVertexValues(m, b);
+  }
+  for (int material : {0, 1}) {
+    const Primitive& p = m.primitives[material];
+    EXPECT_TRUE(p.hasThickness);
+    for (uint32_t i = 0; i < 3; ++i) EXPECT_EQ(m.vertices[m.indices[p.firstIndex + i]].thickness, glm::vec3(0.1f * (i + 1) + material));
+  }
+}
+
 }  // namespace
 }  // namespace lucent

@@ -37,6 +37,17 @@ TEST(BakeOutput, AMapIsTheBakesValues) {
   for (int i = 0; i < 4; ++i) EXPECT_EQ(image.rgba[4 * i], expected[i]) << i;
 }
 
+// The service's PNG is 16-bit, the command line's as --bit-depth says; an EXR is 32-bit float.
+TEST(BakeOutput, APngHasItsBitDepthAndAnExrIsAnExr) {
+  const MaterialBake b = textureBake({0.0f, 1.0f, 0.5f, 0.25f}, 2);
+  const std::vector<uint8_t> png16 = thicknessMapFile(b, BakeOutput::Png, 16, "?format", "ask for ?format=glb");
+  ASSERT_GT(png16.size(), 25u);
+  EXPECT_EQ(png16[24], 16) << "IHDR's bit depth";
+  const std::vector<uint8_t> exr = thicknessMapFile(b, BakeOutput::Exr, 16, "?format", "ask for ?format=glb");
+  ASSERT_GT(exr.size(), 4u);
+  EXPECT_EQ(std::vector<uint8_t>(exr.begin(), exr.begin() + 4), (std::vector<uint8_t>{0x76, 0x2f, 0x31, 0x01})) << "OpenEXR's magic";
+}
+
 TEST(BakeOutput, ABakePerVertexHasNoMapAndTheErrorSaysHowToKeepIt) {
   MaterialBake b = textureBake({}, 0);
   b.result.mode = bake::Mode::Vertex;

@@ -219,7 +219,7 @@ TEST_F(LeftOutLevels, ASceneMapWhoseSidesAreNotPowersOfTwo) {
   std::vector<float> noise(size_t(kSide) * kSide);
   uint32_t state = 12345;
   for (float& v : noise) v = float((state = state * 1664525u + 1013904223u) >> 8) / float(1 << 24);
-  writeMap(noise, kSide, ImageFormat::Png, 8, (scratch.path() / "noise.png").string());
+  writeFileAtomically((scratch.path() / "noise.png").string(), encodeMap(noise, kSide, ImageFormat::Png, 8));
   const DirectoryResolver files(scratch.path().string());
   auto sceneOf = [](int size) {
     return R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 4], "target": [0, 0, 0], "yfov": 30},

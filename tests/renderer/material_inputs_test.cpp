@@ -86,7 +86,7 @@ TEST_F(MaterialInputs, TextureTransformFollowsTheGltfMatrix) {
   std::vector<float> map(kMap * kMap);
   for (int y = 0; y < kMap; ++y)
     for (int x = 0; x < kMap; ++x) map[y * kMap + x] = kQuadrant[(x >= kMap / 2) + 2 * (y >= kMap / 2)];
-  writeMap(map, kMap, ImageFormat::Png, 8, (dir / "quadrants.png").string());
+  writeFileAtomically((dir / "quadrants.png").string(), encodeMap(map, kMap, ImageFormat::Png, 8));
   const double ox = 0.1, oy = 0.2, rotation = 0.4, sx = 1.5, sy = 0.75;
   auto model = load(writeQuad(dir, {R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "extensions": {"KHR_texture_transform":
       {"offset": [0.1, 0.2], "rotation": 0.4, "scale": [1.5, 0.75]}}}}})",

@@ -27,7 +27,7 @@ TEST_F(GpuTest, ThicknessMapKeepsItsStripesNextToTriangleEdges) {
   std::vector<float> map(kMap * kMap);
   for (int y = 0; y < kMap; ++y)
     for (int x = 0; x < kMap; ++x) map[y * kMap + x] = stripe((x + 0.5) / kMap);
-  writeMap(map, kMap, ImageFormat::Png, 8, (dir / "stripes.png").string());
+  writeFileAtomically((dir / "stripes.png").string(), encodeMap(map, kMap, ImageFormat::Png, 8));
 
   // Sphere UVs: u = phi / 2pi with n = (sin t sin phi, cos t, sin t cos phi). Seen from +z at
   // 128 px, the centre has about one texel a pixel: the stripes are resolved there.
@@ -59,8 +59,8 @@ TEST_F(GpuTest, ThicknessMapKeepsItsStripesNextToTriangleEdges) {
 // the same name.
 TEST_F(GpuTest, ASceneTextureIsTheRequestsOwnFile) {
   const ScratchDirectory dark("lucent-scene-texture-dark"), light("lucent-scene-texture-light");
-  writeMap(std::vector<float>(64 * 64, 0.1f), 64, ImageFormat::Png, 8, (dark.path() / "t.png").string());
-  writeMap(std::vector<float>(64 * 64, 0.9f), 64, ImageFormat::Png, 8, (light.path() / "t.png").string());
+  writeFileAtomically((dark.path() / "t.png").string(), encodeMap(std::vector<float>(64 * 64, 0.1f), 64, ImageFormat::Png, 8));
+  writeFileAtomically((light.path() / "t.png").string(), encodeMap(std::vector<float>(64 * 64, 0.9f), 64, ImageFormat::Png, 8));
   const auto model = sphereModel({0, 0, 0}, 1.0, 32);
   const char* const scene = R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 4], "target": [0, 0, 0], "yfov": 30},
     "materials": [{"match": "*", "translucency": {"thickness": {"texture": "t.png"}}}],

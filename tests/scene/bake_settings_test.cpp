@@ -54,10 +54,14 @@ TEST(BakeSettings, TheTablesKindsRangesAndDefaultsAreTheSchemas) {
         EXPECT_EQ(p["maximum"].get<double>(), d.max);
         break;
       case bake::SettingKind::Length:
+        EXPECT_EQ(p["type"], d.get(bake::Settings{}).is_null() ? json({"number", "null"}) : json("number"))
+            << "null where unset is the default";
         EXPECT_EQ(p["exclusiveMinimum"], 0);
         EXPECT_EQ(p["maximum"].get<double>(), d.max);
         break;
       case bake::SettingKind::Lengths:
+        EXPECT_EQ(p["type"], "array");
+        EXPECT_EQ(p["items"]["type"], "number");
         EXPECT_EQ(p["minItems"], 3);
         EXPECT_EQ(p["maxItems"], 3);
         EXPECT_EQ(p["items"]["exclusiveMinimum"], 0);
@@ -83,8 +87,24 @@ TEST(BakeSettings, ASceneAndAFlagReadAValueAlike) {
     }
 }
 
-// The ranges are the schema's for a flag or a query too: before, ?max-distance=1e20 passed where
-// the same scene value was refused.
+// A scene gives lengths in metres, which it divides by model.metresPerUnit; a flag gives them in the
+// model's units, as they are.
+TEST(BakeSettings, ASceneGivesMetresAndAFlagTheModelsUnits) {
+  const SceneDescription scene = parseSceneJson(
+      {{"model", {{"uri", "m.glb"}, {"metresPerUnit", 0.01}}},
+       {"materials",
+        {{{"match", "*"}, {"translucency", {{"thickness", {{"bake", {{"maxDistance", 0.05}, {"meanFreePath", {0.01, 0.02, 0.04}}}}}}}}}}}});
+  const bake::Settings fromScene = std::get<ThicknessBake>(*(*scene.materials[0].translucency)->thickness).settings;
+  EXPECT_DOUBLE_EQ(*fromScene.maxDistance, 5);
+  EXPECT_DOUBLE_EQ(fromScene.meanFreePath.b, 4);
+  EXPECT_EQ(fromFlag(*bake::settingFlagged("max-distance"), "5").maxDistance, 5.0);
+  // In model units a length may pass the schema's maximum: 1e15 m on a model in nanometres.
+  bake::Settings huge = fromScene;
+  huge.maxDistance = 1e24;
+  EXPECT_EQ(bake::firstProblem(huge), std::nullopt) << "the baker takes any finite length";
+}
+
+// The ranges are the schema's for a flag or a query too, and a flag's integer is digits.
 TEST(BakeSettings, AFlagIsHeldToTheSchemasRange) {
   const bake::SettingDescription& maxDistance = *bake::settingFlagged("max-distance");
   EXPECT_EQ(fromFlag(maxDistance, "1e15").maxDistance, 1e15);
@@ -93,7 +113,8 @@ TEST(BakeSettings, AFlagIsHeldToTheSchemasRange) {
 
   const bake::SettingDescription& resolution = *bake::settingFlagged("resolution");
   EXPECT_EQ(fromFlag(resolution, "1024").resolution, 1024);
-  for (const char* bad : {"300.5", "15", "8193", "1e9", "x"}) EXPECT_THROW(fromFlag(resolution, bad), InputError) << bad;
+  for (const char* bad : {"300.5", "15", "8193", "1e9", "x", "1e3", "+512", "0x200", "512.0", " 512", ""})
+    EXPECT_THROW(fromFlag(resolution, bad), InputError) << bad;
   EXPECT_EQ(fromFlag(*bake::settingFlagged("seed"), "4294967295").seed, 4294967295u);
 
   const bake::SettingDescription& meanFreePath = *bake::settingFlagged("mean-free-path");
@@ -127,6 +148,11 @@ TEST(BakeSettings, TheFirstProblemNamesItsSetting) {
   const auto problem = bake::firstProblem(s);
   ASSERT_TRUE(problem);
   EXPECT_EQ(problem->first->name, "meanFreePath");
+  EXPECT_EQ(problem->second, "meanFreePath expects three numbers (R, G, B), each finite and above 0, got 0.001,nan,0.001");
+  bake::Settings choice;
+  choice.falloff = static_cast<bake::Falloff>(7);
+  ASSERT_TRUE(bake::firstProblem(choice));
+  EXPECT_EQ(bake::firstProblem(choice)->second, "falloff expects none or linear, got 7") << "an enum past its choices";
   EXPECT_EQ(bake::flagOf("meanFreePath"), "mean-free-path");
   EXPECT_EQ(bake::flagOf("material"), "material") << "not a setting: its own name";
 }

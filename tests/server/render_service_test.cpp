@@ -35,11 +35,12 @@ ServiceRequest translucentBunny(double power) {
   return r;
 }
 
-std::string pointerOf(const std::function<void()>& f) {
+// The error's pointer and message, "POINTER: MESSAGE".
+std::string errorOf(const std::function<void()>& f) {
   try {
     f();
   } catch (const InputError& e) {
-    return e.problems()[0].pointer;
+    return e.problems()[0].pointer + ": " + e.problems()[0].message;
   }
   return "(no error)";
 }
@@ -80,11 +81,21 @@ TEST_F(RenderServiceTest, ABakeIsTheMapOrTheModel) {
 // Each bake setting a query gives is held to the one table (bake_settings.h), and its errors name
 // the parameter.
 TEST_F(RenderServiceTest, ABakesQueryNamesTheParameterAtFault) {
-  EXPECT_EQ(pointerOf([&] { service.bake(bareModel({{"max-distance", "1e20"}})); }), "?max-distance") << "the schema's maximum is 1e15";
-  EXPECT_EQ(pointerOf([&] { service.bake(bareModel({{"mean-free-path", "1,2"}})); }), "?mean-free-path");
-  EXPECT_EQ(pointerOf([&] { service.bake(bareModel({{"maxDistance", "1"}})); }), "?maxDistance") << "the query spells a flag's name";
-  EXPECT_EQ(pointerOf([&] { service.bake(bareModel({{"format", "jpg"}})); }), "?format");
-  EXPECT_EQ(pointerOf([&] { service.bake(bareModel({{"material", "skin"}})); }), "?material");
+  EXPECT_EQ(errorOf([&] {
+              service.bake(bareModel({{"max-distance", "1e20"}}));
+            }),
+            "?max-distance: expects a number above 0 and at most 1e+15, got '1e20'")
+      << "the schema's maximum";
+  EXPECT_EQ(errorOf([&] {
+              service.bake(bareModel({{"mean-free-path", "1,2"}}));
+            }),
+            "?mean-free-path: expects one number or three (R,G,B), each above 0 and at most 1e+15, got '1,2'");
+  EXPECT_EQ(errorOf([&] {
+              service.bake(bareModel({{"maxDistance", "1"}}));
+            }),
+            "?maxDistance: is the scene's name of the bake setting ?max-distance");
+  EXPECT_EQ(errorOf([&] { service.bake(bareModel({{"format", "jpg"}})); }), "?format: expects png, exr or glb, got 'jpg'");
+  EXPECT_EQ(errorOf([&] { service.bake(bareModel({{"material", "skin"}})); }), "?material: the model has no material named 'skin'");
 }
 
 TEST_F(RenderServiceTest, ANewTranslucencyIsAReshadeOfTheCachedModelBakeAndGbuffer) {
