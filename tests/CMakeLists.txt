@@ -114,6 +114,12 @@ add_test(NAME sources_follow_clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/
 # The material preview page in Debian's Chromium, driven by playwright-core (scripts/test.sh
 # installs it into build/tools), against a real `lucent serve`.
 find_program(LUCENT_NODE node REQUIRED)
+# The HTTP API's OpenAPI description against the server: Redocly's lint, and each documented status provoked.
+add_test(NAME e2e.OpenApiDescribesTheServer
+         COMMAND ${LUCENT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/openapi_test.mjs $<TARGET_FILE:lucent>
+                 ${PROJECT_BINARY_DIR}/tools/node_modules/.bin/redocly ${LUCENT_ASSETS_DIR})
+set_tests_properties(e2e.OpenApiDescribesTheServer PROPERTIES TIMEOUT 300 ENVIRONMENT
+                     "LUCENT_VALIDATION=1;NODE_PATH=${PROJECT_BINARY_DIR}/tools/node_modules")
 add_test(NAME browser.PreviewPage COMMAND ${LUCENT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/preview_test.mjs)
 set_tests_properties(browser.PreviewPage PROPERTIES TIMEOUT 300 ENVIRONMENT
   "LUCENT_VALIDATION=1;LUCENT_BINARY=$<TARGET_FILE:lucent>;LUCENT_ASSETS_DIR=${LUCENT_ASSETS_DIR};LUCENT_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output/browser;NODE_PATH=${PROJECT_BINARY_DIR}/tools/node_modules")

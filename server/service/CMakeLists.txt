@@ -4,6 +4,10 @@
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/preview/index.html LUCENT_PREVIEW_PAGE)
 configure_file(preview/preview_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/preview_page.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/preview/index.html)
+# The API's OpenAPI description, compiled in: schemas/openapi.json is its one source.
+file(READ ${PROJECT_SOURCE_DIR}/schemas/openapi.json LUCENT_API_DESCRIPTION)
+configure_file(api_description.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/api_description.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schemas/openapi.json)
 set(bunny ${PROJECT_SOURCE_DIR}/tests/assets/StanfordBunny-5k/bunny.glb)
 set(head ${PROJECT_SOURCE_DIR}/tests/assets/LeePerrySmith/LeePerrySmith.glb)
 add_custom_command(
@@ -17,6 +21,7 @@ add_custom_command(
 add_library(lucent_service STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/preview_page.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/preview_samples.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/api_description.cpp
   uploaded_files.cpp
   problem.cpp
   metrics.cpp

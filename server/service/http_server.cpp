@@ -6,14 +6,17 @@
 #include <functional>
 #include <future>
 #include <iostream>
-#include <set>
+#include <regex>
 #include <sstream>
+#include <vector>
 
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include "core/invariant.h"
 #include "preview_page.h"
 #include "scene/scene_description.h"
+#include "service/api_description.h"
 #include "service/problem.h"
 #include "service/service_request.h"
 
@@ -105,28 +108,34 @@ struct HttpServer::Impl {
   // request's deadline and answers its response or its problem.
   void job(const httplib::Request& req, httplib::Response& res, const std::function<Work(const httplib::Request&)>& parse);
   void log(const httplib::Request& req, const httplib::Response& res);
-  // Registers a route and remembers its path for routeLabel.
-  void get(const std::string& path, httplib::Server::Handler handler) {
-    routePaths.insert(path);
-    http.Get(path, std::move(handler));
+  // Registers a route at `path` as the API description writes it (schemas/openapi.json), whose
+  // {parameter}s match a name of letters, digits, '_', '.' and '-' (req.matches[1], ...).
+  void get(const std::string& path, httplib::Server::Handler handler) { http.Get(route("get", path), std::move(handler)); }
+  void post(const std::string& path, httplib::Server::Handler handler) { http.Post(route("post", path), std::move(handler)); }
+  std::string route(const std::string& method, const std::string& path) {
+    LUCENT_CHECK(describesRoute(method, path), "schemas/openapi.json describes " + method + " " + path);
+    const std::string pattern = std::regex_replace(path, std::regex(R"(\{[a-z]+\})"), "([A-Za-z0-9_.-]+)");
+    registered.push_back({path, std::regex(pattern)});
+    return pattern;
   }
-  void post(const std::string& path, httplib::Server::Handler handler) {
-    routePaths.insert(path);
-    http.Post(path, std::move(handler));
-  }
-  // The route a request is counted under in /metrics: its path where the service has that
-  // route, "/samples/" for a sample, else one label, so that requests for made-up paths cannot
-  // grow the series without bound.
+  // The route a request is counted under in /metrics: the path of the route that answers it
+  // ("/samples/{name}"), else one label, so that requests for made-up paths cannot grow the
+  // series without bound.
   std::string routeLabel(const std::string& path) const {
-    if (routePaths.count(path)) return path;
-    return path.rfind("/samples/", 0) == 0 ? "/samples/" : "unrouted";
+    for (const Route& r : registered)
+      if (std::regex_match(path, r.pattern)) return r.path;
+    return "unrouted";
   }
 
   ServerOptions options;
   RenderService service;
   WorkerPool pool;
   DeadlineServer http;
-  std::set<std::string> routePaths;  // as registered (the samples' a pattern, which no path equals)
+  struct Route {
+    std::string path;  // as the API description writes it
+    std::regex pattern;
+  };
+  std::vector<Route> registered;  // in the order registered
   std::atomic<uint64_t> nextId{1};
 };
 
@@ -262,12 +271,15 @@ void HttpServer::Impl::routes() {
     res.set_header("X-Frame-Options", "DENY");
     res.set_content(previewPage(), "text/html; charset=utf-8");
   });
-  get(R"(/samples/([A-Za-z0-9_.-]+))", [](const httplib::Request& req, httplib::Response& res) {
+  get("/samples/{name}", [](const httplib::Request& req, httplib::Response& res) {
     const std::string_view sample = previewSample(req.matches[1]);
     if (sample.empty()) return sendProblem(res, problem(404, "no sample model " + std::string(req.matches[1])));
     res.set_content(std::string(sample), "model/gltf-binary");
   });
   get("/v1/schema", [](const httplib::Request&, httplib::Response& res) { res.set_content(sceneSchemaText(), "application/schema+json"); });
+  get("/v1/openapi.json", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(apiDescriptionText(), "application/vnd.oai.openapi+json;version=3.1");
+  });
   get("/healthz", [](const httplib::Request&, httplib::Response& res) { res.set_content("{\"status\":\"ok\"}", "application/json"); });
   get("/readyz", [this](const httplib::Request&, httplib::Response& res) {
     const bool stuck = pool.allStuck(stuckAfter(options));
