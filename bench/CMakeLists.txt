@@ -9,6 +9,7 @@ target_link_libraries(bake_bench PRIVATE lucent_pipeline)
 
 add_executable(serve_bench serve_bench.cpp)
 target_compile_definitions(serve_bench PRIVATE LUCENT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/tests/assets" LUCENT_BINARY="$<TARGET_FILE:lucent>")
+target_include_directories(serve_bench PRIVATE ${PROJECT_SOURCE_DIR}/renderer)  # core/elapsed.h: one "ms since"
 target_link_libraries(serve_bench PRIVATE PkgConfig::HTTPLIB Threads::Threads)
 add_dependencies(serve_bench lucent)
 

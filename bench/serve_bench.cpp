@@ -26,6 +26,8 @@
 
 #include <httplib.h>
 
+#include "core/elapsed.h"
+
 extern char** environ;
 
 namespace {
@@ -120,7 +122,7 @@ Row drive(const std::string& name, int port, int clients, int each, const std::f
       for (int k = 0; k < each; ++k) {
         const auto t0 = Clock::now();
         auto res = request(client, c * each + k);
-        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        const double ms = lucent::msSince(t0);
         std::lock_guard lock(m);
         row.samples.push_back({res ? res->status : -1, ms});
       }
@@ -214,7 +216,7 @@ void previewSliders(int steps) {
       slider.move(p, k);
       const auto t0 = Clock::now();
       const auto res = c.Post("/v1/render", p.json(id), "application/json");
-      trip.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      trip.push_back(lucent::msSince(t0));
       if (!res || res->status != 200) continue;
       render.push_back(timingOf(res->get_header_value("Server-Timing"), "render"));
       const std::string cache = res->get_header_value("X-Lucent-Cache");

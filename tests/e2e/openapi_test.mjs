@@ -18,6 +18,7 @@ import assert from "node:assert/strict";
 const [binary, redocly, assets] = process.argv.slice(2);
 const scratch = mkdtempSync(join(tmpdir(), "lucent-openapi-"));
 const bunny = readFileSync(join(assets, "StanfordBunny-5k/bunny.glb"));
+const bigBunny = readFileSync(join(assets, "StanfordBunny-144k/bunny-144k.glb"));  // tens of ms to load
 const box = readFileSync(join(assets, "Box/Box.glb"));  // no TEXCOORD_0: a texture bake of it cannot be
 
 // `lucent serve` on an ephemeral port with `flags`.
@@ -114,14 +115,14 @@ try {
   for (const path of Object.keys(posts))
     await provoke(small.port, "post", path, path, { headers: { "Content-Type": "model/gltf-binary" }, body: Buffer.alloc(400000) });
 
-  // 504: a job past a deadline of 1 ms. A job that finishes before the server's thread looks at
-  // its clock is answered (200, documented too), as a load of a few ms can on a loaded machine
-  // (the model cache is off, so that no load is a lookup): each route is asked until it times
-  // out, five times at most.
+  // 504: a job past a deadline of 1 ms, each loading the 144k-triangle bunny (the model cache
+  // off: no load is a lookup). A job that finishes before the server's thread looks at its clock
+  // is answered (200, documented too), so each route is asked until it times out, five times at most.
   const hurried = await startServer(["--deadline-ms", "1", "--model-cache-bytes", "0"]);
   servers.push(hurried);
+  const bigGlb = { headers: { "Content-Type": "model/gltf-binary" }, body: bigBunny };
   for (const [path, p] of Object.entries(posts))
-    for (let attempt = 0; attempt < 5 && (await provoke(hurried.port, "post", p.ok[0], path, p.ok[1])).status !== 504; ++attempt);
+    for (let attempt = 0; attempt < 5 && (await provoke(hurried.port, "post", p.ok[0], path, bigGlb)).status !== 504; ++attempt);
 
   // 503: one worker, no queue, and a long bake on it (ended by its deadline): every job is
   // turned away, and /readyz says so.
