@@ -59,61 +59,40 @@ json getMeanFreePath(const Settings& s) { return {s.meanFreePath.r, s.meanFreePa
 void setMeanFreePath(Settings& s, const json& v) { s.meanFreePath = {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}; }
 
 using enum SettingKind;
+
+// The flag of a scene name, in kebab case: maxDistance -> max-distance.
+std::string kebabCase(std::string_view name) {
+  std::string flag;
+  for (const char c : name)
+    flag += std::isupper(static_cast<unsigned char>(c)) ? std::string("-") + char(std::tolower(c)) : std::string(1, c);
+  return flag;
+}
+
+template <auto member>
+SettingDescription integer(std::string_view name, double min, double max, std::string_view help) {
+  return {name, kebabCase(name), Integer, min, max, {}, help, &getNumber<member>, &setNumber<member>};
+}
+template <auto member, const auto& choices>
+SettingDescription choice(std::string_view name, std::string_view help) {
+  return {name, kebabCase(name), Choice, 0, 0, choices, help, &getChoice<member, choices>, &setChoice<member, choices>};
+}
+SettingDescription length(std::string_view name, SettingKind kind, std::string_view help, json (*get)(const Settings&),
+                          void (*set)(Settings&, const json&)) {
+  return {name, kebabCase(name), kind, 0, kLongestLength, {}, help, get, set};
+}
+
 const SettingDescription kSettings[] = {
-    {"mode", "mode", Choice, 0, 0, kModes,
-     "texture: a map over TEXCOORD_0; vertex: a value a vertex; auto: texture where the UVs exist and do not overlap",
-     &getChoice<&Settings::mode, kModes>, &setChoice<&Settings::mode, kModes>},
-    {"resolution",
-     "resolution",
-     Integer,
-     16,
-     8192,
-     {},
-     "the side of the baked map in texels (texture mode)",
-     &getNumber<&Settings::resolution>,
-     &setNumber<&Settings::resolution>},
-    {"samples", "samples", Integer, 1, 65536, {}, "rays a texel or vertex", &getNumber<&Settings::samples>, &setNumber<&Settings::samples>},
-    {"maxDistance",
-     "max-distance",
-     Length,
-     0,
-     kLongestLength,
-     {},
-     "the longest ray; unset: half the radius of the bounding sphere",
-     &getMaxDistance,
-     &setMaxDistance},
-    {"falloff", "falloff", Choice, 0, 0, kFalloffs, "a hit's weight by its distance: none, or linear (0 at max-distance)",
-     &getChoice<&Settings::falloff, kFalloffs>, &setChoice<&Settings::falloff, kFalloffs>},
-    {"law", "law", Choice, 0, 0, kLaws,
-     "occlusion: the fraction of rays that meet a surface; transmittance: exp(-d / mean-free-path) through the medium",
-     &getChoice<&Settings::law, kLaws>, &setChoice<&Settings::law, kLaws>},
-    {"meanFreePath",
-     "mean-free-path",
-     Lengths,
-     0,
-     kLongestLength,
-     {},
-     "the transmittance law's distance to 1/e, R,G,B",
-     &getMeanFreePath,
-     &setMeanFreePath},
-    {"seed",
-     "seed",
-     Integer,
-     0,
-     4294967295.0,
-     {},
-     "seed of the ray directions (the same seed, the same map)",
-     &getNumber<&Settings::seed>,
-     &setNumber<&Settings::seed>},
-    {"dilate",
-     "dilate",
-     Integer,
-     0,
-     64,
-     {},
-     "texels by which each UV island is grown",
-     &getNumber<&Settings::dilate>,
-     &setNumber<&Settings::dilate>},
+    choice<&Settings::mode, kModes>(
+        "mode", "texture: a map over TEXCOORD_0; vertex: a value a vertex; auto: texture where the UVs exist and do not overlap"),
+    integer<&Settings::resolution>("resolution", 16, 8192, "the side of the baked map in texels (texture mode)"),
+    integer<&Settings::samples>("samples", 1, 65536, "rays a texel or vertex"),
+    length("maxDistance", Length, "the longest ray; unset: half the radius of the bounding sphere", &getMaxDistance, &setMaxDistance),
+    choice<&Settings::falloff, kFalloffs>("falloff", "a hit's weight by its distance: none, or linear (0 at max-distance)"),
+    choice<&Settings::law, kLaws>(
+        "law", "occlusion: the fraction of rays that meet a surface; transmittance: exp(-d / mean-free-path) through the medium"),
+    length("meanFreePath", Lengths, "the transmittance law's distance to 1/e, R,G,B", &getMeanFreePath, &setMeanFreePath),
+    integer<&Settings::seed>("seed", 0, 4294967295.0, "seed of the ray directions (the same seed, the same map)"),
+    integer<&Settings::dilate>("dilate", 0, 64, "texels by which each UV island is grown"),
 };
 
 std::string numberText(double v) {
@@ -164,25 +143,25 @@ bool accepts(const SettingDescription& d, const json& v, LengthUnits lengths) {
   invariantViolated("a known SettingKind", std::string(d.name), __FILE__, __LINE__);
 }
 
+// A number where the whole text is one, else the text (which no numeric kind accepts).
+json numberOrText(const std::string& text) {
+  const std::optional<double> v = finiteNumber(text);
+  return v ? json(*v) : json(text);
+}
+
+bool isDigits(const std::string& text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
 // The text as the schema's form: a number, three numbers ("D" is all three), or a string. An
 // integer is written in digits alone, as parseInteger reads one (not 1e2, 0x40, +64 or 64.0).
 json fromText(const SettingDescription& d, const std::string& text) {
-  if (d.kind == Choice) return text;
-  if (d.kind == Integer) {
-    const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
-    const std::optional<double> v = digits ? finiteNumber(text) : std::nullopt;
-    return v ? json(*v) : json(text);
-  }
-  if (d.kind == Length) {
-    const std::optional<double> v = finiteNumber(text);
-    return v ? json(*v) : json(text);
-  }
+  if (d.kind == Choice || (d.kind == Integer && !isDigits(text))) return text;
+  if (d.kind != Lengths) return numberOrText(text);
   json channels = json::array();
   for (size_t start = 0;;) {
     const size_t comma = text.find(',', start);
-    const std::string part = text.substr(start, comma - start);
-    const std::optional<double> v = finiteNumber(part);
-    channels.push_back(v ? json(*v) : json(part));
+    channels.push_back(numberOrText(text.substr(start, comma - start)));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -204,25 +183,25 @@ std::string asText(const json& v) {
 
 std::span<const SettingDescription> userSettings() { return kSettings; }
 
-const SettingDescription* settingNamed(std::string_view name) {
-  for (const SettingDescription& d : kSettings)
-    if (d.name == name) return &d;
-  return nullptr;
+// The setting whose `field` is `value`; nullptr if none.
+template <typename Field>
+const SettingDescription* settingWith(Field SettingDescription::*field, std::string_view value) {
+  const auto at = std::find_if(std::begin(kSettings), std::end(kSettings), [&](const SettingDescription& d) { return d.*field == value; });
+  return at == std::end(kSettings) ? nullptr : &*at;
 }
 
-const SettingDescription* settingFlagged(std::string_view flag) {
-  for (const SettingDescription& d : kSettings)
-    if (d.flag == flag) return &d;
-  return nullptr;
-}
+const SettingDescription* settingNamed(std::string_view name) { return settingWith(&SettingDescription::name, name); }
+const SettingDescription* settingFlagged(std::string_view flag) { return settingWith(&SettingDescription::flag, flag); }
 
 std::string flagOf(const std::string& name) {
   const SettingDescription* d = settingNamed(name);
   return d ? std::string(d->flag) : name;
 }
 
+bool accepted(const SettingDescription& d, const json& value) { return accepts(d, value, LengthUnits::AsGiven); }
+
 std::optional<std::string> problemWith(const SettingDescription& d, const json& value) {
-  if (accepts(d, value, LengthUnits::AsGiven)) return std::nullopt;
+  if (accepted(d, value)) return std::nullopt;
   return "expects " + expected(d, LengthUnits::AsGiven);
 }
 

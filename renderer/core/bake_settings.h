@@ -57,7 +57,7 @@ enum class SettingKind { Integer, Length, Lengths, Choice };
 
 struct SettingDescription {
   std::string_view name;  // the scene's: "maxDistance"
-  std::string_view flag;  // the command line's (--max-distance) and the query's (?max-distance)
+  std::string flag;       // the command line's (--max-distance) and the query's: the name in kebab case
   SettingKind kind;
   double min, max;                            // Integer; Length(s): max only, above 0
   std::span<const std::string_view> choices;  // Choice
@@ -79,7 +79,8 @@ std::string flagOf(const std::string& name);
 // Why `value` is not a value of the setting (not of its kind, or out of its range), as
 // "expects an integer from 16 to 8192"; nullopt when it is one.
 std::optional<std::string> problemWith(const SettingDescription& d, const nlohmann::json& value);
-inline bool accepted(const SettingDescription& d, const nlohmann::json& value) { return !problemWith(d, value); }
+// Whether `value` is one (problemWith's nullopt), without saying why not.
+bool accepted(const SettingDescription& d, const nlohmann::json& value);
 // The first setting of `s` that is not one of its values, with its problem; nullopt when every
 // one is. The baker's check (thickness_baker.h): the settings in model units, whose lengths may
 // be any finite length above 0 (the table's maximum is for lengths as a user gives them).

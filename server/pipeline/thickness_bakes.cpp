@@ -35,8 +35,7 @@ TextureRef attachTexture(Model& model, const MaterialBake& b) {
 glm::vec3 vertexThickness(const bake::BakeResult& r, uint32_t v) {
   const size_t vertices = r.vertexValues.size() / r.channels;
   // By the loaded model's vertices (modelVertexValues); the copy it is attached to may have more.
-  LUCENT_CHECK(v < vertices && r.vertexValues.size() % r.channels == 0,
-               "a vertex bake holds a value a channel for each vertex it is read at");
+  LUCENT_CHECK(v < vertices, "a vertex bake holds a value a channel for each vertex it is read at");
   if (r.channels == 1) return glm::vec3(r.vertexValues[v]);
   return {r.vertexValues[v], r.vertexValues[vertices + v], r.vertexValues[2 * vertices + v]};
 }
@@ -106,6 +105,7 @@ std::vector<float> modelVertexValues(const Model& model, const BakeGeometry& geo
 }
 
 void attachVertexValues(Model& model, const MaterialBake& b) {
+  LUCENT_CHECK(b.result.vertexValues.size() % b.result.channels == 0, "a vertex bake holds every channel of each vertex");
   std::set<uint32_t> others;  // the first vertices of the geometries other materials draw
   for (const Primitive& p : model.primitives)
     if (p.material != b.material) others.insert(p.firstVertex);

@@ -7,6 +7,7 @@
 #include <future>
 #include <iostream>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -115,15 +116,20 @@ struct HttpServer::Impl {
   std::string route(const std::string& method, const std::string& path) {
     LUCENT_CHECK(describesRoute(method, path), "schemas/openapi.json describes " + method + " " + path);
     const std::string pattern = std::regex_replace(path, std::regex(R"(\{[a-z]+\})"), "([A-Za-z0-9_.-]+)");
-    registered.push_back({path, std::regex(pattern)});
+    if (pattern == path)
+      plainPaths.insert(path);
+    else
+      templatedPaths.push_back({path, std::regex(pattern)});
     return pattern;
   }
-  // The route a request is counted under in /metrics: the path of the route that answers it
-  // ("/samples/{name}"), else one label, so that requests for made-up paths cannot grow the
-  // series without bound.
+  // The route a request is counted under in /metrics, on every request: the path of the route
+  // that answers it ("/samples/{name}"), else one label, so that requests for made-up paths
+  // cannot grow the series without bound. A path without parameters is a lookup; only the rest
+  // are matched against the templated routes.
   std::string routeLabel(const std::string& path) const {
-    for (const Route& r : registered)
-      if (std::regex_match(path, r.pattern)) return r.path;
+    if (plainPaths.count(path)) return path;
+    for (const auto& [described, pattern] : templatedPaths)
+      if (std::regex_match(path, pattern)) return described;
     return "unrouted";
   }
 
@@ -131,11 +137,8 @@ struct HttpServer::Impl {
   RenderService service;
   WorkerPool pool;
   DeadlineServer http;
-  struct Route {
-    std::string path;  // as the API description writes it
-    std::regex pattern;
-  };
-  std::vector<Route> registered;  // in the order registered
+  std::set<std::string> plainPaths;                                // routes without parameters
+  std::vector<std::pair<std::string, std::regex>> templatedPaths;  // as described, and the pattern they register
   std::atomic<uint64_t> nextId{1};
 };
 
