@@ -26,6 +26,7 @@ add_executable(renderer_tests
   renderer/shadow_test.cpp
   renderer/frame_reuse_test.cpp
   renderer/texture_decode_test.cpp
+  renderer/texture_override_test.cpp
   renderer/shading_accuracy_test.cpp
   renderer/stress_test.cpp
   renderer/layer_test.cpp

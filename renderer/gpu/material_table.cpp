@@ -43,17 +43,28 @@ class MaterialTextures {
     return slot;
   }
 
-  // A thickness map the scene names (not the glTF), read through this request's `files` and
-  // kept by its content: the GpuScene outlives the request, and another request's file of the
-  // same name is another image.
-  gpu::TextureSlot sceneSlot(const ResolvedTranslucency& t, const FileResolver& files) {
-    const std::vector<uint8_t> bytes = files.read(t.sceneTextureUri);
+  // An image the scene names (not the glTF) on `ref`'s texture coordinates, with the sampler of
+  // the glTF texture it replaces (the default where there is none), read through this
+  // request's `files` and kept by its content: the GpuScene outlives the request, and another
+  // request's file of the same name is another image.
+  gpu::TextureSlot sceneSlot(const std::string& uri, const TextureRef& ref, bool srgb, bool inShadowMaps, const FileResolver& files) {
+    const std::vector<uint8_t> bytes = files.read(uri);
     const std::string key = "scene:" + sha256Hex(bytes.data(), bytes.size());
-    const double uv = gpu_.holdsEveryLevel(key, false, SamplerState{}) ? 0 : uvPerPixel(t.sceneTexCoord, false);
-    const int index = gpu_.texture(key, false, SamplerState{}, bytes, t.sceneTextureUri, limits_, {uv});
+    const SamplerState sampler = ref ? gpu_.model().textures[ref.texture].sampler : SamplerState{};
+    const double uv = gpu_.holdsEveryLevel(key, srgb, sampler) ? 0 : uvPerPixel(ref.texCoord, inShadowMaps);
+    const int index = gpu_.texture(key, srgb, sampler, bytes, uri, limits_, {uv, ref.uvTransform});
     gpu::TextureSlot slot;
-    slot.indexTexCoord = {index, t.sceneTexCoord, 0, 0};
+    slot.indexTexCoord = {index, ref.texCoord, 0, 0};
+    slot.uvRow0 = row(ref.uvTransform, 0);
+    slot.uvRow1 = row(ref.uvTransform, 1);
     return slot;
+  }
+
+  // A texture slot of shading.md's core material: the scene's image where it gives one, else the glTF's.
+  gpu::TextureSlot slot(const ResolvedMaterial& m, TextureSlot s, bool srgb, bool inShadowMaps, const FileResolver& files) {
+    const TextureRef& ref = m.base.*textureSlotOf(s);
+    const std::string& uri = m.sceneTextureUris[size_t(s)];
+    return uri.empty() ? slot(ref, srgb, inShadowMaps) : sceneSlot(uri, ref, srgb, inShadowMaps, files);
   }
 
  private:
@@ -156,7 +167,9 @@ void setTranslucency(gpu::MaterialData& d, MaterialTextures& textures, const Mat
       break;
     case ThicknessKind::Texture:
       d.thicknessMode = gpu::THICKNESS_TEXTURE;
-      d.slots[gpu::SLOT_THICKNESS] = t.sceneTextureUri.empty() ? textures.slot(t.texture, false) : textures.sceneSlot(t, files);
+      d.slots[gpu::SLOT_THICKNESS] = t.sceneTextureUri.empty()
+                                         ? textures.slot(t.texture, false)
+                                         : textures.sceneSlot(t.sceneTextureUri, TextureRef{-1, t.sceneTexCoord}, false, false, files);
       break;
     case ThicknessKind::Bake: break;  // refused above
   }
@@ -171,7 +184,8 @@ std::vector<gpu::MaterialData> materialTableOf(GpuScene& gpu, const ResolvedScen
   for (size_t i = 0; i < model.materials.size(); ++i) {
     if (!drawn[i]) continue;
     cancel.check();
-    const Material& m = scene.materials[i].base;
+    const ResolvedMaterial& resolved = scene.materials[i];
+    const Material& m = resolved.base;
     gpu::MaterialData& d = table[i];
     MaterialTextures textures(gpu, views, limits, int(i));
     d.baseColorFactor = m.baseColorFactor;
@@ -185,11 +199,11 @@ std::vector<gpu::MaterialData> materialTableOf(GpuScene& gpu, const ResolvedScen
     d.doubleSided = m.doubleSided ? 1 : 0;
     d.unlit = m.unlit ? 1 : 0;
     d.transmission = m.transmission;
-    d.slots[gpu::SLOT_BASE_COLOR] = textures.slot(m.baseColor, true, m.alphaMode == AlphaMode::Mask);
-    d.slots[gpu::SLOT_METALLIC_ROUGHNESS] = textures.slot(m.metallicRoughness, false);
-    d.slots[gpu::SLOT_NORMAL] = textures.slot(m.normal, false);
-    d.slots[gpu::SLOT_OCCLUSION] = textures.slot(m.occlusion, false);
-    d.slots[gpu::SLOT_EMISSIVE] = textures.slot(m.emissive, true);
+    d.slots[gpu::SLOT_BASE_COLOR] = textures.slot(resolved, TextureSlot::BaseColor, true, m.alphaMode == AlphaMode::Mask, files);
+    d.slots[gpu::SLOT_METALLIC_ROUGHNESS] = textures.slot(resolved, TextureSlot::MetallicRoughness, false, false, files);
+    d.slots[gpu::SLOT_NORMAL] = textures.slot(resolved, TextureSlot::Normal, false, false, files);
+    d.slots[gpu::SLOT_OCCLUSION] = textures.slot(resolved, TextureSlot::Occlusion, false, false, files);
+    d.slots[gpu::SLOT_EMISSIVE] = textures.slot(resolved, TextureSlot::Emissive, true, false, files);
     d.slots[gpu::SLOT_TRANSMISSION] = textures.slot(m.transmissionTexture, false);
     d.specularColor = f0FromIor(m.ior) * m.specularColorFactor;
     d.specular = m.specularFactor;
@@ -199,7 +213,7 @@ std::vector<gpu::MaterialData> materialTableOf(GpuScene& gpu, const ResolvedScen
     if (m.sheenColorFactor != glm::vec3(0)) setSheen(d, textures, m);
     if (m.iridescenceFactor > 0) setIridescence(d, textures, m);
     if (m.anisotropyStrength > 0) setAnisotropy(d, textures, m);
-    if (const auto& t = scene.materials[i].translucency) setTranslucency(d, textures, m, *t, files);
+    if (const auto& t = resolved.translucency) setTranslucency(d, textures, m, *t, files);
   }
   return table;
 }

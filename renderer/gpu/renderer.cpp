@@ -44,7 +44,7 @@ Image whiteTexture(const VulkanContext& vulkan) { return uploadTexture(vulkan, D
 // Which of the model's primitives the forward pass draws (drawnBlended), with the scene's materials.
 std::vector<bool> blendedPrimitives(const Model& model, const ResolvedScene& scene) {
   std::vector<bool> blended;
-  for (const Primitive& p : model.primitives) blended.push_back(drawnBlended(p, scene.materials[p.material].base));
+  for (const Primitive& p : model.primitives) blended.push_back(scene.materials[p.material].drawnBlended(p));
   return blended;
 }
 

@@ -338,7 +338,7 @@ std::vector<ResolvedMaterial> gltfMaterials(const Model& model, const std::vecto
   std::vector<ResolvedMaterial> materials;
   for (size_t i = 0; i < model.materials.size(); ++i) {
     const Material& m = model.materials[sources[i]];
-    ResolvedMaterial rm{m, std::nullopt};
+    ResolvedMaterial rm{m};
     if (m.translucency) {
       rm.translucency = fromGltfTranslucency(*m.translucency, m, primitiveOf[i]);
     } else if (m.volume) {
@@ -368,6 +368,16 @@ void applyOverride(const MaterialOverride& o, ResolvedMaterial& rm, const Materi
   if (o.iridescenceThicknessMaximum) rm.base.iridescenceThicknessMaximum = static_cast<float>(*o.iridescenceThicknessMaximum);
   if (o.anisotropyStrength) rm.base.anisotropyStrength = static_cast<float>(*o.anisotropyStrength);
   if (o.anisotropyRotation) rm.base.anisotropyRotation = static_cast<float>(*o.anisotropyRotation);
+  for (size_t s = 0; s < kTextureSlotCount; ++s) {
+    if (!o.textures[s]) continue;
+    TextureRef& ref = rm.base.*textureSlotOf(TextureSlot(s));
+    const std::optional<SceneTexture>& given = *o.textures[s];
+    rm.sceneTextureUris[s] = given ? given->uri : "";
+    if (!given)
+      ref = {};
+    else if (given->texCoord)
+      ref.texCoord = *given->texCoord;
+  }
   if (!o.translucency) return;
   if (*o.translucency)
     rm.translucency = fromSceneTranslucency(**o.translucency, gltf, primitive, o.pointer);

@@ -54,8 +54,15 @@ struct ResolvedTranslucency {
 };
 
 struct ResolvedMaterial {
-  Material base;  // the glTF material with the scene's factor overrides applied
+  Material base;  // the glTF material with the scene's factor overrides applied, its removed textures gone
+  // By TextureSlot: the image the scene puts in the slot (read through the scene's files),
+  // sampled on the slot's TextureRef in `base`; empty: the glTF's texture, if any.
+  std::array<std::string, kTextureSlotCount> sceneTextureUris;
   std::optional<ResolvedTranslucency> translucency;
+  // Whether the forward pass blends it over what is behind (drawnBlended), with its textures.
+  bool drawnBlended(const Primitive& p) const {
+    return lucent::drawnBlended(p, base, !sceneTextureUris[size_t(TextureSlot::BaseColor)].empty());
+  }
 };
 
 // The environment lighting the model (shading.md I1, I2); absent when the scene has none or

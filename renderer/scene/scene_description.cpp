@@ -330,6 +330,13 @@ Translucency readTranslucency(const json& given) {
   return tr;
 }
 
+std::optional<SceneTexture> readTextureOverride(const json& t) {
+  if (t.is_null()) return std::nullopt;
+  SceneTexture texture{t["uri"], std::nullopt};
+  if (t.contains("texCoord")) texture.texCoord = t["texCoord"].get<int>();
+  return texture;
+}
+
 MaterialOverride readMaterialOverride(const json& m, size_t index) {
   MaterialOverride o;
   o.pointer = "/materials/" + std::to_string(index);
@@ -355,6 +362,8 @@ MaterialOverride readMaterialOverride(const json& m, size_t index) {
   if (m.contains("iridescenceThicknessMaximum")) o.iridescenceThicknessMaximum = m["iridescenceThicknessMaximum"].get<double>();
   if (m.contains("anisotropyStrength")) o.anisotropyStrength = m["anisotropyStrength"].get<double>();
   if (m.contains("anisotropyRotation")) o.anisotropyRotation = m["anisotropyRotation"].get<double>();
+  for (size_t s = 0; s < kTextureSlotCount; ++s)
+    if (const char* key = textureSlotName(TextureSlot(s)); m.contains(key)) o.textures[s] = readTextureOverride(m[key]);
   if (m.contains("translucency"))
     o.translucency = m["translucency"].is_null() ? std::optional<Translucency>() : readTranslucency(m["translucency"]);
   return o;
@@ -473,6 +482,18 @@ std::vector<Problem> semanticProblems(const SceneDescription& scene) {
 }
 
 }  // namespace
+
+const char* textureSlotName(TextureSlot slot) {
+  static constexpr const char* kNames[kTextureSlotCount] = {"baseColorTexture", "metallicRoughnessTexture", "normalTexture",
+                                                            "occlusionTexture", "emissiveTexture"};
+  return kNames[static_cast<size_t>(slot)];
+}
+
+TextureRef Material::*textureSlotOf(TextureSlot slot) {
+  static constexpr TextureRef Material::*kMembers[kTextureSlotCount] = {&Material::baseColor, &Material::metallicRoughness,
+                                                                        &Material::normal, &Material::occlusion, &Material::emissive};
+  return kMembers[static_cast<size_t>(slot)];
+}
 
 int OutputDescription::resolvedBitDepth() const {
   if (bitDepth) return *bitDepth;

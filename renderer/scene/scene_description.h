@@ -86,6 +86,22 @@ struct MaterialMatch {
   bool operator==(const MaterialMatch&) const = default;
 };
 
+// The glTF material textures a scene may replace or remove (scene.md "materials"), named as
+// glTF names them; each is a member of Material (textureSlotOf).
+enum class TextureSlot { BaseColor, MetallicRoughness, Normal, Occlusion, Emissive };
+inline constexpr size_t kTextureSlotCount = 5;
+// "baseColorTexture", ...: the slot's key in a material override.
+const char* textureSlotName(TextureSlot slot);
+TextureRef Material::*textureSlotOf(TextureSlot slot);
+
+// An image the scene puts in a texture slot: sampled as the glTF's texture there was, or on
+// texCoord 0 with the default sampler where there was none.
+struct SceneTexture {
+  std::string uri;
+  std::optional<int> texCoord;  // absent: the replaced texture's
+  bool operator==(const SceneTexture&) const = default;
+};
+
 struct MaterialOverride {
   MaterialMatch match;
   std::string pointer;  // "/materials/N", for errors found when the model is known
@@ -100,6 +116,8 @@ struct MaterialOverride {
   std::optional<double> iridescenceFactor, iridescenceIor, iridescenceThicknessMinimum,
       iridescenceThicknessMaximum;                               // KHR_materials_iridescence
   std::optional<double> anisotropyStrength, anisotropyRotation;  // KHR_materials_anisotropy
+  // By TextureSlot. Absent: unchanged; holds nullopt: removed; holds a value: replaced.
+  std::array<std::optional<std::optional<SceneTexture>>, kTextureSlotCount> textures;
   // Absent: unchanged; holds nullopt: translucency turned off; holds a value: turned on.
   std::optional<std::optional<Translucency>> translucency;
   bool operator==(const MaterialOverride&) const = default;

@@ -17,8 +17,9 @@ BakedScene bakeScene(const SceneDescription& scene, const std::shared_ptr<const 
 }
 
 RenderedScene renderScene(const SceneDescription& scene, const std::shared_ptr<const Model>& model, ThicknessBakes& bakes,
-                          Renderer& renderer, const FileResolver& sceneFiles, const Cancellation& cancel) {
-  RenderedScene out{bakeScene(scene, model, bakes, cancel), {}};
+                          Renderer& renderer, const FileResolver& sceneFiles, const Cancellation& cancel, const RenderProgress& progress) {
+  RenderedScene out{bakeScene(scene, model, bakes, cancel, progress.baking), {}};
+  if (progress.drawing) progress.drawing();
   out.frame = renderer.render(out.baked.model, out.baked.scene, sceneFiles, cancel);
   return out;
 }

@@ -6,6 +6,7 @@
 // (resolve and bake, on the CPU) for the next scene while the renderer draws this one. The
 // stages' results are named by one word each: Loaded (LoadedRequest, render_request.h; the
 // service's RenderService::Loaded), Baked (BakedScene, thickness_bakes.h), Rendered.
+#include <functional>
 #include <memory>
 
 #include "core/cancellation.h"
@@ -25,7 +26,15 @@ struct RenderedScene {
 BakedScene bakeScene(const SceneDescription& scene, const std::shared_ptr<const Model>& model, ThicknessBakes& bakes,
                      const Cancellation& cancel = Cancellation::none(), const ThicknessBakes::Progress& progress = {});
 
+// What renderScene tells as it goes: each bake's progress (from the baker's threads), then
+// that the frame is being drawn. Either may be empty.
+struct RenderProgress {
+  ThicknessBakes::Progress baking;
+  std::function<void()> drawing;
+};
+
 RenderedScene renderScene(const SceneDescription& scene, const std::shared_ptr<const Model>& model, ThicknessBakes& bakes,
-                          Renderer& renderer, const FileResolver& sceneFiles, const Cancellation& cancel = Cancellation::none());
+                          Renderer& renderer, const FileResolver& sceneFiles, const Cancellation& cancel = Cancellation::none(),
+                          const RenderProgress& progress = {});
 
 }  // namespace lucent

@@ -27,6 +27,8 @@ add_library(lucent_service STATIC
   metrics.cpp
   model_cache.cpp
   model_store.cpp
+  model_summary.cpp
+  job_progress.cpp
   renderer_pool.cpp
   render_service.cpp
   deadline_server.cpp

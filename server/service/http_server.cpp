@@ -18,6 +18,7 @@
 #include "preview_page.h"
 #include "scene/scene_description.h"
 #include "service/api_description.h"
+#include "service/job_progress.h"
 #include "service/problem.h"
 #include "service/service_request.h"
 
@@ -25,6 +26,9 @@ namespace lucent {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The request header that names a job for GET /v1/jobs/{id}.
+constexpr const char* kJobHeader = "X-Lucent-Job";
 
 void sendProblem(httplib::Response& res, const HttpProblem& p) {
   res.status = p.status;
@@ -104,10 +108,13 @@ struct HttpServer::Impl {
 
   void routes();
   // What a job does on its worker, from the request parsed on the HTTP thread.
-  using Work = std::function<ServiceResponse(RenderService& service, const Cancellation& cancel)>;
+  using Work = std::function<ServiceResponse(RenderService& service, const Cancellation& cancel, JobProgress& progress)>;
   // Parses the request with `parse` (which returns the Work); runs the Work on a worker by the
-  // request's deadline and answers its response or its problem.
+  // request's deadline and answers its response or its problem. A request with an X-Lucent-Job
+  // header is followed on `jobs` under that name (job_progress.h).
   void job(const httplib::Request& req, httplib::Response& res, const std::function<Work(const httplib::Request&)>& parse);
+  void runJob(const httplib::Request& req, httplib::Response& res, const std::function<Work(const httplib::Request&)>& parse,
+              const std::shared_ptr<JobProgress>& progress);
   void log(const httplib::Request& req, const httplib::Response& res);
   // Registers a route at `path` as the API description writes it (schemas/openapi.json), whose
   // {parameter}s match a name of letters, digits, '_', '.' and '-' (req.matches[1], ...).
@@ -136,6 +143,7 @@ struct HttpServer::Impl {
   ServerOptions options;
   RenderService service;
   WorkerPool pool;
+  JobBoard jobs;
   DeadlineServer http;
   std::set<std::string> plainPaths;                                // routes without parameters
   std::vector<std::pair<std::string, std::regex>> templatedPaths;  // as described, and the pattern they register
@@ -143,6 +151,21 @@ struct HttpServer::Impl {
 };
 
 void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, const std::function<Work(const httplib::Request&)>& parse) {
+  std::shared_ptr<JobProgress> progress;
+  if (req.has_header(kJobHeader)) {
+    const std::string id = req.get_header_value(kJobHeader);
+    if (!isJobId(id))
+      return sendProblem(res, problem(400, std::string(kJobHeader) + ": a job's name is 1 to 64 letters, digits, '-' or '_'"));
+    progress = jobs.open(id);
+  } else {
+    progress = std::make_shared<JobProgress>();
+  }
+  runJob(req, res, parse, progress);
+  progress->finish(res.status == -1 ? 200 : res.status);  // -1: content set, which cpp-httplib sends as 200
+}
+
+void HttpServer::Impl::runJob(const httplib::Request& req, httplib::Response& res,
+                              const std::function<Work(const httplib::Request&)>& parse, const std::shared_ptr<JobProgress>& progress) {
   const auto deadline = Clock::now() + std::chrono::milliseconds(options.service.limits.deadlineMs);
   Work task;
   try {
@@ -155,11 +178,11 @@ void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, 
   auto result = std::make_shared<std::promise<ServiceResponse>>();
   std::future<ServiceResponse> done = result->get_future();
   auto work = std::make_shared<WorkerPool::Job>(deadline);
-  work->run = [this, task, result, job = work.get()]() -> std::function<void()> {
+  work->run = [this, task, result, progress, job = work.get()]() -> std::function<void()> {
     ++service.metrics().inFlight;
     std::function<void()> handOver;
     try {
-      auto response = std::make_shared<ServiceResponse>(task(service, job->cancel));
+      auto response = std::make_shared<ServiceResponse>(task(service, job->cancel, *progress));
       handOver = [result, response] { result->set_value(std::move(*response)); };
     } catch (...) {
       handOver = [result, error = std::current_exception()] { result->set_exception(error); };
@@ -253,10 +276,12 @@ void HttpServer::Impl::routes() {
 
   // The request is parsed on the HTTP thread, the work done on a worker.
   const auto& limits = options.service.limits;
-  auto sceneJob = [limits](ServiceResponse (RenderService::*run)(const ServiceRequest&, const Cancellation&)) {
+  auto sceneJob = [limits](ServiceResponse (RenderService::*run)(const ServiceRequest&, const Cancellation&, JobProgress&)) {
     return [limits, run](const httplib::Request& req) -> Work {
       auto request = std::make_shared<ServiceRequest>(serviceRequestFrom(req, limits));
-      return [request, run](RenderService& s, const Cancellation& cancel) { return (s.*run)(*request, cancel); };
+      return [request, run](RenderService& s, const Cancellation& cancel, JobProgress& progress) {
+        return (s.*run)(*request, cancel, progress);
+      };
     };
   };
   post("/v1/render",
@@ -266,7 +291,8 @@ void HttpServer::Impl::routes() {
   post("/v1/models", [this, limits](const httplib::Request& req, httplib::Response& res) {
     job(req, res, [limits](const httplib::Request& r) -> Work {
       auto upload = std::make_shared<const StoredModel>(modelUploadFrom(r, limits));
-      return [upload](RenderService& s, const Cancellation& cancel) { return s.storeModel(upload, cancel); };
+      return
+          [upload](RenderService& s, const Cancellation& cancel, JobProgress& progress) { return s.storeModel(upload, cancel, progress); };
     });
   });
   get("/", [policy = pageSecurityPolicy(previewPage())](const httplib::Request&, httplib::Response& res) {
@@ -278,6 +304,14 @@ void HttpServer::Impl::routes() {
     const std::string_view sample = previewSample(req.matches[1]);
     if (sample.empty()) return sendProblem(res, problem(404, "no sample model " + std::string(req.matches[1])));
     res.set_content(std::string(sample), "model/gltf-binary");
+  });
+  get("/v1/jobs/{id}", [this](const httplib::Request& req, httplib::Response& res) {
+    const std::shared_ptr<const JobProgress> progress = jobs.find(req.matches[1]);
+    if (!progress)
+      return sendProblem(res, problem(404, "no job " + std::string(req.matches[1]) + ": none was sent with that " + kJobHeader +
+                                               ", or it is older than the last " + std::to_string(JobBoard::kKeptJobs)));
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(progress->json().dump(), "application/json");
   });
   get("/v1/schema", [](const httplib::Request&, httplib::Response& res) { res.set_content(sceneSchemaText(), "application/schema+json"); });
   get("/v1/openapi.json", [](const httplib::Request&, httplib::Response& res) {

@@ -14,6 +14,7 @@
 #include "pipeline/scene_render.h"
 #include "pipeline/turntable.h"
 #include "scene/resolved_scene.h"
+#include "service/model_summary.h"
 #include "service/problem.h"
 
 namespace lucent {
@@ -81,13 +82,6 @@ TurntableQuery turntableQuery(const std::multimap<std::string, std::string>& que
     t.as = named->second;
   }
   return t;
-}
-
-// The model's animations as POST /v1/models answers them: name and keyframe span, by index.
-nlohmann::json animationsJson(const std::vector<AnimationClip>& clips) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const AnimationClip& c : clips) list.push_back({{"name", c.name}, {"start", c.start}, {"end", c.end}});
-  return list;
 }
 
 // A model uploaded to the store is cached under its id, which is a content hash already: a
@@ -167,8 +161,9 @@ std::shared_ptr<const StoredModel> RenderService::stored(const std::string& id) 
   return s;
 }
 
-ServiceResponse RenderService::storeModel(std::shared_ptr<const StoredModel> upload, const Cancellation& cancel) {
+ServiceResponse RenderService::storeModel(std::shared_ptr<const StoredModel> upload, const Cancellation& cancel, JobProgress& progress) {
   const auto start = Clock::now();
+  progress.enter(JobStage::Loading);
   ServiceResponse out;
   store_.requireRoomFor(*upload);
   const std::string id = upload->id();
@@ -177,13 +172,7 @@ ServiceResponse RenderService::storeModel(std::shared_ptr<const StoredModel> upl
   store_.insert(id, upload);
   metrics_.setCacheBytes("store", store_.bytes());
   out.cache["model"] = hit ? "hit" : "miss";
-  const Bounds& b = m->bounds;
-  const nlohmann::json answer = {{"id", id},
-                                 {"name", upload->name},
-                                 {"triangles", m->triangleCount()},
-                                 {"variants", m->variants},
-                                 {"animations", animationsJson(m->animations)},
-                                 {"bounds", {{"center", {b.center.x, b.center.y, b.center.z}}, {"radius", b.radius}}}};
+  const nlohmann::json answer = modelSummary(id, upload->name, *m);
   const std::string body = answer.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   out.body.assign(body.begin(), body.end());
   out.contentType = "application/json";
@@ -192,8 +181,9 @@ ServiceResponse RenderService::storeModel(std::shared_ptr<const StoredModel> upl
   return out;
 }
 
-ServiceResponse RenderService::render(const ServiceRequest& request, const Cancellation& cancel) {
+ServiceResponse RenderService::render(const ServiceRequest& request, const Cancellation& cancel, JobProgress& progress) {
   const auto start = Clock::now();
+  progress.enter(JobStage::Loading);
   ServiceResponse out;
   const TurntableQuery turntable = turntableQuery(request.query);
   Loaded l = load(request, true, cancel);
@@ -207,7 +197,9 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   for (int i = 0; i < turntable.views; ++i) {
     SceneDescription scene = l.scene;
     if (turntable.as) turnView(scene, i, turntable.views, "?views");
-    views.push_back(renderScene(scene, l.model, bakes_, renderer.renderer(), request.files, cancel));  // scene files: the request's
+    views.push_back(renderScene(scene, l.model, bakes_, renderer.renderer(), request.files, cancel,  // scene files: the request's
+                                {[&](const std::string& material, double fraction) { progress.baking(material, fraction); },
+                                 [&] { progress.enter(JobStage::Drawing); }}));
   }
   const RenderedScene& rendered = views.front();
   out.timings.push_back({"parse", loadMs + rendered.baked.resolveMs});
@@ -234,6 +226,7 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   out.cache["shadows"] = s.shadowViews == 0 ? "none" : s.shadowsReused ? "hit" : "miss";
   out.cache["environment"] = s.environment;
 
+  progress.enter(JobStage::Encoding);
   const auto encodeStart = Clock::now();
   if (!turntable.as) {
     out.body = encodeImage(rendered.frame, l.scene.output.encoding());
@@ -250,8 +243,9 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   return out;
 }
 
-ServiceResponse RenderService::bake(const ServiceRequest& request, const Cancellation& cancel) {
+ServiceResponse RenderService::bake(const ServiceRequest& request, const Cancellation& cancel, JobProgress& progress) {
   const auto start = Clock::now();
+  progress.enter(JobStage::Loading);
   ServiceResponse out;
   Loaded l = load(request, false, cancel);
   out.cache["model"] = l.cacheHit ? "hit" : "miss";
@@ -275,7 +269,11 @@ ServiceResponse RenderService::bake(const ServiceRequest& request, const Cancell
   std::vector<MaterialBake> results;
   for (int m : materials) {
     try {
-      results.push_back(bakes_.bakeMaterial(l.model, m, settings, [&](double) { cancel.check(); }));
+      const std::string label = "'" + l.model->materials[m].name + "'";
+      results.push_back(bakes_.bakeMaterial(l.model, m, settings, [&](double fraction) {
+        cancel.check();
+        progress.baking(label, fraction);
+      }));
     } catch (const bake::BakeError& e) {
       throw InputError("?" + bake::flagOf(e.field), "cannot bake material '" + l.model->materials[m].name + "': " + e.what(),
                        e.overBudget ? InputErrorKind::TooLarge : InputErrorKind::Unrenderable);
@@ -285,6 +283,7 @@ ServiceResponse RenderService::bake(const ServiceRequest& request, const Cancell
   out.timings.push_back({"bake", msSince(bakeStart)});
   out.cache["bake"] = std::all_of(results.begin(), results.end(), [](const MaterialBake& b) { return b.cacheHit; }) ? "hit" : "miss";
 
+  progress.enter(JobStage::Encoding);
   const auto encodeStart = Clock::now();
   if (*output == BakeOutput::Glb) {
     Warnings warnings;

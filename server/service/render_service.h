@@ -11,6 +11,7 @@
 #include "gltf/gltf_loader.h"
 #include "gpu/renderer.h"
 #include "pipeline/thickness_bakes.h"
+#include "service/job_progress.h"
 #include "service/metrics.h"
 #include "service/model_cache.h"
 #include "service/model_store.h"
@@ -37,12 +38,15 @@ class RenderService {
   explicit RenderService(const ServiceOptions& options);
 
   // `cancel` carries the request's deadline to the loader, the bake and the renderer: a job
-  // past it throws Cancelled within a fraction of a second.
-  ServiceResponse render(const ServiceRequest& request, const Cancellation& cancel = Cancellation::none());
-  ServiceResponse bake(const ServiceRequest& request, const Cancellation& cancel = Cancellation::none());
+  // past it throws Cancelled within a fraction of a second. Each stage is told to `progress`.
+  ServiceResponse render(const ServiceRequest& request, const Cancellation& cancel = Cancellation::none(),
+                         JobProgress& progress = JobProgress::untracked());
+  ServiceResponse bake(const ServiceRequest& request, const Cancellation& cancel = Cancellation::none(),
+                       JobProgress& progress = JobProgress::untracked());
   // POST /v1/models: loads the model (refused as a render would refuse it), keeps it in the
-  // model store, and answers {"id", "name", "triangles", "bounds": {"center", "radius"}} as JSON.
-  ServiceResponse storeModel(std::shared_ptr<const StoredModel> upload, const Cancellation& cancel = Cancellation::none());
+  // model store, and answers its modelSummary (model_summary.h) as JSON.
+  ServiceResponse storeModel(std::shared_ptr<const StoredModel> upload, const Cancellation& cancel = Cancellation::none(),
+                             JobProgress& progress = JobProgress::untracked());
 
   Metrics& metrics() { return metrics_; }
   // What the Vulkan validation layer said to the service's renderers (ServiceOptions::validation).

@@ -78,16 +78,20 @@ try {
   assert.equal(lint.status, 0, `redocly lint: ${lint.stdout}\n${lint.stderr}`);
   console.log("redocly lint: valid");
 
-  // Every GET: 200 with a documented media type, and 421 for a Host not served.
+  // Every GET: 200 with a documented media type, and 421 for a Host not served. The job is one
+  // that a store of the bunny named.
+  assert.equal((await request(main.port, "POST", "/v1/models", { ...glb, headers: { ...glb.headers, "X-Lucent-Job": "openapi" } })).status, 200);
   for (const [path, item] of Object.entries(description.paths)) {
     if (!item.get) continue;
-    const concrete = path.replace("{name}", "bunny.glb");
+    const concrete = path.replace("{name}", "bunny.glb").replace("{id}", "openapi");
     const ok = await provoke(main.port, "get", concrete, path);
     assert.equal(ok.status, 200, `GET ${concrete}`);
     assert.ok(Object.keys(item.get.responses["200"].content).includes(ok.type), `GET ${concrete} answered ${ok.type}`);
     await provoke(main.port, "get", concrete, path, { headers: { Host: "rebinding.example" } });
   }
   await provoke(main.port, "get", "/samples/nothing.glb", "/samples/{name}");
+  await provoke(main.port, "get", "/v1/jobs/nothing", "/v1/jobs/{id}");
+  assert.deepEqual(JSON.parse((await request(main.port, "GET", "/v1/jobs/openapi")).body).status, 200, "the job ended in 200");
 
   const posts = {
     "/v1/render": { ok: ["/v1/render?width=32&height=32", glb], invalid: json("{}"), unknown: unknownModel,
@@ -100,6 +104,7 @@ try {
   for (const [path, p] of Object.entries(posts)) {
     await provoke(main.port, "post", p.ok[0], path, p.ok[1]);
     await provoke(main.port, "post", path, path, p.invalid);
+    await provoke(main.port, "post", path, path, { ...glb, headers: { ...glb.headers, "X-Lucent-Job": "not a name" } });
     await provoke(main.port, "post", path, path, { ...glb, headers: { ...glb.headers, Origin: "http://elsewhere.example" } });
     await provoke(main.port, "post", path, path, { ...glb, chunked: true });
     await provoke(main.port, "post", path, path, { headers: { "Content-Type": "text/plain" }, body: "hello" });
@@ -145,7 +150,8 @@ try {
   // /v1/bake's query: material, format and each setting flag of `lucent bake`.
   const help = spawnSync(binary, ["bake", "--help"], { encoding: "utf8" }).stdout;
   const flags = [...help.matchAll(/^ {2}--([a-z-]+) /gm)].map((m) => m[1]).filter((f) => !["help", "output", "material", "bit-depth", "cache-dir"].includes(f));
-  const query = description.paths["/v1/bake"].post.parameters.map((p) => p.name).filter((n) => !["material", "format"].includes(n));
+  const query = description.paths["/v1/bake"].post.parameters.filter((p) => p.in === "query").map((p) => p.name)
+    .filter((n) => !["material", "format"].includes(n));
   assert.deepEqual(query.sort(), flags.sort(), "the bake query's parameters are lucent bake's setting flags");
   console.log("openapi_test: the description validates and matches the server");
 } finally {

@@ -185,6 +185,26 @@ TEST(SceneValidation, TranslucencyDefaultsAndNull) {
   EXPECT_FALSE(s.materials[1].translucency->has_value());
 }
 
+// A texture slot absent is unchanged, null removed, an object replaced (its texCoord optional);
+// a replacement names a file, and a key the schema lacks is refused with its name.
+TEST(SceneValidation, TextureSlotsAreKeptRemovedOrReplaced) {
+  const SceneDescription s = parseScene(R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*",
+      "baseColorTexture": null, "normalTexture": {"uri": "n.png", "texCoord": 1}, "emissiveTexture": {"uri": "e.png"}}]})");
+  const auto& textures = s.materials[0].textures;
+  EXPECT_FALSE(textures[size_t(TextureSlot::MetallicRoughness)].has_value());
+  EXPECT_FALSE(textures[size_t(TextureSlot::BaseColor)]->has_value());
+  EXPECT_EQ(*textures[size_t(TextureSlot::Normal)], (SceneTexture{"n.png", 1}));
+  EXPECT_EQ(*textures[size_t(TextureSlot::Emissive)], (SceneTexture{"e.png", std::nullopt}));
+  for (const char* bad : {R"({"uri": ""})", R"({"texCoord": 0})", R"({"uri": "a.png", "texCoord": 2})", R"("a.png")"}) {
+    try {
+      parseScene(std::string(R"({"model": {"uri": "a.glb"}, "materials": [{"match": "*", "occlusionTexture": )") + bad + "}]}");
+      ADD_FAILURE() << bad << " is refused";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("/materials/0/occlusionTexture"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // A bake's lengths are metres; the baker's are the model's units.
 TEST(SceneValidation, MetresPerUnitTurnsTheMediumsLengthsIntoModelUnits) {
   const auto bakeOf = [](const SceneDescription& s, size_t i) {
