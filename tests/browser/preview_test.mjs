@@ -4,15 +4,11 @@
 // printed as a table (they are measurements, not assertions: the machine is shared).
 //   LUCENT_BINARY=build/server/lucent LUCENT_ASSETS_DIR=tests/assets LUCENT_TEST_OUTPUT=out \
 //   NODE_PATH=build/tools/node_modules node tests/browser/preview_test.mjs
-import { spawn } from "node:child_process";
 import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from "node:fs";
-import { createRequire } from "node:module";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import assert from "node:assert/strict";
-
-const require = createRequire(import.meta.url);
-const { chromium } = require("playwright-core");
+import { launchBrowser, meanDifference, meanRed, pixels, pressKeys, settled, startServer } from "./page_harness.mjs";
 
 const binary = process.env.LUCENT_BINARY, assets = process.env.LUCENT_ASSETS_DIR;
 const output = process.env.LUCENT_TEST_OUTPUT || mkdtempSync(join(tmpdir(), "lucent-browser-"));
@@ -21,46 +17,6 @@ const scratch = mkdtempSync(join(tmpdir(), "lucent-browser-scratch-"));
 const bunny = join(assets, "StanfordBunny-5k/bunny.glb"), head = join(assets, "LeePerrySmith/LeePerrySmith.glb");
 const spheres = join(assets, "MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.glb");
 
-// `lucent serve` on an ephemeral port, with a model store of 600 kB: the bunny (137 kB) and
-// the head (405 kB) fit together, the spheres (291 kB) then evict the least recent.
-function startServer() {
-  return new Promise((resolve, reject) => {
-    const server = spawn(binary, ["serve", "--port", "0", "--cache-dir", join(scratch, "cache"), "--model-store-bytes", "600000"],
-                         { stdio: ["ignore", "pipe", "pipe"] });
-    let log = "";
-    server.stderr.on("data", (d) => { log += d; });
-    server.stdout.on("data", (d) => {
-      const m = /listening on .*:(\d+)/.exec(String(d));
-      if (m) resolve({ server, url: `http://127.0.0.1:${m[1]}`, log: () => log });
-    });
-    server.on("exit", (code) => reject(new Error(`lucent serve exited with ${code}: ${log}`)));
-  });
-}
-
-// The image on screen, scaled to 64 x 64 RGBA in the page, for comparisons.
-const pixels = (page) => page.evaluate(async () => {
-  const canvas = document.createElement("canvas");
-  canvas.width = canvas.height = 64;
-  const context = canvas.getContext("2d");
-  context.drawImage(await createImageBitmap(state.image.blob), 0, 0, 64, 64);
-  return Array.from(context.getImageData(0, 0, 64, 64).data);
-});
-const meanDifference = (a, b) => a.reduce((sum, v, i) => sum + Math.abs(v - b[i]), 0) / a.length;
-const meanRed = (a) => a.filter((_, i) => i % 4 === 0).reduce((s, v) => s + v, 0) / (a.length / 4);
-
-// Waits until the page has nothing in flight or pending and shows a full-size image.
-async function settled(page) {
-  await page.waitForFunction(() => !state.inFlight && !state.pending && state.image && state.image.size === 512, null,
-                             { timeout: 60000, polling: 50 });
-  await page.waitForTimeout(250);  // past the page's settle delay: no full-size request still to come
-  await page.waitForFunction(() => !state.inFlight && !state.pending, null, { timeout: 60000, polling: 50 });
-}
-
-async function pressKeys(page, selector, key, times) {
-  await page.focus(selector);
-  for (let i = 0; i < times; ++i) await page.keyboard.press(key);
-}
-
 const timings = [];
 // The page's own change-to-screen times of what it showed since `from`, and whether the
 // server re-shaded each (X-Lucent-Cache gbuffer=hit).
@@ -68,10 +24,12 @@ function recordTimings(model, shown, from) {
   for (const s of shown.slice(from)) timings.push({ model, size: s.size, ms: s.ms, reshaded: s.reshaded });
 }
 
-const { server, url, log } = await startServer();
-const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: ["--no-sandbox"] });
+// A model store of 600 kB: the bunny (137 kB) and the head (405 kB) fit together, the spheres
+// (291 kB) then evict the least recent.
+const { server, url, log } = await startServer(binary, ["--cache-dir", join(scratch, "cache"), "--model-store-bytes", "600000"]);
+const browser = await launchBrowser();
 try {
-  const page = await browser.newPage({ viewport: { width: 1000, height: 760 } });
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   const pageErrors = [];
   page.on("pageerror", (e) => pageErrors.push(String(e)));
   await page.goto(url + "/");
@@ -166,6 +124,9 @@ try {
   await settled(page);
   assert.equal(await page.evaluate(() => state.scene.materials[0].translucency.preset), "skin");
   assert.equal(await page.isDisabled("#power"), true, "a preset's parameters are not the controls'");
+  const skin = await page.evaluate(() => state.presets.skin);
+  assert.equal(await page.textContent("output[for=power]"), String(skin.power), "the greyed slider shows the preset's power");
+  assert.equal(await page.textContent("output[for=wrap]"), skin.wrap.map((w) => +w.toFixed(4)).join(" "));
   assert.ok(meanDifference(await pixels(page), orbited) > 0.5, "the skin preset changes the image");
   await page.screenshot({ path: join(output, "3-preset-skin.png") });
   // The model's size in the world: the page shows it, and the preset's lengths (metres) read at
@@ -188,6 +149,7 @@ try {
   await page.selectOption("#preset", "");
   await settled(page);
   assert.ok(meanDifference(await pixels(page), orbited) < 0.5, "no preset: the controls' image again");
+  assert.equal(await page.textContent("output[for=power]"), "4", "and the controls' own power");
   // The wrap (shading.md T5): the scene carries it, the terminator brightens; 0 leaves it out.
   await pressKeys(page, "#wrap", "ArrowRight", 20);
   await settled(page);
@@ -265,7 +227,8 @@ try {
   await page.setInputFiles("#files", bad);
   await page.waitForSelector("#error", { state: "visible" });
   const message = await page.textContent("#error");
-  assert.match(message, /broken\.glb/, message);
+  assert.match(message, /^The service refused the model: broken\.glb: truncated GLB/, message);
+  assert.equal(await page.evaluate(() => state.image === null && !$("view").hasAttribute("src")), true, "the old image is cleared");
   await page.screenshot({ path: join(output, "6-refused.png") });
   assert.deepEqual(pageErrors, []);
 
