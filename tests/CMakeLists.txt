@@ -125,7 +125,9 @@ set(LUCENT_BROWSER_TEST_ENVIRONMENT
   "LUCENT_VALIDATION=1;LUCENT_BINARY=$<TARGET_FILE:lucent>;LUCENT_ASSETS_DIR=${LUCENT_ASSETS_DIR};LUCENT_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output/browser;NODE_PATH=${PROJECT_BINARY_DIR}/tools/node_modules")
 add_test(NAME browser.PreviewPage COMMAND ${LUCENT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/preview_test.mjs)
 add_test(NAME browser.MaterialEditor COMMAND ${LUCENT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/material_editor_test.mjs)
-set_tests_properties(browser.PreviewPage browser.MaterialEditor PROPERTIES TIMEOUT 300 ENVIRONMENT "${LUCENT_BROWSER_TEST_ENVIRONMENT}")
+# One at a time: each runs a server and a Chromium, and their timings are printed.
+set_tests_properties(browser.PreviewPage browser.MaterialEditor PROPERTIES TIMEOUT 300 RESOURCE_LOCK browser ENVIRONMENT
+                     "${LUCENT_BROWSER_TEST_ENVIRONMENT}")
 
 # A sweep on a real single-node Slurm (Debian's slurm-wlm and munge, started on loopback).
 add_test(NAME slurm.SweepOnAJobArray COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:lucent> ${LUCENT_ASSETS_DIR})

@@ -124,6 +124,13 @@ void GpuScene::bindPointsAndLines(const vk::raii::CommandBuffer& cmd) const {
   cmd.bindIndexBuffer(*pointAndLineIndices_.buffer, 0, vk::IndexType::eUint32);
 }
 
+std::pair<size_t, uint64_t> GpuScene::sceneImages() const {
+  std::pair<size_t, uint64_t> count{0, 0};
+  for (const auto& [key, image] : imageByKey_)
+    if (key.first.starts_with(kSceneImageKey)) count = {count.first + 1, count.second + image.bytes};
+  return count;
+}
+
 int GpuScene::texture(const std::string& imageKey, bool srgb, const SamplerState& sampler, const std::vector<uint8_t>& encoded,
                       const std::string& name, const TextureLimits& limits, const TextureReach& reach) {
   const auto key = std::tuple(imageKey, srgb, sampler);

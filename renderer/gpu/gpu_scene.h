@@ -42,6 +42,9 @@ Image uploadTexture(const VulkanContext& vulkan, DecodedImage pixels, bool srgb)
 // The same from a chain's level `firstLevel` down: the image's level 0 is the chain's firstLevel.
 Image uploadMipChain(const VulkanContext& vulkan, const MipChain& chain, bool srgb, uint32_t firstLevel = 0);
 
+// The start of the key of an image a scene names (a thickness map, a replaced texture), not the model.
+inline constexpr std::string_view kSceneImageKey = "scene:";
+
 class GpuScene {
  public:
   GpuScene(const VulkanContext& vulkan, std::shared_ptr<const Model> model);
@@ -61,8 +64,8 @@ class GpuScene {
   const std::vector<glm::vec3>& primitiveCentres() const { return primitiveCentres_; }
 
   // The index in textures() of the texture of `imageKey`'s image sampled with `sampler`.
-  // `imageKey` names the image's source ("gltf:3"; "scene:" and the SHA-256 of a file the scene
-  // names), `encoded` its bytes. An image's first use in a colour space charges its decoded
+  // `imageKey` names the image's source ("gltf:3"; kSceneImageKey and the SHA-256 of a file the
+  // scene names), `encoded` its bytes. An image's first use in a colour space charges its decoded
   // bytes (from its header) and leaves it pending: uploadPending decodes and uploads it, from
   // the finest level `reach` can sample (finest_mip_level.h) down. A later use that samples a
   // finer level leaves it pending again, to replace it with one that has the level.
@@ -86,6 +89,9 @@ class GpuScene {
   // The view-independent part of primitive `index`'s mip bound, worked out on first use.
   const std::vector<UvCluster>& uvClusters(size_t index);
   size_t imageCount() const { return imageByKey_.size(); }
+  // The images scenes named (keys kSceneImageKey...), which outlive the frame that named them:
+  // how many, and their decoded bytes.
+  std::pair<size_t, uint64_t> sceneImages() const;
 
   uint64_t decodedTextureBytes() const { return decodedBytes_; }
   // The bytes of the levels the images hold on the device, from each one's first level down.

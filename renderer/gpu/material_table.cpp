@@ -49,7 +49,7 @@ class MaterialTextures {
   // request's file of the same name is another image.
   gpu::TextureSlot sceneSlot(const std::string& uri, const TextureRef& ref, bool srgb, bool inShadowMaps, const FileResolver& files) {
     const std::vector<uint8_t> bytes = files.read(uri);
-    const std::string key = "scene:" + sha256Hex(bytes.data(), bytes.size());
+    const std::string key = std::string(kSceneImageKey) + sha256Hex(bytes.data(), bytes.size());
     const SamplerState sampler = ref ? gpu_.model().textures[ref.texture].sampler : SamplerState{};
     const double uv = gpu_.holdsEveryLevel(key, srgb, sampler) ? 0 : uvPerPixel(ref.texCoord, inShadowMaps);
     const int index = gpu_.texture(key, srgb, sampler, bytes, uri, limits_, {uv, ref.uvTransform});

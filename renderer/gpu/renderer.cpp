@@ -35,6 +35,9 @@ static_assert(gpu::TONEMAP_ACES == static_cast<int>(Tonemap::Aces) && gpu::TONEM
 
 using Clock = std::chrono::steady_clock;
 
+// The images scenes named that a GpuScene keeps for later frames, at most (gpuScene).
+constexpr size_t kKeptSceneImages = 32;
+
 // The prefiltered levels: trilinear, wrapping in u (azimuth), clamped in v (the poles).
 constexpr SamplerState kEnvironmentSampler{kGltfLinear, kGltfLinearMipmapLinear, kGltfRepeat, kGltfClampToEdge};
 
@@ -265,6 +268,16 @@ Renderer::Impl::Impl(const RendererOptions& opts)
 GpuScene& Renderer::Impl::gpuScene(const std::shared_ptr<const Model>& model, bool& reused) {
   // The address is a safe key: each GpuScene holds its model, so no other model can take its address.
   auto* hit = findAndRaise(scenes, [&](const auto& e) { return e.first == model.get(); });
+  // The images scenes named stay with the GpuScene for the frames that follow; a preview that
+  // swaps replaced textures would pile them up until they filled its table or its texture
+  // budget, so past kKeptSceneImages of them, or half the budget, it starts afresh.
+  if (hit) {
+    const auto [images, bytes] = hit->second->sceneImages();
+    if (images > kKeptSceneImages || bytes > options.textureLimits.maxDecodedBytes / 2) {
+      scenes.pop_front();
+      hit = nullptr;
+    }
+  }
   reused = hit != nullptr;
   if (reused) return *hit->second;
   scenes.emplace_front(model.get(), std::make_unique<GpuScene>(vulkan, model));

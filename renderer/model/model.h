@@ -149,11 +149,11 @@ struct Primitive {
 // Whether the forward pass draws `p` with material `m` (the material as the scene leaves it),
 // blended over what is behind it: transmissive, or alphaMode BLEND with an alpha that can be
 // below 1 (a factor below 1, a base colour texture, or vertex colours). A BLEND surface whose
-// alpha is 1 everywhere is opaque, and the G-buffer draws it. `otherBaseColor`: a base colour
-// texture given in place of the material's (a scene's).
-inline bool drawnBlended(const Primitive& p, const Material& m, bool otherBaseColor = false) {
+// alpha is 1 everywhere is opaque, and the G-buffer draws it. `sceneBaseColor`: a scene puts
+// a base colour texture in the material's slot (ResolvedMaterial::sceneTextureUris).
+inline bool drawnBlended(const Primitive& p, const Material& m, bool sceneBaseColor = false) {
   return m.transmission > 0 ||
-         (m.alphaMode == AlphaMode::Blend && (m.baseColorFactor.a < 1 || m.baseColor || otherBaseColor || p.hasColor));
+         (m.alphaMode == AlphaMode::Blend && (m.baseColorFactor.a < 1 || m.baseColor || sceneBaseColor || p.hasColor));
 }
 
 struct PunctualLight {

@@ -113,8 +113,8 @@ struct HttpServer::Impl {
   // request's deadline and answers its response or its problem. A request with an X-Lucent-Job
   // header is followed on `jobs` under that name (job_progress.h).
   void job(const httplib::Request& req, httplib::Response& res, const std::function<Work(const httplib::Request&)>& parse);
-  void runJob(const httplib::Request& req, httplib::Response& res, const std::function<Work(const httplib::Request&)>& parse,
-              const std::shared_ptr<JobProgress>& progress);
+  // Runs `task` on a worker by `deadline`, telling `progress`, and answers with what it gives.
+  void runOnWorker(const Work& task, Clock::time_point deadline, httplib::Response& res, const std::shared_ptr<JobProgress>& progress);
   void log(const httplib::Request& req, const httplib::Response& res);
   // Registers a route at `path` as the API description writes it (schemas/openapi.json), whose
   // {parameter}s match a name of letters, digits, '_', '.' and '-' (req.matches[1], ...).
@@ -151,22 +151,10 @@ struct HttpServer::Impl {
 };
 
 void HttpServer::Impl::job(const httplib::Request& req, httplib::Response& res, const std::function<Work(const httplib::Request&)>& parse) {
-  std::shared_ptr<JobProgress> progress;
-  if (req.has_header(kJobHeader)) {
-    const std::string id = req.get_header_value(kJobHeader);
-    if (!isJobId(id))
-      return sendProblem(res, problem(400, std::string(kJobHeader) + ": a job's name is 1 to 64 letters, digits, '-' or '_'"));
-    progress = jobs.open(id);
-  } else {
-    progress = std::make_shared<JobProgress>();
-  }
-  runJob(req, res, parse, progress);
-  progress->finish(res.status == -1 ? 200 : res.status);  // -1: content set, which cpp-httplib sends as 200
-}
-
-void HttpServer::Impl::runJob(const httplib::Request& req, httplib::Response& res,
-                              const std::function<Work(const httplib::Request&)>& parse, const std::shared_ptr<JobProgress>& progress) {
   const auto deadline = Clock::now() + std::chrono::milliseconds(options.service.limits.deadlineMs);
+  const std::string jobId = req.get_header_value(kJobHeader);
+  if (req.has_header(kJobHeader) && !isJobId(jobId))
+    return sendProblem(res, problem(400, std::string(kJobHeader) + ": a job's name is 1 to 64 letters, digits, '-' or '_'"));
   Work task;
   try {
     task = parse(req);
@@ -175,6 +163,18 @@ void HttpServer::Impl::runJob(const httplib::Request& req, httplib::Response& re
   } catch (const HttpProblem& p) {
     return sendProblem(res, p);
   }
+  // Followed from here, once the request is parsed: one that cannot be takes no place on the board.
+  const std::shared_ptr<JobProgress> progress = req.has_header(kJobHeader) ? jobs.open(jobId) : std::make_shared<JobProgress>();
+  struct Finish {  // however the job ends
+    JobProgress& progress;
+    const httplib::Response& res;
+    ~Finish() { progress.finish(res.status == -1 ? 200 : res.status); }  // -1: content set, which cpp-httplib sends as 200
+  } finish{*progress, res};
+  runOnWorker(task, deadline, res, progress);
+}
+
+void HttpServer::Impl::runOnWorker(const Work& task, Clock::time_point deadline, httplib::Response& res,
+                                   const std::shared_ptr<JobProgress>& progress) {
   auto result = std::make_shared<std::promise<ServiceResponse>>();
   std::future<ServiceResponse> done = result->get_future();
   auto work = std::make_shared<WorkerPool::Job>(deadline);

@@ -1,7 +1,6 @@
 #include "service/job_progress.h"
 
 #include <algorithm>
-#include <cctype>
 
 #include "core/elapsed.h"
 
@@ -15,15 +14,18 @@ const char* stageName(JobStage stage) {
 
 }  // namespace
 
+// A worker past its deadline runs on to its next check after the job was answered (504): what
+// it reports then is not the job's stage.
 void JobProgress::enter(JobStage stage) {
   const std::lock_guard lock(mutex_);
-  stage_ = stage;
+  if (stage_ != JobStage::Done) stage_ = stage;
 }
 
 void JobProgress::baking(const std::string& material, double fraction) {
   const std::lock_guard lock(mutex_);
+  if (stage_ == JobStage::Done) return;
   stage_ = JobStage::Baking;
-  material_ = material;
+  material_ = material.substr(0, kMaxMaterialText);
   fraction_ = fraction;
 }
 
@@ -31,11 +33,12 @@ void JobProgress::finish(int status) {
   const std::lock_guard lock(mutex_);
   stage_ = JobStage::Done;
   status_ = status;
+  doneMs_ = msSince(start_);
 }
 
 nlohmann::json JobProgress::json() const {
   const std::lock_guard lock(mutex_);
-  nlohmann::json out = {{"stage", stageName(stage_)}, {"elapsedMs", msSince(start_)}};
+  nlohmann::json out = {{"stage", stageName(stage_)}, {"elapsedMs", stage_ == JobStage::Done ? doneMs_ : msSince(start_)}};
   if (stage_ == JobStage::Baking) {
     out["material"] = material_;
     out["fraction"] = fraction_;
@@ -60,8 +63,10 @@ std::shared_ptr<const JobProgress> JobBoard::find(const std::string& id) const {
 }
 
 bool isJobId(const std::string& id) {
-  return !id.empty() && id.size() <= 64 &&
-         std::all_of(id.begin(), id.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'; });
+  const auto allowed = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+  };
+  return !id.empty() && id.size() <= 64 && std::all_of(id.begin(), id.end(), allowed);
 }
 
 }  // namespace lucent

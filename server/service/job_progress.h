@@ -24,9 +24,9 @@ enum class JobStage { Queued, Loading, Baking, Drawing, Encoding, Done };
 class JobProgress {
  public:
   void enter(JobStage stage);
-  // Baking `material` ("'skin'"), `fraction` of its rays cast.
+  // Baking `material` ("'skin'", its first kMaxMaterialText characters kept), `fraction` of its rays cast.
   void baking(const std::string& material, double fraction);
-  // Done, answered with HTTP `status`.
+  // Done, answered with HTTP `status`: the stage no longer changes, nor the time.
   void finish(int status);
   // {"stage": "queued"|"loading"|"baking"|"drawing"|"encoding"|"done", "elapsedMs", and
   // "material" and "fraction" while baking, "status" when done}.
@@ -40,12 +40,14 @@ class JobProgress {
 
  private:
   using Clock = std::chrono::steady_clock;
+  static constexpr size_t kMaxMaterialText = 256;
   mutable std::mutex mutex_;
   const Clock::time_point start_ = Clock::now();
   JobStage stage_ = JobStage::Queued;
   std::string material_;
   double fraction_ = 0;
   int status_ = 0;
+  double doneMs_ = 0;
 };
 
 // The jobs their clients named, the latest kKeptJobs: a job is kept after it ends, so that a

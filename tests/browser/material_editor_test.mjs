@@ -64,15 +64,20 @@ try {
   // --- Progress: the 144k bunny's first image bakes its thickness; the page shows each stage
   // the service reports (its upload, a quarter of a second, is answered before the first poll).
   await page.setInputFiles("#files", bigBunny);
-  await page.waitForFunction(() => lucent.stages.includes("baking"), null, { timeout: 120000, polling: 20 });
-  assert.match(await page.textContent("#status"), /^Baking the thickness of an unnamed material: \d+%$/);
+  await page.waitForFunction(() => lucent.stages.some((s) => s.stage === "baking"), null, { timeout: 120000, polling: 20 });
   assert.equal(await page.isVisible("#progress"), true);
   await shot(page, "1-baking");
   await settled(page);
   const stages = await page.evaluate(() => lucent.stages);
-  assert.ok(stages.lastIndexOf("baking") < stages.indexOf("drawing"), `baking, then drawing: ${stages}`);
+  assert.match(stages.find((s) => s.stage === "baking").said, /^Baking the thickness of an unnamed material: \d+%$/);
+  const order = ["queued", "loading", "baking", "drawing", "encoding", "done"];
+  for (let i = 1; i < stages.length; ++i)
+    assert.ok(order.indexOf(stages[i - 1].stage) <= order.indexOf(stages[i].stage), `stages in order: ${stages.map((s) => s.stage)}`);
   assert.equal(await page.isVisible("#progress"), false, "the bar goes once the image is on screen");
   assert.equal(await fitsAcross(page), true, "at 1280 x 800 nothing scrolls sideways");
+  await page.setViewportSize({ width: 1200, height: 900 });
+  assert.equal(await fitsAcross(page), true, "nor at 1200 x 900");
+  await page.setViewportSize({ width: 1280, height: 800 });
   const view = await page.locator("#view").boundingBox();
   assert.ok(view.x + view.width <= 1280 && view.y + view.height <= 800, `the image is on screen: ${JSON.stringify(view)}`);
 
@@ -234,6 +239,20 @@ try {
   assert.ok(linked.equals(onScreen), "the link reproduces the image");
   assert.match(await other.textContent("#savedLooks"), /soft \(bunny\.glb\)/, "the saved look is kept in the browser");
   await other.close();
+  // A link changed by hand (or by anyone): what the page does not know is left out, never run.
+  const hostile = `{"model": "bunny.glb", "sample": "bunny.glb", "look": {"scene": {"zoom": "far", "exposure": 1},
+    "materials": {"__proto__": {"polluted": 1}, "constructor": {}, "7": {"power": 9}, "0": {"power": 2, "textures": {"x": 1}}}}}`;
+  const crafted = await context.newPage();
+  const craftedErrors = [];
+  crafted.on("pageerror", (e) => craftedErrors.push(String(e)));
+  await crafted.goto(url + "/#look=" + Buffer.from(hostile).toString("base64url"));
+  await crafted.waitForFunction(() => state.model && state.model.name === "bunny.glb", null, { timeout: 60000 });
+  await settled(crafted);
+  assert.deepEqual(await crafted.evaluate(() => [state.look.scene.zoom, state.look.scene.exposure, state.look.materials[0].power, [].polluted,
+                                                 state.look.materials.length, Object.keys(state.look.materials[0].textures).length]),
+                   [1, 1, 2, undefined, 1, 0]);
+  assert.deepEqual(craftedErrors, []);
+  await crafted.close();
 
   // --- A phone's width: the image on top, as wide as the screen allows, nothing sideways.
   await page.setViewportSize({ width: 390, height: 844 });

@@ -91,7 +91,7 @@ try {
   }
   await provoke(main.port, "get", "/samples/nothing.glb", "/samples/{name}");
   await provoke(main.port, "get", "/v1/jobs/nothing", "/v1/jobs/{id}");
-  assert.deepEqual(JSON.parse((await request(main.port, "GET", "/v1/jobs/openapi")).body).status, 200, "the job ended in 200");
+  assert.equal(JSON.parse((await request(main.port, "GET", "/v1/jobs/openapi")).body).status, 200, "the job ended in 200");
 
   const posts = {
     "/v1/render": { ok: ["/v1/render?width=32&height=32", glb], invalid: json("{}"), unknown: unknownModel,

@@ -1,6 +1,8 @@
 // A scene's material override removes a glTF texture ("baseColorTexture": null) or puts another
 // image in its slot ({"uri": ...}), sampled on the slot's texture coordinates (scene.md
 // "materials"). Held to the albedo layer: the base colour the G-buffer wrote.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "gpu_test.h"
@@ -11,15 +13,18 @@ namespace {
 
 class TextureOverride : public GpuTest {
  protected:
-  // The albedo layer of BoxTextured seen face on, 32 x 32, under the override's fields.
-  std::vector<float> albedo(const std::string& materialFields, const FileResolver* files = nullptr) {
+  // BoxTextured seen face on, 32 x 32, with its albedo layer, under the override's fields.
+  RenderedFrame frame(const std::string& materialFields, const FileResolver* files = nullptr) {
     Warnings w;
-    const auto model = loadModelFile(assetsDir() + "/BoxTextured/BoxTextured.glb", w);
+    static const auto model = loadModelFile(assetsDir() + "/BoxTextured/BoxTextured.glb", w);
     const std::string scene = R"({"model": {"uri": "m"}, "camera": {"position": [0, 0, 3], "target": [0, 0, 0], "yfov": 20},
       "materials": [{"match": "*")" +
                               materialFields + R"(}],
       "output": {"width": 32, "height": 32, "format": "exr", "antialias": "none", "aovs": ["albedo"]}})";
-    return layer(render(model, scene, nullptr, files), Aov::Albedo);
+    return render(model, scene, nullptr, files);
+  }
+  std::vector<float> albedo(const std::string& materialFields, const FileResolver* files = nullptr) {
+    return layer(frame(materialFields, files), Aov::Albedo);
   }
 };
 
@@ -59,6 +64,33 @@ TEST_F(TextureOverride, AReplacedTextureIsTheScenesImageReadAsSrgb) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("missing.png"), std::string::npos) << e.what();
   }
+}
+
+// Replacing the glTF's own image with itself, read from a file, changes nothing: the slot's
+// sampler, texture coordinates and transform are the replaced texture's.
+TEST_F(TextureOverride, TheGltfsOwnImageInItsPlaceIsTheSameImage) {
+  const DirectoryResolver files(assetsDir() + "/BoxTextured/glTF");
+  EXPECT_EQ(albedo(R"(, "baseColorTexture": {"uri": "CesiumLogoFlat.png"})", &files), albedo(""));
+}
+
+// A preview swapping replaced textures: every image is the one its scene names, however many
+// came before (the GpuScene that keeps them starts afresh past kKeptSceneImages).
+TEST_F(TextureOverride, ManyReplacementsInTurnEachDrawTheirOwn) {
+  const ScratchDirectory dir("lucent-texture-swaps");
+  const DirectoryResolver files(dir.path().string());
+  int afresh = 0;
+  for (int i = 0; i < 40; ++i) {
+    const std::string name = "grey" + std::to_string(i) + ".png";
+    const float grey = (64 + 4 * i) / 255.0f;
+    writeFileAtomically((dir.path() / name).string(), encodeMap(std::vector<float>(16 * 16, grey), 16, ImageFormat::Png, 8));
+    const float linear = std::pow((grey + 0.055f) / 1.055f, 2.4f);
+    const RenderedFrame f = frame(R"(, "baseColorTexture": {"uri": ")" + name + R"("})", &files);
+    const auto [lo, hi] = redRange(layer(f, Aov::Albedo));
+    EXPECT_NEAR(lo, linear, 3e-3f) << name;
+    EXPECT_NEAR(hi, linear, 3e-3f) << name;
+    afresh += i > 0 && !f.stats.gpuSceneReused;
+  }
+  EXPECT_EQ(afresh, 1) << "the GpuScene started afresh once its 32 kept images were passed";
 }
 
 }  // namespace

@@ -158,7 +158,7 @@ TEST_F(RenderServiceTest, AJobToldItsStagesInOrder) {
   }
   done.get();
   seen.push_back(progress.json()["stage"]);
-  const std::vector<std::string> order = {"loading", "baking", "drawing", "encoding"};
+  const std::vector<std::string> order = {"queued", "loading", "baking", "drawing", "encoding"};
   for (size_t i = 1; i < seen.size(); ++i)
     EXPECT_LE(std::find(order.begin(), order.end(), seen[i - 1]) - order.begin(),
               std::find(order.begin(), order.end(), seen[i]) - order.begin())
