@@ -70,6 +70,9 @@ try {
   await settled(page);
   const stages = await page.evaluate(() => lucent.stages);
   assert.match(stages.find((s) => s.stage === "baking").said, /^Baking the thickness of an unnamed material: \d+%$/);
+  const first = await page.evaluate(() => lucent.shown[0]);
+  console.log(`the 144k bunny's first image: ${first.ms.toFixed(0)} ms from the upload's answer (${first.timing}), ` +
+              `${stages.length} stages shown: ${[...new Set(stages.map((s) => s.stage))].join(", ")}`);
   const order = ["queued", "loading", "baking", "drawing", "encoding", "done"];
   for (let i = 1; i < stages.length; ++i)
     assert.ok(order.indexOf(stages[i - 1].stage) <= order.indexOf(stages[i].stage), `stages in order: ${stages.map((s) => s.stage)}`);
