@@ -29,18 +29,11 @@ class MaterialTextures {
 
   // `inShadowMaps`: the shadow maps sample it too (a masked material's base colour: shadow.frag).
   gpu::TextureSlot slot(const TextureRef& ref, bool srgb, bool inShadowMaps = false) {
-    gpu::TextureSlot slot;
-    if (!ref) return slot;
+    if (!ref) return {};
     const Model& model = gpu_.model();
     const ModelTexture& tex = model.textures[ref.texture];
     const ModelImage& image = model.images[tex.image];
-    const std::string key = "gltf:" + std::to_string(tex.image);
-    const double uv = gpu_.holdsEveryLevel(key, srgb, tex.sampler) ? 0 : uvPerPixel(ref.texCoord, inShadowMaps);
-    const int index = gpu_.texture(key, srgb, tex.sampler, image.encoded, image.name, limits_, {uv, ref.uvTransform});
-    slot.indexTexCoord = {index, ref.texCoord, 0, 0};
-    slot.uvRow0 = row(ref.uvTransform, 0);
-    slot.uvRow1 = row(ref.uvTransform, 1);
-    return slot;
+    return resident("gltf:" + std::to_string(tex.image), tex.sampler, image.encoded, image.name, ref, srgb, inShadowMaps);
   }
 
   // An image the scene names (not the glTF) on `ref`'s texture coordinates, with the sampler of
@@ -49,15 +42,8 @@ class MaterialTextures {
   // request's file of the same name is another image.
   gpu::TextureSlot sceneSlot(const std::string& uri, const TextureRef& ref, bool srgb, bool inShadowMaps, const FileResolver& files) {
     const std::vector<uint8_t> bytes = files.read(uri);
-    const std::string key = std::string(kSceneImageKey) + sha256Hex(bytes.data(), bytes.size());
     const SamplerState sampler = ref ? gpu_.model().textures[ref.texture].sampler : SamplerState{};
-    const double uv = gpu_.holdsEveryLevel(key, srgb, sampler) ? 0 : uvPerPixel(ref.texCoord, inShadowMaps);
-    const int index = gpu_.texture(key, srgb, sampler, bytes, uri, limits_, {uv, ref.uvTransform});
-    gpu::TextureSlot slot;
-    slot.indexTexCoord = {index, ref.texCoord, 0, 0};
-    slot.uvRow0 = row(ref.uvTransform, 0);
-    slot.uvRow1 = row(ref.uvTransform, 1);
-    return slot;
+    return resident(std::string(kSceneImageKey) + sha256Hex(bytes.data(), bytes.size()), sampler, bytes, uri, ref, srgb, inShadowMaps);
   }
 
   // A texture slot of shading.md's core material: the scene's image where it gives one, else the glTF's.
@@ -68,6 +54,18 @@ class MaterialTextures {
   }
 
  private:
+  // The slot of image `key` (its bytes `encoded`, `name` for errors) sampled on `ref`'s texture
+  // coordinates and transform, resident from the finest level the frame can sample.
+  gpu::TextureSlot resident(const std::string& key, const SamplerState& sampler, const std::vector<uint8_t>& encoded,
+                            const std::string& name, const TextureRef& ref, bool srgb, bool inShadowMaps) {
+    const double uv = gpu_.holdsEveryLevel(key, srgb, sampler) ? 0 : uvPerPixel(ref.texCoord, inShadowMaps);
+    gpu::TextureSlot slot;
+    slot.indexTexCoord = {gpu_.texture(key, srgb, sampler, encoded, name, limits_, {uv, ref.uvTransform}), ref.texCoord, 0, 0};
+    slot.uvRow0 = row(ref.uvTransform, 0);
+    slot.uvRow1 = row(ref.uvTransform, 1);
+    return slot;
+  }
+
   // The least change of UV set `texCoord` from one pixel to the next of the camera (and of the
   // shadow maps) on the material's surfaces: 0 where a point or line draws it.
   double uvPerPixel(int texCoord, bool inShadowMaps) {
@@ -167,9 +165,8 @@ void setTranslucency(gpu::MaterialData& d, MaterialTextures& textures, const Mat
       break;
     case ThicknessKind::Texture:
       d.thicknessMode = gpu::THICKNESS_TEXTURE;
-      d.slots[gpu::SLOT_THICKNESS] = t.sceneTextureUri.empty()
-                                         ? textures.slot(t.texture, false)
-                                         : textures.sceneSlot(t.sceneTextureUri, TextureRef{-1, t.sceneTexCoord}, false, false, files);
+      d.slots[gpu::SLOT_THICKNESS] = t.sceneTextureUri.empty() ? textures.slot(t.texture, false)
+                                                               : textures.sceneSlot(t.sceneTextureUri, t.texture, false, false, files);
       break;
     case ThicknessKind::Bake: break;  // refused above
   }

@@ -57,8 +57,9 @@ class Renderer {
   ~Renderer();
 
   // `sceneFiles` supplies the textures a scene names, thickness maps and replaced material
-  // textures (the scene's directory for the CLI, the uploaded parts for the service). Throws InputError for what cannot be rendered,
-  // Cancelled when `cancel` fires before the frame is submitted (a submitted frame finishes).
+  // textures (the scene's directory for the CLI, the uploaded parts for the service). Throws
+  // InputError for what cannot be rendered, Cancelled when `cancel` fires before the frame is
+  // submitted (a submitted frame finishes).
   RenderedFrame render(const std::shared_ptr<const Model>& model, const ResolvedScene& scene, const FileResolver& sceneFiles,
                        const Cancellation& cancel = Cancellation::none());
 

@@ -252,7 +252,7 @@ ResolvedTranslucency fromSceneTranslucency(const Translucency& t, const Material
   } else if (const auto* tex = std::get_if<ThicknessTexture>(&*t.thickness)) {
     r.thickness = ThicknessKind::Texture;
     r.sceneTextureUri = tex->uri;
-    r.sceneTexCoord = tex->texCoord;
+    r.texture.texCoord = tex->texCoord;
   } else {
     r.thickness = ThicknessKind::Bake;
     r.bake = std::get<ThicknessBake>(*t.thickness).settings;

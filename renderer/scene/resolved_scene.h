@@ -46,9 +46,8 @@ struct ResolvedTranslucency {
   double diffuseScale = 1;  // the scene's (shading.md, Inputs); the glTF extension carries none
   ThicknessKind thickness = ThicknessKind::Constant;
   glm::dvec3 constant{1};
-  TextureRef texture;           // model texture (Texture from the glTF, Volume)
+  TextureRef texture;           // model texture (Texture from the glTF, Volume); a scene's map: its texCoord alone
   std::string sceneTextureUri;  // Texture named by the scene
-  int sceneTexCoord = 0;
   bake::Settings bake;
   std::string pointer;  // where the thickness was chosen, for errors
 };

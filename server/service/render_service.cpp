@@ -193,13 +193,13 @@ ServiceResponse RenderService::render(const ServiceRequest& request, const Cance
   const RendererPool::Lease renderer = renderers_.acquire(l.model.get());
   // A turntable's views share the model, its bake and its GPU copy; each is a frame of its own.
   // The first's parse, bake, upload and caches are the request's; the render is every view's.
+  const RenderProgress told{[&](const std::string& material, double fraction) { progress.baking(material, fraction); },
+                            [&] { progress.enter(JobStage::Drawing); }};
   std::vector<RenderedScene> views;
   for (int i = 0; i < turntable.views; ++i) {
     SceneDescription scene = l.scene;
     if (turntable.as) turnView(scene, i, turntable.views, "?views");
-    views.push_back(renderScene(scene, l.model, bakes_, renderer.renderer(), request.files, cancel,  // scene files: the request's
-                                {[&](const std::string& material, double fraction) { progress.baking(material, fraction); },
-                                 [&] { progress.enter(JobStage::Drawing); }}));
+    views.push_back(renderScene(scene, l.model, bakes_, renderer.renderer(), request.files, cancel, told));  // scene files: the request's
   }
   const RenderedScene& rendered = views.front();
   out.timings.push_back({"parse", loadMs + rendered.baked.resolveMs});

@@ -7,7 +7,8 @@ import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import assert from "node:assert/strict";
-import { launchBrowser, meanBlue, meanDifference, meanGreen, meanRed, pixels, pressKeys, settled, startServer } from "./page_harness.mjs";
+import { imageOnScreen, launchBrowser, meanBlue, meanDifference, meanGreen, meanRed, pixels, pressKeys, renderedBy, settled,
+         startServer } from "./page_harness.mjs";
 
 const binary = process.env.LUCENT_BINARY, assets = process.env.LUCENT_ASSETS_DIR;
 const output = process.env.LUCENT_TEST_OUTPUT || mkdtempSync(join(tmpdir(), "lucent-editor-"));
@@ -224,12 +225,8 @@ try {
   const [download] = await Promise.all([page.waitForEvent("download"), page.click("#exportLook")]);
   const exported = JSON.parse(readFileSync(await download.path(), "utf8"));
   assert.equal(exported.model.uri, "bunny.glb");
-  const form = new FormData();
-  form.append("scene", JSON.stringify(exported));
-  form.append("bunny.glb", new Blob([readFileSync(bunny)]), "bunny.glb");
-  const direct = Buffer.from(await (await fetch(url + "/v1/render", { method: "POST", body: form })).arrayBuffer());
-  const onScreen = Buffer.from(await page.evaluate(async () => Array.from(new Uint8Array(await state.image.blob.arrayBuffer()))));
-  assert.ok(direct.equals(onScreen), "the exported scene renders the image on screen, byte for byte");
+  const onScreen = await imageOnScreen(page);
+  assert.ok((await renderedBy(url, exported, bunny)).equals(onScreen), "the exported scene renders the image on screen, byte for byte");
 
   // --- The look in the address: a second page opened at it draws the same image.
   const link = page.url();
@@ -238,8 +235,7 @@ try {
   await other.goto(link);
   await other.waitForFunction(() => state.model && state.model.name === "bunny.glb", null, { timeout: 60000 });
   await settled(other);
-  const linked = Buffer.from(await other.evaluate(async () => Array.from(new Uint8Array(await state.image.blob.arrayBuffer()))));
-  assert.ok(linked.equals(onScreen), "the link reproduces the image");
+  assert.ok((await imageOnScreen(other)).equals(onScreen), "the link reproduces the image");
   assert.match(await other.textContent("#savedLooks"), /soft \(bunny\.glb\)/, "the saved look is kept in the browser");
   await other.close();
   // A link changed by hand (or by anyone): what the page does not know is left out, never run.

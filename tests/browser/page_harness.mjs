@@ -1,7 +1,9 @@
 // What the browser tests of the preview page share: a real `lucent serve` on loopback, Debian's
 // Chromium through playwright-core, and comparisons of what the page shows by its pixels.
 import { spawn } from "node:child_process";
+import { readFileSync } from "node:fs";
 import { createRequire } from "node:module";
+import { basename } from "node:path";
 
 const require = createRequire(import.meta.url);
 const { chromium } = require("playwright-core");
@@ -32,6 +34,19 @@ export const pixels = (page, pngBase64) => page.evaluate(async (png) => {
   context.drawImage(await createImageBitmap(blob), 0, 0, 64, 64);
   return Array.from(context.getImageData(0, 0, 64, 64).data);
 }, pngBase64);
+// The bytes of the image on screen (state.image), as the service sent them.
+export const imageOnScreen = (page) =>
+  page.evaluate(async () => Array.from(new Uint8Array(await state.image.blob.arrayBuffer()))).then((bytes) => Buffer.from(bytes));
+
+// The bytes POST /v1/render at `url` answers for `scene`, with the model file at `modelPath`
+// uploaded beside it under its file name.
+export async function renderedBy(url, scene, modelPath) {
+  const form = new FormData();
+  form.append("scene", JSON.stringify(scene));
+  form.append(basename(modelPath), new Blob([readFileSync(modelPath)]), basename(modelPath));
+  return Buffer.from(await (await fetch(url + "/v1/render", { method: "POST", body: form })).arrayBuffer());
+}
+
 export const meanDifference = (a, b) => a.reduce((sum, v, i) => sum + Math.abs(v - b[i]), 0) / a.length;
 const meanOf = (a, channel) => a.filter((_, i) => i % 4 === channel).reduce((s, v) => s + v, 0) / (a.length / 4);
 export const meanRed = (a) => meanOf(a, 0);

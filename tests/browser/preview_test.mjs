@@ -8,7 +8,7 @@ import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import assert from "node:assert/strict";
-import { launchBrowser, meanDifference, meanRed, pixels, pressKeys, settled, startServer } from "./page_harness.mjs";
+import { imageOnScreen, launchBrowser, meanDifference, meanRed, pixels, pressKeys, renderedBy, settled, startServer } from "./page_harness.mjs";
 
 const binary = process.env.LUCENT_BINARY, assets = process.env.LUCENT_ASSETS_DIR;
 const output = process.env.LUCENT_TEST_OUTPUT || mkdtempSync(join(tmpdir(), "lucent-browser-"));
@@ -109,12 +109,7 @@ try {
   // The scene JSON offered renders the same image through /v1/render, the model uploaded beside it.
   const offered = JSON.parse(await page.inputValue("#sceneText"));
   assert.equal(offered.model.uri, "bunny.glb");
-  const form = new FormData();
-  form.append("scene", JSON.stringify(offered));
-  form.append("bunny.glb", new Blob([readFileSync(bunny)]), "bunny.glb");
-  const direct = Buffer.from(await (await fetch(url + "/v1/render", { method: "POST", body: form })).arrayBuffer());
-  const onScreen = Buffer.from(await page.evaluate(async () => Array.from(new Uint8Array(await state.image.blob.arrayBuffer()))));
-  assert.ok(direct.equals(onScreen), "the offered scene gives the image on screen, byte for byte");
+  assert.ok((await renderedBy(url, offered, bunny)).equals(await imageOnScreen(page)), "the offered scene gives the image on screen, byte for byte");
 
   // A preset from the service's schema: the scene names it, the parameters it brings are
   // greyed, the image changes (skin is far dimmer back-lit than the defaults), and none again
